@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(stride VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Plugin framework for composable whole-body tasks on humanoid robots")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(STRIDE_NATIVE "Compile for the build machine's CPU (-march=native); results are not portable" OFF)
+option(STRIDE_BUILD_TESTS "Build the tests" ON)
+option(STRIDE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+# Installed programs find the framework libraries next to them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# Warnings and optimisation flags for every target of ours (not for third-party code).
+add_library(stride_compile_options INTERFACE)
+target_compile_options(stride_compile_options INTERFACE -Wall -Wextra -Wpedantic)
+if(STRIDE_NATIVE)
+  target_compile_options(stride_compile_options INTERFACE -march=native)
+endif()
+install(TARGETS stride_compile_options EXPORT strideTargets)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(StrideAddPlugin)
+
+add_subdirectory(framework)
+add_subdirectory(plugins)
+add_subdirectory(sim)
+
+if(STRIDE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# --- SDK: find_package(stride) from an install prefix ------------------------------------------
+include(CMakePackageConfigHelpers)
+install(EXPORT strideTargets NAMESPACE stride:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stride)
+configure_package_config_file(cmake/strideConfig.cmake.in ${PROJECT_BINARY_DIR}/strideConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stride)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/strideConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/strideConfig.cmake ${PROJECT_BINARY_DIR}/strideConfigVersion.cmake
+  cmake/StrideAddPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stride)

@@ -1,0 +1,10 @@
+# Tests mirror the source folders. Each registers its ctest tests with a label:
+#   dynamics (model), hqp (solver), plugins (core and plugins), controller, scenario (sim).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB rooms LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(room IN LISTS rooms)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
+    add_subdirectory(${room})
+  endif()
+endforeach()
