@@ -1,0 +1,11 @@
+# Google Benchmark programs, one folder each, built as build/bin/stride-bench-<name>.
+if(NOT STRIDE_BUILD_BENCHMARKS)
+  return()
+endif()
+find_package(benchmark REQUIRED)
+file(GLOB benches LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(b IN LISTS benches)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}/CMakeLists.txt)
+    add_subdirectory(${b})
+  endif()
+endforeach()
