@@ -1,0 +1,156 @@
+// One simulation step: torques, force pulses, ground contacts, dWorldStep, contact feedback.
+
+#include "ode_convert.hpp"
+#include "ode_world_impl.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace stride::sim {
+
+using detail::fromOde;
+
+void OdeWorld::Impl::step() {
+  const double h = settings.time_step;
+  const double t = static_cast<double>(step_index) * h;
+
+  // ODE clears the force accumulators after every step: the torques are applied anew each time.
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const double tj = tau[static_cast<Eigen::Index>(j)];
+    if (dJointGetType(joints[j]) == dJointTypeHinge)
+      dJointAddHingeTorque(joints[j], tj);
+    else
+      dJointAddSliderForce(joints[j], tj);
+  }
+
+  for (auto& p : pulses) {
+    if (step_index < p.first_step || p.report.steps_applied >= p.report.steps_total) continue;
+    const dBodyID body = bodies[static_cast<std::size_t>(p.body)].id;
+    const Eigen::Vector3d& f = p.spec.force;
+    if (p.spec.point) {
+      dVector3 at;
+      const Eigen::Vector3d rel = p.point_in_body_link - bodies[static_cast<std::size_t>(p.body)].com;
+      dBodyGetRelPointPos(body, rel.x(), rel.y(), rel.z(), at);
+      dBodyAddForceAtPos(body, f.x(), f.y(), f.z(), at[0], at[1], at[2]);
+    } else {
+      dBodyAddForce(body, f.x(), f.y(), f.z());
+    }
+    p.report.impulse += f * h;
+    ++p.report.steps_applied;
+  }
+
+  // Ground contacts: every dynamic geometry against the plane.
+  int n = 0;
+  if (plane) {
+    const double kp = settings.contact_stiffness, kd = settings.contact_damping;
+    const double soft_erp = h * kp / (h * kp + kd);
+    const double soft_cfm = 1.0 / (h * kp + kd);
+    for (std::size_t gi = 0; gi < geoms.size(); ++gi) {
+      detail::GeomSlot& g = geoms[gi];
+      const dBodyID body = bodies[static_cast<std::size_t>(g.body)].id;
+      if (!body) continue;
+      const int k = dCollide(g.id, plane, g.max_contacts, &contacts[static_cast<std::size_t>(n)].geom, sizeof(dContact));
+      if (k > 0 && !g.contact && !g.touching) {
+        fallen = true;
+        events.push_back({SimEvent::Kind::Fall, t, g.link});
+        spdlog::warn("t = {:.3f} s: link '{}' touches the ground (fall)", t, g.link);
+      }
+      g.touching = k > 0;
+      for (int i = n; i < n + k; ++i) {
+        dContact& c = contacts[static_cast<std::size_t>(i)];
+        c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+        c.surface.mu = settings.friction;
+        c.surface.soft_erp = soft_erp;
+        c.surface.soft_cfm = soft_cfm;
+        contact_geom[static_cast<std::size_t>(i)] = static_cast<int>(gi);
+        dJointID joint = dJointCreateContact(world, contact_group, &c);
+        dJointAttach(joint, body, nullptr);
+        dJointSetFeedback(joint, &feedback[static_cast<std::size_t>(i)]);
+      }
+      n += k;
+    }
+  }
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    if (bodies[b].id && bodies[b].foot >= 0) body_position_before[b] = fromOde(dBodyGetPosition(bodies[b].id));
+
+  if (!dWorldStep(world, h)) spdlog::error("t = {:.3f} s: dWorldStep ran out of memory; the step was skipped", t);
+
+  // Foot wrenches from the contact joints' feedback: force on body 1 (the foot) and its moment about the
+  // foot's centre of mass before the step, moved to the world origin.
+  for (auto& foot : feet) {
+    foot.force.setZero();
+    foot.moment.setZero();
+    foot.cop.setZero();
+    foot.points = 0;
+    foot.in_contact = false;
+  }
+  for (int i = 0; i < n; ++i) {
+    const detail::GeomSlot& g = geoms[static_cast<std::size_t>(contact_geom[static_cast<std::size_t>(i)])];
+    if (!g.contact) continue;
+    const int fi = bodies[static_cast<std::size_t>(g.body)].foot;
+    FootContact& foot = feet[static_cast<std::size_t>(fi)];
+    const dJointFeedback& fb = feedback[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d f = fromOde(fb.f1);
+    foot.force += f;
+    foot.moment += fromOde(fb.t1) + body_position_before[static_cast<std::size_t>(g.body)].cross(f);
+    ++foot.points;
+  }
+  for (auto& foot : feet) {
+    foot.in_contact = foot.force.z() > 1e-6;
+    if (foot.in_contact) foot.cop = Eigen::Vector3d(-foot.moment.y() / foot.force.z(), foot.moment.x() / foot.force.z(), 0.0);
+  }
+  dJointGroupEmpty(contact_group);
+  ++step_index;
+}
+
+void OdeWorld::step() { impl_->step(); }
+
+void OdeWorld::applyTorques(const Eigen::Ref<const Eigen::VectorXd>& tau) {
+  if (tau.size() != nj())
+    throw std::invalid_argument("OdeWorld::applyTorques: tau has size " + std::to_string(tau.size()) +
+                                ", expected nj = " + std::to_string(nj()));
+  if (!tau.allFinite()) throw std::invalid_argument("OdeWorld::applyTorques: tau is not finite");
+  impl_->tau = tau;
+}
+
+const Eigen::VectorXd& OdeWorld::torques() const { return impl_->tau; }
+
+int OdeWorld::addForcePulse(const ForcePulse& pulse) {
+  Impl& w = *impl_;
+  const auto it = w.links.find(pulse.link);
+  if (it == w.links.end())
+    throw std::invalid_argument(w.tree.source + ": force pulse on unknown link '" + pulse.link + "'");
+  const int body = it->second.body;
+  if (!w.bodies[static_cast<std::size_t>(body)].id)
+    throw std::invalid_argument(w.tree.source + ": force pulse on link '" + pulse.link + "', which is welded to the world");
+  const double h = w.settings.time_step;
+  const long steps = std::lround(pulse.duration / h);
+  if (steps < 1 || !pulse.force.allFinite() || !(pulse.start_time >= 0.0))
+    throw std::invalid_argument(w.tree.source + ": force pulse on '" + pulse.link +
+                                "': needs a finite force, start_time >= 0 and a duration of at least one step (" +
+                                std::to_string(h) + " s)");
+  detail::PulseSlot slot;
+  slot.spec = pulse;
+  slot.body = body;
+  if (pulse.point) slot.point_in_body_link = it->second.pose * *pulse.point;
+  slot.first_step = std::lround(pulse.start_time / h);
+  slot.report.steps_total = static_cast<int>(steps);
+  w.pulses.push_back(slot);
+  return static_cast<int>(w.pulses.size()) - 1;
+}
+
+const PulseReport& OdeWorld::pulseReport(int id) const {
+  if (id < 0 || id >= static_cast<int>(impl_->pulses.size()))
+    throw std::out_of_range("OdeWorld::pulseReport: no pulse with id " + std::to_string(id));
+  return impl_->pulses[static_cast<std::size_t>(id)].report;
+}
+
+double OdeWorld::time() const { return static_cast<double>(impl_->step_index) * impl_->settings.time_step; }
+void OdeWorld::setTime(double t) { impl_->step_index = std::lround(t / impl_->settings.time_step); }
+const std::vector<FootContact>& OdeWorld::footContacts() const { return impl_->feet; }
+const std::vector<SimEvent>& OdeWorld::events() const { return impl_->events; }
+bool OdeWorld::fallen() const { return impl_->fallen; }
+
+}  // namespace stride::sim

@@ -1,0 +1,96 @@
+#pragma once
+// Private state of an OdeWorld: the ODE handles and the preallocated per-step buffers.
+
+#include "robot_tree.hpp"
+
+#include <stride/sim/ode_world.hpp>
+
+#include <ode/ode.h>
+
+#include <unordered_map>
+
+namespace stride::sim {
+
+static_assert(sizeof(dReal) == sizeof(double), "ODE must be built in double precision (dDOUBLE)");
+
+namespace detail {
+
+/// A simulated rigid body. For a fixed-base robot the root has no ODE body (id == nullptr).
+struct BodySlot {
+  dBodyID id = nullptr;
+  double mass = 0.0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  // centre of mass in the body's link frame
+  int foot = -1;                                  // index into the foot reports, -1 if no contact points
+};
+
+struct GeomSlot {
+  dGeomID id = nullptr;
+  int body = 0;
+  std::string link;
+  bool contact = false;
+  int max_contacts = 1;
+  bool touching = false;  // touched the ground during the previous step (for Fall events)
+};
+
+struct PulseSlot {
+  ForcePulse spec;
+  int body = 0;
+  Eigen::Vector3d point_in_body_link = Eigen::Vector3d::Zero();
+  long first_step = 0;
+  PulseReport report;
+};
+
+/// Where a URDF link lives: its body and its frame in the body's link frame.
+struct LinkPlace {
+  int body = 0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace detail
+
+struct OdeWorld::Impl {
+  detail::RobotTree tree;
+  OdeSettings settings;
+  dWorldID world = nullptr;
+  dJointGroupID contact_group = nullptr;
+  dGeomID plane = nullptr;
+  std::vector<detail::BodySlot> bodies;
+  std::vector<detail::GeomSlot> geoms;
+  std::vector<dJointID> joints;  // joint i attaches bodies[i + 1] (child) to its parent
+  std::unordered_map<std::string, int> joint_index;
+  std::unordered_map<std::string, detail::LinkPlace> links;
+  Eigen::VectorXd tau;
+  std::vector<detail::PulseSlot> pulses;
+  long step_index = 0;
+
+  // Per-step buffers, sized at construction.
+  std::vector<dContact> contacts;
+  std::vector<dJointFeedback> feedback;
+  std::vector<int> contact_geom;  // geom slot of each contact
+  std::vector<Eigen::Vector3d> body_position_before;
+  std::vector<char> link_touching;
+  std::vector<FootContact> feet;
+  std::vector<SimEvent> events;
+  bool fallen = false;
+
+  // Forward-kinematics workspace: link frame pose, angular velocity and origin velocity of each body.
+  std::vector<Eigen::Isometry3d> fk_pose;
+  std::vector<Eigen::Vector3d> fk_omega;
+  std::vector<Eigen::Vector3d> fk_velocity;
+
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl();
+
+  int nj() const { return static_cast<int>(tree.joint_names.size()); }
+  bool floating() const { return !settings.fixed_base; }
+  int jointOffsetQ() const { return floating() ? 7 : 0; }
+  int jointOffsetV() const { return floating() ? 6 : 0; }
+
+  void build();
+  void forwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v);
+  void step();
+};
+
+}  // namespace stride::sim

@@ -1,0 +1,12 @@
+# Tests of the simulation host's ODE engine (label scenario).
+if(NOT TARGET stride_sim_ode)
+  return()
+endif()
+
+add_executable(stride_test_sim_ode
+  test_ode_sign.cpp)
+target_link_libraries(stride_test_sim_ode PRIVATE stride_sim_ode stride_compile_options GTest::gtest_main)
+target_compile_definitions(stride_test_sim_ode PRIVATE
+  STRIDE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
+gtest_discover_tests(stride_test_sim_ode PROPERTIES LABELS scenario)
