@@ -94,6 +94,6 @@
     <!-- Published contact model of the HRP-2 controllers (sot-torque-control test_balance_ctrl_sim_conf.py). -->
     <contact_friction force="0.3" torsional="0.1"/>
     <!-- Half-sitting CoM height of this model (HRP-2 controllers use 0.81 standing, 0.814 walking). -->
-    <com_height value="0.8125"/>
+    <com_height value="0.8145"/>
   </controller_defaults>
 </robot_description>

@@ -30,7 +30,7 @@
     A  gripper joint axis = y (pitch) at the wrist.
     A  all masses (sum 58.0 kg, the P total: legs 2 x 8.8, arms 2 x 4.1, chest + torso 19, head 2.2,
        waist 11), CoM positions and inertias (each from the primitive named next to it, floor 1e-4 kg m2,
-       triangle inequality holds). Half-sitting CoM about 0.81 m high (L: COM_DES z = 0.81).
+       triangle inequality holds). Half-sitting CoM 0.8145 m high (L: 0.81 standing, 0.814 walking).
     A  velocity and effort limits: NOT OFFICIAL (no public data). Velocity ~ 840 rad/s motor speed over the
        L gear ratios; effort = static single-support load of this model times a 3-4x margin.
     A  no rotor inertia (armature 0), damping 0, friction 0 on every joint (ODE cannot model them; MuJoCo
@@ -38,8 +38,9 @@
     A  collision: primitives only. Each foot touches the ground through four spheres of radius 0.005 named
        <r|l>_sole_corner_<f|b><r|l> (front/back, right/left in the foot frame), centred at the sole corners
        0.100 m below the ankle, so their bottoms lie on the sole plane. The foot boxes (<r|l>_foot_box) stop
-       5 mm above the sole plane and are meant for self-collision only. Geometry of links that share a joint
-       centre overlaps at q = 0: filter self-collision between such neighbours.
+       5 mm above the sole plane and are meant for self-collision only. Only parent-child pairs of links
+       overlap (around their shared joint), at q = 0 and in half-sitting: exclude parent-child pairs from
+       self-collision (MuJoCo does so by default).
   Fixed frames (merged into their parent by loaders): r_sole, l_sole, r_ankle_ft, l_ankle_ft, r_hand, l_hand,
   torso, imu, gaze (x = optical axis).
 -->
@@ -57,13 +58,13 @@
       <inertia ixx="0.07791666667" ixy="0" ixz="0" iyy="0.05729166667" iyz="0" izz="0.09395833333"/>  <!-- box 0.20x0.25x0.15 -->
     </inertial>
     <visual>
-      <origin xyz="-0.01 0 0.08" rpy="0 0 0"/>
-      <geometry><box size="0.2 0.25 0.15"/></geometry>
+      <origin xyz="-0.01 0 0.1" rpy="0 0 0"/>
+      <geometry><box size="0.2 0.25 0.11"/></geometry>
       <material name="blue"/>
     </visual>
     <collision>
-      <origin xyz="-0.01 0 0.08" rpy="0 0 0"/>
-      <geometry><box size="0.2 0.25 0.15"/></geometry>
+      <origin xyz="-0.01 0 0.1" rpy="0 0 0"/>
+      <geometry><box size="0.2 0.25 0.11"/></geometry>
     </collision>
   </link>
 
@@ -77,18 +78,18 @@
   </joint>
   <link name="RLEG_LINK0">
     <inertial>
-      <origin xyz="0 0 -0.03" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02" rpy="0 0 0"/>
       <mass value="1.2"/>
       <inertia ixx="0.00128" ixy="0" ixz="0" iyy="0.00128" iyz="0" izz="0.00128"/>  <!-- box 0.08^3 -->
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.035" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.08 0.05"/></geometry>
+      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.08 0.035"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.035" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.08 0.05"/></geometry>
+      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.08 0.035"/></geometry>
     </collision>
   </link>
 
@@ -108,12 +109,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.035" length="0.08"/></geometry>
+      <geometry><sphere radius="0.035"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.035" length="0.08"/></geometry>
+      <geometry><sphere radius="0.035"/></geometry>
     </collision>
   </link>
 
@@ -183,12 +184,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.035" length="0.08"/></geometry>
+      <geometry><sphere radius="0.035"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.035" length="0.08"/></geometry>
+      <geometry><sphere radius="0.035"/></geometry>
     </collision>
   </link>
 
@@ -255,18 +256,18 @@
   </joint>
   <link name="LLEG_LINK0">
     <inertial>
-      <origin xyz="0 0 -0.03" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02" rpy="0 0 0"/>
       <mass value="1.2"/>
       <inertia ixx="0.00128" ixy="0" ixz="0" iyy="0.00128" iyz="0" izz="0.00128"/>  <!-- box 0.08^3 -->
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.035" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.08 0.05"/></geometry>
+      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.08 0.035"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.035" rpy="0 0 0"/>
-      <geometry><box size="0.08 0.08 0.05"/></geometry>
+      <origin xyz="0 0 0.0225" rpy="0 0 0"/>
+      <geometry><box size="0.08 0.08 0.035"/></geometry>
     </collision>
   </link>
 
@@ -286,12 +287,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.035" length="0.08"/></geometry>
+      <geometry><sphere radius="0.035"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.035" length="0.08"/></geometry>
+      <geometry><sphere radius="0.035"/></geometry>
     </collision>
   </link>
 
@@ -361,12 +362,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.035" length="0.08"/></geometry>
+      <geometry><sphere radius="0.035"/></geometry>
       <material name="grey"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.035" length="0.08"/></geometry>
+      <geometry><sphere radius="0.035"/></geometry>
     </collision>
   </link>
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <set>
 #include <string>
@@ -268,6 +269,56 @@ TEST_F(Hrp2Urdf, StandingStraightIsAboutThePublishedHeight) {
     }
   EXPECT_NEAR(bottom, 0.0, 1e-12);
   EXPECT_NEAR(top, 1.539, 0.02);
+}
+
+/// World axis-aligned box enclosing a collision primitive (conservative, so disjoint boxes prove disjoint shapes).
+Eigen::AlignedBox3d worldBounds(const urdf::Collision& c, const Eigen::Isometry3d& link_pose) {
+  const Eigen::Isometry3d t = link_pose * stride::test::toIsometry(c.origin);
+  const Eigen::Matrix3d abs_r = t.linear().cwiseAbs();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  switch (c.geometry->type) {
+    case urdf::Geometry::BOX: {
+      const auto& d = std::static_pointer_cast<urdf::Box>(c.geometry)->dim;
+      half = abs_r * Eigen::Vector3d(d.x, d.y, d.z) / 2;
+      break;
+    }
+    case urdf::Geometry::SPHERE:
+      half.setConstant(std::static_pointer_cast<urdf::Sphere>(c.geometry)->radius);
+      break;
+    case urdf::Geometry::CYLINDER: {
+      const auto cyl = std::static_pointer_cast<urdf::Cylinder>(c.geometry);
+      const Eigen::Vector3d axis = t.linear().col(2);
+      for (int k = 0; k < 3; ++k)
+        half(k) = std::abs(axis(k)) * cyl->length / 2 + cyl->radius * std::sqrt(std::max(0.0, 1 - axis(k) * axis(k)));
+      break;
+    }
+    default:
+      ADD_FAILURE() << "non-primitive collision geometry";
+  }
+  return {t.translation() - half, t.translation() + half};
+}
+
+TEST_F(Hrp2Urdf, OnlyParentAndChildLinksOverlapAtZeroAndInHalfSitting) {
+  Eigen::Isometry3d half_sitting_base = Eigen::Isometry3d::Identity();
+  half_sitting_base.translation().z() = stride::test::kPublishedHalfSittingBaseZ;
+  const std::vector<stride::test::LinkPoses> postures = {
+      stride::test::linkPoses(*model_, Eigen::Isometry3d::Identity(), {}),
+      stride::test::linkPoses(*model_, half_sitting_base, stride::test::publishedHalfSitting())};
+  const auto neighbours = [&](const urdf::Link& a, const urdf::Link& b) {
+    return (a.parent_joint && a.parent_joint->parent_link_name == b.name) ||
+           (b.parent_joint && b.parent_joint->parent_link_name == a.name);
+  };
+  for (const auto& poses : postures) {
+    for (const auto& [na, a] : model_->links_) {
+      for (const auto& [nb, b] : model_->links_) {
+        if (na >= nb || neighbours(*a, *b)) continue;
+        for (const auto& ca : a->collision_array)
+          for (const auto& cb : b->collision_array)
+            EXPECT_FALSE(worldBounds(*ca, poses.at(na)).intersects(worldBounds(*cb, poses.at(nb))))
+                << na << " / " << nb << " overlap";
+      }
+    }
+  }
 }
 
 TEST(Hrp2UrdfKinematics, RejectsJointNamesTheModelDoesNotHave) {

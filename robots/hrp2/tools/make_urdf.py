@@ -130,9 +130,10 @@ def mirror_y(xyz):
 # ---------------------------------------------------------------------------------------------------
 links, joints, frames = [], [], []   # frames: (name, parent link, xyz)
 
-# Waist (root, floating base). Its origin is at hip-pitch height (D).
+# Waist (root, floating base). Its origin is at hip-pitch height (D). Its collision box stops 45 mm above
+# the hip centres, leaving room for the hip-yaw housings.
 links.append(Link("BODY", 11.0, (-0.01, 0.0, 0.08), box_inertia(11.0, 0.20, 0.25, 0.15), "box 0.20x0.25x0.15",
-                  [box(0.20, 0.25, 0.15, (-0.01, 0.0, 0.08))], material="blue"))
+                  [box(0.20, 0.25, 0.11, (-0.01, 0.0, 0.10))], material="blue"))
 
 
 def add_leg(side):
@@ -157,16 +158,16 @@ def add_leg(side):
             corners.append(sph(CORNER_R, (fx, fy, -ANKLE_TO_SOLE + CORNER_R), f"{pre}_sole_corner_{xn}{yn}"))
     specs = [
         # name suffix, mass, com, inertia, note, collision
-        ("LINK0", 1.2, (0.0, 0.0, -0.03), box_inertia(1.2, 0.08, 0.08, 0.08), "box 0.08^3",
-         [box(0.08, 0.08, 0.05, (0.0, 0.0, -0.035))]),
+        ("LINK0", 1.2, (0.0, 0.0, 0.02), box_inertia(1.2, 0.08, 0.08, 0.08), "box 0.08^3",
+         [box(0.08, 0.08, 0.035, (0.0, 0.0, 0.0225))]),
         ("LINK1", 0.6, (0.0, 0.0, 0.0), box_inertia(0.6, 0.08, 0.08, 0.08), "box 0.08^3",
-         [cyl(0.035, 0.08, (0.0, 0.0, 0.0))]),
+         [sph(0.035, (0.0, 0.0, 0.0))]),
         ("LINK2", 3.2, (0.0, 0.0, -0.12), cylinder_z_inertia(3.2, 0.05, THIGH), "cylinder r=0.05 L=0.30",
          [cyl(0.05, 0.20, (0.0, 0.0, -0.15))]),
         ("LINK3", 2.0, (0.0, 0.0, -0.12), cylinder_z_inertia(2.0, 0.05, SHANK), "cylinder r=0.05 L=0.30",
          [cyl(0.05, 0.20, (0.0, 0.0, -0.15))]),
         ("LINK4", 0.6, (0.0, 0.0, 0.0), box_inertia(0.6, 0.08, 0.08, 0.08), "box 0.08^3",
-         [cyl(0.035, 0.08, (0.0, 0.0, 0.0))]),
+         [sph(0.035, (0.0, 0.0, 0.0))]),
         ("LINK5", 1.2, (foot_cx, foot_cy, -0.07), box_inertia(1.2, foot_dx, foot_dy, 0.05),
          f"box {foot_dx:.3f}x{foot_dy:.3f}x0.05",
          [box(foot_dx, foot_dy, foot_box_h, (foot_cx, foot_cy, foot_box_z), f"{pre}_foot_box")] + corners),
@@ -311,7 +312,7 @@ HEADER = """<?xml version="1.0"?>
     A  gripper joint axis = y (pitch) at the wrist.
     A  all masses (sum 58.0 kg, the P total: legs 2 x 8.8, arms 2 x 4.1, chest + torso 19, head 2.2,
        waist 11), CoM positions and inertias (each from the primitive named next to it, floor 1e-4 kg m2,
-       triangle inequality holds). Half-sitting CoM about 0.81 m high (L: COM_DES z = 0.81).
+       triangle inequality holds). Half-sitting CoM 0.8145 m high (L: 0.81 standing, 0.814 walking).
     A  velocity and effort limits: NOT OFFICIAL (no public data). Velocity ~ 840 rad/s motor speed over the
        L gear ratios; effort = static single-support load of this model times a 3-4x margin.
     A  no rotor inertia (armature 0), damping 0, friction 0 on every joint (ODE cannot model them; MuJoCo
@@ -319,8 +320,9 @@ HEADER = """<?xml version="1.0"?>
     A  collision: primitives only. Each foot touches the ground through four spheres of radius 0.005 named
        <r|l>_sole_corner_<f|b><r|l> (front/back, right/left in the foot frame), centred at the sole corners
        0.100 m below the ankle, so their bottoms lie on the sole plane. The foot boxes (<r|l>_foot_box) stop
-       5 mm above the sole plane and are meant for self-collision only. Geometry of links that share a joint
-       centre overlaps at q = 0: filter self-collision between such neighbours.
+       5 mm above the sole plane and are meant for self-collision only. Only parent-child pairs of links
+       overlap (around their shared joint), at q = 0 and in half-sitting: exclude parent-child pairs from
+       self-collision (MuJoCo does so by default).
   Fixed frames (merged into their parent by loaders): r_sole, l_sole, r_ankle_ft, l_ankle_ft, r_hand, l_hand,
   torso, imu, gaze (x = optical axis).
 -->
