@@ -4,7 +4,9 @@ if(NOT TARGET stride_sim_ode)
 endif()
 
 add_executable(stride_test_sim_ode
-  test_ode_sign.cpp)
+  test_ode_sign.cpp
+  test_ode_pendulum.cpp
+  test_ode_state.cpp)
 target_link_libraries(stride_test_sim_ode PRIVATE stride_sim_ode stride_compile_options GTest::gtest_main)
 target_compile_definitions(stride_test_sim_ode PRIVATE
   STRIDE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -17,6 +17,19 @@ void checkSize(const char* what, Eigen::Index got, int expected) {
                                 ", expected " + std::to_string(expected));
 }
 
+/// Rate of a slider: a · (v₁ − v₂ − ω₂ × (x₁ − x₂)), body 1 the child. dJointGetSliderPositionRate omits the
+/// ω₂ × (x₁ − x₂) term, so it is wrong whenever the parent body rotates.
+double sliderRate(dJointID joint) {
+  dVector3 axis;
+  dJointGetSliderAxis(joint, axis);
+  const dBodyID child = dJointGetBody(joint, 0), parent = dJointGetBody(joint, 1);
+  Eigen::Vector3d rel = fromOde(dBodyGetLinearVel(child));
+  if (parent)
+    rel -= fromOde(dBodyGetLinearVel(parent)) +
+           fromOde(dBodyGetAngularVel(parent)).cross(fromOde(dBodyGetPosition(child)) - fromOde(dBodyGetPosition(parent)));
+  return fromOde(axis).dot(rel);
+}
+
 }  // namespace
 
 void OdeWorld::Impl::forwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -82,8 +95,12 @@ void OdeWorld::setState(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen:
     const Eigen::Vector3d x = w.fk_pose[b].translation() + lever;
     const Eigen::Vector3d vc = w.fk_velocity[b] + w.fk_omega[b].cross(lever);
     dBodySetPosition(slot.id, x.x(), x.y(), x.z());
+    // The root keeps the caller's quaternion (and its sign), so that getState returns it unchanged.
+    const Eigen::Quaterniond orientation = (b == 0 && w.floating())
+                                               ? Eigen::Quaterniond(q[6], q[3], q[4], q[5]).normalized()
+                                               : Eigen::Quaterniond(w.fk_pose[b].linear());
     dQuaternion quat;
-    detail::quaternionToOde(Eigen::Quaterniond(w.fk_pose[b].linear()), quat);
+    detail::quaternionToOde(orientation, quat);
     dBodySetQuaternion(slot.id, quat);
     dBodySetLinearVel(slot.id, vc.x(), vc.y(), vc.z());
     dBodySetAngularVel(slot.id, w.fk_omega[b].x(), w.fk_omega[b].y(), w.fk_omega[b].z());
@@ -119,7 +136,7 @@ void OdeWorld::getState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorX
       v[ov + j] = dJointGetHingeAngleRate(joint);
     } else {
       q[oq + j] = dJointGetSliderPosition(joint);
-      v[ov + j] = dJointGetSliderPositionRate(joint);
+      v[ov + j] = sliderRate(joint);
     }
   }
 }
