@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 
 #include <filesystem>
+#include <map>
+#include <vector>
 #include <random>
 #include <string>
 
@@ -38,6 +40,25 @@ inline std::string singleJointUrdf(const std::string& type, const Eigen::Vector3
     </inertial>
   </link>
 </robot>)";
+}
+
+/// Half-sitting of the HRP-2-like model (robots/hrp2/hrp2.robot.xml, posture "half_sitting"), in the joint
+/// order of `names`: base at (0, 0, 0.648702), identity orientation, both soles flat on z = 0.
+inline Eigen::VectorXd hrp2HalfSitting(const std::vector<std::string>& names) {
+  const std::map<std::string, double> joints = {
+      {"RLEG_JOINT2", -0.453786}, {"RLEG_JOINT3", 0.872665}, {"RLEG_JOINT4", -0.418879},
+      {"LLEG_JOINT2", -0.453786}, {"LLEG_JOINT3", 0.872665}, {"LLEG_JOINT4", -0.418879},
+      {"RARM_JOINT0", 0.261799},  {"RARM_JOINT1", -0.17453}, {"RARM_JOINT3", -0.523599},
+      {"RARM_JOINT6", 0.1},       {"LARM_JOINT0", 0.261799}, {"LARM_JOINT1", 0.17453},
+      {"LARM_JOINT3", -0.523599}, {"LARM_JOINT6", 0.1}};
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7 + static_cast<Eigen::Index>(names.size()));
+  q[2] = 0.648702;
+  q[6] = 1.0;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto it = joints.find(names[i]);
+    if (it != joints.end()) q[7 + static_cast<Eigen::Index>(i)] = it->second;
+  }
+  return q;
 }
 
 /// A random floating-base state: p in [−1, 1]³ + (0, 0, 1), a uniformly random unit quaternion (x,y,z,w),
