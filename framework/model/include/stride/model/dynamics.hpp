@@ -1,0 +1,43 @@
+#pragma once
+/// @file dynamics.hpp
+/// Joint-space dynamics H(q) v̇ + h(q, v) = τ of the floating-base tree (paper eq. 1–2 layout:
+/// rows 0..5 unactuated, rows 6.. actuated).
+
+#include <Eigen/Core>
+
+#include "stride/model/data.hpp"
+#include "stride/model/model.hpp"
+
+namespace stride {
+
+/// Joint-space inertia matrix H(q) (nv×nv, symmetric, both triangles) into data.H by the composite rigid body
+/// algorithm: Yᶜ_b = Y_b + Σ children, F = Yᶜ_b S_j, H(k, j) = S_kᵀ F for the joints k on the path from b to
+/// the root (only that chain is visited). Entries of joints not on a common path stay 0. Runs forwardKinematics.
+const Eigen::MatrixXd& crba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// Bias vector h = C(q, v) v + g(q) (nv) into data.h: rnea with v̇ = 0.
+const Eigen::VectorXd& nonLinearEffects(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                        const Eigen::Ref<const Eigen::VectorXd>& v);
+
+/// Inverse dynamics τ = H(q) a + h(q, v) (nv) into data.tau by the recursive Newton–Euler algorithm:
+/// f_b = Y_b (A_b − [g; 0]) + V_b ×* Y_b V_b, f_λ += f_b, τ_j = S_jᵀ f_b; root rows [f; n_O − p × f].
+/// a = [p̈; ω̇; q̈] (nv).
+const Eigen::VectorXd& rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                            const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& a);
+
+/// Forward dynamics v̇ = H⁻¹(τ − h) (nv) into data.ddq, through an LDLT factorization of H (data.H_ldlt).
+/// Runs crba and nonLinearEffects. tau: nv (the root rows are external generalized forces, usually 0).
+const Eigen::VectorXd& forwardDynamics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const Eigen::Ref<const Eigen::VectorXd>& v,
+                                       const Eigen::Ref<const Eigen::VectorXd>& tau);
+
+/// H₁: the nj actuated rows of H (nj×nv view of data.H).
+inline auto actuatedInertiaRows(const Model& model, const Data& data) { return data.H.bottomRows(model.nj); }
+/// H₂: the 6 unactuated (root) rows of H (6×nv view of data.H).
+inline auto unactuatedInertiaRows(const Data& data) { return data.H.topRows<6>(); }
+/// h₁: the nj actuated entries of h (view of data.h).
+inline auto actuatedBias(const Model& model, const Data& data) { return data.h.tail(model.nj); }
+/// h₂: the 6 unactuated (root) entries of h (view of data.h).
+inline auto unactuatedBias(const Data& data) { return data.h.head<6>(); }
+
+}  // namespace stride
