@@ -8,7 +8,8 @@ add_executable(stride_test_sim_ode
   test_ode_pendulum.cpp
   test_ode_state.cpp
   test_ode_free_fall.cpp
-  test_ode_pulse.cpp)
+  test_ode_pulse.cpp
+  test_ode_contacts.cpp)
 target_link_libraries(stride_test_sim_ode PRIVATE stride_sim_ode stride_compile_options GTest::gtest_main)
 target_compile_definitions(stride_test_sim_ode PRIVATE
   STRIDE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -17,7 +18,7 @@ gtest_discover_tests(stride_test_sim_ode PROPERTIES LABELS scenario)
 
 # ODE against our own rigid-body dynamics (needs the model room).
 if(TARGET stride_model)
-  add_executable(stride_test_sim_ode_vs_model test_ode_vs_model.cpp)
+  add_executable(stride_test_sim_ode_vs_model test_ode_vs_model.cpp test_ode_standing.cpp)
   target_link_libraries(stride_test_sim_ode_vs_model PRIVATE stride_sim_ode stride_model stride_compile_options
                         GTest::gtest_main)
   target_compile_definitions(stride_test_sim_ode_vs_model PRIVATE

@@ -110,7 +110,6 @@ void OdeWorld::setState(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen:
     foot = FootContact{};
     foot.link = link;
   }
-  for (auto& g : w.geoms) g.touching = false;
 }
 
 void OdeWorld::getState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v) const {

@@ -52,12 +52,14 @@ void OdeWorld::Impl::step() {
       const dBodyID body = bodies[static_cast<std::size_t>(g.body)].id;
       if (!body) continue;
       const int k = dCollide(g.id, plane, g.max_contacts, &contacts[static_cast<std::size_t>(n)].geom, sizeof(dContact));
-      if (k > 0 && !g.contact && !g.touching) {
+      if (k > 0 && !g.contact && !link_touching[gi]) {
+        // One event per link: the first time one of its geometries touches the ground.
+        for (std::size_t o = 0; o < geoms.size(); ++o)
+          if (geoms[o].link == g.link) link_touching[o] = 1;
         fallen = true;
         events.push_back({SimEvent::Kind::Fall, t, g.link});
         spdlog::warn("t = {:.3f} s: link '{}' touches the ground (fall)", t, g.link);
       }
-      g.touching = k > 0;
       for (int i = n; i < n + k; ++i) {
         dContact& c = contacts[static_cast<std::size_t>(i)];
         c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;

@@ -29,7 +29,6 @@ struct GeomSlot {
   std::string link;
   bool contact = false;
   int max_contacts = 1;
-  bool touching = false;  // touched the ground during the previous step (for Fall events)
 };
 
 struct PulseSlot {
@@ -68,7 +67,7 @@ struct OdeWorld::Impl {
   std::vector<dJointFeedback> feedback;
   std::vector<int> contact_geom;  // geom slot of each contact
   std::vector<Eigen::Vector3d> body_position_before;
-  std::vector<char> link_touching;
+  std::vector<char> link_touching;  // per geom: its link has raised its Fall event already
   std::vector<FootContact> feet;
   std::vector<SimEvent> events;
   bool fallen = false;

@@ -30,6 +30,7 @@ struct FootContact {
 struct SimEvent {
   enum class Kind {
     /// A geometry that is not a foot contact point touched the ground (it is still simulated as contact).
+    /// Raised once per link, the first time.
     Fall,
   };
   Kind kind = Kind::Fall;
