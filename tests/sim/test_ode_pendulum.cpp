@@ -85,5 +85,35 @@ TEST_P(PendulumSwing, MatchesTheReducedEquation) {
 INSTANTIATE_TEST_SUITE_P(Swings, PendulumSwing,
                          ::testing::Values(SwingCase{0.1, 0.0}, SwingCase{0.5, 0.4}, SwingCase{-0.3, -0.2}));
 
+TEST(PendulumDivergence, UnstableGainsAreReportedNotCrashed) {
+  // An explicit damper with kd h / I_O = 19 > 2 amplifies the rate by 18 each step. The world must throw
+  // a clear error naming the body before ODE meets an overflow (it would stop the process).
+  OdeSettings s;
+  s.fixed_base = true;
+  OdeWorld w = OdeWorld::fromUrdfFile(test::dataFile("pendulum.urdf"), s);
+  Eigen::VectorXd q(1), v(1);
+  q << 0.1;
+  v << 0.1;
+  w.setState(q, v);
+  std::string message;
+  try {
+    for (int k = 0; k < 1000; ++k) {
+      w.getState(q, v);
+      w.applyTorques(Eigen::VectorXd::Constant(1, -1e4 * v[0]));
+      w.step();
+    }
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("diverged"), std::string::npos) << message;
+  EXPECT_NE(message.find("'bob'"), std::string::npos) << message;
+  EXPECT_THROW(w.step(), std::runtime_error);
+  q << 0.1;
+  v << 0.0;
+  w.setState(q, v);  // a new state makes the world usable again
+  w.applyTorques(Eigen::VectorXd::Zero(1));
+  EXPECT_NO_THROW(w.step());
+}
+
 }  // namespace
 }  // namespace stride::sim

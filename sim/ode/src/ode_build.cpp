@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <atomic>
 #include <cstdarg>
 #include <cstdio>
 #include <fstream>
@@ -21,10 +22,14 @@ using detail::fromOde;
 using detail::quaternionToOde;
 using detail::rotationToOde;
 
+/// ODE's messages (e.g. "LCP internal error" of an ill-conditioned step): the first 20, then every 1000th.
 void logOdeMessage(int num, const char* msg, va_list ap) {
+  static std::atomic<long> count{0};
+  const long n = ++count;
+  if (n > 20 && n % 1000 != 0) return;
   char text[512];
   std::vsnprintf(text, sizeof text, msg, ap);
-  spdlog::warn("ODE message {}: {}", num, text);
+  spdlog::warn("ODE message {} (#{}): {}", num, n, text);
 }
 
 void logOdeError(int num, const char* msg, va_list ap) {

@@ -87,6 +87,7 @@ void OdeWorld::setState(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen:
   if (impl_->floating() && !(q.segment<4>(3).norm() > 1e-9))
     throw std::invalid_argument("OdeWorld::setState: the root quaternion q[3..6] is zero");
   Impl& w = *impl_;
+  w.diverged = false;
   w.forwardKinematics(q, v);
   for (std::size_t b = 0; b < w.bodies.size(); ++b) {
     const detail::BodySlot& slot = w.bodies[b];

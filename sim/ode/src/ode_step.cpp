@@ -12,9 +12,34 @@ namespace stride::sim {
 
 using detail::fromOde;
 
+namespace {
+
+/// Speeds beyond which a body is taken as diverged [m/s, rad/s]: far past any robot, well before ODE
+/// meets an overflow (which it answers by stopping the process).
+constexpr double kDivergedSpeed = 1e4;
+
+}  // namespace
+
+void OdeWorld::Impl::checkDivergence(double t) {
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    if (!bodies[b].id) continue;
+    const Eigen::Vector3d v = fromOde(dBodyGetLinearVel(bodies[b].id)), w = fromOde(dBodyGetAngularVel(bodies[b].id));
+    const Eigen::Vector3d x = fromOde(dBodyGetPosition(bodies[b].id));
+    if (!(v.norm() < kDivergedSpeed) || !(w.norm() < kDivergedSpeed) || !x.allFinite()) {
+      diverged = true;
+      throw std::runtime_error(tree.source + ": the simulation diverged at t = " + std::to_string(t) + " s: body '" +
+                               tree.bodies[b].link + "' moves at " + std::to_string(v.norm()) + " m/s, " +
+                               std::to_string(w.norm()) +
+                               " rad/s (check the controller's gains against the step size; setState resets)");
+    }
+  }
+}
+
 void OdeWorld::Impl::step() {
   const double h = settings.time_step;
   const double t = static_cast<double>(step_index) * h;
+  if (diverged) throw std::runtime_error(tree.source + ": the simulation has diverged; call setState first");
+  checkDivergence(t);
 
   // ODE clears the force accumulators after every step: the torques are applied anew each time.
   for (std::size_t j = 0; j < joints.size(); ++j) {

@@ -71,6 +71,7 @@ struct OdeWorld::Impl {
   std::vector<FootContact> feet;
   std::vector<SimEvent> events;
   bool fallen = false;
+  bool diverged = false;
 
   // Forward-kinematics workspace: link frame pose, angular velocity and origin velocity of each body.
   std::vector<Eigen::Isometry3d> fk_pose;
@@ -90,6 +91,8 @@ struct OdeWorld::Impl {
   void build();
   void forwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v);
   void step();
+  /// Throws std::runtime_error (and marks the world diverged) if a body moves absurdly fast or is not finite.
+  void checkDivergence(double t);
 };
 
 }  // namespace stride::sim

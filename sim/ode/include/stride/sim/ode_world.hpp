@@ -85,7 +85,9 @@ class OdeWorld {
   /// What pulse `id` has delivered so far (Σ F·h).
   const PulseReport& pulseReport(int id) const;
 
-  /// Advances the simulation by one step h.
+  /// Advances the simulation by one step h. Throws std::runtime_error naming the body when the state has
+  /// diverged (a body faster than 1e4 m/s or rad/s, or not finite), typically from unstable gains; the
+  /// world then refuses to step until setState().
   void step();
   /// Simulated time [s] (number of steps × h, reset to 0 by setTime()).
   double time() const;
