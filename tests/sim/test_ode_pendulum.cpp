@@ -85,6 +85,28 @@ TEST_P(PendulumSwing, MatchesTheReducedEquation) {
 INSTANTIATE_TEST_SUITE_P(Swings, PendulumSwing,
                          ::testing::Values(SwingCase{0.1, 0.0}, SwingCase{0.5, 0.4}, SwingCase{-0.3, -0.2}));
 
+TEST(PendulumClosedForm, SmallSwingIsHarmonic) {
+  // θ₀ = 0.01 rad: θ(t) = θ₀ cos(ω t), ω = √(m g l / I_O). The sin θ ≈ θ error shifts the frequency by
+  // θ₀²/16 relative (≈ 3e-8 rad over 0.5 s); the first-order integrator contributes ≈ h ω θ₀ / 2 = 2e-5 rad
+  // (measured 2.1e-5). Tolerance h ω θ₀ = 4.3e-5.
+  OdeSettings s;
+  s.fixed_base = true;
+  OdeWorld w = OdeWorld::fromUrdfFile(test::dataFile("pendulum.urdf"), s);
+  const double theta0 = 0.01, omega = std::sqrt(kMass * kG * kLever / kInertia), h = s.time_step;
+  Eigen::VectorXd q(1), v(1);
+  q << theta0;
+  v << 0.0;
+  w.setState(q, v);
+  double worst = 0.0;
+  for (int k = 1; k <= 500; ++k) {
+    w.step();
+    w.getState(q, v);
+    worst = std::max(worst, std::abs(q[0] - theta0 * std::cos(omega * k * h)));
+  }
+  std::printf("small swing: |q - closed form| <= %.3g rad\n", worst);
+  EXPECT_LT(worst, h * omega * theta0);
+}
+
 TEST(PendulumDivergence, UnstableGainsAreReportedNotCrashed) {
   // An explicit damper with kd h / I_O = 19 > 2 amplifies the rate by 18 each step. The world must throw
   // a clear error naming the body before ODE meets an overflow (it would stop the process).
