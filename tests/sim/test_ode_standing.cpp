@@ -125,6 +125,23 @@ TEST(OdeStanding, Hrp2StandsInHalfSittingForTwoSeconds) {
   EXPECT_LT((cop - com.head<2>()).norm(), 1e-3) << "CoP " << cop.transpose() << ", CoM " << com.head<2>().transpose();
   // By symmetry each foot carries half the weight.
   for (const FootContact& foot : w.footContacts()) EXPECT_NEAR(foot.force.z(), 0.5 * weight, 0.05 * weight) << foot.link;
+  // Each foot in static equilibrium: ankle-roll wrench + ground wrench + weight = 0, moments about the
+  // ankle anchor (the F/T-sensor reading balances the ground reaction and the foot's weight). Measured
+  // 4.4e-7 N and 2.6e-8 N·m (the foot's m·a in the settled state); tolerances 1e-4 N, 1e-5 N·m.
+  for (const FootContact& foot : w.footContacts()) {
+    const bool right = foot.link == "RLEG_LINK5";
+    const JointWrench& ankle = w.jointWrench(w.jointIndex(right ? "RLEG_JOINT5" : "LLEG_JOINT5"));
+    const Body& body = model.bodies[static_cast<std::size_t>(model.joints[static_cast<std::size_t>(model.jointIndex(right ? "RLEG_JOINT5" : "LLEG_JOINT5"))].child)];
+    const Eigen::Vector3d weight_force = body.mass * Eigen::Vector3d(0, 0, -9.81);
+    const Eigen::Vector3d com_foot = w.linkPose(foot.link) * body.com;
+    const Eigen::Vector3d force_residual = ankle.force + foot.force + weight_force;
+    const Eigen::Vector3d moment_residual = ankle.moment + (foot.moment - ankle.point.cross(foot.force)) +
+                                            (com_foot - ankle.point).cross(weight_force);
+    std::printf("%s foot balance: |ΣF| = %.2e N, |ΣM| = %.2e N·m (ankle force %.1f N)\n", foot.link.c_str(),
+                force_residual.norm(), moment_residual.norm(), ankle.force.norm());
+    EXPECT_LT(force_residual.norm(), 1e-4) << foot.link;
+    EXPECT_LT(moment_residual.norm(), 1e-5) << foot.link;
+  }
   std::printf("settled: f = (%.3f %.3f %.3f) N (weight %.3f), CoP - CoM = (%.2e %.2e) m, CoP margin %.4f m, "
               "CoM drift %.2e m, max joint error %.2e rad\n",
               force.x(), force.y(), force.z(), weight, cop.x() - com.x(), cop.y() - com.y(), worst_cop_margin,

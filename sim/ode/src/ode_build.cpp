@@ -213,6 +213,11 @@ void OdeWorld::Impl::build() {
   feedback.resize(capacity);
   contact_geom.resize(capacity);
   body_position_before.assign(nb, Eigen::Vector3d::Zero());
+  joint_feedback.assign(joints.size(), dJointFeedback{});
+  for (std::size_t j = 0; j < joints.size(); ++j) dJointSetFeedback(joints[j], &joint_feedback[j]);
+  joint_anchor_before.assign(joints.size(), Eigen::Vector3d::Zero());
+  joint_axis_before.assign(joints.size(), Eigen::Vector3d::Zero());
+  joint_wrench.assign(joints.size(), JointWrench{});
   link_touching.assign(geoms.size(), 0);
   events.reserve(64);
 

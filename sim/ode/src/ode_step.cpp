@@ -100,7 +100,19 @@ void OdeWorld::Impl::step() {
     }
   }
   for (std::size_t b = 0; b < bodies.size(); ++b)
-    if (bodies[b].id && bodies[b].foot >= 0) body_position_before[b] = fromOde(dBodyGetPosition(bodies[b].id));
+    if (bodies[b].id) body_position_before[b] = fromOde(dBodyGetPosition(bodies[b].id));
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    dVector3 a;
+    if (dJointGetType(joints[j]) == dJointTypeHinge) {
+      dJointGetHingeAnchor(joints[j], a);
+      joint_anchor_before[j] = fromOde(a);
+      dJointGetHingeAxis(joints[j], a);
+    } else {
+      joint_anchor_before[j] = body_position_before[j + 1];
+      dJointGetSliderAxis(joints[j], a);
+    }
+    joint_axis_before[j] = fromOde(a);
+  }
 
   if (!dWorldStep(world, h)) spdlog::error("t = {:.3f} s: dWorldStep ran out of memory; the step was skipped", t);
 
@@ -123,6 +135,18 @@ void OdeWorld::Impl::step() {
     foot.force += f;
     foot.moment += fromOde(fb.t1) + body_position_before[static_cast<std::size_t>(g.body)].cross(f);
     ++foot.points;
+  }
+  // Joint wrenches: the constraint part from the feedback (force on body 1 = the child, torque about its
+  // CoM) plus the joint's own torque, moved to the anchor.
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const dJointFeedback& fb = joint_feedback[j];
+    const double tj = tau[static_cast<Eigen::Index>(j)];
+    const bool hinge = dJointGetType(joints[j]) == dJointTypeHinge;
+    JointWrench& jw = joint_wrench[j];
+    jw.point = joint_anchor_before[j];
+    jw.force = fromOde(fb.f1) + (hinge ? Eigen::Vector3d::Zero() : Eigen::Vector3d(tj * joint_axis_before[j]));
+    const Eigen::Vector3d moment_com = fromOde(fb.t1) + (hinge ? Eigen::Vector3d(tj * joint_axis_before[j]) : Eigen::Vector3d::Zero());
+    jw.moment = moment_com + (body_position_before[j + 1] - jw.point).cross(jw.force);
   }
   for (auto& foot : feet) {
     foot.in_contact = foot.force.z() > 1e-6;
@@ -177,6 +201,10 @@ const PulseReport& OdeWorld::pulseReport(int id) const {
 double OdeWorld::time() const { return static_cast<double>(impl_->step_index) * impl_->settings.time_step; }
 void OdeWorld::setTime(double t) { impl_->step_index = std::lround(t / impl_->settings.time_step); }
 const std::vector<FootContact>& OdeWorld::footContacts() const { return impl_->feet; }
+const JointWrench& OdeWorld::jointWrench(int j) const {
+  if (j < 0 || j >= nj()) throw std::out_of_range("OdeWorld::jointWrench: no joint " + std::to_string(j));
+  return impl_->joint_wrench[static_cast<std::size_t>(j)];
+}
 const std::vector<SimEvent>& OdeWorld::events() const { return impl_->events; }
 bool OdeWorld::fallen() const { return impl_->fallen; }
 

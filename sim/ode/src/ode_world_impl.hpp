@@ -67,6 +67,10 @@ struct OdeWorld::Impl {
   std::vector<dJointFeedback> feedback;
   std::vector<int> contact_geom;  // geom slot of each contact
   std::vector<Eigen::Vector3d> body_position_before;
+  std::vector<dJointFeedback> joint_feedback;       // one per joint, set once
+  std::vector<Eigen::Vector3d> joint_anchor_before;  // hinge anchor (world) at the start of the step
+  std::vector<Eigen::Vector3d> joint_axis_before;    // joint axis (world) at the start of the step
+  std::vector<JointWrench> joint_wrench;
   std::vector<char> link_touching;  // per geom: its link has raised its Fall event already
   std::vector<FootContact> feet;
   std::vector<SimEvent> events;

@@ -26,6 +26,19 @@ struct FootContact {
   bool in_contact = false;
 };
 
+/// What one joint transmitted during the last step: the wrench the parent side applies to the child side
+/// (constraint force from the joint feedback plus the joint's own torque or force). World frame.
+/// At an ankle this is what a force/torque sensor between shank and foot measures (before its offset).
+struct JointWrench {
+  /// Force on the child body [N].
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  /// Moment on the child body about the joint anchor (hinge) or the child's CoM (slider) [N·m], positions
+  /// taken at the start of the step.
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  /// The point the moment is taken about [m], world frame, at the start of the step.
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
 /// Something noteworthy that happened during a step.
 struct SimEvent {
   enum class Kind {

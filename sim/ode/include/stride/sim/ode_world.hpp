@@ -97,6 +97,9 @@ class OdeWorld {
   /// Ground reaction of each foot during the last step (one entry per body that carries contact points,
   /// in body order; the entries persist, their values are refreshed by every step).
   const std::vector<FootContact>& footContacts() const;
+  /// Wrench transmitted by joint j ∈ [0, nj) during the last step (zero before the first step).
+  /// Throws std::out_of_range.
+  const JointWrench& jointWrench(int j) const;
   /// Events since construction (in time order).
   const std::vector<SimEvent>& events() const;
   /// true once any geometry other than a foot contact point has touched the ground.
