@@ -89,6 +89,18 @@ Sample randomSample(const std::string& urdf, std::uint32_t seed, double speed) {
 
 std::string robotUrdf() { return test::hrp2Available() ? test::hrp2Urdf() : test::dataFile("tree.urdf"); }
 
+TEST(OdeVersusModel, SameJointOrderAndMassesAsTheModel) {
+  // Both walk the URDF depth first in urdfdom's child order, so the coordinates need no permutation
+  // (the other tests map by name all the same).
+  for (const std::string& urdf : {test::dataFile("tree.urdf"), robotUrdf()}) {
+    const Model model = loadUrdf(urdf);
+    const OdeWorld world = OdeWorld::fromUrdfFile(urdf);
+    ASSERT_EQ(world.nj(), model.nj) << urdf;
+    for (int j = 0; j < model.nj; ++j) EXPECT_EQ(world.jointNames()[static_cast<std::size_t>(j)], model.joints[static_cast<std::size_t>(j)].name) << urdf;
+    EXPECT_NEAR(world.totalMass(), totalMass(model), 1e-12) << urdf;
+  }
+}
+
 TEST(OdeVersusModel, ZeroGravityAccelerationFromRest) {
   // v = 0: no velocity terms, so with hard joints (CFM = 0) only the round-off of the LCP solve remains,
   // amplified by the conditioning of the system (1e-4 kg·m² wrists on a 58 kg robot): measured 3.5e-10,
