@@ -47,11 +47,28 @@ void initOde() {
     dSetErrorHandler(&logOdeError);
     dSetDebugHandler(&logOdeError);
   });
+  detail::prepareOdeThread();
   if (!dCheckConfiguration("ODE_double_precision"))
     throw std::runtime_error(
         "the ODE library in use is not built in double precision (dCheckConfiguration(\"ODE_double_precision\") "
         "is false); install a double-precision libode");
 }
+
+}  // namespace
+
+namespace detail {
+
+void prepareOdeThread() {
+  thread_local bool prepared = false;
+  if (prepared) return;
+  if (!dAllocateODEDataForThread(dAllocateMaskAll))
+    throw std::runtime_error("ODE could not allocate its per-thread data (dAllocateODEDataForThread)");
+  prepared = true;
+}
+
+}  // namespace detail
+
+namespace {
 
 /// Contacts one geometry can produce against a plane (dCollide's N).
 int maxContacts(detail::GeomKind kind) { return kind == detail::GeomKind::Sphere ? 1 : 8; }

@@ -38,6 +38,7 @@ void OdeWorld::Impl::checkDivergence(double t) {
 void OdeWorld::Impl::step() {
   const double h = settings.time_step;
   const double t = static_cast<double>(step_index) * h;
+  detail::prepareOdeThread();
   if (diverged) throw std::runtime_error(tree.source + ": the simulation has diverged; call setState first");
   checkDivergence(t);
 

@@ -15,6 +15,9 @@ static_assert(sizeof(dReal) == sizeof(double), "ODE must be built in double prec
 
 namespace detail {
 
+/// ODE's per-thread collision data, allocated once for each thread that builds or steps a world.
+void prepareOdeThread();
+
 /// A simulated rigid body. For a fixed-base robot the root has no ODE body (id == nullptr).
 struct BodySlot {
   dBodyID id = nullptr;
