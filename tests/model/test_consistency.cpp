@@ -71,3 +71,51 @@ TEST(FrameAcceleration, IsJacobianTimesAccelerationPlusBias) {
 
 }  // namespace
 }  // namespace stride
+
+namespace stride {
+namespace {
+
+// At rest the root rows of h balance gravity: h₂ = [−M g; −(c − p) × M g] for every configuration.
+TEST(StaticBalance, RootRowsOfGravityVector) {
+  for (const std::string& path : modelsUnderTest()) {
+    SCOPED_TRACE(path);
+    const Model model = loadUrdf(path);
+    Data data(model);
+    std::mt19937 rng(23);
+    const double M = totalMass(model);
+    for (int k = 0; k < 10; ++k) {
+      const Eigen::VectorXd q = randomConfiguration(model, rng);
+      const Vector3 c = centerOfMass(model, data, q);
+      nonLinearEffects(model, data, q, Eigen::VectorXd::Zero(model.nv));
+      Vector6 expected;
+      expected.head<3>() = -M * model.gravity;
+      expected.tail<3>() = -(c - q.head<3>()).cross(M * model.gravity);
+      EXPECT_LT(test::relativeError(unactuatedBias(data), expected), 1e-14);
+    }
+  }
+}
+
+TEST(Hrp2Model, TreeOrderAndNames) {
+  if (test::hrp2Urdf().empty()) GTEST_SKIP() << "robots/hrp2/hrp2.urdf is not in the source tree";
+  const Model model = loadUrdf(test::hrp2Urdf());
+  EXPECT_EQ(model.nq, 37);
+  EXPECT_EQ(model.nv, 36);
+  EXPECT_NEAR(totalMass(model), 58.0, 1e-9);
+  EXPECT_EQ(model.bodies[0].name, "BODY");
+  // Depth first with urdfdom's child order: CHEST, HEAD, LARM, RARM, LLEG, RLEG.
+  const std::vector<std::string> first{"CHEST_JOINT0", "CHEST_JOINT1", "HEAD_JOINT0", "HEAD_JOINT1", "LARM_JOINT0"};
+  for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(model.joints[i].name, first[i]);
+  EXPECT_EQ(model.joints.back().name, "RLEG_JOINT5");
+  for (const Joint& j : model.joints) {
+    EXPECT_EQ(j.type, JointType::Revolute) << j.name;
+    EXPECT_GE(j.axis_index, 0) << j.name << ": HRP-2 axes are axis-aligned";
+    std::string link = j.name;
+    link.replace(link.find("JOINT"), 5, "LINK");
+    EXPECT_EQ(model.bodies[j.child].name, link);
+  }
+  for (const char* frame : {"r_sole", "l_sole", "r_hand", "l_hand", "torso", "gaze", "imu"})
+    EXPECT_FALSE(model.frames[model.frameId(frame)].is_body) << frame;
+}
+
+}  // namespace
+}  // namespace stride

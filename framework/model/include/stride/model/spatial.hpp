@@ -10,6 +10,7 @@
 /// are ever formed.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 
 namespace stride {
 
