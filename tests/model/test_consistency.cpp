@@ -1,6 +1,8 @@
 // computeCycleTerms against the separate algorithms, the actuated/unactuated views, and frame accelerations.
 #include <vector>
 
+#include <Eigen/Cholesky>
+
 #include "test_support.hpp"
 
 namespace stride {
@@ -115,6 +117,33 @@ TEST(Hrp2Model, TreeOrderAndNames) {
   }
   for (const char* frame : {"r_sole", "l_sole", "r_hand", "l_hand", "torso", "gaze", "imu"})
     EXPECT_FALSE(model.frames[model.frameId(frame)].is_body) << frame;
+}
+
+}  // namespace
+}  // namespace stride
+
+namespace stride {
+namespace {
+
+// The tree-sparse Lᵀ D L solve against Eigen's dense LDLT on the same H.
+TEST(SparseFactorization, SolvesLikeDenseLdlt) {
+  for (const std::string& path : modelsUnderTest()) {
+    SCOPED_TRACE(path);
+    const Model model = loadUrdf(path);
+    Data data(model);
+    std::mt19937 rng(24);
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::VectorXd q = randomConfiguration(model, rng);
+      const Eigen::VectorXd b = test::randomVector(model.nv, rng, 10.0);
+      crba(model, data, q);
+      factorizeInertia(model, data);
+      Eigen::VectorXd x = b;
+      solveInertia(model, data, x);
+      const Eigen::VectorXd dense = data.H.ldlt().solve(b);
+      EXPECT_LT(test::relativeError(x, dense), 1e-10);
+      EXPECT_LT(test::relativeError(data.H * x, b), 1e-12);
+    }
+  }
 }
 
 }  // namespace

@@ -59,10 +59,37 @@ const Eigen::VectorXd& forwardDynamics(const Model& model, Data& data, const Eig
                                        const Eigen::Ref<const Eigen::VectorXd>& tau) {
   nonLinearEffects(model, data, q, v);
   detail::crbaSweep(model, data);  // placements and inertias are those of nonLinearEffects
-  data.H_ldlt.compute(data.H);
+  factorizeInertia(model, data);
   data.ddq = tau - data.h;
-  data.H_ldlt.solveInPlace(data.ddq);
+  solveInertia(model, data, data.ddq);
   return data.ddq;
+}
+
+void factorizeInertia(const Model&, Data& data) {
+  // Featherstone's LTDL (RBDA §6.5): eliminating from the leaves up only touches ancestors, so no fill-in.
+  Eigen::MatrixXd& F = data.H_factor;
+  F = data.H;
+  const std::vector<int>& parent = data.dof_parent;
+  for (int k = static_cast<int>(F.rows()) - 1; k >= 0; --k) {
+    for (int i = parent[static_cast<std::size_t>(k)]; i >= 0; i = parent[static_cast<std::size_t>(i)]) {
+      const double a = F(k, i) / F(k, k);
+      for (int j = i; j >= 0; j = parent[static_cast<std::size_t>(j)]) F(i, j) -= a * F(k, j);
+      F(k, i) = a;
+    }
+  }
+}
+
+void solveInertia(const Model&, const Data& data, Eigen::Ref<Eigen::VectorXd> x) {
+  const Eigen::MatrixXd& F = data.H_factor;
+  const std::vector<int>& parent = data.dof_parent;
+  const int n = static_cast<int>(F.rows());
+  for (int i = n - 1; i >= 0; --i)  // x ← L⁻ᵀ x
+    for (int j = parent[static_cast<std::size_t>(i)]; j >= 0; j = parent[static_cast<std::size_t>(j)])
+      x[j] -= F(i, j) * x[i];
+  for (int i = 0; i < n; ++i) x[i] /= F(i, i);  // x ← D⁻¹ x
+  for (int i = 0; i < n; ++i)  // x ← L⁻¹ x
+    for (int j = parent[static_cast<std::size_t>(i)]; j >= 0; j = parent[static_cast<std::size_t>(j)])
+      x[i] -= F(i, j) * x[j];
 }
 
 }  // namespace stride

@@ -4,7 +4,6 @@
 
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "stride/model/model.hpp"
@@ -36,7 +35,10 @@ struct Data {
   Eigen::VectorXd h;    ///< nv bias C(q,q̇)q̇ + g(q) (nonLinearEffects)
   Eigen::VectorXd tau;  ///< nv generalized forces (rnea)
   Eigen::VectorXd ddq;  ///< nv accelerations (forwardDynamics)
-  Eigen::LDLT<Eigen::MatrixXd> H_ldlt;  ///< factorization of H (forwardDynamics)
+  /// Tree-sparse factorization H = Lᵀ D L of forwardDynamics: D on the diagonal, the unit lower-triangular L
+  /// below it; entries outside the ancestor pattern of H stay 0 (no fill-in).
+  Eigen::MatrixXd H_factor;
+  std::vector<int> dof_parent;  ///< λ(i): parent velocity index of i in the tree (root block a chain), −1 for 0
 
   // --- centre of mass --------------------------------------------------------------------------------
   double mass = 0.0;                    ///< total mass (kg)

@@ -25,11 +25,20 @@ const Eigen::VectorXd& nonLinearEffects(const Model& model, Data& data, const Ei
 const Eigen::VectorXd& rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                             const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& a);
 
-/// Forward dynamics v̇ = H⁻¹(τ − h) (nv) into data.ddq, through an LDLT factorization of H (data.H_ldlt).
-/// Runs crba and nonLinearEffects. tau: nv (the root rows are external generalized forces, usually 0).
+/// Forward dynamics v̇ = H⁻¹(τ − h) (nv) into data.ddq, through the tree-sparse factorization H = Lᵀ D L
+/// (factorizeInertia, solveInertia). Runs nonLinearEffects and crba. tau: nv (root rows: external generalized
+/// forces, usually 0).
 const Eigen::VectorXd& forwardDynamics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                                        const Eigen::Ref<const Eigen::VectorXd>& v,
                                        const Eigen::Ref<const Eigen::VectorXd>& tau);
+
+/// Factorizes data.H (from crba) as H = Lᵀ D L into data.H_factor, exploiting the tree: entry (i, j) of H is
+/// non-zero only when one of i, j is an ancestor of the other, and the factorization keeps that pattern.
+/// Cost Σ_k depth(k)² instead of nv³/3. H must be positive definite (every subtree has mass).
+void factorizeInertia(const Model& model, Data& data);
+
+/// Solves H x = b in place (x: nv, b on entry) with the factors of factorizeInertia.
+void solveInertia(const Model& model, const Data& data, Eigen::Ref<Eigen::VectorXd> x);
 
 /// H₁: the nj actuated rows of H (nj×nv view of data.H).
 inline auto actuatedInertiaRows(const Model& model, const Data& data) { return data.H.bottomRows(model.nj); }
