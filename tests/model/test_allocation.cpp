@@ -75,7 +75,7 @@ TEST(Allocation, AlgorithmsDoNotAllocateAfterDataConstruction) {
   const Eigen::VectorXd v = test::randomVector(model.nv, rng, 1.0);
   const Eigen::VectorXd a = test::randomVector(model.nv, rng, 1.0);
   const Eigen::VectorXd tau = test::randomVector(model.nv, rng, 10.0);
-  Eigen::VectorXd q_next(model.nq);
+  Eigen::VectorXd q_next(model.nq), dv(model.nv);
   Matrix6X J(6, model.nv);
   const std::vector<FrameIndex> frames{0, model.frameCount() - 1, model.frameCount() / 2};
   forwardDynamics(model, data, q, v, tau);  // warm-up (first use of every buffer)
@@ -96,6 +96,10 @@ TEST(Allocation, AlgorithmsDoNotAllocateAfterDataConstruction) {
   computeCycleTerms(model, data, q, v, frames);
   forwardDynamics(model, data, q, v, tau);
   integrate(model, q, v, 0.001, q_next);
+  difference(model, q, q_next, dv);
+  frameVelocity(model, data, frames[0]);
+  factorizeInertia(model, data);
+  solveInertia(model, data, dv);
   counting = false;
   EXPECT_EQ(allocations.load(), 0);
 }

@@ -60,6 +60,7 @@ TEST_P(Derivatives, FrameJacobianAndBiasMatchFiniteDifferences) {
       twist.tail<3>() = dR.angle() * dR.axis() / (2 * kEps);
       const Vector6 Jv = J * v;
       EXPECT_LT(test::relativeError(Jv, twist), 1e-7) << model_.frames[f].name;
+      EXPECT_LT(test::relativeError(frameVelocity(model_, data, f), Jv), 1e-14) << model_.frames[f].name;
       const Vector6 fd = (Jp - Jm) * v / (2 * kEps);
       EXPECT_LT(test::relativeError(frameAccelerationBias(model_, data, f), fd), 1e-7) << model_.frames[f].name;
     }

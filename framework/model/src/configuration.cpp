@@ -38,6 +38,12 @@ Eigen::VectorXd integrate(const Model& model, const Eigen::Ref<const Eigen::Vect
 Eigen::VectorXd difference(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q0,
                            const Eigen::Ref<const Eigen::VectorXd>& q1) {
   Eigen::VectorXd v(model.nv);
+  difference(model, q0, q1, v);
+  return v;
+}
+
+void difference(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q0,
+                const Eigen::Ref<const Eigen::VectorXd>& q1, Eigen::Ref<Eigen::VectorXd> v) {
   v.head<3>() = q1.head<3>() - q0.head<3>();
   const Eigen::Quaterniond a(q0[6], q0[3], q0[4], q0[5]), b(q1[6], q1[3], q1[4], q1[5]);
   Eigen::Quaterniond d = b.normalized() * a.normalized().conjugate();
@@ -46,7 +52,6 @@ Eigen::VectorXd difference(const Model& model, const Eigen::Ref<const Eigen::Vec
   const double angle = 2.0 * std::atan2(s, d.w());
   v.segment<3>(3) = s > 1e-12 ? Vector3(d.vec() * (angle / s)) : Vector3(2.0 * d.vec());
   v.tail(model.nj) = q1.tail(model.nj) - q0.tail(model.nj);
-  return v;
 }
 
 Eigen::VectorXd neutralConfiguration(const Model& model) {

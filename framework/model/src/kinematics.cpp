@@ -52,6 +52,15 @@ Vector6 frameAccelerationBias(const Model& model, const Data& data, FrameIndex f
   return detail::pointAccelerationBias(data, model.frames[f].body, data.frame_translation[f]);
 }
 
+Vector6 frameVelocity(const Model& model, const Data& data, FrameIndex frame) {
+  const auto f = static_cast<std::size_t>(frame);
+  const Vector6& V = data.body_velocity[static_cast<std::size_t>(model.frames[f].body)];
+  Vector6 r;
+  r.head<3>() = V.head<3>() + V.tail<3>().cross(data.frame_translation[f]);
+  r.tail<3>() = V.tail<3>();
+  return r;
+}
+
 void computeFrameJacobian(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                           FrameIndex frame) {
   forwardKinematics(model, data, q);

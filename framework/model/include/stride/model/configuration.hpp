@@ -18,6 +18,10 @@ Eigen::VectorXd integrate(const Model& model, const Eigen::Ref<const Eigen::Vect
                           const Eigen::Ref<const Eigen::VectorXd>& v, double dt);
 
 /// q₁ ⊖ q₀ (nv): the constant v with integrate(q₀, v, 1) = q₁, i.e. [p₁ − p₀; log(R₁ R₀ᵀ); joints₁ − joints₀].
+/// out: nv. Allocation-free.
+void difference(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q0,
+                const Eigen::Ref<const Eigen::VectorXd>& q1, Eigen::Ref<Eigen::VectorXd> out);
+/// Allocating form of difference (returns nv).
 Eigen::VectorXd difference(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q0,
                            const Eigen::Ref<const Eigen::VectorXd>& q1);
 

@@ -37,6 +37,10 @@ void frameJacobian(const Model& model, const Data& data, FrameIndex frame, Eigen
 /// Needs forwardKinematics(q, v).
 Vector6 frameAccelerationBias(const Model& model, const Data& data, FrameIndex frame);
 
+/// Velocity of `frame`: [linear velocity of the frame origin x; angular velocity], world-aligned, = J v;
+/// from the body twist as [v_O + ω × x; ω]. Needs forwardKinematics(q, v).
+Vector6 frameVelocity(const Model& model, const Data& data, FrameIndex frame);
+
 /// Convenience: forwardKinematics(q), then the frame's placement and its Jacobian into data.frame_jacobian[frame].
 void computeFrameJacobian(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                           FrameIndex frame);
