@@ -23,8 +23,7 @@ Data::Data(const Model& model)
       mass(totalMass(model)),
       com_jacobian(Matrix3X::Zero(3, model.nv)),
       frame_jacobian(model.frames.size(), Matrix6X::Zero(6, model.nv)),
-      frame_bias(model.frames.size(), Vector6::Zero()),
-      scratch_nv(Eigen::VectorXd::Zero(model.nv)) {
+      frame_bias(model.frames.size(), Vector6::Zero()) {
   // The 6 root velocities form a chain 0 ← 1 ← … ← 5; joint j hangs from its parent body's joint, or from 5.
   for (int i = 0; i < 6; ++i) dof_parent[static_cast<std::size_t>(i)] = i - 1;
   for (const Joint& j : model.joints)

@@ -49,9 +49,6 @@ struct Data {
   // --- frames ----------------------------------------------------------------------------------------
   std::vector<Matrix6X> frame_jacobian;  ///< per frame 6×nv J_f (filled for the frames asked for)
   std::vector<Vector6> frame_bias;       ///< per frame J̇_f q̇ = [classical linear; angular] acceleration at q̈=0
-
-  // --- scratch ---------------------------------------------------------------------------------------
-  Eigen::VectorXd scratch_nv;  ///< nv work vector
 };
 
 }  // namespace stride
