@@ -28,3 +28,13 @@ if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
 else()
   message(WARNING "MuJoCo (libmujoco-dev) not found: the MuJoCo oracle tests of the model are not built")
 endif()
+
+# The model-info tool on HRP-2 (mass and half-sitting CoM height of robots/hrp2) and on a missing file.
+if(EXISTS ${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf)
+  add_test(NAME model_info.hrp2 COMMAND stride-model-info ${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf)
+  set_tests_properties(model_info.hrp2 PROPERTIES LABELS dynamics
+    PASS_REGULAR_EXPRESSION "nq, nv +37, 36.*total mass +58\\.000 kg.*half_sitting.*height 0\\.81")
+endif()
+add_test(NAME model_info.missing_file COMMAND stride-model-info ${CMAKE_CURRENT_SOURCE_DIR}/data/none.urdf)
+set_tests_properties(model_info.missing_file PROPERTIES LABELS dynamics
+  PASS_REGULAR_EXPRESSION "error: URDF '.*none\\.urdf': cannot open the file")
