@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 namespace stride::sim {
 namespace {
 
@@ -122,6 +125,20 @@ TEST(OdeState, BodyVelocitiesMatchFiniteDifferences) {
     const Eigen::Vector3d momentum = w.linearMomentum();
     EXPECT_LT((momentum - w.totalMass() * (c_plus - c_minus) / (2 * eps)).norm(), 1e-8) << momentum.transpose();
   }
+}
+
+TEST(OdeState, AcceptsAWorldLinkWithAFloatingJoint) {
+  // The MuJoCo convention: <link name="world"/> and a floating joint above the real root.
+  std::ifstream in(test::dataFile("free_body.urdf"));
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string above = R"(<link name="world"/>
+  <joint name="free" type="floating"><parent link="world"/><child link="body"/></joint>
+  <link name="body">)";
+  xml.replace(xml.find("<link name=\"body\">"), std::string("<link name=\"body\">").size(), above);
+  OdeWorld w = OdeWorld::fromUrdfString(xml, {}, "free_body_in_world.urdf");
+  EXPECT_EQ(w.rootLink(), "body");
+  EXPECT_EQ(w.nq(), 7);
+  EXPECT_NEAR(w.totalMass(), 3.0, 1e-12);
 }
 
 TEST(OdeState, BadInputIsReportedClearly) {
