@@ -1,0 +1,120 @@
+/// \file
+/// Primal active-set solver for hierarchical least squares with inequalities (lexicographic, LexLS-style).
+///
+/// Problem (levels k = 0 .. p-1, highest priority first, see hierarchy.hpp):
+///
+///   lex min_{x, v_0..v_{p-1}}  ( ‖v_0‖², ‖v_1‖², ..., ‖v_{p-1}‖² )
+///   subject to                 lb_k ≤ W_k A_k x − v_k ≤ ub_k      (k ≥ 1, general rows, W_k = diag(weight))
+///                              lb_0 ≤ x_{j} − v_0 ≤ ub_0          (simple bounds, when present)
+///
+/// i.e. each level is satisfied in the least-squares sense and its violation is minimised without changing
+/// the optimum of any higher level. The solver keeps a working set (the row statuses of the Hierarchy):
+/// active rows are treated as equalities W a_iᵀ x − v_i = b_i (b_i = lb_i or ub_i), inactive rows have v_i = 0
+/// and must satisfy lb_i ≤ W a_iᵀ x ≤ ub_i. Active simple bounds fix their variable; those columns are
+/// eliminated (no rows are formed for simple bounds).
+///
+/// Sign convention of the multipliers: for level k's problem, λ_i = ∂(½‖v_k‖² + ...)/∂b_i, equal to the
+/// residual of the row in that level's problem: λ_i = W a_iᵀ x − b_i of the level's own least-squares system
+/// for rows of level k, and the lexicographic multiplier (sensitivity) for active rows of higher levels.
+/// Optimality requires λ_i ≥ 0 on an Upper-active row and λ_i ≤ 0 on a Lower-active row; Equality rows
+/// may have either sign. (This is LexLS's convention: a row that would rather move below its lower bound
+/// pulls with a negative multiplier.)
+#pragma once
+
+#include <stride/hqp/hierarchy.hpp>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace stride::hqp {
+
+/// Outcome of Solver::solve().
+enum class SolveStatus {
+  Solved,          ///< optimal working set found (every level optimal, multiplier signs correct)
+  IterationLimit,  ///< settings.max_iterations reached; x is primal feasible for the current working set
+  TimeLimit,       ///< settings.time_budget_s exceeded; x is primal feasible for the current working set
+  InvalidInput,    ///< bad data; SolveInfo::message names the level and row; x and statuses untouched
+};
+
+/// Name of a status ("Solved", "IterationLimit", "TimeLimit", "InvalidInput").
+const char* toString(SolveStatus status);
+
+/// Parameters of the solver. Defaults suit problems scaled to O(1) rows (tolerances are absolute).
+struct SolverSettings {
+  /// Maximum number of active-set changes (activations + deactivations) per solve().
+  int max_iterations = 200;
+  /// Wall-clock budget per solve() in seconds; 0 = no limit. Checked once per iteration.
+  double time_budget_s = 0.0;
+  /// Rank-revealing threshold: during the per-level column-pivoted factorisation, a pivot (the remaining
+  /// norm of a row of W A projected onto the nullspace of the higher levels and of the already chosen rows
+  /// of this level) with |pivot| ≤ rank_tolerance · max(1, ‖row‖) is treated as zero: the row is linearly
+  /// dependent on higher-priority / earlier rows and is only satisfied in the least-squares sense.
+  double rank_tolerance = 1e-12;
+  /// Feasibility tolerance of the ratio test: an inactive row is blocking when it would exceed one of its
+  /// bounds by more than this (absolute, in units of the weighted row).
+  double feasibility_tolerance = 1e-12;
+  /// Tolerance on the multiplier sign test: a multiplier of the wrong sign is only acted upon when its
+  /// magnitude exceeds this (LexLS: tol_wrong_sign_lambda = 1e-8).
+  double multiplier_tolerance = 1e-10;
+  /// Per general level (index 0 = first general level, i.e. hierarchy level 1 when simple bounds are
+  /// present) Tikhonov damping μ_k ≥ 0: level k then minimises ‖v_k‖² + μ_k² ‖Δx_k‖², where Δx_k is the part
+  /// of x chosen by level k (its component in the nullspace of the higher levels). Empty or 0 = none.
+  /// Damping trades exactness for conditioning when a level is nearly rank deficient.
+  std::vector<double> regularization;
+};
+
+/// Report of one solve().
+struct SolveInfo {
+  SolveStatus status = SolveStatus::Solved;
+  int iterations = 0;      ///< active-set changes made (activations + deactivations)
+  int factorizations = 0;  ///< full factorisations of the working set (updates are not counted)
+  double time_s = 0.0;     ///< wall-clock time of solve()
+  std::string message;     ///< set only for InvalidInput: names the level and the row
+};
+
+struct SolverWorkspace;
+
+/// Active-set HQP solver. Usage: construct once, reserve(h) with the hierarchy at its capacity, then call
+/// solve() every cycle; solve() does not allocate after reserve() (as long as the problem stays within the
+/// reserved sizes: n ≤ capacity, rows ≤ capacity per level, same number of levels).
+class Solver {
+ public:
+  explicit Solver(SolverSettings settings = {});
+  ~Solver();
+  Solver(Solver&&) noexcept;
+  Solver& operator=(Solver&&) noexcept;
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  /// Sizes the workspaces for the capacity of `shape` (variables = max column capacity of its levels,
+  /// rows = capacity of each level). Allocates; call before the control loop.
+  void reserve(const Hierarchy& shape);
+
+  /// Solves h. x (size h.n): the x guess in (used when warm) and the solution out.
+  /// warm = true: start from the row statuses stored in h (and from x); false: cold start (statuses and
+  /// x ignored). On return the statuses in h are the final active set (unless InvalidInput).
+  /// Never throws; does not allocate once reserve() covered h.
+  SolveInfo solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x, bool warm);
+
+  /// After solve(): v_k of level k = 0 .. h.levelCount()-1 (k = 0 is the simple-bound level when present),
+  /// one entry per row in use: v = W A x − clamp(W A x, lb, ub) (0 for rows within their bounds).
+  Eigen::Ref<const Eigen::VectorXd> violation(int level) const;
+  /// ‖v_k‖² of level k.
+  double violationNormSq(int level) const;
+  /// Lexicographic multipliers of level k's rows in level k's own problem (one entry per row in use; 0 on
+  /// inactive rows). See the sign convention in the file comment.
+  Eigen::Ref<const Eigen::VectorXd> multipliers(int level) const;
+
+  /// The settings (may be changed between solves; regularization must have ≤ reserved general levels).
+  SolverSettings& settings();
+  const SolverSettings& settings() const;
+
+ private:
+  SolverSettings settings_;
+  std::unique_ptr<SolverWorkspace> ws_;
+};
+
+}  // namespace stride::hqp
