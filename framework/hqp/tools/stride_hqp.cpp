@@ -1,0 +1,138 @@
+// stride-hqp: solves the hierarchy of a LexLS text file and prints the outcome.
+//
+//   stride-hqp FILE.dat [--cold] [--json]
+//
+// Warm start (default) uses the file's active-set guess (HierType 210) and #SolGuess when it has them;
+// --cold ignores both. Exit codes: 0 solved, 1 usage error, 2 unreadable or malformed file (or data the
+// solver rejects), 3 solver stopped early (iteration or time limit; the output is still printed).
+#include <stride/hqp/lexls_io.hpp>
+#include <stride/hqp/solver.hpp>
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace {
+
+constexpr int kExitSolved = 0;
+constexpr int kExitUsage = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitNotConverged = 3;
+
+void usage(std::FILE* to) {
+  std::fputs(
+      "usage: stride-hqp FILE.dat [--cold] [--json]\n"
+      "  Solves the hierarchy stored in FILE.dat (LexLS text format) with the Stride active-set HQP solver.\n"
+      "  --cold   ignore the file's active-set guess and #SolGuess (default: warm start from them if present)\n"
+      "  --json   print one JSON object: status, iterations, factorizations, time_us, level_norms_sq, x\n"
+      "exit codes: 0 solved, 1 usage error, 2 unreadable/malformed file or invalid data,\n"
+      "            3 iteration or time limit reached (results are still printed)\n",
+      to);
+}
+
+/// Shortest representation that reads back to the same double; JSON has no NaN/inf, so those become null.
+std::string number(double v, bool json) {
+  if (json && !std::isfinite(v)) return "null";
+  std::array<char, 64> buf{};
+  auto [ptr, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  (void)ec;
+  return std::string(buf.data(), ptr);
+}
+
+std::string jsonArray(const std::vector<double>& values) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + number(values[i], true);
+  return s + "]";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string path;
+  bool cold = false, json = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--cold") {
+      cold = true;
+    } else if (arg == "--json") {
+      json = true;
+    } else if (arg == "-h" || arg == "--help") {
+      usage(stdout);
+      return kExitSolved;
+    } else if (!arg.empty() && arg[0] == '-') {
+      std::fprintf(stderr, "stride-hqp: unknown option '%s'\n", argv[i]);
+      usage(stderr);
+      return kExitUsage;
+    } else if (!path.empty()) {
+      std::fprintf(stderr, "stride-hqp: expected one FILE.dat, found a second one '%s'\n", argv[i]);
+      usage(stderr);
+      return kExitUsage;
+    } else {
+      path = arg;
+    }
+  }
+  if (path.empty()) {
+    std::fputs("stride-hqp: expected FILE.dat\n", stderr);
+    usage(stderr);
+    return kExitUsage;
+  }
+
+  stride::hqp::LexlsExtras extras;
+  stride::hqp::Hierarchy h;
+  try {
+    h = stride::hqp::readLexls(path, &extras);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "stride-hqp: %s\n", e.what());
+    return kExitBadInput;
+  }
+
+  const bool warm = !cold && (extras.has_active_set || extras.sol_guess.has_value());
+  Eigen::VectorXd x = warm && extras.sol_guess ? *extras.sol_guess : Eigen::VectorXd::Zero(h.n);
+
+  stride::hqp::Solver solver;
+  solver.reserve(h);
+  const stride::hqp::SolveInfo info = solver.solve(h, x, warm);
+  if (info.status == stride::hqp::SolveStatus::InvalidInput) {
+    std::fprintf(stderr, "stride-hqp: %s: the solver rejected the data: %s\n", path.c_str(), info.message.c_str());
+    return kExitBadInput;
+  }
+
+  std::vector<double> norms;
+  for (int k = 0; k < h.levelCount(); ++k) norms.push_back(solver.violationNormSq(k));
+  const std::vector<double> xs(x.data(), x.data() + x.size());
+  const double time_us = info.time_s * 1e6;
+
+  if (json) {
+    std::printf(
+        "{\"status\": \"%s\", \"iterations\": %d, \"factorizations\": %d, \"time_us\": %s, "
+        "\"level_norms_sq\": %s, \"x\": %s}\n",
+        stride::hqp::toString(info.status), info.iterations, info.factorizations, number(time_us, true).c_str(),
+        jsonArray(norms).c_str(), jsonArray(xs).c_str());
+  } else {
+    std::printf("file            %s (HierType %d, %d variables, %d levels)\n", path.c_str(), extras.hier_type, h.n,
+                h.levelCount());
+    std::printf("start           %s\n", !warm ? "cold"
+                                       : extras.has_active_set && extras.sol_guess ? "warm (active-set and x guesses)"
+                                       : extras.has_active_set                     ? "warm (active-set guess)"
+                                                                                   : "warm (x guess)");
+    std::printf("status          %s\n", stride::hqp::toString(info.status));
+    std::printf("iterations      %d (factorizations %d)\n", info.iterations, info.factorizations);
+    std::printf("solve time      %.1f us\n", time_us);
+    for (int k = 0; k < h.levelCount(); ++k) {
+      const bool bounds = h.has_bounds && k == 0;
+      const int rows = bounds ? h.bounds.count : h.levels[static_cast<std::size_t>(k - (h.has_bounds ? 1 : 0))].rows;
+      std::printf("level %-3d       |v|^2 = %-24s (%d %s)\n", k, number(norms[static_cast<std::size_t>(k)], false).c_str(),
+                  rows, bounds ? "simple bounds" : "rows");
+    }
+    std::printf("x              ");
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      std::printf("%s%s", (i % 6 == 0 && i ? "\n                " : " "), number(xs[i], false).c_str());
+    std::printf("\n");
+  }
+  return info.status == stride::hqp::SolveStatus::Solved ? kExitSolved : kExitNotConverged;
+}
