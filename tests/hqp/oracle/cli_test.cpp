@@ -1,0 +1,123 @@
+// The stride-hqp command line: exit codes, error messages with line numbers, and the JSON it prints.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct ToolRun {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string tmpPath(const std::string& name) {
+  std::filesystem::create_directories(STRIDE_TEST_TMPDIR);
+  return (std::filesystem::path(STRIDE_TEST_TMPDIR) / name).string();
+}
+
+ToolRun runTool(const std::string& args) {
+  const std::string out = tmpPath("cli.out"), err = tmpPath("cli.err");
+  const std::string cmd = std::string("'") + STRIDE_HQP_TOOL + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const int status = std::system(cmd.c_str());
+  return ToolRun{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const std::string path = tmpPath(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+/// The numbers of the JSON array that follows "key": in text.
+std::vector<double> jsonArray(const std::string& text, const std::string& key) {
+  std::vector<double> values;
+  const auto at = text.find("\"" + key + "\": [");
+  if (at == std::string::npos) return values;
+  const auto end = text.find(']', at);
+  std::stringstream s(text.substr(text.find('[', at) + 1, end - text.find('[', at) - 1));
+  std::string item;
+  while (std::getline(s, item, ',')) values.push_back(std::strtod(item.c_str(), nullptr));
+  return values;
+}
+
+// Two levels over 2 variables: bounds 0 ≤ x1 ≤ 1 (1-based index 1), then x1 = 3 and x2 = -2 (equalities):
+// x = (1, -2), ‖v_0‖² = 0, ‖v_1‖² = 4.
+const char* const kSmall =
+    "# small\n\n#HierType\n200\n\n#nVar\n2\n\n#nObj\n2\n\n#nCtr\n1 2\n\n#ObjType\n100 200\n\n"
+    "#OBJECTIVE 0\n 1 0 1\n\n#OBJECTIVE 1\n 1 0 3 3\n 0 1 -2 -2\n";
+
+TEST(StrideHqpCli, UsageErrorsExitWith1) {
+  EXPECT_EQ(runTool("").exit_code, 1);
+  const ToolRun unknown = runTool("--frobnicate x.dat");
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.err.find("--frobnicate"), std::string::npos);
+  EXPECT_EQ(runTool("a.dat b.dat").exit_code, 1);
+  const ToolRun help = runTool("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("usage"), std::string::npos);
+}
+
+TEST(StrideHqpCli, MissingFileExitsWith2) {
+  const ToolRun r = runTool("/nonexistent/none.dat");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/none.dat"), std::string::npos);
+}
+
+TEST(StrideHqpCli, MalformedFileExitsWith2AndNamesTheLine) {
+  std::string text = kSmall;
+  text.replace(text.find(" 0 1 -2 -2"), 10, " 0 1 -2");  // line 23: too few numbers
+  const std::string path = writeFile("malformed.dat", text);
+  const ToolRun r = runTool("'" + path + "' --json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(path + ":23: expected"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(StrideHqpCli, JsonReportsStatusNormsAndX) {
+  const std::string path = writeFile("small.dat", kSmall);
+  for (const char* mode : {"--json --cold", "--json"}) {
+    const ToolRun r = runTool("'" + path + "' " + mode);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_FALSE(r.out.empty());
+    EXPECT_EQ(r.out.front(), '{');
+    EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << "one JSON object on one line";
+    for (const char* key : {"\"status\": \"Solved\"", "\"iterations\": ", "\"time_us\": ", "\"level_norms_sq\": [",
+                            "\"x\": ["})
+      EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
+    const auto norms = jsonArray(r.out, "level_norms_sq");
+    ASSERT_EQ(norms.size(), 2u) << r.out;
+    EXPECT_NEAR(norms[0], 0.0, 1e-12);
+    EXPECT_NEAR(norms[1], 4.0, 1e-12);
+    const auto x = jsonArray(r.out, "x");
+    ASSERT_EQ(x.size(), 2u) << r.out;
+    EXPECT_NEAR(x[0], 1.0, 1e-12);
+    EXPECT_NEAR(x[1], -2.0, 1e-12);
+  }
+}
+
+TEST(StrideHqpCli, TextOutputListsEveryLevel) {
+  const std::string path = writeFile("small_text.dat", kSmall);
+  const ToolRun r = runTool("'" + path + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("status          Solved"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("level 0"), std::string::npos);
+  EXPECT_NE(r.out.find("level 1"), std::string::npos);
+  EXPECT_NE(r.out.find("iterations"), std::string::npos);
+}
+
+}  // namespace
