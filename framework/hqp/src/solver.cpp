@@ -1,9 +1,12 @@
-// Placeholder; the active-set implementation follows.
-#include <stride/hqp/solver.hpp>
+// Primal active-set HQP solver: working-set loop (hot start, ratio test, lexicographic multiplier test).
+// The factorisation of the working set lives in solver_factor.cpp, the input checks in solver_validate.cpp.
+#include "solver_internal.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 
 namespace stride::hqp {
-
-struct SolverWorkspace {};
 
 const char* toString(SolveStatus status) {
   switch (status) {
@@ -15,27 +18,244 @@ const char* toString(SolveStatus status) {
   return "Unknown";
 }
 
-Solver::Solver(SolverSettings settings) : settings_(std::move(settings)), ws_(std::make_unique<SolverWorkspace>()) {}
+Solver::Solver(SolverSettings settings)
+    : settings_(std::move(settings)), ws_(std::make_unique<SolverWorkspace>()) {}
 Solver::~Solver() = default;
 Solver::Solver(Solver&&) noexcept = default;
 Solver& Solver::operator=(Solver&&) noexcept = default;
-void Solver::reserve(const Hierarchy&) {}
-SolveInfo Solver::solve(Hierarchy&, Eigen::Ref<Eigen::VectorXd>, bool) {
-  SolveInfo info;
-  info.status = SolveStatus::InvalidInput;
-  info.message = "solver not implemented yet";
-  return info;
-}
-Eigen::Ref<const Eigen::VectorXd> Solver::violation(int) const {
-  static const Eigen::VectorXd empty;
-  return empty;
-}
-double Solver::violationNormSq(int) const { return 0.0; }
-Eigen::Ref<const Eigen::VectorXd> Solver::multipliers(int) const {
-  static const Eigen::VectorXd empty;
-  return empty;
-}
 SolverSettings& Solver::settings() { return settings_; }
 const SolverSettings& Solver::settings() const { return settings_; }
+const char* Solver::lastMessage() const { return ws_->message; }
+
+void Solver::reserve(const Hierarchy& shape) {
+  SolverWorkspace& w = *ws_;
+  int nv = shape.n;
+  for (const GeneralLevel& lev : shape.levels) nv = std::max(nv, static_cast<int>(lev.A.cols()));
+  const int L = static_cast<int>(shape.levels.size());
+  w.nv_cap = nv;
+  w.bounds_cap = shape.has_bounds ? shape.bounds.capacity() : 0;
+  w.level_cap.assign(L, 0);
+  w.rows_cap = 0;
+  for (int k = 0; k < L; ++k) {
+    w.level_cap[k] = shape.levels[k].capacity();
+    w.rows_cap += w.level_cap[k];
+  }
+  w.perm.assign(nv, 0);
+  w.pos_of.assign(nv, 0);
+  w.fixed_by.assign(nv, -1);
+  w.bound_of.assign(nv, -1);
+  w.M.setZero(std::max(w.rows_cap, 1), std::max(nv, 1));
+  w.rhs.setZero(std::max(w.rows_cap, 1));
+  w.tau.setZero(std::max(w.rows_cap, 1));
+  w.colnorm.setZero(nv + 1);
+  w.colnorm0.setZero(nv + 1);
+  w.rowmap.assign(std::max(w.rows_cap, 1), 0);
+  w.lf.assign(L, LevelFactor{});
+  w.valid_levels = 0;
+  w.x.setZero(nv);
+  w.xs.setZero(nv);
+  w.dx.setZero(nv);
+  w.xpos.setZero(nv);
+  w.g.setZero(nv);
+  w.mu.setZero(std::max(w.rows_cap, 1));
+  w.lam_m.setZero(std::max(w.rows_cap, 1));
+  w.ytmp.setZero(std::max(w.rows_cap, 1));
+  w.hh_work.setZero(nv + 2);
+  w.s.assign(L, Eigen::VectorXd());
+  w.ds.assign(L, Eigen::VectorXd());
+  w.vh.assign(L, Eigen::VectorXd());
+  for (int k = 0; k < L; ++k) {
+    w.s[k].setZero(w.level_cap[k]);
+    w.ds[k].setZero(w.level_cap[k]);
+    w.vh[k].setZero(w.level_cap[k]);
+  }
+  const int P = L + (shape.has_bounds ? 1 : 0);
+  w.levels_out = P;
+  w.viol.assign(P, Eigen::VectorXd());
+  w.mult.assign(P, Eigen::VectorXd());
+  w.lam_lex.assign(P, Eigen::MatrixXd());
+  w.decided.assign(P, std::vector<char>());
+  w.viol_norm2.assign(P, 0.0);
+  for (int q = 0; q < P; ++q) {
+    const int cap = (shape.has_bounds && q == 0) ? w.bounds_cap : w.level_cap[q - (shape.has_bounds ? 1 : 0)];
+    w.viol[q].setZero(cap);
+    w.mult[q].setZero(cap);
+    w.lam_lex[q].setZero(cap, P);
+    w.decided[q].assign(cap, 0);
+  }
+  w.out_rows.assign(P, 0);
+  w.reserved_bounds = shape.has_bounds;
+}
+
+namespace {
+
+double nowSeconds() {
+  using clock = std::chrono::steady_clock;
+  return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+}
+
+bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
+
+}  // namespace
+
+SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool warm) {
+  const double t0 = nowSeconds();
+  SolveInfo info;
+  SolverWorkspace& w = *ws_;
+  const SolverSettings& st = settings_;
+
+  if (!detail::validate(w, h, x_io, warm, st)) {
+    info.status = SolveStatus::InvalidInput;
+    info.message = w.message;  // the only allocation: on the error path
+    info.time_s = nowSeconds() - t0;
+    return info;
+  }
+  w.message[0] = '\0';
+
+  const int n = h.n;
+  const int L = static_cast<int>(h.levels.size());
+  const int hb = h.has_bounds ? 1 : 0;
+
+  // --- initial working set and point -------------------------------------------------------------
+  detail::initialWorkingSet(h, warm);
+  if (warm) w.x.head(n) = x_io;
+  else w.x.head(n).setZero();
+  detail::setupVariables(w, h);  // fixes variables of active bounds, clamps x into the bounds
+  for (int k = 0; k < L; ++k) {
+    const GeneralLevel& lev = h.levels[k];
+    const int m = lev.rows;
+    if (m == 0) continue;
+    w.s[k].head(m).noalias() = lev.A.topLeftCorner(m, n) * w.x.head(n);
+    for (int i = 0; i < m; ++i) {
+      const double si = w.s[k][i];
+      w.vh[k][i] = isActive(lev.status[i]) ? 0.0 : si - std::clamp(si, lev.lb[i], lev.ub[i]);
+    }
+  }
+  w.valid_levels = 0;
+
+  const int max_iter = st.max_iterations;
+  const double ftol = st.feasibility_tolerance;
+  info.status = SolveStatus::Solved;
+
+  for (;;) {
+    // --- x* of the equality problem on the working set ---------------------------------------------
+    if (w.valid_levels < L) {
+      detail::factorize(w, h, st, w.valid_levels);
+      ++info.factorizations;
+    }
+    detail::backSubstitute(w, h);
+    w.dx.head(n) = w.xs.head(n) - w.x.head(n);
+
+    // --- ratio test along x + α dx, v = (1 − α) v_h --------------------------------------------------
+    double alpha = 1.0;
+    int block_level = -2;  // -1: simple bound, k ≥ 0: general level
+    int block_row = -1;
+    RowStatus block_status = RowStatus::Inactive;
+    if (hb) {
+      const SimpleBounds& b = h.bounds;
+      for (int i = 0; i < b.count; ++i) {
+        if (isActive(b.status[i])) continue;
+        const int j = b.index[i];
+        const double xj = w.x[j], d = w.dx[j];
+        if (d > 0.0 && xj + d > b.ub[i] + ftol) {
+          const double a = std::max(0.0, (b.ub[i] - xj) / d);
+          if (a < alpha) { alpha = a; block_level = -1; block_row = i; block_status = RowStatus::Upper; }
+        } else if (d < 0.0 && xj + d < b.lb[i] - ftol) {
+          const double a = std::max(0.0, (b.lb[i] - xj) / d);
+          if (a < alpha) { alpha = a; block_level = -1; block_row = i; block_status = RowStatus::Lower; }
+        }
+      }
+    }
+    for (int k = 0; k < L; ++k) {
+      const GeneralLevel& lev = h.levels[k];
+      const int m = lev.rows;
+      if (m == 0) continue;
+      w.ds[k].head(m).noalias() = lev.A.topLeftCorner(m, n) * w.dx.head(n);
+      for (int i = 0; i < m; ++i) {
+        if (isActive(lev.status[i])) continue;
+        const double base = w.s[k][i] - w.vh[k][i];  // in [lb, ub]
+        const double full = w.s[k][i] + w.ds[k][i];
+        const double slope = w.ds[k][i] + w.vh[k][i];
+        if (full > lev.ub[i] + ftol && slope > 0.0) {
+          const double a = std::max(0.0, (lev.ub[i] - base) / slope);
+          if (a < alpha) { alpha = a; block_level = k; block_row = i; block_status = RowStatus::Upper; }
+        } else if (full < lev.lb[i] - ftol && slope < 0.0) {
+          const double a = std::max(0.0, (lev.lb[i] - base) / slope);
+          if (a < alpha) { alpha = a; block_level = k; block_row = i; block_status = RowStatus::Lower; }
+        }
+      }
+    }
+
+    if (block_level != -2) {
+      // Blocked: move to the blocking row and add it to the working set.
+      w.x.head(n) += alpha * w.dx.head(n);
+      for (int k = 0; k < L; ++k) {
+        const int m = h.levels[k].rows;
+        w.s[k].head(m) += alpha * w.ds[k].head(m);
+        w.vh[k].head(m) *= (1.0 - alpha);
+      }
+      if (block_level == -1) {
+        h.bounds.status[block_row] = block_status;
+        const int j = h.bounds.index[block_row];
+        w.x[j] = block_status == RowStatus::Upper ? h.bounds.ub[block_row] : h.bounds.lb[block_row];
+        detail::setupVariables(w, h);
+        w.valid_levels = 0;
+      } else {
+        h.levels[block_level].status[block_row] = block_status;
+        w.vh[block_level][block_row] = 0.0;
+        w.valid_levels = std::min(w.valid_levels, block_level);
+      }
+      ++info.iterations;
+    } else {
+      // Full step: x = x*, every inactive row feasible; test the lexicographic multipliers.
+      w.x.head(n) = w.xs.head(n);
+      for (int k = 0; k < L; ++k) {
+        const int m = h.levels[k].rows;
+        w.s[k].head(m) += w.ds[k].head(m);
+        w.vh[k].head(m).setZero();
+      }
+      int drop_level = -2, drop_row = -1;
+      detail::findWrongSign(w, h, st, drop_level, drop_row);
+      if (drop_level == -2) break;  // optimal
+      if (drop_level == -1) {
+        h.bounds.status[drop_row] = RowStatus::Inactive;
+        detail::setupVariables(w, h);
+        w.valid_levels = 0;
+      } else {
+        const GeneralLevel& lev = h.levels[drop_level];
+        h.levels[drop_level].status[drop_row] = RowStatus::Inactive;
+        const double si = w.s[drop_level][drop_row];
+        w.vh[drop_level][drop_row] = si - std::clamp(si, lev.lb[drop_row], lev.ub[drop_row]);
+        w.valid_levels = std::min(w.valid_levels, drop_level);
+      }
+      ++info.iterations;
+    }
+
+    if (info.iterations >= max_iter) {
+      info.status = SolveStatus::IterationLimit;
+      break;
+    }
+    if (st.time_budget_s > 0.0 && nowSeconds() - t0 > st.time_budget_s) {
+      info.status = SolveStatus::TimeLimit;
+      break;
+    }
+  }
+
+  x_io = w.x.head(n);
+  detail::computeOutputs(w, h);
+  info.time_s = nowSeconds() - t0;
+  return info;
+}
+
+Eigen::Ref<const Eigen::VectorXd> Solver::violation(int level) const {
+  return ws_->viol[level].head(ws_->out_rows[level]);
+}
+double Solver::violationNormSq(int level) const { return ws_->viol_norm2[level]; }
+Eigen::Ref<const Eigen::VectorXd> Solver::multipliers(int level) const {
+  return ws_->mult[level].head(ws_->out_rows[level]);
+}
+Eigen::Ref<const Eigen::MatrixXd> Solver::lexicographicMultipliers(int level) const {
+  return ws_->lam_lex[level].topRows(ws_->out_rows[level]);
+}
 
 }  // namespace stride::hqp

@@ -108,6 +108,15 @@ class Solver {
   /// inactive rows). See the sign convention in the file comment.
   Eigen::Ref<const Eigen::VectorXd> multipliers(int level) const;
 
+  /// Lexicographic multipliers of level k's rows (rows in use × h.levelCount()): column ℓ ≥ k holds the
+  /// multipliers of level k's rows in level ℓ's problem (columns ℓ < k are 0). Column k = multipliers(k).
+  /// Stationarity of problem ℓ: Σ_{k ≤ ℓ} Ã_kᵀ λ_k^{(ℓ)} = 0 with Ã_k = W_k A_k (rows of simple bounds
+  /// are unit rows e_jᵀ); inactive rows have λ = 0. Meaningful when the status is Solved.
+  Eigen::Ref<const Eigen::MatrixXd> lexicographicMultipliers(int level) const;
+
+  /// The InvalidInput message of the last solve() ("" otherwise), without allocation.
+  const char* lastMessage() const;
+
   /// The settings (may be changed between solves; regularization must have ≤ reserved general levels).
   SolverSettings& settings();
   const SolverSettings& settings() const;

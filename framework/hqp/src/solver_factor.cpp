@@ -1,0 +1,185 @@
+// Factorisation of the working set: fixed-variable elimination, per-level Gaussian elimination of the
+// higher levels' pivot variables, per-level column-pivoted Householder QR, back substitution.
+#include "solver_internal.hpp"
+
+#include <Eigen/Householder>
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+
+namespace stride::hqp::detail {
+
+namespace {
+
+bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
+
+double activeBound(RowStatus s, double lb, double ub) { return s == RowStatus::Upper ? ub : lb; }
+
+/// Swaps positions a and b in the rows [0, rows) of M and in the variable permutation.
+void swapPositions(SolverWorkspace& w, int a, int b, int rows) {
+  if (a == b) return;
+  if (rows > 0) w.M.col(a).head(rows).swap(w.M.col(b).head(rows));
+  std::swap(w.perm[a], w.perm[b]);
+  w.pos_of[w.perm[a]] = a;
+  w.pos_of[w.perm[b]] = b;
+  std::swap(w.colnorm[a], w.colnorm[b]);
+  std::swap(w.colnorm0[a], w.colnorm0[b]);
+}
+
+/// Copies the active rows of level k (weighted, free columns in position order) into its block; rows with
+/// entries on the pivots of higher levels first.
+void gather(SolverWorkspace& w, const Hierarchy& h, int k) {
+  LevelFactor& F = w.lf[k];
+  F.row0 = k == 0 ? 0 : w.lf[k - 1].row0 + w.lf[k - 1].m;
+  F.col0 = k == 0 ? 0 : w.lf[k - 1].col0 + w.lf[k - 1].rank;
+  const GeneralLevel& lev = h.levels[k];
+  const int n = h.n, nf = w.nf;
+  int count = 0;
+  for (int i = 0; i < lev.rows; ++i) count += isActive(lev.status[i]) ? 1 : 0;
+  F.m = count;
+  F.rank = 0;
+  int top = F.row0, bottom = F.row0 + count - 1;
+  for (int i = 0; i < lev.rows; ++i) {
+    if (!isActive(lev.status[i])) continue;
+    bool touched = false;
+    for (int p = 0; p < F.col0 && !touched; ++p) touched = lev.A(i, w.perm[p]) != 0.0;
+    const int r = touched ? top++ : bottom--;
+    const double wt = lev.weight[i];
+    for (int p = 0; p < nf; ++p) w.M(r, p) = wt * lev.A(i, w.perm[p]);
+    double b = activeBound(lev.status[i], lev.lb[i], lev.ub[i]);
+    for (int p = nf; p < n; ++p) b -= lev.A(i, w.perm[p]) * w.x[w.perm[p]];
+    w.rhs[r] = wt * b;
+    w.rowmap[r] = i;
+  }
+  F.touched = top - F.row0;
+}
+
+/// Substitutes the pivot variables of every higher level into the touched rows of level k. The
+/// elimination multipliers G_{k,i} = M_k[:, P_i] R_i⁻¹ overwrite the pivot positions P_i.
+void eliminate(SolverWorkspace& w, int k) {
+  const LevelFactor& F = w.lf[k];
+  const int t = F.touched, nf = w.nf;
+  if (t == 0) return;
+  for (int i = 0; i < k; ++i) {
+    const LevelFactor& Fi = w.lf[i];
+    const int r = Fi.rank;
+    if (r == 0) continue;
+    auto G = w.M.block(F.row0, Fi.col0, t, r);
+    const auto R = w.M.block(Fi.row0, Fi.col0, r, r);
+    for (int c = 0; c < r; ++c) {
+      if (c > 0) G.col(c).noalias() -= G.leftCols(c) * R.col(c).head(c);
+      G.col(c) /= R(c, c);
+    }
+    const int rest = nf - Fi.col0 - r;
+    if (rest > 0)
+      w.M.block(F.row0, Fi.col0 + r, t, rest).noalias() -= G * w.M.block(Fi.row0, Fi.col0 + r, r, rest);
+    w.rhs.segment(F.row0, t).noalias() -= G * w.rhs.segment(Fi.row0, r);
+  }
+}
+
+/// Column-pivoted Householder QR of level k's block on positions [col0, nf), applied to its rhs.
+void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
+  LevelFactor& F = w.lf[k];
+  const int m = F.m, c0 = F.col0, nf = w.nf;
+  const int rows_so_far = F.row0 + m;
+  F.rank = 0;
+  if (m == 0 || c0 >= nf) return;
+  // Column norms; structurally zero columns go to the end so the reflectors skip them.
+  double maxnorm = 0.0;
+  for (int p = c0; p < nf; ++p) {
+    const double c = w.M.col(p).segment(F.row0, m).squaredNorm();
+    w.colnorm[p] = c;
+    w.colnorm0[p] = c;
+    maxnorm = std::max(maxnorm, c);
+  }
+  int end = nf;
+  for (int p = c0; p < end;) {
+    if (w.colnorm[p] == 0.0) swapPositions(w, p, --end, rows_so_far);
+    else ++p;
+  }
+  const double threshold = st.rank_tolerance * std::max(1.0, maxnorm);
+  const int steps = std::min(m, end - c0);
+  double* work = w.hh_work.data();
+  int j = 0;
+  for (; j < steps; ++j) {
+    const int pc = c0 + j;
+    int best = pc;
+    for (int p = pc + 1; p < end; ++p)
+      if (w.colnorm[p] > w.colnorm[best]) best = p;
+    if (w.colnorm[best] <= threshold) break;
+    swapPositions(w, pc, best, rows_so_far);
+    auto col = w.M.col(pc).segment(F.row0 + j, m - j);
+    double tau = 0.0, beta = 0.0;
+    col.makeHouseholderInPlace(tau, beta);
+    w.tau[F.row0 + j] = tau;
+    w.M(F.row0 + j, pc) = beta;
+    const auto essential = w.M.col(pc).segment(F.row0 + j + 1, m - j - 1);
+    if (end - pc - 1 > 0)
+      w.M.block(F.row0 + j, pc + 1, m - j, end - pc - 1).applyHouseholderOnTheLeft(essential, tau, work);
+    w.rhs.segment(F.row0 + j, m - j).applyHouseholderOnTheLeft(essential, tau, work);
+    for (int p = pc + 1; p < end; ++p) {
+      const double top = w.M(F.row0 + j, p);
+      w.colnorm[p] -= top * top;
+      if (w.colnorm[p] <= 1e-6 * w.colnorm0[p])  // cancellation: recompute the remaining norm
+        w.colnorm[p] = w.M.col(p).segment(F.row0 + j + 1, m - j - 1).squaredNorm();
+    }
+  }
+  F.rank = j;
+}
+
+}  // namespace
+
+void setupVariables(SolverWorkspace& w, const Hierarchy& h) {
+  const int n = h.n;
+  for (int j = 0; j < n; ++j) w.fixed_by[j] = -1;
+  if (h.has_bounds) {
+    const SimpleBounds& b = h.bounds;
+    for (int i = 0; i < b.count; ++i) {
+      const int j = b.index[i];
+      if (isActive(b.status[i])) {
+        w.fixed_by[j] = i;
+        w.x[j] = activeBound(b.status[i], b.lb[i], b.ub[i]);
+      } else {
+        w.x[j] = std::clamp(w.x[j], b.lb[i], b.ub[i]);
+      }
+    }
+  }
+  int p = 0;
+  for (int j = 0; j < n; ++j)
+    if (w.fixed_by[j] < 0) w.perm[p++] = j;
+  w.nf = p;
+  for (int j = 0; j < n; ++j)
+    if (w.fixed_by[j] >= 0) w.perm[p++] = j;
+  for (int q = 0; q < n; ++q) w.pos_of[w.perm[q]] = q;
+}
+
+void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int from) {
+  const int L = static_cast<int>(h.levels.size());
+  for (int k = from; k < L; ++k) {
+    gather(w, h, k);
+    eliminate(w, k);
+    factorLevel(w, st, k);
+  }
+  w.valid_levels = L;
+}
+
+void backSubstitute(SolverWorkspace& w, const Hierarchy& h) {
+  const int L = static_cast<int>(h.levels.size());
+  const int nf = w.nf, n = h.n;
+  w.xpos.head(nf).setZero();
+  for (int k = L - 1; k >= 0; --k) {
+    const LevelFactor& F = w.lf[k];
+    const int r = F.rank;
+    if (r == 0) continue;
+    auto seg = w.xpos.segment(F.col0, r);
+    seg = w.rhs.segment(F.row0, r);
+    const int rest = nf - F.col0 - r;
+    if (rest > 0) seg.noalias() -= w.M.block(F.row0, F.col0 + r, r, rest) * w.xpos.segment(F.col0 + r, rest);
+    w.M.block(F.row0, F.col0, r, r).triangularView<Eigen::Upper>().solveInPlace(seg);
+  }
+  for (int p = 0; p < nf; ++p) w.xs[w.perm[p]] = w.xpos[p];
+  for (int p = nf; p < n; ++p) w.xs[w.perm[p]] = w.x[w.perm[p]];
+}
+
+}  // namespace stride::hqp::detail

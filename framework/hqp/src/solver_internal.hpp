@@ -1,0 +1,34 @@
+// Internal steps of stride::hqp::Solver::solve() (not installed).
+#pragma once
+
+#include "solver_workspace.hpp"
+
+namespace stride::hqp::detail {
+
+/// Checks sizes, finiteness and lb ≤ ub; formats the first problem into w.message. Allocation-free.
+bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eigen::VectorXd>& x, bool warm,
+              const SolverSettings& settings);
+
+/// Cold: statuses = Equality where lb == ub, else Inactive. Warm: keeps the guess, repairs inconsistent
+/// entries (lb == ub → Equality; Equality on lb < ub → Lower).
+void initialWorkingSet(Hierarchy& h, bool warm);
+
+/// Builds the free/fixed variable partition from the active simple bounds, sets fixed x_j to their bound
+/// and clamps free x_j into their bounds.
+void setupVariables(SolverWorkspace& w, const Hierarchy& h);
+
+/// Factorises the working set from general level `from` (levels above are kept). Sets w.valid_levels.
+void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int from);
+
+/// x* (w.xs) of the factorised equality problem (basic solution: non-pivot free variables = 0).
+void backSubstitute(SolverWorkspace& w, const Hierarchy& h);
+
+/// Lexicographic multipliers level by level at x = w.x (fills w.lam_lex); returns the row to drop in
+/// drop_level (-1: simple bound, ≥ 0: general level, -2: none) and drop_row.
+void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int& drop_level,
+                   int& drop_row);
+
+/// Violations, their norms and the per-level multipliers for the accessors.
+void computeOutputs(SolverWorkspace& w, const Hierarchy& h);
+
+}  // namespace stride::hqp::detail

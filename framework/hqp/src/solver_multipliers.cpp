@@ -1,0 +1,174 @@
+// Lexicographic multipliers from the staircase factorisation, the wrong-sign test, the reported outputs.
+//
+// Problem ℓ (general level ℓ with the levels above frozen at their optimum) has the stationarity condition
+//   Ã_ℓᵀ r_ℓ + Σ_{j<ℓ} Ã_jᵀ λ_j^{(ℓ)} + Σ_bounds e_f λ_f^{(ℓ)} = 0,  r_ℓ = Ã_ℓ x − b̃_ℓ (active rows).
+// On the free positions, Ã_ℓ = M_ℓ + Σ_{i<ℓ} G_{ℓ,i} E_i (E_i = [R_i T_i], level i's pivot equations) and
+// M_ℓᵀ r_ℓ = 0, so the gradient is Σ_i E_iᵀ μ_i with μ_i = G_{ℓ,i}ᵀ r_ℓ. Each E_i = Q_{i,top}ᵀ M_i with
+// M_i = Ã_i − Σ_{l<i} G_{i,l} E_l, hence going up from i = ℓ−1: y_i = Q_i [μ_i; 0], λ_i = −y_i, and
+// μ_l −= G_{i,l}ᵀ y_i for l < i. The bound multipliers close the condition on the fixed columns.
+#include "solver_internal.hpp"
+
+#include <Eigen/Householder>
+
+#include <algorithm>
+
+#include <cmath>
+
+namespace stride::hqp::detail {
+
+namespace {
+
+/// Multipliers (by M row, in w.lam_m) of problem l for the active rows of levels ≤ l.
+void levelMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
+  const LevelFactor& F = w.lf[l];
+  const GeneralLevel& lev = h.levels[l];
+  for (int q = F.row0; q < F.row0 + F.m; ++q) {
+    const int i = w.rowmap[q];
+    const double b = lev.status[i] == RowStatus::Upper ? lev.ub[i] : lev.lb[i];
+    w.lam_m[q] = lev.weight[i] * (w.s[l][i] - b);
+  }
+  for (int i = 0; i < l; ++i) {
+    const LevelFactor& Fi = w.lf[i];
+    if (Fi.rank == 0) continue;
+    if (F.touched > 0)
+      w.mu.segment(Fi.row0, Fi.rank).noalias() =
+          w.M.block(F.row0, Fi.col0, F.touched, Fi.rank).transpose() * w.lam_m.segment(F.row0, F.touched);
+    else
+      w.mu.segment(Fi.row0, Fi.rank).setZero();
+  }
+  double* work = w.hh_work.data();
+  for (int j = l - 1; j >= 0; --j) {
+    const LevelFactor& Fj = w.lf[j];
+    if (Fj.m == 0) continue;
+    auto y = w.lam_m.segment(Fj.row0, Fj.m);
+    y.setZero();
+    y.head(Fj.rank) = w.mu.segment(Fj.row0, Fj.rank);
+    for (int jj = Fj.rank - 1; jj >= 0; --jj) {
+      const auto essential = w.M.col(Fj.col0 + jj).segment(Fj.row0 + jj + 1, Fj.m - jj - 1);
+      y.tail(Fj.m - jj).applyHouseholderOnTheLeft(essential, w.tau[Fj.row0 + jj], work);
+    }
+    if (Fj.touched > 0) {
+      for (int i = 0; i < j; ++i) {
+        const LevelFactor& Fi = w.lf[i];
+        if (Fi.rank == 0) continue;
+        w.mu.segment(Fi.row0, Fi.rank).noalias() -=
+            w.M.block(Fj.row0, Fi.col0, Fj.touched, Fi.rank).transpose() * y.head(Fj.touched);
+      }
+    }
+    y = -y;
+  }
+}
+
+/// Stores w.lam_m (problem l) into the per-level tables, computes the bound multipliers.
+void storeMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
+  const int hb = h.has_bounds ? 1 : 0;
+  const int col = l + hb;
+  for (int j = 0; j <= l; ++j) {
+    const LevelFactor& Fj = w.lf[j];
+    auto lam = w.lam_lex[j + hb].col(col);
+    lam.head(h.levels[j].rows).setZero();
+    for (int q = Fj.row0; q < Fj.row0 + Fj.m; ++q) lam[w.rowmap[q]] = w.lam_m[q];
+  }
+  if (!hb) return;
+  auto lamb = w.lam_lex[0].col(col);
+  lamb.head(h.bounds.count).setZero();
+  const int n = h.n;
+  if (w.nf == n) return;
+  // g_f = Σ_{j ≤ l} Σ_rows w_i A(i, f) λ_i on the fixed columns f; λ_f = −g_f.
+  for (int p = w.nf; p < n; ++p) w.g[p] = 0.0;
+  for (int j = 0; j <= l; ++j) {
+    const LevelFactor& Fj = w.lf[j];
+    const GeneralLevel& lev = h.levels[j];
+    for (int q = Fj.row0; q < Fj.row0 + Fj.m; ++q) {
+      const int i = w.rowmap[q];
+      const double c = lev.weight[i] * w.lam_m[q];
+      if (c == 0.0) continue;
+      for (int p = w.nf; p < n; ++p) w.g[p] += c * lev.A(i, w.perm[p]);
+    }
+  }
+  for (int p = w.nf; p < n; ++p) lamb[w.fixed_by[w.perm[p]]] = -w.g[p];
+}
+
+/// Wrong-sign test of one multiplier; updates the choice (largest |λ|) and the decided flag.
+void testSign(RowStatus s, double lam, double tol, char& decided, double& best, bool& chosen) {
+  if (s != RowStatus::Lower && s != RowStatus::Upper) return;
+  if (decided) return;
+  const double signed_lam = s == RowStatus::Upper ? lam : -lam;  // ≥ 0 when correct
+  if (signed_lam < -tol) {
+    if (-signed_lam > best) { best = -signed_lam; chosen = true; }
+  } else if (signed_lam > tol) {
+    decided = 1;
+  }
+}
+
+}  // namespace
+
+void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int& drop_level,
+                   int& drop_row) {
+  const int L = static_cast<int>(h.levels.size());
+  const int hb = h.has_bounds ? 1 : 0;
+  drop_level = -2;
+  drop_row = -1;
+  if (hb) for (int i = 0; i < h.bounds.count; ++i) w.decided[0][i] = 0;
+  for (int k = 0; k < L; ++k)
+    for (int i = 0; i < h.levels[k].rows; ++i) w.decided[k + hb][i] = 0;
+  const double tol = st.multiplier_tolerance;
+  for (int l = 0; l < L; ++l) {
+    levelMultipliers(w, h, l);
+    storeMultipliers(w, h, l);
+    const int col = l + hb;
+    double best = tol;
+    if (hb) {
+      for (int i = 0; i < h.bounds.count; ++i) {
+        bool chosen = false;
+        testSign(h.bounds.status[i], w.lam_lex[0](i, col), tol, w.decided[0][i], best, chosen);
+        if (chosen) { drop_level = -1; drop_row = i; }
+      }
+    }
+    for (int j = 0; j <= l; ++j) {
+      const GeneralLevel& lev = h.levels[j];
+      for (int i = 0; i < lev.rows; ++i) {
+        bool chosen = false;
+        testSign(lev.status[i], w.lam_lex[j + hb](i, col), tol, w.decided[j + hb][i], best, chosen);
+        if (chosen) { drop_level = j; drop_row = i; }
+      }
+    }
+    if (drop_level != -2) return;
+  }
+}
+
+void computeOutputs(SolverWorkspace& w, const Hierarchy& h) {
+  const int L = static_cast<int>(h.levels.size());
+  const int hb = h.has_bounds ? 1 : 0;
+  const int n = h.n;
+  if (hb) {
+    const SimpleBounds& b = h.bounds;
+    double sum = 0.0;
+    for (int i = 0; i < b.count; ++i) {
+      const double xj = w.x[b.index[i]];
+      const double v = xj - std::clamp(xj, b.lb[i], b.ub[i]);
+      w.viol[0][i] = v;
+      sum += v * v;
+      w.mult[0][i] = w.lam_lex[0](i, 0);
+    }
+    w.viol_norm2[0] = sum;
+    w.out_rows[0] = b.count;
+  }
+  for (int k = 0; k < L; ++k) {
+    const GeneralLevel& lev = h.levels[k];
+    const int m = lev.rows;
+    w.s[k].head(m).noalias() = lev.A.topLeftCorner(m, n) * w.x.head(n);
+    double sum = 0.0;
+    for (int i = 0; i < m; ++i) {
+      const double si = w.s[k][i];
+      const double v = si - std::clamp(si, lev.lb[i], lev.ub[i]);
+      w.viol[k + hb][i] = v;
+      sum += lev.weight[i] * lev.weight[i] * v * v;
+      w.mult[k + hb][i] = w.lam_lex[k + hb](i, k + hb);
+    }
+    w.viol_norm2[k + hb] = sum;
+    w.out_rows[k + hb] = m;
+  }
+}
+
+}  // namespace stride::hqp::detail

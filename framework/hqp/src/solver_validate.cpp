@@ -1,0 +1,112 @@
+// Input checks of Solver::solve(): sizes against the reserved capacity, finiteness, lb ≤ ub.
+#include "solver_internal.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace stride::hqp::detail {
+
+namespace {
+
+template <typename... Args>
+bool fail(SolverWorkspace& w, const char* fmt, Args... args) {
+  std::snprintf(w.message, sizeof(w.message), fmt, args...);
+  return false;
+}
+
+const char* levelName(const GeneralLevel& lev) { return lev.name.empty() ? "" : lev.name.c_str(); }
+
+}  // namespace
+
+bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eigen::VectorXd>& x, bool warm,
+              const SolverSettings& settings) {
+  const int L = static_cast<int>(h.levels.size());
+  const int hb = h.has_bounds ? 1 : 0;
+  if (static_cast<int>(w.level_cap.size()) != L || w.reserved_bounds != h.has_bounds)
+    return fail(w, "hierarchy has %d general levels%s but the solver was reserved for %d%s (call reserve())", L,
+                hb ? " and simple bounds" : "", static_cast<int>(w.level_cap.size()),
+                w.reserved_bounds ? " and simple bounds" : "");
+  if (h.n < 0 || h.n > w.nv_cap)
+    return fail(w, "variable count n = %d outside the reserved capacity [0, %d]", h.n, w.nv_cap);
+  if (x.size() != h.n)
+    return fail(w, "x has size %d, expected n = %d", static_cast<int>(x.size()), h.n);
+  if (warm) {
+    for (int j = 0; j < h.n; ++j)
+      if (!std::isfinite(x[j])) return fail(w, "x guess: element %d is not finite (%g)", j, x[j]);
+  }
+  for (int k = 0; k < static_cast<int>(settings.regularization.size()); ++k) {
+    const double mu = settings.regularization[k];
+    if (!(mu >= 0.0) || !std::isfinite(mu))
+      return fail(w, "settings.regularization[%d] = %g, expected a finite value >= 0", k, mu);
+  }
+
+  if (hb) {
+    const SimpleBounds& b = h.bounds;
+    if (b.count < 0 || b.count > w.bounds_cap || b.count > b.capacity())
+      return fail(w, "level 0 (simple bounds): count = %d outside the reserved capacity [0, %d]", b.count,
+                  w.bounds_cap);
+    for (int j = 0; j < h.n; ++j) w.bound_of[j] = -1;
+    for (int i = 0; i < b.count; ++i) {
+      const int j = b.index[i];
+      if (j < 0 || j >= h.n)
+        return fail(w, "level 0 (simple bounds), row %d: variable index %d outside [0, %d)", i, j, h.n);
+      if (w.bound_of[j] >= 0)
+        return fail(w, "level 0 (simple bounds), row %d: variable %d already bounded by row %d (merge them)", i,
+                    j, w.bound_of[j]);
+      w.bound_of[j] = i;
+      const double lo = b.lb[i], up = b.ub[i];
+      if (std::isnan(lo) || std::isnan(up) || lo == INFINITY || up == -INFINITY)
+        return fail(w, "level 0 (simple bounds), row %d (x[%d]): bounds [%g, %g] are not valid numbers", i, j,
+                    lo, up);
+      if (lo > up)
+        return fail(w, "level 0 (simple bounds), row %d (x[%d]): lb = %g > ub = %g", i, j, lo, up);
+    }
+  }
+  for (int k = 0; k < L; ++k) {
+    const GeneralLevel& lev = h.levels[k];
+    const int q = k + hb;
+    if (lev.rows < 0 || lev.rows > w.level_cap[k] || lev.rows > lev.capacity())
+      return fail(w, "level %d %s: rows = %d outside the reserved capacity [0, %d]", q, levelName(lev), lev.rows,
+                  w.level_cap[k]);
+    if (lev.A.cols() < h.n)
+      return fail(w, "level %d %s: A has %d columns, fewer than n = %d", q, levelName(lev),
+                  static_cast<int>(lev.A.cols()), h.n);
+    if (lev.lb.size() < lev.rows || lev.ub.size() < lev.rows || lev.weight.size() < lev.rows ||
+        static_cast<int>(lev.status.size()) < lev.rows)
+      return fail(w, "level %d %s: lb/ub/weight/status shorter than rows = %d", q, levelName(lev), lev.rows);
+    for (int i = 0; i < lev.rows; ++i) {
+      const double lo = lev.lb[i], up = lev.ub[i], wt = lev.weight[i];
+      if (std::isnan(lo) || std::isnan(up) || lo == INFINITY || up == -INFINITY)
+        return fail(w, "level %d %s, row %d: bounds [%g, %g] are not valid numbers", q, levelName(lev), i, lo, up);
+      if (lo > up) return fail(w, "level %d %s, row %d: lb = %g > ub = %g", q, levelName(lev), i, lo, up);
+      if (!(wt > 0.0) || !std::isfinite(wt))
+        return fail(w, "level %d %s, row %d: weight = %g, expected a finite value > 0", q, levelName(lev), i, wt);
+    }
+    if (!lev.A.topLeftCorner(lev.rows, h.n).allFinite()) {
+      for (int i = 0; i < lev.rows; ++i)
+        for (int j = 0; j < h.n; ++j) {
+          const double a = lev.A(i, j);
+          if (!std::isfinite(a))
+            return fail(w, "level %d %s, row %d, column %d: A = %g is not finite", q, levelName(lev), i, j, a);
+        }
+    }
+  }
+  return true;
+}
+
+void initialWorkingSet(Hierarchy& h, bool warm) {
+  auto fix = [warm](RowStatus& s, double lo, double up) {
+    if (lo == up) s = RowStatus::Equality;
+    else if (!warm) s = RowStatus::Inactive;
+    else if (s == RowStatus::Equality) s = RowStatus::Lower;
+    // An active bound at ±∞ cannot be reached.
+    if (s == RowStatus::Lower && !std::isfinite(lo)) s = RowStatus::Inactive;
+    if (s == RowStatus::Upper && !std::isfinite(up)) s = RowStatus::Inactive;
+  };
+  if (h.has_bounds)
+    for (int i = 0; i < h.bounds.count; ++i) fix(h.bounds.status[i], h.bounds.lb[i], h.bounds.ub[i]);
+  for (GeneralLevel& lev : h.levels)
+    for (int i = 0; i < lev.rows; ++i) fix(lev.status[i], lev.lb[i], lev.ub[i]);
+}
+
+}  // namespace stride::hqp::detail

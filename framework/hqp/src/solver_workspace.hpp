@@ -1,0 +1,77 @@
+// Internal workspace of stride::hqp::Solver (not installed).
+//
+// The working set is factorised level by level into one column-major matrix M ("staircase"):
+//   rows   : the active rows of general level k gathered into a row block [row0_k, row0_k + m_k)
+//   columns: positions 0 .. nf-1 of the free (not bound-fixed) variables, var = perm[pos]
+// Level k's block is first reduced by the pivot equations of the levels above (Gaussian elimination, the
+// multipliers G_{k,i} are stored in place on the pivot positions of level i), then factorised by a
+// column-pivoted Householder QR on positions [col0_k, nf): Q_k^T M_k Π = [R_k T_k; 0 0], rank r_k.
+// The pivot positions of level k are [col0_k, col0_k + r_k).
+#pragma once
+
+#include <stride/hqp/solver.hpp>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace stride::hqp {
+
+struct LevelFactor {
+  int row0 = 0;     ///< first row of the level's block in M
+  int m = 0;        ///< active rows gathered
+  int touched = 0;  ///< rows [0, touched) of the block had entries on higher pivots (were eliminated)
+  int col0 = 0;     ///< first pivot position
+  int rank = 0;     ///< r_k
+};
+
+struct SolverWorkspace {
+  // capacity
+  int nv_cap = 0;
+  int bounds_cap = 0;
+  std::vector<int> level_cap;  // general levels
+  int rows_cap = 0;
+
+  // variables
+  std::vector<int> perm;       // position -> variable (free first, then fixed)
+  std::vector<int> pos_of;     // variable -> position
+  std::vector<int> fixed_by;   // variable -> bound row fixing it, or -1
+  std::vector<int> bound_of;   // variable -> bound row on it, or -1
+  int nf = 0;                  // number of free variables
+
+  // factorisation
+  Eigen::MatrixXd M;           // rows_cap x nv_cap
+  Eigen::VectorXd rhs;         // rows_cap
+  Eigen::VectorXd tau;         // rows_cap (Householder coefficient of the reflector stored in that row)
+  Eigen::VectorXd colnorm, colnorm0;  // nv_cap (squared remaining norms, initial ones)
+  std::vector<int> rowmap;     // M row -> row index in its level
+  std::vector<LevelFactor> lf; // per general level
+  int valid_levels = 0;        // levels [0, valid_levels) of the factorisation are up to date
+
+  // iterates
+  Eigen::VectorXd x, xs, dx, xpos;       // nv_cap
+  std::vector<Eigen::VectorXd> s, ds;    // per general level: A x, A dx (rows_cap of level)
+  std::vector<Eigen::VectorXd> vh;       // per general level: homotopy violation of inactive rows
+
+  // multipliers
+  Eigen::VectorXd g;                     // nv_cap gradient
+  Eigen::VectorXd mu;                    // rows_cap (pivot-equation multipliers, by M row)
+  Eigen::VectorXd lam_m;                 // rows_cap (multipliers by M row for the current problem level)
+  Eigen::VectorXd ytmp;                  // rows_cap
+  std::vector<Eigen::MatrixXd> lam_lex;  // per hierarchy level: multipliers of its rows (rows x problem level)
+  std::vector<std::vector<char>> decided;// per hierarchy level: row had a nonzero correct-sign multiplier
+  Eigen::VectorXd hh_work;               // Householder workspace (nv_cap + 1)
+
+  // outputs
+  std::vector<Eigen::VectorXd> viol;     // per hierarchy level (bounds first when present)
+  std::vector<Eigen::VectorXd> mult;     // per hierarchy level
+  std::vector<double> viol_norm2;
+  std::vector<int> out_rows;             // rows in use per hierarchy level at the last solve
+  int levels_out = 0;
+  bool reserved_bounds = false;
+
+  // message buffer (formatted without allocation)
+  char message[256] = {0};
+};
+
+}  // namespace stride::hqp
