@@ -4,13 +4,17 @@
 /// Problem (levels k = 0 .. p-1, highest priority first, see hierarchy.hpp):
 ///
 ///   lex min_{x, v_0..v_{p-1}}  ( ‖v_0‖², ‖v_1‖², ..., ‖v_{p-1}‖² )
-///   subject to                 lb_k ≤ W_k A_k x − v_k ≤ ub_k      (k ≥ 1, general rows, W_k = diag(weight))
+///   subject to                 lb_k ≤ A_k x − v_k ≤ ub_k          (k ≥ 1, general rows)
 ///                              lb_0 ≤ x_{j} − v_0 ≤ ub_0          (simple bounds, when present)
+///
+/// with the violation weighted in the objective: ‖v_k‖² stands for ‖W_k v_k‖², W_k = diag(weight) (the
+/// bounds apply to the unweighted rows, as in hierarchy.hpp). Internally the rows are scaled, Ã = W A,
+/// b̃ = W b, which is the same problem as W lb ≤ W A x − W v ≤ W ub.
 ///
 /// i.e. each level is satisfied in the least-squares sense and its violation is minimised without changing
 /// the optimum of any higher level. The solver keeps a working set (the row statuses of the Hierarchy):
-/// active rows are treated as equalities W a_iᵀ x − v_i = b_i (b_i = lb_i or ub_i), inactive rows have v_i = 0
-/// and must satisfy lb_i ≤ W a_iᵀ x ≤ ub_i. Active simple bounds fix their variable; those columns are
+/// active rows are treated as equalities a_iᵀ x − v_i = b_i (b_i = lb_i or ub_i), inactive rows have v_i = 0
+/// and must satisfy lb_i ≤ a_iᵀ x ≤ ub_i. Active simple bounds fix their variable; those columns are
 /// eliminated (no rows are formed for simple bounds).
 ///
 /// Sign convention of the multipliers: for level k's problem, λ_i = ∂(½‖v_k‖² + ...)/∂b_i, equal to the
