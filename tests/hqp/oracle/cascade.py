@@ -28,6 +28,9 @@ import numpy as np
 
 INFINITE_BOUND = 1e9
 RANK_TOL = 1e-9
+IPM_REGULARIZATION = 1e-10
+PINNED_VIOLATION = 1e-9  # |v| above this (relative): the row is violated at the optimum
+LSTSQ_RCOND = 1e-10  # singular values below this (relative) are rounding noise of rank-deficient data
 
 
 def _range_basis(M, tol=RANK_TOL):
@@ -70,14 +73,91 @@ def _qp(P, q, G, h):
     raise RuntimeError('cvxopt failed: %s' % last)
 
 
+def _nnls_residual(K, g):
+    """min_{nu >= 0} ||K^T nu + g|| (Lawson-Hanson active set): the stationarity residual with
+    sign-constrained multipliers."""
+    E, f = K.T, -g          # min ||E nu - f||, nu >= 0
+    a = E.shape[1]
+    nu = np.zeros(a)
+    passive = np.zeros(a, dtype=bool)
+    for _ in range(3 * a + 10):
+        w = E.T @ (f - E @ nu)
+        cand = ~passive & (w > 1e-12 * (1.0 + np.abs(w).max()))
+        if not np.any(cand):
+            break
+        passive[np.argmax(np.where(cand, w, -np.inf))] = True
+        while True:
+            z = np.zeros(a)
+            z[passive] = np.linalg.lstsq(E[:, passive], f, rcond=LSTSQ_RCOND)[0]
+            if np.all(z[passive] > 0):
+                nu = z
+                break
+            neg = passive & (z <= 0)
+            alpha = np.min(nu[neg] / (nu[neg] - z[neg]))
+            nu = nu + alpha * (z - nu)
+            passive &= nu > 1e-15
+            nu[~passive] = 0.0
+    return np.linalg.norm(E @ nu - f)
+
+
+def _near(s, bound, delta):
+    return np.isfinite(bound) & (np.abs(s - bound) <= delta * (1.0 + np.abs(np.where(np.isfinite(bound), bound, 0.0))))
+
+
+def _polish(y_ipm, Gh, loh, hih, Ce, de, Ci, lci, uci, delta):
+    """Active set of the IPM point (rows within delta of a bound), then the exact equality-constrained least
+    squares on it; returns (y, certified) where certified means primal feasible and KKT with correct signs."""
+    r = y_ipm.size
+    sh, si = Gh @ y_ipm, Ci @ y_ipm
+    up = _near(sh, hih, delta) | (np.isfinite(hih) & (sh > hih))
+    lo = _near(sh, loh, delta) | (np.isfinite(loh) & (sh < loh))
+    both = up & lo
+    U = (si >= uci) | _near(si, uci, delta)
+    L = ((si <= lci) | _near(si, lci, delta)) & ~U
+    M = np.vstack([Gh[up], Gh[lo & ~both]])
+    m = np.concatenate([hih[up], loh[lo & ~both]])
+    signs = np.concatenate([np.where(both[up], 0.0, 1.0), -np.ones(int(np.sum(lo & ~both)))])
+    C = np.vstack([Ce, Ci[U], Ci[L]])
+    d = np.concatenate([de, uci[U], lci[L]])
+    # the smallest correction of the IPM point: where the level leaves y free, the IPM's choice is kept
+    if M.shape[0]:
+        y0 = y_ipm + np.linalg.lstsq(M, m - M @ y_ipm, rcond=LSTSQ_RCOND)[0]
+        Z = _null_basis(M, r)
+    else:
+        y0, Z = y_ipm.copy(), np.eye(r)
+    u = np.linalg.lstsq(C @ Z, d - C @ y0, rcond=LSTSQ_RCOND)[0] if Z.shape[1] and C.shape[0] else np.zeros(Z.shape[1])
+    y = y0 + Z @ u
+    # primal feasibility and the side of every level row
+    tol = 1e-9
+    sh, si = Gh @ y, Ci @ y
+    scale = lambda b: tol * (1.0 + np.abs(np.where(np.isfinite(b), b, 0.0)))
+    if np.any(sh > hih + scale(hih)) or np.any(sh < loh - scale(loh)):
+        return y, False
+    inside = ~U & ~L
+    if np.any(si[U] < uci[U] - scale(uci[U])) or np.any(si[L] > lci[L] + scale(lci[L])):
+        return y, False
+    if np.any(si[inside] > uci[inside] + scale(uci[inside])) or np.any(si[inside] < lci[inside] - scale(lci[inside])):
+        return y, False
+    # stationarity: 2 C^T (C y - d) + M^T mu = 0, mu >= 0 on upper-active rows, <= 0 on lower-active ones
+    g = 2.0 * C.T @ (C @ y - d) if C.shape[0] else np.zeros(r)
+    if M.shape[0] == 0:
+        return y, np.linalg.norm(g) <= 1e-8 * (1.0 + np.linalg.norm(d))
+    K = np.vstack([M[signs != 0] * signs[signs != 0, None], M[signs == 0], -M[signs == 0]])
+    res = _nnls_residual(K, g)
+    return y, res <= 1e-8 * (1.0 + np.linalg.norm(g) + np.linalg.norm(d))
+
+
 def solve(h):
-    """Runs the cascade on hierarchy h (see lexls_dat.read). Returns dict(norms, x, tolerances)."""
+    """Runs the cascade on hierarchy h (see lexls_dat.read).
+    Returns dict(norms, x, tolerances, certified): per level the norm, the cvxopt tolerance that converged
+    (0 for exact least squares) and whether the level's solution was polished into a KKT-certified one."""
     n = h['n']
     eq_rows = np.zeros((0, n))        # equality rows of higher levels (a x = a x*)
-    ineq = []                          # (a, lo, hi) of higher levels, relaxed
+    ineq_a, ineq_lo, ineq_hi = np.zeros((0, n)), np.zeros(0), np.zeros(0)   # relaxed rows of higher levels
     all_rows = np.zeros((0, n))
     x = np.zeros(n)
-    norms, tols = [], []
+    norms, tols, certified = [], [], []
+    inf = lambda b, sign: np.where(sign * b >= INFINITE_BOUND, sign * np.inf, b)
     for level in h['levels']:
         A, lb, ub = level['A'], level['lb'], level['ub']
         is_eq = lb == ub
@@ -88,61 +168,74 @@ def solve(h):
         B = N @ V if N.shape[1] else np.zeros((n, 0))
         r = B.shape[1]
         xp = x.copy()
-        Ae, be = A[is_eq], lb[is_eq]
-        Ai, li, ui = A[~is_eq], lb[~is_eq], ub[~is_eq]
-        mi = Ai.shape[0]
-        # inequality constraints on z = [y; w]
+        # the level in y-space (x = xp + B y); bounds beyond INFINITE_BOUND become infinite
+        Gh = ineq_a @ B
+        seen = np.linalg.norm(Gh, axis=1) > RANK_TOL * np.maximum(1.0, np.linalg.norm(ineq_a, axis=1))
+        Gh = Gh[seen]   # rows constant on the feasible set are satisfied at xp and dropped
+        loh = inf(ineq_lo[seen], -1) - ineq_a[seen] @ xp
+        hih = inf(ineq_hi[seen], 1) - ineq_a[seen] @ xp
+        # a row whose projection on the free directions is rounding noise is constant here
+        AB = A @ B
+        AB[np.linalg.norm(AB, axis=1) <= RANK_TOL * np.maximum(1.0, np.linalg.norm(A, axis=1))] = 0.0
+        Ce, de = AB[is_eq], lb[is_eq] - A[is_eq] @ xp
+        Ci = AB[~is_eq]
+        lci = inf(lb[~is_eq], -1) - A[~is_eq] @ xp
+        uci = inf(ub[~is_eq], 1) - A[~is_eq] @ xp
+        mi = Ci.shape[0]
         G_rows, h_rows = [], []
 
         def add(coef_y, coef_w, rhs):
             scale = np.sqrt(coef_y @ coef_y + coef_w @ coef_w)
-            if scale == 0.0:
-                return
-            G_rows.append(np.concatenate([coef_y, coef_w]) / scale)
-            h_rows.append(rhs / scale)
+            if scale > 0.0:
+                G_rows.append(np.concatenate([coef_y, coef_w]) / scale)
+                h_rows.append(rhs / scale)
 
-        for (a, lo, hi) in ineq:
-            ab = a @ B
-            ax = a @ xp
-            if np.linalg.norm(ab) <= RANK_TOL * max(1.0, np.linalg.norm(a)):
-                continue  # constant on the feasible set (satisfied at xp)
-            if hi < INFINITE_BOUND:
-                add(ab, np.zeros(mi), hi - ax)
-            if lo > -INFINITE_BOUND:
-                add(-ab, np.zeros(mi), -(lo - ax))
+        zero = np.zeros(mi)
+        for j in range(Gh.shape[0]):
+            if np.isfinite(hih[j]):
+                add(Gh[j], zero, hih[j])
+            if np.isfinite(loh[j]):
+                add(-Gh[j], zero, -loh[j])
         for i in range(mi):
-            ab = Ai[i] @ B
-            ax = Ai[i] @ xp
             e = np.zeros(mi)
             e[i] = 1.0
-            if ui[i] < INFINITE_BOUND:
-                add(ab, -e, ui[i] - ax)
-            if li[i] > -INFINITE_BOUND:
-                add(-ab, e, -(li[i] - ax))
-        AeB = Ae @ B
-        re = be - Ae @ xp
-        if not G_rows or r + mi == 0:
-            # pure least squares over y (inequality rows never bind; slacks are 0)
-            y = np.linalg.lstsq(AeB, re, rcond=None)[0] if r else np.zeros(0)
-            tol = 0.0
+            if np.isfinite(uci[i]):
+                add(Ci[i], -e, uci[i])
+            if np.isfinite(lci[i]):
+                add(-Ci[i], e, -lci[i])
+        if not G_rows or r == 0:
+            # pure least squares over y (no inequality can bind, or nothing to choose)
+            y = np.linalg.lstsq(Ce, de, rcond=LSTSQ_RCOND)[0] if r and Ce.shape[0] else np.zeros(r)
+            tol, ok = 0.0, True
         else:
             P = np.zeros((r + mi, r + mi))
-            P[:r, :r] = 2.0 * AeB.T @ AeB
+            # a tiny Tikhonov term on y keeps the interior-point iterates bounded when the optimal face is
+            # unbounded; the polish below solves the unregularised problem exactly
+            P[:r, :r] = 2.0 * Ce.T @ Ce + IPM_REGULARIZATION * np.eye(r)
             P[r:, r:] = 2.0 * np.eye(mi)
             q = np.zeros(r + mi)
-            q[:r] = -2.0 * AeB.T @ re
+            q[:r] = -2.0 * Ce.T @ de
             z, tol = _qp(P, q, np.array(G_rows), np.array(h_rows))
-            y = z[:r]
+            y, ok = z[:r], False
+            for delta in (1e-9, 1e-7, 1e-5, 1e-3):
+                y_pol, ok = _polish(z[:r], Gh, loh, hih, Ce, de, Ci, lci, uci, delta)
+                if ok:
+                    y = y_pol
+                    break
         x = xp + B @ y
         tols.append(tol)
+        certified.append(bool(ok))
         res = A @ x
         v = res - np.clip(res, lb, ub)
         norms.append(float(v @ v))
         # constraints for the lower levels
-        eq_rows = np.vstack([eq_rows, A[is_eq]])
-        for i in np.nonzero(~is_eq)[0]:
-            ineq.append((A[i], lb[i] + min(v[i], 0.0), ub[i] + max(v[i], 0.0)))
-    return dict(norms=norms, x=x, tolerances=tols)
+        # violated inequality rows keep their exact value (strict form a x = bound + v); the others a box
+        pinned = is_eq | (np.abs(v) > PINNED_VIOLATION * (1.0 + np.abs(np.clip(res, lb, ub))))
+        eq_rows = np.vstack([eq_rows, A[pinned]])
+        ineq_a = np.vstack([ineq_a, A[~pinned]])
+        ineq_lo = np.concatenate([ineq_lo, lb[~pinned] + np.minimum(v[~pinned], 0.0)])
+        ineq_hi = np.concatenate([ineq_hi, ub[~pinned] + np.maximum(v[~pinned], 0.0)])
+    return dict(norms=norms, x=x, tolerances=tols, certified=certified)
 
 
 def lex_compare(a, b, tol=1e-8):

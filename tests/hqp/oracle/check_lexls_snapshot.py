@@ -60,7 +60,8 @@ def main():
         bad += not ok
     oracle = cascade.solve(h)
     k = cascade.lex_compare(oracle['norms'], reference, args.tol)
-    print('cascade: norms %s: %s' % (oracle['norms'], 'ok' if k is None else 'DISAGREE at level %d' % k))
+    print('cascade: norms %s (KKT-certified levels %s): %s' % (oracle['norms'], oracle['certified'],
+                                                          'ok' if k is None else 'DISAGREE at level %d' % k))
     bad += k is not None
     return 1 if bad else 0
 

@@ -31,7 +31,9 @@ std::string tmpPath(const std::string& name) {
 }
 
 ToolRun runTool(const std::string& args) {
-  const std::string out = tmpPath("cli.out"), err = tmpPath("cli.err");
+  // one pair of files per test: ctest runs the tests of this program in parallel
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string out = tmpPath(test + ".out"), err = tmpPath(test + ".err");
   const std::string cmd = std::string("'") + STRIDE_HQP_TOOL + "' " + args + " >'" + out + "' 2>'" + err + "'";
   const int status = std::system(cmd.c_str());
   return ToolRun{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};

@@ -118,6 +118,7 @@ def main():
     runs = {'cold': 0, 'warm': 0, 'perturbed': 0}
     failures = []
     oracle_errors = []
+    uncertified = 0
     for i, name in enumerate(files):
         path = os.path.join(files_dir, name)
         h = lexls_dat.read(path)
@@ -126,6 +127,7 @@ def main():
         except Exception as e:  # the oracle could not judge this file
             oracle_errors.append((name, str(e)))
             continue
+        uncertified += not all(oracle['certified'])
         modes = [('cold', path, True)]
         if h['hier_type'] == 210 or h['sol_guess'] is not None:
             modes.append(('warm', path, False))
@@ -137,14 +139,19 @@ def main():
             result, error = run_tool(args.tool, file, cold)
             reason = error if error else check(h, result, oracle, args.tol, args.x_tol, unique)
             runs[mode] += 1
+            if reason and not all(oracle['certified']):
+                reason += ' [cascade not KKT-certified on levels %s]' % [
+                    k for k, c in enumerate(oracle['certified']) if not c]
             if reason:
                 failures.append((os.path.basename(file), mode, reason, result, oracle))
 
     for name, mode, reason, result, oracle in failures:
         shutil.copy(os.path.join(files_dir, name), os.path.join(fail_dir, name))
         with open(os.path.join(fail_dir, name[:-4] + '_%s.txt' % mode), 'w') as f:
-            mine = (lexls_dat.level_norms_sq(lexls_dat.read(os.path.join(files_dir, name)),
-                                             np.array(result['x'], dtype=float)) if result else None)
+            mine = None
+            if result and result.get('x') is not None and None not in result['x']:
+                mine = lexls_dat.level_norms_sq(lexls_dat.read(os.path.join(files_dir, name)),
+                                                np.array(result['x'], dtype=float))
             f.write('mode %s: %s\ncascade level norms: %r\nstride-hqp reported: %r\nstride-hqp from x: %r\n'
                     'stride-hqp result: %s\ncascade x: %r\n' % (
                         mode, reason, oracle['norms'], result and result.get('level_norms_sq'), mine,
@@ -155,8 +162,10 @@ def main():
     total = sum(runs.values())
     print('family %s: %d files, %d runs (cold %d, warm %d, perturbed warm %d) in %.1f s' % (
         args.family, len(files), total, runs['cold'], runs['warm'], runs['perturbed'], time.time() - t0))
-    print('agree: %d runs; disagree: %d runs (%d files); cascade failed: %d files' % (
-        total - len(failures), len(failures), len(set(f[0] for f in failures)), len(oracle_errors)))
+    print('agree: %d runs; disagree: %d runs (%d files); cascade failed: %d files; cascade KKT-certified on '
+          'every level: %d of %d files' % (total - len(failures), len(failures), len(set(f[0] for f in failures)),
+                                            len(oracle_errors), len(files) - len(oracle_errors) - uncertified,
+                                            len(files)))
     for name, mode, reason, result, oracle in failures[:50]:
         print('  DISAGREE %s [%s]: %s' % (name, mode, reason))
     for name, err in oracle_errors:
