@@ -30,7 +30,7 @@ INFINITE_BOUND = 1e9
 RANK_TOL = 1e-9
 IPM_REGULARIZATION = 1e-10
 PINNED_VIOLATION = 1e-9  # |v| above this (relative): the row is violated at the optimum
-LSTSQ_RCOND = 1e-10  # singular values below this (relative) are rounding noise of rank-deficient data
+LSTSQ_RCOND = RANK_TOL  # the same rank decision for solves and null spaces
 
 
 def _range_basis(M, tol=RANK_TOL):
@@ -50,6 +50,16 @@ def _null_basis(M, n, tol=RANK_TOL):
     _, s, vt = np.linalg.svd(M, full_matrices=True)
     r = int(np.sum(s > tol * max(1.0, s[0]))) if s.size else 0
     return vt[r:].T
+
+
+def _lstsq(A, b):
+    """Minimum-norm least squares that ignores singular values below LSTSQ_RCOND * max(1, sigma_max): the
+    threshold is absolute for O(1) data, so a block made only of rounding noise is treated as zero."""
+    if A.shape[0] == 0 or A.shape[1] == 0:
+        return np.zeros(A.shape[1])
+    U, s, Vt = np.linalg.svd(A, full_matrices=False)
+    keep = s > LSTSQ_RCOND * max(1.0, s[0])
+    return Vt[keep].T @ ((U[:, keep].T @ b) / s[keep])
 
 
 def _qp(P, q, G, h):
@@ -88,7 +98,7 @@ def _nnls_residual(K, g):
         passive[np.argmax(np.where(cand, w, -np.inf))] = True
         while True:
             z = np.zeros(a)
-            z[passive] = np.linalg.lstsq(E[:, passive], f, rcond=LSTSQ_RCOND)[0]
+            z[passive] = _lstsq(E[:, passive], f)
             if np.all(z[passive] > 0):
                 nu = z
                 break
@@ -104,47 +114,72 @@ def _near(s, bound, delta):
     return np.isfinite(bound) & (np.abs(s - bound) <= delta * (1.0 + np.abs(np.where(np.isfinite(bound), bound, 0.0))))
 
 
-def _polish(y_ipm, Gh, loh, hih, Ce, de, Ci, lci, uci, delta):
-    """Active set of the IPM point (rows within delta of a bound), then the exact equality-constrained least
-    squares on it; returns (y, certified) where certified means primal feasible and KKT with correct signs."""
+def _polish(y_ipm, Gh, loh, hih, Ce, de, Ci, lci, uci, delta, max_rounds=60):
+    """Makes the IPM point exact and checks its optimality.
+
+    Starting from the active set of the IPM point (rows within delta of a bound), solves the equality-
+    constrained least squares exactly (numpy), then corrects the active set like a primal active-set method:
+    violated constraints of higher levels become active, level rows move to the side their residual is on,
+    and an active constraint whose multiplier has the wrong sign is released. Returns (y, certified):
+    certified = primal feasible and KKT stationary with correctly signed multipliers (checked by NNLS)."""
     r = y_ipm.size
+    tol = 1e-9
+    scale = lambda b: tol * (1.0 + np.abs(np.where(np.isfinite(b), b, 0.0)))
     sh, si = Gh @ y_ipm, Ci @ y_ipm
     up = _near(sh, hih, delta) | (np.isfinite(hih) & (sh > hih))
-    lo = _near(sh, loh, delta) | (np.isfinite(loh) & (sh < loh))
-    both = up & lo
+    lo = (_near(sh, loh, delta) | (np.isfinite(loh) & (sh < loh))) & ~up
     U = (si >= uci) | _near(si, uci, delta)
     L = ((si <= lci) | _near(si, lci, delta)) & ~U
-    M = np.vstack([Gh[up], Gh[lo & ~both]])
-    m = np.concatenate([hih[up], loh[lo & ~both]])
-    signs = np.concatenate([np.where(both[up], 0.0, 1.0), -np.ones(int(np.sum(lo & ~both)))])
-    C = np.vstack([Ce, Ci[U], Ci[L]])
-    d = np.concatenate([de, uci[U], lci[L]])
-    # the smallest correction of the IPM point: where the level leaves y free, the IPM's choice is kept
-    if M.shape[0]:
-        y0 = y_ipm + np.linalg.lstsq(M, m - M @ y_ipm, rcond=LSTSQ_RCOND)[0]
-        Z = _null_basis(M, r)
-    else:
-        y0, Z = y_ipm.copy(), np.eye(r)
-    u = np.linalg.lstsq(C @ Z, d - C @ y0, rcond=LSTSQ_RCOND)[0] if Z.shape[1] and C.shape[0] else np.zeros(Z.shape[1])
-    y = y0 + Z @ u
-    # primal feasibility and the side of every level row
-    tol = 1e-9
-    sh, si = Gh @ y, Ci @ y
-    scale = lambda b: tol * (1.0 + np.abs(np.where(np.isfinite(b), b, 0.0)))
-    if np.any(sh > hih + scale(hih)) or np.any(sh < loh - scale(loh)):
-        return y, False
-    inside = ~U & ~L
-    if np.any(si[U] < uci[U] - scale(uci[U])) or np.any(si[L] > lci[L] + scale(lci[L])):
-        return y, False
-    if np.any(si[inside] > uci[inside] + scale(uci[inside])) or np.any(si[inside] < lci[inside] - scale(lci[inside])):
-        return y, False
-    # stationarity: 2 C^T (C y - d) + M^T mu = 0, mu >= 0 on upper-active rows, <= 0 on lower-active ones
-    g = 2.0 * C.T @ (C @ y - d) if C.shape[0] else np.zeros(r)
-    if M.shape[0] == 0:
-        return y, np.linalg.norm(g) <= 1e-8 * (1.0 + np.linalg.norm(d))
-    K = np.vstack([M[signs != 0] * signs[signs != 0, None], M[signs == 0], -M[signs == 0]])
-    res = _nnls_residual(K, g)
-    return y, res <= 1e-8 * (1.0 + np.linalg.norm(g) + np.linalg.norm(d))
+    y = y_ipm
+    for _ in range(max_rounds):
+        M = np.vstack([Gh[up], Gh[lo]])
+        m = np.concatenate([hih[up], loh[lo]])
+        signs = np.concatenate([np.ones(int(up.sum())), -np.ones(int(lo.sum()))])
+        C = np.vstack([Ce, Ci[U], Ci[L]])
+        d = np.concatenate([de, uci[U], lci[L]])
+        # the smallest correction of the IPM point: where the level leaves y free, the IPM's choice is kept
+        if M.shape[0]:
+            y0 = y_ipm + _lstsq(M, m - M @ y_ipm)
+            Z = _null_basis(M, r)
+        else:
+            y0, Z = y_ipm.copy(), np.eye(r)
+        u = _lstsq(C @ Z, d - C @ y0)
+        y = y0 + Z @ u
+        if np.linalg.norm(y - y_ipm) > 1e6 * (1.0 + np.linalg.norm(y_ipm)):
+            return y_ipm, False  # the correction ran off along a flat direction: keep the IPM point
+        sh, si = Gh @ y, Ci @ y
+        # primal: violated higher-level constraints join the active set
+        add_up = ~up & ~lo & (sh > hih + scale(hih))
+        add_lo = ~up & ~lo & (sh < loh - scale(loh))
+        if np.any(add_up | add_lo):
+            up |= add_up
+            lo |= add_lo
+            continue
+        # level rows follow their residual
+        newU = (U & (si >= uci - scale(uci))) | (si > uci + scale(uci))
+        newL = ((L & (si <= lci + scale(lci))) | (si < lci - scale(lci))) & ~newU
+        if np.any(newU != U) or np.any(newL != L):
+            U, L = newU, newL
+            continue
+        # dual: stationarity 2 C^T (C y - d) + M^T mu = 0 with mu >= 0 (upper) / <= 0 (lower)
+        g = 2.0 * C.T @ (C @ y - d) if C.shape[0] else np.zeros(r)
+        gtol = 1e-8 * (1.0 + np.linalg.norm(g) + np.linalg.norm(d))
+        if M.shape[0] == 0:
+            return y, bool(np.linalg.norm(g) <= gtol)  # no active constraint: all Gh rows checked above
+        if _nnls_residual(M * signs[:, None], g) <= gtol:
+            feasible = not (np.any(sh > hih + scale(hih)) or np.any(sh < loh - scale(loh)))
+            return y, feasible
+        mu = -_lstsq(M.T, g)
+        wrong = mu * signs
+        k = int(np.argmin(wrong))
+        if wrong[k] >= 0.0:
+            return y, False  # no single constraint to release: give up
+        idx_up, idx_lo = np.nonzero(up)[0], np.nonzero(lo)[0]
+        if k < idx_up.size:
+            up[idx_up[k]] = False
+        else:
+            lo[idx_lo[k - idx_up.size]] = False
+    return y, False
 
 
 def solve(h):
@@ -205,7 +240,7 @@ def solve(h):
                 add(-Ci[i], e, -lci[i])
         if not G_rows or r == 0:
             # pure least squares over y (no inequality can bind, or nothing to choose)
-            y = np.linalg.lstsq(Ce, de, rcond=LSTSQ_RCOND)[0] if r and Ce.shape[0] else np.zeros(r)
+            y = _lstsq(Ce, de)
             tol, ok = 0.0, True
         else:
             P = np.zeros((r + mi, r + mi))
@@ -235,6 +270,15 @@ def solve(h):
         ineq_a = np.vstack([ineq_a, A[~pinned]])
         ineq_lo = np.concatenate([ineq_lo, lb[~pinned] + np.minimum(v[~pinned], 0.0)])
         ineq_hi = np.concatenate([ineq_hi, ub[~pinned] + np.maximum(v[~pinned], 0.0)])
+    # the last x must still achieve every level's optimum: otherwise a constraint was lost on the way
+    final = []
+    for level in h['levels']:
+        res = level['A'] @ x
+        v = res - np.clip(res, level['lb'], level['ub'])
+        final.append(float(v @ v))
+    k = lex_compare(final, norms)
+    if k is not None:
+        certified = [c and j < k for j, c in enumerate(certified)]
     return dict(norms=norms, x=x, tolerances=tols, certified=certified)
 
 
