@@ -1,28 +1,35 @@
 """The cascade of QPs (Kanoun et al.): an independent oracle for lexicographic least squares with inequalities.
 
-Level k (bounds level 0 included, its rows being e_j^T x) is solved as
+Level k (the simple-bound level 0 included, its rows being e_j^T x) is solved as
 
     min_{x, w}  ||w_k||^2
-    s.t.        lb_k <= A_k x - w_k <= ub_k                     (this level, slack w_k free)
-                A_j x = A_j x*_j                                (equality rows of higher levels j < k)
-                lb_j + min(w*_j, 0) <= A_j x <= ub_j + max(w*_j, 0)   (inequality rows of higher levels)
+    s.t.        lb_k <= A_k x - w_k <= ub_k                            (this level, slacks w_k free)
+                A_j x = A_j x*_j             for equality rows of levels j < k and rows violated at x*_j
+                lb_j + min(w*_j, 0) <= A_j x <= ub_j + max(w*_j, 0)    for the other inequality rows of j < k
 
-where x*_j is the cascade's solution of level j and w*_j = A_j x*_j - clamp(A_j x*_j, lb_j, ub_j) its
-violations. Because the optimal violation vector of a level is unique, these constraints describe exactly
-the optimal set of the higher levels; the relaxed box contains x*_j, so every QP is feasible.
+where x*_j is the cascade's solution of level j and w*_j = A_j x*_j - clamp(A_j x*_j, lb_j, ub_j). Because the
+optimal violation vector of a level is unique, both forms describe exactly the optimal set of the higher levels
+(the "strict" form for violated rows, a x = bound + w*, avoids feasible sets without interior).
 
-Numerical form, so that cvxopt's interior-point QP is well posed and accurate:
-  * equality rows of higher levels are eliminated: x = x_p + B y, B an orthonormal basis (SVD) of the
-    nullspace of those rows restricted to the row space of all rows of levels <= k; the remaining directions
-    do not enter any row of levels <= k and stay at 0 (they are chosen by lower levels);
-  * equality rows of level k enter the objective directly (||A_e x - b_e||^2), inequality rows get slacks;
-  * a side with |bound| >= INFINITE_BOUND (1e9) is treated as absent;
-  * every inequality is scaled to a unit-norm row;
-  * no regularisation is used: after the elimination the KKT system is nonsingular (each direction of y is
-    seen by some row), which is what cvxopt requires;
-  * tolerances abstol = reltol = feastol = 1e-12 (relaxed to 1e-10, then 1e-9, if cvxopt does not converge);
-  * a level without inequalities is solved exactly by least squares (numpy lstsq);
-  * polishing: the level's value is recomputed from x as ||A_k x - clamp(A_k x, lb, ub)||^2.
+Numerical form:
+  * equality rows of higher levels are eliminated: x = x_p + B y, B an orthonormal basis (SVD, relative rank
+    tolerance 1e-9) of their null space restricted to the row space of all rows of levels <= k; the other
+    directions enter no row of levels <= k and stay as they are (lower levels choose them); rows whose
+    projection on B is rounding noise are constant and dropped;
+  * equality rows of level k enter the objective directly, inequality rows get slacks, every inequality of the
+    QP is scaled to a unit-norm row, a side with |bound| >= INFINITE_BOUND (1e9) is absent;
+  * cvxopt.solvers.qp with abstol = reltol = feastol = 1e-12 (then 1e-10, 1e-9; then damping 1e-8 and
+    constraints widened by 1e-9 if cvxopt fails outright), with a Tikhonov term 1e-10 ||y||^2 that keeps the
+    iterates bounded on unbounded optimal faces (slack-free directions only);
+  * polish: the interior-point solution alone is not accurate enough (an error d in a level's value moves its
+    optimal violations by ~sqrt(d), which shifts every lower level), so each level is made exact: the active
+    set is read off the IPM point, the equality-constrained least squares on it is solved exactly with numpy,
+    and the active set is corrected like a primal active-set method until the point is primal feasible and
+    KKT stationary with correctly signed multipliers (checked by NNLS). A level that passes is "certified";
+    otherwise the IPM point is kept and the level is reported as not certified;
+  * a level without inequalities is solved exactly by least squares;
+  * the level's value is ||A_k x - clamp(A_k x, lb_k, ub_k)||^2 at its solution, and the final x must give
+    every level's value again (else the levels from the first mismatch on are reported as not certified).
 """
 import numpy as np
 
@@ -63,13 +70,19 @@ def _lstsq(A, b):
 
 
 def _qp(P, q, G, h):
+    """cvxopt.solvers.qp on min 1/2 z'Pz + q'z s.t. G z <= h. Returns (z, tolerance reached or None).
+    When cvxopt fails outright (e.g. 'domain error' on a feasible set without interior), it is retried with
+    more damping and then with the constraints widened by 1e-9 (relative): the polish afterwards checks the
+    result against the exact constraints, so only the starting point is affected."""
     import cvxopt
     from cvxopt import solvers
-    last = None
-    for tol in (1e-12, 1e-10, 1e-9):
+    attempts = [(tol, 0.0, 0.0) for tol in (1e-12, 1e-10, 1e-9)] + [(1e-10, 1e-8, 0.0), (1e-10, 1e-8, 1e-9)]
+    last, keep = None, None
+    for tol, damping, widen in attempts:
         solvers.options.update(dict(show_progress=False, abstol=tol, reltol=tol, feastol=tol, maxiters=300))
         try:
-            sol = solvers.qp(cvxopt.matrix(P), cvxopt.matrix(q), cvxopt.matrix(G), cvxopt.matrix(h))
+            sol = solvers.qp(cvxopt.matrix(P + damping * np.eye(P.shape[0])), cvxopt.matrix(q), cvxopt.matrix(G),
+                             cvxopt.matrix(h + widen * (1.0 + np.abs(h))))
         except (ValueError, ArithmeticError) as e:
             last = str(e)
             continue
@@ -77,8 +90,9 @@ def _qp(P, q, G, h):
         if sol['status'] == 'optimal':
             return z, tol
         last = sol['status']
-        keep = z
-    if last is not None and 'keep' in locals():
+        if keep is None:
+            keep = z
+    if keep is not None:
         return keep, None
     raise RuntimeError('cvxopt failed: %s' % last)
 
