@@ -4,6 +4,7 @@
 #   hqp_oracle_cascade_check   the cascade oracle itself on closed-form hierarchies  [Python]
 #   hqp_oracle_<family>        random hierarchies: stride-hqp vs the cascade of QPs  [Python + cvxopt]
 #   hqp_oracle_lexls_snapshot  test_01.dat: stride-hqp cold/warm and the cascade reach #Solution's norms
+#   hqp_oracle_detects_errors  the driver catches a solver whose x is off by 1e-4
 # The Python tests need an interpreter that imports cvxopt and numpy (Debian's python3-cvxopt belongs to
 # /usr/bin/python3). Without one they are registered to fail with a message saying so.
 
@@ -47,7 +48,7 @@ if(NOT STRIDE_ORACLE_PYTHON)
   set(_msg "no Python interpreter that imports cvxopt and numpy was found (tried /usr/bin/python3 and python3 on PATH); install python3-cvxopt python3-numpy or set -DSTRIDE_ORACLE_PYTHON=<interpreter>")
   message(WARNING "HQP oracle tests: ${_msg}")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/missing_python.cmake "message(FATAL_ERROR \"${_msg}\")\n")
-  foreach(name cascade_check lexls_snapshot ${oracle_families})
+  foreach(name cascade_check lexls_snapshot detects_errors ${oracle_families})
     add_test(NAME hqp_oracle_${name} COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/missing_python.cmake)
     set_tests_properties(hqp_oracle_${name} PROPERTIES LABELS hqp)
   endforeach()
@@ -62,6 +63,13 @@ add_test(NAME hqp_oracle_lexls_snapshot
   COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/check_lexls_snapshot.py
           --tool $<TARGET_FILE:stride-hqp> --default ${STRIDE_LEXLS_DEFAULT})
 set_tests_properties(hqp_oracle_lexls_snapshot PROPERTIES LABELS hqp TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# the driver must catch a slightly wrong solver (x moved by 1e-4): guards against a vacuous oracle
+add_test(NAME hqp_oracle_detects_errors
+  COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/check_oracle_detects.py --python ${STRIDE_ORACLE_PYTHON}
+          --tool $<TARGET_FILE:stride-hqp> --generator $<TARGET_FILE:stride-hqp-gen>
+          --workdir ${CMAKE_CURRENT_BINARY_DIR}/detects_errors)
+set_tests_properties(hqp_oracle_detects_errors PROPERTIES LABELS hqp TIMEOUT 120)
 
 set(_seed 1000)
 foreach(family IN LISTS oracle_families)

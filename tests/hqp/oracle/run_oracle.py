@@ -12,6 +12,7 @@ must match the cascade's to --x-tol. Failing files are copied to DIR/failures/ w
 import argparse
 import json
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -27,7 +28,7 @@ ACTIVE_TOL = 1e-9
 
 
 def run_tool(tool, path, cold):
-    cmd = [tool, path, '--json'] + (['--cold'] if cold else [])
+    cmd = shlex.split(tool) + [path, '--json'] + (['--cold'] if cold else [])
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=30)
     except subprocess.TimeoutExpired:
