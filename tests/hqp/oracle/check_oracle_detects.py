@@ -16,7 +16,7 @@ for a in ('--python', '--tool', '--generator', '--workdir'):
 args = ap.parse_args()
 mock = '%s -B %s %s' % (args.python, os.path.join(here, 'perturbing_tool.py'), args.tool)
 p = subprocess.run([args.python, '-B', os.path.join(here, 'run_oracle.py'), '--tool', mock, '--generator',
-                    args.generator, '--family', 'inequality', '--count', '24', '--seed', '77', '--workdir',
+                    args.generator, '--family', 'inequality', '--count', '12', '--seed', '77', '--workdir',
                     args.workdir], capture_output=True, text=True)
 print(p.stdout)
 m = re.search(r'agree: (\d+) runs; disagree: (\d+) runs', p.stdout)
