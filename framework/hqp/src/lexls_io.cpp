@@ -441,12 +441,12 @@ void writeLexls(std::ostream& out, const Hierarchy& h, const Eigen::VectorXd* x_
   for (std::size_t g = 0; g < h.levels.size(); ++g) out << kObjGeneral << (g + 1 < h.levels.size() ? " " : "");
   out << "\n";
 
-  auto bounds_and_status = [&](double lb, double ub, RowStatus s) {
+  auto bounds_and_status = [&](double lb, double ub, RowStatus s, double w = 1.0) {
     out << ' ';
-    put(out, lb);
+    put(out, w == 1.0 ? lb : w * lb);
     if (!one_bound) {
       out << ' ';
-      put(out, ub);
+      put(out, w == 1.0 ? ub : w * ub);
     }
     if (with_as) out << ' ' << static_cast<int>(s);
     out << '\n';
@@ -467,7 +467,7 @@ void writeLexls(std::ostream& out, const Hierarchy& h, const Eigen::VectorXd* x_
         out << ' ';
         put(out, w == 1.0 ? level.A(i, j) : w * level.A(i, j));
       }
-      bounds_and_status(level.lb[i], level.ub[i], level.status[static_cast<std::size_t>(i)]);
+      bounds_and_status(level.lb[i], level.ub[i], level.status[static_cast<std::size_t>(i)], w);
     }
   }
   auto vector_block = [&](const char* key, const Eigen::VectorXd& v) {

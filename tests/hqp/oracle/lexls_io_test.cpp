@@ -1,5 +1,6 @@
 // LexLS text format: reading, bit-exact round trip, and an error with the right line for every malformed case.
 #include <stride/hqp/lexls_io.hpp>
+#include <stride/hqp/solver.hpp>
 
 #include <gtest/gtest.h>
 
@@ -253,10 +254,37 @@ TEST(LexlsWrite, FoldsWeightsIntoRowsAndRejectsNonPositiveOnes) {
   const Hierarchy back = readLexls(s, "w");
   EXPECT_EQ(back.levels[0].A(0, 0), 0.5);
   EXPECT_EQ(back.levels[0].A(0, 1), -1.5);
-  EXPECT_EQ(back.levels[0].lb[0], -1.0);  // bounds apply to the weighted row (solver.hpp convention)
+  EXPECT_EQ(back.levels[0].lb[0], -0.5);  // bounds apply to the unweighted row: w lb ≤ w a x ≤ w ub
+  EXPECT_EQ(back.levels[0].ub[0], 0.5);
   h.levels[0].weight << 0.0;
   std::stringstream t;
   EXPECT_THROW(writeLexls(t, h), std::invalid_argument);
+}
+
+TEST(LexlsWrite, FoldedWeightsDescribeTheSameProblemToTheSolver) {
+  // x = 0 with weight 3 against x = 1 with weight 1: min 9 x² + (x − 1)² → x = 0.1, ‖W v‖² = 0.9
+  Hierarchy h;
+  h.n = 1;
+  GeneralLevel level;
+  level.reserve(2, 1);
+  level.rows = 2;
+  level.A << 1, 1;
+  level.lb << 0, 1;
+  level.ub << 0, 1;
+  level.weight << 3, 1;
+  level.status.assign(2, RowStatus::Equality);
+  h.levels.push_back(level);
+  std::stringstream s;
+  writeLexls(s, h);
+  Hierarchy folded = readLexls(s, "folded");
+  for (Hierarchy* p : {&h, &folded}) {
+    stride::hqp::Solver solver;
+    solver.reserve(*p);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
+    ASSERT_EQ(solver.solve(*p, x, false).status, stride::hqp::SolveStatus::Solved);
+    EXPECT_NEAR(x[0], 0.1, 1e-12);
+    EXPECT_NEAR(solver.violationNormSq(0), 0.9, 1e-12);
+  }
 }
 
 std::string lexlsSnapshot() {

@@ -74,8 +74,8 @@ Hierarchy readLexls(std::istream& in, const std::string& source_name, LexlsExtra
 /// bit for bit. HierType: 210 when some row status differs from the default (Equality iff lb == ub, else
 /// Inactive) — the statuses are then written as `as`; otherwise 100 when every row and bound has
 /// lb == ub, else 200.
-/// Row weights w ≠ 1 are folded into the rows (w·a_i with the bounds unchanged, the convention of
-/// solver.hpp: lb ≤ W A x − v ≤ ub); they must be positive. `x_guess` and `solution` (may be null; size h.n)
+/// Row weights w ≠ 1 are folded into the rows: w·a_i, w·lb_i, w·ub_i (the bounds apply to the unweighted
+/// row and the weight scales its violation, as in hierarchy.hpp and solver.hpp); they must be positive. `x_guess` and `solution` (may be null; size h.n)
 /// become #SolGuess and #Solution.
 /// Throws std::invalid_argument when a weight is not positive or a vector has the wrong size.
 void writeLexls(std::ostream& out, const Hierarchy& h, const Eigen::VectorXd* x_guess = nullptr,
