@@ -52,6 +52,17 @@ void Solver::reserve(const Hierarchy& shape) {
   w.rowmap.assign(std::max(w.rows_cap, 1), 0);
   w.lf.assign(L, LevelFactor{});
   w.valid_levels = 0;
+  const int last_cap = L > 0 ? w.level_cap[L - 1] : 0;
+  w.N.setZero(std::max(nv, 1), std::max(nv, 1));
+  w.ng.setZero(nv + 1);
+  w.nd.setZero(nv + 1);
+  w.nperm.assign(nv + 1, 0);
+  w.sp_pos.assign(static_cast<std::size_t>(last_cap) * nv + 1, 0);
+  w.sp_val.assign(static_cast<std::size_t>(last_cap) * nv + 1, 0.0);
+  w.sp_count.assign(last_cap + 1, 0);
+  w.sp_rhs.setZero(last_cap + 1);
+  w.row_pos.assign(nv + 1, 0);
+  w.row_val.assign(nv + 1, 0.0);
   w.x.setZero(nv);
   w.xs.setZero(nv);
   w.dx.setZero(nv);

@@ -28,13 +28,14 @@ void swapPositions(SolverWorkspace& w, int a, int b, int rows) {
 }
 
 /// Copies the active rows of level k (weighted, free columns in position order) into its block; rows with
-/// entries on the pivots of higher levels first.
-void gather(SolverWorkspace& w, const Hierarchy& h, int k) {
+/// entries on the pivots of higher levels ("touched") first. For the last level, untouched rows are kept
+/// as sparse lists (positions, values) for the normal equations instead of dense rows.
+void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
   LevelFactor& F = w.lf[k];
   F.row0 = k == 0 ? 0 : w.lf[k - 1].row0 + w.lf[k - 1].m;
   F.col0 = k == 0 ? 0 : w.lf[k - 1].col0 + w.lf[k - 1].rank;
   const GeneralLevel& lev = h.levels[k];
-  const int n = h.n, nf = w.nf;
+  const int n = h.n, nf = w.nf, nv = w.nv_cap;
   int count = 0;
   for (int i = 0; i < lev.rows; ++i) count += isActive(lev.status[i]) ? 1 : 0;
   F.m = count;
@@ -42,17 +43,101 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k) {
   int top = F.row0, bottom = F.row0 + count - 1;
   for (int i = 0; i < lev.rows; ++i) {
     if (!isActive(lev.status[i])) continue;
-    bool touched = false;
-    for (int p = 0; p < F.col0 && !touched; ++p) touched = lev.A(i, w.perm[p]) != 0.0;
-    const int r = touched ? top++ : bottom--;
     const double wt = lev.weight[i];
-    for (int p = 0; p < nf; ++p) w.M(r, p) = wt * lev.A(i, w.perm[p]);
+    int nz = 0;
+    bool touched = false;
+    for (int p = 0; p < nf; ++p) {
+      const double a = lev.A(i, w.perm[p]);
+      if (a != 0.0) {
+        w.row_pos[nz] = p;
+        w.row_val[nz] = wt * a;
+        ++nz;
+        touched = touched || p < F.col0;
+      }
+    }
+    const int r = touched ? top++ : bottom--;
     double b = activeBound(lev.status[i], lev.lb[i], lev.ub[i]);
     for (int p = nf; p < n; ++p) b -= lev.A(i, w.perm[p]) * w.x[w.perm[p]];
     w.rhs[r] = wt * b;
     w.rowmap[r] = i;
+    if (last && !touched) {
+      const std::size_t slot = static_cast<std::size_t>(r - F.row0) * nv;
+      for (int e = 0; e < nz; ++e) {
+        w.sp_pos[slot + e] = w.row_pos[e];
+        w.sp_val[slot + e] = w.row_val[e];
+      }
+      w.sp_count[r - F.row0] = nz;
+    } else {
+      w.M.row(r).head(nf).setZero();
+      for (int e = 0; e < nz; ++e) w.M(r, w.row_pos[e]) = w.row_val[e];
+    }
   }
   F.touched = top - F.row0;
+}
+
+/// Last level: pivoted Cholesky N Π = L Lᵀ of its normal equations N = M_kᵀ M_k on positions [col0, nf)
+/// (touched rows dense, untouched rows sparse). The pivot rule and threshold are those of the QR: the
+/// Schur-complement diagonal is the squared remaining column norm.
+void factorLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
+  LevelFactor& F = w.lf[k];
+  const int m = F.m, c0 = F.col0, nf = w.nf, t = F.touched, nv = w.nv_cap;
+  const int nr = nf - c0;
+  F.rank = 0;
+  if (m == 0 || nr <= 0) return;
+  auto A = w.N.topLeftCorner(nr, nr);
+  auto g = w.ng.head(nr);
+  A.setZero();
+  g.setZero();
+  if (t > 0) {
+    const auto Mt = w.M.block(F.row0, c0, t, nr);
+    A.selfadjointView<Eigen::Lower>().rankUpdate(Mt.transpose());
+    g.noalias() = Mt.transpose() * w.rhs.segment(F.row0, t);
+  }
+  for (int q = t; q < m; ++q) {
+    const std::size_t slot = static_cast<std::size_t>(q) * nv;
+    const int cnt = w.sp_count[q];
+    const double bq = w.rhs[F.row0 + q];
+    for (int a = 0; a < cnt; ++a) {
+      const int pa = w.sp_pos[slot + a] - c0;
+      const double va = w.sp_val[slot + a];
+      g[pa] += va * bq;
+      for (int b = 0; b <= a; ++b) A(pa, w.sp_pos[slot + b] - c0) += va * w.sp_val[slot + b];
+    }
+  }
+  A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
+  double maxd = 0.0;
+  for (int i = 0; i < nr; ++i) {
+    w.nd[i] = A(i, i);
+    w.nperm[i] = i;
+    maxd = std::max(maxd, w.nd[i]);
+  }
+  const double threshold = st.rank_tolerance * std::max(1.0, maxd);
+  int j = 0;
+  for (; j < nr; ++j) {
+    int p = j;
+    for (int i = j + 1; i < nr; ++i)
+      if (w.nd[i] > w.nd[p]) p = i;
+    if (w.nd[p] <= threshold) break;
+    if (p != j) {
+      A.row(j).swap(A.row(p));
+      A.col(j).swap(A.col(p));
+      std::swap(w.nd[j], w.nd[p]);
+      std::swap(w.nperm[j], w.nperm[p]);
+      std::swap(g[j], g[p]);
+    }
+    const int rest = nr - j - 1;
+    if (j > 0 && rest > 0)
+      A.col(j).tail(rest).noalias() -= A.block(j + 1, 0, rest, j) * A.row(j).head(j).transpose();
+    const double ljj = std::sqrt(w.nd[j]);
+    A(j, j) = ljj;
+    if (rest > 0) {
+      A.col(j).tail(rest) /= ljj;
+      w.nd.segment(j + 1, rest) -= A.col(j).tail(rest).cwiseAbs2();
+    }
+  }
+  F.rank = j;
+  // Forward substitution now: g_P ← L⁻¹ g_P.
+  if (j > 0) A.topLeftCorner(j, j).triangularView<Eigen::Lower>().solveInPlace(g.head(j));
 }
 
 /// Substitutes the pivot variables of every higher level into the touched rows of level k. The
@@ -157,9 +242,11 @@ void setupVariables(SolverWorkspace& w, const Hierarchy& h) {
 void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int from) {
   const int L = static_cast<int>(h.levels.size());
   for (int k = from; k < L; ++k) {
-    gather(w, h, k);
+    const bool last = k == L - 1;
+    gather(w, h, k, last);
     eliminate(w, k);
-    factorLevel(w, st, k);
+    if (last) factorLastLevel(w, st, k);
+    else factorLevel(w, st, k);
   }
   w.valid_levels = L;
 }
@@ -168,7 +255,17 @@ void backSubstitute(SolverWorkspace& w, const Hierarchy& h) {
   const int L = static_cast<int>(h.levels.size());
   const int nf = w.nf, n = h.n;
   w.xpos.head(nf).setZero();
-  for (int k = L - 1; k >= 0; --k) {
+  if (L > 0) {  // last level: x_P = L⁻ᵀ (L⁻¹ g_P), non-pivots 0
+    const LevelFactor& F = w.lf[L - 1];
+    const int r = F.rank;
+    if (r > 0) {
+      auto y = w.ng.head(r);
+      w.dx.head(r) = y;  // scratch
+      w.N.topLeftCorner(r, r).triangularView<Eigen::Lower>().transpose().solveInPlace(w.dx.head(r));
+      for (int i = 0; i < r; ++i) w.xpos[F.col0 + w.nperm[i]] = w.dx[i];
+    }
+  }
+  for (int k = L - 2; k >= 0; --k) {
     const LevelFactor& F = w.lf[k];
     const int r = F.rank;
     if (r == 0) continue;

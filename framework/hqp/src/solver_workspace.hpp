@@ -48,6 +48,17 @@ struct SolverWorkspace {
   std::vector<LevelFactor> lf; // per general level
   int valid_levels = 0;        // levels [0, valid_levels) of the factorisation are up to date
 
+  // last level: pivoted Cholesky of its normal equations on positions [col0, nf)
+  Eigen::MatrixXd N;           // nv_cap x nv_cap (lower triangle: L)
+  Eigen::VectorXd ng, nd;      // nv_cap: right-hand side Mᵀ rhs, Schur-complement diagonal
+  std::vector<int> nperm;      // local pivot order: local index -> position offset
+  std::vector<int> sp_pos;     // sparse untouched rows of the last level: positions ...
+  std::vector<double> sp_val;  // ... and weighted values (row-major, nv_cap per row)
+  std::vector<int> sp_count;   // nonzeros per untouched row
+  Eigen::VectorXd sp_rhs;      // rhs per untouched row
+  int sp_rows = 0;
+  std::vector<int> row_pos; std::vector<double> row_val;  // scratch (nv_cap)
+
   // iterates
   Eigen::VectorXd x, xs, dx, xpos;       // nv_cap
   std::vector<Eigen::VectorXd> s, ds;    // per general level: A x, A dx (rows_cap of level)
