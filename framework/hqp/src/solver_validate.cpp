@@ -14,7 +14,10 @@ bool fail(SolverWorkspace& w, const char* fmt, Args... args) {
   return false;
 }
 
-const char* levelName(const GeneralLevel& lev) { return lev.name.empty() ? "" : lev.name.c_str(); }
+// " (name)" pieces for messages: level %d%s%s%s.
+const char* pre(const GeneralLevel& lev) { return lev.name.empty() ? "" : " ("; }
+const char* nm(const GeneralLevel& lev) { return lev.name.c_str(); }
+const char* post(const GeneralLevel& lev) { return lev.name.empty() ? "" : ")"; }
 
 }  // namespace
 
@@ -66,28 +69,28 @@ bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eig
     const GeneralLevel& lev = h.levels[k];
     const int q = k + hb;
     if (lev.rows < 0 || lev.rows > w.level_cap[k] || lev.rows > lev.capacity())
-      return fail(w, "level %d %s: rows = %d outside the reserved capacity [0, %d]", q, levelName(lev), lev.rows,
+      return fail(w, "level %d%s%s%s: rows = %d outside the reserved capacity [0, %d]", q, pre(lev), nm(lev), post(lev), lev.rows,
                   w.level_cap[k]);
     if (lev.A.cols() < h.n)
-      return fail(w, "level %d %s: A has %d columns, fewer than n = %d", q, levelName(lev),
+      return fail(w, "level %d%s%s%s: A has %d columns, fewer than n = %d", q, pre(lev), nm(lev), post(lev),
                   static_cast<int>(lev.A.cols()), h.n);
     if (lev.lb.size() < lev.rows || lev.ub.size() < lev.rows || lev.weight.size() < lev.rows ||
         static_cast<int>(lev.status.size()) < lev.rows)
-      return fail(w, "level %d %s: lb/ub/weight/status shorter than rows = %d", q, levelName(lev), lev.rows);
+      return fail(w, "level %d%s%s%s: lb/ub/weight/status shorter than rows = %d", q, pre(lev), nm(lev), post(lev), lev.rows);
     for (int i = 0; i < lev.rows; ++i) {
       const double lo = lev.lb[i], up = lev.ub[i], wt = lev.weight[i];
       if (std::isnan(lo) || std::isnan(up) || lo == INFINITY || up == -INFINITY)
-        return fail(w, "level %d %s, row %d: bounds [%g, %g] are not valid numbers", q, levelName(lev), i, lo, up);
-      if (lo > up) return fail(w, "level %d %s, row %d: lb = %g > ub = %g", q, levelName(lev), i, lo, up);
+        return fail(w, "level %d%s%s%s, row %d: bounds [%g, %g] are not valid numbers", q, pre(lev), nm(lev), post(lev), i, lo, up);
+      if (lo > up) return fail(w, "level %d%s%s%s, row %d: lb = %g > ub = %g", q, pre(lev), nm(lev), post(lev), i, lo, up);
       if (!(wt > 0.0) || !std::isfinite(wt))
-        return fail(w, "level %d %s, row %d: weight = %g, expected a finite value > 0", q, levelName(lev), i, wt);
+        return fail(w, "level %d%s%s%s, row %d: weight = %g, expected a finite value > 0", q, pre(lev), nm(lev), post(lev), i, wt);
     }
     if (!lev.A.topLeftCorner(lev.rows, h.n).allFinite()) {
       for (int i = 0; i < lev.rows; ++i)
         for (int j = 0; j < h.n; ++j) {
           const double a = lev.A(i, j);
           if (!std::isfinite(a))
-            return fail(w, "level %d %s, row %d, column %d: A = %g is not finite", q, levelName(lev), i, j, a);
+            return fail(w, "level %d%s%s%s, row %d, column %d: A = %g is not finite", q, pre(lev), nm(lev), post(lev), i, j, a);
         }
     }
   }

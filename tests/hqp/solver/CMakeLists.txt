@@ -1,0 +1,20 @@
+# HQP solver tests (label hqp): closed forms, KKT certificates on random hierarchies, hot start, limits,
+# invalid input, the LexLS snapshot test_01.dat, and allocation-freedom of solve().
+# The data lives beside the repository (../shared); from a git worktree one level deeper, ../../shared.
+set(STRIDE_LEXLS_TEST01 "${PROJECT_SOURCE_DIR}/../shared/data/lexls/test_01.dat")
+if(NOT EXISTS ${STRIDE_LEXLS_TEST01} AND EXISTS "${PROJECT_SOURCE_DIR}/../../shared/data/lexls/test_01.dat")
+  set(STRIDE_LEXLS_TEST01 "${PROJECT_SOURCE_DIR}/../../shared/data/lexls/test_01.dat")
+endif()
+
+add_executable(stride-test-hqp-solver
+  test_closed_form.cpp test_kkt_random.cpp test_hot_start_limits.cpp test_invalid_input.cpp test_lexls_test01.cpp)
+target_link_libraries(stride-test-hqp-solver PRIVATE stride_hqp GTest::gtest GTest::gtest_main stride_compile_options)
+target_compile_definitions(stride-test-hqp-solver PRIVATE STRIDE_LEXLS_TEST01="${STRIDE_LEXLS_TEST01}")
+gtest_discover_tests(stride-test-hqp-solver PROPERTIES LABELS hqp)
+
+# Separate program: it replaces malloc/free to count allocations made anywhere (Eigen uses malloc).
+add_executable(stride-test-hqp-solver-alloc test_no_allocation.cpp)
+target_link_libraries(stride-test-hqp-solver-alloc PRIVATE stride_hqp GTest::gtest stride_compile_options)
+target_compile_definitions(stride-test-hqp-solver-alloc PRIVATE STRIDE_LEXLS_TEST01="${STRIDE_LEXLS_TEST01}")
+add_test(NAME hqp.solver.NoAllocationInSolve COMMAND stride-test-hqp-solver-alloc)
+set_tests_properties(hqp.solver.NoAllocationInSolve PROPERTIES LABELS hqp)
