@@ -1,6 +1,6 @@
 // stride-hqp: solves the hierarchy of a LexLS text file and prints the outcome.
 //
-//   stride-hqp FILE.dat [--cold] [--json]
+//   stride-hqp FILE.dat [--cold] [--json] [--max-iterations N]
 //
 // Warm start (default) uses the file's active-set guess (HierType 210) and #SolGuess when it has them;
 // --cold ignores both. Exit codes: 0 solved, 1 usage error, 2 unreadable or malformed file (or data the
@@ -12,6 +12,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <string_view>
@@ -26,10 +27,11 @@ constexpr int kExitNotConverged = 3;
 
 void usage(std::FILE* to) {
   std::fputs(
-      "usage: stride-hqp FILE.dat [--cold] [--json]\n"
+      "usage: stride-hqp FILE.dat [--cold] [--json] [--max-iterations N]\n"
       "  Solves the hierarchy stored in FILE.dat (LexLS text format) with the Stride active-set HQP solver.\n"
       "  --cold   ignore the file's active-set guess and #SolGuess (default: warm start from them if present)\n"
       "  --json   print one JSON object: status, iterations, factorizations, time_us, level_norms_sq, x\n"
+      "  --max-iterations N   active-set changes allowed (default: the solver's, 200)\n"
       "exit codes: 0 solved, 1 usage error, 2 unreadable/malformed file or invalid data,\n"
       "            3 iteration or time limit reached (results are still printed)\n",
       to);
@@ -55,9 +57,21 @@ std::string jsonArray(const std::vector<double>& values) {
 int main(int argc, char** argv) {
   std::string path;
   bool cold = false, json = false;
+  stride::hqp::SolverSettings settings;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
-    if (arg == "--cold") {
+    if (arg == "--max-iterations") {
+      char* end = nullptr;
+      const long value = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : -1;
+      if (i + 1 >= argc || *end != '\0' || value < 1 || value > 1000000000) {
+        std::fprintf(stderr, "stride-hqp: --max-iterations expects a positive integer, found '%s'\n",
+                     i + 1 < argc ? argv[i + 1] : "");
+        usage(stderr);
+        return kExitUsage;
+      }
+      settings.max_iterations = static_cast<int>(value);
+      ++i;
+    } else if (arg == "--cold") {
       cold = true;
     } else if (arg == "--json") {
       json = true;
@@ -94,7 +108,7 @@ int main(int argc, char** argv) {
   const bool warm = !cold && (extras.has_active_set || extras.sol_guess.has_value());
   Eigen::VectorXd x = warm && extras.sol_guess ? *extras.sol_guess : Eigen::VectorXd::Zero(h.n);
 
-  stride::hqp::Solver solver;
+  stride::hqp::Solver solver(settings);
   solver.reserve(h);
   const stride::hqp::SolveInfo info = solver.solve(h, x, warm);
   if (info.status == stride::hqp::SolveStatus::InvalidInput) {

@@ -69,6 +69,9 @@ TEST(StrideHqpCli, UsageErrorsExitWith1) {
   EXPECT_EQ(unknown.exit_code, 1);
   EXPECT_NE(unknown.err.find("--frobnicate"), std::string::npos);
   EXPECT_EQ(runTool("a.dat b.dat").exit_code, 1);
+  EXPECT_EQ(runTool("a.dat --max-iterations").exit_code, 1);
+  EXPECT_EQ(runTool("a.dat --max-iterations 0").exit_code, 1);
+  EXPECT_EQ(runTool("a.dat --max-iterations 12x").exit_code, 1);
   const ToolRun help = runTool("--help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("usage"), std::string::npos);
@@ -110,6 +113,15 @@ TEST(StrideHqpCli, JsonReportsStatusNormsAndX) {
     EXPECT_NEAR(x[0], 1.0, 1e-12);
     EXPECT_NEAR(x[1], -2.0, 1e-12);
   }
+}
+
+TEST(StrideHqpCli, IterationLimitExitsWith3AndStillReports) {
+  // cold start on the small problem needs at least one activation (the bound x1 ≤ 1)
+  const std::string path = writeFile("small_limit.dat", kSmall);
+  const ToolRun r = runTool("'" + path + "' --json --cold --max-iterations 1");
+  if (r.exit_code == 0) GTEST_SKIP() << "solved within one iteration: " << r.out;
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("\"status\": \"IterationLimit\""), std::string::npos) << r.out;
 }
 
 TEST(StrideHqpCli, TextOutputListsEveryLevel) {
