@@ -5,6 +5,7 @@
 #   hqp_oracle_<family>        random hierarchies: stride-hqp vs the cascade of QPs  [Python + cvxopt]
 #   hqp_oracle_lexls_snapshot  test_01.dat: stride-hqp cold/warm and the cascade reach #Solution's norms
 #   hqp_oracle_detects_errors  the driver catches a solver whose x is off by 1e-4
+#   hqp_oracle_regressions     hierarchies (regressions/) on which stride-hqp once disagreed
 # The Python tests need an interpreter that imports cvxopt and numpy (Debian's python3-cvxopt belongs to
 # /usr/bin/python3). Without one they are registered to fail with a message saying so.
 
@@ -48,7 +49,7 @@ if(NOT STRIDE_ORACLE_PYTHON)
   set(_msg "no Python interpreter that imports cvxopt and numpy was found (tried /usr/bin/python3 and python3 on PATH); install python3-cvxopt python3-numpy or set -DSTRIDE_ORACLE_PYTHON=<interpreter>")
   message(WARNING "HQP oracle tests: ${_msg}")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/missing_python.cmake "message(FATAL_ERROR \"${_msg}\")\n")
-  foreach(name cascade_check lexls_snapshot detects_errors ${oracle_families})
+  foreach(name cascade_check lexls_snapshot detects_errors regressions ${oracle_families})
     add_test(NAME hqp_oracle_${name} COMMAND ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_BINARY_DIR}/missing_python.cmake)
     set_tests_properties(hqp_oracle_${name} PROPERTIES LABELS hqp)
   endforeach()
@@ -70,6 +71,13 @@ add_test(NAME hqp_oracle_detects_errors
           --tool $<TARGET_FILE:stride-hqp> --generator $<TARGET_FILE:stride-hqp-gen>
           --workdir ${CMAKE_CURRENT_BINARY_DIR}/detects_errors)
 set_tests_properties(hqp_oracle_detects_errors PROPERTIES LABELS hqp TIMEOUT 120)
+
+# hierarchies on which stride-hqp once disagreed with the cascade (regressions/README.md says where from)
+add_test(NAME hqp_oracle_regressions
+  COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/run_oracle.py --tool $<TARGET_FILE:stride-hqp>
+          --input-dir ${CMAKE_CURRENT_SOURCE_DIR}/regressions --family regressions --perturbed-every 1
+          --workdir ${CMAKE_CURRENT_BINARY_DIR}/regressions)
+set_tests_properties(hqp_oracle_regressions PROPERTIES LABELS hqp TIMEOUT 120)
 
 set(_seed 1000)
 foreach(family IN LISTS oracle_families)

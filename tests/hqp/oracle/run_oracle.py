@@ -1,6 +1,7 @@
 """Compares stride-hqp with the cascade of QPs on random hierarchies of one family.
 
     run_oracle.py --tool stride-hqp --generator stride-hqp-gen --family F --count N --seed S --workdir DIR
+    run_oracle.py --tool stride-hqp --input-dir FILES --family NAME --workdir DIR
 
 For every generated file: the cascade (cascade.py) gives per-level ||v_k||^2; stride-hqp --json is run cold,
 warm when the file carries guesses, and (every --perturbed-every-th file) warm from a perturbed copy of the
@@ -92,10 +93,11 @@ def perturbed_copy(h, oracle, rng, path):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--tool', required=True)
-    ap.add_argument('--generator', required=True)
-    ap.add_argument('--family', required=True)
-    ap.add_argument('--count', type=int, required=True)
-    ap.add_argument('--seed', type=int, required=True)
+    ap.add_argument('--generator', help='stride-hqp-gen (with --family, --count, --seed)')
+    ap.add_argument('--family', required=True, help="generator family; 'unique' also compares x")
+    ap.add_argument('--count', type=int, default=0)
+    ap.add_argument('--seed', type=int, default=0)
+    ap.add_argument('--input-dir', help='use the .dat files of this folder instead of generating')
     ap.add_argument('--workdir', required=True)
     ap.add_argument('--tol', type=float, default=1e-8)
     ap.add_argument('--x-tol', type=float, default=1e-6)
@@ -108,11 +110,14 @@ def main():
     for d in (files_dir, fail_dir):
         shutil.rmtree(d, ignore_errors=True)
     os.makedirs(fail_dir)
-    gen = subprocess.run([args.generator, '--family', args.family, '--count', str(args.count), '--seed',
-                          str(args.seed), '--out', files_dir], capture_output=True, text=True)
-    if gen.returncode != 0:
-        print('generator failed: %s' % gen.stderr)
-        return 1
+    if args.input_dir:
+        shutil.copytree(args.input_dir, files_dir)
+    else:
+        gen = subprocess.run([args.generator, '--family', args.family, '--count', str(args.count), '--seed',
+                              str(args.seed), '--out', files_dir], capture_output=True, text=True)
+        if gen.returncode != 0:
+            print('generator failed: %s' % gen.stderr)
+            return 1
     files = sorted(f for f in os.listdir(files_dir) if f.endswith('.dat'))
     rng = np.random.default_rng(args.seed)
     unique = args.family == 'unique'
@@ -138,7 +143,8 @@ def main():
             modes.append(('perturbed', variant, False))
         for mode, file, cold in modes:
             result, error = run_tool(args.tool, file, cold)
-            reason = error if error else check(h, result, oracle, args.tol, args.x_tol, unique)
+            reason = error if error else check(h, result, oracle, args.tol, args.x_tol,
+                                               unique or name.startswith('unique_'))
             runs[mode] += 1
             if reason and not all(oracle['certified']):
                 reason += ' [cascade not KKT-certified on levels %s]' % [
