@@ -59,8 +59,8 @@ TEST(HqpSolverClosedForm, EqualityConstrainedLeastSquares) {
   K.topRightCorner(4, 2) = C.transpose();
   K.bottomLeftCorner(2, 4) = C;
   Eigen::VectorXd rhs(6);
-  rhs.head(4) = A.transpose() * b;
-  rhs.tail(2) = d;
+  const Eigen::VectorXd atb = A.transpose() * b;
+  for (int i = 0; i < 6; ++i) rhs[i] = i < 4 ? atb[i] : d[i - 4];
   const Eigen::VectorXd xref = K.fullPivLu().solve(rhs).head(4);
   EXPECT_LT((r.x - xref).norm(), 1e-9);
   EXPECT_LT(s.violationNormSq(0), 1e-20);
