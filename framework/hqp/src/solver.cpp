@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace stride::hqp {
 
@@ -61,8 +63,20 @@ void Solver::reserve(const Hierarchy& shape) {
   w.sp_val.assign(static_cast<std::size_t>(last_cap) * nv + 1, 0.0);
   w.sp_count.assign(last_cap + 1, 0);
   w.sp_rhs.setZero(last_cap + 1);
-  w.row_pos.assign(nv + 1, 0);
-  w.row_val.assign(nv + 1, 0.0);
+  int max_level_cap = 1;
+  for (int c : w.level_cap) max_level_cap = std::max(max_level_cap, c);
+  w.act.assign(max_level_cap, 0);
+  w.rpos.assign(max_level_cap, 0);
+  w.flag.assign(max_level_cap, 0);
+  w.bval.assign(max_level_cap, 0.0);
+  w.step_b.assign(w.bounds_cap + 1, 0.0);
+  w.side_b.assign(w.bounds_cap + 1, RowStatus::Inactive);
+  w.step.assign(L, std::vector<double>());
+  w.side.assign(L, std::vector<RowStatus>());
+  for (int k = 0; k < L; ++k) {
+    w.step[k].assign(w.level_cap[k] + 1, 0.0);
+    w.side[k].assign(w.level_cap[k] + 1, RowStatus::Inactive);
+  }
   w.x.setZero(nv);
   w.xs.setZero(nv);
   w.dx.setZero(nv);
@@ -107,6 +121,9 @@ double nowSeconds() {
 
 bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
 
+// Rows whose step length is within this of the smallest one are added together.
+constexpr double kTieTolerance = 1e-12;
+
 }  // namespace
 
 SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool warm) {
@@ -145,6 +162,9 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   w.valid_levels = 0;
 
   const int max_iter = st.max_iterations;
+  // Adding every row that ties at the smallest step length (frequent at α = 0) was measured to cost more
+  // active-set changes than it saves factorisations on test_01 and on random hierarchies: one at a time.
+  constexpr int max_batch = 1;
   const double ftol = st.feasibility_tolerance;
   info.status = SolveStatus::Solved;
 
@@ -158,23 +178,25 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     w.dx.head(n) = w.xs.head(n) - w.x.head(n);
 
     // --- ratio test along x + α dx, v = (1 − α) v_h --------------------------------------------------
+    // Step length of each candidate (∞ when not blocking) and the bound it would reach.
+    constexpr double kNone = 2.0;
     double alpha = 1.0;
-    int block_level = -2;  // -1: simple bound, k ≥ 0: general level
-    int block_row = -1;
-    RowStatus block_status = RowStatus::Inactive;
+    bool blocked = false;
     if (hb) {
       const SimpleBounds& b = h.bounds;
       for (int i = 0; i < b.count; ++i) {
+        w.step_b[i] = kNone;
         if (isActive(b.status[i])) continue;
         const int j = b.index[i];
         const double xj = w.x[j], d = w.dx[j];
         if (d > 0.0 && xj + d > b.ub[i] + ftol) {
-          const double a = std::max(0.0, (b.ub[i] - xj) / d);
-          if (a < alpha) { alpha = a; block_level = -1; block_row = i; block_status = RowStatus::Upper; }
+          w.step_b[i] = std::max(0.0, (b.ub[i] - xj) / d);
+          w.side_b[i] = RowStatus::Upper;
         } else if (d < 0.0 && xj + d < b.lb[i] - ftol) {
-          const double a = std::max(0.0, (b.lb[i] - xj) / d);
-          if (a < alpha) { alpha = a; block_level = -1; block_row = i; block_status = RowStatus::Lower; }
+          w.step_b[i] = std::max(0.0, (b.lb[i] - xj) / d);
+          w.side_b[i] = RowStatus::Lower;
         }
+        if (w.step_b[i] < alpha) { alpha = w.step_b[i]; blocked = true; }
       }
     }
     for (int k = 0; k < L; ++k) {
@@ -183,40 +205,56 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       if (m == 0) continue;
       w.ds[k].head(m).noalias() = lev.A.topLeftCorner(m, n) * w.dx.head(n);
       for (int i = 0; i < m; ++i) {
+        w.step[k][i] = kNone;
         if (isActive(lev.status[i])) continue;
         const double base = w.s[k][i] - w.vh[k][i];  // in [lb, ub]
         const double full = w.s[k][i] + w.ds[k][i];
         const double slope = w.ds[k][i] + w.vh[k][i];
         if (full > lev.ub[i] + ftol && slope > 0.0) {
-          const double a = std::max(0.0, (lev.ub[i] - base) / slope);
-          if (a < alpha) { alpha = a; block_level = k; block_row = i; block_status = RowStatus::Upper; }
+          w.step[k][i] = std::max(0.0, (lev.ub[i] - base) / slope);
+          w.side[k][i] = RowStatus::Upper;
         } else if (full < lev.lb[i] - ftol && slope < 0.0) {
-          const double a = std::max(0.0, (lev.lb[i] - base) / slope);
-          if (a < alpha) { alpha = a; block_level = k; block_row = i; block_status = RowStatus::Lower; }
+          w.step[k][i] = std::max(0.0, (lev.lb[i] - base) / slope);
+          w.side[k][i] = RowStatus::Lower;
         }
+        if (w.step[k][i] < alpha) { alpha = w.step[k][i]; blocked = true; }
       }
     }
 
-    if (block_level != -2) {
-      // Blocked: move to the blocking row and add it to the working set.
+    if (blocked) {
+      // Blocked: move to the blocking point and add the first blocking row (up to max_batch tied rows).
       w.x.head(n) += alpha * w.dx.head(n);
       for (int k = 0; k < L; ++k) {
         const int m = h.levels[k].rows;
         w.s[k].head(m) += alpha * w.ds[k].head(m);
         w.vh[k].head(m) *= (1.0 - alpha);
       }
-      if (block_level == -1) {
-        h.bounds.status[block_row] = block_status;
-        const int j = h.bounds.index[block_row];
-        w.x[j] = block_status == RowStatus::Upper ? h.bounds.ub[block_row] : h.bounds.lb[block_row];
+      const double tie = alpha + kTieTolerance;
+      bool bounds_changed = false;
+      int added = 0;
+      for (int i = 0; hb && i < h.bounds.count && info.iterations < max_iter && added < max_batch; ++i) {
+        if (w.step_b[i] > tie) continue;
+        ++added;
+        h.bounds.status[i] = w.side_b[i];
+        w.x[h.bounds.index[i]] = w.side_b[i] == RowStatus::Upper ? h.bounds.ub[i] : h.bounds.lb[i];
+        bounds_changed = true;
+        ++info.iterations;
+      }
+      for (int k = 0; k < L; ++k) {
+        const int m = h.levels[k].rows;
+        for (int i = 0; i < m && info.iterations < max_iter && added < max_batch; ++i) {
+          if (w.step[k][i] > tie) continue;
+          ++added;
+          h.levels[k].status[i] = w.side[k][i];
+          w.vh[k][i] = 0.0;
+          w.valid_levels = std::min(w.valid_levels, k);
+          ++info.iterations;
+        }
+      }
+      if (bounds_changed) {
         detail::setupVariables(w, h);
         w.valid_levels = 0;
-      } else {
-        h.levels[block_level].status[block_row] = block_status;
-        w.vh[block_level][block_row] = 0.0;
-        w.valid_levels = std::min(w.valid_levels, block_level);
       }
-      ++info.iterations;
     } else {
       // Full step: x = x*, every inactive row feasible; test the lexicographic multipliers.
       w.x.head(n) = w.xs.head(n);

@@ -36,43 +36,59 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
   F.col0 = k == 0 ? 0 : w.lf[k - 1].col0 + w.lf[k - 1].rank;
   const GeneralLevel& lev = h.levels[k];
   const int n = h.n, nf = w.nf, nv = w.nv_cap;
-  int count = 0;
-  for (int i = 0; i < lev.rows; ++i) count += isActive(lev.status[i]) ? 1 : 0;
-  F.m = count;
+  int m = 0;
+  for (int i = 0; i < lev.rows; ++i)
+    if (isActive(lev.status[i])) {
+      w.act[m] = i;
+      w.flag[m] = 0;
+      w.bval[m] = activeBound(lev.status[i], lev.lb[i], lev.ub[i]);
+      ++m;
+    }
+  F.m = m;
   F.rank = 0;
-  int top = F.row0, bottom = F.row0 + count - 1;
-  for (int i = 0; i < lev.rows; ++i) {
-    if (!isActive(lev.status[i])) continue;
-    const double wt = lev.weight[i];
-    int nz = 0;
-    bool touched = false;
-    for (int p = 0; p < nf; ++p) {
-      const double a = lev.A(i, w.perm[p]);
-      if (a != 0.0) {
-        w.row_pos[nz] = p;
-        w.row_val[nz] = wt * a;
-        ++nz;
-        touched = touched || p < F.col0;
-      }
-    }
-    const int r = touched ? top++ : bottom--;
-    double b = activeBound(lev.status[i], lev.lb[i], lev.ub[i]);
-    for (int p = nf; p < n; ++p) b -= lev.A(i, w.perm[p]) * w.x[w.perm[p]];
-    w.rhs[r] = wt * b;
-    w.rowmap[r] = i;
-    if (last && !touched) {
-      const std::size_t slot = static_cast<std::size_t>(r - F.row0) * nv;
-      for (int e = 0; e < nz; ++e) {
-        w.sp_pos[slot + e] = w.row_pos[e];
-        w.sp_val[slot + e] = w.row_val[e];
-      }
-      w.sp_count[r - F.row0] = nz;
-    } else {
-      w.M.row(r).head(nf).setZero();
-      for (int e = 0; e < nz; ++e) w.M(r, w.row_pos[e]) = w.row_val[e];
-    }
+  // Column-major passes over A (contiguous): touched flags, then fixed-variable right-hand side.
+  for (int p = 0; p < F.col0; ++p) {
+    const double* col = lev.A.col(w.perm[p]).data();
+    for (int c = 0; c < m; ++c) w.flag[c] |= col[w.act[c]] != 0.0 ? 1 : 0;
+  }
+  for (int p = nf; p < n; ++p) {
+    const double xj = w.x[w.perm[p]];
+    const double* col = lev.A.col(w.perm[p]).data();
+    for (int c = 0; c < m; ++c) w.bval[c] -= col[w.act[c]] * xj;
+  }
+  int top = F.row0, bottom = F.row0 + m - 1;
+  for (int c = 0; c < m; ++c) {
+    const int r = w.flag[c] ? top++ : bottom--;
+    w.rpos[c] = r;
+    w.rowmap[r] = w.act[c];
+    w.rhs[r] = lev.weight[w.act[c]] * w.bval[c];
   }
   F.touched = top - F.row0;
+  // Dense rows: touched ones always, all of them unless this is the last level.
+  const int dense_end = last ? F.touched : m;  // rows [0, dense_end) of the block are dense
+  for (int p = 0; p < nf; ++p) {
+    const double* col = lev.A.col(w.perm[p]).data();
+    double* out = w.M.col(p).data();
+    for (int c = 0; c < m; ++c) {
+      const int q = w.rpos[c] - F.row0;
+      if (q < dense_end) out[F.row0 + q] = lev.weight[w.act[c]] * col[w.act[c]];
+    }
+  }
+  if (last) {  // untouched rows of the last level as sparse lists, in position order
+    for (int q = F.touched; q < m; ++q) w.sp_count[q] = 0;
+    for (int p = 0; p < nf; ++p) {
+      const double* col = lev.A.col(w.perm[p]).data();
+      for (int c = 0; c < m; ++c) {
+        const int q = w.rpos[c] - F.row0;
+        if (q < F.touched) continue;
+        const double a = col[w.act[c]];
+        if (a == 0.0) continue;
+        const std::size_t e = static_cast<std::size_t>(q) * nv + w.sp_count[q]++;
+        w.sp_pos[e] = p;
+        w.sp_val[e] = lev.weight[w.act[c]] * a;
+      }
+    }
+  }
 }
 
 /// Last level: pivoted Cholesky N Π = L Lᵀ of its normal equations N = M_kᵀ M_k on positions [col0, nf)

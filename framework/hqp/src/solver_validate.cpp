@@ -2,11 +2,15 @@
 #include "solver_internal.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 
 namespace stride::hqp::detail {
 
 namespace {
+
+constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
 
 template <typename... Args>
 bool fail(SolverWorkspace& w, const char* fmt, Args... args) {
@@ -85,7 +89,18 @@ bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eig
       if (!(wt > 0.0) || !std::isfinite(wt))
         return fail(w, "level %d%s%s%s, row %d: weight = %g, expected a finite value > 0", q, pre(lev), nm(lev), post(lev), i, wt);
     }
-    if (!lev.A.topLeftCorner(lev.rows, h.n).allFinite()) {
+    // One vectorisable integer pass (exponent all ones = inf or nan) decides; the element is searched
+    // only on failure.
+    std::uint64_t bad = 0;
+    for (int j = 0; j < h.n; ++j) {
+      const double* col = lev.A.col(j).data();
+      for (int i = 0; i < lev.rows; ++i) {
+        std::uint64_t bits;
+        std::memcpy(&bits, col + i, sizeof bits);
+        bad |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
+      }
+    }
+    if (bad != 0) {
       for (int i = 0; i < lev.rows; ++i)
         for (int j = 0; j < h.n; ++j) {
           const double a = lev.A(i, j);

@@ -57,12 +57,18 @@ struct SolverWorkspace {
   std::vector<int> sp_count;   // nonzeros per untouched row
   Eigen::VectorXd sp_rhs;      // rhs per untouched row
   int sp_rows = 0;
-  std::vector<int> row_pos; std::vector<double> row_val;  // scratch (nv_cap)
+  std::vector<int> act, rpos;  // gather scratch (max level capacity): active rows, their M row
+  std::vector<char> flag;      // ... touched flags
+  std::vector<double> bval;    // ... active bound minus fixed-variable terms
 
   // iterates
   Eigen::VectorXd x, xs, dx, xpos;       // nv_cap
   std::vector<Eigen::VectorXd> s, ds;    // per general level: A x, A dx (rows_cap of level)
   std::vector<Eigen::VectorXd> vh;       // per general level: homotopy violation of inactive rows
+  std::vector<double> step_b;            // ratio test: step length per simple bound (2 = not blocking)
+  std::vector<RowStatus> side_b;         // ... and the bound it reaches
+  std::vector<std::vector<double>> step; // per general level, per row
+  std::vector<std::vector<RowStatus>> side;
 
   // multipliers
   Eigen::VectorXd g;                     // nv_cap gradient
