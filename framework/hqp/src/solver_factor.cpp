@@ -35,27 +35,29 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
   F.row0 = k == 0 ? 0 : w.lf[k - 1].row0 + w.lf[k - 1].m;
   F.col0 = k == 0 ? 0 : w.lf[k - 1].col0 + w.lf[k - 1].rank;
   const GeneralLevel& lev = h.levels[k];
-  const int n = h.n, nf = w.nf, nv = w.nv_cap;
+  const int nf = w.nf;
+  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
+  const int base = w.row_base[k];
   int m = 0;
-  for (int i = 0; i < lev.rows; ++i)
-    if (isActive(lev.status[i])) {
-      w.act[m] = i;
-      w.flag[m] = 0;
-      w.bval[m] = activeBound(lev.status[i], lev.lb[i], lev.ub[i]);
-      ++m;
+  for (int i = 0; i < lev.rows; ++i) {
+    if (!isActive(lev.status[i])) continue;
+    // touched: an entry on a higher pivot; fixed variables go to the right-hand side
+    bool touched = false;
+    double b = activeBound(lev.status[i], lev.lb[i], lev.ub[i]);
+    const std::size_t e0 = (base + i) * nv;
+    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+      const int j = w.nz_var[e0 + e];
+      const int p = w.pos_of[j];
+      if (p >= nf) b -= w.nz_val[e0 + e] * w.x[j];
+      else touched = touched || p < F.col0;
     }
+    w.act[m] = i;
+    w.flag[m] = touched ? 1 : 0;
+    w.bval[m] = b;
+    ++m;
+  }
   F.m = m;
   F.rank = 0;
-  // Column-major passes over A (contiguous): touched flags, then fixed-variable right-hand side.
-  for (int p = 0; p < F.col0; ++p) {
-    const double* col = lev.A.col(w.perm[p]).data();
-    for (int c = 0; c < m; ++c) w.flag[c] |= col[w.act[c]] != 0.0 ? 1 : 0;
-  }
-  for (int p = nf; p < n; ++p) {
-    const double xj = w.x[w.perm[p]];
-    const double* col = lev.A.col(w.perm[p]).data();
-    for (int c = 0; c < m; ++c) w.bval[c] -= col[w.act[c]] * xj;
-  }
   int top = F.row0, bottom = F.row0 + m - 1;
   for (int c = 0; c < m; ++c) {
     const int r = w.flag[c] ? top++ : bottom--;
@@ -64,29 +66,19 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
     w.rhs[r] = lev.weight[w.act[c]] * w.bval[c];
   }
   F.touched = top - F.row0;
-  // Dense rows: touched ones always, all of them unless this is the last level.
-  const int dense_end = last ? F.touched : m;  // rows [0, dense_end) of the block are dense
-  for (int p = 0; p < nf; ++p) {
-    const double* col = lev.A.col(w.perm[p]).data();
-    double* out = w.M.col(p).data();
-    for (int c = 0; c < m; ++c) {
-      const int q = w.rpos[c] - F.row0;
-      if (q < dense_end) out[F.row0 + q] = lev.weight[w.act[c]] * col[w.act[c]];
-    }
-  }
-  if (last) {  // untouched rows of the last level as sparse lists, in position order
-    for (int q = F.touched; q < m; ++q) w.sp_count[q] = 0;
-    for (int p = 0; p < nf; ++p) {
-      const double* col = lev.A.col(w.perm[p]).data();
-      for (int c = 0; c < m; ++c) {
-        const int q = w.rpos[c] - F.row0;
-        if (q < F.touched) continue;
-        const double a = col[w.act[c]];
-        if (a == 0.0) continue;
-        const std::size_t e = static_cast<std::size_t>(q) * nv + w.sp_count[q]++;
-        w.sp_pos[e] = p;
-        w.sp_val[e] = lev.weight[w.act[c]] * a;
-      }
+  // Dense rows (touched ones; all rows unless this is the last level, whose untouched rows stay sparse).
+  const int dense = last ? F.touched : m;
+  if (dense == 0) return;
+  for (int p = 0; p < nf; ++p) w.M.col(p).segment(F.row0, dense).setZero();
+  for (int c = 0; c < m; ++c) {
+    const int r = w.rpos[c];
+    if (r >= F.row0 + dense) continue;
+    const int i = w.act[c];
+    const double wt = lev.weight[i];
+    const std::size_t e0 = (base + i) * nv;
+    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+      const int p = w.pos_of[w.nz_var[e0 + e]];
+      if (p < nf) w.M(r, p) = wt * w.nz_val[e0 + e];
     }
   }
 }
@@ -94,7 +86,7 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
 /// Last level: pivoted Cholesky N Π = L Lᵀ of its normal equations N = M_kᵀ M_k on positions [col0, nf)
 /// (touched rows dense, untouched rows sparse). The pivot rule and threshold are those of the QR: the
 /// Schur-complement diagonal is the squared remaining column norm.
-void factorLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
+void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int k) {
   LevelFactor& F = w.lf[k];
   const int m = F.m, c0 = F.col0, nf = w.nf, t = F.touched, nv = w.nv_cap;
   const int nr = nf - c0;
@@ -109,15 +101,24 @@ void factorLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     A.selfadjointView<Eigen::Lower>().rankUpdate(Mt.transpose());
     g.noalias() = Mt.transpose() * w.rhs.segment(F.row0, t);
   }
-  for (int q = t; q < m; ++q) {
-    const std::size_t slot = static_cast<std::size_t>(q) * nv;
-    const int cnt = w.sp_count[q];
+  const GeneralLevel& lev = h.levels[k];
+  const int base = w.row_base[k];
+  for (int q = t; q < m; ++q) {  // untouched rows: sparse outer products
+    const int i = w.rowmap[F.row0 + q];
+    const double wt = lev.weight[i];
     const double bq = w.rhs[F.row0 + q];
+    const std::size_t e0 = (base + i) * static_cast<std::size_t>(nv);
+    const int cnt = w.nz_count[base + i];
     for (int a = 0; a < cnt; ++a) {
-      const int pa = w.sp_pos[slot + a] - c0;
-      const double va = w.sp_val[slot + a];
+      const int pa = w.pos_of[w.nz_var[e0 + a]] - c0;
+      if (pa >= nr) continue;  // fixed variable
+      const double va = wt * w.nz_val[e0 + a];
       g[pa] += va * bq;
-      for (int b = 0; b <= a; ++b) A(pa, w.sp_pos[slot + b] - c0) += va * w.sp_val[slot + b];
+      for (int b = 0; b <= a; ++b) {
+        const int pb = w.pos_of[w.nz_var[e0 + b]] - c0;
+        if (pb >= nr) continue;
+        A(std::max(pa, pb), std::min(pa, pb)) += va * wt * w.nz_val[e0 + b];
+      }
     }
   }
   A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
@@ -261,7 +262,7 @@ void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st,
     const bool last = k == L - 1;
     gather(w, h, k, last);
     eliminate(w, k);
-    if (last) factorLastLevel(w, st, k);
+    if (last) factorLastLevel(w, h, st, k);
     else factorLevel(w, st, k);
   }
   w.valid_levels = L;

@@ -91,13 +91,23 @@ bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eig
     }
     // One vectorisable integer pass (exponent all ones = inf or nan) decides; the element is searched
     // only on failure.
+    // The same pass records the nonzeros of each row (the factorisation gathers rows from them).
     std::uint64_t bad = 0;
+    const int base = w.row_base[k];
+    int* count = w.nz_count.data() + base;
+    for (int i = 0; i < lev.rows; ++i) count[i] = 0;
+    const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
     for (int j = 0; j < h.n; ++j) {
       const double* col = lev.A.col(j).data();
       for (int i = 0; i < lev.rows; ++i) {
         std::uint64_t bits;
         std::memcpy(&bits, col + i, sizeof bits);
         bad |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
+        if (col[i] != 0.0) {
+          const std::size_t e = (base + i) * nv + count[i]++;
+          w.nz_var[e] = j;
+          w.nz_val[e] = col[i];
+        }
       }
     }
     if (bad != 0) {

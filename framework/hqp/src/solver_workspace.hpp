@@ -52,11 +52,12 @@ struct SolverWorkspace {
   Eigen::MatrixXd N;           // nv_cap x nv_cap (lower triangle: L)
   Eigen::VectorXd ng, nd;      // nv_cap: right-hand side Mᵀ rhs, Schur-complement diagonal
   std::vector<int> nperm;      // local pivot order: local index -> position offset
-  std::vector<int> sp_pos;     // sparse untouched rows of the last level: positions ...
-  std::vector<double> sp_val;  // ... and weighted values (row-major, nv_cap per row)
-  std::vector<int> sp_count;   // nonzeros per untouched row
-  Eigen::VectorXd sp_rhs;      // rhs per untouched row
-  int sp_rows = 0;
+  // Nonzeros of every row of every general level, built once per solve while validating A:
+  // row i of level k holds nz_count[row_base[k] + i] entries at nz_var/nz_val[(row_base[k] + i) * nv_cap ...]
+  std::vector<int> row_base;
+  std::vector<int> nz_count;
+  std::vector<int> nz_var;
+  std::vector<double> nz_val;
   std::vector<int> act, rpos;  // gather scratch (max level capacity): active rows, their M row
   std::vector<char> flag;      // ... touched flags
   std::vector<double> bval;    // ... active bound minus fixed-variable terms
