@@ -35,50 +35,58 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
   F.row0 = k == 0 ? 0 : w.lf[k - 1].row0 + w.lf[k - 1].m;
   F.col0 = k == 0 ? 0 : w.lf[k - 1].col0 + w.lf[k - 1].rank;
   const GeneralLevel& lev = h.levels[k];
-  const int n = h.n, nf = w.nf, nv = w.nv_cap;
-  int count = 0;
-  for (int i = 0; i < lev.rows; ++i) count += isActive(lev.status[i]) ? 1 : 0;
-  F.m = count;
-  F.rank = 0;
-  int top = F.row0, bottom = F.row0 + count - 1;
+  const int nf = w.nf;
+  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
+  const int base = w.row_base[k];
+  int m = 0;
   for (int i = 0; i < lev.rows; ++i) {
     if (!isActive(lev.status[i])) continue;
-    const double wt = lev.weight[i];
-    int nz = 0;
+    // touched: an entry on a higher pivot; fixed variables go to the right-hand side
     bool touched = false;
-    for (int p = 0; p < nf; ++p) {
-      const double a = lev.A(i, w.perm[p]);
-      if (a != 0.0) {
-        w.row_pos[nz] = p;
-        w.row_val[nz] = wt * a;
-        ++nz;
-        touched = touched || p < F.col0;
-      }
-    }
-    const int r = touched ? top++ : bottom--;
     double b = activeBound(lev.status[i], lev.lb[i], lev.ub[i]);
-    for (int p = nf; p < n; ++p) b -= lev.A(i, w.perm[p]) * w.x[w.perm[p]];
-    w.rhs[r] = wt * b;
-    w.rowmap[r] = i;
-    if (last && !touched) {
-      const std::size_t slot = static_cast<std::size_t>(r - F.row0) * nv;
-      for (int e = 0; e < nz; ++e) {
-        w.sp_pos[slot + e] = w.row_pos[e];
-        w.sp_val[slot + e] = w.row_val[e];
-      }
-      w.sp_count[r - F.row0] = nz;
-    } else {
-      w.M.row(r).head(nf).setZero();
-      for (int e = 0; e < nz; ++e) w.M(r, w.row_pos[e]) = w.row_val[e];
+    const std::size_t e0 = (base + i) * nv;
+    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+      const int j = w.nz_var[e0 + e];
+      const int p = w.pos_of[j];
+      if (p >= nf) b -= w.nz_val[e0 + e] * w.x[j];
+      else touched = touched || p < F.col0;
     }
+    w.act[m] = i;
+    w.flag[m] = touched ? 1 : 0;
+    w.bval[m] = b;
+    ++m;
+  }
+  F.m = m;
+  F.rank = 0;
+  int top = F.row0, bottom = F.row0 + m - 1;
+  for (int c = 0; c < m; ++c) {
+    const int r = w.flag[c] ? top++ : bottom--;
+    w.rpos[c] = r;
+    w.rowmap[r] = w.act[c];
+    w.rhs[r] = lev.weight[w.act[c]] * w.bval[c];
   }
   F.touched = top - F.row0;
+  // Dense rows (touched ones; all rows unless this is the last level, whose untouched rows stay sparse).
+  const int dense = last ? F.touched : m;
+  if (dense == 0) return;
+  for (int p = 0; p < nf; ++p) w.M.col(p).segment(F.row0, dense).setZero();
+  for (int c = 0; c < m; ++c) {
+    const int r = w.rpos[c];
+    if (r >= F.row0 + dense) continue;
+    const int i = w.act[c];
+    const double wt = lev.weight[i];
+    const std::size_t e0 = (base + i) * nv;
+    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+      const int p = w.pos_of[w.nz_var[e0 + e]];
+      if (p < nf) w.M(r, p) = wt * w.nz_val[e0 + e];
+    }
+  }
 }
 
 /// Last level: pivoted Cholesky N Π = L Lᵀ of its normal equations N = M_kᵀ M_k on positions [col0, nf)
 /// (touched rows dense, untouched rows sparse). The pivot rule and threshold are those of the QR: the
 /// Schur-complement diagonal is the squared remaining column norm.
-void factorLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
+void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int k) {
   LevelFactor& F = w.lf[k];
   const int m = F.m, c0 = F.col0, nf = w.nf, t = F.touched, nv = w.nv_cap;
   const int nr = nf - c0;
@@ -93,15 +101,24 @@ void factorLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     A.selfadjointView<Eigen::Lower>().rankUpdate(Mt.transpose());
     g.noalias() = Mt.transpose() * w.rhs.segment(F.row0, t);
   }
-  for (int q = t; q < m; ++q) {
-    const std::size_t slot = static_cast<std::size_t>(q) * nv;
-    const int cnt = w.sp_count[q];
+  const GeneralLevel& lev = h.levels[k];
+  const int base = w.row_base[k];
+  for (int q = t; q < m; ++q) {  // untouched rows: sparse outer products
+    const int i = w.rowmap[F.row0 + q];
+    const double wt = lev.weight[i];
     const double bq = w.rhs[F.row0 + q];
+    const std::size_t e0 = (base + i) * static_cast<std::size_t>(nv);
+    const int cnt = w.nz_count[base + i];
     for (int a = 0; a < cnt; ++a) {
-      const int pa = w.sp_pos[slot + a] - c0;
-      const double va = w.sp_val[slot + a];
+      const int pa = w.pos_of[w.nz_var[e0 + a]] - c0;
+      if (pa >= nr) continue;  // fixed variable
+      const double va = wt * w.nz_val[e0 + a];
       g[pa] += va * bq;
-      for (int b = 0; b <= a; ++b) A(pa, w.sp_pos[slot + b] - c0) += va * w.sp_val[slot + b];
+      for (int b = 0; b <= a; ++b) {
+        const int pb = w.pos_of[w.nz_var[e0 + b]] - c0;
+        if (pb >= nr) continue;
+        A(std::max(pa, pb), std::min(pa, pb)) += va * wt * w.nz_val[e0 + b];
+      }
     }
   }
   A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
@@ -245,7 +262,7 @@ void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st,
     const bool last = k == L - 1;
     gather(w, h, k, last);
     eliminate(w, k);
-    if (last) factorLastLevel(w, st, k);
+    if (last) factorLastLevel(w, h, st, k);
     else factorLevel(w, st, k);
   }
   w.valid_levels = L;
