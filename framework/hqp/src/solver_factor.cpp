@@ -1,0 +1,299 @@
+// Factorisation of the working set: fixed-variable elimination, per-level Gaussian elimination of the
+// higher levels' pivot variables, per-level column-pivoted Householder QR, back substitution.
+#include "solver_internal.hpp"
+
+#include <Eigen/Householder>
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+
+namespace stride::hqp::detail {
+
+namespace {
+
+bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
+
+double activeBound(RowStatus s, double lb, double ub) { return s == RowStatus::Upper ? ub : lb; }
+
+/// Swaps positions a and b in the rows [0, rows) of M and in the variable permutation.
+void swapPositions(SolverWorkspace& w, int a, int b, int rows) {
+  if (a == b) return;
+  if (rows > 0) w.M.col(a).head(rows).swap(w.M.col(b).head(rows));
+  std::swap(w.perm[a], w.perm[b]);
+  w.pos_of[w.perm[a]] = a;
+  w.pos_of[w.perm[b]] = b;
+  std::swap(w.colnorm[a], w.colnorm[b]);
+  std::swap(w.colnorm0[a], w.colnorm0[b]);
+}
+
+/// Copies the active rows of level k (weighted, free columns in position order) into its block; rows with
+/// entries on the pivots of higher levels ("touched") first. For the last level, untouched rows are kept
+/// as sparse lists (positions, values) for the normal equations instead of dense rows.
+void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
+  LevelFactor& F = w.lf[k];
+  F.row0 = k == 0 ? 0 : w.lf[k - 1].row0 + w.lf[k - 1].m;
+  F.col0 = k == 0 ? 0 : w.lf[k - 1].col0 + w.lf[k - 1].rank;
+  const GeneralLevel& lev = h.levels[k];
+  const int nf = w.nf;
+  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
+  const int base = w.row_base[k];
+  int m = 0;
+  for (int i = 0; i < lev.rows; ++i) {
+    if (!isActive(lev.status[i])) continue;
+    // touched: an entry on a higher pivot; fixed variables go to the right-hand side
+    bool touched = false;
+    double b = activeBound(lev.status[i], lev.lb[i], lev.ub[i]);
+    const std::size_t e0 = (base + i) * nv;
+    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+      const int j = w.nz_var[e0 + e];
+      const int p = w.pos_of[j];
+      if (p >= nf) b -= w.nz_val[e0 + e] * w.x[j];
+      else touched = touched || p < F.col0;
+    }
+    w.act[m] = i;
+    w.flag[m] = touched ? 1 : 0;
+    w.bval[m] = b;
+    ++m;
+  }
+  F.m = m;
+  F.rank = 0;
+  int top = F.row0, bottom = F.row0 + m - 1;
+  for (int c = 0; c < m; ++c) {
+    const int r = w.flag[c] ? top++ : bottom--;
+    w.rpos[c] = r;
+    w.rowmap[r] = w.act[c];
+    w.rhs[r] = lev.weight[w.act[c]] * w.bval[c];
+  }
+  F.touched = top - F.row0;
+  // Dense rows (touched ones; all rows unless this is the last level, whose untouched rows stay sparse).
+  const int dense = last ? F.touched : m;
+  if (dense == 0) return;
+  for (int p = 0; p < nf; ++p) w.M.col(p).segment(F.row0, dense).setZero();
+  for (int c = 0; c < m; ++c) {
+    const int r = w.rpos[c];
+    if (r >= F.row0 + dense) continue;
+    const int i = w.act[c];
+    const double wt = lev.weight[i];
+    const std::size_t e0 = (base + i) * nv;
+    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+      const int p = w.pos_of[w.nz_var[e0 + e]];
+      if (p < nf) w.M(r, p) = wt * w.nz_val[e0 + e];
+    }
+  }
+}
+
+/// Last level: pivoted Cholesky N Π = L Lᵀ of its normal equations N = M_kᵀ M_k on positions [col0, nf)
+/// (touched rows dense, untouched rows sparse). The pivot rule and threshold are those of the QR: the
+/// Schur-complement diagonal is the squared remaining column norm.
+void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int k) {
+  LevelFactor& F = w.lf[k];
+  const int m = F.m, c0 = F.col0, nf = w.nf, t = F.touched, nv = w.nv_cap;
+  const int nr = nf - c0;
+  F.rank = 0;
+  if (m == 0 || nr <= 0) return;
+  auto A = w.N.topLeftCorner(nr, nr);
+  auto g = w.ng.head(nr);
+  A.setZero();
+  g.setZero();
+  if (t > 0) {
+    const auto Mt = w.M.block(F.row0, c0, t, nr);
+    A.selfadjointView<Eigen::Lower>().rankUpdate(Mt.transpose());
+    g.noalias() = Mt.transpose() * w.rhs.segment(F.row0, t);
+  }
+  const GeneralLevel& lev = h.levels[k];
+  const int base = w.row_base[k];
+  for (int q = t; q < m; ++q) {  // untouched rows: sparse outer products
+    const int i = w.rowmap[F.row0 + q];
+    const double wt = lev.weight[i];
+    const double bq = w.rhs[F.row0 + q];
+    const std::size_t e0 = (base + i) * static_cast<std::size_t>(nv);
+    const int cnt = w.nz_count[base + i];
+    for (int a = 0; a < cnt; ++a) {
+      const int pa = w.pos_of[w.nz_var[e0 + a]] - c0;
+      if (pa >= nr) continue;  // fixed variable
+      const double va = wt * w.nz_val[e0 + a];
+      g[pa] += va * bq;
+      for (int b = 0; b <= a; ++b) {
+        const int pb = w.pos_of[w.nz_var[e0 + b]] - c0;
+        if (pb >= nr) continue;
+        A(std::max(pa, pb), std::min(pa, pb)) += va * wt * w.nz_val[e0 + b];
+      }
+    }
+  }
+  A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
+  double maxd = 0.0;
+  for (int i = 0; i < nr; ++i) {
+    w.nd[i] = A(i, i);
+    w.nperm[i] = i;
+    maxd = std::max(maxd, w.nd[i]);
+  }
+  const double threshold = st.rank_tolerance * std::max(1.0, maxd);
+  int j = 0;
+  for (; j < nr; ++j) {
+    int p = j;
+    for (int i = j + 1; i < nr; ++i)
+      if (w.nd[i] > w.nd[p]) p = i;
+    if (w.nd[p] <= threshold) break;
+    if (p != j) {
+      A.row(j).swap(A.row(p));
+      A.col(j).swap(A.col(p));
+      std::swap(w.nd[j], w.nd[p]);
+      std::swap(w.nperm[j], w.nperm[p]);
+      std::swap(g[j], g[p]);
+    }
+    const int rest = nr - j - 1;
+    if (j > 0 && rest > 0)
+      A.col(j).tail(rest).noalias() -= A.block(j + 1, 0, rest, j) * A.row(j).head(j).transpose();
+    const double ljj = std::sqrt(w.nd[j]);
+    A(j, j) = ljj;
+    if (rest > 0) {
+      A.col(j).tail(rest) /= ljj;
+      w.nd.segment(j + 1, rest) -= A.col(j).tail(rest).cwiseAbs2();
+    }
+  }
+  F.rank = j;
+  // Forward substitution now: g_P ← L⁻¹ g_P.
+  if (j > 0) A.topLeftCorner(j, j).triangularView<Eigen::Lower>().solveInPlace(g.head(j));
+}
+
+/// Substitutes the pivot variables of every higher level into the touched rows of level k. The
+/// elimination multipliers G_{k,i} = M_k[:, P_i] R_i⁻¹ overwrite the pivot positions P_i.
+void eliminate(SolverWorkspace& w, int k) {
+  const LevelFactor& F = w.lf[k];
+  const int t = F.touched, nf = w.nf;
+  if (t == 0) return;
+  for (int i = 0; i < k; ++i) {
+    const LevelFactor& Fi = w.lf[i];
+    const int r = Fi.rank;
+    if (r == 0) continue;
+    auto G = w.M.block(F.row0, Fi.col0, t, r);
+    const auto R = w.M.block(Fi.row0, Fi.col0, r, r);
+    for (int c = 0; c < r; ++c) {
+      if (c > 0) G.col(c).noalias() -= G.leftCols(c) * R.col(c).head(c);
+      G.col(c) /= R(c, c);
+    }
+    const int rest = nf - Fi.col0 - r;
+    if (rest > 0)
+      w.M.block(F.row0, Fi.col0 + r, t, rest).noalias() -= G * w.M.block(Fi.row0, Fi.col0 + r, r, rest);
+    w.rhs.segment(F.row0, t).noalias() -= G * w.rhs.segment(Fi.row0, r);
+  }
+}
+
+/// Column-pivoted Householder QR of level k's block on positions [col0, nf), applied to its rhs.
+void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
+  LevelFactor& F = w.lf[k];
+  const int m = F.m, c0 = F.col0, nf = w.nf;
+  const int rows_so_far = F.row0 + m;
+  F.rank = 0;
+  if (m == 0 || c0 >= nf) return;
+  // Column norms; structurally zero columns go to the end so the reflectors skip them.
+  double maxnorm = 0.0;
+  for (int p = c0; p < nf; ++p) {
+    const double c = w.M.col(p).segment(F.row0, m).squaredNorm();
+    w.colnorm[p] = c;
+    w.colnorm0[p] = c;
+    maxnorm = std::max(maxnorm, c);
+  }
+  int end = nf;
+  for (int p = c0; p < end;) {
+    if (w.colnorm[p] == 0.0) swapPositions(w, p, --end, rows_so_far);
+    else ++p;
+  }
+  const double threshold = st.rank_tolerance * std::max(1.0, maxnorm);
+  const int steps = std::min(m, end - c0);
+  double* work = w.hh_work.data();
+  int j = 0;
+  for (; j < steps; ++j) {
+    const int pc = c0 + j;
+    int best = pc;
+    for (int p = pc + 1; p < end; ++p)
+      if (w.colnorm[p] > w.colnorm[best]) best = p;
+    if (w.colnorm[best] <= threshold) break;
+    swapPositions(w, pc, best, rows_so_far);
+    auto col = w.M.col(pc).segment(F.row0 + j, m - j);
+    double tau = 0.0, beta = 0.0;
+    col.makeHouseholderInPlace(tau, beta);
+    w.tau[F.row0 + j] = tau;
+    w.M(F.row0 + j, pc) = beta;
+    const auto essential = w.M.col(pc).segment(F.row0 + j + 1, m - j - 1);
+    if (end - pc - 1 > 0)
+      w.M.block(F.row0 + j, pc + 1, m - j, end - pc - 1).applyHouseholderOnTheLeft(essential, tau, work);
+    w.rhs.segment(F.row0 + j, m - j).applyHouseholderOnTheLeft(essential, tau, work);
+    for (int p = pc + 1; p < end; ++p) {
+      const double top = w.M(F.row0 + j, p);
+      w.colnorm[p] -= top * top;
+      if (w.colnorm[p] <= 1e-6 * w.colnorm0[p])  // cancellation: recompute the remaining norm
+        w.colnorm[p] = w.M.col(p).segment(F.row0 + j + 1, m - j - 1).squaredNorm();
+    }
+  }
+  F.rank = j;
+}
+
+}  // namespace
+
+void setupVariables(SolverWorkspace& w, const Hierarchy& h) {
+  const int n = h.n;
+  for (int j = 0; j < n; ++j) w.fixed_by[j] = -1;
+  if (h.has_bounds) {
+    const SimpleBounds& b = h.bounds;
+    for (int i = 0; i < b.count; ++i) {
+      const int j = b.index[i];
+      if (isActive(b.status[i])) {
+        w.fixed_by[j] = i;
+        w.x[j] = activeBound(b.status[i], b.lb[i], b.ub[i]);
+      } else {
+        w.x[j] = std::clamp(w.x[j], b.lb[i], b.ub[i]);
+      }
+    }
+  }
+  int p = 0;
+  for (int j = 0; j < n; ++j)
+    if (w.fixed_by[j] < 0) w.perm[p++] = j;
+  w.nf = p;
+  for (int j = 0; j < n; ++j)
+    if (w.fixed_by[j] >= 0) w.perm[p++] = j;
+  for (int q = 0; q < n; ++q) w.pos_of[w.perm[q]] = q;
+}
+
+void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int from) {
+  const int L = static_cast<int>(h.levels.size());
+  for (int k = from; k < L; ++k) {
+    const bool last = k == L - 1;
+    gather(w, h, k, last);
+    eliminate(w, k);
+    if (last) factorLastLevel(w, h, st, k);
+    else factorLevel(w, st, k);
+  }
+  w.valid_levels = L;
+}
+
+void backSubstitute(SolverWorkspace& w, const Hierarchy& h) {
+  const int L = static_cast<int>(h.levels.size());
+  const int nf = w.nf, n = h.n;
+  w.xpos.head(nf).setZero();
+  if (L > 0) {  // last level: x_P = L⁻ᵀ (L⁻¹ g_P), non-pivots 0
+    const LevelFactor& F = w.lf[L - 1];
+    const int r = F.rank;
+    if (r > 0) {
+      auto y = w.ng.head(r);
+      w.dx.head(r) = y;  // scratch
+      w.N.topLeftCorner(r, r).triangularView<Eigen::Lower>().transpose().solveInPlace(w.dx.head(r));
+      for (int i = 0; i < r; ++i) w.xpos[F.col0 + w.nperm[i]] = w.dx[i];
+    }
+  }
+  for (int k = L - 2; k >= 0; --k) {
+    const LevelFactor& F = w.lf[k];
+    const int r = F.rank;
+    if (r == 0) continue;
+    auto seg = w.xpos.segment(F.col0, r);
+    seg = w.rhs.segment(F.row0, r);
+    const int rest = nf - F.col0 - r;
+    if (rest > 0) seg.noalias() -= w.M.block(F.row0, F.col0 + r, r, rest) * w.xpos.segment(F.col0 + r, rest);
+    w.M.block(F.row0, F.col0, r, r).triangularView<Eigen::Upper>().solveInPlace(seg);
+  }
+  for (int p = 0; p < nf; ++p) w.xs[w.perm[p]] = w.xpos[p];
+  for (int p = nf; p < n; ++p) w.xs[w.perm[p]] = w.x[w.perm[p]];
+}
+
+}  // namespace stride::hqp::detail
