@@ -1,0 +1,129 @@
+/// \file
+/// The two things a plugin provides: components (shared state other objects use: robot model, contact
+/// schedule, point-mass preview) and terms (rows of the hierarchy: tasks and constraints).
+///
+/// Life of an object:
+///  1. load time: constructed with a `SetupContext` (read parameters, look up components, declare or use
+///     variable blocks, declare the maximum number of rows, signals, outputs). May allocate. Throw
+///     (preferably `ctx.fail(...)`) on bad values.
+///  2. every cycle: components `update()` in dependency order, then every active term `rowCount()` and
+///     `fillRows()`/`fillBounds()`, then the solve, then `afterSolve()` on everyone. No allocation.
+///  3. between cycles the host may change parameters: `onParameterChanged()` is called.
+#pragma once
+
+#include <stride/core/cycle.hpp>
+#include <stride/core/errors.hpp>
+#include <stride/core/parameters.hpp>
+#include <stride/core/rows.hpp>
+#include <stride/core/signals.hpp>
+#include <stride/core/variables.hpp>
+
+#include <Eigen/Core>
+
+#include <string>
+#include <string_view>
+#include <typeinfo>
+
+namespace stride::core {
+
+class Component;
+
+/// Base of components and terms: hooks common to both. All have defaults.
+class PluginObject {
+ public:
+  virtual ~PluginObject() = default;
+
+  /// The host changed parameter `name` (the Param<T> handles already see the new value).
+  virtual void onParameterChanged(std::string_view name) { (void)name; }
+
+  /// Hot start: builds this cycle's guess of a block this object declared from last cycle's value.
+  /// `previous` has last cycle's size, `guess` this cycle's. Default: copy the overlap, zero the rest.
+  /// A preview shifted by one sample, or a footstep that left the horizon, says so here.
+  virtual void shiftGuess(const VariableRef& block, const Eigen::Ref<const Eigen::VectorXd>& previous,
+                          Eigen::Ref<Eigen::VectorXd> guess) const;
+
+  /// Safe value of a block this object declared, used by the `safe` failure policy (default: zero).
+  /// E.g. the robot gives q̈ = −k_d v (damping).
+  virtual void safeValue(const VariableRef& block, const CycleInput& in, Eigen::Ref<Eigen::VectorXd> out) const;
+
+  /// After the solve (or the fallback): post-process the solution into outputs (e.g. τ = H₁q̈ + h₁ − J₁ᵀf).
+  virtual void afterSolve(const CycleInput& in, const Solution& solution) { (void)in; (void)solution; }
+};
+
+/// Shared state used by other objects, named in the XML and looked up by name. Updated once per cycle,
+/// after the components it depends on (the ones its Component-type parameters name).
+class Component : public PluginObject {
+ public:
+  /// Updates the state for this cycle; set the sizes of the blocks this component declared here.
+  virtual void update(const CycleInput& in) = 0;
+};
+
+/// Rows of the hierarchy. The XML decides the level; the same term type can sit on any level.
+class Term : public PluginObject {
+ public:
+  /// Rows (or bounds) this cycle, 0 ≤ count ≤ the maximum declared at construction. Called after every
+  /// component has been updated and the variable blocks laid out.
+  virtual int rowCount(const CycleInput& in) = 0;
+  /// Terms that declared rows: fill them (A is zero on entry, weights 1).
+  virtual void fillRows(const CycleInput& in, Rows& rows) { (void)in; (void)rows; }
+  /// Terms that declared bounds: set every bound.
+  virtual void fillBounds(const CycleInput& in, Bounds& bounds) { (void)in; (void)bounds; }
+};
+
+/// What an object can ask the core for while it is constructed.
+class SetupContext {
+ public:
+  virtual ~SetupContext() = default;
+
+  /// The object's name and type as written in the XML.
+  virtual const std::string& name() const = 0;
+  virtual const std::string& typeName() const = 0;
+  /// Where the object was declared (for messages).
+  virtual const Location& where() const = 0;
+
+  /// Handle on a declared parameter. T must match the declared type (Frame and Component parameters
+  /// are std::string); a mismatch is a plugin bug and throws std::logic_error.
+  template <class T>
+  Param<T> param(std::string_view name) {
+    const ParamValue* v = paramValue(name);
+    if (!std::holds_alternative<T>(*v)) paramTypeMismatch(name, typeid(T));
+    return Param<T>(v);
+  }
+
+  /// The component named by the Component-type parameter `param_name`, as interface T. Throws
+  /// ConfigError (UnknownComponent / WrongComponentType) located at the parameter when it is missing
+  /// or does not implement T.
+  template <class T>
+  T& component(std::string_view param_name) {
+    Component& c = componentByParam(param_name);
+    if (T* t = dynamic_cast<T*>(&c)) return *t;
+    wrongComponentType(param_name, c, typeid(T));
+  }
+
+  /// Declares a block of decision variables owned by this object (sizes may change per cycle up to max).
+  virtual VariableHandle declareVariable(std::string name, int max_size, int initial_size) = 0;
+  /// A block declared by a component (or an earlier term); ConfigError UnknownVariable if none.
+  virtual VariableRef variable(std::string_view name) = 0;
+
+  /// Terms only: this term produces up to `max_rows` general rows per cycle.
+  virtual void declareRows(int max_rows) = 0;
+  /// Terms only: this term produces up to `max_bounds` simple bounds per cycle.
+  virtual void declareBounds(int max_bounds) = 0;
+
+  /// A vector published to the logger every cycle.
+  virtual SignalHandle declareSignal(std::string name, int size, std::string unit = {}) = 0;
+  /// A vector that is part of the command (read by the host with Controller::output("<object>.<name>")).
+  virtual SignalHandle declareOutput(std::string name, int size, std::string unit = {}) = 0;
+
+  /// Throws ConfigError(InvalidValue) located at this object's element, e.g. "kp must be ≥ 0".
+  [[noreturn]] virtual void fail(const std::string& message) const = 0;
+
+ protected:
+  virtual const ParamValue* paramValue(std::string_view name) = 0;
+  [[noreturn]] virtual void paramTypeMismatch(std::string_view name, const std::type_info& requested) = 0;
+  virtual Component& componentByParam(std::string_view param_name) = 0;
+  [[noreturn]] virtual void wrongComponentType(std::string_view param_name, const Component& found,
+                                               const std::type_info& requested) = 0;
+};
+
+}  // namespace stride::core

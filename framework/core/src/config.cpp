@@ -1,0 +1,449 @@
+#include <stride/core/config.hpp>
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace stride::core {
+namespace {
+
+using tinyxml2::XMLElement;
+
+/// Parsing state of one file.
+struct FileCtx {
+  std::string file;  // as given / resolved
+  fs::path dir;      // its directory
+};
+
+Location at(const FileCtx& f, const XMLElement* e, const std::string& path) {
+  return Location{f.file, e ? e->GetLineNum() : 0, path};
+}
+
+[[noreturn]] void fail(ConfigErrorKind k, const FileCtx& f, const XMLElement* e, const std::string& path,
+                       const std::string& msg) {
+  throw ConfigError(k, at(f, e, path), msg);
+}
+
+std::string childPath(const std::string& parent, const XMLElement* e) {
+  std::string p = parent + "/" + e->Name();
+  if (const char* n = e->Attribute("name")) p += std::string("[") + n + "]";
+  return p;
+}
+
+void checkAttributes(const FileCtx& f, const XMLElement* e, const std::string& path,
+                     std::initializer_list<const char*> allowed) {
+  for (const auto* a = e->FirstAttribute(); a; a = a->Next()) {
+    bool ok = false;
+    for (const char* x : allowed) ok = ok || std::string(a->Name()) == x;
+    if (!ok) {
+      std::string list;
+      for (const char* x : allowed) list += (list.empty() ? "" : ", ") + std::string(x);
+      fail(ConfigErrorKind::UnknownElement, f, e, path,
+           "attribute '" + std::string(a->Name()) + "' is not allowed on <" + e->Name() + ">; expected: " +
+               (list.empty() ? "(none)" : list));
+    }
+  }
+}
+
+std::string required(const FileCtx& f, const XMLElement* e, const std::string& path, const char* attr) {
+  const char* v = e->Attribute(attr);
+  if (!v || !*v)
+    fail(ConfigErrorKind::MissingValue, f, e, path,
+         "<" + std::string(e->Name()) + "> needs the attribute " + attr + "=\"...\"");
+  return v;
+}
+
+double realAttr(const FileCtx& f, const XMLElement* e, const std::string& path, const char* attr, double def) {
+  const char* v = e->Attribute(attr);
+  if (!v) return def;
+  char* end = nullptr;
+  errno = 0;
+  const double d = std::strtod(v, &end);
+  if (!*v || *end != '\0' || errno == ERANGE)
+    fail(ConfigErrorKind::WrongType, f, e, path, "attribute " + std::string(attr) + ": expected a real number, got '" + v + "'");
+  return d;
+}
+
+int intAttr(const FileCtx& f, const XMLElement* e, const std::string& path, const char* attr, int def) {
+  const char* v = e->Attribute(attr);
+  if (!v) return def;
+  char* end = nullptr;
+  const long l = std::strtol(v, &end, 10);
+  if (!*v || *end != '\0' || l < -2147483647L || l > 2147483647L)
+    fail(ConfigErrorKind::WrongType, f, e, path, "attribute " + std::string(attr) + ": expected an integer, got '" + v + "'");
+  return static_cast<int>(l);
+}
+
+bool boolAttr(const FileCtx& f, const XMLElement* e, const std::string& path, const char* attr, bool def) {
+  const char* v = e->Attribute(attr);
+  if (!v) return def;
+  const std::string s = v;
+  if (s == "true" || s == "1") return true;
+  if (s == "false" || s == "0") return false;
+  fail(ConfigErrorKind::WrongType, f, e, path, "attribute " + std::string(attr) + ": expected true or false, got '" + s + "'");
+}
+
+void positiveWeight(const FileCtx& f, const XMLElement* e, const std::string& path, double w) {
+  if (!(w > 0.0))
+    fail(ConfigErrorKind::InvalidValue, f, e, path, "weight must be > 0, got " + std::to_string(w));
+}
+
+/// Parameters of an object element: attributes other than `reserved`, and <param> children.
+void readParams(const FileCtx& f, const XMLElement* e, const std::string& path,
+                std::initializer_list<const char*> reserved, std::vector<ParamEntry>& out) {
+  auto add = [&](ParamEntry p, const XMLElement* where) {
+    for (const auto& q : out)
+      if (q.name == p.name)
+        fail(ConfigErrorKind::DuplicateName, f, where, p.where.path,
+             "parameter '" + p.name + "' is given twice (also at line " + std::to_string(q.where.line) + ")");
+    out.push_back(std::move(p));
+  };
+  for (const auto* a = e->FirstAttribute(); a; a = a->Next()) {
+    bool is_reserved = false;
+    for (const char* r : reserved) is_reserved = is_reserved || std::string(a->Name()) == r;
+    if (is_reserved) continue;
+    add(ParamEntry{a->Name(), a->Value(), at(f, e, path + "/@" + a->Name())}, e);
+  }
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const std::string cpath = childPath(path, c);
+    if (std::string(c->Name()) != "param")
+      fail(ConfigErrorKind::UnknownElement, f, c, cpath,
+           "<" + std::string(c->Name()) + "> is not allowed inside <" + e->Name() + ">; expected <param name=\"...\">");
+    checkAttributes(f, c, cpath, {"name", "value"});
+    const std::string name = required(f, c, cpath, "name");
+    const char* value = c->Attribute("value");
+    const char* text = c->GetText();
+    if (value && text)
+      fail(ConfigErrorKind::DuplicateName, f, c, cpath, "give the value either as value=\"...\" or as text, not both");
+    if (!value && !text)
+      fail(ConfigErrorKind::MissingValue, f, c, cpath, "<param name=\"" + name + "\"> has no value");
+    add(ParamEntry{name, value ? value : text, at(f, c, cpath)}, c);
+  }
+}
+
+ObjectDecl readObject(const FileCtx& f, const XMLElement* e, const std::string& path, bool is_term) {
+  ObjectDecl d;
+  d.where = at(f, e, path);
+  d.type = required(f, e, path, "type");
+  const char* name = e->Attribute("name");
+  d.name = name && *name ? name : (is_term ? d.type : "");
+  if (d.name.empty()) fail(ConfigErrorKind::MissingValue, f, e, path, "<component> needs the attribute name=\"...\"");
+  if (const char* lib = e->Attribute("library")) d.library = lib;
+  if (is_term) {
+    d.weight = realAttr(f, e, path, "weight", 1.0);
+    positiveWeight(f, e, path, d.weight);
+    d.active = boolAttr(f, e, path, "active", true);
+    readParams(f, e, path, {"name", "type", "library", "weight", "active"}, d.params);
+  } else {
+    readParams(f, e, path, {"name", "type", "library"}, d.params);
+  }
+  return d;
+}
+
+class Parser {
+ public:
+  ConfigDocument doc;
+
+  void parseFile(const std::string& file, const Location& included_from) {
+    std::error_code ec;
+    const fs::path canon = fs::weakly_canonical(fs::path(file), ec);
+    const std::string key = ec ? file : canon.string();
+    if (std::find(stack_.begin(), stack_.end(), key) != stack_.end())
+      throw ConfigError(ConfigErrorKind::Include, included_from, "'" + file + "' includes itself (include cycle)");
+    std::ifstream in(file);
+    if (!in) {
+      if (included_from.empty())
+        throw ConfigError(ConfigErrorKind::Include, Location{file, 0, ""}, "cannot read the file");
+      throw ConfigError(ConfigErrorKind::Include, included_from, "cannot read include file '" + file + "'");
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    stack_.push_back(key);
+    parseText(ss.str(), file);
+    stack_.pop_back();
+  }
+
+  void parseText(const std::string& text, const std::string& file) {
+    FileCtx f{file, fs::path(file).parent_path()};
+    if (f.dir.empty()) f.dir = ".";
+    tinyxml2::XMLDocument xml;
+    if (xml.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+      throw ConfigError(ConfigErrorKind::Syntax, Location{file, xml.ErrorLineNum(), ""},
+                        std::string(xml.ErrorName()) + ": " + (xml.ErrorStr() ? xml.ErrorStr() : ""));
+    const XMLElement* root = xml.RootElement();
+    if (!root || std::string(root->Name()) != "stride")
+      fail(ConfigErrorKind::UnknownElement, f, root, root ? std::string("/") + root->Name() : "/",
+           "the root element must be <stride>");
+    checkAttributes(f, root, "/stride", {"version"});
+    if (const char* v = root->Attribute("version"); v && std::string(v) != "1")
+      fail(ConfigErrorKind::InvalidValue, f, root, "/stride", std::string("version \"") + v + "\" is not supported; expected \"1\"");
+
+    for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const std::string name = e->Name();
+      const std::string path = childPath("/stride", e);
+      if (name == "include") {
+        checkAttributes(f, e, path, {"file"});
+        fs::path inc = required(f, e, path, "file");
+        if (inc.is_relative()) inc = f.dir / inc;
+        parseFile(inc.lexically_normal().string(), at(f, e, path));
+      } else if (name == "plugins") {
+        readPlugins(f, e, path);
+      } else if (name == "robot") {
+        if (doc.has_robot)
+          fail(ConfigErrorKind::DuplicateName, f, e, path, "a second <robot>; the first is at " + doc.robot.where.str());
+        ObjectDecl r;
+        r.where = at(f, e, path);
+        r.name = e->Attribute("name") ? e->Attribute("name") : "robot";
+        r.type = e->Attribute("type") ? e->Attribute("type") : "robot_model";
+        if (const char* lib = e->Attribute("library")) r.library = lib;
+        readParams(f, e, path, {"name", "type", "library"}, r.params);
+        resolvePathParams(f, r);
+        doc.robot = std::move(r);
+        doc.has_robot = true;
+      } else if (name == "components") {
+        checkAttributes(f, e, path, {});
+        for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+          const std::string cpath = childPath(path, c);
+          if (std::string(c->Name()) != "component")
+            fail(ConfigErrorKind::UnknownElement, f, c, cpath, "expected <component name=\"...\" type=\"...\">");
+          doc.components.push_back(readObject(f, c, cpath, false));
+        }
+      } else if (name == "hierarchy") {
+        readHierarchy(f, e, path);
+      } else if (name == "solver") {
+        checkAttributes(f, e, path, {"max_iterations", "time_budget", "regularization"});
+        doc.solver.where = at(f, e, path);
+        doc.solver.max_iterations = intAttr(f, e, path, "max_iterations", doc.solver.max_iterations);
+        if (doc.solver.max_iterations < 1)
+          fail(ConfigErrorKind::InvalidValue, f, e, path, "max_iterations must be >= 1");
+        doc.solver.time_budget = realAttr(f, e, path, "time_budget", doc.solver.time_budget);
+        if (doc.solver.time_budget < 0) fail(ConfigErrorKind::InvalidValue, f, e, path, "time_budget must be >= 0 (s)");
+        if (const char* r = e->Attribute("regularization")) {
+          doc.solver.regularization.clear();
+          std::stringstream s(r);
+          std::string item;
+          while (s >> item) {
+            char* end = nullptr;
+            const double d = std::strtod(item.c_str(), &end);
+            if (*end != '\0' || d < 0)
+              fail(ConfigErrorKind::WrongType, f, e, path, "regularization: expected non-negative numbers, one per level, got '" + item + "'");
+            doc.solver.regularization.push_back(d);
+          }
+        }
+      } else if (name == "failure") {
+        checkAttributes(f, e, path, {"policy", "critical_levels", "tolerance"});
+        doc.failure.where = at(f, e, path);
+        if (const char* p = e->Attribute("policy")) {
+          const std::string s = p;
+          if (s != "last" && s != "safe")
+            fail(ConfigErrorKind::InvalidValue, f, e, path, "policy must be \"last\" or \"safe\", got \"" + s + "\"");
+          doc.failure.policy = s;
+        }
+        doc.failure.critical_levels = intAttr(f, e, path, "critical_levels", doc.failure.critical_levels);
+        doc.failure.tolerance = realAttr(f, e, path, "tolerance", doc.failure.tolerance);
+        if (doc.failure.critical_levels < 0 || doc.failure.tolerance < 0)
+          fail(ConfigErrorKind::InvalidValue, f, e, path, "critical_levels and tolerance must be >= 0");
+      } else if (name == "override") {
+        applyOverride(f, e, path);
+      } else {
+        fail(ConfigErrorKind::UnknownElement, f, e, path,
+             "<" + name + "> is not a Stride element; expected one of <include>, <plugins>, <robot>, <components>, "
+             "<hierarchy>, <solver>, <failure>, <override>");
+      }
+    }
+  }
+
+ private:
+  std::vector<std::string> stack_;
+  bool has_hierarchy_ = false;
+  Location hierarchy_where_;
+
+  /// Parameters named `urdf`, `description` or ending in `_file` of the robot are paths relative to the file.
+  void resolvePathParams(const FileCtx& f, ObjectDecl& d) {
+    for (auto& p : d.params) {
+      const bool is_path = p.name == "urdf" || p.name == "description" ||
+                           (p.name.size() > 5 && p.name.compare(p.name.size() - 5, 5, "_file") == 0);
+      if (is_path && !p.text.empty() && fs::path(p.text).is_relative())
+        p.text = (f.dir / p.text).lexically_normal().string();
+    }
+  }
+
+  void readPlugins(const FileCtx& f, const XMLElement* e, const std::string& path) {
+    checkAttributes(f, e, path, {"path"});
+    if (const char* p = e->Attribute("path")) {
+      std::string cur;
+      const std::string s = p;
+      for (std::size_t i = 0; i <= s.size(); ++i) {
+        if (i == s.size() || s[i] == ':') {
+          if (!cur.empty()) {
+            fs::path d = cur;
+            if (d.is_relative()) d = f.dir / d;
+            doc.plugin_dirs.push_back(d.lexically_normal().string());
+          }
+          cur.clear();
+        } else {
+          cur += s[i];
+        }
+      }
+    }
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      const std::string cpath = childPath(path, c);
+      if (std::string(c->Name()) != "library")
+        fail(ConfigErrorKind::UnknownElement, f, c, cpath, "expected <library name=\"...\"/> or <library file=\"...\"/>");
+      checkAttributes(f, c, cpath, {"name", "file"});
+      const char* n = c->Attribute("name");
+      const char* file = c->Attribute("file");
+      if ((n != nullptr) == (file != nullptr))
+        fail(ConfigErrorKind::MissingValue, f, c, cpath, "<library> needs exactly one of name=\"...\" or file=\"...\"");
+      LibraryDecl l;
+      l.where = at(f, c, cpath);
+      if (file) {
+        fs::path p = file;
+        if (p.is_relative()) p = f.dir / p;
+        l.name = p.lexically_normal().string();
+      } else {
+        l.name = n;
+      }
+      for (const auto& other : doc.libraries)
+        if (other.name == l.name)
+          fail(ConfigErrorKind::DuplicateName, f, c, cpath, "library '" + l.name + "' is listed twice (also at " + other.where.str() + ")");
+      doc.libraries.push_back(std::move(l));
+    }
+  }
+
+  void readHierarchy(const FileCtx& f, const XMLElement* e, const std::string& path) {
+    if (has_hierarchy_)
+      fail(ConfigErrorKind::DuplicateName, f, e, path,
+           "a second <hierarchy>; the first is at " + hierarchy_where_.str() + " (change an included hierarchy with <override>)");
+    has_hierarchy_ = true;
+    hierarchy_where_ = at(f, e, path);
+    checkAttributes(f, e, path, {});
+    for (const XMLElement* l = e->FirstChildElement(); l; l = l->NextSiblingElement()) {
+      const std::string lpath = childPath(path, l);
+      if (std::string(l->Name()) != "level")
+        fail(ConfigErrorKind::UnknownElement, f, l, lpath, "expected <level name=\"...\">");
+      checkAttributes(f, l, lpath, {"name", "weight"});
+      LevelDecl level;
+      level.where = at(f, l, lpath);
+      level.name = required(f, l, lpath, "name");
+      level.weight = realAttr(f, l, lpath, "weight", 1.0);
+      positiveWeight(f, l, lpath, level.weight);
+      for (const auto& other : doc.levels)
+        if (other.name == level.name)
+          fail(ConfigErrorKind::DuplicateName, f, l, lpath, "level '" + level.name + "' is defined twice (also at " + other.where.str() + ")");
+      for (const XMLElement* t = l->FirstChildElement(); t; t = t->NextSiblingElement()) {
+        const std::string tpath = childPath(lpath, t);
+        if (std::string(t->Name()) != "term")
+          fail(ConfigErrorKind::UnknownElement, f, t, tpath, "expected <term name=\"...\" type=\"...\">");
+        level.terms.push_back(readObject(f, t, tpath, true));
+      }
+      if (level.terms.empty())
+        fail(ConfigErrorKind::EmptyLevel, f, l, lpath, "level '" + level.name + "' has no <term>; a level needs at least one");
+      doc.levels.push_back(std::move(level));
+    }
+    if (doc.levels.empty()) fail(ConfigErrorKind::EmptyLevel, f, e, path, "<hierarchy> has no <level>");
+  }
+
+  void applyOverride(const FileCtx& f, const XMLElement* e, const std::string& path) {
+    const char* level_name = e->Attribute("level");
+    if (level_name) {
+      checkAttributes(f, e, path, {"level", "weight"});
+      for (auto& l : doc.levels)
+        if (l.name == level_name) {
+          l.weight = realAttr(f, e, path, "weight", l.weight);
+          positiveWeight(f, e, path, l.weight);
+          return;
+        }
+      std::string names;
+      for (const auto& l : doc.levels) names += (names.empty() ? "" : ", ") + l.name;
+      fail(ConfigErrorKind::UnknownName, f, e, path, std::string("no level named '") + level_name + "' to override; levels: " + (names.empty() ? "(none)" : names));
+    }
+    const std::string name = required(f, e, path, "name");
+    ObjectDecl* target = nullptr;
+    bool is_term = false;
+    std::string names;
+    if (doc.has_robot) {
+      names += doc.robot.name;
+      if (doc.robot.name == name) target = &doc.robot;
+    }
+    for (auto& c : doc.components) {
+      names += (names.empty() ? "" : ", ") + c.name;
+      if (c.name == name) target = &c;
+    }
+    for (auto& l : doc.levels)
+      for (auto& t : l.terms) {
+        names += (names.empty() ? "" : ", ") + t.name;
+        if (t.name == name) target = &t, is_term = true;
+      }
+    if (!target)
+      fail(ConfigErrorKind::UnknownName, f, e, path,
+           "no term or component named '" + name + "' to override (overrides apply to what is defined above them, "
+           "including included files); defined: " + (names.empty() ? "(none)" : names));
+    if (is_term) {
+      target->weight = realAttr(f, e, path, "weight", target->weight);
+      positiveWeight(f, e, path, target->weight);
+      target->active = boolAttr(f, e, path, "active", target->active);
+    } else if (e->Attribute("weight") || e->Attribute("active")) {
+      fail(ConfigErrorKind::UnknownElement, f, e, path, "weight and active apply to terms; '" + name + "' is a component");
+    }
+    std::vector<ParamEntry> params;
+    readParams(f, e, path, {"name", "weight", "active"}, params);
+    ObjectDecl tmp;
+    tmp.params = std::move(params);
+    if (target == &doc.robot) resolvePathParams(f, tmp);
+    for (auto& p : tmp.params) {
+      bool replaced = false;
+      for (auto& q : target->params)
+        if (q.name == p.name) q = p, replaced = true;
+      if (!replaced) target->params.push_back(p);
+    }
+  }
+};
+
+void checkUniqueObjectNames(const ConfigDocument& doc) {
+  std::vector<const ObjectDecl*> all;
+  if (doc.has_robot) all.push_back(&doc.robot);
+  for (const auto& c : doc.components) all.push_back(&c);
+  for (const auto& l : doc.levels)
+    for (const auto& t : l.terms) all.push_back(&t);
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (all[i]->name == all[j]->name)
+        throw ConfigError(ConfigErrorKind::DuplicateName, all[i]->where,
+                          "the name '" + all[i]->name + "' is already used at " + all[j]->where.str() +
+                              " (terms and components share one namespace; give this one a name=\"...\")");
+}
+
+}  // namespace
+
+ConfigDocument parseConfigFile(const std::string& path) {
+  Parser p;
+  p.doc.file = path;
+  p.doc.base_dir = fs::path(path).parent_path().string();
+  p.parseFile(path, {});
+  if (p.doc.levels.empty())
+    throw ConfigError(ConfigErrorKind::MissingValue, Location{path, 0, "/stride"}, "no <hierarchy> (in the file or its includes)");
+  checkUniqueObjectNames(p.doc);
+  return std::move(p.doc);
+}
+
+ConfigDocument parseConfigString(const std::string& xml, const std::string& file) {
+  Parser p;
+  p.doc.file = file;
+  p.doc.base_dir = fs::path(file).parent_path().string();
+  p.parseText(xml, file);
+  if (p.doc.levels.empty())
+    throw ConfigError(ConfigErrorKind::MissingValue, Location{file, 0, "/stride"}, "no <hierarchy> (in the file or its includes)");
+  checkUniqueObjectNames(p.doc);
+  return std::move(p.doc);
+}
+
+}  // namespace stride::core

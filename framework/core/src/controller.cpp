@@ -1,0 +1,533 @@
+// The control cycle and the run-time API of the Controller.
+#include "controller_impl.hpp"
+
+#if __has_include(<stride/hqp/lexls_io.hpp>)
+#include <stride/hqp/lexls_io.hpp>
+#define STRIDE_CORE_HAVE_LEXLS_IO 1
+#endif
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace stride::core {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+[[noreturn]] void unknownName(std::string_view what, std::string_view name, const std::string& names) {
+  throw ConfigError(ConfigErrorKind::UnknownName, {},
+                    "no " + std::string(what) + " named '" + std::string(name) + "'; defined: " + names);
+}
+
+}  // namespace
+
+const char* toString(CycleStatus s) {
+  switch (s) {
+    case CycleStatus::Solved: return "Solved";
+    case CycleStatus::Degraded: return "Degraded";
+    case CycleStatus::Fallback: return "Fallback";
+  }
+  return "?";
+}
+
+Controller::Controller(const std::string& xml_path, ControllerOptions options)
+    : Controller(parseConfigFile(xml_path), std::move(options)) {}
+
+Controller::Controller(ConfigDocument document, ControllerOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->doc = std::move(document);
+  impl_->options = std::move(options);
+  impl_->build();
+}
+
+Controller::~Controller() = default;
+
+// ---- cycle --------------------------------------------------------------------------------------------------
+
+bool Controller::Impl::updateComponents() {
+  for (auto& c : components) {
+    try {
+      c->component->update(in);
+    } catch (const std::exception& e) {
+      message = "component '" + c->decl.name + "' threw in update(): " + e.what();
+      return false;
+    }
+  }
+  h.n = vars.layout();
+  return true;
+}
+
+bool Controller::Impl::assembleRows() {
+  const int n = h.n;
+  h.bounds.count = 0;
+  for (auto& level : levels) {
+    int row = 0;
+    hqp::GeneralLevel* g = level.simple_bounds ? nullptr : &h.levels[static_cast<std::size_t>(level.h_index)];
+    for (Slot* t : level.terms) {
+      t->rows = 0;
+      t->first_row = level.simple_bounds ? h.bounds.count : row;
+      if (!t->active) continue;
+      int m = 0;
+      try {
+        m = t->term->rowCount(in);
+        if (m < 0 || m > t->max_rows) {
+          message = "term '" + t->decl.name + "' returned " + std::to_string(m) + " rows, outside its declared [0, " +
+                    std::to_string(t->max_rows) + "]";
+          return false;
+        }
+        t->rows = m;
+        const double w = t->weight * level.weight;
+        if (t->bounds) {
+          Bounds b(t->bound_col.data(), t->bound_lb.data(), t->bound_ub.data(), m);
+          t->term->fillBounds(in, b);
+          for (int i = 0; i < m; ++i)
+            if (t->bound_col[static_cast<std::size_t>(i)] < 0 || t->bound_col[static_cast<std::size_t>(i)] >= n) {
+              message = "term '" + t->decl.name + "' set a bound on column " +
+                        std::to_string(t->bound_col[static_cast<std::size_t>(i)]) + ", outside [0, " + std::to_string(n) + ")";
+              return false;
+            }
+          if (g == nullptr) {
+            auto& B = h.bounds;
+            for (int i = 0; i < m; ++i) {
+              const auto k = static_cast<std::size_t>(B.count + i);
+              B.index[k] = t->bound_col[static_cast<std::size_t>(i)];
+              B.lb[static_cast<Eigen::Index>(k)] = t->bound_lb[i];
+              B.ub[static_cast<Eigen::Index>(k)] = t->bound_ub[i];
+              B.status[k] = t->status[static_cast<std::size_t>(i)];
+            }
+            B.count += m;
+          } else {
+            g->A.block(row, 0, m, n).setZero();
+            for (int i = 0; i < m; ++i) {
+              g->A(row + i, t->bound_col[static_cast<std::size_t>(i)]) = w;
+              g->lb[row + i] = w * t->bound_lb[i];
+              g->ub[row + i] = w * t->bound_ub[i];
+            }
+            t->row_scale.head(m).setConstant(w);
+          }
+        } else {
+          g->A.block(row, 0, m, n).setZero();
+          g->lb.segment(row, m).setZero();
+          g->ub.segment(row, m).setZero();
+          g->weight.segment(row, m).setOnes();
+          Rows r(g->A, g->lb, g->ub, g->weight, row, m);
+          t->term->fillRows(in, r);
+          // Weights are applied to the rows themselves (lb ≤ A x ≤ ub ⇔ w lb ≤ w A x ≤ w ub for w > 0), so the
+          // solver's weight vector stays 1 and there is no ambiguity about what the bounds refer to.
+          for (int i = 0; i < m; ++i) {
+            const double wi = w * g->weight[row + i];
+            t->row_scale[i] = wi;
+            if (wi != 1.0) {
+              g->A.row(row + i).head(n) *= wi;
+              g->lb[row + i] *= wi;
+              g->ub[row + i] *= wi;
+            }
+          }
+          g->weight.segment(row, m).setOnes();
+        }
+      } catch (const std::exception& e) {
+        message = "term '" + t->decl.name + "' threw while filling its rows: " + e.what();
+        return false;
+      }
+      if (g != nullptr) {
+        for (int i = 0; i < m; ++i) g->status[static_cast<std::size_t>(row + i)] = t->status[static_cast<std::size_t>(i)];
+        row += m;
+      }
+    }
+    if (g != nullptr) g->rows = row;
+  }
+  return true;
+}
+
+void Controller::Impl::buildGuess() {
+  for (int b = 0; b < vars.count(); ++b) {
+    const VariableRef ref(&vars, b);
+    const auto ub = static_cast<std::size_t>(b);
+    auto out = guess.segment(ref.offset(), ref.size());
+    if (!have_prev) {
+      out.setZero();
+      continue;
+    }
+    var_owner[ub]->object->shiftGuess(ref, prev_block[ub].head(prev_size[ub]), out);
+  }
+}
+
+void Controller::Impl::applyPolicy(const hqp::SolveInfo& info, bool assembled) {
+  const int n = h.n;
+  bool accept = false;
+  if (assembled) {
+    const bool finite = x.head(n).allFinite();
+    if (info.status == hqp::SolveStatus::Solved && finite) {
+      result.status = CycleStatus::Solved;
+      accept = true;
+    } else if ((info.status == hqp::SolveStatus::IterationLimit || info.status == hqp::SolveStatus::TimeLimit) &&
+               finite) {
+      bool critical_ok = true;
+      const int count = std::min(critical_levels, static_cast<int>(levels.size()));
+      for (int k = 0; k < count; ++k) {
+        const LevelInfo& l = levels[static_cast<std::size_t>(k)];
+        const int hl = l.simple_bounds ? 0 : l.h_index + (h.has_bounds ? 1 : 0);
+        critical_ok = critical_ok && solver.violationNormSq(hl) <= tolerance;
+      }
+      if (critical_ok) {
+        result.status = CycleStatus::Degraded;
+        result.message = info.status == hqp::SolveStatus::IterationLimit
+                             ? "solver hit its iteration cap; the critical levels are satisfied, its point is used"
+                             : "solver hit its time budget; the critical levels are satisfied, its point is used";
+        accept = true;
+      } else {
+        result.message = info.status == hqp::SolveStatus::IterationLimit
+                             ? "solver hit its iteration cap with a critical level violated"
+                             : "solver hit its time budget with a critical level violated";
+      }
+    } else if (!finite) {
+      result.message = "solver returned a non-finite x";
+    } else {
+      message = "solver: " + info.message;
+      result.message = message.c_str();
+    }
+  } else {
+    result.message = message.c_str();
+  }
+  if (accept) {
+    command.head(n) = x.head(n);
+    warm = true;
+    return;
+  }
+  // Fallback: never send an unchecked solver output.
+  result.status = CycleStatus::Fallback;
+  warm = false;
+  const bool use_last = !safe_policy && have_prev;
+  for (int b = 0; b < vars.count(); ++b) {
+    const VariableRef ref(&vars, b);
+    auto out = command.segment(ref.offset(), ref.size());
+    try {
+      if (use_last) out = guess.segment(ref.offset(), ref.size());
+      else var_owner[static_cast<std::size_t>(b)]->object->safeValue(ref, in, out);
+    } catch (const std::exception&) {
+      out.setZero();
+    }
+    if (!out.allFinite()) out.setZero();
+  }
+  for (auto& level : levels)
+    for (Slot* t : level.terms) std::fill(t->status.begin(), t->status.end(), hqp::RowStatus::Inactive);
+}
+
+void Controller::Impl::postSolve() {
+  const int n = h.n;
+  // Active set back into the terms (hot start of the next cycle).
+  if (warm) {
+    for (auto& level : levels)
+      for (Slot* t : level.terms) {
+        for (int i = 0; i < t->rows; ++i) {
+          const auto k = static_cast<std::size_t>(t->first_row + i);
+          t->status[static_cast<std::size_t>(i)] =
+              level.simple_bounds ? h.bounds.status[k] : h.levels[static_cast<std::size_t>(level.h_index)].status[k];
+        }
+      }
+  }
+  // Residuals of every term, in the term's own units (weights divided out).
+  for (auto& level : levels)
+    for (Slot* t : level.terms) {
+      NamedVector& r = signals[static_cast<std::size_t>(t->residual_signal)];
+      const int m = t->rows;
+      r.size = m;
+      if (m == 0) continue;
+      auto res = r.data.head(m);
+      if (t->bounds && level.simple_bounds) {
+        for (int i = 0; i < m; ++i) {
+          const double v = command[t->bound_col[static_cast<std::size_t>(i)]];
+          res[i] = v - std::clamp(v, t->bound_lb[i], t->bound_ub[i]);
+        }
+      } else {
+        const auto& g = h.levels[static_cast<std::size_t>(level.h_index)];
+        res.noalias() = g.A.block(t->first_row, 0, m, n) * command.head(n);
+        for (int i = 0; i < m; ++i) {
+          const double a = res[i];
+          const double lo = g.lb[t->first_row + i], hi = g.ub[t->first_row + i];
+          res[i] = (a - std::clamp(a, std::min(lo, hi), std::max(lo, hi))) / t->row_scale[i];
+        }
+      }
+    }
+  const Solution sol(&command);
+  for (auto& c : components) {
+    try {
+      c->object->afterSolve(in, sol);
+    } catch (const std::exception& e) {
+      message = "component '" + c->decl.name + "' threw in afterSolve(): " + e.what();
+      result.message = message.c_str();
+      result.status = CycleStatus::Fallback;
+    }
+  }
+  for (auto& t : terms) {
+    try {
+      t->object->afterSolve(in, sol);
+    } catch (const std::exception& e) {
+      message = "term '" + t->decl.name + "' threw in afterSolve(): " + e.what();
+      result.message = message.c_str();
+      result.status = CycleStatus::Fallback;
+    }
+  }
+  // Last command per block, for the next hot start / "last" fallback.
+  for (int b = 0; b < vars.count(); ++b) {
+    const auto ub = static_cast<std::size_t>(b);
+    prev_size[ub] = vars[b].size;
+    prev_block[ub].head(vars[b].size) = command.segment(vars[b].offset, vars[b].size);
+  }
+  have_prev = true;
+  if (logger) {
+    logger->beginCycle(in.time);
+    for (std::size_t i = 0; i < signals.size(); ++i)
+      logger->record(static_cast<int>(i), signals[i].data.head(signals[i].size));
+    logger->endCycle();
+  }
+}
+
+const CycleResult& Controller::update(const RobotState& state, double time) {
+  Impl& s = *impl_;
+  const auto t0 = Clock::now();
+  s.in.state = &state;
+  s.in.time = time;
+  s.in.dt = s.index == 0 ? 0.0 : time - s.last_time;
+  s.in.index = s.index;
+  s.result = CycleResult{};
+  s.result.index = s.index;
+  s.result.time = time;
+
+  bool ok = s.updateComponents();
+  const auto t1 = Clock::now();
+  if (ok) ok = s.assembleRows();
+  if (ok) s.buildGuess();
+  const auto t2 = Clock::now();
+
+  hqp::SolveInfo info;
+  info.status = hqp::SolveStatus::InvalidInput;
+  if (ok) {
+    const int n = s.h.n;
+    s.x.head(n) = s.guess.head(n);
+    info = s.solver.solve(s.h, s.x.head(n), s.warm);
+#ifdef STRIDE_CORE_HAVE_LEXLS_IO
+    if (s.dump) {
+      const Eigen::VectorXd g = s.guess.head(n), sol = s.x.head(n);
+      *s.dump << "# stride cycle " << s.index << " t=" << time << " status=" << hqp::toString(info.status) << "\n";
+      hqp::writeLexls(*s.dump, s.h, &g, &sol);
+    }
+#endif
+  }
+  const auto t3 = Clock::now();
+  s.result.solver_status = info.status;
+  s.result.iterations = info.iterations;
+  s.result.variables = s.h.n;
+  s.applyPolicy(info, ok);
+  s.postSolve();
+  const auto t4 = Clock::now();
+
+  s.result.timing = CycleTiming{seconds(t0, t1), seconds(t1, t2), seconds(t2, t3), seconds(t3, t4), seconds(t0, t4)};
+  s.last_time = time;
+  ++s.index;
+  if (s.result.status != CycleStatus::Solved && s.on_failure) s.on_failure(s.result);
+  return s.result;
+}
+
+void Controller::assemble(const RobotState& state, double time) {
+  Impl& s = *impl_;
+  s.in.state = &state;
+  s.in.time = time;
+  s.in.dt = 0.0;
+  s.in.index = s.index;
+  if (!s.updateComponents() || !s.assembleRows())
+    throw Error(Location{s.doc.file, 0, ""}, "cannot assemble the hierarchy: " + s.message);
+}
+
+// ---- queries ------------------------------------------------------------------------------------------------
+
+RobotState Controller::initialState() const {
+  if (!impl_->robot) throw Error(Location{impl_->doc.file, 0, "/stride"}, "the hierarchy has no <robot>");
+  return impl_->robot->initialState();
+}
+
+const RobotInterface* Controller::robot() const { return impl_->robot; }
+
+Eigen::Ref<const Eigen::VectorXd> Controller::value(std::string_view name) const {
+  const int id = impl_->vars.find(std::string(name));
+  if (id < 0) unknownName("variable block", name, impl_->vars.names());
+  return impl_->command.segment(impl_->vars[id].offset, impl_->vars[id].size);
+}
+
+Eigen::Ref<const Eigen::VectorXd> Controller::command() const { return impl_->command.head(impl_->h.n); }
+
+namespace {
+Eigen::Ref<const Eigen::VectorXd> findSignal(const std::deque<NamedVector>& signals, std::string_view q, bool output) {
+  std::string names;
+  for (const auto& s : signals) {
+    if (s.output != output) continue;
+    const std::string full = s.owner + "." + s.name;
+    if (full == q) return s.data.head(s.size);
+    names += (names.empty() ? "" : ", ") + full;
+  }
+  unknownName(output ? "output" : "signal", q, names.empty() ? "(none)" : names);
+}
+}  // namespace
+
+Eigen::Ref<const Eigen::VectorXd> Controller::output(std::string_view q) const {
+  return findSignal(impl_->signals, q, true);
+}
+Eigen::Ref<const Eigen::VectorXd> Controller::signal(std::string_view q) const {
+  return findSignal(impl_->signals, q, false);
+}
+
+// ---- run-time changes ---------------------------------------------------------------------------------------
+
+void Controller::setParameter(std::string_view object, std::string_view parameter, const ParamValue& value) {
+  Slot* s = impl_->findObject(object);
+  if (!s) unknownName("term or component", object, impl_->objectNames());
+  const int i = s->params.schema().find(parameter);
+  if (i < 0)
+    throw ConfigError(ConfigErrorKind::UnknownParameter, {},
+                      "'" + s->decl.name + "' (type " + s->decl.type + ") has no parameter '" + std::string(parameter) +
+                          "'; expected one of: " + s->params.schema().names());
+  const ParameterSpec& spec = s->params.schema().specs()[static_cast<std::size_t>(i)];
+  if (spec.type == ParamType::Component)
+    throw ConfigError(ConfigErrorKind::InvalidValue, {},
+                      "'" + s->decl.name + "." + spec.name + "' is a component reference; those are fixed at load time");
+  ParamValue converted;
+  try {
+    converted = convertParamValue(spec, value);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(ConfigErrorKind::WrongType, {}, "'" + s->decl.name + "." + spec.name + "': " + e.what());
+  }
+  if (spec.type == ParamType::Frame && impl_->robot && !impl_->robot->hasFrame(std::get<std::string>(converted)))
+    throw ConfigError(ConfigErrorKind::UnknownFrame, {},
+                      "'" + s->decl.name + "." + spec.name + "': the robot has no frame '" +
+                          std::get<std::string>(converted) + "'");
+  const ParamValue old = s->params.at(i);
+  s->params.set(i, converted);
+  try {
+    s->object->onParameterChanged(spec.name);
+  } catch (const std::exception& e) {
+    s->params.set(i, old);
+    try {
+      s->object->onParameterChanged(spec.name);
+    } catch (...) {
+    }
+    throw ConfigError(ConfigErrorKind::InvalidValue, {},
+                      "'" + s->decl.name + "' rejected " + spec.name + " = " + formatParamValue(converted) + ": " + e.what());
+  }
+}
+
+void Controller::setParameterText(std::string_view object, std::string_view parameter, std::string_view text) {
+  Slot* s = impl_->findObject(object);
+  if (!s) unknownName("term or component", object, impl_->objectNames());
+  const int i = s->params.schema().find(parameter);
+  if (i < 0) return setParameter(object, parameter, 0.0);  // reports the unknown parameter
+  const ParameterSpec& spec = s->params.schema().specs()[static_cast<std::size_t>(i)];
+  ParamValue v;
+  try {
+    v = parseParamValue(spec, text);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(ConfigErrorKind::WrongType, {}, "'" + s->decl.name + "." + spec.name + "': " + e.what());
+  }
+  setParameter(object, parameter, v);
+}
+
+const ParamValue& Controller::parameter(std::string_view object, std::string_view parameter) const {
+  Slot* s = impl_->findObject(object);
+  if (!s) unknownName("term or component", object, impl_->objectNames());
+  const int i = s->params.schema().find(parameter);
+  if (i < 0)
+    throw ConfigError(ConfigErrorKind::UnknownParameter, {},
+                      "'" + s->decl.name + "' has no parameter '" + std::string(parameter) +
+                          "'; expected one of: " + s->params.schema().names());
+  return s->params.at(i);
+}
+
+void Controller::setActive(std::string_view term, bool active) {
+  Slot* s = impl_->findTerm(term);
+  if (!s) unknownName("term", term, impl_->objectNames());
+  s->active = active;
+}
+
+bool Controller::active(std::string_view term) const {
+  Slot* s = impl_->findTerm(term);
+  if (!s) unknownName("term", term, impl_->objectNames());
+  return s->active;
+}
+
+void Controller::setWeight(std::string_view term, double weight) {
+  Slot* s = impl_->findTerm(term);
+  if (!s) unknownName("term", term, impl_->objectNames());
+  if (!(weight > 0.0) || !std::isfinite(weight))
+    throw ConfigError(ConfigErrorKind::InvalidValue, {}, "weight of '" + s->decl.name + "' must be finite and > 0");
+  s->weight = weight;
+}
+
+void Controller::setLevelWeight(std::string_view level, double weight) {
+  std::string names;
+  for (auto& l : impl_->levels) {
+    names += (names.empty() ? "" : ", ") + l.name;
+    if (l.name != level) continue;
+    if (!(weight > 0.0) || !std::isfinite(weight))
+      throw ConfigError(ConfigErrorKind::InvalidValue, {}, "weight of level '" + l.name + "' must be finite and > 0");
+    l.weight = weight;
+    return;
+  }
+  unknownName("level", level, names);
+}
+
+void Controller::onFailure(std::function<void(const CycleResult&)> callback) { impl_->on_failure = std::move(callback); }
+
+void Controller::setLogger(Logger* logger) {
+  impl_->logger = logger;
+  if (logger)
+    for (std::size_t i = 0; i < impl_->signals.size(); ++i) logger->declare(static_cast<int>(i), impl_->signals[i]);
+}
+
+void Controller::setProblemDump(std::ostream* out) {
+#ifndef STRIDE_CORE_HAVE_LEXLS_IO
+  if (out) throw Error({}, "this build has no LexLS writer (stride/hqp/lexls_io.hpp)");
+#endif
+  impl_->dump = out;
+}
+
+const hqp::Hierarchy& Controller::hierarchy() const { return impl_->h; }
+const hqp::Solver& Controller::solver() const { return impl_->solver; }
+const CycleResult& Controller::lastResult() const { return impl_->result; }
+
+std::vector<LevelSummary> Controller::levels() const {
+  std::vector<LevelSummary> out;
+  for (const auto& l : impl_->levels) {
+    LevelSummary s;
+    s.name = l.name;
+    s.weight = l.weight;
+    if (l.simple_bounds) {
+      s.bounds = impl_->h.bounds.count;
+    } else {
+      const auto& g = impl_->h.levels[static_cast<std::size_t>(l.h_index)];
+      for (int i = 0; i < g.rows; ++i) (g.lb[i] == g.ub[i] ? s.equalities : s.inequalities)++;
+    }
+    for (const Slot* t : l.terms)
+      s.terms.push_back({t->decl.name, t->decl.type, t->active, t->bounds, t->rows, t->max_rows, t->weight});
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<VariableSummary> Controller::variables() const {
+  std::vector<VariableSummary> out;
+  for (int b = 0; b < impl_->vars.count(); ++b) {
+    const auto& v = impl_->vars[b];
+    out.push_back({v.name, v.owner, v.size, v.max_size, v.offset});
+  }
+  return out;
+}
+
+std::vector<std::string> Controller::componentOrder() const {
+  std::vector<std::string> out;
+  for (const auto& c : impl_->components) out.push_back(c->decl.name);
+  return out;
+}
+
+}  // namespace stride::core

@@ -1,0 +1,21 @@
+#include <stride/core/object.hpp>
+
+#include <algorithm>
+
+namespace stride::core {
+
+void PluginObject::shiftGuess(const VariableRef& block, const Eigen::Ref<const Eigen::VectorXd>& previous,
+                              Eigen::Ref<Eigen::VectorXd> guess) const {
+  (void)block;
+  const Eigen::Index common = std::min(previous.size(), guess.size());
+  guess.head(common) = previous.head(common);
+  guess.tail(guess.size() - common).setZero();
+}
+
+void PluginObject::safeValue(const VariableRef& block, const CycleInput& in, Eigen::Ref<Eigen::VectorXd> out) const {
+  (void)block;
+  (void)in;
+  out.setZero();
+}
+
+}  // namespace stride::core
