@@ -4,13 +4,17 @@
 /// Problem (levels k = 0 .. p-1, highest priority first, see hierarchy.hpp):
 ///
 ///   lex min_{x, v_0..v_{p-1}}  ( ‖v_0‖², ‖v_1‖², ..., ‖v_{p-1}‖² )
-///   subject to                 lb_k ≤ W_k A_k x − v_k ≤ ub_k      (k ≥ 1, general rows, W_k = diag(weight))
+///   subject to                 lb_k ≤ A_k x − v_k ≤ ub_k          (k ≥ 1, general rows)
 ///                              lb_0 ≤ x_{j} − v_0 ≤ ub_0          (simple bounds, when present)
+///
+/// with the violation weighted in the objective: ‖v_k‖² stands for ‖W_k v_k‖², W_k = diag(weight) (the
+/// bounds apply to the unweighted rows, as in hierarchy.hpp). Internally the rows are scaled, Ã = W A,
+/// b̃ = W b, which is the same problem as W lb ≤ W A x − W v ≤ W ub.
 ///
 /// i.e. each level is satisfied in the least-squares sense and its violation is minimised without changing
 /// the optimum of any higher level. The solver keeps a working set (the row statuses of the Hierarchy):
-/// active rows are treated as equalities W a_iᵀ x − v_i = b_i (b_i = lb_i or ub_i), inactive rows have v_i = 0
-/// and must satisfy lb_i ≤ W a_iᵀ x ≤ ub_i. Active simple bounds fix their variable; those columns are
+/// active rows are treated as equalities a_iᵀ x − v_i = b_i (b_i = lb_i or ub_i), inactive rows have v_i = 0
+/// and must satisfy lb_i ≤ a_iᵀ x ≤ ub_i. Active simple bounds fix their variable; those columns are
 /// eliminated (no rows are formed for simple bounds).
 ///
 /// Sign convention of the multipliers: for level k's problem, λ_i = ∂(½‖v_k‖² + ...)/∂b_i, equal to the
@@ -107,6 +111,15 @@ class Solver {
   /// Lexicographic multipliers of level k's rows in level k's own problem (one entry per row in use; 0 on
   /// inactive rows). See the sign convention in the file comment.
   Eigen::Ref<const Eigen::VectorXd> multipliers(int level) const;
+
+  /// Lexicographic multipliers of level k's rows (rows in use × h.levelCount()): column ℓ ≥ k holds the
+  /// multipliers of level k's rows in level ℓ's problem (columns ℓ < k are 0). Column k = multipliers(k).
+  /// Stationarity of problem ℓ: Σ_{k ≤ ℓ} Ã_kᵀ λ_k^{(ℓ)} = 0 with Ã_k = W_k A_k (rows of simple bounds
+  /// are unit rows e_jᵀ); inactive rows have λ = 0. Meaningful when the status is Solved.
+  Eigen::Ref<const Eigen::MatrixXd> lexicographicMultipliers(int level) const;
+
+  /// The InvalidInput message of the last solve() ("" otherwise), without allocation.
+  const char* lastMessage() const;
 
   /// The settings (may be changed between solves; regularization must have ≤ reserved general levels).
   SolverSettings& settings();
