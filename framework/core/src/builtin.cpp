@@ -1,8 +1,17 @@
 #include "builtin.hpp"
 
+#ifdef STRIDE_CORE_HAVE_MODEL
+#include <stride/core/robot_model.hpp>
+#endif
+
 namespace stride::core {
 
-// The robot model component (type "robot_model") registers here once framework/model is available.
-void registerBuiltinTypes(PluginRegistry& registry) { (void)registry; }
+void registerBuiltinTypes(PluginRegistry& registry) {
+#ifdef STRIDE_CORE_HAVE_MODEL
+  registry.addComponent<RobotModel>("robot_model", "the robot's model (URDF + description) and state; block qdd (nv)");
+#else
+  (void)registry;
+#endif
+}
 
 }  // namespace stride::core

@@ -53,6 +53,7 @@ bool Controller::Impl::updateComponents() {
       c->component->update(in);
     } catch (const std::exception& e) {
       message = "component '" + c->decl.name + "' threw in update(): " + e.what();
+      h.n = vars.layout();
       return false;
     }
   }
@@ -300,7 +301,7 @@ const CycleResult& Controller::update(const RobotState& state, double time) {
   bool ok = s.updateComponents();
   const auto t1 = Clock::now();
   if (ok) ok = s.assembleRows();
-  if (ok) s.buildGuess();
+  s.buildGuess();  // also the command of the "last" fallback policy
   const auto t2 = Clock::now();
 
   hqp::SolveInfo info;

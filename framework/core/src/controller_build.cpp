@@ -90,8 +90,8 @@ class SetupContextImpl final : public SetupContext {
     return &slot_.params.at(i);
   }
 
-  [[noreturn]] void paramTypeMismatch(std::string_view name, const std::type_info& requested) override {
-    throw std::logic_error("type '" + slot_.decl.type + "' reads parameter '" + std::string(name) + "' as " +
+  std::logic_error paramTypeMismatch(std::string_view name, const std::type_info& requested) override {
+    return std::logic_error("type '" + slot_.decl.type + "' reads parameter '" + std::string(name) + "' as " +
                            demangle(requested) + ", but declares it as " +
                            toString(slot_.params.schema().specs()[static_cast<std::size_t>(
                                                                       slot_.params.schema().find(name))]
@@ -112,14 +112,14 @@ class SetupContextImpl final : public SetupContext {
                           "', which is not declared; components: " + componentNames());
   }
 
-  [[noreturn]] void wrongComponentType(std::string_view param_name, const Component& found,
-                                       const std::type_info& requested) override {
+  ConfigError wrongComponentType(std::string_view param_name, const Component& found,
+                                 const std::type_info& requested) override {
     const int i = slot_.params.schema().find(param_name);
     const std::string& target = std::get<std::string>(slot_.params.at(i));
     std::string type = "?";
     for (const auto& c : impl_.components)
       if (c->decl.name == target) type = c->decl.type;
-    throw ConfigError(ConfigErrorKind::WrongComponentType, paramLocation(slot_, param_name),
+    return ConfigError(ConfigErrorKind::WrongComponentType, paramLocation(slot_, param_name),
                       "parameter '" + std::string(param_name) + "': component '" + target + "' is of type '" + type +
                           "' (" + demangle(typeid(found)) + "), which does not provide " + demangle(requested) +
                           ", needed by " + slot_.decl.type);
@@ -302,10 +302,14 @@ void Controller::Impl::build() {
 
   auto construct = [&](Slot& slot, bool is_term) {
     SetupContextImpl ctx(*this, slot, is_term);
+    // Errors are copied into objects made here: the thrown object may live in the plugin's library, which
+    // is unloaded while the error propagates.
     try {
       slot.object = slot.type->create(ctx);
-    } catch (const Error&) {
-      throw;
+    } catch (const ConfigError& e) {
+      throw ConfigError(e);
+    } catch (const Error& e) {
+      throw ConstructionError(e.where(), e.detail());
     } catch (const std::exception& e) {
       throw ConstructionError(slot.decl.where, std::string("constructor of ") + toString(slot.type->kind) + " '" +
                                                    slot.decl.name + "' (type " + slot.decl.type + " from library " +

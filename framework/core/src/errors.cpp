@@ -90,4 +90,14 @@ UnknownTypeError::UnknownTypeError(Location where, std::string detail, std::vect
     : PluginError(std::move(where), detail + "; available: " + joinComma(available)),
       available_(std::move(available)) {}
 
+Error::~Error() = default;
+ConfigError::~ConfigError() = default;
+PluginError::~PluginError() = default;
+LibraryNotFoundError::~LibraryNotFoundError() = default;
+LibraryLoadError::~LibraryLoadError() = default;
+NotAPluginError::~NotAPluginError() = default;
+AbiMismatchError::~AbiMismatchError() = default;
+UnknownTypeError::~UnknownTypeError() = default;
+ConstructionError::~ConstructionError() = default;
+
 }  // namespace stride::core

@@ -120,9 +120,9 @@ std::shared_ptr<Library> loadLibrary(const std::string& name, const std::vector<
   }
   const std::string why = incompatibility(*abi, mine);
   if (!why.empty()) {
-    const PluginAbi copy = *abi;
+    std::string plugin = describe(*abi) + "; " + why;  // before dlclose: the record lives in the library
     dlclose(handle);
-    throw AbiMismatchError(where, file, describe(copy) + "; " + why, describe(mine));
+    throw AbiMismatchError(where, file, std::move(plugin), describe(mine));
   }
   if (abi->version_minor != mine.version_minor || abi->version_patch != mine.version_patch)
     spdlog::warn("plugin library '{}' was built with stride {}.{}.{}, running {}.{}.{}: it is ABI-compatible, "

@@ -4,6 +4,12 @@
 
 namespace stride::core {
 
+// Out of line so that the type information of these bases lives in stride_core (one copy for every plugin).
+PluginObject::~PluginObject() = default;
+Component::~Component() = default;
+Term::~Term() = default;
+SetupContext::~SetupContext() = default;
+
 void PluginObject::shiftGuess(const VariableRef& block, const Eigen::Ref<const Eigen::VectorXd>& previous,
                               Eigen::Ref<Eigen::VectorXd> guess) const {
   (void)block;

@@ -1,1 +1,199 @@
-int main(){}
+// stride-check: validates a hierarchy file and prints what it resolves to, or describes a plugin type.
+//
+//   stride-check FILE.xml [--json] [--plugin-path DIR]...
+//   stride-check --describe TYPE [FILE.xml] [--plugin-path DIR]...
+//   stride-check --list [FILE.xml] [--plugin-path DIR]...
+//
+// Exit status: 0 valid, 1 invalid (the error is printed on stderr with file:line), 2 bad usage.
+#include <stride/core/config.hpp>
+#include <stride/core/controller.hpp>
+#include <stride/core/loader.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace stride::core;
+
+namespace {
+
+int usage() {
+  std::cerr << "usage: stride-check FILE.xml [--json] [--plugin-path DIR]...\n"
+               "       stride-check --describe TYPE [FILE.xml] [--plugin-path DIR]...\n"
+               "       stride-check --list [FILE.xml] [--plugin-path DIR]...\n"
+               "Validates a Stride hierarchy file and prints its levels, variable blocks and row counts at the\n"
+               "robot's initial state; --json prints {\"variables\": n, \"levels\": [...]}; --describe prints the\n"
+               "parameters of a term or component type; --list prints every type found.\n"
+               "Plugin libraries are searched in the XML's <plugins path>, --plugin-path, STRIDE_PLUGIN_PATH,\n"
+               "then the framework's plugin directory.\n";
+  return 2;
+}
+
+std::string jsonString(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\', o += c;
+    else if (c == '\n') o += "\\n";
+    else o += c;
+  }
+  return o + "\"";
+}
+
+/// Libraries to describe: those of FILE.xml, or every lib*.so in the search path.
+std::vector<std::shared_ptr<Library>> librariesFor(const std::string& file, const std::vector<std::string>& extra) {
+  std::vector<std::shared_ptr<Library>> libs{builtinLibrary()};
+  if (!file.empty()) {
+    const ConfigDocument doc = parseConfigFile(file);
+    std::vector<std::string> dirs = doc.plugin_dirs;
+    dirs.insert(dirs.end(), extra.begin(), extra.end());
+    const auto search = pluginSearchPath(dirs);
+    for (const auto& l : doc.libraries) libs.push_back(loadLibrary(l.name, search, doc.base_dir, l.where));
+    return libs;
+  }
+  std::set<std::string> seen;
+  for (const auto& dir : pluginSearchPath(extra)) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("lib", 0) != 0 || entry.path().extension() != ".so") continue;
+      const std::string lib = name.substr(3, name.size() - 6);
+      if (!seen.insert(lib).second) continue;
+      try {
+        libs.push_back(loadLibrary(entry.path().string(), {}, ""));
+      } catch (const PluginError& e) {
+        std::cerr << "note: skipped " << entry.path().string() << ": " << e.detail() << "\n";
+      }
+    }
+  }
+  return libs;
+}
+
+void describe(const TypeInfo& t, const Library& lib) {
+  std::cout << t.name << " (" << toString(t.kind) << ", library " << lib.name();
+  if (!lib.path().empty()) std::cout << " at " << lib.path();
+  std::cout << ")\n  " << t.doc << "\n";
+  if (t.schema.specs().empty()) {
+    std::cout << "  no parameters\n";
+    return;
+  }
+  std::cout << "  parameters:\n";
+  for (const auto& s : t.schema.specs()) {
+    std::string type = toString(s.type);
+    if (s.type == ParamType::Vector && s.size >= 0) type += "[" + std::to_string(s.size) + "]";
+    const std::string def = s.required() ? "required" : "default " + formatParamValue(*s.default_value);
+    std::cout << "    " << std::left << std::setw(18) << s.name << std::setw(12) << type << std::setw(10)
+              << (s.unit.empty() ? "-" : s.unit) << std::setw(22) << def << s.doc << "\n";
+  }
+}
+
+int check(const std::string& file, bool json, const std::vector<std::string>& extra) {
+  ControllerOptions options;
+  options.plugin_dirs = extra;
+  Controller c(file, options);
+  const RobotState state = c.robot() ? c.initialState() : RobotState{};
+  c.assemble(state, 0.0);
+  const auto levels = c.levels();
+  const auto vars = c.variables();
+  int n = 0, nmax = 0;
+  for (const auto& v : vars) n += v.size, nmax += v.max_size;
+  if (json) {
+    std::cout << "{\"variables\": " << n << ", \"levels\": [";
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+      const auto& l = levels[i];
+      std::cout << (i ? ", " : "") << "{\"name\": " << jsonString(l.name) << ", \"equalities\": " << l.equalities
+                << ", \"inequalities\": " << l.inequalities << ", \"bounds\": " << l.bounds << "}";
+    }
+    std::cout << "]}\n";
+    return 0;
+  }
+  std::cout << file << ": valid\n";
+  if (const RobotInterface* r = c.robot())
+    std::cout << "robot: nq " << r->nq() << ", nv " << r->nv() << ", " << r->frameNames().size() << " frames\n";
+  std::cout << "components (update order):";
+  for (const auto& name : c.componentOrder()) std::cout << " " << name;
+  std::cout << "\nvariables: n = " << n << " at the initial state (at most " << nmax << ")\n";
+  for (const auto& v : vars)
+    std::cout << "  " << std::left << std::setw(20) << v.name << std::right << std::setw(4) << v.size << " / "
+              << std::left << std::setw(4) << v.max_size << " columns " << v.offset << ".." << v.offset + v.size - 1
+              << "   (declared by " << v.owner << ")\n";
+  std::cout << "levels (highest priority first):\n";
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    const auto& l = levels[i];
+    std::cout << "  " << i << " " << std::left << std::setw(18) << l.name;
+    if (l.bounds > 0 || (l.equalities == 0 && l.inequalities == 0 && !l.terms.empty() && l.terms[0].bounds))
+      std::cout << "simple bounds " << l.bounds;
+    else
+      std::cout << "equalities " << l.equalities << ", inequalities " << l.inequalities;
+    if (l.weight != 1.0) std::cout << ", weight " << l.weight;
+    std::cout << "\n";
+    for (const auto& t : l.terms) {
+      std::cout << "      " << std::left << std::setw(20) << t.name << std::setw(24) << t.type << std::right
+                << std::setw(4) << t.rows << " " << (t.bounds ? "bounds" : "rows  ") << " (max " << t.max_rows << ")";
+      if (t.weight != 1.0) std::cout << "  weight " << t.weight;
+      if (!t.active) std::cout << "  inactive";
+      std::cout << "\n";
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::string file, describe_type;
+  bool json = false, list = false, want_describe = false;
+  std::vector<std::string> extra;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--json") json = true;
+    else if (a == "--list") list = true;
+    else if (a == "--describe") {
+      if (++i >= args.size()) return usage();
+      describe_type = args[i];
+      want_describe = true;
+    } else if (a == "--plugin-path") {
+      if (++i >= args.size()) return usage();
+      extra.push_back(args[i]);
+    } else if (a == "-h" || a == "--help") {
+      usage();
+      return 0;
+    } else if (!a.empty() && a[0] == '-') {
+      std::cerr << "stride-check: unknown option " << a << "\n";
+      return usage();
+    } else if (file.empty()) {
+      file = a;
+    } else {
+      return usage();
+    }
+  }
+  try {
+    if (want_describe || list) {
+      const auto libs = librariesFor(file, extra);
+      std::vector<std::string> available;
+      for (const auto& lib : libs)
+        for (const auto& t : lib->registry().types()) {
+          if (list) std::cout << t.name << " (" << toString(t.kind) << ", " << lib->name() << "): " << t.doc << "\n";
+          else if (t.name == describe_type) {
+            describe(t, *lib);
+            return 0;
+          }
+          available.push_back(t.name + " (" + lib->name() + ")");
+        }
+      if (list) return 0;
+      throw UnknownTypeError({}, "no loaded library provides the type '" + describe_type + "'", available);
+    }
+    if (file.empty()) return usage();
+    return check(file, json, extra);
+  } catch (const Error& e) {
+    std::cerr << "stride-check: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "stride-check: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -26,6 +26,9 @@ struct Location {
 class Error : public std::runtime_error {
  public:
   Error(Location where, std::string detail);
+  // Out of line: the code of every error type lives in stride_core, so an error thrown by a plugin stays
+  // valid after that plugin's library is unloaded.
+  ~Error() override;
   const Location& where() const { return where_; }
   /// The message without the location prefix.
   const std::string& detail() const { return detail_; }
@@ -59,6 +62,7 @@ const char* toString(ConfigErrorKind kind);
 class ConfigError : public Error {
  public:
   ConfigError(ConfigErrorKind kind, Location where, std::string detail);
+  ~ConfigError() override;
   ConfigErrorKind kind() const { return kind_; }
 
  private:
@@ -69,12 +73,14 @@ class ConfigError : public Error {
 class PluginError : public Error {
  public:
   using Error::Error;
+  ~PluginError() override;
 };
 
 /// No file for the library was found. `tried()` lists every path that was looked at, in order.
 class LibraryNotFoundError : public PluginError {
  public:
   LibraryNotFoundError(Location where, std::string library, std::vector<std::string> tried);
+  ~LibraryNotFoundError() override;
   const std::vector<std::string>& tried() const { return tried_; }
 
  private:
@@ -85,6 +91,7 @@ class LibraryNotFoundError : public PluginError {
 class LibraryLoadError : public PluginError {
  public:
   LibraryLoadError(Location where, std::string file, std::string dlerror_text);
+  ~LibraryLoadError() override;
   const std::string& dlerrorText() const { return dlerror_; }
 
  private:
@@ -95,18 +102,21 @@ class LibraryLoadError : public PluginError {
 class NotAPluginError : public PluginError {
  public:
   NotAPluginError(Location where, std::string file, std::string missing_symbol);
+  ~NotAPluginError() override;
 };
 
 /// The library was built against an incompatible framework ABI.
 class AbiMismatchError : public PluginError {
  public:
   AbiMismatchError(Location where, std::string file, std::string plugin_abi, std::string framework_abi);
+  ~AbiMismatchError() override;
 };
 
 /// A term or component type that no loaded library provides. `available()` lists what is provided.
 class UnknownTypeError : public PluginError {
  public:
   UnknownTypeError(Location where, std::string detail, std::vector<std::string> available);
+  ~UnknownTypeError() override;
   const std::vector<std::string>& available() const { return available_; }
 
  private:
@@ -117,6 +127,7 @@ class UnknownTypeError : public PluginError {
 class ConstructionError : public PluginError {
  public:
   using PluginError::PluginError;
+  ~ConstructionError() override;
 };
 
 }  // namespace stride::core

@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <typeinfo>
@@ -31,7 +32,7 @@ class Component;
 /// Base of components and terms: hooks common to both. All have defaults.
 class PluginObject {
  public:
-  virtual ~PluginObject() = default;
+  virtual ~PluginObject();
 
   /// The host changed parameter `name` (the Param<T> handles already see the new value).
   virtual void onParameterChanged(std::string_view name) { (void)name; }
@@ -54,6 +55,7 @@ class PluginObject {
 /// after the components it depends on (the ones its Component-type parameters name).
 class Component : public PluginObject {
  public:
+  ~Component() override;
   /// Updates the state for this cycle; set the sizes of the blocks this component declared here.
   virtual void update(const CycleInput& in) = 0;
 };
@@ -61,6 +63,7 @@ class Component : public PluginObject {
 /// Rows of the hierarchy. The XML decides the level; the same term type can sit on any level.
 class Term : public PluginObject {
  public:
+  ~Term() override;
   /// Rows (or bounds) this cycle, 0 ≤ count ≤ the maximum declared at construction. Called after every
   /// component has been updated and the variable blocks laid out.
   virtual int rowCount(const CycleInput& in) = 0;
@@ -73,7 +76,7 @@ class Term : public PluginObject {
 /// What an object can ask the core for while it is constructed.
 class SetupContext {
  public:
-  virtual ~SetupContext() = default;
+  virtual ~SetupContext();
 
   /// The object's name and type as written in the XML.
   virtual const std::string& name() const = 0;
@@ -86,7 +89,7 @@ class SetupContext {
   template <class T>
   Param<T> param(std::string_view name) {
     const ParamValue* v = paramValue(name);
-    if (!std::holds_alternative<T>(*v)) paramTypeMismatch(name, typeid(T));
+    if (!std::holds_alternative<T>(*v)) throw paramTypeMismatch(name, typeid(T));
     return Param<T>(v);
   }
 
@@ -97,7 +100,7 @@ class SetupContext {
   T& component(std::string_view param_name) {
     Component& c = componentByParam(param_name);
     if (T* t = dynamic_cast<T*>(&c)) return *t;
-    wrongComponentType(param_name, c, typeid(T));
+    throw wrongComponentType(param_name, c, typeid(T));
   }
 
   /// Declares a block of decision variables owned by this object (sizes may change per cycle up to max).
@@ -120,10 +123,10 @@ class SetupContext {
 
  protected:
   virtual const ParamValue* paramValue(std::string_view name) = 0;
-  [[noreturn]] virtual void paramTypeMismatch(std::string_view name, const std::type_info& requested) = 0;
+  virtual std::logic_error paramTypeMismatch(std::string_view name, const std::type_info& requested) = 0;
   virtual Component& componentByParam(std::string_view param_name) = 0;
-  [[noreturn]] virtual void wrongComponentType(std::string_view param_name, const Component& found,
-                                               const std::type_info& requested) = 0;
+  virtual ConfigError wrongComponentType(std::string_view param_name, const Component& found,
+                                         const std::type_info& requested) = 0;
 };
 
 }  // namespace stride::core

@@ -1,0 +1,89 @@
+/// \file
+/// The built-in robot component, type `robot_model` (the default type of `<robot>`): the kinematic and
+/// dynamic model of the robot and its measured state, updated once per cycle before every other component.
+///
+/// XML:  `<robot name="robot" description="../robots/hrp2/hrp2.robot.xml" posture="half_sitting"/>`
+///       or `<robot urdf="robot.urdf"/>` (paths relative to the XML file).
+///
+/// It declares the variable block `qdd` (size nv: [p̈ (3); ω̇ (3); q̈ joints], world-aligned) and computes each
+/// cycle, for the state given to Controller::update:
+///   data.H (nv×nv), data.h (nv), data.com, data.com_jacobian (3×nv), data.com_bias (J̇_com q̇), and for every
+///   frame some plugin asked for with useFrame(): data.frame_jacobian[f] (6×nv, [linear; angular],
+///   world-aligned at the frame origin) and data.frame_bias[f] (J̇_f q̇).
+/// Its safe value for the `safe` failure policy is q̈ = −damping · v.
+///
+/// A plugin uses it through a Component-type parameter:
+/// \code
+///   s.component("robot").value("robot").doc("the robot");
+///   ...
+///   auto& robot = ctx.component<stride::core::RobotModel>("robot");
+///   hand_ = robot.useFrame(*ctx.param<std::string>("frame"));   // in the constructor
+///   ...
+///   rows.A(robot.qdd()) = robot.data().frame_jacobian[hand_].topRows<3>();   // each cycle
+/// \endcode
+#pragma once
+
+#include <stride/core/object.hpp>
+#include <stride/core/robot.hpp>
+#include <stride/model/data.hpp>
+#include <stride/model/model.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace stride::core {
+
+/// A named posture of a robot description: the initial state when the robot is at rest.
+struct Posture {
+  std::string name;
+  Eigen::VectorXd q;  ///< nq
+};
+
+class RobotModel final : public Component, public RobotInterface {
+ public:
+  static void declare(ParameterSchema& schema);
+  explicit RobotModel(SetupContext& ctx);
+  ~RobotModel() override;
+
+  /// The model (immutable) and the results of this cycle's algorithms.
+  const stride::Model& model() const { return *model_; }
+  const stride::Data& data() const { return *data_; }
+  /// Asks for frame `name`'s Jacobian and bias every cycle; returns its index in data().frame_jacobian.
+  /// Call at construction (throws ConfigError UnknownFrame naming the robot's frames).
+  stride::FrameIndex useFrame(const std::string& name);
+  /// The q̈ block (nv).
+  const VariableRef& qdd() const { return qdd_; }
+  /// The state of this cycle (valid from the first update()).
+  const RobotState& state() const { return *state_; }
+  /// Robot description file ("" when only a URDF was given).
+  const std::string& descriptionFile() const { return description_; }
+  /// Postures of the description.
+  const std::vector<Posture>& postures() const { return postures_; }
+
+  // Component
+  void update(const CycleInput& in) override;
+  void safeValue(const VariableRef& block, const CycleInput& in, Eigen::Ref<Eigen::VectorXd> out) const override;
+
+  // RobotInterface
+  int nq() const override { return model_->nq; }
+  int nv() const override { return model_->nv; }
+  bool hasFrame(std::string_view name) const override;
+  std::vector<std::string> frameNames() const override;
+  RobotState initialState() const override;
+
+ private:
+  std::unique_ptr<stride::Model> model_;
+  std::unique_ptr<stride::Data> data_;
+  std::vector<stride::FrameIndex> frames_;
+  std::vector<Posture> postures_;
+  Eigen::VectorXd q0_;
+  std::string description_;
+  Param<double> damping_;
+  VariableHandle qdd_;
+  const RobotState* state_ = nullptr;
+  std::string name_;
+  Location where_;
+};
+
+}  // namespace stride::core

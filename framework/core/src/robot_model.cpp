@@ -1,0 +1,147 @@
+#include <stride/core/robot_model.hpp>
+
+#include <stride/model/configuration.hpp>
+#include <stride/model/cycle_terms.hpp>
+#include <stride/model/urdf.hpp>
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace stride::core {
+namespace {
+
+Eigen::VectorXd numbers(const char* text, int expected, const std::string& what) {
+  std::istringstream in(text ? text : "");
+  std::vector<double> v;
+  for (double d; in >> d;) v.push_back(d);
+  if (static_cast<int>(v.size()) != expected || !in.eof())
+    throw std::invalid_argument(what + ": expected " + std::to_string(expected) + " numbers");
+  return Eigen::Map<Eigen::VectorXd>(v.data(), expected);
+}
+
+/// Reads the <urdf file> and <posture> elements of a robot description file.
+std::string readDescription(const std::string& file, const stride::Model* model, std::vector<Posture>* postures,
+                            std::string* default_posture) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
+    throw std::invalid_argument("cannot read robot description '" + file + "': " + doc.ErrorStr());
+  const auto* root = doc.FirstChildElement("robot_description");
+  if (!root) throw std::invalid_argument("'" + file + "' has no <robot_description> root element");
+  std::string urdf;
+  if (const auto* u = root->FirstChildElement("urdf"); u && u->Attribute("file")) {
+    fs::path p = u->Attribute("file");
+    if (p.is_relative()) p = fs::path(file).parent_path() / p;
+    urdf = p.lexically_normal().string();
+  }
+  if (!model) return urdf;
+  for (const auto* p = root->FirstChildElement("posture"); p; p = p->NextSiblingElement("posture")) {
+    const std::string where = file + ":" + std::to_string(p->GetLineNum()) + ": posture";
+    Posture posture;
+    posture.name = p->Attribute("name") ? p->Attribute("name") : "";
+    posture.q = stride::neutralConfiguration(*model);
+    if (const auto* b = p->FirstChildElement("base")) {
+      if (b->Attribute("xyz")) posture.q.head<3>() = numbers(b->Attribute("xyz"), 3, where + " base xyz");
+      if (b->Attribute("quaternion_xyzw"))
+        posture.q.segment<4>(3) = numbers(b->Attribute("quaternion_xyzw"), 4, where + " base quaternion_xyzw");
+    }
+    for (const auto* j = p->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+      const char* name = j->Attribute("name");
+      if (!name || !model->hasJoint(name))
+        throw std::invalid_argument(file + ":" + std::to_string(j->GetLineNum()) + ": posture '" + posture.name +
+                                    "' names the joint '" + (name ? name : "") + "', which the URDF does not have");
+      posture.q[stride::Model::idxQ(model->jointIndex(name))] = j->DoubleAttribute("q", 0.0);
+    }
+    if (p->BoolAttribute("default", false) && default_posture) *default_posture = posture.name;
+    postures->push_back(std::move(posture));
+  }
+  return urdf;
+}
+
+}  // namespace
+
+void RobotModel::declare(ParameterSchema& s) {
+  s.string("description").value("").doc("robot description file (URDF path, postures); relative to the XML file");
+  s.string("urdf").value("").doc("URDF file, when there is no description (or to override its URDF)");
+  s.string("posture").value("").doc("initial posture of the description (default: the one marked default)");
+  s.real("damping").value(20.0).unit("1/s").doc("safe-policy command: qdd = -damping * v");
+}
+
+RobotModel::RobotModel(SetupContext& ctx) : damping_(ctx.param<double>("damping")), name_(ctx.name()), where_(ctx.where()) {
+  description_ = *ctx.param<std::string>("description");
+  std::string urdf = *ctx.param<std::string>("urdf");
+  try {
+    if (urdf.empty() && !description_.empty()) urdf = readDescription(description_, nullptr, nullptr, nullptr);
+    if (urdf.empty()) ctx.fail("give description=\"robot.robot.xml\" or urdf=\"robot.urdf\"");
+    model_ = std::make_unique<stride::Model>(stride::loadUrdf(urdf));
+    std::string default_posture;
+    if (!description_.empty()) readDescription(description_, model_.get(), &postures_, &default_posture);
+    const std::string wanted = ctx.param<std::string>("posture")->empty() ? default_posture : *ctx.param<std::string>("posture");
+    q0_ = stride::neutralConfiguration(*model_);
+    if (!wanted.empty()) {
+      auto it = std::find_if(postures_.begin(), postures_.end(), [&](const Posture& p) { return p.name == wanted; });
+      if (it == postures_.end()) {
+        std::string names;
+        for (const auto& p : postures_) names += (names.empty() ? "" : ", ") + p.name;
+        ctx.fail("no posture '" + wanted + "' in the description; postures: " + (names.empty() ? "(none)" : names));
+      }
+      q0_ = it->q;
+    }
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    ctx.fail(e.what());
+  }
+  data_ = std::make_unique<stride::Data>(*model_);
+  qdd_ = ctx.declareVariable("qdd", model_->nv, model_->nv);
+}
+
+RobotModel::~RobotModel() = default;
+
+stride::FrameIndex RobotModel::useFrame(const std::string& name) {
+  if (!model_->hasFrame(name)) {
+    std::string names;
+    for (const auto& n : frameNames()) names += (names.empty() ? "" : ", ") + n;
+    throw ConfigError(ConfigErrorKind::UnknownFrame, where_, "robot '" + name_ + "' has no frame '" + name + "'; frames: " + names);
+  }
+  const stride::FrameIndex f = model_->frameId(name);
+  if (std::find(frames_.begin(), frames_.end(), f) == frames_.end()) frames_.push_back(f);
+  return f;
+}
+
+void RobotModel::update(const CycleInput& in) {
+  const RobotState& s = *in.state;
+  if (s.q.size() != model_->nq || s.v.size() != model_->nv)
+    throw std::invalid_argument("robot state has q of size " + std::to_string(s.q.size()) + " and v of size " +
+                                std::to_string(s.v.size()) + ", expected nq = " + std::to_string(model_->nq) +
+                                " and nv = " + std::to_string(model_->nv));
+  state_ = &s;
+  stride::computeCycleTerms(*model_, *data_, s.q, s.v, frames_);
+}
+
+void RobotModel::safeValue(const VariableRef&, const CycleInput& in, Eigen::Ref<Eigen::VectorXd> out) const {
+  if (in.state && in.state->v.size() == out.size()) out = -*damping_ * in.state->v;
+  else out.setZero();
+}
+
+bool RobotModel::hasFrame(std::string_view name) const { return model_->hasFrame(std::string(name)); }
+
+std::vector<std::string> RobotModel::frameNames() const {
+  std::vector<std::string> names;
+  for (const auto& f : model_->frames) names.push_back(f.name);
+  return names;
+}
+
+RobotState RobotModel::initialState() const {
+  RobotState s;
+  s.q = q0_;
+  s.v.setZero(model_->nv);
+  return s;
+}
+
+}  // namespace stride::core

@@ -1,0 +1,41 @@
+# Tests of the plugin framework (label plugins): parameters, loader and broken plugins, XML validation,
+# Controller against the solver called directly, allocation-free cycles, stride-check, SDK round trip.
+set(fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+stride_add_plugin(stride_toy SOURCES plugins/toy.cpp OUTPUT_DIRECTORY ${fixture_dir} NO_INSTALL)
+foreach(broken throws no_entry abi unresolved)
+  stride_add_plugin(stride_broken_${broken} SOURCES plugins/broken_${broken}.cpp
+    OUTPUT_DIRECTORY ${fixture_dir} NO_INSTALL)
+endforeach()
+set(fixtures stride_toy stride_broken_throws stride_broken_no_entry stride_broken_abi stride_broken_unresolved)
+
+function(stride_core_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE stride_core GTest::gtest GTest::gtest_main stride_compile_options)
+  target_compile_definitions(${name} PRIVATE
+    STRIDE_TEST_PLUGIN_DIR="${fixture_dir}"
+    STRIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    STRIDE_TEST_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
+    STRIDE_CHECK_EXE="$<TARGET_FILE:stride-check>")
+  add_dependencies(${name} ${fixtures} stride-check)
+  gtest_discover_tests(${name} PROPERTIES LABELS plugins DISCOVERY_TIMEOUT 60)
+endfunction()
+
+stride_core_test(test_core_parameters test_parameters.cpp)
+stride_core_test(test_core_loader test_loader.cpp)
+stride_core_test(test_core_config test_config.cpp)
+stride_core_test(test_core_controller test_controller.cpp)
+stride_core_test(test_core_allocation test_allocation.cpp)
+stride_core_test(test_core_check test_check.cpp)
+if(TARGET stride_model AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_robot.cpp)
+  stride_core_test(test_core_robot test_robot.cpp)
+endif()
+
+# SDK: install this build to a temporary prefix, build an example plugin out of tree against it, load it.
+add_test(NAME core_sdk_out_of_tree
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk
+    -DEXAMPLE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/sdk_example
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_test.cmake)
+set_tests_properties(core_sdk_out_of_tree PROPERTIES LABELS plugins TIMEOUT 600)

@@ -1,0 +1,35 @@
+# Installs the build to a temporary prefix, builds tests/core/sdk_example out of tree against it with
+# find_package(stride) (nothing of the framework is rebuilt), then runs the example's check program,
+# which loads the example plugin from an XML file and checks its rows reach the solver.
+#   cmake -DBUILD_DIR=... -DWORK_DIR=... -DEXAMPLE_DIR=... -DGENERATOR=... -P sdk_test.cmake
+foreach(v BUILD_DIR WORK_DIR EXAMPLE_DIR)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "sdk_test.cmake: ${v} is not set")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${WORK_DIR})
+set(prefix ${WORK_DIR}/prefix)
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  message(STATUS "${what}: ok")
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+if(NOT EXISTS ${prefix}/lib/cmake/stride/strideConfig.cmake)
+  message(FATAL_ERROR "no strideConfig.cmake in ${prefix}/lib/cmake/stride")
+endif()
+run("configure example" ${CMAKE_COMMAND} -S ${EXAMPLE_DIR} -B ${WORK_DIR}/build -G ${GENERATOR}
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DSTRIDE_ROBOTS_DIR=${EXAMPLE_DIR}/../../../robots)
+run("build example" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j 2)
+run("run example" ${WORK_DIR}/build/check_posture ${WORK_DIR}/build/posture.xml)
+message(STATUS "${last_output}")
+# The installed stride-check sees the same rows.
+run("stride-check" ${prefix}/bin/stride-check --json ${WORK_DIR}/build/posture.xml)
+if(NOT last_output MATCHES "\"variables\": 36, \"levels\": \\[{\"name\": \"posture\", \"equalities\": 36, \"inequalities\": 0, \"bounds\": 0}\\]")
+  message(FATAL_ERROR "unexpected stride-check output: ${last_output}")
+endif()

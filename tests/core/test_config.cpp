@@ -1,0 +1,265 @@
+// Malformed hierarchy files: every case gives a ConfigError of its own kind, with file:line, the element
+// path and what was expected. Includes and overrides.
+#include <stride/core/config.hpp>
+#include <stride/core/controller.hpp>
+
+#include "test_util.hpp"
+
+using namespace stride::core;
+using stride::core::test::toyHeader;
+using stride::core::test::writeFile;
+
+namespace {
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+/// Loads `xml` (written to `name`) and returns the ConfigError; fails the test if none or another kind.
+ConfigError configError(const std::string& name, const std::string& xml, ConfigErrorKind kind, int line) {
+  const std::string file = writeFile(name, xml);
+  try {
+    Controller c(file);
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.kind(), kind) << e.what();
+    EXPECT_EQ(e.where().file, file) << e.what();
+    EXPECT_EQ(e.where().line, line) << e.what();
+    EXPECT_TRUE(contains(e.what(), file + ":" + std::to_string(line) + ":")) << e.what();
+    return e;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected a ConfigError, got: " << e.what();
+    throw;
+  }
+  ADD_FAILURE() << "expected a ConfigError for " << name;
+  throw std::runtime_error("no error");
+}
+
+/// toyHeader() + one level holding `terms` (first term on line 11) + the end.
+std::string oneLevel(const std::string& terms) {
+  return toyHeader() + "  <hierarchy>\n" +  // 9
+         "    <level name=\"goals\">\n" +     // 10
+         terms +                              // 11...
+         "    </level>\n  </hierarchy>\n</stride>\n";
+}
+
+}  // namespace
+
+TEST(ConfigErrors, BadSyntax) {
+  const auto e = configError("syntax.xml", "<stride>\n  <hierarchy>\n    <level name=\"a\">\n  </hierarchy>\n</stride>\n",
+                             ConfigErrorKind::Syntax, 3);  // tinyxml2 names the unclosed element
+  EXPECT_TRUE(contains(e.what(), "syntax error"));
+}
+
+TEST(ConfigErrors, UnknownElementNamesWhatIsAllowed) {
+  auto e = configError("unknown_top.xml", toyHeader() + "  <herarchy/>\n</stride>\n", ConfigErrorKind::UnknownElement, 9);
+  EXPECT_TRUE(contains(e.what(), "<herarchy> is not a Stride element; expected one of")) << e.what();
+  e = configError("unknown_level.xml", toyHeader() + "  <hierarchy>\n    <levle name=\"a\"/>\n  </hierarchy>\n</stride>\n",
+                  ConfigErrorKind::UnknownElement, 10);
+  EXPECT_TRUE(contains(e.what(), "/stride/hierarchy/levle[a]")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "expected <level name=")) << e.what();
+  e = configError("unknown_attr.xml", toyHeader() + "  <solver max_iter=\"3\"/>\n</stride>\n",
+                  ConfigErrorKind::UnknownElement, 9);
+  EXPECT_TRUE(contains(e.what(), "attribute 'max_iter' is not allowed on <solver>; expected: max_iterations")) << e.what();
+}
+
+TEST(ConfigErrors, UnknownParameterListsTheDeclaredOnes) {
+  const auto e = configError("unknown_param.xml",
+                             oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\" tagret=\"1\"/>\n"),
+                             ConfigErrorKind::UnknownParameter, 11);
+  EXPECT_TRUE(contains(e.what(), "/stride/hierarchy/level[goals]/term[t]/@tagret")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "type 'toy_target' has no parameter 'tagret'; expected one of: variable, target, frame"))
+      << e.what();
+}
+
+TEST(ConfigErrors, WrongTypeSaysWhatWasExpected) {
+  auto e = configError("wrong_type.xml",
+                       oneLevel("      <term name=\"t\" type=\"toy_box\" variable=\"qdd\" lower=\"-1\" upper=\"one\"/>\n"),
+                       ConfigErrorKind::WrongType, 11);
+  EXPECT_TRUE(contains(e.what(), "parameter 'upper' (real): upper bound: expected a real number, got 'one'")) << e.what();
+  e = configError("wrong_type_attr.xml",
+                  oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\" weight=\"heavy\"/>\n"),
+                  ConfigErrorKind::WrongType, 11);
+  EXPECT_TRUE(contains(e.what(), "weight: expected a real number")) << e.what();
+}
+
+TEST(ConfigErrors, MissingRequiredValue) {
+  const auto e = configError("missing.xml", oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\"/>\n"),
+                             ConfigErrorKind::MissingValue, 11);
+  EXPECT_TRUE(contains(e.what(), "requires the parameter 'target' (vector)")) << e.what();
+  const auto f = configError("missing_type.xml", oneLevel("      <term name=\"t\" variable=\"qdd\"/>\n"),
+                             ConfigErrorKind::MissingValue, 11);
+  EXPECT_TRUE(contains(f.what(), "<term> needs the attribute type=")) << f.what();
+}
+
+TEST(ConfigErrors, DuplicateNames) {
+  auto e = configError("dup_term.xml",
+                       oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\"/>\n"
+                                "      <term name=\"t\" type=\"toy_target\" variable=\"y\" target=\"1 2 3 4\"/>\n"),
+                       ConfigErrorKind::DuplicateName, 12);
+  EXPECT_TRUE(contains(e.what(), "the name 't' is already used at")) << e.what();
+  e = configError("dup_level.xml",
+                  toyHeader() + "  <hierarchy>\n    <level name=\"a\"><term type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\"/></level>\n"
+                                "    <level name=\"a\"><term name=\"u\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\"/></level>\n"
+                                "  </hierarchy>\n</stride>\n",
+                  ConfigErrorKind::DuplicateName, 11);
+  EXPECT_TRUE(contains(e.what(), "level 'a' is defined twice")) << e.what();
+  e = configError("dup_param.xml",
+                  oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\">\n"
+                           "        <param name=\"target\">3 2 1</param>\n      </term>\n"),
+                  ConfigErrorKind::DuplicateName, 12);
+  EXPECT_TRUE(contains(e.what(), "parameter 'target' is given twice")) << e.what();
+}
+
+TEST(ConfigErrors, UnknownFrameListsTheRobotsFrames) {
+  const auto e = configError("frame.xml",
+                             oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\" frame=\"elbow\"/>\n"),
+                             ConfigErrorKind::UnknownFrame, 11);
+  EXPECT_TRUE(contains(e.what(), "names the frame 'elbow', which the robot 'robot' does not have; frames: base, hand, foot"))
+      << e.what();
+}
+
+TEST(ConfigErrors, EmptyLevel) {
+  auto e = configError("empty.xml", toyHeader() + "  <hierarchy>\n    <level name=\"nothing\"/>\n  </hierarchy>\n</stride>\n",
+                       ConfigErrorKind::EmptyLevel, 10);
+  EXPECT_TRUE(contains(e.what(), "level 'nothing' has no <term>")) << e.what();
+  e = configError("zero_rows.xml", oneLevel("      <term name=\"t\" type=\"toy_all_types\" needed=\"1\"/>\n"),
+                  ConfigErrorKind::EmptyLevel, 10);
+  EXPECT_TRUE(contains(e.what(), "its terms declare no rows")) << e.what();
+}
+
+TEST(ConfigErrors, UnknownAndWrongComponent) {
+  auto e = configError("unknown_component.xml", oneLevel("      <term name=\"s\" type=\"toy_sum\" source=\"wrenches\" upper=\"1\"/>\n"),
+                       ConfigErrorKind::UnknownComponent, 11);
+  EXPECT_TRUE(contains(e.what(), "names the component 'wrenches', which is not declared; components: robot, blocks"))
+      << e.what();
+  e = configError("wrong_component.xml", oneLevel("      <term name=\"s\" type=\"toy_sum\" source=\"robot\" upper=\"1\"/>\n"),
+                  ConfigErrorKind::WrongComponentType, 11);
+  EXPECT_TRUE(contains(e.what(), "component 'robot' is of type 'toy_robot'")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "does not provide toy::ToyBlocks")) << e.what();
+}
+
+TEST(ConfigErrors, DependencyCycleIsReportedBeforeAnythingIsBuilt) {
+  const std::string xml = std::string("<stride>\n  <plugins path=\"") + STRIDE_TEST_PLUGIN_DIR +
+                          "\"><library name=\"stride_toy\"/></plugins>\n"
+                          "  <robot type=\"toy_robot\"/>\n"
+                          "  <components>\n"
+                          "    <component name=\"b1\" type=\"toy_blocks\" robot=\"b2\" block=\"y1\"/>\n"  // 5
+                          "    <component name=\"b2\" type=\"toy_blocks\" robot=\"b1\" block=\"y2\"/>\n"  // 6
+                          "  </components>\n"
+                          "  <hierarchy><level name=\"a\"><term type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\"/></level></hierarchy>\n"
+                          "</stride>\n";
+  const auto e = configError("cycle.xml", xml, ConfigErrorKind::DependencyCycle, 5);
+  EXPECT_TRUE(contains(e.what(), "b1 -> b2 -> b1")) << e.what();
+}
+
+TEST(ConfigErrors, UnknownVariableListsTheBlocks) {
+  const auto e = configError("variable.xml", oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"wrench\" target=\"1 2 3\"/>\n"),
+                             ConfigErrorKind::UnknownVariable, 11);
+  EXPECT_TRUE(contains(e.what(), "uses the variable block 'wrench', which no component declares; declared blocks: qdd, y"))
+      << e.what();
+}
+
+TEST(ConfigErrors, PluginRejectsAValue) {
+  const auto e = configError("invalid.xml", oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"y\" target=\"1 2\"/>\n"),
+                             ConfigErrorKind::InvalidValue, 11);
+  EXPECT_TRUE(contains(e.what(), "term 't' (type toy_target): target needs at least 4 values")) << e.what();
+}
+
+TEST(ConfigErrors, ParamElementsAreReadLikeAttributes) {
+  const std::string file = writeFile("param_elements.xml", oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\">\n"
+                                                                     "        <param name=\"target\">1 2 3</param>\n"
+                                                                     "        <param name=\"frame\" value=\"hand\"/>\n"
+                                                                     "      </term>\n"));
+  Controller c(file);
+  EXPECT_EQ(std::get<Eigen::VectorXd>(c.parameter("t", "target"))[2], 3.0);
+  EXPECT_EQ(std::get<std::string>(c.parameter("t", "frame")), "hand");
+}
+
+// ---- includes and overrides ----------------------------------------------------------------------------------
+
+namespace {
+std::string baseHierarchy() {
+  return toyHeader() +
+         "  <hierarchy>\n"
+         "    <level name=\"limits\"><term name=\"box\" type=\"toy_box\" variable=\"qdd\" lower=\"-1\" upper=\"1\"/></level>\n"
+         "    <level name=\"goals\">\n"
+         "      <term name=\"hand\" type=\"toy_target\" variable=\"qdd\" target=\"0.1 0.2 0.3\" weight=\"2\"/>\n"
+         "    </level>\n"
+         "  </hierarchy>\n</stride>\n";
+}
+}  // namespace
+
+TEST(ConfigInclude, ScenarioReusesAHierarchyAndChangesTwoValues) {
+  writeFile("inc/base.xml", baseHierarchy());
+  const std::string scenario = writeFile("inc/scenario.xml",
+                                         "<stride>\n"
+                                         "  <include file=\"base.xml\"/>\n"
+                                         "  <override name=\"hand\" target=\"1 2 3\" weight=\"0.5\"/>\n"
+                                         "  <override name=\"box\"><param name=\"upper\">2</param></override>\n"
+                                         "  <override level=\"goals\" weight=\"3\"/>\n"
+                                         "</stride>\n");
+  Controller c(scenario);
+  EXPECT_EQ(std::get<Eigen::VectorXd>(c.parameter("hand", "target"))[1], 2.0);
+  EXPECT_EQ(std::get<double>(c.parameter("box", "upper")), 2.0);
+  EXPECT_EQ(std::get<double>(c.parameter("box", "lower")), -1.0);
+  const auto levels = c.levels();
+  ASSERT_EQ(levels.size(), 2u);
+  EXPECT_EQ(levels[1].weight, 3.0);
+  EXPECT_EQ(levels[1].terms[0].weight, 0.5);
+}
+
+TEST(ConfigInclude, OverrideOfAnUnknownNameIsLocatedInTheScenario) {
+  writeFile("inc2/base.xml", baseHierarchy());
+  const auto e = configError("inc2/scenario.xml",
+                             "<stride>\n  <include file=\"base.xml\"/>\n  <override name=\"hnad\" kp=\"1\"/>\n</stride>\n",
+                             ConfigErrorKind::UnknownName, 3);
+  EXPECT_TRUE(contains(e.what(), "no term or component named 'hnad'")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "robot, blocks, box, hand")) << e.what();
+}
+
+TEST(ConfigInclude, OverrideWithAnUnknownParameterIsLocatedAtTheOverride) {
+  writeFile("inc3/base.xml", baseHierarchy());
+  const auto e = configError("inc3/scenario.xml",
+                             "<stride>\n  <include file=\"base.xml\"/>\n  <override name=\"hand\" kp=\"1\"/>\n</stride>\n",
+                             ConfigErrorKind::UnknownParameter, 3);
+  EXPECT_TRUE(contains(e.what(), "has no parameter 'kp'")) << e.what();
+}
+
+TEST(ConfigInclude, ErrorsInsideAnIncludedFileNameThatFile) {
+  const std::string base = writeFile("inc4/base.xml", toyHeader() + "  <hierarchy>\n    <level name=\"a\">\n"
+                                                                     "      <term type=\"toy_target\" variable=\"qdd\" target=\"x\"/>\n"
+                                                                     "    </level>\n  </hierarchy>\n</stride>\n");
+  const std::string scenario = writeFile("inc4/scenario.xml", "<stride>\n  <include file=\"base.xml\"/>\n</stride>\n");
+  try {
+    Controller c(scenario);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.kind(), ConfigErrorKind::WrongType);
+    EXPECT_EQ(e.where().file, base);
+    EXPECT_EQ(e.where().line, 11);
+  }
+}
+
+TEST(ConfigInclude, MissingAndCyclicIncludes) {
+  auto e = configError("inc5/a.xml", "<stride>\n  <include file=\"missing.xml\"/>\n</stride>\n", ConfigErrorKind::Include, 2);
+  EXPECT_TRUE(contains(e.what(), "cannot read include file")) << e.what();
+  const std::string b = writeFile("inc6/b.xml", "<stride>\n  <include file=\"a.xml\"/>\n</stride>\n");
+  const std::string a = writeFile("inc6/a.xml", "<stride>\n\n  <include file=\"b.xml\"/>\n</stride>\n");
+  try {
+    Controller c(a);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& err) {
+    EXPECT_EQ(err.kind(), ConfigErrorKind::Include);
+    EXPECT_EQ(err.where().file, b);  // the include that closes the cycle
+    EXPECT_EQ(err.where().line, 2);
+    EXPECT_TRUE(contains(err.what(), "includes itself")) << err.what();
+  }
+}
+
+TEST(ConfigInclude, SecondHierarchyIsRefused) {
+  writeFile("inc7/base.xml", baseHierarchy());
+  const auto e = configError("inc7/scenario.xml",
+                             "<stride>\n  <include file=\"base.xml\"/>\n  <hierarchy>\n"
+                             "    <level name=\"x\"><term name=\"q\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\"/></level>\n"
+                             "  </hierarchy>\n</stride>\n",
+                             ConfigErrorKind::DuplicateName, 3);
+  EXPECT_TRUE(contains(e.what(), "a second <hierarchy>")) << e.what();
+}
