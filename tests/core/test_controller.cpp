@@ -341,3 +341,31 @@ TEST(Controller, ProblemDumpIsReadableLexls) {
     EXPECT_TRUE(back.levels[k].A.topLeftCorner(m, 5).isApprox(ref.levels[k].A.topLeftCorner(m, 5)));
   }
 }
+
+#include <stride/core/csv_logger.hpp>
+
+#include <fstream>
+
+TEST(Controller, CsvLoggerWritesOneRowPerCycleWithEveryResidual) {
+  const std::string path = (stride::core::test::tempDir() / "log.csv").string();
+  {
+    Controller c(toyFile(), toyOptions());
+    CsvLogger log(path);
+    c.setLogger(&log);
+    c.update(c.initialState(), 0.0);
+    c.update(c.initialState(), 0.005);
+    c.setLogger(nullptr);
+  }
+  std::ifstream in(path);
+  std::string header, row1, row2, extra;
+  std::getline(in, header);
+  std::getline(in, row1);
+  std::getline(in, row2);
+  EXPECT_FALSE(std::getline(in, extra));
+  EXPECT_EQ(header.rfind("time,", 0), 0u);
+  EXPECT_TRUE(contains(header, "qdd_goal.residual[0]")) << header;
+  EXPECT_TRUE(contains(header, "sum.residual")) << header;
+  EXPECT_NEAR(std::stod(row2.substr(0, row2.find(','))), 0.005, 1e-15) << row2;
+  const auto columns = [](const std::string& s) { return std::count(s.begin(), s.end(), ',') + 1; };
+  EXPECT_EQ(columns(row1), columns(header));
+}

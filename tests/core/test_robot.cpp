@@ -12,7 +12,10 @@ namespace {
 
 std::string robotXml(const std::string& frame, const std::string& policy = "last") {
   std::string target;
-  for (int i = 0; i < 36; ++i) target += (i ? " " : "") + std::string(i < 6 ? "0" : "0.5");
+  for (int i = 0; i < 36; ++i) {
+    if (i) target += ' ';
+    target += i < 6 ? "0" : "0.5";
+  }
   return std::string("<stride>\n  <plugins path=\"") + STRIDE_TEST_PLUGIN_DIR +
          "\"><library name=\"stride_toy\"/></plugins>\n"
          "  <robot description=\"" STRIDE_TEST_ROBOTS_DIR "/hrp2/hrp2.robot.xml\" damping=\"4\"/>\n"
@@ -62,9 +65,18 @@ TEST(RobotModel, WrongStateSizeIsAFallbackWithTheReason) {
   EXPECT_EQ(ok.status, CycleStatus::Solved) << ok.message;
 }
 
-TEST(RobotModel, UseFrameGivesJacobiansOfTheFrame) {
+TEST(RobotModel, ComputesTheModelTermsOfTheState) {
   Controller c(writeFile("hrp2_frames.xml", robotXml("r_hand")));
-  // The toy term does not ask for frames; the component still answers for any frame name.
-  EXPECT_TRUE(c.robot()->hasFrame("l_sole"));
-  EXPECT_FALSE(c.robot()->hasFrame("no_such_frame"));
+  const auto& robot = c.component<RobotModel>("robot");
+  EXPECT_TRUE(robot.hasFrame("l_sole"));
+  EXPECT_FALSE(robot.hasFrame("no_such_frame"));
+  c.update(c.initialState(), 0.0);
+  // robots/hrp2/README.md: half-sitting CoM at (0.0096, 0, 0.8145), total mass 58 kg.
+  EXPECT_NEAR(robot.data().com.x(), 0.0096, 5e-4);
+  EXPECT_NEAR(robot.data().com.y(), 0.0, 1e-9);
+  EXPECT_NEAR(robot.data().com.z(), 0.8145, 5e-4);
+  EXPECT_NEAR(robot.data().mass, 58.0, 1e-9);
+  // At rest, the bias of the equations of motion is gravity alone: h_z of the base = m g.
+  EXPECT_NEAR(robot.data().h[2], 58.0 * 9.81, 1e-6);
+  EXPECT_THROW(c.component<RobotModel>("blocks"), ConfigError);
 }

@@ -129,6 +129,17 @@ void readParams(const FileCtx& f, const XMLElement* e, const std::string& path,
   }
 }
 
+/// Parameters named `urdf`, `description`, `file` or ending in `_file` are paths relative to the file that
+/// sets them.
+void resolvePathParams(const FileCtx& f, ObjectDecl& d) {
+  for (auto& p : d.params) {
+    const bool is_path = p.name == "urdf" || p.name == "description" || p.name == "file" ||
+                         (p.name.size() > 5 && p.name.compare(p.name.size() - 5, 5, "_file") == 0);
+    if (is_path && !p.text.empty() && fs::path(p.text).is_relative())
+      p.text = (f.dir / p.text).lexically_normal().string();
+  }
+}
+
 ObjectDecl readObject(const FileCtx& f, const XMLElement* e, const std::string& path, bool is_term) {
   ObjectDecl d;
   d.where = at(f, e, path);
@@ -145,6 +156,7 @@ ObjectDecl readObject(const FileCtx& f, const XMLElement* e, const std::string& 
   } else {
     readParams(f, e, path, {"name", "type", "library"}, d.params);
   }
+  resolvePathParams(f, d);
   return d;
 }
 
@@ -265,16 +277,6 @@ class Parser {
   std::vector<std::string> stack_;
   bool has_hierarchy_ = false;
   Location hierarchy_where_;
-
-  /// Parameters named `urdf`, `description` or ending in `_file` of the robot are paths relative to the file.
-  void resolvePathParams(const FileCtx& f, ObjectDecl& d) {
-    for (auto& p : d.params) {
-      const bool is_path = p.name == "urdf" || p.name == "description" ||
-                           (p.name.size() > 5 && p.name.compare(p.name.size() - 5, 5, "_file") == 0);
-      if (is_path && !p.text.empty() && fs::path(p.text).is_relative())
-        p.text = (f.dir / p.text).lexically_normal().string();
-    }
-  }
 
   void readPlugins(const FileCtx& f, const XMLElement* e, const std::string& path) {
     checkAttributes(f, e, path, {"path"});
@@ -398,7 +400,7 @@ class Parser {
     readParams(f, e, path, {"name", "weight", "active"}, params);
     ObjectDecl tmp;
     tmp.params = std::move(params);
-    if (target == &doc.robot) resolvePathParams(f, tmp);
+    resolvePathParams(f, tmp);
     for (auto& p : tmp.params) {
       bool replaced = false;
       for (auto& q : target->params)

@@ -352,6 +352,24 @@ RobotState Controller::initialState() const {
 
 const RobotInterface* Controller::robot() const { return impl_->robot; }
 
+const Component& Controller::componentByName(std::string_view name) const {
+  std::string names;
+  for (const auto& c : impl_->components) {
+    if (c->decl.name == name) return *c->component;
+    names += (names.empty() ? "" : ", ") + c->decl.name;
+  }
+  unknownName("component", name, names.empty() ? "(none)" : names);
+}
+
+ConfigError Controller::wrongComponentType(std::string_view name, const std::type_info& requested) const {
+  for (const auto& c : impl_->components)
+    if (c->decl.name == name)
+      return ConfigError(ConfigErrorKind::WrongComponentType, c->decl.where,
+                         "component '" + c->decl.name + "' is of type '" + c->decl.type + "', which does not provide " +
+                             requested.name());
+  return ConfigError(ConfigErrorKind::UnknownName, {}, "no component named '" + std::string(name) + "'");
+}
+
 Eigen::Ref<const Eigen::VectorXd> Controller::value(std::string_view name) const {
   const int id = impl_->vars.find(std::string(name));
   if (id < 0) unknownName("variable block", name, impl_->vars.names());

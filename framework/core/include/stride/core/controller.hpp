@@ -27,6 +27,7 @@
 #include <stride/core/config.hpp>
 #include <stride/core/cycle.hpp>
 #include <stride/core/errors.hpp>
+#include <stride/core/object.hpp>
 #include <stride/core/parameters.hpp>
 #include <stride/core/robot.hpp>
 #include <stride/core/signals.hpp>
@@ -40,6 +41,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <typeinfo>
 #include <vector>
 
 namespace stride::core {
@@ -126,6 +128,14 @@ class Controller {
   RobotState initialState() const;
   /// The robot component's interface, nullptr if the file has no `<robot>`.
   const RobotInterface* robot() const;
+  /// The component (or robot) called `name`, as interface T (e.g. a host reading the contact schedule).
+  /// Throws ConfigError: UnknownName (listing the components) or WrongComponentType.
+  template <class T>
+  const T& component(std::string_view name) const {
+    const Component& c = componentByName(name);
+    if (const T* t = dynamic_cast<const T*>(&c)) return *t;
+    throw wrongComponentType(name, typeid(T));
+  }
 
   /// Values of block `name` in the last command (size = the block's size this cycle).
   Eigen::Ref<const Eigen::VectorXd> value(std::string_view name) const;
@@ -174,6 +184,8 @@ class Controller {
   struct Impl;
 
  private:
+  const Component& componentByName(std::string_view name) const;
+  ConfigError wrongComponentType(std::string_view name, const std::type_info& requested) const;
   std::unique_ptr<Impl> impl_;
 };
 

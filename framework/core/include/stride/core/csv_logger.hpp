@@ -1,0 +1,38 @@
+/// \file
+/// A Logger that writes every signal of every cycle to one CSV file, for plotting (numpy, pandas, a
+/// spreadsheet). One row per cycle: `time`, then one column per element of each signal,
+/// `<object>.<signal>[i]` for i below the signal's maximum size; an element beyond this cycle's size is
+/// left empty. Every term's `residual` is among the signals.
+#pragma once
+
+#include <stride/core/signals.hpp>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace stride::core {
+
+class CsvLogger final : public Logger {
+ public:
+  /// Opens (truncates) `path`; throws stride::core::Error if it cannot.
+  explicit CsvLogger(const std::string& path);
+  ~CsvLogger() override;
+  CsvLogger(const CsvLogger&) = delete;
+  CsvLogger& operator=(const CsvLogger&) = delete;
+
+  void declare(int id, const NamedVector& signal) override;
+  void beginCycle(double time) override;
+  void record(int id, const Eigen::Ref<const Eigen::VectorXd>& value) override;
+  void endCycle() override;
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string path_;
+  std::vector<std::string> columns_;  // header, filled by declare()
+  std::vector<int> first_, max_;      // per signal id: first column, max size
+  std::vector<double> row_;           // this cycle's values (NaN = empty)
+  bool header_written_ = false;
+};
+
+}  // namespace stride::core
