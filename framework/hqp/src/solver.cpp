@@ -153,7 +153,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     const GeneralLevel& lev = h.levels[k];
     const int m = lev.rows;
     if (m == 0) continue;
-    w.s[k].head(m).noalias() = lev.A.topLeftCorner(m, n) * w.x.head(n);
+    detail::rowProducts(w, h, k, w.x, w.s[k], false);
     for (int i = 0; i < m; ++i) {
       const double si = w.s[k][i];
       w.vh[k][i] = isActive(lev.status[i]) ? 0.0 : si - std::clamp(si, lev.lb[i], lev.ub[i]);
@@ -203,7 +203,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       const GeneralLevel& lev = h.levels[k];
       const int m = lev.rows;
       if (m == 0) continue;
-      w.ds[k].head(m).noalias() = lev.A.topLeftCorner(m, n) * w.dx.head(n);
+      detail::rowProducts(w, h, k, w.dx, w.ds[k], true);  // active rows: ds unused, s refreshed below
       for (int i = 0; i < m; ++i) {
         w.step[k][i] = kNone;
         if (isActive(lev.status[i])) continue;
@@ -226,7 +226,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       w.x.head(n) += alpha * w.dx.head(n);
       for (int k = 0; k < L; ++k) {
         const int m = h.levels[k].rows;
-        w.s[k].head(m) += alpha * w.ds[k].head(m);
+        detail::rowProducts(w, h, k, w.x, w.s[k], false);
         w.vh[k].head(m) *= (1.0 - alpha);
       }
       const double tie = alpha + kTieTolerance;
@@ -260,7 +260,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       w.x.head(n) = w.xs.head(n);
       for (int k = 0; k < L; ++k) {
         const int m = h.levels[k].rows;
-        w.s[k].head(m) += w.ds[k].head(m);
+        detail::rowProducts(w, h, k, w.x, w.s[k], false);
         w.vh[k].head(m).setZero();
       }
       int drop_level = -2, drop_row = -1;

@@ -232,6 +232,21 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
 
 }  // namespace
 
+void rowProducts(const SolverWorkspace& w, const Hierarchy& h, int k, const Eigen::VectorXd& y,
+                 Eigen::VectorXd& out, bool inactive_only) {
+  const GeneralLevel& lev = h.levels[k];
+  const int base = w.row_base[k];
+  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
+  for (int i = 0; i < lev.rows; ++i) {
+    if (inactive_only && isActive(lev.status[i])) continue;
+    const std::size_t e0 = (base + i) * nv;
+    const int cnt = w.nz_count[base + i];
+    double sum = 0.0;
+    for (int e = 0; e < cnt; ++e) sum += w.nz_val[e0 + e] * y[w.nz_var[e0 + e]];
+    out[i] = sum;
+  }
+}
+
 void setupVariables(SolverWorkspace& w, const Hierarchy& h) {
   const int n = h.n;
   for (int j = 0; j < n; ++j) w.fixed_by[j] = -1;

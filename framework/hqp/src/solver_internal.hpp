@@ -28,6 +28,11 @@ void backSubstitute(SolverWorkspace& w, const Hierarchy& h);
 void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int& drop_level,
                    int& drop_row);
 
+/// out = A_k y over the rows in use of general level k, from the row nonzero lists (inactive_only: only
+/// the inactive rows are computed, the others are left untouched).
+void rowProducts(const SolverWorkspace& w, const Hierarchy& h, int k, const Eigen::VectorXd& y,
+                 Eigen::VectorXd& out, bool inactive_only);
+
 /// Violations, their norms and the per-level multipliers for the accessors.
 void computeOutputs(SolverWorkspace& w, const Hierarchy& h);
 

@@ -140,7 +140,6 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
 void computeOutputs(SolverWorkspace& w, const Hierarchy& h) {
   const int L = static_cast<int>(h.levels.size());
   const int hb = h.has_bounds ? 1 : 0;
-  const int n = h.n;
   if (hb) {
     const SimpleBounds& b = h.bounds;
     double sum = 0.0;
@@ -157,7 +156,7 @@ void computeOutputs(SolverWorkspace& w, const Hierarchy& h) {
   for (int k = 0; k < L; ++k) {
     const GeneralLevel& lev = h.levels[k];
     const int m = lev.rows;
-    w.s[k].head(m).noalias() = lev.A.topLeftCorner(m, n) * w.x.head(n);
+    rowProducts(w, h, k, w.x, w.s[k], false);
     double sum = 0.0;
     for (int i = 0; i < m; ++i) {
       const double si = w.s[k][i];

@@ -103,11 +103,10 @@ bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eig
         std::uint64_t bits;
         std::memcpy(&bits, col + i, sizeof bits);
         bad |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
-        if (col[i] != 0.0) {
-          const std::size_t e = (base + i) * nv + count[i]++;
-          w.nz_var[e] = j;
-          w.nz_val[e] = col[i];
-        }
+        const std::size_t e = (base + i) * nv + count[i];  // branch-free: kept only when nonzero
+        w.nz_var[e] = j;
+        w.nz_val[e] = col[i];
+        count[i] += col[i] != 0.0 ? 1 : 0;
       }
     }
     if (bad != 0) {
