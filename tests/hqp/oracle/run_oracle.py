@@ -1,6 +1,7 @@
 """Compares stride-hqp with the cascade of QPs on random hierarchies of one family.
 
     run_oracle.py --tool stride-hqp --generator stride-hqp-gen --family F --count N --seed S --workdir DIR
+    run_oracle.py --tool stride-hqp --input-dir FILES --family NAME --workdir DIR
 
 For every generated file: the cascade (cascade.py) gives per-level ||v_k||^2; stride-hqp --json is run cold,
 warm when the file carries guesses, and (every --perturbed-every-th file) warm from a perturbed copy of the
@@ -12,6 +13,7 @@ must match the cascade's to --x-tol. Failing files are copied to DIR/failures/ w
 import argparse
 import json
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -27,7 +29,7 @@ ACTIVE_TOL = 1e-9
 
 
 def run_tool(tool, path, cold):
-    cmd = [tool, path, '--json'] + (['--cold'] if cold else [])
+    cmd = shlex.split(tool) + [path, '--json'] + (['--cold'] if cold else [])
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=30)
     except subprocess.TimeoutExpired:
@@ -91,10 +93,11 @@ def perturbed_copy(h, oracle, rng, path):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--tool', required=True)
-    ap.add_argument('--generator', required=True)
-    ap.add_argument('--family', required=True)
-    ap.add_argument('--count', type=int, required=True)
-    ap.add_argument('--seed', type=int, required=True)
+    ap.add_argument('--generator', help='stride-hqp-gen (with --family, --count, --seed)')
+    ap.add_argument('--family', required=True, help="generator family; 'unique' also compares x")
+    ap.add_argument('--count', type=int, default=0)
+    ap.add_argument('--seed', type=int, default=0)
+    ap.add_argument('--input-dir', help='use the .dat files of this folder instead of generating')
     ap.add_argument('--workdir', required=True)
     ap.add_argument('--tol', type=float, default=1e-8)
     ap.add_argument('--x-tol', type=float, default=1e-6)
@@ -107,17 +110,21 @@ def main():
     for d in (files_dir, fail_dir):
         shutil.rmtree(d, ignore_errors=True)
     os.makedirs(fail_dir)
-    gen = subprocess.run([args.generator, '--family', args.family, '--count', str(args.count), '--seed',
-                          str(args.seed), '--out', files_dir], capture_output=True, text=True)
-    if gen.returncode != 0:
-        print('generator failed: %s' % gen.stderr)
-        return 1
+    if args.input_dir:
+        shutil.copytree(args.input_dir, files_dir)
+    else:
+        gen = subprocess.run([args.generator, '--family', args.family, '--count', str(args.count), '--seed',
+                              str(args.seed), '--out', files_dir], capture_output=True, text=True)
+        if gen.returncode != 0:
+            print('generator failed: %s' % gen.stderr)
+            return 1
     files = sorted(f for f in os.listdir(files_dir) if f.endswith('.dat'))
     rng = np.random.default_rng(args.seed)
     unique = args.family == 'unique'
     runs = {'cold': 0, 'warm': 0, 'perturbed': 0}
     failures = []
     oracle_errors = []
+    uncertified = 0
     for i, name in enumerate(files):
         path = os.path.join(files_dir, name)
         h = lexls_dat.read(path)
@@ -126,6 +133,7 @@ def main():
         except Exception as e:  # the oracle could not judge this file
             oracle_errors.append((name, str(e)))
             continue
+        uncertified += not all(oracle['certified'])
         modes = [('cold', path, True)]
         if h['hier_type'] == 210 or h['sol_guess'] is not None:
             modes.append(('warm', path, False))
@@ -135,16 +143,22 @@ def main():
             modes.append(('perturbed', variant, False))
         for mode, file, cold in modes:
             result, error = run_tool(args.tool, file, cold)
-            reason = error if error else check(h, result, oracle, args.tol, args.x_tol, unique)
+            reason = error if error else check(h, result, oracle, args.tol, args.x_tol,
+                                               unique or name.startswith('unique_'))
             runs[mode] += 1
+            if reason and not all(oracle['certified']):
+                reason += ' [cascade not KKT-certified on levels %s]' % [
+                    k for k, c in enumerate(oracle['certified']) if not c]
             if reason:
                 failures.append((os.path.basename(file), mode, reason, result, oracle))
 
     for name, mode, reason, result, oracle in failures:
         shutil.copy(os.path.join(files_dir, name), os.path.join(fail_dir, name))
         with open(os.path.join(fail_dir, name[:-4] + '_%s.txt' % mode), 'w') as f:
-            mine = (lexls_dat.level_norms_sq(lexls_dat.read(os.path.join(files_dir, name)),
-                                             np.array(result['x'], dtype=float)) if result else None)
+            mine = None
+            if result and result.get('x') is not None and None not in result['x']:
+                mine = lexls_dat.level_norms_sq(lexls_dat.read(os.path.join(files_dir, name)),
+                                                np.array(result['x'], dtype=float))
             f.write('mode %s: %s\ncascade level norms: %r\nstride-hqp reported: %r\nstride-hqp from x: %r\n'
                     'stride-hqp result: %s\ncascade x: %r\n' % (
                         mode, reason, oracle['norms'], result and result.get('level_norms_sq'), mine,
@@ -155,8 +169,10 @@ def main():
     total = sum(runs.values())
     print('family %s: %d files, %d runs (cold %d, warm %d, perturbed warm %d) in %.1f s' % (
         args.family, len(files), total, runs['cold'], runs['warm'], runs['perturbed'], time.time() - t0))
-    print('agree: %d runs; disagree: %d runs (%d files); cascade failed: %d files' % (
-        total - len(failures), len(failures), len(set(f[0] for f in failures)), len(oracle_errors)))
+    print('agree: %d runs; disagree: %d runs (%d files); cascade failed: %d files; cascade KKT-certified on '
+          'every level: %d of %d files' % (total - len(failures), len(failures), len(set(f[0] for f in failures)),
+                                            len(oracle_errors), len(files) - len(oracle_errors) - uncertified,
+                                            len(files)))
     for name, mode, reason, result, oracle in failures[:50]:
         print('  DISAGREE %s [%s]: %s' % (name, mode, reason))
     for name, err in oracle_errors:
