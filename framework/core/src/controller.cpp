@@ -249,7 +249,8 @@ void Controller::Impl::postSolve() {
         for (int i = 0; i < m; ++i) {
           const double a = res[i];
           const double lo = g.lb[t->first_row + i], hi = g.ub[t->first_row + i];
-          res[i] = (a - std::clamp(a, std::min(lo, hi), std::max(lo, hi))) / t->row_scale[i];
+          const double w = t->row_scale[i];
+          res[i] = w > 0.0 ? (a - std::clamp(a, std::min(lo, hi), std::max(lo, hi))) / w : 0.0;
         }
       }
     }

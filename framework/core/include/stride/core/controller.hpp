@@ -22,6 +22,9 @@
 ///     "last" without a previous command uses "safe". The next solve is a cold start.
 ///   Whenever the status is not Solved the failure callback (if set) is called with the result.
 /// The returned command is therefore never an unchecked solver output.
+///
+/// Threads: a Controller is used from one thread; the run-time setters (setParameter, setActive, setWeight…)
+/// are called between cycles, not concurrently with update().
 #pragma once
 
 #include <stride/core/config.hpp>
@@ -167,7 +170,8 @@ class Controller {
   /// Receives every signal every cycle (nullptr = none). The logger must outlive the controller.
   void setLogger(Logger* logger);
   /// Writes every cycle's hierarchy (with guess and solution) in LexLS text format to `out`
-  /// (nullptr = stop). Allocates: for debugging, not for real-time runs.
+  /// (nullptr = stop). Each cycle starts with one comment line `# stride cycle <index> t=<time> status=<s>`
+  /// that a LexLS reader must skip. Allocates: for debugging, not for real-time runs.
   void setProblemDump(std::ostream* out);
 
   /// The hierarchy of the last cycle (assembled; row statuses = last active set).

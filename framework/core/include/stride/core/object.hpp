@@ -104,6 +104,8 @@ class SetupContext {
   }
 
   /// Declares a block of decision variables owned by this object (sizes may change per cycle up to max).
+  /// Columns are laid out once per cycle, right after the components' update(): a component resizes its
+  /// blocks in update(); a term resizes its own blocks only between cycles (e.g. in onParameterChanged).
   virtual VariableHandle declareVariable(std::string name, int max_size, int initial_size) = 0;
   /// A block declared by a component (or an earlier term); ConfigError UnknownVariable if none.
   virtual VariableRef variable(std::string_view name) = 0;

@@ -41,7 +41,7 @@ class Rows {
   /// Lower and upper bounds (size()).
   Segment lb() { return lb_->segment(first_, rows_); }
   Segment ub() { return ub_->segment(first_, rows_); }
-  /// Per-row weights (size(), 1 on entry); the core multiplies them by the term and level weights.
+  /// Per-row weights (size(), 1 on entry, must be > 0); the core multiplies them by the term and level weights.
   Segment weight() { return w_->segment(first_, rows_); }
   /// lb = ub = b (equality rows).
   template <class Derived>
