@@ -1,0 +1,21 @@
+<?xml version="1.0"?>
+<!-- The paper's Test 2: Test 1 (reach.xml) plus two 15 N·s pushes on the torso, parallel to the ground:
+     from the right at 2.5 s (+y, the robot must step to its left) and from the front at 7 s (−x, it must
+     step backward). In ODE each is a 150 N × 0.1 s force pulse at the torso frame origin; the ideal engine
+     applies the impulse as a velocity jump (eq. 23-24). -->
+<scenario name="reach_push" version="1">
+  <controller hierarchy="../hrp2_walking.xml" robot="robot" acceleration="qdd" torque_output="dynamics.tau"/>
+  <simulation engine="ode" duration="15" period="0.005" step="0.001"/>
+  <timeline>
+    <set time="0.0"  object="hand" parameter="target" value="1.2 -0.85 0.9"/>
+    <set time="4.6"  object="hand" parameter="target" value="2.0 -0.85 0.9"/>
+    <set time="6.25" object="hand" parameter="target" value="2.0 -0.25 0.9"/>
+    <set time="8.0"  object="hand" parameter="target" value="1.8 -0.45 0.9"/>
+  </timeline>
+  <pushes>
+    <push time="2.5" body="torso" impulse="0 15 0"  duration="0.1"/>
+    <push time="7.0" body="torso" impulse="-15 0 0" duration="0.1"/>
+  </pushes>
+  <outputs hand="r_hand" target="hand.target" feet="r_sole l_sole" torso="torso" settle_time="2.0"
+           planned_cop="preview.cop" footsteps="preview.footsteps"/>
+</scenario>

@@ -1,0 +1,54 @@
+# stride_sim_host: scenarios, the ode and ideal engines, the host loop; stride-sim; the host's toy plugins.
+if(NOT TARGET stride_sim_ode OR NOT TARGET stride_core OR NOT TARGET stride_model)
+  message(STATUS "sim/host: needs sim/ode, framework/core and framework/model; skipped")
+  return()
+endif()
+find_package(tinyxml2 REQUIRED CONFIG)
+find_package(spdlog REQUIRED CONFIG)
+
+# The figures are drawn by a Python interpreter that imports matplotlib (Debian's /usr/bin/python3 first).
+set(STRIDE_SIM_PYTHON "" CACHE FILEPATH "Python interpreter with matplotlib for stride-sim's figures")
+if(NOT STRIDE_SIM_PYTHON)
+  find_program(_stride_sim_py_path NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(_stride_sim_py_any NAMES python3)
+  foreach(candidate IN ITEMS ${_stride_sim_py_path} ${_stride_sim_py_any})
+    if(candidate AND NOT STRIDE_SIM_PYTHON)
+      execute_process(COMMAND ${candidate} -c "import matplotlib, numpy" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+      if(rc EQUAL 0)
+        set(STRIDE_SIM_PYTHON ${candidate} CACHE FILEPATH "Python interpreter with matplotlib for stride-sim's figures" FORCE)
+      endif()
+    endif()
+  endforeach()
+endif()
+if(STRIDE_SIM_PYTHON)
+  message(STATUS "sim/host: figures with ${STRIDE_SIM_PYTHON}")
+else()
+  message(STATUS "sim/host: no Python interpreter imports matplotlib; stride-sim writes no figures")
+endif()
+
+add_library(stride_sim_host SHARED
+  src/scenario.cpp
+  src/impact.cpp
+  src/ideal_engine.cpp
+  src/ode_engine.cpp
+  src/support.cpp
+  src/host.cpp)
+add_library(stride::sim_host ALIAS stride_sim_host)
+target_include_directories(stride_sim_host PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(stride_sim_host
+  PUBLIC stride_core stride_model stride_sim_ode Eigen3::Eigen
+  PRIVATE stride_compile_options tinyxml2::tinyxml2 spdlog::spdlog)
+target_compile_definitions(stride_sim_host PRIVATE
+  STRIDE_SIM_PYTHON="${STRIDE_SIM_PYTHON}"
+  STRIDE_SIM_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plots/plot_run.py")
+install(TARGETS stride_sim_host EXPORT strideTargets)
+install(DIRECTORY include/stride DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+add_executable(stride-sim tools/stride_sim.cpp)
+target_link_libraries(stride-sim PRIVATE stride_sim_host stride_compile_options spdlog::spdlog)
+install(TARGETS stride-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+stride_add_plugin(stride_sim_toys SOURCES plugins/stand_toys.cpp)
+add_dependencies(stride-sim stride_sim_toys)

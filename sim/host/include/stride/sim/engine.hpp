@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// The engines of the simulation host behind one interface: `ode` (OdeWorld driven by the controller's τ)
+/// and `ideal` (the controller's q̈ integrated on stride::Model, contacts enforced kinematically).
+
+#include <stride/sim/scenario.hpp>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace stride {
+class Model;
+}
+
+namespace stride::sim {
+
+/// What a push really delivered.
+struct PushReport {
+  Push push;
+  Eigen::Vector3d delivered = Eigen::Vector3d::Zero();  ///< impulse applied to the body [N·s], world frame
+  bool done = false;                                     ///< the whole push has been applied
+};
+
+/// A simulated robot stepped by a host at the control period (zero-order hold on the command).
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  virtual EngineKind kind() const = 0;
+  /// Places the robot at (q, v) (nq, nv) and the clock at 0.
+  virtual void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& v) = 0;
+  /// Registers a push (before the run, or at any time before it starts).
+  virtual void addPush(const Push& push) = 0;
+  /// Advances by `duration` (a whole number of simulation steps) holding the command: joint torques τ (nj)
+  /// for `ode`, accelerations q̈ (nv) for `ideal`.
+  virtual void advance(const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau, double duration) = 0;
+  /// Current state (perfect estimation), q: nq, v: nv.
+  virtual void state(Eigen::VectorXd& q, Eigen::VectorXd& v) const = 0;
+  virtual double time() const = 0;
+  /// Per foot (in the order given at construction): in contact with the ground during the last step.
+  virtual const std::vector<bool>& feetInContact() const = 0;
+  /// Measured centre of pressure of the ground reaction on z = 0 (x, y), false when not measured (ideal
+  /// engine) or not in contact.
+  virtual bool measuredCop(Eigen::Vector2d& cop) const = 0;
+  /// true once a body other than a foot has touched the ground (ode) — the ideal engine has no ground
+  /// geometry and reports false.
+  virtual bool nonFootContact() const = 0;
+  virtual std::vector<PushReport> pushReports() const = 0;
+};
+
+/// Construction data common to both engines.
+struct EngineSetup {
+  std::string urdf;                 ///< URDF of the robot (the one the controller's model was loaded from)
+  const stride::Model* model = nullptr;  ///< the controller's model (ideal engine; frames of the feet)
+  std::vector<std::string> feet;    ///< sole frames
+  double step = 1e-3;               ///< simulation step h [s]
+};
+
+/// ODE engine (sim/ode's OdeWorld, dWorldStep at `step`). Throws std::runtime_error on a bad URDF.
+std::unique_ptr<Engine> makeOdeEngine(const EngineSetup& setup);
+/// Ideal engine on a copy of the model.
+std::unique_ptr<Engine> makeIdealEngine(const EngineSetup& setup);
+
+}  // namespace stride::sim

@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// The simulation host: runs a scenario (controller + engine + timeline + pushes), writes the per-cycle log
+/// (log.csv), summary.json and the figures.
+
+#include <stride/sim/engine.hpp>
+#include <stride/sim/scenario.hpp>
+
+#include <optional>
+#include <string>
+
+namespace stride::sim {
+
+/// Command-line overrides of a scenario.
+struct RunOptions {
+  std::optional<EngineKind> engine;
+  std::optional<double> duration;        ///< s
+  std::optional<double> control_period;  ///< s
+  std::string out_dir;                   ///< "" = out/<scenario name>
+  bool dump_problems = false;            ///< every cycle's hierarchy to <out>/problems.lexls
+  std::optional<bool> plots;             ///< overrides <outputs plots>
+  std::string python;                    ///< interpreter for the plots ("" = the one found at build time)
+};
+
+/// Statistics of a per-cycle quantity.
+struct Stats {
+  double mean = 0, p50 = 0, p99 = 0, max = 0;
+};
+
+/// What summary.json holds (the main numbers).
+struct RunSummary {
+  bool fell = false;
+  std::string fall_reason;  ///< "com_low", "torso_tilt", "non_foot_contact", "diverged"
+  double fall_time = -1;
+  double final_hand_error = -1;            ///< m, −1 without a target
+  double max_hand_error_after_settle = -1; ///< m, −1 without a target or no settled cycle
+  int steps_taken = 0;
+  double cop_inside_support_ratio = -1;    ///< −1 when no CoP was available
+  Stats cycle_ms, solve_ms;
+  double iterations_mean = 0;
+  int iterations_max = 0;
+  long cycles = 0;
+  double simulated_time = 0;  ///< s
+  std::string out_dir;
+};
+
+/// Runs `scenario` with the overrides. Throws stride::core::Error (hierarchy), ScenarioError (a timeline
+/// entry or output that does not fit the hierarchy, located in the scenario file) or std::runtime_error.
+RunSummary runScenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace stride::sim

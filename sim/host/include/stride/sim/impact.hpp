@@ -1,0 +1,47 @@
+#pragma once
+/// @file
+/// Velocity jumps of a robot whose stance feet stay on the ground (the paper's eq. 23-24), used by the
+/// ideal engine for pushes and to keep stance feet still.
+
+#include <stride/model/data.hpp>
+#include <stride/model/model.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace stride::sim {
+
+/// Solves the impact equations for q̇⁺ (nv) and the contact impulses r_c (6 per contact frame):
+///
+///     H (q̇⁺ − q̇⁻) = J_cᵀ r_c + J_dᵀ r_d,     J_c q̇⁺ = 0,
+///
+/// H = H(q) (nv×nv, crba), J_c the stacked 6×nv Jacobians of the contact frames (rigid flat feet: linear
+/// and angular velocity zero), J_d the 3×nv linear Jacobian of the pushed frame at its origin and r_d the
+/// push impulse [N·s] (world frame). With the Schur complement S = J_c H⁻¹ J_cᵀ (6k×6k):
+///     r_c = −S⁻¹ J_c (q̇⁻ + H⁻¹ J_dᵀ r_d),  q̇⁺ = q̇⁻ + H⁻¹ (J_cᵀ r_c + J_dᵀ r_d).
+/// With r_d = 0 this is the H-metric projection of q̇⁻ onto {J_c q̇ = 0} (a perfectly inelastic touch-down).
+/// Buffers are sized for up to `max_contacts` contacts at construction.
+class ImpactSolver {
+ public:
+  ImpactSolver(const Model& model, int max_contacts);
+  /// q: nq, v_minus: nv; contacts: frame indices (≤ max_contacts); push_frame < 0 means no push.
+  /// Results in velocity() (nv) and contactImpulse() (6·contacts.size(), [force; moment] per contact at
+  /// its frame origin, world axes).
+  void solve(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+             const Eigen::Ref<const Eigen::VectorXd>& v_minus, const std::vector<FrameIndex>& contacts,
+             FrameIndex push_frame, const Eigen::Vector3d& r_d);
+  const Eigen::VectorXd& velocity() const { return v_plus_; }
+  Eigen::Ref<const Eigen::VectorXd> contactImpulse() const { return r_c_.head(contacts_ * 6); }
+
+ private:
+  Eigen::LDLT<Eigen::MatrixXd> h_ldlt_;
+  Eigen::LDLT<Eigen::MatrixXd> s_ldlt_;
+  Eigen::MatrixXd Jc_, HinvJcT_, S_;
+  Matrix6X J_;
+  Eigen::VectorXd rhs_, v_plus_, r_c_, tmp_;
+  int contacts_ = 0;
+};
+
+}  // namespace stride::sim

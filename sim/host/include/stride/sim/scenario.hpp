@@ -1,0 +1,81 @@
+#pragma once
+/// @file
+/// A simulation scenario (configs/scenarios/*.xml): which hierarchy drives the robot, which engine
+/// simulates it, for how long, what changes on the way (parameter timeline, pushes) and what is measured.
+/// The format is documented in docs/sim.md, section "Scenario files".
+
+#include <Eigen/Core>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace stride::sim {
+
+/// A scenario file that cannot be used: the message starts with `file:line: element: ` and says what was
+/// expected.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The engine that integrates the robot (docs/sim.md).
+enum class EngineKind {
+  Ode,    ///< ODE world driven by the controller's joint torques τ
+  Ideal,  ///< the controller's q̈ integrated on stride::Model, contacts enforced kinematically
+};
+const char* toString(EngineKind kind);
+/// "ode" or "ideal"; throws std::invalid_argument otherwise.
+EngineKind engineKindFromString(const std::string& text);
+
+/// A parameter change at a given time: `Controller::setParameterText(object, parameter, value)`;
+/// parameter `active` calls `setActive`, parameter `weight` calls `setWeight`.
+struct TimelineEntry {
+  double time = 0.0;  ///< s, applied before the first cycle whose time is ≥ time
+  std::string object, parameter, value;
+  int line = 0;  ///< line in the scenario file (for run-time error messages)
+};
+
+/// A push on a body frame, parallel to anything: an impulse r_d [N·s] (world frame) delivered at `time`.
+/// ODE: a force pulse r_d / duration at the frame origin for `duration`; ideal: a velocity jump (eq. 23-24).
+struct Push {
+  double time = 0.0;                                   ///< s
+  std::string body;                                    ///< a frame of the robot (e.g. torso)
+  Eigen::Vector3d impulse = Eigen::Vector3d::Zero();   ///< N·s, world frame
+  double duration = 0.1;                               ///< s (ODE pulse length)
+};
+
+/// What the host measures, and which controller signals it logs when they exist.
+struct ScenarioOutputs {
+  std::string hand_frame = "r_hand";              ///< hand whose error to the target is reported
+  std::string target;                             ///< "object.parameter" (vec3) of the hand target; "" = none
+  std::vector<std::string> feet{"r_sole", "l_sole"};  ///< sole frames of the description's contact surfaces
+  std::string torso_frame = "torso";              ///< frame whose tilt defines a fall
+  double settle_time = 2.0;                       ///< s after a target change before the hand error counts
+  std::string planned_cop;                        ///< signal "object.name" (≥ 2: x, y) or ""
+  std::string footsteps;                          ///< signal "object.name" (x, y pairs) or ""
+  bool plots = true;                              ///< run the plot script at the end
+};
+
+/// A parsed scenario file. Paths are absolute (resolved relative to the scenario file).
+struct Scenario {
+  std::string file;          ///< the scenario file
+  std::string name;          ///< scenario name (default: the file's stem)
+  std::string hierarchy;     ///< the hierarchy XML (stride::core::Controller)
+  std::string robot = "robot";           ///< the robot component's name in the hierarchy
+  std::string acceleration = "qdd";      ///< variable block holding q̈ (ideal engine)
+  std::string torque_output = "dynamics.tau";  ///< output holding τ (nj, ODE engine)
+  EngineKind engine = EngineKind::Ode;
+  double duration = 1.0;          ///< s
+  double control_period = 0.005;  ///< s (controller period; the command is held in between)
+  double sim_step = 0.001;        ///< s (ODE step, ideal sub-step)
+  std::string posture;            ///< initial posture name of the robot description ("" = its default)
+  std::vector<TimelineEntry> timeline;  ///< sorted by time (stable)
+  std::vector<Push> pushes;             ///< sorted by time (stable)
+  ScenarioOutputs outputs;
+};
+
+/// Reads and checks a scenario file. Throws ScenarioError (`file:line: element: what was expected`).
+Scenario loadScenario(const std::string& path);
+
+}  // namespace stride::sim

@@ -1,0 +1,483 @@
+// The host loop: controller at the control period, engine in between (zero-order hold), timeline and
+// pushes, per-cycle log, summary and figures.
+#include <stride/sim/host.hpp>
+
+#include "support.hpp"
+
+#include <stride/core/controller.hpp>
+#include <stride/core/robot_model.hpp>
+#include <stride/model/center_of_mass.hpp>
+#include <stride/model/kinematics.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+#ifndef STRIDE_SIM_PYTHON
+#define STRIDE_SIM_PYTHON ""
+#endif
+#ifndef STRIDE_SIM_PLOT_SCRIPT
+#define STRIDE_SIM_PLOT_SCRIPT ""
+#endif
+
+namespace stride::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kFallComHeight = 0.5;           // m
+constexpr double kFallTilt = 30.0 * M_PI / 180;  // rad
+constexpr double kStepMinAirTime = 0.05;         // s: a touch-down after at least this long in the air is a step
+constexpr double kCopMargin = 1e-3;              // m: CoP on the support boundary counts as inside
+
+Stats stats(std::vector<double> x) {
+  Stats s;
+  if (x.empty()) return s;
+  std::sort(x.begin(), x.end());
+  s.mean = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+  auto pct = [&](double p) { return x[std::min(x.size() - 1, static_cast<std::size_t>(std::floor(p * static_cast<double>(x.size() - 1) + 0.5)))]; };
+  s.p50 = pct(0.5);
+  s.p99 = pct(0.99);
+  s.max = x.back();
+  return s;
+}
+
+std::string json(double x) {
+  if (!std::isfinite(x)) return "null";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.9g", x);
+  return b;
+}
+std::string json(const Eigen::Vector3d& v) {
+  std::string s("[");
+  s.append(json(v.x())).append(", ").append(json(v.y())).append(", ").append(json(v.z())).append("]");
+  return s;
+}
+std::string json(const Stats& s) {
+  return "{\"mean\": " + json(s.mean) + ", \"p50\": " + json(s.p50) + ", \"p99\": " + json(s.p99) + ", \"max\": " + json(s.max) + "}";
+}
+std::string jsonString(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o + "\"";
+}
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+[[noreturn]] void failAt(const Scenario& sc, int line, const std::string& what) {
+  throw ScenarioError(sc.file + ":" + std::to_string(line) + ": " + what);
+}
+
+/// Applies one timeline entry to the controller.
+void applyTimeline(core::Controller& c, const Scenario& sc, const TimelineEntry& e) {
+  try {
+    if (e.parameter == "active") {
+      c.setActive(e.object, e.value == "true" || e.value == "1");
+    } else if (e.parameter == "weight") {
+      c.setWeight(e.object, std::stod(e.value));
+    } else {
+      c.setParameterText(e.object, e.parameter, e.value);
+    }
+  } catch (const std::exception& ex) {
+    failAt(sc, e.line, "<set time=\"" + std::to_string(e.time) + "\">: " + ex.what());
+  }
+}
+
+Eigen::Vector3d targetOf(const core::Controller& c, const std::string& object, const std::string& parameter) {
+  const core::ParamValue& v = c.parameter(object, parameter);
+  if (const auto* p = std::get_if<Eigen::Vector3d>(&v)) return *p;
+  if (const auto* p = std::get_if<Eigen::VectorXd>(&v); p && p->size() >= 3) return p->head<3>();
+  throw std::runtime_error("target " + object + "." + parameter + " is not a 3-vector");
+}
+
+double tiltOf(const Eigen::Matrix3d& R) { return std::acos(std::clamp(R(2, 2), -1.0, 1.0)); }
+
+}  // namespace
+
+RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
+  const EngineKind engine_kind = opt.engine.value_or(sc.engine);
+  const double duration = opt.duration.value_or(sc.duration);
+  const double period = opt.control_period.value_or(sc.control_period);
+  const double h = sc.sim_step;
+  if (std::abs(period / h - std::round(period / h)) > 1e-9 || period < h)
+    throw std::invalid_argument("control period " + std::to_string(period) + " s is not a whole multiple of the step " +
+                                std::to_string(h) + " s");
+  const fs::path out = opt.out_dir.empty() ? fs::path("out") / sc.name : fs::path(opt.out_dir);
+  fs::create_directories(out);
+
+  spdlog::info("scenario {} ({}): hierarchy {}, engine {}, {} s, control period {} ms", sc.name, sc.file, sc.hierarchy,
+               toString(engine_kind), duration, period * 1e3);
+  core::Controller controller(sc.hierarchy);
+  const auto& robot = controller.component<core::RobotModel>(sc.robot);
+  const Model& model = robot.model();
+  Data data(model);
+
+  // Frames used by the outputs, checked before anything runs.
+  auto frameOrFail = [&](const std::string& f, const char* what) {
+    if (!model.hasFrame(f)) throw ScenarioError(sc.file + ": <outputs>: " + what + " '" + f + "' is not a frame of " + model.name);
+    return model.frameId(f);
+  };
+  std::vector<FrameIndex> feet;
+  for (const auto& f : sc.outputs.feet) feet.push_back(frameOrFail(f, "foot"));
+  const FrameIndex hand = frameOrFail(sc.outputs.hand_frame, "hand");
+  const FrameIndex torso = frameOrFail(sc.outputs.torso_frame, "torso");
+  for (const auto& p : sc.pushes) frameOrFail(p.body, "push body");
+  std::string target_object, target_param;
+  if (!sc.outputs.target.empty()) {
+    target_object = sc.outputs.target.substr(0, sc.outputs.target.find('.'));
+    target_param = sc.outputs.target.substr(sc.outputs.target.find('.') + 1);
+    try {
+      (void)targetOf(controller, target_object, target_param);
+    } catch (const std::exception& e) {
+      throw ScenarioError(sc.file + ": <outputs target=\"" + sc.outputs.target + "\">: " + e.what());
+    }
+  }
+  const auto soles = detail::readSoles(robot.descriptionFile(), sc.outputs.feet);
+
+  // Initial state: the robot's (description default) or a named posture.
+  core::RobotState state = controller.initialState();
+  if (!sc.posture.empty()) {
+    bool found = false;
+    std::string names;
+    for (const auto& p : robot.postures()) {
+      names += " " + p.name;
+      if (p.name == sc.posture) {
+        state.q = p.q;
+        found = true;
+      }
+    }
+    if (!found) throw ScenarioError(sc.file + ": <initial posture=\"" + sc.posture + "\">: unknown posture; the description has:" + names);
+    state.v.setZero(model.nv);
+  }
+
+  EngineSetup setup;
+  setup.urdf = model.source;
+  setup.model = &model;
+  setup.feet = sc.outputs.feet;
+  setup.step = h;
+  std::unique_ptr<Engine> engine = engine_kind == EngineKind::Ode ? makeOdeEngine(setup) : makeIdealEngine(setup);
+  for (const auto& p : sc.pushes) engine->addPush(p);
+  engine->reset(state.q, state.v);
+
+  std::ofstream dump;
+  if (opt.dump_problems) {
+    dump.open(out / "problems.lexls");
+    controller.setProblemDump(&dump);
+  }
+
+  const long cycles = std::lround(duration / period);
+  const int nj = model.nj;
+  const auto levels = controller.levels();
+  Eigen::VectorXd qdd = Eigen::VectorXd::Zero(model.nv), tau = Eigen::VectorXd::Zero(nj);
+  std::FILE* log = std::fopen((out / "log.csv").c_str(), "w");
+  if (!log) throw std::runtime_error("cannot write " + (out / "log.csv").string());
+
+  // Header.
+  {
+    std::ostringstream hd;
+    hd << "time";
+    const char* base_q[] = {"x", "y", "z", "qx", "qy", "qz", "qw"};
+    const char* base_v[] = {"vx", "vy", "vz", "wx", "wy", "wz"};
+    for (auto* b : base_q) hd << ",q_base_" << b;
+    for (const auto& j : model.joints) hd << ",q_" << j.name;
+    for (auto* b : base_v) hd << ",v_base_" << b;
+    for (const auto& j : model.joints) hd << ",v_" << j.name;
+    for (auto* b : base_v) hd << ",qdd_base_" << b + 1;
+    for (const auto& j : model.joints) hd << ",qdd_" << j.name;
+    for (const auto& j : model.joints) hd << ",tau_" << j.name;
+    hd << ",com_x,com_y,com_z,comv_x,comv_y,comv_z,cop_x,cop_y,plan_cop_x,plan_cop_y";
+    for (const auto& f : sc.outputs.feet) hd << "," << f << "_x," << f << "_y," << f << "_z," << f << "_yaw," << f << "_contact";
+    hd << ",support_x,support_y,hand_x,hand_y,hand_z,target_x,target_y,target_z,hand_error,torso_tilt";
+    hd << ",status,solver_status,iterations";
+    for (const auto& l : levels) hd << ",viol_" << l.name;
+    hd << ",ms_model,ms_assembly,ms_solve,ms_post,ms_total,ms_sim\n";
+    std::fputs(hd.str().c_str(), log);
+  }
+  // Optional controller signals.
+  auto optionalSignal = [&](const std::string& name) -> bool {
+    if (name.empty()) return false;
+    try {
+      (void)controller.signal(name);
+      return true;
+    } catch (const std::exception& e) {
+      spdlog::warn("signal '{}' named in <outputs> is not available ({}); not logged", name, e.what());
+      return false;
+    }
+  };
+
+  RunSummary sum;
+  std::vector<double> cycle_ms, solve_ms;
+  std::vector<int> iterations;
+  cycle_ms.reserve(static_cast<std::size_t>(cycles));
+  solve_ms.reserve(static_cast<std::size_t>(cycles));
+  iterations.reserve(static_cast<std::size_t>(cycles));
+  std::size_t next_set = 0;
+  double last_target_change = 0.0;
+  Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::vector<double> air_time(feet.size(), 0.0);
+  std::vector<bool> was_in_contact(feet.size(), true);
+  std::vector<std::array<double, 4>> footsteps;  // x, y, yaw, foot index
+  long cop_cycles = 0, cop_inside = 0;
+  long status_count[3] = {0, 0, 0};
+  bool have_plan_cop = false, checked_signals = false, checked_tau = false;
+  std::vector<Eigen::Vector2d> corners, hull;
+  const auto wall_start = Clock::now();
+  auto second_start = wall_start;
+  double second_solve = 0, second_solve_max = 0;
+  int second_iter_max = 0;
+  long second_cycles = 0;
+
+  long k = 0;
+  for (; k < cycles; ++k) {
+    const double t = static_cast<double>(k) * period;
+    while (next_set < sc.timeline.size() && sc.timeline[next_set].time <= t + 1e-9) {
+      applyTimeline(controller, sc, sc.timeline[next_set]);
+      if (sc.timeline[next_set].object == target_object) last_target_change = t;
+      ++next_set;
+    }
+    engine->state(state.q, state.v);
+    const core::CycleResult& r = controller.update(state, t);
+    if (!checked_signals) {
+      have_plan_cop = optionalSignal(sc.outputs.planned_cop);
+      checked_signals = true;
+    }
+    qdd = controller.value(sc.acceleration);
+    if (engine_kind == EngineKind::Ode) {
+      if (!checked_tau) {
+        try {
+          (void)controller.output(sc.torque_output);
+        } catch (const std::exception& e) {
+          throw ScenarioError(sc.file + ": <controller torque_output=\"" + sc.torque_output +
+                              "\">: the ode engine needs the joint torques from the controller: " + e.what());
+        }
+        checked_tau = true;
+      }
+      tau = controller.output(sc.torque_output);
+    }
+    ++status_count[static_cast<int>(r.status)];
+
+    // Measurements at this cycle's state.
+    jacobianCenterOfMass(model, data, state.q);
+    const Eigen::Vector3d com = data.com;
+    const Eigen::Vector3d comv = data.com_jacobian * state.v;
+    forwardKinematics(model, data, state.q);
+    for (auto f : feet) updateFramePlacement(model, data, f);
+    updateFramePlacement(model, data, hand);
+    updateFramePlacement(model, data, torso);
+    const Eigen::Vector3d hand_pos = data.frame_translation[hand];
+    if (!target_object.empty()) target = targetOf(controller, target_object, target_param);
+    const double hand_error = target_object.empty() ? std::numeric_limits<double>::quiet_NaN() : (hand_pos - target).norm();
+    const double tilt = tiltOf(data.frame_translation.empty() ? Eigen::Matrix3d::Identity() : data.frame_rotation[torso]);
+    const auto& contact = engine->feetInContact();
+    Eigen::Vector2d cop;
+    const bool have_cop = engine->measuredCop(cop);
+    if (!have_cop) cop.setConstant(std::numeric_limits<double>::quiet_NaN());
+    Eigen::Vector2d plan_cop = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    if (have_plan_cop) {
+      auto s = controller.signal(sc.outputs.planned_cop);
+      if (s.size() >= 2) plan_cop = s.head<2>();
+    }
+
+    // Support polygon of the feet in contact; steps = touch-downs after a flight.
+    corners.clear();
+    Eigen::Vector2d support = Eigen::Vector2d::Zero();
+    int in_contact = 0;
+    for (std::size_t i = 0; i < feet.size(); ++i) {
+      const Eigen::Matrix3d& R = data.frame_rotation[feet[i]];
+      const Eigen::Vector3d& p = data.frame_translation[feet[i]];
+      if (k > 0 && contact[i]) {
+        if (!was_in_contact[i] && air_time[i] >= kStepMinAirTime) {
+          ++sum.steps_taken;
+          footsteps.push_back({p.x(), p.y(), std::atan2(R(1, 0), R(0, 0)), static_cast<double>(i)});
+        }
+        air_time[i] = 0;
+      } else if (k > 0) {
+        air_time[i] += period;
+      }
+      if (k > 0) was_in_contact[i] = contact[i];
+      if (k == 0 || contact[i]) {
+        support += p.head<2>();
+        ++in_contact;
+        if (soles[i].known)
+          for (double x : {soles[i].x_min, soles[i].x_max})
+            for (double y : {soles[i].y_min, soles[i].y_max}) corners.push_back((p + R * Eigen::Vector3d(x, y, 0)).head<2>());
+      }
+    }
+    if (in_contact) support /= in_contact;
+    else support.setConstant(std::numeric_limits<double>::quiet_NaN());
+    const Eigen::Vector2d cop_for_support = have_cop ? cop : plan_cop;
+    if (k > 0 && cop_for_support.allFinite() && !corners.empty()) {
+      detail::convexHull(corners, hull);
+      ++cop_cycles;
+      if (detail::insideConvex(hull, cop_for_support, kCopMargin)) ++cop_inside;
+    }
+    if (!target_object.empty()) {
+      sum.final_hand_error = hand_error;
+      if (t - last_target_change >= sc.outputs.settle_time && t >= sc.outputs.settle_time)
+        sum.max_hand_error_after_settle = std::max(sum.max_hand_error_after_settle, hand_error);
+    }
+
+    // Advance the engine over one control period with the command held.
+    const auto sim_start = Clock::now();
+    bool diverged = false;
+    try {
+      engine->advance(qdd, tau, period);
+    } catch (const std::exception& e) {
+      spdlog::error("t = {:.3f} s: the simulation diverged: {}", t, e.what());
+      diverged = true;
+    }
+    const double ms_sim = std::chrono::duration<double, std::milli>(Clock::now() - sim_start).count();
+
+    // Log row.
+    std::fprintf(log, "%.6f", t);
+    for (int i = 0; i < model.nq; ++i) std::fprintf(log, ",%.9g", state.q[i]);
+    for (int i = 0; i < model.nv; ++i) std::fprintf(log, ",%.9g", state.v[i]);
+    for (int i = 0; i < model.nv; ++i) std::fprintf(log, ",%.9g", qdd[i]);
+    for (int i = 0; i < nj; ++i) std::fprintf(log, ",%.9g", tau[i]);
+    std::fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", com.x(), com.y(), com.z(), comv.x(), comv.y(),
+                 comv.z(), cop.x(), cop.y(), plan_cop.x(), plan_cop.y());
+    for (std::size_t i = 0; i < feet.size(); ++i) {
+      const Eigen::Matrix3d& R = data.frame_rotation[feet[i]];
+      const Eigen::Vector3d& p = data.frame_translation[feet[i]];
+      std::fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%d", p.x(), p.y(), p.z(), std::atan2(R(1, 0), R(0, 0)),
+                   k == 0 ? 1 : static_cast<int>(contact[i]));
+    }
+    std::fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", support.x(), support.y(), hand_pos.x(),
+                 hand_pos.y(), hand_pos.z(), target.x(), target.y(), target.z(), hand_error, tilt);
+    std::fprintf(log, ",%s,%s,%d", core::toString(r.status), hqp::toString(r.solver_status), r.iterations);
+    const int solver_levels = controller.hierarchy().levelCount();
+    for (int l = 0; l < static_cast<int>(levels.size()); ++l)
+      std::fprintf(log, ",%.9g", l < solver_levels ? controller.solver().violationNormSq(l) : 0.0);
+    std::fprintf(log, ",%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", r.timing.model * 1e3, r.timing.assembly * 1e3,
+                 r.timing.solve * 1e3, r.timing.post * 1e3, r.timing.total * 1e3, ms_sim);
+
+    cycle_ms.push_back(r.timing.total * 1e3);
+    solve_ms.push_back(r.timing.solve * 1e3);
+    iterations.push_back(r.iterations);
+    second_solve += r.timing.solve * 1e3;
+    second_solve_max = std::max(second_solve_max, r.timing.solve * 1e3);
+    second_iter_max = std::max(second_iter_max, r.iterations);
+    ++second_cycles;
+
+    // Fall: CoM low, torso tilted, a non-foot body on the ground, or a diverged simulation.
+    const char* reason = nullptr;
+    if (diverged) reason = "diverged";
+    else if (com.z() < kFallComHeight) reason = "com_low";
+    else if (tilt > kFallTilt) reason = "torso_tilt";
+    else if (engine->nonFootContact()) reason = "non_foot_contact";
+    if (reason) {
+      sum.fell = true;
+      sum.fall_reason = reason;
+      sum.fall_time = t;
+      spdlog::warn("t = {:.3f} s: the robot fell ({}); stopping", t, reason);
+      ++k;
+      break;
+    }
+
+    const double t_next = static_cast<double>(k + 1) * period;
+    if (std::floor(t_next + 1e-9) > std::floor(t + 1e-9)) {
+      const double wall = std::chrono::duration<double>(Clock::now() - second_start).count();
+      spdlog::info("t = {:5.1f} s  real-time factor {:.2f}  solve mean {:.3f} ms max {:.3f} ms  iterations max {}  "
+                   "solved/degraded/fallback {}/{}/{}",
+                   t_next, second_cycles * period / std::max(wall, 1e-9), second_solve / std::max<long>(second_cycles, 1),
+                   second_solve_max, second_iter_max, status_count[0], status_count[1], status_count[2]);
+      second_start = Clock::now();
+      second_solve = second_solve_max = 0;
+      second_iter_max = 0;
+      second_cycles = 0;
+    }
+  }
+  std::fclose(log);
+  controller.setProblemDump(nullptr);
+  const double wall_total = std::chrono::duration<double>(Clock::now() - wall_start).count();
+
+  sum.cycles = k;
+  sum.simulated_time = static_cast<double>(k) * period;
+  sum.cycle_ms = stats(cycle_ms);
+  sum.solve_ms = stats(solve_ms);
+  sum.iterations_max = iterations.empty() ? 0 : *std::max_element(iterations.begin(), iterations.end());
+  sum.iterations_mean = iterations.empty() ? 0 : std::accumulate(iterations.begin(), iterations.end(), 0.0) / static_cast<double>(iterations.size());
+  if (cop_cycles > 0) sum.cop_inside_support_ratio = static_cast<double>(cop_inside) / static_cast<double>(cop_cycles);
+  sum.out_dir = out.string();
+
+  // summary.json
+  {
+    std::ofstream js(out / "summary.json");
+    auto num = [](double x) { return json(x); };
+    js << "{\n";
+    js << "  \"scenario\": " << jsonString(sc.name) << ",\n  \"scenario_file\": " << jsonString(sc.file) << ",\n";
+    js << "  \"hierarchy\": " << jsonString(sc.hierarchy) << ",\n  \"engine\": " << jsonString(toString(engine_kind)) << ",\n";
+    js << "  \"control_period_s\": " << num(period) << ",\n  \"sim_step_s\": " << num(h) << ",\n";
+    js << "  \"duration_s\": " << num(duration) << ",\n  \"simulated_s\": " << num(sum.simulated_time) << ",\n";
+    js << "  \"cycles\": " << sum.cycles << ",\n";
+    js << "  \"fell\": " << (sum.fell ? "true" : "false") << ",\n";
+    js << "  \"fall_reason\": " << (sum.fell ? jsonString(sum.fall_reason) : "null") << ",\n";
+    js << "  \"fall_time_s\": " << (sum.fell ? num(sum.fall_time) : "null") << ",\n";
+    js << "  \"fall_definition\": \"CoM below 0.5 m, torso tilt above 30 deg, a non-foot body touching the ground, or a diverged simulation\",\n";
+    js << "  \"final_hand_error_m\": " << (sum.final_hand_error >= 0 ? num(sum.final_hand_error) : "null") << ",\n";
+    js << "  \"max_hand_error_after_settle_m\": "
+       << (sum.max_hand_error_after_settle >= 0 ? num(sum.max_hand_error_after_settle) : "null") << ",\n";
+    js << "  \"settle_time_s\": " << num(sc.outputs.settle_time) << ",\n";
+    js << "  \"steps_taken\": " << sum.steps_taken << ",\n";
+    js << "  \"footsteps\": [";
+    for (std::size_t i = 0; i < footsteps.size(); ++i)
+      js << (i ? ", " : "") << "{\"foot\": " << jsonString(sc.outputs.feet[static_cast<std::size_t>(footsteps[i][3])])
+         << ", \"x\": " << num(footsteps[i][0]) << ", \"y\": " << num(footsteps[i][1]) << ", \"yaw\": " << num(footsteps[i][2]) << "}";
+    js << "],\n  \"soles\": [";
+    for (std::size_t i = 0; i < soles.size(); ++i)
+      js << (i ? ", " : "") << "{\"frame\": " << jsonString(soles[i].frame) << ", \"x_min\": " << num(soles[i].x_min)
+         << ", \"x_max\": " << num(soles[i].x_max) << ", \"y_min\": " << num(soles[i].y_min) << ", \"y_max\": " << num(soles[i].y_max) << "}";
+    js << "],\n  \"pushes\": [";
+    const auto reports = engine->pushReports();
+    for (std::size_t i = 0; i < reports.size(); ++i)
+      js << (i ? ", " : "") << "{\"time_s\": " << num(reports[i].push.time) << ", \"body\": " << jsonString(reports[i].push.body)
+         << ", \"impulse_Ns\": " << json(reports[i].push.impulse) << ", \"duration_s\": " << num(reports[i].push.duration)
+         << ", \"delivered_Ns\": " << json(reports[i].delivered) << ", \"complete\": " << (reports[i].done ? "true" : "false") << "}";
+    js << "],\n";
+    js << "  \"cycle_ms\": " << json(sum.cycle_ms) << ",\n  \"solve_ms\": " << json(sum.solve_ms) << ",\n";
+    js << "  \"iterations\": {\"mean\": " << num(sum.iterations_mean) << ", \"max\": " << sum.iterations_max << "},\n";
+    js << "  \"status\": {\"solved\": " << status_count[0] << ", \"degraded\": " << status_count[1]
+       << ", \"fallback\": " << status_count[2] << "},\n";
+    js << "  \"cop_inside_support_ratio\": " << (sum.cop_inside_support_ratio >= 0 ? num(sum.cop_inside_support_ratio) : "null") << ",\n";
+    js << "  \"cop_source\": " << jsonString(engine_kind == EngineKind::Ode ? "measured (ODE contact feedback)" : (have_plan_cop ? "planned (controller signal)" : "none")) << ",\n";
+    js << "  \"real_time_factor\": " << num(sum.simulated_time / std::max(wall_total, 1e-9)) << ",\n";
+    js << "  \"wall_s\": " << num(wall_total) << ",\n";
+    js << "  \"cpu\": " << jsonString(cpuModel()) << "\n}\n";
+  }
+  spdlog::info("{} cycles, {:.2f} s simulated in {:.2f} s; cycle {:.3f} ms mean, {:.3f} ms p99; solve {:.3f} ms mean; "
+               "fell: {}; steps: {}; wrote {}",
+               sum.cycles, sum.simulated_time, wall_total, sum.cycle_ms.mean, sum.cycle_ms.p99, sum.solve_ms.mean,
+               sum.fell ? sum.fall_reason : "no", sum.steps_taken, out.string());
+
+  // Figures.
+  if (opt.plots.value_or(sc.outputs.plots)) {
+    const std::string python = !opt.python.empty() ? opt.python : STRIDE_SIM_PYTHON;
+    const std::string script = STRIDE_SIM_PLOT_SCRIPT;
+    if (python.empty() || script.empty()) {
+      spdlog::warn("no Python interpreter with matplotlib was found at build time: no figures (run sim/host/plots/plot_run.py {})", out.string());
+    } else {
+      const std::string cmd = "\"" + python + "\" \"" + script + "\" \"" + out.string() + "\"";
+      if (std::system(cmd.c_str()) != 0) spdlog::warn("the plot script failed: {}", cmd);
+    }
+  }
+  return sum;
+}
+
+}  // namespace stride::sim

@@ -1,0 +1,114 @@
+// The ideal engine: the paper's own simulation. The controller's q̈ is integrated on the model; stance feet
+// are kept still kinematically and pushes are velocity jumps (eq. 23-24).
+#include <stride/sim/engine.hpp>
+#include <stride/sim/impact.hpp>
+
+#include <stride/model/configuration.hpp>
+#include <stride/model/kinematics.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace stride::sim {
+namespace {
+
+/// A foot is in stance when its sole is within this height of the ground [m] ...
+constexpr double kStanceHeight = 1e-3;
+/// ... and the command does not accelerate it upward faster than this [m/s²] (a lift-off).
+constexpr double kLiftOffAcceleration = 0.05;
+
+class IdealEngine final : public Engine {
+ public:
+  explicit IdealEngine(const EngineSetup& setup)
+      : model_(*setup.model), data_(model_), step_(setup.step),
+        impact_(model_, static_cast<int>(setup.feet.size())), in_contact_(setup.feet.size(), false),
+        J_(6, model_.nv) {
+    for (const auto& f : setup.feet) feet_.push_back(model_.frameId(f));
+    stance_.reserve(feet_.size());
+  }
+
+  EngineKind kind() const override { return EngineKind::Ideal; }
+
+  void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& v) override {
+    q_ = q;
+    v_ = v;
+    q_next_ = q;
+    steps_ = 0;
+  }
+
+  void addPush(const Push& push) override {
+    PushReport r;
+    r.push = push;
+    push_frames_.push_back(model_.frameId(push.body));  // throws naming the frame
+    pushes_.push_back(r);
+  }
+
+  void advance(const Eigen::VectorXd& qdd, const Eigen::VectorXd& /*tau*/, double duration) override {
+    const long n = std::lround(duration / step_);
+    for (long s = 0; s < n; ++s) subStep(qdd);
+  }
+
+  void state(Eigen::VectorXd& q, Eigen::VectorXd& v) const override {
+    q = q_;
+    v = v_;
+  }
+  double time() const override { return static_cast<double>(steps_) * step_; }
+  const std::vector<bool>& feetInContact() const override { return in_contact_; }
+  bool measuredCop(Eigen::Vector2d&) const override { return false; }
+  bool nonFootContact() const override { return false; }
+  std::vector<PushReport> pushReports() const override { return pushes_; }
+
+ private:
+  void findStance(const Eigen::VectorXd& qdd) {
+    forwardKinematics(model_, data_, q_, v_);
+    stance_.clear();
+    for (std::size_t i = 0; i < feet_.size(); ++i) {
+      const FrameIndex f = feet_[i];
+      updateFramePlacement(model_, data_, f);
+      frameJacobian(model_, data_, f, J_);
+      const double a_z = J_.row(2).dot(qdd) + frameAccelerationBias(model_, data_, f)[2];
+      in_contact_[i] = data_.frame_translation[f].z() < kStanceHeight && a_z < kLiftOffAcceleration;
+      if (in_contact_[i]) stance_.push_back(f);
+    }
+  }
+
+  void subStep(const Eigen::VectorXd& qdd) {
+    const double t = static_cast<double>(steps_) * step_;
+    findStance(qdd);
+    for (std::size_t p = 0; p < pushes_.size(); ++p) {
+      if (pushes_[p].done || t + 0.5 * step_ < pushes_[p].push.time) continue;
+      impact_.solve(model_, data_, q_, v_, stance_, push_frames_[p], pushes_[p].push.impulse);
+      v_ = impact_.velocity();
+      pushes_[p].delivered = pushes_[p].push.impulse;
+      pushes_[p].done = true;
+    }
+    v_.noalias() += step_ * qdd;
+    if (!stance_.empty()) {
+      impact_.solve(model_, data_, q_, v_, stance_, -1, Eigen::Vector3d::Zero());
+      v_ = impact_.velocity();
+    }
+    integrate(model_, q_, v_, step_, q_next_);
+    q_.swap(q_next_);
+    ++steps_;
+  }
+
+  const Model& model_;
+  Data data_;
+  double step_;
+  ImpactSolver impact_;
+  std::vector<FrameIndex> feet_, stance_, push_frames_;
+  std::vector<bool> in_contact_;
+  std::vector<PushReport> pushes_;
+  Matrix6X J_;
+  Eigen::VectorXd q_, v_, q_next_;
+  long steps_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> makeIdealEngine(const EngineSetup& setup) {
+  if (!setup.model) throw std::invalid_argument("ideal engine: no model");
+  return std::make_unique<IdealEngine>(setup);
+}
+
+}  // namespace stride::sim

@@ -1,0 +1,105 @@
+// The ODE engine: OdeWorld stepped at h with the controller's τ held over the control period.
+#include <stride/sim/engine.hpp>
+#include <stride/sim/ode_world.hpp>
+
+#include <stride/model/model.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace stride::sim {
+namespace {
+
+class OdeEngine final : public Engine {
+ public:
+  explicit OdeEngine(const EngineSetup& setup)
+      : world_(OdeWorld::fromUrdfFile(setup.urdf, settings(setup))), in_contact_(setup.feet.size(), false) {
+    // A sole frame belongs to the body of its moving link: that body's name is OdeWorld's foot link.
+    for (const auto& f : setup.feet) {
+      const auto& frame = setup.model->frames[static_cast<std::size_t>(setup.model->frameId(f))];
+      foot_links_.push_back(setup.model->bodies[static_cast<std::size_t>(frame.body)].name);
+    }
+  }
+
+  EngineKind kind() const override { return EngineKind::Ode; }
+
+  void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& v) override {
+    world_.setState(q, v);
+    world_.setTime(0.0);
+  }
+
+  void addPush(const Push& push) override {
+    ForcePulse pulse;
+    pulse.link = push.body;
+    pulse.force = push.impulse / push.duration;
+    pulse.start_time = push.time;
+    pulse.duration = push.duration;
+    pulse.point = Eigen::Vector3d::Zero();  // at the frame origin, as the ideal engine's J_d
+    ids_.push_back(world_.addForcePulse(pulse));
+    pushes_.push_back(push);
+  }
+
+  void advance(const Eigen::VectorXd& /*qdd*/, const Eigen::VectorXd& tau, double duration) override {
+    world_.applyTorques(tau);
+    const long n = std::lround(duration / world_.settings().time_step);
+    for (long s = 0; s < n; ++s) world_.step();
+    const auto& feet = world_.footContacts();
+    for (std::size_t i = 0; i < foot_links_.size(); ++i) {
+      in_contact_[i] = false;
+      for (const auto& c : feet)
+        if (c.link == foot_links_[i]) in_contact_[i] = c.in_contact;
+    }
+  }
+
+  void state(Eigen::VectorXd& q, Eigen::VectorXd& v) const override { world_.getState(q, v); }
+  double time() const override { return world_.time(); }
+  const std::vector<bool>& feetInContact() const override { return in_contact_; }
+
+  bool measuredCop(Eigen::Vector2d& cop) const override {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
+    for (const auto& c : world_.footContacts()) {
+      f += c.force;
+      n += c.moment;
+    }
+    if (f.z() < 1e-6) return false;
+    cop = Eigen::Vector2d(-n.y() / f.z(), n.x() / f.z());
+    return true;
+  }
+
+  bool nonFootContact() const override { return world_.fallen(); }
+
+  std::vector<PushReport> pushReports() const override {
+    std::vector<PushReport> out;
+    for (std::size_t i = 0; i < ids_.size(); ++i) {
+      const PulseReport& r = world_.pulseReport(ids_[i]);
+      PushReport p;
+      p.push = pushes_[i];
+      p.delivered = r.impulse;
+      p.done = r.steps_applied == r.steps_total;
+      out.push_back(p);
+    }
+    return out;
+  }
+
+ private:
+  static OdeSettings settings(const EngineSetup& setup) {
+    OdeSettings s;
+    s.time_step = setup.step;
+    return s;
+  }
+
+  OdeWorld world_;
+  std::vector<std::string> foot_links_;
+  std::vector<bool> in_contact_;
+  std::vector<int> ids_;
+  std::vector<Push> pushes_;
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> makeOdeEngine(const EngineSetup& setup) {
+  if (!setup.model) throw std::invalid_argument("ode engine: no model");
+  return std::make_unique<OdeEngine>(setup);
+}
+
+}  // namespace stride::sim

@@ -1,0 +1,221 @@
+// Scenario file reader: every element and attribute is known, every value checked, every error located.
+#include <stride/sim/scenario.hpp>
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+namespace stride::sim {
+
+const char* toString(EngineKind kind) { return kind == EngineKind::Ode ? "ode" : "ideal"; }
+
+EngineKind engineKindFromString(const std::string& text) {
+  if (text == "ode") return EngineKind::Ode;
+  if (text == "ideal") return EngineKind::Ideal;
+  throw std::invalid_argument("unknown engine '" + text + "'; expected ode or ideal");
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+using tinyxml2::XMLElement;
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const XMLElement* e, const std::string& what) const {
+    std::ostringstream s;
+    s << file_ << ":" << (e ? e->GetLineNum() : 0) << ": <" << (e ? e->Name() : "?") << ">: " << what;
+    throw ScenarioError(s.str());
+  }
+
+  /// Every attribute of `e` must be in `allowed`.
+  void checkAttributes(const XMLElement* e, std::initializer_list<const char*> allowed) const {
+    for (const auto* a = e->FirstAttribute(); a; a = a->Next()) {
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* n) { return std::string(n) == a->Name(); })) {
+        std::string list;
+        for (const char* n : allowed) list += std::string(list.empty() ? "" : ", ") + n;
+        fail(e, std::string("unknown attribute '") + a->Name() + "'; expected one of: " + list);
+      }
+    }
+  }
+
+  std::string text(const XMLElement* e, const char* name, bool required, const std::string& fallback = "") const {
+    const char* v = e->Attribute(name);
+    if (!v) {
+      if (required) fail(e, std::string("missing attribute '") + name + "'");
+      return fallback;
+    }
+    return v;
+  }
+
+  double real(const XMLElement* e, const char* name, bool required, double fallback) const {
+    const char* v = e->Attribute(name);
+    if (!v) {
+      if (required) fail(e, std::string("missing attribute '") + name + "' (a number)");
+      return fallback;
+    }
+    char* end = nullptr;
+    const double x = std::strtod(v, &end);
+    if (end == v || *end != '\0' || !std::isfinite(x))
+      fail(e, std::string("attribute '") + name + "': expected a finite number, got '" + v + "'");
+    return x;
+  }
+
+  double positive(const XMLElement* e, const char* name, bool required, double fallback) const {
+    const double x = real(e, name, required, fallback);
+    if (!(x > 0)) fail(e, std::string("attribute '") + name + "': expected a value > 0, got " + std::to_string(x));
+    return x;
+  }
+
+  double nonNegative(const XMLElement* e, const char* name, bool required, double fallback) const {
+    const double x = real(e, name, required, fallback);
+    if (x < 0) fail(e, std::string("attribute '") + name + "': expected a value >= 0, got " + std::to_string(x));
+    return x;
+  }
+
+  Eigen::Vector3d vec3(const XMLElement* e, const char* name) const {
+    const std::string v = text(e, name, true);
+    std::istringstream in(v);
+    Eigen::Vector3d x;
+    for (int i = 0; i < 3; ++i)
+      if (!(in >> x[i]) || !std::isfinite(x[i]))
+        fail(e, std::string("attribute '") + name + "': expected three numbers, got '" + v + "'");
+    std::string rest;
+    if (in >> rest) fail(e, std::string("attribute '") + name + "': expected three numbers, got '" + v + "'");
+    return x;
+  }
+
+  bool boolean(const XMLElement* e, const char* name, bool fallback) const {
+    const char* v = e->Attribute(name);
+    if (!v) return fallback;
+    const std::string s(v);
+    if (s == "true" || s == "1") return true;
+    if (s == "false" || s == "0") return false;
+    fail(e, std::string("attribute '") + name + "': expected true or false, got '" + s + "'");
+  }
+
+  std::string path(const XMLElement* e, const char* name, bool required) const {
+    const std::string v = text(e, name, required);
+    if (v.empty()) return v;
+    const fs::path p(v);
+    return (p.is_absolute() ? p : fs::path(file_).parent_path() / p).lexically_normal().string();
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  if (!fs::exists(path)) throw ScenarioError(path + ":0: cannot read the scenario file (it does not exist)");
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
+    std::ostringstream s;
+    s << path << ":" << doc.ErrorLineNum() << ": syntax error: " << doc.ErrorStr();
+    throw ScenarioError(s.str());
+  }
+  Reader r(path);
+  const XMLElement* root = doc.RootElement();
+  if (!root || std::string(root->Name()) != "scenario") r.fail(root, "the root element must be <scenario>");
+  r.checkAttributes(root, {"name", "version"});
+  if (const char* v = root->Attribute("version"); v && std::string(v) != "1")
+    r.fail(root, std::string("unsupported version '") + v + "'; only version=\"1\" exists");
+
+  Scenario sc;
+  sc.file = fs::absolute(path).lexically_normal().string();
+  sc.name = r.text(root, "name", false, fs::path(path).stem().string());
+  bool have_controller = false, have_simulation = false;
+  std::set<std::string> seen;
+  for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string tag = e->Name();
+    if (tag != "controller" && tag != "simulation" && tag != "initial" && tag != "timeline" && tag != "pushes" &&
+        tag != "outputs")
+      r.fail(e, "unknown element; expected one of: controller, simulation, initial, timeline, pushes, outputs");
+    if (!seen.insert(tag).second) r.fail(e, "given twice");
+    if (tag == "controller") {
+      have_controller = true;
+      r.checkAttributes(e, {"hierarchy", "robot", "acceleration", "torque_output"});
+      sc.hierarchy = r.path(e, "hierarchy", true);
+      sc.robot = r.text(e, "robot", false, sc.robot);
+      sc.acceleration = r.text(e, "acceleration", false, sc.acceleration);
+      sc.torque_output = r.text(e, "torque_output", false, sc.torque_output);
+    } else if (tag == "simulation") {
+      have_simulation = true;
+      r.checkAttributes(e, {"engine", "duration", "period", "step"});
+      try {
+        sc.engine = engineKindFromString(r.text(e, "engine", false, "ode"));
+      } catch (const std::invalid_argument& ex) {
+        r.fail(e, std::string("attribute 'engine': ") + ex.what());
+      }
+      sc.duration = r.positive(e, "duration", true, 0);
+      sc.control_period = r.positive(e, "period", false, sc.control_period);
+      sc.sim_step = r.positive(e, "step", false, sc.sim_step);
+      const double ratio = sc.control_period / sc.sim_step;
+      if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1)
+        r.fail(e, "attribute 'period': expected a whole multiple of the step " + std::to_string(sc.sim_step));
+    } else if (tag == "initial") {
+      r.checkAttributes(e, {"posture"});
+      sc.posture = r.text(e, "posture", false);
+    } else if (tag == "timeline") {
+      r.checkAttributes(e, {});
+      for (const XMLElement* s = e->FirstChildElement(); s; s = s->NextSiblingElement()) {
+        if (std::string(s->Name()) != "set") r.fail(s, "unknown element; expected <set>");
+        r.checkAttributes(s, {"time", "object", "parameter", "value"});
+        TimelineEntry t;
+        t.time = r.nonNegative(s, "time", true, 0);
+        t.object = r.text(s, "object", true);
+        t.parameter = r.text(s, "parameter", true);
+        t.value = r.text(s, "value", true);
+        t.line = s->GetLineNum();
+        sc.timeline.push_back(t);
+      }
+    } else if (tag == "pushes") {
+      r.checkAttributes(e, {});
+      for (const XMLElement* s = e->FirstChildElement(); s; s = s->NextSiblingElement()) {
+        if (std::string(s->Name()) != "push") r.fail(s, "unknown element; expected <push>");
+        r.checkAttributes(s, {"time", "body", "impulse", "duration"});
+        Push p;
+        p.time = r.nonNegative(s, "time", true, 0);
+        p.body = r.text(s, "body", true);
+        p.impulse = r.vec3(s, "impulse");
+        p.duration = r.positive(s, "duration", false, p.duration);
+        sc.pushes.push_back(p);
+      }
+    } else if (tag == "outputs") {
+      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "planned_cop", "footsteps", "plots"});
+      auto& o = sc.outputs;
+      o.hand_frame = r.text(e, "hand", false, o.hand_frame);
+      o.target = r.text(e, "target", false);
+      if (!o.target.empty() && o.target.find('.') == std::string::npos)
+        r.fail(e, "attribute 'target': expected object.parameter (e.g. hand.target), got '" + o.target + "'");
+      if (const char* f = e->Attribute("feet")) {
+        o.feet.clear();
+        std::istringstream in(f);
+        for (std::string w; in >> w;) o.feet.push_back(w);
+        if (o.feet.empty()) r.fail(e, "attribute 'feet': expected frame names separated by spaces");
+      }
+      o.torso_frame = r.text(e, "torso", false, o.torso_frame);
+      o.settle_time = r.nonNegative(e, "settle_time", false, o.settle_time);
+      o.planned_cop = r.text(e, "planned_cop", false);
+      o.footsteps = r.text(e, "footsteps", false);
+      o.plots = r.boolean(e, "plots", o.plots);
+    }
+  }
+  if (!have_controller) r.fail(root, "missing element <controller hierarchy=\"...\"/>");
+  if (!have_simulation) r.fail(root, "missing element <simulation duration=\"...\"/>");
+  auto byTime = [](const auto& a, const auto& b) { return a.time < b.time; };
+  std::stable_sort(sc.timeline.begin(), sc.timeline.end(), byTime);
+  std::stable_sort(sc.pushes.begin(), sc.pushes.end(), byTime);
+  return sc;
+}
+
+}  // namespace stride::sim

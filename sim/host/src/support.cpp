@@ -1,0 +1,66 @@
+#include "support.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+
+namespace stride::sim::detail {
+
+std::vector<SoleRectangle> readSoles(const std::string& description, const std::vector<std::string>& frames) {
+  std::vector<SoleRectangle> soles(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) soles[i].frame = frames[i];
+  tinyxml2::XMLDocument doc;
+  if (description.empty() || doc.LoadFile(description.c_str()) != tinyxml2::XML_SUCCESS) return soles;
+  const auto* contacts = doc.RootElement() ? doc.RootElement()->FirstChildElement("contacts") : nullptr;
+  for (auto* s = contacts ? contacts->FirstChildElement("surface") : nullptr; s; s = s->NextSiblingElement("surface")) {
+    const char* frame = s->Attribute("frame");
+    const auto* r = s->FirstChildElement("rectangle");
+    if (!frame || !r) continue;
+    for (auto& sole : soles)
+      if (sole.frame == frame) {
+        sole.x_min = r->DoubleAttribute("x_min");
+        sole.x_max = r->DoubleAttribute("x_max");
+        sole.y_min = r->DoubleAttribute("y_min");
+        sole.y_max = r->DoubleAttribute("y_max");
+        sole.known = true;
+      }
+  }
+  return soles;
+}
+
+namespace {
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+}  // namespace
+
+void convexHull(std::vector<Eigen::Vector2d>& p, std::vector<Eigen::Vector2d>& hull) {
+  // Andrew's monotone chain.
+  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  hull.assign(2 * p.size(), Eigen::Vector2d::Zero());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+}
+
+bool insideConvex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p, double margin) {
+  if (hull.size() < 3) return false;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+    const Eigen::Vector2d e = b - a;
+    // Signed distance of p to the edge line, positive inside (left of a counter-clockwise edge).
+    const double d = (e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x())) / e.norm();
+    if (d < -margin) return false;
+  }
+  return true;
+}
+
+}  // namespace stride::sim::detail

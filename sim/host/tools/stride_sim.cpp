@@ -1,0 +1,85 @@
+// stride-sim SCENARIO.xml [--engine ode|ideal] [--out DIR] [--duration S] [--period S] [--dump-problems]
+//            [--plots|--no-plots] [--python EXE]
+#include <stride/core/errors.hpp>
+#include <stride/sim/host.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace {
+
+int usage(const char* message) {
+  if (message) std::fprintf(stderr, "stride-sim: %s\n", message);
+  std::fprintf(stderr,
+               "usage: stride-sim SCENARIO.xml [--engine ode|ideal] [--out DIR] [--duration S] [--period S]\n"
+               "                  [--dump-problems] [--plots | --no-plots] [--python EXE]\n"
+               "Runs a scenario (configs/scenarios/*.xml) and writes DIR/log.csv, DIR/summary.json and figures\n"
+               "(default DIR: out/<scenario name>). Exit status: 0 ran (see summary.json), 1 error, 2 usage.\n");
+  return 2;
+}
+
+bool number(const char* text, double& x) {
+  char* end = nullptr;
+  x = std::strtod(text, &end);
+  return end != text && *end == '\0' && x > 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string file;
+  stride::sim::RunOptions opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (a == "--engine") {
+      const char* v = value();
+      if (!v) return usage("--engine needs ode or ideal");
+      try {
+        opt.engine = stride::sim::engineKindFromString(v);
+      } catch (const std::exception& e) {
+        return usage(e.what());
+      }
+    } else if (a == "--out") {
+      const char* v = value();
+      if (!v) return usage("--out needs a directory");
+      opt.out_dir = v;
+    } else if (a == "--duration" || a == "--period") {
+      const char* v = value();
+      double x = 0;
+      if (!v || !number(v, x)) return usage((a + " needs a positive number of seconds").c_str());
+      (a == "--duration" ? opt.duration : opt.control_period) = x;
+    } else if (a == "--dump-problems") {
+      opt.dump_problems = true;
+    } else if (a == "--plots") {
+      opt.plots = true;
+    } else if (a == "--no-plots") {
+      opt.plots = false;
+    } else if (a == "--python") {
+      const char* v = value();
+      if (!v) return usage("--python needs an interpreter");
+      opt.python = v;
+    } else if (a == "-h" || a == "--help") {
+      usage(nullptr);
+      return 0;
+    } else if (!a.empty() && a[0] == '-') {
+      return usage(("unknown option " + a).c_str());
+    } else if (file.empty()) {
+      file = a;
+    } else {
+      return usage("only one scenario file");
+    }
+  }
+  if (file.empty()) return usage("no scenario file");
+  try {
+    const stride::sim::Scenario scenario = stride::sim::loadScenario(file);
+    stride::sim::runScenario(scenario, opt);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}
