@@ -83,12 +83,13 @@ class IdealEngine final : public Engine {
       pushes_[p].done = true;
     }
     v_.noalias() += step_ * qdd;
+    integrate(model_, q_, v_, step_, q_next_);
+    q_.swap(q_next_);
+    // Re-project at the new configuration, so the state handed out has J_c(q) q̇ = 0 for the stance feet.
     if (!stance_.empty()) {
       impact_.solve(model_, data_, q_, v_, stance_, -1, Eigen::Vector3d::Zero());
       v_ = impact_.velocity();
     }
-    integrate(model_, q_, v_, step_, q_next_);
-    q_.swap(q_next_);
     ++steps_;
   }
 

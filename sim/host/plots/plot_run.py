@@ -1,0 +1,145 @@
+#!/usr/bin/env python3
+"""Figures of one stride-sim run: plot_run.py OUT_DIR (reads OUT_DIR/log.csv and OUT_DIR/summary.json).
+
+Writes, in OUT_DIR:
+  top_view.png   footstep rectangles, CoM, hand and target paths seen from above (the paper's Fig. 3)
+  x_time.png     x of target, hand, current support and CoM velocity against time, pushes marked (Fig. 4)
+  y_time.png     the same for y (Fig. 5)
+  solver.png     solver time and active-set iterations per cycle (Fig. 2)
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.patches import Polygon  # noqa: E402
+
+
+def read_log(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], rows[1:]
+    cols = {name: [] for name in header}
+    for r in data:
+        for name, value in zip(header, r):
+            cols[name].append(value)
+
+    def num(name):
+        out = []
+        for v in cols.get(name, []):
+            try:
+                out.append(float(v))
+            except ValueError:
+                out.append(float("nan"))
+        return out
+
+    return cols, num
+
+
+def sole_polygon(x, y, yaw, sole):
+    c, s = math.cos(yaw), math.sin(yaw)
+    pts = []
+    for px, py in ((sole["x_min"], sole["y_min"]), (sole["x_max"], sole["y_min"]),
+                   (sole["x_max"], sole["y_max"]), (sole["x_min"], sole["y_max"])):
+        pts.append((x + c * px - s * py, y + s * px + c * py))
+    return pts
+
+
+def mark_pushes(ax, summary):
+    for i, p in enumerate(summary.get("pushes", [])):
+        ax.axvline(p["time_s"], color="tab:red", linestyle=":", linewidth=1.2,
+                   label="push" if i == 0 else None)
+
+
+def main(out):
+    cols, num = read_log(os.path.join(out, "log.csv"))
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    t = num("time")
+    title = "%s (%s engine, %.0f ms period)" % (summary["scenario"], summary["engine"],
+                                                summary["control_period_s"] * 1e3)
+    soles = {s["frame"]: s for s in summary.get("soles", [])}
+    feet = list(soles.keys())
+
+    # Top view.
+    fig, ax = plt.subplots(figsize=(8, 6))
+    for foot, colour in zip(feet, ("tab:blue", "tab:green", "tab:purple", "tab:brown")):
+        sole = soles[foot]
+        if sole["x_max"] is None:
+            continue
+        x0, y0, yaw0 = num(foot + "_x")[0], num(foot + "_y")[0], num(foot + "_yaw")[0]
+        ax.add_patch(Polygon(sole_polygon(x0, y0, yaw0, sole), closed=True, fill=False,
+                             edgecolor=colour, linewidth=1.5, label="%s (start)" % foot))
+        for st in summary.get("footsteps", []):
+            if st["foot"] == foot:
+                ax.add_patch(Polygon(sole_polygon(st["x"], st["y"], st["yaw"], sole), closed=True,
+                                     fill=False, edgecolor=colour, linewidth=0.8, linestyle="--"))
+    ax.plot(num("com_x"), num("com_y"), color="black", linewidth=1.2, label="CoM")
+    ax.plot(num("hand_x"), num("hand_y"), color="tab:orange", linewidth=1.2, label="hand")
+    tx, ty = num("target_x"), num("target_y")
+    if any(not math.isnan(v) for v in tx):
+        ax.plot(tx, ty, color="tab:red", marker="x", markersize=4, linestyle="-", linewidth=0.8, label="target")
+    if any(not math.isnan(v) for v in num("cop_x")):
+        ax.plot(num("cop_x"), num("cop_y"), color="tab:gray", linewidth=0.5, alpha=0.6, label="CoP (measured)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title("Top view: %s; %d steps" % (title, summary.get("steps_taken", 0)))
+    ax.grid(True, linewidth=0.3)
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "top_view.png"), dpi=110)
+    plt.close(fig)
+
+    # x and y against time.
+    for axis in ("x", "y"):
+        fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+        a1.plot(t, num("target_" + axis), color="tab:red", label="target")
+        a1.plot(t, num("hand_" + axis), color="tab:orange", label="hand")
+        a1.plot(t, num("support_" + axis), color="tab:blue", label="current support (centre)")
+        a1.plot(t, num("com_" + axis), color="black", linewidth=0.8, label="CoM")
+        a1.set_ylabel(axis + " [m]")
+        a1.grid(True, linewidth=0.3)
+        mark_pushes(a1, summary)
+        a1.legend(loc="best", fontsize=8)
+        a1.set_title("%s against time: %s" % (axis, title))
+        a2.plot(t, num("comv_" + axis), color="black", label="CoM velocity")
+        a2.set_ylabel("CoM velocity %s [m/s]" % axis)
+        a2.set_xlabel("time [s]")
+        a2.grid(True, linewidth=0.3)
+        mark_pushes(a2, summary)
+        a2.legend(loc="best", fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "%s_time.png" % axis), dpi=110)
+        plt.close(fig)
+
+    # Solver time and iterations.
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
+    a1.plot(t, num("ms_solve"), color="tab:blue", linewidth=0.7, label="solve")
+    a1.plot(t, num("ms_total"), color="tab:gray", linewidth=0.5, alpha=0.7, label="whole cycle")
+    a1.set_ylabel("time [ms]")
+    a1.set_title("Solver per cycle: %s; solve mean %.3f ms, p99 %.3f ms (%s)" % (
+        title, summary["solve_ms"]["mean"], summary["solve_ms"]["p99"], summary.get("cpu", "")))
+    a1.grid(True, linewidth=0.3)
+    mark_pushes(a1, summary)
+    a1.legend(loc="best", fontsize=8)
+    a2.step(t, num("iterations"), where="post", color="tab:green", linewidth=0.7)
+    a2.set_ylabel("active-set iterations")
+    a2.set_xlabel("time [s]")
+    a2.grid(True, linewidth=0.3)
+    mark_pushes(a2, summary)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "solver.png"), dpi=110)
+    plt.close(fig)
+    print("figures written to %s" % out)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_run.py OUT_DIR")
+    main(sys.argv[1])

@@ -1,0 +1,71 @@
+# Tests of the simulation host (label scenario): scenario parsing, the ideal engine's impacts, the host loop,
+# and scenarios run through stride-sim with checks on summary.json.
+#
+# Long scenario runs carry the label scenario_full and are registered only with -DSTRIDE_SCENARIO_FULL=ON,
+# so the default `ctest` never runs them:
+#   cmake -B build -DSTRIDE_SCENARIO_FULL=ON && ctest --test-dir build -L scenario_full
+if(NOT TARGET stride_sim_host)
+  return()
+endif()
+option(STRIDE_SCENARIO_FULL "Register the full-length scenario runs (label scenario_full)" OFF)
+
+add_executable(stride_test_scenario test_scenario_parse.cpp test_impact.cpp test_host.cpp)
+target_link_libraries(stride_test_scenario PRIVATE stride_sim_host stride_model stride_compile_options GTest::gtest_main)
+target_compile_definitions(stride_test_scenario PRIVATE
+  STRIDE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/configs/scenarios"
+  STRIDE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
+  STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
+add_dependencies(stride_test_scenario stride_sim_toys)
+gtest_discover_tests(stride_test_scenario PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
+
+# stride_scenario_test(NAME <test> SCENARIO <file in configs/scenarios> [ENGINE ode|ideal] [DURATION s]
+#                      [PERIOD s] [FULL] CHECKS "key<op>value" ...)
+# Runs stride-sim on the scenario (shortened by DURATION) and checks summary.json. FULL: label
+# scenario_full, registered only with STRIDE_SCENARIO_FULL. A scenario whose hierarchy file does not exist
+# yet is not registered (the walking hierarchies land with the walking plugins).
+function(stride_scenario_test)
+  cmake_parse_arguments(ARG "FULL" "NAME;SCENARIO;ENGINE;DURATION;PERIOD" "CHECKS" ${ARGN})
+  if(ARG_FULL AND NOT STRIDE_SCENARIO_FULL)
+    return()
+  endif()
+  set(file ${PROJECT_SOURCE_DIR}/configs/scenarios/${ARG_SCENARIO})
+  file(READ ${file} text)
+  if(text MATCHES "hierarchy=\"([^\"]+)\"")
+    get_filename_component(hierarchy ${CMAKE_MATCH_1} ABSOLUTE BASE_DIR ${PROJECT_SOURCE_DIR}/configs/scenarios)
+    if(NOT EXISTS ${hierarchy})
+      message(STATUS "scenario test ${ARG_NAME}: ${hierarchy} does not exist yet; not registered")
+      return()
+    endif()
+  endif()
+  add_test(NAME ${ARG_NAME}
+    COMMAND ${CMAKE_COMMAND}
+      -DSTRIDE_SIM=$<TARGET_FILE:stride-sim>
+      -DSCENARIO=${file}
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${ARG_NAME}
+      -DENGINE=${ARG_ENGINE} -DDURATION=${ARG_DURATION} -DPERIOD=${ARG_PERIOD}
+      "-DCHECKS=${ARG_CHECKS}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_scenario.cmake)
+  if(ARG_FULL)
+    set_tests_properties(${ARG_NAME} PROPERTIES LABELS scenario_full TIMEOUT 3600)
+  else()
+    set_tests_properties(${ARG_NAME} PROPERTIES LABELS scenario TIMEOUT 300)
+  endif()
+endfunction()
+
+# The toy standing hierarchy, both engines, through the command line.
+stride_scenario_test(NAME scenario_stand_ideal SCENARIO stand.xml ENGINE ideal
+  CHECKS "fell=false" "steps_taken==0" "cycles==600" "pushes.0.complete=true" "max_hand_error_after_settle_m<0.1")
+stride_scenario_test(NAME scenario_stand_ode_1ms SCENARIO stand.xml ENGINE ode DURATION 0.5 PERIOD 0.001
+  CHECKS "fell=false" "cycles==500" "cop_inside_support_ratio>=0.99")
+stride_scenario_test(NAME scenario_stand_ode_full SCENARIO stand.xml ENGINE ode FULL
+  CHECKS "fell=false" "pushes.0.complete=true" "cop_inside_support_ratio>=0.99")
+
+# The paper's experiments (registered once configs/hrp2_walking.xml exists).
+stride_scenario_test(NAME scenario_reach_ideal_short SCENARIO reach.xml ENGINE ideal DURATION 3
+  CHECKS "fell=false" "steps_taken>=1")
+stride_scenario_test(NAME scenario_reach_full SCENARIO reach.xml ENGINE ode FULL
+  CHECKS "fell=false" "final_hand_error_m<0.03" "steps_taken>4")
+stride_scenario_test(NAME scenario_reach_push_full SCENARIO reach_push.xml ENGINE ode FULL
+  CHECKS "fell=false" "cop_inside_support_ratio>=0.99" "pushes.0.complete=true" "pushes.1.complete=true")
+stride_scenario_test(NAME scenario_walk_in_place_full SCENARIO walk_in_place.xml ENGINE ode FULL
+  CHECKS "fell=false" "steps_taken>4")

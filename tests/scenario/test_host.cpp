@@ -1,0 +1,146 @@
+// The host loop end to end on the stand scenario (toy standing hierarchy): the ODE engine with the torque
+// held over 5 ms does not fall, summary.json has its fields with sane values, and runs are deterministic.
+#include <stride/sim/host.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace stride::sim;
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The raw JSON token after `"key": ` at the top level of summary.json (numbers, true/false/null, or the
+/// start of an object/array).
+std::string jsonToken(const std::string& json, const std::string& key) {
+  const std::string k = "\"" + key + "\": ";
+  const auto at = json.find(k);
+  if (at == std::string::npos) return "<missing>";
+  const auto start = at + k.size();
+  const auto end = json.find_first_of(",\n}", start);
+  return json.substr(start, end - start);
+}
+
+double jsonNumber(const std::string& json, const std::string& key) { return std::stod(jsonToken(json, key)); }
+
+Scenario stand() { return loadScenario(std::string(STRIDE_SCENARIO_DIR) + "/stand.xml"); }
+
+RunOptions options(const std::string& dir, EngineKind engine, double duration) {
+  RunOptions o;
+  o.engine = engine;
+  o.duration = duration;
+  o.out_dir = (fs::temp_directory_path() / "stride_scenario_host" / dir).string();
+  o.plots = false;
+  return o;
+}
+
+/// log.csv without the wall-clock columns (ms_*), which are the only ones allowed to differ between runs.
+std::vector<std::string> deterministicColumns(const fs::path& log) {
+  std::ifstream in(log);
+  std::vector<std::string> out;
+  std::vector<bool> keep;
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream cells(line);
+    std::string cell, row;
+    std::size_t i = 0;
+    const bool header = keep.empty();
+    for (; std::getline(cells, cell, ','); ++i) {
+      if (header) keep.push_back(cell.rfind("ms_", 0) != 0);
+      if (i < keep.size() && keep[i]) row += cell + ",";
+    }
+    out.push_back(row);
+  }
+  return out;
+}
+
+TEST(Host, OdeStandsWithTheTorqueHeldOverFiveMilliseconds) {
+  Scenario sc = stand();
+  RunOptions o = options("ode", EngineKind::Ode, 1.2);
+  o.control_period = 0.005;
+  const RunSummary s = runScenario(sc, o);
+  EXPECT_FALSE(s.fell) << s.fall_reason << " at " << s.fall_time;
+  EXPECT_EQ(s.cycles, 240);
+  EXPECT_EQ(s.steps_taken, 0);
+  // Both feet stay down and the measured CoP stays inside the double support.
+  EXPECT_GE(s.cop_inside_support_ratio, 0.99);
+  EXPECT_GT(s.final_hand_error, 0.0);
+  EXPECT_LT(s.final_hand_error, 0.1);
+}
+
+TEST(Host, SummaryHasEveryFieldWithSaneValues) {
+  Scenario sc = stand();
+  const RunSummary s = runScenario(sc, options("summary", EngineKind::Ideal, 2.2));
+  const std::string js = readFile(fs::path(s.out_dir) / "summary.json");
+  EXPECT_EQ(jsonToken(js, "fell"), "false");
+  EXPECT_EQ(jsonToken(js, "engine"), "\"ideal\"");
+  EXPECT_EQ(jsonNumber(js, "cycles"), 440);
+  EXPECT_EQ(jsonNumber(js, "steps_taken"), 0);
+  const double final_error = jsonNumber(js, "final_hand_error_m");
+  const double max_settled = jsonNumber(js, "max_hand_error_after_settle_m");
+  EXPECT_GT(final_error, 0.0);
+  EXPECT_LT(final_error, 0.1);
+  EXPECT_GE(max_settled, 0.0);
+  EXPECT_LT(max_settled, 0.1);
+  for (const char* key : {"cycle_ms", "solve_ms", "iterations", "pushes", "cop_inside_support_ratio",
+                          "real_time_factor", "cpu", "footsteps", "soles", "status"})
+    EXPECT_NE(jsonToken(js, key), "<missing>") << key;
+  EXPECT_NE(js.find("\"cycle_ms\": {\"mean\": "), std::string::npos);
+  EXPECT_NE(js.find("\"p99\": "), std::string::npos);
+  // The push of stand.xml (2 N·s along x at 2.0 s) is reported as delivered.
+  EXPECT_NE(js.find("\"delivered_Ns\": [2, 0, 0], \"complete\": true"), std::string::npos) << js;
+  EXPECT_LE(s.solve_ms.p50, s.solve_ms.p99);
+  EXPECT_LE(s.solve_ms.p99, s.solve_ms.max);
+  EXPECT_LE(s.solve_ms.mean, s.cycle_ms.mean);
+  // log.csv: one header plus one row per cycle.
+  std::ifstream log(fs::path(s.out_dir) / "log.csv");
+  long lines = 0;
+  for (std::string line; std::getline(log, line);) ++lines;
+  EXPECT_EQ(lines, 441);
+}
+
+TEST(Host, SameRunTwiceGivesTheSameLog) {
+  for (EngineKind e : {EngineKind::Ideal, EngineKind::Ode}) {
+    Scenario sc = stand();
+    const double duration = e == EngineKind::Ode ? 0.3 : 0.6;
+    const auto a = runScenario(sc, options(std::string("det_a_") + toString(e), e, duration));
+    const auto b = runScenario(sc, options(std::string("det_b_") + toString(e), e, duration));
+    const auto la = deterministicColumns(fs::path(a.out_dir) / "log.csv");
+    const auto lb = deterministicColumns(fs::path(b.out_dir) / "log.csv");
+    ASSERT_EQ(la.size(), lb.size());
+    ASSERT_GT(la.size(), 50u);
+    for (std::size_t i = 0; i < la.size(); ++i) ASSERT_EQ(la[i], lb[i]) << toString(e) << " row " << i;
+  }
+}
+
+TEST(Host, TimelineErrorsNameTheScenarioLine) {
+  const fs::path dir = fs::temp_directory_path() / "stride_scenario_host";
+  fs::create_directories(dir);
+  const fs::path file = dir / "bad_timeline.xml";
+  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<scenario>\n  <controller hierarchy=\"" << STRIDE_CONFIG_DIR
+                      << "/hrp2_stand_pd.xml\"/>\n  <simulation engine=\"ideal\" duration=\"0.1\"/>\n"
+                      << "  <timeline>\n    <set time=\"0.05\" object=\"hand\" parameter=\"targt\" value=\"1 2 3\"/>\n"
+                      << "  </timeline>\n</scenario>\n";
+  Scenario sc = loadScenario(file.string());
+  try {
+    runScenario(sc, options("bad_timeline", EngineKind::Ideal, 0.1));
+    ADD_FAILURE() << "an unknown parameter in the timeline was accepted";
+  } catch (const ScenarioError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad_timeline.xml:6:"), std::string::npos) << m;
+    EXPECT_NE(m.find("targt"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
