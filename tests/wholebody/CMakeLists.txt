@@ -1,14 +1,20 @@
 # Whole-body term tests (label controller): every row of stride_wholebody_rows on the HRP-2 model at random
 # states, against closed forms (RNEA, forward dynamics, CoP of the wrench) and central finite differences.
+set(lexls_test01 "${PROJECT_SOURCE_DIR}/../shared/data/lexls/test_01.dat")
+if(NOT EXISTS ${lexls_test01} AND EXISTS "${PROJECT_SOURCE_DIR}/../../shared/data/lexls/test_01.dat")
+  set(lexls_test01 "${PROJECT_SOURCE_DIR}/../../shared/data/lexls/test_01.dat")
+endif()
 set(wholebody_test_definitions
-  STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
+  STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf"
+  STRIDE_LEXLS_TEST01="${lexls_test01}")
 
 add_executable(test_wholebody_rows
   contact_test.cpp
   dynamics_rows_test.cpp
   kinematic_rows_test.cpp
   support.cpp
-  joint_rows_test.cpp)
+  joint_rows_test.cpp
+  snapshot_test.cpp)
 target_link_libraries(test_wholebody_rows PRIVATE stride_wholebody_rows GTest::gtest_main stride_compile_options)
 target_compile_definitions(test_wholebody_rows PRIVATE ${wholebody_test_definitions})
 gtest_discover_tests(test_wholebody_rows PROPERTIES LABELS controller DISCOVERY_TIMEOUT 30)

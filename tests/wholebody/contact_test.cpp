@@ -15,11 +15,12 @@ TEST(FrictionCone, EdgesAreUnitVectorsOnTheConeSurface) {
       EXPECT_NEAR(G.col(k).head<2>().norm(), mu * G(2, k), 1e-15) << "edge " << k << " is not on the cone";
       EXPECT_GT(G(2, k), 0.0);
     }
-    // Edges in the snapshot's order: (+,+), (−,+), (−,−), (+,−).
-    EXPECT_GT(G(0, 0), 0.0); EXPECT_GT(G(1, 0), 0.0);
-    EXPECT_LT(G(0, 1), 0.0); EXPECT_GT(G(1, 1), 0.0);
-    EXPECT_LT(G(0, 2), 0.0); EXPECT_LT(G(1, 2), 0.0);
-    EXPECT_GT(G(0, 3), 0.0); EXPECT_LT(G(1, 3), 0.0);
+    // Edges in the snapshot's order: (−,−), (+,−), (+,+), (−,+), at 45° from the axes.
+    EXPECT_LT(G(0, 0), 0.0); EXPECT_LT(G(1, 0), 0.0);
+    EXPECT_GT(G(0, 1), 0.0); EXPECT_LT(G(1, 1), 0.0);
+    EXPECT_GT(G(0, 2), 0.0); EXPECT_GT(G(1, 2), 0.0);
+    EXPECT_LT(G(0, 3), 0.0); EXPECT_GT(G(1, 3), 0.0);
+    for (int k = 0; k < kConeEdges; ++k) EXPECT_NEAR(std::abs(G(0, k)), std::abs(G(1, k)), 1e-15);
   }
 }
 

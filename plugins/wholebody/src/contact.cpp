@@ -27,8 +27,9 @@ Matrix34 frictionConeEdges(double friction) {
   const double scale = 1.0 / std::sqrt(1.0 + friction * friction);
   const double t = friction * std::sqrt(0.5) * scale;
   Matrix34 G;
-  G << t, -t, -t, t,  //
-      t, t, -t, -t,   //
+  // Order of the LexLS snapshot: θ = 225°, 315°, 45°, 135°.
+  G << -t, t, t, -t,  //
+      -t, -t, t, t,   //
       scale, scale, scale, scale;
   return G;
 }

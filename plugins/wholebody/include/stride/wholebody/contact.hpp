@@ -51,8 +51,8 @@ struct Contact {
 void validate(const ContactParameters& parameters);
 
 /// G (3×4): unit vectors on the edges of the circular cone ‖f_t‖ ≤ μ f_z (the inscribed pyramid, conservative),
-/// edge k = (μ cos θ_k, μ sin θ_k, 1)/√(1 + μ²) with θ_k = 45°, 135°, 225°, 315°, i.e. signs (+,+), (−,+), (−,−),
-/// (+,−) as in the LexLS snapshot. Every f = G λ with λ ≥ 0 satisfies ‖f_t‖ ≤ μ f_z (convex combination of
+/// edge k = (μ cos θ_k, μ sin θ_k, 1)/√(1 + μ²) with θ_k = 225°, 315°, 45°, 135°, i.e. tangential signs (−,−),
+/// (+,−), (+,+), (−,+) — the order of the LexLS snapshot test_01.dat. Every f = G λ with λ ≥ 0 satisfies ‖f_t‖ ≤ μ f_z (convex combination of
 /// edges on the surface of a convex cone). Throws std::invalid_argument unless μ > 0 and finite.
 Matrix34 frictionConeEdges(double friction);
 
