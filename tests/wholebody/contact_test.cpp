@@ -146,3 +146,34 @@ TEST(ContactWrenchRows, BadParametersAndSizesAreNamed) {
 
 }  // namespace
 }  // namespace stride::wholebody::test
+
+namespace stride::wholebody::test {
+namespace {
+
+// The world CoP is the point of the sole plane about which the world moment has no horizontal (in-plane) part.
+TEST(ContactReport, WorldCopIsWhereTheTangentialMomentVanishes) {
+  const Model& model = hrp2();
+  Data data(model);
+  std::mt19937 rng(8);
+  const std::vector<Contact> contacts = soles(model);
+  for (int trial = 0; trial < 10; ++trial) {
+    const State s = randomState(model, rng);
+    const std::vector<FrameIndex> frames = cycleFrames(model);
+    computeCycleTerms(model, data, s.q, s.v, frames);
+    const Vector7 w = randomWrenches(rng, 1);
+    const ContactReport report = evaluateContact(data, contacts[0], w);
+    ASSERT_TRUE(report.has_cop);
+    const auto f = static_cast<std::size_t>(contacts[0].frame);
+    const Matrix3& R = data.frame_rotation[f];
+    EXPECT_TRUE(report.world_wrench.isApprox(worldContactWrench(R, contacts[0].parameters, w), 1e-13));
+    // Moment about the CoP: n − (c − x) × f; its components along the sole's x and y axes vanish.
+    const Vector3 n_cop = report.world_wrench.tail<3>() -
+                          (report.cop_world - data.frame_translation[f]).cross(report.world_wrench.head<3>());
+    EXPECT_NEAR(R.col(0).dot(n_cop), 0.0, 1e-10);
+    EXPECT_NEAR(R.col(1).dot(n_cop), 0.0, 1e-10);
+    EXPECT_NEAR(R.col(2).dot(report.cop_world - data.frame_translation[f]), 0.0, 1e-14);
+  }
+}
+
+}  // namespace
+}  // namespace stride::wholebody::test

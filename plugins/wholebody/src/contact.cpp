@@ -64,6 +64,20 @@ bool centerOfPressure(const Vector6& local_wrench, Vector2& cop, double min_norm
   return true;
 }
 
+ContactReport evaluateContact(const Data& data, const Contact& contact, const Eigen::Ref<const Vector7>& w,
+                              double min_normal_force) {
+  const auto f = static_cast<std::size_t>(contact.frame);
+  const Matrix3& R = data.frame_rotation[f];
+  ContactReport report;
+  report.local_wrench = localContactWrench(contact.parameters, w);
+  report.world_wrench << R * report.local_wrench.head<3>(), R * report.local_wrench.tail<3>();
+  report.has_cop = centerOfPressure(report.local_wrench, report.cop_local, min_normal_force);
+  if (report.has_cop) {
+    report.cop_world = data.frame_translation[f] + R * Vector3(report.cop_local.x(), report.cop_local.y(), 0.0);
+  }
+  return report;
+}
+
 void coneCoefficientBounds(Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub) {
   detail::requireVector("coneCoefficientBounds", "lb", lb, kConeEdges);
   detail::requireVector("coneCoefficientBounds", "ub", ub, kConeEdges);

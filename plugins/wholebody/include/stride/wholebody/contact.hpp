@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "stride/model/data.hpp"
 #include "stride/model/model.hpp"
 #include "stride/model/spatial.hpp"
 
@@ -73,6 +74,20 @@ Vector6 worldContactWrench(const Matrix3& sole_rotation, const ContactParameters
 /// Centre of pressure of a local wrench [f_c; μ_c] in the sole frame: (−μ_y/f_z, μ_x/f_z). Returns false (and
 /// leaves `cop` unchanged) when f_z ≤ min_normal_force (no unilateral contact force to define it).
 bool centerOfPressure(const Vector6& local_wrench, Vector2& cop, double min_normal_force = 1e-9);
+
+/// A contact's wrench and centre of pressure, for logging and checks.
+struct ContactReport {
+  Vector6 local_wrench = Vector6::Zero();  ///< [f_c; μ_c], sole frame, moment about the sole origin
+  Vector6 world_wrench = Vector6::Zero();  ///< [f; n], world axes, moment about the sole origin
+  bool has_cop = false;                    ///< false when f_z ≤ min_normal_force (CoP undefined)
+  Vector2 cop_local = Vector2::Zero();     ///< CoP in the sole frame (valid when has_cop)
+  Vector3 cop_world = Vector3::Zero();     ///< CoP in the world, x_sole + R (p_x, p_y, 0) (valid when has_cop)
+};
+
+/// Wrench and CoP of `contact` for its variables w (7). Needs data.frame_rotation/translation[contact.frame]
+/// (computeCycleTerms or forwardKinematics + updateFramePlacement).
+ContactReport evaluateContact(const Data& data, const Contact& contact, const Eigen::Ref<const Vector7>& w,
+                              double min_normal_force = 1e-9);
 
 /// Simple bounds λ ≥ 0 (eq. 5): lb (4) = 0, ub (4) = +∞ (kInfinity). The moment variables are unbounded.
 void coneCoefficientBounds(Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub);
