@@ -153,6 +153,16 @@ TEST_F(KinematicRows, OrientationTaskProducesThePDAngularAcceleration) {
     Eigen::MatrixXd A(3, model.nv);
     Eigen::VectorXd b(3);
     frameOrientationTaskRows(model, data, torso, s.v, ref, A, b);
+    // Closed form from the independent per-frame functions.
+    Matrix6X J(6, model.nv);
+    forwardKinematics(model, oracle, s.q, s.v);
+    updateFramePlacement(model, oracle, torso);
+    frameJacobian(model, oracle, torso, J);
+    const Vector3 closed = ref.angular_acceleration + ref.kp * phi +
+                           ref.kd * (ref.angular_velocity - J.bottomRows<3>() * s.v) -
+                           frameAccelerationBias(model, oracle, torso).tail<3>();
+    EXPECT_TRUE(A.isApprox(J.bottomRows<3>(), 1e-12));
+    EXPECT_TRUE(b.isApprox(closed, 1e-10));
     const Vector3 omega = frameVelocityFD(model, oracle, s.q, s.v, torso).tail<3>();
     const Vector3 commanded = ref.angular_acceleration + ref.kp * phi + ref.kd * (ref.angular_velocity - omega);
     const Vector6 acc = frameAccelerationFD(model, oracle, s.q, s.v, satisfy(A, b, s.a), torso);
