@@ -53,8 +53,9 @@ void validate(const ContactParameters& parameters);
 
 /// G (3×4): unit vectors on the edges of the circular cone ‖f_t‖ ≤ μ f_z (the inscribed pyramid, conservative),
 /// edge k = (μ cos θ_k, μ sin θ_k, 1)/√(1 + μ²) with θ_k = 225°, 315°, 45°, 135°, i.e. tangential signs (−,−),
-/// (+,−), (+,+), (−,+) — the order of the LexLS snapshot test_01.dat. Every f = G λ with λ ≥ 0 satisfies ‖f_t‖ ≤ μ f_z (convex combination of
-/// edges on the surface of a convex cone). Throws std::invalid_argument unless μ > 0 and finite.
+/// (+,−), (+,+), (−,+) — the order of the LexLS snapshot test_01.dat. Every f = G λ with λ ≥ 0 satisfies
+/// ‖f_t‖ ≤ μ f_z (a combination of edges on the surface of a convex cone). Throws std::invalid_argument unless
+/// μ > 0 and finite.
 Matrix34 frictionConeEdges(double friction);
 
 /// Local wrench map E (6×7): [f_c; μ_c] = E w = [G 0; 0 I₃] w (sole frame, moment about the sole origin).
@@ -100,7 +101,8 @@ void coneCoefficientBounds(Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::Vec
 ///   row 3: −x_min f_z − μ_y  (x_min ≤ p_x)
 ///   row 4:  y_max f_z − μ_x  (p_y ≤ y_max)
 ///   row 5: −y_min f_z + μ_x  (y_min ≤ p_y)
-/// Row values are f_z times the distance of the CoP to the corresponding edge. lb (6) = 0, ub (6) = +∞.
+/// Rows 2-5 are f_z times the distance of the CoP to the corresponding edge; rows 2 + 3 give (x_max − x_min) f_z,
+/// so they also keep f_z ≥ 0. lb (6) = 0, ub (6) = +∞. Throws std::invalid_argument for bad parameters (validate).
 void contactWrenchRows(const ContactParameters& parameters, Eigen::Ref<Eigen::MatrixXd> A,
                        Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub);
 
