@@ -4,10 +4,11 @@
 /// A hierarchy over n variables x is an ordered list of levels, highest priority first:
 ///
 ///   level 0 (optional): simple bounds      lb_i ≤ x_{j_i} ≤ ub_i          (no rows stored)
-///   level k ≥ 1:        general rows       lb ≤ W (A x) ≤ ub  (element-wise, W = diag(weight))
+///   level k ≥ 1:        general rows       lb ≤ A x ≤ ub       (element-wise)
 ///
 /// Equalities have lb = ub. Every level is satisfied in the least-squares sense: the solver minimises
-/// ‖v_k‖² over the violations v_k of level k without changing the optimum of any higher level.
+/// ‖W_k v_k‖² over the violations v_k of level k (W_k = diag(weight), the bounds apply to the unweighted
+/// rows) without changing the optimum of any higher level.
 ///
 /// Storage is sized once to a capacity (maximum rows, maximum variables) and then filled each control
 /// cycle without allocation: the number of rows in use and the number of variables in use may change
