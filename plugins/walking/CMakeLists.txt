@@ -1,0 +1,16 @@
+# Walking preview mathematics (Eigen only): step schedule, point-mass preview, swing foot.
+# A static, position-independent library that the walking plugins link.
+add_library(stride_walking_preview STATIC
+  src/step_schedule.cpp
+  src/point_mass.cpp
+  src/preview.cpp
+  src/swing_foot.cpp)
+add_library(stride::walking_preview ALIAS stride_walking_preview)
+set_target_properties(stride_walking_preview PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(stride_walking_preview PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(stride_walking_preview PUBLIC Eigen3::Eigen PRIVATE stride_compile_options)
+install(TARGETS stride_walking_preview EXPORT strideTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

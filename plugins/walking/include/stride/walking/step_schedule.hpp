@@ -1,0 +1,138 @@
+/// \file
+/// Fixed-timing step sequence (alternating feet) and the sampling of the point-mass preview horizon.
+///
+/// Timeline (all durations in seconds, t = 0 at the start of the schedule):
+///
+///   [0, D₀)                        initial double support, support "footstep 0" = the frame midway
+///                                  between the two feet (both on the ground)
+///   [D₀, D₀ + T_s − T_d)           single support on footstep 1 (the foot opposite the first swing foot)
+///   [L_j, L_j + T_d)               double support after the touchdown of footstep j ≥ 2, L_j = D₀ + (j−1)T_s − T_d
+///   [L_j + T_d, L_{j+1})           single support on footstep j
+///
+/// T_s = step duration (0.8), T_d = double support (0.1). Footstep j ≥ 1 is the j-th support foot; the
+/// support switches to footstep j at its touchdown L_j (a transitional double support belongs to the foot
+/// that just landed, as in Herdt et al. 2010, where the single-support CoP bounds are imposed at both ends
+/// of the double support).
+///
+/// Preview sampling (thesis ch. 4, "Duration and sampling of the preview horizon"): N samples t_1..t_N,
+/// intervals T_k = t_k − t_{k−1}, t_0 = t (now).
+///  - SamplingPolicy::ShiftWholeHorizon (thesis heuristic (b), the default): t_k = t + kT. The whole
+///    horizon moves with the control period; all T_k = T. Phase boundaries lie on the grid
+///    D₀ + mT (when T_s, T_d and D₀ are multiples of T), so each transitional double support
+///    [L_j, L_j + T) holds exactly one sample instant. When t crosses a grid point every sample instant
+///    crosses a phase boundary at once: the support of each sample, K and the variables' meaning change.
+///  - SamplingPolicy::ShrinkFirstInterval (thesis heuristic (a)): t_1 = the first grid point after t,
+///    t_k = t_1 + (k−1)T: the first interval shrinks from T to 0 with time, the other intervals are grid
+///    intervals (a double support is exactly one interval). At a grid crossing the samples shift by one.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace stride::walking {
+
+/// Which foot.
+enum class Foot { Left, Right };
+
+/// The other foot.
+constexpr Foot opposite(Foot f) { return f == Foot::Left ? Foot::Right : Foot::Left; }
+
+/// Phase of the gait at one instant.
+enum class Phase {
+  InitialDouble,  ///< standing start: both feet on the ground, support frame = midway between the feet
+  Double,         ///< transitional double support right after a touchdown
+  Single,         ///< single support, one foot swings
+};
+
+/// How the preview horizon follows time (see the file comment).
+enum class SamplingPolicy { ShiftWholeHorizon, ShrinkFirstInterval };
+
+/// Step timing parameters.
+struct StepTiming {
+  double step_duration = 0.8;            ///< T_s [s], single + double support of one step
+  double double_support = 0.1;           ///< T_d [s]
+  double initial_double_support = 0.2;   ///< D₀ [s], standing start before the first lift-off
+  Foot first_swing = Foot::Left;         ///< the foot that lifts first (footstep 1 is the other one)
+};
+
+/// Preview sampling parameters.
+struct PreviewSampling {
+  int samples = 16;                      ///< N
+  double period = 0.1;                   ///< T [s], nominal sampling interval
+  SamplingPolicy policy = SamplingPolicy::ShiftWholeHorizon;
+};
+
+/// The gait state at one instant.
+struct GaitState {
+  Phase phase = Phase::InitialDouble;
+  int support_step = 0;           ///< absolute index of the support footstep (0 = initial mid-frame)
+  Foot support_foot = Foot::Right;///< foot of support_step (for step 0: the first support foot)
+  Foot swing_foot = Foot::Left;   ///< the swinging foot in Single; the next foot to lift otherwise
+  double phase_elapsed = 0.0;     ///< time since the phase began [s]
+  double phase_remaining = 0.0;   ///< time left in the phase [s]
+  double step_remaining = 0.0;    ///< time left until the next touchdown (end of the single support) [s]
+  double single_support_duration = 0.0;  ///< T_s − T_d [s]
+};
+
+/// One preview sample k = 1..N.
+struct PreviewSample {
+  double time = 0.0;        ///< t_k [s] (absolute)
+  double interval = 0.0;    ///< T_k = t_k − t_{k−1} [s]
+  Phase phase = Phase::Single;  ///< phase at t_k
+  int support_step = 0;     ///< absolute footstep index supporting at t_k
+  int step_var = -1;        ///< -1 if support_step is the current support, else j−1 for variable Δp̂_j
+};
+
+/// Relation of this cycle's horizon to the previous one, for hot starting the solver.
+struct HorizonShift {
+  bool valid = false;        ///< false on the first cycle
+  int dropped_steps = 0;     ///< support_step(now) − support_step(previous): footstep variable j now = j + dropped_steps before
+  int dropped_samples = 0;   ///< sample k now ≈ sample k + dropped_samples before (0 or 1 per grid crossing)
+  bool structure_changed = false;  ///< a kept sample changed its support or phase, or K changed beyond the shift
+};
+
+/// The N samples and the K footsteps of one preview horizon.
+struct PreviewHorizon {
+  GaitState now;                         ///< the gait state at t
+  std::vector<PreviewSample> samples;    ///< N entries (capacity-sized once)
+  int steps = 0;                         ///< K: future footsteps inside the horizon
+  std::vector<int> step_index;           ///< absolute footstep index of variable j = 1..K (capacity 8)
+  std::vector<Foot> step_foot;           ///< foot of variable j
+  std::vector<bool> step_on_ground;      ///< variable j is a foot already on the ground (fixed lb = ub)
+};
+
+/// Fixed step sequence. Stateless apart from its parameters: every query is a pure function of time.
+class StepSchedule {
+ public:
+  /// Throws std::invalid_argument naming the parameter when a duration is not positive, T_d ≥ T_s,
+  /// N < 1 or the timing is not a multiple of T under ShrinkFirstInterval.
+  StepSchedule(StepTiming timing = {}, PreviewSampling sampling = {});
+
+  const StepTiming& timing() const { return timing_; }
+  const PreviewSampling& sampling() const { return sampling_; }
+
+  /// Foot of absolute footstep j ≥ 1 (footstep 0 is the mid-frame; returns the first support foot).
+  Foot footOf(int step) const;
+  /// Touchdown time of footstep j ≥ 2 (start of its double support); footstep 1: start of its single support.
+  double supportStart(int step) const;
+  /// Lift-off time of the swing foot during the support of footstep j ≥ 1 (start of its single support).
+  double liftOff(int step) const;
+
+  /// Gait state at time t ≥ 0 (phases are half-open [start, end)).
+  GaitState state(double t) const;
+
+  /// Fills `h` with the horizon at time t. `h` must have been sized by reserve() (no allocation).
+  void horizon(double t, PreviewHorizon& h) const;
+  /// Sizes `h` (allocates): N samples and up to 8 footsteps.
+  void reserve(PreviewHorizon& h) const;
+
+  /// How `now` relates to `previous` (computed at the previous control instant).
+  static HorizonShift shift(const PreviewHorizon& previous, const PreviewHorizon& now);
+
+ private:
+  StepTiming timing_;
+  PreviewSampling sampling_;
+};
+
+}  // namespace stride::walking

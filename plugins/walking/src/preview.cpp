@@ -1,0 +1,192 @@
+#include "stride/walking/preview.hpp"
+
+#include "stride/walking/point_mass.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace stride::walking {
+namespace {
+
+Eigen::Matrix2d rotation(double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  Eigen::Matrix2d R;
+  R << c, -s, s, c;
+  return R;
+}
+
+}  // namespace
+
+PointMassPreview::PointMassPreview(int samples, PreviewParameters parameters)
+    : N_(samples), p_(parameters) {
+  if (N_ < 1) throw std::invalid_argument("PointMassPreview: samples must be ≥ 1, got " + std::to_string(N_));
+  if (p_.max_steps < 1 || p_.max_steps > 8)
+    throw std::invalid_argument("PointMassPreview: parameter 'max_steps' must be in [1, 8], got " +
+                                std::to_string(p_.max_steps));
+  const int nmax = 2 + 2 * N_ + 2 * p_.max_steps;
+  T_.setZero(N_);
+  S_.setZero(3 * N_, 3);
+  U_.setZero(3 * N_, N_);
+  step_A_.setZero(2 * (p_.max_steps + 1), nmax);
+  step_b_.setZero(2 * (p_.max_steps + 1));
+  yaw_.setZero(p_.max_steps + 1);
+  cop_world_.reserve(2 * N_, nmax);
+  com_states_.reserve(6 * N_, nmax);
+  capturability_.reserve(2, nmax);
+  cop_centering_.reserve(2 * N_, nmax);
+  cop_velocity_.reserve(2 * N_, nmax);
+  tmp_.setZero(3 * N_, nmax);
+  tmp_b_.setZero(3 * N_);
+  lb_.setZero(nmax);
+  ub_.setZero(nmax);
+  phase_.assign(N_, Phase::Single);
+}
+
+AffineRows PointMassPreview::footstepWorld(int j) const {
+  if (j < 0 || j > K_)
+    throw std::invalid_argument("PointMassPreview::footstepWorld: footstep " + std::to_string(j) +
+                                " outside 0.." + std::to_string(K_));
+  AffineRows r;
+  r.A = step_A_.block(2 * j, 0, 2, variables());
+  r.b = step_b_.segment<2>(2 * j);
+  r.rows = 2;
+  r.cols = variables();
+  return r;
+}
+
+void PointMassPreview::update(const PreviewHorizon& h, const PreviewInput& in) {
+  if (static_cast<int>(h.samples.size()) != N_)
+    throw std::invalid_argument("PointMassPreview::update: horizon has " +
+                                std::to_string(h.samples.size()) + " samples, expected " +
+                                std::to_string(N_));
+  if (h.steps > p_.max_steps)
+    throw std::invalid_argument("PointMassPreview::update: horizon has K = " + std::to_string(h.steps) +
+                                " footsteps, more than parameter 'max_steps' = " +
+                                std::to_string(p_.max_steps));
+  if (in.step_yaw.size() != 0 && in.step_yaw.size() < h.steps)
+    throw std::invalid_argument("PointMassPreview::update: input 'step_yaw' has " +
+                                std::to_string(in.step_yaw.size()) + " entries, expected K = " +
+                                std::to_string(h.steps) + " (or none)");
+  omega_ = pendulumFrequency(p_.gravity, in.com_height);
+  K_ = h.steps;
+  const int n = variables();
+  const double w2 = omega_ * omega_;
+
+  // Footstep frames: p_j = p_{j-1} + R_{j-1} Δp̂_j (affine in v), R_j from the given headings.
+  yaw_(0) = in.support_yaw;
+  for (int j = 1; j <= K_; ++j) yaw_(j) = in.step_yaw.size() ? in.step_yaw(j - 1) : in.support_yaw;
+  step_A_.leftCols(n).setZero();
+  step_b_.segment<2>(0) = in.support_position;
+  for (int j = 1; j <= K_; ++j) {
+    step_A_.block(2 * j, 0, 2, n) = step_A_.block(2 * (j - 1), 0, 2, n);
+    step_A_.block<2, 2>(2 * j, stepColumn(j)) += rotation(yaw_(j - 1));
+    step_b_.segment<2>(2 * j) = step_b_.segment<2>(2 * (j - 1));
+  }
+
+  // World CoP: z_k = p_{σ_k} + R_{σ_k} ẑ_k.
+  cop_world_.rows = 2 * N_;
+  cop_world_.cols = n;
+  cop_world_.matrix().setZero();
+  for (int k = 1; k <= N_; ++k) {
+    const PreviewSample& s = h.samples[k - 1];
+    const int j = s.step_var + 1;  // 0 = current support
+    T_(k - 1) = s.interval;
+    phase_[k - 1] = s.phase;
+    cop_world_.A.block(2 * (k - 1), 0, 2, n) = step_A_.block(2 * j, 0, 2, n);
+    cop_world_.A.block<2, 2>(2 * (k - 1), copColumn(k)) += rotation(yaw_(j));
+    cop_world_.b.segment<2>(2 * (k - 1)) = step_b_.segment<2>(2 * j);
+  }
+
+  // CoM states: per axis x_k = S_k (c₀, ċ₀, c̈₀) + Σ_i U_{k,i} z_i.
+  condensePreview(T_, omega_, S_, U_);
+  com_states_.rows = 6 * N_;
+  com_states_.cols = n;
+  using RowsOfAxis = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::Stride<Eigen::Dynamic, 2>>;
+  using VecOfAxis = Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<2>>;
+  for (int a = 0; a < 2; ++a) {
+    const RowsOfAxis Za(cop_world_.A.data() + a, N_, n,
+                        Eigen::Stride<Eigen::Dynamic, 2>(cop_world_.A.rows(), 2));
+    const VecOfAxis za(cop_world_.b.data() + a, N_);
+    tmp_.leftCols(n).noalias() = U_ * Za;
+    tmp_b_.noalias() = U_ * za;
+    const Eigen::Vector3d x0(in.com_position(a), in.com_velocity(a), 0.0);
+    for (int k = 0; k < N_; ++k) {
+      auto rows = com_states_.A.block(6 * k + 3 * a, 0, 3, n);
+      rows = tmp_.block(3 * k, 0, 3, n);
+      rows.col(accelerationColumn() + a) += S_.block<3, 1>(3 * k, 2);
+      com_states_.b.segment<3>(6 * k + 3 * a) = tmp_b_.segment<3>(3 * k) + S_.middleRows<3>(3 * k) * x0;
+    }
+  }
+
+  // Terminal capturability (eq. 14): ċ_N + c̈_N / ω = 0 per axis.
+  capturability_.rows = 2;
+  capturability_.cols = n;
+  for (int a = 0; a < 2; ++a) {
+    const int r = 6 * (N_ - 1) + 3 * a;
+    capturability_.A.row(a).head(n) = com_states_.A.row(r + 1).head(n) + com_states_.A.row(r + 2).head(n) / omega_;
+    capturability_.b(a) = com_states_.b(r + 1) + com_states_.b(r + 2) / omega_;
+  }
+
+  // CoP centering (eq. 21): in the support frame the footstep term of Z − V P vanishes; ẑ_k → sole centre.
+  cop_centering_.rows = 2 * N_;
+  cop_centering_.cols = n;
+  cop_centering_.matrix().setZero();
+  for (int k = 1; k <= N_; ++k) {
+    const PreviewSample& s = h.samples[k - 1];
+    cop_centering_.A.block<2, 2>(2 * (k - 1), copColumn(k)).setIdentity();
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    if (s.phase != Phase::InitialDouble) {
+      const Foot f = s.step_var < 0 ? h.now.support_foot : h.step_foot[s.step_var];
+      centre = p_.sole_center;
+      if (f == Foot::Right) centre.y() = -centre.y();
+    }
+    cop_centering_.b.segment<2>(2 * (k - 1)) = -centre;
+  }
+
+  // CoP velocity (eq. 22): (z_k − z_{k−1}) / T_k, world frame; z₀ = c₀ − c̈₀/ω².
+  cop_velocity_.rows = 2 * N_;
+  cop_velocity_.cols = n;
+  for (int k = 1; k <= N_; ++k) {
+    auto rows = cop_velocity_.A.block(2 * (k - 1), 0, 2, n);
+    rows = cop_world_.A.block(2 * (k - 1), 0, 2, n);
+    Eigen::Vector2d b = cop_world_.b.segment<2>(2 * (k - 1));
+    if (k == 1) {
+      rows.block<2, 2>(0, accelerationColumn()) += Eigen::Matrix2d::Identity() / w2;
+      b -= in.com_position;
+    } else {
+      rows -= cop_world_.A.block(2 * (k - 2), 0, 2, n);
+      b -= cop_world_.b.segment<2>(2 * (k - 2));
+    }
+    rows /= T_(k - 1);
+    cop_velocity_.b.segment<2>(2 * (k - 1)) = b / T_(k - 1);
+  }
+
+  // Simple bounds (eq. 11, 12).
+  const double inf = std::numeric_limits<double>::infinity();
+  lb_.head<2>().setConstant(-inf);
+  ub_.head<2>().setConstant(inf);
+  for (int k = 1; k <= N_; ++k) {
+    const bool ds = phase_[k - 1] == Phase::InitialDouble;
+    const double hx = ds ? p_.cop.double_half_length : p_.cop.single_half_length;
+    const double hy = ds ? p_.cop.double_half_width : p_.cop.single_half_width;
+    lb_.segment<2>(copColumn(k)) = Eigen::Vector2d(-hx, -hy);
+    ub_.segment<2>(copColumn(k)) = Eigen::Vector2d(hx, hy);
+  }
+  const FootstepBounds& fb = p_.footsteps;
+  for (int j = 1; j <= K_; ++j) {
+    const int c = stepColumn(j);
+    if (h.step_on_ground[j - 1]) {
+      lb_.segment<2>(c) = ub_.segment<2>(c) = in.first_step_on_ground;
+    } else if (j == 1 && in.freeze_next_step) {
+      lb_.segment<2>(c) = ub_.segment<2>(c) = in.frozen_next_step;
+    } else {
+      const bool left = h.step_foot[j - 1] == Foot::Left;
+      lb_.segment<2>(c) = Eigen::Vector2d(fb.x_min, left ? fb.lateral_min : -fb.lateral_max);
+      ub_.segment<2>(c) = Eigen::Vector2d(fb.x_max, left ? fb.lateral_max : -fb.lateral_min);
+    }
+  }
+}
+
+}  // namespace stride::walking
