@@ -101,7 +101,7 @@ GaitState StepSchedule::state(double t) const {
   }
   g.phase_elapsed = std::max(0.0, t - start);
   g.phase_remaining = std::max(0.0, end - t);
-  g.step_remaining = std::max(0.0, supportStart(o.step + 1) - t);
+  g.step_remaining = std::max(0.0, supportStart(std::max(o.step, 1) + 1) - t);
   return g;
 }
 
@@ -173,7 +173,7 @@ HorizonShift StepSchedule::shift(const PreviewHorizon& previous, const PreviewHo
       break;
     }
   }
-  if (now.steps != previous.steps - s.dropped_steps) s.structure_changed = true;
+  if (now.steps < previous.steps - s.dropped_steps) s.structure_changed = true;  // appended steps are new
   return s;
 }
 

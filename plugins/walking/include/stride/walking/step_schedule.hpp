@@ -71,7 +71,7 @@ struct GaitState {
   Foot swing_foot = Foot::Left;   ///< the swinging foot in Single; the next foot to lift otherwise
   double phase_elapsed = 0.0;     ///< time since the phase began [s]
   double phase_remaining = 0.0;   ///< time left in the phase [s]
-  double step_remaining = 0.0;    ///< time left until the next touchdown (end of the single support) [s]
+  double step_remaining = 0.0;    ///< time left until the next touchdown (end of the coming or current single support) [s]
   double single_support_duration = 0.0;  ///< T_s − T_d [s]
 };
 

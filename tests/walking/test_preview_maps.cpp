@@ -1,0 +1,261 @@
+// Preview maps: world CoP ↔ foot frames, CoM states and capturability against an exact simulation,
+// CoP velocity and centering rows, simple bounds (eq. 11, 12).
+#include "stride/walking/point_mass.hpp"
+#include "stride/walking/preview.hpp"
+#include "stride/walking/step_schedule.hpp"
+
+#include <gtest/gtest.h>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <cmath>
+#include <random>
+
+namespace sw = stride::walking;
+
+namespace {
+
+Eigen::Matrix2d rot(double yaw) {
+  return Eigen::Rotation2Dd(yaw).toRotationMatrix();
+}
+
+Eigen::Matrix4d augmentedExp(double h, double omega) {
+  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+  M(0, 1) = 1.0;
+  M(1, 2) = 1.0;
+  M(2, 1) = omega * omega;
+  M(2, 3) = -omega * omega;
+  return (M * h).exp();
+}
+
+struct Fixture {
+  sw::StepSchedule schedule;
+  sw::PreviewHorizon horizon;
+  sw::PointMassPreview preview{16};
+  sw::PreviewInput input;
+  Eigen::VectorXd v;
+
+  Fixture(double t, sw::SamplingPolicy policy, std::mt19937& rng, bool random_yaw)
+      : schedule(sw::StepTiming{}, sw::PreviewSampling{16, 0.1, policy}) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    schedule.reserve(horizon);
+    schedule.horizon(t, horizon);
+    input.com_position = Eigen::Vector2d(0.3 * u(rng), 0.1 * u(rng));
+    input.com_velocity = Eigen::Vector2d(0.3 * u(rng), 0.3 * u(rng));
+    input.com_height = 0.81;
+    input.support_position = Eigen::Vector2d(u(rng), u(rng));
+    input.support_yaw = random_yaw ? u(rng) : 0.0;
+    if (random_yaw) {
+      input.step_yaw.resize(horizon.steps);
+      for (int j = 0; j < horizon.steps; ++j) input.step_yaw(j) = u(rng);
+    }
+    preview.update(horizon, input);
+    v.resize(preview.variables());
+    for (int i = 0; i < v.size(); ++i) v(i) = 0.1 * u(rng);
+  }
+
+  // Footstep j world pose by the chain p_j = p_{j-1} + R_{j-1} Δp̂_j, written out independently.
+  Eigen::Vector2d footstep(int j) const {
+    Eigen::Vector2d p = input.support_position;
+    for (int i = 1; i <= j; ++i) {
+      const double yaw = i - 1 == 0 ? input.support_yaw
+                                    : (input.step_yaw.size() ? input.step_yaw(i - 2) : input.support_yaw);
+      p += rot(yaw) * v.segment<2>(preview.stepColumn(i));
+    }
+    return p;
+  }
+  double yawOf(int j) const {
+    return j == 0 ? input.support_yaw : (input.step_yaw.size() ? input.step_yaw(j - 1) : input.support_yaw);
+  }
+  Eigen::Vector2d copWorld(int k) const {
+    const int j = horizon.samples[k - 1].step_var + 1;
+    return footstep(j) + rot(yawOf(j)) * v.segment<2>(sw::PointMassPreview::copColumn(k));
+  }
+};
+
+}  // namespace
+
+TEST(PreviewMaps, WorldCopFromFootFramesAndBack) {
+  std::mt19937 rng(3);
+  for (double t : {0.05, 0.45, 0.93, 1.37, 2.0}) {
+    Fixture f(t, sw::SamplingPolicy::ShiftWholeHorizon, rng, true);
+    const Eigen::VectorXd z = f.preview.copWorld().evaluate(f.v);
+    for (int k = 1; k <= 16; ++k) {
+      EXPECT_LT((z.segment<2>(2 * (k - 1)) - f.copWorld(k)).norm(), 1e-14) << "t " << t << " k " << k;
+      // Back to the support frame: ẑ = Rᵀ (z − p).
+      const int j = f.horizon.samples[k - 1].step_var + 1;
+      const Eigen::Vector2d zhat = rot(f.yawOf(j)).transpose() * (z.segment<2>(2 * (k - 1)) - f.footstep(j));
+      EXPECT_LT((zhat - f.v.segment<2>(sw::PointMassPreview::copColumn(k))).norm(), 1e-14);
+    }
+    for (int j = 0; j <= f.preview.steps(); ++j)
+      EXPECT_LT((f.preview.footstepWorld(j).evaluate(f.v) - f.footstep(j)).norm(), 1e-14);
+  }
+}
+
+TEST(PreviewMaps, ComStatesMatchSimulationOfWorldCop) {
+  std::mt19937 rng(11);
+  for (auto policy : {sw::SamplingPolicy::ShiftWholeHorizon, sw::SamplingPolicy::ShrinkFirstInterval}) {
+    for (double t : {0.0, 0.123, 0.87, 1.5}) {
+      Fixture f(t, policy, rng, true);
+      const double w = f.preview.omega();
+      const Eigen::VectorXd X = f.preview.comStates().evaluate(f.v);
+      const Eigen::VectorXd Z = f.preview.copWorld().evaluate(f.v);
+      for (int a = 0; a < 2; ++a) {
+        Eigen::Vector3d x(f.input.com_position(a), f.input.com_velocity(a), f.v(a));
+        double z = x(0) - x(2) / (w * w);
+        for (int k = 1; k <= 16; ++k) {
+          const double h = f.horizon.samples[k - 1].interval;
+          Eigen::Vector4d xa;
+          xa << x, (Z(2 * (k - 1) + a) - z) / h;
+          x = (augmentedExp(h, w) * xa).head<3>();
+          z = Z(2 * (k - 1) + a);
+          const double scale = std::max(1.0, x.cwiseAbs().maxCoeff());
+          EXPECT_LT((X.segment<3>(6 * (k - 1) + 3 * a) - x).cwiseAbs().maxCoeff(), 1e-12 * scale)
+              << "t " << t << " axis " << a << " k " << k;
+        }
+      }
+    }
+  }
+}
+
+TEST(PreviewMaps, CapturabilityZeroIffPointMassStaysBounded) {
+  std::mt19937 rng(5);
+  Fixture f(0.6, sw::SamplingPolicy::ShiftWholeHorizon, rng, false);
+  const double w = f.preview.omega();
+  const auto& cap = f.preview.capturability();
+  // Project v onto {cap(v) = 0} (least-norm correction).
+  const Eigen::MatrixXd A = cap.matrix();
+  Eigen::VectorXd v = f.v - A.transpose() * (A * A.transpose()).ldlt().solve(cap.evaluate(f.v));
+  ASSERT_LT(cap.evaluate(v).norm(), 1e-10);
+  const Eigen::VectorXd X = f.preview.comStates().evaluate(v);
+  const Eigen::VectorXd Z = f.preview.copWorld().evaluate(v);
+  for (int a = 0; a < 2; ++a) {
+    const Eigen::Vector3d xN = X.segment<3>(6 * 15 + 3 * a);
+    const double zN = Z(2 * 15 + a);
+    EXPECT_NEAR(xN(0) + xN(1) / w, zN, 1e-10) << "capture point = z_N, axis " << a;
+    // Continue with ż = 0: the mass converges to z_N (bounded); perturbed by 1 cm/s it diverges.
+    for (double dv : {0.0, 0.01}) {
+      Eigen::Vector4d xa;
+      xa << xN(0), xN(1) + dv, xN(2), 0.0;
+      double worst = 0.0;
+      for (int i = 0; i < 100; ++i) {
+        xa = augmentedExp(0.05, w) * xa;
+        worst = std::max(worst, std::abs(xa(0) - zN));
+      }
+      if (dv == 0.0) {
+        EXPECT_LT(worst, std::abs(xN(0) - zN) + 1e-9) << "bounded, axis " << a;
+        EXPECT_LT(std::abs(xa(1)), 1e-6) << "comes to rest, axis " << a;
+      } else {
+        EXPECT_GT(worst, 1.0) << "diverges when eq. 14 is violated, axis " << a;
+      }
+    }
+  }
+}
+
+TEST(PreviewMaps, CopVelocityAndCenteringRows) {
+  std::mt19937 rng(9);
+  sw::PreviewParameters par;
+  par.sole_center = Eigen::Vector2d(0.01, 0.005);
+  for (double t : {0.1, 0.95, 1.3}) {
+    Fixture f(t, sw::SamplingPolicy::ShrinkFirstInterval, rng, true);
+    sw::PointMassPreview p(16, par);
+    p.update(f.horizon, f.input);
+    const double w = p.omega();
+    const Eigen::VectorXd vel = p.copVelocity().evaluate(f.v);
+    const Eigen::VectorXd Z = p.copWorld().evaluate(f.v);
+    Eigen::Vector2d prev = f.input.com_position - f.v.head<2>() / (w * w);
+    for (int k = 1; k <= 16; ++k) {
+      const Eigen::Vector2d zk = Z.segment<2>(2 * (k - 1));
+      const Eigen::Vector2d expect = (zk - prev) / f.horizon.samples[k - 1].interval;
+      EXPECT_LT((vel.segment<2>(2 * (k - 1)) - expect).norm(), 1e-11 * std::max(1.0, expect.norm()));
+      prev = zk;
+    }
+    const Eigen::VectorXd cen = p.copCentering().evaluate(f.v);
+    for (int k = 1; k <= 16; ++k) {
+      const auto& s = f.horizon.samples[k - 1];
+      const sw::Foot foot = s.step_var < 0 ? f.horizon.now.support_foot : f.horizon.step_foot[s.step_var];
+      Eigen::Vector2d centre = par.sole_center;
+      if (s.phase == sw::Phase::InitialDouble) centre.setZero();
+      else if (foot == sw::Foot::Right) centre.y() = -centre.y();
+      EXPECT_LT((cen.segment<2>(2 * (k - 1)) - (f.v.segment<2>(sw::PointMassPreview::copColumn(k)) - centre)).norm(), 1e-15);
+    }
+  }
+}
+
+TEST(PreviewMaps, BoundsPerPhaseAndMirroredFootsteps) {
+  std::mt19937 rng(1);
+  // During the initial double support (t = 0.05): DS box on the first samples, footstep 1 fixed.
+  {
+    Fixture f(0.05, sw::SamplingPolicy::ShiftWholeHorizon, rng, false);
+    const auto lb = f.preview.lowerBounds();
+    const auto ub = f.preview.upperBounds();
+    EXPECT_TRUE(std::isinf(lb(0)) && std::isinf(ub(1)));
+    int ds = 0;
+    for (int k = 1; k <= 16; ++k) {
+      const int c = sw::PointMassPreview::copColumn(k);
+      if (f.horizon.samples[k - 1].phase == sw::Phase::InitialDouble) {
+        ++ds;
+        EXPECT_DOUBLE_EQ(ub(c), 0.0686);
+        EXPECT_DOUBLE_EQ(ub(c + 1), 0.124);
+        EXPECT_DOUBLE_EQ(lb(c + 1), -0.124);
+      } else {
+        EXPECT_DOUBLE_EQ(ub(c), 0.0686);
+        EXPECT_DOUBLE_EQ(lb(c), -0.0686);
+        EXPECT_DOUBLE_EQ(ub(c + 1), 0.029);
+        EXPECT_DOUBLE_EQ(lb(c + 1), -0.029);
+      }
+    }
+    EXPECT_EQ(ds, 1);  // t_1 = 0.15 < D₀ = 0.2 ≤ t_2
+    const int c1 = f.preview.stepColumn(1);
+    EXPECT_DOUBLE_EQ(lb(c1), 0.0);
+    EXPECT_DOUBLE_EQ(ub(c1), 0.0);
+    EXPECT_DOUBLE_EQ(lb(c1 + 1), -0.095);  // first support = right foot (first swing = left)
+    EXPECT_DOUBLE_EQ(ub(c1 + 1), -0.095);
+    const int c2 = f.preview.stepColumn(2);  // footstep 2 = left foot, from the right one
+    EXPECT_DOUBLE_EQ(lb(c2), -0.2);
+    EXPECT_DOUBLE_EQ(ub(c2), 0.2);
+    EXPECT_DOUBLE_EQ(lb(c2 + 1), 0.19);
+    EXPECT_DOUBLE_EQ(ub(c2 + 1), 0.30);
+  }
+  // In walking: footsteps alternate; left → y ∈ [0.19, 0.30], right → [−0.30, −0.19].
+  for (double t : {0.5, 1.0, 1.4, 2.2}) {
+    Fixture f(t, sw::SamplingPolicy::ShiftWholeHorizon, rng, false);
+    ASSERT_GE(f.preview.steps(), 1);
+    for (int j = 1; j <= f.preview.steps(); ++j) {
+      const int c = f.preview.stepColumn(j);
+      const bool left = f.horizon.step_foot[j - 1] == sw::Foot::Left;
+      EXPECT_DOUBLE_EQ(f.preview.lowerBounds()(c + 1), left ? 0.19 : -0.30) << "t " << t << " j " << j;
+      EXPECT_DOUBLE_EQ(f.preview.upperBounds()(c + 1), left ? 0.30 : -0.19) << "t " << t << " j " << j;
+      if (j > 1) {
+        EXPECT_NE(f.horizon.step_foot[j - 1], f.horizon.step_foot[j - 2]);
+      }
+    }
+    const sw::Foot prev_foot = f.horizon.now.support_foot;
+    EXPECT_NE(f.horizon.step_foot[0], prev_foot);
+  }
+  // Touchdown freeze fixes Δp̂₁.
+  {
+    Fixture f(0.88, sw::SamplingPolicy::ShiftWholeHorizon, rng, false);
+    f.input.freeze_next_step = true;
+    f.input.frozen_next_step = Eigen::Vector2d(0.13, 0.21);
+    f.preview.update(f.horizon, f.input);
+    const int c1 = f.preview.stepColumn(1);
+    EXPECT_DOUBLE_EQ(f.preview.lowerBounds()(c1), 0.13);
+    EXPECT_DOUBLE_EQ(f.preview.upperBounds()(c1), 0.13);
+    EXPECT_DOUBLE_EQ(f.preview.lowerBounds()(c1 + 1), 0.21);
+    EXPECT_DOUBLE_EQ(f.preview.upperBounds()(c1 + 1), 0.21);
+  }
+}
+
+TEST(PreviewMaps, RejectsBadInput) {
+  sw::StepSchedule s;
+  sw::PreviewHorizon h;
+  s.reserve(h);
+  s.horizon(0.5, h);
+  sw::PointMassPreview p8(8);
+  EXPECT_THROW(p8.update(h, sw::PreviewInput{}), std::invalid_argument);
+  sw::PointMassPreview p(16);
+  sw::PreviewInput in;
+  in.com_height = -1.0;
+  EXPECT_THROW(p.update(h, in), std::invalid_argument);
+  EXPECT_THROW(sw::PointMassPreview(0), std::invalid_argument);
+}
