@@ -33,6 +33,7 @@ PointMassPreview::PointMassPreview(int samples, PreviewParameters parameters)
   step_b_.setZero(2 * (p_.max_steps + 1));
   yaw_.setZero(p_.max_steps + 1);
   cop_world_.reserve(2 * N_, nmax);
+  current_cop_.reserve(2, nmax);
   com_states_.reserve(6 * N_, nmax);
   capturability_.reserve(2, nmax);
   cop_centering_.reserve(2 * N_, nmax);
@@ -161,6 +162,34 @@ void PointMassPreview::update(const PreviewHorizon& h, const PreviewInput& in) {
     }
     rows /= T_(k - 1);
     cop_velocity_.b.segment<2>(2 * (k - 1)) = b / T_(k - 1);
+  }
+
+  // Current CoP ẑ₀ = R₀ᵀ(c₀ − c̈₀/ω² − p₀) and its box.
+  {
+    const Eigen::Matrix2d R0t = rotation(in.support_yaw).transpose();
+    current_cop_.rows = 2;
+    current_cop_.cols = n;
+    current_cop_.matrix().setZero();
+    current_cop_.A.block<2, 2>(0, accelerationColumn()) = -R0t / w2;
+    current_cop_.b.head<2>() = R0t * (in.com_position - in.support_position);
+    const CopBounds& cb = p_.cop;
+    if (h.now.phase == Phase::InitialDouble) {
+      current_ub_ = Eigen::Vector2d(cb.double_half_length, cb.double_half_width);
+      current_lb_ = -current_ub_;
+    } else {
+      current_ub_ = Eigen::Vector2d(cb.single_half_length, cb.single_half_width);
+      current_lb_ = -current_ub_;
+      if (h.now.phase == Phase::Double) {
+        const Eigen::Matrix2d Rp = rotation(in.previous_support_yaw);
+        for (int corner = 0; corner < 4; ++corner) {
+          const Eigen::Vector2d local((corner & 1 ? 1.0 : -1.0) * cb.single_half_length,
+                                      (corner & 2 ? 1.0 : -1.0) * cb.single_half_width);
+          const Eigen::Vector2d q = R0t * (in.previous_support_position + Rp * local - in.support_position);
+          current_lb_ = current_lb_.cwiseMin(q);
+          current_ub_ = current_ub_.cwiseMax(q);
+        }
+      }
+    }
   }
 
   // Simple bounds (eq. 11, 12).

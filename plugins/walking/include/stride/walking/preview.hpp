@@ -79,6 +79,9 @@ struct PreviewInput {
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1> step_yaw;
   /// Δp̂ of a footstep already on the ground (footstep 1 during InitialDouble): its position in p₀'s frame.
   Eigen::Vector2d first_step_on_ground = Eigen::Vector2d(0.0, -0.095);
+  /// Previous support frame (world), used for the current-CoP box during a transitional double support.
+  Eigen::Vector2d previous_support_position = Eigen::Vector2d::Zero();
+  double previous_support_yaw = 0.0;
   /// Touchdown policy: when set, Δp̂₁ is fixed to `frozen_next_step` (lb = ub), see swing_foot.hpp.
   bool freeze_next_step = false;
   Eigen::Vector2d frozen_next_step = Eigen::Vector2d::Zero();
@@ -121,6 +124,15 @@ class PointMassPreview {
   const AffineRows& copCentering() const { return cop_centering_; }
   /// CoP velocity (eq. 22), 2N rows: (z_k − z_{k−1})/T_k in the world frame, z₀ = c₀ − c̈₀/ω².
   const AffineRows& copVelocity() const { return cop_velocity_; }
+  /// Current CoP in the current support frame (2 rows): ẑ₀ = R₀ᵀ(c₀ − c̈₀/ω² − p₀), affine in c̈₀.
+  /// A whole-body controller bounds the real CoP through its contact wrenches (eq. 7) and does not need
+  /// these rows; a preview used alone must bound ẑ₀ by currentCopLower/Upper, otherwise c̈₀ (and the CoP
+  /// during the first interval) is unbounded.
+  const AffineRows& currentCop() const { return current_cop_; }
+  /// Box for currentCop(): single support → foot rectangle; initial double support → the double-support
+  /// box; transitional double support → the bounding box, in the current frame, of both foot rectangles.
+  const Eigen::Vector2d& currentCopLower() const { return current_lb_; }
+  const Eigen::Vector2d& currentCopUpper() const { return current_ub_; }
   /// Simple bounds lb ≤ v ≤ ub (n entries); c̈₀ is unbounded (±inf). Equal entries are fixed variables.
   auto lowerBounds() const { return lb_.head(variables()); }
   auto upperBounds() const { return ub_.head(variables()); }
@@ -137,6 +149,8 @@ class PointMassPreview {
   Eigen::MatrixXd step_A_;         // 2(Kmax+1) × nmax: footstep world positions
   Eigen::VectorXd step_b_;
   Eigen::VectorXd yaw_;            // Kmax+1
+  AffineRows current_cop_;
+  Eigen::Vector2d current_lb_ = Eigen::Vector2d::Zero(), current_ub_ = Eigen::Vector2d::Zero();
   AffineRows cop_world_, com_states_, capturability_, cop_centering_, cop_velocity_;
   Eigen::MatrixXd tmp_;            // 3N × nmax
   Eigen::VectorXd tmp_b_;          // 3N
