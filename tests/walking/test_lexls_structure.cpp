@@ -58,7 +58,7 @@ TEST(LexlsSnapshot, CapturabilityAndCopVelocityRowsHaveTheSameStructure) {
   const double inv_w2 = obj[0][acc] / obj[0][cop];
   const double gain_over_T = obj[0][cop];
   ASSERT_GT(inv_w2, 0.0);
-  EXPECT_NEAR(gain_over_T * 0.1, std::sqrt(0.05), 1e-6);  // √0.05 with T = 0.1 s, as in humoto wpg04
+  EXPECT_NEAR(gain_over_T * 0.1, std::sqrt(0.05), 1e-12);  // √0.05 with T = 0.1 s, as in humoto wpg04
   const double com_height = 9.81 * inv_w2;
 
   sw::StepSchedule schedule;  // policy (b): all T_k = 0.1 s, like the snapshot
@@ -76,9 +76,9 @@ TEST(LexlsSnapshot, CapturabilityAndCopVelocityRowsHaveTheSameStructure) {
   for (int k = 1; k <= 16; ++k) {
     const double theirs = cap[0][cop + 2 * (k - 1)];
     const double mine = scale * ours(0, sw::PointMassPreview::copColumn(k));
-    EXPECT_NEAR(mine, theirs, 1e-6 * std::abs(theirs)) << "capturability, ẑ_" << k << "ˣ";
+    EXPECT_NEAR(mine, theirs, 1e-12 * std::abs(theirs)) << "capturability, ẑ_" << k << "ˣ";
     EXPECT_NEAR(scale * ours(1, sw::PointMassPreview::copColumn(k) + 1), cap[1][cop + 1 + 2 * (k - 1)],
-                1e-6 * std::abs(theirs)) << "capturability, ẑ_" << k << "ʸ";
+                1e-12 * std::abs(theirs)) << "capturability, ẑ_" << k << "ʸ";
   }
   // CoP velocity rows k ≥ 2: ±1/T on ẑ_k, ẑ_{k−1} (the snapshot multiplies by the gain √0.05).
   const auto vel = preview.copVelocity().matrix();
