@@ -11,3 +11,8 @@ target_link_libraries(stride_walking_tests PRIVATE stride_walking_preview stride
 target_compile_definitions(stride_walking_tests PRIVATE
   STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(stride_walking_tests PROPERTIES LABELS controller)
+
+# Separate program: it interposes malloc to count allocations.
+add_executable(stride_walking_alloc_tests test_no_allocation.cpp)
+target_link_libraries(stride_walking_alloc_tests PRIVATE stride_walking_preview GTest::gtest_main stride_compile_options)
+gtest_discover_tests(stride_walking_alloc_tests PROPERTIES LABELS controller)

@@ -53,7 +53,8 @@ void condensePreview(const Eigen::Ref<const Eigen::VectorXd>& T, double omega,
     const Eigen::Vector3d Bb = intervalCopInputVector(T(k), omega);
     S.middleRows<3>(3 * k) = Ab * prev;
     prev = S.middleRows<3>(3 * k);
-    if (k > 0) U.block(3 * k, 0, 3, k) = Ab * U.block(3 * (k - 1), 0, 3, k);
+    // Rows of sample k+1 from those of sample k: disjoint blocks, so no temporary is needed.
+    if (k > 0) U.block(3 * k, 0, 3, k).noalias() = Ab * U.block(3 * (k - 1), 0, 3, k);
     U.block<3, 1>(3 * k, k) = Bb;
   }
 }

@@ -110,7 +110,7 @@ void PointMassPreview::update(const PreviewHorizon& h, const PreviewInput& in) {
     const RowsOfAxis Za(cop_world_.A.data() + a, N_, n,
                         Eigen::Stride<Eigen::Dynamic, 2>(cop_world_.A.rows(), 2));
     const VecOfAxis za(cop_world_.b.data() + a, N_);
-    tmp_.leftCols(n).noalias() = U_ * Za;
+    tmp_.leftCols(n).noalias() = U_.lazyProduct(Za);  // coefficient-wise: no GEMM blocking workspace
     tmp_b_.noalias() = U_ * za;
     const Eigen::Vector3d x0(in.com_position(a), in.com_velocity(a), 0.0);
     for (int k = 0; k < N_; ++k) {
