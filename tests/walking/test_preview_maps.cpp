@@ -124,26 +124,31 @@ TEST(PreviewMaps, CapturabilityZeroIffPointMassStaysBounded) {
   const auto& cap = f.preview.capturability();
   // Project v onto {cap(v) = 0} (least-norm correction).
   const Eigen::MatrixXd A = cap.matrix();
-  Eigen::VectorXd v = f.v - A.transpose() * (A * A.transpose()).ldlt().solve(cap.evaluate(f.v));
-  ASSERT_LT(cap.evaluate(v).norm(), 1e-10);
+  Eigen::VectorXd v = f.v;
+  for (int pass = 0; pass < 3; ++pass)  // refined: a residual δ of eq. 14 grows like e^{ωt} below
+    v -= A.transpose() * (A * A.transpose()).ldlt().solve(cap.evaluate(v));
+  ASSERT_LT(cap.evaluate(v).norm(), 1e-13);
   const Eigen::VectorXd X = f.preview.comStates().evaluate(v);
   const Eigen::VectorXd Z = f.preview.copWorld().evaluate(v);
   for (int a = 0; a < 2; ++a) {
     const Eigen::Vector3d xN = X.segment<3>(6 * 15 + 3 * a);
     const double zN = Z(2 * 15 + a);
     EXPECT_NEAR(xN(0) + xN(1) / w, zN, 1e-10) << "capture point = z_N, axis " << a;
-    // Continue with ż = 0: the mass converges to z_N (bounded); perturbed by 1 cm/s it diverges.
+    // Continue with ż = 0 for 2 s. Capturable: c − z_N = (c_N − z_N) e^{−ωt} exactly (no unstable mode);
+    // perturbed by 1 cm/s the unstable mode e^{ωt} takes over.
     for (double dv : {0.0, 0.01}) {
       Eigen::Vector4d xa;
       xa << xN(0), xN(1) + dv, xN(2), 0.0;
       double worst = 0.0;
-      for (int i = 0; i < 100; ++i) {
+      for (int i = 0; i < 40; ++i) {
         xa = augmentedExp(0.05, w) * xa;
         worst = std::max(worst, std::abs(xa(0) - zN));
       }
       if (dv == 0.0) {
         EXPECT_LT(worst, std::abs(xN(0) - zN) + 1e-9) << "bounded, axis " << a;
-        EXPECT_LT(std::abs(xa(1)), 1e-6) << "comes to rest, axis " << a;
+        const double decay = std::exp(-2.0 * w);
+        EXPECT_NEAR(xa(0) - zN, (xN(0) - zN) * decay, 1e-9) << "axis " << a;
+        EXPECT_NEAR(xa(1), -w * (xN(0) - zN) * decay, 1e-9) << "comes to rest, axis " << a;
       } else {
         EXPECT_GT(worst, 1.0) << "diverges when eq. 14 is violated, axis " << a;
       }
