@@ -1,0 +1,7 @@
+add_executable(stride-bench-walking_preview bench_walking_preview.cpp)
+target_link_libraries(stride-bench-walking_preview PRIVATE stride_walking_preview benchmark::benchmark stride_compile_options)
+if(TARGET stride_hqp)
+  target_link_libraries(stride-bench-walking_preview PRIVATE stride_hqp)
+  target_compile_definitions(stride-bench-walking_preview PRIVATE STRIDE_BENCH_WITH_SOLVER=1)
+  target_include_directories(stride-bench-walking_preview PRIVATE ${PROJECT_SOURCE_DIR}/tests/walking)
+endif()
