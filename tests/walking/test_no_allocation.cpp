@@ -44,6 +44,13 @@ TEST(WalkingNoAllocation, CycleFunctionsDoNotAllocate) {
     sw::SwingFootRows rows;
     sw::reserveSwingFootRows(rows, 2 + 32 + 8);
     sw::TouchdownFreeze freeze;
+    sw::PointMassPreview previous(16);
+    sw::PreviewHorizon previous_h;
+    schedule.reserve(previous_h);
+    schedule.horizon(0.0, previous_h);
+    previous.update(previous_h, in);
+    Eigen::VectorXd x_prev = Eigen::VectorXd::Zero(previous.variables());
+    Eigen::VectorXd guess_storage = Eigen::VectorXd::Zero(2 + 32 + 8);
     const Eigen::Vector3d s0(0.1, 0.2, 0.03), v0(0.1, 0.0, 0.1);
     // Sanity: the counter sees allocations.
     g_counting = true;
@@ -60,6 +67,8 @@ TEST(WalkingNoAllocation, CycleFunctionsDoNotAllocate) {
       preview.update(h, in);
       sw::swingFootRows(h.now, preview, s0, v0, 0.0, sw::SwingFootParameters{}, in.freeze_next_step,
                         Eigen::Vector2d(0.1, 0.2), rows);
+      if (x_prev.size() == previous.variables())
+        sw::previewGuess(previous, previous_h, x_prev, 0.0, preview, h, guess_storage.head(preview.variables()));
     }
     g_counting = false;
     EXPECT_EQ(g_allocations, 0);

@@ -264,3 +264,59 @@ TEST(PreviewMaps, RejectsBadInput) {
   EXPECT_THROW(p.update(h, in), std::invalid_argument);
   EXPECT_THROW(sw::PointMassPreview(0), std::invalid_argument);
 }
+
+TEST(PreviewMaps, HotStartGuessKeepsTheWorldGeometry) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  sw::StepSchedule schedule;
+  sw::PreviewHorizon ha, hb;
+  schedule.reserve(ha);
+  schedule.reserve(hb);
+  sw::PointMassPreview pa(16), pb(16);
+  sw::PreviewInput in;
+  in.com_position = Eigen::Vector2d(0.05, 0.02);
+  in.com_velocity = Eigen::Vector2d(0.1, -0.1);
+  in.support_position = Eigen::Vector2d(0.4, 0.095);
+  for (double t : {0.47, 0.895, 0.995}) {  // inside a step, across a touchdown, across a grid point
+    schedule.horizon(t, ha);
+    in.support_position = Eigen::Vector2d(0.4, 0.095);
+    pa.update(ha, in);
+    // A solution inside the bounds.
+    Eigen::VectorXd x(pa.variables());
+    for (int i = 0; i < x.size(); ++i) {
+      const double lo = std::isinf(pa.lowerBounds()(i)) ? -1.0 : pa.lowerBounds()(i);
+      const double hi = std::isinf(pa.upperBounds()(i)) ? 1.0 : pa.upperBounds()(i);
+      x(i) = lo + 0.5 * (u(rng) + 1.0) * (hi - lo);
+    }
+    // Same cycle: the guess is the solution itself.
+    Eigen::VectorXd g(pa.variables());
+    sw::previewGuess(pa, ha, x, t, pa, ha, g);
+    EXPECT_LT((g - x).cwiseAbs().maxCoeff(), 1e-12) << t;
+    // Next cycle (5 ms later): footsteps keep their world positions, CoP samples follow the old path.
+    schedule.horizon(t + 0.005, hb);
+    const int dropped = hb.now.support_step - ha.now.support_step;
+    sw::PreviewInput inb = in;
+    if (dropped == 1) inb.support_position = pa.footstepWorld(1).evaluate(x);
+    pb.update(hb, inb);
+    Eigen::VectorXd gb(pb.variables());
+    sw::previewGuess(pa, ha, x, t, pb, hb, gb);
+    for (int j = 1; j <= pb.steps(); ++j) {
+      const int jp = j + dropped;
+      if (jp > pa.steps()) continue;
+      const Eigen::Vector2d before = pa.footstepWorld(jp).evaluate(x), after = pb.footstepWorld(j).evaluate(gb);
+      EXPECT_LT((before - after).norm(), 1e-12) << "t " << t << " footstep " << j;
+    }
+    const Eigen::VectorXd Za = pa.copWorld().evaluate(x), Zb = pb.copWorld().evaluate(gb);
+    for (int k = 1; k < 16; ++k) {
+      // New sample k lies 5 ms after old sample k: on the old segment towards sample k+1, unless clipped.
+      const double s = (hb.samples[k - 1].time - ha.samples[k - 1].time) / ha.samples[k].interval;
+      const Eigen::Vector2d expect = Za.segment<2>(2 * (k - 1)) + s * (Za.segment<2>(2 * k) - Za.segment<2>(2 * (k - 1)));
+      const int c = sw::PointMassPreview::copColumn(k);
+      const bool clipped = (gb.segment<2>(c) - pb.lowerBounds().segment<2>(c)).cwiseAbs().minCoeff() < 1e-15 ||
+                           (gb.segment<2>(c) - pb.upperBounds().segment<2>(c)).cwiseAbs().minCoeff() < 1e-15;
+      if (!clipped) {
+        EXPECT_LT((Zb.segment<2>(2 * (k - 1)) - expect).norm(), 1e-12) << "t " << t << " k " << k;
+      }
+    }
+  }
+}

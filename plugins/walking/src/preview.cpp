@@ -2,6 +2,7 @@
 
 #include "stride/walking/point_mass.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -215,6 +216,69 @@ void PointMassPreview::update(const PreviewHorizon& h, const PreviewInput& in) {
       lb_.segment<2>(c) = Eigen::Vector2d(fb.x_min, left ? fb.lateral_min : -fb.lateral_max);
       ub_.segment<2>(c) = Eigen::Vector2d(fb.x_max, left ? fb.lateral_max : -fb.lateral_min);
     }
+  }
+}
+
+void previewGuess(const PointMassPreview& prev, const PreviewHorizon& ph,
+                  const Eigen::Ref<const Eigen::VectorXd>& x, double prev_time, const PointMassPreview& now,
+                  const PreviewHorizon& nh, Eigen::Ref<Eigen::VectorXd> guess) {
+  const int n = now.variables(), N = now.samples();
+  if (guess.size() != n || x.size() != prev.variables() || prev.samples() != N)
+    throw std::invalid_argument("previewGuess: sizes do not match the previews (guess " +
+                                std::to_string(guess.size()) + ", expected " + std::to_string(n) +
+                                "; previous solution " + std::to_string(x.size()) + ", expected " +
+                                std::to_string(prev.variables()) + ")");
+  guess.setZero();
+  guess.head<2>() = x.head<2>();
+  const auto lb = now.lowerBounds();
+  const auto ub = now.upperBounds();
+  // Footsteps: world positions of the previous solution, matched by absolute index.
+  const int prev_first = ph.now.support_step, prev_last = prev_first + prev.steps();
+  Eigen::Vector2d p_prev_frame = now.footstepOffset(0);  // p_{j-1} of the new chain, starting at p₀
+  for (int j = 1; j <= now.steps(); ++j) {
+    const int a = nh.now.support_step + j;
+    const int c = now.stepColumn(j);
+    Eigen::Vector2d d;
+    if (a >= prev_first && a <= prev_last) {
+      const int jp = a - prev_first;
+      const Eigen::Vector2d pa = prev.footstepMatrix(jp) * x + prev.footstepOffset(jp);
+      d = rotation(now.stepYaw(j - 1)).transpose() * (pa - p_prev_frame);
+    } else if (j >= 3) {
+      d = guess.segment<2>(now.stepColumn(j - 2));
+    } else {
+      d = 0.5 * (lb.segment<2>(c) + ub.segment<2>(c));
+    }
+    d = d.cwiseMax(lb.segment<2>(c)).cwiseMin(ub.segment<2>(c));
+    guess.segment<2>(c) = d;
+    p_prev_frame += rotation(now.stepYaw(j - 1)) * d;
+  }
+  // CoP: previous world trajectory at the new sample instants, in the new support frames.
+  const Eigen::Vector2d z0 = prev.footstepOffset(0) +
+                             rotation(prev.stepYaw(0)) * (prev.currentCop().A.block<2, Eigen::Dynamic>(0, 0, 2, prev.variables()) * x +
+                                                          prev.currentCop().b.head<2>());
+  const auto& Zp = prev.copWorld();
+  auto worldAt = [&](double t) -> Eigen::Vector2d {
+    double t0 = prev_time;
+    Eigen::Vector2d zA = z0;
+    for (int k = 0; k < N; ++k) {
+      const double t1 = ph.samples[k].time;
+      const Eigen::Vector2d zB = Zp.A.block<2, Eigen::Dynamic>(2 * k, 0, 2, Zp.cols) * x + Zp.b.segment<2>(2 * k);
+      if (t <= t1) {
+        const double s = t1 > t0 ? std::clamp((t - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
+        return zA + s * (zB - zA);
+      }
+      t0 = t1;
+      zA = zB;
+    }
+    return zA;
+  };
+  for (int k = 1; k <= N; ++k) {
+    const PreviewSample& s = nh.samples[k - 1];
+    const int j = s.step_var + 1;
+    Eigen::Vector2d pj = now.footstepOffset(j) + now.footstepMatrix(j) * guess;
+    const Eigen::Vector2d zhat = rotation(now.stepYaw(j)).transpose() * (worldAt(s.time) - pj);
+    const int c = PointMassPreview::copColumn(k);
+    guess.segment<2>(c) = zhat.cwiseMax(lb.segment<2>(c)).cwiseMin(ub.segment<2>(c));
   }
 }
 

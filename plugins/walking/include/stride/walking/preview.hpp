@@ -106,6 +106,7 @@ class PointMassPreview {
   static constexpr int copColumn(int k) { return 2 + 2 * (k - 1); }  ///< first column of ẑ_k, k = 1..N
   int stepColumn(int j) const { return 2 + 2 * N_ + 2 * (j - 1); }  ///< first column of Δp̂_j, j = 1..K
   double omega() const { return omega_; }            ///< √(g/c_z)
+  double stepYaw(int j) const { return yaw_(j); }    ///< yaw of footstep j = 0..K [rad]
 
   // ---- maps (value = A v + b) ---------------------------------------------------------------
   /// World CoP z_k (2N rows, (x, y) per sample): z_k = p_{σ_k} + R_{σ_k} ẑ_k.
@@ -113,7 +114,7 @@ class PointMassPreview {
   /// World position of footstep j = 0..K (2 rows): j = 0 is the current support (constant).
   AffineRows footstepWorld(int j) const;  // allocates (copies); use the two below in a control cycle
   /// A of footstepWorld(j) (2 × n), no copy.
-  auto footstepMatrix(int j) const { return step_A_.block(2 * j, 0, 2, variables()); }
+  auto footstepMatrix(int j) const { return step_A_.block<2, Eigen::Dynamic>(2 * j, 0, 2, variables()); }
   /// b of footstepWorld(j) (2), no copy.
   auto footstepOffset(int j) const { return step_b_.segment<2>(2 * j); }
   /// CoM state at samples 1..N (6N rows): row 6(k−1) + 3a + d, a ∈ {x, y}, d ∈ {c, ċ, c̈}.
@@ -157,5 +158,18 @@ class PointMassPreview {
   Eigen::VectorXd lb_, ub_;
   std::vector<Phase> phase_;
 };
+
+/// Hot-start guess for this cycle's variables from the previous cycle's solution, by world geometry:
+/// footsteps are matched by absolute index (their world positions re-expressed in the new chain of
+/// frames), CoP samples by time (the previous world CoP trajectory, piecewise linear from z₀ through
+/// z_1..z_N, evaluated at the new sample instants and held after its end, then expressed in the new
+/// support frames), c̈₀ copied. New footsteps repeat the displacement of the footstep two before (same
+/// foot) or take the middle of their bounds. The guess is clipped into the new simple bounds.
+/// Handles every HorizonShift (grid crossings, touchdowns, K changes). `guess` has now.variables()
+/// entries; `previous_solution` previous.variables(). No allocation.
+void previewGuess(const PointMassPreview& previous, const PreviewHorizon& previous_horizon,
+                  const Eigen::Ref<const Eigen::VectorXd>& previous_solution, double previous_time,
+                  const PointMassPreview& now, const PreviewHorizon& now_horizon,
+                  Eigen::Ref<Eigen::VectorXd> guess);
 
 }  // namespace stride::walking
