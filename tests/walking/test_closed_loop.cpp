@@ -34,14 +34,23 @@ struct LoopResult {
   double worst_capturability = 0.0;    // ‖eq. 14 violation‖ over all cycles
   double worst_terminal_gap = 0.0;     // |ξ_N − z_N| of the solved previews
   double worst_bound_violation = 0.0;  // simple bounds
+  double worst_landing_error = 0.0;    // |swing foot − footstep| at touchdown (xy), integrated eq. 16
+  double worst_landing_height = 0.0;   // |swing foot height| at touchdown
+  double worst_landing_speed = 0.0;    // |swing foot velocity| at touchdown
+  double min_apex = 1e9, max_apex = 0.0;  // highest point of each swing
+  int swings = 0;
+  double worst_target_jump = 0.0;      // largest change of the next footstep between two cycles of a step
 };
 
 LoopResult run(double duration, const Eigen::Vector2d& com_velocity0, const Eigen::Vector2d& reference,
                double kick_time = -1.0, const Eigen::Vector2d& kick = Eigen::Vector2d::Zero(),
-               double initial_double_support = 0.2) {
+               double initial_double_support = 0.2,
+               sw::SamplingPolicy policy = sw::SamplingPolicy::ShrinkFirstInterval) {
   sw::StepTiming timing;  // 0.8 s steps, 0.1 s DS, first swing = left
   timing.initial_double_support = initial_double_support;
-  sw::StepSchedule schedule(timing);
+  sw::PreviewSampling sampling;
+  sampling.policy = policy;
+  sw::StepSchedule schedule(timing, sampling);
   sw::PreviewHorizon horizon, previous;
   schedule.reserve(horizon);
   schedule.reserve(previous);
@@ -66,6 +75,12 @@ LoopResult run(double duration, const Eigen::Vector2d& com_velocity0, const Eige
   LoopResult out;
   out.steps.push_back({1, sw::Foot::Right, world[1]});
   int last_support = 0, last_n = -1;
+  sw::SwingFootRows swing;
+  sw::FrozenCubic frozen_cubic;
+  sw::reserveSwingFootRows(swing, 2 + 32 + 8);
+  Eigen::Vector3d s_pos(0.0, 0.095, 0.0), s_vel = Eigen::Vector3d::Zero();  // the first swing foot (left)
+  double apex = 0.0;
+  bool swinging = false;
   for (int i = 0; i * kDt < duration; ++i) {
     const double t = i * kDt;
     if (kick_time >= 0.0 && std::abs(t - kick_time) < 0.5 * kDt) {
@@ -73,10 +88,19 @@ LoopResult run(double duration, const Eigen::Vector2d& com_velocity0, const Eige
       cy(1) += kick.y();
     }
     schedule.horizon(t, horizon);
-    const sw::GaitState& g = horizon.now;
+    const sw::GaitState g = horizon.now;  // a copy: horizon is swapped with previous below
     if (g.support_step != last_support) {
       // The footstep that just landed is where the previous solution put it.
       world[g.support_step] = world[last_support] + last_next_step;
+      if (swinging) {  // touchdown of the integrated swing foot
+        out.worst_landing_error = std::max(out.worst_landing_error, (s_pos.head<2>() - world[g.support_step]).norm());
+        out.worst_landing_height = std::max(out.worst_landing_height, std::abs(s_pos.z()));
+        out.worst_landing_speed = std::max(out.worst_landing_speed, s_vel.norm());
+        out.min_apex = std::min(out.min_apex, apex);
+        out.max_apex = std::max(out.max_apex, apex);
+        ++out.swings;
+        swinging = false;
+      }
       if (g.support_step >= 2) out.steps.push_back({g.support_step, g.support_foot, world[g.support_step]});
       last_support = g.support_step;
     }
@@ -107,7 +131,29 @@ LoopResult run(double duration, const Eigen::Vector2d& com_velocity0, const Eige
     for (int a = 0; a < 2; ++a)
       out.worst_terminal_gap = std::max(out.worst_terminal_gap,
                                         std::abs(X(6 * 15 + 3 * a) + X(6 * 15 + 3 * a + 1) / w - Z(30 + a)));
-    if (preview.steps() >= 1) last_next_step = v.segment<2>(preview.stepColumn(1));
+    if (preview.steps() >= 1) {
+      const Eigen::Vector2d next = v.segment<2>(preview.stepColumn(1));
+      if (g.phase == sw::Phase::Single && g.support_step == last_support && i > 0 && g.phase_elapsed > 0.0)
+        out.worst_target_jump = std::max(out.worst_target_jump, (next - last_next_step).norm());
+      last_next_step = next;
+    }
+    // Swing foot: follow s̈₀ of eq. 16 (the whole body would track it exactly).
+    sw::swingFootRows(g, preview, s_pos, s_vel, 0.0, sw::SwingFootParameters{}, in.freeze_next_step,
+                      world[g.support_step] + freeze.value(), swing, &frozen_cubic);
+    if (swing.active) {
+      if (!swinging) {  // lift-off: the swing foot starts from its footstep, at rest
+        s_pos << (g.support_step >= 2 ? world[g.support_step - 1] : Eigen::Vector2d(0.0, 0.095)), 0.0;
+        s_vel.setZero();
+        apex = 0.0;
+        swinging = true;
+        sw::swingFootRows(g, preview, s_pos, s_vel, 0.0, sw::SwingFootParameters{}, in.freeze_next_step,
+                          world[g.support_step] + freeze.value(), swing, &frozen_cubic);
+      }
+      const Eigen::Vector3d acc = swing.acceleration.evaluate(v);
+      s_pos += kDt * s_vel + 0.5 * kDt * kDt * acc;
+      s_vel += kDt * acc;
+      apex = std::max(apex, s_pos.z());
+    }
     // Apply the first interval: c̈₀ now, then ż = (z₁ − z₀)/T₁ for 5 ms.
     const double T1 = previous.samples[0].interval;
     for (int a = 0; a < 2; ++a) {
@@ -205,7 +251,33 @@ TEST(ClosedLoopPreview, ForwardVelocityTargetWalksWithAlternatingBoundedSteps) {
   EXPECT_LT(mean.x(), 0.25 + 1e-6);
   EXPECT_LT(std::abs(mean.y()), 0.02);
   const double last = r.steps.back().position.x() - r.steps[r.steps.size() - 2].position.x();
+  // The swing foot follows eq. 16 with the touchdown freeze and lands on its footstep, at rest.
+  EXPECT_EQ(r.swings, static_cast<int>(r.steps.size()) - 1);
+  EXPECT_LT(r.worst_landing_error, 1e-4);
+  EXPECT_LT(r.worst_landing_height, 1e-4);
+  EXPECT_LT(r.worst_landing_speed, 5e-3);
+  EXPECT_NEAR(r.max_apex, 0.07, 1e-3);
+  EXPECT_NEAR(r.min_apex, 0.07, 1e-3);
+  std::printf("[ swing foot ] %d swings: landing error %.2e m, height %.2e m, speed %.2e m/s, apex [%.4f, %.4f] m\n",
+              r.swings, r.worst_landing_error, r.worst_landing_height, r.worst_landing_speed, r.min_apex, r.max_apex);
   std::printf("[ closed loop (b) ] cycles %d, iterations mean %.2f max %d, %zu steps, mean ċ (%.3f, %.3f), last step %.3f\n",
               r.cycles, double(r.total_iterations) / r.cycles, r.max_iterations, r.steps.size(), mean.x(),
               mean.y(), last);
+}
+
+TEST(ClosedLoopPreview, AnchoredGridAvoidsFootstepJumpsOfTheUniformShift) {
+  // The same forward walk under both sampling policies. With t_k = t + kT (thesis (b) without its
+  // time-interpolated transition frame) the support of every sample switches at once each 0.1 s and
+  // the planned footstep jumps by centimetres; on the grid anchored to the step timing it moves much less.
+  const LoopResult a = run(4.0, Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0.0), -1.0, Eigen::Vector2d::Zero(),
+                           0.2, sw::SamplingPolicy::ShrinkFirstInterval);
+  const LoopResult b = run(4.0, Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0.0), -1.0, Eigen::Vector2d::Zero(),
+                           0.2, sw::SamplingPolicy::ShiftWholeHorizon);
+  EXPECT_EQ(a.unsolved + b.unsolved, 0);
+  EXPECT_LT(a.worst_target_jump, 0.5 * b.worst_target_jump);
+  EXPECT_LT(a.worst_landing_speed, b.worst_landing_speed);
+  std::printf("[ policies ] largest footstep change per cycle: anchored %.4f m, uniform shift %.4f m; "
+              "touchdown speed %.4f vs %.4f m/s; mean iterations %.2f vs %.2f\n",
+              a.worst_target_jump, b.worst_target_jump, a.worst_landing_speed, b.worst_landing_speed,
+              double(a.total_iterations) / a.cycles, double(b.total_iterations) / b.cycles);
 }

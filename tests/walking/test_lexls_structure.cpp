@@ -61,7 +61,8 @@ TEST(LexlsSnapshot, CapturabilityAndCopVelocityRowsHaveTheSameStructure) {
   EXPECT_NEAR(gain_over_T * 0.1, std::sqrt(0.05), 1e-12);  // √0.05 with T = 0.1 s, as in humoto wpg04
   const double com_height = 9.81 * inv_w2;
 
-  sw::StepSchedule schedule;  // policy (b): all T_k = 0.1 s, like the snapshot
+  // Policy (b): all T_k = 0.1 s, like the snapshot.
+  sw::StepSchedule schedule(sw::StepTiming{}, sw::PreviewSampling{16, 0.1, sw::SamplingPolicy::ShiftWholeHorizon});
   sw::PreviewHorizon h;
   schedule.reserve(h);
   schedule.horizon(1.23, h);

@@ -24,7 +24,7 @@ void reserveSwingFootRows(SwingFootRows& rows, int capacity_cols) {
 void swingFootRows(const GaitState& gait, const PointMassPreview& preview,
                    const Eigen::Vector3d& s0, const Eigen::Vector3d& v0, double ground,
                    const SwingFootParameters& par, bool frozen, const Eigen::Vector2d& frozen_target,
-                   SwingFootRows& out) {
+                   SwingFootRows& out, FrozenCubic* plan) {
   if (!(par.min_remaining > 0.0))
     throw std::invalid_argument("swingFootRows: parameter 'min_remaining' must be > 0");
   const int n = preview.variables();
@@ -41,6 +41,29 @@ void swingFootRows(const GaitState& gait, const PointMassPreview& preview,
   out.jerk.rows = 2;
   out.acceleration.matrix().setZero();
   out.jerk.matrix().setZero();
+
+  if (frozen && plan) {
+    if (!plan->valid || plan->step != gait.support_step) {
+      // Cubic from the current state to (target, ground) at rest, over the time left (≥ 1 ms).
+      const double l = std::max(gait.step_remaining, 1e-3);
+      const Eigen::Vector3d target(frozen_target.x(), frozen_target.y(), ground);
+      const Eigen::Vector3d delta = target - s0;
+      plan->valid = true;
+      plan->step = gait.support_step;
+      plan->duration = l;
+      plan->d = s0;
+      plan->c = v0;
+      plan->b = 3.0 * delta / (l * l) - 2.0 * v0 / l;
+      plan->a = (v0 * l - 2.0 * delta) / (l * l * l);
+    }
+    const double tau = std::clamp(plan->duration - gait.step_remaining, 0.0, plan->duration);
+    out.remaining_xy = out.remaining_z = gait.step_remaining;
+    out.target_z = ground;
+    out.acceleration.b.head<3>() = 2.0 * plan->b + 6.0 * tau * plan->a;
+    out.jerk.b.head<2>() = 6.0 * plan->a.head<2>();
+    return;
+  }
+  if (plan) plan->valid = false;
 
   // Horizontal: target p₁ = p₀ + R₀ Δp̂₁ (or the frozen constant), l = time to touchdown.
   const double l_xy = std::max(gait.step_remaining, par.min_remaining);

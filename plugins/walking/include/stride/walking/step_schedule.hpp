@@ -15,15 +15,19 @@
 /// of the double support).
 ///
 /// Preview sampling (thesis ch. 4, "Duration and sampling of the preview horizon"): N samples t_1..t_N,
-/// intervals T_k = t_k − t_{k−1}, t_0 = t (now).
-///  - SamplingPolicy::ShiftWholeHorizon (thesis heuristic (b), the default): t_k = t + kT. The whole
-///    horizon moves with the control period; all T_k = T. Phase boundaries lie on the grid
-///    D₀ + mT (when T_s, T_d and D₀ are multiples of T), so each transitional double support
-///    [L_j, L_j + T) holds exactly one sample instant. When t crosses a grid point every sample instant
-///    crosses a phase boundary at once: the support of each sample, K and the variables' meaning change.
-///  - SamplingPolicy::ShrinkFirstInterval (thesis heuristic (a)): t_1 = the first grid point after t,
-///    t_k = t_1 + (k−1)T: the first interval shrinks from T to 0 with time, the other intervals are grid
-///    intervals (a double support is exactly one interval). At a grid crossing the samples shift by one.
+/// intervals T_k = t_k − t_{k−1}, t_0 = t (now). Phase boundaries lie on the grid D₀ + mT when T_s, T_d
+/// and D₀ are multiples of T.
+///  - SamplingPolicy::ShrinkFirstInterval (the default; thesis heuristic (a)): the sampling grid is
+///    anchored to the step timing: t_1 = the first grid point after t, t_k = t_1 + (k−1)T. T_1 ∈ (0, T]
+///    shrinks with time, every other interval is one grid interval with a single phase, so a double
+///    support is exactly one interval and the CoP moves from the old to the new foot exactly during it.
+///    At a grid crossing the samples shift by one (HorizonShift::dropped_samples = 1). K = 1 during a
+///    double support, 2 during a single support (N = 16).
+///  - SamplingPolicy::ShiftWholeHorizon (thesis heuristic (b)): t_k = t + kT, all T_k = T; the whole
+///    horizon moves with the control period. Each double support holds one sample instant, given to the
+///    foot that has just landed. When t crosses a grid point every sample crosses a phase boundary at
+///    once; without the time-interpolated transition frame of the authors' code (see the docs) the
+///    planned footsteps then jump (≈5 cm in the closed-loop test) — hence the default above. K = 2.
 #pragma once
 
 #include <Eigen/Core>
@@ -60,7 +64,7 @@ struct StepTiming {
 struct PreviewSampling {
   int samples = 16;                      ///< N
   double period = 0.1;                   ///< T [s], nominal sampling interval
-  SamplingPolicy policy = SamplingPolicy::ShiftWholeHorizon;
+  SamplingPolicy policy = SamplingPolicy::ShrinkFirstInterval;
 };
 
 /// The gait state at one instant.

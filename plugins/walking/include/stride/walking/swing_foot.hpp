@@ -13,8 +13,13 @@
 ///
 /// Touchdown policy (the gains grow as 1/l² and 1/l³): once the time to touchdown drops below
 /// `min_remaining` (default 0.05 s), the footstep adaptation is frozen — Δp̂₁ is fixed (lb = ub) to its
-/// value at that instant, see TouchdownFreeze and PreviewInput::freeze_next_step — and l is clamped to
-/// `min_remaining` in both formulas, so the gains stay bounded by 6/l_min² and 12/l_min³.
+/// value at that instant, see TouchdownFreeze and PreviewInput::freeze_next_step — and the rows no longer
+/// depend on the variables. Two ways to produce them then:
+///  - with a FrozenCubic (recommended): the cubic from the state at the freeze instant to the frozen
+///    target (ground height, zero velocity) over the time then left is kept, and its acceleration is
+///    played at the current time (feed-forward; no feedback gain at all near touchdown);
+///  - without: l is clamped to `min_remaining` in both formulas (gains ≤ 6/l_min² and 12/l_min³). Each
+///    cycle then plans to arrive l_min later than it will, so the foot lands with a residual velocity.
 #pragma once
 
 #include "stride/walking/preview.hpp"
@@ -56,6 +61,15 @@ struct SwingFootRows {
 /// Sizes `rows` for previews with up to `capacity_cols` variables (allocates).
 void reserveSwingFootRows(SwingFootRows& rows, int capacity_cols);
 
+/// The cubic kept from the freeze instant (per axis s(τ) = a τ³ + b τ² + c τ + d, τ from the freeze).
+struct FrozenCubic {
+  bool valid = false;
+  int step = -1;                 ///< support step during which it was planned
+  double duration = 0.0;         ///< time to touchdown at the freeze instant [s]
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero(),
+                  c = Eigen::Vector3d::Zero(), d = Eigen::Vector3d::Zero();
+};
+
 /// Fills `out` (sized by reserveSwingFootRows; no allocation).
 /// `gait`: the current gait state; `preview`: the current preview (its footstepWorld(1) gives the target);
 /// `position`, `velocity`: world swing-foot state s₀, ṡ₀; `ground`: ground height [m];
@@ -63,7 +77,8 @@ void reserveSwingFootRows(SwingFootRows& rows, int capacity_cols);
 void swingFootRows(const GaitState& gait, const PointMassPreview& preview,
                    const Eigen::Vector3d& position, const Eigen::Vector3d& velocity, double ground,
                    const SwingFootParameters& parameters, bool frozen,
-                   const Eigen::Vector2d& frozen_target, SwingFootRows& out);
+                   const Eigen::Vector2d& frozen_target, SwingFootRows& out, FrozenCubic* plan = nullptr);
+/// With `plan`: when frozen, (re)plans once per step at the first frozen cycle and then plays it.
 
 /// Remembers when the footstep adaptation is frozen near touchdown and at which value.
 class TouchdownFreeze {
