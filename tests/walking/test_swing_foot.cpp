@@ -138,3 +138,35 @@ TEST(SwingFoot, TouchdownPolicyFreezesAndClamps) {
   EXPECT_TRUE(freeze.update(sched.state(1.66), Eigen::Vector2d(0.2, -0.2)));   // next step freezes anew
   EXPECT_EQ(freeze.value(), Eigen::Vector2d(0.2, -0.2));
 }
+
+TEST(SwingFoot, FrozenCubicIsPlayedFeedForward) {
+  SwingSetup s(0.853);  // 47 ms before touchdown: frozen
+  const sw::SwingFootParameters par;
+  sw::FrozenCubic plan;
+  const Eigen::Vector3d p0(0.28, 0.1, 0.01), v0(0.3, -0.05, -0.2);
+  const Eigen::Vector2d target(0.3, 0.095);
+  const double l = s.schedule.state(0.853).step_remaining;
+  sw::swingFootRows(s.schedule.state(0.853), s.preview, p0, v0, 0.0, par, true, target, s.rows, &plan);
+  ASSERT_TRUE(plan.valid);
+  EXPECT_NEAR(plan.duration, l, 1e-12);
+  const Eigen::Vector3d goal(target.x(), target.y(), 0.0);
+  for (int a = 0; a < 3; ++a) {
+    const Eigen::Vector4d p = cubicThrough(p0(a), v0(a), goal(a), l);
+    // Later cycles ignore the state passed in and play the cubic planned at the freeze.
+    for (double t : {0.853, 0.87, 0.895}) {
+      const double tau = t - 0.853;
+      sw::swingFootRows(s.schedule.state(t), s.preview, Eigen::Vector3d::Constant(9.0), Eigen::Vector3d::Zero(),
+                        0.0, par, true, target, s.rows, &plan);
+      const Eigen::VectorXd acc = s.rows.acceleration.evaluate(Eigen::VectorXd::Zero(s.preview.variables()));
+      EXPECT_NEAR(acc(a), 6.0 * p(0) * tau + 2.0 * p(1), 1e-8 * std::max(1.0, std::abs(acc(a)))) << a << " " << t;
+      if (a < 2) {
+        const Eigen::VectorXd jerk = s.rows.jerk.evaluate(Eigen::VectorXd::Zero(s.preview.variables()));
+        EXPECT_NEAR(jerk(a), 6.0 * p(0), 1e-8 * std::max(1.0, std::abs(jerk(a))));
+      }
+    }
+  }
+  EXPECT_EQ(s.rows.acceleration.matrix().norm(), 0.0);
+  // Unfrozen calls drop the plan; the next freeze plans anew.
+  sw::swingFootRows(s.schedule.state(0.6), s.preview, p0, v0, 0.0, par, false, target, s.rows, &plan);
+  EXPECT_FALSE(plan.valid);
+}
