@@ -54,7 +54,9 @@ LoopResult run(double duration, const Eigen::Vector2d& com_velocity0, const Eige
   sw::PreviewHorizon horizon, previous;
   schedule.reserve(horizon);
   schedule.reserve(previous);
-  sw::PointMassPreview preview(16);
+  sw::PointMassPreview preview(16), preview_prev(16);
+  Eigen::VectorXd guess = Eigen::VectorXd::Zero(2 + 32 + 8);
+  std::vector<hqp::RowStatus> bound_status(32 + 8);
   sw::PreviewInput in;
   in.com_height = 0.81;
   const double w = sw::pendulumFrequency(9.81, in.com_height);
@@ -114,8 +116,23 @@ LoopResult run(double duration, const Eigen::Vector2d& com_velocity0, const Eige
     obj.previous_acceleration = Eigen::Vector2d(cx(2), cy(2));
     sw::testing::buildPreviewHierarchy(preview, obj, h);
     const sw::HorizonShift shift = sw::StepSchedule::shift(previous, horizon);
-    const bool warm = shift.valid && !shift.structure_changed && shift.dropped_steps == 0 && h.n == last_n;
+    // Hot start: the x guess re-expressed by geometry; the bound statuses moved with the samples and
+    // footsteps they belong to (rows of levels 1-3 keep their meaning: the current CoP, eq. 14, objectives).
+    const bool warm = shift.valid && !shift.structure_changed;
+    if (warm) {
+      sw::previewGuess(preview_prev, previous, x.head(last_n), t - kDt, preview, horizon, guess.head(h.n));
+      x.head(h.n) = guess.head(h.n);
+      const int N = 16, Kp = (last_n - 2 - 2 * N) / 2, K = preview.steps();
+      for (int b = 0; b < h.bounds.count; ++b) bound_status[b] = hqp::RowStatus::Inactive;
+      for (int k = 0; k + shift.dropped_samples < N; ++k)
+        for (int a = 0; a < 2; ++a) bound_status[2 * k + a] = h.bounds.status[2 * (k + shift.dropped_samples) + a];
+      for (int j = 0; j < K && j + shift.dropped_steps < Kp; ++j)
+        for (int a = 0; a < 2; ++a)
+          bound_status[2 * N + 2 * j + a] = h.bounds.status[2 * N + 2 * (j + shift.dropped_steps) + a];
+      for (int b = 0; b < h.bounds.count; ++b) h.bounds.status[b] = bound_status[b];
+    }
     const hqp::SolveInfo info = solver.solve(h, x.head(h.n), warm);
+    std::swap(preview, preview_prev);  // preview_prev = this cycle's preview from here on
     last_n = h.n;
     std::swap(previous, horizon);
     ++out.cycles;
@@ -123,22 +140,22 @@ LoopResult run(double duration, const Eigen::Vector2d& com_velocity0, const Eige
     out.max_iterations = std::max(out.max_iterations, info.iterations);
     if (info.status != hqp::SolveStatus::Solved) ++out.unsolved;
     const Eigen::VectorXd v = x.head(h.n);
-    out.worst_capturability = std::max(out.worst_capturability, preview.capturability().evaluate(v).norm());
+    out.worst_capturability = std::max(out.worst_capturability, preview_prev.capturability().evaluate(v).norm());
     for (int j = 2; j < h.n; ++j)
-      out.worst_bound_violation = std::max({out.worst_bound_violation, preview.lowerBounds()(j) - v(j),
-                                            v(j) - preview.upperBounds()(j)});
-    const Eigen::VectorXd X = preview.comStates().evaluate(v), Z = preview.copWorld().evaluate(v);
+      out.worst_bound_violation = std::max({out.worst_bound_violation, preview_prev.lowerBounds()(j) - v(j),
+                                            v(j) - preview_prev.upperBounds()(j)});
+    const Eigen::VectorXd X = preview_prev.comStates().evaluate(v), Z = preview_prev.copWorld().evaluate(v);
     for (int a = 0; a < 2; ++a)
       out.worst_terminal_gap = std::max(out.worst_terminal_gap,
                                         std::abs(X(6 * 15 + 3 * a) + X(6 * 15 + 3 * a + 1) / w - Z(30 + a)));
-    if (preview.steps() >= 1) {
-      const Eigen::Vector2d next = v.segment<2>(preview.stepColumn(1));
+    if (preview_prev.steps() >= 1) {
+      const Eigen::Vector2d next = v.segment<2>(preview_prev.stepColumn(1));
       if (g.phase == sw::Phase::Single && g.support_step == last_support && i > 0 && g.phase_elapsed > 0.0)
         out.worst_target_jump = std::max(out.worst_target_jump, (next - last_next_step).norm());
       last_next_step = next;
     }
     // Swing foot: follow s̈₀ of eq. 16 (the whole body would track it exactly).
-    sw::swingFootRows(g, preview, s_pos, s_vel, 0.0, sw::SwingFootParameters{}, in.freeze_next_step,
+    sw::swingFootRows(g, preview_prev, s_pos, s_vel, 0.0, sw::SwingFootParameters{}, in.freeze_next_step,
                       world[g.support_step] + freeze.value(), swing, &frozen_cubic);
     if (swing.active) {
       if (!swinging) {  // lift-off: the swing foot starts from its footstep, at rest
@@ -146,7 +163,7 @@ LoopResult run(double duration, const Eigen::Vector2d& com_velocity0, const Eige
         s_vel.setZero();
         apex = 0.0;
         swinging = true;
-        sw::swingFootRows(g, preview, s_pos, s_vel, 0.0, sw::SwingFootParameters{}, in.freeze_next_step,
+        sw::swingFootRows(g, preview_prev, s_pos, s_vel, 0.0, sw::SwingFootParameters{}, in.freeze_next_step,
                           world[g.support_step] + freeze.value(), swing, &frozen_cubic);
       }
       const Eigen::Vector3d acc = swing.acceleration.evaluate(v);
