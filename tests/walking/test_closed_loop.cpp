@@ -282,19 +282,26 @@ TEST(ClosedLoopPreview, ForwardVelocityTargetWalksWithAlternatingBoundedSteps) {
               mean.y(), last);
 }
 
-TEST(ClosedLoopPreview, AnchoredGridAvoidsFootstepJumpsOfTheUniformShift) {
-  // The same forward walk under both sampling policies. With t_k = t + kT (thesis (b) without its
-  // time-interpolated transition frame) the support of every sample switches at once each 0.1 s and
-  // the planned footstep jumps by centimetres; on the grid anchored to the step timing it moves much less.
+TEST(ClosedLoopPreview, SamplingPoliciesCompared) {
+  // The same forward walk under both sampling policies. Anchored grid: the planned footstep moves by up
+  // to ~2 cm at a grid crossing early in the step and then settles, the swing foot lands at rest.
+  // Uniform shift with sliding transition frames (thesis (b)): the problem data change continuously, the
+  // footstep moves by a few mm every cycle all along the step, and the swing foot, still chasing it when
+  // the target freezes, lands with a residual velocity.
   const LoopResult a = run(4.0, Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0.0), -1.0, Eigen::Vector2d::Zero(),
                            0.2, sw::SamplingPolicy::ShrinkFirstInterval);
   const LoopResult b = run(4.0, Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0.0), -1.0, Eigen::Vector2d::Zero(),
                            0.2, sw::SamplingPolicy::ShiftWholeHorizon);
   EXPECT_EQ(a.unsolved + b.unsolved, 0);
-  EXPECT_LT(a.worst_target_jump, 0.5 * b.worst_target_jump);
+  EXPECT_LT(a.worst_capturability, 1e-8);  // (b) is not always capturable right after the standing start
+  EXPECT_LT(a.worst_bound_violation + b.worst_bound_violation, 1e-9);
+  EXPECT_LT(a.worst_landing_speed, 5e-3);
   EXPECT_LT(a.worst_landing_speed, b.worst_landing_speed);
+  EXPECT_LT(b.worst_target_jump, a.worst_target_jump);
   std::printf("[ policies ] largest footstep change per cycle: anchored %.4f m, uniform shift %.4f m; "
-              "touchdown speed %.4f vs %.4f m/s; mean iterations %.2f vs %.2f\n",
+              "touchdown speed %.4f vs %.4f m/s; mean iterations %.2f vs %.2f (max %d vs %d); "
+              "worst eq. 14 violation %.1e vs %.1e\n",
               a.worst_target_jump, b.worst_target_jump, a.worst_landing_speed, b.worst_landing_speed,
-              double(a.total_iterations) / a.cycles, double(b.total_iterations) / b.cycles);
+              double(a.total_iterations) / a.cycles, double(b.total_iterations) / b.cycles, a.max_iterations,
+              b.max_iterations, a.worst_capturability, b.worst_capturability);
 }

@@ -96,3 +96,55 @@ TEST(LexlsSnapshot, CapturabilityAndCopVelocityRowsHaveTheSameStructure) {
     EXPECT_DOUBLE_EQ(cen(r, 2 + r), 1.0);
   }
 }
+
+// The whole preview structure of the snapshot, including the footstep columns, is reproduced by policy
+// (b) with sliding transition frames at the instant that matches it: a standing start of D₀ = 0.4 s and
+// t = 5 ms, so that sample 3 is 5 ms into the slide from the midway frame to the first support foot and
+// sample 11 is 5 ms into the double support after the first touchdown (the snapshot's 0.05 weights).
+TEST(LexlsSnapshot, WholePreviewStructureWithSlidingTransitions) {
+  const std::string path = snapshotPath();
+  if (!std::ifstream(path)) GTEST_SKIP() << "LexLS snapshot not found at " << path << " (set STRIDE_LEXLS_DATA)";
+  const int n = 88, first = 50;  // 0-based column of c̈₀ˣ; the preview block is columns 50..87
+  const auto cap = readLevel(path, 3, n);
+  const auto obj = readLevel(path, 4, n);
+  ASSERT_EQ(cap.size(), 2u);
+  const double inv_w2 = obj[0][first] / obj[0][first + 2];
+
+  sw::StepTiming timing;
+  timing.initial_double_support = 0.4;
+  timing.first_swing = sw::Foot::Left;
+  sw::StepSchedule schedule(timing, sw::PreviewSampling{16, 0.1, sw::SamplingPolicy::ShiftWholeHorizon});
+  sw::PreviewHorizon h;
+  schedule.reserve(h);
+  schedule.horizon(0.005, h);
+  sw::PointMassPreview preview(16);
+  sw::PreviewInput in;
+  in.com_height = 9.81 * inv_w2;
+  in.first_step_on_ground = Eigen::Vector2d(0.0, -0.095);
+  preview.update(h, in);
+  ASSERT_EQ(preview.variables(), 38);
+  ASSERT_EQ(preview.steps(), 2);
+
+  // Capturability: proportional on all 38 preview columns.
+  const auto ours = preview.capturability().matrix();
+  for (int a = 0; a < 2; ++a) {
+    const double scale = cap[a][first + a] / ours(a, a);
+    for (int c = 0; c < 38; ++c)
+      EXPECT_NEAR(scale * ours(a, c), cap[a][first + c], 1e-10 * std::max(1.0, std::abs(cap[a][first + c])))
+          << "capturability row " << a << ", preview column " << c;
+  }
+  // CoP velocity rows: all 38 columns, the snapshot's rows are ours times √0.05.
+  const auto vel = preview.copVelocity().matrix();
+  for (int r = 0; r < 32; ++r)
+    for (int c = 0; c < 38; ++c)
+      EXPECT_NEAR(std::sqrt(0.05) * vel(r, c), obj[r][first + c], 1e-10) << "CoP velocity row " << r << ", column " << c;
+  // Simple bounds of the preview variables (level 0 of the snapshot).
+  for (int k = 1; k <= 16; ++k) {
+    const int c = sw::PointMassPreview::copColumn(k);
+    EXPECT_DOUBLE_EQ(preview.upperBounds()(c + 1), k <= 2 ? 0.124 : 0.029) << k;
+  }
+  EXPECT_DOUBLE_EQ(preview.lowerBounds()(preview.stepColumn(1) + 1), -0.095);
+  EXPECT_DOUBLE_EQ(preview.upperBounds()(preview.stepColumn(1) + 1), -0.095);
+  EXPECT_DOUBLE_EQ(preview.lowerBounds()(preview.stepColumn(2) + 1), 0.19);
+  EXPECT_DOUBLE_EQ(preview.upperBounds()(preview.stepColumn(2) + 1), 0.30);
+}

@@ -67,8 +67,11 @@ struct Fixture {
     return j == 0 ? input.support_yaw : (input.step_yaw.size() ? input.step_yaw(j - 1) : input.support_yaw);
   }
   Eigen::Vector2d copWorld(int k) const {
-    const int j = horizon.samples[k - 1].step_var + 1;
-    return footstep(j) + rot(yawOf(j)) * v.segment<2>(sw::PointMassPreview::copColumn(k));
+    const auto& s = horizon.samples[k - 1];
+    const int j = s.step_var + 1;
+    Eigen::Vector2d frame = footstep(j);
+    if (s.blend > 1e-9) frame += s.blend * (footstep(j + 1) - footstep(j));  // sliding transition frame
+    return frame + rot(yawOf(j)) * v.segment<2>(sw::PointMassPreview::copColumn(k));
   }
 };
 
@@ -82,8 +85,11 @@ TEST(PreviewMaps, WorldCopFromFootFramesAndBack) {
     for (int k = 1; k <= 16; ++k) {
       EXPECT_LT((z.segment<2>(2 * (k - 1)) - f.copWorld(k)).norm(), 1e-14) << "t " << t << " k " << k;
       // Back to the support frame: ẑ = Rᵀ (z − p).
-      const int j = f.horizon.samples[k - 1].step_var + 1;
-      const Eigen::Vector2d zhat = rot(f.yawOf(j)).transpose() * (z.segment<2>(2 * (k - 1)) - f.footstep(j));
+      const auto& smp = f.horizon.samples[k - 1];
+      const int j = smp.step_var + 1;
+      Eigen::Vector2d frame = f.footstep(j);
+      if (smp.blend > 1e-9) frame += smp.blend * (f.footstep(j + 1) - f.footstep(j));
+      const Eigen::Vector2d zhat = rot(f.yawOf(j)).transpose() * (z.segment<2>(2 * (k - 1)) - frame);
       EXPECT_LT((zhat - f.v.segment<2>(sw::PointMassPreview::copColumn(k))).norm(), 1e-14);
     }
     for (int j = 0; j <= f.preview.steps(); ++j)
@@ -188,9 +194,10 @@ TEST(PreviewMaps, CopVelocityAndCenteringRows) {
 
 TEST(PreviewMaps, BoundsPerPhaseAndMirroredFootsteps) {
   std::mt19937 rng(1);
-  // During the initial double support (t = 0.05): DS box on the first samples, footstep 1 fixed.
+  // During the initial double support (t = 0.05, anchored grid): DS box on the samples of the standing
+  // start, footstep 1 fixed.
   {
-    Fixture f(0.05, sw::SamplingPolicy::ShiftWholeHorizon, rng, false);
+    Fixture f(0.05, sw::SamplingPolicy::ShrinkFirstInterval, rng, false);
     const auto lb = f.preview.lowerBounds();
     const auto ub = f.preview.upperBounds();
     EXPECT_TRUE(std::isinf(lb(0)) && std::isinf(ub(1)));
@@ -209,7 +216,7 @@ TEST(PreviewMaps, BoundsPerPhaseAndMirroredFootsteps) {
         EXPECT_DOUBLE_EQ(lb(c + 1), -0.029);
       }
     }
-    EXPECT_EQ(ds, 1);  // t_1 = 0.15 < D₀ = 0.2 ≤ t_2
+    EXPECT_EQ(ds, 2);  // intervals (0.05, 0.1] and (0.1, 0.2] lie in the standing start [0, D₀ = 0.2)
     const int c1 = f.preview.stepColumn(1);
     EXPECT_DOUBLE_EQ(lb(c1), 0.0);
     EXPECT_DOUBLE_EQ(ub(c1), 0.0);

@@ -98,10 +98,24 @@ TEST(StepSchedule, SamplesMatchBruteForceTimelineAndK) {
         EXPECT_NEAR(smp.time - prev, smp.interval, 1e-12);
         const double probe = policy == sw::SamplingPolicy::ShiftWholeHorizon ? smp.time : 0.5 * (prev + smp.time);
         const Span& sp = spanAt(tl, probe);
-        EXPECT_EQ(smp.support_step, sp.owner) << "t " << t << " k " << k + 1;
-        EXPECT_EQ(smp.phase, sp.phase) << "t " << t << " k " << k + 1;
-        EXPECT_EQ(smp.step_var, sp.owner - now - 1);
-        last = std::max(last, sp.owner);
+        int owner = sp.owner;
+        sw::Phase phase = sp.phase;
+        double blend = 0.0;
+        if (policy == sw::SamplingPolicy::ShiftWholeHorizon) {
+          // (b): inside a transition the frame slides from the old footstep to the new one.
+          if (sp.phase == sw::Phase::Double) {
+            owner = sp.owner - 1;
+            blend = (smp.time - sp.start) / 0.1;
+          } else if (sp.phase == sw::Phase::InitialDouble && smp.time >= 0.1 - 1e-9) {
+            phase = sw::Phase::Double;
+            blend = (smp.time - 0.1) / 0.1;
+          }
+        }
+        EXPECT_EQ(smp.support_step, owner) << "t " << t << " k " << k + 1;
+        EXPECT_EQ(smp.phase, phase) << "t " << t << " k " << k + 1;
+        EXPECT_NEAR(smp.blend, blend, 1e-9) << "t " << t << " k " << k + 1;
+        EXPECT_EQ(smp.step_var, owner - now - 1);
+        last = std::max(last, owner + (phase == sw::Phase::Double && blend > 1e-9 ? 1 : 0));
         prev = smp.time;
       }
       EXPECT_EQ(h.steps, last - now) << t;
@@ -115,14 +129,14 @@ TEST(StepSchedule, SamplesMatchBruteForceTimelineAndK) {
         if (sp.phase != sw::Phase::Double || sp.start < h.samples[0].time - 1e-9 || sp.end > h.samples[15].time + 1e-9)
           continue;
         int count = 0;
-        for (const auto& smp : h.samples) count += smp.phase == sw::Phase::Double && smp.support_step == sp.owner;
+        const int expected_owner = policy == sw::SamplingPolicy::ShiftWholeHorizon ? sp.owner - 1 : sp.owner;
+        for (const auto& smp : h.samples) count += smp.phase == sw::Phase::Double && smp.support_step == expected_owner;
         EXPECT_EQ(count, 1) << "t " << t << " DS of step " << sp.owner;
       }
     }
-    if (policy == sw::SamplingPolicy::ShrinkFirstInterval)
-      EXPECT_EQ(k_seen, (std::set<int>{1, 2}));  // K = 1 during double support, 2 in single support
-    else
-      EXPECT_EQ(k_seen, (std::set<int>{2}));     // (b): the horizon always reaches two footsteps
+    // (a): K = 1 during a double support, 2 in single support. (b): K = 2, except at the instants where
+    // the last sample falls exactly on a touchdown (its slide has not begun).
+    EXPECT_EQ(k_seen, (std::set<int>{1, 2}));
   }
 }
 
@@ -149,15 +163,12 @@ TEST(StepSchedule, ShiftDescriptionForHotStart) {
         EXPECT_FALSE(sh.structure_changed) << t;  // after the shift, every kept sample keeps its support
       } else {
         EXPECT_EQ(sh.dropped_samples, 0) << t;
-        if (!crossed) {
-          EXPECT_FALSE(sh.structure_changed) << t;
-        }
       }
       std::swap(a, b);
     }
     EXPECT_EQ(crossings, 20);
     if (policy == sw::SamplingPolicy::ShiftWholeHorizon) {
-      EXPECT_EQ(changes, crossings);
+      EXPECT_EQ(changes, 0);  // sliding transition frames: the geometry of every sample is continuous in t
     }
   }
 }

@@ -99,6 +99,11 @@ void PointMassPreview::update(const PreviewHorizon& h, const PreviewInput& in) {
     cop_world_.A.block(2 * (k - 1), 0, 2, n) = step_A_.block(2 * j, 0, 2, n);
     cop_world_.A.block<2, 2>(2 * (k - 1), copColumn(k)) += rotation(yaw_(j));
     cop_world_.b.segment<2>(2 * (k - 1)) = step_b_.segment<2>(2 * j);
+    if (s.blend > 1e-9 && j + 1 <= K_) {
+      // Sliding frame: p_j + w (p_{j+1} − p_j); the CoP offset stays in footstep j's orientation.
+      cop_world_.A.block(2 * (k - 1), 0, 2, n) += s.blend * (step_A_.block(2 * (j + 1), 0, 2, n) - step_A_.block(2 * j, 0, 2, n));
+      cop_world_.b.segment<2>(2 * (k - 1)) += s.blend * (step_b_.segment<2>(2 * (j + 1)) - step_b_.segment<2>(2 * j));
+    }
   }
 
   // CoM states: per axis x_k = S_k (c₀, ċ₀, c̈₀) + Σ_i U_{k,i} z_i.

@@ -134,9 +134,25 @@ void StepSchedule::horizon(double t, PreviewHorizon& h) const {
         sampling_.policy == SamplingPolicy::ShiftWholeHorizon ? s.time : 0.5 * (prev + s.time);
     const Owner o = ownerAt(timing_, probe);
     s.phase = o.phase;
-    s.support_step = std::max(o.step, h.now.support_step);
+    s.support_step = o.step;
+    s.blend = 0.0;
+    if (sampling_.policy == SamplingPolicy::ShiftWholeHorizon) {
+      // Transitions slide the support frame from the old sole to the new one.
+      const double slide_start = timing_.initial_double_support - timing_.double_support;
+      if (o.phase == Phase::Double) {
+        s.support_step = o.step - 1;
+        s.blend = std::clamp((s.time - supportStart(o.step)) / timing_.double_support, 0.0, 1.0);
+      } else if (o.phase == Phase::InitialDouble && s.time + kTimeEps >= slide_start) {
+        s.phase = Phase::Double;
+        s.support_step = 0;
+        s.blend = std::clamp((s.time - slide_start) / timing_.double_support, 0.0, 1.0);
+      }
+    }
+    s.support_step = std::max(s.support_step, h.now.support_step);
     s.step_var = s.support_step - h.now.support_step - 1;
-    last_step = std::max(last_step, s.support_step);
+    // The next footstep enters once the slide has begun (blend > 1e-9: an instant exactly at the
+    // touchdown does not need it).
+    last_step = std::max(last_step, s.support_step + (s.phase == Phase::Double && s.blend > 1e-9 ? 1 : 0));
     prev = s.time;
   }
   h.steps = last_step - h.now.support_step;
@@ -167,8 +183,12 @@ HorizonShift StepSchedule::shift(const PreviewHorizon& previous, const PreviewHo
   for (int k = 0; k < n; ++k) {
     const int kp = k + s.dropped_samples;
     if (kp >= n) break;  // samples appended at the end have no predecessor
-    if (now.samples[k].support_step != previous.samples[kp].support_step ||
-        now.samples[k].phase != previous.samples[kp].phase) {
+    // Geometry is continuous when support_step + blend is (a slide that completes hands over to the
+    // next footstep at blend 0).
+    const double a = now.samples[k].support_step + now.samples[k].blend;
+    const double b = previous.samples[kp].support_step + previous.samples[kp].blend;
+    const bool both_sliding = now.samples[k].phase == Phase::Double || previous.samples[kp].phase == Phase::Double;
+    if (std::abs(a - b) > 0.5 || (!both_sliding && now.samples[k].phase != previous.samples[kp].phase)) {
       s.structure_changed = true;
       break;
     }

@@ -24,10 +24,11 @@
 ///    At a grid crossing the samples shift by one (HorizonShift::dropped_samples = 1). K = 1 during a
 ///    double support, 2 during a single support (N = 16).
 ///  - SamplingPolicy::ShiftWholeHorizon (thesis heuristic (b)): t_k = t + kT, all T_k = T; the whole
-///    horizon moves with the control period. Each double support holds one sample instant, given to the
-///    foot that has just landed. When t crosses a grid point every sample crosses a phase boundary at
-///    once; without the time-interpolated transition frame of the authors' code (see the docs) the
-///    planned footsteps then jump (≈5 cm in the closed-loop test) — hence the default above. K = 2.
+///    horizon moves with the control period. A sample instant inside a transition gets a support frame
+///    that slides linearly in time from the old sole to the new one (PreviewSample::blend), as the
+///    authors' code does (test_01.dat): transitions are each transitional double support and the last
+///    T_d of the initial double support (mid-frame → first support foot). The problem data then change
+///    continuously with t: no sample switches support abruptly. K = 2 in walking at N = 16.
 #pragma once
 
 #include <Eigen/Core>
@@ -84,8 +85,12 @@ struct PreviewSample {
   double time = 0.0;        ///< t_k [s] (absolute)
   double interval = 0.0;    ///< T_k = t_k − t_{k−1} [s]
   Phase phase = Phase::Single;  ///< phase at t_k
-  int support_step = 0;     ///< absolute footstep index supporting at t_k
+  int support_step = 0;     ///< absolute footstep index supporting at t_k (the old one during a transition)
   int step_var = -1;        ///< -1 if support_step is the current support, else j−1 for variable Δp̂_j
+  /// ShiftWholeHorizon only: w ∈ [0, 1) for a sample inside a transition (phase Double): its support
+  /// frame slides from footstep support_step to support_step + 1, p = p_σ + w (p_{σ+1} − p_σ),
+  /// w = time into the transition / T_d. 0 otherwise.
+  double blend = 0.0;
 };
 
 /// Relation of this cycle's horizon to the previous one, for hot starting the solver.
