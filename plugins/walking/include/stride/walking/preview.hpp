@@ -5,7 +5,9 @@
 /// variables 51-88 there):
 ///   v[0..1]                 c̈₀^{xy}: current CoM acceleration (shared with the whole body, eq. 15)
 ///   v[2+2(k−1) .. +1]       ẑ_k, k = 1..N: CoP at sample k in the frame of the footstep supporting at t_k,
-///                           ẑ_k = R_{σ_k}ᵀ (z_k − p_{σ_k})
+///                           ẑ_k = R_{σ_k}ᵀ (z_k − p_{σ_k}); inside a transition under
+///                           SamplingPolicy::ShiftWholeHorizon the frame origin slides,
+///                           p = p_σ + w (p_{σ+1} − p_σ), w = PreviewSample::blend
 ///   v[2+2N+2(j−1) .. +1]    Δp̂_j, j = 1..K: position of the j-th future footstep relative to the previous
 ///                           one (j−1; j = 0 is the current support), in the previous one's frame:
 ///                           p_j = p_{j−1} + R_{j−1} Δp̂_j
@@ -109,7 +111,7 @@ class PointMassPreview {
   double stepYaw(int j) const { return yaw_(j); }    ///< yaw of footstep j = 0..K [rad]
 
   // ---- maps (value = A v + b) ---------------------------------------------------------------
-  /// World CoP z_k (2N rows, (x, y) per sample): z_k = p_{σ_k} + R_{σ_k} ẑ_k.
+  /// World CoP z_k (2N rows, (x, y) per sample): z_k = p_{σ_k} + w_k (p_{σ_k+1} − p_{σ_k}) + R_{σ_k} ẑ_k.
   const AffineRows& copWorld() const { return cop_world_; }
   /// World position of footstep j = 0..K (2 rows): j = 0 is the current support (constant).
   AffineRows footstepWorld(int j) const;  // allocates (copies); use the two below in a control cycle
