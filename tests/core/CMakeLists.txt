@@ -2,11 +2,12 @@
 # Controller against the solver called directly, allocation-free cycles, stride-check, SDK round trip.
 set(fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 stride_add_plugin(stride_toy SOURCES plugins/toy.cpp OUTPUT_DIRECTORY ${fixture_dir} NO_INSTALL)
-foreach(broken throws no_entry abi unresolved)
+foreach(broken throws no_entry abi unresolved segfault)
   stride_add_plugin(stride_broken_${broken} SOURCES plugins/broken_${broken}.cpp
     OUTPUT_DIRECTORY ${fixture_dir} NO_INSTALL)
 endforeach()
-set(fixtures stride_toy stride_broken_throws stride_broken_no_entry stride_broken_abi stride_broken_unresolved)
+set(fixtures stride_toy stride_broken_throws stride_broken_no_entry stride_broken_abi stride_broken_unresolved
+  stride_broken_segfault)
 
 function(stride_core_test name)
   add_executable(${name} ${ARGN})

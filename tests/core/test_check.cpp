@@ -69,3 +69,14 @@ TEST(StrideCheck, InvalidFileGivesLocatedErrorAndStatus1) {
   EXPECT_TRUE(contains(r.out, file + ":11:")) << r.out;
   EXPECT_TRUE(contains(r.out, "expected a real number")) << r.out;
 }
+
+TEST(StrideCheck, APluginThatCrashesIsReportedNotFatal) {
+  const std::string file = stride::core::test::writeFile(
+      "check_segfault.xml", stride::core::test::toyHeader() +
+                                "  <plugins><library name=\"stride_broken_segfault\"/></plugins>\n"
+                                "  <hierarchy>\n    <level name=\"a\">\n      <term type=\"segfaults_in_constructor\"/>\n"
+                                "    </level>\n  </hierarchy>\n</stride>\n");
+  const Outcome r = run(file);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.out, "crashed with signal 11")) << r.out;
+}

@@ -1,20 +1,28 @@
 // stride-check: validates a hierarchy file and prints what it resolves to, or describes a plugin type.
 //
-//   stride-check FILE.xml [--json] [--plugin-path DIR]...
+//   stride-check FILE.xml [--json] [--plugin-path DIR]... [--no-fork]
 //   stride-check --describe TYPE [FILE.xml] [--plugin-path DIR]...
 //   stride-check --list [FILE.xml] [--plugin-path DIR]...
 //
 // Exit status: 0 valid, 1 invalid (the error is printed on stderr with file:line), 2 bad usage.
+// The work runs in a child process, so that a plugin that crashes while loading or constructing (a
+// segmentation fault in its constructor) is reported as such instead of killing the check silently.
 #include <stride/core/config.hpp>
 #include <stride/core/controller.hpp>
 #include <stride/core/loader.hpp>
 
+#include <csignal>
 #include <cstdio>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <set>
 #include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace stride::core;
@@ -22,7 +30,7 @@ using namespace stride::core;
 namespace {
 
 int usage() {
-  std::cerr << "usage: stride-check FILE.xml [--json] [--plugin-path DIR]...\n"
+  std::cerr << "usage: stride-check FILE.xml [--json] [--plugin-path DIR]... [--no-fork]\n"
                "       stride-check --describe TYPE [FILE.xml] [--plugin-path DIR]...\n"
                "       stride-check --list [FILE.xml] [--plugin-path DIR]...\n"
                "Validates a Stride hierarchy file and prints its levels, variable blocks and row counts at the\n"
@@ -83,10 +91,16 @@ void describe(const TypeInfo& t, const Library& lib) {
   std::cout << "  parameters:\n";
   for (const auto& s : t.schema.specs()) {
     std::string type = toString(s.type);
-    if (s.type == ParamType::Vector && s.size >= 0) type += "[" + std::to_string(s.size) + "]";
-    const std::string def = s.required() ? "required" : "default " + formatParamValue(*s.default_value);
+    if (s.type == ParamType::Vector && s.size >= 0) type.append("[").append(std::to_string(s.size)).append("]");
+    std::string def = "required";
+    if (!s.required()) {
+      const std::string v = formatParamValue(*s.default_value);
+      def = "default ";
+      def.append(v.empty() ? "(empty)" : v);
+    }
+    def += def.size() < 22 ? std::string(22 - def.size(), ' ') : std::string("  ");
     std::cout << "    " << std::left << std::setw(18) << s.name << std::setw(12) << type << std::setw(10)
-              << (s.unit.empty() ? "-" : s.unit) << std::setw(22) << def << s.doc << "\n";
+              << (s.unit.empty() ? "-" : s.unit) << def << s.doc << "\n";
   }
 }
 
@@ -143,8 +157,39 @@ int check(const std::string& file, bool json, const std::vector<std::string>& ex
 
 }  // namespace
 
+int run(const std::vector<std::string>& args);
+
+/// Runs the check in a child process and reports a crash of the child (usually a plugin's fault).
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  bool fork_child = true;
+  for (auto it = args.begin(); it != args.end();)
+    if (*it == "--no-fork") fork_child = false, it = args.erase(it);
+    else ++it;
+  if (!fork_child) return run(args);
+  std::cout.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0) return run(args);
+  if (pid == 0) {
+    const int rc = run(args);
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(rc);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    std::cerr << "stride-check: the check crashed with signal " << sig << " (" << ::strsignal(sig)
+              << ") while loading or assembling; a plugin library (its registration, a constructor or a hook) "
+                 "is the likely cause: run with --no-fork under a debugger to see where\n";
+    return 1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+int run(const std::vector<std::string>& args) {
   std::string file, describe_type;
   bool json = false, list = false, want_describe = false;
   std::vector<std::string> extra;
