@@ -66,6 +66,7 @@ stride_scenario_test(NAME scenario_reach_ideal_short SCENARIO reach.xml ENGINE i
 stride_scenario_test(NAME scenario_reach_full SCENARIO reach.xml ENGINE ode FULL
   CHECKS "fell=false" "final_hand_error_m<0.03" "steps_taken>4")
 stride_scenario_test(NAME scenario_reach_push_full SCENARIO reach_push.xml ENGINE ode FULL
-  CHECKS "fell=false" "cop_inside_support_ratio>=0.99" "pushes.0.complete=true" "pushes.1.complete=true")
+  CHECKS "fell=false" "cop_inside_support_ratio>=0.99" "pushes.0.complete=true" "pushes.1.complete=true"
+         "pushes.0.landing_shift_m>=0.03" "pushes.1.landing_shift_m>=0.03")
 stride_scenario_test(NAME scenario_walk_in_place_full SCENARIO walk_in_place.xml ENGINE ode FULL
-  CHECKS "fell=false" "steps_taken>4")
+  CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05")

@@ -94,7 +94,7 @@ TEST(Host, SummaryHasEveryFieldWithSaneValues) {
   EXPECT_GE(max_settled, 0.0);
   EXPECT_LT(max_settled, 0.1);
   for (const char* key : {"cycle_ms", "solve_ms", "iterations", "pushes", "cop_inside_support_ratio",
-                          "real_time_factor", "cpu", "footsteps", "soles", "status"})
+                          "real_time_factor", "cpu", "footsteps", "soles", "status", "feet_drift_m"})
     EXPECT_NE(jsonToken(js, key), "<missing>") << key;
   EXPECT_NE(js.find("\"cycle_ms\": {\"mean\": "), std::string::npos);
   EXPECT_NE(js.find("\"p99\": "), std::string::npos);
@@ -122,6 +122,18 @@ TEST(Host, SameRunTwiceGivesTheSameLog) {
     ASSERT_GT(la.size(), 50u);
     for (std::size_t i = 0; i < la.size(); ++i) ASSERT_EQ(la[i], lb[i]) << toString(e) << " row " << i;
   }
+}
+
+TEST(Host, DumpProblemsWritesEveryCycle) {
+  Scenario sc = stand();
+  RunOptions o = options("dump", EngineKind::Ideal, 0.05);
+  o.dump_problems = true;
+  const RunSummary s = runScenario(sc, o);
+  std::ifstream in(fs::path(s.out_dir) / "problems.lexls");
+  int cycles = 0;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("# stride cycle", 0) == 0) ++cycles;
+  EXPECT_EQ(cycles, 10);
 }
 
 TEST(Host, TimelineErrorsNameTheScenarioLine) {

@@ -236,7 +236,15 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   std::vector<std::array<double, 4>> footsteps;  // x, y, yaw, foot index
   long cop_cycles = 0, cop_inside = 0;
   long status_count[3] = {0, 0, 0};
-  bool have_plan_cop = false, checked_signals = false, checked_tau = false;
+  bool have_plan_cop = false, have_footsteps = false, checked_signals = false, checked_tau = false;
+  // Planned footsteps (signal of x, y pairs, the first pair the next touch-down): written to
+  // footsteps_plan.csv whenever they change; the plan at each push is compared with the next landing.
+  std::FILE* plan_log = nullptr;
+  Eigen::VectorXd last_plan;
+  std::vector<Eigen::Vector2d> plan_at_push(sc.pushes.size(), Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  std::vector<double> landing_shift(sc.pushes.size(), std::numeric_limits<double>::quiet_NaN());
+  std::size_t next_push = 0;
+  Eigen::Vector2d feet_start = Eigen::Vector2d::Zero(), feet_end = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> corners, hull;
   const auto wall_start = Clock::now();
   auto second_start = wall_start;
@@ -256,6 +264,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     const core::CycleResult& r = controller.update(state, t);
     if (!checked_signals) {
       have_plan_cop = optionalSignal(sc.outputs.planned_cop);
+      have_footsteps = optionalSignal(sc.outputs.footsteps);
+      if (have_footsteps) plan_log = std::fopen((out / "footsteps_plan.csv").c_str(), "w");
       checked_signals = true;
     }
     qdd = controller.value(sc.acceleration);
@@ -295,6 +305,20 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       if (s.size() >= 2) plan_cop = s.head<2>();
     }
 
+    if (have_footsteps) {
+      const auto plan = controller.signal(sc.outputs.footsteps);
+      if (plan_log && (plan.size() != last_plan.size() || plan != last_plan)) {
+        std::fprintf(plan_log, "%.6f", t);
+        for (int i = 0; i < plan.size(); ++i) std::fprintf(plan_log, ",%.9g", plan[i]);
+        std::fputc('\n', plan_log);
+        last_plan = plan;
+      }
+      while (next_push < sc.pushes.size() && sc.pushes[next_push].time <= t + 1e-9) {
+        if (plan.size() >= 2) plan_at_push[next_push] = plan.head<2>();
+        ++next_push;
+      }
+    }
+
     // Support polygon of the feet in contact; steps = touch-downs after a flight.
     corners.clear();
     Eigen::Vector2d support = Eigen::Vector2d::Zero();
@@ -306,6 +330,10 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
         if (!was_in_contact[i] && air_time[i] >= kStepMinAirTime) {
           ++sum.steps_taken;
           footsteps.push_back({p.x(), p.y(), std::atan2(R(1, 0), R(0, 0)), static_cast<double>(i)});
+          // First landing after a push: how far from where the plan at the push put it.
+          for (std::size_t j = 0; j < sc.pushes.size(); ++j)
+            if (sc.pushes[j].time <= t && std::isnan(landing_shift[j]) && plan_at_push[j].allFinite())
+              landing_shift[j] = (p.head<2>() - plan_at_push[j]).norm();
         }
         air_time[i] = 0;
       } else if (k > 0) {
@@ -319,6 +347,13 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
           for (double x : {soles[i].x_min, soles[i].x_max})
             for (double y : {soles[i].y_min, soles[i].y_max}) corners.push_back((p + R * Eigen::Vector3d(x, y, 0)).head<2>());
       }
+    }
+    {
+      Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+      for (auto f : feet) mid += data.frame_translation[f].head<2>();
+      mid /= static_cast<double>(feet.size());
+      if (k == 0) feet_start = mid;
+      feet_end = mid;
     }
     if (in_contact) support /= in_contact;
     else support.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -405,6 +440,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     }
   }
   std::fclose(log);
+  if (plan_log) std::fclose(plan_log);
   controller.setProblemDump(nullptr);
   const double wall_total = std::chrono::duration<double>(Clock::now() - wall_start).count();
 
@@ -436,6 +472,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
        << (sum.max_hand_error_after_settle >= 0 ? num(sum.max_hand_error_after_settle) : "null") << ",\n";
     js << "  \"settle_time_s\": " << num(sc.outputs.settle_time) << ",\n";
     js << "  \"steps_taken\": " << sum.steps_taken << ",\n";
+    js << "  \"feet_drift_m\": " << num((feet_end - feet_start).norm()) << ",\n";
     js << "  \"footsteps\": [";
     for (std::size_t i = 0; i < footsteps.size(); ++i)
       js << (i ? ", " : "") << "{\"foot\": " << jsonString(sc.outputs.feet[static_cast<std::size_t>(footsteps[i][3])])
@@ -449,7 +486,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     for (std::size_t i = 0; i < reports.size(); ++i)
       js << (i ? ", " : "") << "{\"time_s\": " << num(reports[i].push.time) << ", \"body\": " << jsonString(reports[i].push.body)
          << ", \"impulse_Ns\": " << json(reports[i].push.impulse) << ", \"duration_s\": " << num(reports[i].push.duration)
-         << ", \"delivered_Ns\": " << json(reports[i].delivered) << ", \"complete\": " << (reports[i].done ? "true" : "false") << "}";
+         << ", \"delivered_Ns\": " << json(reports[i].delivered) << ", \"complete\": " << (reports[i].done ? "true" : "false")
+         << ", \"landing_shift_m\": " << (i < landing_shift.size() ? json(landing_shift[i]) : "null") << "}";
     js << "],\n";
     js << "  \"cycle_ms\": " << json(sum.cycle_ms) << ",\n  \"solve_ms\": " << json(sum.solve_ms) << ",\n";
     js << "  \"iterations\": {\"mean\": " << num(sum.iterations_mean) << ", \"max\": " << sum.iterations_max << "},\n";
