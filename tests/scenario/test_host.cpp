@@ -96,6 +96,9 @@ TEST(Host, SummaryHasEveryFieldWithSaneValues) {
   for (const char* key : {"cycle_ms", "solve_ms", "iterations", "pushes", "cop_inside_support_ratio",
                           "real_time_factor", "cpu", "footsteps", "soles", "status", "feet_drift_m"})
     EXPECT_NE(jsonToken(js, key), "<missing>") << key;
+  // Ideal engine: the feet are kinematically fixed, and the CoP of the commanded motion stays in the support.
+  EXPECT_LT(jsonNumber(js, "feet_drift_m"), 1e-6);
+  EXPECT_GE(jsonNumber(js, "cop_inside_support_ratio"), 0.99);
   EXPECT_NE(js.find("\"cycle_ms\": {\"mean\": "), std::string::npos);
   EXPECT_NE(js.find("\"p99\": "), std::string::npos);
   // The push of stand.xml (2 N·s along x at 2.0 s) is reported as delivered.

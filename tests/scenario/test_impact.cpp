@@ -150,3 +150,48 @@ TEST(IdealEngine, PushOnAStandingRobotKeepsTheFeetStillAndReportsTheImpulse) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(IdealCop, AtRestAndUnderUniformVerticalAccelerationIsTheCoMProjection) {
+  // Closed form: when every body has the same linear acceleration a ẑ and no rotation, the ground reaction
+  // is m (g + a) ẑ through the CoM, so the CoP is the CoM's ground projection.
+  Fixture fx;
+  std::mt19937 rng(5);
+  const Eigen::VectorXd q = randomConfiguration(fx.model, rng);
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(fx.model.nv);
+  centerOfMass(fx.model, fx.data, q);
+  const Eigen::Vector2d com = fx.data.com.head<2>();
+  for (double a : {0.0, 2.0, -4.0}) {
+    Eigen::VectorXd qdd = Eigen::VectorXd::Zero(fx.model.nv);
+    qdd[2] = a;
+    Eigen::Vector2d cop;
+    ASSERT_TRUE(sim::groundReactionCop(fx.model, fx.data, q, v, qdd, cop));
+    EXPECT_LT((cop - com).norm(), 1e-10) << "a = " << a;
+  }
+  // Free fall (a = −g): no support.
+  Eigen::VectorXd qdd = Eigen::VectorXd::Zero(fx.model.nv);
+  qdd[2] = -9.81;
+  Eigen::Vector2d cop;
+  EXPECT_FALSE(sim::groundReactionCop(fx.model, fx.data, q, v, qdd, cop));
+}
+
+TEST(IdealCop, HorizontalCoMAccelerationShiftsTheCopByTheLipFormula) {
+  // Linear acceleration a x̂ of the whole robot, no rotation: F = m (a, 0, g), moment about the CoM zero,
+  // so the CoP is c_x − c_z a / g (the linear-inverted-pendulum relation, exact here).
+  Fixture fx;
+  std::mt19937 rng(9);
+  Eigen::VectorXd q = randomConfiguration(fx.model, rng);
+  q[2] = 0.7;
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(fx.model.nv);
+  centerOfMass(fx.model, fx.data, q);
+  const Eigen::Vector3d c = fx.data.com;
+  Eigen::VectorXd qdd = Eigen::VectorXd::Zero(fx.model.nv);
+  qdd[0] = 1.5;
+  Eigen::Vector2d cop;
+  ASSERT_TRUE(sim::groundReactionCop(fx.model, fx.data, q, v, qdd, cop));
+  EXPECT_NEAR(cop.x(), c.x() - c.z() * 1.5 / 9.81, 1e-10);
+  EXPECT_NEAR(cop.y(), c.y(), 1e-10);
+}
+
+}  // namespace

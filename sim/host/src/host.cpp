@@ -4,6 +4,8 @@
 
 #include "support.hpp"
 
+#include <stride/sim/impact.hpp>
+
 #include <stride/core/controller.hpp>
 #include <stride/core/robot_model.hpp>
 #include <stride/model/center_of_mass.hpp>
@@ -297,7 +299,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     const double tilt = tiltOf(data.frame_translation.empty() ? Eigen::Matrix3d::Identity() : data.frame_rotation[torso]);
     const auto& contact = engine->feetInContact();
     Eigen::Vector2d cop;
-    const bool have_cop = engine->measuredCop(cop);
+    const bool have_cop = engine_kind == EngineKind::Ode ? engine->measuredCop(cop)
+                                                         : groundReactionCop(model, data, state.q, state.v, qdd, cop);
     if (!have_cop) cop.setConstant(std::numeric_limits<double>::quiet_NaN());
     Eigen::Vector2d plan_cop = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
     if (have_plan_cop) {
@@ -494,7 +497,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     js << "  \"status\": {\"solved\": " << status_count[0] << ", \"degraded\": " << status_count[1]
        << ", \"fallback\": " << status_count[2] << "},\n";
     js << "  \"cop_inside_support_ratio\": " << (sum.cop_inside_support_ratio >= 0 ? num(sum.cop_inside_support_ratio) : "null") << ",\n";
-    js << "  \"cop_source\": " << jsonString(engine_kind == EngineKind::Ode ? "measured (ODE contact feedback)" : (have_plan_cop ? "planned (controller signal)" : "none")) << ",\n";
+    js << "  \"cop_source\": " << jsonString(engine_kind == EngineKind::Ode ? "measured (ODE contact feedback)" : "ground reaction of the commanded motion (base rows of the dynamics)") << ",\n";
     js << "  \"real_time_factor\": " << num(sum.simulated_time / std::max(wall_total, 1e-9)) << ",\n";
     js << "  \"wall_s\": " << num(wall_total) << ",\n";
     js << "  \"cpu\": " << jsonString(cpuModel()) << "\n}\n";

@@ -51,4 +51,15 @@ void ImpactSolver::solve(const Model& model, Data& data, const Eigen::Ref<const 
   v_plus_.noalias() += HinvJcT_.leftCols(6 * k) * r_c_.head(6 * k);
 }
 
+bool groundReactionCop(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& qdd,
+                       Eigen::Vector2d& cop) {
+  const Eigen::VectorXd& tau = rnea(model, data, q, v, qdd);  // = H q̈ + h
+  const Eigen::Vector3d F = tau.head<3>();
+  const Eigen::Vector3d N = tau.segment<3>(3) + q.head<3>().cross(F);
+  if (F.z() <= 1e-6) return false;
+  cop = Eigen::Vector2d(-N.y() / F.z(), N.x() / F.z());
+  return true;
+}
+
 }  // namespace stride::sim

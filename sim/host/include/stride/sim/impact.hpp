@@ -44,4 +44,13 @@ class ImpactSolver {
   int contacts_ = 0;
 };
 
+/// Centre of pressure on z = 0 of the total external wrench that makes the robot move with q̈ (the ground
+/// reaction of the ideal engine, whose contacts are kinematic). The unactuated rows of the dynamics fix
+/// the resultant: [H q̈ + h]_base = Σ_i J_i,baseᵀ w_i = [F; N_p] with F the total force and N_p its moment
+/// about the root origin p; about the world origin N = N_p + p × F and the CoP is (−N_y/F_z, N_x/F_z).
+/// q: nq, v: nv, qdd: nv. Returns false (cop untouched) when F_z ≤ 1e-6 N (no support).
+bool groundReactionCop(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& qdd,
+                       Eigen::Vector2d& cop);
+
 }  // namespace stride::sim
