@@ -2,7 +2,9 @@
 <!-- The paper's Test 1 (Sherikov, Dimitrov, Wieber 2014, thesis ch. 6): the right-hand target is out of
      reach at the start, so the robot walks; the target moves at 4.6, 6.25 and 8 s. Positions read off the
      thesis's top view (±5 cm), robot starting at the origin facing +x. Height: 0.9 m for every target,
-     a height the right hand reaches while standing upright (the half-sitting hand is at ≈0.75 m).
+     a height the right hand reaches while standing upright: in half-sitting the right shoulder is at
+     z = 1.15 m and the arm (shoulder to r_hand) is 0.66 m long, so z = 0.9 m is within reach up to 0.61 m
+     horizontally from the shoulder (the hanging hand is at z = 0.51 m).
      Hierarchy: the thesis's 5-level walking hierarchy, its hand objective is the term `hand` (vec3
      parameter `target`). -->
 <scenario name="reach" version="1">
