@@ -68,6 +68,7 @@ bool Controller::Impl::assembleRows() {
     int row = 0;
     hqp::GeneralLevel* g = level.simple_bounds ? nullptr : &h.levels[static_cast<std::size_t>(level.h_index)];
     for (Slot* t : level.terms) {
+      t->previous_rows = t->rows;
       t->rows = 0;
       t->first_row = level.simple_bounds ? h.bounds.count : row;
       if (!t->active) continue;
@@ -80,6 +81,7 @@ bool Controller::Impl::assembleRows() {
           return false;
         }
         t->rows = m;
+        if (warm) t->term->shiftActiveSet(std::span<hqp::RowStatus>(t->status), t->previous_rows, m);
         const double w = t->weight * level.weight;
         if (t->bounds) {
           Bounds b(t->bound_col.data(), t->bound_lb.data(), t->bound_ub.data(), m);

@@ -30,6 +30,7 @@ struct Slot {
   double weight = 1.0;
   bool active = true;
   int rows = 0;       // this cycle
+  int previous_rows = 0;  // last cycle (for shiftActiveSet)
   int first_row = 0;  // in its hierarchy level (or in the bounds) this cycle
   std::vector<hqp::RowStatus> status;  // persistent active set of its rows (hot start)
   std::vector<int> bound_col;          // bound staging

@@ -17,9 +17,11 @@
 #include <stride/core/rows.hpp>
 #include <stride/core/signals.hpp>
 #include <stride/core/variables.hpp>
+#include <stride/hqp/hierarchy.hpp>
 
 #include <Eigen/Core>
 
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -71,6 +73,14 @@ class Term : public PluginObject {
   virtual void fillRows(const CycleInput& in, Rows& rows) { (void)in; (void)rows; }
   /// Terms that declared bounds: set every bound.
   virtual void fillBounds(const CycleInput& in, Bounds& bounds) { (void)in; (void)bounds; }
+  /// Hot start of the active set: `status` (the declared maximum of entries) holds last cycle's final
+  /// status of each of this term's rows (`previous_rows` of them); rearrange it for this cycle's `rows`
+  /// when the meaning of row i moved (e.g. a preview shifted by one sample). Default: keep row i as row i.
+  virtual void shiftActiveSet(std::span<hqp::RowStatus> status, int previous_rows, int rows) {
+    (void)status;
+    (void)previous_rows;
+    (void)rows;
+  }
 };
 
 /// What an object can ask the core for while it is constructed.
