@@ -369,3 +369,23 @@ TEST(Controller, CsvLoggerWritesOneRowPerCycleWithEveryResidual) {
   const auto columns = [](const std::string& s) { return std::count(s.begin(), s.end(), ',') + 1; };
   EXPECT_EQ(columns(row1), columns(header));
 }
+
+TEST(Controller, ShiftActiveSetHookSeesLastCyclesRowsAndStatuses) {
+  std::string xml = std::string("<stride>\n  <plugins path=\"") + STRIDE_TEST_PLUGIN_DIR +
+                    "\"><library name=\"stride_toy\"/></plugins>\n  <robot type=\"toy_robot\"/>\n"
+                    "  <components><component name=\"blocks\" type=\"toy_blocks\" size=\"2\"/></components>\n"
+                    "  <hierarchy>\n"
+                    "    <level name=\"limits\"><term name=\"ybox\" type=\"toy_box\" variable=\"y\" lower=\"-1\" upper=\"1\"/></level>\n"
+                    "    <level name=\"goals\"><term name=\"g\" type=\"toy_target\" variable=\"y\" target=\"5 0 0 0\"/>"
+                    "<term name=\"q\" type=\"toy_target\" variable=\"qdd\" target=\"0 0 0\"/></level>\n"
+                    "  </hierarchy>\n</stride>\n";
+  Controller c(writeFile("shift.xml", xml));
+  c.update(c.initialState(), 0.0);  // y0 is pushed to its upper bound
+  c.setParameter("blocks", "size", 3);
+  c.update(c.initialState(), 0.005);
+  const auto shift = c.signal("ybox.shift");
+  EXPECT_EQ(shift[0], 2.0);  // rows last cycle
+  EXPECT_EQ(shift[1], 3.0);  // rows now
+  EXPECT_EQ(shift[2], static_cast<double>(hqp::RowStatus::Upper));  // y0 ended on its upper bound
+  EXPECT_NEAR(c.value("y")[0], 1.0, 1e-12);
+}

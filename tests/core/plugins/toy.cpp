@@ -3,6 +3,7 @@
 #include <stride/core/plugin.hpp>
 
 #include <limits>
+#include <span>
 #include <sstream>
 
 namespace toy {
@@ -123,6 +124,11 @@ class Box final : public Term {
     v_ = ctx.variable(*ctx.param<std::string>("variable"));
     if (*lo_ > *hi_) ctx.fail("lower > upper");
     ctx.declareBounds(v_.maxSize());
+    shift_ = ctx.declareSignal("shift", 3);
+  }
+  /// Records what the hot-start hook was given: (previous rows, rows, status of row 0 from last cycle).
+  void shiftActiveSet(std::span<stride::hqp::RowStatus> status, int previous_rows, int rows) override {
+    shift_.value() << previous_rows, rows, static_cast<double>(status[0]);
   }
   int rowCount(const CycleInput&) override { return v_.size(); }
   void fillBounds(const CycleInput&, Bounds& b) override {
@@ -132,6 +138,7 @@ class Box final : public Term {
  private:
   Param<double> lo_, hi_;
   VariableRef v_;
+  SignalHandle shift_;
 };
 
 /// lower ≤ Σ_i x_i ≤ upper over the block of a ToyBlocks component (one two-sided row).
