@@ -1,16 +1,13 @@
 // Input checks of Solver::solve(): sizes against the reserved capacity, finiteness, lb ≤ ub.
 #include "solver_internal.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
-#include <cstring>
 
 namespace stride::hqp::detail {
 
 namespace {
-
-constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
 
 template <typename... Args>
 bool fail(SolverWorkspace& w, const char* fmt, Args... args) {
@@ -91,25 +88,31 @@ bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eig
     }
     // One vectorisable integer pass (exponent all ones = inf or nan) decides; the element is searched
     // only on failure.
-    // The same pass records the nonzeros of each row (the factorisation gathers rows from them).
-    std::uint64_t bad = 0;
+    bool bad = false;
+    // Nonzeros of each row (the factorisation gathers rows from them) and finiteness (a − a ≠ 0 for inf
+    // and nan), in one pass. Blocks of 8 rows keep the block's cache lines of A in L1 while each row is
+    // scanned with its count in a register.
     const int base = w.row_base[k];
-    int* count = w.nz_count.data() + base;
-    for (int i = 0; i < lev.rows; ++i) count[i] = 0;
     const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
-    for (int j = 0; j < h.n; ++j) {
-      const double* col = lev.A.col(j).data();
-      for (int i = 0; i < lev.rows; ++i) {
-        std::uint64_t bits;
-        std::memcpy(&bits, col + i, sizeof bits);
-        bad |= static_cast<std::uint64_t>((bits & kExponent) == kExponent);
-        const std::size_t e = (base + i) * nv + count[i];  // branch-free: kept only when nonzero
-        w.nz_var[e] = j;
-        w.nz_val[e] = col[i];
-        count[i] += col[i] != 0.0 ? 1 : 0;
+    const std::size_t lda = static_cast<std::size_t>(lev.A.rows());
+    for (int i0 = 0; i0 < lev.rows; i0 += 8) {
+      const int i1 = std::min(i0 + 8, lev.rows);
+      for (int i = i0; i < i1; ++i) {
+        const double* a = lev.A.data() + i;
+        int* var = w.nz_var.data() + (base + i) * nv;
+        double* val = w.nz_val.data() + (base + i) * nv;
+        int cnt = 0;
+        for (int j = 0; j < h.n; ++j) {
+          const double aij = a[j * lda];
+          var[cnt] = j;  // branch-free: kept only when nonzero
+          val[cnt] = aij;
+          cnt += aij != 0.0 ? 1 : 0;
+          bad |= !(aij - aij == 0.0);
+        }
+        w.nz_count[base + i] = cnt;
       }
     }
-    if (bad != 0) {
+    if (bad) {
       for (int i = 0; i < lev.rows; ++i)
         for (int j = 0; j < h.n; ++j) {
           const double a = lev.A(i, j);
