@@ -66,6 +66,7 @@ void Solver::reserve(const Hierarchy& shape) {
   int max_level_cap = 1;
   for (int c : w.level_cap) max_level_cap = std::max(max_level_cap, c);
   w.act.assign(max_level_cap, 0);
+  w.cols.assign(nv + 1, 0);
   w.rpos.assign(max_level_cap, 0);
   w.flag.assign(max_level_cap, 0);
   w.bval.assign(max_level_cap, 0.0);

@@ -174,8 +174,18 @@ void eliminate(SolverWorkspace& w, int k) {
       G.col(c) /= R(c, c);
     }
     const int rest = nf - Fi.col0 - r;
-    if (rest > 0)
-      w.M.block(F.row0, Fi.col0 + r, t, rest).noalias() -= G * w.M.block(Fi.row0, Fi.col0 + r, r, rest);
+    // Level i's pivot equations are often zero on many columns (variables it does not involve): update
+    // only the nonzero ones, column by column, unless most are nonzero.
+    int nz = 0;
+    for (int q = Fi.col0 + r; q < nf; ++q)
+      if (!w.M.col(q).segment(Fi.row0, r).isZero(0.0)) w.cols[nz++] = q;
+    if (4 * nz >= 3 * rest) {
+      if (rest > 0)
+        w.M.block(F.row0, Fi.col0 + r, t, rest).noalias() -= G * w.M.block(Fi.row0, Fi.col0 + r, r, rest);
+    } else {
+      for (int c = 0; c < nz; ++c)
+        w.M.col(w.cols[c]).segment(F.row0, t).noalias() -= G * w.M.col(w.cols[c]).segment(Fi.row0, r);
+    }
     w.rhs.segment(F.row0, t).noalias() -= G * w.rhs.segment(Fi.row0, r);
   }
 }

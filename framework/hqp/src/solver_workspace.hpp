@@ -60,6 +60,7 @@ struct SolverWorkspace {
   std::vector<double> nz_val;
   std::vector<int> act, rpos;  // gather scratch (max level capacity): active rows, their M row
   std::vector<char> flag;      // ... touched flags
+  std::vector<int> cols;       // elimination scratch (nv_cap): nonzero columns of a pivot block
   std::vector<double> bval;    // ... active bound minus fixed-variable terms
 
   // iterates
