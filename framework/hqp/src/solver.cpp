@@ -232,13 +232,14 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       }
       const double tie = alpha + kTieTolerance;
       bool bounds_changed = false;
-      int added = 0;
+      int added = 0, last_bound = -1;
       for (int i = 0; hb && i < h.bounds.count && info.iterations < max_iter && added < max_batch; ++i) {
         if (w.step_b[i] > tie) continue;
         ++added;
         h.bounds.status[i] = w.side_b[i];
         w.x[h.bounds.index[i]] = w.side_b[i] == RowStatus::Upper ? h.bounds.ub[i] : h.bounds.lb[i];
         bounds_changed = true;
+        last_bound = i;
         ++info.iterations;
       }
       for (int k = 0; k < L; ++k) {
@@ -253,8 +254,13 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
         }
       }
       if (bounds_changed) {
-        detail::setupVariables(w, h);
-        w.valid_levels = 0;
+        if (added == 1 && last_bound >= 0) {
+          // One variable fixed: levels above the one that pivots on it keep their factors.
+          w.valid_levels = std::min(w.valid_levels, detail::fixVariable(w, h, last_bound));
+        } else {
+          detail::setupVariables(w, h);
+          w.valid_levels = 0;
+        }
       }
     } else {
       // Full step: x = x*, every inactive row feasible; test the lexicographic multipliers.

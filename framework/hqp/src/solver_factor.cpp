@@ -281,6 +281,29 @@ void setupVariables(SolverWorkspace& w, const Hierarchy& h) {
   for (int q = 0; q < n; ++q) w.pos_of[w.perm[q]] = q;
 }
 
+int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound) {
+  const int L = static_cast<int>(h.levels.size());
+  const int j = h.bounds.index[bound];
+  const int p = w.pos_of[j];
+  int keep = L > 0 ? L - 1 : 0;  // levels [0, keep) are kept
+  for (int k = 0; k + 1 < L && k < w.valid_levels; ++k)
+    if (p >= w.lf[k].col0 && p < w.lf[k].col0 + w.lf[k].rank) keep = k;
+  keep = std::min(keep, w.valid_levels);
+  if (keep == 0 || p >= w.nf) {
+    setupVariables(w, h);
+    return 0;
+  }
+  const double xj = w.x[j];
+  for (int k = 0; k < keep; ++k) {
+    const LevelFactor& F = w.lf[k];
+    if (F.m > 0) w.rhs.segment(F.row0, F.m) -= w.M.col(p).segment(F.row0, F.m) * xj;
+  }
+  swapPositions(w, p, w.nf - 1, w.lf[keep].row0);
+  --w.nf;
+  w.fixed_by[j] = bound;
+  return keep;
+}
+
 void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int from) {
   const int L = static_cast<int>(h.levels.size());
   for (int k = from; k < L; ++k) {
