@@ -121,6 +121,12 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
       }
     }
   }
+  // Tikhonov damping of the last level: ‖v‖² + μ²‖x_rem‖² over the variables it determines.
+  const int levels = static_cast<int>(h.levels.size());
+  if (static_cast<int>(st.regularization.size()) >= levels && st.regularization[levels - 1] > 0.0) {
+    const double mu = st.regularization[levels - 1];
+    A.diagonal().array() += mu * mu;
+  }
   A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
   double maxd = 0.0;
   for (int i = 0; i < nr; ++i) {

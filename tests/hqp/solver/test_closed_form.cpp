@@ -204,5 +204,48 @@ TEST(HqpSolverClosedForm, WeightsScaleTheViolation) {
   expectKkt(h, s, r.x, 1e-10);
 }
 
+TEST(HqpSolverClosedForm, RegularisedLastLevelDampsTheVariablesItDetermines) {
+  // level 1: x1 + x2 + x3 = 1 (ties in the column pivoting pick x1 as its pivot); level 2, damped by μ:
+  // with x1 = 1 − x2 − x3, A x = a1 + B z, B = [a2 − a1, a3 − a1], z = (x2, x3):
+  // z = (BᵀB + μ²I)⁻¹ Bᵀ (b − a1).
+  Eigen::MatrixXd C(1, 3), A(2, 3);
+  C << 1, 1, 1;
+  A << 1, 0, 2, 0, 1, -1;
+  const Eigen::VectorXd d = vec({1.0}), b = vec({0.5, 2.0});
+  Hierarchy h;
+  h.n = 3;
+  h.levels.push_back(makeEq(C, d));
+  h.levels.push_back(makeEq(A, b));
+  SolverSettings st;
+  st.regularization = {0.0, 0.5};
+  Solver s(st);
+  Outcome r = solveCold(s, h);
+  ASSERT_EQ(r.info.status, SolveStatus::Solved);
+  Eigen::MatrixXd B(2, 2);
+  B.col(0) = A.col(1) - A.col(0);
+  B.col(1) = A.col(2) - A.col(0);
+  const Eigen::VectorXd z =
+      (B.transpose() * B + 0.25 * Eigen::MatrixXd::Identity(2, 2)).ldlt().solve(B.transpose() * (b - A.col(0)));
+  EXPECT_LT((r.x - vec({1.0 - z[0] - z[1], z[0], z[1]})).norm(), 1e-12);
+  EXPECT_NEAR((C * r.x - d).norm(), 0.0, 1e-12);  // the level above is not damped
+}
+
+TEST(HqpSolverClosedForm, RegularisedSingleLevel) {
+  // One level: x = (AᵀA + μ²I)⁻¹ Aᵀ b.
+  Eigen::MatrixXd A = Eigen::MatrixXd::Random(4, 3);
+  Eigen::VectorXd b = Eigen::VectorXd::Random(4);
+  Hierarchy h;
+  h.n = 3;
+  h.levels.push_back(makeEq(A, b));
+  SolverSettings st;
+  st.regularization = {0.3};
+  Solver s(st);
+  Outcome r = solveCold(s, h);
+  ASSERT_EQ(r.info.status, SolveStatus::Solved);
+  const Eigen::MatrixXd N = A.transpose() * A + 0.09 * Eigen::MatrixXd::Identity(3, 3);
+  const Eigen::VectorXd xref = N.ldlt().solve(A.transpose() * b);
+  EXPECT_LT((r.x - xref).norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace stride::hqp::test
