@@ -17,12 +17,24 @@
 /// and must satisfy lb_i ≤ a_iᵀ x ≤ ub_i. Active simple bounds fix their variable; those columns are
 /// eliminated (no rows are formed for simple bounds).
 ///
-/// Sign convention of the multipliers: for level k's problem, λ_i = ∂(½‖v_k‖² + ...)/∂b_i, equal to the
-/// residual of the row in that level's problem: λ_i = W a_iᵀ x − b_i of the level's own least-squares system
-/// for rows of level k, and the lexicographic multiplier (sensitivity) for active rows of higher levels.
-/// Optimality requires λ_i ≥ 0 on an Upper-active row and λ_i ≤ 0 on a Lower-active row; Equality rows
-/// may have either sign. (This is LexLS's convention: a row that would rather move below its lower bound
-/// pulls with a negative multiplier.)
+/// Method: primal active set over the whole hierarchy at once (as LexLS). Each iteration solves the
+/// equality problem of the working set level by level: variables of active simple bounds are fixed and
+/// their columns eliminated; each general level's active rows are reduced by Gaussian elimination of the
+/// higher levels' pivot variables, then factorised by a column-pivoted Householder QR (rank revealing);
+/// the last level by a pivoted Cholesky factorisation of its normal equations, its rows that do not touch
+/// higher pivots (identity-like rows) accumulated sparsely. Non-pivot variables are 0 (basic solution).
+/// The step towards that solution is cut by the first blocking inactive row or bound, which is added to
+/// the working set; at a full step the lexicographic multipliers are computed level by level and the
+/// first level with a wrong-sign multiplier drops its largest one. Only the levels at and below a change
+/// are refactorised; activating a bound on a variable that is not a pivot of the levels above keeps them.
+///
+/// Sign convention of the multipliers (scaled rows ã = w a, b̃ = w b): in level ℓ's problem (levels above
+/// frozen at their optimum) stationarity reads Σ_{k ≤ ℓ} Ã_kᵀ λ_k^{(ℓ)} = 0, with λ of level ℓ's own active
+/// rows equal to their residual ã x − b̃ and λ of simple bounds on unit rows e_j. Optimality (lexicographic)
+/// requires, for every active inequality row, that its first multiplier with |λ| > multiplier_tolerance
+/// (problems ℓ = own level, own level + 1, ...) is ≥ 0 on an Upper-active row and ≤ 0 on a Lower-active
+/// row; Equality rows may have either sign. A row that would rather move inside its bounds thus shows a
+/// wrong sign. Inactive rows have λ = 0; LB and UB of a row are never active together (one status).
 #pragma once
 
 #include <stride/hqp/hierarchy.hpp>
@@ -52,10 +64,15 @@ struct SolverSettings {
   int max_iterations = 200;
   /// Wall-clock budget per solve() in seconds; 0 = no limit. Checked once per iteration.
   double time_budget_s = 0.0;
-  /// Rank-revealing threshold: during the per-level column-pivoted factorisation, a pivot (the remaining
-  /// norm of a row of W A projected onto the nullspace of the higher levels and of the already chosen rows
-  /// of this level) with |pivot| ≤ rank_tolerance · max(1, ‖row‖) is treated as zero: the row is linearly
-  /// dependent on higher-priority / earlier rows and is only satisfied in the least-squares sense.
+  /// Rank-revealing threshold (LexLS's tol_linear_dependence). Each level is factorised with column
+  /// pivoting on the variables still free after the higher levels; the pivot chosen next is the variable
+  /// with the largest squared remaining column norm (its column in this level's rows, projected off the
+  /// higher levels and off the pivots already chosen). Factorisation of the level stops (its rank is fixed)
+  /// when that largest squared norm is ≤ rank_tolerance · max(1, largest initial squared column norm of
+  /// the level). With the default 1e-12, a row whose remaining norm is below ~1e-6 of the level's scale is
+  /// linearly dependent on the rows above: it is satisfied in the least-squares sense only. The same rule
+  /// (on the Schur-complement diagonal, which is that squared norm) is used by the last level's pivoted
+  /// Cholesky factorisation of its normal equations.
   double rank_tolerance = 1e-12;
   /// Feasibility tolerance of the ratio test: an inactive row is blocking when it would exceed one of its
   /// bounds by more than this (absolute, in units of the weighted row).
@@ -64,9 +81,13 @@ struct SolverSettings {
   /// magnitude exceeds this (LexLS: tol_wrong_sign_lambda = 1e-8).
   double multiplier_tolerance = 1e-10;
   /// Per general level (index 0 = first general level, i.e. hierarchy level 1 when simple bounds are
-  /// present) Tikhonov damping μ_k ≥ 0: level k then minimises ‖v_k‖² + μ_k² ‖Δx_k‖², where Δx_k is the part
-  /// of x chosen by level k (its component in the nullspace of the higher levels). Empty or 0 = none.
-  /// Damping trades exactness for conditioning when a level is nearly rank deficient.
+  /// present) Tikhonov damping μ_k ≥ 0. Empty or 0 = none. Implemented for the LAST level only: it then
+  /// minimises ‖W v‖² + μ² ‖x_N‖², where x_N are the variables it determines (those not used as pivots by
+  /// the higher levels and not fixed by active bounds), i.e. damped least squares in the nullspace of the
+  /// higher levels; every such direction then has a pivot, so the last level is never rank deficient.
+  /// Nonzero entries for the other levels are accepted and currently ignored. With damping, the
+  /// multipliers of the last level are its residuals (the damping term is not part of them), so its
+  /// stationarity holds only up to μ² x_N.
   std::vector<double> regularization;
 };
 
@@ -74,7 +95,8 @@ struct SolverSettings {
 struct SolveInfo {
   SolveStatus status = SolveStatus::Solved;
   int iterations = 0;      ///< active-set changes made (activations + deactivations)
-  int factorizations = 0;  ///< full factorisations of the working set (updates are not counted)
+  int factorizations = 0;  ///< factorisations of the working set (also when only the levels below a change
+                           ///< are refactorised)
   double time_s = 0.0;     ///< wall-clock time of solve()
   std::string message;     ///< set only for InvalidInput: names the level and the row
 };
