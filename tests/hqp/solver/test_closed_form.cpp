@@ -247,5 +247,54 @@ TEST(HqpSolverClosedForm, RegularisedSingleLevel) {
   EXPECT_LT((r.x - xref).norm(), 1e-12);
 }
 
+TEST(HqpSolverClosedForm, BoundsOnlyAndEmptyLevels) {
+  // Simple bounds, an empty level, then x = (3, −3): the bounds clip it; the empty level has norm 0.
+  Hierarchy h;
+  h.n = 2;
+  h.has_bounds = true;
+  h.bounds.reserve(2);
+  h.bounds.count = 2;
+  for (int j = 0; j < 2; ++j) {
+    h.bounds.index[j] = j;
+    h.bounds.lb[j] = -1.0;
+    h.bounds.ub[j] = 2.0;
+  }
+  GeneralLevel empty;
+  empty.reserve(3, 2);
+  h.levels.push_back(empty);
+  h.levels.push_back(makeEq(Eigen::MatrixXd::Identity(2, 2), vec({3.0, -3.0})));
+  Solver s;
+  Outcome r = solveCold(s, h);
+  ASSERT_EQ(r.info.status, SolveStatus::Solved);
+  EXPECT_LT((r.x - vec({2.0, -1.0})).norm(), 1e-12);
+  EXPECT_EQ(s.violation(1).size(), 0);
+  EXPECT_EQ(s.violationNormSq(1), 0.0);
+  EXPECT_NEAR(s.violationNormSq(2), 1.0 + 4.0, 1e-12);
+  expectKkt(h, s, r.x, 1e-12);
+
+  Hierarchy b;  // bounds only: x is projected into them
+  b.n = 2;
+  b.has_bounds = true;
+  b.bounds = h.bounds;
+  for (RowStatus& st : b.bounds.status) st = RowStatus::Inactive;
+  Solver sb;
+  sb.reserve(b);
+  Eigen::VectorXd x = vec({5.0, 0.5});
+  const SolveInfo info = sb.solve(b, x, true);
+  ASSERT_EQ(info.status, SolveStatus::Solved);
+  EXPECT_LT((x - vec({2.0, 0.5})).norm(), 1e-15);
+}
+
+TEST(HqpSolverClosedForm, UnreservedSolverReportsIt) {
+  Hierarchy h;
+  h.n = 1;
+  h.levels.push_back(makeEq(Eigen::MatrixXd::Ones(1, 1), vec({1.0})));
+  Solver s;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
+  const SolveInfo info = s.solve(h, x, false);
+  EXPECT_EQ(info.status, SolveStatus::InvalidInput);
+  EXPECT_NE(info.message.find("call reserve()"), std::string::npos) << info.message;
+}
+
 }  // namespace
 }  // namespace stride::hqp::test
