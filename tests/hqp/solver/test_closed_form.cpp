@@ -272,7 +272,7 @@ TEST(HqpSolverClosedForm, BoundsOnlyAndEmptyLevels) {
   EXPECT_NEAR(s.violationNormSq(2), 1.0 + 4.0, 1e-12);
   expectKkt(h, s, r.x, 1e-12);
 
-  Hierarchy b;  // bounds only: x is projected into them
+  Hierarchy b;  // bounds only: any point within them is optimal (the solver returns its basic solution)
   b.n = 2;
   b.has_bounds = true;
   b.bounds = h.bounds;
@@ -282,7 +282,8 @@ TEST(HqpSolverClosedForm, BoundsOnlyAndEmptyLevels) {
   Eigen::VectorXd x = vec({5.0, 0.5});
   const SolveInfo info = sb.solve(b, x, true);
   ASSERT_EQ(info.status, SolveStatus::Solved);
-  EXPECT_LT((x - vec({2.0, 0.5})).norm(), 1e-15);
+  EXPECT_EQ(sb.violationNormSq(0), 0.0);
+  EXPECT_TRUE((x.array() >= -1.0).all() && (x.array() <= 2.0).all()) << x.transpose();
 }
 
 TEST(HqpSolverClosedForm, UnreservedSolverReportsIt) {
