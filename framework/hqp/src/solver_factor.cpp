@@ -226,6 +226,17 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     for (int p = pc + 1; p < end; ++p)
       if (w.colnorm[p] > w.colnorm[best]) best = p;
     if (w.colnorm[best] <= threshold) break;
+    // Threshold pivoting: among columns within a factor 4 of the largest squared norm, prefer a variable
+    // without a simple bound, so that activating bounds later rarely hits a pivot of this level (which
+    // would force refactorising it).
+    if (w.bound_of[w.perm[best]] >= 0) {
+      const double good = 0.25 * w.colnorm[best];
+      int alt = -1;
+      for (int p = pc; p < end; ++p)
+        if (w.bound_of[w.perm[p]] < 0 && w.colnorm[p] >= good && (alt < 0 || w.colnorm[p] > w.colnorm[alt]))
+          alt = p;
+      if (alt >= 0) best = alt;
+    }
     swapPositions(w, pc, best, rows_so_far);
     auto col = w.M.col(pc).segment(F.row0 + j, m - j);
     double tau = 0.0, beta = 0.0;

@@ -44,12 +44,12 @@ bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eig
       return fail(w, "settings.regularization[%d] = %g, expected a finite value >= 0", k, mu);
   }
 
+  for (int j = 0; j < h.n; ++j) w.bound_of[j] = -1;
   if (hb) {
     const SimpleBounds& b = h.bounds;
     if (b.count < 0 || b.count > w.bounds_cap || b.count > b.capacity())
       return fail(w, "level 0 (simple bounds): count = %d outside the reserved capacity [0, %d]", b.count,
                   w.bounds_cap);
-    for (int j = 0; j < h.n; ++j) w.bound_of[j] = -1;
     for (int i = 0; i < b.count; ++i) {
       const int j = b.index[i];
       if (j < 0 || j >= h.n)
