@@ -56,6 +56,10 @@ void Solver::reserve(const Hierarchy& shape) {
   w.valid_levels = 0;
   w.N.setZero(std::max(nv, 1), std::max(nv, 1));
   w.ng.setZero(nv + 1);
+  w.gram.setZero(std::max(nv, 1), std::max(nv, 1));
+  w.gram_g.setZero(nv + 1);
+  w.gram_valid = false;
+  w.gram_only = false;
   w.nd.setZero(nv + 1);
   w.nperm.assign(nv + 1, 0);
   w.row_base.assign(L + 1, 0);
@@ -161,6 +165,8 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     }
   }
   w.valid_levels = 0;
+  w.gram_valid = false;
+  w.gram_only = false;
 
   const int max_iter = st.max_iterations;
   // Adding every row that ties at the smallest step length (frequent at α = 0) was measured to cost more
@@ -173,6 +179,9 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     // --- x* of the equality problem on the working set ---------------------------------------------
     if (w.valid_levels < L) {
       detail::factorize(w, h, st, w.valid_levels);
+      ++info.factorizations;
+    } else if (w.gram_only) {
+      detail::refactorLastLevel(w, h, st);
       ++info.factorizations;
     }
     detail::backSubstitute(w, h);

@@ -83,6 +83,8 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
   }
 }
 
+void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k);
+
 /// Last level: pivoted Cholesky N Π = L Lᵀ of its normal equations N = M_kᵀ M_k on positions [col0, nf)
 /// (touched rows dense, untouched rows sparse). The pivot rule and threshold are those of the QR: the
 /// Schur-complement diagonal is the squared remaining column norm.
@@ -91,6 +93,7 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
   const int m = F.m, c0 = F.col0, nf = w.nf, t = F.touched, nv = w.nv_cap;
   const int nr = nf - c0;
   F.rank = 0;
+  w.gram_valid = false;
   if (m == 0 || nr <= 0) return;
   auto A = w.N.topLeftCorner(nr, nr);
   auto g = w.ng.head(nr);
@@ -128,6 +131,23 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
     A.diagonal().array() += mu * mu;
   }
   A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
+  // Keep the normal equations: a bound fixing one of this level's variables only deletes a row/column.
+  w.gram.topLeftCorner(nr, nr) = A;
+  w.gram_g.head(nr) = g;
+  w.gram_valid = true;
+  choleskyLastLevel(w, st, k);
+}
+
+/// Pivoted Cholesky of the last level's normal equations (w.gram, w.gram_g) into w.N, w.ng.
+void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
+  LevelFactor& F = w.lf[k];
+  const int nr = w.nf - F.col0;
+  F.rank = 0;
+  if (F.m == 0 || nr <= 0) return;
+  auto A = w.N.topLeftCorner(nr, nr);
+  auto g = w.ng.head(nr);
+  A = w.gram.topLeftCorner(nr, nr);
+  g = w.gram_g.head(nr);
   double maxd = 0.0;
   for (int i = 0; i < nr; ++i) {
     w.nd[i] = A(i, i);
@@ -315,14 +335,38 @@ int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound) {
     const LevelFactor& F = w.lf[k];
     if (F.m > 0) w.rhs.segment(F.row0, F.m) -= w.M.col(p).segment(F.row0, F.m) * xj;
   }
+  const LevelFactor& FL = w.lf[L - 1];
+  const bool gram = keep == L - 1 && w.valid_levels == L && w.gram_valid && p >= FL.col0;
+  if (gram) {
+    // Last level: g −= N e_p x_j, then delete row/column p of N (moved to the end first).
+    const int nr = w.nf - FL.col0, pl = p - FL.col0, e = nr - 1;
+    auto N = w.gram.topLeftCorner(nr, nr);
+    w.gram_g.head(nr) -= N.col(pl) * xj;
+    if (pl != e) {
+      N.row(pl).swap(N.row(e));
+      N.col(pl).swap(N.col(e));
+      std::swap(w.gram_g[pl], w.gram_g[e]);
+    }
+  }
   swapPositions(w, p, w.nf - 1, w.lf[keep].row0);
   --w.nf;
   w.fixed_by[j] = bound;
+  if (gram) {
+    w.gram_only = true;
+    return L;
+  }
+  w.gram_valid = false;
   return keep;
+}
+
+void refactorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st) {
+  choleskyLastLevel(w, st, static_cast<int>(h.levels.size()) - 1);
+  w.gram_only = false;
 }
 
 void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int from) {
   const int L = static_cast<int>(h.levels.size());
+  w.gram_only = false;
   for (int k = from; k < L; ++k) {
     const bool last = k == L - 1;
     gather(w, h, k, last);

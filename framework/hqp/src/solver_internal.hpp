@@ -25,6 +25,9 @@ int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound);
 /// Factorises the working set from general level `from` (levels above are kept). Sets w.valid_levels.
 void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int from);
 
+/// Refactorises only the last level from its kept normal equations (after fixVariable returned L).
+void refactorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings);
+
 /// x* (w.xs) of the factorised equality problem (basic solution: non-pivot free variables = 0).
 void backSubstitute(SolverWorkspace& w, const Hierarchy& h);
 

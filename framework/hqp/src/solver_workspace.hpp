@@ -51,6 +51,10 @@ struct SolverWorkspace {
   // last level: pivoted Cholesky of its normal equations on positions [col0, nf)
   Eigen::MatrixXd N;           // nv_cap x nv_cap (lower triangle: L)
   Eigen::VectorXd ng, nd;      // nv_cap: right-hand side Mᵀ rhs, Schur-complement diagonal
+  Eigen::MatrixXd gram;        // the normal equations before factorisation (nv_cap x nv_cap) ...
+  Eigen::VectorXd gram_g;      // ... and their right-hand side, in position order from col0
+  bool gram_valid = false;     // gram/gram_g match the current last level
+  bool gram_only = false;      // only the Cholesky factor of the last level is out of date
   std::vector<int> nperm;      // local pivot order: local index -> position offset
   // Nonzeros of every row of every general level, built once per solve while validating A:
   // row i of level k holds nz_count[row_base[k] + i] entries at nz_var/nz_val[(row_base[k] + i) * nv_cap ...]
