@@ -380,15 +380,23 @@ void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st,
 void backSubstitute(SolverWorkspace& w, const Hierarchy& h) {
   const int L = static_cast<int>(h.levels.size());
   const int nf = w.nf, n = h.n;
-  w.xpos.head(nf).setZero();
-  if (L > 0) {  // last level: x_P = L⁻ᵀ (L⁻¹ g_P), non-pivots 0
+  // Variables no level pivots on keep their current value (the step moves only what the working set
+  // determines).
+  for (int p = 0; p < nf; ++p) w.xpos[p] = w.x[w.perm[p]];
+  if (L > 0) {  // last level: x_P = L⁻ᵀ L⁻¹ (g_P − N_PN x_N)
     const LevelFactor& F = w.lf[L - 1];
-    const int r = F.rank;
+    const int r = F.rank, nr = nf - F.col0;
     if (r > 0) {
-      auto y = w.ng.head(r);
-      w.dx.head(r) = y;  // scratch
-      w.N.topLeftCorner(r, r).triangularView<Eigen::Lower>().transpose().solveInPlace(w.dx.head(r));
-      for (int i = 0; i < r; ++i) w.xpos[F.col0 + w.nperm[i]] = w.dx[i];
+      auto y = w.dx.head(r);  // scratch
+      y = w.ng.head(r);
+      if (nr > r) {
+        for (int i = r; i < nr; ++i) w.g[i] = w.xpos[F.col0 + w.nperm[i]];
+        w.ytmp.head(r).noalias() = w.N.block(0, r, r, nr - r) * w.g.segment(r, nr - r);
+        w.N.topLeftCorner(r, r).triangularView<Eigen::Lower>().solveInPlace(w.ytmp.head(r));
+        y -= w.ytmp.head(r);
+      }
+      w.N.topLeftCorner(r, r).triangularView<Eigen::Lower>().transpose().solveInPlace(y);
+      for (int i = 0; i < r; ++i) w.xpos[F.col0 + w.nperm[i]] = y[i];
     }
   }
   for (int k = L - 2; k >= 0; --k) {
