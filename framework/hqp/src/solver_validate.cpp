@@ -106,10 +106,10 @@ bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eig
           const double aij = a[j * lda];
           var[cnt] = j;  // branch-free: kept only when nonzero
           val[cnt] = aij;
-          cnt += aij != 0.0 ? 1 : 0;
-          bad |= !(aij - aij == 0.0);
+          cnt += aij != 0.0 ? 1 : 0;  // nan and ±inf count as nonzero: checked on the short list below
         }
         w.nz_count[base + i] = cnt;
+        for (int e = 0; e < cnt; ++e) bad |= !(val[e] - val[e] == 0.0);
       }
     }
     if (bad) {
