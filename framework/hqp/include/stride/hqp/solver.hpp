@@ -131,7 +131,9 @@ class Solver {
   /// ‖v_k‖² of level k.
   double violationNormSq(int level) const;
   /// Lexicographic multipliers of level k's rows in level k's own problem (one entry per row in use; 0 on
-  /// inactive rows). See the sign convention in the file comment.
+  /// inactive rows; for a general level, the residuals w(a x − b) of its active rows). See the sign
+  /// convention in the file comment. The simple bounds are always satisfiable, so multipliers(0) of the
+  /// simple-bound level is 0: their multipliers in the problems below are in lexicographicMultipliers(0).
   Eigen::Ref<const Eigen::VectorXd> multipliers(int level) const;
 
   /// Lexicographic multipliers of level k's rows (rows in use × h.levelCount()): column ℓ ≥ k holds the
