@@ -83,6 +83,8 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
   }
 }
 
+void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k);
+
 /// Last level: pivoted Cholesky N Π = L Lᵀ of its normal equations N = M_kᵀ M_k on positions [col0, nf)
 /// (touched rows dense, untouched rows sparse). The pivot rule and threshold are those of the QR: the
 /// Schur-complement diagonal is the squared remaining column norm.
@@ -91,6 +93,7 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
   const int m = F.m, c0 = F.col0, nf = w.nf, t = F.touched, nv = w.nv_cap;
   const int nr = nf - c0;
   F.rank = 0;
+  w.gram_valid = false;
   if (m == 0 || nr <= 0) return;
   auto A = w.N.topLeftCorner(nr, nr);
   auto g = w.ng.head(nr);
@@ -121,7 +124,30 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
       }
     }
   }
+  // Tikhonov damping of the last level: ‖v‖² + μ²‖x_rem‖² over the variables it determines.
+  const int levels = static_cast<int>(h.levels.size());
+  if (static_cast<int>(st.regularization.size()) >= levels && st.regularization[levels - 1] > 0.0) {
+    const double mu = st.regularization[levels - 1];
+    A.diagonal().array() += mu * mu;
+  }
   A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
+  // Keep the normal equations: a bound fixing one of this level's variables only deletes a row/column.
+  w.gram.topLeftCorner(nr, nr) = A;
+  w.gram_g.head(nr) = g;
+  w.gram_valid = true;
+  choleskyLastLevel(w, st, k);
+}
+
+/// Pivoted Cholesky of the last level's normal equations (w.gram, w.gram_g) into w.N, w.ng.
+void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
+  LevelFactor& F = w.lf[k];
+  const int nr = w.nf - F.col0;
+  F.rank = 0;
+  if (F.m == 0 || nr <= 0) return;
+  auto A = w.N.topLeftCorner(nr, nr);
+  auto g = w.ng.head(nr);
+  A = w.gram.topLeftCorner(nr, nr);
+  g = w.gram_g.head(nr);
   double maxd = 0.0;
   for (int i = 0; i < nr; ++i) {
     w.nd[i] = A(i, i);
@@ -174,8 +200,18 @@ void eliminate(SolverWorkspace& w, int k) {
       G.col(c) /= R(c, c);
     }
     const int rest = nf - Fi.col0 - r;
-    if (rest > 0)
-      w.M.block(F.row0, Fi.col0 + r, t, rest).noalias() -= G * w.M.block(Fi.row0, Fi.col0 + r, r, rest);
+    // Level i's pivot equations are often zero on many columns (variables it does not involve): update
+    // only the nonzero ones, column by column, unless most are nonzero.
+    int nz = 0;
+    for (int q = Fi.col0 + r; q < nf; ++q)
+      if (!w.M.col(q).segment(Fi.row0, r).isZero(0.0)) w.cols[nz++] = q;
+    if (4 * nz >= 3 * rest) {
+      if (rest > 0)
+        w.M.block(F.row0, Fi.col0 + r, t, rest).noalias() -= G * w.M.block(Fi.row0, Fi.col0 + r, r, rest);
+    } else {
+      for (int c = 0; c < nz; ++c)
+        w.M.col(w.cols[c]).segment(F.row0, t).noalias() -= G * w.M.col(w.cols[c]).segment(Fi.row0, r);
+    }
     w.rhs.segment(F.row0, t).noalias() -= G * w.rhs.segment(Fi.row0, r);
   }
 }
@@ -210,6 +246,17 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     for (int p = pc + 1; p < end; ++p)
       if (w.colnorm[p] > w.colnorm[best]) best = p;
     if (w.colnorm[best] <= threshold) break;
+    // Threshold pivoting: among columns within a factor 4 of the largest squared norm, prefer a variable
+    // without a simple bound, so that activating bounds later rarely hits a pivot of this level (which
+    // would force refactorising it).
+    if (w.bound_of[w.perm[best]] >= 0) {
+      const double good = 0.25 * w.colnorm[best];
+      int alt = -1;
+      for (int p = pc; p < end; ++p)
+        if (w.bound_of[w.perm[p]] < 0 && w.colnorm[p] >= good && (alt < 0 || w.colnorm[p] > w.colnorm[alt]))
+          alt = p;
+      if (alt >= 0) best = alt;
+    }
     swapPositions(w, pc, best, rows_so_far);
     auto col = w.M.col(pc).segment(F.row0 + j, m - j);
     double tau = 0.0, beta = 0.0;
@@ -271,8 +318,55 @@ void setupVariables(SolverWorkspace& w, const Hierarchy& h) {
   for (int q = 0; q < n; ++q) w.pos_of[w.perm[q]] = q;
 }
 
+int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound) {
+  const int L = static_cast<int>(h.levels.size());
+  const int j = h.bounds.index[bound];
+  const int p = w.pos_of[j];
+  int keep = L > 0 ? L - 1 : 0;  // levels [0, keep) are kept
+  for (int k = 0; k + 1 < L && k < w.valid_levels; ++k)
+    if (p >= w.lf[k].col0 && p < w.lf[k].col0 + w.lf[k].rank) keep = k;
+  keep = std::min(keep, w.valid_levels);
+  if (keep == 0 || p >= w.nf) {
+    setupVariables(w, h);
+    return 0;
+  }
+  const double xj = w.x[j];
+  for (int k = 0; k < keep; ++k) {
+    const LevelFactor& F = w.lf[k];
+    if (F.m > 0) w.rhs.segment(F.row0, F.m) -= w.M.col(p).segment(F.row0, F.m) * xj;
+  }
+  const LevelFactor& FL = w.lf[L - 1];
+  const bool gram = keep == L - 1 && w.valid_levels == L && w.gram_valid && p >= FL.col0;
+  if (gram) {
+    // Last level: g −= N e_p x_j, then delete row/column p of N (moved to the end first).
+    const int nr = w.nf - FL.col0, pl = p - FL.col0, e = nr - 1;
+    auto N = w.gram.topLeftCorner(nr, nr);
+    w.gram_g.head(nr) -= N.col(pl) * xj;
+    if (pl != e) {
+      N.row(pl).swap(N.row(e));
+      N.col(pl).swap(N.col(e));
+      std::swap(w.gram_g[pl], w.gram_g[e]);
+    }
+  }
+  swapPositions(w, p, w.nf - 1, w.lf[keep].row0);
+  --w.nf;
+  w.fixed_by[j] = bound;
+  if (gram) {
+    w.gram_only = true;
+    return L;
+  }
+  w.gram_valid = false;
+  return keep;
+}
+
+void refactorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st) {
+  choleskyLastLevel(w, st, static_cast<int>(h.levels.size()) - 1);
+  w.gram_only = false;
+}
+
 void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int from) {
   const int L = static_cast<int>(h.levels.size());
+  w.gram_only = false;
   for (int k = from; k < L; ++k) {
     const bool last = k == L - 1;
     gather(w, h, k, last);
@@ -286,15 +380,23 @@ void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st,
 void backSubstitute(SolverWorkspace& w, const Hierarchy& h) {
   const int L = static_cast<int>(h.levels.size());
   const int nf = w.nf, n = h.n;
-  w.xpos.head(nf).setZero();
-  if (L > 0) {  // last level: x_P = L⁻ᵀ (L⁻¹ g_P), non-pivots 0
+  // Variables no level pivots on keep their current value (the step moves only what the working set
+  // determines).
+  for (int p = 0; p < nf; ++p) w.xpos[p] = w.x[w.perm[p]];
+  if (L > 0) {  // last level: x_P = L⁻ᵀ L⁻¹ (g_P − N_PN x_N)
     const LevelFactor& F = w.lf[L - 1];
-    const int r = F.rank;
+    const int r = F.rank, nr = nf - F.col0;
     if (r > 0) {
-      auto y = w.ng.head(r);
-      w.dx.head(r) = y;  // scratch
-      w.N.topLeftCorner(r, r).triangularView<Eigen::Lower>().transpose().solveInPlace(w.dx.head(r));
-      for (int i = 0; i < r; ++i) w.xpos[F.col0 + w.nperm[i]] = w.dx[i];
+      auto y = w.dx.head(r);  // scratch
+      y = w.ng.head(r);
+      if (nr > r) {
+        for (int i = r; i < nr; ++i) w.g[i] = w.xpos[F.col0 + w.nperm[i]];
+        w.ytmp.head(r).noalias() = w.N.block(0, r, r, nr - r) * w.g.segment(r, nr - r);
+        w.N.topLeftCorner(r, r).triangularView<Eigen::Lower>().solveInPlace(w.ytmp.head(r));
+        y -= w.ytmp.head(r);
+      }
+      w.N.topLeftCorner(r, r).triangularView<Eigen::Lower>().transpose().solveInPlace(y);
+      for (int i = 0; i < r; ++i) w.xpos[F.col0 + w.nperm[i]] = y[i];
     }
   }
   for (int k = L - 2; k >= 0; --k) {

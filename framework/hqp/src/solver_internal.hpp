@@ -17,8 +17,16 @@ void initialWorkingSet(Hierarchy& h, bool warm);
 /// and clamps free x_j into their bounds.
 void setupVariables(SolverWorkspace& w, const Hierarchy& h);
 
+/// Bound row `bound` was just activated (x of its variable set to the bound): moves the variable out of
+/// the free positions, keeping the factors of the levels above the level that pivots on it (their
+/// transformed right-hand sides absorb the fixed column). Returns the first level to refactorise.
+int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound);
+
 /// Factorises the working set from general level `from` (levels above are kept). Sets w.valid_levels.
 void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int from);
+
+/// Refactorises only the last level from its kept normal equations (after fixVariable returned L).
+void refactorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings);
 
 /// x* (w.xs) of the factorised equality problem (basic solution: non-pivot free variables = 0).
 void backSubstitute(SolverWorkspace& w, const Hierarchy& h);
