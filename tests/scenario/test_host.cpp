@@ -139,6 +139,44 @@ TEST(Host, DumpProblemsWritesEveryCycle) {
   EXPECT_EQ(cycles, 10);
 }
 
+/// A scenario on the toy standing hierarchy with `extra` elements, written to a temporary file.
+Scenario scenarioWith(const std::string& name, const std::string& controller_attrs, const std::string& extra) {
+  const fs::path dir = fs::temp_directory_path() / "stride_scenario_host";
+  fs::create_directories(dir);
+  const fs::path file = dir / (name + ".xml");
+  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<scenario>\n  <controller hierarchy=\"" << STRIDE_CONFIG_DIR
+                      << "/hrp2_stand_pd.xml\" " << controller_attrs << "/>\n  <simulation duration=\"0.02\"/>\n"
+                      << extra << "</scenario>\n";
+  return loadScenario(file.string());
+}
+
+TEST(Host, OdeNeedsTheTorqueOutput) {
+  Scenario sc = scenarioWith("no_tau", "torque_output=\"hand.tau\"", "");
+  try {
+    runScenario(sc, options("no_tau", EngineKind::Ode, 0.02));
+    ADD_FAILURE() << "a missing torque output was accepted";
+  } catch (const ScenarioError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("torque_output=\"hand.tau\""), std::string::npos) << m;
+  }
+  // The ideal engine does not need it.
+  EXPECT_NO_THROW(runScenario(sc, options("no_tau_ideal", EngineKind::Ideal, 0.02)));
+}
+
+TEST(Host, InitialPostureByName) {
+  Scenario ok = scenarioWith("posture_ok", "", "  <initial posture=\"half_sitting\"/>\n");
+  EXPECT_FALSE(runScenario(ok, options("posture_ok", EngineKind::Ideal, 0.02)).fell);
+  Scenario bad = scenarioWith("posture_bad", "", "  <initial posture=\"crouch\"/>\n");
+  try {
+    runScenario(bad, options("posture_bad", EngineKind::Ideal, 0.02));
+    ADD_FAILURE() << "an unknown posture was accepted";
+  } catch (const ScenarioError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("crouch"), std::string::npos) << m;
+    EXPECT_NE(m.find("half_sitting"), std::string::npos) << m;  // lists the description's postures
+  }
+}
+
 TEST(Host, TimelineErrorsNameTheScenarioLine) {
   const fs::path dir = fs::temp_directory_path() / "stride_scenario_host";
   fs::create_directories(dir);

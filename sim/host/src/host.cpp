@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <sstream>
 
@@ -188,8 +189,9 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   const int nj = model.nj;
   const auto levels = controller.levels();
   Eigen::VectorXd qdd = Eigen::VectorXd::Zero(model.nv), tau = Eigen::VectorXd::Zero(nj);
-  std::FILE* log = std::fopen((out / "log.csv").c_str(), "w");
-  if (!log) throw std::runtime_error("cannot write " + (out / "log.csv").string());
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> log_file(std::fopen((out / "log.csv").c_str(), "w"), &std::fclose);
+  if (!log_file) throw std::runtime_error("cannot write " + (out / "log.csv").string());
+  std::FILE* log = log_file.get();
 
   // Header.
   {
@@ -241,6 +243,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   bool have_plan_cop = false, have_footsteps = false, checked_signals = false, checked_tau = false;
   // Planned footsteps (signal of x, y pairs, the first pair the next touch-down): written to
   // footsteps_plan.csv whenever they change; the plan at each push is compared with the next landing.
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> plan_file(nullptr, &std::fclose);
   std::FILE* plan_log = nullptr;
   Eigen::VectorXd last_plan;
   std::vector<Eigen::Vector2d> plan_at_push(sc.pushes.size(), Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
@@ -267,7 +270,10 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     if (!checked_signals) {
       have_plan_cop = optionalSignal(sc.outputs.planned_cop);
       have_footsteps = optionalSignal(sc.outputs.footsteps);
-      if (have_footsteps) plan_log = std::fopen((out / "footsteps_plan.csv").c_str(), "w");
+      if (have_footsteps) {
+        plan_file.reset(std::fopen((out / "footsteps_plan.csv").c_str(), "w"));
+        plan_log = plan_file.get();
+      }
       checked_signals = true;
     }
     qdd = controller.value(sc.acceleration);
@@ -442,8 +448,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       second_cycles = 0;
     }
   }
-  std::fclose(log);
-  if (plan_log) std::fclose(plan_log);
+  log_file.reset();
+  plan_file.reset();
   controller.setProblemDump(nullptr);
   const double wall_total = std::chrono::duration<double>(Clock::now() - wall_start).count();
 
