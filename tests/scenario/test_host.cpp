@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -175,6 +176,33 @@ TEST(Host, InitialPostureByName) {
     EXPECT_NE(m.find("crouch"), std::string::npos) << m;
     EXPECT_NE(m.find("half_sitting"), std::string::npos) << m;  // lists the description's postures
   }
+}
+
+TEST(Host, LogsControllerVectorsNamedInOutputs) {
+  // Stand-ins for a walking preview's planned CoP and footsteps: the toy's output `dynamics.tau` (an output)
+  // and its signal `dynamics.wrenches` (a signal). The first two values of the planned CoP go to
+  // plan_cop_x/y; the footsteps vector goes to footsteps_plan.csv whenever it changes.
+  Scenario sc = scenarioWith("vectors", "", "  <outputs planned_cop=\"dynamics.tau\" footsteps=\"dynamics.wrenches\"/>\n");
+  const RunSummary s = runScenario(sc, options("vectors", EngineKind::Ode, 0.02));
+  std::ifstream log(fs::path(s.out_dir) / "log.csv");
+  std::string header, row;
+  std::getline(log, header);
+  std::getline(log, row);
+  auto column = [&](const std::string& name) {
+    std::stringstream h(header), r(row);
+    for (std::string hc, rc; std::getline(h, hc, ',') && std::getline(r, rc, ',');)
+      if (hc == name) return rc;
+    return std::string("<missing>");
+  };
+  EXPECT_EQ(column("plan_cop_x"), column("tau_" + std::string("CHEST_JOINT0")));
+  EXPECT_NE(column("plan_cop_x"), "nan");
+  std::ifstream plan(fs::path(s.out_dir) / "footsteps_plan.csv");
+  int rows = 0;
+  for (std::string line; std::getline(plan, line);) {
+    ++rows;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 12) << line;  // time + 12 values
+  }
+  EXPECT_GE(rows, 2);
 }
 
 TEST(Host, TimelineErrorsNameTheScenarioLine) {

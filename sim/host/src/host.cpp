@@ -214,16 +214,24 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     hd << ",ms_model,ms_assembly,ms_solve,ms_post,ms_total,ms_sim\n";
     std::fputs(hd.str().c_str(), log);
   }
-  // Optional controller signals.
-  auto optionalSignal = [&](const std::string& name) -> bool {
-    if (name.empty()) return false;
+  // Optional controller vectors: a signal or an output of that name (0: absent, 1: signal, 2: output).
+  auto optionalSignal = [&](const std::string& name) -> int {
+    if (name.empty()) return 0;
     try {
       (void)controller.signal(name);
-      return true;
-    } catch (const std::exception& e) {
-      spdlog::warn("signal '{}' named in <outputs> is not available ({}); not logged", name, e.what());
-      return false;
+      return 1;
+    } catch (const std::exception&) {
     }
+    try {
+      (void)controller.output(name);
+      return 2;
+    } catch (const std::exception& e) {
+      spdlog::warn("'{}' named in <outputs> is neither a signal nor an output of the controller ({}); not logged", name, e.what());
+      return 0;
+    }
+  };
+  auto readNamed = [&](const std::string& name, int kind) {
+    return kind == 1 ? controller.signal(name) : controller.output(name);
   };
 
   RunSummary sum;
@@ -240,7 +248,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   std::vector<std::array<double, 4>> footsteps;  // x, y, yaw, foot index
   long cop_cycles = 0, cop_inside = 0;
   long status_count[3] = {0, 0, 0};
-  bool have_plan_cop = false, have_footsteps = false, checked_signals = false, checked_tau = false;
+  int have_plan_cop = 0, have_footsteps = 0;
+  bool checked_signals = false, checked_tau = false;
   // Planned footsteps (signal of x, y pairs, the first pair the next touch-down): written to
   // footsteps_plan.csv whenever they change; the plan at each push is compared with the next landing.
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> plan_file(nullptr, &std::fclose);
@@ -310,12 +319,12 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     if (!have_cop) cop.setConstant(std::numeric_limits<double>::quiet_NaN());
     Eigen::Vector2d plan_cop = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
     if (have_plan_cop) {
-      auto s = controller.signal(sc.outputs.planned_cop);
+      auto s = readNamed(sc.outputs.planned_cop, have_plan_cop);
       if (s.size() >= 2) plan_cop = s.head<2>();
     }
 
     if (have_footsteps) {
-      const auto plan = controller.signal(sc.outputs.footsteps);
+      const auto plan = readNamed(sc.outputs.footsteps, have_footsteps);
       if (plan_log && (plan.size() != last_plan.size() || plan != last_plan)) {
         std::fprintf(plan_log, "%.6f", t);
         for (int i = 0; i < plan.size(); ++i) std::fprintf(plan_log, ",%.9g", plan[i]);
