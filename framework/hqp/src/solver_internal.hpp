@@ -28,7 +28,7 @@ void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& set
 /// Refactorises only the last level from its kept normal equations (after fixVariable returned L).
 void refactorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings);
 
-/// x* (w.xs) of the factorised equality problem (basic solution: non-pivot free variables = 0).
+/// x* (w.xs) of the factorised equality problem (free variables on which no level pivots keep their value in w.x).
 void backSubstitute(SolverWorkspace& w, const Hierarchy& h);
 
 /// Lexicographic multipliers level by level at x = w.x (fills w.lam_lex); returns the row to drop in

@@ -22,7 +22,8 @@
 /// their columns eliminated; each general level's active rows are reduced by Gaussian elimination of the
 /// higher levels' pivot variables, then factorised by a column-pivoted Householder QR (rank revealing);
 /// the last level by a pivoted Cholesky factorisation of its normal equations, its rows that do not touch
-/// higher pivots (identity-like rows) accumulated sparsely. Non-pivot variables are 0 (basic solution).
+/// higher pivots (identity-like rows) accumulated sparsely. Variables on which no level pivots keep their
+/// current value (so a rank-deficient working set moves x only where it determines it).
 /// The step towards that solution is cut by the first blocking inactive row or bound, which is added to
 /// the working set; at a full step the lexicographic multipliers are computed level by level and the
 /// first level with a wrong-sign multiplier drops its largest one. Only the levels at and below a change
