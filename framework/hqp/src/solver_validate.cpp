@@ -104,9 +104,11 @@ bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eig
         int cnt = 0;
         for (int j = 0; j < h.n; ++j) {
           const double aij = a[j * lda];
-          var[cnt] = j;  // branch-free: kept only when nonzero
-          val[cnt] = aij;
-          cnt += aij != 0.0 ? 1 : 0;  // nan and ±inf count as nonzero: checked on the short list below
+          if (aij != 0.0) {  // nan and ±inf count as nonzero: checked on the short list below
+            var[cnt] = j;
+            val[cnt] = aij;
+            ++cnt;
+          }
         }
         w.nz_count[base + i] = cnt;
         for (int e = 0; e < cnt; ++e) bad |= !(val[e] - val[e] == 0.0);
