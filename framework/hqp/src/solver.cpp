@@ -56,6 +56,10 @@ void Solver::reserve(const Hierarchy& shape) {
   w.valid_levels = 0;
   w.N.setZero(std::max(nv, 1), std::max(nv, 1));
   w.ng.setZero(nv + 1);
+  w.gram.setZero(std::max(nv, 1), std::max(nv, 1));
+  w.gram_g.setZero(nv + 1);
+  w.gram_valid = false;
+  w.gram_only = false;
   w.nd.setZero(nv + 1);
   w.nperm.assign(nv + 1, 0);
   w.row_base.assign(L + 1, 0);
@@ -66,6 +70,7 @@ void Solver::reserve(const Hierarchy& shape) {
   int max_level_cap = 1;
   for (int c : w.level_cap) max_level_cap = std::max(max_level_cap, c);
   w.act.assign(max_level_cap, 0);
+  w.cols.assign(nv + 1, 0);
   w.rpos.assign(max_level_cap, 0);
   w.flag.assign(max_level_cap, 0);
   w.bval.assign(max_level_cap, 0.0);
@@ -153,13 +158,15 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     const GeneralLevel& lev = h.levels[k];
     const int m = lev.rows;
     if (m == 0) continue;
-    w.s[k].head(m).noalias() = lev.A.topLeftCorner(m, n) * w.x.head(n);
+    detail::rowProducts(w, h, k, w.x, w.s[k], false);
     for (int i = 0; i < m; ++i) {
       const double si = w.s[k][i];
       w.vh[k][i] = isActive(lev.status[i]) ? 0.0 : si - std::clamp(si, lev.lb[i], lev.ub[i]);
     }
   }
   w.valid_levels = 0;
+  w.gram_valid = false;
+  w.gram_only = false;
 
   const int max_iter = st.max_iterations;
   // Adding every row that ties at the smallest step length (frequent at α = 0) was measured to cost more
@@ -172,6 +179,9 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     // --- x* of the equality problem on the working set ---------------------------------------------
     if (w.valid_levels < L) {
       detail::factorize(w, h, st, w.valid_levels);
+      ++info.factorizations;
+    } else if (w.gram_only) {
+      detail::refactorLastLevel(w, h, st);
       ++info.factorizations;
     }
     detail::backSubstitute(w, h);
@@ -203,7 +213,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       const GeneralLevel& lev = h.levels[k];
       const int m = lev.rows;
       if (m == 0) continue;
-      w.ds[k].head(m).noalias() = lev.A.topLeftCorner(m, n) * w.dx.head(n);
+      detail::rowProducts(w, h, k, w.dx, w.ds[k], true);  // active rows: ds unused, s refreshed below
       for (int i = 0; i < m; ++i) {
         w.step[k][i] = kNone;
         if (isActive(lev.status[i])) continue;
@@ -226,18 +236,19 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       w.x.head(n) += alpha * w.dx.head(n);
       for (int k = 0; k < L; ++k) {
         const int m = h.levels[k].rows;
-        w.s[k].head(m) += alpha * w.ds[k].head(m);
+        detail::rowProducts(w, h, k, w.x, w.s[k], false);
         w.vh[k].head(m) *= (1.0 - alpha);
       }
       const double tie = alpha + kTieTolerance;
       bool bounds_changed = false;
-      int added = 0;
+      int added = 0, last_bound = -1;
       for (int i = 0; hb && i < h.bounds.count && info.iterations < max_iter && added < max_batch; ++i) {
         if (w.step_b[i] > tie) continue;
         ++added;
         h.bounds.status[i] = w.side_b[i];
         w.x[h.bounds.index[i]] = w.side_b[i] == RowStatus::Upper ? h.bounds.ub[i] : h.bounds.lb[i];
         bounds_changed = true;
+        last_bound = i;
         ++info.iterations;
       }
       for (int k = 0; k < L; ++k) {
@@ -252,15 +263,20 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
         }
       }
       if (bounds_changed) {
-        detail::setupVariables(w, h);
-        w.valid_levels = 0;
+        if (added == 1 && last_bound >= 0) {
+          // One variable fixed: levels above the one that pivots on it keep their factors.
+          w.valid_levels = std::min(w.valid_levels, detail::fixVariable(w, h, last_bound));
+        } else {
+          detail::setupVariables(w, h);
+          w.valid_levels = 0;
+        }
       }
     } else {
       // Full step: x = x*, every inactive row feasible; test the lexicographic multipliers.
       w.x.head(n) = w.xs.head(n);
       for (int k = 0; k < L; ++k) {
         const int m = h.levels[k].rows;
-        w.s[k].head(m) += w.ds[k].head(m);
+        detail::rowProducts(w, h, k, w.x, w.s[k], false);
         w.vh[k].head(m).setZero();
       }
       int drop_level = -2, drop_row = -1;

@@ -17,16 +17,29 @@ void initialWorkingSet(Hierarchy& h, bool warm);
 /// and clamps free x_j into their bounds.
 void setupVariables(SolverWorkspace& w, const Hierarchy& h);
 
+/// Bound row `bound` was just activated (x of its variable set to the bound): moves the variable out of
+/// the free positions, keeping the factors of the levels above the level that pivots on it (their
+/// transformed right-hand sides absorb the fixed column). Returns the first level to refactorise.
+int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound);
+
 /// Factorises the working set from general level `from` (levels above are kept). Sets w.valid_levels.
 void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int from);
 
-/// x* (w.xs) of the factorised equality problem (basic solution: non-pivot free variables = 0).
+/// Refactorises only the last level from its kept normal equations (after fixVariable returned L).
+void refactorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings);
+
+/// x* (w.xs) of the factorised equality problem (free variables on which no level pivots keep their value in w.x).
 void backSubstitute(SolverWorkspace& w, const Hierarchy& h);
 
 /// Lexicographic multipliers level by level at x = w.x (fills w.lam_lex); returns the row to drop in
 /// drop_level (-1: simple bound, ≥ 0: general level, -2: none) and drop_row.
 void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int& drop_level,
                    int& drop_row);
+
+/// out = A_k y over the rows in use of general level k, from the row nonzero lists (inactive_only: only
+/// the inactive rows are computed, the others are left untouched).
+void rowProducts(const SolverWorkspace& w, const Hierarchy& h, int k, const Eigen::VectorXd& y,
+                 Eigen::VectorXd& out, bool inactive_only);
 
 /// Violations, their norms and the per-level multipliers for the accessors.
 void computeOutputs(SolverWorkspace& w, const Hierarchy& h);
