@@ -19,7 +19,9 @@ function(run what)
   set(last_output "${out}" PARENT_SCOPE)
 endfunction()
 
-run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+# cmake --install installs every target of the build: it needs the whole build (./stride build), not only
+# the targets of the plugins label.
+run("install (needs the whole build)" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 if(NOT EXISTS ${prefix}/lib/cmake/stride/strideConfig.cmake)
   message(FATAL_ERROR "no strideConfig.cmake in ${prefix}/lib/cmake/stride")
 endif()
