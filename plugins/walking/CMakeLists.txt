@@ -14,3 +14,13 @@ target_link_libraries(stride_walking_preview PUBLIC Eigen3::Eigen PRIVATE stride
 install(TARGETS stride_walking_preview EXPORT strideTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# Plugin library stride_walking: components step_schedule, point_mass_preview and the walking terms.
+stride_add_plugin(stride_walking
+  SOURCES
+    src/plugin/schedule_component.cpp
+    src/plugin/preview_component.cpp
+    src/plugin/preview_terms.cpp
+    src/plugin/swing_terms.cpp
+    src/plugin/register.cpp
+  LINK stride_walking_preview stride::plugin_interfaces)

@@ -1,0 +1,61 @@
+<?xml version="1.0"?>
+<!--
+  HRP-2 walking with a right-hand target: the thesis's 5-level hierarchy (A. Sherikov, PhD thesis, ch. 6;
+  the LexLS snapshot test_01.dat). One problem per 5 ms cycle over q̈, the contact wrenches and the
+  point-mass preview (c̈₀, ẑ, Δp̂). See docs/walking-plugins.md.
+-->
+<stride version="1">
+  <include file="hrp2_walking_components.xml"/>
+
+  <hierarchy>
+    <!-- 0: simple bounds only, so that the solver treats them as bounds (fixed variables, cheap). -->
+    <level name="bounds">
+      <term name="joint_limits" type="joint_acceleration_limits" horizon="0.1" max_acceleration="50"/>
+      <term name="friction_cone" type="friction_cone" contacts="contacts"/>
+      <term name="footstep_bounds" type="footstep_bounds"/>
+      <term name="cop_bounds" type="cop_bounds"/>
+    </level>
+
+    <!-- 1: whole-body dynamics and the couplings with the preview (eq. 2, 6-8, 15, 16). -->
+    <level name="whole_body">
+      <term name="dynamics" type="newton_euler" contacts="contacts"/>
+      <term name="torque_limits" type="joint_torque_limits" contacts="contacts"/>
+      <term name="contact" type="contact_maintenance" contacts="contacts"/>
+      <term name="wrench_limits" type="contact_wrench_limits" contacts="contacts"/>
+      <term name="com_height" type="com_height" kp="100" kd="20"/>
+      <term name="com_coupling" type="com_coupling" variable="com_acc"/>
+      <term name="swing_foot" type="swing_foot_coupling"/>
+    </level>
+
+    <!-- 2: terminal capturability of the preview (eq. 14); on its own level: when a push makes it
+         infeasible, the whole body above stays satisfied. -->
+    <level name="capturability">
+      <term name="capturability" type="capturability"/>
+    </level>
+
+    <!-- 3: orientations above the objectives, so that the swing foot does not land tilted after a push. -->
+    <level name="orientations">
+      <term name="torso" type="frame_orientation" frame="torso" kp="25" kd="10"/>
+      <term name="swing_foot_orientation" type="swing_foot_orientation" kp="100" kd="20"/>
+    </level>
+
+    <!-- 4: weighted objectives. A row of weight w contributes w² · violation². CoP centering must dominate
+         this level (thesis ch. 6): otherwise the hand pulls the CoP to the front edges of the soles. -->
+    <level name="objectives">
+      <!-- eq. 17. Weight 0.5: the hand wins against posture, loses against CoP centering (√150 on 2N rows). -->
+      <term name="hand" type="frame_position" frame="r_hand" target="0.45 -0.25 0.85" kp="25" kd="10"
+            max_velocity="0.5" weight="0.5"/>
+      <!-- eq. 19: kp = 0 for the legs and the right arm (damping only), critically damped elsewhere.
+           Weight 0.1: regularises the redundant joints without competing with the walking objectives. -->
+      <term name="posture" type="joint_pd" kp="10" kd="6.32" kp_groups="RLEG_=0 LLEG_=0 RARM_=0"
+            kd_groups="RLEG_=2 LLEG_=2 RARM_=2" weight="0.1"/>
+      <!-- eq. 20: the jerk is O(10 m/s³) during a step; weight 0.01 smooths the landing-point adaptation
+           without freezing it. -->
+      <term name="swing_foot_jerk" type="swing_foot_jerk" weight="0.01"/>
+      <!-- eq. 21: humoto wpg04's CoP-position gain √150. -->
+      <term name="cop_centering" type="cop_centering" weight="12.247"/>
+      <!-- eq. 22: humoto wpg04's CoP-velocity gain √0.05. -->
+      <term name="cop_velocity" type="cop_velocity" weight="0.2236"/>
+    </level>
+  </hierarchy>
+</stride>

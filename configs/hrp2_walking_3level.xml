@@ -1,0 +1,42 @@
+<?xml version="1.0"?>
+<!--
+  HRP-2 walking with a right-hand target: the paper's 3 levels (Sherikov, Dimitrov, Wieber, Humanoids 2014):
+  (1) eq. 2, 5-9, 11, 12, 15, 16 — (2) capturability eq. 14 — (3) weighted objectives eq. 17-22.
+  The bounds share the first level with general rows, so they reach the solver as rows e_jᵀ x.
+-->
+<stride version="1">
+  <include file="hrp2_walking_components.xml"/>
+
+  <hierarchy>
+    <level name="constraints">
+      <term name="joint_limits" type="joint_acceleration_limits" horizon="0.1" max_acceleration="50"/>
+      <term name="friction_cone" type="friction_cone" contacts="contacts"/>
+      <term name="footstep_bounds" type="footstep_bounds"/>
+      <term name="cop_bounds" type="cop_bounds"/>
+      <term name="dynamics" type="newton_euler" contacts="contacts"/>
+      <term name="torque_limits" type="joint_torque_limits" contacts="contacts"/>
+      <term name="contact" type="contact_maintenance" contacts="contacts"/>
+      <term name="wrench_limits" type="contact_wrench_limits" contacts="contacts"/>
+      <term name="com_height" type="com_height" kp="100" kd="20"/>
+      <term name="com_coupling" type="com_coupling" variable="com_acc"/>
+      <term name="swing_foot" type="swing_foot_coupling"/>
+    </level>
+
+    <level name="capturability">
+      <term name="capturability" type="capturability"/>
+    </level>
+
+    <!-- Weights as in hrp2_walking.xml; the orientations (eq. 18) are objectives here, as in the paper. -->
+    <level name="objectives">
+      <term name="torso" type="frame_orientation" frame="torso" kp="25" kd="10" weight="1"/>
+      <term name="swing_foot_orientation" type="swing_foot_orientation" kp="100" kd="20" weight="1"/>
+      <term name="hand" type="frame_position" frame="r_hand" target="0.45 -0.25 0.85" kp="25" kd="10"
+            max_velocity="0.5" weight="0.5"/>
+      <term name="posture" type="joint_pd" kp="10" kd="6.32" kp_groups="RLEG_=0 LLEG_=0 RARM_=0"
+            kd_groups="RLEG_=2 LLEG_=2 RARM_=2" weight="0.1"/>
+      <term name="swing_foot_jerk" type="swing_foot_jerk" weight="0.01"/>
+      <term name="cop_centering" type="cop_centering" weight="12.247"/>
+      <term name="cop_velocity" type="cop_velocity" weight="0.2236"/>
+    </level>
+  </hierarchy>
+</stride>

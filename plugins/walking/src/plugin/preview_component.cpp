@@ -1,0 +1,223 @@
+#include "preview_component.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace stride::walking::plugin {
+
+using namespace stride::core;
+
+namespace {
+
+PreviewParameters parametersFrom(SetupContext& ctx) {
+  PreviewParameters p;
+  p.gravity = *ctx.param<double>("gravity");
+  p.cop.single_half_length = *ctx.param<double>("cop_half_length");
+  p.cop.single_half_width = *ctx.param<double>("cop_half_width");
+  p.cop.double_half_length = *ctx.param<double>("cop_double_half_length");
+  p.cop.double_half_width = *ctx.param<double>("cop_double_half_width");
+  p.footsteps.x_min = *ctx.param<double>("step_x_min");
+  p.footsteps.x_max = *ctx.param<double>("step_x_max");
+  p.footsteps.lateral_min = *ctx.param<double>("step_lateral_min");
+  p.footsteps.lateral_max = *ctx.param<double>("step_lateral_max");
+  p.sole_center = ctx.param<Eigen::VectorXd>("sole_center")->head<2>();
+  p.max_steps = *ctx.param<int>("max_steps");
+  if (p.gravity <= 0.0) ctx.fail("gravity must be > 0");
+  if (p.cop.single_half_length <= 0.0 || p.cop.single_half_width <= 0.0 || p.cop.double_half_length <= 0.0 ||
+      p.cop.double_half_width <= 0.0)
+    ctx.fail("CoP half sizes must be > 0");
+  if (p.footsteps.x_min > p.footsteps.x_max || p.footsteps.lateral_min > p.footsteps.lateral_max)
+    ctx.fail("footstep bounds: need step_x_min <= step_x_max and step_lateral_min <= step_lateral_max");
+  if (p.max_steps < 2 || p.max_steps > 8) ctx.fail("max_steps must be in [2, 8]");
+  return p;
+}
+
+double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+}  // namespace
+
+void PreviewComponent::declare(ParameterSchema& s) {
+  s.component("robot").value("robot").doc("the robot (CoM state and sole frames)");
+  s.component("schedule").value("schedule").doc("the step_schedule component");
+  s.real("com_height").value(0.0).unit("m").doc("c_z of the point-mass model; 0 = the CoM height measured at the first cycle");
+  s.real("gravity").value(9.81).unit("m/s^2").doc("|g| of the point-mass model");
+  s.real("cop_half_length").value(0.0686).unit("m").doc("eq. 11: |x| bound of the CoP in single support, sole frame");
+  s.real("cop_half_width").value(0.029).unit("m").doc("eq. 11: |y| bound of the CoP in single support, sole frame");
+  s.real("cop_double_half_length").value(0.0686).unit("m").doc("eq. 11: |x| bound in the initial double support (mid frame)");
+  s.real("cop_double_half_width").value(0.124).unit("m").doc("eq. 11: |y| bound in the initial double support (mid frame)");
+  s.real("step_x_min").value(-0.2).unit("m").doc("eq. 12: lower bound of a step along the previous foot's x");
+  s.real("step_x_max").value(0.2).unit("m").doc("eq. 12: upper bound of a step along the previous foot's x");
+  s.real("step_lateral_min").value(0.19).unit("m").doc("eq. 12: least lateral distance to the previous foot");
+  s.real("step_lateral_max").value(0.30).unit("m").doc("eq. 12: largest lateral distance to the previous foot");
+  s.vector("sole_center").value(Eigen::VectorXd(Eigen::VectorXd::Zero(2))).fixedSize(2).unit("m")
+      .doc("eq. 21: CoP-centering target in the left sole frame (y mirrored for the right sole)");
+  s.integer("max_steps").value(4).doc("capacity of K, the footsteps in the horizon");
+  s.real("step_height").value(0.07).unit("m").doc("eq. 16: apex of the swing foot above the ground");
+  s.real("ground_height").value(0.0).unit("m").doc("eq. 16: height of the ground the swing foot lands on");
+  s.real("touchdown_freeze").value(0.05).unit("s")
+      .doc("footstep adaptation frozen (and the swing cubic played feed-forward) this long before touchdown");
+}
+
+PreviewComponent::PreviewComponent(SetupContext& ctx)
+    : robot_(ctx.component<RobotModel>("robot")),
+      schedule_(ctx.component<ScheduleComponent>("schedule")),
+      preview_{PointMassPreview(schedule_.schedule().sampling().samples, parametersFrom(ctx)),
+               PointMassPreview(schedule_.schedule().sampling().samples, parametersFrom(ctx))},
+      freeze_(*ctx.param<double>("touchdown_freeze")),
+      step_height_(ctx.param<double>("step_height")),
+      ground_height_(ctx.param<double>("ground_height")),
+      min_remaining_(*ctx.param<double>("touchdown_freeze")) {
+  if (min_remaining_ <= 0.0) ctx.fail("touchdown_freeze must be > 0");
+  if (*step_height_ <= 0.0) ctx.fail("step_height must be > 0");
+  com_height_ = *ctx.param<double>("com_height");
+  if (com_height_ < 0.0) ctx.fail("com_height must be >= 0 (0 = measured)");
+  for (int i = 0; i < 2; ++i) sole_frame_[static_cast<std::size_t>(i)] = robot_.useFrame(schedule_.surface(i).frame);
+  for (auto& h : horizon_) schedule_.schedule().reserve(h);
+  schedule_.schedule().horizon(0.0, horizon_[0]);
+  const int N = preview_[0].samples(), kmax = *ctx.param<int>("max_steps");
+  if (horizon_[0].steps > kmax) ctx.fail("max_steps is below the footsteps of the horizon");
+  const int nmax = 2 + 2 * N + 2 * kmax;
+  com_acc_ = ctx.declareVariable("com_acc", 2, 2);
+  cop_ = ctx.declareVariable("cop", 2 * N, 2 * N);
+  footsteps_ = ctx.declareVariable("footsteps", 2 * kmax, 2 * horizon_[0].steps);
+  reserveSwingFootRows(swing_, nmax);
+  last_solution_.setZero(nmax);
+  guess_.setZero(nmax);
+  input_.step_yaw.resize(0);
+  planned_cop_ = ctx.declareSignal("planned_cop", 2, "m");
+  next_footstep_ = ctx.declareSignal("next_footstep", 2, "m");
+  capture_point_ = ctx.declareSignal("capture_point", 2, "m");
+  support_signal_ = ctx.declareSignal("support", 2, "m");
+}
+
+Eigen::Vector2d PreviewComponent::solePosition(Foot f) const {
+  return robot_.data().frame_translation[sole_frame_[static_cast<std::size_t>(surfaceOf(f))]].head<2>();
+}
+
+double PreviewComponent::soleYaw(Foot f) const {
+  return yawOf(robot_.data().frame_rotation[sole_frame_[static_cast<std::size_t>(surfaceOf(f))]]);
+}
+
+void PreviewComponent::trackSupport(const GaitState& g) {
+  if (g.support_step == support_step_) return;
+  const Eigen::Vector2d previous = support_position_;
+  const double previous_yaw = support_yaw_;
+  if (g.support_step == 0) {  // standing start: the mid frame, footstep 1 on the ground
+    const Eigen::Vector2d first = solePosition(g.support_foot), other = solePosition(opposite(g.support_foot));
+    support_position_ = 0.5 * (first + other);
+    support_yaw_ = soleYaw(g.support_foot);
+    const double c = std::cos(support_yaw_), s = std::sin(support_yaw_);
+    const Eigen::Vector2d d = first - support_position_;
+    input_.first_step_on_ground = Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  } else {  // a touchdown (or the first single support): the support sole as measured now
+    support_position_ = solePosition(g.support_foot);
+    support_yaw_ = soleYaw(g.support_foot);
+  }
+  if (support_step_ < 0) {
+    input_.previous_support_position = support_position_;
+    input_.previous_support_yaw = support_yaw_;
+  } else {
+    input_.previous_support_position = previous;
+    input_.previous_support_yaw = previous_yaw;
+  }
+  support_step_ = g.support_step;
+}
+
+void PreviewComponent::update(const CycleInput&) {
+  if (cycle_ > 0) cur_ = 1 - cur_;
+  horizon_[cur_] = schedule_.horizon();  // same capacities: no allocation
+  const GaitState& g = horizon_[cur_].now;
+  const stride::Data& d = robot_.data();
+  const RobotState& s = robot_.state();
+  com_ = d.com;
+  com_velocity_.noalias() = d.com_jacobian * s.v;
+  if (com_height_ <= 0.0) com_height_ = com_.z();
+  trackSupport(g);
+  input_.com_position = com_.head<2>();
+  input_.com_velocity = com_velocity_.head<2>();
+  input_.com_height = com_height_;
+  input_.support_position = support_position_;
+  input_.support_yaw = support_yaw_;
+  input_.freeze_next_step = freeze_.update(g, last_next_step_);
+  input_.frozen_next_step = freeze_.value();
+  PointMassPreview& p = preview_[cur_];
+  p.update(horizon_[cur_], input_);
+  footsteps_.resize(2 * p.steps());
+  // Swing foot (eq. 16, 20): from the measured state of the swinging sole.
+  if (g.phase == Phase::Single) {
+    const FrameIndex f = sole_frame_[static_cast<std::size_t>(surfaceOf(g.swing_foot))];
+    swing_velocity_.noalias() = d.frame_jacobian[f].topRows<3>() * s.v;
+    const double c = std::cos(support_yaw_), sn = std::sin(support_yaw_);
+    const Eigen::Vector2d& z = freeze_.value();
+    const Eigen::Vector2d frozen_target = support_position_ + Eigen::Vector2d(c * z.x() - sn * z.y(), sn * z.x() + c * z.y());
+    SwingFootParameters sp;
+    sp.step_height = *step_height_;
+    sp.min_remaining = min_remaining_;
+    swingFootRows(g, p, d.frame_translation[f], swing_velocity_, *ground_height_, sp, freeze_.frozen(), frozen_target,
+                  swing_, &frozen_cubic_);
+  } else {
+    swing_.active = false;
+    swing_.acceleration.rows = 0;
+    swing_.jerk.rows = 0;
+  }
+  ++cycle_;
+}
+
+void PreviewComponent::shiftGuess(const VariableRef& block, const Eigen::Ref<const Eigen::VectorXd>& previous,
+                                  Eigen::Ref<Eigen::VectorXd> guess) const {
+  if (!has_previous_) {
+    PluginObject::shiftGuess(block, previous, guess);
+    return;
+  }
+  const PointMassPreview& now = preview_[cur_];
+  const int n = now.variables(), N = now.samples();
+  if (guess_cycle_ != cycle_) {
+    const PointMassPreview& before = preview_[1 - cur_];
+    previewGuess(before, horizon_[1 - cur_], last_solution_.head(before.variables()), last_time_, now,
+                 horizon_[cur_], guess_.head(n));
+    guess_cycle_ = cycle_;
+  }
+  if (block == com_acc_) guess = guess_.head<2>();
+  else if (block == cop_) guess = guess_.segment(2, 2 * N);
+  else if (block == footsteps_) guess = guess_.segment(2 + 2 * N, guess.size());
+  else PluginObject::shiftGuess(block, previous, guess);
+}
+
+void PreviewComponent::afterSolve(const CycleInput& in, const Solution& solution) {
+  const PointMassPreview& p = preview_[cur_];
+  const int N = p.samples(), K = p.steps(), n = p.variables();
+  last_solution_.head<2>() = solution.value(com_acc_);
+  last_solution_.segment(2, 2 * N) = solution.value(cop_);
+  if (K > 0) last_solution_.segment(2 + 2 * N, 2 * K) = solution.value(footsteps_);
+  last_time_ = in.time;
+  has_previous_ = true;
+  if (K >= 1) last_next_step_ = last_solution_.segment<2>(p.stepColumn(1));
+  const auto v = last_solution_.head(n);
+  const AffineRows& z = p.copWorld();
+  planned_cop_.value().noalias() = z.A.topLeftCorner(2, n) * v;
+  planned_cop_.value() += z.b.head<2>();
+  if (K >= 1) {
+    next_footstep_.value().noalias() = p.footstepMatrix(1) * v;
+    next_footstep_.value() += p.footstepOffset(1);
+  } else {
+    next_footstep_.value() = support_position_;
+  }
+  capture_point_.value() = com_.head<2>() + com_velocity_.head<2>() / p.omega();
+  support_signal_.value() = support_position_;
+}
+
+void PreviewComponent::onParameterChanged(std::string_view name) {
+  if (name != "step_height" && name != "ground_height")
+    throw std::invalid_argument("parameter '" + std::string(name) +
+                                "' of point_mass_preview is fixed at load time (step_height and ground_height may change)");
+}
+
+void writePreviewRows(const PreviewComponent& p, const AffineRows& r, int first, int count, Rows& rows, int dst,
+                      double scale) {
+  const int N = p.preview().samples(), K = p.preview().steps();
+  rows.A(p.comAcc()).middleRows(dst, count) = scale * r.A.block(first, 0, count, 2);
+  rows.A(p.cop()).middleRows(dst, count) = scale * r.A.block(first, 2, count, 2 * N);
+  if (K > 0) rows.A(p.footsteps()).middleRows(dst, count) = scale * r.A.block(first, 2 + 2 * N, count, 2 * K);
+}
+
+}  // namespace stride::walking::plugin

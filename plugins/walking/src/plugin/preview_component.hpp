@@ -1,0 +1,93 @@
+// Component `point_mass_preview`: the condensed point-mass preview of the paper (eq. 10-14) as variable
+// blocks of the controller, updated from the robot's CoM state and the step schedule each cycle.
+#pragma once
+
+#include "schedule_component.hpp"
+
+#include <stride/core/plugin.hpp>
+#include <stride/core/robot_model.hpp>
+#include <stride/walking/preview.hpp>
+#include <stride/walking/swing_foot.hpp>
+
+#include <array>
+
+namespace stride::walking::plugin {
+
+/// Variable blocks (preview layout v = [c̈₀ (2); ẑ (2N); Δp̂ (2K)] of PointMassPreview, split in three):
+///   com_acc (2)       c̈₀^{xy}, world [m/s²] — shared with the whole body's CoM coupling (eq. 15)
+///   cop (2N)          ẑ_k in the frame of the footstep supporting at sample k [m]
+///   footsteps (2K)    Δp̂_j relative to the previous footstep, in its frame [m]; K changes with the phase
+/// Footstep positions: the current support is where the support sole frame was measured at its touchdown
+/// (the standing start: the middle of both soles); the yaw is the sole frame's yaw.
+class PreviewComponent final : public core::Component {
+ public:
+  static void declare(core::ParameterSchema& s);
+  explicit PreviewComponent(core::SetupContext& ctx);
+
+  void update(const core::CycleInput& in) override;
+  void shiftGuess(const core::VariableRef& block, const Eigen::Ref<const Eigen::VectorXd>& previous,
+                  Eigen::Ref<Eigen::VectorXd> guess) const override;
+  void afterSolve(const core::CycleInput& in, const core::Solution& solution) override;
+  void onParameterChanged(std::string_view name) override;
+
+  const PointMassPreview& preview() const { return preview_[cur_]; }
+  const PreviewHorizon& horizon() const { return horizon_[cur_]; }
+  const GaitState& gait() const { return horizon_[cur_].now; }
+  const ScheduleComponent& schedule() const { return schedule_; }
+  core::RobotModel& robot() const { return robot_; }
+  const core::VariableRef& comAcc() const { return com_acc_; }
+  const core::VariableRef& cop() const { return cop_; }
+  const core::VariableRef& footsteps() const { return footsteps_; }
+  /// Swing-foot rows of this cycle (eq. 16 acceleration, eq. 20 jerk); inactive outside single support.
+  const SwingFootRows& swing() const { return swing_; }
+  /// Sole frame of surface i (0 left, 1 right).
+  FrameIndex soleFrame(int i) const { return sole_frame_[static_cast<std::size_t>(i)]; }
+  /// World position and yaw of the current support footstep (j = 0).
+  const Eigen::Vector2d& supportPosition() const { return support_position_; }
+  double supportYaw() const { return support_yaw_; }
+  /// The measured CoM state this cycle (world).
+  const Eigen::Vector3d& comPosition() const { return com_; }
+  const Eigen::Vector3d& comVelocity() const { return com_velocity_; }
+
+ private:
+  void trackSupport(const GaitState& g);
+  Eigen::Vector2d solePosition(Foot f) const;
+  double soleYaw(Foot f) const;
+
+  core::RobotModel& robot_;
+  const ScheduleComponent& schedule_;
+  std::array<FrameIndex, 2> sole_frame_{};
+  std::array<PointMassPreview, 2> preview_;
+  std::array<PreviewHorizon, 2> horizon_;
+  int cur_ = 0;
+  bool has_previous_ = false;
+  double last_time_ = 0.0;
+  PreviewInput input_;
+  double com_height_ = 0.0;
+  TouchdownFreeze freeze_;
+  SwingFootRows swing_;
+  FrozenCubic frozen_cubic_;
+  core::Param<double> step_height_, ground_height_;
+  double min_remaining_;
+  core::VariableHandle com_acc_, cop_, footsteps_;
+  core::SignalHandle planned_cop_, next_footstep_, capture_point_, support_signal_;
+  // Footstep tracking.
+  int support_step_ = -1;
+  Eigen::Vector2d support_position_ = Eigen::Vector2d::Zero();
+  double support_yaw_ = 0.0;
+  Eigen::Vector3d com_ = Eigen::Vector3d::Zero(), com_velocity_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d swing_velocity_ = Eigen::Vector3d::Zero();
+  // Last command in preview layout, and the hot-start guess built from it (once per cycle).
+  Eigen::VectorXd last_solution_;
+  Eigen::Vector2d last_next_step_ = Eigen::Vector2d::Zero();
+  mutable Eigen::VectorXd guess_;
+  mutable long guess_cycle_ = -1;
+  long cycle_ = 0;
+};
+
+/// Writes rows [first, first + count) of the preview map `r` (value = A v + b) into rows
+/// [dst, dst + count) of a term, times `scale`, block by block (com_acc, cop, footsteps). No allocation.
+void writePreviewRows(const PreviewComponent& p, const AffineRows& r, int first, int count, core::Rows& rows,
+                      int dst = 0, double scale = 1.0);
+
+}  // namespace stride::walking::plugin

@@ -1,0 +1,90 @@
+// Terms on the preview variables: simple bounds (eq. 11, 12), terminal capturability (eq. 14), CoP
+// centering (eq. 21) and CoP velocity (eq. 22). Each reads the maps of the point_mass_preview component.
+#include "preview_component.hpp"
+#include "terms.hpp"
+
+namespace stride::walking::plugin {
+
+using namespace stride::core;
+
+namespace {
+
+void declarePreview(ParameterSchema& s) {
+  s.component("preview").value("preview").doc("the point_mass_preview component");
+}
+
+/// eq. 11: ẑ_k inside the support rectangle of sample k, as simple bounds on the `cop` block.
+class CopBoundsTerm final : public Term {
+ public:
+  static void declare(ParameterSchema& s) { declarePreview(s); }
+  explicit CopBoundsTerm(SetupContext& ctx) : p_(ctx.component<PreviewComponent>("preview")) {
+    ctx.declareBounds(p_.cop().maxSize());
+  }
+  int rowCount(const CycleInput&) override { return p_.cop().size(); }
+  void fillBounds(const CycleInput&, Bounds& b) override {
+    const auto lb = p_.preview().lowerBounds(), ub = p_.preview().upperBounds();
+    for (int i = 0; i < b.size(); ++i) b.set(i, p_.cop(), i, lb(2 + i), ub(2 + i));
+  }
+
+ private:
+  const PreviewComponent& p_;
+};
+
+/// eq. 12: Δp̂_j in the footstep box relative to the previous foot (lb = ub for a foot on the ground or a
+/// frozen landing point), as simple bounds on the `footsteps` block.
+class FootstepBoundsTerm final : public Term {
+ public:
+  static void declare(ParameterSchema& s) { declarePreview(s); }
+  explicit FootstepBoundsTerm(SetupContext& ctx) : p_(ctx.component<PreviewComponent>("preview")) {
+    ctx.declareBounds(p_.footsteps().maxSize());
+  }
+  int rowCount(const CycleInput&) override { return p_.footsteps().size(); }
+  void fillBounds(const CycleInput&, Bounds& b) override {
+    const int first = 2 + 2 * p_.preview().samples();
+    const auto lb = p_.preview().lowerBounds(), ub = p_.preview().upperBounds();
+    for (int i = 0; i < b.size(); ++i) b.set(i, p_.footsteps(), i, lb(first + i), ub(first + i));
+  }
+
+ private:
+  const PreviewComponent& p_;
+};
+
+/// value(v) = target rows of an affine preview map: A v = −b (equalities). Shared by eq. 14, 21, 22.
+template <const AffineRows& (PointMassPreview::*Map)() const>
+class PreviewEquality final : public Term {
+ public:
+  static void declare(ParameterSchema& s) { declarePreview(s); }
+  explicit PreviewEquality(SetupContext& ctx) : p_(ctx.component<PreviewComponent>("preview")) {
+    ctx.declareRows(maxRows(p_));
+  }
+  int rowCount(const CycleInput&) override { return (p_.preview().*Map)().rows; }
+  void fillRows(const CycleInput&, Rows& rows) override {
+    const AffineRows& r = (p_.preview().*Map)();
+    writePreviewRows(p_, r, 0, r.rows, rows);
+    rows.lb() = -r.b.head(r.rows);
+    rows.ub() = rows.lb();
+  }
+
+ private:
+  static int maxRows(const PreviewComponent& p) {
+    if constexpr (Map == &PointMassPreview::capturability) return 2;
+    else return 2 * p.preview().samples();
+  }
+  const PreviewComponent& p_;
+};
+
+}  // namespace
+
+void registerPreviewTerms(PluginRegistry& r) {
+  r.addTerm<CopBoundsTerm>("cop_bounds", "eq. 11: previewed CoP inside the support sole (simple bounds on cop, foot frames)");
+  r.addTerm<FootstepBoundsTerm>("footstep_bounds",
+                                "eq. 12: footstep displacement inside its box relative to the previous foot (simple bounds on footsteps)");
+  r.addTerm<PreviewEquality<&PointMassPreview::capturability>>(
+      "capturability", "eq. 14: terminal capturability of the preview, dc_N + ddc_N / omega = 0 (2 rows)");
+  r.addTerm<PreviewEquality<&PointMassPreview::copCentering>>(
+      "cop_centering", "eq. 21: previewed CoP at the sole centre, in foot frames (2N rows)");
+  r.addTerm<PreviewEquality<&PointMassPreview::copVelocity>>(
+      "cop_velocity", "eq. 22: previewed CoP velocity (z_k - z_{k-1}) / T_k = 0, world (2N rows)");
+}
+
+}  // namespace stride::walking::plugin
