@@ -21,3 +21,16 @@ target_include_directories(stride_wholebody_rows PUBLIC
 target_link_libraries(stride_wholebody_rows PUBLIC stride_model Eigen3::Eigen PRIVATE stride_compile_options)
 install(TARGETS stride_wholebody_rows EXPORT strideTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# stride_wholebody: the plugin library wrapping the row library (components contact_wrenches and fixed_support,
+# every whole-body term type); see docs/wholebody-terms.md, section "Plugins".
+find_package(tinyxml2 REQUIRED CONFIG)
+stride_add_plugin(stride_wholebody
+  SOURCES
+    plugin/register.cpp
+    plugin/description.cpp
+    plugin/contact_wrenches.cpp
+    plugin/contact_terms.cpp
+    plugin/joint_terms.cpp
+    plugin/task_terms.cpp
+  LINK stride_wholebody_rows stride::plugin_interfaces tinyxml2::tinyxml2)

@@ -27,3 +27,27 @@ target_link_libraries(test_wholebody_allocation PRIVATE stride_model GTest::gtes
 target_compile_definitions(test_wholebody_allocation PRIVATE ${wholebody_test_definitions} EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(test_wholebody_allocation PRIVATE "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/eigen_checks.hpp")
 gtest_discover_tests(test_wholebody_allocation PROPERTIES LABELS controller DISCOVERY_TIMEOUT 30)
+
+# Plugin tests (label plugins): every type of stride_wholebody loaded from XML through the Controller, rows
+# against the row library, the standing hierarchy configs/hrp2_stand.xml (eq. 1, 2, 8, forward dynamics, closed
+# loop on an ideal integrator), allocation-free cycles.
+if(TARGET stride_wholebody AND TARGET stride_core)
+  set(wholebody_fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+  stride_add_plugin(stride_wholebody_fixtures SOURCES plugins/fixtures.cpp
+    LINK stride::plugin_interfaces OUTPUT_DIRECTORY ${wholebody_fixture_dir} NO_INSTALL)
+  set(wholebody_plugin_definitions
+    STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf"
+    STRIDE_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
+    STRIDE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
+    STRIDE_WHOLEBODY_PLUGIN_DIR="$<TARGET_FILE_DIR:stride_wholebody>"
+    STRIDE_WHOLEBODY_FIXTURE_DIR="${wholebody_fixture_dir}"
+    STRIDE_CHECK_EXE="$<TARGET_FILE:stride-check>")
+  foreach(t plugin_terms plugin_standing plugin_allocation)
+    add_executable(test_wholebody_${t} ${t}_test.cpp plugin_support.cpp)
+    target_link_libraries(test_wholebody_${t} PRIVATE stride_core stride_wholebody_rows GTest::gtest_main
+      stride_compile_options)
+    target_compile_definitions(test_wholebody_${t} PRIVATE ${wholebody_plugin_definitions})
+    add_dependencies(test_wholebody_${t} stride_wholebody stride_wholebody_fixtures stride-check)
+    gtest_discover_tests(test_wholebody_${t} PROPERTIES LABELS plugins DISCOVERY_TIMEOUT 60)
+  endforeach()
+endif()

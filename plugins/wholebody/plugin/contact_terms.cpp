@@ -1,0 +1,163 @@
+// Terms on the contact wrenches: Newton–Euler (eq. 2), friction cone (eq. 5), torsion and CoP (eq. 6-7),
+// contact maintenance (eq. 8), torque limits (eq. 1).
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "contact_wrenches.hpp"
+#include "stride/wholebody/contact_maintenance.hpp"
+#include "stride/wholebody/newton_euler.hpp"
+#include "stride/wholebody/torques.hpp"
+#include "terms.hpp"
+
+namespace stride::wholebody::plugin {
+namespace {
+
+using core::CycleInput;
+using core::ParameterSchema;
+using core::SetupContext;
+
+void declareContacts(ParameterSchema& s) {
+  s.component("contacts").value("contacts").doc("the contact_wrenches component (supports and their wrench block)");
+}
+
+/// Eq. 2: H₂ q̈ + h₂ = J_{c,2}ᵀ f, 6 equality rows on q̈ and the wrench block.
+class NewtonEuler final : public core::Term {
+ public:
+  static void declare(ParameterSchema& s) { declareContacts(s); }
+  explicit NewtonEuler(SetupContext& ctx) : contacts_(ctx.component<ContactWrenches>("contacts")) {
+    ctx.declareRows(kNewtonEulerRows);
+  }
+  int rowCount(const CycleInput&) override { return kNewtonEulerRows; }
+  void fillRows(const CycleInput&, core::Rows& rows) override {
+    const auto& robot = contacts_.robot();
+    auto A_qdd = rows.A(robot.qdd());
+    auto A_w = rows.A(contacts_.wrench());
+    auto b = rows.lb();
+    newtonEulerRows(robot.model(), robot.data(), contacts_.supports(), A_qdd, A_w, b);
+    rows.ub() = rows.lb();
+  }
+
+ private:
+  const ContactWrenches& contacts_;
+};
+
+/// Eq. 5: λ ≥ 0, 4 simple bounds per support on the cone coefficients.
+class FrictionCone final : public core::Term {
+ public:
+  static void declare(ParameterSchema& s) { declareContacts(s); }
+  explicit FrictionCone(SetupContext& ctx) : contacts_(ctx.component<ContactWrenches>("contacts")) {
+    ctx.declareBounds(kConeEdges * contacts_.surfaceCount());
+  }
+  int rowCount(const CycleInput&) override { return kConeEdges * contacts_.supportCount(); }
+  void fillBounds(const CycleInput&, core::Bounds& bounds) override {
+    for (int k = 0; k < contacts_.supportCount(); ++k)
+      for (int e = 0; e < kConeEdges; ++e)
+        bounds.set(kConeEdges * k + e, contacts_.wrench(), kWrenchVariables * k + e, 0.0, kInfinity);
+  }
+
+ private:
+  const ContactWrenches& contacts_;
+};
+
+/// Eq. 6-7: |μ_z| ≤ γ f_z and the CoP in the sole rectangle, 6 inequality rows 0 ≤ A w per support.
+class ContactWrenchLimits final : public core::Term {
+ public:
+  static void declare(ParameterSchema& s) { declareContacts(s); }
+  explicit ContactWrenchLimits(SetupContext& ctx) : contacts_(ctx.component<ContactWrenches>("contacts")) {
+    ctx.declareRows(kContactWrenchRows * contacts_.surfaceCount());
+  }
+  int rowCount(const CycleInput&) override { return kContactWrenchRows * contacts_.supportCount(); }
+  void fillRows(const CycleInput&, core::Rows& rows) override {
+    auto lb = rows.lb();
+    auto ub = rows.ub();
+    for (int k = 0; k < contacts_.supportCount(); ++k) {
+      auto columns = rows.A(contacts_.wrench(), kWrenchVariables * k, kWrenchVariables);
+      auto A = columns.middleRows(kContactWrenchRows * k, kContactWrenchRows);
+      auto lb_k = lb.segment(kContactWrenchRows * k, kContactWrenchRows);
+      auto ub_k = ub.segment(kContactWrenchRows * k, kContactWrenchRows);
+      contactWrenchRows(contacts_.supports()[static_cast<std::size_t>(k)].parameters, A, lb_k, ub_k);
+    }
+  }
+
+ private:
+  const ContactWrenches& contacts_;
+};
+
+/// Eq. 8: J_c q̈ + J̇_c q̇ = a_c, 6 equality rows per support; a_c = 0 (eq. 8 as published) or −k_d v_c.
+class ContactMaintenance final : public core::Term {
+ public:
+  static void declare(ParameterSchema& s) {
+    declareContacts(s);
+    s.real("kd").value(0.0).unit("1/s").doc("drift damping: a_c = -kd * (sole velocity); 0 = eq. 8 as published");
+  }
+  explicit ContactMaintenance(SetupContext& ctx)
+      : contacts_(ctx.component<ContactWrenches>("contacts")), kd_(ctx.param<double>("kd")) {
+    if (!(*kd_ >= 0.0)) ctx.fail("kd must be >= 0");
+    ctx.declareRows(kContactMaintenanceRows * contacts_.surfaceCount());
+  }
+  void onParameterChanged(std::string_view) override {
+    if (!(*kd_ >= 0.0)) throw std::invalid_argument("kd must be >= 0");
+  }
+  int rowCount(const CycleInput&) override { return kContactMaintenanceRows * contacts_.supportCount(); }
+  void fillRows(const CycleInput& in, core::Rows& rows) override {
+    const auto& robot = contacts_.robot();
+    auto A_qdd = rows.A(robot.qdd());
+    auto b = rows.lb();
+    for (int k = 0; k < contacts_.supportCount(); ++k) {
+      const FrameIndex f = contacts_.supports()[static_cast<std::size_t>(k)].frame;
+      Vector6 a_c = Vector6::Zero();
+      if (*kd_ > 0.0) a_c.noalias() = -*kd_ * (robot.data().frame_jacobian[static_cast<std::size_t>(f)] * in.state->v);
+      auto A_k = A_qdd.middleRows(kContactMaintenanceRows * k, kContactMaintenanceRows);
+      auto b_k = b.segment(kContactMaintenanceRows * k, kContactMaintenanceRows);
+      contactMaintenanceRows(robot.model(), robot.data(), f, A_k, b_k, a_c);
+    }
+    rows.ub() = rows.lb();
+  }
+
+ private:
+  const ContactWrenches& contacts_;
+  core::Param<double> kd_;
+};
+
+/// Eq. 1: −scale·τ_max ≤ H₁ q̈ + h₁ − J_{c,1}ᵀ f ≤ scale·τ_max, nj inequality rows.
+class JointTorqueLimits final : public core::Term {
+ public:
+  static void declare(ParameterSchema& s) {
+    declareContacts(s);
+    s.real("scale").value(1.0).doc("fraction of the URDF effort limit allowed, in (0, 1]");
+  }
+  explicit JointTorqueLimits(SetupContext& ctx)
+      : contacts_(ctx.component<ContactWrenches>("contacts")), scale_(ctx.param<double>("scale")) {
+    if (!(*scale_ > 0.0 && *scale_ <= 1.0)) ctx.fail("scale must be in (0, 1]");
+    ctx.declareRows(contacts_.robot().model().nj);
+  }
+  void onParameterChanged(std::string_view) override {
+    if (!(*scale_ > 0.0 && *scale_ <= 1.0)) throw std::invalid_argument("scale must be in (0, 1]");
+  }
+  int rowCount(const CycleInput&) override { return contacts_.robot().model().nj; }
+  void fillRows(const CycleInput&, core::Rows& rows) override {
+    const auto& robot = contacts_.robot();
+    auto A_qdd = rows.A(robot.qdd());
+    auto A_w = rows.A(contacts_.wrench());
+    auto lb = rows.lb();
+    auto ub = rows.ub();
+    torqueLimitRows(robot.model(), robot.data(), contacts_.supports(), A_qdd, A_w, lb, ub, *scale_);
+  }
+
+ private:
+  const ContactWrenches& contacts_;
+  core::Param<double> scale_;
+};
+
+}  // namespace
+
+void registerContactTerms(core::PluginRegistry& registry) {
+  registry.addTerm<NewtonEuler>("newton_euler", "Newton-Euler equations of the floating base, H2 qdd + h2 = J_c2^T f (eq. 2, 6 rows)");
+  registry.addTerm<FrictionCone>("friction_cone", "cone-edge coefficients lambda >= 0 of every support (eq. 5, simple bounds)");
+  registry.addTerm<ContactWrenchLimits>("contact_wrench_limits", "torsional friction and CoP inside the sole rectangle (eq. 6-7, 6 rows per support)");
+  registry.addTerm<ContactMaintenance>("contact_maintenance", "support soles do not accelerate, J_c qdd + dJ_c v = 0 (eq. 8, 6 rows per support)");
+  registry.addTerm<JointTorqueLimits>("joint_torque_limits", "joint torques within +-scale * URDF effort (eq. 1, nj rows)");
+}
+
+}  // namespace stride::wholebody::plugin

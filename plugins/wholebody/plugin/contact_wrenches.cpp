@@ -1,0 +1,200 @@
+#include "contact_wrenches.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "description.hpp"
+#include "stride/wholebody/newton_euler.hpp"
+#include "stride/wholebody/torques.hpp"
+
+namespace stride::wholebody::plugin {
+
+using core::ParameterSchema;
+using core::SetupContext;
+
+// ---- contact_wrenches ---------------------------------------------------------------------------------------
+
+void ContactWrenches::declare(ParameterSchema& s) {
+  s.component("robot").value("robot").doc("the robot the contact wrenches act on");
+  s.component("schedule").value("schedule").doc("support state (stride::plugins::SupportState): which surfaces carry the robot");
+  s.real("friction").value(0.3).doc("Coulomb friction coefficient mu of the linearised cone (eq. 4)");
+  s.real("torsional").value(0.1).unit("m").doc("torsional coefficient gamma: |moment_z| <= gamma f_z (eq. 6)");
+}
+
+ContactWrenches::ContactWrenches(SetupContext& ctx)
+    : robot_(ctx.component<core::RobotModel>("robot")),
+      schedule_(ctx.component<stride::plugins::SupportState>("schedule")),
+      friction_(ctx.param<double>("friction")),
+      torsional_(ctx.param<double>("torsional")) {
+  try {
+    checkParameters();
+  } catch (const std::exception& e) {
+    ctx.fail(e.what());
+  }
+  const int S = schedule_.surfaceCount();
+  if (S < 1) ctx.fail("the schedule has no contact surface");
+  for (int i = 0; i < S; ++i) {
+    const auto& surface = schedule_.surface(i);
+    if (!(surface.x_min < surface.x_max) || !(surface.y_min < surface.y_max))
+      ctx.fail("surface '" + surface.name + "' of the schedule has an empty rectangle");
+    surfaces_.push_back(surface);
+    frames_.push_back(robot_.useFrame(surface.frame));
+  }
+  contacts_.resize(static_cast<std::size_t>(S));
+  support_surface_.assign(static_cast<std::size_t>(S), -1);
+  previous_support_.assign(static_cast<std::size_t>(S), -1);
+  current_support_.assign(static_cast<std::size_t>(S), -1);
+  weight_ = stride::totalMass(robot_.model()) * std::abs(robot_.model().gravity.z());
+  wrench_ = ctx.declareVariable("wrench", kWrenchVariables * S, 0);
+  tau_ = ctx.declareOutput("tau", robot_.model().nj, "N m");
+  for (const auto& surface : surfaces_) {
+    force_.push_back(ctx.declareSignal(surface.name + "_force", 3, "N"));
+    cop_.push_back(ctx.declareSignal(surface.name + "_cop", 3, "m"));
+  }
+}
+
+void ContactWrenches::checkParameters() const {
+  if (!(*friction_ > 0.0) || !std::isfinite(*friction_))
+    throw std::invalid_argument("friction must be > 0 and finite, got " + std::to_string(*friction_));
+  if (!(*torsional_ >= 0.0) || !std::isfinite(*torsional_))
+    throw std::invalid_argument("torsional must be >= 0 and finite, got " + std::to_string(*torsional_));
+}
+
+void ContactWrenches::onParameterChanged(std::string_view) { checkParameters(); }
+
+void ContactWrenches::update(const core::CycleInput&) {
+  previous_support_ = current_support_;  // same size: no allocation
+  count_ = 0;
+  for (int i = 0; i < surfaceCount(); ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    current_support_[ui] = -1;
+    if (!schedule_.inSupport(i)) continue;
+    Contact& c = contacts_[static_cast<std::size_t>(count_)];
+    c.frame = frames_[ui];
+    c.parameters.friction = *friction_;
+    c.parameters.torsional = *torsional_;
+    c.parameters.x_min = surfaces_[ui].x_min;
+    c.parameters.x_max = surfaces_[ui].x_max;
+    c.parameters.y_min = surfaces_[ui].y_min;
+    c.parameters.y_max = surfaces_[ui].y_max;
+    support_surface_[static_cast<std::size_t>(count_)] = i;
+    current_support_[ui] = count_;
+    ++count_;
+  }
+  wrench_.resize(kWrenchVariables * count_);
+}
+
+void ContactWrenches::staticShare(int support, Eigen::Ref<Eigen::VectorXd> w) const {
+  // Vertical share m g / M expressed along the sole normal; the four edges have the same normal component
+  // 1/√(1+μ²) and opposite tangential parts, so equal coefficients give a purely normal force.
+  const Matrix3& R = robot_.data().frame_rotation[static_cast<std::size_t>(contacts_[static_cast<std::size_t>(support)].frame)];
+  const double normal = std::max(0.0, R(2, 2)) * weight_ / count_;
+  const double mu = contacts_[static_cast<std::size_t>(support)].parameters.friction;
+  w.head<kConeEdges>().setConstant(normal * std::sqrt(1.0 + mu * mu) / kConeEdges);
+  w.tail<3>().setZero();
+}
+
+void ContactWrenches::shiftGuess(const core::VariableRef&, const Eigen::Ref<const Eigen::VectorXd>& previous,
+                                 Eigen::Ref<Eigen::VectorXd> guess) const {
+  for (int k = 0; k < count_; ++k) {
+    const int before = previous_support_[static_cast<std::size_t>(support_surface_[static_cast<std::size_t>(k)])];
+    auto w = guess.segment<kWrenchVariables>(kWrenchVariables * k);
+    if (before >= 0 && kWrenchVariables * (before + 1) <= previous.size())
+      w = previous.segment<kWrenchVariables>(kWrenchVariables * before);
+    else
+      staticShare(k, w);
+  }
+}
+
+void ContactWrenches::safeValue(const core::VariableRef&, const core::CycleInput&,
+                                Eigen::Ref<Eigen::VectorXd> out) const {
+  for (int k = 0; k < count_; ++k) staticShare(k, out.segment<kWrenchVariables>(kWrenchVariables * k));
+}
+
+void ContactWrenches::afterSolve(const core::CycleInput&, const core::Solution& solution) {
+  const auto w = solution.value(wrench_);
+  jointTorques(robot_.model(), robot_.data(), supports(), solution.value(robot_.qdd()), w, tau_.value());
+  for (int i = 0; i < surfaceCount(); ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const int k = current_support_[ui];
+    if (k < 0) {
+      force_[ui].value().setZero();
+      cop_[ui].value().setZero();
+      continue;
+    }
+    const ContactReport r = evaluateContact(robot_.data(), contacts_[static_cast<std::size_t>(k)],
+                                            w.segment<kWrenchVariables>(kWrenchVariables * k));
+    force_[ui].value() = r.world_wrench.head<3>();
+    if (r.has_cop) cop_[ui].value() = r.cop_world;
+    else cop_[ui].value().setZero();
+  }
+}
+
+// ---- fixed_support ------------------------------------------------------------------------------------------
+
+void FixedSupport::declare(ParameterSchema& s) {
+  s.component("robot").value("robot").doc("the robot whose description lists the contact surfaces");
+  s.string("surfaces").value("both").doc("surfaces in support: 'both' (every surface of the description) or their names, e.g. 'right_sole'");
+}
+
+FixedSupport::FixedSupport(SetupContext& ctx) : selection_(ctx.param<std::string>("surfaces")) {
+  const auto& robot = ctx.component<core::RobotModel>("robot");
+  try {
+    if (robot.descriptionFile().empty())
+      throw std::invalid_argument("the robot has no description file (its <contacts> list the surfaces)");
+    surfaces_ = readRobotDescription(robot.descriptionFile()).surfaces;
+    if (surfaces_.empty())
+      throw std::invalid_argument("the robot description '" + robot.descriptionFile() + "' lists no <contacts><surface>");
+    for (const auto& s : surfaces_)
+      if (!robot.hasFrame(s.frame))
+        throw std::invalid_argument("surface '" + s.name + "' names the frame '" + s.frame + "', which the robot does not have");
+    support_ = parse(*selection_);
+  } catch (const core::Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    ctx.fail(e.what());
+  }
+}
+
+std::vector<char> FixedSupport::parse(const std::string& text) const {
+  std::vector<char> support(surfaces_.size(), 0);
+  std::istringstream in(text);
+  int tokens = 0;
+  for (std::string name; in >> name; ++tokens) {
+    if (name == "both" || name == "all") {
+      std::fill(support.begin(), support.end(), 1);
+      continue;
+    }
+    bool found = false;
+    for (std::size_t i = 0; i < surfaces_.size(); ++i)
+      if (surfaces_[i].name == name) support[i] = 1, found = true;
+    if (!found) {
+      std::string names;
+      for (const auto& s : surfaces_) names += " " + s.name;
+      throw std::invalid_argument("surfaces: no surface '" + name + "'; expected 'both' or some of:" + names);
+    }
+  }
+  if (tokens == 0) throw std::invalid_argument("surfaces: name at least one surface (or 'both')");
+  return support;
+}
+
+void FixedSupport::onParameterChanged(std::string_view name) {
+  if (name == "surfaces") support_ = parse(*selection_);
+}
+
+int FixedSupport::swingSurface() const {
+  for (int i = 0; i < surfaceCount(); ++i)
+    if (!inSupport(i)) return i;
+  return -1;
+}
+
+void registerComponents(core::PluginRegistry& registry) {
+  registry.addComponent<ContactWrenches>(
+      "contact_wrenches",
+      "contact wrench variables 'wrench' of the supports (eq. 3-5) and the joint torques 'tau' of the solution (eq. 1)");
+  registry.addComponent<FixedSupport>(
+      "fixed_support", "support state that stays fixed (standing): every surface of the robot description, or the named ones");
+}
+
+}  // namespace stride::wholebody::plugin

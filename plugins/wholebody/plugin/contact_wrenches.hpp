@@ -1,0 +1,105 @@
+#pragma once
+/// @file contact_wrenches.hpp
+/// Components of the whole-body plugin library:
+///  - `contact_wrenches`: the contact wrench variables of the surfaces in support this cycle and the joint torques
+///    of the solution (paper eq. 1, 3-5);
+///  - `fixed_support`: a support state that does not change (standing on both soles, or on a given set), for
+///    hierarchies that run without a walking schedule.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include <stride/core/plugin.hpp>
+#include <stride/core/robot_model.hpp>
+#include <stride/plugins/support_state.hpp>
+
+#include "stride/wholebody/contact.hpp"
+
+namespace stride::wholebody::plugin {
+
+/// Component `contact_wrenches`. Declares the block `wrench` (7 variables per support, supports in surface order:
+/// support k at columns 7k..7k+6 = [λ (4) cone-edge coefficients; μ (3) moment about the sole origin, sole axes]),
+/// sized 7 M each cycle, M = number of surfaces the schedule says are in support (≤ surfaceCount()).
+/// After the solve it publishes the output `tau` (nj, N·m): τ = H₁ q̈ + h₁ − J_{c,1}ᵀ f (eq. 1, first block),
+/// and per surface the signals `<surface>_force` (3, N, world) and `<surface>_cop` (3, m, world; 0 when the
+/// surface carries no load).
+class ContactWrenches final : public core::Component {
+ public:
+  static void declare(core::ParameterSchema& s);
+  explicit ContactWrenches(core::SetupContext& ctx);
+
+  /// The robot the wrenches act on.
+  const core::RobotModel& robot() const { return robot_; }
+  /// The wrench block (7 · supportCount()).
+  const core::VariableRef& wrench() const { return wrench_; }
+  /// Surfaces of the schedule (constant).
+  int surfaceCount() const { return static_cast<int>(surfaces_.size()); }
+  /// Supports this cycle, in surface order.
+  int supportCount() const { return count_; }
+  /// Contact (sole frame and parameters) of support k < supportCount(), for the row library.
+  std::span<const Contact> supports() const { return {contacts_.data(), static_cast<std::size_t>(count_)}; }
+  /// Surface index of support k.
+  int supportSurface(int k) const { return support_surface_[static_cast<std::size_t>(k)]; }
+
+  void update(const core::CycleInput& in) override;
+  void onParameterChanged(std::string_view name) override;
+  /// Keeps the wrench of every surface that was already in support; a new support starts at its static share.
+  void shiftGuess(const core::VariableRef& block, const Eigen::Ref<const Eigen::VectorXd>& previous,
+                  Eigen::Ref<Eigen::VectorXd> guess) const override;
+  /// Static share of the weight: each support carries m g / M along its sole normal, CoP at the sole origin.
+  void safeValue(const core::VariableRef& block, const core::CycleInput& in,
+                 Eigen::Ref<Eigen::VectorXd> out) const override;
+  void afterSolve(const core::CycleInput& in, const core::Solution& solution) override;
+
+ private:
+  void checkParameters() const;
+  void staticShare(int support, Eigen::Ref<Eigen::VectorXd> w) const;
+
+  core::RobotModel& robot_;
+  const stride::plugins::SupportState& schedule_;
+  core::Param<double> friction_, torsional_;
+  std::vector<stride::plugins::ContactSurface> surfaces_;
+  std::vector<FrameIndex> frames_;           // per surface
+  std::vector<Contact> contacts_;            // per support this cycle (capacity: every surface)
+  std::vector<int> support_surface_;         // per support: surface index
+  std::vector<int> previous_support_;        // per surface: its support index last cycle, −1 if none
+  std::vector<int> current_support_;         // per surface: its support index this cycle, −1 if none
+  int count_ = 0;
+  double weight_ = 0.0;                      // m g (N)
+  core::VariableHandle wrench_;
+  core::SignalHandle tau_;
+  std::vector<core::SignalHandle> force_, cop_;
+};
+
+/// Component `fixed_support` (implements stride::plugins::SupportState): the robot description's contact
+/// surfaces, with a support set that changes only when the host sets the parameter `surfaces`.
+class FixedSupport final : public core::Component, public stride::plugins::SupportState {
+ public:
+  static void declare(core::ParameterSchema& s);
+  explicit FixedSupport(core::SetupContext& ctx);
+
+  void update(const core::CycleInput&) override {}
+  void onParameterChanged(std::string_view name) override;
+
+  int surfaceCount() const override { return static_cast<int>(surfaces_.size()); }
+  const stride::plugins::ContactSurface& surface(int i) const override {
+    return surfaces_[static_cast<std::size_t>(i)];
+  }
+  bool inSupport(int i) const override { return support_[static_cast<std::size_t>(i)] != 0; }
+  /// The first surface not in support (a lifted foot), −1 when all are.
+  int swingSurface() const override;
+  /// Always 0: nothing is scheduled to land.
+  double swingTimeLeft() const override { return 0.0; }
+
+ private:
+  std::vector<char> parse(const std::string& text) const;
+
+  core::Param<std::string> selection_;
+  std::vector<stride::plugins::ContactSurface> surfaces_;
+  std::vector<char> support_;
+};
+
+void registerComponents(core::PluginRegistry& registry);
+
+}  // namespace stride::wholebody::plugin

@@ -1,0 +1,61 @@
+// Test fixtures of the whole-body plugin tests, in a library of their own ("stride_wholebody_fixtures"):
+//  - `scripted_support`: a SupportState whose support set is a run-time parameter, so the tests exercise the
+//    interface across two plugin libraries (as the walking family's step schedule will);
+//  - `com_acc_block`: declares the CoM acceleration block `com_acc` (2), as the walking preview does.
+#include <stride/core/plugin.hpp>
+#include <stride/plugins/support_state.hpp>
+
+#include <stdexcept>
+
+namespace fixtures {
+
+using namespace stride::core;
+
+class ScriptedSupport final : public Component, public stride::plugins::SupportState {
+ public:
+  static void declare(ParameterSchema& s) {
+    s.string("support").value("both").doc("both, right or left");
+  }
+  explicit ScriptedSupport(SetupContext& ctx) : support_(ctx.param<std::string>("support")) {
+    // HRP-2's sole rectangles (robots/hrp2/hrp2.robot.xml), right first.
+    surfaces_[0] = {"right_sole", "r_sole", -0.100, 0.130, -0.075, 0.056};
+    surfaces_[1] = {"left_sole", "l_sole", -0.100, 0.130, -0.056, 0.075};
+    onParameterChanged("support");
+  }
+  void onParameterChanged(std::string_view) override {
+    if (*support_ != "both" && *support_ != "right" && *support_ != "left")
+      throw std::invalid_argument("support must be both, right or left");
+  }
+  void update(const CycleInput&) override {}
+  int surfaceCount() const override { return 2; }
+  const stride::plugins::ContactSurface& surface(int i) const override { return surfaces_[i]; }
+  bool inSupport(int i) const override {
+    return *support_ == "both" || (i == 0 && *support_ == "right") || (i == 1 && *support_ == "left");
+  }
+  int swingSurface() const override { return *support_ == "right" ? 1 : *support_ == "left" ? 0 : -1; }
+  double swingTimeLeft() const override { return 0.0; }
+
+ private:
+  Param<std::string> support_;
+  stride::plugins::ContactSurface surfaces_[2];
+};
+
+class ComAccBlock final : public Component {
+ public:
+  static void declare(ParameterSchema& s) { s.integer("size").value(2).doc("size of the block"); }
+  explicit ComAccBlock(SetupContext& ctx) {
+    const int n = *ctx.param<int>("size");
+    block_ = ctx.declareVariable("com_acc", n, n);
+  }
+  void update(const CycleInput&) override {}
+
+ private:
+  VariableHandle block_;
+};
+
+}  // namespace fixtures
+
+STRIDE_PLUGIN(registry) {
+  registry.addComponent<fixtures::ScriptedSupport>("scripted_support", "support state set by a parameter (tests)");
+  registry.addComponent<fixtures::ComAccBlock>("com_acc_block", "declares the block com_acc (tests)");
+}
