@@ -7,6 +7,10 @@
 <stride version="1">
   <include file="hrp2_walking_components.xml"/>
 
+  <!-- The last level leaves internal forces between the feet free; a small damping of that level picks the
+       least-norm distribution (one factor per general level; the simple-bound level has none). -->
+  <solver max_iterations="200" regularization="0 0 1e-3"/>
+
   <hierarchy>
     <level name="constraints">
       <term name="joint_limits" type="joint_acceleration_limits" horizon="0.1" max_acceleration="50"/>

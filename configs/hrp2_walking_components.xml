@@ -24,6 +24,5 @@
     <component name="contacts" type="contact_wrenches" schedule="schedule" friction="0.3" torsional="0.1"/>
   </components>
 
-  <solver max_iterations="200"/>
   <failure policy="last" critical_levels="2" tolerance="1e-6"/>
 </stride>

@@ -26,3 +26,23 @@ if(TARGET stride_walking AND TARGET stride_core)
   add_dependencies(stride_walking_plugin_tests stride_walking)
   gtest_discover_tests(stride_walking_plugin_tests PROPERTIES LABELS controller)
 endif()
+
+# The HRP-2 walking hierarchy files with the whole-body plugins: sizes, physics of the solution.
+if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
+  add_executable(stride_walking_hierarchy_tests test_walking_hierarchy.cpp)
+  target_link_libraries(stride_walking_hierarchy_tests PRIVATE stride_core stride::plugin_interfaces
+    GTest::gtest_main stride_compile_options)
+  target_compile_definitions(stride_walking_hierarchy_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(stride_walking_hierarchy_tests stride_walking stride_wholebody)
+  gtest_discover_tests(stride_walking_hierarchy_tests PROPERTIES LABELS controller)
+endif()
+
+# Closed loop of the HRP-2 walking hierarchy on an ideal integrator (a few seconds of simulated time).
+if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
+  add_executable(stride_walking_closed_loop_tests test_walking_closed_loop.cpp)
+  target_link_libraries(stride_walking_closed_loop_tests PRIVATE stride_core stride::plugin_interfaces
+    GTest::gtest_main stride_compile_options)
+  target_compile_definitions(stride_walking_closed_loop_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(stride_walking_closed_loop_tests stride_walking stride_wholebody)
+  gtest_discover_tests(stride_walking_closed_loop_tests PROPERTIES LABELS controller)
+endif()

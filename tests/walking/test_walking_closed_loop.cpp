@@ -1,0 +1,126 @@
+// Closed loop of the 5-level HRP-2 walking hierarchy on an ideal integrator: every 5 ms the controller's q̈
+// is integrated exactly for constant acceleration (q⁺ = q ⊕ (v + q̈ dt/2) dt, v⁺ = v + q̈ dt); the stance
+// feet stay where the contact constraint (eq. 8) keeps them. The hand objective is removed, so the robot
+// should walk in place; with the capturability level deactivated it should be measurably less balanced.
+#include <stride/core/controller.hpp>
+#include <stride/core/robot_model.hpp>
+#include <stride/model/configuration.hpp>
+#include <stride/plugins/support_state.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+namespace sc = stride::core;
+
+namespace {
+
+constexpr double kDt = 0.005;
+
+struct LoopStats {
+  int cycles = 0, not_solved = 0, fallbacks = 0;
+  double min_com_height = 1e9;
+  double base_drift = 0.0;            ///< largest horizontal distance of the base from its start [m]
+  int touchdowns = 0;                 ///< swing phases that ended with the foot lifted > 2 cm at its apex
+  int alternation_errors = 0;         ///< consecutive swings of the same foot
+  double max_apex = 0.0;
+  double max_capture_offset = 0.0;    ///< largest |capture point − support footstep| [m]
+  double max_cop_offset = 0.0;        ///< largest |planned CoP (sample 1) − support footstep| [m]
+  double fall_time = -1.0;            ///< first time the CoM dropped under 0.7 m (−1: never)
+  double max_capturability_residual = 0.0;
+};
+
+LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr) {
+  const auto& robot = c.component<sc::RobotModel>("robot");
+  const auto& ss = c.component<stride::plugins::SupportState>("schedule");
+  sc::RobotState s = c.initialState();
+  const Eigen::Vector2d base0 = s.q.head<2>();
+  Eigen::VectorXd q_next(s.q.size());
+  std::ofstream dump_file;
+  if (dump) {
+    dump_file.open(dump);
+    c.setProblemDump(&dump_file);
+  }
+  LoopStats st;
+  int last_swing = -1, previous_swing_foot = -1;
+  double apex = 0.0;
+  for (int i = 0; i * kDt < duration; ++i) {
+    const double t = i * kDt;
+    const sc::CycleResult& r = c.update(s, t);
+    ++st.cycles;
+    if (r.status != sc::CycleStatus::Solved) ++st.not_solved;
+    if (r.status == sc::CycleStatus::Fallback) ++st.fallbacks;
+    const stride::Data& d = robot.data();
+    st.min_com_height = std::min(st.min_com_height, d.com.z());
+    if (d.com.z() < 0.7 && st.fall_time < 0.0) st.fall_time = t;
+    st.base_drift = std::max(st.base_drift, (s.q.head<2>() - base0).norm());
+    const Eigen::Vector2d support = c.signal("preview.support");
+    st.max_capture_offset = std::max(st.max_capture_offset, (Eigen::Vector2d(c.signal("preview.capture_point")) - support).norm());
+    st.max_cop_offset = std::max(st.max_cop_offset, (Eigen::Vector2d(c.signal("preview.planned_cop")) - support).norm());
+    if (c.active("capturability"))
+      st.max_capturability_residual = std::max(st.max_capturability_residual, c.signal("capturability.residual").norm());
+    const int swing = ss.swingSurface();
+    if (swing >= 0) {
+      const auto f = robot.model().frameId(ss.surface(swing).frame);
+      apex = std::max(apex, d.frame_translation[f].z());
+    }
+    if (last_swing >= 0 && swing != last_swing) {  // a touchdown
+      if (apex > 0.02) ++st.touchdowns;
+      if (last_swing == previous_swing_foot) ++st.alternation_errors;
+      st.max_apex = std::max(st.max_apex, apex);
+      previous_swing_foot = last_swing;
+      apex = 0.0;
+    }
+    last_swing = swing;
+    if (st.fall_time >= 0.0 && t > st.fall_time + 0.2) break;
+    const Eigen::VectorXd qdd = c.value("qdd");
+    stride::integrate(robot.model(), s.q, s.v + 0.5 * kDt * qdd, kDt, q_next);
+    s.q = q_next;
+    s.v += kDt * qdd;
+  }
+  if (dump) c.setProblemDump(nullptr);
+  return st;
+}
+
+void print(const char* name, const LoopStats& s) {
+  std::printf(
+      "[ loop     ] %s: %d cycles, %d not solved (%d fallbacks), min CoM height %.3f m, base drift %.3f m, "
+      "%d touchdowns (%d alternation errors, apex %.3f m), max |capture point - support| %.3f m, "
+      "max |CoP_1 - support| %.3f m, fall at %.3f s, max capturability residual %.2e\n",
+      name, s.cycles, s.not_solved, s.fallbacks, s.min_com_height, s.base_drift, s.touchdowns, s.alternation_errors,
+      s.max_apex, s.max_capture_offset, s.max_cop_offset, s.fall_time, s.max_capturability_residual);
+}
+
+std::string config() { return std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking.xml"; }
+
+TEST(WalkingClosedLoop, WalksInPlaceWithoutTheHand) {
+  sc::Controller c(config());
+  c.setActive("hand", false);
+  const LoopStats s = walk(c, 3.0, std::getenv("STRIDE_WALKING_DUMP"));
+  print("walk in place", s);
+  EXPECT_LT(s.fall_time, 0.0);
+  EXPECT_GT(s.min_com_height, 0.7);
+  EXPECT_LT(s.base_drift, 0.1);
+  EXPECT_GE(s.touchdowns, 3);  // swings end at 0.9, 1.7, 2.5 s
+  EXPECT_EQ(s.alternation_errors, 0);
+  EXPECT_EQ(s.fallbacks, 0);
+}
+
+TEST(WalkingClosedLoop, LessBalancedWithoutCapturability) {
+  sc::Controller with(config()), without(config());
+  with.setActive("hand", false);
+  without.setActive("hand", false);
+  without.setActive("capturability", false);
+  const LoopStats a = walk(with, 3.0), b = walk(without, 3.0);
+  print("with capturability", a);
+  print("without capturability", b);
+  // Without eq. 14 nothing keeps the capture point over the last support: it wanders further.
+  EXPECT_GT(b.max_capture_offset, a.max_capture_offset);
+}
+
+}  // namespace
