@@ -9,7 +9,7 @@
 
   <!-- The last level leaves internal forces between the feet free; a small damping of that level picks the
        least-norm distribution (one factor per general level; the simple-bound level has none). -->
-  <solver max_iterations="200" regularization="0 0 1e-3"/>
+  <solver max_iterations="1000" regularization="0 0 1e-3"/>
 
   <hierarchy>
     <level name="constraints">

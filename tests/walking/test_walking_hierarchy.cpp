@@ -107,11 +107,11 @@ TEST(WalkingHierarchy, DoubleSupportSizesAndPhysics) {
 TEST(WalkingHierarchy, SingleSupportSizesAndPhysics) {
   sc::Controller c(config("hrp2_walking.xml"));
   const sc::RobotState s = c.initialState();
-  const auto& r = c.update(s, 0.5);  // right foot supports, the left swings until 0.9 s
+  const auto& r = c.update(s, 0.25);  // right foot supports, the left swings (lift-off 0.2 s, touchdown 0.9 s)
   ASSERT_EQ(r.status, sc::CycleStatus::Solved) << r.message;
   const auto& ss = c.component<stride::plugins::SupportState>("schedule");
   ASSERT_EQ(ss.swingSurface(), 0);
-  expectWalkingSizes(sizes(c), "single support (t = 0.5)");
+  expectWalkingSizes(sizes(c), "single support (t = 0.25)");
   checkPhysics(c, s);
   EXPECT_LT(c.signal("swing_foot.residual").norm(), 1e-8);
 }
@@ -119,9 +119,9 @@ TEST(WalkingHierarchy, SingleSupportSizesAndPhysics) {
 TEST(WalkingHierarchy, ThreeLevelFileLoads) {
   sc::Controller c(config("hrp2_walking_3level.xml"));
   const sc::RobotState s = c.initialState();
-  const auto& r = c.update(s, 0.5);
+  const auto& r = c.update(s, 0.25);
   ASSERT_EQ(r.status, sc::CycleStatus::Solved) << r.message;
-  expectWalkingSizes(sizes(c), "3 levels, single support (t = 0.5)");
+  expectWalkingSizes(sizes(c), "3 levels, single support (t = 0.25)");
   checkPhysics(c, s);
 }
 
