@@ -29,6 +29,7 @@ struct LoopStats {
   int touchdowns = 0;                 ///< swing phases that ended with the foot lifted > 2 cm at its apex
   int alternation_errors = 0;         ///< consecutive swings of the same foot
   double max_apex = 0.0;
+  double max_landing_offset = 0.0;    ///< largest distance of a landed sole from where that foot started [m]
   double max_capture_offset = 0.0;    ///< largest |capture point − support footstep| [m]
   double max_cop_offset = 0.0;        ///< largest |planned CoP (sample 1) − support footstep| [m]
   double fall_time = -1.0;            ///< first time the CoM dropped under 0.7 m (−1: never)
@@ -48,6 +49,10 @@ LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr) {
   }
   LoopStats st;
   int last_swing = -1, previous_swing_foot = -1;
+  Eigen::Vector2d start[2];
+  c.assemble(s, 0.0);
+  for (int i = 0; i < 2; ++i)
+    start[i] = robot.data().frame_translation[robot.model().frameId(ss.surface(i).frame)].head<2>();
   double apex = 0.0;
   for (int i = 0; i * kDt < duration; ++i) {
     const double t = i * kDt;
@@ -71,6 +76,8 @@ LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr) {
     }
     if (last_swing >= 0 && swing != last_swing) {  // a touchdown
       if (apex > 0.02) ++st.touchdowns;
+      const auto f = robot.model().frameId(ss.surface(last_swing).frame);
+      st.max_landing_offset = std::max(st.max_landing_offset, (d.frame_translation[f].head<2>() - start[last_swing]).norm());
       if (last_swing == previous_swing_foot) ++st.alternation_errors;
       st.max_apex = std::max(st.max_apex, apex);
       previous_swing_foot = last_swing;
@@ -90,10 +97,10 @@ LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr) {
 void print(const char* name, const LoopStats& s) {
   std::printf(
       "[ loop     ] %s: %d cycles, %d not solved (%d fallbacks), min CoM height %.3f m, base drift %.3f m, "
-      "%d touchdowns (%d alternation errors, apex %.3f m), max |capture point - support| %.3f m, "
+      "%d touchdowns (%d alternation errors, apex %.3f m, max landing offset %.3f m), max |capture point - support| %.3f m, "
       "max |CoP_1 - support| %.3f m, fall at %.3f s, max capturability residual %.2e\n",
       name, s.cycles, s.not_solved, s.fallbacks, s.min_com_height, s.base_drift, s.touchdowns, s.alternation_errors,
-      s.max_apex, s.max_capture_offset, s.max_cop_offset, s.fall_time, s.max_capturability_residual);
+      s.max_apex, s.max_landing_offset, s.max_capture_offset, s.max_cop_offset, s.fall_time, s.max_capturability_residual);
 }
 
 std::string config() { return std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking.xml"; }
@@ -105,7 +112,9 @@ TEST(WalkingClosedLoop, WalksInPlaceWithoutTheHand) {
   print("walk in place", s);
   EXPECT_LT(s.fall_time, 0.0);
   EXPECT_GT(s.min_com_height, 0.7);
-  EXPECT_LT(s.base_drift, 0.1);
+  EXPECT_LT(s.base_drift, 0.1);          // the base sways over the support foot, it does not travel
+  EXPECT_LT(s.max_landing_offset, 0.05);  // each foot lands near where it started: stepping in place
+  EXPECT_LT(s.max_capturability_residual, 1e-8);
   EXPECT_GE(s.touchdowns, 3);  // swings end at 0.9, 1.7, 2.5 s
   EXPECT_EQ(s.alternation_errors, 0);
   EXPECT_EQ(s.fallbacks, 0);
@@ -119,8 +128,11 @@ TEST(WalkingClosedLoop, LessBalancedWithoutCapturability) {
   const LoopStats a = walk(with, 3.0), b = walk(without, 3.0);
   print("with capturability", a);
   print("without capturability", b);
-  // Without eq. 14 nothing keeps the capture point over the last support: it wanders further.
-  EXPECT_GT(b.max_capture_offset, a.max_capture_offset);
+  // Without eq. 14 nothing keeps the capture point over the last support: it runs away and the robot falls
+  // (measured: capture point 1.13 m from the support, CoM under 0.7 m at 1.5 s; with it: 0.14 m, no fall).
+  EXPECT_LT(a.fall_time, 0.0);
+  EXPECT_GE(b.fall_time, 0.0);
+  EXPECT_GT(b.max_capture_offset, 3.0 * a.max_capture_offset);
 }
 
 }  // namespace
