@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <memory>
 #include <regex>
+#include <sstream>
 
 #include "plugin_support.hpp"
 
@@ -165,8 +166,10 @@ TEST(StandingHierarchy, StaysStillOnAnIdealIntegrator) {
   EXPECT_LT(foot_drift, 1e-6) << "sole drift (m)";
   EXPECT_LT(foot_turn, 1e-6) << "sole rotation (rad)";
   EXPECT_LT(s.v.cwiseAbs().maxCoeff(), 1e-2) << "the robot comes to rest";
-  RecordProperty("com_drift_m", std::to_string(com_drift));
-  RecordProperty("sole_drift_m", std::to_string(foot_drift));
+  std::ostringstream report;
+  report << std::scientific << "CoM drift " << com_drift << " m, sole drift " << foot_drift << " m, sole rotation "
+         << foot_turn << " rad, max |v| " << s.v.cwiseAbs().maxCoeff();
+  RecordProperty("drift", report.str());
 }
 
 std::string run(const std::string& arguments, int* status) {
@@ -214,7 +217,11 @@ TEST(StandingHierarchy, EveryTypeIsDescribedWithUnitsAndDocs) {
     const std::string text = run("--describe " + type + " --plugin-path " STRIDE_WHOLEBODY_PLUGIN_DIR, &status);
     ASSERT_EQ(status, 0) << text;
     EXPECT_NE(text.find("stride_wholebody"), std::string::npos) << text;
-    for (const auto& p : parameters) EXPECT_NE(text.find("\n    " + p + " "), std::string::npos) << type << ": " << p << "\n" << text;
+    for (const auto& p : parameters) {
+      // name, type, unit, default and doc on one line (a long name may touch the type column)
+      const std::regex line("\n    " + p + " *(component|real|int|bool|string|vector|vec3|frame) +[^ ]+ +(default|required)[^\n]*[a-z]{3}");
+      EXPECT_TRUE(std::regex_search(text, line)) << type << ": " << p << "\n" << text;
+    }
   }
 }
 

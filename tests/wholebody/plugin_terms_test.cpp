@@ -294,8 +294,11 @@ TEST(PluginTermsRuntime, TargetsAndSupportsChangeBetweenCycles) {
   Oracle o(s, "both");
 
   c.setParameter("hand", "target", Eigen::Vector3d(0.1, 0.2, 0.3));
-  c.setParameterText("torso", "quaternion", "0 0 0.38268343 0.92387953");  // 45° about z
+  EXPECT_THROW(c.setParameterText("torso", "quaternion", "0 0 0.38268343 0.92387953"), core::ConfigError);  // and rpy
   c.setParameterText("torso", "rpy", "");
+  Eigen::VectorXd quaternion(4);
+  quaternion << 0.0, 0.0, std::sin(M_PI / 8), std::cos(M_PI / 8);  // 45° about z
+  c.setParameter("torso", "quaternion", quaternion);
   EXPECT_THROW(c.setParameterText("torso", "rpy", "0 0 1"), core::ConfigError);  // both given
   c.assemble(s, 0.0);
   {
