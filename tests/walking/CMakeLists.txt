@@ -46,3 +46,12 @@ if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
   add_dependencies(stride_walking_closed_loop_tests stride_walking stride_wholebody)
   gtest_discover_tests(stride_walking_closed_loop_tests PROPERTIES LABELS controller)
 endif()
+
+# No heap allocation in Controller::update while walking (separate program: it replaces operator new).
+if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
+  add_executable(stride_walking_plugin_alloc_tests test_plugin_allocation.cpp)
+  target_link_libraries(stride_walking_plugin_alloc_tests PRIVATE stride_core GTest::gtest_main stride_compile_options)
+  target_compile_definitions(stride_walking_plugin_alloc_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(stride_walking_plugin_alloc_tests stride_walking stride_wholebody)
+  gtest_discover_tests(stride_walking_plugin_alloc_tests PROPERTIES LABELS controller)
+endif()

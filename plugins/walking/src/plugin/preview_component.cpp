@@ -126,6 +126,7 @@ void PreviewComponent::trackSupport(const GaitState& g) {
 void PreviewComponent::update(const CycleInput&) {
   if (cycle_ > 0) cur_ = 1 - cur_;
   horizon_[cur_] = schedule_.horizon();  // same capacities: no allocation
+  shift_ = cycle_ > 0 ? StepSchedule::shift(horizon_[1 - cur_], horizon_[cur_]) : HorizonShift{};
   const GaitState& g = horizon_[cur_].now;
   const stride::Data& d = robot_.data();
   const RobotState& s = robot_.state();

@@ -38,6 +38,8 @@ class PreviewComponent final : public core::Component {
   const core::VariableRef& comAcc() const { return com_acc_; }
   const core::VariableRef& cop() const { return cop_; }
   const core::VariableRef& footsteps() const { return footsteps_; }
+  /// How this cycle's horizon relates to the previous cycle's (samples and footsteps dropped).
+  const HorizonShift& shift() const { return shift_; }
   /// Swing-foot rows of this cycle (eq. 16 acceleration, eq. 20 jerk); inactive outside single support.
   const SwingFootRows& swing() const { return swing_; }
   /// Sole frame of surface i (0 left, 1 right).
@@ -61,6 +63,7 @@ class PreviewComponent final : public core::Component {
   std::array<PreviewHorizon, 2> horizon_;
   int cur_ = 0;
   bool has_previous_ = false;
+  HorizonShift shift_;
   double last_time_ = 0.0;
   PreviewInput input_;
   double com_height_ = 0.0;

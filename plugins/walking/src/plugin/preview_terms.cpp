@@ -3,11 +3,24 @@
 #include "preview_component.hpp"
 #include "terms.hpp"
 
+#include <stride/hqp/hierarchy.hpp>
+
+#include <span>
+
 namespace stride::walking::plugin {
 
 using namespace stride::core;
 
 namespace {
+
+/// Moves bound statuses with the samples (or footsteps) they belong to: entry i now was entry i + offset.
+void shiftStatuses(std::span<hqp::RowStatus> status, int previous_rows, int rows, int offset) {
+  for (int i = 0; i < rows; ++i) {
+    const int from = i + offset;
+    status[static_cast<std::size_t>(i)] =
+        from < previous_rows ? status[static_cast<std::size_t>(from)] : hqp::RowStatus::Inactive;
+  }
+}
 
 void declarePreview(ParameterSchema& s) {
   s.component("preview").value("preview").doc("the point_mass_preview component");
@@ -24,6 +37,10 @@ class CopBoundsTerm final : public Term {
   void fillBounds(const CycleInput&, Bounds& b) override {
     const auto lb = p_.preview().lowerBounds(), ub = p_.preview().upperBounds();
     for (int i = 0; i < b.size(); ++i) b.set(i, p_.cop(), i, lb(2 + i), ub(2 + i));
+  }
+  /// Sample k now was sample k + dropped_samples last cycle.
+  void shiftActiveSet(std::span<hqp::RowStatus> status, int previous_rows, int rows) override {
+    shiftStatuses(status, previous_rows, rows, 2 * p_.shift().dropped_samples);
   }
 
  private:
@@ -43,6 +60,10 @@ class FootstepBoundsTerm final : public Term {
     const int first = 2 + 2 * p_.preview().samples();
     const auto lb = p_.preview().lowerBounds(), ub = p_.preview().upperBounds();
     for (int i = 0; i < b.size(); ++i) b.set(i, p_.footsteps(), i, lb(first + i), ub(first + i));
+  }
+  /// Footstep j now was footstep j + dropped_steps last cycle.
+  void shiftActiveSet(std::span<hqp::RowStatus> status, int previous_rows, int rows) override {
+    shiftStatuses(status, previous_rows, rows, 2 * p_.shift().dropped_steps);
   }
 
  private:
