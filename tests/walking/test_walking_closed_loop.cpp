@@ -120,6 +120,25 @@ TEST(WalkingClosedLoop, WalksInPlaceWithoutTheHand) {
   EXPECT_EQ(s.fallbacks, 0);
 }
 
+TEST(WalkingClosedLoop, HandTargetOutOfReachMakesItWalk) {
+  sc::Controller c(config());
+  c.setParameterText("hand", "target", "1.2 -0.85 0.85");  // the publications' first target, out of reach
+  const LoopStats s = walk(c, 4.0);
+  print("hand target (1.2, -0.85)", s);
+  const auto& robot = c.component<sc::RobotModel>("robot");
+  const Eigen::Vector3d hand = robot.data().frame_translation[robot.model().frameId("r_hand")];
+  std::printf("[ loop     ] hand at (%.3f, %.3f, %.3f), base at (%.3f, %.3f)\n", hand.x(), hand.y(), hand.z(),
+              c.signal("preview.support")(0), c.signal("preview.support")(1));
+  // Measured: 4 alternating touchdowns, the base 0.70 m away, the hand within 4 cm of the target at 4 s.
+  EXPECT_LT(s.fall_time, 0.0);
+  EXPECT_EQ(s.fallbacks, 0);
+  EXPECT_GE(s.touchdowns, 4);
+  EXPECT_EQ(s.alternation_errors, 0);
+  EXPECT_GT(s.base_drift, 0.4);  // it walked toward the target
+  EXPECT_LT((hand - Eigen::Vector3d(1.2, -0.85, 0.85)).norm(), 0.1);
+  EXPECT_LT(s.max_capturability_residual, 1e-8);
+}
+
 TEST(WalkingClosedLoop, LessBalancedWithoutCapturability) {
   sc::Controller with(config()), without(config());
   with.setActive("hand", false);
