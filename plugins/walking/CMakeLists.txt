@@ -15,6 +15,7 @@ install(TARGETS stride_walking_preview EXPORT strideTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
+find_package(tinyxml2 REQUIRED CONFIG)
 # Plugin library stride_walking: components step_schedule, point_mass_preview and the walking terms.
 stride_add_plugin(stride_walking
   SOURCES
@@ -23,4 +24,4 @@ stride_add_plugin(stride_walking
     src/plugin/preview_terms.cpp
     src/plugin/swing_terms.cpp
     src/plugin/register.cpp
-  LINK stride_walking_preview stride::plugin_interfaces)
+  LINK stride_walking_preview stride::plugin_interfaces tinyxml2::tinyxml2)

@@ -170,6 +170,13 @@ TEST(WalkingComponents, SupportStateFollowsTheSchedule) {
   ASSERT_EQ(ss.surfaceCount(), 2);
   EXPECT_EQ(ss.surface(0).frame, "l_sole");
   EXPECT_EQ(ss.surface(1).frame, "r_sole");
+  // Rectangles from robots/hrp2/hrp2.robot.xml <contacts>.
+  EXPECT_DOUBLE_EQ(ss.surface(1).x_min, -0.100);
+  EXPECT_DOUBLE_EQ(ss.surface(1).x_max, 0.130);
+  EXPECT_DOUBLE_EQ(ss.surface(1).y_min, -0.075);
+  EXPECT_DOUBLE_EQ(ss.surface(1).y_max, 0.056);
+  EXPECT_DOUBLE_EQ(ss.surface(0).y_min, -0.056);
+  EXPECT_DOUBLE_EQ(ss.surface(0).y_max, 0.075);
   c.assemble(s, 0.1);
   EXPECT_TRUE(ss.inSupport(0) && ss.inSupport(1));
   EXPECT_EQ(ss.swingSurface(), -1);
@@ -200,6 +207,17 @@ TEST(WalkingComponents, SolvesAndPublishesSignals) {
   const Eigen::Vector2d right_from_mid =
       d.frame_translation[m.frameId("r_sole")].head<2>() - support;
   EXPECT_LT((c.value("footsteps").head<2>() - right_from_mid).norm(), 1e-9);
+}
+
+TEST(WalkingComponents, SoleRectangleParameterOverridesTheDescription) {
+  std::string xml = sw::testing::previewOnlyXml();
+  xml.replace(xml.find("type=\"step_schedule\""), 20,
+              "type=\"step_schedule\" left_sole_rectangle=\"-0.05 0.06 -0.03 0.04\"");
+  sc::Controller c(sw::testing::writeConfig("rectangle.xml", xml));
+  const auto& ss = c.component<stride::plugins::SupportState>("schedule");
+  EXPECT_DOUBLE_EQ(ss.surface(0).x_min, -0.05);
+  EXPECT_DOUBLE_EQ(ss.surface(0).y_max, 0.04);
+  EXPECT_DOUBLE_EQ(ss.surface(1).x_max, 0.130);  // still from the description
 }
 
 TEST(WalkingComponents, BadParametersAreLocated) {

@@ -1,5 +1,9 @@
 #include "schedule_component.hpp"
 
+#include <stride/core/robot_model.hpp>
+
+#include <tinyxml2.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -20,10 +24,10 @@ void ScheduleComponent::declare(ParameterSchema& s) {
       .doc("shrink_first_interval (grid anchored to the step timing) or shift_whole_horizon (t_k = t + kT)");
   s.frame("left_sole").value("l_sole").doc("frame of the left sole surface (z normal, origin = footstep position)");
   s.frame("right_sole").value("r_sole").doc("frame of the right sole surface");
-  s.vector("left_sole_rectangle").value(Eigen::VectorXd((Eigen::VectorXd(4) << -0.100, 0.130, -0.056, 0.075).finished()))
-      .fixedSize(4).unit("m").doc("left sole rectangle x_min x_max y_min y_max in its frame (HRP-2 description)");
-  s.vector("right_sole_rectangle").value(Eigen::VectorXd((Eigen::VectorXd(4) << -0.100, 0.130, -0.075, 0.056).finished()))
-      .fixedSize(4).unit("m").doc("right sole rectangle x_min x_max y_min y_max in its frame (HRP-2 description)");
+  s.vector("left_sole_rectangle").value(Eigen::VectorXd()).unit("m")
+      .doc("left sole rectangle x_min x_max y_min y_max in its frame (empty: the robot description's <contacts>)");
+  s.vector("right_sole_rectangle").value(Eigen::VectorXd()).unit("m")
+      .doc("right sole rectangle x_min x_max y_min y_max in its frame (empty: the robot description's <contacts>)");
 }
 
 StepTiming ScheduleComponent::timingFrom(SetupContext& ctx) {
@@ -59,16 +63,44 @@ StepSchedule makeSchedule(SetupContext& ctx, const StepTiming& t, const PreviewS
   throw std::logic_error("unreachable");
 }
 
-plugins::ContactSurface makeSurface(SetupContext& ctx, const char* name, const char* frame_param,
-                                    const char* rect_param) {
+/// The rectangle of the `<contacts><surface frame="...">` of a robot description; false if none.
+bool rectangleFromDescription(const std::string& file, const std::string& frame, plugins::ContactSurface& c) {
+  if (file.empty()) return false;
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) return false;
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  const tinyxml2::XMLElement* contacts = root ? root->FirstChildElement("contacts") : nullptr;
+  for (const tinyxml2::XMLElement* e = contacts ? contacts->FirstChildElement("surface") : nullptr; e;
+       e = e->NextSiblingElement("surface")) {
+    const char* f = e->Attribute("frame");
+    const tinyxml2::XMLElement* r = e->FirstChildElement("rectangle");
+    if (!f || frame != f || !r) continue;
+    return r->QueryDoubleAttribute("x_min", &c.x_min) == tinyxml2::XML_SUCCESS &&
+           r->QueryDoubleAttribute("x_max", &c.x_max) == tinyxml2::XML_SUCCESS &&
+           r->QueryDoubleAttribute("y_min", &c.y_min) == tinyxml2::XML_SUCCESS &&
+           r->QueryDoubleAttribute("y_max", &c.y_max) == tinyxml2::XML_SUCCESS;
+  }
+  return false;
+}
+
+plugins::ContactSurface makeSurface(SetupContext& ctx, const std::string& description, const char* name,
+                                    const char* frame_param, const char* rect_param) {
   plugins::ContactSurface c;
   c.name = name;
   c.frame = *ctx.param<std::string>(frame_param);
   const Eigen::VectorXd& r = *ctx.param<Eigen::VectorXd>(rect_param);
-  c.x_min = r(0);
-  c.x_max = r(1);
-  c.y_min = r(2);
-  c.y_max = r(3);
+  if (r.size() == 4) {
+    c.x_min = r(0);
+    c.x_max = r(1);
+    c.y_min = r(2);
+    c.y_max = r(3);
+  } else if (r.size() != 0) {
+    ctx.fail(std::string(rect_param) + " needs 4 values (x_min x_max y_min y_max), got " + std::to_string(r.size()));
+  } else if (!rectangleFromDescription(description, c.frame, c)) {
+    ctx.fail(std::string(rect_param) + " is empty and the robot description " +
+             (description.empty() ? std::string("is not given") : "'" + description + "'") +
+             " has no <contacts><surface frame=\"" + c.frame + "\"> with a <rectangle>: give the rectangle");
+  }
   if (!(c.x_min < 0.0 && c.x_max > 0.0 && c.y_min < 0.0 && c.y_max > 0.0))
     ctx.fail(std::string(rect_param) + " must contain the frame origin (x_min < 0 < x_max, y_min < 0 < y_max)");
   return c;
@@ -78,9 +110,10 @@ plugins::ContactSurface makeSurface(SetupContext& ctx, const char* name, const c
 ScheduleComponent::ScheduleComponent(SetupContext& ctx)
     : schedule_(makeSchedule(ctx, timingFrom(ctx), samplingFrom(ctx))), start_time_(ctx.param<double>("start_time")) {
   auto& robot = ctx.component<RobotInterface>("robot");
-  (void)robot;
-  surfaces_[kLeftSurface] = makeSurface(ctx, "left_sole", "left_sole", "left_sole_rectangle");
-  surfaces_[kRightSurface] = makeSurface(ctx, "right_sole", "right_sole", "right_sole_rectangle");
+  const auto* model = dynamic_cast<const RobotModel*>(&robot);
+  const std::string description = model ? model->descriptionFile() : std::string();
+  surfaces_[kLeftSurface] = makeSurface(ctx, description, "left_sole", "left_sole", "left_sole_rectangle");
+  surfaces_[kRightSurface] = makeSurface(ctx, description, "right_sole", "right_sole", "right_sole_rectangle");
   schedule_.reserve(horizon_);
   schedule_.horizon(0.0, horizon_);
 }
