@@ -120,6 +120,16 @@ TEST(WalkingClosedLoop, WalksInPlaceWithoutTheHand) {
   EXPECT_EQ(s.fallbacks, 0);
 }
 
+TEST(WalkingClosedLoop, ThreeLevelFileWalksInPlace) {
+  sc::Controller c(std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking_3level.xml");
+  c.setActive("hand", false);
+  const LoopStats s = walk(c, 3.0);
+  print("3 levels, walk in place", s);
+  EXPECT_LT(s.fall_time, 0.0);
+  EXPECT_GE(s.touchdowns, 3);
+  EXPECT_EQ(s.alternation_errors, 0);
+}
+
 TEST(WalkingClosedLoop, HandTargetOutOfReachMakesItWalk) {
   sc::Controller c(config());
   c.setParameterText("hand", "target", "1.2 -0.85 0.85");  // the publications' first target, out of reach
