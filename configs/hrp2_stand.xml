@@ -15,10 +15,10 @@
   <robot name="robot" description="../robots/hrp2/hrp2.robot.xml" posture="half_sitting"/>
 
   <components>
-    <!-- No walking schedule: both soles of the robot description stay in support. -->
-    <component name="support" type="fixed_support" surfaces="both"/>
-    <!-- mu = 0.3, gamma = 0.1 m: the robot description's <contact_friction>. -->
-    <component name="contacts" type="contact_wrenches" schedule="support" friction="0.3" torsional="0.1"/>
+    <!-- No walking schedule: both soles of the robot description stay in support (with the walking family,
+         schedule="schedule" names its step_schedule instead). mu = 0.3, gamma = 0.1 m: the robot
+         description's <contact_friction>. -->
+    <component name="contacts" type="contact_wrenches" surfaces="both" friction="0.3" torsional="0.1"/>
   </components>
 
   <!-- The last level leaves 8 of the 14 wrench variables free (internal forces between the feet); a small

@@ -198,7 +198,7 @@ TEST(StandingHierarchy, StrideCheckAcceptsTheFile) {
 
 TEST(StandingHierarchy, EveryTypeIsDescribedWithUnitsAndDocs) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> types = {
-      {"contact_wrenches", {"robot", "schedule", "friction", "torsional"}},
+      {"contact_wrenches", {"robot", "schedule", "surfaces", "friction", "torsional"}},
       {"fixed_support", {"robot", "surfaces"}},
       {"newton_euler", {"contacts"}},
       {"friction_cone", {"contacts"}},

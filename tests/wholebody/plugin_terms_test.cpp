@@ -286,6 +286,40 @@ TEST(PluginTermsDefaults, ComHeightFromTheDescriptionAndOrientationFromTheFirstC
   EXPECT_EQ(columns(c, "wrench").size, 14);
 }
 
+TEST(PluginTermsStandalone, ContactWrenchesWithFixedSurfacesNeedNoSchedule) {
+  const auto xml = [](const std::string& surfaces) {
+    return header("    <component name=\"contacts\" type=\"contact_wrenches\" surfaces=\"" + surfaces + "\"/>\n") +
+           "  <hierarchy>\n    <level name=\"a\"><term name=\"feet\" type=\"contact_maintenance\"/>"
+           "<term name=\"dynamics\" type=\"newton_euler\"/></level>\n  </hierarchy>\n</stride>\n";
+  };
+  const Model& model = hrp2();
+  std::mt19937 rng(23);
+  const RobotState s = randomState(model, rng);
+  for (const std::string surfaces : {"both", "right_sole", "left_sole"}) {
+    Controller c(writeFile("standalone_" + surfaces + ".xml", xml(surfaces)));
+    c.assemble(s, 0.0);
+    Oracle o(s, surfaces == "both" ? "both" : surfaces == "right_sole" ? "right" : "left");
+    const int M = static_cast<int>(o.supports.size());
+    ASSERT_EQ(columns(c, "wrench").size, 7 * M) << surfaces;
+    Eigen::MatrixXd Aq(6, model.nv), Aw(6, 7 * M);
+    Eigen::VectorXd b(6);
+    newtonEulerRows(model, o.data, o.supports, Aq, Aw, b);
+    const TermRows t = findTerm(c, "dynamics");
+    expectNear(rowsOf(c, t, columns(c, "wrench")), Aw, "newton_euler wrench, surfaces=" + surfaces);
+    EXPECT_EQ(findTerm(c, "feet").rows, 6 * M);
+  }
+  // The fixed set changes between cycles.
+  Controller c(writeFile("standalone_switch.xml", xml("both")));
+  c.setParameterText("contacts", "surfaces", "left_sole");
+  c.assemble(s, 0.0);
+  EXPECT_EQ(columns(c, "wrench").size, 7);
+  EXPECT_THROW(c.setParameterText("contacts", "surfaces", "left_foot"), core::ConfigError);
+  EXPECT_EQ(std::get<std::string>(c.parameter("contacts", "surfaces")), "left_sole");
+  // With a schedule, surfaces is not the contact_wrenches' to change.
+  Controller with_schedule(writeFile("with_schedule.xml", allTerms("both")));
+  EXPECT_THROW(with_schedule.setParameterText("contacts", "surfaces", "both"), core::ConfigError);
+}
+
 TEST(PluginTermsRuntime, TargetsAndSupportsChangeBetweenCycles) {
   Controller c(writeFile("runtime.xml", allTerms("both")));
   const Model& model = hrp2();
@@ -369,11 +403,20 @@ TEST(PluginTermsErrors, AreLocatedAndSayWhatIsExpected) {
     EXPECT_NE(std::string(e.what()).find("point_mass_preview"), std::string::npos) << e.what();
   }
   {
+    const auto e = loadError("schedule_and_surfaces.xml",
+                             oneTerm("    <component name=\"schedule\" type=\"scripted_support\"/>\n"
+                                     "    <component name=\"contacts\" type=\"contact_wrenches\" schedule=\"schedule\" surfaces=\"both\"/>\n",
+                                     "<term type=\"newton_euler\"/>"));
+    EXPECT_EQ(e.kind(), core::ConfigErrorKind::InvalidValue);
+    EXPECT_NE(std::string(e.what()).find("not both"), std::string::npos) << e.what();
+  }
+  {
     const auto e = loadError("bad_schedule.xml",
                              oneTerm("    <component name=\"contacts\" type=\"contact_wrenches\" schedule=\"robot\"/>\n",
                                      "<term type=\"newton_euler\"/>"));
     EXPECT_EQ(e.kind(), core::ConfigErrorKind::WrongComponentType);
     EXPECT_NE(std::string(e.what()).find("SupportState"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("surfaces=\"both\""), std::string::npos) << e.what();
   }
   {
     const auto e = loadError("bad_friction.xml",

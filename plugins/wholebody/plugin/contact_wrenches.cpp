@@ -1,5 +1,6 @@
 #include "contact_wrenches.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -17,25 +18,44 @@ using core::SetupContext;
 
 void ContactWrenches::declare(ParameterSchema& s) {
   s.component("robot").value("robot").doc("the robot the contact wrenches act on");
-  s.component("schedule").value("schedule").doc("support state (stride::plugins::SupportState): which surfaces carry the robot");
+  s.component("schedule").value("robot").doc("component giving the support state (stride::plugins::SupportState, e.g. the step schedule); the default, the robot, means none: give surfaces");
+  s.string("surfaces").value("").doc("without a schedule: fixed supports, 'both' (every surface of the robot description) or surface names, e.g. 'right_sole'");
   s.real("friction").value(0.3).doc("Coulomb friction coefficient mu of the linearised cone (eq. 4)");
   s.real("torsional").value(0.1).unit("m").doc("torsional coefficient gamma: |moment_z| <= gamma f_z (eq. 6)");
 }
 
 ContactWrenches::ContactWrenches(SetupContext& ctx)
     : robot_(ctx.component<core::RobotModel>("robot")),
-      schedule_(ctx.component<stride::plugins::SupportState>("schedule")),
       friction_(ctx.param<double>("friction")),
-      torsional_(ctx.param<double>("torsional")) {
+      torsional_(ctx.param<double>("torsional")),
+      surfaces_param_(ctx.param<std::string>("surfaces")) {
+  const auto& schedule = ctx.component<core::Component>("schedule");
+  schedule_ = dynamic_cast<const stride::plugins::SupportState*>(&schedule);
+  const std::string& name = *ctx.param<std::string>("schedule");
   try {
     checkParameters();
+    if (schedule_ && !surfaces_param_->empty())
+      throw std::invalid_argument("give either schedule (the support state of '" + name +
+                                  "') or surfaces (fixed supports), not both");
+    if (!schedule_) {
+      if (surfaces_param_->empty())
+        throw core::ConfigError(core::ConfigErrorKind::WrongComponentType, ctx.where(),
+                                "schedule: the component '" + name +
+                                    "' gives no support state (stride::plugins::SupportState); name the step schedule "
+                                    "(schedule=\"schedule\") or give fixed supports (surfaces=\"both\")");
+      fixed_.load(robot_);
+      fixed_.select(*surfaces_param_);
+      schedule_ = &fixed_;
+    }
+  } catch (const core::Error&) {
+    throw;
   } catch (const std::exception& e) {
     ctx.fail(e.what());
   }
-  const int S = schedule_.surfaceCount();
+  const int S = schedule_->surfaceCount();
   if (S < 1) ctx.fail("the schedule has no contact surface");
   for (int i = 0; i < S; ++i) {
-    const auto& surface = schedule_.surface(i);
+    const auto& surface = schedule_->surface(i);
     if (!(surface.x_min < surface.x_max) || !(surface.y_min < surface.y_max))
       ctx.fail("surface '" + surface.name + "' of the schedule has an empty rectangle");
     surfaces_.push_back(surface);
@@ -61,7 +81,12 @@ void ContactWrenches::checkParameters() const {
     throw std::invalid_argument("torsional must be >= 0 and finite, got " + std::to_string(*torsional_));
 }
 
-void ContactWrenches::onParameterChanged(std::string_view) { checkParameters(); }
+void ContactWrenches::onParameterChanged(std::string_view name) {
+  checkParameters();
+  if (name != "surfaces") return;
+  if (schedule_ != &fixed_) throw std::invalid_argument("surfaces: the supports come from the schedule");
+  fixed_.select(*surfaces_param_);
+}
 
 void ContactWrenches::update(const core::CycleInput&) {
   previous_support_ = current_support_;  // same size: no allocation
@@ -69,7 +94,7 @@ void ContactWrenches::update(const core::CycleInput&) {
   for (int i = 0; i < surfaceCount(); ++i) {
     const auto ui = static_cast<std::size_t>(i);
     current_support_[ui] = -1;
-    if (!schedule_.inSupport(i)) continue;
+    if (!schedule_->inSupport(i)) continue;
     Contact& c = contacts_[static_cast<std::size_t>(count_)];
     c.frame = frames_[ui];
     c.parameters.friction = *friction_;
@@ -139,17 +164,9 @@ void FixedSupport::declare(ParameterSchema& s) {
 }
 
 FixedSupport::FixedSupport(SetupContext& ctx) : selection_(ctx.param<std::string>("surfaces")) {
-  const auto& robot = ctx.component<core::RobotModel>("robot");
   try {
-    if (robot.descriptionFile().empty())
-      throw std::invalid_argument("the robot has no description file (its <contacts> list the surfaces)");
-    surfaces_ = readRobotDescription(robot.descriptionFile()).surfaces;
-    if (surfaces_.empty())
-      throw std::invalid_argument("the robot description '" + robot.descriptionFile() + "' lists no <contacts><surface>");
-    for (const auto& s : surfaces_)
-      if (!robot.hasFrame(s.frame))
-        throw std::invalid_argument("surface '" + s.name + "' names the frame '" + s.frame + "', which the robot does not have");
-    support_ = parse(*selection_);
+    load(ctx.component<core::RobotModel>("robot"));
+    select(*selection_);
   } catch (const core::Error&) {
     throw;
   } catch (const std::exception& e) {
@@ -157,7 +174,23 @@ FixedSupport::FixedSupport(SetupContext& ctx) : selection_(ctx.param<std::string
   }
 }
 
-std::vector<char> FixedSupport::parse(const std::string& text) const {
+void FixedSupport::onParameterChanged(std::string_view name) {
+  if (name == "surfaces") select(*selection_);
+}
+
+void FixedSupportSet::load(const core::RobotModel& robot) {
+  if (robot.descriptionFile().empty())
+    throw std::invalid_argument("the robot has no description file (its <contacts> list the surfaces)");
+  surfaces_ = readRobotDescription(robot.descriptionFile()).surfaces;
+  if (surfaces_.empty())
+    throw std::invalid_argument("the robot description '" + robot.descriptionFile() + "' lists no <contacts><surface>");
+  for (const auto& s : surfaces_)
+    if (!robot.hasFrame(s.frame))
+      throw std::invalid_argument("surface '" + s.name + "' names the frame '" + s.frame + "', which the robot does not have");
+  support_.assign(surfaces_.size(), 1);
+}
+
+void FixedSupportSet::select(const std::string& text) {
   std::vector<char> support(surfaces_.size(), 0);
   std::istringstream in(text);
   int tokens = 0;
@@ -176,14 +209,10 @@ std::vector<char> FixedSupport::parse(const std::string& text) const {
     }
   }
   if (tokens == 0) throw std::invalid_argument("surfaces: name at least one surface (or 'both')");
-  return support;
+  support_ = std::move(support);
 }
 
-void FixedSupport::onParameterChanged(std::string_view name) {
-  if (name == "surfaces") support_ = parse(*selection_);
-}
-
-int FixedSupport::swingSurface() const {
+int FixedSupportSet::swingSurface() const {
   for (int i = 0; i < surfaceCount(); ++i)
     if (!inSupport(i)) return i;
   return -1;

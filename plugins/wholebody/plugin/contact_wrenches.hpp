@@ -18,7 +18,47 @@
 
 namespace stride::wholebody::plugin {
 
-/// Component `contact_wrenches`. Declares the block `wrench` (7 variables per support, supports in surface order:
+/// The contact surfaces of a robot description with a support set that changes only when `select` is called:
+/// the support state of a robot standing without a walking schedule.
+class FixedSupportSet : public stride::plugins::SupportState {
+ public:
+  /// Reads the surfaces of the robot's description (std::invalid_argument if it has none or a frame is missing).
+  void load(const core::RobotModel& robot);
+  /// Sets the supports: "both" (or "all": every surface) or surface names separated by spaces
+  /// (std::invalid_argument naming the surfaces otherwise; the set is unchanged then).
+  void select(const std::string& text);
+
+  int surfaceCount() const override { return static_cast<int>(surfaces_.size()); }
+  const stride::plugins::ContactSurface& surface(int i) const override {
+    return surfaces_[static_cast<std::size_t>(i)];
+  }
+  bool inSupport(int i) const override { return support_[static_cast<std::size_t>(i)] != 0; }
+  /// The first surface not in support (a lifted foot), −1 when all are.
+  int swingSurface() const override;
+  /// Always 0: nothing is scheduled to land.
+  double swingTimeLeft() const override { return 0.0; }
+
+ private:
+  std::vector<stride::plugins::ContactSurface> surfaces_;
+  std::vector<char> support_;
+};
+
+/// Component `fixed_support` (implements stride::plugins::SupportState): a FixedSupportSet whose support set is
+/// the parameter `surfaces`, changeable by the host between cycles.
+class FixedSupport final : public core::Component, public FixedSupportSet {
+ public:
+  static void declare(core::ParameterSchema& s);
+  explicit FixedSupport(core::SetupContext& ctx);
+  void update(const core::CycleInput&) override {}
+  void onParameterChanged(std::string_view name) override;
+
+ private:
+  core::Param<std::string> selection_;
+};
+
+/// Component `contact_wrenches`. The supports come from the component named by `schedule` (a SupportState, e.g.
+/// the walking family's step schedule) or, when `schedule` is left to the robot and `surfaces` is given, from
+/// a fixed set of the robot description's surfaces (`surfaces="both"`: standing). Declares the block `wrench` (7 variables per support, supports in surface order:
 /// support k at columns 7k..7k+6 = [λ (4) cone-edge coefficients; μ (3) moment about the sole origin, sole axes]),
 /// sized 7 M each cycle, M = number of surfaces the schedule says are in support (≤ surfaceCount()).
 /// After the solve it publishes the output `tau` (nj, N·m): τ = H₁ q̈ + h₁ − J_{c,1}ᵀ f (eq. 1, first block),
@@ -57,8 +97,10 @@ class ContactWrenches final : public core::Component {
   void staticShare(int support, Eigen::Ref<Eigen::VectorXd> w) const;
 
   core::RobotModel& robot_;
-  const stride::plugins::SupportState& schedule_;
+  const stride::plugins::SupportState* schedule_ = nullptr;  // the schedule component, or &fixed_
+  FixedSupportSet fixed_;                                     // used without a schedule (parameter surfaces)
   core::Param<double> friction_, torsional_;
+  core::Param<std::string> surfaces_param_;
   std::vector<stride::plugins::ContactSurface> surfaces_;
   std::vector<FrameIndex> frames_;           // per surface
   std::vector<Contact> contacts_;            // per support this cycle (capacity: every surface)
@@ -70,34 +112,6 @@ class ContactWrenches final : public core::Component {
   core::VariableHandle wrench_;
   core::SignalHandle tau_;
   std::vector<core::SignalHandle> force_, cop_;
-};
-
-/// Component `fixed_support` (implements stride::plugins::SupportState): the robot description's contact
-/// surfaces, with a support set that changes only when the host sets the parameter `surfaces`.
-class FixedSupport final : public core::Component, public stride::plugins::SupportState {
- public:
-  static void declare(core::ParameterSchema& s);
-  explicit FixedSupport(core::SetupContext& ctx);
-
-  void update(const core::CycleInput&) override {}
-  void onParameterChanged(std::string_view name) override;
-
-  int surfaceCount() const override { return static_cast<int>(surfaces_.size()); }
-  const stride::plugins::ContactSurface& surface(int i) const override {
-    return surfaces_[static_cast<std::size_t>(i)];
-  }
-  bool inSupport(int i) const override { return support_[static_cast<std::size_t>(i)] != 0; }
-  /// The first surface not in support (a lifted foot), −1 when all are.
-  int swingSurface() const override;
-  /// Always 0: nothing is scheduled to land.
-  double swingTimeLeft() const override { return 0.0; }
-
- private:
-  std::vector<char> parse(const std::string& text) const;
-
-  core::Param<std::string> selection_;
-  std::vector<stride::plugins::ContactSurface> surfaces_;
-  std::vector<char> support_;
 };
 
 void registerComponents(core::PluginRegistry& registry);
