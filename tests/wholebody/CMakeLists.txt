@@ -42,11 +42,14 @@ if(TARGET stride_wholebody AND TARGET stride_core)
     STRIDE_WHOLEBODY_PLUGIN_DIR="$<TARGET_FILE_DIR:stride_wholebody>"
     STRIDE_WHOLEBODY_FIXTURE_DIR="${wholebody_fixture_dir}"
     STRIDE_CHECK_EXE="$<TARGET_FILE:stride-check>")
+  add_library(wholebody_plugin_test_support STATIC plugin_support.cpp)
+  target_link_libraries(wholebody_plugin_test_support PUBLIC stride_core stride_wholebody_rows GTest::gtest
+    PRIVATE stride_compile_options)
+  target_compile_definitions(wholebody_plugin_test_support PUBLIC ${wholebody_plugin_definitions})
   foreach(t plugin_terms plugin_standing plugin_allocation)
-    add_executable(test_wholebody_${t} ${t}_test.cpp plugin_support.cpp)
-    target_link_libraries(test_wholebody_${t} PRIVATE stride_core stride_wholebody_rows GTest::gtest_main
+    add_executable(test_wholebody_${t} ${t}_test.cpp)
+    target_link_libraries(test_wholebody_${t} PRIVATE wholebody_plugin_test_support GTest::gtest_main
       stride_compile_options)
-    target_compile_definitions(test_wholebody_${t} PRIVATE ${wholebody_plugin_definitions})
     add_dependencies(test_wholebody_${t} stride_wholebody stride_wholebody_fixtures stride-check)
     gtest_discover_tests(test_wholebody_${t} PROPERTIES LABELS plugins DISCOVERY_TIMEOUT 60)
   endforeach()

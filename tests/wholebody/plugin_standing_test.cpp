@@ -172,6 +172,67 @@ TEST(StandingHierarchy, StaysStillOnAnIdealIntegrator) {
   RecordProperty("drift", report.str());
 }
 
+/// The standing levels plus a term that fails on demand, under failure policy `policy`.
+std::string standingWithFault(const std::string& policy) {
+  return header("    <component name=\"contacts\" type=\"contact_wrenches\" surfaces=\"both\"/>\n") +
+         "  <failure policy=\"" + policy + "\"/>\n"
+         "  <hierarchy>\n"
+         "    <level name=\"bounds\"><term type=\"friction_cone\"/><term type=\"joint_acceleration_limits\"/></level>\n"
+         "    <level name=\"whole_body\"><term type=\"newton_euler\"/><term type=\"contact_wrench_limits\"/>"
+         "<term type=\"contact_maintenance\"/><term type=\"com_height\"/></level>\n"
+         "    <level name=\"objectives\"><term type=\"frame_orientation\" frame=\"torso\"/><term type=\"joint_pd\"/>"
+         "<term name=\"fault\" type=\"fail_on_demand\"/></level>\n"
+         "  </hierarchy>\n</stride>\n";
+}
+
+/// Static share of the weight of one of M flat soles: λ_k = (m g / M) √(1 + μ²) / 4, no moment.
+Eigen::VectorXd staticShare(int M) {
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(7);
+  w.head<4>().setConstant(totalMass(hrp2()) * 9.81 / M * std::sqrt(1.0 + 0.3 * 0.3) / 4.0);
+  return w;
+}
+
+TEST(StandingHierarchy, HotStartKeepsTheWrenchOfASoleThatStaysInSupport) {
+  // Policy "last": a failed cycle sends the hot-start guess, so the command shows what shiftGuess built.
+  Controller c(writeFile("fault_last.xml", standingWithFault("last")));
+  const RobotState s = c.initialState();
+  ASSERT_EQ(c.update(s, 0.0).status, CycleStatus::Solved);
+  const Eigen::VectorXd w0 = c.value("wrench");
+  ASSERT_EQ(w0.size(), 14);
+  EXPECT_GT((w0.head<7>() - staticShare(2)).cwiseAbs().maxCoeff(), 1e-6);  // the solution is not the static share
+
+  c.setParameter("fault", "fail", true);
+  c.setParameterText("contacts", "surfaces", "right_sole");  // the left sole lifts
+  ASSERT_EQ(c.update(s, 0.005).status, CycleStatus::Fallback);
+  EXPECT_LE((c.value("wrench") - w0.head<7>()).cwiseAbs().maxCoeff(), 1e-12) << "the right sole keeps its wrench";
+
+  c.setParameterText("contacts", "surfaces", "both");  // the left sole lands
+  ASSERT_EQ(c.update(s, 0.01).status, CycleStatus::Fallback);
+  const Eigen::VectorXd w2 = c.value("wrench");
+  ASSERT_EQ(w2.size(), 14);
+  EXPECT_LE((w2.head<7>() - w0.head<7>()).cwiseAbs().maxCoeff(), 1e-12) << "the right sole keeps its wrench";
+  EXPECT_LE((w2.tail<7>() - staticShare(2)).cwiseAbs().maxCoeff(), 1e-9) << "the landing sole starts at its share";
+
+  c.setParameterText("contacts", "surfaces", "left_sole");
+  ASSERT_EQ(c.update(s, 0.015).status, CycleStatus::Fallback);
+  EXPECT_LE((c.value("wrench") - w2.tail<7>()).cwiseAbs().maxCoeff(), 1e-12) << "the left sole keeps its wrench";
+}
+
+TEST(StandingHierarchy, SafeValueIsTheStaticShareOfTheWeight) {
+  Controller c(writeFile("fault_safe.xml", standingWithFault("safe")));
+  c.setParameter("fault", "fail", true);
+  const RobotState s = c.initialState();
+  ASSERT_EQ(c.update(s, 0.0).status, CycleStatus::Fallback);
+  const Eigen::VectorXd w = c.value("wrench");
+  ASSERT_EQ(w.size(), 14);
+  EXPECT_LE((w.head<7>() - staticShare(2)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LE((w.tail<7>() - staticShare(2)).cwiseAbs().maxCoeff(), 1e-9);
+  // The two soles together carry the weight, vertically.
+  const Eigen::Vector3d f = c.signal("contacts.right_sole_force") + c.signal("contacts.left_sole_force");
+  EXPECT_NEAR(f.z(), totalMass(hrp2()) * 9.81, 1e-9 * totalMass(hrp2()) * 9.81);
+  EXPECT_LE(f.head<2>().cwiseAbs().maxCoeff(), 1e-9);
+}
+
 std::string run(const std::string& arguments, int* status) {
   std::string out;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((std::string(STRIDE_CHECK_EXE) + " " + arguments + " 2>&1").c_str(), "r"),

@@ -1,7 +1,9 @@
 // Test fixtures of the whole-body plugin tests, in a library of their own ("stride_wholebody_fixtures"):
 //  - `scripted_support`: a SupportState whose support set is a run-time parameter, so the tests exercise the
 //    interface across two plugin libraries (as the walking family's step schedule will);
-//  - `com_acc_block`: declares the CoM acceleration block `com_acc` (2), as the walking preview does.
+//  - `com_acc_block`: declares the CoM acceleration block `com_acc` (2), as the walking preview does;
+//  - `fail_on_demand`: a term that throws while filling its rows when its parameter `fail` is true, to drive the
+//    controller's failure policy (hot-start guess and safe values of the contact wrenches).
 #include <stride/core/plugin.hpp>
 #include <stride/plugins/support_state.hpp>
 
@@ -53,9 +55,29 @@ class ComAccBlock final : public Component {
   VariableHandle block_;
 };
 
+class FailOnDemand final : public Term {
+ public:
+  static void declare(ParameterSchema& s) { s.boolean("fail").value(false).doc("throw while filling the rows"); }
+  explicit FailOnDemand(SetupContext& ctx) : fail_(ctx.param<bool>("fail")), qdd_(ctx.variable("qdd")) {
+    ctx.declareRows(1);
+  }
+  int rowCount(const CycleInput&) override { return 1; }
+  void fillRows(const CycleInput&, Rows& rows) override {
+    if (*fail_) throw std::runtime_error("failing on demand");
+    rows.A(qdd_, 0, 1).setOnes();  // |p̈_x| ≤ 1e6: never active
+    rows.lb()[0] = -1e6;
+    rows.ub()[0] = 1e6;
+  }
+
+ private:
+  Param<bool> fail_;
+  VariableRef qdd_;
+};
+
 }  // namespace fixtures
 
 STRIDE_PLUGIN(registry) {
   registry.addComponent<fixtures::ScriptedSupport>("scripted_support", "support state set by a parameter (tests)");
   registry.addComponent<fixtures::ComAccBlock>("com_acc_block", "declares the block com_acc (tests)");
+  registry.addTerm<fixtures::FailOnDemand>("fail_on_demand", "throws while filling its rows when fail = true (tests)");
 }
