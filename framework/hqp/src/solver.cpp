@@ -56,6 +56,10 @@ void Solver::reserve(const Hierarchy& shape) {
   w.valid_levels = 0;
   w.N.setZero(std::max(nv, 1), std::max(nv, 1));
   w.ng.setZero(nv + 1);
+  w.gram.setZero(std::max(nv, 1), std::max(nv, 1));
+  w.gram_g.setZero(nv + 1);
+  w.gram_valid = false;
+  w.gram_only = false;
   w.nd.setZero(nv + 1);
   w.nperm.assign(nv + 1, 0);
   w.row_base.assign(L + 1, 0);
@@ -66,6 +70,7 @@ void Solver::reserve(const Hierarchy& shape) {
   int max_level_cap = 1;
   for (int c : w.level_cap) max_level_cap = std::max(max_level_cap, c);
   w.act.assign(max_level_cap, 0);
+  w.cols.assign(nv + 1, 0);
   w.rpos.assign(max_level_cap, 0);
   w.flag.assign(max_level_cap, 0);
   w.bval.assign(max_level_cap, 0.0);
@@ -160,6 +165,8 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     }
   }
   w.valid_levels = 0;
+  w.gram_valid = false;
+  w.gram_only = false;
 
   const int max_iter = st.max_iterations;
   // Adding every row that ties at the smallest step length (frequent at α = 0) was measured to cost more
@@ -172,6 +179,9 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     // --- x* of the equality problem on the working set ---------------------------------------------
     if (w.valid_levels < L) {
       detail::factorize(w, h, st, w.valid_levels);
+      ++info.factorizations;
+    } else if (w.gram_only) {
+      detail::refactorLastLevel(w, h, st);
       ++info.factorizations;
     }
     detail::backSubstitute(w, h);
@@ -231,13 +241,14 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       }
       const double tie = alpha + kTieTolerance;
       bool bounds_changed = false;
-      int added = 0;
+      int added = 0, last_bound = -1;
       for (int i = 0; hb && i < h.bounds.count && info.iterations < max_iter && added < max_batch; ++i) {
         if (w.step_b[i] > tie) continue;
         ++added;
         h.bounds.status[i] = w.side_b[i];
         w.x[h.bounds.index[i]] = w.side_b[i] == RowStatus::Upper ? h.bounds.ub[i] : h.bounds.lb[i];
         bounds_changed = true;
+        last_bound = i;
         ++info.iterations;
       }
       for (int k = 0; k < L; ++k) {
@@ -252,8 +263,13 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
         }
       }
       if (bounds_changed) {
-        detail::setupVariables(w, h);
-        w.valid_levels = 0;
+        if (added == 1 && last_bound >= 0) {
+          // One variable fixed: levels above the one that pivots on it keep their factors.
+          w.valid_levels = std::min(w.valid_levels, detail::fixVariable(w, h, last_bound));
+        } else {
+          detail::setupVariables(w, h);
+          w.valid_levels = 0;
+        }
       }
     } else {
       // Full step: x = x*, every inactive row feasible; test the lexicographic multipliers.

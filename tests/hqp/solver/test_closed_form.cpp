@@ -204,5 +204,98 @@ TEST(HqpSolverClosedForm, WeightsScaleTheViolation) {
   expectKkt(h, s, r.x, 1e-10);
 }
 
+TEST(HqpSolverClosedForm, RegularisedLastLevelDampsTheVariablesItDetermines) {
+  // level 1: x1 + x2 + x3 = 1 (ties in the column pivoting pick x1 as its pivot); level 2, damped by μ:
+  // with x1 = 1 − x2 − x3, A x = a1 + B z, B = [a2 − a1, a3 − a1], z = (x2, x3):
+  // z = (BᵀB + μ²I)⁻¹ Bᵀ (b − a1).
+  Eigen::MatrixXd C(1, 3), A(2, 3);
+  C << 1, 1, 1;
+  A << 1, 0, 2, 0, 1, -1;
+  const Eigen::VectorXd d = vec({1.0}), b = vec({0.5, 2.0});
+  Hierarchy h;
+  h.n = 3;
+  h.levels.push_back(makeEq(C, d));
+  h.levels.push_back(makeEq(A, b));
+  SolverSettings st;
+  st.regularization = {0.0, 0.5};
+  Solver s(st);
+  Outcome r = solveCold(s, h);
+  ASSERT_EQ(r.info.status, SolveStatus::Solved);
+  Eigen::MatrixXd B(2, 2);
+  B.col(0) = A.col(1) - A.col(0);
+  B.col(1) = A.col(2) - A.col(0);
+  const Eigen::VectorXd z =
+      (B.transpose() * B + 0.25 * Eigen::MatrixXd::Identity(2, 2)).ldlt().solve(B.transpose() * (b - A.col(0)));
+  EXPECT_LT((r.x - vec({1.0 - z[0] - z[1], z[0], z[1]})).norm(), 1e-12);
+  EXPECT_NEAR((C * r.x - d).norm(), 0.0, 1e-12);  // the level above is not damped
+}
+
+TEST(HqpSolverClosedForm, RegularisedSingleLevel) {
+  // One level: x = (AᵀA + μ²I)⁻¹ Aᵀ b.
+  Eigen::MatrixXd A = Eigen::MatrixXd::Random(4, 3);
+  Eigen::VectorXd b = Eigen::VectorXd::Random(4);
+  Hierarchy h;
+  h.n = 3;
+  h.levels.push_back(makeEq(A, b));
+  SolverSettings st;
+  st.regularization = {0.3};
+  Solver s(st);
+  Outcome r = solveCold(s, h);
+  ASSERT_EQ(r.info.status, SolveStatus::Solved);
+  const Eigen::MatrixXd N = A.transpose() * A + 0.09 * Eigen::MatrixXd::Identity(3, 3);
+  const Eigen::VectorXd xref = N.ldlt().solve(A.transpose() * b);
+  EXPECT_LT((r.x - xref).norm(), 1e-12);
+}
+
+TEST(HqpSolverClosedForm, BoundsOnlyAndEmptyLevels) {
+  // Simple bounds, an empty level, then x = (3, −3): the bounds clip it; the empty level has norm 0.
+  Hierarchy h;
+  h.n = 2;
+  h.has_bounds = true;
+  h.bounds.reserve(2);
+  h.bounds.count = 2;
+  for (int j = 0; j < 2; ++j) {
+    h.bounds.index[j] = j;
+    h.bounds.lb[j] = -1.0;
+    h.bounds.ub[j] = 2.0;
+  }
+  GeneralLevel empty;
+  empty.reserve(3, 2);
+  h.levels.push_back(empty);
+  h.levels.push_back(makeEq(Eigen::MatrixXd::Identity(2, 2), vec({3.0, -3.0})));
+  Solver s;
+  Outcome r = solveCold(s, h);
+  ASSERT_EQ(r.info.status, SolveStatus::Solved);
+  EXPECT_LT((r.x - vec({2.0, -1.0})).norm(), 1e-12);
+  EXPECT_EQ(s.violation(1).size(), 0);
+  EXPECT_EQ(s.violationNormSq(1), 0.0);
+  EXPECT_NEAR(s.violationNormSq(2), 1.0 + 4.0, 1e-12);
+  expectKkt(h, s, r.x, 1e-12);
+
+  Hierarchy b;  // bounds only: any point within them is optimal (the solver returns its basic solution)
+  b.n = 2;
+  b.has_bounds = true;
+  b.bounds = h.bounds;
+  for (RowStatus& st : b.bounds.status) st = RowStatus::Inactive;
+  Solver sb;
+  sb.reserve(b);
+  Eigen::VectorXd x = vec({5.0, 0.5});
+  const SolveInfo info = sb.solve(b, x, true);
+  ASSERT_EQ(info.status, SolveStatus::Solved);
+  EXPECT_EQ(sb.violationNormSq(0), 0.0);
+  EXPECT_TRUE((x.array() >= -1.0).all() && (x.array() <= 2.0).all()) << x.transpose();
+}
+
+TEST(HqpSolverClosedForm, UnreservedSolverReportsIt) {
+  Hierarchy h;
+  h.n = 1;
+  h.levels.push_back(makeEq(Eigen::MatrixXd::Ones(1, 1), vec({1.0})));
+  Solver s;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
+  const SolveInfo info = s.solve(h, x, false);
+  EXPECT_EQ(info.status, SolveStatus::InvalidInput);
+  EXPECT_NE(info.message.find("call reserve()"), std::string::npos) << info.message;
+}
+
 }  // namespace
 }  // namespace stride::hqp::test
