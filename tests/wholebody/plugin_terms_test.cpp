@@ -1,6 +1,7 @@
 // Every term type of stride_wholebody loaded from a hierarchy file through the Controller: its rows in the
 // assembled hierarchy equal the row library's (called by the test on its own model and data), for double and
 // both single supports, at random states; the generic residual signal; run-time parameter changes; errors.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -318,6 +319,54 @@ TEST(PluginTermsStandalone, ContactWrenchesWithFixedSurfacesNeedNoSchedule) {
   // With a schedule, surfaces is not the contact_wrenches' to change.
   Controller with_schedule(writeFile("with_schedule.xml", allTerms("both")));
   EXPECT_THROW(with_schedule.setParameterText("contacts", "surfaces", "both"), core::ConfigError);
+}
+
+TEST(PluginTermsHotStart, RowStatusesFollowTheirSole) {
+  // A strong forward lean of the torso pushes the CoPs to the front edges of the soles: some CoP rows and some
+  // cone bounds are active in the final active set, which is the next cycle's guess.
+  const std::string xml =
+      header("    <component name=\"contacts\" type=\"contact_wrenches\" surfaces=\"both\"/>\n") +
+      "  <hierarchy>\n"
+      "    <level name=\"bounds\"><term name=\"cone\" type=\"friction_cone\"/></level>\n"
+      "    <level name=\"whole_body\"><term name=\"dynamics\" type=\"newton_euler\"/>"
+      "<term name=\"wrench_limits\" type=\"contact_wrench_limits\"/><term name=\"feet\" type=\"contact_maintenance\"/></level>\n"
+      "    <level name=\"objectives\"><term name=\"torso\" type=\"frame_orientation\" frame=\"torso\" rpy=\"0 0.8 0.3\" kp=\"400\" kd=\"40\"/>"
+      "<term name=\"posture\" type=\"joint_pd\" weight=\"0.01\"/></level>\n"
+      "  </hierarchy>\n</stride>\n";
+  Controller c(writeFile("hot_start.xml", xml));
+  const RobotState s = c.initialState();
+  auto statuses = [&](int count) {
+    const TermRows t = findTerm(c, "wrench_limits");
+    const auto& st = c.hierarchy().levels[static_cast<std::size_t>(t.level)].status;
+    std::vector<hqp::RowStatus> rows(st.begin() + t.first, st.begin() + t.first + count);
+    const auto& b = c.hierarchy().bounds.status;
+    std::vector<hqp::RowStatus> bounds(b.begin(), b.begin() + 2 * count / 3);  // 4 bounds per 6 rows
+    return std::make_pair(rows, bounds);
+  };
+  auto active = [](const std::vector<hqp::RowStatus>& v, std::size_t from, std::size_t to) {
+    return std::any_of(v.begin() + from, v.begin() + to, [](hqp::RowStatus r) { return r != hqp::RowStatus::Inactive; });
+  };
+  const auto& r = c.update(s, 0.0);
+  ASSERT_EQ(r.status, core::CycleStatus::Solved) << r.message;
+  const auto both = statuses(12);
+  ASSERT_TRUE(active(both.first, 6, 12)) << "precondition: an active CoP row of the left sole";
+  ASSERT_TRUE(active(both.first, 0, 6)) << "precondition: an active CoP row of the right sole";
+  ASSERT_FALSE(std::equal(both.first.begin(), both.first.begin() + 6, both.first.begin() + 6))
+      << "precondition: the soles' statuses differ, so keeping row i as row i would be caught";
+
+  c.setParameterText("contacts", "surfaces", "left_sole");  // the right sole lifts: the left rows move up
+  c.assemble(s, 0.005);
+  const auto left = statuses(6);
+  EXPECT_TRUE(std::equal(left.first.begin(), left.first.end(), both.first.begin() + 6));
+  EXPECT_TRUE(std::equal(left.second.begin(), left.second.end(), both.second.begin() + 4));
+
+  Controller d(writeFile("hot_start_2.xml", xml));
+  ASSERT_EQ(d.update(s, 0.0).status, core::CycleStatus::Solved);
+  d.setParameterText("contacts", "surfaces", "right_sole");  // the left sole lifts: the right rows stay
+  d.assemble(s, 0.005);
+  const TermRows t = findTerm(d, "wrench_limits");
+  const auto& st = d.hierarchy().levels[static_cast<std::size_t>(t.level)].status;
+  EXPECT_TRUE(std::equal(st.begin() + t.first, st.begin() + t.first + 6, both.first.begin()));
 }
 
 TEST(PluginTermsRuntime, TargetsAndSupportsChangeBetweenCycles) {

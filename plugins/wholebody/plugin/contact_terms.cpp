@@ -1,6 +1,9 @@
 // Terms on the contact wrenches: Newton–Euler (eq. 2), friction cone (eq. 5), torsion and CoP (eq. 6-7),
 // contact maintenance (eq. 8), torque limits (eq. 1).
+#include <algorithm>
 #include <cmath>
+#include <span>
+#include <vector>
 #include <limits>
 #include <stdexcept>
 
@@ -19,6 +22,21 @@ using core::SetupContext;
 
 void declareContacts(ParameterSchema& s) {
   s.component("contacts").value("contacts").doc("the contact_wrenches component (supports and their wrench block)");
+}
+
+/// Hot start of terms with `block` rows per support: a surface that stays in support keeps its rows' statuses
+/// (its rows move when another surface lifts off or lands); a new support starts inactive. scratch: max rows.
+void shiftPerSupport(const ContactWrenches& contacts, int block, std::span<hqp::RowStatus> status, int previous_rows,
+                     std::vector<hqp::RowStatus>& scratch) {
+  const int M = contacts.supportCount();
+  for (int k = 0; k < M; ++k) {
+    const int p = contacts.previousSupport(k);
+    for (int r = 0; r < block; ++r)
+      scratch[static_cast<std::size_t>(block * k + r)] =
+          p >= 0 && block * (p + 1) <= previous_rows ? status[static_cast<std::size_t>(block * p + r)]
+                                                      : hqp::RowStatus::Inactive;
+  }
+  std::copy(scratch.begin(), scratch.begin() + block * M, status.begin());
 }
 
 /// Eq. 2: H₂ q̈ + h₂ = J_{c,2}ᵀ f, 6 equality rows on q̈ and the wrench block.
@@ -48,8 +66,12 @@ class FrictionCone final : public core::Term {
   static void declare(ParameterSchema& s) { declareContacts(s); }
   explicit FrictionCone(SetupContext& ctx) : contacts_(ctx.component<ContactWrenches>("contacts")) {
     ctx.declareBounds(kConeEdges * contacts_.surfaceCount());
+    scratch_.resize(static_cast<std::size_t>(kConeEdges * contacts_.surfaceCount()));
   }
   int rowCount(const CycleInput&) override { return kConeEdges * contacts_.supportCount(); }
+  void shiftActiveSet(std::span<hqp::RowStatus> status, int previous_rows, int) override {
+    shiftPerSupport(contacts_, kConeEdges, status, previous_rows, scratch_);
+  }
   void fillBounds(const CycleInput&, core::Bounds& bounds) override {
     for (int k = 0; k < contacts_.supportCount(); ++k)
       for (int e = 0; e < kConeEdges; ++e)
@@ -58,6 +80,7 @@ class FrictionCone final : public core::Term {
 
  private:
   const ContactWrenches& contacts_;
+  std::vector<hqp::RowStatus> scratch_;
 };
 
 /// Eq. 6-7: |μ_z| ≤ γ f_z and the CoP in the sole rectangle, 6 inequality rows 0 ≤ A w per support.
@@ -66,8 +89,12 @@ class ContactWrenchLimits final : public core::Term {
   static void declare(ParameterSchema& s) { declareContacts(s); }
   explicit ContactWrenchLimits(SetupContext& ctx) : contacts_(ctx.component<ContactWrenches>("contacts")) {
     ctx.declareRows(kContactWrenchRows * contacts_.surfaceCount());
+    scratch_.resize(static_cast<std::size_t>(kContactWrenchRows * contacts_.surfaceCount()));
   }
   int rowCount(const CycleInput&) override { return kContactWrenchRows * contacts_.supportCount(); }
+  void shiftActiveSet(std::span<hqp::RowStatus> status, int previous_rows, int) override {
+    shiftPerSupport(contacts_, kContactWrenchRows, status, previous_rows, scratch_);
+  }
   void fillRows(const CycleInput&, core::Rows& rows) override {
     auto lb = rows.lb();
     auto ub = rows.ub();
@@ -82,6 +109,7 @@ class ContactWrenchLimits final : public core::Term {
 
  private:
   const ContactWrenches& contacts_;
+  std::vector<hqp::RowStatus> scratch_;
 };
 
 /// Eq. 8: J_c q̈ + J̇_c q̇ = a_c, 6 equality rows per support; a_c = 0 (eq. 8 as published) or −k_d v_c.

@@ -81,6 +81,8 @@ class ContactWrenches final : public core::Component {
   std::span<const Contact> supports() const { return {contacts_.data(), static_cast<std::size_t>(count_)}; }
   /// Surface index of support k.
   int supportSurface(int k) const { return support_surface_[static_cast<std::size_t>(k)]; }
+  /// Index support k had last cycle (the same surface), −1 when its surface was not in support.
+  int previousSupport(int k) const { return previous_support_[static_cast<std::size_t>(supportSurface(k))]; }
 
   void update(const core::CycleInput& in) override;
   void onParameterChanged(std::string_view name) override;
