@@ -4,7 +4,7 @@
   Three strict levels, highest priority first:
     bounds      simple bounds: lambda >= 0 (eq. 5) and the joint position limits as acceleration bounds (eq. 9)
     whole_body  dynamics (eq. 2), torsion and CoP in the soles (eq. 6-7), soles fixed (eq. 8), CoM height
-    objectives  torso orientation (eq. 18) and a joint PD toward half-sitting (eq. 19)
+    objectives  torso orientation (eq. 18), a joint PD toward half-sitting (eq. 19), least contact wrenches
   Check it: build/bin/stride-check configs/hrp2_stand.xml
 -->
 <stride version="1">
@@ -21,10 +21,7 @@
     <component name="contacts" type="contact_wrenches" surfaces="both" friction="0.3" torsional="0.1"/>
   </components>
 
-  <!-- The last level leaves 8 of the 14 wrench variables free (internal forces between the feet); a small
-       damping of that level picks the least-norm distribution instead of an arbitrary one. The two general
-       levels are whole_body and objectives (the bounds level is solved as simple bounds). -->
-  <solver max_iterations="200" regularization="0 1e-3"/>
+  <solver max_iterations="200"/>
   <failure policy="safe" critical_levels="2" tolerance="1e-6"/>
 
   <hierarchy>
@@ -47,6 +44,12 @@
       <!-- Half-sitting posture; kp = 10 with critical damping kd = 2 sqrt(10). Weight 0.3: the 30 joint rows
            (rad/s^2) should not outweigh the 3 torso rows. -->
       <term name="posture" type="joint_pd" kp="10" kd="6.3246" weight="0.3"/>
+      <!-- The motion fixes only 6 of the 14 wrench variables (eq. 2): without this term the other 8 (internal
+           forces between the feet) would be arbitrary, e.g. feet pulled apart at the edge of the friction cone.
+           Weight 1e-3: the wrench rows are in N (about 75 per edge), the posture rows in rad/s^2, so it chooses
+           among the wrenches without bending the motion; at 1e-2 its pull of the CoPs toward the ankles
+           already moves the CoM (0.6 mm in 1 s standing, against 0.03 mm at 1e-3). -->
+      <term name="wrenches" type="wrench_regularization" weight="1e-3"/>
     </level>
   </hierarchy>
 </stride>

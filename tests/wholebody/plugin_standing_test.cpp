@@ -105,6 +105,12 @@ TEST(StandingHierarchy, SolvesAndSatisfiesTheDynamicsAndTheContacts) {
   const auto& r = c.update(s, 0.0);
   ASSERT_EQ(r.status, CycleStatus::Solved) << r.message;
   checkSolution(c, s);
+  // wrench_regularization: at rest in half-sitting (symmetric) both soles carry half the weight, no tangential
+  // force between them.
+  const double weight = totalMass(hrp2()) * 9.81;
+  const Eigen::Vector3d fr = c.signal("contacts.right_sole_force"), fl = c.signal("contacts.left_sole_force");
+  EXPECT_NEAR(fr.z(), fl.z(), 1e-3 * weight);
+  EXPECT_LE(std::max(fr.head<2>().norm(), fl.head<2>().norm()), 1e-3 * weight);
   // Every whole-body term is satisfied (its residual, published by the core, is 0).
   for (const std::string term : {"dynamics", "wrench_limits", "feet", "com_height"})
     EXPECT_LE(c.signal(term + ".residual").cwiseAbs().maxCoeff(), 1e-8) << term;
@@ -248,13 +254,13 @@ TEST(StandingHierarchy, StrideCheckAcceptsTheFile) {
   const std::string json = run(kStand + " --json --plugin-path " STRIDE_WHOLEBODY_PLUGIN_DIR, &status);
   ASSERT_EQ(status, 0) << json;
   // 36 accelerations + 2 × 7 wrench variables; bounds 2 × 4 λ + 30 joints; whole body 6 + 12 + 1 equalities,
-  // 12 inequalities; objectives 3 + 30 equalities.
+  // 12 inequalities; objectives 3 + 30 + 14 equalities.
   EXPECT_NE(json.find("\"variables\": 50"), std::string::npos) << json;
   const std::regex level("\\{\"name\": \"([a-z_]+)\", \"equalities\": ([0-9]+), \"inequalities\": ([0-9]+), \"bounds\": ([0-9]+)\\}");
   std::vector<std::string> found;
   for (auto it = std::sregex_iterator(json.begin(), json.end(), level); it != std::sregex_iterator(); ++it)
     found.push_back((*it)[1].str() + " " + (*it)[2].str() + " " + (*it)[3].str() + " " + (*it)[4].str());
-  EXPECT_EQ(found, (std::vector<std::string>{"bounds 0 0 38", "whole_body 19 12 0", "objectives 33 0 0"})) << json;
+  EXPECT_EQ(found, (std::vector<std::string>{"bounds 0 0 38", "whole_body 19 12 0", "objectives 47 0 0"})) << json;
 }
 
 TEST(StandingHierarchy, EveryTypeIsDescribedWithUnitsAndDocs) {
@@ -265,6 +271,7 @@ TEST(StandingHierarchy, EveryTypeIsDescribedWithUnitsAndDocs) {
       {"friction_cone", {"contacts"}},
       {"contact_wrench_limits", {"contacts"}},
       {"contact_maintenance", {"contacts", "kd"}},
+      {"wrench_regularization", {"contacts", "moment_weight"}},
       {"joint_acceleration_limits", {"horizon", "max_acceleration"}},
       {"joint_torque_limits", {"contacts", "scale"}},
       {"com_coupling", {"robot", "variable"}},

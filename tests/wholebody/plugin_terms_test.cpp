@@ -38,6 +38,7 @@ std::string allTerms(const std::string& support) {
          " kp=\"9\" kd=\"6\"/></level>\n"
          "    <level name=\"l9\"><term name=\"posture\" type=\"joint_pd\" kp=\"10\" kd=\"6\""
          " kp_groups=\"RLEG_=0 LLEG_=0 RARM_=4 RARM_JOINT6=1\" kd_groups=\"RARM_=3\"/></level>\n"
+         "    <level name=\"l10\"><term name=\"regularization\" type=\"wrench_regularization\" moment_weight=\"5\"/></level>\n"
          "  </hierarchy>\n</stride>\n";
 }
 
@@ -209,6 +210,14 @@ TEST_P(PluginTerms, RowsEqualTheRowLibrary) {
       expectNear(rowsOf(c, t, qdd), Aq, "frame_orientation qdd");
       expectBounds(lowerOf(c, t), b, "frame_orientation lb");
     }
+    {  // λ = 0, 5 μ = 0 per support (the row weights are applied to the rows)
+      Eigen::VectorXd d(7 * M);
+      for (int k = 0; k < M; ++k) d.segment<7>(7 * k) << 1, 1, 1, 1, 5, 5, 5;
+      const TermRows t = findTerm(c, "regularization");
+      expectNear(rowsOf(c, t, wrench), Eigen::MatrixXd(d.asDiagonal()), "wrench_regularization wrench");
+      expectNear(rowsOf(c, t, qdd), Eigen::MatrixXd::Zero(7 * M, nv), "wrench_regularization qdd");
+      expectBounds(lowerOf(c, t), Eigen::VectorXd::Zero(7 * M), "wrench_regularization lb");
+    }
     {  // eq. 19, gains by prefix (longest wins), reference = half-sitting
       Eigen::VectorXd kp = Eigen::VectorXd::Constant(nj, 10.0), kd = Eigen::VectorXd::Constant(nj, 6.0);
       for (int j = 0; j < nj; ++j) {
@@ -238,12 +247,15 @@ TEST_P(PluginTerms, ResidualSignalIsTheViolationOfTheRows) {
   const auto& r = c.update(s, 0.0);
   ASSERT_NE(r.status, core::CycleStatus::Fallback) << r.message;
   const Eigen::VectorXd x = c.command();
-  for (const std::string term : {"dynamics", "wrench_limits", "feet", "torques", "com", "height", "hand", "torso", "posture"}) {
+  for (const std::string term : {"dynamics", "wrench_limits", "feet", "torques", "com", "height", "hand", "torso", "posture",
+                                 "regularization"}) {
     const TermRows t = findTerm(c, term);
     const auto& level = c.hierarchy().levels[static_cast<std::size_t>(t.level)];
     const Eigen::VectorXd Ax = level.A.block(t.first, 0, t.rows, x.size()) * x;
     const Eigen::VectorXd lo = level.lb.segment(t.first, t.rows), hi = level.ub.segment(t.first, t.rows);
-    const Eigen::VectorXd expected = Ax - Ax.cwiseMax(lo).cwiseMin(hi);
+    Eigen::VectorXd expected = Ax - Ax.cwiseMax(lo).cwiseMin(hi);
+    if (term == "regularization")  // residuals are reported in the term's units: the moment rows' weight 5 out
+      for (Eigen::Index i = 0; i < expected.size(); ++i) expected[i] /= (i % 7 < 4 ? 1.0 : 5.0);
     const auto residual = c.signal(term + ".residual");
     ASSERT_EQ(residual.size(), t.rows) << term;
     EXPECT_LE((residual - expected).cwiseAbs().maxCoeff(), 1e-9) << term;

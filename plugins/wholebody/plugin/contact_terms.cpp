@@ -178,6 +178,39 @@ class JointTorqueLimits final : public core::Term {
   core::Param<double> scale_;
 };
 
+/// Regularisation of the contact wrenches: λ = 0 and k μ = 0 (7 rows per support) in the least-squares sense.
+/// On a low-priority level it picks, among the wrenches that realise the motion, the one that spreads each
+/// sole's load evenly over its cone edges (no internal tangential forces) and centres the CoPs.
+class WrenchRegularization final : public core::Term {
+ public:
+  static void declare(ParameterSchema& s) {
+    declareContacts(s);
+    s.real("moment_weight").value(10.0).unit("1/m").doc("weight of the moment rows relative to the force rows (1/lever arm)");
+  }
+  explicit WrenchRegularization(SetupContext& ctx)
+      : contacts_(ctx.component<ContactWrenches>("contacts")), moment_weight_(ctx.param<double>("moment_weight")) {
+    if (!(*moment_weight_ > 0.0) || !std::isfinite(*moment_weight_)) ctx.fail("moment_weight must be > 0 and finite");
+    ctx.declareRows(kWrenchVariables * contacts_.surfaceCount());
+  }
+  void onParameterChanged(std::string_view) override {
+    if (!(*moment_weight_ > 0.0) || !std::isfinite(*moment_weight_))
+      throw std::invalid_argument("moment_weight must be > 0 and finite");
+  }
+  int rowCount(const CycleInput&) override { return kWrenchVariables * contacts_.supportCount(); }
+  void fillRows(const CycleInput&, core::Rows& rows) override {
+    rows.A(contacts_.wrench()).setIdentity();
+    rows.lb().setZero();
+    rows.ub().setZero();
+    auto w = rows.weight();
+    for (int k = 0; k < contacts_.supportCount(); ++k)
+      w.segment<3>(kWrenchVariables * k + kConeEdges).setConstant(*moment_weight_);
+  }
+
+ private:
+  const ContactWrenches& contacts_;
+  core::Param<double> moment_weight_;
+};
+
 }  // namespace
 
 void registerContactTerms(core::PluginRegistry& registry) {
@@ -185,6 +218,7 @@ void registerContactTerms(core::PluginRegistry& registry) {
   registry.addTerm<FrictionCone>("friction_cone", "cone-edge coefficients lambda >= 0 of every support (eq. 5, simple bounds)");
   registry.addTerm<ContactWrenchLimits>("contact_wrench_limits", "torsional friction and CoP inside the sole rectangle (eq. 6-7, 6 rows per support)");
   registry.addTerm<ContactMaintenance>("contact_maintenance", "support soles do not accelerate, J_c qdd + dJ_c v = 0 (eq. 8, 6 rows per support)");
+  registry.addTerm<WrenchRegularization>("wrench_regularization", "least contact wrench variables: load spread over the cone edges, CoPs centred (7 rows per support)");
   registry.addTerm<JointTorqueLimits>("joint_torque_limits", "joint torques within +-scale * URDF effort (eq. 1, nj rows)");
 }
 

@@ -9,7 +9,8 @@
 
 namespace stride::wholebody::plugin {
 
-/// newton_euler, friction_cone, contact_wrench_limits, contact_maintenance, joint_torque_limits.
+/// newton_euler, friction_cone, contact_wrench_limits, contact_maintenance, wrench_regularization,
+/// joint_torque_limits.
 void registerContactTerms(core::PluginRegistry& registry);
 /// joint_acceleration_limits, joint_pd.
 void registerJointTerms(core::PluginRegistry& registry);
