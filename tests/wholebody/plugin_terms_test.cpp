@@ -1,6 +1,7 @@
 // Every term type of stride_wholebody loaded from a hierarchy file through the Controller: its rows in the
 // assembled hierarchy equal the row library's (called by the test on its own model and data), for double and
 // both single supports, at random states; the generic residual signal; run-time parameter changes; errors.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -37,6 +38,7 @@ std::string allTerms(const std::string& support) {
          " kp=\"9\" kd=\"6\"/></level>\n"
          "    <level name=\"l9\"><term name=\"posture\" type=\"joint_pd\" kp=\"10\" kd=\"6\""
          " kp_groups=\"RLEG_=0 LLEG_=0 RARM_=4 RARM_JOINT6=1\" kd_groups=\"RARM_=3\"/></level>\n"
+         "    <level name=\"l10\"><term name=\"regularization\" type=\"wrench_regularization\" moment_weight=\"5\"/></level>\n"
          "  </hierarchy>\n</stride>\n";
 }
 
@@ -208,6 +210,14 @@ TEST_P(PluginTerms, RowsEqualTheRowLibrary) {
       expectNear(rowsOf(c, t, qdd), Aq, "frame_orientation qdd");
       expectBounds(lowerOf(c, t), b, "frame_orientation lb");
     }
+    {  // λ = 0, 5 μ = 0 per support (the row weights are applied to the rows)
+      Eigen::VectorXd d(7 * M);
+      for (int k = 0; k < M; ++k) d.segment<7>(7 * k) << 1, 1, 1, 1, 5, 5, 5;
+      const TermRows t = findTerm(c, "regularization");
+      expectNear(rowsOf(c, t, wrench), Eigen::MatrixXd(d.asDiagonal()), "wrench_regularization wrench");
+      expectNear(rowsOf(c, t, qdd), Eigen::MatrixXd::Zero(7 * M, nv), "wrench_regularization qdd");
+      expectBounds(lowerOf(c, t), Eigen::VectorXd::Zero(7 * M), "wrench_regularization lb");
+    }
     {  // eq. 19, gains by prefix (longest wins), reference = half-sitting
       Eigen::VectorXd kp = Eigen::VectorXd::Constant(nj, 10.0), kd = Eigen::VectorXd::Constant(nj, 6.0);
       for (int j = 0; j < nj; ++j) {
@@ -237,12 +247,15 @@ TEST_P(PluginTerms, ResidualSignalIsTheViolationOfTheRows) {
   const auto& r = c.update(s, 0.0);
   ASSERT_NE(r.status, core::CycleStatus::Fallback) << r.message;
   const Eigen::VectorXd x = c.command();
-  for (const std::string term : {"dynamics", "wrench_limits", "feet", "torques", "com", "height", "hand", "torso", "posture"}) {
+  for (const std::string term : {"dynamics", "wrench_limits", "feet", "torques", "com", "height", "hand", "torso", "posture",
+                                 "regularization"}) {
     const TermRows t = findTerm(c, term);
     const auto& level = c.hierarchy().levels[static_cast<std::size_t>(t.level)];
     const Eigen::VectorXd Ax = level.A.block(t.first, 0, t.rows, x.size()) * x;
     const Eigen::VectorXd lo = level.lb.segment(t.first, t.rows), hi = level.ub.segment(t.first, t.rows);
-    const Eigen::VectorXd expected = Ax - Ax.cwiseMax(lo).cwiseMin(hi);
+    Eigen::VectorXd expected = Ax - Ax.cwiseMax(lo).cwiseMin(hi);
+    if (term == "regularization")  // residuals are reported in the term's units: the moment rows' weight 5 out
+      for (Eigen::Index i = 0; i < expected.size(); ++i) expected[i] /= (i % 7 < 4 ? 1.0 : 5.0);
     const auto residual = c.signal(term + ".residual");
     ASSERT_EQ(residual.size(), t.rows) << term;
     EXPECT_LE((residual - expected).cwiseAbs().maxCoeff(), 1e-9) << term;
@@ -284,6 +297,88 @@ TEST(PluginTermsDefaults, ComHeightFromTheDescriptionAndOrientationFromTheFirstC
   expectBounds(lowerOf(c, findTerm(c, "torso")), b, "frame_orientation holds the first orientation");
   // Both soles of the description are in support.
   EXPECT_EQ(columns(c, "wrench").size, 14);
+}
+
+TEST(PluginTermsStandalone, ContactWrenchesWithFixedSurfacesNeedNoSchedule) {
+  const auto xml = [](const std::string& surfaces) {
+    return header("    <component name=\"contacts\" type=\"contact_wrenches\" surfaces=\"" + surfaces + "\"/>\n") +
+           "  <hierarchy>\n    <level name=\"a\"><term name=\"feet\" type=\"contact_maintenance\"/>"
+           "<term name=\"dynamics\" type=\"newton_euler\"/></level>\n  </hierarchy>\n</stride>\n";
+  };
+  const Model& model = hrp2();
+  std::mt19937 rng(23);
+  const RobotState s = randomState(model, rng);
+  for (const std::string surfaces : {"both", "right_sole", "left_sole"}) {
+    Controller c(writeFile("standalone_" + surfaces + ".xml", xml(surfaces)));
+    c.assemble(s, 0.0);
+    Oracle o(s, surfaces == "both" ? "both" : surfaces == "right_sole" ? "right" : "left");
+    const int M = static_cast<int>(o.supports.size());
+    ASSERT_EQ(columns(c, "wrench").size, 7 * M) << surfaces;
+    Eigen::MatrixXd Aq(6, model.nv), Aw(6, 7 * M);
+    Eigen::VectorXd b(6);
+    newtonEulerRows(model, o.data, o.supports, Aq, Aw, b);
+    const TermRows t = findTerm(c, "dynamics");
+    expectNear(rowsOf(c, t, columns(c, "wrench")), Aw, "newton_euler wrench, surfaces=" + surfaces);
+    EXPECT_EQ(findTerm(c, "feet").rows, 6 * M);
+  }
+  // The fixed set changes between cycles.
+  Controller c(writeFile("standalone_switch.xml", xml("both")));
+  c.setParameterText("contacts", "surfaces", "left_sole");
+  c.assemble(s, 0.0);
+  EXPECT_EQ(columns(c, "wrench").size, 7);
+  EXPECT_THROW(c.setParameterText("contacts", "surfaces", "left_foot"), core::ConfigError);
+  EXPECT_EQ(std::get<std::string>(c.parameter("contacts", "surfaces")), "left_sole");
+  // With a schedule, surfaces is not the contact_wrenches' to change.
+  Controller with_schedule(writeFile("with_schedule.xml", allTerms("both")));
+  EXPECT_THROW(with_schedule.setParameterText("contacts", "surfaces", "both"), core::ConfigError);
+}
+
+TEST(PluginTermsHotStart, RowStatusesFollowTheirSole) {
+  // A strong forward lean of the torso pushes the CoPs to the front edges of the soles: some CoP rows and some
+  // cone bounds are active in the final active set, which is the next cycle's guess.
+  const std::string xml =
+      header("    <component name=\"contacts\" type=\"contact_wrenches\" surfaces=\"both\"/>\n") +
+      "  <hierarchy>\n"
+      "    <level name=\"bounds\"><term name=\"cone\" type=\"friction_cone\"/></level>\n"
+      "    <level name=\"whole_body\"><term name=\"dynamics\" type=\"newton_euler\"/>"
+      "<term name=\"wrench_limits\" type=\"contact_wrench_limits\"/><term name=\"feet\" type=\"contact_maintenance\"/></level>\n"
+      "    <level name=\"objectives\"><term name=\"torso\" type=\"frame_orientation\" frame=\"torso\" rpy=\"0 0.8 0.3\" kp=\"400\" kd=\"40\"/>"
+      "<term name=\"posture\" type=\"joint_pd\" weight=\"0.01\"/></level>\n"
+      "  </hierarchy>\n</stride>\n";
+  Controller c(writeFile("hot_start.xml", xml));
+  const RobotState s = c.initialState();
+  auto statuses = [&](int count) {
+    const TermRows t = findTerm(c, "wrench_limits");
+    const auto& st = c.hierarchy().levels[static_cast<std::size_t>(t.level)].status;
+    std::vector<hqp::RowStatus> rows(st.begin() + t.first, st.begin() + t.first + count);
+    const auto& b = c.hierarchy().bounds.status;
+    std::vector<hqp::RowStatus> bounds(b.begin(), b.begin() + 2 * count / 3);  // 4 bounds per 6 rows
+    return std::make_pair(rows, bounds);
+  };
+  auto active = [](const std::vector<hqp::RowStatus>& v, std::size_t from, std::size_t to) {
+    return std::any_of(v.begin() + from, v.begin() + to, [](hqp::RowStatus r) { return r != hqp::RowStatus::Inactive; });
+  };
+  const auto& r = c.update(s, 0.0);
+  ASSERT_EQ(r.status, core::CycleStatus::Solved) << r.message;
+  const auto both = statuses(12);
+  ASSERT_TRUE(active(both.first, 6, 12)) << "precondition: an active CoP row of the left sole";
+  ASSERT_TRUE(active(both.first, 0, 6)) << "precondition: an active CoP row of the right sole";
+  ASSERT_FALSE(std::equal(both.first.begin(), both.first.begin() + 6, both.first.begin() + 6))
+      << "precondition: the soles' statuses differ, so keeping row i as row i would be caught";
+
+  c.setParameterText("contacts", "surfaces", "left_sole");  // the right sole lifts: the left rows move up
+  c.assemble(s, 0.005);
+  const auto left = statuses(6);
+  EXPECT_TRUE(std::equal(left.first.begin(), left.first.end(), both.first.begin() + 6));
+  EXPECT_TRUE(std::equal(left.second.begin(), left.second.end(), both.second.begin() + 4));
+
+  Controller d(writeFile("hot_start_2.xml", xml));
+  ASSERT_EQ(d.update(s, 0.0).status, core::CycleStatus::Solved);
+  d.setParameterText("contacts", "surfaces", "right_sole");  // the left sole lifts: the right rows stay
+  d.assemble(s, 0.005);
+  const TermRows t = findTerm(d, "wrench_limits");
+  const auto& st = d.hierarchy().levels[static_cast<std::size_t>(t.level)].status;
+  EXPECT_TRUE(std::equal(st.begin() + t.first, st.begin() + t.first + 6, both.first.begin()));
 }
 
 TEST(PluginTermsRuntime, TargetsAndSupportsChangeBetweenCycles) {
@@ -369,11 +464,20 @@ TEST(PluginTermsErrors, AreLocatedAndSayWhatIsExpected) {
     EXPECT_NE(std::string(e.what()).find("point_mass_preview"), std::string::npos) << e.what();
   }
   {
+    const auto e = loadError("schedule_and_surfaces.xml",
+                             oneTerm("    <component name=\"schedule\" type=\"scripted_support\"/>\n"
+                                     "    <component name=\"contacts\" type=\"contact_wrenches\" schedule=\"schedule\" surfaces=\"both\"/>\n",
+                                     "<term type=\"newton_euler\"/>"));
+    EXPECT_EQ(e.kind(), core::ConfigErrorKind::InvalidValue);
+    EXPECT_NE(std::string(e.what()).find("not both"), std::string::npos) << e.what();
+  }
+  {
     const auto e = loadError("bad_schedule.xml",
                              oneTerm("    <component name=\"contacts\" type=\"contact_wrenches\" schedule=\"robot\"/>\n",
                                      "<term type=\"newton_euler\"/>"));
     EXPECT_EQ(e.kind(), core::ConfigErrorKind::WrongComponentType);
     EXPECT_NE(std::string(e.what()).find("SupportState"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("surfaces=\"both\""), std::string::npos) << e.what();
   }
   {
     const auto e = loadError("bad_friction.xml",
