@@ -7,9 +7,7 @@
 <stride version="1">
   <include file="hrp2_walking_components.xml"/>
 
-  <!-- The last level leaves internal forces between the feet free; a small damping of that level picks the
-       least-norm distribution (one factor per general level; the simple-bound level has none). -->
-  <solver max_iterations="200" regularization="0 0 0 1e-3"/>
+  <solver max_iterations="200"/>
 
   <hierarchy>
     <!-- 0: simple bounds only, so that the solver treats them as bounds (fixed variables, cheap). -->
@@ -60,6 +58,9 @@
       <term name="cop_centering" type="cop_centering" weight="12.247"/>
       <!-- eq. 22: humoto wpg04's CoP-velocity gain √0.05. -->
       <term name="cop_velocity" type="cop_velocity" weight="0.2236"/>
+      <!-- The last level leaves the internal forces between the feet in double support free (8 wrench
+           variables); least cone coefficients and moments at 1e-3 pick them without bending the motion. -->
+      <term name="wrenches" type="wrench_regularization" weight="1e-3"/>
     </level>
   </hierarchy>
 </stride>

@@ -7,9 +7,8 @@
 <stride version="1">
   <include file="hrp2_walking_components.xml"/>
 
-  <!-- The last level leaves internal forces between the feet free; a small damping of that level picks the
-       least-norm distribution (one factor per general level; the simple-bound level has none). -->
-  <solver max_iterations="1000" regularization="0 0 1e-3"/>
+  <!-- The bounds as general rows need more active-set changes at a cold start than the 5-level file. -->
+  <solver max_iterations="1000"/>
 
   <hierarchy>
     <level name="constraints">
@@ -41,6 +40,9 @@
       <term name="swing_foot_jerk" type="swing_foot_jerk" weight="0.01"/>
       <term name="cop_centering" type="cop_centering" weight="12.247"/>
       <term name="cop_velocity" type="cop_velocity" weight="0.2236"/>
+      <!-- The last level leaves the internal forces between the feet in double support free (8 wrench
+           variables); least cone coefficients and moments at 1e-3 pick them without bending the motion. -->
+      <term name="wrenches" type="wrench_regularization" weight="1e-3"/>
     </level>
   </hierarchy>
 </stride>
