@@ -24,6 +24,8 @@ constexpr double kDt = 0.005;
 
 struct LoopStats {
   int cycles = 0, not_solved = 0, fallbacks = 0;
+  long iterations = 0;                ///< active-set changes over all cycles
+  int max_iterations = 0;
   double min_com_height = 1e9;
   double base_drift = 0.0;            ///< largest horizontal distance of the base from its start [m]
   int touchdowns = 0;                 ///< swing phases that ended with the foot lifted > 2 cm at its apex
@@ -58,6 +60,8 @@ LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr) {
     const double t = i * kDt;
     const sc::CycleResult& r = c.update(s, t);
     ++st.cycles;
+    st.iterations += r.iterations;
+    st.max_iterations = std::max(st.max_iterations, r.iterations);
     if (r.status != sc::CycleStatus::Solved) ++st.not_solved;
     if (r.status == sc::CycleStatus::Fallback) ++st.fallbacks;
     const stride::Data& d = robot.data();
@@ -96,10 +100,10 @@ LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr) {
 
 void print(const char* name, const LoopStats& s) {
   std::printf(
-      "[ loop     ] %s: %d cycles, %d not solved (%d fallbacks), min CoM height %.3f m, base drift %.3f m, "
+      "[ loop     ] %s: %d cycles, %d not solved (%d fallbacks), active-set changes mean %.2f max %d, min CoM height %.3f m, base drift %.3f m, "
       "%d touchdowns (%d alternation errors, apex %.3f m, max landing offset %.3f m), max |capture point - support| %.3f m, "
       "max |CoP_1 - support| %.3f m, fall at %.3f s, max capturability residual %.2e\n",
-      name, s.cycles, s.not_solved, s.fallbacks, s.min_com_height, s.base_drift, s.touchdowns, s.alternation_errors,
+      name, s.cycles, s.not_solved, s.fallbacks, double(s.iterations) / s.cycles, s.max_iterations, s.min_com_height, s.base_drift, s.touchdowns, s.alternation_errors,
       s.max_apex, s.max_landing_offset, s.max_capture_offset, s.max_cop_offset, s.fall_time, s.max_capturability_residual);
 }
 
