@@ -58,11 +58,25 @@ LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr) {
   double apex = 0.0;
   for (int i = 0; i * kDt < duration; ++i) {
     const double t = i * kDt;
+    // STRIDE_WALKING_DUMP_AT=<t>: dump only the cycle at that time (for stride-hqp).
+    static const char* dump_at = std::getenv("STRIDE_WALKING_DUMP_AT");
+    const bool dump_this = dump_at && std::abs(t - std::atof(dump_at)) < 0.5 * kDt;
+    if (dump_this) {
+      dump_file.open(std::string("walking_cycle_") + dump_at + ".txt");
+      c.setProblemDump(&dump_file);
+    }
     const sc::CycleResult& r = c.update(s, t);
+    if (dump_this) {
+      c.setProblemDump(nullptr);
+      dump_file.close();
+    }
     ++st.cycles;
     st.iterations += r.iterations;
     st.max_iterations = std::max(st.max_iterations, r.iterations);
-    if (r.status != sc::CycleStatus::Solved) ++st.not_solved;
+    if (r.status != sc::CycleStatus::Solved) {
+      if (st.not_solved < 3) std::printf("[ loop     ] t = %.3f s: %s (%s)\n", t, sc::toString(r.status), r.message);
+      ++st.not_solved;
+    }
     if (r.status == sc::CycleStatus::Fallback) ++st.fallbacks;
     const stride::Data& d = robot.data();
     st.min_com_height = std::min(st.min_com_height, d.com.z());
