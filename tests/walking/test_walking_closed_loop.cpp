@@ -38,7 +38,35 @@ struct LoopStats {
   double max_capturability_residual = 0.0;
 };
 
-LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr) {
+/// An impulse on the torso (eq. 23-24): H (v⁺ − v⁻) = J_dᵀ r_d + J_cᵀ r_c with J_c v⁺ = 0 for the supports.
+struct Push {
+  double time = -1.0;
+  Eigen::Vector3d impulse = Eigen::Vector3d::Zero();  ///< N s, world, at the torso frame origin
+};
+
+void applyPush(const sc::Controller& c, const Push& push, sc::RobotState& s) {
+  const auto& robot = c.component<sc::RobotModel>("robot");
+  const auto& ss = c.component<stride::plugins::SupportState>("schedule");
+  const stride::Model& m = robot.model();
+  const stride::Data& d = robot.data();
+  int rows = 0;
+  for (int i = 0; i < ss.surfaceCount(); ++i) rows += ss.inSupport(i) ? 6 : 0;
+  Eigen::MatrixXd Jc(rows, m.nv);
+  for (int i = 0, r = 0; i < ss.surfaceCount(); ++i)
+    if (ss.inSupport(i)) {
+      Jc.middleRows(r, 6) = d.frame_jacobian[m.frameId(ss.surface(i).frame)];
+      r += 6;
+    }
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(m.nv + rows, m.nv + rows);
+  K.topLeftCorner(m.nv, m.nv) = d.H;
+  K.topRightCorner(m.nv, rows) = -Jc.transpose();
+  K.bottomLeftCorner(rows, m.nv) = Jc;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m.nv + rows);
+  rhs.head(m.nv) = d.H * s.v + d.frame_jacobian[m.frameId("torso")].topRows<3>().transpose() * push.impulse;
+  s.v = K.fullPivLu().solve(rhs).head(m.nv);
+}
+
+LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr, const Push& push = {}) {
   const auto& robot = c.component<sc::RobotModel>("robot");
   const auto& ss = c.component<stride::plugins::SupportState>("schedule");
   sc::RobotState s = c.initialState();
@@ -103,6 +131,7 @@ LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr) {
     }
     last_swing = swing;
     if (st.fall_time >= 0.0 && t > st.fall_time + 0.2) break;
+    if (push.time >= 0.0 && std::abs(t - push.time) < 0.5 * kDt) applyPush(c, push, s);
     const Eigen::VectorXd qdd = c.value("qdd");
     stride::integrate(robot.model(), s.q, s.v + 0.5 * kDt * qdd, kDt, q_next);
     s.q = q_next;
@@ -166,6 +195,25 @@ TEST(WalkingClosedLoop, HandTargetOutOfReachMakesItWalk) {
   EXPECT_GT(s.base_drift, 0.4);  // it walked toward the target
   EXPECT_LT((hand - Eigen::Vector3d(1.2, -0.85, 0.85)).norm(), 0.1);
   EXPECT_LT(s.max_capturability_residual, 1e-8);
+}
+
+TEST(WalkingClosedLoop, RecoversFromALateralPush) {
+  // Test 2 of the publications: +15 N s along +y on the torso at 2.5 s (from the right), here while walking
+  // in place (the left foot swings from 2.6 s).
+  sc::Controller c(config());
+  c.setActive("hand", false);
+  Push push;
+  push.time = 2.5;
+  push.impulse = Eigen::Vector3d(0.0, 15.0, 0.0);
+  const LoopStats s = walk(c, 5.0, nullptr, push);
+  print("push +15 N s along y at 2.5 s", s);
+  // Measured: no fall, 6 alternating touchdowns in 5 s, feet re-placed up to 8.8 cm from their start; eq. 14
+  // is infeasible right after the push (residual up to 2.8, on its own level) and 6 cycles hit the cap.
+  EXPECT_LT(s.fall_time, 0.0);
+  EXPECT_EQ(s.fallbacks, 0);
+  EXPECT_GE(s.touchdowns, 5);
+  EXPECT_EQ(s.alternation_errors, 0);
+  EXPECT_GT(s.min_com_height, 0.7);
 }
 
 TEST(WalkingClosedLoop, LessBalancedWithoutCapturability) {
