@@ -1,0 +1,121 @@
+#pragma once
+/// @file contact_wrenches.hpp
+/// Components of the whole-body plugin library:
+///  - `contact_wrenches`: the contact wrench variables of the surfaces in support this cycle and the joint torques
+///    of the solution (paper eq. 1, 3-5);
+///  - `fixed_support`: a support state that does not change (standing on both soles, or on a given set), for
+///    hierarchies that run without a walking schedule.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include <stride/core/plugin.hpp>
+#include <stride/core/robot_model.hpp>
+#include <stride/plugins/support_state.hpp>
+
+#include "stride/wholebody/contact.hpp"
+
+namespace stride::wholebody::plugin {
+
+/// The contact surfaces of a robot description with a support set that changes only when `select` is called:
+/// the support state of a robot standing without a walking schedule.
+class FixedSupportSet : public stride::plugins::SupportState {
+ public:
+  /// Reads the surfaces of the robot's description (std::invalid_argument if it has none or a frame is missing).
+  void load(const core::RobotModel& robot);
+  /// Sets the supports: "both" (or "all": every surface) or surface names separated by spaces
+  /// (std::invalid_argument naming the surfaces otherwise; the set is unchanged then).
+  void select(const std::string& text);
+
+  int surfaceCount() const override { return static_cast<int>(surfaces_.size()); }
+  const stride::plugins::ContactSurface& surface(int i) const override {
+    return surfaces_[static_cast<std::size_t>(i)];
+  }
+  bool inSupport(int i) const override { return support_[static_cast<std::size_t>(i)] != 0; }
+  /// The first surface not in support (a lifted foot), −1 when all are.
+  int swingSurface() const override;
+  /// Always 0: nothing is scheduled to land.
+  double swingTimeLeft() const override { return 0.0; }
+
+ private:
+  std::vector<stride::plugins::ContactSurface> surfaces_;
+  std::vector<char> support_;
+};
+
+/// Component `fixed_support` (implements stride::plugins::SupportState): a FixedSupportSet whose support set is
+/// the parameter `surfaces`, changeable by the host between cycles.
+class FixedSupport final : public core::Component, public FixedSupportSet {
+ public:
+  static void declare(core::ParameterSchema& s);
+  explicit FixedSupport(core::SetupContext& ctx);
+  void update(const core::CycleInput&) override {}
+  void onParameterChanged(std::string_view name) override;
+
+ private:
+  core::Param<std::string> selection_;
+};
+
+/// Component `contact_wrenches`. The supports come from the component named by `schedule` (a SupportState, e.g.
+/// the walking family's step schedule) or, when `schedule` is left to the robot and `surfaces` is given, from
+/// a fixed set of the robot description's surfaces (`surfaces="both"`: standing). Declares the block `wrench` (7 variables per support, supports in surface order:
+/// support k at columns 7k..7k+6 = [λ (4) cone-edge coefficients; μ (3) moment about the sole origin, sole axes]),
+/// sized 7 M each cycle, M = number of surfaces the schedule says are in support (≤ surfaceCount()).
+/// After the solve it publishes the output `tau` (nj, N·m): τ = H₁ q̈ + h₁ − J_{c,1}ᵀ f (eq. 1, first block),
+/// and per surface the signals `<surface>_force` (3, N, world) and `<surface>_cop` (3, m, world; 0 when the
+/// surface carries no load).
+class ContactWrenches final : public core::Component {
+ public:
+  static void declare(core::ParameterSchema& s);
+  explicit ContactWrenches(core::SetupContext& ctx);
+
+  /// The robot the wrenches act on.
+  const core::RobotModel& robot() const { return robot_; }
+  /// The wrench block (7 · supportCount()).
+  const core::VariableRef& wrench() const { return wrench_; }
+  /// Surfaces of the schedule (constant).
+  int surfaceCount() const { return static_cast<int>(surfaces_.size()); }
+  /// Supports this cycle, in surface order.
+  int supportCount() const { return count_; }
+  /// Contact (sole frame and parameters) of support k < supportCount(), for the row library.
+  std::span<const Contact> supports() const { return {contacts_.data(), static_cast<std::size_t>(count_)}; }
+  /// Surface index of support k.
+  int supportSurface(int k) const { return support_surface_[static_cast<std::size_t>(k)]; }
+  /// Index support k had last cycle (the same surface), −1 when its surface was not in support.
+  int previousSupport(int k) const { return previous_support_[static_cast<std::size_t>(supportSurface(k))]; }
+
+  void update(const core::CycleInput& in) override;
+  void onParameterChanged(std::string_view name) override;
+  /// Keeps the wrench of every surface that was already in support; a new support starts at its static share.
+  void shiftGuess(const core::VariableRef& block, const Eigen::Ref<const Eigen::VectorXd>& previous,
+                  Eigen::Ref<Eigen::VectorXd> guess) const override;
+  /// Static share of the weight: each support carries m g / M along its sole normal, CoP at the sole origin.
+  void safeValue(const core::VariableRef& block, const core::CycleInput& in,
+                 Eigen::Ref<Eigen::VectorXd> out) const override;
+  void afterSolve(const core::CycleInput& in, const core::Solution& solution) override;
+
+ private:
+  void checkParameters() const;
+  void staticShare(int support, Eigen::Ref<Eigen::VectorXd> w) const;
+
+  core::RobotModel& robot_;
+  const stride::plugins::SupportState* schedule_ = nullptr;  // the schedule component, or &fixed_
+  FixedSupportSet fixed_;                                     // used without a schedule (parameter surfaces)
+  core::Param<double> friction_, torsional_;
+  core::Param<std::string> surfaces_param_;
+  std::vector<stride::plugins::ContactSurface> surfaces_;
+  std::vector<FrameIndex> frames_;           // per surface
+  std::vector<Contact> contacts_;            // per support this cycle (capacity: every surface)
+  std::vector<int> support_surface_;         // per support: surface index
+  std::vector<int> previous_support_;        // per surface: its support index last cycle, −1 if none
+  std::vector<int> current_support_;         // per surface: its support index this cycle, −1 if none
+  int count_ = 0;
+  double weight_ = 0.0;                      // m g (N)
+  core::VariableHandle wrench_;
+  core::SignalHandle tau_;
+  std::vector<core::SignalHandle> force_, cop_;
+};
+
+void registerComponents(core::PluginRegistry& registry);
+
+}  // namespace stride::wholebody::plugin
