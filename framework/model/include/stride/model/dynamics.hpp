@@ -12,7 +12,8 @@ namespace stride {
 
 /// Joint-space inertia matrix H(q) (nv×nv, symmetric, both triangles) into data.H by the composite rigid body
 /// algorithm: Yᶜ_b = Y_b + Σ children, F = Yᶜ_b S_j, H(k, j) = S_kᵀ F for the joints k on the path from b to
-/// the root (only that chain is visited). Entries of joints not on a common path stay 0. Runs forwardKinematics.
+/// the root (only that chain is visited). Entries of joints not on a common path stay 0. Updates the body
+/// placements and data.body_inertia (not the frames).
 const Eigen::MatrixXd& crba(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 /// Bias vector h = C(q, v) v + g(q) (nv) into data.h: rnea with v̇ = 0.
@@ -21,6 +22,7 @@ const Eigen::VectorXd& nonLinearEffects(const Model& model, Data& data, const Ei
 
 /// Inverse dynamics τ = H(q) a + h(q, v) (nv) into data.tau by the recursive Newton–Euler algorithm:
 /// f_b = Y_b (A_b − [g; 0]) + V_b ×* Y_b V_b, f_λ += f_b, τ_j = S_jᵀ f_b; root rows [f; n_O − p × f].
+/// Updates body placements, velocities, accelerations, inertias and forces in data (not the frames).
 /// a = [p̈; ω̇; q̈] (nv).
 const Eigen::VectorXd& rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                             const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Ref<const Eigen::VectorXd>& a);
