@@ -104,7 +104,7 @@ TEST_P(MujocoOracle, AgreesAtRandomStates) {
   const int nv = model_.nv;
   RowMatrix M(nv, nv), jacp(3, nv), jacr(3, nv);
   std::mt19937 rng(41);
-  double worst_H = 0, worst_h = 0, worst_J = 0, worst_com = 0, worst_tau = 0;
+  double worst_H = 0, worst_h = 0, worst_J = 0, worst_com = 0, worst_tau = 0, worst_bias = 0;
   for (int k = 0; k < 100; ++k) {
     const Eigen::VectorXd q = randomConfiguration(model_, rng);
     const Eigen::VectorXd v = test::randomVector(nv, rng, 2.0);
@@ -142,15 +142,32 @@ TEST_P(MujocoOracle, AgreesAtRandomStates) {
     Eigen::VectorXd tau_mj(nv);
     mj_rne(mj_, d_, 1, tau_mj.data());
     worst_tau = std::max(worst_tau, test::relativeError(rnea(model_, data, q, v, a), T.transpose() * tau_mj));
+
+    // J̇q̇ from MuJoCo's body accelerations at qacc = 0 (mj_rnePostConstraint: cacc, com-based [rot; tran] at the
+    // root subtree's CoM c₀, gravity folded in as a −g acceleration of the world): for a point x of the body,
+    // a_x = a_c₀ + α × (x − c₀) + ω × v_x + g with v_x = v_c₀ + ω × (x − c₀).
+    Eigen::Map<Eigen::VectorXd>(d_->qacc, nv).setZero();
+    mj_rnePostConstraint(mj_, d_);
+    for (FrameIndex f = 0; f < model_.frameCount(); ++f) {
+      const int body = mj_name2id(mj_, mjOBJ_BODY, model_.frames[f].name.c_str());
+      const Vector3 c0(d_->subtree_com + 3 * mj_->body_rootid[body]);
+      const Vector3 x = data.frame_translation[f] - c0;
+      const Vector3 w(d_->cvel + 6 * body), v0(d_->cvel + 6 * body + 3);
+      const Vector3 alpha(d_->cacc + 6 * body), a0(d_->cacc + 6 * body + 3);
+      Vector6 bias_mj;
+      bias_mj.head<3>() = a0 + alpha.cross(x) + w.cross(v0 + w.cross(x)) + model_.gravity;
+      bias_mj.tail<3>() = alpha;
+      worst_bias = std::max(worst_bias, test::relativeError(data.frame_bias[f], bias_mj));
+    }
   }
   EXPECT_LT(worst_H, kTolerance);
   EXPECT_LT(worst_h, kTolerance);
   EXPECT_LT(worst_J, kTolerance);
   EXPECT_LT(worst_com, kTolerance);
   EXPECT_LT(worst_tau, kTolerance);
-  RecordProperty("worst_H", std::to_string(worst_H));
-  std::printf("[ mujoco ] %s: worst relative errors H %.2e, h %.2e, J %.2e, CoM %.2e, RNEA %.2e\n",
-              GetParam().c_str(), worst_H, worst_h, worst_J, worst_com, worst_tau);
+  EXPECT_LT(worst_bias, kTolerance);
+  std::printf("[ mujoco ] %s: worst relative errors H %.2e, h %.2e, J %.2e, CoM %.2e, RNEA %.2e, Jdot qdot %.2e\n",
+              GetParam().c_str(), worst_H, worst_h, worst_J, worst_com, worst_tau, worst_bias);
 }
 
 // free_body.urdf is left to its closed form: its full inertia tensor would be diagonalized by MuJoCo to ~1e-10.
