@@ -12,19 +12,24 @@ inline void crbaStep(const Model& model, Data& data, BodyIndex bi) {
   const JointIndex j = bi - 1;
   const int vj = Model::idxV(j);
   const SpatialInertia& Yc = data.composite_inertia[b];
-  const Vector6 F = Yc * data.motion_subspace[static_cast<std::size_t>(j)];
-  data.composite_force[b] = F;
-  data.H(vj, vj) = data.motion_subspace[static_cast<std::size_t>(j)].dot(F);
-  BodyIndex k = model.bodies[b].parent;
-  for (; k > 0; k = model.bodies[static_cast<std::size_t>(k)].parent) {
+  const Vector6& S = data.motion_subspace[static_cast<std::size_t>(j)];
+  // F = Yᶜ S as two 3-vectors: building a 6-vector from 3-blocks and reading it back in pairs stalls
+  // store forwarding in this hot loop.
+  const Vector3 sl = S.head<3>(), sa = S.tail<3>();
+  const Vector3 fl = Yc.mass * sl - Yc.first_moment.cross(sa);
+  const Vector3 fa = Yc.first_moment.cross(sl) + Yc.rotational * sa;
+  data.composite_force[b].head<3>() = fl;
+  data.composite_force[b].tail<3>() = fa;
+  data.H(vj, vj) = sl.dot(fl) + sa.dot(fa);
+  for (BodyIndex k = model.bodies[b].parent; k > 0; k = model.bodies[static_cast<std::size_t>(k)].parent) {
     const int vk = Model::idxV(k - 1);
-    const double value = data.motion_subspace[static_cast<std::size_t>(k - 1)].dot(F);
+    const Vector6& Sk = data.motion_subspace[static_cast<std::size_t>(k - 1)];
+    const double value = Sk.head<3>().dot(fl) + Sk.tail<3>().dot(fa);
     data.H(vk, vj) = value;
     data.H(vj, vk) = value;
   }
   const Vector3& p = data.body_translation[0];
-  const Vector3 fl = F.head<3>();
-  const Vector3 n = F.tail<3>() - p.cross(fl);
+  const Vector3 n = fa - p.cross(fl);
   data.H.block<3, 1>(0, vj) = fl;
   data.H.block<3, 1>(3, vj) = n;
   data.H.block<1, 3>(vj, 0) = fl.transpose();
