@@ -29,8 +29,7 @@ const Eigen::VectorXd& rnea(const Model& model, Data& data, const Eigen::Ref<con
     const BodyIndex b = j + 1;
     detail::bodyPlacement(model, data, j, q[Model::idxQ(j)]);
     detail::bodyMotion(model, data, j, v[Model::idxV(j)]);
-    data.body_acceleration[static_cast<std::size_t>(b)] +=
-        data.motion_subspace[static_cast<std::size_t>(j)] * a[Model::idxV(j)];
+    detail::addJointAcceleration(data, b, j, a[Model::idxV(j)]);
     detail::bodyInertia(model, data, b);
     detail::bodyForce(model, data, b);
   }

@@ -88,14 +88,28 @@ inline void rootMotion(const Eigen::Ref<const Eigen::VectorXd>& v, Data& data) {
   data.body_acceleration[0].tail<3>().setZero();
 }
 
-// V_b = V_λ + S q̇, A_b = A_λ + V_b ×ₘ S q̇.
+// V_b = V_λ + S q̇, A_b = A_λ + V_b ×ₘ S q̇. Written with 3-vectors: assembling 6-vectors from 3-blocks and
+// reading them back in pairs stalls store forwarding.
 inline void bodyMotion(const Model& model, Data& data, JointIndex j, double vj) {
   const Joint& joint = model.joints[static_cast<std::size_t>(j)];
   const auto b = static_cast<std::size_t>(joint.child);
   const auto l = static_cast<std::size_t>(joint.parent);
-  const Vector6 Sv = data.motion_subspace[static_cast<std::size_t>(j)] * vj;
-  data.body_velocity[b] = data.body_velocity[l] + Sv;
-  data.body_acceleration[b] = data.body_acceleration[l] + crossMotion(data.body_velocity[b], Sv);
+  const Vector6& S = data.motion_subspace[static_cast<std::size_t>(j)];
+  const Vector3 sl = S.head<3>() * vj, sa = S.tail<3>() * vj;
+  const Vector3 v = data.body_velocity[l].head<3>() + sl;
+  const Vector3 w = data.body_velocity[l].tail<3>() + sa;
+  data.body_velocity[b].head<3>() = v;
+  data.body_velocity[b].tail<3>() = w;
+  data.body_acceleration[b].head<3>() = data.body_acceleration[l].head<3>() + w.cross(sl) + v.cross(sa);
+  data.body_acceleration[b].tail<3>() = data.body_acceleration[l].tail<3>() + w.cross(sa);
+}
+
+// A_b += S_j q̈_j (3-vector halves, see bodyMotion).
+inline void addJointAcceleration(Data& data, BodyIndex b, JointIndex j, double aj) {
+  const Vector6& S = data.motion_subspace[static_cast<std::size_t>(j)];
+  Vector6& A = data.body_acceleration[static_cast<std::size_t>(b)];
+  A.head<3>() += S.head<3>() * aj;
+  A.tail<3>() += S.tail<3>() * aj;
 }
 
 // Y_b about the world origin from the body's mass, centre of mass and inertia.
@@ -122,14 +136,17 @@ inline void rootGeneralizedForce(const Vector6& f, const Vector3& p, Eigen::Ref<
   out.segment<3>(3) = f.tail<3>() - p.cross(f.head<3>());
 }
 
-// f_b = Y_b (A_b − [g; 0]) + V_b ×* (Y_b V_b).
+// f_b = Y_b (A_b − [g; 0]) + V_b ×* (Y_b V_b), with 3-vectors (see bodyMotion).
 inline void bodyForce(const Model& model, Data& data, BodyIndex bi) {
   const auto b = static_cast<std::size_t>(bi);
   const SpatialInertia& Y = data.body_inertia[b];
-  const Vector6& V = data.body_velocity[b];
-  Vector6 a = data.body_acceleration[b];
-  a.head<3>() -= model.gravity;
-  data.body_force[b] = Y * a + crossForce(V, Y * V);
+  const Vector3 v = data.body_velocity[b].head<3>(), w = data.body_velocity[b].tail<3>();
+  const Vector3 al = data.body_acceleration[b].head<3>() - model.gravity, aa = data.body_acceleration[b].tail<3>();
+  const Vector3& h = Y.first_moment;
+  const Vector3 pl = Y.mass * v - h.cross(w);             // linear momentum
+  const Vector3 pa = h.cross(v) + Y.rotational * w;       // angular momentum about O
+  data.body_force[b].head<3>() = Y.mass * al - h.cross(aa) + w.cross(pl);
+  data.body_force[b].tail<3>() = h.cross(al) + Y.rotational * aa + w.cross(pa) + v.cross(pl);
 }
 
 // Classical acceleration bias of a point x on body b: [A_lin + A_ang × x + ω × (v_O + ω × x); A_ang].

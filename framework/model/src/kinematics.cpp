@@ -31,8 +31,7 @@ void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Ei
   for (JointIndex j = 0; j < model.nj; ++j) {
     detail::bodyPlacement(model, data, j, q[Model::idxQ(j)]);
     detail::bodyMotion(model, data, j, v[Model::idxV(j)]);
-    const auto b = static_cast<std::size_t>(model.joints[static_cast<std::size_t>(j)].child);
-    data.body_acceleration[b] += data.motion_subspace[static_cast<std::size_t>(j)] * a[Model::idxV(j)];
+    detail::addJointAcceleration(data, j + 1, j, a[Model::idxV(j)]);
   }
   for (FrameIndex f = 0; f < model.frameCount(); ++f) detail::framePlacement(model, data, f);
 }
