@@ -99,7 +99,7 @@ void checkSolution(const Controller& c, const RobotState& s) {
   EXPECT_LE((fr + fl - Jf.head<3>()).cwiseAbs().maxCoeff(), 1e-8);
 }
 
-TEST(StandingHierarchy, SolvesAndSatisfiesTheDynamicsAndTheContacts) {
+TEST(WholebodyStanding, SolvesAndSatisfiesTheDynamicsAndTheContacts) {
   Controller c(kStand, options());
   const RobotState s = c.initialState();
   const auto& r = c.update(s, 0.0);
@@ -116,7 +116,7 @@ TEST(StandingHierarchy, SolvesAndSatisfiesTheDynamicsAndTheContacts) {
     EXPECT_LE(c.signal(term + ".residual").cwiseAbs().maxCoeff(), 1e-8) << term;
 }
 
-TEST(StandingHierarchy, SolvesFromPerturbedStates) {
+TEST(WholebodyStanding, SolvesFromPerturbedStates) {
   Controller c(kStand, options());
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -131,7 +131,7 @@ TEST(StandingHierarchy, SolvesFromPerturbedStates) {
   }
 }
 
-TEST(StandingHierarchy, StaysStillOnAnIdealIntegrator) {
+TEST(WholebodyStanding, StaysStillOnAnIdealIntegrator) {
   Controller c(kStand, options());
   const Model& model = hrp2();
   RobotState s = c.initialState();
@@ -198,7 +198,7 @@ Eigen::VectorXd staticShare(int M) {
   return w;
 }
 
-TEST(StandingHierarchy, HotStartKeepsTheWrenchOfASoleThatStaysInSupport) {
+TEST(WholebodyStanding, HotStartKeepsTheWrenchOfASoleThatStaysInSupport) {
   // Policy "last": a failed cycle sends the hot-start guess, so the command shows what shiftGuess built.
   Controller c(writeFile("fault_last.xml", standingWithFault("last")));
   const RobotState s = c.initialState();
@@ -224,7 +224,7 @@ TEST(StandingHierarchy, HotStartKeepsTheWrenchOfASoleThatStaysInSupport) {
   EXPECT_LE((c.value("wrench") - w2.tail<7>()).cwiseAbs().maxCoeff(), 1e-12) << "the left sole keeps its wrench";
 }
 
-TEST(StandingHierarchy, SafeValueIsTheStaticShareOfTheWeight) {
+TEST(WholebodyStanding, SafeValueIsTheStaticShareOfTheWeight) {
   Controller c(writeFile("fault_safe.xml", standingWithFault("safe")));
   c.setParameter("fault", "fail", true);
   const RobotState s = c.initialState();
@@ -249,7 +249,7 @@ std::string run(const std::string& arguments, int* status) {
   return out;
 }
 
-TEST(StandingHierarchy, StrideCheckAcceptsTheFile) {
+TEST(WholebodyStanding, StrideCheckAcceptsTheFile) {
   int status = -1;
   const std::string json = run(kStand + " --json --plugin-path " STRIDE_WHOLEBODY_PLUGIN_DIR, &status);
   ASSERT_EQ(status, 0) << json;
@@ -263,7 +263,7 @@ TEST(StandingHierarchy, StrideCheckAcceptsTheFile) {
   EXPECT_EQ(found, (std::vector<std::string>{"bounds 0 0 38", "whole_body 19 12 0", "objectives 47 0 0"})) << json;
 }
 
-TEST(StandingHierarchy, EveryTypeIsDescribedWithUnitsAndDocs) {
+TEST(WholebodyStanding, EveryTypeIsDescribedWithUnitsAndDocs) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> types = {
       {"contact_wrenches", {"robot", "schedule", "surfaces", "friction", "torsional"}},
       {"fixed_support", {"robot", "surfaces"}},

@@ -79,9 +79,9 @@ Matrix3 rotX(double a) { Matrix3 R; R << 1, 0, 0, 0, std::cos(a), -std::sin(a), 
 Matrix3 rotY(double a) { Matrix3 R; R << std::cos(a), 0, std::sin(a), 0, 1, 0, -std::sin(a), 0, std::cos(a); return R; }
 Matrix3 rotZ(double a) { Matrix3 R; R << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1; return R; }
 
-class PluginTerms : public ::testing::TestWithParam<std::string> {};
+class WholebodyTerms : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(PluginTerms, RowsEqualTheRowLibrary) {
+TEST_P(WholebodyTerms, RowsEqualTheRowLibrary) {
   const std::string support = GetParam();
   Controller c(writeFile("all_" + support + ".xml", allTerms(support)));
   const Model& model = hrp2();
@@ -238,7 +238,7 @@ TEST_P(PluginTerms, RowsEqualTheRowLibrary) {
   }
 }
 
-TEST_P(PluginTerms, ResidualSignalIsTheViolationOfTheRows) {
+TEST_P(WholebodyTerms, ResidualSignalIsTheViolationOfTheRows) {
   const std::string support = GetParam();
   Controller c(writeFile("res_" + support + ".xml", allTerms(support)));
   std::mt19937 rng(11);
@@ -260,13 +260,27 @@ TEST_P(PluginTerms, ResidualSignalIsTheViolationOfTheRows) {
     ASSERT_EQ(residual.size(), t.rows) << term;
     EXPECT_LE((residual - expected).cwiseAbs().maxCoeff(), 1e-9) << term;
   }
+  // Simple-bound terms: x_j − clamp(x_j, lb, ub) per bound, in the order the term set them.
+  const auto& B = c.hierarchy().bounds;
+  int first = 0;
+  for (const std::string term : {"cone", "limits"}) {
+    const auto residual = c.signal(term + ".residual");
+    const TermRows t = findTerm(c, term);
+    ASSERT_EQ(residual.size(), t.rows) << term;
+    for (int i = 0; i < t.rows; ++i) {
+      const auto k = static_cast<std::size_t>(first + i);
+      const double v = x[B.index[k]];
+      EXPECT_NEAR(residual[i], v - std::clamp(v, B.lb[first + i], B.ub[first + i]), 1e-12) << term << " " << i;
+    }
+    first += t.rows;
+  }
   // The first level (eq. 2 alone) is always satisfiable: its residual is zero.
   EXPECT_LE(c.signal("dynamics.residual").cwiseAbs().maxCoeff(), 1e-8);
 }
 
-INSTANTIATE_TEST_SUITE_P(Supports, PluginTerms, ::testing::Values("both", "right", "left"));
+INSTANTIATE_TEST_SUITE_P(Supports, WholebodyTerms, ::testing::Values("both", "right", "left"));
 
-TEST(PluginTermsDefaults, ComHeightFromTheDescriptionAndOrientationFromTheFirstCycle) {
+TEST(WholebodyTermDefaults, ComHeightFromTheDescriptionAndOrientationFromTheFirstCycle) {
   const std::string xml = header("    <component name=\"support\" type=\"fixed_support\"/>\n"
                                  "    <component name=\"contacts\" type=\"contact_wrenches\" schedule=\"support\"/>\n") +
                           "  <hierarchy>\n"
@@ -299,7 +313,7 @@ TEST(PluginTermsDefaults, ComHeightFromTheDescriptionAndOrientationFromTheFirstC
   EXPECT_EQ(columns(c, "wrench").size, 14);
 }
 
-TEST(PluginTermsStandalone, ContactWrenchesWithFixedSurfacesNeedNoSchedule) {
+TEST(WholebodyContactsStandalone, ContactWrenchesWithFixedSurfacesNeedNoSchedule) {
   const auto xml = [](const std::string& surfaces) {
     return header("    <component name=\"contacts\" type=\"contact_wrenches\" surfaces=\"" + surfaces + "\"/>\n") +
            "  <hierarchy>\n    <level name=\"a\"><term name=\"feet\" type=\"contact_maintenance\"/>"
@@ -333,7 +347,7 @@ TEST(PluginTermsStandalone, ContactWrenchesWithFixedSurfacesNeedNoSchedule) {
   EXPECT_THROW(with_schedule.setParameterText("contacts", "surfaces", "both"), core::ConfigError);
 }
 
-TEST(PluginTermsHotStart, RowStatusesFollowTheirSole) {
+TEST(WholebodyTermsHotStart, RowStatusesFollowTheirSole) {
   // A strong forward lean of the torso pushes the CoPs to the front edges of the soles: some CoP rows and some
   // cone bounds are active in the final active set, which is the next cycle's guess.
   const std::string xml =
@@ -381,7 +395,7 @@ TEST(PluginTermsHotStart, RowStatusesFollowTheirSole) {
   EXPECT_TRUE(std::equal(st.begin() + t.first, st.begin() + t.first + 6, both.first.begin()));
 }
 
-TEST(PluginTermsRuntime, TargetsAndSupportsChangeBetweenCycles) {
+TEST(WholebodyTermsRuntime, TargetsAndSupportsChangeBetweenCycles) {
   Controller c(writeFile("runtime.xml", allTerms("both")));
   const Model& model = hrp2();
   std::mt19937 rng(5);
@@ -454,7 +468,7 @@ std::string oneTerm(const std::string& components, const std::string& term) {
          "\n    </level>\n  </hierarchy>\n</stride>\n";
 }
 
-TEST(PluginTermsErrors, AreLocatedAndSayWhatIsExpected) {
+TEST(WholebodyTermErrors, AreLocatedAndSayWhatIsExpected) {
   const std::string contacts = scriptedContacts("both");
   {
     const auto e = loadError("no_com_acc.xml", oneTerm(contacts, "<term name=\"com\" type=\"com_coupling\"/>"));
