@@ -313,6 +313,31 @@ TEST(WholebodyTermDefaults, ComHeightFromTheDescriptionAndOrientationFromTheFirs
   EXPECT_EQ(columns(c, "wrench").size, 14);
 }
 
+TEST(WholebodyTermDefaults, JointPdReferenceIsHalfSittingUnlessGiven) {
+  const std::string xml = header("") +
+                          "  <hierarchy>\n    <level name=\"a\"><term name=\"posture\" type=\"joint_pd\" kp=\"4\" kd=\"0\"/></level>\n"
+                          "  </hierarchy>\n</stride>\n";
+  Controller c(writeFile("joint_pd_reference.xml", xml));
+  const Model& model = hrp2();
+  RobotState s = c.initialState();
+  s.q.tail(model.nj).setZero();  // away from half-sitting, at rest
+  auto b = [&] {
+    c.assemble(s, 0.0);
+    return Eigen::VectorXd(lowerOf(c, findTerm(c, "posture")));
+  };
+  // Default: the description's default posture (half_sitting): b = kp (q_half_sitting − 0).
+  const int knee = model.jointIndex("RLEG_JOINT3");
+  EXPECT_NEAR(b()[knee], 4.0 * 0.872665, 1e-12);
+  c.setParameterText("posture", "posture", "half_sitting");
+  EXPECT_NEAR(b()[knee], 4.0 * 0.872665, 1e-12);
+  EXPECT_THROW(c.setParameterText("posture", "posture", "crouching"), core::ConfigError);
+  // An explicit reference overrides the posture.
+  Eigen::VectorXd reference = Eigen::VectorXd::LinSpaced(model.nj, -0.3, 0.3);
+  c.setParameter("posture", "reference", reference);
+  expectBounds(b(), 4.0 * reference, "joint_pd with an explicit reference");
+  EXPECT_THROW(c.setParameter("posture", "reference", Eigen::VectorXd(Eigen::VectorXd::Zero(3))), core::ConfigError);
+}
+
 TEST(WholebodyContactsStandalone, ContactWrenchesWithFixedSurfacesNeedNoSchedule) {
   const auto xml = [](const std::string& surfaces) {
     return header("    <component name=\"contacts\" type=\"contact_wrenches\" surfaces=\"" + surfaces + "\"/>\n") +

@@ -47,6 +47,8 @@ RobotDescription readRobotDescription(const std::string& file) {
       d.surfaces.push_back(surface);
     }
   }
+  for (const auto* p = root->FirstChildElement("posture"); p; p = p->NextSiblingElement("posture"))
+    if (p->BoolAttribute("default", false) && p->Attribute("name")) d.default_posture = p->Attribute("name");
   if (const auto* defaults = root->FirstChildElement("controller_defaults")) {
     if (const auto* f = defaults->FirstChildElement("contact_friction")) {
       if (f->Attribute("force")) d.friction = number(file, f, "force");

@@ -17,6 +17,7 @@ struct RobotDescription {
   std::optional<double> friction;   ///< `<controller_defaults><contact_friction force>`
   std::optional<double> torsional;  ///< `<controller_defaults><contact_friction torsional>`
   std::optional<double> com_height; ///< `<controller_defaults><com_height value>` (m)
+  std::string default_posture;      ///< name of the `<posture default="true">` ("" if none)
 };
 
 /// Reads `file`. Throws std::invalid_argument naming the file, line and element for an unreadable file or a

@@ -5,6 +5,7 @@
 
 #include <stride/core/robot_model.hpp>
 
+#include "description.hpp"
 #include "stride/wholebody/joint_limits.hpp"
 #include "stride/wholebody/joint_posture.hpp"
 #include "terms.hpp"
@@ -91,7 +92,7 @@ class JointPD final : public core::Term {
     s.string("kp_groups").value("").doc("per-group stiffness by joint-name prefix, e.g. 'RLEG_=0 LLEG_=0' (0 = damping only); longest prefix wins");
     s.string("kd_groups").value("").doc("per-group damping by joint-name prefix, same syntax as kp_groups");
     s.string("joints").value("").doc("joint-name prefixes of the joints to drive, separated by spaces ('' = every joint)");
-    s.string("posture").value("").doc("reference posture of the robot description ('' = the robot's initial posture, e.g. half_sitting)");
+    s.string("posture").value("").doc("reference posture of the robot description ('' = its default posture, half_sitting for HRP-2)");
     s.vector("reference").value(Eigen::VectorXd()).unit("rad").doc("reference joint positions, one per joint in model order (overrides posture)");
   }
   explicit JointPD(SetupContext& ctx)
@@ -184,17 +185,18 @@ class JointPD final : public core::Term {
                                     std::to_string(reference_->size()));
       q = robot_.initialState().q;
       q.tail(model.nj) = *reference_;
-    } else if (!posture_->empty()) {
+    } else {
+      // '' = the description's default posture; without one, the robot's initial state.
+      const std::string wanted = posture_->empty() ? readRobotDescription(robot_.descriptionFile()).default_posture : *posture_;
       std::string names;
       for (const auto& p : robot_.postures()) {
-        if (p.name == *posture_) q = p.q;
+        if (p.name == wanted) q = p.q;
         names += " " + p.name;
       }
+      if (wanted.empty()) q = robot_.initialState().q;
       if (q.size() == 0)
-        throw std::invalid_argument("posture: the robot description has no posture '" + *posture_ + "'; postures:" +
+        throw std::invalid_argument("posture: the robot description has no posture '" + wanted + "'; postures:" +
                                     (names.empty() ? " (none)" : names));
-    } else {
-      q = robot_.initialState().q;
     }
     Eigen::VectorXd q_ref(m);
     for (int r = 0; r < m; ++r) q_ref[r] = q[stride::Model::idxQ(joints_[static_cast<std::size_t>(r)])];
