@@ -1,0 +1,148 @@
+#include "schedule_component.hpp"
+
+#include <stride/core/robot_model.hpp>
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace stride::walking::plugin {
+
+using namespace stride::core;
+
+void ScheduleComponent::declare(ParameterSchema& s) {
+  s.component("robot").value("robot").doc("the robot (its frames are checked against the sole frames)");
+  s.real("step_duration").value(0.8).unit("s").doc("T_s: duration of one step, single + double support");
+  s.real("double_support").value(0.1).unit("s").doc("T_d: transitional double support after each touchdown");
+  s.real("start_delay").value(0.2).unit("s").doc("D0: initial double support (standing start) before the first lift-off");
+  s.string("first_swing").value("left").doc("foot that lifts first: left or right");
+  s.real("start_time").value(0.0).unit("s").doc("controller time at which the schedule starts (t_s = time - start_time)");
+  s.integer("samples").value(16).doc("N: number of preview samples");
+  s.real("sampling_period").value(0.1).unit("s").doc("T: nominal preview sampling interval");
+  s.string("sampling_policy").value("shrink_first_interval")
+      .doc("shrink_first_interval (grid anchored to the step timing) or shift_whole_horizon (t_k = t + kT)");
+  s.frame("left_sole").value("l_sole").doc("frame of the left sole surface (z normal, origin = footstep position)");
+  s.frame("right_sole").value("r_sole").doc("frame of the right sole surface");
+  s.vector("left_sole_rectangle").value(Eigen::VectorXd()).unit("m")
+      .doc("left sole rectangle x_min x_max y_min y_max in its frame (empty: the robot description's <contacts>)");
+  s.vector("right_sole_rectangle").value(Eigen::VectorXd()).unit("m")
+      .doc("right sole rectangle x_min x_max y_min y_max in its frame (empty: the robot description's <contacts>)");
+}
+
+StepTiming ScheduleComponent::timingFrom(SetupContext& ctx) {
+  StepTiming t;
+  t.step_duration = *ctx.param<double>("step_duration");
+  t.double_support = *ctx.param<double>("double_support");
+  t.initial_double_support = *ctx.param<double>("start_delay");
+  const std::string& f = *ctx.param<std::string>("first_swing");
+  if (f == "left") t.first_swing = Foot::Left;
+  else if (f == "right") t.first_swing = Foot::Right;
+  else ctx.fail("first_swing must be 'left' or 'right', got '" + f + "'");
+  return t;
+}
+
+PreviewSampling ScheduleComponent::samplingFrom(SetupContext& ctx) {
+  PreviewSampling s;
+  s.samples = *ctx.param<int>("samples");
+  s.period = *ctx.param<double>("sampling_period");
+  const std::string& p = *ctx.param<std::string>("sampling_policy");
+  if (p == "shrink_first_interval") s.policy = SamplingPolicy::ShrinkFirstInterval;
+  else if (p == "shift_whole_horizon") s.policy = SamplingPolicy::ShiftWholeHorizon;
+  else ctx.fail("sampling_policy must be 'shrink_first_interval' or 'shift_whole_horizon', got '" + p + "'");
+  return s;
+}
+
+namespace {
+StepSchedule makeSchedule(SetupContext& ctx, const StepTiming& t, const PreviewSampling& s) {
+  try {
+    return StepSchedule(t, s);
+  } catch (const std::invalid_argument& e) {
+    ctx.fail(e.what());
+  }
+  throw std::logic_error("unreachable");
+}
+
+/// The rectangle of the `<contacts><surface frame="...">` of a robot description; false if none.
+bool rectangleFromDescription(const std::string& file, const std::string& frame, plugins::ContactSurface& c) {
+  if (file.empty()) return false;
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) return false;
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  const tinyxml2::XMLElement* contacts = root ? root->FirstChildElement("contacts") : nullptr;
+  for (const tinyxml2::XMLElement* e = contacts ? contacts->FirstChildElement("surface") : nullptr; e;
+       e = e->NextSiblingElement("surface")) {
+    const char* f = e->Attribute("frame");
+    const tinyxml2::XMLElement* r = e->FirstChildElement("rectangle");
+    if (!f || frame != f || !r) continue;
+    return r->QueryDoubleAttribute("x_min", &c.x_min) == tinyxml2::XML_SUCCESS &&
+           r->QueryDoubleAttribute("x_max", &c.x_max) == tinyxml2::XML_SUCCESS &&
+           r->QueryDoubleAttribute("y_min", &c.y_min) == tinyxml2::XML_SUCCESS &&
+           r->QueryDoubleAttribute("y_max", &c.y_max) == tinyxml2::XML_SUCCESS;
+  }
+  return false;
+}
+
+plugins::ContactSurface makeSurface(SetupContext& ctx, const std::string& description, const char* name,
+                                    const char* frame_param, const char* rect_param) {
+  plugins::ContactSurface c;
+  c.name = name;
+  c.frame = *ctx.param<std::string>(frame_param);
+  const Eigen::VectorXd& r = *ctx.param<Eigen::VectorXd>(rect_param);
+  if (r.size() == 4) {
+    c.x_min = r(0);
+    c.x_max = r(1);
+    c.y_min = r(2);
+    c.y_max = r(3);
+  } else if (r.size() != 0) {
+    ctx.fail(std::string(rect_param) + " needs 4 values (x_min x_max y_min y_max), got " + std::to_string(r.size()));
+  } else if (!rectangleFromDescription(description, c.frame, c)) {
+    ctx.fail(std::string(rect_param) + " is empty and the robot description " +
+             (description.empty() ? std::string("is not given") : "'" + description + "'") +
+             " has no <contacts><surface frame=\"" + c.frame + "\"> with a <rectangle>: give the rectangle");
+  }
+  if (!(c.x_min < 0.0 && c.x_max > 0.0 && c.y_min < 0.0 && c.y_max > 0.0))
+    ctx.fail(std::string(rect_param) + " must contain the frame origin (x_min < 0 < x_max, y_min < 0 < y_max)");
+  return c;
+}
+}  // namespace
+
+ScheduleComponent::ScheduleComponent(SetupContext& ctx)
+    : schedule_(makeSchedule(ctx, timingFrom(ctx), samplingFrom(ctx))), start_time_(ctx.param<double>("start_time")) {
+  auto& robot = ctx.component<RobotInterface>("robot");
+  const auto* model = dynamic_cast<const RobotModel*>(&robot);
+  const std::string description = model ? model->descriptionFile() : std::string();
+  surfaces_[kLeftSurface] = makeSurface(ctx, description, "left_sole", "left_sole", "left_sole_rectangle");
+  surfaces_[kRightSurface] = makeSurface(ctx, description, "right_sole", "right_sole", "right_sole_rectangle");
+  schedule_.reserve(horizon_);
+  schedule_.horizon(0.0, horizon_);
+}
+
+void ScheduleComponent::update(const CycleInput& in) {
+  time_ = std::max(0.0, in.time - *start_time_);
+  schedule_.horizon(time_, horizon_);
+}
+
+void ScheduleComponent::onParameterChanged(std::string_view name) {
+  if (name != "start_time")
+    throw std::invalid_argument("parameter '" + std::string(name) +
+                                "' of step_schedule is fixed at load time (only start_time may change)");
+}
+
+bool ScheduleComponent::inSupport(int i) const {
+  const GaitState& g = horizon_.now;
+  if (g.phase != Phase::Single) return true;
+  return i == surfaceOf(g.support_foot);
+}
+
+int ScheduleComponent::swingSurface() const {
+  const GaitState& g = horizon_.now;
+  return g.phase == Phase::Single ? surfaceOf(g.swing_foot) : -1;
+}
+
+double ScheduleComponent::swingTimeLeft() const {
+  const GaitState& g = horizon_.now;
+  return g.phase == Phase::Single ? g.phase_remaining : 0.0;
+}
+
+}  // namespace stride::walking::plugin
