@@ -34,3 +34,20 @@ target_compile_definitions(stride_test_sim_ode_allocation PRIVATE
   STRIDE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
 gtest_discover_tests(stride_test_sim_ode_allocation PROPERTIES LABELS scenario)
+
+# The walking controller on ODE, torque-controlled (tests/sim/scenarios/walk_in_place_ode.xml: the
+# walk_in_place scenario with the torque output contacts.tau): 3 s of walking in place with the paper's
+# 5 ms zero-order hold must not fall, must take at least 2 steps and keep the measured CoP in the support.
+# Runs stride-sim through tests/scenario/run_scenario.cmake (checks on summary.json).
+set(stride_sim_runner ${PROJECT_SOURCE_DIR}/tests/scenario/run_scenario.cmake)
+if(TARGET stride-sim AND EXISTS ${PROJECT_SOURCE_DIR}/configs/hrp2_walking.xml AND EXISTS ${stride_sim_runner})
+  add_test(NAME sim_ode_walk_in_place_5ms
+    COMMAND ${CMAKE_COMMAND}
+      -DSTRIDE_SIM=$<TARGET_FILE:stride-sim>
+      -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/scenarios/walk_in_place_ode.xml
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/sim_ode_walk_in_place_5ms
+      -DENGINE=ode -DDURATION=3 -DPERIOD=0.005
+      "-DCHECKS=fell=false;steps_taken>=2;status.solved==600;cop_inside_support_ratio>=0.99"
+      -P ${stride_sim_runner})
+  set_tests_properties(sim_ode_walk_in_place_5ms PROPERTIES LABELS scenario TIMEOUT 300)
+endif()
