@@ -8,7 +8,7 @@
      Hierarchy: the thesis's 5-level walking hierarchy, its hand objective is the term `hand` (vec3
      parameter `target`). -->
 <scenario name="reach" version="1">
-  <controller hierarchy="../hrp2_walking.xml" robot="robot" acceleration="qdd" torque_output="dynamics.tau"/>
+  <controller hierarchy="../hrp2_walking.xml" robot="robot" acceleration="qdd" torque_output="contacts.tau"/>
   <simulation engine="ode" duration="15" period="0.005" step="0.001"/>
   <timeline>
     <set time="0.0"  object="hand" parameter="target" value="1.2 -0.85 0.9"/>
@@ -17,5 +17,5 @@
     <set time="8.0"  object="hand" parameter="target" value="1.8 -0.45 0.9"/>
   </timeline>
   <outputs hand="r_hand" target="hand.target" feet="r_sole l_sole" torso="torso" settle_time="2.0"
-           planned_cop="preview.cop" footsteps="preview.footsteps"/>
+           planned_cop="preview.planned_cop" footsteps="preview.next_footstep"/>
 </scenario>

@@ -4,7 +4,7 @@
      step backward). In ODE each is a 150 N × 0.1 s force pulse at the torso frame origin; the ideal engine
      applies the impulse as a velocity jump (eq. 23-24). -->
 <scenario name="reach_push" version="1">
-  <controller hierarchy="../hrp2_walking.xml" robot="robot" acceleration="qdd" torque_output="dynamics.tau"/>
+  <controller hierarchy="../hrp2_walking.xml" robot="robot" acceleration="qdd" torque_output="contacts.tau"/>
   <simulation engine="ode" duration="15" period="0.005" step="0.001"/>
   <timeline>
     <set time="0.0"  object="hand" parameter="target" value="1.2 -0.85 0.9"/>
@@ -17,5 +17,5 @@
     <push time="7.0" body="torso" impulse="-15 0 0" duration="0.1"/>
   </pushes>
   <outputs hand="r_hand" target="hand.target" feet="r_sole l_sole" torso="torso" settle_time="2.0"
-           planned_cop="preview.cop" footsteps="preview.footsteps"/>
+           planned_cop="preview.planned_cop" footsteps="preview.next_footstep"/>
 </scenario>
