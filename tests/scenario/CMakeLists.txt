@@ -16,6 +16,12 @@ target_compile_definitions(stride_test_scenario PRIVATE
   STRIDE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
 add_dependencies(stride_test_scenario stride_sim_toys)
+# The walking determinism test loads the walking hierarchy's plugin libraries.
+foreach(lib stride_walking stride_wholebody)
+  if(TARGET ${lib})
+    add_dependencies(stride_test_scenario ${lib})
+  endif()
+endforeach()
 gtest_discover_tests(stride_test_scenario PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
 # stride_scenario_test(NAME <test> SCENARIO <file in configs/scenarios> [ENGINE ode|ideal] [DURATION s]
@@ -60,9 +66,33 @@ stride_scenario_test(NAME scenario_stand_ode_1ms SCENARIO stand.xml ENGINE ode D
 stride_scenario_test(NAME scenario_stand_ode_full SCENARIO stand.xml ENGINE ode FULL
   CHECKS "fell=false" "pushes.0.complete=true" "cop_inside_support_ratio>=0.99")
 
-# The paper's experiments (registered once configs/hrp2_walking.xml exists).
-stride_scenario_test(NAME scenario_reach_ideal_short SCENARIO reach.xml ENGINE ideal DURATION 3
-  CHECKS "fell=false" "steps_taken>=1")
+# The paper's experiments on the ideal engine (perfect model, the paper's own simulation; registered once
+# configs/hrp2_walking.xml exists). An ideal run takes ~1 s for 15 s simulated, so the default set runs
+# them at (nearly) full length; the checks below are the issue's thresholds, never loosened.
+# reach to 4.6 s (the last cycle, 4.595 s, is before the first target move): the target (1.2, -0.85) is out of reach, so the robot must walk (> 4 touch-downs), and
+# the hand must close in on it (final error within 3 cm).
+stride_scenario_test(NAME scenario_reach_ideal_short SCENARIO reach.xml ENGINE ideal DURATION 4.6
+  CHECKS "fell=false" "steps_taken>4" "final_hand_error_m<0.03" "cop_inside_support_ratio>=0.99")
+# reach_push to 6.5 s: the first push (+15 N s along y at 2.5 s) moves the next landing by >= 3 cm, no fall.
+# The second push (7 s) is checked by the full run below.
+stride_scenario_test(NAME scenario_reach_push_ideal_short SCENARIO reach_push.xml ENGINE ideal DURATION 6.5
+  CHECKS "fell=false" "pushes.0.complete=true" "pushes.0.landing_shift_m>=0.03" "steps_taken>4"
+         "cop_inside_support_ratio>=0.99")
+# walk_in_place, the whole 10 s: no fall, keeps stepping, CoP inside the support. The drift check is in
+# the full set (it fails there: see docs/results.md).
+stride_scenario_test(NAME scenario_walk_in_place_ideal SCENARIO walk_in_place.xml ENGINE ideal
+  CHECKS "fell=false" "steps_taken>4" "cop_inside_support_ratio>=0.99")
+
+# Full runs with every check of the issue (label scenario_full, -DSTRIDE_SCENARIO_FULL=ON).
+stride_scenario_test(NAME scenario_reach_ideal_full SCENARIO reach.xml ENGINE ideal FULL
+  CHECKS "fell=false" "final_hand_error_m<0.03" "steps_taken>4" "cop_inside_support_ratio>=0.99")
+stride_scenario_test(NAME scenario_reach_push_ideal_full SCENARIO reach_push.xml ENGINE ideal FULL
+  CHECKS "fell=false" "cop_inside_support_ratio>=0.99" "pushes.0.complete=true" "pushes.1.complete=true"
+         "pushes.0.landing_shift_m>=0.03" "pushes.1.landing_shift_m>=0.03" "final_hand_error_m<0.03")
+stride_scenario_test(NAME scenario_walk_in_place_ideal_full SCENARIO walk_in_place.xml ENGINE ideal FULL
+  CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "cop_inside_support_ratio>=0.99")
+
+# The same on ODE (its stability is worked on separately).
 stride_scenario_test(NAME scenario_reach_full SCENARIO reach.xml ENGINE ode FULL
   CHECKS "fell=false" "final_hand_error_m<0.03" "steps_taken>4")
 stride_scenario_test(NAME scenario_reach_push_full SCENARIO reach_push.xml ENGINE ode FULL

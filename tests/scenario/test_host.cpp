@@ -128,6 +128,22 @@ TEST(Host, SameRunTwiceGivesTheSameLog) {
   }
 }
 
+/// The walking hierarchy (preview, contact switches, warm-started active sets) on the ideal engine: 1.5 s
+/// of walk_in_place.xml covers the first lift-off and touch-down.
+TEST(Host, WalkingRunTwiceGivesTheSameLog) {
+  const fs::path file = fs::path(STRIDE_SCENARIO_DIR) / "walk_in_place.xml";
+  if (!fs::exists(fs::path(STRIDE_CONFIG_DIR) / "hrp2_walking.xml")) GTEST_SKIP() << "configs/hrp2_walking.xml absent";
+  Scenario sc = loadScenario(file.string());
+  const auto a = runScenario(sc, options("walk_det_a", EngineKind::Ideal, 1.5));
+  const auto b = runScenario(sc, options("walk_det_b", EngineKind::Ideal, 1.5));
+  EXPECT_GE(a.steps_taken, 1);
+  const auto la = deterministicColumns(fs::path(a.out_dir) / "log.csv");
+  const auto lb = deterministicColumns(fs::path(b.out_dir) / "log.csv");
+  ASSERT_EQ(la.size(), lb.size());
+  ASSERT_EQ(la.size(), 301u);  // header + 300 cycles
+  for (std::size_t i = 0; i < la.size(); ++i) ASSERT_EQ(la[i], lb[i]) << "row " << i;
+}
+
 TEST(Host, DumpProblemsWritesEveryCycle) {
   Scenario sc = stand();
   RunOptions o = options("dump", EngineKind::Ideal, 0.05);
