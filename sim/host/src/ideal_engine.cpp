@@ -14,7 +14,11 @@ namespace {
 
 /// A foot is in stance when its sole is within this height of the ground [m] ...
 constexpr double kStanceHeight = 1e-3;
-/// ... and the command does not accelerate it upward faster than this [m/s²] (a lift-off).
+/// ... and the command does not accelerate it upward faster than this [m/s²] (a lift-off). The lift-off is
+/// judged once per control period, on the state the command was computed for: within the period the held
+/// q̈ meets other velocities (after a push, J̇q̇ of a fast-turning chain is large) and would otherwise
+/// "lift" a stance foot the controller holds on the ground (it did: the robot then floated after the
+/// 15 N s push of reach_push.xml). Touch-downs are still detected at every sub-step.
 constexpr double kLiftOffAcceleration = 0.05;
 
 class IdealEngine final : public Engine {
@@ -45,7 +49,7 @@ class IdealEngine final : public Engine {
 
   void advance(const Eigen::VectorXd& qdd, const Eigen::VectorXd& /*tau*/, double duration) override {
     const long n = std::lround(duration / step_);
-    for (long s = 0; s < n; ++s) subStep(qdd);
+    for (long s = 0; s < n; ++s) subStep(qdd, s == 0);
   }
 
   void state(Eigen::VectorXd& q, Eigen::VectorXd& v) const override {
@@ -59,22 +63,26 @@ class IdealEngine final : public Engine {
   std::vector<PushReport> pushReports() const override { return pushes_; }
 
  private:
-  void findStance(const Eigen::VectorXd& qdd) {
+  /// period_start: judge every foot (height and commanded lift-off); otherwise a foot in stance stays in
+  /// stance until the next period and only feet in the air are checked (touch-down).
+  void findStance(const Eigen::VectorXd& qdd, bool period_start) {
     forwardKinematics(model_, data_, q_, v_);
     stance_.clear();
     for (std::size_t i = 0; i < feet_.size(); ++i) {
       const FrameIndex f = feet_[i];
-      updateFramePlacement(model_, data_, f);
-      frameJacobian(model_, data_, f, J_);
-      const double a_z = J_.row(2).dot(qdd) + frameAccelerationBias(model_, data_, f)[2];
-      in_contact_[i] = data_.frame_translation[f].z() < kStanceHeight && a_z < kLiftOffAcceleration;
+      if (period_start || !in_contact_[i]) {
+        updateFramePlacement(model_, data_, f);
+        frameJacobian(model_, data_, f, J_);
+        const double a_z = J_.row(2).dot(qdd) + frameAccelerationBias(model_, data_, f)[2];
+        in_contact_[i] = data_.frame_translation[f].z() < kStanceHeight && a_z < kLiftOffAcceleration;
+      }
       if (in_contact_[i]) stance_.push_back(f);
     }
   }
 
-  void subStep(const Eigen::VectorXd& qdd) {
+  void subStep(const Eigen::VectorXd& qdd, bool period_start) {
     const double t = static_cast<double>(steps_) * step_;
-    findStance(qdd);
+    findStance(qdd, period_start);
     for (std::size_t p = 0; p < pushes_.size(); ++p) {
       if (pushes_[p].done || t + 0.5 * step_ < pushes_[p].push.time) continue;
       impact_.solve(model_, data_, q_, v_, stance_, push_frames_[p], pushes_[p].push.impulse);
