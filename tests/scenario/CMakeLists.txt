@@ -14,6 +14,7 @@ target_link_libraries(stride_test_scenario PRIVATE stride_sim_host stride_model 
 target_compile_definitions(stride_test_scenario PRIVATE
   STRIDE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/configs/scenarios"
   STRIDE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
+  STRIDE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
 add_dependencies(stride_test_scenario stride_sim_toys)
 # The walking determinism test loads the walking hierarchy's plugin libraries.
@@ -58,9 +59,10 @@ function(stride_scenario_test)
   endif()
 endfunction()
 
-# The toy standing hierarchy, both engines, through the command line.
+# Standing on the whole-body hierarchy (configs/hrp2_stand.xml), both engines, through the command line.
 stride_scenario_test(NAME scenario_stand_ideal SCENARIO stand.xml ENGINE ideal
-  CHECKS "fell=false" "steps_taken==0" "cycles==600" "pushes.0.complete=true" "max_hand_error_after_settle_m<0.1")
+  CHECKS "fell=false" "steps_taken==0" "cycles==600" "pushes.0.complete=true" "cop_inside_support_ratio>=0.99"
+         "feet_drift_m<0.001")
 stride_scenario_test(NAME scenario_stand_ode_1ms SCENARIO stand.xml ENGINE ode DURATION 0.5 PERIOD 0.001
   CHECKS "fell=false" "cycles==500" "cop_inside_support_ratio>=0.99")
 stride_scenario_test(NAME scenario_stand_ode_full SCENARIO stand.xml ENGINE ode FULL

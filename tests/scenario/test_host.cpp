@@ -36,7 +36,7 @@ std::string jsonToken(const std::string& json, const std::string& key) {
 
 double jsonNumber(const std::string& json, const std::string& key) { return std::stod(jsonToken(json, key)); }
 
-Scenario stand() { return loadScenario(std::string(STRIDE_SCENARIO_DIR) + "/stand.xml"); }
+Scenario stand() { return loadScenario(std::string(STRIDE_FIXTURE_DIR) + "/stand_toy.xml"); }
 
 RunOptions options(const std::string& dir, EngineKind engine, double duration) {
   RunOptions o;
@@ -102,7 +102,7 @@ TEST(Host, SummaryHasEveryFieldWithSaneValues) {
   EXPECT_GE(jsonNumber(js, "cop_inside_support_ratio"), 0.99);
   EXPECT_NE(js.find("\"cycle_ms\": {\"mean\": "), std::string::npos);
   EXPECT_NE(js.find("\"p99\": "), std::string::npos);
-  // The push of stand.xml (2 N·s along x at 2.0 s) is reported as delivered.
+  // The push of stand_toy.xml (2 N·s along x at 2.0 s) is reported as delivered.
   EXPECT_NE(js.find("\"delivered_Ns\": [2, 0, 0], \"complete\": true"), std::string::npos) << js;
   EXPECT_LE(s.solve_ms.p50, s.solve_ms.p99);
   EXPECT_LE(s.solve_ms.p99, s.solve_ms.max);
