@@ -348,9 +348,14 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
         if (!was_in_contact[i] && air_time[i] >= kStepMinAirTime) {
           ++sum.steps_taken;
           footsteps.push_back({p.x(), p.y(), std::atan2(R(1, 0), R(0, 0)), static_cast<double>(i)});
-          // First landing after a push: how far from where the plan at the push put it.
+          // First landing after a push: how far from where the plan at the push put it. The contact
+          // flags seen at t are those at the end of the period before, and the push is applied in the
+          // period that starts at the first cycle with t >= its time, so a touch-down seen at t happened
+          // during (t - T, t]. One that happens in the push's own period cannot have been adapted (and
+          // the plan at the push already treats that foot as landed): the first landing counted is seen
+          // later than one period after the push.
           for (std::size_t j = 0; j < sc.pushes.size(); ++j)
-            if (sc.pushes[j].time <= t && std::isnan(landing_shift[j]) && plan_at_push[j].allFinite())
+            if (sc.pushes[j].time + period < t - 1e-9 && std::isnan(landing_shift[j]) && plan_at_push[j].allFinite())
               landing_shift[j] = (p.head<2>() - plan_at_push[j]).norm();
         }
         air_time[i] = 0;
