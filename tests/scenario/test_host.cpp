@@ -36,7 +36,7 @@ std::string jsonToken(const std::string& json, const std::string& key) {
 
 double jsonNumber(const std::string& json, const std::string& key) { return std::stod(jsonToken(json, key)); }
 
-Scenario stand() { return loadScenario(std::string(STRIDE_SCENARIO_DIR) + "/stand.xml"); }
+Scenario stand() { return loadScenario(std::string(STRIDE_FIXTURE_DIR) + "/stand_toy.xml"); }
 
 RunOptions options(const std::string& dir, EngineKind engine, double duration) {
   RunOptions o;
@@ -102,7 +102,7 @@ TEST(Host, SummaryHasEveryFieldWithSaneValues) {
   EXPECT_GE(jsonNumber(js, "cop_inside_support_ratio"), 0.99);
   EXPECT_NE(js.find("\"cycle_ms\": {\"mean\": "), std::string::npos);
   EXPECT_NE(js.find("\"p99\": "), std::string::npos);
-  // The push of stand.xml (2 N·s along x at 2.0 s) is reported as delivered.
+  // The push of stand_toy.xml (2 N·s along x at 2.0 s) is reported as delivered.
   EXPECT_NE(js.find("\"delivered_Ns\": [2, 0, 0], \"complete\": true"), std::string::npos) << js;
   EXPECT_LE(s.solve_ms.p50, s.solve_ms.p99);
   EXPECT_LE(s.solve_ms.p99, s.solve_ms.max);
@@ -126,6 +126,22 @@ TEST(Host, SameRunTwiceGivesTheSameLog) {
     ASSERT_GT(la.size(), 50u);
     for (std::size_t i = 0; i < la.size(); ++i) ASSERT_EQ(la[i], lb[i]) << toString(e) << " row " << i;
   }
+}
+
+/// The walking hierarchy (preview, contact switches, warm-started active sets) on the ideal engine: 1.5 s
+/// of walk_in_place.xml covers the first lift-off and touch-down.
+TEST(Host, WalkingRunTwiceGivesTheSameLog) {
+  const fs::path file = fs::path(STRIDE_SCENARIO_DIR) / "walk_in_place.xml";
+  if (!fs::exists(fs::path(STRIDE_CONFIG_DIR) / "hrp2_walking.xml")) GTEST_SKIP() << "configs/hrp2_walking.xml absent";
+  Scenario sc = loadScenario(file.string());
+  const auto a = runScenario(sc, options("walk_det_a", EngineKind::Ideal, 1.5));
+  const auto b = runScenario(sc, options("walk_det_b", EngineKind::Ideal, 1.5));
+  EXPECT_GE(a.steps_taken, 1);
+  const auto la = deterministicColumns(fs::path(a.out_dir) / "log.csv");
+  const auto lb = deterministicColumns(fs::path(b.out_dir) / "log.csv");
+  ASSERT_EQ(la.size(), lb.size());
+  ASSERT_EQ(la.size(), 301u);  // header + 300 cycles
+  for (std::size_t i = 0; i < la.size(); ++i) ASSERT_EQ(la[i], lb[i]) << "row " << i;
 }
 
 TEST(Host, DumpProblemsWritesEveryCycle) {
