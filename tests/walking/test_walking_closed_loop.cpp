@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace sc = stride::core;
@@ -93,10 +94,22 @@ LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr, c
       dump_file.open(std::string("walking_cycle_") + dump_at + ".txt");
       c.setProblemDump(&dump_file);
     }
+    // STRIDE_WALKING_DUMP_UNSOLVED=<prefix>: every cycle the solver did not solve goes to <prefix><t>.txt.
+    static const char* dump_unsolved = std::getenv("STRIDE_WALKING_DUMP_UNSOLVED");
+    std::ostringstream cycle_dump;
+    if (dump_unsolved && !dump_this && !dump) c.setProblemDump(&cycle_dump);
     const sc::CycleResult& r = c.update(s, t);
     if (dump_this) {
       c.setProblemDump(nullptr);
       dump_file.close();
+    }
+    if (dump_unsolved && !dump_this && !dump) {
+      c.setProblemDump(nullptr);
+      if (r.solver_status != stride::hqp::SolveStatus::Solved) {
+        char name[64];
+        std::snprintf(name, sizeof name, "%.3f.txt", t);
+        std::ofstream(std::string(dump_unsolved) + name) << cycle_dump.str();
+      }
     }
     ++st.cycles;
     st.iterations += r.iterations;

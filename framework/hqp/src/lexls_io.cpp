@@ -6,7 +6,9 @@
 #include <cmath>
 #include <fstream>
 #include <istream>
+#include <optional>
 #include <ostream>
+#include <sstream>
 #include <string_view>
 #include <system_error>
 #include <utility>
@@ -66,6 +68,9 @@ bool isKeyword(std::string_view w) {
   return false;
 }
 
+/// A comment line: its first word is '#' alone ("# text"). '#Word' is a block header (or an error).
+bool isCommentLine(std::string_view first_word) { return first_word == "#"; }
+
 class Reader {
  public:
   Reader(std::istream& in, std::string name) : name_(std::move(name)) {
@@ -119,6 +124,7 @@ void Reader::splitBlocks() {
       open = nullptr;
       continue;
     }
+    if (isCommentLine(words[0])) continue;  // "# ..." anywhere: a comment, belongs to no block
     if (words[0].front() == '#') {
       if (!isKeyword(words[0]))
         fail(ln, "expected a block header (#HierType, #nVar, #nObj, #nCtr, #ObjType, #OBJECTIVE k, #SolGuess or "
@@ -397,6 +403,61 @@ RowStatus defaultStatus(double lb, double ub) { return lb == ub ? RowStatus::Equ
 Hierarchy readLexls(std::istream& in, const std::string& source_name, LexlsExtras* extras) {
   Reader reader(in, source_name);
   return reader.read(extras);
+}
+
+namespace {
+
+constexpr std::string_view kCyclePrefix = "# stride cycle ";
+
+std::vector<std::string> fileLines(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the file for reading");
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(std::move(line));
+  return lines;
+}
+
+/// The cycle index of a `# stride cycle <index> ...` line, or nothing.
+std::optional<long> cycleIndex(std::string_view line) {
+  if (line.substr(0, kCyclePrefix.size()) != kCyclePrefix) return std::nullopt;
+  line.remove_prefix(kCyclePrefix.size());
+  long k = 0;
+  auto [ptr, ec] = std::from_chars(line.data(), line.data() + line.size(), k);
+  if (ec != std::errc() || (ptr != line.data() + line.size() && *ptr != ' ')) return std::nullopt;
+  return k;
+}
+
+}  // namespace
+
+std::vector<long> lexlsCycles(const std::string& path) {
+  std::vector<long> cycles;
+  for (const std::string& line : fileLines(path))
+    if (auto k = cycleIndex(line)) cycles.push_back(*k);
+  return cycles;
+}
+
+Hierarchy readLexlsCycle(const std::string& path, long cycle, LexlsExtras* extras) {
+  const std::vector<std::string> lines = fileLines(path);
+  std::size_t first = lines.size(), last = lines.size();
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    auto k = cycleIndex(lines[i]);
+    if (!k) continue;
+    if (first < lines.size()) { last = i; break; }
+    if (*k == cycle) first = i;
+  }
+  if (first == lines.size())
+    throw FormatError(path, 1, "expected a line '# stride cycle " + std::to_string(cycle) + " ...', found none");
+  // Lines outside the cycle become blank, so the reader's line numbers are those of the file.
+  std::string text;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (i > first && i < last) text += lines[i];
+    text += '\n';
+  }
+  std::istringstream in(text);
+  Hierarchy h = readLexls(in, path, extras);
+  if (extras) extras->comment = lines[first].substr(2);
+  return h;
 }
 
 Hierarchy readLexls(const std::string& path, LexlsExtras* extras) {

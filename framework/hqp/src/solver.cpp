@@ -105,6 +105,8 @@ void Solver::reserve(const Hierarchy& shape) {
   w.mult.assign(P, Eigen::VectorXd());
   w.lam_lex.assign(P, Eigen::MatrixXd());
   w.decided.assign(P, std::vector<char>());
+  w.dropped.assign(P, std::vector<char>());
+  w.held.assign(P, std::vector<char>());
   w.viol_norm2.assign(P, 0.0);
   for (int q = 0; q < P; ++q) {
     const int cap = (shape.has_bounds && q == 0) ? w.bounds_cap : w.level_cap[q - (shape.has_bounds ? 1 : 0)];
@@ -112,6 +114,8 @@ void Solver::reserve(const Hierarchy& shape) {
     w.mult[q].setZero(cap);
     w.lam_lex[q].setZero(cap, P);
     w.decided[q].assign(cap, 0);
+    w.dropped[q].assign(cap, 0);
+    w.held[q].assign(cap, 0);
   }
   w.out_rows.assign(P, 0);
   w.reserved_bounds = shape.has_bounds;
@@ -128,6 +132,19 @@ bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
 
 // Rows whose step length is within this of the smallest one are added together.
 constexpr double kTieTolerance = 1e-12;
+
+// A step moves x when max|α dx_j| > kMoveTolerance · max(1, max|x_j|); shorter ones are "zero steps".
+constexpr double kMoveTolerance = 1e-13;
+
+/// Forgets the anti-cycling marks (x moved: the lexicographic objective decreased).
+void clearCyclingMarks(SolverWorkspace& w) {
+  if (!w.any_dropped) return;
+  for (std::size_t q = 0; q < w.dropped.size(); ++q) {
+    std::fill(w.dropped[q].begin(), w.dropped[q].end(), 0);
+    std::fill(w.held[q].begin(), w.held[q].end(), 0);
+  }
+  w.any_dropped = false;
+}
 
 }  // namespace
 
@@ -167,6 +184,8 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   w.valid_levels = 0;
   w.gram_valid = false;
   w.gram_only = false;
+  w.any_dropped = true;
+  clearCyclingMarks(w);
 
   const int max_iter = st.max_iterations;
   // Adding every row that ties at the smallest step length (frequent at α = 0) was measured to cost more
@@ -231,6 +250,11 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       }
     }
 
+    // Anti-cycling: rows dropped while x stays put are marked; one that a zero step re-adds is held.
+    const double x_scale = n > 0 ? std::max(1.0, w.x.head(n).cwiseAbs().maxCoeff()) : 1.0;
+    const bool moved = n > 0 && alpha * w.dx.head(n).cwiseAbs().maxCoeff() > kMoveTolerance * x_scale;
+    if (moved) clearCyclingMarks(w);
+
     if (blocked) {
       // Blocked: move to the blocking point and add the first blocking row (up to max_batch tied rows).
       w.x.head(n) += alpha * w.dx.head(n);
@@ -246,6 +270,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
         if (w.step_b[i] > tie) continue;
         ++added;
         h.bounds.status[i] = w.side_b[i];
+        if (!moved && w.dropped[0][i]) w.held[0][i] = 1;
         w.x[h.bounds.index[i]] = w.side_b[i] == RowStatus::Upper ? h.bounds.ub[i] : h.bounds.lb[i];
         bounds_changed = true;
         last_bound = i;
@@ -257,6 +282,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
           if (w.step[k][i] > tie) continue;
           ++added;
           h.levels[k].status[i] = w.side[k][i];
+          if (!moved && w.dropped[k + hb][i]) w.held[k + hb][i] = 1;
           w.vh[k][i] = 0.0;
           w.valid_levels = std::min(w.valid_levels, k);
           ++info.iterations;
@@ -282,6 +308,8 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       int drop_level = -2, drop_row = -1;
       detail::findWrongSign(w, h, st, drop_level, drop_row);
       if (drop_level == -2) break;  // optimal
+      w.dropped[drop_level + hb][drop_row] = 1;
+      w.any_dropped = true;
       if (drop_level == -1) {
         h.bounds.status[drop_row] = RowStatus::Inactive;
         detail::setupVariables(w, h);

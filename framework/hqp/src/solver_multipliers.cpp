@@ -120,6 +120,7 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
     double best = tol;
     if (hb) {
       for (int i = 0; i < h.bounds.count; ++i) {
+        if (w.held[0][i]) continue;  // re-added at a zero step right after its drop (solver.cpp)
         bool chosen = false;
         testSign(h.bounds.status[i], w.lam_lex[0](i, col), tol, w.decided[0][i], best, chosen);
         if (chosen) { drop_level = -1; drop_row = i; }
@@ -128,6 +129,7 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
     for (int j = 0; j <= l; ++j) {
       const GeneralLevel& lev = h.levels[j];
       for (int i = 0; i < lev.rows; ++i) {
+        if (w.held[j + hb][i]) continue;
         bool chosen = false;
         testSign(lev.status[i], w.lam_lex[j + hb](i, col), tol, w.decided[j + hb][i], best, chosen);
         if (chosen) { drop_level = j; drop_row = i; }

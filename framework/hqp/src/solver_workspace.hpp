@@ -83,6 +83,10 @@ struct SolverWorkspace {
   Eigen::VectorXd ytmp;                  // rows_cap
   std::vector<Eigen::MatrixXd> lam_lex;  // per hierarchy level: multipliers of its rows (rows x problem level)
   std::vector<std::vector<char>> decided;// per hierarchy level: row had a nonzero correct-sign multiplier
+  // Anti-cycling (solver.cpp): per hierarchy level (0 = bounds when present), row dropped since x last
+  // moved, and row held (re-added at a zero step after its drop: not dropped again until x moves).
+  std::vector<std::vector<char>> dropped, held;
+  bool any_dropped = false;
   Eigen::VectorXd hh_work;               // Householder workspace (nv_cap + 1)
 
   // outputs

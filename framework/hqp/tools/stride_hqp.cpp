@@ -1,6 +1,6 @@
 // stride-hqp: solves the hierarchy of a LexLS text file and prints the outcome.
 //
-//   stride-hqp FILE.dat [--cold] [--json] [--max-iterations N]
+//   stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--cycle K]
 //
 // Warm start (default) uses the file's active-set guess (HierType 210) and #SolGuess when it has them;
 // --cold ignores both. Exit codes: 0 solved, 1 usage error, 2 unreadable or malformed file (or data the
@@ -27,11 +27,12 @@ constexpr int kExitNotConverged = 3;
 
 void usage(std::FILE* to) {
   std::fputs(
-      "usage: stride-hqp FILE.dat [--cold] [--json] [--max-iterations N]\n"
+      "usage: stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--cycle K]\n"
       "  Solves the hierarchy stored in FILE.dat (LexLS text format) with the Stride active-set HQP solver.\n"
       "  --cold   ignore the file's active-set guess and #SolGuess (default: warm start from them if present)\n"
       "  --json   print one JSON object: status, iterations, factorizations, time_us, level_norms_sq, x\n"
       "  --max-iterations N   active-set changes allowed (default: the solver's, 200)\n"
+      "  --cycle K   read cycle K of a multi-cycle dump (lines '# stride cycle K ...' of Controller::setProblemDump)\n"
       "exit codes: 0 solved, 1 usage error, 2 unreadable/malformed file or invalid data,\n"
       "            3 iteration or time limit reached (results are still printed)\n",
       to);
@@ -57,6 +58,7 @@ std::string jsonArray(const std::vector<double>& values) {
 int main(int argc, char** argv) {
   std::string path;
   bool cold = false, json = false;
+  long cycle = -1;
   stride::hqp::SolverSettings settings;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
@@ -70,6 +72,16 @@ int main(int argc, char** argv) {
         return kExitUsage;
       }
       settings.max_iterations = static_cast<int>(value);
+      ++i;
+    } else if (arg == "--cycle") {
+      char* end = nullptr;
+      const long value = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : -1;
+      if (i + 1 >= argc || *end != '\0' || value < 0) {
+        std::fprintf(stderr, "stride-hqp: --cycle expects a cycle index >= 0, found '%s'\n", i + 1 < argc ? argv[i + 1] : "");
+        usage(stderr);
+        return kExitUsage;
+      }
+      cycle = value;
       ++i;
     } else if (arg == "--cold") {
       cold = true;
@@ -99,7 +111,17 @@ int main(int argc, char** argv) {
   stride::hqp::LexlsExtras extras;
   stride::hqp::Hierarchy h;
   try {
-    h = stride::hqp::readLexls(path, &extras);
+    if (cycle >= 0) {
+      h = stride::hqp::readLexlsCycle(path, cycle, &extras);
+    } else {
+      const std::vector<long> cycles = stride::hqp::lexlsCycles(path);
+      if (cycles.size() > 1) {
+        std::fprintf(stderr, "stride-hqp: %s holds %zu cycles (%ld .. %ld): choose one with --cycle K\n", path.c_str(),
+                     cycles.size(), cycles.front(), cycles.back());
+        return kExitUsage;
+      }
+      h = stride::hqp::readLexls(path, &extras);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "stride-hqp: %s\n", e.what());
     return kExitBadInput;

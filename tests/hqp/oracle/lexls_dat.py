@@ -29,6 +29,8 @@ def read(path):
         if not words:
             current = None
             continue
+        if words[0] == '#':  # a comment line ('#' alone as first word), as stride::hqp::readLexls
+            continue
         if words[0].startswith('#'):
             current = (words, [])
             blocks.append(current)

@@ -8,10 +8,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include <unistd.h>
 
 namespace {
 
@@ -409,7 +413,63 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"Solution too long", replaceLine(kV, 33, "4 5 6 7"), 33, "found 4"},
         Malformed{"extra objective block", replaceLine(kV, 31, "\n#OBJECTIVE 2"), 32, "'#OBJECTIVE 2'"},
         Malformed{"SolGuess before the levels", replaceLine(kV, 17, "\n#SolGuess\n1 2 3\n"), 18, "'#SolGuess'"},
-        Malformed{"empty file", "", 1, "#HierType"}));
+        Malformed{"empty file", "", 1, "#HierType"},
+        Malformed{"second line '#Word' is a header, not a comment", replaceLine(kV, 2, "#Exported by me"), 2,
+                  "'#Exported'"}));
+
+/// kValid with "# ..." comment lines added between blocks, inside a block and after the last one.
+TEST(LexlsRead, CommentLinesAnywhereAreSkipped) {
+  std::string text = replaceLine(kV, 2, "# Exported by stride::hqp::writeLexls");
+  text = replaceLine(text, 22, "#OBJECTIVE 1\n# a comment inside a block\n#");
+  text += "# trailing comment\n";
+  LexlsExtras extras, reference_extras;
+  const Hierarchy h = parse(text, &extras);
+  const Hierarchy reference = parse(kValid, &reference_extras);
+  expectIdentical(reference, h);
+  EXPECT_EQ(extras.comment, "a comment");
+  ASSERT_TRUE(extras.solution);
+  EXPECT_EQ(*extras.solution, *reference_extras.solution);
+}
+
+/// A dump as framework/core's Controller::setProblemDump writes it: per cycle the line
+/// "# stride cycle <index> t=<time> status=<s>" then writeLexls (whose first line is a comment).
+TEST(LexlsRead, SelectsOneCycleOfAMultiCycleDump) {
+  std::mt19937_64 rng(11);
+  std::vector<Hierarchy> cycles;
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("stride_lexls_cycles_" + std::to_string(::getpid()) + ".dat")).string();
+  {
+    std::ofstream out(path);
+    for (int k = 0; k < 3; ++k) {
+      cycles.push_back(awkward(rng, k != 1, k == 2));
+      const Eigen::VectorXd x = Eigen::VectorXd::Constant(5, 0.1 * k);
+      out << "# stride cycle " << 40 + k << " t=" << 0.005 * (40 + k) << " status=IterationLimit\n";
+      writeLexls(out, cycles.back(), &x, &x);
+    }
+  }
+  EXPECT_EQ(stride::hqp::lexlsCycles(path), (std::vector<long>{40, 41, 42}));
+  for (int k = 0; k < 3; ++k) {
+    LexlsExtras extras;
+    const Hierarchy h = stride::hqp::readLexlsCycle(path, 40 + k, &extras);
+    expectIdentical(cycles[static_cast<std::size_t>(k)], h);
+    EXPECT_EQ(extras.comment.rfind("stride cycle " + std::to_string(40 + k) + " t=", 0), 0u) << extras.comment;
+    ASSERT_TRUE(extras.sol_guess);
+    EXPECT_EQ(*extras.sol_guess, Eigen::VectorXd::Constant(5, 0.1 * k));
+  }
+  try {
+    stride::hqp::readLexlsCycle(path, 7);
+    FAIL() << "no error for a missing cycle";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("# stride cycle 7"), std::string::npos) << e.what();
+  }
+  try {
+    readLexls(path);  // the whole dump is not one problem
+    FAIL() << "no error for a multi-cycle file read as one problem";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("'#HierType'"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
 
 TEST(LexlsRead, MissingFileIsAnErrorNamingIt) {
   try {

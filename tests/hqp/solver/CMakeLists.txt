@@ -7,9 +7,11 @@ if(NOT EXISTS ${STRIDE_LEXLS_TEST01} AND EXISTS "${PROJECT_SOURCE_DIR}/../../sha
 endif()
 
 add_executable(stride-test-hqp-solver
-  test_closed_form.cpp test_kkt_random.cpp test_hot_start_limits.cpp test_invalid_input.cpp test_lexls_test01.cpp)
+  test_closed_form.cpp test_kkt_random.cpp test_hot_start_limits.cpp test_invalid_input.cpp test_lexls_test01.cpp
+  test_walking_regressions.cpp)
 target_link_libraries(stride-test-hqp-solver PRIVATE stride_hqp GTest::gtest GTest::gtest_main stride_compile_options)
-target_compile_definitions(stride-test-hqp-solver PRIVATE STRIDE_LEXLS_TEST01="${STRIDE_LEXLS_TEST01}")
+target_compile_definitions(stride-test-hqp-solver PRIVATE STRIDE_LEXLS_TEST01="${STRIDE_LEXLS_TEST01}"
+  STRIDE_HQP_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/hqp/oracle/regressions")
 gtest_discover_tests(stride-test-hqp-solver PROPERTIES LABELS hqp)
 
 # Separate program: it replaces malloc/free to count allocations made anywhere (Eigen uses malloc).

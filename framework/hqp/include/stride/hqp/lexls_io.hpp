@@ -3,7 +3,9 @@
 ///
 /// The format is line oriented, with blocks separated by blank lines:
 ///
-///   # any comment                          first line (optional): a comment
+///   # any comment                          comment line: '#' alone as its first word ("# text", "#"),
+///                                          allowed on any line (it belongs to no block); the first line
+///                                          may also be a comment in the form "#text" (no space)
 ///   #HierType   100 | 200 | 210            equalities | inequalities | inequalities + active-set guess
 ///   #nVar       n                          number of variables
 ///   #nObj       p                          number of levels (objectives), including a simple-bound level
@@ -16,6 +18,13 @@
 ///     HierType 210: 0 inactive, 1 lower bound active, 2 upper bound active, 3 equality.
 ///   #SolGuess   n values (optional)        an x guess
 ///   #Solution   n values (optional)        a reference solution
+///
+/// A first word that starts with '#' followed by a letter (any line but the first) must be one of the
+/// keywords above: a misspelt header such as `#HierTyp` is an error, not a comment.
+///
+/// Multi-cycle dumps (framework/core's Controller::setProblemDump) hold one problem per control cycle,
+/// each preceded by the comment line `# stride cycle <index> t=<time> status=<status>`;
+/// readLexlsCycle() reads one of them.
 ///
 /// The five header blocks may come in any order, each once, before `#OBJECTIVE 0`; `#SolGuess` and
 /// `#Solution` (each at most once, in any order) follow the last level. Each value block holds its
@@ -30,6 +39,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace stride::hqp {
 
@@ -68,6 +78,17 @@ Hierarchy readLexls(const std::string& path, LexlsExtras* extras = nullptr);
 
 /// As readLexls(path, extras), reading from a stream; `source_name` names it in error messages.
 Hierarchy readLexls(std::istream& in, const std::string& source_name, LexlsExtras* extras = nullptr);
+
+/// Indices of the cycles of a multi-cycle dump at `path` (its `# stride cycle <index>` lines, in file
+/// order); empty for a file holding a single problem without such a line.
+/// Throws std::runtime_error when the file cannot be opened.
+std::vector<long> lexlsCycles(const std::string& path);
+
+/// Reads the problem of cycle `cycle` of a multi-cycle dump: the lines from its `# stride cycle <cycle>`
+/// line up to the next such line (error messages keep the line numbers of the whole file).
+/// `extras->comment` is that cycle line without the leading "# ".
+/// Throws FormatError naming the file when no cycle has that index, otherwise as readLexls().
+Hierarchy readLexlsCycle(const std::string& path, long cycle, LexlsExtras* extras = nullptr);
 
 /// Writes h (the n columns and the rows in use) in the LexLS format. Every number is written in the
 /// shortest form that reads back to the identical double, so writeLexls → readLexls reproduces the data
