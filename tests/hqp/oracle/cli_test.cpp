@@ -115,6 +115,34 @@ TEST(StrideHqpCli, JsonReportsStatusNormsAndX) {
   }
 }
 
+// A dump as Controller::setProblemDump writes it: "# stride cycle K ..." then writeLexls (second comment line).
+// Cycle 8 is kSmall; cycle 9 the same with x1 = 0.5 as its equality (x = (0.5, -2), ‖v_1‖² = 0).
+TEST(StrideHqpCli, MultiCycleDumpNeedsAndHonoursCycle) {
+  std::string small9 = kSmall;
+  small9.replace(small9.find(" 1 0 3 3"), 8, " 1 0 0.5 0.5");
+  const std::string path = writeFile("dump.dat", std::string("# stride cycle 8 t=0.04 status=Solved\n") +
+                                                     "# Exported by stride::hqp::writeLexls\n" + kSmall + "\n" +
+                                                     "# stride cycle 9 t=0.045 status=Solved\n" + small9);
+  const ToolRun all = runTool("'" + path + "'");
+  EXPECT_EQ(all.exit_code, 1);
+  EXPECT_NE(all.err.find("2 cycles (8 .. 9)"), std::string::npos) << all.err;
+  EXPECT_NE(all.err.find("--cycle"), std::string::npos) << all.err;
+  const ToolRun missing = runTool("'" + path + "' --cycle 3");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("stride cycle 3"), std::string::npos) << missing.err;
+  for (int cycle : {8, 9}) {
+    const ToolRun r = runTool("'" + path + "' --json --cycle " + std::to_string(cycle));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto x = jsonArray(r.out, "x");
+    ASSERT_EQ(x.size(), 2u) << r.out;
+    EXPECT_NEAR(x[0], cycle == 8 ? 1.0 : 0.5, 1e-12);
+    EXPECT_NEAR(x[1], -2.0, 1e-12);
+    const auto norms = jsonArray(r.out, "level_norms_sq");
+    ASSERT_EQ(norms.size(), 2u) << r.out;
+    EXPECT_NEAR(norms[1], cycle == 8 ? 4.0 : 0.0, 1e-12);
+  }
+}
+
 TEST(StrideHqpCli, IterationLimitExitsWith3AndStillReports) {
   // cold start on the small problem needs at least one activation (the bound x1 ≤ 1)
   const std::string path = writeFile("small_limit.dat", kSmall);
