@@ -4,10 +4,16 @@
 //     70 simple bounds, levels of 25 eq + 10 ineq, 3 eq, 2 eq, 90 eq: 120 equalities, 80 inequalities);
 //     each benchmark iteration solves one of 32 problems, cold then warm after a small change of the
 //     targets (the next control cycle). Counters: median / max time and iterations over all solves.
+//   WalkingCycle/{Cold,WarmFromGuess}: the walking controller's cycle at t = 1.635 s with the hand target
+//     (tests/hqp/oracle/regressions/walking_hand_t1.635.dat: 88 variables, 5 levels), the one that cycled.
+//   ReferenceDenseQr: Householder QR of a dense 123×88 matrix (Eigen; 82 µs idle per the reference notes), to normalise the
+//     times of a loaded machine (compare ratios, not absolute numbers, across runs).
 #include <stride/hqp/lexls_io.hpp>
 #include <stride/hqp/solver.hpp>
 
 #include <benchmark/benchmark.h>
+
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <chrono>
@@ -171,8 +177,45 @@ void Random(benchmark::State& state) {
   state.counters["n"] = problems[0].n;
 }
 
+void WalkingCycle(benchmark::State& state, bool warm) {
+  LexlsExtras ex;
+  Hierarchy h = readLexls(STRIDE_HQP_WALKING_CYCLE, &ex);
+  Solver solver;
+  solver.reserve(h);
+  Statuses initial;
+  initial.save(h);
+  const Eigen::VectorXd x0 = *ex.sol_guess;
+  Eigen::VectorXd x(h.n);
+  SolveInfo info;
+  for (auto _ : state) {
+    initial.restore(h);
+    x = warm ? x0 : Eigen::VectorXd::Zero(h.n);
+    info = solver.solve(h, x, warm);
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["iterations"] = info.iterations;
+  state.counters["factorizations"] = info.factorizations;
+  state.counters["solved"] = info.status == SolveStatus::Solved;
+}
+
+void ReferenceDenseQr(benchmark::State& state) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  Eigen::MatrixXd A(123, 88);
+  for (int j = 0; j < A.cols(); ++j)
+    for (int i = 0; i < A.rows(); ++i) A(i, j) = U(rng);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(A.rows(), A.cols());
+  for (auto _ : state) {
+    qr.compute(A);
+    benchmark::DoNotOptimize(qr.matrixQR().data());
+  }
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(WalkingCycle, Cold, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(WalkingCycle, WarmFromGuess, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(ReferenceDenseQr)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(Test01, Cold, Start::Cold)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(Test01, WarmFromGuess, Start::WarmFromGuess)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(Test01, WarmFromSolution, Start::WarmFromSolution)->Unit(benchmark::kMicrosecond);
