@@ -28,6 +28,9 @@
 /// the working set; at a full step the lexicographic multipliers are computed level by level and the
 /// first level with a wrong-sign multiplier drops its largest one. Only the levels at and below a change
 /// are refactorised; activating a bound on a variable that is not a pivot of the levels above keeps them.
+/// Anti-cycling: a row dropped and then re-added by a zero step (x has not moved: max|α dx| ≤ 1e-13 ·
+/// max(1, max|x|)) is held — not dropped again — until x moves; its multiplier was noise (docs/hqp-solver.md).
+/// A solve can thus end Solved with a held row whose wrong-sign multiplier exceeds multiplier_tolerance.
 ///
 /// Sign convention of the multipliers (scaled rows ã = w a, b̃ = w b): in level ℓ's problem (levels above
 /// frozen at their optimum) stationarity reads Σ_{k ≤ ℓ} Ã_kᵀ λ_k^{(ℓ)} = 0, with λ of level ℓ's own active
