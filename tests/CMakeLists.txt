@@ -2,7 +2,10 @@
 #   dynamics (model), hqp (solver), plugins (core and plugins), controller, scenario (sim).
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Test support libraries first: the rooms below link them.
+add_subdirectory(support)
 file(GLOB rooms LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(REMOVE_ITEM rooms support)
 foreach(room IN LISTS rooms)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})

@@ -1,29 +1,14 @@
 // Controller::update allocates nothing once the first cycle has run, including across block-size changes
-// (sizes stay within the declared maxima). Counted with a replaced global operator new.
+// (sizes stay within the declared maxima). Every malloc-family call is counted (shared interposer), which
+// covers operator new.
 #include <stride/core/controller.hpp>
+#include <stride/testing/allocation_counter.hpp>
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-int* volatile sink = nullptr;
+int* volatile sink = nullptr;  // volatile: the compiler cannot elide the new/delete pair
 }  // namespace
-
-void* operator new(std::size_t n) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace stride::core;
 
@@ -35,12 +20,14 @@ TEST(ControllerAllocation, NoHeapAllocationInUpdateAfterTheFirstCycle) {
   ASSERT_EQ(c.update(s, 0.0).status, CycleStatus::Solved);
 
   // The counter works.
-  counting = true;
-  sink = new int(3);  // through a volatile pointer, so the compiler cannot elide the pair
-  delete sink;
-  counting = false;
-  ASSERT_EQ(allocations.load(), 1);
-  allocations = 0;
+  {
+    stride::testing::AllocationCounter counter;
+    sink = new int(3);
+    delete sink;
+    ASSERT_EQ(counter.count(), 1);
+  }
+
+  long allocations = 0;
 
   double t = 0.0;
   for (int size : {2, 3, 4, 1, 0, 2}) {
@@ -48,11 +35,11 @@ TEST(ControllerAllocation, NoHeapAllocationInUpdateAfterTheFirstCycle) {
     for (int k = 0; k < 5; ++k) {
       t += 0.005;
       s.v[0] = 0.01 * k;
-      counting = true;
+      stride::testing::AllocationCounter counter;
       const CycleResult& r = c.update(s, t);
-      counting = false;
+      allocations += counter.count();
       ASSERT_EQ(r.status, CycleStatus::Solved) << r.message;
     }
   }
-  EXPECT_EQ(allocations.load(), 0) << "heap allocations inside Controller::update";
+  EXPECT_EQ(allocations, 0) << "heap allocations inside Controller::update";
 }

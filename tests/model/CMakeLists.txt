@@ -14,7 +14,8 @@ gtest_discover_tests(stride-test-model PROPERTIES LABELS dynamics)
 
 # Counts every malloc while the algorithms run: a program of its own because it replaces the allocator.
 add_executable(stride-test-model-allocation test_allocation.cpp)
-target_link_libraries(stride-test-model-allocation PRIVATE stride_model GTest::gtest_main stride_compile_options)
+target_link_libraries(stride-test-model-allocation PRIVATE stride_model stride_test_allocation_counter GTest::gtest_main
+                      stride_compile_options)
 target_compile_definitions(stride-test-model-allocation PRIVATE ${model_test_defs})
 gtest_discover_tests(stride-test-model-allocation PROPERTIES LABELS dynamics)
 

@@ -1,68 +1,26 @@
 // No heap allocation once Data exists: every malloc-family call is counted while the algorithms run.
-// The executable interposes malloc & co. (forwarding to glibc), which also catches operator new and Eigen.
-#include <atomic>
-#include <cstddef>
-#include <cstdlib>
+// The program links the shared malloc-family interposer, which also catches operator new and Eigen.
 #include <vector>
 
+#include <stride/testing/allocation_counter.hpp>
+
 #include "test_support.hpp"
-
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
-}
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-void count() {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t n) {
-  count();
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t s) {
-  count();
-  return __libc_calloc(n, s);
-}
-void* realloc(void* p, std::size_t n) {
-  count();
-  return __libc_realloc(p, n);
-}
-void* memalign(std::size_t a, std::size_t n) {
-  count();
-  return __libc_memalign(a, n);
-}
-void* aligned_alloc(std::size_t a, std::size_t n) {
-  count();
-  return __libc_memalign(a, n);
-}
-int posix_memalign(void** out, std::size_t a, std::size_t n) {
-  count();
-  *out = __libc_memalign(a, n);
-  return *out ? 0 : 12;  // ENOMEM
-}
-void free(void* p) { __libc_free(p); }
-}
 
 namespace stride {
 namespace {
 
 TEST(Allocation, CounterSeesAllocations) {
-  counting = true;
-  allocations = 0;
-  std::vector<double>* v = new std::vector<double>(100);
-  Eigen::VectorXd x(50);
-  counting = false;
+  std::vector<double>* v = nullptr;
+  Eigen::VectorXd x;
+  long allocations = 0;
+  {
+    stride::testing::AllocationCounter counter;
+    v = new std::vector<double>(100);
+    x.resize(50);
+    allocations = counter.count();
+  }
   delete v;
-  EXPECT_GE(allocations.load(), 3);  // the hook is live: new, vector storage, Eigen storage
+  EXPECT_GE(allocations, 3);  // the hook is live: new, vector storage, Eigen storage
   x.setZero();
 }
 
@@ -79,8 +37,7 @@ TEST(Allocation, AlgorithmsDoNotAllocateAfterDataConstruction) {
   Matrix6X J(6, model.nv);
   const std::vector<FrameIndex> frames{0, model.frameCount() - 1, model.frameCount() / 2};
   forwardDynamics(model, data, q, v, tau);  // warm-up (first use of every buffer)
-  counting = true;
-  allocations = 0;
+  stride::testing::AllocationCounter counter;
   forwardKinematics(model, data, q);
   forwardKinematics(model, data, q, v);
   forwardKinematics(model, data, q, v, a);
@@ -100,8 +57,7 @@ TEST(Allocation, AlgorithmsDoNotAllocateAfterDataConstruction) {
   frameVelocity(model, data, frames[0]);
   factorizeInertia(model, data);
   solveInertia(model, data, dv);
-  counting = false;
-  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(counter.count(), 0);
 }
 
 }  // namespace

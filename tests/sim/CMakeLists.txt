@@ -29,7 +29,8 @@ endif()
 
 # No heap allocation while stepping (interposes malloc, hence its own executable).
 add_executable(stride_test_sim_ode_allocation test_ode_allocation.cpp)
-target_link_libraries(stride_test_sim_ode_allocation PRIVATE stride_sim_ode stride_compile_options GTest::gtest_main)
+target_link_libraries(stride_test_sim_ode_allocation PRIVATE stride_sim_ode stride_test_allocation_counter
+                      stride_compile_options GTest::gtest_main)
 target_compile_definitions(stride_test_sim_ode_allocation PRIVATE
   STRIDE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")

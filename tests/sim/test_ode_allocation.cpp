@@ -1,71 +1,30 @@
 // Once built and settled, stepping the HRP-2 world (state read, torques, step with 8 contacts) does not
-// touch the heap: every malloc-family call is counted (the executable interposes them, forwarding to
-// glibc), which covers ODE's own allocations as well as ours.
+// touch the heap: every malloc-family call is counted (the program links the shared interposer, forwarding
+// to glibc), which covers ODE's own allocations as well as ours.
 
 #include "sim_test_support.hpp"
 
 #include <stride/sim/ode_world.hpp>
 
+#include <stride/testing/allocation_counter.hpp>
+
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstddef>
-
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
-}
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-void count() {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t n) {
-  count();
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t s) {
-  count();
-  return __libc_calloc(n, s);
-}
-void* realloc(void* p, std::size_t n) {
-  count();
-  return __libc_realloc(p, n);
-}
-void* memalign(std::size_t a, std::size_t n) {
-  count();
-  return __libc_memalign(a, n);
-}
-void* aligned_alloc(std::size_t a, std::size_t n) {
-  count();
-  return __libc_memalign(a, n);
-}
-int posix_memalign(void** out, std::size_t a, std::size_t n) {
-  count();
-  *out = __libc_memalign(a, n);
-  return *out ? 0 : 12;  // ENOMEM
-}
-void free(void* p) { __libc_free(p); }
-}
+#include <cstdlib>
 
 namespace stride::sim {
 namespace {
 
 TEST(OdeAllocation, CounterSeesAllocations) {
-  counting = true;
-  allocations = 0;
-  void* p = std::malloc(16);
-  counting = false;
+  void* volatile p = nullptr;  // volatile: the compiler cannot elide the malloc/free pair
+  long allocations = 0;
+  {
+    stride::testing::AllocationCounter counter;
+    p = std::malloc(16);
+    allocations = counter.count();
+  }
   std::free(p);
-  EXPECT_EQ(allocations.load(), 1);
+  EXPECT_EQ(allocations, 1);
 }
 
 TEST(OdeAllocation, SteppingAStandingRobotDoesNotAllocate) {
@@ -88,11 +47,13 @@ TEST(OdeAllocation, SteppingAStandingRobotDoesNotAllocate) {
     w.step();
   };
   for (int k = 0; k < 200; ++k) cycle();  // contacts established, ODE's work areas sized
-  counting = true;
-  allocations = 0;
-  for (int k = 0; k < 300; ++k) cycle();
-  counting = false;
-  EXPECT_EQ(allocations.load(), 0);
+  long allocations = 0;
+  {
+    stride::testing::AllocationCounter counter;
+    for (int k = 0; k < 300; ++k) cycle();
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
   EXPECT_EQ(w.footContacts()[0].points + w.footContacts()[1].points, 8);
 }
 

@@ -12,9 +12,10 @@ target_compile_definitions(stride_walking_tests PRIVATE
   STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(stride_walking_tests PROPERTIES LABELS controller)
 
-# Separate program: it interposes malloc to count allocations.
+# Separate program: it links the malloc interposer to count allocations.
 add_executable(stride_walking_alloc_tests test_no_allocation.cpp)
-target_link_libraries(stride_walking_alloc_tests PRIVATE stride_walking_preview GTest::gtest_main stride_compile_options)
+target_link_libraries(stride_walking_alloc_tests PRIVATE stride_walking_preview stride_test_allocation_counter
+  GTest::gtest_main stride_compile_options)
 gtest_discover_tests(stride_walking_alloc_tests PROPERTIES LABELS controller)
 
 # The walking plugin (stride_walking) through the Controller: terms vs the library maps, components.
@@ -47,10 +48,11 @@ if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
   gtest_discover_tests(stride_walking_closed_loop_tests PROPERTIES LABELS controller)
 endif()
 
-# No heap allocation in Controller::update while walking (separate program: it replaces operator new).
+# No heap allocation in Controller::update while walking (separate program: it interposes malloc).
 if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
   add_executable(stride_walking_plugin_alloc_tests test_plugin_allocation.cpp)
-  target_link_libraries(stride_walking_plugin_alloc_tests PRIVATE stride_core GTest::gtest_main stride_compile_options)
+  target_link_libraries(stride_walking_plugin_alloc_tests PRIVATE stride_core stride_test_allocation_counter
+    GTest::gtest_main stride_compile_options)
   target_compile_definitions(stride_walking_plugin_alloc_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(stride_walking_plugin_alloc_tests stride_walking stride_wholebody)
   gtest_discover_tests(stride_walking_plugin_alloc_tests PROPERTIES LABELS controller)

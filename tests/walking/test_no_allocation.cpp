@@ -1,34 +1,12 @@
-// The per-cycle functions do not allocate once sized: malloc is interposed in this test program and
-// counted while StepSchedule::horizon, PointMassPreview::update and swingFootRows run.
+// The per-cycle functions do not allocate once sized: every malloc-family call is counted (shared
+// interposer) while StepSchedule::horizon, PointMassPreview::update and swingFootRows run.
 #include "stride/walking/preview.hpp"
 #include "stride/walking/step_schedule.hpp"
 #include "stride/walking/swing_foot.hpp"
 
+#include <stride/testing/allocation_counter.hpp>
+
 #include <gtest/gtest.h>
-
-#include <cstddef>
-
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-
-namespace {
-bool g_counting = false;
-long g_allocations = 0;
-}  // namespace
-
-extern "C" void* malloc(std::size_t n) {
-  if (g_counting) ++g_allocations;
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(std::size_t a, std::size_t b) {
-  if (g_counting) ++g_allocations;
-  return __libc_calloc(a, b);
-}
-extern "C" void* realloc(void* p, std::size_t n) {
-  if (g_counting) ++g_allocations;
-  return __libc_realloc(p, n);
-}
 
 namespace sw = stride::walking;
 
@@ -53,12 +31,12 @@ TEST(WalkingNoAllocation, CycleFunctionsDoNotAllocate) {
     Eigen::VectorXd guess_storage = Eigen::VectorXd::Zero(2 + 32 + 8);
     const Eigen::Vector3d s0(0.1, 0.2, 0.03), v0(0.1, 0.0, 0.1);
     // Sanity: the counter sees allocations.
-    g_counting = true;
-    { Eigen::VectorXd probe(100); probe.setZero(); }
-    g_counting = false;
-    ASSERT_GT(g_allocations, 0);
-    g_allocations = 0;
-    g_counting = true;
+    {
+      stride::testing::AllocationCounter counter;
+      { Eigen::VectorXd probe(100); probe.setZero(); }
+      ASSERT_GT(counter.count(), 0);
+    }
+    stride::testing::AllocationCounter counter;
     for (int i = 0; i < 800; ++i) {
       const double t = 0.005 * i;
       schedule.horizon(t, h);
@@ -70,7 +48,6 @@ TEST(WalkingNoAllocation, CycleFunctionsDoNotAllocate) {
       if (x_prev.size() == previous.variables())
         sw::previewGuess(previous, previous_h, x_prev, 0.0, preview, h, guess_storage.head(preview.variables()));
     }
-    g_counting = false;
-    EXPECT_EQ(g_allocations, 0);
+    EXPECT_EQ(counter.count(), 0);
   }
 }

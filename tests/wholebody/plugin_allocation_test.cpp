@@ -1,28 +1,13 @@
 // Controller::update with the whole-body plugins allocates nothing once the first cycle has run, including
-// across support changes (the wrench block and the contact rows change size). Counted with a replaced global
-// operator new, as in the core's allocation test.
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// across support changes (the wrench block and the contact rows change size). Every malloc-family call is
+// counted (shared interposer, covers operator new), as in the core's allocation test.
+#include <stride/testing/allocation_counter.hpp>
 
 #include "plugin_support.hpp"
 
 namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-int* volatile sink = nullptr;
+int* volatile sink = nullptr;  // volatile: the compiler cannot elide the new/delete pair
 }  // namespace
-
-void* operator new(std::size_t n) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace stride::wholebody::plugin_test {
 namespace {
@@ -56,12 +41,14 @@ TEST(WholebodyPluginAllocation, NoHeapAllocationInUpdateAfterTheFirstCycle) {
   core::RobotState s = c.initialState();
   ASSERT_NE(c.update(s, 0.0).status, core::CycleStatus::Fallback);
 
-  counting = true;
-  sink = new int(3);
-  delete sink;
-  counting = false;
-  ASSERT_EQ(allocations.load(), 1);
-  allocations = 0;
+  {
+    stride::testing::AllocationCounter counter;
+    sink = new int(3);
+    delete sink;
+    ASSERT_EQ(counter.count(), 1);
+  }
+
+  long allocations = 0;
 
   double t = 0.0;
   for (const char* support : {"both", "right_sole", "both", "left_sole", "both"}) {
@@ -69,13 +56,13 @@ TEST(WholebodyPluginAllocation, NoHeapAllocationInUpdateAfterTheFirstCycle) {
     for (int k = 0; k < 4; ++k) {
       t += 0.005;
       s.v[6] = 0.01 * k;
-      counting = true;
+      stride::testing::AllocationCounter counter;
       const auto& r = c.update(s, t);
-      counting = false;
+      allocations += counter.count();
       ASSERT_NE(r.status, core::CycleStatus::Fallback) << r.message;
     }
   }
-  EXPECT_EQ(allocations.load(), 0) << "heap allocations inside Controller::update";
+  EXPECT_EQ(allocations, 0) << "heap allocations inside Controller::update";
 }
 
 }  // namespace
