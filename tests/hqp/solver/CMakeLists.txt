@@ -14,9 +14,10 @@ target_compile_definitions(stride-test-hqp-solver PRIVATE STRIDE_LEXLS_TEST01="$
   STRIDE_HQP_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/hqp/oracle/regressions")
 gtest_discover_tests(stride-test-hqp-solver PROPERTIES LABELS hqp)
 
-# Separate program: it replaces malloc/free to count allocations made anywhere (Eigen uses malloc).
+# Separate program: it links the malloc-family interposer of tests/support to count allocations made anywhere.
 add_executable(stride-test-hqp-solver-alloc test_no_allocation.cpp)
-target_link_libraries(stride-test-hqp-solver-alloc PRIVATE stride_hqp GTest::gtest stride_compile_options)
+target_link_libraries(stride-test-hqp-solver-alloc PRIVATE stride_hqp stride_test_allocation_counter GTest::gtest
+  stride_compile_options)
 target_compile_definitions(stride-test-hqp-solver-alloc PRIVATE STRIDE_LEXLS_TEST01="${STRIDE_LEXLS_TEST01}")
 add_test(NAME hqp.solver.NoAllocationInSolve COMMAND stride-test-hqp-solver-alloc)
 set_tests_properties(hqp.solver.NoAllocationInSolve PROPERTIES LABELS hqp)

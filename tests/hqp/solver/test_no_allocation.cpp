@@ -4,76 +4,34 @@
 
 #include <stride/hqp/lexls_io.hpp>
 
-#include <atomic>
-#include <cstdlib>
+#include <stride/testing/allocation_counter.hpp>
+
 #include <fstream>
-#include <new>
-
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
-}
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-void note() {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
-
-extern "C" {
-void* malloc(std::size_t n) {
-  note();
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t a, std::size_t b) {
-  note();
-  return __libc_calloc(a, b);
-}
-void* realloc(void* p, std::size_t n) {
-  note();
-  return __libc_realloc(p, n);
-}
-void* memalign(std::size_t a, std::size_t n) {
-  note();
-  return __libc_memalign(a, n);
-}
-void* aligned_alloc(std::size_t a, std::size_t n) {
-  note();
-  return __libc_memalign(a, n);
-}
-int posix_memalign(void** p, std::size_t a, std::size_t n) {
-  note();
-  *p = __libc_memalign(a, n);
-  return *p ? 0 : ENOMEM;
-}
-void free(void* p) { __libc_free(p); }
-}
 
 namespace stride::hqp::test {
 namespace {
 
 long countDuring(Solver& s, Hierarchy& h, Eigen::VectorXd& x, bool warm, SolveStatus& status) {
-  allocations = 0;
-  counting = true;
-  const SolveInfo info = s.solve(h, x, warm);
-  counting = false;
-  status = info.status;
-  return allocations.load();
+  long allocations = 0;
+  {
+    stride::testing::AllocationCounter counter;
+    status = s.solve(h, x, warm).status;
+    allocations = counter.count();
+  }
+  return allocations;
 }
 
 TEST(HqpSolverAllocation, CountingHookSeesAllocations) {
-  allocations = 0;
-  counting = true;
-  auto* v = new std::vector<double>(100);
-  Eigen::VectorXd e(50);
-  counting = false;
+  long allocations = 0;
+  std::vector<double>* v = nullptr;
+  {
+    stride::testing::AllocationCounter counter;
+    v = new std::vector<double>(100);
+    Eigen::VectorXd e(50);
+    allocations = counter.count();
+  }
   delete v;
-  EXPECT_GE(allocations.load(), 3);
+  EXPECT_GE(allocations, 3);
 }
 
 TEST(HqpSolverAllocation, RandomHierarchiesColdAndWarm) {
