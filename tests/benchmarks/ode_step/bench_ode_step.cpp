@@ -3,34 +3,19 @@
 
 #include <stride/sim/ode_world.hpp>
 
+#include "sim_test_support.hpp"
+
 #include <benchmark/benchmark.h>
 #include <spdlog/spdlog.h>
 
-#include <map>
-
 namespace {
-
-Eigen::VectorXd halfSitting(const std::vector<std::string>& names) {
-  const std::map<std::string, double> joints = {
-      {"RLEG_JOINT2", -0.453786}, {"RLEG_JOINT3", 0.872665}, {"RLEG_JOINT4", -0.418879},
-      {"LLEG_JOINT2", -0.453786}, {"LLEG_JOINT3", 0.872665}, {"LLEG_JOINT4", -0.418879},
-      {"RARM_JOINT0", 0.261799},  {"RARM_JOINT1", -0.17453}, {"RARM_JOINT3", -0.523599},
-      {"RARM_JOINT6", 0.1},       {"LARM_JOINT0", 0.261799}, {"LARM_JOINT1", 0.17453},
-      {"LARM_JOINT3", -0.523599}, {"LARM_JOINT6", 0.1}};
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(7 + static_cast<Eigen::Index>(names.size()));
-  q[2] = 0.648702;
-  q[6] = 1.0;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (const auto it = joints.find(names[i]); it != joints.end()) q[7 + static_cast<Eigen::Index>(i)] = it->second;
-  return q;
-}
 
 void run(benchmark::State& state, bool ground) {
   spdlog::set_level(spdlog::level::warn);
   stride::sim::OdeSettings settings;
   settings.ground = ground;
   stride::sim::OdeWorld world = stride::sim::OdeWorld::fromUrdfFile(STRIDE_HRP2_URDF, settings);
-  const Eigen::VectorXd q_ref = halfSitting(world.jointNames());
+  const Eigen::VectorXd q_ref = stride::sim::test::hrp2HalfSitting(world.jointNames());
   world.setState(q_ref, Eigen::VectorXd::Zero(world.nv()));
   Eigen::VectorXd q(world.nq()), v(world.nv()), tau(world.nj());
   // Stiff legs and chest; soft arms and head (their light links cannot take stiff explicit gains at 1 ms).
