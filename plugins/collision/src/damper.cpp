@@ -1,0 +1,31 @@
+// Velocity damper at the acceleration level (see damper.hpp).
+#include <stride/collision/damper.hpp>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace stride::collision {
+
+void validate(const DamperSettings& s) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (!(s.margin >= 0.0) || !std::isfinite(s.margin)) bad("margin must be >= 0 and finite, got " + std::to_string(s.margin));
+  if (!(s.influence > s.margin) || !std::isfinite(s.influence))
+    bad("influence must be > margin (" + std::to_string(s.margin) + ") and finite, got " + std::to_string(s.influence));
+  if (!(s.approach_speed > 0.0) || !std::isfinite(s.approach_speed))
+    bad("approach_speed must be > 0 and finite, got " + std::to_string(s.approach_speed));
+  if (!(s.period > 0.0) || !std::isfinite(s.period)) bad("period must be > 0 and finite, got " + std::to_string(s.period));
+  if (!(damperGain(s) * s.period < 2.0))
+    bad("approach_speed / (influence - margin) * period must be < 2 (got " + std::to_string(damperGain(s) * s.period) +
+        "): lower approach_speed or widen the influence zone");
+}
+
+double damperGain(const DamperSettings& s) { return s.approach_speed / (s.influence - s.margin); }
+
+double damperAccelerationLowerBound(double d, double d_dot, const DamperSettings& s) {
+  if (d >= s.influence) return -std::numeric_limits<double>::infinity();
+  const double c = damperGain(s), T = s.period;
+  return -(c * (d - s.margin) + (1.0 + c * T) * d_dot) / (T * (1.0 + 0.5 * c * T));
+}
+
+}  // namespace stride::collision
