@@ -6,6 +6,7 @@
 -->
 <stride version="1">
   <include file="hrp2_walking_components.xml"/>
+  <include file="hrp2_collision.xml"/>
 
   <solver max_iterations="200"/>
 
@@ -27,6 +28,18 @@
       <term name="com_height" type="com_height" kp="100" kd="20"/>
       <term name="com_coupling" type="com_coupling" variable="com_acc"/>
       <term name="swing_foot" type="swing_foot_coupling"/>
+    </level>
+
+    <!-- Collision avoidance (docs/collision.md): velocity dampers on the distances between the right arm
+         and the trunk and right leg (always), and between the listed links and the scenario's obstacles
+         (switched on by scenarios that have obstacles). Below the whole body, so that the dynamics and
+         contacts hold when a damper cannot; above the walking objectives. -->
+    <level name="collision">
+      <term name="self_collision" type="collision_avoidance" margin="0.01" influence="0.05" approach_speed="0.2"
+            pairs="RARM_LINK2,RARM_LINK3,RARM_LINK4,RARM_LINK5,RARM_LINK6:CHEST_LINK1,BODY,RLEG_LINK2,RLEG_LINK3"/>
+      <term name="obstacle_avoidance" type="collision_avoidance" active="false" margin="0.03" influence="0.15"
+            approach_speed="0.3"
+            obstacle_links="RARM_LINK0,RARM_LINK2,RARM_LINK3,RARM_LINK4,RARM_LINK5,RARM_LINK6,CHEST_LINK1,BODY,RLEG_LINK2,RLEG_LINK3,LLEG_LINK2,LLEG_LINK3,RLEG_LINK5,LLEG_LINK5"/>
     </level>
 
     <!-- 2: terminal capturability of the preview (eq. 14); on its own level: when a push makes it

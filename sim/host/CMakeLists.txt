@@ -1,6 +1,6 @@
 # stride_sim_host: scenarios, the ode and ideal engines, the host loop; stride-sim; the host's toy plugins.
-if(NOT TARGET stride_sim_ode OR NOT TARGET stride_core OR NOT TARGET stride_model)
-  message(STATUS "sim/host: needs sim/ode, framework/core and framework/model; skipped")
+if(NOT TARGET stride_sim_ode OR NOT TARGET stride_core OR NOT TARGET stride_model OR NOT TARGET stride_collision_geometry)
+  message(STATUS "sim/host: needs sim/ode, framework/core, framework/model and plugins/collision's geometry; skipped")
   return()
 endif()
 find_package(tinyxml2 REQUIRED CONFIG)
@@ -32,6 +32,7 @@ add_library(stride_sim_host SHARED
   src/ideal_engine.cpp
   src/ode_engine.cpp
   src/support.cpp
+  src/obstacles.cpp
   src/host.cpp)
 add_library(stride::sim_host ALIAS stride_sim_host)
 target_include_directories(stride_sim_host PUBLIC
@@ -39,7 +40,7 @@ target_include_directories(stride_sim_host PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(stride_sim_host
   PUBLIC stride_core stride_model stride_sim_ode Eigen3::Eigen
-  PRIVATE stride_compile_options tinyxml2::tinyxml2 spdlog::spdlog)
+  PRIVATE stride_compile_options tinyxml2::tinyxml2 spdlog::spdlog stride_collision_geometry)
 target_compile_definitions(stride_sim_host PRIVATE
   STRIDE_SIM_PYTHON="${STRIDE_SIM_PYTHON}"
   STRIDE_SIM_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plots/plot_run.py")

@@ -14,7 +14,8 @@ add_library(stride_sim_ode SHARED
   src/robot_tree.cpp
   src/ode_build.cpp
   src/ode_state.cpp
-  src/ode_step.cpp)
+  src/ode_step.cpp
+  src/ode_obstacles.cpp)
 add_library(stride::sim_ode ALIAS stride_sim_ode)
 target_include_directories(stride_sim_ode PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -80,17 +80,12 @@ class CollisionAvoidance final : public core::Term {
           for (int a : shapesOf(la, "pairs"))
             for (int b : shapesOf(lb, "pairs")) {
               if (a == b) ctx.fail("parameter 'pairs': '" + entry + "' pairs link '" + la + "' with itself");
-              checkKinds(ctx, a, model_.robotShapes()[static_cast<std::size_t>(b)].local.kind, entry);
               pairs_.push_back({a, b, -1});
             }
     }
     for (const std::string& link : splitList(*ctx.param<std::string>("obstacle_links"), " \t\n,;"))
-      for (int a : shapesOf(link, "obstacle_links")) {
-        if (model_.robotShapes()[static_cast<std::size_t>(a)].local.kind == ShapeKind::Box)
-          ctx.fail("parameter 'obstacle_links': link '" + link +
-                   "' has a box; box-obstacle rows are not supported (their distance is not smooth enough): use capsules");
+      for (int a : shapesOf(link, "obstacle_links"))
         for (int k = 0; k < model_.maxObstacles(); ++k) pairs_.push_back({a, -1, k});
-      }
     if (pairs_.empty()) ctx.fail("no pair: set 'pairs' and/or 'obstacle_links' (and max_obstacles > 0 on the component)");
     const int nv = model_.robot().model().nv;
     row_.setZero(nv);
@@ -137,10 +132,6 @@ class CollisionAvoidance final : public core::Term {
     DamperSettings s{*margin_, *influence_, *approach_speed_, *period_};
     validate(s);
     settings_ = s;
-  }
-  void checkKinds(core::SetupContext& ctx, int a, ShapeKind kb, const std::string& entry) const {
-    if (model_.robotShapes()[static_cast<std::size_t>(a)].local.kind == ShapeKind::Box && kb == ShapeKind::Box)
-      ctx.fail("parameter 'pairs': '" + entry + "' pairs two boxes; box-box rows are not supported: use a capsule on one side");
   }
 
   const CollisionModel& model_;

@@ -11,6 +11,8 @@
 #include <stride/model/center_of_mass.hpp>
 #include <stride/model/kinematics.hpp>
 
+#include "obstacles.hpp"
+
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -177,7 +179,11 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   setup.step = h;
   std::unique_ptr<Engine> engine = engine_kind == EngineKind::Ode ? makeOdeEngine(setup) : makeIdealEngine(setup);
   for (const auto& p : sc.pushes) engine->addPush(p);
+  for (const auto& o : sc.obstacles) engine->addObstacle(o);
   engine->reset(state.q, state.v);
+  std::vector<collision::Shape> obstacle_shapes;
+  for (const auto& o : sc.obstacles) obstacle_shapes.push_back(toShape(o));
+  std::vector<SimGeometry> robot_geometry;
 
   std::ofstream dump;
   if (opt.dump_problems) {
@@ -210,6 +216,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     for (const auto& f : sc.outputs.feet) hd << "," << f << "_x," << f << "_y," << f << "_z," << f << "_yaw," << f << "_contact";
     hd << ",support_x,support_y,hand_x,hand_y,hand_z,target_x,target_y,target_z,hand_error,torso_tilt";
     hd << ",status,solver_status,iterations";
+    if (!sc.obstacles.empty()) hd << ",obstacle_distance";
     for (const auto& l : levels) hd << ",viol_" << l.name;
     hd << ",ms_model,ms_assembly,ms_solve,ms_post,ms_total,ms_sim\n";
     std::fputs(hd.str().c_str(), log);
@@ -275,6 +282,18 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       ++next_set;
     }
     engine->state(state.q, state.v);
+    double obstacle_distance = std::numeric_limits<double>::infinity();
+    if (!sc.obstacles.empty()) {
+      // Measured on the simulated geometry at the state this cycle's command is computed for.
+      engine->robotGeometry(robot_geometry);
+      std::string link;
+      obstacle_distance = robotObstacleDistance(robot_geometry, obstacle_shapes, link);
+      if (obstacle_distance < sum.min_obstacle_distance) {
+        sum.min_obstacle_distance = obstacle_distance;
+        sum.min_obstacle_distance_time = t;
+        sum.min_obstacle_distance_link = link;
+      }
+    }
     const core::CycleResult& r = controller.update(state, t);
     if (!checked_signals) {
       have_plan_cop = optionalSignal(sc.outputs.planned_cop);
@@ -420,6 +439,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     std::fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", support.x(), support.y(), hand_pos.x(),
                  hand_pos.y(), hand_pos.z(), target.x(), target.y(), target.z(), hand_error, tilt);
     std::fprintf(log, ",%s,%s,%d", core::toString(r.status), hqp::toString(r.solver_status), r.iterations);
+    if (!sc.obstacles.empty()) std::fprintf(log, ",%.9g", obstacle_distance);
     const int solver_levels = controller.hierarchy().levelCount();
     for (int l = 0; l < static_cast<int>(levels.size()); ++l)
       std::fprintf(log, ",%.9g", l < solver_levels ? controller.solver().violationNormSq(l) : 0.0);
@@ -517,6 +537,17 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     js << "  \"status\": {\"solved\": " << status_count[0] << ", \"degraded\": " << status_count[1]
        << ", \"fallback\": " << status_count[2] << "},\n";
     js << "  \"cop_inside_support_ratio\": " << (sum.cop_inside_support_ratio >= 0 ? num(sum.cop_inside_support_ratio) : "null") << ",\n";
+    if (!sc.obstacles.empty()) {
+      js << "  \"min_obstacle_distance_m\": " << num(sum.min_obstacle_distance) << ",\n";
+      js << "  \"min_obstacle_distance_time_s\": " << num(sum.min_obstacle_distance_time) << ",\n";
+      js << "  \"min_obstacle_distance_link\": " << jsonString(sum.min_obstacle_distance_link) << ",\n";
+      js << "  \"obstacle_contacts\": [";
+      const auto touched = engine->obstacleContacts();
+      for (std::size_t i = 0; i < touched.size(); ++i) js << (i ? ", " : "") << jsonString(touched[i]);
+      js << "],\n";
+    } else {
+      js << "  \"min_obstacle_distance_m\": null,\n";
+    }
     js << "  \"cop_source\": " << jsonString(engine_kind == EngineKind::Ode ? "measured (ODE contact feedback)" : "ground reaction of the commanded motion (base rows of the dynamics)") << ",\n";
     js << "  \"real_time_factor\": " << num(sum.simulated_time / std::max(wall_total, 1e-9)) << ",\n";
     js << "  \"wall_s\": " << num(wall_total) << ",\n";

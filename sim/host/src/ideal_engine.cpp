@@ -2,6 +2,7 @@
 // are kept still kinematically and pushes are velocity jumps (eq. 23-24).
 #include <stride/sim/engine.hpp>
 #include <stride/sim/impact.hpp>
+#include <stride/sim/ode_world.hpp>
 
 #include <stride/model/configuration.hpp>
 #include <stride/model/kinematics.hpp>
@@ -29,9 +30,30 @@ class IdealEngine final : public Engine {
         J_(6, model_.nv) {
     for (const auto& f : setup.feet) feet_.push_back(model_.frameId(f));
     stance_.reserve(feet_.size());
+    urdf_ = setup.urdf;
   }
 
   EngineKind kind() const override { return EngineKind::Ideal; }
+
+  // Obstacles are only measured: an OdeWorld of the same URDF (never stepped) places the URDF's collision
+  // geometries at the integrated state.
+  void addObstacle(const SimGeometry& obstacle) override {
+    if (!geometry_) {
+      OdeSettings settings;
+      settings.time_step = step_;
+      geometry_ = std::make_unique<OdeWorld>(OdeWorld::fromUrdfFile(urdf_, settings));
+    }
+    geometry_->addObstacle(obstacle);
+  }
+  void robotGeometry(std::vector<SimGeometry>& out) const override {
+    if (!geometry_) {
+      out.clear();
+      return;
+    }
+    geometry_->setState(q_, v_);
+    geometry_->robotGeometry(out);
+  }
+  std::vector<std::string> obstacleContacts() const override { return {}; }
 
   void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& v) override {
     q_ = q;
@@ -111,6 +133,8 @@ class IdealEngine final : public Engine {
   Matrix6X J_;
   Eigen::VectorXd q_, v_, q_next_;
   long steps_ = 0;
+  std::string urdf_;
+  std::unique_ptr<OdeWorld> geometry_;  // placement of the collision geometries (obstacles only)
 };
 
 }  // namespace

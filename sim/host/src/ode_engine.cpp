@@ -82,6 +82,18 @@ class OdeEngine final : public Engine {
   }
 
  private:
+  void addObstacle(const SimGeometry& obstacle) override { world_.addObstacle(obstacle); }
+  void robotGeometry(std::vector<SimGeometry>& out) const override {
+    if (world_.obstacles().empty()) out.clear();
+    else world_.robotGeometry(out);
+  }
+  std::vector<std::string> obstacleContacts() const override {
+    std::vector<std::string> links;
+    for (const auto& e : world_.events())
+      if (e.kind == SimEvent::Kind::ObstacleContact) links.push_back(e.link);
+    return links;
+  }
+
   static OdeSettings settings(const EngineSetup& setup) {
     OdeSettings s;
     s.time_step = setup.step;

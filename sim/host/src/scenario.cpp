@@ -1,6 +1,8 @@
 // Scenario file reader: every element and attribute is known, every value checked, every error located.
 #include <stride/sim/scenario.hpp>
 
+#include "obstacles.hpp"
+
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -138,8 +140,8 @@ Scenario loadScenario(const std::string& path) {
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     if (tag != "controller" && tag != "simulation" && tag != "initial" && tag != "timeline" && tag != "pushes" &&
-        tag != "outputs")
-      r.fail(e, "unknown element; expected one of: controller, simulation, initial, timeline, pushes, outputs");
+        tag != "outputs" && tag != "obstacles")
+      r.fail(e, "unknown element; expected one of: controller, simulation, initial, timeline, pushes, obstacles, outputs");
     if (!seen.insert(tag).second) r.fail(e, "given twice");
     if (tag == "controller") {
       have_controller = true;
@@ -189,6 +191,44 @@ Scenario loadScenario(const std::string& path) {
         p.impulse = r.vec3(s, "impulse");
         p.duration = r.positive(s, "duration", false, p.duration);
         sc.pushes.push_back(p);
+      }
+    } else if (tag == "obstacles") {
+      r.checkAttributes(e, {"target"});
+      sc.obstacles_target = r.text(e, "target", false, sc.obstacles_target);
+      if (!sc.obstacles_target.empty() && sc.obstacles_target.find('.') == std::string::npos)
+        r.fail(e, "attribute 'target': expected object.parameter (e.g. collision.obstacles) or empty, got '" +
+                      sc.obstacles_target + "'");
+      for (const XMLElement* s = e->FirstChildElement(); s; s = s->NextSiblingElement()) {
+        const std::string kind = s->Name();
+        SimGeometry g;
+        if (kind == "sphere") {
+          r.checkAttributes(s, {"center", "radius"});
+          g.kind = SimGeometry::Kind::Sphere;
+          g.pose.translation() = r.vec3(s, "center");
+          g.size.x() = r.positive(s, "radius", true, 0);
+        } else if (kind == "capsule") {
+          r.checkAttributes(s, {"a", "b", "radius"});
+          const Eigen::Vector3d a = r.vec3(s, "a"), b = r.vec3(s, "b");
+          g = capsuleGeometry(a, b, r.positive(s, "radius", true, 0));
+        } else if (kind == "box") {
+          r.checkAttributes(s, {"center", "size", "rpy"});
+          g.kind = SimGeometry::Kind::Box;
+          g.pose.translation() = r.vec3(s, "center");
+          g.size = r.vec3(s, "size");
+          if (!(g.size.minCoeff() > 0)) r.fail(s, "attribute 'size': expected three lengths > 0");
+          const Eigen::Vector3d rpy = s->Attribute("rpy") ? r.vec3(s, "rpy") : Eigen::Vector3d::Zero();
+          g.pose.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+        } else {
+          r.fail(s, "unknown element; expected <sphere center radius>, <capsule a b radius> or <box center size rpy>");
+        }
+        sc.obstacles.push_back(g);
+      }
+      if (!sc.obstacles_target.empty() && !sc.obstacles.empty()) {
+        const auto dot = sc.obstacles_target.find('.');
+        sc.timeline.push_back({0.0, sc.obstacles_target.substr(0, dot), sc.obstacles_target.substr(dot + 1),
+                               obstaclesText(sc.obstacles), e->GetLineNum()});
       }
     } else if (tag == "outputs") {
       r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "planned_cop", "footsteps", "plots"});

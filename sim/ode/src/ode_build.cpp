@@ -78,6 +78,7 @@ int maxContacts(detail::GeomKind kind) { return kind == detail::GeomKind::Sphere
 OdeWorld::Impl::~Impl() {
   for (auto& g : geoms)
     if (g.id) dGeomDestroy(g.id);
+  for (dGeomID g : obstacle_geoms) dGeomDestroy(g);
   if (plane) dGeomDestroy(plane);
   if (contact_group) dJointGroupDestroy(contact_group);
   if (world) dWorldDestroy(world);  // also destroys the bodies and joints
@@ -173,6 +174,10 @@ void OdeWorld::Impl::build() {
       slot.link = g.link;
       slot.contact = g.contact;
       slot.max_contacts = maxContacts(g.kind);
+      slot.size = g.size;
+      slot.kind = g.kind == detail::GeomKind::Sphere ? SimGeometry::Kind::Sphere
+                  : g.kind == detail::GeomKind::Box  ? SimGeometry::Kind::Box
+                                                     : SimGeometry::Kind::Cylinder;
       switch (g.kind) {
         case detail::GeomKind::Sphere: slot.id = dCreateSphere(nullptr, g.size.x()); break;
         case detail::GeomKind::Box: slot.id = dCreateBox(nullptr, g.size.x(), g.size.y(), g.size.z()); break;
@@ -236,6 +241,7 @@ void OdeWorld::Impl::build() {
   joint_axis_before.assign(joints.size(), Eigen::Vector3d::Zero());
   joint_wrench.assign(joints.size(), JointWrench{});
   link_touching.assign(geoms.size(), 0);
+  link_touching_obstacle.assign(geoms.size(), 0);
   events.reserve(64);
 
   double mass = 0.0;

@@ -100,6 +100,8 @@ void OdeWorld::Impl::step() {
       n += k;
     }
   }
+  const int ground_contacts = n;
+  n += obstacleContacts(n, t);
   for (std::size_t b = 0; b < bodies.size(); ++b)
     if (bodies[b].id) body_position_before[b] = fromOde(dBodyGetPosition(bodies[b].id));
   for (std::size_t j = 0; j < joints.size(); ++j) {
@@ -126,7 +128,7 @@ void OdeWorld::Impl::step() {
     foot.points = 0;
     foot.in_contact = false;
   }
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < ground_contacts; ++i) {
     const detail::GeomSlot& g = geoms[static_cast<std::size_t>(contact_geom[static_cast<std::size_t>(i)])];
     if (!g.contact) continue;
     const int fi = bodies[static_cast<std::size_t>(g.body)].foot;

@@ -32,6 +32,8 @@ struct GeomSlot {
   std::string link;
   bool contact = false;
   int max_contacts = 1;
+  SimGeometry::Kind kind = SimGeometry::Kind::Sphere;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
 };
 
 struct PulseSlot {
@@ -80,6 +82,12 @@ struct OdeWorld::Impl {
   bool fallen = false;
   bool diverged = false;
 
+  // Static obstacles: their ODE geometries and descriptions, and per robot geometry whether its link has
+  // touched one already.
+  std::vector<dGeomID> obstacle_geoms;
+  std::vector<SimGeometry> obstacles;
+  std::vector<char> link_touching_obstacle;
+
   // Forward-kinematics workspace: link frame pose, angular velocity and origin velocity of each body.
   std::vector<Eigen::Isometry3d> fk_pose;
   std::vector<Eigen::Vector3d> fk_omega;
@@ -98,6 +106,8 @@ struct OdeWorld::Impl {
   void build();
   void forwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v);
   void step();
+  /// Contacts of every robot geometry with every obstacle, from contacts[first]; returns how many.
+  int obstacleContacts(int first, double t);
   /// Throws std::runtime_error (and marks the world diverged) if a body moves absurdly fast or is not finite.
   void checkDivergence(double t);
 };

@@ -48,6 +48,15 @@ class Engine {
   /// geometry and reports false.
   virtual bool nonFootContact() const = 0;
   virtual std::vector<PushReport> pushReports() const = 0;
+  /// Adds a static obstacle before the run: `ode` creates it in the world (the robot collides with it);
+  /// `ideal` has no collisions and only measures it.
+  virtual void addObstacle(const SimGeometry& obstacle) = 0;
+  /// The robot's collision geometries (the URDF's) at the current state, world frame. `ode`: the ODE
+  /// geometries as simulated; `ideal`: the same geometries placed at the integrated state. Only
+  /// available once an obstacle was added (it is what they are measured against); otherwise empty.
+  virtual void robotGeometry(std::vector<SimGeometry>& out) const = 0;
+  /// Links that touched an obstacle so far (ode; always empty for ideal).
+  virtual std::vector<std::string> obstacleContacts() const = 0;
 };
 
 /// Construction data common to both engines.

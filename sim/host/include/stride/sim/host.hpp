@@ -7,6 +7,7 @@
 #include <stride/sim/scenario.hpp>
 
 #include <optional>
+#include <limits>
 #include <string>
 
 namespace stride::sim {
@@ -36,6 +37,11 @@ struct RunSummary {
   double max_hand_error_after_settle = -1; ///< m, −1 without a target or no settled cycle
   int steps_taken = 0;
   double cop_inside_support_ratio = -1;    ///< −1 when no CoP was available
+  /// Smallest signed distance between the robot's simulated collision geometry and the scenario's
+  /// obstacles over all cycles [m] (+∞ without obstacles), when and which link.
+  double min_obstacle_distance = std::numeric_limits<double>::infinity();
+  double min_obstacle_distance_time = -1;
+  std::string min_obstacle_distance_link;
   Stats cycle_ms, solve_ms;
   double iterations_mean = 0;
   int iterations_max = 0;

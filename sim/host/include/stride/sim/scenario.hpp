@@ -4,6 +4,8 @@
 /// simulates it, for how long, what changes on the way (parameter timeline, pushes) and what is measured.
 /// The format is documented in docs/sim.md, section "Scenario files".
 
+#include <stride/sim/ode_geometry.hpp>
+
 #include <Eigen/Core>
 
 #include <stdexcept>
@@ -72,6 +74,12 @@ struct Scenario {
   std::string posture;            ///< initial posture name of the robot description ("" = its default)
   std::vector<TimelineEntry> timeline;  ///< sorted by time (stable)
   std::vector<Push> pushes;             ///< sorted by time (stable)
+  /// Static obstacles (<obstacles>): world-fixed spheres, capsules and boxes, created in the engine's world
+  /// (ODE: static geometries the robot collides with) and measured against the robot every cycle. Their
+  /// text form (stride/collision/shape_text.hpp) is given to the controller at t = 0 through a timeline
+  /// entry on `obstacles_target` ("object.parameter"; empty: not given).
+  std::vector<SimGeometry> obstacles;
+  std::string obstacles_target = "collision.obstacles";
   ScenarioOutputs outputs;
 };
 

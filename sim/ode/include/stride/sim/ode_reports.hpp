@@ -45,11 +45,13 @@ struct SimEvent {
     /// A geometry that is not a foot contact point touched the ground (it is still simulated as contact).
     /// Raised once per link, the first time.
     Fall,
+    /// A robot geometry touched a static obstacle (OdeWorld::addObstacle). Raised once per link.
+    ObstacleContact,
   };
   Kind kind = Kind::Fall;
   /// Simulated time [s] at the start of the step in which it happened.
   double time = 0.0;
-  /// The URDF link whose geometry touched the ground.
+  /// The URDF link whose geometry touched the ground (or the obstacle).
   std::string link;
 };
 

@@ -3,6 +3,7 @@
 /// An ODE 0.16 (double precision) world built from a URDF, driven by joint torques, read and written in
 /// the project's generalized coordinates.
 
+#include <stride/sim/ode_geometry.hpp>
 #include <stride/sim/ode_reports.hpp>
 #include <stride/sim/ode_settings.hpp>
 
@@ -113,6 +114,17 @@ class OdeWorld {
   Eigen::Vector3d linearMomentum() const;
   /// World pose of a URDF link frame (also of links merged by fixed joints). Throws std::out_of_range.
   Eigen::Isometry3d linkPose(const std::string& link) const;
+
+  /// Adds a static obstacle (kind Sphere, Box or Capsule; link ignored): a world-fixed ODE geometry that
+  /// every robot geometry collides with from the next step on (soft contacts with the ground's settings;
+  /// the first touch of each link raises an ObstacleContact event). Returns its index. Throws
+  /// std::invalid_argument on a cylinder or a size ≤ 0.
+  int addObstacle(const SimGeometry& obstacle);
+  /// The obstacles added so far.
+  const std::vector<SimGeometry>& obstacles() const;
+  /// Every robot collision geometry at its current world pose, in construction order (`out` is resized
+  /// to their number; no allocation when it already has that size).
+  void robotGeometry(std::vector<SimGeometry>& out) const;
 
  private:
   struct Impl;

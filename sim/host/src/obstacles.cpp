@@ -1,0 +1,66 @@
+// Static obstacles of a scenario (see obstacles.hpp).
+#include "obstacles.hpp"
+
+#include <stride/collision/distance.hpp>
+#include <stride/collision/shape_text.hpp>
+
+#include <limits>
+
+namespace stride::sim {
+
+SimGeometry capsuleGeometry(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) {
+  SimGeometry g;
+  g.kind = SimGeometry::Kind::Capsule;
+  const Eigen::Vector3d axis = b - a;
+  g.size = Eigen::Vector3d(radius, axis.norm(), 0.0);
+  g.pose.translation() = 0.5 * (a + b);
+  g.pose.linear() = axis.norm() > 0 ? Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix()
+                                    : Eigen::Matrix3d::Identity();
+  return g;
+}
+
+collision::Shape toShape(const SimGeometry& g) {
+  collision::Shape s;
+  switch (g.kind) {
+    case SimGeometry::Kind::Sphere:
+      s.kind = collision::ShapeKind::Sphere;
+      s.sphere = {g.pose.translation(), g.size.x()};
+      break;
+    case SimGeometry::Kind::Box:
+      s.kind = collision::ShapeKind::Box;
+      s.box = {g.pose, 0.5 * g.size};
+      break;
+    case SimGeometry::Kind::Cylinder:
+    case SimGeometry::Kind::Capsule: {
+      s.kind = collision::ShapeKind::Capsule;
+      const Eigen::Vector3d half = 0.5 * g.size.y() * g.pose.linear().col(2);
+      s.capsule = {g.pose.translation() - half, g.pose.translation() + half, g.size.x()};
+      break;
+    }
+  }
+  return s;
+}
+
+std::string obstaclesText(const std::vector<SimGeometry>& obstacles) {
+  std::string text;
+  for (const auto& o : obstacles) text += (text.empty() ? "" : "; ") + collision::formatShape(toShape(o));
+  return text;
+}
+
+double robotObstacleDistance(const std::vector<SimGeometry>& robot, const std::vector<collision::Shape>& obstacles,
+                             std::string& link) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& g : robot) {
+    const collision::Shape s = toShape(g);
+    for (const auto& o : obstacles) {
+      const double d = collision::distance(s, o).distance;
+      if (d < best) {
+        best = d;
+        link = g.link;
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace stride::sim

@@ -1,0 +1,131 @@
+// The collision plugin through the Controller: a hierarchy with the HRP-2 collision model, a pole near the
+// right forearm moving toward it and the dampers as the only level (least-norm q̈ under them); the
+// command respects every active damper row (recomputed here from the library), rows are infinite out of
+// the influence zone, and bad input gives errors naming the file, the line and the element.
+#include <stride/collision/damper.hpp>
+#include <stride/collision/distance.hpp>
+#include <stride/collision/distance_rows.hpp>
+#include <stride/collision/shape_text.hpp>
+#include <stride/core/controller.hpp>
+#include <stride/core/errors.hpp>
+#include <stride/core/robot_model.hpp>
+#include <stride/model/all.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace sc = stride::core;
+using namespace stride::collision;
+
+const char* kForearm = "RARM_LINK3 capsule 0 0 -0.04  0 0 -0.21  0.04";
+
+std::string writeConfig(const std::string& name, const std::string& shapes, const std::string& term_attributes,
+                        const std::string& obstacles = "") {
+  const fs::path dir = fs::temp_directory_path() / "stride_collision_test";
+  fs::create_directories(dir);
+  const fs::path file = dir / name;
+  std::ofstream o(file);
+  o << "<?xml version=\"1.0\"?>\n<stride version=\"1\">\n"
+    << "  <plugins path=\"" << STRIDE_COLLISION_PLUGIN_DIR << "\"><library name=\"stride_collision\"/></plugins>\n"
+    << "  <robot name=\"robot\" description=\"" << STRIDE_ROBOTS_DIR << "/hrp2/hrp2.robot.xml\"/>\n"
+    << "  <components>\n"
+    << "    <component name=\"collision\" type=\"collision_model\" robot=\"robot\" max_obstacles=\"2\"\n"
+    << "               shapes=\"" << shapes << "\" obstacles=\"" << obstacles << "\"/>\n"
+    << "  </components>\n"
+    << "  <hierarchy>\n"
+    << "    <level name=\"safety\">\n"
+    << "      <term name=\"avoid\" type=\"collision_avoidance\" " << term_attributes << "/>\n"
+    << "    </level>\n"
+    << "  </hierarchy>\n</stride>\n";
+  return file.string();
+}
+
+std::string errorOf(const std::string& file) {
+  try {
+    sc::Controller c(file);
+  } catch (const sc::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(CollisionPlugin, ErrorsNameFileLineAndElement) {
+  const std::string f1 = writeConfig("unknown_link.xml", "RARM_LINKX capsule 0 0 0 0 0 -0.2 0.04", "obstacle_links=\"RARM_LINKX\"");
+  const std::string e1 = errorOf(f1);
+  EXPECT_NE(e1.find(f1 + ":6:"), std::string::npos) << e1;
+  EXPECT_NE(e1.find("component[collision]"), std::string::npos) << e1;
+  EXPECT_NE(e1.find("the robot has no link 'RARM_LINKX'"), std::string::npos) << e1;
+
+  const std::string f2 = writeConfig("bad_radius.xml", std::string(kForearm) + "; RARM_LINK2 sphere 0 0 0 -0.1", "obstacle_links=\"RARM_LINK3\"");
+  const std::string e2 = errorOf(f2);
+  EXPECT_NE(e2.find(f2 + ":6:"), std::string::npos) << e2;
+  EXPECT_NE(e2.find("entry 2 ('RARM_LINK2 sphere 0 0 0 -0.1'): sphere radius must be > 0"), std::string::npos) << e2;
+
+  const std::string f3 = writeConfig("no_shape.xml", kForearm, "pairs=\"RARM_LINK3:CHEST_LINK1\"");
+  const std::string e3 = errorOf(f3);
+  EXPECT_NE(e3.find(f3 + ":11:"), std::string::npos) << e3;
+  EXPECT_NE(e3.find("term[avoid]"), std::string::npos) << e3;
+  EXPECT_NE(e3.find("link 'CHEST_LINK1' has no collision shape; links with shapes: RARM_LINK3"), std::string::npos) << e3;
+
+  const std::string f4 = writeConfig("bad_damper.xml", kForearm, "obstacle_links=\"RARM_LINK3\" margin=\"0.1\" influence=\"0.05\"");
+  const std::string e4 = errorOf(f4);
+  EXPECT_NE(e4.find(f4 + ":11:"), std::string::npos) << e4;
+  EXPECT_NE(e4.find("influence must be > margin"), std::string::npos) << e4;
+}
+
+TEST(CollisionPlugin, CommandRespectsTheDampersAndObstaclesChangeAtRunTime) {
+  // Find where the forearm is at the initial state, and put a pole 4 cm from it (inside the influence zone).
+  stride::Model model = stride::loadUrdf(std::string(STRIDE_ROBOTS_DIR) + "/hrp2/hrp2.urdf");
+  const std::string file = writeConfig("pole.xml", kForearm, "obstacle_links=\"RARM_LINK3\" margin=\"0.02\" influence=\"0.1\"");
+  sc::Controller c(file);
+  sc::RobotState s = c.initialState();
+  const auto& robot = c.component<sc::RobotModel>("robot");
+  (void)c.update(s, 0.0);
+  // No obstacle: every row has infinite bounds, distances are +inf.
+  EXPECT_TRUE((c.signal("avoid.distance").array() == std::numeric_limits<double>::infinity()).all());
+  const auto f = static_cast<std::size_t>(model.frameId("RARM_LINK3"));
+  const Eigen::Vector3d elbow_axis_mid = robot.data().frame_translation[f] + robot.data().frame_rotation[f] * Eigen::Vector3d(0, 0, -0.125);
+  const Eigen::Vector3d pole_xy = elbow_axis_mid + Eigen::Vector3d(0.0, -(0.04 + 0.04 + 0.03), 0.0);
+  std::ostringstream pole;
+  pole << "capsule " << pole_xy.x() << " " << pole_xy.y() << " 0  " << pole_xy.x() << " " << pole_xy.y() << " 1.5  0.03";
+  c.setParameterText("collision", "obstacles", pole.str());
+  // The robot's arm swings toward the pole at 0.3 m/s (faster than the damper allows at that distance).
+  s.v.setZero();
+  s.v[6 + model.jointIndex("RARM_JOINT1")] = 0.3 / 0.4;  // shoulder roll: the forearm moves sideways
+  const auto& r = c.update(s, 0.005);
+  ASSERT_EQ(r.status, sc::CycleStatus::Solved) << r.message;
+  const Eigen::VectorXd dist = c.signal("avoid.distance");
+  ASSERT_EQ(dist.size(), 2);                                 // one forearm shape × 2 obstacle slots
+  EXPECT_EQ(dist[1], std::numeric_limits<double>::infinity());  // empty slot
+  // Recompute the row from the library at this state.
+  Shape forearm = parseShapes(kForearm, true)[0].shape;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = robot.data().frame_rotation[f];
+  T.translation() = robot.data().frame_translation[f];
+  const Shape pole_shape = parseShapes(pole.str(), false)[0].shape;
+  const Distance d = distance(transformed(forearm, T), pole_shape);
+  EXPECT_NEAR(dist[0], d.distance, 1e-12);
+  EXPECT_NEAR(d.distance, 0.03, 0.01);
+  PointAttachment at;
+  at.jacobian = &robot.data().frame_jacobian[f];
+  at.bias = robot.data().frame_bias[f];
+  at.origin = T.translation();
+  Eigen::RowVectorXd g(model.nv);
+  const double beta = distanceRow(at, d.point_a, PointAttachment{}, d.point_b, d.normal, s.v, g);
+  const DamperSettings ds{0.02, 0.1, 0.2, 0.005};
+  const double lower = damperAccelerationLowerBound(d.distance, g.dot(s.v), ds);
+  const Eigen::VectorXd qdd = c.value("qdd");
+  EXPECT_GE(g.dot(qdd) + beta, lower - 1e-9);
+  EXPECT_LT(g.dot(s.v), 0.0) << "the arm was meant to approach the pole";
+  // Too many obstacles: rejected, the old value stays.
+  EXPECT_THROW(c.setParameterText("collision", "obstacles", "sphere 0 0 0 1; sphere 1 0 0 1; sphere 2 0 0 1"), sc::Error);
+  (void)c.update(s, 0.01);
+  EXPECT_NEAR(c.signal("avoid.distance")[0], d.distance, 1e-12);
+}
+
+}  // namespace
