@@ -21,3 +21,18 @@ if(TARGET stride_collision AND TARGET stride_core)
   add_dependencies(test_collision_plugin stride_collision)
   gtest_discover_tests(test_collision_plugin PROPERTIES LABELS plugins DISCOVERY_TIMEOUT 30)
 endif()
+
+# plugins/collision built out of tree against an install of this build and loaded by the already-built
+# stride-sim / stride-check (cmake --install needs the whole build: ./stride build).
+if(TARGET stride-sim AND TARGET stride-check)
+  add_test(NAME collision_plugin_out_of_tree
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/oot
+      -DGENERATOR=${CMAKE_GENERATOR}
+      -DSTRIDE_SIM=$<TARGET_FILE:stride-sim>
+      -DSTRIDE_CHECK=$<TARGET_FILE:stride-check>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/oot_test.cmake)
+  set_tests_properties(collision_plugin_out_of_tree PROPERTIES LABELS plugins TIMEOUT 600)
+endif()

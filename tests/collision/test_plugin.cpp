@@ -96,7 +96,7 @@ TEST(CollisionPlugin, CommandRespectsTheDampersAndObstaclesChangeAtRunTime) {
   c.setParameterText("collision", "obstacles", pole.str());
   // The robot's arm swings toward the pole at 0.3 m/s (faster than the damper allows at that distance).
   s.v.setZero();
-  s.v[6 + model.jointIndex("RARM_JOINT1")] = 0.3 / 0.4;  // shoulder roll: the forearm moves sideways
+  s.v[6 + model.jointIndex("RARM_JOINT1")] = -0.3 / 0.4;  // shoulder roll: the forearm moves outward (−y)
   const auto& r = c.update(s, 0.005);
   ASSERT_EQ(r.status, sc::CycleStatus::Solved) << r.message;
   const Eigen::VectorXd dist = c.signal("avoid.distance");

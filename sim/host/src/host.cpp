@@ -544,7 +544,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       js << "  \"obstacle_contacts\": [";
       const auto touched = engine->obstacleContacts();
       for (std::size_t i = 0; i < touched.size(); ++i) js << (i ? ", " : "") << jsonString(touched[i]);
-      js << "],\n";
+      js << "],\n  \"obstacle_contact_count\": " << touched.size() << ",\n";
     } else {
       js << "  \"min_obstacle_distance_m\": null,\n";
     }
