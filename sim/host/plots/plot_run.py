@@ -17,7 +17,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.patches import Polygon  # noqa: E402
+from matplotlib.patches import Circle, Polygon  # noqa: E402
 
 
 def read_log(path):
@@ -56,6 +56,26 @@ def mark_pushes(ax, summary):
                    label="push" if i == 0 else None)
 
 
+def draw_obstacles(ax, summary):
+    """Footprints of the scenario's obstacles on the ground (capsules and spheres as their projected
+    outline, boxes as their rectangle)."""
+    for k, o in enumerate(summary.get("obstacles", [])):
+        label = "obstacle" if k == 0 else None
+        style = dict(facecolor="tab:red", alpha=0.25, edgecolor="tab:red")
+        if o["kind"] == "sphere":
+            ax.add_patch(Circle(o["center"][:2], o["radius"], label=label, **style))
+        elif o["kind"] == "capsule":
+            for end in ("a", "b"):
+                ax.add_patch(Circle(o[end][:2], o["radius"], label=label if end == "a" else None, **style))
+        elif o["kind"] == "box":
+            c, s, yaw = o["center"], o["size"], o["yaw"]
+            pts = []
+            for dx, dy in ((1, 1), (-1, 1), (-1, -1), (1, -1)):
+                x, y = 0.5 * dx * s[0], 0.5 * dy * s[1]
+                pts.append((c[0] + math.cos(yaw) * x - math.sin(yaw) * y, c[1] + math.sin(yaw) * x + math.cos(yaw) * y))
+            ax.add_patch(Polygon(pts, closed=True, label=label, **style))
+
+
 def main(out):
     cols, num = read_log(os.path.join(out, "log.csv"))
     with open(os.path.join(out, "summary.json")) as f:
@@ -86,6 +106,7 @@ def main(out):
         ax.plot(tx, ty, color="tab:red", marker="x", markersize=4, linestyle="-", linewidth=0.8, label="target")
     if any(not math.isnan(v) for v in num("cop_x")):
         ax.plot(num("cop_x"), num("cop_y"), color="tab:gray", linewidth=0.5, alpha=0.6, label="CoP (measured)")
+    draw_obstacles(ax, summary)
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
@@ -136,6 +157,20 @@ def main(out):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "solver.png"), dpi=110)
     plt.close(fig)
+    # Robot-obstacle distance (scenarios with <obstacles>), measured on the simulated geometry.
+    if "obstacle_distance" in cols:
+        fig, ax = plt.subplots(figsize=(9, 3.5))
+        ax.plot(t, num("obstacle_distance"), color="tab:blue", linewidth=0.9, label="robot-obstacle distance")
+        ax.axhline(0.0, color="black", linewidth=0.6)
+        ax.set_ylabel("distance [m]")
+        ax.set_xlabel("time [s]")
+        ax.set_title("Smallest distance robot-obstacles: %s; min %.4f m (%s)" % (
+            title, summary.get("min_obstacle_distance_m") or float("nan"), summary.get("min_obstacle_distance_link", "")))
+        ax.grid(True, linewidth=0.3)
+        ax.legend(loc="best", fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "obstacle_distance.png"), dpi=110)
+        plt.close(fig)
     print("figures written to %s" % out)
 
 

@@ -545,6 +545,9 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       const auto touched = engine->obstacleContacts();
       for (std::size_t i = 0; i < touched.size(); ++i) js << (i ? ", " : "") << jsonString(touched[i]);
       js << "],\n  \"obstacle_contact_count\": " << touched.size() << ",\n";
+      js << "  \"obstacles\": [";
+      for (std::size_t i = 0; i < obstacle_shapes.size(); ++i) js << (i ? ", " : "") << obstacleJson(obstacle_shapes[i]);
+      js << "],\n";
     } else {
       js << "  \"min_obstacle_distance_m\": null,\n";
     }

@@ -4,6 +4,8 @@
 #include <stride/collision/distance.hpp>
 #include <stride/collision/shape_text.hpp>
 
+#include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace stride::sim {
@@ -45,6 +47,32 @@ std::string obstaclesText(const std::vector<SimGeometry>& obstacles) {
   std::string text;
   for (const auto& o : obstacles) text += (text.empty() ? "" : "; ") + collision::formatShape(toShape(o));
   return text;
+}
+
+std::string obstacleJson(const collision::Shape& s) {
+  auto v3 = [](const Eigen::Vector3d& v) {
+    char b[128];
+    std::snprintf(b, sizeof b, "[%.9g, %.9g, %.9g]", v.x(), v.y(), v.z());
+    return std::string(b);
+  };
+  auto num = [](double x) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.9g", x);
+    return std::string(b);
+  };
+  switch (s.kind) {
+    case collision::ShapeKind::Sphere:
+      return "{\"kind\": \"sphere\", \"center\": " + v3(s.sphere.center) + ", \"radius\": " + num(s.sphere.radius) + "}";
+    case collision::ShapeKind::Capsule:
+      return "{\"kind\": \"capsule\", \"a\": " + v3(s.capsule.a) + ", \"b\": " + v3(s.capsule.b) +
+             ", \"radius\": " + num(s.capsule.radius) + "}";
+    case collision::ShapeKind::Box: {
+      const Eigen::Matrix3d& R = s.box.pose.linear();
+      return "{\"kind\": \"box\", \"center\": " + v3(s.box.pose.translation()) + ", \"size\": " + v3(2.0 * s.box.half) +
+             ", \"yaw\": " + num(std::atan2(R(1, 0), R(0, 0))) + "}";
+    }
+  }
+  return "{}";
 }
 
 double robotObstacleDistance(const std::vector<SimGeometry>& robot, const std::vector<collision::Shape>& obstacles,

@@ -20,6 +20,10 @@ collision::Shape toShape(const SimGeometry& g);
 /// The obstacles in the text form of the collision plugin's `obstacles` parameter.
 std::string obstaclesText(const std::vector<SimGeometry>& obstacles);
 
+/// `{"kind": "sphere", "center": [..], "radius": r}`, `{"kind": "capsule", "a": [..], "b": [..], "radius": r}` or
+/// `{"kind": "box", "center": [..], "size": [..], "yaw": ψ}` (for the figures; world frame, m, rad).
+std::string obstacleJson(const collision::Shape& s);
+
 /// Smallest signed distance between the robot geometries and the obstacles [m] (+∞ without obstacles);
 /// `link` gets the robot link of the closest pair. Exact for spheres, boxes and capsules (collision
 /// library), conservative for cylinders (see toShape).
