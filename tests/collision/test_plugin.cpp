@@ -10,6 +10,7 @@
 #include <stride/core/errors.hpp>
 #include <stride/core/robot_model.hpp>
 #include <stride/model/all.hpp>
+#include <stride/testing/allocation_counter.hpp>
 
 #include <gtest/gtest.h>
 
@@ -126,6 +127,26 @@ TEST(CollisionPlugin, CommandRespectsTheDampersAndObstaclesChangeAtRunTime) {
   EXPECT_THROW(c.setParameterText("collision", "obstacles", "sphere 0 0 0 1; sphere 1 0 0 1; sphere 2 0 0 1"), sc::Error);
   (void)c.update(s, 0.01);
   EXPECT_NEAR(c.signal("avoid.distance")[0], d.distance, 1e-12);
+}
+
+TEST(CollisionPlugin, NoHeapAllocationInACycle) {
+  // Pole close to the forearm (rows inside the influence zone) and an empty obstacle slot.
+  const std::string file = writeConfig("alloc.xml", std::string(kForearm) + "; CHEST_LINK1 box -0.03 0 0.13 0 0 0 0.3 0.35 0.26",
+                                       "pairs=\"RARM_LINK3:CHEST_LINK1\" obstacle_links=\"RARM_LINK3,CHEST_LINK1\"",
+                                       "capsule 0.1 -0.37 0  0.1 -0.37 1.5  0.03");
+  sc::Controller c(file);
+  sc::RobotState s = c.initialState();
+  (void)c.update(s, 0.0);
+  long allocations = 0;
+  for (int i = 1; i < 20; ++i) {
+    s.v.setConstant(0.01 * i);
+    stride::testing::AllocationCounter counter;
+    const auto& r = c.update(s, 0.005 * i);
+    allocations += counter.count();
+    ASSERT_NE(r.status, sc::CycleStatus::Fallback) << r.message;
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_TRUE(c.signal("avoid.distance").head(2).allFinite());
 }
 
 }  // namespace

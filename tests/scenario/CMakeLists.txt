@@ -9,7 +9,7 @@ if(NOT TARGET stride_sim_host)
 endif()
 option(STRIDE_SCENARIO_FULL "Register the full-length scenario runs (label scenario_full)" OFF)
 
-add_executable(stride_test_scenario test_scenario_parse.cpp test_impact.cpp test_host.cpp)
+add_executable(stride_test_scenario test_scenario_parse.cpp test_scenario_obstacles.cpp test_impact.cpp test_host.cpp)
 target_link_libraries(stride_test_scenario PRIVATE stride_sim_host stride_model stride_compile_options GTest::gtest_main)
 target_compile_definitions(stride_test_scenario PRIVATE
   STRIDE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/configs/scenarios"

@@ -9,7 +9,8 @@ add_executable(stride_test_sim_ode
   test_ode_state.cpp
   test_ode_free_fall.cpp
   test_ode_pulse.cpp
-  test_ode_contacts.cpp)
+  test_ode_contacts.cpp
+  test_ode_obstacles.cpp)
 target_link_libraries(stride_test_sim_ode PRIVATE stride_sim_ode stride_compile_options GTest::gtest_main)
 target_compile_definitions(stride_test_sim_ode PRIVATE
   STRIDE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
