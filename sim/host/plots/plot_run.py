@@ -164,8 +164,10 @@ def main(out):
         ax.axhline(0.0, color="black", linewidth=0.6)
         ax.set_ylabel("distance [m]")
         ax.set_xlabel("time [s]")
-        ax.set_title("Smallest distance robot-obstacles: %s; min %.4f m (%s)" % (
-            title, summary.get("min_obstacle_distance_m") or float("nan"), summary.get("min_obstacle_distance_link", "")))
+        ax.set_title("Robot-obstacle distance: %s\nmin %.4f m at %.2f s (%s)" % (
+            title, summary.get("min_obstacle_distance_m") or float("nan"),
+            summary.get("min_obstacle_distance_time_s") or float("nan"), summary.get("min_obstacle_distance_link", "")),
+            fontsize=10)
         ax.grid(True, linewidth=0.3)
         ax.legend(loc="best", fontsize=8)
         fig.tight_layout()
