@@ -2,7 +2,8 @@
 <!--
   HRP-2 walking with a right-hand target: the thesis's 5-level hierarchy (A. Sherikov, PhD thesis, ch. 6;
   the LexLS snapshot test_01.dat). One problem per 5 ms cycle over q̈, the contact wrenches and the
-  point-mass preview (c̈₀, ẑ, Δp̂). See docs/walking-plugins.md.
+  point-mass preview (c̈₀, ẑ, Δp̂). See docs/walking-plugins.md. Level 2 (collision avoidance, self-collision
+  of the right arm and the scenario's obstacles; docs/collision.md) is an addition to the thesis's levels.
 -->
 <stride version="1">
   <include file="hrp2_walking_components.xml"/>
@@ -30,10 +31,10 @@
       <term name="swing_foot" type="swing_foot_coupling"/>
     </level>
 
-    <!-- Collision avoidance (docs/collision.md): velocity dampers on the distances between the right arm
-         and the trunk and right leg (always), and between the listed links and the scenario's obstacles
-         (switched on by scenarios that have obstacles). Below the whole body, so that the dynamics and
-         contacts hold when a damper cannot; above the walking objectives. -->
+    <!-- 2: collision avoidance (docs/collision.md, not in the thesis): velocity dampers on the distances
+         between the right arm and the trunk and right leg (always), and between the listed links and the
+         scenario's obstacles (switched on by scenarios that have obstacles). Below the whole body, so that
+         the dynamics and contacts hold when a damper cannot; above the walking objectives. -->
     <level name="collision">
       <term name="self_collision" type="collision_avoidance" margin="0.01" influence="0.05" approach_speed="0.2"
             pairs="RARM_LINK2,RARM_LINK3,RARM_LINK4,RARM_LINK5,RARM_LINK6:CHEST_LINK1,BODY,RLEG_LINK2,RLEG_LINK3"/>
@@ -42,19 +43,19 @@
             obstacle_links="RARM_LINK0,RARM_LINK2,RARM_LINK3,RARM_LINK4,RARM_LINK5,RARM_LINK6,CHEST_LINK1,BODY,RLEG_LINK2,RLEG_LINK3,LLEG_LINK2,LLEG_LINK3,RLEG_LINK5,LLEG_LINK5"/>
     </level>
 
-    <!-- 2: terminal capturability of the preview (eq. 14); on its own level: when a push makes it
+    <!-- 3: terminal capturability of the preview (eq. 14); on its own level: when a push makes it
          infeasible, the whole body above stays satisfied. -->
     <level name="capturability">
       <term name="capturability" type="capturability"/>
     </level>
 
-    <!-- 3: orientations above the objectives, so that the swing foot does not land tilted after a push. -->
+    <!-- 4: orientations above the objectives, so that the swing foot does not land tilted after a push. -->
     <level name="orientations">
       <term name="torso" type="frame_orientation" frame="torso" kp="25" kd="10"/>
       <term name="swing_foot_orientation" type="swing_foot_orientation" kp="100" kd="20"/>
     </level>
 
-    <!-- 4: weighted objectives. A row of weight w contributes w² · violation². CoP centering must dominate
+    <!-- 5: weighted objectives. A row of weight w contributes w² · violation². CoP centering must dominate
          this level (thesis ch. 6): otherwise the hand pulls the CoP to the front edges of the soles. -->
     <level name="objectives">
       <!-- eq. 17. Weight 0.5: the hand wins against posture, loses against CoP centering (√150 on 2N rows). -->

@@ -6,7 +6,6 @@
 #include <stride/collision/distance.hpp>
 
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 namespace stride::collision::plugin {
