@@ -92,7 +92,11 @@ class CollisionAvoidance final : public core::Term {
     distance_ = ctx.declareSignal("distance", static_cast<int>(pairs_.size()), "m");
   }
 
-  void onParameterChanged(std::string_view) override { readSettings(); }
+  void onParameterChanged(std::string_view name) override {
+    if (name == "pairs" || name == "obstacle_links")
+      throw std::invalid_argument("parameter '" + std::string(name) + "' cannot change at run time (it sizes the rows)");
+    readSettings();
+  }
 
   int rowCount(const core::CycleInput&) override { return static_cast<int>(pairs_.size()); }
 
