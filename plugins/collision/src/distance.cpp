@@ -2,6 +2,7 @@
 #include <stride/collision/distance.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -40,9 +41,23 @@ Distance flipped(const Distance& d) {
   return out;
 }
 
-/// Segment [p0, p1] (radius r) against a box: golden-section minimisation of the convex function
-/// t ↦ signed distance of p0 + t (p1 − p0) to the box.
-Distance segmentBox(const Vector3d& p0, const Vector3d& p1, double r, const Box& box) {
+/// The 12 edges of a box as segments: its 8 vertices (bit k of the index = sign along axis k), each edge
+/// joining two vertices that differ in one bit.
+template <class F>
+void forEachEdge(const Box& box, F&& f) {
+  std::array<Vector3d, 8> v;
+  for (int i = 0; i < 8; ++i) {
+    const Vector3d u((i & 1 ? 1 : -1) * box.half.x(), (i & 2 ? 1 : -1) * box.half.y(), (i & 4 ? 1 : -1) * box.half.z());
+    v[static_cast<std::size_t>(i)] = box.pose * u;
+  }
+  for (int i = 0; i < 8; ++i)
+    for (int k = 0; k < 3; ++k)
+      if (!(i & (1 << k))) f(v[static_cast<std::size_t>(i)], v[static_cast<std::size_t>(i | (1 << k))]);
+}
+
+/// Segment [p0, p1] (radius r) meeting a box: golden-section minimisation of the convex function
+/// t ↦ signed distance of p0 + t (p1 − p0) to the box (the depth of the deepest segment point).
+Distance segmentInBox(const Vector3d& p0, const Vector3d& p1, double r, const Box& box) {
   const Vector3d d = p1 - p0;
   Vector3d closest, normal;
   auto f = [&](double t) { return pointBoxDistance(p0 + t * d, box, closest, normal); };
@@ -87,24 +102,61 @@ Distance segmentBox(const Vector3d& p0, const Vector3d& p1, double r, const Box&
   return out;
 }
 
-/// The 12 edges of a box as segments (vertex pairs).
-template <class F>
-void forEachEdge(const Box& box, F&& f) {
-  const Eigen::Matrix3d& R = box.pose.linear();
-  const Vector3d& c = box.pose.translation();
+
+/// Does the segment [p0, p1] meet the box (closed)? Clipping of the segment by the three slabs.
+bool segmentMeetsBox(const Vector3d& p0, const Vector3d& p1, const Box& box) {
+  const Eigen::Matrix3d Rt = box.pose.linear().transpose();
+  const Vector3d u0 = Rt * (p0 - box.pose.translation()), du = Rt * (p1 - p0);
+  double lo = 0.0, hi = 1.0;
   for (int k = 0; k < 3; ++k) {
-    const int i = (k + 1) % 3, j = (k + 2) % 3;
-    for (int si = -1; si <= 1; si += 2)
-      for (int sj = -1; sj <= 1; sj += 2) {
-        Vector3d u = Vector3d::Zero();
-        u[i] = si * box.half[i];
-        u[j] = sj * box.half[j];
-        Vector3d u0 = u, u1 = u;
-        u0[k] = -box.half[k];
-        u1[k] = box.half[k];
-        f(Vector3d(c + R * u0), Vector3d(c + R * u1));
-      }
+    if (std::abs(du[k]) < 1e-300) {
+      if (std::abs(u0[k]) > box.half[k]) return false;
+      continue;
+    }
+    double t1 = (-box.half[k] - u0[k]) / du[k], t2 = (box.half[k] - u0[k]) / du[k];
+    if (t1 > t2) std::swap(t1, t2);
+    lo = std::max(lo, t1);
+    hi = std::min(hi, t2);
+    if (lo > hi) return false;
   }
+  return true;
+}
+
+/// Segment [p0, p1] (radius r) against a box. Apart: the closest pair is an end point against the box or
+/// the segment against one of the 12 edges (a segment passing over a face crosses an edge of it in
+/// projection, at the same height), so the least of these 14 closed forms is exact. Meeting: segmentInBox.
+Distance segmentBox(const Vector3d& p0, const Vector3d& p1, double r, const Box& box) {
+  Vector3d closest, normal;
+  Distance out;
+  auto fromEnd = [&](const Vector3d& x) {
+    const double dc = pointBoxDistance(x, box, closest, normal);
+    out.distance = dc - r;
+    out.normal = -normal;
+    out.point_a = x - r * normal;
+    out.point_b = closest;
+  };
+  if ((p1 - p0).squaredNorm() == 0.0) {
+    fromEnd(p0);
+    return out;
+  }
+  if (segmentMeetsBox(p0, p1, box)) return segmentInBox(p0, p1, r, box);
+  fromEnd(p0);
+  const Distance at_p0 = out;
+  fromEnd(p1);
+  if (at_p0.distance <= out.distance) out = at_p0;
+  forEachEdge(box, [&](const Vector3d& e0, const Vector3d& e1) {
+    double s, t;
+    closestSegmentParameters(p0, p1, e0, e1, s, t);
+    const Vector3d P = p0 + s * (p1 - p0), Q = e0 + t * (e1 - e0);
+    const double len = (Q - P).norm();
+    if (len - r < out.distance && len > 0.0) {
+      out.normal = (Q - P) / len;
+      out.distance = len - r;
+      out.point_a = P + r * out.normal;
+      out.point_b = Q;
+    }
+  });
+  return out;
 }
 
 }  // namespace
