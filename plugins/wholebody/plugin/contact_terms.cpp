@@ -83,14 +83,26 @@ class FrictionCone final : public core::Term {
   std::vector<hqp::RowStatus> scratch_;
 };
 
-/// Eq. 6-7: |μ_z| ≤ γ f_z and the CoP in the sole rectangle, 6 inequality rows 0 ≤ A w per support.
+/// Eq. 6-7: |μ_z| ≤ γ f_z and the CoP in the sole rectangle shrunk by `cop_margin`, 6 inequality rows
+/// 0 ≤ A w per support.
 class ContactWrenchLimits final : public core::Term {
  public:
-  static void declare(ParameterSchema& s) { declareContacts(s); }
-  explicit ContactWrenchLimits(SetupContext& ctx) : contacts_(ctx.component<ContactWrenches>("contacts")) {
+  static void declare(ParameterSchema& s) {
+    declareContacts(s);
+    s.real("cop_margin").value(0.0).unit("m").doc(
+        "the CoP stays at least this far inside every edge of the sole rectangle (0 = eq. 7 as published)");
+  }
+  explicit ContactWrenchLimits(SetupContext& ctx)
+      : contacts_(ctx.component<ContactWrenches>("contacts")), margin_(ctx.param<double>("cop_margin")) {
+    try {
+      checkMargin();
+    } catch (const std::exception& e) {
+      ctx.fail(e.what());
+    }
     ctx.declareRows(kContactWrenchRows * contacts_.surfaceCount());
     scratch_.resize(static_cast<std::size_t>(kContactWrenchRows * contacts_.surfaceCount()));
   }
+  void onParameterChanged(std::string_view) override { checkMargin(); }
   int rowCount(const CycleInput&) override { return kContactWrenchRows * contacts_.supportCount(); }
   void shiftActiveSet(std::span<hqp::RowStatus> status, int previous_rows, int) override {
     shiftPerSupport(contacts_, kContactWrenchRows, status, previous_rows, scratch_);
@@ -103,12 +115,26 @@ class ContactWrenchLimits final : public core::Term {
       auto A = columns.middleRows(kContactWrenchRows * k, kContactWrenchRows);
       auto lb_k = lb.segment(kContactWrenchRows * k, kContactWrenchRows);
       auto ub_k = ub.segment(kContactWrenchRows * k, kContactWrenchRows);
-      contactWrenchRows(contacts_.supports()[static_cast<std::size_t>(k)].parameters, A, lb_k, ub_k);
+      contactWrenchRows(withCopMargin(contacts_.supports()[static_cast<std::size_t>(k)].parameters, *margin_), A,
+                        lb_k, ub_k);
     }
   }
 
  private:
+  /// The margin must leave a non-empty rectangle on every surface the supports can use.
+  void checkMargin() const {
+    for (int i = 0; i < contacts_.surfaceCount(); ++i) {
+      const auto& surface = contacts_.surface(i);
+      const double half_side = 0.5 * std::min(surface.x_max - surface.x_min, surface.y_max - surface.y_min);
+      if (!(*margin_ >= 0.0 && *margin_ < half_side))
+        throw std::invalid_argument("cop_margin must be >= 0 and below half of the smaller side of surface '" +
+                                    surface.name + "' (" + std::to_string(half_side) + " m), got " +
+                                    std::to_string(*margin_));
+    }
+  }
+
   const ContactWrenches& contacts_;
+  core::Param<double> margin_;
   std::vector<hqp::RowStatus> scratch_;
 };
 

@@ -75,6 +75,8 @@ class ContactWrenches final : public core::Component {
   const core::VariableRef& wrench() const { return wrench_; }
   /// Surfaces of the schedule (constant).
   int surfaceCount() const { return static_cast<int>(surfaces_.size()); }
+  /// Surface i < surfaceCount() of the schedule (name, frame, rectangle).
+  const stride::plugins::ContactSurface& surface(int i) const { return surfaces_[static_cast<std::size_t>(i)]; }
   /// Supports this cycle, in surface order.
   int supportCount() const { return count_; }
   /// Contact (sole frame and parameters) of support k < supportCount(), for the row library.

@@ -1,5 +1,6 @@
 #include "stride/wholebody/contact.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "checks.hpp"
@@ -18,6 +19,19 @@ void validate(const ContactParameters& p) {
   detail::requireParameter(std::isfinite(p.y_min), fn, "y_min", p.y_min, "a finite value");
   detail::requireParameter(std::isfinite(p.y_max) && p.y_max > p.y_min, fn, "y_max", p.y_max,
                            "a finite value > y_min");
+}
+
+ContactParameters withCopMargin(const ContactParameters& parameters, double margin) {
+  validate(parameters);
+  const double half_side = 0.5 * std::min(parameters.x_max - parameters.x_min, parameters.y_max - parameters.y_min);
+  detail::requireParameter(std::isfinite(margin) && margin >= 0.0 && margin < half_side, "withCopMargin", "margin",
+                           margin, "a finite value >= 0 and below half of the smaller side of the rectangle");
+  ContactParameters shrunk = parameters;
+  shrunk.x_min += margin;
+  shrunk.x_max -= margin;
+  shrunk.y_min += margin;
+  shrunk.y_max -= margin;
+  return shrunk;
 }
 
 Matrix34 frictionConeEdges(double friction) {

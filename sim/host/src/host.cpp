@@ -211,6 +211,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     hd << ",support_x,support_y,hand_x,hand_y,hand_z,target_x,target_y,target_z,hand_error,torso_tilt";
     hd << ",status,solver_status,iterations";
     for (const auto& l : levels) hd << ",viol_" << l.name;
+    for (const auto& f : sc.outputs.feet) hd << "," << f << "_roll," << f << "_pitch," << f << "_fz," << f << "_cop_x," << f << "_cop_y";
     hd << ",ms_model,ms_assembly,ms_solve,ms_post,ms_total,ms_sim\n";
     std::fputs(hd.str().c_str(), log);
   }
@@ -423,6 +424,18 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     const int solver_levels = controller.hierarchy().levelCount();
     for (int l = 0; l < static_cast<int>(levels.size()); ++l)
       std::fprintf(log, ",%.9g", l < solver_levels ? controller.solver().violationNormSq(l) : 0.0);
+    // Sole tilt (R = Rz(yaw) Ry(pitch) Rx(roll)) and the measured wrench of each foot (NaN when not measured).
+    for (std::size_t i = 0; i < feet.size(); ++i) {
+      const Eigen::Matrix3d& R = data.frame_rotation[feet[i]];
+      Eigen::Vector3d force;
+      Eigen::Vector2d foot_cop;
+      if (!engine->measuredFootWrench(i, force, foot_cop)) {
+        force.setConstant(std::numeric_limits<double>::quiet_NaN());
+        foot_cop.setConstant(std::numeric_limits<double>::quiet_NaN());
+      }
+      std::fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g", std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+                   force.z(), foot_cop.x(), foot_cop.y());
+    }
     std::fprintf(log, ",%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", r.timing.model * 1e3, r.timing.assembly * 1e3,
                  r.timing.solve * 1e3, r.timing.post * 1e3, r.timing.total * 1e3, ms_sim);
 

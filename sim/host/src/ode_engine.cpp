@@ -66,6 +66,17 @@ class OdeEngine final : public Engine {
     return true;
   }
 
+  bool measuredFootWrench(std::size_t i, Eigen::Vector3d& force, Eigen::Vector2d& cop) const override {
+    if (i >= foot_links_.size()) return false;
+    for (const auto& c : world_.footContacts())
+      if (c.link == foot_links_[i] && c.in_contact) {
+        force = c.force;
+        cop = c.cop.head<2>();
+        return true;
+      }
+    return false;
+  }
+
   bool nonFootContact() const override { return world_.fallen(); }
 
   std::vector<PushReport> pushReports() const override {

@@ -93,6 +93,13 @@ ContactReport evaluateContact(const Data& data, const Contact& contact, const Ei
 /// Simple bounds λ ≥ 0 (eq. 5): lb (4) = 0, ub (4) = +∞ (kInfinity). The moment variables are unbounded.
 void coneCoefficientBounds(Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub);
 
+/// The same contact with its CoP rectangle shrunk by `margin` (m) on every side:
+/// [x_min + d, x_max − d] × [y_min + d, y_max − d]. Eq. 7 with these bounds keeps the CoP at least d from
+/// every edge of the sole: a real sole (or a simulated one standing on corner points) cannot carry its
+/// CoP on the edge itself, where the opposite edge has just unloaded and any error tips the foot.
+/// Throws std::invalid_argument unless 0 ≤ d (finite) and d is less than half of the smaller side.
+ContactParameters withCopMargin(const ContactParameters& parameters, double margin);
+
 /// Rows of the torsional friction limit (eq. 6) and of the CoP-in-rectangle constraint (eq. 7), linear in w:
 /// 0 ≤ A w ≤ +∞ with A (6×7), f_z = [0 0 1] G λ:
 ///   row 0:  γ f_z − μ_z      (μ_z ≤ γ f_z)

@@ -44,6 +44,11 @@ class Engine {
   /// Measured centre of pressure of the ground reaction on z = 0 (x, y), false when not measured (ideal
   /// engine) or not in contact.
   virtual bool measuredCop(Eigen::Vector2d& cop) const = 0;
+  /// Measured ground reaction of foot i during the last step: force (world) and its centre of pressure on
+  /// z = 0 (x, y); false when not measured (ideal engine) or the foot carries no load.
+  virtual bool measuredFootWrench(std::size_t /*i*/, Eigen::Vector3d& /*force*/, Eigen::Vector2d& /*cop*/) const {
+    return false;
+  }
   /// true once a body other than a foot has touched the ground (ode) — the ideal engine has no ground
   /// geometry and reports false.
   virtual bool nonFootContact() const = 0;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <string>
 
 namespace stride::sim {
@@ -28,7 +29,10 @@ struct OdeSettings {
   /// Allowed penetration before ODE corrects it [m] (dWorldSetContactSurfaceLayer).
   double contact_surface_layer = 1e-4;
   /// Largest velocity [m/s] at which ODE pushes penetrating bodies apart (dWorldSetContactMaxCorrectingVel).
-  double max_correcting_velocity = 0.1;
+  /// Unbounded (ODE's own default): with soft contacts the correcting velocity is soft_erp·depth/h and the
+  /// contact force kp·depth; a bound v_max caps that force at v_max·(h·kp + kd) per point (300 N for
+  /// 0.1 m/s), less than a sole corner carries in single support, and the corner then sinks without limit.
+  double max_correcting_velocity = std::numeric_limits<double>::infinity();
   /// A collision geometry whose `<collision name>` or link name contains this text is a foot contact
   /// point (the sole corner spheres). Other geometries touching the ground raise a Fall event.
   std::string contact_geometry_tag = "sole_corner";
