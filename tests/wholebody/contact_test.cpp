@@ -1,4 +1,5 @@
 // Contact model (eq. 3-7): cone edges, wrench maps, CoP and torsion rows against the CoP of the wrench.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -122,6 +123,61 @@ TEST(ContactWrenchRows, ConeCoefficientBoundsAreNonNegativity) {
   coneCoefficientBounds(lb, ub);
   EXPECT_TRUE(lb.isZero());
   EXPECT_TRUE((ub.array() == kInfinity).all());
+}
+
+// With a margin d the rows hold exactly when the CoP is at least d from every edge of the sole (and the
+// torsion is within its limit); the row values are f_z times the distance to the shrunk edges.
+TEST(ContactWrenchRows, CopMarginKeepsTheCopThatFarFromEveryEdge) {
+  std::mt19937 rng(12);
+  ContactParameters p;
+  p.x_min = -0.1; p.x_max = 0.13; p.y_min = -0.075; p.y_max = 0.056;
+  const double d = 0.02;
+  const ContactParameters shrunk = withCopMargin(p, d);
+  EXPECT_DOUBLE_EQ(shrunk.x_min, -0.08);
+  EXPECT_DOUBLE_EQ(shrunk.x_max, 0.11);
+  EXPECT_DOUBLE_EQ(shrunk.y_min, -0.055);
+  EXPECT_DOUBLE_EQ(shrunk.y_max, 0.036);
+  EXPECT_EQ(shrunk.friction, p.friction);
+  EXPECT_EQ(shrunk.torsional, p.torsional);
+  Eigen::MatrixXd A(kContactWrenchRows, kWrenchVariables);
+  Eigen::VectorXd lb(kContactWrenchRows), ub(kContactWrenchRows);
+  contactWrenchRows(shrunk, A, lb, ub);
+  int inside = 0, near_edge = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Vector7 w;
+    w.head<4>() = uniform(rng, 4, 0.0, 100.0);
+    w.tail<3>() = uniform(rng, 3, -40.0, 40.0);
+    w[6] = 0.0;  // no torsion: only the CoP rows decide
+    const Vector6 local = localContactWrench(p, w);
+    Vector2 cop;
+    ASSERT_TRUE(centerOfPressure(local, cop));
+    const double edge_distance =
+        std::min({p.x_max - cop.x(), cop.x() - p.x_min, p.y_max - cop.y(), cop.y() - p.y_min});
+    const bool feasible = ((A * w).array() >= 0.0).all();
+    EXPECT_EQ(feasible, edge_distance >= d) << "CoP " << cop.transpose() << " at " << edge_distance << " m from an edge";
+    if (feasible) ++inside;
+    else if (edge_distance > 0.0) ++near_edge;  // inside the sole but within the margin: rejected
+  }
+  EXPECT_GT(inside, 50);
+  EXPECT_GT(near_edge, 50);
+  // Zero margin is eq. 7 itself.
+  const ContactParameters same = withCopMargin(p, 0.0);
+  EXPECT_EQ(same.x_min, p.x_min);
+  EXPECT_EQ(same.y_max, p.y_max);
+}
+
+TEST(ContactWrenchRows, CopMarginMustLeaveARectangle) {
+  ContactParameters p;
+  p.x_min = -0.1; p.x_max = 0.13; p.y_min = -0.075; p.y_max = 0.056;  // smaller side 0.131: half 0.0655
+  for (const double bad : {-0.01, 0.0655, 0.1, std::nan("")}) {
+    try {
+      withCopMargin(p, bad);
+      FAIL() << "no exception for margin " << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("margin"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(withCopMargin(p, 0.065));
 }
 
 TEST(ContactWrenchRows, BadParametersAndSizesAreNamed) {

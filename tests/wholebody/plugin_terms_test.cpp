@@ -465,6 +465,27 @@ TEST(WholebodyTermsRuntime, TargetsAndSupportsChangeBetweenCycles) {
   EXPECT_EQ(columns(c, "wrench").size, 14);
   EXPECT_EQ(findTerm(c, "feet").rows, 12);
 
+  // A CoP margin shrinks every support's rectangle in eq. 7 (withCopMargin of the row library).
+  c.setParameter("wrench_limits", "cop_margin", 0.02);
+  c.assemble(s, 0.0125);
+  {
+    Eigen::MatrixXd Aw = Eigen::MatrixXd::Zero(12, 14);
+    Eigen::VectorXd l(12), u(12);
+    for (int k = 0; k < 2; ++k) {
+      Eigen::MatrixXd A(6, 7);
+      Eigen::VectorXd lk(6), uk(6);
+      contactWrenchRows(withCopMargin(o.supports[static_cast<std::size_t>(k)].parameters, 0.02), A, lk, uk);
+      Aw.block(6 * k, 7 * k, 6, 7) = A;
+      l.segment(6 * k, 6) = lk;
+      u.segment(6 * k, 6) = uk;
+    }
+    const TermRows t = findTerm(c, "wrench_limits");
+    expectNear(rowsOf(c, t, columns(c, "wrench")), Aw, "contact_wrench_limits with cop_margin");
+    expectBounds(lowerOf(c, t), l, "contact_wrench_limits lb with cop_margin");
+  }
+  EXPECT_THROW(c.setParameter("wrench_limits", "cop_margin", 0.07), core::ConfigError);  // > half the sole width
+  EXPECT_DOUBLE_EQ(std::get<double>(c.parameter("wrench_limits", "cop_margin")), 0.02);
+
   // Rejected values keep the old ones.
   EXPECT_THROW(c.setParameter("contacts", "friction", -1.0), core::ConfigError);
   EXPECT_DOUBLE_EQ(std::get<double>(c.parameter("contacts", "friction")), 0.3);
@@ -525,6 +546,12 @@ TEST(WholebodyTermErrors, AreLocatedAndSayWhatIsExpected) {
                                      "<term type=\"newton_euler\"/>"));
     EXPECT_EQ(e.kind(), core::ConfigErrorKind::InvalidValue);
     EXPECT_NE(std::string(e.what()).find("friction"), std::string::npos) << e.what();
+  }
+  {
+    const auto e = loadError("bad_margin.xml", oneTerm(contacts, "<term type=\"contact_wrench_limits\" cop_margin=\"0.1\"/>"));
+    EXPECT_EQ(e.kind(), core::ConfigErrorKind::InvalidValue);
+    EXPECT_NE(std::string(e.what()).find("cop_margin"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("right_sole"), std::string::npos) << e.what();
   }
   {
     const auto e = loadError("bad_groups.xml", oneTerm(contacts, "<term type=\"joint_pd\" kp_groups=\"XLEG_=1\"/>"));
