@@ -12,7 +12,9 @@
   <hierarchy>
     <!-- 0: simple bounds only, so that the solver treats them as bounds (fixed variables, cheap). -->
     <level name="bounds">
-      <term name="joint_limits" type="joint_acceleration_limits" horizon="0.1" max_acceleration="50"/>
+      <!-- eq. 9; a_max 100 rad/s² (the snapshot's 50 keeps the chest pitch from braking after the 15 N·s push
+           on the torso at 7 s of reach_push: it saturates at -50 while the torso tilts past 28°, both engines). -->
+      <term name="joint_limits" type="joint_acceleration_limits" horizon="0.1" max_acceleration="100"/>
       <term name="friction_cone" type="friction_cone" contacts="contacts"/>
       <term name="footstep_bounds" type="footstep_bounds"/>
       <term name="cop_bounds" type="cop_bounds"/>
@@ -23,6 +25,7 @@
       <term name="dynamics" type="newton_euler" contacts="contacts"/>
       <term name="torque_limits" type="joint_torque_limits" contacts="contacts"/>
       <term name="contact" type="contact_maintenance" contacts="contacts"/>
+      <!-- eq. 6-7 with the CoP kept 1 cm inside the sole's edges (docs/sim.md, ODE results). -->
       <term name="wrench_limits" type="contact_wrench_limits" contacts="contacts" cop_margin="0.01"/>
       <term name="com_height" type="com_height" kp="100" kd="20"/>
       <term name="com_coupling" type="com_coupling" variable="com_acc"/>
