@@ -36,6 +36,16 @@ target_compile_definitions(stride_test_sim_ode_allocation PRIVATE
   STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
 gtest_discover_tests(stride_test_sim_ode_allocation PROPERTIES LABELS scenario)
 
+# The host's per-foot log columns on ODE (needs the host and the whole-body plugins of configs/hrp2_stand.xml).
+if(TARGET stride_sim_host AND TARGET stride_wholebody)
+  add_executable(stride_test_sim_host_foot_wrench test_host_foot_wrench.cpp)
+  target_link_libraries(stride_test_sim_host_foot_wrench PRIVATE stride_sim_host stride_compile_options GTest::gtest_main)
+  target_compile_definitions(stride_test_sim_host_foot_wrench PRIVATE
+    STRIDE_SIM_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+  add_dependencies(stride_test_sim_host_foot_wrench stride_wholebody)
+  gtest_discover_tests(stride_test_sim_host_foot_wrench PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
+endif()
+
 # The walking controller on ODE, torque-controlled (tests/sim/scenarios/walk_in_place_ode.xml: the
 # walk_in_place scenario with the torque output contacts.tau): 3 s of walking in place with the paper's
 # 5 ms zero-order hold must not fall, must take at least 2 steps and keep the measured CoP in the support.
