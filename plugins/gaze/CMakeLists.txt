@@ -1,4 +1,4 @@
-# Gaze plugin family: the term `gaze` (camera optical axis toward a 3-D point). Built exactly as an
+# Gaze plugin family: the terms `gaze` (camera optical axis toward a 3-D point) and `axis_direction`. Built exactly as an
 # out-of-tree plugin: against stride::framework only (the installed one when configured on its own).
 cmake_minimum_required(VERSION 3.25)
 project(stride_gaze LANGUAGES CXX)
@@ -19,4 +19,4 @@ elseif(TARGET stride::stride_compile_options)
   target_link_libraries(stride_gaze_rows PRIVATE stride::stride_compile_options)
 endif()
 
-stride_add_plugin(stride_gaze SOURCES src/gaze_term.cpp LINK stride_gaze_rows)
+stride_add_plugin(stride_gaze SOURCES src/terms.cpp LINK stride_gaze_rows)

@@ -4,7 +4,8 @@ add_library(stride_walking_preview STATIC
   src/step_schedule.cpp
   src/point_mass.cpp
   src/preview.cpp
-  src/swing_foot.cpp)
+  src/swing_foot.cpp
+  src/step_heading.cpp)
 add_library(stride::walking_preview ALIAS stride_walking_preview)
 set_target_properties(stride_walking_preview PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(stride_walking_preview PUBLIC

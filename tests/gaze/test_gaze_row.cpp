@@ -142,6 +142,36 @@ TEST_F(GazeRow, RateAndAccelerationMatchFiniteDifferences) {
   EXPECT_EQ(checked, 21);
 }
 
+// A fixed world direction (a point at infinity): the frame's z axis toward world up, random states.
+TEST_F(GazeRow, AxisDirectionMatchesFiniteDifferencesAndIgnoresTranslation) {
+  const FrameIndex torso = model.frameId("torso");
+  const std::vector<FrameIndex> torso_frames{torso};
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  auto at_dir = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+    computeCycleTerms(model, data, q, v, torso_frames);
+    GazeKinematics k(model.nv);
+    axisDirectionKinematics(model, data, torso, z, z, v, k);
+    return k;
+  };
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd q = randomConfiguration(model, rng);
+    const Eigen::VectorXd v = uniform(rng, model.nv, -1.0, 1.0);
+    const Eigen::VectorXd a = uniform(rng, model.nv, -2.0, 2.0);
+    auto errorAt = [&](double tau) {
+      return Eigen::Vector2d(at_dir(integrate(model, q, v * tau + 0.5 * tau * tau * a, 1.0), v).error);
+    };
+    const GazeKinematics k = at_dir(q, v);
+    EXPECT_NEAR(k.angle, std::acos(std::clamp(data.frame_rotation[torso](2, 2), -1.0, 1.0)), 1e-7);
+    EXPECT_TRUE(std::isinf(k.distance));
+    EXPECT_TRUE(k.jacobian.leftCols<3>().isZero(0.0));  // base translation does not rotate anything
+    const double h1 = 1e-6, h2 = 1e-4;
+    const Eigen::Vector2d rate_fd = (errorAt(h1) - errorAt(-h1)) / (2 * h1);
+    const Eigen::Vector2d acc_fd = (errorAt(h2) - 2 * errorAt(0) + errorAt(-h2)) / (h2 * h2);
+    EXPECT_LT((k.error_rate - rate_fd).norm(), 1e-6 * (1 + rate_fd.norm()));
+    EXPECT_LT((k.jacobian * a + k.bias - acc_fd).norm(), 2e-4 * (1 + acc_fd.norm()));
+  }
+}
+
 TEST_F(GazeRow, TaskRowsAreThePdWithOptionalSaturation) {
   const Eigen::VectorXd q = randomConfiguration(model, rng);
   const Eigen::VectorXd v = uniform(rng, model.nv, -1.0, 1.0);

@@ -6,7 +6,8 @@ add_executable(stride_walking_tests
   test_step_schedule.cpp
   test_swing_foot.cpp
   test_lexls_structure.cpp
-  test_closed_loop.cpp)
+  test_closed_loop.cpp
+  test_step_heading.cpp)
 target_link_libraries(stride_walking_tests PRIVATE stride_walking_preview stride_hqp GTest::gtest_main stride_compile_options)
 target_compile_definitions(stride_walking_tests PRIVATE
   STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -28,7 +28,7 @@ AngleScale angleScale(double theta) {
 
 void requireUnit(const Eigen::Vector3d& axis) {
   if (!(std::abs(axis.norm() - 1.0) <= 1e-9))
-    throw std::invalid_argument("gaze: the optical axis must be a unit vector, got norm " + std::to_string(axis.norm()));
+    throw std::invalid_argument("gaze: an axis or direction must be a unit vector, got norm " + std::to_string(axis.norm()));
 }
 
 }  // namespace
@@ -46,8 +46,14 @@ Eigen::Matrix<double, 2, 3> imageAxes(const Eigen::Vector3d& axis) {
 
 GazeKinematics::GazeKinematics(int nv) : jacobian(Eigen::Matrix<double, 2, Eigen::Dynamic>::Zero(2, nv)) {}
 
-void gazeKinematics(const Model& model, const Data& data, FrameIndex frame, const Eigen::Vector3d& axis,
-                    const GazeTarget& target, const Eigen::Ref<const Eigen::VectorXd>& v, GazeKinematics& out) {
+namespace {
+
+/// The common part of gazeKinematics and axisDirectionKinematics: the direction d (unit, world) of a point at
+/// distance ρ (inv_rho = 1/ρ; 0 for a fixed direction, "a point at infinity"), with ṙ = ṫ − ṗ and ẗ.
+void directionKinematics(const Model& model, const Data& data, FrameIndex frame, const Eigen::Vector3d& axis,
+                         const Vector3& d, double inv_rho, const Vector3& target_velocity,
+                         const Vector3& target_acceleration, const Eigen::Ref<const Eigen::VectorXd>& v,
+                         GazeKinematics& out) {
   if (v.size() != model.nv || out.jacobian.cols() != model.nv)
     throw std::invalid_argument("gazeKinematics: v has " + std::to_string(v.size()) + " entries and the Jacobian " +
                                 std::to_string(out.jacobian.cols()) + " columns; expected nv = " +
@@ -59,17 +65,11 @@ void gazeKinematics(const Model& model, const Data& data, FrameIndex frame, cons
   const auto J_ang = data.frame_jacobian[f].bottomRows<3>();
   const Vector6& bias6 = data.frame_bias[f];
 
-  const Vector3 r = target.position - data.frame_translation[f];
-  const double rho = r.norm();
-  if (!(rho > 1e-6))
-    throw std::invalid_argument("gazeKinematics: the target is " + std::to_string(rho) +
-                                " m from the camera origin; the direction to it is undefined");
-  const Vector3 d = r / rho;
   const Matrix3 Pd = Matrix3::Identity() - d * d.transpose();
   const Vector3 p_dot = J_lin * v;
   const Vector3 omega = J_ang * v;
-  const Vector3 r_dot = target.velocity - p_dot;
-  const Vector3 d_dot = Pd * r_dot / rho;
+  const Vector3 r_dot = target_velocity - p_dot;
+  const Vector3 d_dot = inv_rho * (Pd * r_dot);
   const double rho_dot = d.dot(r_dot);
 
   // Direction in the camera frame; exactly behind, turn it by 1e-6 rad toward u₁ (documented).
@@ -89,24 +89,43 @@ void gazeKinematics(const Model& model, const Data& data, FrameIndex frame, cons
   const Vector3 u_dot = R.transpose() * (d_dot - omega.cross(d));
 
   out.angle = theta;
-  out.distance = rho;
+  out.distance = inv_rho > 0.0 ? 1.0 / inv_rho : std::numeric_limits<double>::infinity();
   out.error = hs.h * Pu;
   out.error_rate = G * u_dot;
 
   // J_e = G Rᵀ [ −(I − d dᵀ)/ρ J_lin + [d]× J_ang ].
   const Eigen::Matrix<double, 2, 3> GR = G * R.transpose();
-  const Eigen::Matrix<double, 2, 3> K_lin = -(GR * Pd) / rho;
+  const Eigen::Matrix<double, 2, 3> K_lin = -inv_rho * (GR * Pd);
   const Eigen::Matrix<double, 2, 3> K_ang = GR * skew(d);
   out.jacobian.noalias() = K_lin * J_lin;
   out.jacobian.noalias() += K_ang * J_ang;
 
   // β: ü at q̈ = 0 through G, plus the curvature of E along u̇.
-  const Vector3 d_ddot0 = Pd * (target.acceleration - bias6.head<3>()) / rho - 2.0 * d_dot * rho_dot / rho -
-                          d * (d_dot.dot(r_dot) / rho);
+  const Vector3 d_ddot0 =
+      inv_rho * (Pd * (target_acceleration - bias6.head<3>()) - 2.0 * rho_dot * d_dot - d_dot.dot(r_dot) * d);
   const Vector3 u_ddot0 = R.transpose() * (d_ddot0 + d.cross(bias6.tail<3>()) - 2.0 * omega.cross(d_dot) +
                                            omega.cross(omega.cross(d)));
   const double au = axis.dot(u_dot);
   out.bias = G * u_ddot0 + 2.0 * hs.dh * au * (P * u_dot) + hs.ddh * au * au * Pu;
+}
+
+}  // namespace
+
+void gazeKinematics(const Model& model, const Data& data, FrameIndex frame, const Eigen::Vector3d& axis,
+                    const GazeTarget& target, const Eigen::Ref<const Eigen::VectorXd>& v, GazeKinematics& out) {
+  const Vector3 r = target.position - data.frame_translation[static_cast<std::size_t>(frame)];
+  const double rho = r.norm();
+  if (!(rho > 1e-6))
+    throw std::invalid_argument("gazeKinematics: the target is " + std::to_string(rho) +
+                                " m from the camera origin; the direction to it is undefined");
+  directionKinematics(model, data, frame, axis, r / rho, 1.0 / rho, target.velocity, target.acceleration, v, out);
+}
+
+void axisDirectionKinematics(const Model& model, const Data& data, FrameIndex frame, const Eigen::Vector3d& axis,
+                             const Eigen::Vector3d& direction, const Eigen::Ref<const Eigen::VectorXd>& v,
+                             GazeKinematics& out) {
+  requireUnit(direction);
+  directionKinematics(model, data, frame, axis, direction, 0.0, Vector3::Zero(), Vector3::Zero(), v, out);
 }
 
 void gazeTaskRows(const GazeKinematics& k, const GazeGains& g, Eigen::Ref<Eigen::MatrixXd> A_qdd,

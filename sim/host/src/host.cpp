@@ -193,6 +193,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   if (!log_file) throw std::runtime_error("cannot write " + (out / "log.csv").string());
   std::FILE* log = log_file.get();
 
+  std::vector<int> signal_sizes;  // <outputs signals>: columns per signal
   // Header.
   {
     std::ostringstream hd;
@@ -211,7 +212,18 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     hd << ",support_x,support_y,hand_x,hand_y,hand_z,target_x,target_y,target_z,hand_error,torso_tilt";
     hd << ",status,solver_status,iterations";
     for (const auto& l : levels) hd << ",viol_" << l.name;
-    hd << ",ms_model,ms_assembly,ms_solve,ms_post,ms_total,ms_sim\n";
+    hd << ",ms_model,ms_assembly,ms_solve,ms_post,ms_total,ms_sim";
+    for (const auto& name : sc.outputs.signals) {
+      int n = 0;
+      try {
+        n = static_cast<int>(controller.signal(name).size());
+      } catch (const std::exception& e) {
+        throw ScenarioError(sc.file + ": <outputs signals>: '" + name + "': " + e.what());
+      }
+      for (int i = 0; i < n; ++i) hd << "," << name << "_" << i;
+      signal_sizes.push_back(n);
+    }
+    hd << "\n";
     std::fputs(hd.str().c_str(), log);
   }
   // Optional controller vectors: a signal or an output of that name (0: absent, 1: signal, 2: output).
@@ -423,8 +435,13 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     const int solver_levels = controller.hierarchy().levelCount();
     for (int l = 0; l < static_cast<int>(levels.size()); ++l)
       std::fprintf(log, ",%.9g", l < solver_levels ? controller.solver().violationNormSq(l) : 0.0);
-    std::fprintf(log, ",%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", r.timing.model * 1e3, r.timing.assembly * 1e3,
+    std::fprintf(log, ",%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", r.timing.model * 1e3, r.timing.assembly * 1e3,
                  r.timing.solve * 1e3, r.timing.post * 1e3, r.timing.total * 1e3, ms_sim);
+    for (std::size_t i = 0; i < sc.outputs.signals.size(); ++i) {
+      const auto value = controller.signal(sc.outputs.signals[i]);
+      for (int j = 0; j < signal_sizes[i]; ++j) std::fprintf(log, ",%.9g", j < value.size() ? value[j] : std::nan(""));
+    }
+    std::fputc('\n', log);
 
     cycle_ms.push_back(r.timing.total * 1e3);
     solve_ms.push_back(r.timing.solve * 1e3);

@@ -191,7 +191,7 @@ Scenario loadScenario(const std::string& path) {
         sc.pushes.push_back(p);
       }
     } else if (tag == "outputs") {
-      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "planned_cop", "footsteps", "plots"});
+      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "planned_cop", "footsteps", "plots", "signals"});
       auto& o = sc.outputs;
       o.hand_frame = r.text(e, "hand", false, o.hand_frame);
       o.target = r.text(e, "target", false);
@@ -208,6 +208,14 @@ Scenario loadScenario(const std::string& path) {
       o.planned_cop = r.text(e, "planned_cop", false);
       o.footsteps = r.text(e, "footsteps", false);
       o.plots = r.boolean(e, "plots", o.plots);
+      if (const char* f = e->Attribute("signals")) {
+        std::istringstream in(f);
+        for (std::string w; in >> w;) {
+          if (w.find('.') == std::string::npos)
+            r.fail(e, "attribute 'signals': expected object.signal names separated by spaces, got '" + w + "'");
+          o.signals.push_back(w);
+        }
+      }
     }
   }
   if (!have_controller) r.fail(root, "missing element <controller hierarchy=\"...\"/>");

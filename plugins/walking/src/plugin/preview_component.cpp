@@ -56,6 +56,10 @@ void PreviewComponent::declare(ParameterSchema& s) {
   s.real("ground_height").value(0.0).unit("m").doc("eq. 16: height of the ground the swing foot lands on");
   s.real("touchdown_freeze").value(0.05).unit("s")
       .doc("footstep adaptation frozen (and the swing cubic played feed-forward) this long before touchdown");
+  s.string("heading_frame").value("")
+      .doc("extension: footstep headings turn toward this frame's yaw (e.g. torso), max_step_turn per step; "
+           "empty = the paper's fixed orientation");
+  s.real("max_step_turn").value(0.3).unit("rad").doc("extension: largest yaw change from one footstep to the next");
 }
 
 PreviewComponent::PreviewComponent(SetupContext& ctx)
@@ -71,6 +75,12 @@ PreviewComponent::PreviewComponent(SetupContext& ctx)
   if (*step_height_ <= 0.0) ctx.fail("step_height must be > 0");
   com_height_ = *ctx.param<double>("com_height");
   if (com_height_ < 0.0) ctx.fail("com_height must be >= 0 (0 = measured)");
+  if (const std::string& f = *ctx.param<std::string>("heading_frame"); !f.empty()) {
+    if (!robot_.model().hasFrame(f)) ctx.fail("heading_frame '" + f + "' is not a frame of the robot");
+    heading_frame_ = static_cast<int>(robot_.useFrame(f));
+  }
+  max_step_turn_ = *ctx.param<double>("max_step_turn");
+  if (!(max_step_turn_ >= 0.0)) ctx.fail("max_step_turn must be >= 0");
   for (int i = 0; i < 2; ++i) sole_frame_[static_cast<std::size_t>(i)] = robot_.useFrame(schedule_.surface(i).frame);
   for (auto& h : horizon_) schedule_.schedule().reserve(h);
   schedule_.schedule().horizon(0.0, horizon_[0]);
@@ -141,6 +151,12 @@ void PreviewComponent::update(const CycleInput&) {
   input_.support_yaw = support_yaw_;
   input_.freeze_next_step = freeze_.update(g, last_next_step_);
   input_.frozen_next_step = freeze_.value();
+  if (heading_frame_ >= 0) {  // extension: predetermined headings (step_heading.hpp); off = step_yaw empty
+    const double reference = yawOf(d.frame_rotation[static_cast<std::size_t>(heading_frame_)]);
+    const double frozen = input_.step_yaw.size() > 0 ? input_.step_yaw(0) : support_yaw_;
+    stepHeadings(horizon_[cur_], support_yaw_, reference, max_step_turn_, input_.freeze_next_step, frozen,
+                 input_.step_yaw);
+  }
   PointMassPreview& p = preview_[cur_];
   p.update(horizon_[cur_], input_);
   footsteps_.resize(2 * p.steps());

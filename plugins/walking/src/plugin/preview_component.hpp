@@ -7,6 +7,7 @@
 #include <stride/core/plugin.hpp>
 #include <stride/core/robot_model.hpp>
 #include <stride/walking/preview.hpp>
+#include <stride/walking/step_heading.hpp>
 #include <stride/walking/swing_foot.hpp>
 
 #include <array>
@@ -72,6 +73,8 @@ class PreviewComponent final : public core::Component {
   FrozenCubic frozen_cubic_;
   core::Param<double> step_height_, ground_height_;
   double min_remaining_;
+  int heading_frame_ = -1;      // extension (step_heading.hpp): frame whose yaw the footsteps turn to; −1 = off
+  double max_step_turn_ = 0.3;  // rad per footstep
   core::VariableHandle com_acc_, cop_, footsteps_;
   core::SignalHandle planned_cop_, next_footstep_, capture_point_, support_signal_;
   // Footstep tracking.

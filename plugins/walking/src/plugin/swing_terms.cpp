@@ -80,7 +80,8 @@ class SwingFootJerk final : public Term {
   const PreviewComponent& p_;
 };
 
-/// eq. 18 for the swinging sole: ω̇ = k_p log(R_ref Rᵀ) − k_d ω, R_ref = level with the support foot's yaw,
+/// eq. 18 for the swinging sole: ω̇ = k_p log(R_ref Rᵀ) − k_d ω, R_ref = level with the landing footstep's yaw
+/// (the support foot's, the paper's fixed orientation, unless predetermined headings turn it),
 /// J_ω q̈ + J̇_ω q̇ = ω̇ (3 rows in single support).
 class SwingFootOrientation final : public Term {
  public:
@@ -107,7 +108,9 @@ class SwingFootOrientation final : public Term {
     const auto f = static_cast<std::size_t>(swingFrame(p_));
     const stride::Data& d = p_.robot().data();
     const auto Jw = d.frame_jacobian[f].bottomRows<3>();
-    const Eigen::Matrix3d R_ref = Eigen::AngleAxisd(p_.supportYaw(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    // The landing footstep's heading: the support's yaw unless predetermined headings turn it (step_heading.hpp).
+    const double yaw = p_.preview().steps() >= 1 ? p_.preview().stepYaw(1) : p_.supportYaw();
+    const Eigen::Matrix3d R_ref = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const Eigen::AngleAxisd e(R_ref * d.frame_rotation[f].transpose());
     const Eigen::Vector3d err = e.angle() * e.axis();
     Eigen::Vector3d w;

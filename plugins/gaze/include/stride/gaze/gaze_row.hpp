@@ -74,6 +74,15 @@ struct GazeKinematics {
 void gazeKinematics(const Model& model, const Data& data, FrameIndex frame, const Eigen::Vector3d& axis,
                     const GazeTarget& target, const Eigen::Ref<const Eigen::VectorXd>& v, GazeKinematics& out);
 
+/// The same error, rate, Jacobian and bias for a fixed world direction instead of a point (a point at infinity:
+/// d = `direction`, ḋ = d̈ = 0, so J_e = G Rᵀ [d]× J_ang and only the frame's rotation matters): aligns the
+/// frame's `axis` (unit, frame coordinates) with `direction` (unit, world), 2 rows — e.g. a torso kept upright
+/// (axis = direction = e_z) with its yaw left free. distance is +∞. Throws std::invalid_argument when an axis
+/// is not unit or sizes differ. No allocation.
+void axisDirectionKinematics(const Model& model, const Data& data, FrameIndex frame, const Eigen::Vector3d& axis,
+                             const Eigen::Vector3d& direction, const Eigen::Ref<const Eigen::VectorXd>& v,
+                             GazeKinematics& out);
+
 /// Gains of the gaze PD.
 struct GazeGains {
   double kp = 25.0;   ///< K_p (1/s²)

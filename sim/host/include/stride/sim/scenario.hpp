@@ -55,6 +55,7 @@ struct ScenarioOutputs {
   std::string planned_cop;                        ///< signal "object.name" (≥ 2: x, y) or ""
   std::string footsteps;                          ///< signal "object.name" (x, y pairs) or ""
   bool plots = true;                              ///< run the plot script at the end
+  std::vector<std::string> signals;               ///< controller signals "object.name" logged as columns name_i
 };
 
 /// A parsed scenario file. Paths are absolute (resolved relative to the scenario file).

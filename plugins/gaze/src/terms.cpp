@@ -1,5 +1,6 @@
-// Term `gaze`: the camera frame's optical axis toward a 3-D point, 2 acceleration-level rows with a PD
-// (gaze_row.hpp). Built against the installed framework only, like any out-of-tree plugin.
+// Terms of the gaze family: `gaze` (the camera frame's optical axis toward a 3-D point) and `axis_direction`
+// (a frame axis along a fixed world direction), 2 acceleration-level rows with a PD each (gaze_row.hpp).
+// Built against the installed framework only, like any out-of-tree plugin.
 #include "stride/gaze/gaze_row.hpp"
 
 #include <stride/core/plugin.hpp>
@@ -97,10 +98,77 @@ class Gaze final : public core::Term {
   core::SignalHandle error_, angle_error_;
 };
 
+/// A frame axis along a fixed world direction (axisDirectionKinematics), 2 rows, PD: e.g. the torso kept
+/// upright (axis = direction = z) with its yaw free, so that a gaze task may turn it.
+class AxisDirection final : public core::Term {
+ public:
+  static void declare(ParameterSchema& s) {
+    s.component("robot").value("robot").doc("the robot");
+    s.frame("frame").doc("the frame whose axis is aligned");
+    s.vec3("axis").value(Eigen::Vector3d(Eigen::Vector3d::UnitZ())).doc("the axis in the frame (normalized at load)");
+    s.vec3("direction").value(Eigen::Vector3d(Eigen::Vector3d::UnitZ())).doc("the world direction (normalized at load)");
+    s.real("kp").value(25.0).unit("1/s^2").doc("stiffness of the PD on the angle error");
+    s.real("kd").value(10.0).unit("1/s").doc("damping of the PD (critical for kp = 25)");
+  }
+
+  explicit AxisDirection(SetupContext& ctx)
+      : robot_(ctx.component<core::RobotModel>("robot")),
+        axis_param_(ctx.param<Eigen::Vector3d>("axis")),
+        direction_param_(ctx.param<Eigen::Vector3d>("direction")),
+        kp_(ctx.param<double>("kp")),
+        kd_(ctx.param<double>("kd")),
+        kinematics_(robot_.model().nv) {
+    frame_ = ctx.component<core::RobotModel>("robot").useFrame(*ctx.param<std::string>("frame"));
+    try {
+      configure();
+    } catch (const std::exception& e) {
+      ctx.fail(e.what());
+    }
+    error_ = ctx.declareSignal("error", 2, "rad");
+    ctx.declareRows(2);
+  }
+
+  void onParameterChanged(std::string_view name) override {
+    if (name == "frame") throw std::invalid_argument("frame cannot change at run time (its Jacobian is set up at load)");
+    configure();
+  }
+
+  int rowCount(const CycleInput&) override { return 2; }
+
+  void fillRows(const CycleInput& in, core::Rows& rows) override {
+    axisDirectionKinematics(robot_.model(), robot_.data(), frame_, axis_, direction_, in.state->v, kinematics_);
+    gazeTaskRows(kinematics_, gains_, rows.A(robot_.qdd()), rows.lb());
+    rows.ub() = rows.lb();
+    error_.value() = kinematics_.error;
+  }
+
+ private:
+  void configure() {
+    for (const Eigen::Vector3d& x : {*axis_param_, *direction_param_})
+      if (!(x.norm() > 1e-9) || !x.allFinite()) throw std::invalid_argument("axis and direction must be non-zero vectors");
+    axis_ = axis_param_->normalized();
+    direction_ = direction_param_->normalized();
+    gains_ = {*kp_, *kd_};
+    if (!(gains_.kp >= 0.0) || !std::isfinite(gains_.kp) || !(gains_.kd >= 0.0) || !std::isfinite(gains_.kd))
+      throw std::invalid_argument("kp and kd must be >= 0 and finite");
+  }
+
+  const core::RobotModel& robot_;
+  core::Param<Eigen::Vector3d> axis_param_, direction_param_;
+  core::Param<double> kp_, kd_;
+  FrameIndex frame_ = 0;
+  Eigen::Vector3d axis_ = Eigen::Vector3d::UnitZ(), direction_ = Eigen::Vector3d::UnitZ();
+  GazeGains gains_;
+  GazeKinematics kinematics_;
+  core::SignalHandle error_;
+};
+
 }  // namespace
 }  // namespace stride::gaze
 
 STRIDE_PLUGIN(registry) {
   registry.addTerm<stride::gaze::Gaze>(
       "gaze", "camera optical axis toward a 3-D point: visual-servoing error theta*n in the image (2 rows), PD");
+  registry.addTerm<stride::gaze::AxisDirection>(
+      "axis_direction", "a frame axis along a fixed world direction, e.g. the torso upright with its yaw free (2 rows), PD");
 }
