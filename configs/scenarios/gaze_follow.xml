@@ -15,7 +15,7 @@
     <set time="7.0"  object="gaze" parameter="target" value="1.879 0.684 1.3"/>  <!--  +20° -->
     <set time="10.0" object="gaze" parameter="target" value="-1.732 1.0 1.3"/>   <!-- +150°: behind the left shoulder -->
     <set time="16.0" object="gaze" parameter="target" value="-1.732 -1.0 1.3"/>  <!-- -150°: behind the right shoulder -->
-    <set time="22.0" object="gaze" parameter="target" value="2.0 0.0 1.3"/>      <!--    0°: ahead again -->
+    <set time="22.0" object="gaze" parameter="target" value="1.732 -1.0 1.3"/>  <!--  -30°: behind the left shoulder again (the robot faces about 190°) -->
   </timeline>
   <outputs hand="gaze" target="gaze.target" feet="r_sole l_sole" torso="torso" planned_cop="preview.planned_cop"
            footsteps="preview.next_footstep" signals="gaze.angle_error"/>
