@@ -18,6 +18,16 @@ if(TARGET stride_gaze AND TARGET stride_core)
   gtest_discover_tests(test_gaze_plugin PROPERTIES LABELS plugins DISCOVERY_TIMEOUT 30)
 endif()
 
+# No allocation in Controller::update with the gaze hierarchy (it loads the walking and whole-body plugins).
+if(TARGET stride_gaze AND TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_test_allocation_counter)
+  add_executable(test_gaze_allocation test_gaze_allocation.cpp)
+  target_link_libraries(test_gaze_allocation PRIVATE stride_core stride_test_allocation_counter GTest::gtest_main
+    stride_compile_options)
+  target_compile_definitions(test_gaze_allocation PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_gaze_allocation stride_gaze stride_walking stride_wholebody)
+  gtest_discover_tests(test_gaze_allocation PROPERTIES LABELS plugins DISCOVERY_TIMEOUT 30)
+endif()
+
 # Scenario acceptance (label scenario): configs/scenarios/gaze_follow.xml through stride-sim on the ideal
 # engine, checked by check_gaze_follow.py on log.csv (gaze error after each move, base yaw toward the targets
 # behind). The short run (13 s, 2 s wall) covers three reachable moves and the first target behind the left
