@@ -28,6 +28,18 @@ if(TARGET stride_gaze AND TARGET stride_walking AND TARGET stride_wholebody AND 
   gtest_discover_tests(test_gaze_allocation PROPERTIES LABELS plugins DISCOVERY_TIMEOUT 30)
 endif()
 
+# The host's <outputs signals> on gaze_follow (label scenario).
+if(TARGET stride_sim_host AND TARGET stride_gaze AND TARGET stride_walking AND TARGET stride_wholebody)
+  add_executable(test_gaze_host test_gaze_host.cpp)
+  target_link_libraries(test_gaze_host PRIVATE stride_sim_host stride_model GTest::gtest_main stride_compile_options)
+  target_compile_definitions(test_gaze_host PRIVATE
+    STRIDE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/configs/scenarios"
+    STRIDE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
+    STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
+  add_dependencies(test_gaze_host stride_gaze stride_walking stride_wholebody)
+  gtest_discover_tests(test_gaze_host PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 30)
+endif()
+
 # Scenario acceptance (label scenario): configs/scenarios/gaze_follow.xml through stride-sim on the ideal
 # engine, checked by check_gaze_follow.py on log.csv (gaze error after each move, base yaw toward the targets
 # behind). The short run (13 s, 2 s wall) covers three reachable moves and the first target behind the left
