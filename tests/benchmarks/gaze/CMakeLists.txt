@@ -1,0 +1,5 @@
+if(TARGET stride_gaze_rows)
+  add_executable(stride-bench-gaze bench_gaze.cpp)
+  target_link_libraries(stride-bench-gaze PRIVATE stride_gaze_rows benchmark::benchmark stride_compile_options)
+  target_compile_definitions(stride-bench-gaze PRIVATE STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
+endif()
