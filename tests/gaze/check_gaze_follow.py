@@ -2,13 +2,14 @@
 """Checks a gaze_follow run (stride-sim output directory) against the issue's acceptance criteria.
 
   check_gaze_follow.py OUT_DIR SCENARIO_XML [--reachable T ...] [--behind T ...] [--settle 2] [--max-error-deg 5]
-                       [--min-turn-deg 30]
+                       [--min-turn-deg 30] [--max-step-turn RAD]
 
 For every target move at a time T listed in --reachable: the gaze error (log.csv column gaze.angle_error_0)
 must stay below --max-error-deg from T + settle until the next move (or the end). For every move listed in
 --behind (a target behind the robot): the base yaw must turn toward it, i.e. the angle between the base's
 heading and the direction of the target (from the base) must shrink by at least --min-turn-deg by the next
-move (or the end), the base turning the target's way. And the robot must not fall (summary.json).
+move (or the end), the base turning the target's way. With --max-step-turn, consecutive landed soles
+(summary.json footsteps) may differ in yaw by at most that + 0.02 rad. And the robot must not fall.
 Writes OUT_DIR/gaze_metrics.json and prints a table; exit status 1 when a check fails.
 """
 import argparse
@@ -33,6 +34,8 @@ def main():
     ap.add_argument("--settle", type=float, default=2.0)
     ap.add_argument("--max-error-deg", type=float, default=5.0)
     ap.add_argument("--min-turn-deg", type=float, default=30.0)
+    ap.add_argument("--max-step-turn", type=float, default=None,
+                    help="rad: consecutive landed soles may differ in yaw by at most this (+0.02 rad of tracking)")
     a = ap.parse_args()
 
     with open(os.path.join(a.out, "summary.json")) as f:
@@ -93,9 +96,15 @@ def main():
                 failures.append(f"move at {T} s: the base did not turn toward the target behind (bearing "
                                 f"{math.degrees(b0):.1f} -> {math.degrees(b1):.1f} deg, base yaw turned "
                                 f"{math.degrees(turned):.1f} deg)")
+    steps = summary.get("footsteps", [])
+    turns = [abs(wrap(b["yaw"] - a["yaw"])) for a, b in zip(steps, steps[1:])]
+    max_turn = max(turns) if turns else 0.0
+    if a.max_step_turn is not None and max_turn > a.max_step_turn + 0.02:
+        failures.append(f"consecutive landed soles differ by {max_turn:.3f} rad in yaw (max_step_turn {a.max_step_turn})")
     if summary.get("fell"):
         failures.append(f"the robot fell at {summary.get('fall_time_s')} s ({summary.get('fall_reason')})")
     metrics = {"moves": rows, "fell": summary.get("fell"), "steps_taken": summary.get("steps_taken"),
+               "max_yaw_between_landed_soles_rad": max_turn,
                "simulated_s": end, "failures": failures}
     with open(os.path.join(a.out, "gaze_metrics.json"), "w") as f:
         json.dump(metrics, f, indent=2)
@@ -105,7 +114,8 @@ def main():
         print(f"{r['time_s']:6.2f} {f(r['error_at_move_deg']):>7} {f(r['time_to_below_s'], 2):>7} "
               f"{f(r['max_error_after_settle_deg'], 2):>8} {f(r['final_error_deg'], 2):>7} {f(r['base_yaw_at_move_deg']):>7} "
               f"{f(r['base_yaw_at_end_deg']):>7} {f(r['bearing_at_move_deg']):>7} {f(r['bearing_at_end_deg']):>7}")
-    print(f"fell: {summary.get('fell')}, steps: {summary.get('steps_taken')}")
+    print(f"fell: {summary.get('fell')}, steps: {summary.get('steps_taken')}, "
+          f"largest yaw between consecutive landed soles: {max_turn:.3f} rad")
     for x in failures:
         print("FAIL:", x)
     return 1 if failures else 0

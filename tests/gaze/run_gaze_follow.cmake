@@ -7,6 +7,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "stride-sim exited with ${rc}")
 endif()
 execute_process(COMMAND ${PYTHON} ${CHECK} ${OUT} ${SCENARIO} --reachable ${REACHABLE} --behind ${BEHIND}
+  --max-step-turn 0.3
   RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "gaze_follow checks failed (${OUT}/gaze_metrics.json)")
