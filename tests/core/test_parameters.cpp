@@ -105,3 +105,16 @@ TEST(Parameters, ValuesChangeInPlaceSoHandlesSeeThem) {
   EXPECT_THROW(values.set(0, Eigen::VectorXd(Eigen::VectorXd::Zero(4))), std::invalid_argument);
   EXPECT_EQ(formatParamValue(values.at(0)), "1 2 3");
 }
+
+TEST(Parameters, FormatsTheShortestTextThatReadsBackExactly) {
+  EXPECT_EQ(formatParamValue(0.3), "0.3");
+  EXPECT_EQ(formatParamValue(Eigen::Vector3d(0.1, -0.25, 1e-12)), "0.1 -0.25 1e-12");
+  EXPECT_EQ(formatParamValue(7), "7");
+  EXPECT_EQ(formatParamValue(true), "true");
+  ParameterSchema s;
+  s.real("r");
+  for (double x : {0.1 + 0.2, 1.0 / 3.0, -6.02214076e23, 5e-324}) {
+    EXPECT_EQ(std::get<double>(parseParamValue(s.specs()[0], formatParamValue(x))), x) << formatParamValue(x);
+  }
+  EXPECT_THROW(parseParamValue(s.specs()[0], "1e400"), std::invalid_argument);  // overflow is not a value
+}

@@ -1,6 +1,7 @@
 #include <stride/core/parameters.hpp>
 
 #include <cctype>
+#include <charconv>
 #include <cerrno>
 #include <climits>
 #include <cstdint>
@@ -39,7 +40,8 @@ bool parseDouble(const std::string& t, double& out) {
   char* end = nullptr;
   errno = 0;
   out = std::strtod(t.c_str(), &end);
-  return end == t.c_str() + t.size() && errno != ERANGE;
+  // ERANGE is an overflow (±HUGE_VAL) or an underflow; a subnormal result is a value, an overflow is not.
+  return end == t.c_str() + t.size() && !(errno == ERANGE && std::isinf(out));
 }
 
 std::vector<std::string> splitNumbers(std::string_view text) {
@@ -204,19 +206,32 @@ ParamValue convertParamValue(const ParameterSpec& spec, const ParamValue& value)
   throw std::invalid_argument(expected);
 }
 
+namespace {
+// Shortest text that reads back to the same double (0.3, not 0.29999999999999999).
+void appendShortest(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+}  // namespace
+
 std::string formatParamValue(const ParamValue& value) {
-  std::ostringstream o;
-  o.precision(17);
+  std::string out;
   std::visit(
       [&](const auto& v) {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, bool>) o << (v ? "true" : "false");
+        if constexpr (std::is_same_v<T, bool>) out = v ? "true" : "false";
         else if constexpr (std::is_same_v<T, Eigen::VectorXd> || std::is_same_v<T, Eigen::Vector3d>) {
-          for (Eigen::Index i = 0; i < v.size(); ++i) o << (i ? " " : "") << v[i];
-        } else o << v;
+          for (Eigen::Index i = 0; i < v.size(); ++i) {
+            if (i) out += ' ';
+            appendShortest(out, v[i]);
+          }
+        } else if constexpr (std::is_same_v<T, double>) appendShortest(out, v);
+        else if constexpr (std::is_same_v<T, std::string>) out = v;
+        else out = std::to_string(v);
       },
       value);
-  return o.str();
+  return out;
 }
 
 ParameterValues::ParameterValues(const ParameterSchema* schema, std::vector<ParamValue> values)
