@@ -8,7 +8,9 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -108,6 +110,7 @@ TEST_F(GazeRow, ExactlyBehindIsPiAlongTheFirstImageAxis) {
 // and acceleration a at τ = 0, with the target on t₀ + ṫ τ + ẗ τ²/2.
 TEST_F(GazeRow, RateAndAccelerationMatchFiniteDifferences) {
   int checked = 0;
+  double worst_rate = 0.0, worst_acc = 0.0;
   for (double angle : {0.0, 0.005, 0.1, 0.8, 1.6, 2.4, 3.0}) {
     for (int trial = 0; trial < 3; ++trial) {
       const Eigen::VectorXd q = randomConfiguration(model, rng);
@@ -128,18 +131,23 @@ TEST_F(GazeRow, RateAndAccelerationMatchFiniteDifferences) {
       const Eigen::Vector2d rate_fd = (errorAt(h1) - errorAt(-h1)) / (2 * h1);
       const Eigen::Vector2d acc_fd = (errorAt(h2) - 2 * errorAt(0) + errorAt(-h2)) / (h2 * h2);
       const Eigen::Vector2d acc = k.jacobian * a + k.bias;
-      EXPECT_LT((k.error_rate - rate_fd).norm(), 1e-6 * (1 + rate_fd.norm())) << "angle " << angle;
-      EXPECT_LT((acc - acc_fd).norm(), 2e-4 * (1 + acc_fd.norm())) << "angle " << angle << ": " << acc.transpose()
+      // Bounds from the differences' own error: h1 = 1e-6 gives ~1e-10 (round-off ε/h1), h2 = 1e-4 gives
+      // ~4ε|e|/h2² ≈ 3e-7 on the second difference (observed: 1.6e-9 and 2.8e-7).
+      EXPECT_LT((k.error_rate - rate_fd).norm(), 1e-7 * (1 + rate_fd.norm())) << "angle " << angle;
+      EXPECT_LT((acc - acc_fd).norm(), 5e-6 * (1 + acc_fd.norm())) << "angle " << angle << ": " << acc.transpose()
                                                                      << " vs " << acc_fd.transpose();
       // The same Jacobian gives the rate: ė = J_e v + (target velocity part); with a still target, ė = J_e v.
       GazeTarget still = t;
       still.velocity.setZero();
       const GazeKinematics ks = at(q, v, still);
       EXPECT_TRUE((ks.jacobian * v).isApprox(ks.error_rate, 1e-12));
+      worst_rate = std::max(worst_rate, (k.error_rate - rate_fd).norm() / (1 + rate_fd.norm()));
+      worst_acc = std::max(worst_acc, (acc - acc_fd).norm() / (1 + acc_fd.norm()));
       ++checked;
     }
   }
   EXPECT_EQ(checked, 21);
+  std::printf("worst relative deviation from the differences: rate %.2e, acceleration %.2e\n", worst_rate, worst_acc);
 }
 
 // A fixed world direction (a point at infinity): the frame's z axis toward world up, random states.
@@ -167,8 +175,8 @@ TEST_F(GazeRow, AxisDirectionMatchesFiniteDifferencesAndIgnoresTranslation) {
     const double h1 = 1e-6, h2 = 1e-4;
     const Eigen::Vector2d rate_fd = (errorAt(h1) - errorAt(-h1)) / (2 * h1);
     const Eigen::Vector2d acc_fd = (errorAt(h2) - 2 * errorAt(0) + errorAt(-h2)) / (h2 * h2);
-    EXPECT_LT((k.error_rate - rate_fd).norm(), 1e-6 * (1 + rate_fd.norm()));
-    EXPECT_LT((k.jacobian * a + k.bias - acc_fd).norm(), 2e-4 * (1 + acc_fd.norm()));
+    EXPECT_LT((k.error_rate - rate_fd).norm(), 1e-7 * (1 + rate_fd.norm()));
+    EXPECT_LT((k.jacobian * a + k.bias - acc_fd).norm(), 5e-6 * (1 + acc_fd.norm()));
   }
 }
 
