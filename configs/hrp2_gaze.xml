@@ -31,7 +31,7 @@
       <term name="dynamics" type="newton_euler" contacts="contacts"/>
       <term name="torque_limits" type="joint_torque_limits" contacts="contacts"/>
       <term name="contact" type="contact_maintenance" contacts="contacts"/>
-      <term name="wrench_limits" type="contact_wrench_limits" contacts="contacts"/>
+      <term name="wrench_limits" type="contact_wrench_limits" contacts="contacts" cop_margin="0.01"/>
       <term name="com_height" type="com_height" kp="100" kd="20"/>
       <term name="com_coupling" type="com_coupling" variable="com_acc"/>
       <term name="swing_foot" type="swing_foot_coupling"/>
