@@ -17,5 +17,6 @@
     <set time="8.0"  object="hand" parameter="target" value="1.8 -0.45 0.9"/>
   </timeline>
   <outputs hand="r_hand" target="hand.target" feet="r_sole l_sole" torso="torso" settle_time="2.0"
-           planned_cop="preview.planned_cop" footsteps="preview.next_footstep"/>
+           planned_cop="preview.planned_cop" footsteps="preview.next_footstep"
+           footstep_plan="preview.planned_footsteps"/>
 </scenario>

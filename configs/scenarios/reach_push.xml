@@ -17,5 +17,6 @@
     <push time="7.0" body="torso" impulse="-15 0 0" duration="0.1"/>
   </pushes>
   <outputs hand="r_hand" target="hand.target" feet="r_sole l_sole" torso="torso" settle_time="2.0"
-           planned_cop="preview.planned_cop" footsteps="preview.next_footstep"/>
+           planned_cop="preview.planned_cop" footsteps="preview.next_footstep"
+           footstep_plan="preview.planned_footsteps"/>
 </scenario>

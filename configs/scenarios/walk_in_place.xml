@@ -7,5 +7,6 @@
   <timeline>
     <set time="0.0" object="hand" parameter="active" value="false"/>
   </timeline>
-  <outputs hand="r_hand" feet="r_sole l_sole" torso="torso" planned_cop="preview.planned_cop" footsteps="preview.next_footstep"/>
+  <outputs hand="r_hand" feet="r_sole l_sole" torso="torso" planned_cop="preview.planned_cop" footsteps="preview.next_footstep"
+           footstep_plan="preview.planned_footsteps"/>
 </scenario>

@@ -14,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -110,6 +111,16 @@ Eigen::Vector3d targetOf(const core::Controller& c, const std::string& object, c
   throw std::runtime_error("target " + object + "." + parameter + " is not a 3-vector");
 }
 
+/// The first landing after a push and the plan of that same step just before the push.
+struct PushLanding {
+  bool seen = false;
+  double time = 0;  ///< cycle at which the touch-down was seen [s]
+  int foot = -1;    ///< index into the scenario's feet
+  Eigen::Vector2d landed = Eigen::Vector2d::Zero();
+  Eigen::Vector2d planned = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  double shift = std::numeric_limits<double>::quiet_NaN();  ///< |landed − planned| [m]
+};
+
 double tiltOf(const Eigen::Matrix3d& R) { return std::acos(std::clamp(R(2, 2), -1.0, 1.0)); }
 
 }  // namespace
@@ -203,7 +214,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     for (const auto& j : model.joints) hd << ",q_" << j.name;
     for (auto* b : base_v) hd << ",v_base_" << b;
     for (const auto& j : model.joints) hd << ",v_" << j.name;
-    for (auto* b : base_v) hd << ",qdd_base_" << b + 1;
+    const char* base_a[] = {"ax", "ay", "az", "dwx", "dwy", "dwz"};  // p̈ and ω̇
+    for (auto* b : base_a) hd << ",qdd_base_" << b;
     for (const auto& j : model.joints) hd << ",qdd_" << j.name;
     for (const auto& j : model.joints) hd << ",tau_" << j.name;
     hd << ",com_x,com_y,com_z,comv_x,comv_y,comv_z,cop_x,cop_y,plan_cop_x,plan_cop_y";
@@ -248,17 +260,28 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   std::vector<std::array<double, 4>> footsteps;  // x, y, yaw, foot index
   long cop_cycles = 0, cop_inside = 0;
   long status_count[3] = {0, 0, 0};
-  int have_plan_cop = 0, have_footsteps = 0;
+  int have_plan_cop = 0, have_footsteps = 0, have_plan = 0;
   bool checked_signals = false, checked_tau = false;
   // Planned footsteps (signal of x, y pairs, the first pair the next touch-down): written to
   // footsteps_plan.csv whenever they change; the plan at each push is compared with the next landing.
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> plan_file(nullptr, &std::fclose);
   std::FILE* plan_log = nullptr;
   Eigen::VectorXd last_plan;
-  std::vector<Eigen::Vector2d> plan_at_push(sc.pushes.size(), Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
-  std::vector<double> landing_shift(sc.pushes.size(), std::numeric_limits<double>::quiet_NaN());
+  // Landing shift of each push (docs/sim.md): the plan of the last cycle before the push (t < push time),
+  // as (x, y, foot) triples (foot: index into `feet`; -1 = unknown, then the first pair is the next
+  // landing whatever the foot), and the first landing seen later than one control period after the push.
+  std::vector<std::array<double, 3>> plan_now, plan_before;  // this cycle's and the previous cycle's
+  plan_now.reserve(16);
+  plan_before.reserve(16);
+  std::vector<std::vector<std::array<double, 3>>> plan_at_push(sc.pushes.size());
+  std::vector<bool> plan_taken(sc.pushes.size(), false);
+  std::vector<PushLanding> landings(sc.pushes.size());
+  std::vector<int> plan_foot;  // plan foot index -> index into feet
+  for (const auto& f : sc.outputs.plan_feet)
+    plan_foot.push_back(static_cast<int>(std::find(sc.outputs.feet.begin(), sc.outputs.feet.end(), f) - sc.outputs.feet.begin()));
   std::size_t next_push = 0;
-  Eigen::Vector2d feet_start = Eigen::Vector2d::Zero(), feet_end = Eigen::Vector2d::Zero();
+  Eigen::Vector2d feet_start = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> last_contact(feet.size(), Eigen::Vector2d::Zero());
   std::vector<Eigen::Vector2d> corners, hull;
   const auto wall_start = Clock::now();
   auto second_start = wall_start;
@@ -279,7 +302,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     if (!checked_signals) {
       have_plan_cop = optionalSignal(sc.outputs.planned_cop);
       have_footsteps = optionalSignal(sc.outputs.footsteps);
-      if (have_footsteps) {
+      have_plan = optionalSignal(sc.outputs.footstep_plan);
+      if (have_footsteps || have_plan) {
         plan_file.reset(std::fopen((out / "footsteps_plan.csv").c_str(), "w"));
         plan_log = plan_file.get();
       }
@@ -323,18 +347,34 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       if (s.size() >= 2) plan_cop = s.head<2>();
     }
 
-    if (have_footsteps) {
-      const auto plan = readNamed(sc.outputs.footsteps, have_footsteps);
+    if (have_footsteps || have_plan) {
+      const auto plan = have_plan ? readNamed(sc.outputs.footstep_plan, have_plan) : readNamed(sc.outputs.footsteps, have_footsteps);
       if (plan_log && (plan.size() != last_plan.size() || plan != last_plan)) {
         std::fprintf(plan_log, "%.6f", t);
         for (int i = 0; i < plan.size(); ++i) std::fprintf(plan_log, ",%.9g", plan[i]);
         std::fputc('\n', plan_log);
         last_plan = plan;
       }
-      while (next_push < sc.pushes.size() && sc.pushes[next_push].time <= t + 1e-9) {
-        if (plan.size() >= 2) plan_at_push[next_push] = plan.head<2>();
-        ++next_push;
+    }
+    plan_before.swap(plan_now);
+    plan_now.clear();
+    if (have_plan) {
+      const auto plan = readNamed(sc.outputs.footstep_plan, have_plan);
+      for (int i = 0; i + 2 < plan.size(); i += 3) {
+        const long f = std::lround(plan[i + 2]);
+        const int foot = f >= 0 && f < static_cast<long>(plan_foot.size()) ? plan_foot[static_cast<std::size_t>(f)] : -1;
+        if (std::isfinite(plan[i]) && std::isfinite(plan[i + 1])) plan_now.push_back({plan[i], plan[i + 1], static_cast<double>(foot)});
       }
+    } else if (have_footsteps) {
+      const auto plan = readNamed(sc.outputs.footsteps, have_footsteps);
+      if (plan.size() >= 2) plan_now.push_back({plan[0], plan[1], -1.0});
+    }
+    // The push is applied during the period that starts at the first cycle with t >= its time; the plan
+    // "just before the push" is the one of the last cycle with t < its time (this cycle's, for a push at 0).
+    while (next_push < sc.pushes.size() && sc.pushes[next_push].time <= t + 1e-9) {
+      plan_at_push[next_push] = k > 0 ? plan_before : plan_now;
+      plan_taken[next_push] = true;
+      ++next_push;
     }
 
     // Support polygon of the feet in contact; steps = touch-downs after a flight.
@@ -354,9 +394,20 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
           // during (t - T, t]. One that happens in the push's own period cannot have been adapted (and
           // the plan at the push already treats that foot as landed): the first landing counted is seen
           // later than one period after the push.
-          for (std::size_t j = 0; j < sc.pushes.size(); ++j)
-            if (sc.pushes[j].time + period < t - 1e-9 && std::isnan(landing_shift[j]) && plan_at_push[j].allFinite())
-              landing_shift[j] = (p.head<2>() - plan_at_push[j]).norm();
+          for (std::size_t j = 0; j < sc.pushes.size(); ++j) {
+            PushLanding& L = landings[j];
+            if (!plan_taken[j] || L.seen || sc.pushes[j].time + period >= t - 1e-9) continue;
+            L.seen = true;
+            L.time = t;
+            L.foot = static_cast<int>(i);
+            L.landed = p.head<2>();
+            for (const auto& step : plan_at_push[j])
+              if (step[2] < 0 || static_cast<std::size_t>(step[2]) == i) {
+                L.planned = Eigen::Vector2d(step[0], step[1]);
+                break;
+              }
+            L.shift = (L.landed - L.planned).norm();  // NaN when the plan had no step of this foot
+          }
         }
         air_time[i] = 0;
       } else if (k > 0) {
@@ -364,6 +415,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       }
       if (k > 0) was_in_contact[i] = contact[i];
       if (k == 0 || contact[i]) {
+        last_contact[i] = p.head<2>();
         support += p.head<2>();
         ++in_contact;
         if (soles[i].known)
@@ -371,12 +423,9 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
             for (double y : {soles[i].y_min, soles[i].y_max}) corners.push_back((p + R * Eigen::Vector3d(x, y, 0)).head<2>());
       }
     }
-    {
-      Eigen::Vector2d mid = Eigen::Vector2d::Zero();
-      for (auto f : feet) mid += data.frame_translation[f].head<2>();
-      mid /= static_cast<double>(feet.size());
-      if (k == 0) feet_start = mid;
-      feet_end = mid;
+    if (k == 0) {
+      for (const auto& c : last_contact) feet_start += c;
+      feet_start /= static_cast<double>(feet.size());
     }
     if (in_contact) support /= in_contact;
     else support.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -467,6 +516,11 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   controller.setProblemDump(nullptr);
   const double wall_total = std::chrono::duration<double>(Clock::now() - wall_start).count();
 
+  // Drift: the mid-point of the feet where each last stood (a foot in the air counts where it took off),
+  // so it does not depend on the phase the run ends in.
+  Eigen::Vector2d feet_end = Eigen::Vector2d::Zero();
+  for (const auto& c : last_contact) feet_end += c;
+  feet_end /= static_cast<double>(std::max<std::size_t>(feet.size(), 1));
   sum.cycles = k;
   sum.simulated_time = static_cast<double>(k) * period;
   sum.cycle_ms = stats(cycle_ms);
@@ -506,11 +560,18 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
          << ", \"x_max\": " << num(soles[i].x_max) << ", \"y_min\": " << num(soles[i].y_min) << ", \"y_max\": " << num(soles[i].y_max) << "}";
     js << "],\n  \"pushes\": [";
     const auto reports = engine->pushReports();
-    for (std::size_t i = 0; i < reports.size(); ++i)
+    for (std::size_t i = 0; i < reports.size(); ++i) {
       js << (i ? ", " : "") << "{\"time_s\": " << num(reports[i].push.time) << ", \"body\": " << jsonString(reports[i].push.body)
          << ", \"impulse_Ns\": " << json(reports[i].push.impulse) << ", \"duration_s\": " << num(reports[i].push.duration)
          << ", \"delivered_Ns\": " << json(reports[i].delivered) << ", \"complete\": " << (reports[i].done ? "true" : "false")
-         << ", \"landing_shift_m\": " << (i < landing_shift.size() ? json(landing_shift[i]) : "null") << "}";
+         << ", \"landing_shift_m\": " << (i < landings.size() ? json(landings[i].shift) : "null");
+      if (i < landings.size() && landings[i].seen)
+        js << ", \"landing\": {\"foot\": " << jsonString(sc.outputs.feet[static_cast<std::size_t>(landings[i].foot)])
+           << ", \"seen_at_s\": " << num(landings[i].time) << ", \"landed\": [" << num(landings[i].landed.x()) << ", "
+           << num(landings[i].landed.y()) << "], \"planned_before_push\": [" << num(landings[i].planned.x()) << ", "
+           << num(landings[i].planned.y()) << "]}";
+      js << "}";
+    }
     js << "],\n";
     js << "  \"cycle_ms\": " << json(sum.cycle_ms) << ",\n  \"solve_ms\": " << json(sum.solve_ms) << ",\n";
     js << "  \"iterations\": {\"mean\": " << num(sum.iterations_mean) << ", \"max\": " << sum.iterations_max << "},\n";

@@ -191,7 +191,8 @@ Scenario loadScenario(const std::string& path) {
         sc.pushes.push_back(p);
       }
     } else if (tag == "outputs") {
-      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "planned_cop", "footsteps", "plots"});
+      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "planned_cop", "footsteps", "footstep_plan",
+                              "plan_feet", "plots"});
       auto& o = sc.outputs;
       o.hand_frame = r.text(e, "hand", false, o.hand_frame);
       o.target = r.text(e, "target", false);
@@ -207,6 +208,16 @@ Scenario loadScenario(const std::string& path) {
       o.settle_time = r.nonNegative(e, "settle_time", false, o.settle_time);
       o.planned_cop = r.text(e, "planned_cop", false);
       o.footsteps = r.text(e, "footsteps", false);
+      o.footstep_plan = r.text(e, "footstep_plan", false);
+      if (const char* f = e->Attribute("plan_feet")) {
+        o.plan_feet.clear();
+        std::istringstream in(f);
+        for (std::string w; in >> w;) o.plan_feet.push_back(w);
+        if (o.plan_feet.empty()) r.fail(e, "attribute 'plan_feet': expected frame names separated by spaces");
+      }
+      for (const auto& f : o.plan_feet)
+        if (!o.footstep_plan.empty() && std::find(o.feet.begin(), o.feet.end(), f) == o.feet.end())
+          r.fail(e, "attribute 'plan_feet': frame '" + f + "' is not one of 'feet'");
       o.plots = r.boolean(e, "plots", o.plots);
     }
   }

@@ -88,6 +88,9 @@ PreviewComponent::PreviewComponent(SetupContext& ctx)
   next_footstep_ = ctx.declareSignal("next_footstep", 2, "m");
   capture_point_ = ctx.declareSignal("capture_point", 2, "m");
   support_signal_ = ctx.declareSignal("support", 2, "m");
+  // Every planned footstep, in landing order: world x, y [m] and the surface that lands there (0 left,
+  // 1 right), 3K values (K changes with the phase). Lets a host tell which planned step a landing was.
+  planned_footsteps_ = ctx.declareSignal("planned_footsteps", 3 * kmax, "m, m, surface");
 }
 
 Eigen::Vector2d PreviewComponent::solePosition(Foot f) const {
@@ -202,6 +205,13 @@ void PreviewComponent::afterSolve(const CycleInput& in, const Solution& solution
     next_footstep_.value() += p.footstepOffset(1);
   } else {
     next_footstep_.value() = support_position_;
+  }
+  planned_footsteps_.resize(3 * K);
+  for (int j = 1; j <= K; ++j) {
+    auto f = planned_footsteps_.value().segment<3>(3 * (j - 1));
+    f.head<2>().noalias() = p.footstepMatrix(j) * v;
+    f.head<2>() += p.footstepOffset(j);
+    f(2) = surfaceOf(horizon_[cur_].step_foot[static_cast<std::size_t>(j - 1)]);
   }
   capture_point_.value() = com_.head<2>() + com_velocity_.head<2>() / p.omega();
   support_signal_.value() = support_position_;

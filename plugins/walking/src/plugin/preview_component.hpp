@@ -74,6 +74,7 @@ class PreviewComponent final : public core::Component {
   double min_remaining_;
   core::VariableHandle com_acc_, cop_, footsteps_;
   core::SignalHandle planned_cop_, next_footstep_, capture_point_, support_signal_;
+  core::SignalHandle planned_footsteps_;  // (x, y, surface) of footsteps 1..K, world
   // Footstep tracking.
   int support_step_ = -1;
   Eigen::Vector2d support_position_ = Eigen::Vector2d::Zero();

@@ -54,6 +54,10 @@ struct ScenarioOutputs {
   double settle_time = 2.0;                       ///< s after a target change before the hand error counts
   std::string planned_cop;                        ///< signal "object.name" (≥ 2: x, y) or ""
   std::string footsteps;                          ///< signal "object.name" (x, y pairs) or ""
+  /// Signal "object.name" of the whole footstep plan in landing order, (x, y, foot) triples with foot an
+  /// index into plan_feet; "" = none. Used, when given, to tell which planned step a landing is.
+  std::string footstep_plan;
+  std::vector<std::string> plan_feet{"l_sole", "r_sole"};  ///< frames of the plan's foot indices 0, 1, ...
   bool plots = true;                              ///< run the plot script at the end
 };
 
