@@ -37,16 +37,19 @@
 
     <!-- 3: orientations above the objectives, so that the swing foot does not land tilted after a push. -->
     <level name="orientations">
-      <term name="torso" type="frame_orientation" frame="torso" kp="25" kd="10"/>
+      <!-- kd 20 (overdamped, ζ = 2): the 15 N s pushes of Test 2 give the torso ≈ 6 rad/s (eq. 23-24); at
+           kd 10 (critical) it swings to 28° before it stops, at kd 20 to 25° (docs/results.md). -->
+      <term name="torso" type="frame_orientation" frame="torso" kp="25" kd="20"/>
       <term name="swing_foot_orientation" type="swing_foot_orientation" kp="100" kd="20"/>
     </level>
 
     <!-- 4: weighted objectives. A row of weight w contributes w² · violation². CoP centering must dominate
          this level (thesis ch. 6): otherwise the hand pulls the CoP to the front edges of the soles. -->
     <level name="objectives">
-      <!-- eq. 17. Weight 0.5: the hand wins against posture, loses against CoP centering (√150 on 2N rows). -->
+      <!-- eq. 17. Weight 1: the hand wins against posture, loses against CoP centering (√150 on 2N rows).
+           At 0.5 the hand stayed 2-4 cm short of Test 1's first target while stepping in place. -->
       <term name="hand" type="frame_position" frame="r_hand" target="0.45 -0.25 0.85" kp="25" kd="10"
-            max_velocity="0.5" weight="0.5"/>
+            max_velocity="0.5" weight="1.0"/>
       <!-- eq. 19: kp = 0 for the legs and the right arm (damping only), critically damped elsewhere.
            Weight 0.1: regularises the redundant joints without competing with the walking objectives. -->
       <term name="posture" type="joint_pd" kp="10" kd="6.32" kp_groups="RLEG_=0 LLEG_=0 RARM_=0"
