@@ -71,27 +71,34 @@ stride_scenario_test(NAME scenario_stand_ode_full SCENARIO stand.xml ENGINE ode 
 # The paper's experiments on the ideal engine (perfect model, the paper's own simulation; registered once
 # configs/hrp2_walking.xml exists). An ideal run takes ~1 s for 15 s simulated, so the default set runs
 # them at (nearly) full length; the checks below are the issue's thresholds, never loosened.
-# reach to 4.6 s (the last cycle, 4.595 s, is before the first target move): the target (1.2, -0.85) is out of reach, so the robot must walk (> 4 touch-downs), and
-# the hand must close in on it (final error within 3 cm).
+# reach to 4.6 s (the last cycle, 4.595 s, is before the first target move): the target (1.2, -0.85) is out
+# of reach, so the robot must walk (> 4 touch-downs), and the hand must be within 3 cm of it before it moves.
 stride_scenario_test(NAME scenario_reach_ideal_short SCENARIO reach.xml ENGINE ideal DURATION 4.6
-  CHECKS "fell=false" "steps_taken>4" "final_hand_error_m<0.03" "cop_inside_support_ratio>=0.99")
-# reach_push to 6.5 s: the first push (+15 N s along y at 2.5 s) does not knock the robot over, it keeps
-# walking with the CoP inside the support. Its landing shift (>= 3 cm) and the second push (7 s) are
-# checked by the full run below, where they fail (docs/results.md: the right foot lands 2 mm from the
-# pre-push plan; the robot falls at 7.48 s).
-stride_scenario_test(NAME scenario_reach_push_ideal_short SCENARIO reach_push.xml ENGINE ideal DURATION 6.5
-  CHECKS "fell=false" "pushes.0.complete=true" "steps_taken>4" "cop_inside_support_ratio>=0.99")
-# walk_in_place, the whole 10 s: no fall, keeps stepping, CoP inside the support. The drift check is in
-# the full set (it fails there: see docs/results.md).
+  CHECKS "fell=false" "steps_taken>4" "final_hand_error_m<0.03" "targets.0.error_at_end_m<0.03"
+         "cop_inside_support_ratio>=0.99")
+# reach_push to 8.5 s, both pushes (+15 N s along y at 2.5 s, -15 N s along x at 7 s) and the landings that
+# answer them (7.5 s for the second): no fall, and each swing foot lands >= 3 cm from where the plan put
+# that same step just before the push (docs/sim.md, landing shift).
+# Both pushes come while the left foot swings (the schedule starts at 0.2 s): the landing that answers each
+# is the left foot's.
+stride_scenario_test(NAME scenario_reach_push_ideal_short SCENARIO reach_push.xml ENGINE ideal DURATION 8.5
+  CHECKS "fell=false" "pushes.0.complete=true" "pushes.1.complete=true" "pushes.0.landing_shift_m>=0.03"
+         "pushes.1.landing_shift_m>=0.03" "pushes.0.landing.foot=l_sole" "pushes.1.landing.foot=l_sole"
+         "steps_taken>4" "cop_inside_support_ratio>=0.99")
+# walk_in_place, the whole 10 s: no fall, keeps stepping, CoP inside the support, feet drift below 5 cm.
 stride_scenario_test(NAME scenario_walk_in_place_ideal SCENARIO walk_in_place.xml ENGINE ideal
-  CHECKS "fell=false" "steps_taken>4" "cop_inside_support_ratio>=0.99")
+  CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "cop_inside_support_ratio>=0.99")
 
-# Full runs with every check of the issue (label scenario_full, -DSTRIDE_SCENARIO_FULL=ON).
+# Full runs with every check of the issue (label scenario_full, -DSTRIDE_SCENARIO_FULL=ON). Test 1: the hand
+# within 3 cm of each target it can reach before the target moves (target 1 at 4.6 s, target 4 at 15 s;
+# targets 2 and 3 move while the robot is still walking toward them, 1.65 s and 1.75 s after they appear).
 stride_scenario_test(NAME scenario_reach_ideal_full SCENARIO reach.xml ENGINE ideal FULL
-  CHECKS "fell=false" "final_hand_error_m<0.03" "steps_taken>4" "cop_inside_support_ratio>=0.99")
+  CHECKS "fell=false" "final_hand_error_m<0.03" "targets.0.error_at_end_m<0.03" "targets.3.error_at_end_m<0.03"
+         "steps_taken>4" "cop_inside_support_ratio>=0.99")
 stride_scenario_test(NAME scenario_reach_push_ideal_full SCENARIO reach_push.xml ENGINE ideal FULL
   CHECKS "fell=false" "cop_inside_support_ratio>=0.99" "pushes.0.complete=true" "pushes.1.complete=true"
-         "pushes.0.landing_shift_m>=0.03" "pushes.1.landing_shift_m>=0.03" "final_hand_error_m<0.03")
+         "pushes.0.landing_shift_m>=0.03" "pushes.1.landing_shift_m>=0.03" "final_hand_error_m<0.03"
+         "targets.0.error_at_end_m<0.03" "targets.3.error_at_end_m<0.03" "steps_taken>4")
 stride_scenario_test(NAME scenario_walk_in_place_ideal_full SCENARIO walk_in_place.xml ENGINE ideal FULL
   CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "cop_inside_support_ratio>=0.99")
 

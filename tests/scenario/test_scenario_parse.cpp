@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -43,11 +44,17 @@ TEST(ScenarioParse, ShippedReachPushMatchesThePaper) {
   EXPECT_DOUBLE_EQ(sc.duration, 15.0);
   EXPECT_DOUBLE_EQ(sc.control_period, 0.005);
   EXPECT_EQ(fs::path(sc.hierarchy).filename(), "hrp2_walking.xml");
-  ASSERT_EQ(sc.timeline.size(), 4u);
-  EXPECT_DOUBLE_EQ(sc.timeline[1].time, 4.6);
-  EXPECT_DOUBLE_EQ(sc.timeline[2].time, 6.25);
-  EXPECT_DOUBLE_EQ(sc.timeline[3].time, 8.0);
-  EXPECT_EQ(sc.timeline[0].value, "1.2 -0.85 0.9");
+  ASSERT_EQ(sc.timeline.size(), 5u);
+  // The schedule starts at 0.2 s (0.4 s of standing before the first lift-off, the authors' timing).
+  EXPECT_EQ(sc.timeline[0].object, "schedule");
+  EXPECT_EQ(sc.timeline[0].parameter, "start_time");
+  EXPECT_EQ(sc.timeline[0].value, "0.2");
+  EXPECT_DOUBLE_EQ(sc.timeline[2].time, 4.6);
+  EXPECT_DOUBLE_EQ(sc.timeline[3].time, 6.25);
+  EXPECT_DOUBLE_EQ(sc.timeline[4].time, 8.0);
+  EXPECT_EQ(sc.timeline[1].value, "1.2 -0.85 0.9");
+  EXPECT_EQ(sc.outputs.footstep_plan, "preview.planned_footsteps");
+  EXPECT_EQ(sc.outputs.plan_feet, (std::vector<std::string>{"l_sole", "r_sole"}));
   ASSERT_EQ(sc.pushes.size(), 2u);
   EXPECT_DOUBLE_EQ(sc.pushes[0].time, 2.5);
   EXPECT_EQ(sc.pushes[0].impulse, Eigen::Vector3d(0, 15, 0));
@@ -104,6 +111,12 @@ TEST(ScenarioParse, BadValues) {
                              "  <controller hierarchy=\"h.xml\"/>\n  <simulation duration=\"1\"/>\n  <timeline>\n"
                              "    <set time=\"1\" object=\"hand\" value=\"1 2 3\"/>\n  </timeline>\n</scenario>\n");
   EXPECT_NE(m.find("set.xml:6: <set>: missing attribute 'parameter'"), std::string::npos) << m;
+  m = errorOf("planfeet.xml", std::string(kHead) +
+                                  "  <controller hierarchy=\"h.xml\"/>\n  <simulation duration=\"1\"/>\n"
+                                  "  <outputs feet=\"r_sole l_sole\" footstep_plan=\"preview.planned_footsteps\" "
+                                  "plan_feet=\"l_sole r_foot\"/>\n</scenario>\n");
+  EXPECT_NE(m.find("planfeet.xml:5: <outputs>: attribute 'plan_feet': frame 'r_foot' is not one of 'feet'"),
+            std::string::npos) << m;
 }
 
 TEST(ScenarioParse, MissingAndRepeatedElements) {

@@ -121,6 +121,13 @@ struct PushLanding {
   double shift = std::numeric_limits<double>::quiet_NaN();  ///< |landed − planned| [m]
 };
 
+/// One hand target while it stays in place: the error at its last cycle and the least error.
+struct TargetSpan {
+  double from = 0;  ///< first cycle with this target [s]
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  double error_at_end = 0, min_error = std::numeric_limits<double>::infinity(), min_error_time = 0;
+};
+
 double tiltOf(const Eigen::Matrix3d& R) { return std::acos(std::clamp(R(2, 2), -1.0, 1.0)); }
 
 }  // namespace
@@ -254,6 +261,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   iterations.reserve(static_cast<std::size_t>(cycles));
   std::size_t next_set = 0;
   double last_target_change = 0.0;
+  std::vector<TargetSpan> targets;
   Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::vector<double> air_time(feet.size(), 0.0);
   std::vector<bool> was_in_contact(feet.size(), true);
@@ -436,6 +444,17 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       if (detail::insideConvex(hull, cop_for_support, kCopMargin)) ++cop_inside;
     }
     if (!target_object.empty()) {
+      if (targets.empty() || targets.back().target != target) {
+        targets.emplace_back();
+        targets.back().from = t;
+        targets.back().target = target;
+      }
+      TargetSpan& span = targets.back();
+      span.error_at_end = hand_error;
+      if (hand_error < span.min_error) {
+        span.min_error = hand_error;
+        span.min_error_time = t;
+      }
       sum.final_hand_error = hand_error;
       if (t - last_target_change >= sc.outputs.settle_time && t >= sc.outputs.settle_time)
         sum.max_hand_error_after_settle = std::max(sum.max_hand_error_after_settle, hand_error);
@@ -548,6 +567,12 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     js << "  \"max_hand_error_after_settle_m\": "
        << (sum.max_hand_error_after_settle >= 0 ? num(sum.max_hand_error_after_settle) : "null") << ",\n";
     js << "  \"settle_time_s\": " << num(sc.outputs.settle_time) << ",\n";
+    js << "  \"targets\": [";
+    for (std::size_t i = 0; i < targets.size(); ++i)
+      js << (i ? ", " : "") << "{\"from_s\": " << num(targets[i].from) << ", \"target\": " << json(targets[i].target)
+         << ", \"error_at_end_m\": " << num(targets[i].error_at_end) << ", \"min_error_m\": " << num(targets[i].min_error)
+         << ", \"min_error_at_s\": " << num(targets[i].min_error_time) << "}";
+    js << "],\n";
     js << "  \"steps_taken\": " << sum.steps_taken << ",\n";
     js << "  \"feet_drift_m\": " << num((feet_end - feet_start).norm()) << ",\n";
     js << "  \"footsteps\": [";
