@@ -603,7 +603,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     js << "  \"status\": {\"solved\": " << status_count[0] << ", \"degraded\": " << status_count[1]
        << ", \"fallback\": " << status_count[2] << "},\n";
     js << "  \"cop_inside_support_ratio\": " << (sum.cop_inside_support_ratio >= 0 ? num(sum.cop_inside_support_ratio) : "null") << ",\n";
-    js << "  \"cop_source\": " << jsonString(engine_kind == EngineKind::Ode ? "measured (ODE contact feedback)" : "ground reaction of the commanded motion (base rows of the dynamics)") << ",\n";
+    js << "  \"cop_source\": " << jsonString(engine_kind == EngineKind::Ode ? "measured (ODE contact feedback, mean wrench over the control period)" : "ground reaction of the commanded motion (base rows of the dynamics)") << ",\n";
     js << "  \"real_time_factor\": " << num(sum.simulated_time / std::max(wall_total, 1e-9)) << ",\n";
     js << "  \"wall_s\": " << num(wall_total) << ",\n";
     js << "  \"cpu\": " << jsonString(cpuModel()) << "\n}\n";

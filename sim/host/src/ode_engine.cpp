@@ -42,7 +42,18 @@ class OdeEngine final : public Engine {
   void advance(const Eigen::VectorXd& /*qdd*/, const Eigen::VectorXd& tau, double duration) override {
     world_.applyTorques(tau);
     const long n = std::lround(duration / world_.settings().time_step);
-    for (long s = 0; s < n; ++s) world_.step();
+    // The measured CoP is that of the mean ground wrench over the period (Σ f, Σ n of every step), so a
+    // controller running at T > h is judged on what its held τ did over the whole period.
+    force_sum_.setZero();
+    moment_sum_.setZero();
+    for (long s = 0; s < n; ++s) {
+      world_.step();
+      for (const auto& c : world_.footContacts()) {
+        force_sum_ += c.force;
+        moment_sum_ += c.moment;
+      }
+    }
+    steps_in_sum_ = n;
     const auto& feet = world_.footContacts();
     for (std::size_t i = 0; i < foot_links_.size(); ++i) {
       in_contact_[i] = false;
@@ -56,11 +67,9 @@ class OdeEngine final : public Engine {
   const std::vector<bool>& feetInContact() const override { return in_contact_; }
 
   bool measuredCop(Eigen::Vector2d& cop) const override {
-    Eigen::Vector3d f = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
-    for (const auto& c : world_.footContacts()) {
-      f += c.force;
-      n += c.moment;
-    }
+    if (steps_in_sum_ == 0) return false;
+    const Eigen::Vector3d f = force_sum_ / static_cast<double>(steps_in_sum_);
+    const Eigen::Vector3d n = moment_sum_ / static_cast<double>(steps_in_sum_);
     if (f.z() < 1e-6) return false;
     cop = Eigen::Vector2d(-n.y() / f.z(), n.x() / f.z());
     return true;
@@ -93,6 +102,8 @@ class OdeEngine final : public Engine {
   std::vector<bool> in_contact_;
   std::vector<int> ids_;
   std::vector<Push> pushes_;
+  Eigen::Vector3d force_sum_ = Eigen::Vector3d::Zero(), moment_sum_ = Eigen::Vector3d::Zero();  // over the last period
+  long steps_in_sum_ = 0;
 };
 
 }  // namespace

@@ -41,8 +41,9 @@ class Engine {
   virtual double time() const = 0;
   /// Per foot (in the order given at construction): in contact with the ground during the last step.
   virtual const std::vector<bool>& feetInContact() const = 0;
-  /// Measured centre of pressure of the ground reaction on z = 0 (x, y), false when not measured (ideal
-  /// engine) or not in contact.
+  /// Measured centre of pressure of the ground reaction on z = 0 (x, y): the CoP of the mean ground wrench
+  /// over the last advance() (ode: Σ forces and moments of its steps / steps); false when not measured
+  /// (ideal engine) or without a vertical force.
   virtual bool measuredCop(Eigen::Vector2d& cop) const = 0;
   /// true once a body other than a foot has touched the ground (ode) — the ideal engine has no ground
   /// geometry and reports false.
