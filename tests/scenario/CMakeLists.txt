@@ -85,9 +85,10 @@ stride_scenario_test(NAME scenario_reach_push_ideal_short SCENARIO reach_push.xm
   CHECKS "fell=false" "pushes.0.complete=true" "pushes.1.complete=true" "pushes.0.landing_shift_m>=0.03"
          "pushes.1.landing_shift_m>=0.03" "pushes.0.landing.foot=l_sole" "pushes.1.landing.foot=l_sole"
          "steps_taken>4" "cop_inside_support_ratio>=0.99")
-# walk_in_place, the whole 10 s: no fall, keeps stepping, CoP inside the support, feet drift below 5 cm.
+# walk_in_place, the whole 10 s: no fall, keeps stepping, CoP inside the support, feet and base drift below
+# 5 cm (docs/sim.md: where the feet last stood; the base averaged over the last gait cycle).
 stride_scenario_test(NAME scenario_walk_in_place_ideal SCENARIO walk_in_place.xml ENGINE ideal
-  CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "cop_inside_support_ratio>=0.99")
+  CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "base_drift_m<0.05" "cop_inside_support_ratio>=0.99")
 
 # Full runs with every check of the issue (label scenario_full, -DSTRIDE_SCENARIO_FULL=ON). Test 1: the hand
 # within 3 cm of each target it can reach before the target moves (target 1 at 4.6 s, target 4 at 15 s;
@@ -100,7 +101,7 @@ stride_scenario_test(NAME scenario_reach_push_ideal_full SCENARIO reach_push.xml
          "pushes.0.landing_shift_m>=0.03" "pushes.1.landing_shift_m>=0.03" "final_hand_error_m<0.03"
          "targets.0.error_at_end_m<0.03" "targets.3.error_at_end_m<0.03" "steps_taken>4")
 stride_scenario_test(NAME scenario_walk_in_place_ideal_full SCENARIO walk_in_place.xml ENGINE ideal FULL
-  CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "cop_inside_support_ratio>=0.99")
+  CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "base_drift_m<0.05" "cop_inside_support_ratio>=0.99")
 
 # The same on ODE (its stability is worked on separately).
 stride_scenario_test(NAME scenario_reach_full SCENARIO reach.xml ENGINE ode FULL

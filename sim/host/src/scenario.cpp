@@ -191,7 +191,7 @@ Scenario loadScenario(const std::string& path) {
         sc.pushes.push_back(p);
       }
     } else if (tag == "outputs") {
-      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "planned_cop", "footsteps", "footstep_plan",
+      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "drift_window", "planned_cop", "footsteps", "footstep_plan",
                               "plan_feet", "plots"});
       auto& o = sc.outputs;
       o.hand_frame = r.text(e, "hand", false, o.hand_frame);
@@ -206,6 +206,7 @@ Scenario loadScenario(const std::string& path) {
       }
       o.torso_frame = r.text(e, "torso", false, o.torso_frame);
       o.settle_time = r.nonNegative(e, "settle_time", false, o.settle_time);
+      o.drift_window = r.positive(e, "drift_window", false, o.drift_window);
       o.planned_cop = r.text(e, "planned_cop", false);
       o.footsteps = r.text(e, "footsteps", false);
       o.footstep_plan = r.text(e, "footstep_plan", false);

@@ -52,6 +52,9 @@ struct ScenarioOutputs {
   std::vector<std::string> feet{"r_sole", "l_sole"};  ///< sole frames of the description's contact surfaces
   std::string torso_frame = "torso";              ///< frame whose tilt defines a fall
   double settle_time = 2.0;                       ///< s after a target change before the hand error counts
+  /// s: base_drift_m compares the base's start with its mean over the last drift_window of the run (one
+  /// gait cycle, two 0.8 s steps, so that the sway over the feet averages out)
+  double drift_window = 1.6;
   std::string planned_cop;                        ///< signal "object.name" (≥ 2: x, y) or ""
   std::string footsteps;                          ///< signal "object.name" (x, y pairs) or ""
   /// Signal "object.name" of the whole footstep plan in landing order, (x, y, foot) triples with foot an
