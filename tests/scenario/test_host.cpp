@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -142,6 +144,133 @@ TEST(Host, WalkingRunTwiceGivesTheSameLog) {
   ASSERT_EQ(la.size(), lb.size());
   ASSERT_EQ(la.size(), 301u);  // header + 300 cycles
   for (std::size_t i = 0; i < la.size(); ++i) ASSERT_EQ(la[i], lb[i]) << "row " << i;
+}
+
+/// A CSV file as a header and rows of numbers (non-numeric cells read as NaN).
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  }
+};
+Csv readCsv(const fs::path& p, bool with_header) {
+  Csv c;
+  std::ifstream in(p);
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream cells(line);
+    std::vector<std::string> words;
+    for (std::string cell; std::getline(cells, cell, ',');) words.push_back(cell);
+    if (with_header && c.header.empty()) {
+      c.header = words;
+      continue;
+    }
+    std::vector<double> row;
+    for (const auto& w : words) {
+      char* end = nullptr;
+      const double x = std::strtod(w.c_str(), &end);
+      row.push_back(end != w.c_str() ? x : std::nan(""));
+    }
+    c.rows.push_back(row);
+  }
+  return c;
+}
+
+/// The numbers of the first JSON array after `key` at or after `from` in `json`.
+std::vector<double> jsonArrayAfter(const std::string& json, const std::string& key, std::size_t from) {
+  const auto at = json.find("\"" + key + "\": [", from);
+  std::vector<double> out;
+  if (at == std::string::npos) return out;
+  std::stringstream in(json.substr(json.find('[', at) + 1, json.find(']', at) - json.find('[', at) - 1));
+  for (std::string w; std::getline(in, w, ',');) out.push_back(std::stod(w));
+  return out;
+}
+
+/// Recomputes the first push's landing shift and both drifts from log.csv and footsteps_plan.csv, the
+/// definitions of docs/sim.md written out again here, and compares them with summary.json.
+void expectMeasuresMatchTheLogs(const RunSummary& s, const Scenario& sc, const std::string& expected_foot) {
+  const Csv log = readCsv(fs::path(s.out_dir) / "log.csv", true);
+  const Csv plan = readCsv(fs::path(s.out_dir) / "footsteps_plan.csv", false);
+  const std::string summary = readFile(fs::path(s.out_dir) / "summary.json");
+  const double t_push = sc.pushes.at(0).time, T = 0.005;
+  // The plan of the last cycle before the push: the last plan row (written on change) with time < t_push.
+  std::vector<double> before;
+  for (const auto& r : plan.rows)
+    if (r[0] < t_push - 1e-9) before.assign(r.begin() + 1, r.end());
+  ASSERT_FALSE(before.empty());
+  // The first touch-down seen later than one period after the push.
+  const int time = log.column("time");
+  int landing_row = -1;
+  std::string foot;
+  for (std::size_t i = 1; i < log.rows.size() && landing_row < 0; ++i)
+    for (const std::string f : {"r_sole", "l_sole"}) {
+      const int c = log.column(f + "_contact");
+      if (log.rows[i][time] > t_push + T + 1e-9 && log.rows[i - 1][c] == 0 && log.rows[i][c] == 1) {
+        landing_row = static_cast<int>(i);
+        foot = f;
+      }
+    }
+  ASSERT_GE(landing_row, 0) << "no landing after the push";
+  EXPECT_EQ(foot, expected_foot);
+  const double plan_foot = foot == "l_sole" ? 0 : 1;  // plan_feet = "l_sole r_sole"
+  double px = std::nan(""), py = std::nan("");
+  for (std::size_t j = 0; j + 2 < before.size(); j += 3)
+    if (before[j + 2] == plan_foot) {
+      px = before[j];
+      py = before[j + 1];
+      break;
+    }
+  const auto& L = log.rows[static_cast<std::size_t>(landing_row)];
+  const double shift = std::hypot(L[log.column(foot + "_x")] - px, L[log.column(foot + "_y")] - py);
+  const auto pushes = summary.find("\"pushes\"");
+  EXPECT_NEAR(jsonArrayAfter(summary, "landed", pushes).at(0), L[log.column(foot + "_x")], 1e-8);
+  EXPECT_NEAR(jsonArrayAfter(summary, "planned_before_push", pushes).at(1), py, 1e-8);
+  EXPECT_NEAR(std::stod(jsonToken(summary.substr(pushes), "landing_shift_m")), shift, 1e-7);
+  // Feet drift: the mid-point of where each foot last stood, against the start.
+  double end_x = 0, end_y = 0, start_x = 0, start_y = 0;
+  for (const std::string f : {"r_sole", "l_sole"}) {
+    const int c = log.column(f + "_contact");
+    std::size_t last = 0;
+    for (std::size_t i = 0; i < log.rows.size(); ++i)
+      if (i == 0 || log.rows[i][c] == 1) last = i;
+    end_x += 0.5 * log.rows[last][log.column(f + "_x")];
+    end_y += 0.5 * log.rows[last][log.column(f + "_y")];
+    start_x += 0.5 * log.rows[0][log.column(f + "_x")];
+    start_y += 0.5 * log.rows[0][log.column(f + "_y")];
+  }
+  EXPECT_NEAR(jsonNumber(summary, "feet_drift_m"), std::hypot(end_x - start_x, end_y - start_y), 1e-7);
+  // Base drift: the base at the start against its mean over the last 1.6 s (320 cycles).
+  double bx = 0, by = 0;
+  const std::size_t n = log.rows.size(), w = 320;
+  for (std::size_t i = n - w; i < n; ++i) {
+    bx += log.rows[i][log.column("q_base_x")] / static_cast<double>(w);
+    by += log.rows[i][log.column("q_base_y")] / static_cast<double>(w);
+  }
+  EXPECT_NEAR(jsonNumber(summary, "base_drift_m"),
+              std::hypot(bx - log.rows[0][log.column("q_base_x")], by - log.rows[0][log.column("q_base_y")]), 1e-7);
+}
+
+/// reach_push's first push (+15 N s along y at 2.5 s) on the ideal engine, 3 s: it comes while the left
+/// foot swings (schedule started at 0.2 s), so the left landing answers it. With the schedule started at 0
+/// the push comes at a left touch-down: the left foot lands in the push's own period, and the landing that
+/// answers the push is the right one, compared with the right step of the plan before the push (the plan's
+/// second step then).
+TEST(Host, LandingShiftAndDriftsFollowTheirDefinitions) {
+  const fs::path file = fs::path(STRIDE_SCENARIO_DIR) / "reach_push.xml";
+  if (!fs::exists(fs::path(STRIDE_CONFIG_DIR) / "hrp2_walking.xml")) GTEST_SKIP() << "configs/hrp2_walking.xml absent";
+  Scenario sc = loadScenario(file.string());
+  {
+    const auto s = runScenario(sc, options("landing_swing", EngineKind::Ideal, 3.0));
+    ASSERT_FALSE(s.fell);
+    expectMeasuresMatchTheLogs(s, sc, "l_sole");
+  }
+  sc.timeline.erase(std::remove_if(sc.timeline.begin(), sc.timeline.end(),
+                                   [](const TimelineEntry& e) { return e.object == "schedule"; }),
+                    sc.timeline.end());
+  const auto s = runScenario(sc, options("landing_double_support", EngineKind::Ideal, 3.5));
+  ASSERT_FALSE(s.fell);
+  expectMeasuresMatchTheLogs(s, sc, "r_sole");
 }
 
 TEST(Host, DumpProblemsWritesEveryCycle) {

@@ -266,7 +266,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   base_xy.reserve(static_cast<std::size_t>(cycles));
   Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::vector<double> air_time(feet.size(), 0.0);
-  std::vector<bool> was_in_contact(feet.size(), true);
+  std::vector<bool> was_in_contact(feet.size(), true), contact(feet.size(), false);
   std::vector<std::array<double, 4>> footsteps;  // x, y, yaw, foot index
   long cop_cycles = 0, cop_inside = 0;
   long status_count[3] = {0, 0, 0};
@@ -346,7 +346,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     if (!target_object.empty()) target = targetOf(controller, target_object, target_param);
     const double hand_error = target_object.empty() ? std::numeric_limits<double>::quiet_NaN() : (hand_pos - target).norm();
     const double tilt = tiltOf(data.frame_translation.empty() ? Eigen::Matrix3d::Identity() : data.frame_rotation[torso]);
-    const auto& contact = engine->feetInContact();
+    // A copy: the log row is written after the engine advanced, and must show the contacts of this state.
+    contact = engine->feetInContact();
     Eigen::Vector2d cop;
     const bool have_cop = engine_kind == EngineKind::Ode ? engine->measuredCop(cop)
                                                          : groundReactionCop(model, data, state.q, state.v, qdd, cop);
