@@ -31,10 +31,10 @@
 
     <!-- Weights as in hrp2_walking.xml; the orientations (eq. 18) are objectives here, as in the paper. -->
     <level name="objectives">
-      <term name="torso" type="frame_orientation" frame="torso" kp="25" kd="10" weight="1"/>
+      <term name="torso" type="frame_orientation" frame="torso" kp="25" kd="20" weight="1"/>
       <term name="swing_foot_orientation" type="swing_foot_orientation" kp="100" kd="20" weight="1"/>
       <term name="hand" type="frame_position" frame="r_hand" target="0.45 -0.25 0.85" kp="25" kd="10"
-            max_velocity="0.5" weight="0.5"/>
+            max_velocity="0.5" weight="1.0"/>
       <term name="posture" type="joint_pd" kp="10" kd="6.32" kp_groups="RLEG_=0 LLEG_=0 RARM_=0"
             kd_groups="RLEG_=2 LLEG_=2 RARM_=2" weight="0.1"/>
       <term name="swing_foot_jerk" type="swing_foot_jerk" weight="0.01"/>
