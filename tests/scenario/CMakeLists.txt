@@ -75,7 +75,7 @@ stride_scenario_test(NAME scenario_stand_ode_full SCENARIO stand.xml ENGINE ode 
 # of reach, so the robot must walk (> 4 touch-downs), and the hand must be within 3 cm of it before it moves.
 stride_scenario_test(NAME scenario_reach_ideal_short SCENARIO reach.xml ENGINE ideal DURATION 4.6
   CHECKS "fell=false" "steps_taken>4" "final_hand_error_m<0.03" "targets.0.error_at_end_m<0.03"
-         "cop_inside_support_ratio>=0.99")
+         "cop_inside_support_ratio>=0.99" "violated_cycles.whole_body==0")
 # reach_push to 8.5 s, both pushes (+15 N s along y at 2.5 s, -15 N s along x at 7 s) and the landings that
 # answer them (7.5 s for the second): no fall, and each swing foot lands >= 3 cm from where the plan put
 # that same step just before the push (docs/sim.md, landing shift).
@@ -84,11 +84,14 @@ stride_scenario_test(NAME scenario_reach_ideal_short SCENARIO reach.xml ENGINE i
 stride_scenario_test(NAME scenario_reach_push_ideal_short SCENARIO reach_push.xml ENGINE ideal DURATION 8.5
   CHECKS "fell=false" "pushes.0.complete=true" "pushes.1.complete=true" "pushes.0.landing_shift_m>=0.03"
          "pushes.1.landing_shift_m>=0.03" "pushes.0.landing.foot=l_sole" "pushes.1.landing.foot=l_sole"
-         "steps_taken>4" "cop_inside_support_ratio>=0.99")
+         "steps_taken>4" "cop_inside_support_ratio>=0.99" "violated_cycles.whole_body==0")
+# Every default run also checks that the whole-body level (dynamics, contacts, couplings) is met in every
+# cycle: a cycle where it is not is a physically inconsistent command, even when the solver reports Solved.
 # walk_in_place, the whole 10 s: no fall, keeps stepping, CoP inside the support, feet and base drift below
 # 5 cm (docs/sim.md: where the feet last stood; the base averaged over the last gait cycle).
 stride_scenario_test(NAME scenario_walk_in_place_ideal SCENARIO walk_in_place.xml ENGINE ideal
-  CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "base_drift_m<0.05" "cop_inside_support_ratio>=0.99")
+  CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "base_drift_m<0.05" "cop_inside_support_ratio>=0.99"
+         "violated_cycles.whole_body==0")
 
 # Full runs with every check of the issue (label scenario_full, -DSTRIDE_SCENARIO_FULL=ON). Test 1: the hand
 # within 3 cm of each target it can reach before the target moves (target 1 at 4.6 s, target 4 at 15 s;

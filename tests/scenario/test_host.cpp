@@ -97,10 +97,12 @@ TEST(Host, SummaryHasEveryFieldWithSaneValues) {
   EXPECT_GE(max_settled, 0.0);
   EXPECT_LT(max_settled, 0.1);
   for (const char* key : {"cycle_ms", "solve_ms", "iterations", "pushes", "cop_inside_support_ratio",
-                          "real_time_factor", "cpu", "footsteps", "soles", "status", "feet_drift_m"})
+                          "real_time_factor", "cpu", "footsteps", "soles", "status", "feet_drift_m",
+                          "base_drift_m", "targets", "violated_cycles"})
     EXPECT_NE(jsonToken(js, key), "<missing>") << key;
   // Ideal engine: the feet are kinematically fixed, and the CoP of the commanded motion stays in the support.
   EXPECT_LT(jsonNumber(js, "feet_drift_m"), 1e-6);
+  EXPECT_LT(jsonNumber(js, "base_drift_m"), 0.01);  // standing: the base sways after the push, it does not walk
   EXPECT_GE(jsonNumber(js, "cop_inside_support_ratio"), 0.99);
   EXPECT_NE(js.find("\"cycle_ms\": {\"mean\": "), std::string::npos);
   EXPECT_NE(js.find("\"p99\": "), std::string::npos);

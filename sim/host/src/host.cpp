@@ -42,6 +42,7 @@ constexpr double kFallComHeight = 0.5;           // m
 constexpr double kFallTilt = 30.0 * M_PI / 180;  // rad
 constexpr double kStepMinAirTime = 0.05;         // s: a touch-down after at least this long in the air is a step
 constexpr double kCopMargin = 1e-3;              // m: CoP on the support boundary counts as inside
+constexpr double kViolationTolerance = 1e-6;     // ‖v_k‖² above this: the level was not met in that cycle
 
 Stats stats(std::vector<double> x) {
   Stats s;
@@ -270,6 +271,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   std::vector<std::array<double, 4>> footsteps;  // x, y, yaw, foot index
   long cop_cycles = 0, cop_inside = 0;
   long status_count[3] = {0, 0, 0};
+  std::vector<long> violated_cycles(levels.size(), 0);  // per level: cycles with ‖v_k‖² > kViolationTolerance
   int have_plan_cop = 0, have_footsteps = 0, have_plan = 0;
   bool checked_signals = false, checked_tau = false;
   // Planned footsteps (signal of x, y pairs, the first pair the next touch-down): written to
@@ -493,8 +495,11 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
                  hand_pos.y(), hand_pos.z(), target.x(), target.y(), target.z(), hand_error, tilt);
     std::fprintf(log, ",%s,%s,%d", core::toString(r.status), hqp::toString(r.solver_status), r.iterations);
     const int solver_levels = controller.hierarchy().levelCount();
-    for (int l = 0; l < static_cast<int>(levels.size()); ++l)
-      std::fprintf(log, ",%.9g", l < solver_levels ? controller.solver().violationNormSq(l) : 0.0);
+    for (int l = 0; l < static_cast<int>(levels.size()); ++l) {
+      const double viol = l < solver_levels ? controller.solver().violationNormSq(l) : 0.0;
+      std::fprintf(log, ",%.9g", viol);
+      if (viol > kViolationTolerance) ++violated_cycles[static_cast<std::size_t>(l)];
+    }
     std::fprintf(log, ",%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", r.timing.model * 1e3, r.timing.assembly * 1e3,
                  r.timing.solve * 1e3, r.timing.post * 1e3, r.timing.total * 1e3, ms_sim);
 
@@ -614,6 +619,10 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     js << "],\n";
     js << "  \"cycle_ms\": " << json(sum.cycle_ms) << ",\n  \"solve_ms\": " << json(sum.solve_ms) << ",\n";
     js << "  \"iterations\": {\"mean\": " << num(sum.iterations_mean) << ", \"max\": " << sum.iterations_max << "},\n";
+    js << "  \"violated_cycles\": {";
+    for (std::size_t l = 0; l < levels.size(); ++l)
+      js << (l ? ", " : "") << jsonString(levels[l].name) << ": " << violated_cycles[l];
+    js << "},\n";
     js << "  \"status\": {\"solved\": " << status_count[0] << ", \"degraded\": " << status_count[1]
        << ", \"fallback\": " << status_count[2] << "},\n";
     js << "  \"cop_inside_support_ratio\": " << (sum.cop_inside_support_ratio >= 0 ? num(sum.cop_inside_support_ratio) : "null") << ",\n";
