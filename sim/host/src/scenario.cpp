@@ -191,8 +191,8 @@ Scenario loadScenario(const std::string& path) {
         sc.pushes.push_back(p);
       }
     } else if (tag == "outputs") {
-      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "drift_window", "planned_cop", "footsteps", "footstep_plan",
-                              "plan_feet", "plots"});
+      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "drift_window", "planned_cop", "footsteps",
+                              "footstep_plan", "plan_feet", "plots", "signals"});
       auto& o = sc.outputs;
       o.hand_frame = r.text(e, "hand", false, o.hand_frame);
       o.target = r.text(e, "target", false);
@@ -220,6 +220,14 @@ Scenario loadScenario(const std::string& path) {
         if (!o.footstep_plan.empty() && std::find(o.feet.begin(), o.feet.end(), f) == o.feet.end())
           r.fail(e, "attribute 'plan_feet': frame '" + f + "' is not one of 'feet'");
       o.plots = r.boolean(e, "plots", o.plots);
+      if (const char* f = e->Attribute("signals")) {
+        std::istringstream in(f);
+        for (std::string w; in >> w;) {
+          if (w.find('.') == std::string::npos)
+            r.fail(e, "attribute 'signals': expected object.signal names separated by spaces, got '" + w + "'");
+          o.signals.push_back(w);
+        }
+      }
     }
   }
   if (!have_controller) r.fail(root, "missing element <controller hierarchy=\"...\"/>");

@@ -62,6 +62,7 @@ struct ScenarioOutputs {
   std::string footstep_plan;
   std::vector<std::string> plan_feet{"l_sole", "r_sole"};  ///< frames of the plan's foot indices 0, 1, ...
   bool plots = true;                              ///< run the plot script at the end
+  std::vector<std::string> signals;               ///< controller signals "object.name" logged as columns name_i
 };
 
 /// A parsed scenario file. Paths are absolute (resolved relative to the scenario file).
