@@ -37,6 +37,16 @@ target_compile_definitions(stride_test_sim_ode_allocation PRIVATE
   STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
 gtest_discover_tests(stride_test_sim_ode_allocation PROPERTIES LABELS scenario)
 
+# The host's per-foot log columns on ODE (needs the host and the whole-body plugins of configs/hrp2_stand.xml).
+if(TARGET stride_sim_host AND TARGET stride_wholebody)
+  add_executable(stride_test_sim_host_foot_wrench test_host_foot_wrench.cpp)
+  target_link_libraries(stride_test_sim_host_foot_wrench PRIVATE stride_sim_host stride_compile_options GTest::gtest_main)
+  target_compile_definitions(stride_test_sim_host_foot_wrench PRIVATE
+    STRIDE_SIM_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+  add_dependencies(stride_test_sim_host_foot_wrench stride_wholebody)
+  gtest_discover_tests(stride_test_sim_host_foot_wrench PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
+endif()
+
 # The walking controller on ODE, torque-controlled (tests/sim/scenarios/walk_in_place_ode.xml: the
 # walk_in_place scenario with the torque output contacts.tau): 3 s of walking in place with the paper's
 # 5 ms zero-order hold must not fall, must take at least 2 steps and keep the measured CoP in the support.
@@ -52,4 +62,45 @@ if(TARGET stride-sim AND EXISTS ${PROJECT_SOURCE_DIR}/configs/hrp2_walking.xml A
       "-DCHECKS=fell=false;steps_taken>=2;status.solved==600;cop_inside_support_ratio>=0.99"
       -P ${stride_sim_runner})
   set_tests_properties(sim_ode_walk_in_place_5ms PROPERTIES LABELS scenario TIMEOUT 300)
+endif()
+
+# reach on ODE (tests/sim/scenarios/reach_ode.xml, the paper's Test 1 with the torque output), 4 s with the
+# 5 ms hold: past the 1.64 s where it used to fall (the soft corner contacts capped at 300 N, then the CoP on
+# the sole's edge; docs/sim.md "ODE results"), two steps at least, every cycle solved, the measured CoP inside.
+if(TARGET stride-sim AND EXISTS ${PROJECT_SOURCE_DIR}/configs/hrp2_walking.xml AND EXISTS ${stride_sim_runner})
+  add_test(NAME sim_ode_reach_5ms
+    COMMAND ${CMAKE_COMMAND}
+      -DSTRIDE_SIM=$<TARGET_FILE:stride-sim>
+      -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/scenarios/reach_ode.xml
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/sim_ode_reach_5ms
+      -DENGINE=ode -DDURATION=4 -DPERIOD=0.005
+      "-DCHECKS=fell=false;steps_taken>=4;status.solved==800;cop_inside_support_ratio>=0.99"
+      -P ${stride_sim_runner})
+  set_tests_properties(sim_ode_reach_5ms PROPERTIES LABELS scenario TIMEOUT 300)
+
+  # Full ODE runs (label scenario_full, -DSTRIDE_SCENARIO_FULL=ON): reach over its 15 s at both control
+  # periods with the paper's Test 1 checks, and walk_in_place at 1 ms.
+  if(STRIDE_SCENARIO_FULL)
+    foreach(period 0.005 0.001)
+      string(REPLACE "0.00" "" ms ${period})
+      add_test(NAME sim_ode_reach_${ms}ms_full
+        COMMAND ${CMAKE_COMMAND}
+          -DSTRIDE_SIM=$<TARGET_FILE:stride-sim>
+          -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/scenarios/reach_ode.xml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/sim_ode_reach_${ms}ms_full
+          -DENGINE=ode -DPERIOD=${period}
+          "-DCHECKS=fell=false;steps_taken>4;final_hand_error_m<0.03;cop_inside_support_ratio>=0.99"
+          -P ${stride_sim_runner})
+      set_tests_properties(sim_ode_reach_${ms}ms_full PROPERTIES LABELS scenario_full TIMEOUT 3600)
+    endforeach()
+    add_test(NAME sim_ode_walk_in_place_1ms_full
+      COMMAND ${CMAKE_COMMAND}
+        -DSTRIDE_SIM=$<TARGET_FILE:stride-sim>
+        -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/scenarios/walk_in_place_ode.xml
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/sim_ode_walk_in_place_1ms_full
+        -DENGINE=ode -DPERIOD=0.001
+        "-DCHECKS=fell=false;steps_taken>4;cop_inside_support_ratio>=0.99"
+        -P ${stride_sim_runner})
+    set_tests_properties(sim_ode_walk_in_place_1ms_full PROPERTIES LABELS scenario_full TIMEOUT 3600)
+  endif()
 endif()

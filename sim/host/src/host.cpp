@@ -16,6 +16,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -43,6 +44,7 @@ constexpr double kFallComHeight = 0.5;           // m
 constexpr double kFallTilt = 30.0 * M_PI / 180;  // rad
 constexpr double kStepMinAirTime = 0.05;         // s: a touch-down after at least this long in the air is a step
 constexpr double kCopMargin = 1e-3;              // m: CoP on the support boundary counts as inside
+constexpr double kViolationTolerance = 1e-6;     // ‖v_k‖² above this: the level was not met in that cycle
 
 Stats stats(std::vector<double> x) {
   Stats s;
@@ -111,6 +113,23 @@ Eigen::Vector3d targetOf(const core::Controller& c, const std::string& object, c
   if (const auto* p = std::get_if<Eigen::VectorXd>(&v); p && p->size() >= 3) return p->head<3>();
   throw std::runtime_error("target " + object + "." + parameter + " is not a 3-vector");
 }
+
+/// The first landing after a push and the plan of that same step just before the push.
+struct PushLanding {
+  bool seen = false;
+  double time = 0;  ///< cycle at which the touch-down was seen [s]
+  int foot = -1;    ///< index into the scenario's feet
+  Eigen::Vector2d landed = Eigen::Vector2d::Zero();
+  Eigen::Vector2d planned = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  double shift = std::numeric_limits<double>::quiet_NaN();  ///< |landed − planned| [m]
+};
+
+/// One hand target while it stays in place: the error at its last cycle and the least error.
+struct TargetSpan {
+  double from = 0;  ///< first cycle with this target [s]
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  double error_at_end = 0, min_error = std::numeric_limits<double>::infinity(), min_error_time = 0;
+};
 
 double tiltOf(const Eigen::Matrix3d& R) { return std::acos(std::clamp(R(2, 2), -1.0, 1.0)); }
 
@@ -199,6 +218,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   if (!log_file) throw std::runtime_error("cannot write " + (out / "log.csv").string());
   std::FILE* log = log_file.get();
 
+  std::vector<int> signal_sizes;  // <outputs signals>: columns per signal
   // Header.
   {
     std::ostringstream hd;
@@ -209,7 +229,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     for (const auto& j : model.joints) hd << ",q_" << j.name;
     for (auto* b : base_v) hd << ",v_base_" << b;
     for (const auto& j : model.joints) hd << ",v_" << j.name;
-    for (auto* b : base_v) hd << ",qdd_base_" << b + 1;
+    const char* base_a[] = {"ax", "ay", "az", "dwx", "dwy", "dwz"};  // p̈ and ω̇
+    for (auto* b : base_a) hd << ",qdd_base_" << b;
     for (const auto& j : model.joints) hd << ",qdd_" << j.name;
     for (const auto& j : model.joints) hd << ",tau_" << j.name;
     hd << ",com_x,com_y,com_z,comv_x,comv_y,comv_z,cop_x,cop_y,plan_cop_x,plan_cop_y";
@@ -218,7 +239,19 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     hd << ",status,solver_status,iterations";
     if (!sc.obstacles.empty()) hd << ",obstacle_distance";
     for (const auto& l : levels) hd << ",viol_" << l.name;
-    hd << ",ms_model,ms_assembly,ms_solve,ms_post,ms_total,ms_sim\n";
+    for (const auto& f : sc.outputs.feet) hd << "," << f << "_roll," << f << "_pitch," << f << "_fz," << f << "_cop_x," << f << "_cop_y";
+    hd << ",ms_model,ms_assembly,ms_solve,ms_post,ms_total,ms_sim";
+    for (const auto& name : sc.outputs.signals) {
+      int n = 0;
+      try {
+        n = static_cast<int>(controller.signal(name).size());
+      } catch (const std::exception& e) {
+        throw ScenarioError(sc.file + ": <outputs signals>: '" + name + "': " + e.what());
+      }
+      for (int i = 0; i < n; ++i) hd << "," << name << "_" << i;
+      signal_sizes.push_back(n);
+    }
+    hd << "\n";
     std::fputs(hd.str().c_str(), log);
   }
   // Optional controller vectors: a signal or an output of that name (0: absent, 1: signal, 2: output).
@@ -249,23 +282,38 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   iterations.reserve(static_cast<std::size_t>(cycles));
   std::size_t next_set = 0;
   double last_target_change = 0.0;
+  std::vector<TargetSpan> targets;
+  std::vector<Eigen::Vector2d> base_xy;  // floating-base origin per cycle (base_drift_m)
+  base_xy.reserve(static_cast<std::size_t>(cycles));
   Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::vector<double> air_time(feet.size(), 0.0);
-  std::vector<bool> was_in_contact(feet.size(), true);
+  std::vector<bool> was_in_contact(feet.size(), true), contact(feet.size(), false);
   std::vector<std::array<double, 4>> footsteps;  // x, y, yaw, foot index
   long cop_cycles = 0, cop_inside = 0;
   long status_count[3] = {0, 0, 0};
-  int have_plan_cop = 0, have_footsteps = 0;
+  std::vector<long> violated_cycles(levels.size(), 0);  // per level: cycles with ‖v_k‖² > kViolationTolerance
+  int have_plan_cop = 0, have_footsteps = 0, have_plan = 0;
   bool checked_signals = false, checked_tau = false;
   // Planned footsteps (signal of x, y pairs, the first pair the next touch-down): written to
   // footsteps_plan.csv whenever they change; the plan at each push is compared with the next landing.
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> plan_file(nullptr, &std::fclose);
   std::FILE* plan_log = nullptr;
   Eigen::VectorXd last_plan;
-  std::vector<Eigen::Vector2d> plan_at_push(sc.pushes.size(), Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
-  std::vector<double> landing_shift(sc.pushes.size(), std::numeric_limits<double>::quiet_NaN());
+  // Landing shift of each push (docs/sim.md): the plan of the last cycle before the push (t < push time),
+  // as (x, y, foot) triples (foot: index into `feet`; -1 = unknown, then the first pair is the next
+  // landing whatever the foot), and the first landing seen later than one control period after the push.
+  std::vector<std::array<double, 3>> plan_now, plan_before;  // this cycle's and the previous cycle's
+  plan_now.reserve(16);
+  plan_before.reserve(16);
+  std::vector<std::vector<std::array<double, 3>>> plan_at_push(sc.pushes.size());
+  std::vector<bool> plan_taken(sc.pushes.size(), false);
+  std::vector<PushLanding> landings(sc.pushes.size());
+  std::vector<int> plan_foot;  // plan foot index -> index into feet
+  for (const auto& f : sc.outputs.plan_feet)
+    plan_foot.push_back(static_cast<int>(std::find(sc.outputs.feet.begin(), sc.outputs.feet.end(), f) - sc.outputs.feet.begin()));
   std::size_t next_push = 0;
-  Eigen::Vector2d feet_start = Eigen::Vector2d::Zero(), feet_end = Eigen::Vector2d::Zero();
+  Eigen::Vector2d feet_start = Eigen::Vector2d::Zero();
+  std::vector<Eigen::Vector2d> last_contact(feet.size(), Eigen::Vector2d::Zero());
   std::vector<Eigen::Vector2d> corners, hull;
   const auto wall_start = Clock::now();
   auto second_start = wall_start;
@@ -298,7 +346,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     if (!checked_signals) {
       have_plan_cop = optionalSignal(sc.outputs.planned_cop);
       have_footsteps = optionalSignal(sc.outputs.footsteps);
-      if (have_footsteps) {
+      have_plan = optionalSignal(sc.outputs.footstep_plan);
+      if (have_footsteps || have_plan) {
         plan_file.reset(std::fopen((out / "footsteps_plan.csv").c_str(), "w"));
         plan_log = plan_file.get();
       }
@@ -331,7 +380,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     if (!target_object.empty()) target = targetOf(controller, target_object, target_param);
     const double hand_error = target_object.empty() ? std::numeric_limits<double>::quiet_NaN() : (hand_pos - target).norm();
     const double tilt = tiltOf(data.frame_translation.empty() ? Eigen::Matrix3d::Identity() : data.frame_rotation[torso]);
-    const auto& contact = engine->feetInContact();
+    // A copy: the log row is written after the engine advanced, and must show the contacts of this state.
+    contact = engine->feetInContact();
     Eigen::Vector2d cop;
     const bool have_cop = engine_kind == EngineKind::Ode ? engine->measuredCop(cop)
                                                          : groundReactionCop(model, data, state.q, state.v, qdd, cop);
@@ -342,18 +392,34 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       if (s.size() >= 2) plan_cop = s.head<2>();
     }
 
-    if (have_footsteps) {
-      const auto plan = readNamed(sc.outputs.footsteps, have_footsteps);
+    if (have_footsteps || have_plan) {
+      const auto plan = have_plan ? readNamed(sc.outputs.footstep_plan, have_plan) : readNamed(sc.outputs.footsteps, have_footsteps);
       if (plan_log && (plan.size() != last_plan.size() || plan != last_plan)) {
         std::fprintf(plan_log, "%.6f", t);
         for (int i = 0; i < plan.size(); ++i) std::fprintf(plan_log, ",%.9g", plan[i]);
         std::fputc('\n', plan_log);
         last_plan = plan;
       }
-      while (next_push < sc.pushes.size() && sc.pushes[next_push].time <= t + 1e-9) {
-        if (plan.size() >= 2) plan_at_push[next_push] = plan.head<2>();
-        ++next_push;
+    }
+    plan_before.swap(plan_now);
+    plan_now.clear();
+    if (have_plan) {
+      const auto plan = readNamed(sc.outputs.footstep_plan, have_plan);
+      for (int i = 0; i + 2 < plan.size(); i += 3) {
+        const long f = std::lround(plan[i + 2]);
+        const int foot = f >= 0 && f < static_cast<long>(plan_foot.size()) ? plan_foot[static_cast<std::size_t>(f)] : -1;
+        if (std::isfinite(plan[i]) && std::isfinite(plan[i + 1])) plan_now.push_back({plan[i], plan[i + 1], static_cast<double>(foot)});
       }
+    } else if (have_footsteps) {
+      const auto plan = readNamed(sc.outputs.footsteps, have_footsteps);
+      if (plan.size() >= 2) plan_now.push_back({plan[0], plan[1], -1.0});
+    }
+    // The push is applied during the period that starts at the first cycle with t >= its time; the plan
+    // "just before the push" is the one of the last cycle with t < its time (this cycle's, for a push at 0).
+    while (next_push < sc.pushes.size() && sc.pushes[next_push].time <= t + 1e-9) {
+      plan_at_push[next_push] = k > 0 ? plan_before : plan_now;
+      plan_taken[next_push] = true;
+      ++next_push;
     }
 
     // Support polygon of the feet in contact; steps = touch-downs after a flight.
@@ -373,9 +439,20 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
           // during (t - T, t]. One that happens in the push's own period cannot have been adapted (and
           // the plan at the push already treats that foot as landed): the first landing counted is seen
           // later than one period after the push.
-          for (std::size_t j = 0; j < sc.pushes.size(); ++j)
-            if (sc.pushes[j].time + period < t - 1e-9 && std::isnan(landing_shift[j]) && plan_at_push[j].allFinite())
-              landing_shift[j] = (p.head<2>() - plan_at_push[j]).norm();
+          for (std::size_t j = 0; j < sc.pushes.size(); ++j) {
+            PushLanding& L = landings[j];
+            if (!plan_taken[j] || L.seen || sc.pushes[j].time + period >= t - 1e-9) continue;
+            L.seen = true;
+            L.time = t;
+            L.foot = static_cast<int>(i);
+            L.landed = p.head<2>();
+            for (const auto& step : plan_at_push[j])
+              if (step[2] < 0 || static_cast<std::size_t>(step[2]) == i) {
+                L.planned = Eigen::Vector2d(step[0], step[1]);
+                break;
+              }
+            L.shift = (L.landed - L.planned).norm();  // NaN when the plan had no step of this foot
+          }
         }
         air_time[i] = 0;
       } else if (k > 0) {
@@ -383,6 +460,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       }
       if (k > 0) was_in_contact[i] = contact[i];
       if (k == 0 || contact[i]) {
+        last_contact[i] = p.head<2>();
         support += p.head<2>();
         ++in_contact;
         if (soles[i].known)
@@ -390,12 +468,10 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
             for (double y : {soles[i].y_min, soles[i].y_max}) corners.push_back((p + R * Eigen::Vector3d(x, y, 0)).head<2>());
       }
     }
-    {
-      Eigen::Vector2d mid = Eigen::Vector2d::Zero();
-      for (auto f : feet) mid += data.frame_translation[f].head<2>();
-      mid /= static_cast<double>(feet.size());
-      if (k == 0) feet_start = mid;
-      feet_end = mid;
+    base_xy.push_back(state.q.head<2>());
+    if (k == 0) {
+      for (const auto& c : last_contact) feet_start += c;
+      feet_start /= static_cast<double>(feet.size());
     }
     if (in_contact) support /= in_contact;
     else support.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -406,6 +482,17 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       if (detail::insideConvex(hull, cop_for_support, kCopMargin)) ++cop_inside;
     }
     if (!target_object.empty()) {
+      if (targets.empty() || targets.back().target != target) {
+        targets.emplace_back();
+        targets.back().from = t;
+        targets.back().target = target;
+      }
+      TargetSpan& span = targets.back();
+      span.error_at_end = hand_error;
+      if (hand_error < span.min_error) {
+        span.min_error = hand_error;
+        span.min_error_time = t;
+      }
       sum.final_hand_error = hand_error;
       if (t - last_target_change >= sc.outputs.settle_time && t >= sc.outputs.settle_time)
         sum.max_hand_error_after_settle = std::max(sum.max_hand_error_after_settle, hand_error);
@@ -441,10 +528,30 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     std::fprintf(log, ",%s,%s,%d", core::toString(r.status), hqp::toString(r.solver_status), r.iterations);
     if (!sc.obstacles.empty()) std::fprintf(log, ",%.9g", obstacle_distance);
     const int solver_levels = controller.hierarchy().levelCount();
-    for (int l = 0; l < static_cast<int>(levels.size()); ++l)
-      std::fprintf(log, ",%.9g", l < solver_levels ? controller.solver().violationNormSq(l) : 0.0);
-    std::fprintf(log, ",%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", r.timing.model * 1e3, r.timing.assembly * 1e3,
+    for (int l = 0; l < static_cast<int>(levels.size()); ++l) {
+      const double viol = l < solver_levels ? controller.solver().violationNormSq(l) : 0.0;
+      std::fprintf(log, ",%.9g", viol);
+      if (viol > kViolationTolerance) ++violated_cycles[static_cast<std::size_t>(l)];
+    }
+    // Sole tilt (R = Rz(yaw) Ry(pitch) Rx(roll)) and the measured wrench of each foot (NaN when not measured).
+    for (std::size_t i = 0; i < feet.size(); ++i) {
+      const Eigen::Matrix3d& R = data.frame_rotation[feet[i]];
+      Eigen::Vector3d force;
+      Eigen::Vector2d foot_cop;
+      if (!engine->measuredFootWrench(i, force, foot_cop)) {
+        force.setConstant(std::numeric_limits<double>::quiet_NaN());
+        foot_cop.setConstant(std::numeric_limits<double>::quiet_NaN());
+      }
+      std::fprintf(log, ",%.9g,%.9g,%.9g,%.9g,%.9g", std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
+                   force.z(), foot_cop.x(), foot_cop.y());
+    }
+    std::fprintf(log, ",%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", r.timing.model * 1e3, r.timing.assembly * 1e3,
                  r.timing.solve * 1e3, r.timing.post * 1e3, r.timing.total * 1e3, ms_sim);
+    for (std::size_t i = 0; i < sc.outputs.signals.size(); ++i) {
+      const auto value = controller.signal(sc.outputs.signals[i]);
+      for (int j = 0; j < signal_sizes[i]; ++j) std::fprintf(log, ",%.9g", j < value.size() ? value[j] : std::nan(""));
+    }
+    std::fputc('\n', log);
 
     cycle_ms.push_back(r.timing.total * 1e3);
     solve_ms.push_back(r.timing.solve * 1e3);
@@ -487,6 +594,20 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   controller.setProblemDump(nullptr);
   const double wall_total = std::chrono::duration<double>(Clock::now() - wall_start).count();
 
+  // Drift: the mid-point of the feet where each last stood (a foot in the air counts where it took off),
+  // so it does not depend on the phase the run ends in.
+  Eigen::Vector2d feet_end = Eigen::Vector2d::Zero();
+  for (const auto& c : last_contact) feet_end += c;
+  feet_end /= static_cast<double>(std::max<std::size_t>(feet.size(), 1));
+  // Base drift: the floating base's start against its mean over the last drift_window of the run.
+  double base_drift = std::numeric_limits<double>::quiet_NaN();
+  if (!base_xy.empty()) {
+    const std::size_t window = std::clamp<std::size_t>(
+        static_cast<std::size_t>(std::lround(sc.outputs.drift_window / period)), 1, base_xy.size());
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (std::size_t i = base_xy.size() - window; i < base_xy.size(); ++i) mean += base_xy[i];
+    base_drift = (mean / static_cast<double>(window) - base_xy.front()).norm();
+  }
   sum.cycles = k;
   sum.simulated_time = static_cast<double>(k) * period;
   sum.cycle_ms = stats(cycle_ms);
@@ -514,8 +635,15 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     js << "  \"max_hand_error_after_settle_m\": "
        << (sum.max_hand_error_after_settle >= 0 ? num(sum.max_hand_error_after_settle) : "null") << ",\n";
     js << "  \"settle_time_s\": " << num(sc.outputs.settle_time) << ",\n";
+    js << "  \"targets\": [";
+    for (std::size_t i = 0; i < targets.size(); ++i)
+      js << (i ? ", " : "") << "{\"from_s\": " << num(targets[i].from) << ", \"target\": " << json(targets[i].target)
+         << ", \"error_at_end_m\": " << num(targets[i].error_at_end) << ", \"min_error_m\": " << num(targets[i].min_error)
+         << ", \"min_error_at_s\": " << num(targets[i].min_error_time) << "}";
+    js << "],\n";
     js << "  \"steps_taken\": " << sum.steps_taken << ",\n";
     js << "  \"feet_drift_m\": " << num((feet_end - feet_start).norm()) << ",\n";
+    js << "  \"base_drift_m\": " << num(base_drift) << ",\n  \"drift_window_s\": " << num(sc.outputs.drift_window) << ",\n";
     js << "  \"footsteps\": [";
     for (std::size_t i = 0; i < footsteps.size(); ++i)
       js << (i ? ", " : "") << "{\"foot\": " << jsonString(sc.outputs.feet[static_cast<std::size_t>(footsteps[i][3])])
@@ -526,14 +654,25 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
          << ", \"x_max\": " << num(soles[i].x_max) << ", \"y_min\": " << num(soles[i].y_min) << ", \"y_max\": " << num(soles[i].y_max) << "}";
     js << "],\n  \"pushes\": [";
     const auto reports = engine->pushReports();
-    for (std::size_t i = 0; i < reports.size(); ++i)
+    for (std::size_t i = 0; i < reports.size(); ++i) {
       js << (i ? ", " : "") << "{\"time_s\": " << num(reports[i].push.time) << ", \"body\": " << jsonString(reports[i].push.body)
          << ", \"impulse_Ns\": " << json(reports[i].push.impulse) << ", \"duration_s\": " << num(reports[i].push.duration)
          << ", \"delivered_Ns\": " << json(reports[i].delivered) << ", \"complete\": " << (reports[i].done ? "true" : "false")
-         << ", \"landing_shift_m\": " << (i < landing_shift.size() ? json(landing_shift[i]) : "null") << "}";
+         << ", \"landing_shift_m\": " << (i < landings.size() ? json(landings[i].shift) : "null");
+      if (i < landings.size() && landings[i].seen)
+        js << ", \"landing\": {\"foot\": " << jsonString(sc.outputs.feet[static_cast<std::size_t>(landings[i].foot)])
+           << ", \"seen_at_s\": " << num(landings[i].time) << ", \"landed\": [" << num(landings[i].landed.x()) << ", "
+           << num(landings[i].landed.y()) << "], \"planned_before_push\": [" << num(landings[i].planned.x()) << ", "
+           << num(landings[i].planned.y()) << "]}";
+      js << "}";
+    }
     js << "],\n";
     js << "  \"cycle_ms\": " << json(sum.cycle_ms) << ",\n  \"solve_ms\": " << json(sum.solve_ms) << ",\n";
     js << "  \"iterations\": {\"mean\": " << num(sum.iterations_mean) << ", \"max\": " << sum.iterations_max << "},\n";
+    js << "  \"violated_cycles\": {";
+    for (std::size_t l = 0; l < levels.size(); ++l)
+      js << (l ? ", " : "") << jsonString(levels[l].name) << ": " << violated_cycles[l];
+    js << "},\n";
     js << "  \"status\": {\"solved\": " << status_count[0] << ", \"degraded\": " << status_count[1]
        << ", \"fallback\": " << status_count[2] << "},\n";
     js << "  \"cop_inside_support_ratio\": " << (sum.cop_inside_support_ratio >= 0 ? num(sum.cop_inside_support_ratio) : "null") << ",\n";
@@ -551,7 +690,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     } else {
       js << "  \"min_obstacle_distance_m\": null,\n";
     }
-    js << "  \"cop_source\": " << jsonString(engine_kind == EngineKind::Ode ? "measured (ODE contact feedback)" : "ground reaction of the commanded motion (base rows of the dynamics)") << ",\n";
+    js << "  \"cop_source\": " << jsonString(engine_kind == EngineKind::Ode ? "measured (ODE contact feedback, mean wrench over the control period)" : "ground reaction of the commanded motion (base rows of the dynamics)") << ",\n";
     js << "  \"real_time_factor\": " << num(sum.simulated_time / std::max(wall_total, 1e-9)) << ",\n";
     js << "  \"wall_s\": " << num(wall_total) << ",\n";
     js << "  \"cpu\": " << jsonString(cpuModel()) << "\n}\n";

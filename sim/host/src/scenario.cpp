@@ -231,7 +231,8 @@ Scenario loadScenario(const std::string& path) {
                                obstaclesText(sc.obstacles), e->GetLineNum()});
       }
     } else if (tag == "outputs") {
-      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "planned_cop", "footsteps", "plots"});
+      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "drift_window", "planned_cop", "footsteps",
+                              "footstep_plan", "plan_feet", "plots", "signals"});
       auto& o = sc.outputs;
       o.hand_frame = r.text(e, "hand", false, o.hand_frame);
       o.target = r.text(e, "target", false);
@@ -245,9 +246,28 @@ Scenario loadScenario(const std::string& path) {
       }
       o.torso_frame = r.text(e, "torso", false, o.torso_frame);
       o.settle_time = r.nonNegative(e, "settle_time", false, o.settle_time);
+      o.drift_window = r.positive(e, "drift_window", false, o.drift_window);
       o.planned_cop = r.text(e, "planned_cop", false);
       o.footsteps = r.text(e, "footsteps", false);
+      o.footstep_plan = r.text(e, "footstep_plan", false);
+      if (const char* f = e->Attribute("plan_feet")) {
+        o.plan_feet.clear();
+        std::istringstream in(f);
+        for (std::string w; in >> w;) o.plan_feet.push_back(w);
+        if (o.plan_feet.empty()) r.fail(e, "attribute 'plan_feet': expected frame names separated by spaces");
+      }
+      for (const auto& f : o.plan_feet)
+        if (!o.footstep_plan.empty() && std::find(o.feet.begin(), o.feet.end(), f) == o.feet.end())
+          r.fail(e, "attribute 'plan_feet': frame '" + f + "' is not one of 'feet'");
       o.plots = r.boolean(e, "plots", o.plots);
+      if (const char* f = e->Attribute("signals")) {
+        std::istringstream in(f);
+        for (std::string w; in >> w;) {
+          if (w.find('.') == std::string::npos)
+            r.fail(e, "attribute 'signals': expected object.signal names separated by spaces, got '" + w + "'");
+          o.signals.push_back(w);
+        }
+      }
     }
   }
   if (!have_controller) r.fail(root, "missing element <controller hierarchy=\"...\"/>");

@@ -56,6 +56,10 @@ void PreviewComponent::declare(ParameterSchema& s) {
   s.real("ground_height").value(0.0).unit("m").doc("eq. 16: height of the ground the swing foot lands on");
   s.real("touchdown_freeze").value(0.05).unit("s")
       .doc("footstep adaptation frozen (and the swing cubic played feed-forward) this long before touchdown");
+  s.string("heading_frame").value("")
+      .doc("extension: footstep headings turn toward this frame's yaw (e.g. torso), max_step_turn per step; "
+           "empty = the paper's fixed orientation");
+  s.real("max_step_turn").value(0.3).unit("rad").doc("extension: largest yaw change from one footstep to the next");
 }
 
 PreviewComponent::PreviewComponent(SetupContext& ctx)
@@ -71,6 +75,12 @@ PreviewComponent::PreviewComponent(SetupContext& ctx)
   if (*step_height_ <= 0.0) ctx.fail("step_height must be > 0");
   com_height_ = *ctx.param<double>("com_height");
   if (com_height_ < 0.0) ctx.fail("com_height must be >= 0 (0 = measured)");
+  if (const std::string& f = *ctx.param<std::string>("heading_frame"); !f.empty()) {
+    if (!robot_.model().hasFrame(f)) ctx.fail("heading_frame '" + f + "' is not a frame of the robot");
+    heading_frame_ = static_cast<int>(robot_.useFrame(f));
+  }
+  max_step_turn_ = *ctx.param<double>("max_step_turn");
+  if (!(max_step_turn_ >= 0.0)) ctx.fail("max_step_turn must be >= 0");
   for (int i = 0; i < 2; ++i) sole_frame_[static_cast<std::size_t>(i)] = robot_.useFrame(schedule_.surface(i).frame);
   for (auto& h : horizon_) schedule_.schedule().reserve(h);
   schedule_.schedule().horizon(0.0, horizon_[0]);
@@ -88,6 +98,9 @@ PreviewComponent::PreviewComponent(SetupContext& ctx)
   next_footstep_ = ctx.declareSignal("next_footstep", 2, "m");
   capture_point_ = ctx.declareSignal("capture_point", 2, "m");
   support_signal_ = ctx.declareSignal("support", 2, "m");
+  // Every planned footstep, in landing order: world x, y [m] and the surface that lands there (0 left,
+  // 1 right), 3K values (K changes with the phase). Lets a host tell which planned step a landing was.
+  planned_footsteps_ = ctx.declareSignal("planned_footsteps", 3 * kmax, "m, m, surface");
 }
 
 Eigen::Vector2d PreviewComponent::solePosition(Foot f) const {
@@ -141,6 +154,12 @@ void PreviewComponent::update(const CycleInput&) {
   input_.support_yaw = support_yaw_;
   input_.freeze_next_step = freeze_.update(g, last_next_step_);
   input_.frozen_next_step = freeze_.value();
+  if (heading_frame_ >= 0) {  // extension: predetermined headings (step_heading.hpp); off = step_yaw empty
+    const double reference = yawOf(d.frame_rotation[static_cast<std::size_t>(heading_frame_)]);
+    const double frozen = input_.step_yaw.size() > 0 ? input_.step_yaw(0) : support_yaw_;
+    stepHeadings(horizon_[cur_], support_yaw_, reference, max_step_turn_, input_.freeze_next_step, frozen,
+                 input_.step_yaw);
+  }
   PointMassPreview& p = preview_[cur_];
   p.update(horizon_[cur_], input_);
   footsteps_.resize(2 * p.steps());
@@ -202,6 +221,13 @@ void PreviewComponent::afterSolve(const CycleInput& in, const Solution& solution
     next_footstep_.value() += p.footstepOffset(1);
   } else {
     next_footstep_.value() = support_position_;
+  }
+  planned_footsteps_.resize(3 * K);
+  for (int j = 1; j <= K; ++j) {
+    auto f = planned_footsteps_.value().segment<3>(3 * (j - 1));
+    f.head<2>().noalias() = p.footstepMatrix(j) * v;
+    f.head<2>() += p.footstepOffset(j);
+    f(2) = surfaceOf(horizon_[cur_].step_foot[static_cast<std::size_t>(j - 1)]);
   }
   capture_point_.value() = com_.head<2>() + com_velocity_.head<2>() / p.omega();
   support_signal_.value() = support_position_;

@@ -41,9 +41,15 @@ class Engine {
   virtual double time() const = 0;
   /// Per foot (in the order given at construction): in contact with the ground during the last step.
   virtual const std::vector<bool>& feetInContact() const = 0;
-  /// Measured centre of pressure of the ground reaction on z = 0 (x, y), false when not measured (ideal
-  /// engine) or not in contact.
+  /// Measured centre of pressure of the ground reaction on z = 0 (x, y): the CoP of the mean ground wrench
+  /// over the last advance() (ode: Σ forces and moments of its steps / steps); false when not measured
+  /// (ideal engine) or without a vertical force.
   virtual bool measuredCop(Eigen::Vector2d& cop) const = 0;
+  /// Measured ground reaction of foot i during the last step: force (world) and its centre of pressure on
+  /// z = 0 (x, y); false when not measured (ideal engine) or the foot carries no load.
+  virtual bool measuredFootWrench(std::size_t /*i*/, Eigen::Vector3d& /*force*/, Eigen::Vector2d& /*cop*/) const {
+    return false;
+  }
   /// true once a body other than a foot has touched the ground (ode) — the ideal engine has no ground
   /// geometry and reports false.
   virtual bool nonFootContact() const = 0;

@@ -54,9 +54,17 @@ struct ScenarioOutputs {
   std::vector<std::string> feet{"r_sole", "l_sole"};  ///< sole frames of the description's contact surfaces
   std::string torso_frame = "torso";              ///< frame whose tilt defines a fall
   double settle_time = 2.0;                       ///< s after a target change before the hand error counts
+  /// s: base_drift_m compares the base's start with its mean over the last drift_window of the run (one
+  /// gait cycle, two 0.8 s steps, so that the sway over the feet averages out)
+  double drift_window = 1.6;
   std::string planned_cop;                        ///< signal "object.name" (≥ 2: x, y) or ""
   std::string footsteps;                          ///< signal "object.name" (x, y pairs) or ""
+  /// Signal "object.name" of the whole footstep plan in landing order, (x, y, foot) triples with foot an
+  /// index into plan_feet; "" = none. Used, when given, to tell which planned step a landing is.
+  std::string footstep_plan;
+  std::vector<std::string> plan_feet{"l_sole", "r_sole"};  ///< frames of the plan's foot indices 0, 1, ...
   bool plots = true;                              ///< run the plot script at the end
+  std::vector<std::string> signals;               ///< controller signals "object.name" logged as columns name_i
 };
 
 /// A parsed scenario file. Paths are absolute (resolved relative to the scenario file).
