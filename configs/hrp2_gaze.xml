@@ -11,6 +11,7 @@
 -->
 <stride version="1">
   <include file="hrp2_walking_components.xml"/>
+  <include file="hrp2_collision.xml"/>
   <plugins>
     <library name="stride_gaze"/>
   </plugins>
@@ -35,6 +36,13 @@
       <term name="com_height" type="com_height" kp="100" kd="20"/>
       <term name="com_coupling" type="com_coupling" variable="com_acc"/>
       <term name="swing_foot" type="swing_foot_coupling"/>
+    </level>
+
+    <!-- Self-collision of the right arm with the trunk and the right leg, as in hrp2_walking.xml
+         (docs/collision.md). -->
+    <level name="collision">
+      <term name="self_collision" type="collision_avoidance" margin="0.01" influence="0.05" approach_speed="0.2"
+            pairs="RARM_LINK2,RARM_LINK3,RARM_LINK4,RARM_LINK5,RARM_LINK6:CHEST_LINK1,BODY,RLEG_LINK2,RLEG_LINK3"/>
     </level>
 
     <level name="capturability">

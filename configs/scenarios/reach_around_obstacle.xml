@@ -8,6 +8,8 @@
   <controller hierarchy="../hrp2_walking.xml" robot="robot" acceleration="qdd" torque_output="contacts.tau"/>
   <simulation engine="ode" duration="10" period="0.005" step="0.001"/>
   <timeline>
+    <!-- The schedule starts at 0.2 s, as in the other walking scenarios (reach.xml). -->
+    <set time="0.0" object="schedule" parameter="start_time" value="0.2"/>
     <set time="0.0" object="obstacle_avoidance" parameter="active" value="true"/>
     <set time="0.0" object="hand" parameter="target" value="0.75 -0.30 0.9"/>
   </timeline>
@@ -15,5 +17,6 @@
     <capsule a="0.55 -0.30 0.0" b="0.55 -0.30 1.6" radius="0.05"/>
   </obstacles>
   <outputs hand="r_hand" target="hand.target" feet="r_sole l_sole" torso="torso" settle_time="2.0"
-           planned_cop="preview.planned_cop" footsteps="preview.next_footstep"/>
+           planned_cop="preview.planned_cop" footsteps="preview.next_footstep"
+           footstep_plan="preview.planned_footsteps"/>
 </scenario>
