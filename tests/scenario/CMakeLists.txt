@@ -93,17 +93,13 @@ stride_scenario_test(NAME scenario_walk_in_place_ideal SCENARIO walk_in_place.xm
   CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "base_drift_m<0.05" "cop_inside_support_ratio>=0.99"
          "violated_cycles.whole_body==0")
 
-# Reaching behind a pole (configs/scenarios/reach_around_obstacle.xml), the whole 10 s on the ideal engine:
-# no fall, the simulated geometry keeps the 3 cm margin from the pole in every cycle, the hand reaches the
-# target. On ODE to 3 s (it falls at 3.22 s by the stance-foot roll of docs/sim.md, as reach does): the
-# margin is kept in ODE up to there.
+# Reaching behind a pole (configs/scenarios/reach_around_obstacle.xml), the whole 10 s on both engines (ODE:
+# ~5 s of wall clock): no fall, the simulated geometry keeps the 3 cm margin from the pole in every cycle
+# (measured on the ODE geometry for ode), no contact with it, the hand reaches the target behind it.
 stride_scenario_test(NAME scenario_reach_around_obstacle_ideal SCENARIO reach_around_obstacle.xml ENGINE ideal
   CHECKS "fell=false" "min_obstacle_distance_m>=0.03" "final_hand_error_m<0.03" "cop_inside_support_ratio>=0.99"
-         "violated_cycles.whole_body==0")
-stride_scenario_test(NAME scenario_reach_around_obstacle_ode_short SCENARIO reach_around_obstacle.xml ENGINE ode
-  DURATION 3.0 CHECKS "fell=false" "min_obstacle_distance_m>=0.03" "obstacle_contact_count==0")
-
-stride_scenario_test(NAME scenario_reach_around_obstacle_full SCENARIO reach_around_obstacle.xml ENGINE ode FULL
+         "violated_cycles.whole_body==0" "violated_cycles.collision==0")
+stride_scenario_test(NAME scenario_reach_around_obstacle_ode SCENARIO reach_around_obstacle.xml ENGINE ode
   CHECKS "fell=false" "min_obstacle_distance_m>=0.03" "obstacle_contact_count==0" "final_hand_error_m<0.03")
 
 # Full runs with every check of the issue (label scenario_full, -DSTRIDE_SCENARIO_FULL=ON). Test 1: the hand
