@@ -121,5 +121,11 @@ stride_scenario_test(NAME scenario_reach_full SCENARIO reach.xml ENGINE ode FULL
 stride_scenario_test(NAME scenario_reach_push_full SCENARIO reach_push.xml ENGINE ode FULL
   CHECKS "fell=false" "cop_inside_support_ratio>=0.99" "pushes.0.complete=true" "pushes.1.complete=true"
          "pushes.0.landing_shift_m>=0.03" "pushes.1.landing_shift_m>=0.03")
+# The pushes as 150 N x 0.1 s force pulses instead of single-step impulses: the robot must stay up, but push 1
+# is answered mostly by the step after the landing (0.9 cm landing shift, docs/push-recovery-ode.md), so
+# only push 2's landing is required to move.
+stride_scenario_test(NAME scenario_reach_push_pulse_full SCENARIO reach_push_pulse.xml ENGINE ode FULL
+  CHECKS "fell=false" "cop_inside_support_ratio>=0.99" "pushes.0.complete=true" "pushes.1.complete=true"
+         "pushes.1.landing_shift_m>=0.03")
 stride_scenario_test(NAME scenario_walk_in_place_full SCENARIO walk_in_place.xml ENGINE ode FULL
   CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05")

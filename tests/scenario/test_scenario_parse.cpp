@@ -58,7 +58,10 @@ TEST(ScenarioParse, ShippedReachPushMatchesThePaper) {
   ASSERT_EQ(sc.pushes.size(), 2u);
   EXPECT_DOUBLE_EQ(sc.pushes[0].time, 2.5);
   EXPECT_EQ(sc.pushes[0].impulse, Eigen::Vector3d(0, 15, 0));
-  EXPECT_DOUBLE_EQ(sc.pushes[0].duration, 0.1);
+  // In ODE the impact is a single-step impulse: duration = the 1 ms simulation step.
+  EXPECT_DOUBLE_EQ(sc.sim_step, 0.001);
+  EXPECT_DOUBLE_EQ(sc.pushes[0].duration, sc.sim_step);
+  EXPECT_DOUBLE_EQ(sc.pushes[1].duration, sc.sim_step);
   EXPECT_EQ(sc.pushes[1].impulse, Eigen::Vector3d(-15, 0, 0));
   EXPECT_EQ(sc.pushes[1].body, "torso");
 }
