@@ -75,5 +75,23 @@ TEST(OdeForcePulse, PushOnTheHrp2Torso) {
   EXPECT_NEAR(w.linearMomentum().y() / w.totalMass(), 15.0 / 58.0, 1e-10);
 }
 
+TEST(OdeForcePulse, SingleStepImpulseOnTheHrp2Torso) {
+  // reach_push.xml's model of the paper's impact: 15 kN over one step of h = 1 ms at the torso frame origin.
+  // The semi-implicit step delivers F·h at once: the momentum changes by 15 N·s within that one step.
+  if (!test::hrp2Available()) GTEST_SKIP() << "no " << test::hrp2Urdf();
+  OdeWorld w = OdeWorld::fromUrdfFile(test::hrp2Urdf(), weightless());
+  w.setState(test::hrp2HalfSitting(w.jointNames()), Eigen::VectorXd::Zero(w.nv()));
+  const double h = w.settings().time_step;
+  const int id = w.addForcePulse({"torso", Eigen::Vector3d(0.0, 15.0 / h, 0.0), 0.0, h, Eigen::Vector3d::Zero()});
+  w.step();
+  EXPECT_EQ(w.pulseReport(id).steps_applied, 1);
+  EXPECT_NEAR(w.linearMomentum().y() / w.totalMass(), 15.0 / 58.0, 1e-10);
+  for (int k = 0; k < 10; ++k) w.step();
+  const PulseReport& r = w.pulseReport(id);
+  EXPECT_EQ(r.steps_total, 1);
+  EXPECT_NEAR(r.impulse.y(), 15.0, 1e-12);
+  EXPECT_LT((w.linearMomentum() - Eigen::Vector3d(0, 15.0, 0)).norm(), 1e-10);
+}
+
 }  // namespace
 }  // namespace stride::sim
