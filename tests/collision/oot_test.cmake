@@ -7,22 +7,10 @@
 #     count the self-collision rows; stride-sim runs 1 s of reach_around_obstacle on it (ideal engine) and
 #     must report a finite robot-obstacle distance above the margin.
 #   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DGENERATOR=... -DSTRIDE_SIM=... -DSTRIDE_CHECK=... -P oot_test.cmake
-foreach(v BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR STRIDE_SIM STRIDE_CHECK)
-  if(NOT DEFINED ${v})
-    message(FATAL_ERROR "oot_test.cmake: ${v} is not set")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/../support/script_steps.cmake)
+require_variables(oot_test.cmake BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR STRIDE_SIM STRIDE_CHECK)
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
-
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  message(STATUS "${what}: ok")
-  set(last_output "${out}" PARENT_SCOPE)
-endfunction()
 
 # The executables under test exist before anything is built here, and must not change.
 foreach(exe ${STRIDE_SIM} ${STRIDE_CHECK})

@@ -2,22 +2,10 @@
 # find_package(stride) (nothing of the framework is rebuilt), then runs the example's check program,
 # which loads the example plugin from an XML file and checks its rows reach the solver.
 #   cmake -DBUILD_DIR=... -DWORK_DIR=... -DEXAMPLE_DIR=... -DGENERATOR=... -P sdk_test.cmake
-foreach(v BUILD_DIR WORK_DIR EXAMPLE_DIR)
-  if(NOT DEFINED ${v})
-    message(FATAL_ERROR "sdk_test.cmake: ${v} is not set")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/../support/script_steps.cmake)
+require_variables(sdk_test.cmake BUILD_DIR WORK_DIR EXAMPLE_DIR)
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
-
-function(run what)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  message(STATUS "${what}: ok")
-  set(last_output "${out}" PARENT_SCOPE)
-endfunction()
 
 # cmake --install installs every target of the build: it needs the whole build (./stride build), not only
 # the targets of the plugins label.
