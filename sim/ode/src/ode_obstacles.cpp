@@ -54,8 +54,6 @@ const std::vector<SimGeometry>& OdeWorld::obstacles() const { return impl_->obst
 
 int OdeWorld::Impl::obstacleContacts(int first, double t) {
   if (obstacle_geoms.empty()) return 0;
-  const double h = settings.time_step, kp = settings.contact_stiffness, kd = settings.contact_damping;
-  const double soft_erp = h * kp / (h * kp + kd), soft_cfm = 1.0 / (h * kp + kd);
   int n = first;
   for (dGeomID obstacle : obstacle_geoms) {
     for (std::size_t gi = 0; gi < geoms.size(); ++gi) {
@@ -69,21 +67,27 @@ int OdeWorld::Impl::obstacleContacts(int first, double t) {
         events.push_back({SimEvent::Kind::ObstacleContact, t, g.link});
         spdlog::warn("t = {:.3f} s: link '{}' touches an obstacle", t, g.link);
       }
-      for (int i = n; i < n + k; ++i) {
-        dContact& c = contacts[static_cast<std::size_t>(i)];
-        c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-        c.surface.mu = settings.friction;
-        c.surface.soft_erp = soft_erp;
-        c.surface.soft_cfm = soft_cfm;
-        contact_geom[static_cast<std::size_t>(i)] = static_cast<int>(gi);
-        dJointID joint = dJointCreateContact(world, contact_group, &c);
-        dJointAttach(joint, body, nullptr);
-        dJointSetFeedback(joint, &feedback[static_cast<std::size_t>(i)]);
-      }
+      attachContacts(gi, n, k);
       n += k;
     }
   }
   return n - first;
+}
+
+void OdeWorld::Impl::attachContacts(std::size_t geom, int first, int count) {
+  const double h = settings.time_step, kp = settings.contact_stiffness, kd = settings.contact_damping;
+  const dBodyID body = bodies[static_cast<std::size_t>(geoms[geom].body)].id;
+  for (int i = first; i < first + count; ++i) {
+    dContact& c = contacts[static_cast<std::size_t>(i)];
+    c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    c.surface.mu = settings.friction;
+    c.surface.soft_erp = h * kp / (h * kp + kd);
+    c.surface.soft_cfm = 1.0 / (h * kp + kd);
+    contact_geom[static_cast<std::size_t>(i)] = static_cast<int>(geom);
+    dJointID joint = dJointCreateContact(world, contact_group, &c);
+    dJointAttach(joint, body, nullptr);
+    dJointSetFeedback(joint, &feedback[static_cast<std::size_t>(i)]);
+  }
 }
 
 void OdeWorld::robotGeometry(std::vector<SimGeometry>& out) const {

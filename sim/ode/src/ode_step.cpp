@@ -70,9 +70,6 @@ void OdeWorld::Impl::step() {
   // Ground contacts: every dynamic geometry against the plane.
   int n = 0;
   if (plane) {
-    const double kp = settings.contact_stiffness, kd = settings.contact_damping;
-    const double soft_erp = h * kp / (h * kp + kd);
-    const double soft_cfm = 1.0 / (h * kp + kd);
     for (std::size_t gi = 0; gi < geoms.size(); ++gi) {
       detail::GeomSlot& g = geoms[gi];
       const dBodyID body = bodies[static_cast<std::size_t>(g.body)].id;
@@ -86,17 +83,7 @@ void OdeWorld::Impl::step() {
         events.push_back({SimEvent::Kind::Fall, t, g.link});
         spdlog::warn("t = {:.3f} s: link '{}' touches the ground (fall)", t, g.link);
       }
-      for (int i = n; i < n + k; ++i) {
-        dContact& c = contacts[static_cast<std::size_t>(i)];
-        c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-        c.surface.mu = settings.friction;
-        c.surface.soft_erp = soft_erp;
-        c.surface.soft_cfm = soft_cfm;
-        contact_geom[static_cast<std::size_t>(i)] = static_cast<int>(gi);
-        dJointID joint = dJointCreateContact(world, contact_group, &c);
-        dJointAttach(joint, body, nullptr);
-        dJointSetFeedback(joint, &feedback[static_cast<std::size_t>(i)]);
-      }
+      attachContacts(gi, n, k);
       n += k;
     }
   }

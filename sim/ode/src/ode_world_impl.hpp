@@ -108,6 +108,9 @@ struct OdeWorld::Impl {
   void step();
   /// Contacts of every robot geometry with every obstacle, from contacts[first]; returns how many.
   int obstacleContacts(int first, double t);
+  /// Makes contact joints of contacts[first .. first + count) (filled by dCollide for geometry `geom`) between
+  /// its body and the static world, with the soft contact law of the settings (ERP/CFM from kp, kd and h).
+  void attachContacts(std::size_t geom, int first, int count);
   /// Throws std::runtime_error (and marks the world diverged) if a body moves absurdly fast or is not finite.
   void checkDivergence(double t);
 };
