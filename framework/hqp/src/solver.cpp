@@ -62,6 +62,11 @@ void Solver::reserve(const Hierarchy& shape) {
   w.gram_only = false;
   w.nd.setZero(nv + 1);
   w.nperm.assign(nv + 1, 0);
+  w.St.setZero(std::max(nv, 1), std::max(nv, 1));
+  w.sp.setZero(nv + 1);
+  w.C.setZero(std::max(nv, 1), std::max(nv, 1));
+  w.Bt.setZero(std::max(nv, 1), std::max(L > 0 ? w.level_cap[L - 1] : 1, 1));
+  w.gpos.setZero(nv + 1);
   w.row_base.assign(L + 1, 0);
   for (int k = 0; k < L; ++k) w.row_base[k + 1] = w.row_base[k] + w.level_cap[k];
   w.nz_count.assign(w.rows_cap + 1, 0);

@@ -66,8 +66,9 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
     w.rhs[r] = lev.weight[w.act[c]] * w.bval[c];
   }
   F.touched = top - F.row0;
-  // Dense rows (touched ones; all rows unless this is the last level, whose untouched rows stay sparse).
-  const int dense = last ? F.touched : m;
+  // Dense rows: all rows of a level but the last (whose touched rows are built reduced by
+  // reduceLastLevel and whose untouched rows stay sparse).
+  const int dense = last ? 0 : m;
   if (dense == 0) return;
   for (int p = 0; p < nf; ++p) w.M.col(p).segment(F.row0, dense).setZero();
   for (int c = 0; c < m; ++c) {
@@ -84,9 +85,10 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
 }
 
 void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k);
+void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k);
 
 /// Last level: pivoted Cholesky N Π = L Lᵀ of its normal equations N = M_kᵀ M_k on positions [col0, nf)
-/// (touched rows dense, untouched rows sparse). The pivot rule and threshold are those of the QR: the
+/// (touched rows reduced in w.Bt, untouched rows sparse). The pivot rule and threshold are those of the QR: the
 /// Schur-complement diagonal is the squared remaining column norm.
 void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int k) {
   LevelFactor& F = w.lf[k];
@@ -100,9 +102,9 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
   A.setZero();
   g.setZero();
   if (t > 0) {
-    const auto Mt = w.M.block(F.row0, c0, t, nr);
-    A.selfadjointView<Eigen::Lower>().rankUpdate(Mt.transpose());
-    g.noalias() = Mt.transpose() * w.rhs.segment(F.row0, t);
+    const auto Bt = w.Bt.topLeftCorner(nr, t);
+    A.selfadjointView<Eigen::Lower>().rankUpdate(Bt);
+    g.noalias() = Bt * w.rhs.segment(F.row0, t);
   }
   const GeneralLevel& lev = h.levels[k];
   const int base = w.row_base[k];
@@ -213,6 +215,86 @@ void eliminate(SolverWorkspace& w, int k) {
         w.M.col(w.cols[c]).segment(F.row0, t).noalias() -= G * w.M.col(w.cols[c]).segment(Fi.row0, r);
     }
     w.rhs.segment(F.row0, t).noalias() -= G * w.rhs.segment(Fi.row0, r);
+  }
+}
+
+/// Pivot map of the levels above the last one (k = last level): x_P = p − Ŝ x_N, where P = positions
+/// [0, c0) are the pivots of the levels above, N = [c0, nf) the last level's positions (c0 = its col0).
+/// Level i's pivot equations R_i x_{P_i} + T_i x_rest = rhs_i give, bottom-up,
+///   p_{P_i} = R_i⁻¹ (rhs_i − T_{i,later} p_later),   Ŝ_{P_i} = R_i⁻¹ (T_{i,N} − T_{i,later} Ŝ_later)
+/// (later = pivots of the levels between i and the last). Stored transposed, w.St(n, q) = Ŝ(q, n), so that
+/// a pivot's row of Ŝ is a contiguous column. The triangular solves skip the N columns on which level i's
+/// right-hand side is zero (a level usually involves few of the last level's variables).
+void pivotMap(SolverWorkspace& w, int k) {
+  const int c0 = w.lf[k].col0, nf = w.nf, nr = nf - c0;
+  for (int i = k - 1; i >= 0; --i) {
+    const LevelFactor& F = w.lf[i];
+    const int r = F.rank;
+    if (r == 0) continue;
+    const int later0 = F.col0 + r, lp = c0 - later0;
+    // C = T_{i,N} − T_{i,later} Ŝ_later (r × nr), in w.C; p_i likewise.
+    auto C = w.C.topLeftCorner(r, nr);
+    C = w.M.block(F.row0, c0, r, nr);
+    auto pi = w.sp.segment(F.col0, r);
+    pi = w.rhs.segment(F.row0, r);
+    for (int l = 0; l < lp; ++l) {
+      const auto t = w.M.col(later0 + l).segment(F.row0, r);
+      if (t.isZero(0.0)) continue;
+      C.noalias() -= t * w.St.col(later0 + l).head(nr).transpose();
+      pi -= t * w.sp[later0 + l];
+    }
+    const auto R = w.M.block(F.row0, F.col0, r, r).triangularView<Eigen::Upper>();
+    R.solveInPlace(pi);
+    // Nonzero columns of C, solved together.
+    int nz = 0;
+    for (int n = 0; n < nr; ++n) {
+      if (C.col(n).isZero(0.0)) {
+        w.St.row(n).segment(F.col0, r).setZero();
+      } else {
+        if (nz != n) C.col(nz) = C.col(n);
+        w.cols[nz++] = n;
+      }
+    }
+    if (nz == 0) continue;
+    auto Cn = w.C.topLeftCorner(r, nz);
+    R.solveInPlace(Cn);
+    for (int c = 0; c < nz; ++c) w.St.row(w.cols[c]).segment(F.col0, r) = Cn.col(c).transpose();
+  }
+}
+
+/// Last level k: its touched rows (those with entries on the pivots P of the levels above) reduced to the
+/// last level's positions N by the pivot map, b̃ − ã_Pᵀ p and ã_N − Ŝᵀ ã_P, built from the rows' nonzero
+/// lists as the columns of w.Bt (nr × touched): the cost is one axpy of length nr per pivot entry of a
+/// row, instead of eliminating every row against every level above (Gaussian elimination).
+void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k) {
+  LevelFactor& F = w.lf[k];
+  const int t = F.touched;
+  if (t == 0) return;
+  pivotMap(w, k);
+  const int c0 = F.col0, nf = w.nf, nr = nf - c0;
+  const GeneralLevel& lev = h.levels[k];
+  const int base = w.row_base[k];
+  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
+  for (int q = 0; q < t; ++q) {
+    const int r = F.row0 + q;
+    const int i = w.rowmap[r];
+    const double wt = lev.weight[i];
+    auto b = w.Bt.col(q).head(nr);
+    b.setZero();
+    double rhs = w.rhs[r];
+    const std::size_t e0 = (base + i) * nv;
+    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+      const int p = w.pos_of[w.nz_var[e0 + e]];
+      if (p >= nf) continue;  // fixed: already in the right-hand side
+      const double a = wt * w.nz_val[e0 + e];
+      if (p >= c0) {
+        b[p - c0] += a;
+      } else {
+        b.noalias() -= a * w.St.col(p).head(nr);
+        rhs -= a * w.sp[p];
+      }
+    }
+    w.rhs[r] = rhs;
   }
 }
 
@@ -370,9 +452,13 @@ void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st,
   for (int k = from; k < L; ++k) {
     const bool last = k == L - 1;
     gather(w, h, k, last);
-    eliminate(w, k);
-    if (last) factorLastLevel(w, h, st, k);
-    else factorLevel(w, st, k);
+    if (last) {
+      reduceLastLevel(w, h, k);
+      factorLastLevel(w, h, st, k);
+    } else {
+      eliminate(w, k);
+      factorLevel(w, st, k);
+    }
   }
   w.valid_levels = L;
 }

@@ -18,6 +18,42 @@ namespace stride::hqp::detail {
 
 namespace {
 
+/// μ_i = G_{l,i}ᵀ r_l for the last level l, whose elimination multipliers G are not formed (its rows are
+/// reduced through the pivot map). Since Ã_l = M_l + Σ_{i<l} G_{l,i} E_i with M_l zero on the pivot
+/// positions P of the levels above, the gradient g = Ã_lᵀ r_l satisfies g_P = Σ_i E_i[:, P]ᵀ μ_i: a forward
+/// substitution down the staircase, R_iᵀ μ_i = g_{P_i} − Σ_{j<i} E_j[:, P_i]ᵀ μ_j.
+void lastLevelPivotMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
+  const LevelFactor& F = w.lf[l];
+  const int c0 = F.col0;
+  if (c0 == 0) return;
+  auto g = w.gpos.head(c0);
+  g.setZero();
+  const GeneralLevel& lev = h.levels[l];
+  const int base = w.row_base[l];
+  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
+  for (int q = F.row0; q < F.row0 + F.touched; ++q) {  // untouched rows are zero on P
+    const int i = w.rowmap[q];
+    const double c = lev.weight[i] * w.lam_m[q];
+    if (c == 0.0) continue;
+    const std::size_t e0 = (base + i) * nv;
+    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+      const int p = w.pos_of[w.nz_var[e0 + e]];
+      if (p < c0) g[p] += c * w.nz_val[e0 + e];
+    }
+  }
+  for (int i = 0; i < l; ++i) {
+    const LevelFactor& Fi = w.lf[i];
+    const int r = Fi.rank;
+    if (r == 0) continue;
+    auto mu = w.mu.segment(Fi.row0, r);
+    mu = g.segment(Fi.col0, r);
+    w.M.block(Fi.row0, Fi.col0, r, r).triangularView<Eigen::Upper>().transpose().solveInPlace(mu);
+    const int rest = c0 - Fi.col0 - r;
+    if (rest > 0)
+      g.segment(Fi.col0 + r, rest).noalias() -= w.M.block(Fi.row0, Fi.col0 + r, r, rest).transpose() * mu;
+  }
+}
+
 /// Multipliers (by M row, in w.lam_m) of problem l for the active rows of levels ≤ l.
 void levelMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
   const LevelFactor& F = w.lf[l];
@@ -27,14 +63,18 @@ void levelMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
     const double b = lev.status[i] == RowStatus::Upper ? lev.ub[i] : lev.lb[i];
     w.lam_m[q] = lev.weight[i] * (w.s[l][i] - b);
   }
-  for (int i = 0; i < l; ++i) {
-    const LevelFactor& Fi = w.lf[i];
-    if (Fi.rank == 0) continue;
-    if (F.touched > 0)
-      w.mu.segment(Fi.row0, Fi.rank).noalias() =
-          w.M.block(F.row0, Fi.col0, F.touched, Fi.rank).transpose() * w.lam_m.segment(F.row0, F.touched);
-    else
-      w.mu.segment(Fi.row0, Fi.rank).setZero();
+  if (l + 1 < static_cast<int>(h.levels.size())) {
+    for (int i = 0; i < l; ++i) {
+      const LevelFactor& Fi = w.lf[i];
+      if (Fi.rank == 0) continue;
+      if (F.touched > 0)
+        w.mu.segment(Fi.row0, Fi.rank).noalias() =
+            w.M.block(F.row0, Fi.col0, F.touched, Fi.rank).transpose() * w.lam_m.segment(F.row0, F.touched);
+      else
+        w.mu.segment(Fi.row0, Fi.rank).setZero();
+    }
+  } else {
+    lastLevelPivotMultipliers(w, h, l);
   }
   double* work = w.hh_work.data();
   for (int j = l - 1; j >= 0; --j) {

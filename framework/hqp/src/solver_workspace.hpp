@@ -6,6 +6,8 @@
 // Level k's block is first reduced by the pivot equations of the levels above (Gaussian elimination, the
 // multipliers G_{k,i} are stored in place on the pivot positions of level i), then factorised by a
 // column-pivoted Householder QR on positions [col0_k, nf): Q_k^T M_k Π = [R_k T_k; 0 0], rank r_k.
+// The last level is not stored in M: its touched rows are reduced through the pivot map x_P = p − Ŝ x_N
+// into Bt, and it is factorised through its normal equations (N, below).
 // The pivot positions of level k are [col0_k, col0_k + r_k).
 #pragma once
 
@@ -56,6 +58,12 @@ struct SolverWorkspace {
   bool gram_valid = false;     // gram/gram_g match the current last level
   bool gram_only = false;      // only the Cholesky factor of the last level is out of date
   std::vector<int> nperm;      // local pivot order: local index -> position offset
+  // last level's touched rows reduced through the pivot map of the levels above (solver_factor.cpp)
+  Eigen::MatrixXd St;          // nv_cap x nv_cap: St(n, q) = Ŝ(q, n), x_P = sp − Ŝ x_N
+  Eigen::VectorXd sp;          // nv_cap
+  Eigen::MatrixXd C;           // nv_cap x nv_cap scratch (one level's right-hand sides of Ŝ)
+  Eigen::MatrixXd Bt;          // nv_cap x (last level capacity): reduced touched rows as columns
+  Eigen::VectorXd gpos;        // nv_cap: gradient on the pivot positions (multipliers of the last problem)
   // Nonzeros of every row of every general level, built once per solve while validating A:
   // row i of level k holds nz_count[row_base[k] + i] entries at nz_var/nz_val[(row_base[k] + i) * nv_cap ...]
   std::vector<int> row_base;
