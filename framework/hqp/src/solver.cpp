@@ -95,7 +95,6 @@ void Solver::reserve(const Hierarchy& shape) {
   w.mu.setZero(std::max(w.rows_cap, 1));
   w.lam_m.setZero(std::max(w.rows_cap, 1));
   w.ytmp.setZero(std::max(w.rows_cap, 1));
-  w.hh_work.setZero(nv + 2);
   w.s.assign(L, Eigen::VectorXd());
   w.ds.assign(L, Eigen::VectorXd());
   w.vh.assign(L, Eigen::VectorXd());

@@ -320,7 +320,6 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   }
   const double threshold = st.rank_tolerance * std::max(1.0, maxnorm);
   const int steps = std::min(m, end - c0);
-  double* work = w.hh_work.data();
   int j = 0;
   for (; j < steps; ++j) {
     const int pc = c0 + j;
@@ -345,11 +344,11 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     col.makeHouseholderInPlace(tau, beta);
     w.tau[F.row0 + j] = tau;
     w.M(F.row0 + j, pc) = beta;
-    const auto essential = w.M.col(pc).segment(F.row0 + j + 1, m - j - 1);
-    if (end - pc - 1 > 0)
-      w.M.block(F.row0 + j, pc + 1, m - j, end - pc - 1).applyHouseholderOnTheLeft(essential, tau, work);
-    w.rhs.segment(F.row0 + j, m - j).applyHouseholderOnTheLeft(essential, tau, work);
+    const double* v = &w.M(F.row0 + j + 1, pc);
+    const int len = m - j - 1;
+    reflect(v, len, tau, &w.rhs[F.row0 + j]);
     for (int p = pc + 1; p < end; ++p) {
+      reflect(v, len, tau, &w.M(F.row0 + j, p));
       const double top = w.M(F.row0 + j, p);
       w.colnorm[p] -= top * top;
       if (w.colnorm[p] <= 1e-6 * w.colnorm0[p])  // cancellation: recompute the remaining norm

@@ -76,17 +76,14 @@ void levelMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
   } else {
     lastLevelPivotMultipliers(w, h, l);
   }
-  double* work = w.hh_work.data();
   for (int j = l - 1; j >= 0; --j) {
     const LevelFactor& Fj = w.lf[j];
     if (Fj.m == 0) continue;
     auto y = w.lam_m.segment(Fj.row0, Fj.m);
     y.setZero();
     y.head(Fj.rank) = w.mu.segment(Fj.row0, Fj.rank);
-    for (int jj = Fj.rank - 1; jj >= 0; --jj) {
-      const auto essential = w.M.col(Fj.col0 + jj).segment(Fj.row0 + jj + 1, Fj.m - jj - 1);
-      y.tail(Fj.m - jj).applyHouseholderOnTheLeft(essential, w.tau[Fj.row0 + jj], work);
-    }
+    for (int jj = Fj.rank - 1; jj >= 0; --jj)
+      reflect(&w.M(Fj.row0 + jj + 1, Fj.col0 + jj), Fj.m - jj - 1, w.tau[Fj.row0 + jj], &y[jj]);
     if (Fj.touched > 0) {
       for (int i = 0; i < j; ++i) {
         const LevelFactor& Fi = w.lf[i];

@@ -95,7 +95,6 @@ struct SolverWorkspace {
   // moved, and row held (re-added at a zero step after its drop: not dropped again until x moves).
   std::vector<std::vector<char>> dropped, held;
   bool any_dropped = false;
-  Eigen::VectorXd hh_work;               // Householder workspace (nv_cap + 1)
 
   // outputs
   std::vector<Eigen::VectorXd> viol;     // per hierarchy level (bounds first when present)
