@@ -188,6 +188,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   w.valid_levels = 0;
   w.gram_valid = false;
   w.gram_only = false;
+  w.updates = 0;
   w.any_dropped = true;
   clearCyclingMarks(w);
 
@@ -295,7 +296,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       if (bounds_changed) {
         if (added == 1 && last_bound >= 0) {
           // One variable fixed: levels above the one that pivots on it keep their factors.
-          w.valid_levels = std::min(w.valid_levels, detail::fixVariable(w, h, last_bound));
+          w.valid_levels = std::min(w.valid_levels, detail::fixVariable(w, h, st, last_bound));
         } else {
           detail::setupVariables(w, h);
           w.valid_levels = 0;
@@ -339,6 +340,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   }
 
   x_io = w.x.head(n);
+  info.updates = w.updates;
   detail::computeOutputs(w, h);
   info.time_s = nowSeconds() - t0;
   return info;

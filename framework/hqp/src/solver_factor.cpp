@@ -97,8 +97,10 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
   F.rank = 0;
   w.gram_valid = false;
   if (m == 0 || nr <= 0) return;
-  auto A = w.N.topLeftCorner(nr, nr);
-  auto g = w.ng.head(nr);
+  // Formed in place in w.gram / w.gram_g (kept: a bound fixing one of this level's variables only deletes
+  // a row/column), then factorised into w.N / w.ng.
+  auto A = w.gram.topLeftCorner(nr, nr);
+  auto g = w.gram_g.head(nr);
   A.setZero();
   g.setZero();
   if (t > 0) {
@@ -133,9 +135,6 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
     A.diagonal().array() += mu * mu;
   }
   A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
-  // Keep the normal equations: a bound fixing one of this level's variables only deletes a row/column.
-  w.gram.topLeftCorner(nr, nr) = A;
-  w.gram_g.head(nr) = g;
   w.gram_valid = true;
   choleskyLastLevel(w, st, k);
 }
@@ -157,6 +156,7 @@ void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     maxd = std::max(maxd, w.nd[i]);
   }
   const double threshold = st.rank_tolerance * std::max(1.0, maxd);
+  w.chol_threshold = threshold;
   int j = 0;
   for (; j < nr; ++j) {
     int p = j;
@@ -399,7 +399,65 @@ void setupVariables(SolverWorkspace& w, const Hierarchy& h) {
   for (int q = 0; q < n; ++q) w.pos_of[w.perm[q]] = q;
 }
 
-int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound) {
+namespace {
+
+/// Deletes one variable from the last level's pivoted Cholesky factor instead of refactorising
+/// (a bound fixed it; w.gram and w.gram_g were already reduced, the variable that sat at local position
+/// e = n − 1 moved to pl, the deleted one's). Row c of L (nperm[c] = pl) is removed; rows below move up,
+/// which leaves a superdiagonal in columns c+1..n−1, zeroed by Givens rotations of columns (i, i+1)
+/// from the right (L Lᵀ is unchanged by them): O(n²) instead of O(n³). The pivot order is kept (a principal
+/// submatrix of a positive definite matrix is positive definite: no pivot falls below the rank threshold).
+bool downdateLastLevel(SolverWorkspace& w, const SolverSettings& st, int k, int n, int pl) {
+  LevelFactor& F = w.lf[k];
+  const int r = F.rank;
+  if (n < 2 || r == 0) return false;
+  int c = 0;
+  while (c < n && w.nperm[c] != pl) ++c;
+  if (c == n) return false;
+  // The rank threshold depends on the largest diagonal: if deleting the variable changes it, refactorise.
+  double maxd = 0.0;
+  for (int i = 0; i + 1 < n; ++i) maxd = std::max(maxd, w.gram(i, i));
+  if (st.rank_tolerance * std::max(1.0, maxd) != w.chol_threshold) return false;
+  auto Lm = w.N.topLeftCorner(n, n);
+  if (r < n) {
+    // Rank deficient: only a variable the factor does not pivot on can go (deleting a pivot can make a
+    // dependent variable independent). N(0:r, r:n) holds the permuted cross block G_PN: drop its column c.
+    if (c < r) return false;
+    for (int q = c; q + 1 < n; ++q) Lm.col(q).head(r) = Lm.col(q + 1).head(r);
+    for (int i = c; i + 1 < n; ++i) w.nperm[i] = w.nperm[i + 1];
+    for (int i = 0; i + 1 < n; ++i)
+      if (w.nperm[i] == n - 1) w.nperm[i] = pl;
+    for (int i = 0; i < r; ++i) w.ng[i] = w.gram_g[w.nperm[i]];
+    w.N.topLeftCorner(r, r).triangularView<Eigen::Lower>().solveInPlace(w.ng.head(r));
+    return true;
+  }
+  for (int q = 0; q < n; ++q) {  // remove row c: column q holds rows ≥ q
+    double* col = &Lm(0, q);
+    for (int i = std::max(c, q - 1); i + 1 < n; ++i) col[i] = col[i + 1];
+  }
+  for (int i = c; i + 1 < n; ++i) {  // zero the superdiagonal L(i, i+1)
+    const double a = Lm(i, i), b = Lm(i, i + 1);
+    if (b == 0.0) continue;
+    const double r = std::hypot(a, b), cs = a / r, sn = b / r;
+    for (int row = i; row + 1 < n; ++row) {
+      const double u = Lm(row, i), v = Lm(row, i + 1);
+      Lm(row, i) = cs * u + sn * v;
+      Lm(row, i + 1) = cs * v - sn * u;
+    }
+  }
+  for (int i = c; i + 1 < n; ++i) w.nperm[i] = w.nperm[i + 1];
+  for (int i = 0; i + 1 < n; ++i)
+    if (w.nperm[i] == n - 1) w.nperm[i] = pl;
+  const int m = n - 1;
+  F.rank = m;
+  for (int i = 0; i < m; ++i) w.ng[i] = w.gram_g[w.nperm[i]];
+  w.N.topLeftCorner(m, m).triangularView<Eigen::Lower>().solveInPlace(w.ng.head(m));
+  return true;
+}
+
+}  // namespace
+
+int fixVariable(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int bound) {
   const int L = static_cast<int>(h.levels.size());
   const int j = h.bounds.index[bound];
   const int p = w.pos_of[j];
@@ -429,10 +487,15 @@ int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound) {
       std::swap(w.gram_g[pl], w.gram_g[e]);
     }
   }
+  const bool factor_valid = gram && !w.gram_only;
   swapPositions(w, p, w.nf - 1, w.lf[keep].row0);
   --w.nf;
   w.fixed_by[j] = bound;
   if (gram) {
+    if (factor_valid && downdateLastLevel(w, st, L - 1, w.nf - FL.col0 + 1, p - FL.col0)) {
+      ++w.updates;
+      return L;
+    }
     w.gram_only = true;
     return L;
   }

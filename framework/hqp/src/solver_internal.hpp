@@ -36,8 +36,10 @@ void setupVariables(SolverWorkspace& w, const Hierarchy& h);
 
 /// Bound row `bound` was just activated (x of its variable set to the bound): moves the variable out of
 /// the free positions, keeping the factors of the levels above the level that pivots on it (their
-/// transformed right-hand sides absorb the fixed column). Returns the first level to refactorise.
-int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound);
+/// transformed right-hand sides absorb the fixed column). A variable of the last level is deleted from its
+/// normal equations and, when possible, from its Cholesky factor by Givens rotations (w.updates counts
+/// those). Returns the first level to refactorise (the level count when none).
+int fixVariable(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int bound);
 
 /// Factorises the working set from general level `from` (levels above are kept). Sets w.valid_levels.
 void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int from);

@@ -57,6 +57,8 @@ struct SolverWorkspace {
   Eigen::VectorXd gram_g;      // ... and their right-hand side, in position order from col0
   bool gram_valid = false;     // gram/gram_g match the current last level
   bool gram_only = false;      // only the Cholesky factor of the last level is out of date
+  int updates = 0;             // factor updates (instead of refactorisations) in the current solve
+  double chol_threshold = 0.0; // rank threshold of the last level's current Cholesky factor
   std::vector<int> nperm;      // local pivot order: local index -> position offset
   // last level's touched rows reduced through the pivot map of the levels above (solver_factor.cpp)
   Eigen::MatrixXd St;          // nv_cap x nv_cap: St(n, q) = Ŝ(q, n), x_P = sp − Ŝ x_N

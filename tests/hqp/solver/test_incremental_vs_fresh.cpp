@@ -1,6 +1,7 @@
 // The factorisation kept across active-set changes (levels above a change kept, bound fixing that only
-// deletes a row/column of the last level's normal equations, the last level's rows reduced through the
-// pivot map of the levels above) against a fresh factorisation: after a solve with many activations and
+// deletes a row/column of the last level's normal equations or, by Givens rotations, of its Cholesky
+// factor, the last level's rows reduced through the pivot map of the levels above) against a fresh
+// factorisation: after a solve with many activations and
 // deactivations, a new solver started from the final working set and x needs one factorisation and no
 // change, and gives the same x and the same lexicographic multipliers. The hierarchies have the structure
 // of the controller's (sparse rows, simple bounds, a last level of regularisation rows on every variable
@@ -104,7 +105,7 @@ TEST_P(HqpSolverIncremental, KeptFactorisationMatchesFreshOne) {
   const Shape sh = GetParam();
   std::mt19937 rng(77 + sh.n * 5 + sh.levels * 11 + sh.rows);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
-  int changes = 0;
+  int changes = 0, updates = 0;
   constexpr int kTrials = 15;
   for (int trial = 0; trial < kTrials; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
@@ -115,6 +116,7 @@ TEST_P(HqpSolverIncremental, KeptFactorisationMatchesFreshOne) {
     const SolveInfo cold = s.solve(h, x, false);
     ASSERT_EQ(cold.status, SolveStatus::Solved);
     changes += cold.iterations;
+    updates += cold.updates;
     expectKkt(h, s, x, 1e-8);
     expectFreshAgrees(h, s, x);
     // Next cycles: targets move, warm start from the previous solution (activations and deactivations).
@@ -128,12 +130,15 @@ TEST_P(HqpSolverIncremental, KeptFactorisationMatchesFreshOne) {
       const SolveInfo warm = s.solve(h, x, true);
       ASSERT_EQ(warm.status, SolveStatus::Solved);
       changes += warm.iterations;
+      updates += warm.updates;
       expectKkt(h, s, x, 1e-8);
       expectFreshAgrees(h, s, x);
     }
   }
-  // The kept-factorisation paths were exercised: several changes per solve on average.
+  // The kept-factorisation paths were exercised: several changes per solve on average, and bounds fixing
+  // variables of the last level were absorbed by the Givens deletion from its Cholesky factor.
   EXPECT_GE(changes, 3 * kTrials);
+  EXPECT_GE(updates, 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, HqpSolverIncremental,

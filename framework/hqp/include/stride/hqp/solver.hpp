@@ -101,6 +101,8 @@ struct SolveInfo {
   int iterations = 0;      ///< active-set changes made (activations + deactivations)
   int factorizations = 0;  ///< factorisations of the working set (also when only the levels below a change
                            ///< are refactorised)
+  int updates = 0;         ///< changes absorbed by updating the factorisation instead (a bound fixing a
+                           ///< variable of the last level: Givens deletion from its Cholesky factor)
   double time_s = 0.0;     ///< wall-clock time of solve()
   std::string message;     ///< set only for InvalidInput: names the level and the row
 };
