@@ -401,6 +401,53 @@ void setupVariables(SolverWorkspace& w, const Hierarchy& h) {
 
 namespace {
 
+/// Rank-deficient factor (rank r < n), pivot c deleted: rows of L move up and Givens rotations restore
+/// the triangle of the r − 1 remaining pivots (the non-pivot rows are rotated too). The last rotated
+/// column h is what the deleted pivot no longer eliminates: the non-pivots' Schur-complement diagonal
+/// becomes nd + h². If one of them now exceeds the rank threshold, it would become a pivot: refactorise
+/// (false). Otherwise the cross block G_PN moves from N(0:r, r:n) to N(0:r−1, r−1:n−1) without row c.
+bool deletePivotRankDeficient(SolverWorkspace& w, LevelFactor& F, int n, int pl, int c) {
+  const int r = F.rank, nn = n - r;
+  auto Lm = w.N.topLeftCorner(n, n);
+  auto U = w.C.topLeftCorner(r, nn);
+  U = Lm.block(0, r, r, nn);
+  for (int q = 0; q < r; ++q) {  // remove row c from the n × r trapezoid
+    double* col = &Lm(0, q);
+    for (int i = std::max(c, q - 1); i + 1 < n; ++i) col[i] = col[i + 1];
+  }
+  for (int i = c; i + 1 < r; ++i) {
+    const double a = Lm(i, i), b = Lm(i, i + 1);
+    if (b == 0.0) continue;
+    const double rr = std::hypot(a, b), cs = a / rr, sn = b / rr;
+    for (int row = i; row + 1 < n; ++row) {
+      const double u = Lm(row, i), v = Lm(row, i + 1);
+      Lm(row, i) = cs * u + sn * v;
+      Lm(row, i + 1) = cs * v - sn * u;
+    }
+  }
+  // Non-pivots now at r − 1 .. n − 2; h = Lm(r−1 .., r−1).
+  for (int i = r - 1; i + 1 < n; ++i) {
+    const double h = Lm(i, r - 1);
+    if (w.nd[i + 1] + h * h > w.chol_threshold) return false;
+  }
+  for (int i = r - 1; i + 1 < n; ++i) {
+    const double h = Lm(i, r - 1);
+    w.nd[i] = w.nd[i + 1] + h * h;
+  }
+  for (int t = 0; t < nn; ++t) {
+    double* col = &Lm(0, r - 1 + t);
+    for (int row = 0; row + 1 < r; ++row) col[row] = U(row < c ? row : row + 1, t);
+  }
+  for (int i = c; i + 1 < n; ++i) w.nperm[i] = w.nperm[i + 1];
+  for (int i = 0; i + 1 < n; ++i)
+    if (w.nperm[i] == n - 1) w.nperm[i] = pl;
+  const int m = r - 1;
+  F.rank = m;
+  for (int i = 0; i < m; ++i) w.ng[i] = w.gram_g[w.nperm[i]];
+  if (m > 0) w.N.topLeftCorner(m, m).triangularView<Eigen::Lower>().solveInPlace(w.ng.head(m));
+  return true;
+}
+
 /// Deletes one variable from the last level's pivoted Cholesky factor instead of refactorising
 /// (a bound fixed it; w.gram and w.gram_g were already reduced, the variable that sat at local position
 /// e = n − 1 moved to pl, the deleted one's). Row c of L (nperm[c] = pl) is removed; rows below move up,
@@ -419,11 +466,12 @@ bool downdateLastLevel(SolverWorkspace& w, const SolverSettings& st, int k, int 
   for (int i = 0; i + 1 < n; ++i) maxd = std::max(maxd, w.gram(i, i));
   if (st.rank_tolerance * std::max(1.0, maxd) != w.chol_threshold) return false;
   auto Lm = w.N.topLeftCorner(n, n);
+  if (r < n && c < r) return deletePivotRankDeficient(w, F, n, pl, c);
   if (r < n) {
-    // Rank deficient: only a variable the factor does not pivot on can go (deleting a pivot can make a
-    // dependent variable independent). N(0:r, r:n) holds the permuted cross block G_PN: drop its column c.
-    if (c < r) return false;
+    // Rank deficient, a variable the factor does not pivot on: N(0:r, r:n) holds the permuted cross block
+    // G_PN; drop its column c (and its Schur-complement diagonal).
     for (int q = c; q + 1 < n; ++q) Lm.col(q).head(r) = Lm.col(q + 1).head(r);
+    for (int i = c; i + 1 < n; ++i) w.nd[i] = w.nd[i + 1];
     for (int i = c; i + 1 < n; ++i) w.nperm[i] = w.nperm[i + 1];
     for (int i = 0; i + 1 < n; ++i)
       if (w.nperm[i] == n - 1) w.nperm[i] = pl;

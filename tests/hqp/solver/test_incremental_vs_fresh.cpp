@@ -16,9 +16,10 @@ namespace stride::hqp::test {
 namespace {
 
 /// Sparse structured hierarchy: bounds on 60 % of the variables, `levels` − 1 levels of sparse rows
-/// (density 0.3, a third of them inequalities), then a last level of unit rows on every variable and
-/// `tasks` sparse task rows.
-Hierarchy structuredHierarchy(std::mt19937& rng, int n, int levels, int rows, int tasks) {
+/// (density 0.3, a third of them inequalities), then a last level of unit rows on every variable (every
+/// other one when `deficient`: the last level then leaves variables undetermined) and `tasks` sparse
+/// task rows.
+Hierarchy structuredHierarchy(std::mt19937& rng, int n, int levels, int rows, int tasks, bool deficient) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   std::uniform_real_distribution<double> P(0.0, 1.0);
   Hierarchy h;
@@ -59,7 +60,7 @@ Hierarchy structuredHierarchy(std::mt19937& rng, int n, int levels, int rows, in
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n + tasks, n);
   Eigen::VectorXd b(n + tasks);
   for (int j = 0; j < n; ++j) {
-    A(j, j) = 1.0;
+    A(j, j) = deficient && j % 2 == 1 ? 0.0 : 1.0;
     b[j] = 3.0 * U(rng);
   }
   for (int i = 0; i < tasks; ++i) {
@@ -97,6 +98,7 @@ void expectFreshAgrees(Hierarchy& h, const Solver& kept, const Eigen::VectorXd& 
 
 struct Shape {
   int n, levels, rows, tasks;
+  bool deficient;
 };
 
 class HqpSolverIncremental : public ::testing::TestWithParam<Shape> {};
@@ -109,7 +111,7 @@ TEST_P(HqpSolverIncremental, KeptFactorisationMatchesFreshOne) {
   constexpr int kTrials = 15;
   for (int trial = 0; trial < kTrials; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
-    Hierarchy h = structuredHierarchy(rng, sh.n, sh.levels, sh.rows, sh.tasks);
+    Hierarchy h = structuredHierarchy(rng, sh.n, sh.levels, sh.rows, sh.tasks, sh.deficient);
     Solver s;
     s.reserve(h);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(h.n);
@@ -142,8 +144,10 @@ TEST_P(HqpSolverIncremental, KeptFactorisationMatchesFreshOne) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, HqpSolverIncremental,
-                         ::testing::Values(Shape{8, 2, 3, 2}, Shape{12, 3, 4, 3}, Shape{20, 4, 5, 6},
-                                           Shape{30, 3, 9, 10}, Shape{40, 5, 6, 12}));
+                         ::testing::Values(Shape{8, 2, 3, 2, false}, Shape{12, 3, 4, 3, false},
+                                           Shape{20, 4, 5, 6, false}, Shape{30, 3, 9, 10, false},
+                                           Shape{40, 5, 6, 12, false}, Shape{12, 3, 3, 2, true},
+                                           Shape{20, 3, 4, 4, true}, Shape{40, 4, 6, 8, true}));
 
 TEST(HqpSolverIncremental, Test01ColdMatchesFreshFactorisation) {
   const std::string path = test01Path();
