@@ -22,12 +22,15 @@
 /// their columns eliminated; each general level's active rows are reduced by Gaussian elimination of the
 /// higher levels' pivot variables, then factorised by a column-pivoted Householder QR (rank revealing);
 /// the last level by a pivoted Cholesky factorisation of its normal equations, its rows that do not touch
-/// higher pivots (identity-like rows) accumulated sparsely. Variables on which no level pivots keep their
+/// higher pivots (identity-like rows) accumulated sparsely, the others reduced through the pivot map
+/// x_P = p − Ŝ x_N of the levels above (one axpy per pivot entry of a row). Variables on which no level pivots keep their
 /// current value (so a rank-deficient working set moves x only where it determines it).
 /// The step towards that solution is cut by the first blocking inactive row or bound, which is added to
 /// the working set; at a full step the lexicographic multipliers are computed level by level and the
 /// first level with a wrong-sign multiplier drops its largest one. Only the levels at and below a change
-/// are refactorised; activating a bound on a variable that is not a pivot of the levels above keeps them.
+/// are refactorised; activating a bound on a variable that is not a pivot of the levels above keeps them,
+/// and on a variable of the last level deletes it from the last level's Cholesky factor by Givens
+/// rotations when the rank stays (SolveInfo::updates), instead of refactorising it.
 /// Anti-cycling: a row dropped and then re-added by a zero step (x has not moved: max|α dx| ≤ 1e-13 ·
 /// max(1, max|x|)) is held — not dropped again — until x moves; its multiplier was noise (docs/hqp-solver.md).
 /// A solve can thus end Solved with a held row whose wrong-sign multiplier exceeds multiplier_tolerance.
