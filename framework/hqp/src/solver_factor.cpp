@@ -86,7 +86,6 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
 
 void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k);
 void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k);
-void eliminate(SolverWorkspace& w, int k);
 
 /// Last level: pivoted Cholesky N Π = L Lᵀ of its normal equations N = M_kᵀ M_k on positions [col0, nf)
 /// (touched rows reduced in w.Bt, untouched rows sparse). The pivot rule and threshold are those of the QR: the
@@ -271,42 +270,11 @@ void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k) {
   LevelFactor& F = w.lf[k];
   const int t = F.touched;
   if (t == 0) return;
+  pivotMap(w, k);
   const int c0 = F.col0, nf = w.nf, nr = nf - c0;
   const GeneralLevel& lev = h.levels[k];
   const int base = w.row_base[k];
   const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
-  // Work estimates (multiply-adds): the pivot map and one axpy per pivot entry, against eliminating every
-  // touched row. Rows dense on the pivots (random dense hierarchies) are cheaper to eliminate.
-  double map_cost = 0.0, elim_cost = 0.0;
-  for (int i = 0; i < k; ++i) {
-    const double r = w.lf[i].rank;
-    map_cost += 0.5 * r * r * nr;
-    elim_cost += t * (0.5 * r * r + r * nr);
-  }
-  for (int q = 0; q < t && map_cost <= elim_cost; ++q) {
-    const int i = w.rowmap[F.row0 + q];
-    const std::size_t e0 = (base + i) * nv;
-    for (int e = 0; e < w.nz_count[base + i]; ++e)
-      if (w.pos_of[w.nz_var[e0 + e]] < c0) map_cost += nr;
-  }
-  if (map_cost > elim_cost) {
-    // Gaussian elimination of the touched rows (dense in M), then copied as columns of Bt.
-    for (int p = 0; p < nf; ++p) w.M.col(p).segment(F.row0, t).setZero();
-    for (int q = 0; q < t; ++q) {
-      const int r = F.row0 + q;
-      const int i = w.rowmap[r];
-      const double wt = lev.weight[i];
-      const std::size_t e0 = (base + i) * nv;
-      for (int e = 0; e < w.nz_count[base + i]; ++e) {
-        const int p = w.pos_of[w.nz_var[e0 + e]];
-        if (p < nf) w.M(r, p) = wt * w.nz_val[e0 + e];
-      }
-    }
-    eliminate(w, k);
-    w.Bt.topLeftCorner(nr, t) = w.M.block(F.row0, c0, t, nr).transpose();
-    return;
-  }
-  pivotMap(w, k);
   for (int q = 0; q < t; ++q) {
     const int r = F.row0 + q;
     const int i = w.rowmap[r];
