@@ -62,6 +62,11 @@ void Solver::reserve(const Hierarchy& shape) {
   w.gram_only = false;
   w.nd.setZero(nv + 1);
   w.nperm.assign(nv + 1, 0);
+  w.St.setZero(std::max(nv, 1), std::max(nv, 1));
+  w.sp.setZero(nv + 1);
+  w.C.setZero(std::max(nv, 1), std::max(nv, 1));
+  w.Bt.setZero(std::max(nv, 1), std::max(L > 0 ? w.level_cap[L - 1] : 1, 1));
+  w.gpos.setZero(nv + 1);
   w.row_base.assign(L + 1, 0);
   for (int k = 0; k < L; ++k) w.row_base[k + 1] = w.row_base[k] + w.level_cap[k];
   w.nz_count.assign(w.rows_cap + 1, 0);
@@ -90,7 +95,6 @@ void Solver::reserve(const Hierarchy& shape) {
   w.mu.setZero(std::max(w.rows_cap, 1));
   w.lam_m.setZero(std::max(w.rows_cap, 1));
   w.ytmp.setZero(std::max(w.rows_cap, 1));
-  w.hh_work.setZero(nv + 2);
   w.s.assign(L, Eigen::VectorXd());
   w.ds.assign(L, Eigen::VectorXd());
   w.vh.assign(L, Eigen::VectorXd());
@@ -184,6 +188,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   w.valid_levels = 0;
   w.gram_valid = false;
   w.gram_only = false;
+  w.updates = 0;
   w.any_dropped = true;
   clearCyclingMarks(w);
 
@@ -291,7 +296,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       if (bounds_changed) {
         if (added == 1 && last_bound >= 0) {
           // One variable fixed: levels above the one that pivots on it keep their factors.
-          w.valid_levels = std::min(w.valid_levels, detail::fixVariable(w, h, last_bound));
+          w.valid_levels = std::min(w.valid_levels, detail::fixVariable(w, h, st, last_bound));
         } else {
           detail::setupVariables(w, h);
           w.valid_levels = 0;
@@ -335,6 +340,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   }
 
   x_io = w.x.head(n);
+  info.updates = w.updates;
   detail::computeOutputs(w, h);
   info.time_s = nowSeconds() - t0;
   return info;

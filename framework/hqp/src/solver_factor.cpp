@@ -66,8 +66,9 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
     w.rhs[r] = lev.weight[w.act[c]] * w.bval[c];
   }
   F.touched = top - F.row0;
-  // Dense rows (touched ones; all rows unless this is the last level, whose untouched rows stay sparse).
-  const int dense = last ? F.touched : m;
+  // Dense rows: all rows of a level but the last (whose touched rows are built reduced by
+  // reduceLastLevel and whose untouched rows stay sparse).
+  const int dense = last ? 0 : m;
   if (dense == 0) return;
   for (int p = 0; p < nf; ++p) w.M.col(p).segment(F.row0, dense).setZero();
   for (int c = 0; c < m; ++c) {
@@ -84,9 +85,10 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
 }
 
 void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k);
+void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k);
 
 /// Last level: pivoted Cholesky N Π = L Lᵀ of its normal equations N = M_kᵀ M_k on positions [col0, nf)
-/// (touched rows dense, untouched rows sparse). The pivot rule and threshold are those of the QR: the
+/// (touched rows reduced in w.Bt, untouched rows sparse). The pivot rule and threshold are those of the QR: the
 /// Schur-complement diagonal is the squared remaining column norm.
 void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int k) {
   LevelFactor& F = w.lf[k];
@@ -95,14 +97,16 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
   F.rank = 0;
   w.gram_valid = false;
   if (m == 0 || nr <= 0) return;
-  auto A = w.N.topLeftCorner(nr, nr);
-  auto g = w.ng.head(nr);
+  // Formed in place in w.gram / w.gram_g (kept: a bound fixing one of this level's variables only deletes
+  // a row/column), then factorised into w.N / w.ng.
+  auto A = w.gram.topLeftCorner(nr, nr);
+  auto g = w.gram_g.head(nr);
   A.setZero();
   g.setZero();
   if (t > 0) {
-    const auto Mt = w.M.block(F.row0, c0, t, nr);
-    A.selfadjointView<Eigen::Lower>().rankUpdate(Mt.transpose());
-    g.noalias() = Mt.transpose() * w.rhs.segment(F.row0, t);
+    const auto Bt = w.Bt.topLeftCorner(nr, t);
+    A.selfadjointView<Eigen::Lower>().rankUpdate(Bt);
+    g.noalias() = Bt * w.rhs.segment(F.row0, t);
   }
   const GeneralLevel& lev = h.levels[k];
   const int base = w.row_base[k];
@@ -131,9 +135,6 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
     A.diagonal().array() += mu * mu;
   }
   A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
-  // Keep the normal equations: a bound fixing one of this level's variables only deletes a row/column.
-  w.gram.topLeftCorner(nr, nr) = A;
-  w.gram_g.head(nr) = g;
   w.gram_valid = true;
   choleskyLastLevel(w, st, k);
 }
@@ -155,6 +156,7 @@ void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     maxd = std::max(maxd, w.nd[i]);
   }
   const double threshold = st.rank_tolerance * std::max(1.0, maxd);
+  w.chol_threshold = threshold;
   int j = 0;
   for (; j < nr; ++j) {
     int p = j;
@@ -216,6 +218,86 @@ void eliminate(SolverWorkspace& w, int k) {
   }
 }
 
+/// Pivot map of the levels above the last one (k = last level): x_P = p − Ŝ x_N, where P = positions
+/// [0, c0) are the pivots of the levels above, N = [c0, nf) the last level's positions (c0 = its col0).
+/// Level i's pivot equations R_i x_{P_i} + T_i x_rest = rhs_i give, bottom-up,
+///   p_{P_i} = R_i⁻¹ (rhs_i − T_{i,later} p_later),   Ŝ_{P_i} = R_i⁻¹ (T_{i,N} − T_{i,later} Ŝ_later)
+/// (later = pivots of the levels between i and the last). Stored transposed, w.St(n, q) = Ŝ(q, n), so that
+/// a pivot's row of Ŝ is a contiguous column. The triangular solves skip the N columns on which level i's
+/// right-hand side is zero (a level usually involves few of the last level's variables).
+void pivotMap(SolverWorkspace& w, int k) {
+  const int c0 = w.lf[k].col0, nf = w.nf, nr = nf - c0;
+  for (int i = k - 1; i >= 0; --i) {
+    const LevelFactor& F = w.lf[i];
+    const int r = F.rank;
+    if (r == 0) continue;
+    const int later0 = F.col0 + r, lp = c0 - later0;
+    // C = T_{i,N} − T_{i,later} Ŝ_later (r × nr), in w.C; p_i likewise.
+    auto C = w.C.topLeftCorner(r, nr);
+    C = w.M.block(F.row0, c0, r, nr);
+    auto pi = w.sp.segment(F.col0, r);
+    pi = w.rhs.segment(F.row0, r);
+    for (int l = 0; l < lp; ++l) {
+      const auto t = w.M.col(later0 + l).segment(F.row0, r);
+      if (t.isZero(0.0)) continue;
+      C.noalias() -= t * w.St.col(later0 + l).head(nr).transpose();
+      pi -= t * w.sp[later0 + l];
+    }
+    const auto R = w.M.block(F.row0, F.col0, r, r).triangularView<Eigen::Upper>();
+    R.solveInPlace(pi);
+    // Nonzero columns of C, solved together.
+    int nz = 0;
+    for (int n = 0; n < nr; ++n) {
+      if (C.col(n).isZero(0.0)) {
+        w.St.row(n).segment(F.col0, r).setZero();
+      } else {
+        if (nz != n) C.col(nz) = C.col(n);
+        w.cols[nz++] = n;
+      }
+    }
+    if (nz == 0) continue;
+    auto Cn = w.C.topLeftCorner(r, nz);
+    R.solveInPlace(Cn);
+    for (int c = 0; c < nz; ++c) w.St.row(w.cols[c]).segment(F.col0, r) = Cn.col(c).transpose();
+  }
+}
+
+/// Last level k: its touched rows (those with entries on the pivots P of the levels above) reduced to the
+/// last level's positions N by the pivot map, b̃ − ã_Pᵀ p and ã_N − Ŝᵀ ã_P, built from the rows' nonzero
+/// lists as the columns of w.Bt (nr × touched): the cost is one axpy of length nr per pivot entry of a
+/// row, instead of eliminating every row against every level above (Gaussian elimination).
+void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k) {
+  LevelFactor& F = w.lf[k];
+  const int t = F.touched;
+  if (t == 0) return;
+  pivotMap(w, k);
+  const int c0 = F.col0, nf = w.nf, nr = nf - c0;
+  const GeneralLevel& lev = h.levels[k];
+  const int base = w.row_base[k];
+  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
+  for (int q = 0; q < t; ++q) {
+    const int r = F.row0 + q;
+    const int i = w.rowmap[r];
+    const double wt = lev.weight[i];
+    auto b = w.Bt.col(q).head(nr);
+    b.setZero();
+    double rhs = w.rhs[r];
+    const std::size_t e0 = (base + i) * nv;
+    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+      const int p = w.pos_of[w.nz_var[e0 + e]];
+      if (p >= nf) continue;  // fixed: already in the right-hand side
+      const double a = wt * w.nz_val[e0 + e];
+      if (p >= c0) {
+        b[p - c0] += a;
+      } else {
+        b.noalias() -= a * w.St.col(p).head(nr);
+        rhs -= a * w.sp[p];
+      }
+    }
+    w.rhs[r] = rhs;
+  }
+}
+
 /// Column-pivoted Householder QR of level k's block on positions [col0, nf), applied to its rhs.
 void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   LevelFactor& F = w.lf[k];
@@ -238,7 +320,6 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   }
   const double threshold = st.rank_tolerance * std::max(1.0, maxnorm);
   const int steps = std::min(m, end - c0);
-  double* work = w.hh_work.data();
   int j = 0;
   for (; j < steps; ++j) {
     const int pc = c0 + j;
@@ -263,11 +344,11 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     col.makeHouseholderInPlace(tau, beta);
     w.tau[F.row0 + j] = tau;
     w.M(F.row0 + j, pc) = beta;
-    const auto essential = w.M.col(pc).segment(F.row0 + j + 1, m - j - 1);
-    if (end - pc - 1 > 0)
-      w.M.block(F.row0 + j, pc + 1, m - j, end - pc - 1).applyHouseholderOnTheLeft(essential, tau, work);
-    w.rhs.segment(F.row0 + j, m - j).applyHouseholderOnTheLeft(essential, tau, work);
+    const double* v = &w.M(F.row0 + j + 1, pc);
+    const int len = m - j - 1;
+    reflect(v, len, tau, &w.rhs[F.row0 + j]);
     for (int p = pc + 1; p < end; ++p) {
+      reflect(v, len, tau, &w.M(F.row0 + j, p));
       const double top = w.M(F.row0 + j, p);
       w.colnorm[p] -= top * top;
       if (w.colnorm[p] <= 1e-6 * w.colnorm0[p])  // cancellation: recompute the remaining norm
@@ -318,7 +399,113 @@ void setupVariables(SolverWorkspace& w, const Hierarchy& h) {
   for (int q = 0; q < n; ++q) w.pos_of[w.perm[q]] = q;
 }
 
-int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound) {
+namespace {
+
+/// Rank-deficient factor (rank r < n), pivot c deleted: rows of L move up and Givens rotations restore
+/// the triangle of the r − 1 remaining pivots (the non-pivot rows are rotated too). The last rotated
+/// column h is what the deleted pivot no longer eliminates: the non-pivots' Schur-complement diagonal
+/// becomes nd + h². If one of them now exceeds the rank threshold, it would become a pivot: refactorise
+/// (false). Otherwise the cross block G_PN moves from N(0:r, r:n) to N(0:r−1, r−1:n−1) without row c.
+bool deletePivotRankDeficient(SolverWorkspace& w, LevelFactor& F, int n, int pl, int c) {
+  const int r = F.rank, nn = n - r;
+  auto Lm = w.N.topLeftCorner(n, n);
+  auto U = w.C.topLeftCorner(r, nn);
+  U = Lm.block(0, r, r, nn);
+  for (int q = 0; q < r; ++q) {  // remove row c from the n × r trapezoid
+    double* col = &Lm(0, q);
+    for (int i = std::max(c, q - 1); i + 1 < n; ++i) col[i] = col[i + 1];
+  }
+  for (int i = c; i + 1 < r; ++i) {
+    const double a = Lm(i, i), b = Lm(i, i + 1);
+    if (b == 0.0) continue;
+    const double rr = std::hypot(a, b), cs = a / rr, sn = b / rr;
+    for (int row = i; row + 1 < n; ++row) {
+      const double u = Lm(row, i), v = Lm(row, i + 1);
+      Lm(row, i) = cs * u + sn * v;
+      Lm(row, i + 1) = cs * v - sn * u;
+    }
+  }
+  // Non-pivots now at r − 1 .. n − 2; h = Lm(r−1 .., r−1).
+  for (int i = r - 1; i + 1 < n; ++i) {
+    const double h = Lm(i, r - 1);
+    if (w.nd[i + 1] + h * h > w.chol_threshold) return false;
+  }
+  for (int i = r - 1; i + 1 < n; ++i) {
+    const double h = Lm(i, r - 1);
+    w.nd[i] = w.nd[i + 1] + h * h;
+  }
+  for (int t = 0; t < nn; ++t) {
+    double* col = &Lm(0, r - 1 + t);
+    for (int row = 0; row + 1 < r; ++row) col[row] = U(row < c ? row : row + 1, t);
+  }
+  for (int i = c; i + 1 < n; ++i) w.nperm[i] = w.nperm[i + 1];
+  for (int i = 0; i + 1 < n; ++i)
+    if (w.nperm[i] == n - 1) w.nperm[i] = pl;
+  const int m = r - 1;
+  F.rank = m;
+  for (int i = 0; i < m; ++i) w.ng[i] = w.gram_g[w.nperm[i]];
+  if (m > 0) w.N.topLeftCorner(m, m).triangularView<Eigen::Lower>().solveInPlace(w.ng.head(m));
+  return true;
+}
+
+/// Deletes one variable from the last level's pivoted Cholesky factor instead of refactorising
+/// (a bound fixed it; w.gram and w.gram_g were already reduced, the variable that sat at local position
+/// e = n − 1 moved to pl, the deleted one's). Row c of L (nperm[c] = pl) is removed; rows below move up,
+/// which leaves a superdiagonal in columns c+1..n−1, zeroed by Givens rotations of columns (i, i+1)
+/// from the right (L Lᵀ is unchanged by them): O(n²) instead of O(n³). The pivot order is kept (a principal
+/// submatrix of a positive definite matrix is positive definite: no pivot falls below the rank threshold).
+bool downdateLastLevel(SolverWorkspace& w, const SolverSettings& st, int k, int n, int pl) {
+  LevelFactor& F = w.lf[k];
+  const int r = F.rank;
+  if (n < 2 || r == 0) return false;
+  int c = 0;
+  while (c < n && w.nperm[c] != pl) ++c;
+  if (c == n) return false;
+  // The rank threshold depends on the largest diagonal: if deleting the variable changes it, refactorise.
+  double maxd = 0.0;
+  for (int i = 0; i + 1 < n; ++i) maxd = std::max(maxd, w.gram(i, i));
+  if (st.rank_tolerance * std::max(1.0, maxd) != w.chol_threshold) return false;
+  auto Lm = w.N.topLeftCorner(n, n);
+  if (r < n && c < r) return deletePivotRankDeficient(w, F, n, pl, c);
+  if (r < n) {
+    // Rank deficient, a variable the factor does not pivot on: N(0:r, r:n) holds the permuted cross block
+    // G_PN; drop its column c (and its Schur-complement diagonal).
+    for (int q = c; q + 1 < n; ++q) Lm.col(q).head(r) = Lm.col(q + 1).head(r);
+    for (int i = c; i + 1 < n; ++i) w.nd[i] = w.nd[i + 1];
+    for (int i = c; i + 1 < n; ++i) w.nperm[i] = w.nperm[i + 1];
+    for (int i = 0; i + 1 < n; ++i)
+      if (w.nperm[i] == n - 1) w.nperm[i] = pl;
+    for (int i = 0; i < r; ++i) w.ng[i] = w.gram_g[w.nperm[i]];
+    w.N.topLeftCorner(r, r).triangularView<Eigen::Lower>().solveInPlace(w.ng.head(r));
+    return true;
+  }
+  for (int q = 0; q < n; ++q) {  // remove row c: column q holds rows ≥ q
+    double* col = &Lm(0, q);
+    for (int i = std::max(c, q - 1); i + 1 < n; ++i) col[i] = col[i + 1];
+  }
+  for (int i = c; i + 1 < n; ++i) {  // zero the superdiagonal L(i, i+1)
+    const double a = Lm(i, i), b = Lm(i, i + 1);
+    if (b == 0.0) continue;
+    const double r = std::hypot(a, b), cs = a / r, sn = b / r;
+    for (int row = i; row + 1 < n; ++row) {
+      const double u = Lm(row, i), v = Lm(row, i + 1);
+      Lm(row, i) = cs * u + sn * v;
+      Lm(row, i + 1) = cs * v - sn * u;
+    }
+  }
+  for (int i = c; i + 1 < n; ++i) w.nperm[i] = w.nperm[i + 1];
+  for (int i = 0; i + 1 < n; ++i)
+    if (w.nperm[i] == n - 1) w.nperm[i] = pl;
+  const int m = n - 1;
+  F.rank = m;
+  for (int i = 0; i < m; ++i) w.ng[i] = w.gram_g[w.nperm[i]];
+  w.N.topLeftCorner(m, m).triangularView<Eigen::Lower>().solveInPlace(w.ng.head(m));
+  return true;
+}
+
+}  // namespace
+
+int fixVariable(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int bound) {
   const int L = static_cast<int>(h.levels.size());
   const int j = h.bounds.index[bound];
   const int p = w.pos_of[j];
@@ -348,10 +535,15 @@ int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound) {
       std::swap(w.gram_g[pl], w.gram_g[e]);
     }
   }
+  const bool factor_valid = gram && !w.gram_only;
   swapPositions(w, p, w.nf - 1, w.lf[keep].row0);
   --w.nf;
   w.fixed_by[j] = bound;
   if (gram) {
+    if (factor_valid && downdateLastLevel(w, st, L - 1, w.nf - FL.col0 + 1, p - FL.col0)) {
+      ++w.updates;
+      return L;
+    }
     w.gram_only = true;
     return L;
   }
@@ -370,9 +562,13 @@ void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st,
   for (int k = from; k < L; ++k) {
     const bool last = k == L - 1;
     gather(w, h, k, last);
-    eliminate(w, k);
-    if (last) factorLastLevel(w, h, st, k);
-    else factorLevel(w, st, k);
+    if (last) {
+      reduceLastLevel(w, h, k);
+      factorLastLevel(w, h, st, k);
+    } else {
+      eliminate(w, k);
+      factorLevel(w, st, k);
+    }
   }
   w.valid_levels = L;
 }

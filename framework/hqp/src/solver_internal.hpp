@@ -5,6 +5,23 @@
 
 namespace stride::hqp::detail {
 
+/// y ← (I − τ u uᵀ) y with u = [1; v] (v of length len) for one column y of length len + 1, in one pass
+/// over y (the block version of Eigen makes a product pass and an update pass over the whole block). Two
+/// partial sums let the dot product use both lanes of a vector register.
+inline void reflect(const double* v, int len, double tau, double* y) {
+  double d0 = y[0], d1 = 0.0;
+  int i = 0;
+  for (; i + 1 < len; i += 2) {
+    d0 += v[i] * y[1 + i];
+    d1 += v[i + 1] * y[2 + i];
+  }
+  if (i < len) d0 += v[i] * y[1 + i];
+  const double d = tau * (d0 + d1);
+  if (d == 0.0) return;
+  y[0] -= d;
+  for (i = 0; i < len; ++i) y[1 + i] -= d * v[i];
+}
+
 /// Checks sizes, finiteness and lb ≤ ub; formats the first problem into w.message. Allocation-free.
 bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eigen::VectorXd>& x, bool warm,
               const SolverSettings& settings);
@@ -19,8 +36,10 @@ void setupVariables(SolverWorkspace& w, const Hierarchy& h);
 
 /// Bound row `bound` was just activated (x of its variable set to the bound): moves the variable out of
 /// the free positions, keeping the factors of the levels above the level that pivots on it (their
-/// transformed right-hand sides absorb the fixed column). Returns the first level to refactorise.
-int fixVariable(SolverWorkspace& w, const Hierarchy& h, int bound);
+/// transformed right-hand sides absorb the fixed column). A variable of the last level is deleted from its
+/// normal equations and, when possible, from its Cholesky factor by Givens rotations (w.updates counts
+/// those). Returns the first level to refactorise (the level count when none).
+int fixVariable(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int bound);
 
 /// Factorises the working set from general level `from` (levels above are kept). Sets w.valid_levels.
 void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int from);
