@@ -6,6 +6,8 @@
 // Level k's block is first reduced by the pivot equations of the levels above (Gaussian elimination, the
 // multipliers G_{k,i} are stored in place on the pivot positions of level i), then factorised by a
 // column-pivoted Householder QR on positions [col0_k, nf): Q_k^T M_k Π = [R_k T_k; 0 0], rank r_k.
+// The last level is not stored in M: its touched rows are reduced through the pivot map x_P = p − Ŝ x_N
+// into Bt, and it is factorised through its normal equations (N, below).
 // The pivot positions of level k are [col0_k, col0_k + r_k).
 #pragma once
 
@@ -55,7 +57,15 @@ struct SolverWorkspace {
   Eigen::VectorXd gram_g;      // ... and their right-hand side, in position order from col0
   bool gram_valid = false;     // gram/gram_g match the current last level
   bool gram_only = false;      // only the Cholesky factor of the last level is out of date
+  int updates = 0;             // factor updates (instead of refactorisations) in the current solve
+  double chol_threshold = 0.0; // rank threshold of the last level's current Cholesky factor
   std::vector<int> nperm;      // local pivot order: local index -> position offset
+  // last level's touched rows reduced through the pivot map of the levels above (solver_factor.cpp)
+  Eigen::MatrixXd St;          // nv_cap x nv_cap: St(n, q) = Ŝ(q, n), x_P = sp − Ŝ x_N
+  Eigen::VectorXd sp;          // nv_cap
+  Eigen::MatrixXd C;           // nv_cap x nv_cap scratch (one level's right-hand sides of Ŝ)
+  Eigen::MatrixXd Bt;          // nv_cap x (last level capacity): reduced touched rows as columns
+  Eigen::VectorXd gpos;        // nv_cap: gradient on the pivot positions (multipliers of the last problem)
   // Nonzeros of every row of every general level, built once per solve while validating A:
   // row i of level k holds nz_count[row_base[k] + i] entries at nz_var/nz_val[(row_base[k] + i) * nv_cap ...]
   std::vector<int> row_base;
@@ -87,7 +97,6 @@ struct SolverWorkspace {
   // moved, and row held (re-added at a zero step after its drop: not dropped again until x moves).
   std::vector<std::vector<char>> dropped, held;
   bool any_dropped = false;
-  Eigen::VectorXd hh_work;               // Householder workspace (nv_cap + 1)
 
   // outputs
   std::vector<Eigen::VectorXd> viol;     // per hierarchy level (bounds first when present)
