@@ -1,4 +1,4 @@
-# stride_sim_host: scenarios, the ode and ideal engines, the host loop; stride-sim; the host's toy plugins.
+# stride_sim_host: scenarios, the ode and ideal engines, the host loop; stride-sim.
 if(NOT TARGET stride_sim_ode OR NOT TARGET stride_core OR NOT TARGET stride_model OR NOT TARGET stride_collision_geometry)
   message(STATUS "sim/host: needs sim/ode, framework/core, framework/model and plugins/collision's geometry; skipped")
   return()
@@ -50,6 +50,3 @@ install(DIRECTORY include/stride DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 add_executable(stride-sim tools/stride_sim.cpp)
 target_link_libraries(stride-sim PRIVATE stride_sim_host stride_compile_options spdlog::spdlog)
 install(TARGETS stride-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-
-stride_add_plugin(stride_sim_toys SOURCES plugins/stand_toys.cpp)
-add_dependencies(stride-sim stride_sim_toys)

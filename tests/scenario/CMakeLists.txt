@@ -16,6 +16,8 @@ target_compile_definitions(stride_test_scenario PRIVATE
   STRIDE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   STRIDE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
+# The toy standing hierarchy's plugin (fixtures/hrp2_stand_pd.xml): a test tool, not installed.
+stride_add_plugin(stride_sim_toys SOURCES toys/stand_toys.cpp NO_INSTALL)
 add_dependencies(stride_test_scenario stride_sim_toys)
 # The walking determinism test loads the walking hierarchy's plugin libraries.
 foreach(lib stride_walking stride_wholebody)

@@ -292,7 +292,7 @@ Scenario scenarioWith(const std::string& name, const std::string& controller_att
   const fs::path dir = fs::temp_directory_path() / "stride_scenario_host";
   fs::create_directories(dir);
   const fs::path file = dir / (name + ".xml");
-  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<scenario>\n  <controller hierarchy=\"" << STRIDE_CONFIG_DIR
+  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<scenario>\n  <controller hierarchy=\"" << STRIDE_FIXTURE_DIR
                       << "/hrp2_stand_pd.xml\" " << controller_attrs << "/>\n  <simulation duration=\"0.02\"/>\n"
                       << extra << "</scenario>\n";
   return loadScenario(file.string());
@@ -356,7 +356,7 @@ TEST(Host, TimelineErrorsNameTheScenarioLine) {
   const fs::path dir = fs::temp_directory_path() / "stride_scenario_host";
   fs::create_directories(dir);
   const fs::path file = dir / "bad_timeline.xml";
-  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<scenario>\n  <controller hierarchy=\"" << STRIDE_CONFIG_DIR
+  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<scenario>\n  <controller hierarchy=\"" << STRIDE_FIXTURE_DIR
                       << "/hrp2_stand_pd.xml\"/>\n  <simulation engine=\"ideal\" duration=\"0.1\"/>\n"
                       << "  <timeline>\n    <set time=\"0.05\" object=\"hand\" parameter=\"targt\" value=\"1 2 3\"/>\n"
                       << "  </timeline>\n</scenario>\n";

@@ -1,4 +1,4 @@
-// One control period of the host on configs/hrp2_stand_pd.xml (HRP-2 standing, toy terms): Controller::update
+// One control period of the host on tests/scenario/fixtures/hrp2_stand_pd.xml (HRP-2 standing, toy terms): Controller::update
 // at the engine's state, then the engine advanced by T = 5 ms with the command held; and the impact solve of
 // the ideal engine (eq. 23-24 with both soles in contact).
 #include <stride/core/controller.hpp>
@@ -15,7 +15,7 @@ using namespace stride;
 
 void hostPeriod(benchmark::State& st, sim::EngineKind kind) {
   spdlog::set_level(spdlog::level::warn);
-  core::Controller controller(std::string(STRIDE_CONFIG_DIR) + "/hrp2_stand_pd.xml");
+  core::Controller controller(std::string(STRIDE_FIXTURE_DIR) + "/hrp2_stand_pd.xml");
   const auto& robot = controller.component<core::RobotModel>("robot");
   sim::EngineSetup setup;
   setup.urdf = robot.model().source;
@@ -47,7 +47,7 @@ void BM_HostPeriodOde(benchmark::State& st) { hostPeriod(st, sim::EngineKind::Od
 void BM_HostPeriodIdeal(benchmark::State& st) { hostPeriod(st, sim::EngineKind::Ideal); }
 
 void BM_IdealImpactTwoFeet(benchmark::State& st) {
-  core::Controller controller(std::string(STRIDE_CONFIG_DIR) + "/hrp2_stand_pd.xml");
+  core::Controller controller(std::string(STRIDE_FIXTURE_DIR) + "/hrp2_stand_pd.xml");
   const Model& model = controller.component<core::RobotModel>("robot").model();
   Data data(model);
   const core::RobotState s = controller.initialState();
