@@ -4,6 +4,7 @@
 
 #include <stride/collision/damper.hpp>
 #include <stride/collision/distance.hpp>
+#include <stride/collision/shape_text.hpp>
 
 #include <limits>
 #include <stdexcept>
@@ -12,21 +13,6 @@ namespace stride::collision::plugin {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::vector<std::string> splitList(const std::string& s, const std::string& separators) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (separators.find(c) != std::string::npos) {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
 
 /// One row: shape a (robot) against shape b (robot, or obstacle slot `obstacle` ≥ 0).
 struct Pair {

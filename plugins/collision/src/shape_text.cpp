@@ -8,6 +8,22 @@
 #include <stdexcept>
 
 namespace stride::collision {
+
+std::vector<std::string> splitList(std::string_view text, std::string_view separators) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : text) {
+    if (separators.find(c) != std::string_view::npos) {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
 namespace {
 
 std::vector<std::string> splitEntries(std::string_view text) {
@@ -25,20 +41,7 @@ std::vector<std::string> splitEntries(std::string_view text) {
   return out;
 }
 
-std::vector<std::string> splitWords(const std::string& entry) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : entry) {
-    if (c == ' ' || c == '\t' || c == ',' || c == '\r') {
-      if (!cur.empty()) out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
-}
+std::vector<std::string> splitWords(const std::string& entry) { return splitList(entry, " \t,\r"); }
 
 std::string trimmed(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");

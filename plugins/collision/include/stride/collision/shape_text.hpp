@@ -30,6 +30,9 @@ struct NamedShape {
 /// number of values, a value that is not a number, or a radius/size out of range.
 std::vector<NamedShape> parseShapes(std::string_view text, bool with_link);
 
+/// The non-empty words of `text` between any of the characters of `separators`.
+std::vector<std::string> splitList(std::string_view text, std::string_view separators);
+
 /// The text of one shape (the form parseShapes reads back, without a link; full precision).
 std::string formatShape(const Shape& shape);
 
