@@ -401,6 +401,40 @@ void setupVariables(SolverWorkspace& w, const Hierarchy& h) {
 
 namespace {
 
+/// Removes row c from the first `cols` columns of the lower trapezoid Lm (n × cols; rows below c move up)
+/// and zeroes the superdiagonal this leaves in columns c .. cols−1 by Givens rotations of columns (i, i+1)
+/// from the right, which leave L Lᵀ unchanged. O(n · cols).
+void removeRowAndRetriangulate(Eigen::Ref<Eigen::MatrixXd> Lm, int n, int cols, int c) {
+  for (int q = 0; q < cols; ++q) {  // column q holds rows ≥ q
+    double* col = &Lm(0, q);
+    for (int i = std::max(c, q - 1); i + 1 < n; ++i) col[i] = col[i + 1];
+  }
+  for (int i = c; i + 1 < cols; ++i) {  // zero L(i, i+1)
+    const double a = Lm(i, i), b = Lm(i, i + 1);
+    if (b == 0.0) continue;
+    const double rr = std::hypot(a, b), cs = a / rr, sn = b / rr;
+    for (int row = i; row + 1 < n; ++row) {
+      const double u = Lm(row, i), v = Lm(row, i + 1);
+      Lm(row, i) = cs * u + sn * v;
+      Lm(row, i + 1) = cs * v - sn * u;
+    }
+  }
+}
+
+/// Drops entry c of the last level's local permutation (n entries) and renames the variable that moved
+/// from local position n − 1 to pl.
+void dropPermutationEntry(SolverWorkspace& w, int n, int c, int pl) {
+  for (int i = c; i + 1 < n; ++i) w.nperm[i] = w.nperm[i + 1];
+  for (int i = 0; i + 1 < n; ++i)
+    if (w.nperm[i] == n - 1) w.nperm[i] = pl;
+}
+
+/// The pivots' reduced gradient ng = L_PP⁻¹ g_P of the first m pivots.
+void pivotGradient(SolverWorkspace& w, int m) {
+  for (int i = 0; i < m; ++i) w.ng[i] = w.gram_g[w.nperm[i]];
+  if (m > 0) w.N.topLeftCorner(m, m).triangularView<Eigen::Lower>().solveInPlace(w.ng.head(m));
+}
+
 /// Rank-deficient factor (rank r < n), pivot c deleted: rows of L move up and Givens rotations restore
 /// the triangle of the r − 1 remaining pivots (the non-pivot rows are rotated too). The last rotated
 /// column h is what the deleted pivot no longer eliminates: the non-pivots' Schur-complement diagonal
@@ -411,20 +445,7 @@ bool deletePivotRankDeficient(SolverWorkspace& w, LevelFactor& F, int n, int pl,
   auto Lm = w.N.topLeftCorner(n, n);
   auto U = w.C.topLeftCorner(r, nn);
   U = Lm.block(0, r, r, nn);
-  for (int q = 0; q < r; ++q) {  // remove row c from the n × r trapezoid
-    double* col = &Lm(0, q);
-    for (int i = std::max(c, q - 1); i + 1 < n; ++i) col[i] = col[i + 1];
-  }
-  for (int i = c; i + 1 < r; ++i) {
-    const double a = Lm(i, i), b = Lm(i, i + 1);
-    if (b == 0.0) continue;
-    const double rr = std::hypot(a, b), cs = a / rr, sn = b / rr;
-    for (int row = i; row + 1 < n; ++row) {
-      const double u = Lm(row, i), v = Lm(row, i + 1);
-      Lm(row, i) = cs * u + sn * v;
-      Lm(row, i + 1) = cs * v - sn * u;
-    }
-  }
+  removeRowAndRetriangulate(Lm, n, r, c);  // the n × r trapezoid
   // Non-pivots now at r − 1 .. n − 2; h = Lm(r−1 .., r−1).
   for (int i = r - 1; i + 1 < n; ++i) {
     const double h = Lm(i, r - 1);
@@ -438,13 +459,9 @@ bool deletePivotRankDeficient(SolverWorkspace& w, LevelFactor& F, int n, int pl,
     double* col = &Lm(0, r - 1 + t);
     for (int row = 0; row + 1 < r; ++row) col[row] = U(row < c ? row : row + 1, t);
   }
-  for (int i = c; i + 1 < n; ++i) w.nperm[i] = w.nperm[i + 1];
-  for (int i = 0; i + 1 < n; ++i)
-    if (w.nperm[i] == n - 1) w.nperm[i] = pl;
-  const int m = r - 1;
-  F.rank = m;
-  for (int i = 0; i < m; ++i) w.ng[i] = w.gram_g[w.nperm[i]];
-  if (m > 0) w.N.topLeftCorner(m, m).triangularView<Eigen::Lower>().solveInPlace(w.ng.head(m));
+  dropPermutationEntry(w, n, c, pl);
+  F.rank = r - 1;
+  pivotGradient(w, F.rank);
   return true;
 }
 
@@ -472,34 +489,14 @@ bool downdateLastLevel(SolverWorkspace& w, const SolverSettings& st, int k, int 
     // G_PN; drop its column c (and its Schur-complement diagonal).
     for (int q = c; q + 1 < n; ++q) Lm.col(q).head(r) = Lm.col(q + 1).head(r);
     for (int i = c; i + 1 < n; ++i) w.nd[i] = w.nd[i + 1];
-    for (int i = c; i + 1 < n; ++i) w.nperm[i] = w.nperm[i + 1];
-    for (int i = 0; i + 1 < n; ++i)
-      if (w.nperm[i] == n - 1) w.nperm[i] = pl;
-    for (int i = 0; i < r; ++i) w.ng[i] = w.gram_g[w.nperm[i]];
-    w.N.topLeftCorner(r, r).triangularView<Eigen::Lower>().solveInPlace(w.ng.head(r));
+    dropPermutationEntry(w, n, c, pl);
+    pivotGradient(w, r);
     return true;
   }
-  for (int q = 0; q < n; ++q) {  // remove row c: column q holds rows ≥ q
-    double* col = &Lm(0, q);
-    for (int i = std::max(c, q - 1); i + 1 < n; ++i) col[i] = col[i + 1];
-  }
-  for (int i = c; i + 1 < n; ++i) {  // zero the superdiagonal L(i, i+1)
-    const double a = Lm(i, i), b = Lm(i, i + 1);
-    if (b == 0.0) continue;
-    const double r = std::hypot(a, b), cs = a / r, sn = b / r;
-    for (int row = i; row + 1 < n; ++row) {
-      const double u = Lm(row, i), v = Lm(row, i + 1);
-      Lm(row, i) = cs * u + sn * v;
-      Lm(row, i + 1) = cs * v - sn * u;
-    }
-  }
-  for (int i = c; i + 1 < n; ++i) w.nperm[i] = w.nperm[i + 1];
-  for (int i = 0; i + 1 < n; ++i)
-    if (w.nperm[i] == n - 1) w.nperm[i] = pl;
-  const int m = n - 1;
-  F.rank = m;
-  for (int i = 0; i < m; ++i) w.ng[i] = w.gram_g[w.nperm[i]];
-  w.N.topLeftCorner(m, m).triangularView<Eigen::Lower>().solveInPlace(w.ng.head(m));
+  removeRowAndRetriangulate(Lm, n, n, c);
+  dropPermutationEntry(w, n, c, pl);
+  F.rank = n - 1;
+  pivotGradient(w, F.rank);
   return true;
 }
 
