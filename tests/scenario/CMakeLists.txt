@@ -53,7 +53,7 @@ function(stride_scenario_test)
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${ARG_NAME}
       -DENGINE=${ARG_ENGINE} -DDURATION=${ARG_DURATION} -DPERIOD=${ARG_PERIOD}
       "-DCHECKS=${ARG_CHECKS}"
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_scenario.cmake)
+      -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run_scenario.cmake)
   if(ARG_FULL)
     set_tests_properties(${ARG_NAME} PROPERTIES LABELS scenario_full TIMEOUT 3600)
   else()

@@ -47,60 +47,22 @@ if(TARGET stride_sim_host AND TARGET stride_wholebody)
   gtest_discover_tests(stride_test_sim_host_foot_wrench PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 endif()
 
-# The walking controller on ODE, torque-controlled (configs/scenarios/walk_in_place.xml, torque output
-# contacts.tau): 3 s of walking in place with the paper's
-# 5 ms zero-order hold must not fall, must take at least 2 steps and keep the measured CoP in the support.
-# Runs stride-sim through tests/scenario/run_scenario.cmake (checks on summary.json).
-set(stride_sim_runner ${PROJECT_SOURCE_DIR}/tests/scenario/run_scenario.cmake)
-if(TARGET stride-sim AND EXISTS ${PROJECT_SOURCE_DIR}/configs/hrp2_walking.xml AND EXISTS ${stride_sim_runner})
-  add_test(NAME sim_ode_walk_in_place_5ms
-    COMMAND ${CMAKE_COMMAND}
-      -DSTRIDE_SIM=$<TARGET_FILE:stride-sim>
-      -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/scenarios/walk_in_place.xml
-      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/sim_ode_walk_in_place_5ms
-      -DENGINE=ode -DDURATION=3 -DPERIOD=0.005
-      "-DCHECKS=fell=false;steps_taken>=2;status.solved==600;cop_inside_support_ratio>=0.99"
-      -P ${stride_sim_runner})
-  set_tests_properties(sim_ode_walk_in_place_5ms PROPERTIES LABELS scenario TIMEOUT 300)
-endif()
-
-# reach on ODE (configs/scenarios/reach.xml, the paper's Test 1), 4 s with the
-# 5 ms hold: past the 1.64 s where it used to fall (the soft corner contacts capped at 300 N, then the CoP on
-# the sole's edge; docs/sim.md "ODE results"), two steps at least, every cycle solved, the measured CoP inside.
-if(TARGET stride-sim AND EXISTS ${PROJECT_SOURCE_DIR}/configs/hrp2_walking.xml AND EXISTS ${stride_sim_runner})
-  add_test(NAME sim_ode_reach_5ms
-    COMMAND ${CMAKE_COMMAND}
-      -DSTRIDE_SIM=$<TARGET_FILE:stride-sim>
-      -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/scenarios/reach.xml
-      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/sim_ode_reach_5ms
-      -DENGINE=ode -DDURATION=4 -DPERIOD=0.005
-      "-DCHECKS=fell=false;steps_taken>=4;status.solved==800;cop_inside_support_ratio>=0.99"
-      -P ${stride_sim_runner})
-  set_tests_properties(sim_ode_reach_5ms PROPERTIES LABELS scenario TIMEOUT 300)
-
-  # Full ODE runs (label scenario_full, -DSTRIDE_SCENARIO_FULL=ON): reach over its 15 s at both control
-  # periods with the paper's Test 1 checks, and walk_in_place at 1 ms with its drift bound.
-  if(STRIDE_SCENARIO_FULL)
-    foreach(period 0.005 0.001)
-      string(REPLACE "0.00" "" ms ${period})
-      add_test(NAME sim_ode_reach_${ms}ms_full
-        COMMAND ${CMAKE_COMMAND}
-          -DSTRIDE_SIM=$<TARGET_FILE:stride-sim>
-          -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/scenarios/reach.xml
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/sim_ode_reach_${ms}ms_full
-          -DENGINE=ode -DPERIOD=${period}
-          "-DCHECKS=fell=false;steps_taken>4;final_hand_error_m<0.03;cop_inside_support_ratio>=0.99"
-          -P ${stride_sim_runner})
-      set_tests_properties(sim_ode_reach_${ms}ms_full PROPERTIES LABELS scenario_full TIMEOUT 3600)
-    endforeach()
-    add_test(NAME sim_ode_walk_in_place_1ms_full
-      COMMAND ${CMAKE_COMMAND}
-        -DSTRIDE_SIM=$<TARGET_FILE:stride-sim>
-        -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/scenarios/walk_in_place.xml
-        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/sim_ode_walk_in_place_1ms_full
-        -DENGINE=ode -DPERIOD=0.001
-        "-DCHECKS=fell=false;steps_taken>4;cop_inside_support_ratio>=0.99;feet_drift_m<0.05;base_drift_m<0.05"
-        -P ${stride_sim_runner})
-    set_tests_properties(sim_ode_walk_in_place_1ms_full PROPERTIES LABELS scenario_full TIMEOUT 3600)
-  endif()
+# The walking controller on ODE, torque-controlled, through stride_scenario_test (tests/scenario: stride-sim
+# with checks on summary.json). walk_in_place, 3 s with the paper's 5 ms zero-order hold: no fall, at least
+# 2 steps, the measured CoP in the support. reach, 4 s: past the 1.64 s where it used to fall (the soft
+# corner contacts capped at 300 N, then the CoP on the sole's edge; docs/sim.md "ODE results"), every cycle
+# solved. Full runs (label scenario_full): reach over its 15 s at both control periods with the paper's
+# Test 1 checks, and walk_in_place at 1 ms with its drift bound.
+if(TARGET stride-sim AND COMMAND stride_scenario_test)
+  stride_scenario_test(NAME sim_ode_walk_in_place_5ms SCENARIO walk_in_place.xml ENGINE ode DURATION 3 PERIOD 0.005
+    CHECKS "fell=false;steps_taken>=2;status.solved==600;cop_inside_support_ratio>=0.99")
+  stride_scenario_test(NAME sim_ode_reach_5ms SCENARIO reach.xml ENGINE ode DURATION 4 PERIOD 0.005
+    CHECKS "fell=false;steps_taken>=4;status.solved==800;cop_inside_support_ratio>=0.99")
+  foreach(period 0.005 0.001)
+    string(REPLACE "0.00" "" ms ${period})
+    stride_scenario_test(NAME sim_ode_reach_${ms}ms_full SCENARIO reach.xml ENGINE ode PERIOD ${period} FULL
+      CHECKS "fell=false;steps_taken>4;final_hand_error_m<0.03;cop_inside_support_ratio>=0.99")
+  endforeach()
+  stride_scenario_test(NAME sim_ode_walk_in_place_1ms_full SCENARIO walk_in_place.xml ENGINE ode PERIOD 0.001 FULL
+    CHECKS "fell=false;steps_taken>4;cop_inside_support_ratio>=0.99;feet_drift_m<0.05;base_drift_m<0.05")
 endif()
