@@ -29,32 +29,19 @@ if(TARGET stride_walking AND TARGET stride_core)
   gtest_discover_tests(stride_walking_plugin_tests PROPERTIES LABELS controller)
 endif()
 
-# The HRP-2 walking hierarchy files with the whole-body plugins: sizes, physics of the solution.
+# Programs that load the HRP-2 walking hierarchy files with the whole-body plugins (label controller).
 if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
-  add_executable(stride_walking_hierarchy_tests test_walking_hierarchy.cpp)
-  target_link_libraries(stride_walking_hierarchy_tests PRIVATE stride_core stride::plugin_interfaces
-    GTest::gtest_main stride_compile_options)
-  target_compile_definitions(stride_walking_hierarchy_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(stride_walking_hierarchy_tests stride_walking stride_wholebody)
-  gtest_discover_tests(stride_walking_hierarchy_tests PROPERTIES LABELS controller)
-endif()
-
-# Closed loop of the HRP-2 walking hierarchy on an ideal integrator (a few seconds of simulated time).
-if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
-  add_executable(stride_walking_closed_loop_tests test_walking_closed_loop.cpp)
-  target_link_libraries(stride_walking_closed_loop_tests PRIVATE stride_core stride::plugin_interfaces
-    GTest::gtest_main stride_compile_options)
-  target_compile_definitions(stride_walking_closed_loop_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(stride_walking_closed_loop_tests stride_walking stride_wholebody)
-  gtest_discover_tests(stride_walking_closed_loop_tests PROPERTIES LABELS controller)
-endif()
-
-# No heap allocation in Controller::update while walking (separate program: it interposes malloc).
-if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
-  add_executable(stride_walking_plugin_alloc_tests test_plugin_allocation.cpp)
-  target_link_libraries(stride_walking_plugin_alloc_tests PRIVATE stride_core stride_test_allocation_counter
-    GTest::gtest_main stride_compile_options)
-  target_compile_definitions(stride_walking_plugin_alloc_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(stride_walking_plugin_alloc_tests stride_walking stride_wholebody)
-  gtest_discover_tests(stride_walking_plugin_alloc_tests PROPERTIES LABELS controller)
+  function(stride_walking_hierarchy_test name source)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE stride_core ${ARGN} GTest::gtest_main stride_compile_options)
+    target_compile_definitions(${name} PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_dependencies(${name} stride_walking stride_wholebody)
+    gtest_discover_tests(${name} PROPERTIES LABELS controller)
+  endfunction()
+  # Sizes, physics of the solution.
+  stride_walking_hierarchy_test(stride_walking_hierarchy_tests test_walking_hierarchy.cpp stride::plugin_interfaces)
+  # Closed loop on an ideal integrator (a few seconds of simulated time).
+  stride_walking_hierarchy_test(stride_walking_closed_loop_tests test_walking_closed_loop.cpp stride::plugin_interfaces)
+  # No heap allocation in Controller::update while walking (separate program: it interposes malloc).
+  stride_walking_hierarchy_test(stride_walking_plugin_alloc_tests test_plugin_allocation.cpp stride_test_allocation_counter)
 endif()
