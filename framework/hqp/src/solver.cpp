@@ -67,6 +67,20 @@ void Solver::reserve(const Hierarchy& shape) {
   w.C.setZero(std::max(nv, 1), std::max(nv, 1));
   w.Bt.setZero(std::max(nv, 1), std::max(L > 0 ? w.level_cap[L - 1] : 1, 1));
   w.gpos.setZero(nv + 1);
+  w.blocks_used = false;
+  w.piv_rows.assign(nv + 1, 0);
+  w.piv_cnt.assign(nv + 1, 0);
+  w.piv_nz.assign(static_cast<std::size_t>(nv + 1) * nv + 1, 0);
+  w.hub_of.assign(nv + 1, -1);
+  w.hubs.assign(8, 0);
+  for (auto* v : {&w.uf, &w.comp_of, &w.loc, &w.comp_size, &w.comp_rows, &w.comp_off, &w.comp_col, &w.comp_fill, &w.var_at})
+    v->assign(nv + 1, 0);
+  w.row_first.assign(std::max(L > 0 ? w.level_cap[L - 1] : 1, 1), -1);
+  w.blk_b.setZero(std::max(L > 0 ? w.level_cap[L - 1] : 1, 1));
+  w.blk_g.setZero(nv + 1);
+  w.blkN.setZero(nv + 1, nv + 1);
+  w.blk_z.setZero(nv + 1);
+  w.blk_x.setZero(nv + 1);
   w.row_base.assign(L + 1, 0);
   for (int k = 0; k < L; ++k) w.row_base[k + 1] = w.row_base[k] + w.level_cap[k];
   w.nz_count.assign(w.rows_cap + 1, 0);
@@ -189,6 +203,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   w.gram_valid = false;
   w.gram_only = false;
   w.updates = 0;
+  w.block_solves = 0;
   w.any_dropped = true;
   clearCyclingMarks(w);
 
@@ -341,6 +356,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
 
   x_io = w.x.head(n);
   info.updates = w.updates;
+  info.block_solves = w.block_solves;
   detail::computeOutputs(w, h);
   info.time_s = nowSeconds() - t0;
   return info;

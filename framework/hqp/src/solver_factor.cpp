@@ -92,7 +92,7 @@ void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k);
 /// Schur-complement diagonal is the squared remaining column norm.
 void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int k) {
   LevelFactor& F = w.lf[k];
-  const int m = F.m, c0 = F.col0, nf = w.nf, t = F.touched, nv = w.nv_cap;
+  const int m = F.m, c0 = F.col0, nf = w.nf, t = F.touched;
   const int nr = nf - c0;
   F.rank = 0;
   w.gram_valid = false;
@@ -108,32 +108,10 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
     A.selfadjointView<Eigen::Lower>().rankUpdate(Bt);
     g.noalias() = Bt * w.rhs.segment(F.row0, t);
   }
-  const GeneralLevel& lev = h.levels[k];
-  const int base = w.row_base[k];
-  for (int q = t; q < m; ++q) {  // untouched rows: sparse outer products
-    const int i = w.rowmap[F.row0 + q];
-    const double wt = lev.weight[i];
-    const double bq = w.rhs[F.row0 + q];
-    const std::size_t e0 = (base + i) * static_cast<std::size_t>(nv);
-    const int cnt = w.nz_count[base + i];
-    for (int a = 0; a < cnt; ++a) {
-      const int pa = w.pos_of[w.nz_var[e0 + a]] - c0;
-      if (pa >= nr) continue;  // fixed variable
-      const double va = wt * w.nz_val[e0 + a];
-      g[pa] += va * bq;
-      for (int b = 0; b <= a; ++b) {
-        const int pb = w.pos_of[w.nz_var[e0 + b]] - c0;
-        if (pb >= nr) continue;
-        A(std::max(pa, pb), std::min(pa, pb)) += va * wt * w.nz_val[e0 + b];
-      }
-    }
-  }
+  accumulateUntouchedRows(w, h, k, [](int n) { return n; }, w.gram, w.gram_g);
   // Tikhonov damping of the last level: ‖v‖² + μ²‖x_rem‖² over the variables it determines.
-  const int levels = static_cast<int>(h.levels.size());
-  if (static_cast<int>(st.regularization.size()) >= levels && st.regularization[levels - 1] > 0.0) {
-    const double mu = st.regularization[levels - 1];
-    A.diagonal().array() += mu * mu;
-  }
+  const double mu = lastLevelDamping(h, st);
+  if (mu > 0.0) A.diagonal().array() += mu * mu;
   A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
   w.gram_valid = true;
   choleskyLastLevel(w, st, k);
@@ -218,6 +196,8 @@ void eliminate(SolverWorkspace& w, int k) {
   }
 }
 
+}  // namespace
+
 /// Pivot map of the levels above the last one (k = last level): x_P = p − Ŝ x_N, where P = positions
 /// [0, c0) are the pivots of the levels above, N = [c0, nf) the last level's positions (c0 = its col0).
 /// Level i's pivot equations R_i x_{P_i} + T_i x_rest = rhs_i give, bottom-up,
@@ -262,6 +242,8 @@ void pivotMap(SolverWorkspace& w, int k) {
   }
 }
 
+namespace {
+
 /// Last level k: its touched rows (those with entries on the pivots P of the levels above) reduced to the
 /// last level's positions N by the pivot map, b̃ − ã_Pᵀ p and ã_N − Ŝᵀ ã_P, built from the rows' nonzero
 /// lists as the columns of w.Bt (nr × touched): the cost is one axpy of length nr per pivot entry of a
@@ -270,7 +252,6 @@ void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k) {
   LevelFactor& F = w.lf[k];
   const int t = F.touched;
   if (t == 0) return;
-  pivotMap(w, k);
   const int c0 = F.col0, nf = w.nf, nr = nf - c0;
   const GeneralLevel& lev = h.levels[k];
   const int base = w.row_base[k];
@@ -560,8 +541,18 @@ void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st,
     const bool last = k == L - 1;
     gather(w, h, k, last);
     if (last) {
-      reduceLastLevel(w, h, k);
-      factorLastLevel(w, h, st, k);
+      if (w.lf[k].touched > 0) pivotMap(w, k);
+      switch (factorLastLevelByBlocks(w, h, st, k)) {
+        case LastLevelBlocks::Solved:
+          break;
+        case LastLevelBlocks::NormalEquations:
+          choleskyLastLevel(w, st, k);
+          break;
+        case LastLevelBlocks::NotUsed:
+          reduceLastLevel(w, h, k);
+          factorLastLevel(w, h, st, k);
+          break;
+      }
     } else {
       eliminate(w, k);
       factorLevel(w, st, k);
@@ -576,7 +567,10 @@ void backSubstitute(SolverWorkspace& w, const Hierarchy& h) {
   // Variables no level pivots on keep their current value (the step moves only what the working set
   // determines).
   for (int p = 0; p < nf; ++p) w.xpos[p] = w.x[w.perm[p]];
-  if (L > 0) {  // last level: x_P = L⁻ᵀ L⁻¹ (g_P − N_PN x_N)
+  if (L > 0 && w.blocks_used) {  // last level solved by blocks
+    const LevelFactor& F = w.lf[L - 1];
+    for (int i = 0; i < nf - F.col0; ++i) w.xpos[F.col0 + i] = w.blk_x[i];
+  } else if (L > 0) {  // last level: x_P = L⁻ᵀ L⁻¹ (g_P − N_PN x_N)
     const LevelFactor& F = w.lf[L - 1];
     const int r = F.rank, nr = nf - F.col0;
     if (r > 0) {

@@ -3,6 +3,8 @@
 
 #include "solver_workspace.hpp"
 
+#include <algorithm>
+
 namespace stride::hqp::detail {
 
 /// y ← (I − τ u uᵀ) y with u = [1; v] (v of length len) for one column y of length len + 1, in one pass
@@ -43,6 +45,58 @@ int fixVariable(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& se
 
 /// Factorises the working set from general level `from` (levels above are kept). Sets w.valid_levels.
 void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int from);
+
+/// How factorLastLevelByBlocks left the last level.
+enum class LastLevelBlocks {
+  NotUsed,          ///< blocks do not apply or would not save work: the dense path factorises it
+  Solved,           ///< solved by blocks: w.blk_x holds its x_N (w.blocks_used)
+  NormalEquations,  ///< a block was not safely positive definite: w.gram, w.gram_g hold N, g for the
+                    ///< pivoted Cholesky
+};
+
+/// The last level k by blocks (solver_blocks.cpp), after gather and the pivot map.
+LastLevelBlocks factorLastLevelByBlocks(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings,
+                                        int k);
+
+/// Damping μ of the last level (0 when none is set).
+inline double lastLevelDamping(const Hierarchy& h, const SolverSettings& st) {
+  const std::size_t levels = h.levels.size();
+  return levels > 0 && st.regularization.size() >= levels ? std::max(0.0, st.regularization[levels - 1]) : 0.0;
+}
+
+/// Adds the last level's untouched rows (rows [touched, m) of level k: no entry on a higher pivot) as
+/// sparse outer products to the lower triangle of A and to g: for each pair of entries on the level's
+/// positions, A(ι(a), ι(b)) += w² a_a a_b and g(ι(a)) += w a_a b̃, where ι maps a local index p − col0.
+template <class IndexMap>
+void accumulateUntouchedRows(const SolverWorkspace& w, const Hierarchy& h, int k, IndexMap index, Eigen::MatrixXd& A,
+                             Eigen::VectorXd& g) {
+  const LevelFactor& F = w.lf[k];
+  const GeneralLevel& lev = h.levels[k];
+  const int base = w.row_base[k], c0 = F.col0, nr = w.nf - c0;
+  for (int q = F.touched; q < F.m; ++q) {
+    const int i = w.rowmap[F.row0 + q];
+    const double wt = lev.weight[i];
+    const double bq = w.rhs[F.row0 + q];
+    const std::size_t e0 = (base + i) * static_cast<std::size_t>(w.nv_cap);
+    const int cnt = w.nz_count[base + i];
+    for (int a = 0; a < cnt; ++a) {
+      const int pa = w.pos_of[w.nz_var[e0 + a]] - c0;
+      if (pa >= nr) continue;  // fixed variable
+      const double va = wt * w.nz_val[e0 + a];
+      const int ia = index(pa);
+      g[ia] += va * bq;
+      for (int b = 0; b <= a; ++b) {
+        const int pb = w.pos_of[w.nz_var[e0 + b]] - c0;
+        if (pb >= nr) continue;
+        const int ib = index(pb);
+        A(std::max(ia, ib), std::min(ia, ib)) += va * wt * w.nz_val[e0 + b];
+      }
+    }
+  }
+}
+
+/// Pivot map x_P = p − Ŝ x_N of the levels above the last level k (w.St, w.sp).
+void pivotMap(SolverWorkspace& w, int k);
 
 /// Refactorises only the last level from its kept normal equations (after fixVariable returned L).
 void refactorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings);

@@ -58,6 +58,7 @@ struct SolverWorkspace {
   bool gram_valid = false;     // gram/gram_g match the current last level
   bool gram_only = false;      // only the Cholesky factor of the last level is out of date
   int updates = 0;             // factor updates (instead of refactorisations) in the current solve
+  int block_solves = 0;        // factorisations whose last level was solved by blocks, current solve
   double chol_threshold = 0.0; // rank threshold of the last level's current Cholesky factor
   std::vector<int> nperm;      // local pivot order: local index -> position offset
   // last level's touched rows reduced through the pivot map of the levels above (solver_factor.cpp)
@@ -66,6 +67,19 @@ struct SolverWorkspace {
   Eigen::MatrixXd C;           // nv_cap x nv_cap scratch (one level's right-hand sides of Ŝ)
   Eigen::MatrixXd Bt;          // nv_cap x (last level capacity): reduced touched rows as columns
   Eigen::VectorXd gpos;        // nv_cap: gradient on the pivot positions (multipliers of the last problem)
+  // last level by blocks (solver_blocks.cpp): hubs kept as variables, block-diagonal Cholesky in w.N
+  bool blocks_used = false;    // the last level was solved by blocks: its x_N is w.blk_x
+  std::vector<int> piv_rows;   // pivot position -> touched rows of the last level using it
+  std::vector<int> piv_cnt;    // ... nonzeros of its row of Ŝ, listed in piv_nz[q * nv_cap ...]
+  std::vector<int> piv_nz;
+  std::vector<int> hub_of;     // pivot position -> hub index or -1
+  std::vector<int> hubs;       // hub index -> pivot position
+  std::vector<int> uf, comp_of, loc;  // augmented variable -> union-find parent, component, index in it
+  std::vector<int> comp_size, comp_rows, comp_off, comp_col, comp_fill;  // per component
+  std::vector<int> var_at;     // block order -> augmented variable
+  Eigen::MatrixXd blkN;        // Ñ's diagonal blocks (lower triangles), block order
+  std::vector<int> row_first;  // last-level row -> first augmented variable it touches (-1: none)
+  Eigen::VectorXd blk_b, blk_g, blk_z, blk_x;        // reduced right-hand sides, Ñ's gradient, solution
   // Nonzeros of every row of every general level, built once per solve while validating A:
   // row i of level k holds nz_count[row_base[k] + i] entries at nz_var/nz_val[(row_base[k] + i) * nv_cap ...]
   std::vector<int> row_base;

@@ -78,6 +78,7 @@ void Test01(benchmark::State& state, Start start) {
   state.counters["iterations"] = info.iterations;
   state.counters["factorizations"] = info.factorizations;
   state.counters["updates"] = info.updates;
+  state.counters["block_solves"] = info.block_solves;
   state.counters["status_solved"] = info.status == SolveStatus::Solved ? 1 : 0;
 }
 
@@ -197,6 +198,7 @@ void WalkingCycle(benchmark::State& state, bool warm) {
   state.counters["iterations"] = info.iterations;
   state.counters["factorizations"] = info.factorizations;
   state.counters["updates"] = info.updates;
+  state.counters["block_solves"] = info.block_solves;
   state.counters["solved"] = info.status == SolveStatus::Solved;
 }
 

@@ -96,6 +96,13 @@ struct SolverSettings {
   /// multipliers of the last level are its residuals (the damping term is not part of them), so its
   /// stationarity holds only up to μ² x_N.
   std::vector<double> regularization;
+  /// Solve the last level by blocks when that pays (docs/hqp-solver.md, "The last level by blocks"): the
+  /// pivots of the higher levels used by many of its rows ("hubs") are kept as variables tied by their
+  /// pivot-map equations, its normal equations then split into independent blocks, each factorised by
+  /// an unpivoted Cholesky; a 10⁴ margin over the rank threshold on every pivot is required, otherwise
+  /// (and when the blocks do not save work) the dense pivoted Cholesky is used. Same solution; false
+  /// forces the dense path.
+  bool last_level_blocks = true;
 };
 
 /// Report of one solve().
@@ -106,6 +113,8 @@ struct SolveInfo {
                            ///< are refactorised)
   int updates = 0;         ///< changes absorbed by updating the factorisation instead (a bound fixing a
                            ///< variable of the last level: Givens deletion from its Cholesky factor)
+  int block_solves = 0;    ///< factorisations whose last level was solved by blocks
+                           ///< (SolverSettings::last_level_blocks)
   double time_s = 0.0;     ///< wall-clock time of solve()
   std::string message;     ///< set only for InvalidInput: names the level and the row
 };

@@ -1,0 +1,424 @@
+// The last level by blocks: its normal equations formed, and when possible solved, block by block.
+//
+// Why: substituting the pivot map x_P = p − Ŝ x_N into the last level's rows fills every row that uses a
+// pivot q with the support of Ŝ_q. In the walking controller the preview's first CoM jerks are pivots of
+// the dynamics level whose Ŝ rows span the whole-body variables, and half of the last level's rows use
+// them: the substituted rows are dense (on test_01, 47 rows over 50 variables), although the rows of the
+// x preview, of the y preview and of the whole body are independent once those few pivots stay variables.
+//
+// Keeping those "hub" pivots H as variables, the rows are B̃ z over z = [x_N; x_H] and the pivot map of
+// the hubs is the constraint C z = p_H, C = [Ŝ_H  I]. Then
+//   Ñ = B̃ᵀ B̃ + μ² I_N   is block diagonal over the connected components of the rows' supports, and
+//   N = Zᵀ Ñ Z, Z = [I; −Ŝ_H]   (the substituted normal equations) = Ñ_NN + W Ŝ_H + Ŝ_Hᵀ Wᵀ,
+//   with W = ½ Ŝ_Hᵀ Ñ_HH − Ñ_NH (a rank-2|H| correction), g = g̃_N − Ñ_NH p_H − Ŝ_Hᵀ (g̃_H − Ñ_HH p_H).
+// When every block of Ñ is positive definite, the last level is solved without forming N:
+//   Ñ z = g̃ − Cᵀ λ,  (C Ñ⁻¹ Cᵀ) λ = C Ñ⁻¹ g̃ − p_H,
+// (N = Zᵀ Ñ Z is then positive definite too: the last level has full rank and determines all of x_N).
+// Otherwise N is formed from the blocks as above for the rank-revealing pivoted Cholesky.
+#include "solver_internal.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stride::hqp::detail {
+namespace {
+
+constexpr int kMaxHubs = 8;
+
+int findRoot(std::vector<int>& parent, int a) {
+  while (parent[a] != a) {
+    parent[a] = parent[parent[a]];
+    a = parent[a];
+  }
+  return a;
+}
+
+void unite(std::vector<int>& parent, int a, int b) {
+  a = findRoot(parent, a);
+  b = findRoot(parent, b);
+  if (a != b) parent[std::max(a, b)] = std::min(a, b);
+}
+
+/// Unpivoted Cholesky L Lᵀ of the s × s lower triangle of the block at A (column stride ld), in place;
+/// false when a pivot is ≤ floor. Column axpys (the blocks are small: plain loops beat library calls).
+bool choleskyBlock(double* A, int ld, int s, double floor) {
+  for (int j = 0; j < s; ++j) {
+    double* cj = A + static_cast<std::size_t>(j) * ld;
+    for (int k = 0; k < j; ++k) {
+      const double* ck = A + static_cast<std::size_t>(k) * ld;
+      const double l = ck[j];
+      if (l == 0.0) continue;
+      for (int i = j; i < s; ++i) cj[i] -= l * ck[i];
+    }
+    if (!(cj[j] > floor)) return false;
+    const double ljj = std::sqrt(cj[j]);
+    cj[j] = ljj;
+    const double inv = 1.0 / ljj;
+    for (int i = j + 1; i < s; ++i) cj[i] *= inv;
+  }
+  return true;
+}
+
+/// v ← L⁻¹ v for the s × s lower triangular L (column stride ld); zeros of v are skipped.
+void forwardSolve(const double* L, int ld, int s, double* v) {
+  for (int j = 0; j < s; ++j) {
+    const double* cj = L + static_cast<std::size_t>(j) * ld;
+    const double x = v[j] / cj[j];
+    v[j] = x;
+    if (x != 0.0)
+      for (int i = j + 1; i < s; ++i) v[i] -= x * cj[i];
+  }
+}
+
+/// v ← L⁻ᵀ v (dot products with four partial sums: the rows of Lᵀ are L's columns).
+void backwardSolve(const double* L, int ld, int s, double* v) {
+  for (int j = s - 1; j >= 0; --j) {
+    const double* cj = L + static_cast<std::size_t>(j) * ld;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int i = j + 1;
+    for (; i + 3 < s; i += 4) {
+      s0 += cj[i] * v[i];
+      s1 += cj[i + 1] * v[i + 1];
+      s2 += cj[i + 2] * v[i + 2];
+      s3 += cj[i + 3] * v[i + 3];
+    }
+    for (; i < s; ++i) s0 += cj[i] * v[i];
+    v[j] = (v[j] - ((s0 + s1) + (s2 + s3))) / cj[j];
+  }
+}
+
+struct LastLevel {
+  int m, t, c0, nf, nr, base;
+  std::size_t nv;
+  const GeneralLevel* lev;
+  /// Offset of row r's nonzeros in the workspace's lists, and its row index in the level.
+  int row(const SolverWorkspace& w, int r) const { return w.rowmap[w.lf.back().row0 + r]; }
+  std::size_t entries(int i) const { return (base + i) * nv; }
+};
+
+/// Pivots used by the touched rows (w.piv_rows), the nonzeros of their rows of Ŝ (w.piv_nz/piv_cnt), and
+/// the hubs: pivots used by at least max(4, t/8) rows with at least 4 nonzeros in Ŝ, largest fill
+/// (rows × nonzeros) first, at most kMaxHubs. Returns the hub count.
+int chooseHubs(SolverWorkspace& w, const LastLevel& L) {
+  for (int q = 0; q < L.c0; ++q) {
+    w.piv_rows[q] = 0;
+    w.hub_of[q] = -1;
+  }
+  for (int r = 0; r < L.t; ++r) {
+    const int i = L.row(w, r);
+    const std::size_t e0 = L.entries(i);
+    for (int e = 0; e < w.nz_count[L.base + i]; ++e) {
+      const int p = w.pos_of[w.nz_var[e0 + e]];
+      if (p < L.c0) ++w.piv_rows[p];
+    }
+  }
+  auto fill = [&](int q) { return static_cast<long>(w.piv_rows[q]) * w.piv_cnt[q]; };
+  const int min_rows = std::max(4, L.t / 8);
+  int nh = 0;
+  for (int q = 0; q < L.c0; ++q) {
+    w.piv_cnt[q] = 0;
+    if (w.piv_rows[q] == 0) continue;
+    const double* col = &w.St(0, q);
+    int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
+    int c = 0;
+    for (int n = 0; n < L.nr; ++n)
+      if (col[n] != 0.0) list[c++] = n;
+    w.piv_cnt[q] = c;
+    if (w.piv_rows[q] < min_rows || c < 4) continue;
+    if (nh < kMaxHubs) {
+      w.hubs[nh++] = q;
+      continue;
+    }
+    int small = 0;
+    for (int a = 1; a < kMaxHubs; ++a)
+      if (fill(w.hubs[a]) < fill(w.hubs[small])) small = a;
+    if (fill(w.hubs[small]) < fill(q)) w.hubs[small] = q;
+  }
+  for (int a = 0; a < nh; ++a) w.hub_of[w.hubs[a]] = a;
+  return nh;
+}
+
+/// Connected components of the rows' supports over the augmented variables (x_N: 0 .. nr−1, hubs after):
+/// w.comp_of, w.loc (index within the component), w.comp_size, w.comp_rows (touched rows), w.row_first
+/// (a variable of each row, −1 for an empty row), w.var_at (block order → augmented variable).
+int findComponents(SolverWorkspace& w, const LastLevel& L, int nh) {
+  const int na = L.nr + nh;
+  for (int a = 0; a < na; ++a) w.uf[a] = a;
+  // A non-hub pivot's Ŝ row joins its nonzeros once; a row then joins one of them.
+  for (int q = 0; q < L.c0; ++q) {
+    if (w.piv_rows[q] == 0 || w.hub_of[q] >= 0) continue;
+    const int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
+    for (int c = 1; c < w.piv_cnt[q]; ++c) unite(w.uf, list[0], list[c]);
+  }
+  for (int r = 0; r < L.m; ++r) {
+    const int i = L.row(w, r);
+    const std::size_t e0 = L.entries(i);
+    int first = -1;
+    for (int e = 0; e < w.nz_count[L.base + i]; ++e) {
+      const int p = w.pos_of[w.nz_var[e0 + e]];
+      int a = -1;
+      if (p >= L.nf) continue;
+      if (p >= L.c0) a = p - L.c0;
+      else if (w.hub_of[p] >= 0) a = L.nr + w.hub_of[p];
+      else if (w.piv_cnt[p] > 0) a = w.piv_nz[static_cast<std::size_t>(p) * L.nv];
+      if (a < 0) continue;
+      if (first < 0) first = a;
+      else unite(w.uf, first, a);
+    }
+    w.row_first[r] = first;
+  }
+  int ncomp = 0;
+  for (int a = 0; a < na; ++a) {
+    const int root = findRoot(w.uf, a);
+    if (root == a) {
+      w.comp_size[ncomp] = 0;
+      w.comp_rows[ncomp] = 0;
+      w.comp_of[a] = ncomp++;
+    } else {
+      w.comp_of[a] = w.comp_of[root];
+    }
+    w.loc[a] = w.comp_size[w.comp_of[a]]++;
+  }
+  for (int r = 0; r < L.t; ++r)
+    if (w.row_first[r] >= 0) ++w.comp_rows[w.comp_of[w.row_first[r]]];
+  int off = 0, col = 0;
+  for (int c = 0; c < ncomp; ++c) {
+    w.comp_off[c] = off;
+    w.comp_col[c] = col;
+    off += w.comp_size[c];
+    col += w.comp_rows[c];
+  }
+  for (int a = 0; a < na; ++a) w.var_at[w.comp_off[w.comp_of[a]] + w.loc[a]] = a;
+  return ncomp;
+}
+
+/// Ñ (lower triangles of its diagonal blocks, in block order, in w.blkN) and g̃ (w.blk_g) from the
+/// touched rows reduced by the non-hub pivots (as columns of w.Bt grouped by component) and the sparse
+/// untouched rows, with the last level's damping on x_N.
+void formBlocks(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, const LastLevel& L, int nh,
+                int ncomp) {
+  const int na = L.nr + nh;
+  auto bi = [&](int a) { return w.comp_off[w.comp_of[a]] + w.loc[a]; };
+  for (int c = 0; c < ncomp; ++c) w.comp_fill[c] = 0;
+  for (int r = 0; r < L.t; ++r) {
+    if (w.row_first[r] < 0) continue;
+    const int c = w.comp_of[w.row_first[r]];
+    const int q = w.comp_col[c] + w.comp_fill[c]++;
+    auto b = w.Bt.col(q).head(w.comp_size[c]);
+    b.setZero();
+    const int i = L.row(w, r);
+    const std::size_t e0 = L.entries(i);
+    const double wt = L.lev->weight[i];
+    double rhs = w.rhs[w.lf.back().row0 + r];
+    for (int e = 0; e < w.nz_count[L.base + i]; ++e) {
+      const int p = w.pos_of[w.nz_var[e0 + e]];
+      if (p >= L.nf) continue;
+      const double a = wt * w.nz_val[e0 + e];
+      if (p >= L.c0) {
+        b[w.loc[p - L.c0]] += a;
+      } else if (w.hub_of[p] >= 0) {
+        b[w.loc[L.nr + w.hub_of[p]]] += a;
+      } else {
+        rhs -= a * w.sp[p];
+        const int* list = &w.piv_nz[static_cast<std::size_t>(p) * L.nv];
+        const double* s = &w.St(0, p);
+        for (int cc = 0; cc < w.piv_cnt[p]; ++cc) b[w.loc[list[cc]]] -= a * s[list[cc]];
+      }
+    }
+    w.blk_b[q] = rhs;
+  }
+  auto g = w.blk_g.head(na);
+  g.setZero();
+  for (int c = 0; c < ncomp; ++c) {
+    const int o = w.comp_off[c], s = w.comp_size[c], q0 = w.comp_col[c], tr = w.comp_rows[c];
+    auto Nc = w.blkN.block(o, o, s, s);
+    Nc.triangularView<Eigen::Lower>().setZero();
+    if (tr == 0) continue;
+    const auto Bc = w.Bt.block(0, q0, s, tr);
+    Nc.selfadjointView<Eigen::Lower>().rankUpdate(Bc);
+    g.segment(o, s).noalias() = Bc * w.blk_b.segment(q0, tr);
+  }
+  const int k = static_cast<int>(h.levels.size()) - 1;
+  accumulateUntouchedRows(w, h, k, [&](int n) { return bi(n); }, w.blkN, w.blk_g);
+  const double mu = lastLevelDamping(h, st);
+  if (mu > 0.0)
+    for (int n = 0; n < L.nr; ++n) w.blkN(bi(n), bi(n)) += mu * mu;
+}
+
+/// Solves the last level from the blocks (see the file comment) into w.blk_x; false when a block of Ñ is
+/// not positive definite with a margin of 10⁴ over the rank threshold.
+bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel& L, int nh, int ncomp) {
+  const int na = L.nr + nh;
+  auto bi = [&](int a) { return w.comp_off[w.comp_of[a]] + w.loc[a]; };
+  double maxd = 0.0;
+  for (int a = 0; a < na; ++a) maxd = std::max(maxd, w.blkN(a, a));
+  const double floor = 1e4 * st.rank_tolerance * std::max(1.0, maxd);
+
+  const int ld = static_cast<int>(w.N.rows());
+  for (int c = 0; c < ncomp; ++c) {
+    const int o = w.comp_off[c], s = w.comp_size[c];
+    w.N.block(o, o, s, s).triangularView<Eigen::Lower>() = w.blkN.block(o, o, s, s);
+    if (!choleskyBlock(&w.N(o, o), ld, s, floor)) return false;
+  }
+  // With Ñ = L Lᵀ and y = L⁻¹ g̃, U = L⁻¹ Cᵀ: S = C Ñ⁻¹ Cᵀ = Uᵀ U, λ = S⁻¹ (Uᵀ y − p_H) and
+  // z = L⁻ᵀ (y − U λ): forward solves for the hubs, one backward solve.
+  auto forward = [&](int c, double* v) { forwardSolve(&w.N(w.comp_off[c], w.comp_off[c]), ld, w.comp_size[c], v + w.comp_off[c]); };
+  auto y = w.blk_z.head(na);
+  y = w.blk_g.head(na);
+  for (int c = 0; c < ncomp; ++c) forward(c, y.data());
+  if (nh > 0) {
+    double S[kMaxHubs][kMaxHubs], lam[kMaxHubs];
+    auto U = w.C.topLeftCorner(na, nh);
+    for (int a = 0; a < nh; ++a) {  // C's row a = e_{hub a} + Ŝ_{hub a}: only the components it touches
+      const int q = w.hubs[a];
+      auto u = U.col(a);
+      u.setZero();
+      for (int c = 0; c < ncomp; ++c) w.comp_fill[c] = 0;
+      u[bi(L.nr + a)] = 1.0;
+      w.comp_fill[w.comp_of[L.nr + a]] = 1;
+      const int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
+      for (int c = 0; c < w.piv_cnt[q]; ++c) {
+        u[bi(list[c])] = w.St(list[c], q);
+        w.comp_fill[w.comp_of[list[c]]] = 1;
+      }
+      for (int c = 0; c < ncomp; ++c)
+        if (w.comp_fill[c]) forward(c, u.data());
+    }
+    for (int a = 0; a < nh; ++a) {
+      lam[a] = U.col(a).dot(y) - w.sp[w.hubs[a]];
+      for (int b = 0; b <= a; ++b) S[a][b] = U.col(a).dot(U.col(b));
+    }
+    // S is symmetric positive definite (C has full row rank): Cholesky, then λ.
+    for (int j = 0; j < nh; ++j) {
+      double d = S[j][j];
+      for (int c = 0; c < j; ++c) d -= S[j][c] * S[j][c];
+      if (!(d > 0.0)) return false;
+      S[j][j] = std::sqrt(d);
+      for (int i = j + 1; i < nh; ++i) {
+        double v = S[i][j];
+        for (int c = 0; c < j; ++c) v -= S[i][c] * S[j][c];
+        S[i][j] = v / S[j][j];
+      }
+    }
+    for (int i = 0; i < nh; ++i) {
+      for (int c = 0; c < i; ++c) lam[i] -= S[i][c] * lam[c];
+      lam[i] /= S[i][i];
+    }
+    for (int i = nh - 1; i >= 0; --i) {
+      for (int c = i + 1; c < nh; ++c) lam[i] -= S[c][i] * lam[c];
+      lam[i] /= S[i][i];
+    }
+    for (int a = 0; a < nh; ++a) y -= lam[a] * U.col(a);
+  }
+  for (int c = 0; c < ncomp; ++c)
+    backwardSolve(&w.N(w.comp_off[c], w.comp_off[c]), ld, w.comp_size[c], y.data() + w.comp_off[c]);
+  const auto& z = y;
+  for (int n = 0; n < L.nr; ++n) w.blk_x[n] = z[bi(n)];
+  return true;
+}
+
+/// The substituted normal equations N, g (position order, in w.gram / w.gram_g, both triangles) from the
+/// blocks: N = Ñ_NN + W Ŝ_H + Ŝ_Hᵀ Wᵀ, W = ½ Ŝ_Hᵀ Ñ_HH − Ñ_NH, g = g̃_N − Ñ_NH p_H − Ŝ_Hᵀ (g̃_H − Ñ_HH p_H).
+void formNormalEquations(SolverWorkspace& w, const LastLevel& L, int nh, int ncomp) {
+  const int nr = L.nr;
+  auto bi = [&](int a) { return w.comp_off[w.comp_of[a]] + w.loc[a]; };
+  auto A = w.gram.topLeftCorner(nr, nr);
+  auto g = w.gram_g.head(nr);
+  A.setZero();
+  for (int c = 0; c < ncomp; ++c) {
+    const int o = w.comp_off[c], s = w.comp_size[c];
+    for (int j = 0; j < s; ++j) {
+      const int b = w.var_at[o + j];
+      if (b >= nr) continue;
+      for (int i = j; i < s; ++i) {
+        const int a = w.var_at[o + i];
+        if (a < nr) A(std::max(a, b), std::min(a, b)) = w.blkN(o + i, o + j);
+      }
+    }
+  }
+  for (int n = 0; n < nr; ++n) g[n] = w.blk_g[bi(n)];
+  if (nh > 0) {
+    // E = Ñ_NH (nr × nh), F = Ñ_HH, Y = Ŝ_Hᵀ (nr × nh, columns of w.St); W = ½ Y F − E in w.C.
+    auto blk = [&](int a, int b) {  // Ñ(a, b) of two augmented variables (0 across components)
+      if (w.comp_of[a] != w.comp_of[b]) return 0.0;
+      const int ia = bi(a), ib = bi(b);
+      return w.blkN(std::max(ia, ib), std::min(ia, ib));
+    };
+    auto W = w.C.topLeftCorner(nr, nh);
+    auto Y = w.C.block(0, nh, nr, nh);
+    double F[kMaxHubs][kMaxHubs], u[kMaxHubs];
+    for (int a = 0; a < nh; ++a) {
+      Y.col(a) = w.St.col(w.hubs[a]).head(nr);
+      for (int b = 0; b < nh; ++b) F[a][b] = blk(nr + a, nr + b);
+    }
+    for (int a = 0; a < nh; ++a) {
+      u[a] = w.blk_g[bi(nr + a)];
+      for (int b = 0; b < nh; ++b) u[a] -= F[a][b] * w.sp[w.hubs[b]];
+    }
+    for (int n = 0; n < nr; ++n) {
+      double gn = 0.0;
+      for (int a = 0; a < nh; ++a) {
+        const double e = blk(n, nr + a);
+        double yf = 0.0;
+        for (int b = 0; b < nh; ++b) yf += Y(n, b) * F[b][a];
+        W(n, a) = 0.5 * yf - e;
+        gn += e * w.sp[w.hubs[a]] + Y(n, a) * u[a];
+      }
+      g[n] -= gn;
+    }
+    A.triangularView<Eigen::Lower>() += W * Y.transpose();
+    A.triangularView<Eigen::Lower>() += Y * W.transpose();
+  }
+  A.triangularView<Eigen::StrictlyUpper>() = A.transpose();
+}
+
+}  // namespace
+
+LastLevelBlocks factorLastLevelByBlocks(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int k) {
+  const LevelFactor& F = w.lf[k];
+  w.blocks_used = false;
+  LastLevel L{F.m, F.touched, F.col0, w.nf, w.nf - F.col0, w.row_base[k], static_cast<std::size_t>(w.nv_cap),
+              &h.levels[k]};
+  if (!st.last_level_blocks || L.m == 0 || L.nr <= 0) return LastLevelBlocks::NotUsed;
+  int nh = L.t > 0 ? chooseHubs(w, L) : 0;
+  int ncomp = findComponents(w, L, nh);
+  // A hub whose Ŝ row and own variable lie in one component joins nothing: substitute it instead.
+  int kept = 0;
+  for (int a = 0; a < nh; ++a) {
+    const int q = w.hubs[a], comp = w.comp_of[L.nr + a];
+    const int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
+    bool joins = false;
+    for (int c = 0; c < w.piv_cnt[q] && !joins; ++c) joins = w.comp_of[list[c]] != comp;
+    if (joins) w.hubs[kept++] = q;
+    else w.hub_of[q] = -1;
+  }
+  if (kept < nh) {
+    nh = kept;
+    for (int a = 0; a < nh; ++a) w.hub_of[w.hubs[a]] = a;
+    ncomp = findComponents(w, L, nh);
+  }
+  // Worth it? Dense: the rank-t update over nr² and the Cholesky of nr × nr. Blocks: the same per
+  // component and the hubs' forward solves.
+  const double nr = L.nr;
+  const double dense = 0.5 * L.t * nr * nr + nr * nr * nr / 6.0;
+  double blocks = 0.0;
+  for (int c = 0; c < ncomp; ++c) {
+    const double s = w.comp_size[c];
+    blocks += 0.5 * w.comp_rows[c] * s * s + s * s * s / 6.0 + 0.5 * nh * s * s;
+  }
+  if (2.0 * blocks > dense) return LastLevelBlocks::NotUsed;
+  formBlocks(w, h, st, L, nh, ncomp);
+  const bool ok = solveByBlocks(w, st, L, nh, ncomp);
+  if (ok) {
+    w.lf[k].rank = L.nr;
+    w.gram_valid = false;
+    w.blocks_used = true;
+    ++w.block_solves;
+    return LastLevelBlocks::Solved;
+  }
+  formNormalEquations(w, L, nh, ncomp);
+  w.gram_valid = true;
+  return LastLevelBlocks::NormalEquations;
+}
+
+}  // namespace stride::hqp::detail
