@@ -81,6 +81,7 @@ void Solver::reserve(const Hierarchy& shape) {
   w.blkN.setZero(nv + 1, nv + 1);
   w.blk_z.setZero(nv + 1);
   w.blk_x.setZero(nv + 1);
+  w.blk_inv.setZero(nv + 1);
   w.row_base.assign(L + 1, 0);
   for (int k = 0; k < L; ++k) w.row_base[k + 1] = w.row_base[k] + w.level_cap[k];
   w.nz_count.assign(w.rows_cap + 1, 0);

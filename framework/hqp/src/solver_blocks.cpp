@@ -39,9 +39,10 @@ void unite(std::vector<int>& parent, int a, int b) {
   if (a != b) parent[std::max(a, b)] = std::min(a, b);
 }
 
-/// Unpivoted Cholesky L Lᵀ of the s × s lower triangle of the block at A (column stride ld), in place;
-/// false when a pivot is ≤ floor. Column axpys (the blocks are small: plain loops beat library calls).
-bool choleskyBlock(double* A, int ld, int s, double floor) {
+/// Unpivoted Cholesky L Lᵀ of the s × s lower triangle of the block at A (column stride ld), in place,
+/// and inv[j] = 1 / L_jj; false when a pivot is ≤ floor. Column axpys (the blocks are small: plain loops
+/// beat library calls).
+bool choleskyBlock(double* A, int ld, int s, double floor, double* inv) {
   for (int j = 0; j < s; ++j) {
     double* cj = A + static_cast<std::size_t>(j) * ld;
     for (int k = 0; k < j; ++k) {
@@ -53,17 +54,18 @@ bool choleskyBlock(double* A, int ld, int s, double floor) {
     if (!(cj[j] > floor)) return false;
     const double ljj = std::sqrt(cj[j]);
     cj[j] = ljj;
-    const double inv = 1.0 / ljj;
-    for (int i = j + 1; i < s; ++i) cj[i] *= inv;
+    inv[j] = 1.0 / ljj;
+    for (int i = j + 1; i < s; ++i) cj[i] *= inv[j];
   }
   return true;
 }
 
-/// v ← L⁻¹ v for the s × s lower triangular L (column stride ld); zeros of v are skipped.
-void forwardSolve(const double* L, int ld, int s, double* v) {
+/// v ← L⁻¹ v for the s × s lower triangular L (column stride ld, inverse diagonal inv); zeros of v are
+/// skipped.
+void forwardSolve(const double* L, int ld, int s, const double* inv, double* v) {
   for (int j = 0; j < s; ++j) {
     const double* cj = L + static_cast<std::size_t>(j) * ld;
-    const double x = v[j] / cj[j];
+    const double x = v[j] * inv[j];
     v[j] = x;
     if (x != 0.0)
       for (int i = j + 1; i < s; ++i) v[i] -= x * cj[i];
@@ -71,7 +73,7 @@ void forwardSolve(const double* L, int ld, int s, double* v) {
 }
 
 /// v ← L⁻ᵀ v (dot products with four partial sums: the rows of Lᵀ are L's columns).
-void backwardSolve(const double* L, int ld, int s, double* v) {
+void backwardSolve(const double* L, int ld, int s, const double* inv, double* v) {
   for (int j = s - 1; j >= 0; --j) {
     const double* cj = L + static_cast<std::size_t>(j) * ld;
     double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
@@ -83,7 +85,7 @@ void backwardSolve(const double* L, int ld, int s, double* v) {
       s3 += cj[i + 3] * v[i + 3];
     }
     for (; i < s; ++i) s0 += cj[i] * v[i];
-    v[j] = (v[j] - ((s0 + s1) + (s2 + s3))) / cj[j];
+    v[j] = (v[j] - ((s0 + s1) + (s2 + s3))) * inv[j];
   }
 }
 
@@ -258,11 +260,14 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
   for (int c = 0; c < ncomp; ++c) {
     const int o = w.comp_off[c], s = w.comp_size[c];
     w.N.block(o, o, s, s).triangularView<Eigen::Lower>() = w.blkN.block(o, o, s, s);
-    if (!choleskyBlock(&w.N(o, o), ld, s, floor)) return false;
+    if (!choleskyBlock(&w.N(o, o), ld, s, floor, &w.blk_inv[o])) return false;
   }
   // With Ñ = L Lᵀ and y = L⁻¹ g̃, U = L⁻¹ Cᵀ: S = C Ñ⁻¹ Cᵀ = Uᵀ U, λ = S⁻¹ (Uᵀ y − p_H) and
   // z = L⁻ᵀ (y − U λ): forward solves for the hubs, one backward solve.
-  auto forward = [&](int c, double* v) { forwardSolve(&w.N(w.comp_off[c], w.comp_off[c]), ld, w.comp_size[c], v + w.comp_off[c]); };
+  auto forward = [&](int c, double* v) {
+    const int o = w.comp_off[c];
+    forwardSolve(&w.N(o, o), ld, w.comp_size[c], &w.blk_inv[o], v + o);
+  };
   auto y = w.blk_z.head(na);
   y = w.blk_g.head(na);
   for (int c = 0; c < ncomp; ++c) forward(c, y.data());
@@ -311,7 +316,8 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
     for (int a = 0; a < nh; ++a) y -= lam[a] * U.col(a);
   }
   for (int c = 0; c < ncomp; ++c)
-    backwardSolve(&w.N(w.comp_off[c], w.comp_off[c]), ld, w.comp_size[c], y.data() + w.comp_off[c]);
+    backwardSolve(&w.N(w.comp_off[c], w.comp_off[c]), ld, w.comp_size[c], &w.blk_inv[w.comp_off[c]],
+                  y.data() + w.comp_off[c]);
   const auto& z = y;
   for (int n = 0; n < L.nr; ++n) w.blk_x[n] = z[bi(n)];
   return true;

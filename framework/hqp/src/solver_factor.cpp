@@ -225,16 +225,14 @@ void pivotMap(SolverWorkspace& w, int k) {
     }
     const auto R = w.M.block(F.row0, F.col0, r, r).triangularView<Eigen::Upper>();
     R.solveInPlace(pi);
-    // Nonzero columns of C, solved together.
+    // Nonzero columns of C, solved together (St's columns of these pivots are cleared whole: contiguous).
     int nz = 0;
     for (int n = 0; n < nr; ++n) {
-      if (C.col(n).isZero(0.0)) {
-        w.St.row(n).segment(F.col0, r).setZero();
-      } else {
-        if (nz != n) C.col(nz) = C.col(n);
-        w.cols[nz++] = n;
-      }
+      if (C.col(n).isZero(0.0)) continue;
+      if (nz != n) C.col(nz) = C.col(n);
+      w.cols[nz++] = n;
     }
+    w.St.block(0, F.col0, nr, r).setZero();
     if (nz == 0) continue;
     auto Cn = w.C.topLeftCorner(r, nz);
     R.solveInPlace(Cn);

@@ -79,7 +79,7 @@ struct SolverWorkspace {
   std::vector<int> var_at;     // block order -> augmented variable
   Eigen::MatrixXd blkN;        // Ñ's diagonal blocks (lower triangles), block order
   std::vector<int> row_first;  // last-level row -> first augmented variable it touches (-1: none)
-  Eigen::VectorXd blk_b, blk_g, blk_z, blk_x;        // reduced right-hand sides, Ñ's gradient, solution
+  Eigen::VectorXd blk_b, blk_g, blk_z, blk_x, blk_inv;        // reduced right-hand sides, Ñ's gradient, solution
   // Nonzeros of every row of every general level, built once per solve while validating A:
   // row i of level k holds nz_count[row_base[k] + i] entries at nz_var/nz_val[(row_base[k] + i) * nv_cap ...]
   std::vector<int> row_base;
