@@ -117,7 +117,20 @@ void factorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetting
   choleskyLastLevel(w, st, k);
 }
 
+/// Swaps variables a < b of the symmetric matrix whose lower triangle A holds (n × n): the rows of the
+/// computed columns [0, a), the segments between a and b, the columns below b and the diagonals.
+void swapLowerSymmetric(Eigen::Block<Eigen::MatrixXd> A, int n, int a, int b) {
+  if (a == b) return;
+  A.row(a).head(a).swap(A.row(b).head(a));
+  for (int i = a + 1; i < b; ++i) std::swap(A(i, a), A(b, i));
+  if (b + 1 < n) A.col(a).tail(n - b - 1).swap(A.col(b).tail(n - b - 1));
+  std::swap(A(a, a), A(b, b));
+}
+
 /// Pivoted Cholesky of the last level's normal equations (w.gram, w.gram_g) into w.N, w.ng.
+/// Left-looking on the lower triangle; when the rank r < nr, the cross block N_PN of the permuted
+/// original normal equations (rows [0, r), columns [r, nr)) is written above the diagonal for the back
+/// substitution and the factor updates.
 void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   LevelFactor& F = w.lf[k];
   const int nr = w.nf - F.col0;
@@ -125,7 +138,7 @@ void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   if (F.m == 0 || nr <= 0) return;
   auto A = w.N.topLeftCorner(nr, nr);
   auto g = w.ng.head(nr);
-  A = w.gram.topLeftCorner(nr, nr);
+  A.triangularView<Eigen::Lower>() = w.gram.topLeftCorner(nr, nr);
   g = w.gram_g.head(nr);
   double maxd = 0.0;
   for (int i = 0; i < nr; ++i) {
@@ -142,8 +155,7 @@ void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
       if (w.nd[i] > w.nd[p]) p = i;
     if (w.nd[p] <= threshold) break;
     if (p != j) {
-      A.row(j).swap(A.row(p));
-      A.col(j).swap(A.col(p));
+      swapLowerSymmetric(A, nr, j, p);
       std::swap(w.nd[j], w.nd[p]);
       std::swap(w.nperm[j], w.nperm[p]);
       std::swap(g[j], g[p]);
@@ -154,11 +166,13 @@ void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     const double ljj = std::sqrt(w.nd[j]);
     A(j, j) = ljj;
     if (rest > 0) {
-      A.col(j).tail(rest) /= ljj;
+      A.col(j).tail(rest) *= 1.0 / ljj;
       w.nd.segment(j + 1, rest) -= A.col(j).tail(rest).cwiseAbs2();
     }
   }
   F.rank = j;
+  for (int c = j; c < nr; ++c)  // cross block of the permuted original normal equations
+    for (int i = 0; i < j; ++i) A(i, c) = w.gram(w.nperm[i], w.nperm[c]);
   // Forward substitution now: g_P ← L⁻¹ g_P.
   if (j > 0) A.topLeftCorner(j, j).triangularView<Eigen::Lower>().solveInPlace(g.head(j));
 }
