@@ -23,7 +23,10 @@
 /// higher levels' pivot variables, then factorised by a column-pivoted Householder QR (rank revealing);
 /// the last level by a pivoted Cholesky factorisation of its normal equations, its rows that do not touch
 /// higher pivots (identity-like rows) accumulated sparsely, the others reduced through the pivot map
-/// x_P = p − Ŝ x_N of the levels above (one axpy per pivot entry of a row). Variables on which no level pivots keep their
+/// x_P = p − Ŝ x_N of the levels above (one axpy per pivot entry of a row); when a few pivots used by many
+/// of its rows ("hubs") are the only coupling between independent blocks of it, the last level is solved
+/// block by block with the hubs' pivot-map equations as constraints (SolverSettings::last_level_blocks).
+/// Variables on which no level pivots keep their
 /// current value (so a rank-deficient working set moves x only where it determines it).
 /// The step towards that solution is cut by the first blocking inactive row or bound, which is added to
 /// the working set; at a full step the lexicographic multipliers are computed level by level and the
