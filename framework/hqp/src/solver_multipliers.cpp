@@ -111,17 +111,16 @@ void storeMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
   lamb.head(h.bounds.count).setZero();
   const int n = h.n;
   if (w.nf == n) return;
-  // g_f = Σ_{j ≤ l} Σ_rows w_i A(i, f) λ_i on the fixed columns f; λ_f = −g_f.
+  // λ_f = −g_f, g_f = Σ_{j ≤ l} A_j(:, f)ᵀ (w_j ⊙ λ_j) on the fixed variables f: dense dot products over
+  // the contiguous columns of A (λ_j is zero on the inactive rows), no branch on the sparsity.
   for (int p = w.nf; p < n; ++p) w.g[p] = 0.0;
   for (int j = 0; j <= l; ++j) {
-    const LevelFactor& Fj = w.lf[j];
     const GeneralLevel& lev = h.levels[j];
-    for (int q = Fj.row0; q < Fj.row0 + Fj.m; ++q) {
-      const int i = w.rowmap[q];
-      const double c = lev.weight[i] * w.lam_m[q];
-      if (c == 0.0) continue;
-      for (int p = w.nf; p < n; ++p) w.g[p] += c * lev.A(i, w.perm[p]);
-    }
+    const int m = lev.rows;
+    if (w.lf[j].m == 0) continue;
+    auto wl = w.ytmp.head(m);
+    wl = lev.weight.head(m).cwiseProduct(w.lam_lex[j + hb].col(col).head(m));
+    for (int p = w.nf; p < n; ++p) w.g[p] += lev.A.col(w.perm[p]).head(m).dot(wl);
   }
   for (int p = w.nf; p < n; ++p) lamb[w.fixed_by[w.perm[p]]] = -w.g[p];
 }
