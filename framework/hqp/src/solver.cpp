@@ -179,7 +179,9 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     const GeneralLevel& lev = h.levels[k];
     const int m = lev.rows;
     if (m == 0) continue;
-    detail::rowProducts(w, h, k, w.x, w.s[k], false);
+    // A x of the inactive rows only: the active rows' values are first read after a full step, which
+    // recomputes them.
+    detail::rowProducts(w, h, k, w.x, w.s[k], true);
     for (int i = 0; i < m; ++i) {
       const double si = w.s[k][i];
       w.vh[k][i] = isActive(lev.status[i]) ? 0.0 : si - std::clamp(si, lev.lb[i], lev.ub[i]);
@@ -198,6 +200,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   constexpr int max_batch = 1;
   const double ftol = st.feasibility_tolerance;
   info.status = SolveStatus::Solved;
+  bool s_current = false;  // w.s = A x on every row in use (after a full step)
 
   for (;;) {
     // --- x* of the equality problem on the working set ---------------------------------------------
@@ -263,9 +266,10 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     if (blocked) {
       // Blocked: move to the blocking point and add the first blocking row (up to max_batch tied rows).
       w.x.head(n) += alpha * w.dx.head(n);
+      s_current = false;
       for (int k = 0; k < L; ++k) {
         const int m = h.levels[k].rows;
-        detail::rowProducts(w, h, k, w.x, w.s[k], false);
+        detail::rowProducts(w, h, k, w.x, w.s[k], true);  // the ratio test reads the inactive rows only
         w.vh[k].head(m) *= (1.0 - alpha);
       }
       const double tie = alpha + kTieTolerance;
@@ -310,6 +314,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
         detail::rowProducts(w, h, k, w.x, w.s[k], false);
         w.vh[k].head(m).setZero();
       }
+      s_current = true;
       int drop_level = -2, drop_row = -1;
       detail::findWrongSign(w, h, st, drop_level, drop_row);
       if (drop_level == -2) break;  // optimal
@@ -341,6 +346,8 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
 
   x_io = w.x.head(n);
   info.updates = w.updates;
+  if (!s_current)
+    for (int k = 0; k < L; ++k) detail::rowProducts(w, h, k, w.x, w.s[k], false);
   detail::computeOutputs(w, h);
   info.time_s = nowSeconds() - t0;
   return info;

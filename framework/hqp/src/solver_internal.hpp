@@ -60,7 +60,8 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
 void rowProducts(const SolverWorkspace& w, const Hierarchy& h, int k, const Eigen::VectorXd& y,
                  Eigen::VectorXd& out, bool inactive_only);
 
-/// Violations, their norms and the per-level multipliers for the accessors.
+/// Violations (from w.s, which must hold A x at the final x on every row in use), their norms and the
+/// per-level multipliers for the accessors.
 void computeOutputs(SolverWorkspace& w, const Hierarchy& h);
 
 }  // namespace stride::hqp::detail

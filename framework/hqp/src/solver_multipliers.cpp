@@ -194,7 +194,6 @@ void computeOutputs(SolverWorkspace& w, const Hierarchy& h) {
   for (int k = 0; k < L; ++k) {
     const GeneralLevel& lev = h.levels[k];
     const int m = lev.rows;
-    rowProducts(w, h, k, w.x, w.s[k], false);
     double sum = 0.0;
     for (int i = 0; i < m; ++i) {
       const double si = w.s[k][i];
