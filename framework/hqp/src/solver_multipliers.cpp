@@ -18,6 +18,37 @@ namespace stride::hqp::detail {
 
 namespace {
 
+// The blocks below are small (a few rows to a few tens): plain loops over contiguous columns beat the call
+// overhead of Eigen's general matrix-vector and triangular kernels at these sizes.
+
+/// Σ_{i<n} a_i b_i with two partial sums (both lanes of a vector register).
+inline double dot(const double* a, const double* b, int n) {
+  double s0 = 0.0, s1 = 0.0;
+  int i = 0;
+  for (; i + 1 < n; i += 2) {
+    s0 += a[i] * b[i];
+    s1 += a[i + 1] * b[i + 1];
+  }
+  if (i < n) s0 += a[i] * b[i];
+  return s0 + s1;
+}
+
+/// y_c = Σ_r B(r, c) x_r (or y_c −= it when subtract), c < cols, for the column-major block B of `rows`
+/// rows starting at b with leading dimension ld.
+inline void productTransposed(const double* b, Eigen::Index ld, int rows, int cols, const double* x, double* y,
+                              bool subtract) {
+  for (int c = 0; c < cols; ++c) {
+    const double d = dot(b + c * ld, x, rows);
+    y[c] = subtract ? y[c] - d : d;
+  }
+}
+
+/// Solves Rᵀ μ = g in place (μ holds g on entry) for the upper triangular R (r × r, column-major from r0,
+/// leading dimension ld): μ_c = (g_c − R(0:c, c)ᵀ μ(0:c)) / R(c, c), one contiguous column per entry.
+inline void solveUpperTransposed(const double* r0, Eigen::Index ld, int r, double* mu) {
+  for (int c = 0; c < r; ++c) mu[c] = (mu[c] - dot(r0 + c * ld, mu, c)) / r0[c + c * ld];
+}
+
 /// μ_i = G_{l,i}ᵀ r_l for the last level l, whose elimination multipliers G are not formed (its rows are
 /// reduced through the pivot map). Since Ã_l = M_l + Σ_{i<l} G_{l,i} E_i with M_l zero on the pivot
 /// positions P of the levels above, the gradient g = Ã_lᵀ r_l satisfies g_P = Σ_i E_i[:, P]ᵀ μ_i: a forward
@@ -47,10 +78,10 @@ void lastLevelPivotMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
     if (r == 0) continue;
     auto mu = w.mu.segment(Fi.row0, r);
     mu = g.segment(Fi.col0, r);
-    w.M.block(Fi.row0, Fi.col0, r, r).triangularView<Eigen::Upper>().transpose().solveInPlace(mu);
+    solveUpperTransposed(&w.M(Fi.row0, Fi.col0), w.M.outerStride(), r, mu.data());
     const int rest = c0 - Fi.col0 - r;
     if (rest > 0)
-      g.segment(Fi.col0 + r, rest).noalias() -= w.M.block(Fi.row0, Fi.col0 + r, r, rest).transpose() * mu;
+      productTransposed(&w.M(Fi.row0, Fi.col0 + r), w.M.outerStride(), r, rest, mu.data(), &g[Fi.col0 + r], true);
   }
 }
 
@@ -68,8 +99,8 @@ void levelMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
       const LevelFactor& Fi = w.lf[i];
       if (Fi.rank == 0) continue;
       if (F.touched > 0)
-        w.mu.segment(Fi.row0, Fi.rank).noalias() =
-            w.M.block(F.row0, Fi.col0, F.touched, Fi.rank).transpose() * w.lam_m.segment(F.row0, F.touched);
+        productTransposed(&w.M(F.row0, Fi.col0), w.M.outerStride(), F.touched, Fi.rank, &w.lam_m[F.row0],
+                          &w.mu[Fi.row0], false);
       else
         w.mu.segment(Fi.row0, Fi.rank).setZero();
     }
@@ -88,8 +119,8 @@ void levelMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
       for (int i = 0; i < j; ++i) {
         const LevelFactor& Fi = w.lf[i];
         if (Fi.rank == 0) continue;
-        w.mu.segment(Fi.row0, Fi.rank).noalias() -=
-            w.M.block(Fj.row0, Fi.col0, Fj.touched, Fi.rank).transpose() * y.head(Fj.touched);
+        productTransposed(&w.M(Fj.row0, Fi.col0), w.M.outerStride(), Fj.touched, Fi.rank, y.data(),
+                          &w.mu[Fi.row0], true);
       }
     }
     y = -y;
