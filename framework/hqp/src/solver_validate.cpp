@@ -24,16 +24,64 @@ const char* pre(const GeneralLevel& lev) { return lev.name.empty() ? "" : " ("; 
 const char* nm(const GeneralLevel& lev) { return lev.name.c_str(); }
 const char* post(const GeneralLevel& lev) { return lev.name.empty() ? "" : ")"; }
 
-/// Whether any of a[0..3] is nonzero (nan counts as nonzero), without a branch per element.
+/// Whether any of a[0..3] is nonzero (nan counts as nonzero), without a branch per element: the bit patterns
+/// are or-ed (only ±0 give ±0) and compared once.
 bool anyNonzero4(const double* a) {
 #if defined(__SSE2__)
-  const __m128d zero = _mm_setzero_pd();
-  const __m128d lo = _mm_cmpneq_pd(_mm_loadu_pd(a), zero);
-  const __m128d hi = _mm_cmpneq_pd(_mm_loadu_pd(a + 2), zero);
-  return _mm_movemask_pd(_mm_or_pd(lo, hi)) != 0;
+  const __m128d both = _mm_or_pd(_mm_loadu_pd(a), _mm_loadu_pd(a + 2));
+  return _mm_movemask_pd(_mm_cmpneq_pd(both, _mm_setzero_pd())) != 0;
 #else
   return (a[0] != 0.0) | (a[1] != 0.0) | (a[2] != 0.0) | (a[3] != 0.0);
 #endif
+}
+
+/// Same for a[0..7].
+bool anyNonzero8(const double* a) {
+#if defined(__SSE2__)
+  const __m128d lo = _mm_or_pd(_mm_loadu_pd(a), _mm_loadu_pd(a + 2));
+  const __m128d hi = _mm_or_pd(_mm_loadu_pd(a + 4), _mm_loadu_pd(a + 6));
+  return _mm_movemask_pd(_mm_cmpneq_pd(_mm_or_pd(lo, hi), _mm_setzero_pd())) != 0;
+#else
+  return anyNonzero4(a) || anyNonzero4(a + 4);
+#endif
+}
+
+/// Nonzero lists of the rows of the column-major block A (rows × n, leading dimension lda): row i's list
+/// holds count[i] entries at var/val[i * nv ...] in column order. Returns whether an entry is not finite
+/// (a − a ≠ 0 for inf and nan). Sizes are passed by value so that the stores into the lists do not force
+/// reloading them.
+bool buildNonzeroLists(const double* A, std::size_t lda, int rows, int n, std::size_t nv, int* count, int* var,
+                       double* val) {
+  bool bad = false;
+  for (int i = 0; i < rows; ++i) count[i] = 0;
+  auto append = [&](int i, int j, double aij) {  // branch-free: written always, kept when nonzero
+    const std::size_t e = i * nv + count[i];
+    var[e] = j;
+    val[e] = aij;
+    count[i] += aij != 0.0 ? 1 : 0;  // nan and ±inf count as nonzero
+    bad |= !(aij - aij == 0.0);
+  };
+  auto append4 = [&](int i, int j, const double* a) {
+    if (anyNonzero4(a + i))
+      for (int q = 0; q < 4; ++q) append(i + q, j, a[i + q]);
+  };
+  const int body8 = rows & ~7, body4 = rows & ~3;
+  for (int j = 0; j < n; ++j) {
+    const double* a = A + j * lda;
+    for (int i = 0; i < body8; i += 8) {
+      if (!anyNonzero8(a + i)) continue;
+      append4(i, j, a);
+      append4(i + 4, j, a);
+    }
+    if (body8 < body4) append4(body8, j, a);
+    if (body4 < rows) {
+      bool any = false;
+      for (int i = body4; i < rows; ++i) any |= a[i] != 0.0;
+      if (any)
+        for (int i = body4; i < rows; ++i) append(i, j, a[i]);
+    }
+  }
+  return bad;
 }
 
 }  // namespace
@@ -102,35 +150,15 @@ bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eig
       if (!(wt > 0.0) || !std::isfinite(wt))
         return fail(w, "level %d%s%s%s, row %d: weight = %g, expected a finite value > 0", q, pre(lev), nm(lev), post(lev), i, wt);
     }
-    // Nonzeros of each row (the factorisation gathers rows from them) and finiteness (a − a ≠ 0 for inf
-    // and nan), in one pass over A in its storage order (column-major), appending to each row's list.
-    // Most entries are zero in a pattern that defeats branch prediction: 4 rows of a column are tested at
-    // once and skipped together when all zero (measured 3 µs instead of 8–10 µs on test_01.dat).
-    bool bad = false;
+    // Nonzeros of each row (the factorisation gathers rows from them) and finiteness, in one pass over A
+    // in its storage order (column-major), appending to each row's list. Most entries are zero in a pattern
+    // that defeats branch prediction: 8 rows of a column are tested at once and skipped together when all
+    // zero, then 4 (measured 3 µs instead of 8–10 µs on test_01.dat for 4 at once).
     const int base = w.row_base[k];
     const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
-    const std::size_t lda = static_cast<std::size_t>(lev.A.rows());
-    int* count = w.nz_count.data() + base;
-    for (int i = 0; i < lev.rows; ++i) count[i] = 0;
-    int* var = w.nz_var.data() + base * nv;
-    double* val = w.nz_val.data() + base * nv;
-    auto append = [&](int i, int j, double aij) {  // branch-free: written always, kept when nonzero
-      const std::size_t e = i * nv + count[i];
-      var[e] = j;
-      val[e] = aij;
-      count[i] += aij != 0.0 ? 1 : 0;  // nan and ±inf count as nonzero
-      bad |= !(aij - aij == 0.0);
-    };
-    for (int j = 0; j < h.n; ++j) {
-      const double* a = lev.A.data() + j * lda;
-      int i = 0;
-      for (; i + 4 <= lev.rows; i += 4) {
-        if (anyNonzero4(a + i))
-          for (int q = 0; q < 4; ++q) append(i + q, j, a[i + q]);
-      }
-      for (; i < lev.rows; ++i)
-        if (a[i] != 0.0) append(i, j, a[i]);
-    }
+    const bool bad = buildNonzeroLists(lev.A.data(), static_cast<std::size_t>(lev.A.rows()), lev.rows, h.n, nv,
+                                       w.nz_count.data() + base, w.nz_var.data() + base * nv,
+                                       w.nz_val.data() + base * nv);
     if (bad) {
       for (int i = 0; i < lev.rows; ++i)
         for (int j = 0; j < h.n; ++j) {
