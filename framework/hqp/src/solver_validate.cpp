@@ -24,64 +24,75 @@ const char* pre(const GeneralLevel& lev) { return lev.name.empty() ? "" : " ("; 
 const char* nm(const GeneralLevel& lev) { return lev.name.c_str(); }
 const char* post(const GeneralLevel& lev) { return lev.name.empty() ? "" : ")"; }
 
-/// Whether any of a[0..3] is nonzero (nan counts as nonzero), without a branch per element: the bit patterns
+/// Whether any of a[0..7] is nonzero (nan counts as nonzero), without a branch per element: the bit patterns
 /// are or-ed (only ±0 give ±0) and compared once.
-bool anyNonzero4(const double* a) {
-#if defined(__SSE2__)
-  const __m128d both = _mm_or_pd(_mm_loadu_pd(a), _mm_loadu_pd(a + 2));
-  return _mm_movemask_pd(_mm_cmpneq_pd(both, _mm_setzero_pd())) != 0;
-#else
-  return (a[0] != 0.0) | (a[1] != 0.0) | (a[2] != 0.0) | (a[3] != 0.0);
-#endif
-}
-
-/// Same for a[0..7].
 bool anyNonzero8(const double* a) {
 #if defined(__SSE2__)
   const __m128d lo = _mm_or_pd(_mm_loadu_pd(a), _mm_loadu_pd(a + 2));
   const __m128d hi = _mm_or_pd(_mm_loadu_pd(a + 4), _mm_loadu_pd(a + 6));
   return _mm_movemask_pd(_mm_cmpneq_pd(_mm_or_pd(lo, hi), _mm_setzero_pd())) != 0;
 #else
-  return anyNonzero4(a) || anyNonzero4(a + 4);
+  bool any = false;
+  for (int q = 0; q < 8; ++q) any |= a[q] != 0.0;
+  return any;
+#endif
+}
+
+/// Bit q set when a[q] ≠ 0 (nan included), q < 4.
+unsigned nonzeroMask4(const double* a) {
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd();
+  return static_cast<unsigned>(_mm_movemask_pd(_mm_cmpneq_pd(_mm_loadu_pd(a), zero)) |
+                               (_mm_movemask_pd(_mm_cmpneq_pd(_mm_loadu_pd(a + 2), zero)) << 2));
+#else
+  return (a[0] != 0.0) | (a[1] != 0.0) << 1 | (a[2] != 0.0) << 2 | (a[3] != 0.0) << 3;
 #endif
 }
 
 /// Nonzero lists of the rows of the column-major block A (rows × n, leading dimension lda): row i's list
-/// holds count[i] entries at var/val[i * nv ...] in column order. Returns whether an entry is not finite
-/// (a − a ≠ 0 for inf and nan). Sizes are passed by value so that the stores into the lists do not force
-/// reloading them.
+/// holds count[i] entries at var/val[i * nv ...] in column order. Returns whether an entry is not finite.
+/// Sizes are passed by value so that the stores into the lists do not force reloading them.
 bool buildNonzeroLists(const double* A, std::size_t lda, int rows, int n, std::size_t nv, int* count, int* var,
                        double* val) {
-  bool bad = false;
   for (int i = 0; i < rows; ++i) count[i] = 0;
-  auto append = [&](int i, int j, double aij) {  // branch-free: written always, kept when nonzero
-    const std::size_t e = i * nv + count[i];
-    var[e] = j;
-    val[e] = aij;
-    count[i] += aij != 0.0 ? 1 : 0;  // nan and ±inf count as nonzero
-    bad |= !(aij - aij == 0.0);
-  };
-  auto append4 = [&](int i, int j, const double* a) {
-    if (anyNonzero4(a + i))
-      for (int q = 0; q < 4; ++q) append(i + q, j, a[i + q]);
+  double check = 0.0;  // Σ (a − a) over the nonzeros: 0 when all are finite, nan otherwise
+  // Rows i .. i+3 of column j, nonzero mask m: each entry is written, and kept (count advanced) when nonzero.
+  auto append4 = [&](int i, int j, const double* a, unsigned m) {
+    for (int q = 0; q < 4; ++q) {
+      const std::size_t e = (i + q) * nv + count[i + q];
+      var[e] = j;
+      val[e] = a[i + q];
+      count[i + q] += (m >> q) & 1u;
+      check += a[i + q] - a[i + q];
+    }
   };
   const int body8 = rows & ~7, body4 = rows & ~3;
   for (int j = 0; j < n; ++j) {
     const double* a = A + j * lda;
     for (int i = 0; i < body8; i += 8) {
       if (!anyNonzero8(a + i)) continue;
-      append4(i, j, a);
-      append4(i + 4, j, a);
+      const unsigned lo = nonzeroMask4(a + i), hi = nonzeroMask4(a + i + 4);
+      if (lo) append4(i, j, a, lo);
+      if (hi) append4(i + 4, j, a, hi);
     }
-    if (body8 < body4) append4(body8, j, a);
-    if (body4 < rows) {
+    if (body8 < body4) {
+      const unsigned m = nonzeroMask4(a + body8);
+      if (m) append4(body8, j, a, m);
+    }
+    if (body4 < rows) {  // the last 1-3 rows (all of a small level), tested together
       bool any = false;
       for (int i = body4; i < rows; ++i) any |= a[i] != 0.0;
       if (any)
-        for (int i = body4; i < rows; ++i) append(i, j, a[i]);
+        for (int i = body4; i < rows; ++i) {
+          const std::size_t e = i * nv + count[i];
+          var[e] = j;
+          val[e] = a[i];
+          count[i] += a[i] != 0.0 ? 1 : 0;
+          check += a[i] - a[i];
+        }
     }
   }
-  return bad;
+  return !(check == 0.0);
 }
 
 }  // namespace

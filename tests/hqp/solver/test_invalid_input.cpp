@@ -1,6 +1,10 @@
 // Bad input: status InvalidInput and a message naming the level and row; nothing is changed.
 #include "solver_test_support.hpp"
 
+#include <cstdio>
+
+#include <Eigen/QR>
+
 namespace stride::hqp::test {
 namespace {
 
@@ -69,6 +73,39 @@ TEST(HqpSolverInvalidInput, NaNAndInf) {
   expectInvalid(h, s, "x guess: element 1", x);
   h.levels[1].weight[1] = 0.0;
   expectInvalid(h, s, "level 2, row 1: weight = 0");
+}
+
+// The scan of A tests 8 rows of a column at once, then 4, then the last 1–3 together: a non-finite entry
+// is found in every one of those blocks, among zeros or beside other nonzeros, and −0 counts as zero.
+TEST(HqpSolverInvalidInput, NonFiniteEntryInEveryRowBlock) {
+  constexpr int rows = 15, n = 3;  // blocks: rows 0–7, 8–11, 12–14
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, n);
+  for (int i = 0; i < rows; ++i) A(i, i % 2) = 1.0 + i;  // column 2 stays zero
+  A(5, 2) = -0.0;
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(rows, -1.0, 1.0);
+  Hierarchy h;
+  h.n = n;
+  h.levels.push_back(makeLevel(A, b, b));
+  Solver s;
+  s.reserve(h);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  ASSERT_EQ(s.solve(h, x, false).status, SolveStatus::Solved);
+  // Least-squares fit of the one level: A x is the projection of b on the range of A (column 2 is zero).
+  const Eigen::VectorXd fit = A * A.colPivHouseholderQr().solve(b);
+  EXPECT_LT((A * x - fit).norm(), 1e-12);
+  const double bad_values[] = {std::nan(""), INFINITY, -INFINITY};
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < n; ++j)
+      for (double v : bad_values) {
+        const double keep = h.levels[0].A(i, j);
+        h.levels[0].A(i, j) = v;
+        char fragment[96];
+        std::snprintf(fragment, sizeof(fragment), "level 0, row %d, column %d: A = %g is not finite", i, j, v);
+        expectInvalid(h, s, fragment);
+        h.levels[0].A(i, j) = keep;
+      }
+  x.setZero();
+  EXPECT_EQ(s.solve(h, x, false).status, SolveStatus::Solved);
 }
 
 TEST(HqpSolverInvalidInput, SizeMismatch) {
