@@ -123,6 +123,10 @@ void Solver::reserve(const Hierarchy& shape) {
   }
   w.out_rows.assign(P, 0);
   w.reserved_bounds = shape.has_bounds;
+  w.sign_level.assign(w.bounds_cap + w.rows_cap + 1, 0);
+  w.sign_row.assign(w.bounds_cap + w.rows_cap + 1, 0);
+  w.sign_upper.assign(w.bounds_cap + w.rows_cap + 1, 0);
+  w.sign_end.assign(L + 1, 0);
 }
 
 namespace {

@@ -156,15 +156,25 @@ void storeMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
   for (int p = w.nf; p < n; ++p) lamb[w.fixed_by[w.perm[p]]] = -w.g[p];
 }
 
-/// Wrong-sign test of one multiplier; updates the choice (largest |λ|) and the decided flag.
-void testSign(RowStatus s, double lam, double tol, char& decided, double& best, bool& chosen) {
-  if (s != RowStatus::Lower && s != RowStatus::Upper) return;
-  if (decided) return;
-  const double signed_lam = s == RowStatus::Upper ? lam : -lam;  // ≥ 0 when correct
-  if (signed_lam < -tol) {
-    if (-signed_lam > best) { best = -signed_lam; chosen = true; }
-  } else if (signed_lam > tol) {
-    decided = 1;
+/// Lists the candidates of the wrong-sign test (w.sign_*): the active inequality rows (Lower or Upper) not
+/// held by the anti-cycling rule, in test order; clears their decided flags.
+void listSignCandidates(SolverWorkspace& w, const Hierarchy& h) {
+  const int hb = h.has_bounds ? 1 : 0;
+  int c = 0;
+  auto take = [&](int q, int i, RowStatus s) {
+    if ((s != RowStatus::Lower && s != RowStatus::Upper) || w.held[q][i]) return;
+    w.sign_level[c] = q;
+    w.sign_row[c] = i;
+    w.sign_upper[c] = s == RowStatus::Upper ? 1 : 0;
+    w.decided[q][i] = 0;
+    ++c;
+  };
+  if (hb)
+    for (int i = 0; i < h.bounds.count; ++i) take(0, i, h.bounds.status[i]);
+  for (int k = 0; k < static_cast<int>(h.levels.size()); ++k) {
+    const GeneralLevel& lev = h.levels[k];
+    for (int i = 0; i < lev.rows; ++i) take(k + hb, i, lev.status[i]);
+    w.sign_end[k] = c;
   }
 }
 
@@ -176,30 +186,29 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
   const int hb = h.has_bounds ? 1 : 0;
   drop_level = -2;
   drop_row = -1;
-  if (hb) for (int i = 0; i < h.bounds.count; ++i) w.decided[0][i] = 0;
-  for (int k = 0; k < L; ++k)
-    for (int i = 0; i < h.levels[k].rows; ++i) w.decided[k + hb][i] = 0;
+  listSignCandidates(w, h);
   const double tol = st.multiplier_tolerance;
   for (int l = 0; l < L; ++l) {
     levelMultipliers(w, h, l);
     storeMultipliers(w, h, l);
     const int col = l + hb;
+    // Problem l tests the candidates on the bounds and levels 0..l that no earlier problem decided (a
+    // multiplier beyond the tolerance): a wrong sign picks the largest |λ| (the first one on ties).
     double best = tol;
-    if (hb) {
-      for (int i = 0; i < h.bounds.count; ++i) {
-        if (w.held[0][i]) continue;  // re-added at a zero step right after its drop (solver.cpp)
-        bool chosen = false;
-        testSign(h.bounds.status[i], w.lam_lex[0](i, col), tol, w.decided[0][i], best, chosen);
-        if (chosen) { drop_level = -1; drop_row = i; }
-      }
-    }
-    for (int j = 0; j <= l; ++j) {
-      const GeneralLevel& lev = h.levels[j];
-      for (int i = 0; i < lev.rows; ++i) {
-        if (w.held[j + hb][i]) continue;
-        bool chosen = false;
-        testSign(lev.status[i], w.lam_lex[j + hb](i, col), tol, w.decided[j + hb][i], best, chosen);
-        if (chosen) { drop_level = j; drop_row = i; }
+    for (int c = 0; c < w.sign_end[l]; ++c) {
+      const int q = w.sign_level[c], i = w.sign_row[c];
+      char& decided = w.decided[q][i];
+      if (decided) continue;
+      const double lam = w.lam_lex[q](i, col);
+      const double signed_lam = w.sign_upper[c] ? lam : -lam;  // ≥ 0 when correct
+      if (signed_lam < -tol) {
+        if (-signed_lam > best) {
+          best = -signed_lam;
+          drop_level = q - hb;  // −1: a simple bound
+          drop_row = i;
+        }
+      } else if (signed_lam > tol) {
+        decided = 1;
       }
     }
     if (drop_level != -2) return;

@@ -108,6 +108,14 @@ struct SolverWorkspace {
 
   // message buffer (formatted without allocation)
   char message[256] = {0};
+
+  // Wrong-sign test (solver_multipliers.cpp): the active inequality rows and bounds not held, in test order
+  // (bounds, then general levels from the top): hierarchy level, row, whether the upper bound is active;
+  // sign_end[k] = number of candidates on the bounds and general levels 0..k.
+  std::vector<int> sign_level;
+  std::vector<int> sign_row;
+  std::vector<char> sign_upper;
+  std::vector<int> sign_end;
 };
 
 }  // namespace stride::hqp
