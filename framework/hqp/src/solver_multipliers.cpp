@@ -18,6 +18,37 @@ namespace stride::hqp::detail {
 
 namespace {
 
+// The blocks below are small (a few rows to a few tens): plain loops over contiguous columns beat the call
+// overhead of Eigen's general matrix-vector and triangular kernels at these sizes.
+
+/// Σ_{i<n} a_i b_i with two partial sums (both lanes of a vector register).
+inline double dot(const double* a, const double* b, int n) {
+  double s0 = 0.0, s1 = 0.0;
+  int i = 0;
+  for (; i + 1 < n; i += 2) {
+    s0 += a[i] * b[i];
+    s1 += a[i + 1] * b[i + 1];
+  }
+  if (i < n) s0 += a[i] * b[i];
+  return s0 + s1;
+}
+
+/// y_c = Σ_r B(r, c) x_r (or y_c −= it when subtract), c < cols, for the column-major block B of `rows`
+/// rows starting at b with leading dimension ld.
+inline void productTransposed(const double* b, Eigen::Index ld, int rows, int cols, const double* x, double* y,
+                              bool subtract) {
+  for (int c = 0; c < cols; ++c) {
+    const double d = dot(b + c * ld, x, rows);
+    y[c] = subtract ? y[c] - d : d;
+  }
+}
+
+/// Solves Rᵀ μ = g in place (μ holds g on entry) for the upper triangular R (r × r, column-major from r0,
+/// leading dimension ld): μ_c = (g_c − R(0:c, c)ᵀ μ(0:c)) / R(c, c), one contiguous column per entry.
+inline void solveUpperTransposed(const double* r0, Eigen::Index ld, int r, double* mu) {
+  for (int c = 0; c < r; ++c) mu[c] = (mu[c] - dot(r0 + c * ld, mu, c)) / r0[c + c * ld];
+}
+
 /// μ_i = G_{l,i}ᵀ r_l for the last level l, whose elimination multipliers G are not formed (its rows are
 /// reduced through the pivot map). Since Ã_l = M_l + Σ_{i<l} G_{l,i} E_i with M_l zero on the pivot
 /// positions P of the levels above, the gradient g = Ã_lᵀ r_l satisfies g_P = Σ_i E_i[:, P]ᵀ μ_i: a forward
@@ -47,10 +78,10 @@ void lastLevelPivotMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
     if (r == 0) continue;
     auto mu = w.mu.segment(Fi.row0, r);
     mu = g.segment(Fi.col0, r);
-    w.M.block(Fi.row0, Fi.col0, r, r).triangularView<Eigen::Upper>().transpose().solveInPlace(mu);
+    solveUpperTransposed(&w.M(Fi.row0, Fi.col0), w.M.outerStride(), r, mu.data());
     const int rest = c0 - Fi.col0 - r;
     if (rest > 0)
-      g.segment(Fi.col0 + r, rest).noalias() -= w.M.block(Fi.row0, Fi.col0 + r, r, rest).transpose() * mu;
+      productTransposed(&w.M(Fi.row0, Fi.col0 + r), w.M.outerStride(), r, rest, mu.data(), &g[Fi.col0 + r], true);
   }
 }
 
@@ -68,8 +99,8 @@ void levelMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
       const LevelFactor& Fi = w.lf[i];
       if (Fi.rank == 0) continue;
       if (F.touched > 0)
-        w.mu.segment(Fi.row0, Fi.rank).noalias() =
-            w.M.block(F.row0, Fi.col0, F.touched, Fi.rank).transpose() * w.lam_m.segment(F.row0, F.touched);
+        productTransposed(&w.M(F.row0, Fi.col0), w.M.outerStride(), F.touched, Fi.rank, &w.lam_m[F.row0],
+                          &w.mu[Fi.row0], false);
       else
         w.mu.segment(Fi.row0, Fi.rank).setZero();
     }
@@ -88,8 +119,8 @@ void levelMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
       for (int i = 0; i < j; ++i) {
         const LevelFactor& Fi = w.lf[i];
         if (Fi.rank == 0) continue;
-        w.mu.segment(Fi.row0, Fi.rank).noalias() -=
-            w.M.block(Fj.row0, Fi.col0, Fj.touched, Fi.rank).transpose() * y.head(Fj.touched);
+        productTransposed(&w.M(Fj.row0, Fi.col0), w.M.outerStride(), Fj.touched, Fi.rank, y.data(),
+                          &w.mu[Fi.row0], true);
       }
     }
     y = -y;
@@ -111,30 +142,39 @@ void storeMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
   lamb.head(h.bounds.count).setZero();
   const int n = h.n;
   if (w.nf == n) return;
-  // g_f = Σ_{j ≤ l} Σ_rows w_i A(i, f) λ_i on the fixed columns f; λ_f = −g_f.
+  // λ_f = −g_f, g_f = Σ_{j ≤ l} A_j(:, f)ᵀ (w_j ⊙ λ_j) on the fixed variables f: dense dot products over
+  // the contiguous columns of A (λ_j is zero on the inactive rows), no branch on the sparsity.
   for (int p = w.nf; p < n; ++p) w.g[p] = 0.0;
   for (int j = 0; j <= l; ++j) {
-    const LevelFactor& Fj = w.lf[j];
     const GeneralLevel& lev = h.levels[j];
-    for (int q = Fj.row0; q < Fj.row0 + Fj.m; ++q) {
-      const int i = w.rowmap[q];
-      const double c = lev.weight[i] * w.lam_m[q];
-      if (c == 0.0) continue;
-      for (int p = w.nf; p < n; ++p) w.g[p] += c * lev.A(i, w.perm[p]);
-    }
+    const int m = lev.rows;
+    if (w.lf[j].m == 0) continue;
+    auto wl = w.ytmp.head(m);
+    wl = lev.weight.head(m).cwiseProduct(w.lam_lex[j + hb].col(col).head(m));
+    for (int p = w.nf; p < n; ++p) w.g[p] += lev.A.col(w.perm[p]).head(m).dot(wl);
   }
   for (int p = w.nf; p < n; ++p) lamb[w.fixed_by[w.perm[p]]] = -w.g[p];
 }
 
-/// Wrong-sign test of one multiplier; updates the choice (largest |λ|) and the decided flag.
-void testSign(RowStatus s, double lam, double tol, char& decided, double& best, bool& chosen) {
-  if (s != RowStatus::Lower && s != RowStatus::Upper) return;
-  if (decided) return;
-  const double signed_lam = s == RowStatus::Upper ? lam : -lam;  // ≥ 0 when correct
-  if (signed_lam < -tol) {
-    if (-signed_lam > best) { best = -signed_lam; chosen = true; }
-  } else if (signed_lam > tol) {
-    decided = 1;
+/// Lists the candidates of the wrong-sign test (w.sign_*): the active inequality rows (Lower or Upper) not
+/// held by the anti-cycling rule, in test order; clears their decided flags.
+void listSignCandidates(SolverWorkspace& w, const Hierarchy& h) {
+  const int hb = h.has_bounds ? 1 : 0;
+  int c = 0;
+  auto take = [&](int q, int i, RowStatus s) {
+    if ((s != RowStatus::Lower && s != RowStatus::Upper) || w.held[q][i]) return;
+    w.sign_level[c] = q;
+    w.sign_row[c] = i;
+    w.sign_upper[c] = s == RowStatus::Upper ? 1 : 0;
+    w.decided[q][i] = 0;
+    ++c;
+  };
+  if (hb)
+    for (int i = 0; i < h.bounds.count; ++i) take(0, i, h.bounds.status[i]);
+  for (int k = 0; k < static_cast<int>(h.levels.size()); ++k) {
+    const GeneralLevel& lev = h.levels[k];
+    for (int i = 0; i < lev.rows; ++i) take(k + hb, i, lev.status[i]);
+    w.sign_end[k] = c;
   }
 }
 
@@ -146,30 +186,29 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
   const int hb = h.has_bounds ? 1 : 0;
   drop_level = -2;
   drop_row = -1;
-  if (hb) for (int i = 0; i < h.bounds.count; ++i) w.decided[0][i] = 0;
-  for (int k = 0; k < L; ++k)
-    for (int i = 0; i < h.levels[k].rows; ++i) w.decided[k + hb][i] = 0;
+  listSignCandidates(w, h);
   const double tol = st.multiplier_tolerance;
   for (int l = 0; l < L; ++l) {
     levelMultipliers(w, h, l);
     storeMultipliers(w, h, l);
     const int col = l + hb;
+    // Problem l tests the candidates on the bounds and levels 0..l that no earlier problem decided (a
+    // multiplier beyond the tolerance): a wrong sign picks the largest |λ| (the first one on ties).
     double best = tol;
-    if (hb) {
-      for (int i = 0; i < h.bounds.count; ++i) {
-        if (w.held[0][i]) continue;  // re-added at a zero step right after its drop (solver.cpp)
-        bool chosen = false;
-        testSign(h.bounds.status[i], w.lam_lex[0](i, col), tol, w.decided[0][i], best, chosen);
-        if (chosen) { drop_level = -1; drop_row = i; }
-      }
-    }
-    for (int j = 0; j <= l; ++j) {
-      const GeneralLevel& lev = h.levels[j];
-      for (int i = 0; i < lev.rows; ++i) {
-        if (w.held[j + hb][i]) continue;
-        bool chosen = false;
-        testSign(lev.status[i], w.lam_lex[j + hb](i, col), tol, w.decided[j + hb][i], best, chosen);
-        if (chosen) { drop_level = j; drop_row = i; }
+    for (int c = 0; c < w.sign_end[l]; ++c) {
+      const int q = w.sign_level[c], i = w.sign_row[c];
+      char& decided = w.decided[q][i];
+      if (decided) continue;
+      const double lam = w.lam_lex[q](i, col);
+      const double signed_lam = w.sign_upper[c] ? lam : -lam;  // ≥ 0 when correct
+      if (signed_lam < -tol) {
+        if (-signed_lam > best) {
+          best = -signed_lam;
+          drop_level = q - hb;  // −1: a simple bound
+          drop_row = i;
+        }
+      } else if (signed_lam > tol) {
+        decided = 1;
       }
     }
     if (drop_level != -2) return;
@@ -195,7 +234,6 @@ void computeOutputs(SolverWorkspace& w, const Hierarchy& h) {
   for (int k = 0; k < L; ++k) {
     const GeneralLevel& lev = h.levels[k];
     const int m = lev.rows;
-    rowProducts(w, h, k, w.x, w.s[k], false);
     double sum = 0.0;
     for (int i = 0; i < m; ++i) {
       const double si = w.s[k][i];

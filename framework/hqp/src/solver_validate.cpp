@@ -24,16 +24,75 @@ const char* pre(const GeneralLevel& lev) { return lev.name.empty() ? "" : " ("; 
 const char* nm(const GeneralLevel& lev) { return lev.name.c_str(); }
 const char* post(const GeneralLevel& lev) { return lev.name.empty() ? "" : ")"; }
 
-/// Whether any of a[0..3] is nonzero (nan counts as nonzero), without a branch per element.
-bool anyNonzero4(const double* a) {
+/// Whether any of a[0..7] is nonzero (nan counts as nonzero), without a branch per element: the bit patterns
+/// are or-ed (only ±0 give ±0) and compared once.
+bool anyNonzero8(const double* a) {
+#if defined(__SSE2__)
+  const __m128d lo = _mm_or_pd(_mm_loadu_pd(a), _mm_loadu_pd(a + 2));
+  const __m128d hi = _mm_or_pd(_mm_loadu_pd(a + 4), _mm_loadu_pd(a + 6));
+  return _mm_movemask_pd(_mm_cmpneq_pd(_mm_or_pd(lo, hi), _mm_setzero_pd())) != 0;
+#else
+  bool any = false;
+  for (int q = 0; q < 8; ++q) any |= a[q] != 0.0;
+  return any;
+#endif
+}
+
+/// Bit q set when a[q] ≠ 0 (nan included), q < 4.
+unsigned nonzeroMask4(const double* a) {
 #if defined(__SSE2__)
   const __m128d zero = _mm_setzero_pd();
-  const __m128d lo = _mm_cmpneq_pd(_mm_loadu_pd(a), zero);
-  const __m128d hi = _mm_cmpneq_pd(_mm_loadu_pd(a + 2), zero);
-  return _mm_movemask_pd(_mm_or_pd(lo, hi)) != 0;
+  return static_cast<unsigned>(_mm_movemask_pd(_mm_cmpneq_pd(_mm_loadu_pd(a), zero)) |
+                               (_mm_movemask_pd(_mm_cmpneq_pd(_mm_loadu_pd(a + 2), zero)) << 2));
 #else
-  return (a[0] != 0.0) | (a[1] != 0.0) | (a[2] != 0.0) | (a[3] != 0.0);
+  return (a[0] != 0.0) | (a[1] != 0.0) << 1 | (a[2] != 0.0) << 2 | (a[3] != 0.0) << 3;
 #endif
+}
+
+/// Nonzero lists of the rows of the column-major block A (rows × n, leading dimension lda): row i's list
+/// holds count[i] entries at var/val[i * nv ...] in column order. Returns whether an entry is not finite.
+/// Sizes are passed by value so that the stores into the lists do not force reloading them.
+bool buildNonzeroLists(const double* A, std::size_t lda, int rows, int n, std::size_t nv, int* count, int* var,
+                       double* val) {
+  for (int i = 0; i < rows; ++i) count[i] = 0;
+  double check = 0.0;  // Σ (a − a) over the nonzeros: 0 when all are finite, nan otherwise
+  // Rows i .. i+3 of column j, nonzero mask m: each entry is written, and kept (count advanced) when nonzero.
+  auto append4 = [&](int i, int j, const double* a, unsigned m) {
+    for (int q = 0; q < 4; ++q) {
+      const std::size_t e = (i + q) * nv + count[i + q];
+      var[e] = j;
+      val[e] = a[i + q];
+      count[i + q] += (m >> q) & 1u;
+      check += a[i + q] - a[i + q];
+    }
+  };
+  const int body8 = rows & ~7, body4 = rows & ~3;
+  for (int j = 0; j < n; ++j) {
+    const double* a = A + j * lda;
+    for (int i = 0; i < body8; i += 8) {
+      if (!anyNonzero8(a + i)) continue;
+      const unsigned lo = nonzeroMask4(a + i), hi = nonzeroMask4(a + i + 4);
+      if (lo) append4(i, j, a, lo);
+      if (hi) append4(i + 4, j, a, hi);
+    }
+    if (body8 < body4) {
+      const unsigned m = nonzeroMask4(a + body8);
+      if (m) append4(body8, j, a, m);
+    }
+    if (body4 < rows) {  // the last 1-3 rows (all of a small level), tested together
+      bool any = false;
+      for (int i = body4; i < rows; ++i) any |= a[i] != 0.0;
+      if (any)
+        for (int i = body4; i < rows; ++i) {
+          const std::size_t e = i * nv + count[i];
+          var[e] = j;
+          val[e] = a[i];
+          count[i] += a[i] != 0.0 ? 1 : 0;
+          check += a[i] - a[i];
+        }
+    }
+  }
+  return !(check == 0.0);
 }
 
 }  // namespace
@@ -102,35 +161,15 @@ bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eig
       if (!(wt > 0.0) || !std::isfinite(wt))
         return fail(w, "level %d%s%s%s, row %d: weight = %g, expected a finite value > 0", q, pre(lev), nm(lev), post(lev), i, wt);
     }
-    // Nonzeros of each row (the factorisation gathers rows from them) and finiteness (a − a ≠ 0 for inf
-    // and nan), in one pass over A in its storage order (column-major), appending to each row's list.
-    // Most entries are zero in a pattern that defeats branch prediction: 4 rows of a column are tested at
-    // once and skipped together when all zero (measured 3 µs instead of 8–10 µs on test_01.dat).
-    bool bad = false;
+    // Nonzeros of each row (the factorisation gathers rows from them) and finiteness, in one pass over A
+    // in its storage order (column-major), appending to each row's list. Most entries are zero in a pattern
+    // that defeats branch prediction: 8 rows of a column are tested at once and skipped together when all
+    // zero, then 4 (measured 3 µs instead of 8–10 µs on test_01.dat for 4 at once).
     const int base = w.row_base[k];
     const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
-    const std::size_t lda = static_cast<std::size_t>(lev.A.rows());
-    int* count = w.nz_count.data() + base;
-    for (int i = 0; i < lev.rows; ++i) count[i] = 0;
-    int* var = w.nz_var.data() + base * nv;
-    double* val = w.nz_val.data() + base * nv;
-    auto append = [&](int i, int j, double aij) {  // branch-free: written always, kept when nonzero
-      const std::size_t e = i * nv + count[i];
-      var[e] = j;
-      val[e] = aij;
-      count[i] += aij != 0.0 ? 1 : 0;  // nan and ±inf count as nonzero
-      bad |= !(aij - aij == 0.0);
-    };
-    for (int j = 0; j < h.n; ++j) {
-      const double* a = lev.A.data() + j * lda;
-      int i = 0;
-      for (; i + 4 <= lev.rows; i += 4) {
-        if (anyNonzero4(a + i))
-          for (int q = 0; q < 4; ++q) append(i + q, j, a[i + q]);
-      }
-      for (; i < lev.rows; ++i)
-        if (a[i] != 0.0) append(i, j, a[i]);
-    }
+    const bool bad = buildNonzeroLists(lev.A.data(), static_cast<std::size_t>(lev.A.rows()), lev.rows, h.n, nv,
+                                       w.nz_count.data() + base, w.nz_var.data() + base * nv,
+                                       w.nz_val.data() + base * nv);
     if (bad) {
       for (int i = 0; i < lev.rows; ++i)
         for (int j = 0; j < h.n; ++j) {
