@@ -1,11 +1,13 @@
 // Factorisation of the working set: fixed-variable elimination, per-level Gaussian elimination of the
 // higher levels' pivot variables, per-level column-pivoted Householder QR, back substitution.
 #include "solver_internal.hpp"
+#include "solver_householder.hpp"
 
 #include <Eigen/Householder>
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace stride::hqp::detail {
@@ -299,60 +301,118 @@ void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k) {
 }
 
 /// Column-pivoted Householder QR of level k's block on positions [col0, nf), applied to its rhs.
+/// The row pattern of every column is tracked (RowMask, blocks of ≤ 64 rows): a reflector touches only the
+/// rows where its pivot column may be nonzero and only the columns with an entry on those rows (the
+/// others, structurally zero columns included, are unchanged and keep their norms). Larger blocks are
+/// factorised as dense, their zero columns moved out of the reflectors' way.
 void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   LevelFactor& F = w.lf[k];
-  const int m = F.m, c0 = F.col0, nf = w.nf;
-  const int rows_so_far = F.row0 + m;
+  const int m = F.m, c0 = F.col0, nf = w.nf, b = F.row0;
+  const int rows_so_far = b + m;
   F.rank = 0;
   if (m == 0 || c0 >= nf) return;
-  // Column norms; structurally zero columns go to the end so the reflectors skip them.
+  constexpr int kMaxCols = 256;  // patterns and column lists on the stack (no allocation)
+  const bool tracked = m <= 64 && nf - c0 <= kMaxCols;
+  RowMask mask_storage[kMaxCols];
+  int list[kMaxCols];
+  RowMask* mask = mask_storage - c0;  // mask[p], p in [c0, nf)
   double maxnorm = 0.0;
   for (int p = c0; p < nf; ++p) {
-    const double c = w.M.col(p).segment(F.row0, m).squaredNorm();
+    const double c = tracked ? squaredNormAndPattern(&w.M(b, p), m, mask[p]) : w.M.col(p).segment(b, m).squaredNorm();
     w.colnorm[p] = c;
     w.colnorm0[p] = c;
     maxnorm = std::max(maxnorm, c);
   }
+  // Structurally zero columns go to the end (cheaper than skipping them at every step).
   int end = nf;
   for (int p = c0; p < end;) {
-    if (w.colnorm[p] == 0.0) swapPositions(w, p, --end, rows_so_far);
-    else ++p;
+    if (w.colnorm[p] == 0.0) {
+      swapPositions(w, p, --end, rows_so_far);
+      if (tracked) std::swap(mask[p], mask[end]);
+    } else {
+      ++p;
+    }
   }
   const double threshold = st.rank_tolerance * std::max(1.0, maxnorm);
   const int steps = std::min(m, end - c0);
+  int off[64];
+  double vs[64];
+  double* ys[4];
   int j = 0;
   for (; j < steps; ++j) {
     const int pc = c0 + j;
-    int best = pc;
-    for (int p = pc + 1; p < end; ++p)
-      if (w.colnorm[p] > w.colnorm[best]) best = p;
-    if (w.colnorm[best] <= threshold) break;
-    // Threshold pivoting: among columns within a factor 4 of the largest squared norm, prefer a variable
-    // without a simple bound, so that activating bounds later rarely hits a pivot of this level (which
-    // would force refactorising it).
-    if (w.bound_of[w.perm[best]] >= 0) {
-      const double good = 0.25 * w.colnorm[best];
-      int alt = -1;
-      for (int p = pc; p < end; ++p)
-        if (w.bound_of[w.perm[p]] < 0 && w.colnorm[p] >= good && (alt < 0 || w.colnorm[p] > w.colnorm[alt]))
-          alt = p;
-      if (alt >= 0) best = alt;
+    // Pivot: the largest remaining norm; threshold pivoting: among columns within a factor 4 of it, prefer
+    // a variable without a simple bound (the largest such), so that activating bounds later rarely hits a
+    // pivot of this level (which would force refactorising it).
+    int best = pc, alt = -1;
+    double cbest = w.colnorm[pc], calt = -1.0;
+    for (int p = pc; p < end; ++p) {
+      const double c = w.colnorm[p];
+      if (c > cbest) {
+        cbest = c;
+        best = p;
+      }
+      if (c > calt && w.bound_of[w.perm[p]] < 0) {
+        calt = c;
+        alt = p;
+      }
     }
+    if (w.colnorm[best] <= threshold) break;
+    if (w.bound_of[w.perm[best]] >= 0 && alt >= 0 && w.colnorm[alt] >= 0.25 * w.colnorm[best]) best = alt;
     swapPositions(w, pc, best, rows_so_far);
-    auto col = w.M.col(pc).segment(F.row0 + j, m - j);
+    if (tracked) std::swap(mask[pc], mask[best]);
     double tau = 0.0, beta = 0.0;
-    col.makeHouseholderInPlace(tau, beta);
-    w.tau[F.row0 + j] = tau;
-    w.M(F.row0 + j, pc) = beta;
-    const double* v = &w.M(F.row0 + j + 1, pc);
-    const int len = m - j - 1;
-    reflect(v, len, tau, &w.rhs[F.row0 + j]);
-    for (int p = pc + 1; p < end; ++p) {
-      reflect(v, len, tau, &w.M(F.row0 + j, p));
-      const double top = w.M(F.row0 + j, p);
+    makeReflector(&w.M(b + j, pc), m - j - 1, tau, beta);
+    w.tau[b + j] = tau;
+    w.M(b + j, pc) = beta;
+    const double* v = &w.M(b + j + 1, pc);
+    // Support of the reflector (rows j .. j + hi, n of them below j at offsets off) and the columns it
+    // changes or whose norm loses row j.
+    int n = m - j - 1, hi = n, nc = 0;
+    if (tracked) {
+      const RowMask below = tau == 0.0 ? 0 : mask[pc] & ~((RowMask{2} << j) - 1);
+      const RowMask support = below | (RowMask{1} << j);
+      n = 0;
+      for (RowMask bits = below; bits != 0; bits &= bits - 1) {
+        const int i = std::countr_zero(bits);
+        off[n] = i - j;
+        vs[n] = v[i - j - 1];
+        ++n;
+      }
+      hi = n == 0 ? 0 : off[n - 1];
+      for (int p = pc + 1; p < end; ++p) {
+        if ((mask[p] & support) == 0) continue;
+        mask[p] |= support;
+        list[nc++] = p;
+      }
+    } else {
+      for (int p = pc + 1; p < end; ++p) list[nc++] = p;
+    }
+    if (tau != 0.0) {
+      // The vector kernel over rows j .. j + hi when the support fills at least half of them, else only
+      // the support rows.
+      const bool dense = 2 * n >= hi;
+      ys[0] = &w.rhs[b + j];
+      if (dense) reflectColumns<1>(v, hi, tau, ys);
+      else reflectColumnsSparse<1>(vs, off, n, tau, ys);
+      int c = 0;
+      for (; c + 4 <= nc; c += 4) {
+        for (int q = 0; q < 4; ++q) ys[q] = &w.M(b + j, list[c + q]);
+        if (dense) reflectColumns<4>(v, hi, tau, ys);
+        else reflectColumnsSparse<4>(vs, off, n, tau, ys);
+      }
+      for (; c < nc; ++c) {
+        ys[0] = &w.M(b + j, list[c]);
+        if (dense) reflectColumns<1>(v, hi, tau, ys);
+        else reflectColumnsSparse<1>(vs, off, n, tau, ys);
+      }
+    }
+    for (int c = 0; c < nc; ++c) {
+      const int p = list[c];
+      const double top = w.M(b + j, p);
       w.colnorm[p] -= top * top;
       if (w.colnorm[p] <= 1e-6 * w.colnorm0[p])  // cancellation: recompute the remaining norm
-        w.colnorm[p] = w.M.col(p).segment(F.row0 + j + 1, m - j - 1).squaredNorm();
+        w.colnorm[p] = w.M.col(p).segment(b + j + 1, m - j - 1).squaredNorm();
     }
   }
   F.rank = j;

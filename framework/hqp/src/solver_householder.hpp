@@ -1,0 +1,137 @@
+// Householder kernels of the per-level QR (solver_factor.cpp; not installed).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
+namespace stride::hqp::detail {
+
+/// Row pattern of one column of a level's block: bit i set when row i may be nonzero (a superset of the
+/// nonzeros). Blocks of more than 64 rows are factorised as dense.
+using RowMask = std::uint64_t;
+
+/// Two doubles in one vector register (GCC/Clang vector extension; SSE2 on x86-64, NEON on AArch64).
+using Double2 = double __attribute__((vector_size(16)));
+
+inline Double2 load2(const double* p) {
+  Double2 r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+
+inline void store2(double* p, Double2 x) { std::memcpy(p, &x, sizeof x); }
+
+/// Applies H = I − τ u uᵀ, u = [1; v] (v of length len), to the C columns y[c] (each of length len + 1) in
+/// one pass: C independent dot products two rows at a time, then C axpys, so the loads of v are shared and
+/// the dependency chains of the sums overlap.
+template <int C>
+inline void reflectColumns(const double* v, int len, double tau, double* const* y) {
+  Double2 acc[C];
+  for (int c = 0; c < C; ++c) acc[c] = Double2{0.0, 0.0};
+  int i = 0;
+  for (; i + 2 <= len; i += 2) {
+    const Double2 vi = load2(v + i);
+    for (int c = 0; c < C; ++c) acc[c] += vi * load2(y[c] + 1 + i);
+  }
+  double d[C];
+  for (int c = 0; c < C; ++c) d[c] = y[c][0] + (acc[c][0] + acc[c][1]);
+  if (i < len)
+    for (int c = 0; c < C; ++c) d[c] += v[i] * y[c][1 + i];
+  Double2 dd[C];
+  for (int c = 0; c < C; ++c) {
+    d[c] *= tau;
+    y[c][0] -= d[c];
+    dd[c] = Double2{d[c], d[c]};
+  }
+  for (i = 0; i + 2 <= len; i += 2) {
+    const Double2 vi = load2(v + i);
+    for (int c = 0; c < C; ++c) store2(y[c] + 1 + i, load2(y[c] + 1 + i) - dd[c] * vi);
+  }
+  if (i < len)
+    for (int c = 0; c < C; ++c) y[c][1 + i] -= d[c] * v[i];
+}
+
+/// As reflectColumns for a reflector with sparse support u = e_0 + Σ_s v[s] e_{off[s]} (len entries, off
+/// increasing, ≥ 1): only the rows of the support are read and written.
+template <int C>
+inline void reflectColumnsSparse(const double* v, const int* off, int len, double tau, double* const* y) {
+  double d[C];
+  for (int c = 0; c < C; ++c) d[c] = y[c][0];
+  for (int s = 0; s < len; ++s) {
+    const double vs = v[s];
+    const int o = off[s];
+    for (int c = 0; c < C; ++c) d[c] += vs * y[c][o];
+  }
+  for (int c = 0; c < C; ++c) {
+    d[c] *= tau;
+    y[c][0] -= d[c];
+  }
+  for (int s = 0; s < len; ++s) {
+    const double vs = v[s];
+    const int o = off[s];
+    for (int c = 0; c < C; ++c) y[c][o] -= d[c] * vs;
+  }
+}
+
+/// Bit 0: x[0] ≠ 0, bit 1: x[1] ≠ 0.
+inline unsigned nonzeroBits(Double2 x) {
+#ifdef __SSE2__
+  return static_cast<unsigned>(_mm_movemask_pd(_mm_cmpneq_pd(x, _mm_setzero_pd())));
+#else
+  return static_cast<unsigned>(x[0] != 0.0) | (static_cast<unsigned>(x[1] != 0.0) << 1);
+#endif
+}
+
+/// Squared norm of x[0 .. m) (m ≤ 64) and its pattern (bit i set when x[i] ≠ 0), in one pass.
+inline double squaredNormAndPattern(const double* x, int m, RowMask& pattern) {
+  Double2 acc{0.0, 0.0};
+  RowMask bits = 0;
+  int i = 0;
+  for (; i + 2 <= m; i += 2) {
+    const Double2 xi = load2(x + i);
+    acc += xi * xi;
+    bits |= static_cast<RowMask>(nonzeroBits(xi)) << i;
+  }
+  double sum = acc[0] + acc[1];
+  if (i < m) {
+    sum += x[i] * x[i];
+    bits |= static_cast<RowMask>(x[i] != 0.0) << i;
+  }
+  pattern = bits;
+  return sum;
+}
+
+/// Householder reflector of x = [α; t] (t of length len): H = I − τ u uᵀ, u = [1; v], H x = β e_0. v
+/// overwrites t. Eigen's makeHouseholder formulas (β = −sign(α) ‖x‖, v = t / (α − β), τ = (β − α) / β; τ = 0,
+/// β = α when t is zero), with one reciprocal instead of len divisions.
+inline void makeReflector(double* x, int len, double& tau, double& beta) {
+  const double alpha = x[0];
+  double* t = x + 1;
+  Double2 acc{0.0, 0.0};
+  int i = 0;
+  for (; i + 2 <= len; i += 2) {
+    const Double2 ti = load2(t + i);
+    acc += ti * ti;
+  }
+  double tail = acc[0] + acc[1];
+  if (i < len) tail += t[i] * t[i];
+  if (tail <= std::numeric_limits<double>::min()) {
+    tau = 0.0;
+    beta = alpha;
+    for (i = 0; i < len; ++i) t[i] = 0.0;
+    return;
+  }
+  beta = std::sqrt(alpha * alpha + tail);
+  if (alpha >= 0.0) beta = -beta;
+  const double scale = 1.0 / (alpha - beta);
+  for (i = 0; i < len; ++i) t[i] *= scale;
+  tau = (beta - alpha) / beta;
+}
+
+}  // namespace stride::hqp::detail
