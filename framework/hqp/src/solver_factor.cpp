@@ -187,16 +187,57 @@ void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   if (j > 0) A.topLeftCorner(j, j).triangularView<Eigen::Lower>().solveInPlace(g.head(j));
 }
 
+/// eliminate() for T ≤ 4 touched rows against level i (rank r ≤ kMaxRank): the rows of G are kept
+/// contiguous in buf (T × r) so that every product is T dot products sharing one pass over a column of R
+/// or of level i's pivot equations.
+template <int T>
+void eliminateRows(SolverWorkspace& w, const LevelFactor& F, const LevelFactor& Fi, double* buf) {
+  const int r = Fi.rank, nf = w.nf;
+  double* g[T];
+  for (int q = 0; q < T; ++q) {
+    g[q] = buf + q * r;
+    for (int c = 0; c < r; ++c) g[q][c] = w.M(F.row0 + q, Fi.col0 + c);
+  }
+  double s[T];
+  for (int c = 0; c < r; ++c) {  // G R = A_P, column by column
+    const double* Rc = &w.M(Fi.row0, Fi.col0 + c);
+    dotRows<T>(g, Rc, c, s);
+    for (int q = 0; q < T; ++q) g[q][c] = (g[q][c] - s[q]) / Rc[c];
+  }
+  for (int q = 0; q < T; ++q)
+    for (int c = 0; c < r; ++c) w.M(F.row0 + q, Fi.col0 + c) = g[q][c];
+  // Level i's pivot equations are often zero on many columns (variables it does not involve).
+  for (int p = Fi.col0 + r; p < nf; ++p) {
+    const double* E = &w.M(Fi.row0, p);
+    if (allZero(E, r)) continue;
+    dotRows<T>(g, E, r, s);
+    for (int q = 0; q < T; ++q) w.M(F.row0 + q, p) -= s[q];
+  }
+  dotRows<T>(g, &w.rhs[Fi.row0], r, s);
+  for (int q = 0; q < T; ++q) w.rhs[F.row0 + q] -= s[q];
+}
+
 /// Substitutes the pivot variables of every higher level into the touched rows of level k. The
 /// elimination multipliers G_{k,i} = M_k[:, P_i] R_i⁻¹ overwrite the pivot positions P_i.
 void eliminate(SolverWorkspace& w, int k) {
   const LevelFactor& F = w.lf[k];
   const int t = F.touched, nf = w.nf;
   if (t == 0) return;
+  constexpr int kMaxRank = 256;
+  double buf[4 * kMaxRank];  // rows of G for the small-block kernels (no allocation)
   for (int i = 0; i < k; ++i) {
     const LevelFactor& Fi = w.lf[i];
     const int r = Fi.rank;
     if (r == 0) continue;
+    if (t <= 4 && r <= kMaxRank) {
+      switch (t) {
+        case 1: eliminateRows<1>(w, F, Fi, buf); break;
+        case 2: eliminateRows<2>(w, F, Fi, buf); break;
+        case 3: eliminateRows<3>(w, F, Fi, buf); break;
+        default: eliminateRows<4>(w, F, Fi, buf); break;
+      }
+      continue;
+    }
     auto G = w.M.block(F.row0, Fi.col0, t, r);
     const auto R = w.M.block(Fi.row0, Fi.col0, r, r);
     for (int c = 0; c < r; ++c) {

@@ -134,4 +134,27 @@ inline void makeReflector(double* x, int len, double& tau, double& beta) {
   tau = (beta - alpha) / beta;
 }
 
+/// s[q] = Σ_i g[q][i] x[i], i < len, for the T rows g[q]: T dot products sharing the loads of x.
+template <int T>
+inline void dotRows(const double* const* g, const double* x, int len, double* s) {
+  Double2 acc[T];
+  for (int q = 0; q < T; ++q) acc[q] = Double2{0.0, 0.0};
+  int i = 0;
+  for (; i + 2 <= len; i += 2) {
+    const Double2 xi = load2(x + i);
+    for (int q = 0; q < T; ++q) acc[q] += load2(g[q] + i) * xi;
+  }
+  for (int q = 0; q < T; ++q) s[q] = acc[q][0] + acc[q][1];
+  if (i < len)
+    for (int q = 0; q < T; ++q) s[q] += g[q][i] * x[i];
+}
+
+/// Whether x[0 .. n) is all zero (two entries per test).
+inline bool allZero(const double* x, int n) {
+  int i = 0;
+  for (; i + 2 <= n; i += 2)
+    if (nonzeroBits(load2(x + i)) != 0) return false;
+  return i == n || x[i] == 0.0;
+}
+
 }  // namespace stride::hqp::detail
