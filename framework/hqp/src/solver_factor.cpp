@@ -37,53 +37,44 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
   F.row0 = k == 0 ? 0 : w.lf[k - 1].row0 + w.lf[k - 1].m;
   F.col0 = k == 0 ? 0 : w.lf[k - 1].col0 + w.lf[k - 1].rank;
   const GeneralLevel& lev = h.levels[k];
-  const int nf = w.nf;
+  const int nf = w.nf, c0 = F.col0;
   const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
   const int base = w.row_base[k];
   int m = 0;
+  for (int i = 0; i < lev.rows; ++i) m += isActive(lev.status[i]) ? 1 : 0;
+  F.m = m;
+  F.rank = 0;
+  // Dense rows: all rows of a level but the last (whose touched rows are built reduced by
+  // reduceLastLevel and whose untouched rows stay sparse).
+  const bool dense = !last && m > 0;
+  if (dense)
+    for (int p = 0; p < nf; ++p) setZero(&w.M(F.row0, p), m);
+  // One pass over the active rows: touched rows from the top of the block, the others from the bottom.
+  int top = F.row0, bottom = F.row0 + m - 1;
   for (int i = 0; i < lev.rows; ++i) {
     if (!isActive(lev.status[i])) continue;
     // touched: an entry on a higher pivot; fixed variables go to the right-hand side
     bool touched = false;
     double b = activeBound(lev.status[i], lev.lb[i], lev.ub[i]);
     const std::size_t e0 = (base + i) * nv;
-    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+    const int cnt = w.nz_count[base + i];
+    for (int e = 0; e < cnt; ++e) {
       const int j = w.nz_var[e0 + e];
       const int p = w.pos_of[j];
       if (p >= nf) b -= w.nz_val[e0 + e] * w.x[j];
-      else touched = touched || p < F.col0;
+      else touched |= p < c0;
     }
-    w.act[m] = i;
-    w.flag[m] = touched ? 1 : 0;
-    w.bval[m] = b;
-    ++m;
-  }
-  F.m = m;
-  F.rank = 0;
-  int top = F.row0, bottom = F.row0 + m - 1;
-  for (int c = 0; c < m; ++c) {
-    const int r = w.flag[c] ? top++ : bottom--;
-    w.rpos[c] = r;
-    w.rowmap[r] = w.act[c];
-    w.rhs[r] = lev.weight[w.act[c]] * w.bval[c];
-  }
-  F.touched = top - F.row0;
-  // Dense rows: all rows of a level but the last (whose touched rows are built reduced by
-  // reduceLastLevel and whose untouched rows stay sparse).
-  const int dense = last ? 0 : m;
-  if (dense == 0) return;
-  for (int p = 0; p < nf; ++p) w.M.col(p).segment(F.row0, dense).setZero();
-  for (int c = 0; c < m; ++c) {
-    const int r = w.rpos[c];
-    if (r >= F.row0 + dense) continue;
-    const int i = w.act[c];
+    const int r = touched ? top++ : bottom--;
     const double wt = lev.weight[i];
-    const std::size_t e0 = (base + i) * nv;
-    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+    w.rowmap[r] = i;
+    w.rhs[r] = wt * b;
+    if (!dense) continue;
+    for (int e = 0; e < cnt; ++e) {
       const int p = w.pos_of[w.nz_var[e0 + e]];
       if (p < nf) w.M(r, p) = wt * w.nz_val[e0 + e];
     }
   }
+  F.touched = top - F.row0;
 }
 
 void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k);

@@ -157,4 +157,20 @@ inline bool allZero(const double* x, int n) {
   return i == n || x[i] == 0.0;
 }
 
+/// x[0 .. n) = 0; a few entries by direct stores (a library call costs more than storing them).
+inline void setZero(double* x, int n) {
+  switch (n) {
+    case 8: x[7] = 0.0; [[fallthrough]];
+    case 7: x[6] = 0.0; [[fallthrough]];
+    case 6: x[5] = 0.0; [[fallthrough]];
+    case 5: x[4] = 0.0; [[fallthrough]];
+    case 4: x[3] = 0.0; [[fallthrough]];
+    case 3: x[2] = 0.0; [[fallthrough]];
+    case 2: x[1] = 0.0; [[fallthrough]];
+    case 1: x[0] = 0.0; [[fallthrough]];
+    case 0: return;
+    default: std::memset(x, 0, sizeof(double) * static_cast<std::size_t>(n));
+  }
+}
+
 }  // namespace stride::hqp::detail
