@@ -422,29 +422,27 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     }
     if (tau != 0.0) {
       // The vector kernel over rows j .. j + hi when the support fills at least half of them, else only
-      // the support rows.
+      // the support rows. The right-hand side is one more column; groups of 4, then one group of 1–3.
       const bool dense = 2 * n >= hi;
-      ys[0] = &w.rhs[b + j];
-      if (dense) reflectColumns<1>(v, hi, tau, ys);
-      else reflectColumnsSparse<1>(vs, off, n, tau, ys);
-      int c = 0;
-      for (; c + 4 <= nc; c += 4) {
-        for (int q = 0; q < 4; ++q) ys[q] = &w.M(b + j, list[c + q]);
-        if (dense) reflectColumns<4>(v, hi, tau, ys);
-        else reflectColumnsSparse<4>(vs, off, n, tau, ys);
-      }
-      for (; c < nc; ++c) {
-        ys[0] = &w.M(b + j, list[c]);
-        if (dense) reflectColumns<1>(v, hi, tau, ys);
-        else reflectColumnsSparse<1>(vs, off, n, tau, ys);
+      for (int c = -1; c < nc;) {
+        const int g = std::min(4, nc - c);
+        for (int q = 0; q < g; ++q) ys[q] = c + q < 0 ? &w.rhs[b + j] : &w.M(b + j, list[c + q]);
+        switch (g) {
+          case 4: dense ? reflectColumns<4>(v, hi, tau, ys) : reflectColumnsSparse<4>(vs, off, n, tau, ys); break;
+          case 3: dense ? reflectColumns<3>(v, hi, tau, ys) : reflectColumnsSparse<3>(vs, off, n, tau, ys); break;
+          case 2: dense ? reflectColumns<2>(v, hi, tau, ys) : reflectColumnsSparse<2>(vs, off, n, tau, ys); break;
+          default: dense ? reflectColumns<1>(v, hi, tau, ys) : reflectColumnsSparse<1>(vs, off, n, tau, ys); break;
+        }
+        c += g;
       }
     }
+    if (j + 1 == steps) continue;  // no pivot to choose after the last step
     for (int c = 0; c < nc; ++c) {
       const int p = list[c];
       const double top = w.M(b + j, p);
       w.colnorm[p] -= top * top;
       if (w.colnorm[p] <= 1e-6 * w.colnorm0[p])  // cancellation: recompute the remaining norm
-        w.colnorm[p] = w.M.col(p).segment(b + j + 1, m - j - 1).squaredNorm();
+        w.colnorm[p] = squaredNorm(&w.M(b + j + 1, p), m - j - 1);
     }
   }
   F.rank = j;

@@ -173,4 +173,17 @@ inline void setZero(double* x, int n) {
   }
 }
 
+/// Σ x_i² over x[0 .. n).
+inline double squaredNorm(const double* x, int n) {
+  Double2 acc{0.0, 0.0};
+  int i = 0;
+  for (; i + 2 <= n; i += 2) {
+    const Double2 xi = load2(x + i);
+    acc += xi * xi;
+  }
+  double sum = acc[0] + acc[1];
+  if (i < n) sum += x[i] * x[i];
+  return sum;
+}
+
 }  // namespace stride::hqp::detail
