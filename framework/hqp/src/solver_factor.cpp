@@ -179,7 +179,7 @@ void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
 }
 
 /// eliminate() for T ≤ 4 touched rows against level i (rank r ≤ kMaxRank): the rows of G are kept
-/// contiguous in buf (T × r) so that every product is T dot products sharing one pass over a column of R
+/// contiguous in buf ((T + 1) × r) so that every product is T dot products sharing one pass over a column of R
 /// or of level i's pivot equations.
 template <int T>
 void eliminateRows(SolverWorkspace& w, const LevelFactor& F, const LevelFactor& Fi, double* buf) {
@@ -189,11 +189,15 @@ void eliminateRows(SolverWorkspace& w, const LevelFactor& F, const LevelFactor& 
     g[q] = buf + q * r;
     for (int c = 0; c < r; ++c) g[q][c] = w.M(F.row0 + q, Fi.col0 + c);
   }
+  // G R = A_P, column by column; the reciprocals of R's diagonal first (independent divisions, off the
+  // chain of dependent columns), kept in the last row of buf.
+  double* inv = buf + T * r;
+  for (int c = 0; c < r; ++c) inv[c] = 1.0 / w.M(Fi.row0 + c, Fi.col0 + c);
   double s[T];
-  for (int c = 0; c < r; ++c) {  // G R = A_P, column by column
+  for (int c = 0; c < r; ++c) {
     const double* Rc = &w.M(Fi.row0, Fi.col0 + c);
     dotRows<T>(g, Rc, c, s);
-    for (int q = 0; q < T; ++q) g[q][c] = (g[q][c] - s[q]) / Rc[c];
+    for (int q = 0; q < T; ++q) g[q][c] = (g[q][c] - s[q]) * inv[c];
   }
   for (int q = 0; q < T; ++q)
     for (int c = 0; c < r; ++c) w.M(F.row0 + q, Fi.col0 + c) = g[q][c];
@@ -215,7 +219,7 @@ void eliminate(SolverWorkspace& w, int k) {
   const int t = F.touched, nf = w.nf;
   if (t == 0) return;
   constexpr int kMaxRank = 256;
-  double buf[4 * kMaxRank];  // rows of G for the small-block kernels (no allocation)
+  double buf[5 * kMaxRank];  // rows of G and reciprocals for the small-block kernels (no allocation)
   for (int i = 0; i < k; ++i) {
     const LevelFactor& Fi = w.lf[i];
     const int r = Fi.rank;
