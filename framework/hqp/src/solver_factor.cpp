@@ -427,7 +427,7 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     if (tau != 0.0) {
       // The vector kernel over rows j .. j + hi when the support fills at least half of them, else only
       // the support rows. The right-hand side is one more column; groups of 4, then one group of 1–3.
-      const bool dense = 2 * n >= hi;
+      const bool dense = !tracked || 2 * n >= hi;
       for (int c = -1; c < nc;) {
         const int g = std::min(4, nc - c);
         for (int q = 0; q < g; ++q) ys[q] = c + q < 0 ? &w.rhs[b + j] : &w.M(b + j, list[c + q]);
