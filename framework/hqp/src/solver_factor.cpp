@@ -1,11 +1,13 @@
 // Factorisation of the working set: fixed-variable elimination, per-level Gaussian elimination of the
 // higher levels' pivot variables, per-level column-pivoted Householder QR, back substitution.
 #include "solver_internal.hpp"
+#include "solver_householder.hpp"
 
 #include <Eigen/Householder>
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace stride::hqp::detail {
@@ -35,53 +37,44 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
   F.row0 = k == 0 ? 0 : w.lf[k - 1].row0 + w.lf[k - 1].m;
   F.col0 = k == 0 ? 0 : w.lf[k - 1].col0 + w.lf[k - 1].rank;
   const GeneralLevel& lev = h.levels[k];
-  const int nf = w.nf;
+  const int nf = w.nf, c0 = F.col0;
   const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
   const int base = w.row_base[k];
   int m = 0;
+  for (int i = 0; i < lev.rows; ++i) m += isActive(lev.status[i]) ? 1 : 0;
+  F.m = m;
+  F.rank = 0;
+  // Dense rows: all rows of a level but the last (whose touched rows are built reduced by
+  // reduceLastLevel and whose untouched rows stay sparse).
+  const bool dense = !last && m > 0;
+  if (dense)
+    for (int p = 0; p < nf; ++p) setZero(&w.M(F.row0, p), m);
+  // One pass over the active rows: touched rows from the top of the block, the others from the bottom.
+  int top = F.row0, bottom = F.row0 + m - 1;
   for (int i = 0; i < lev.rows; ++i) {
     if (!isActive(lev.status[i])) continue;
     // touched: an entry on a higher pivot; fixed variables go to the right-hand side
     bool touched = false;
     double b = activeBound(lev.status[i], lev.lb[i], lev.ub[i]);
     const std::size_t e0 = (base + i) * nv;
-    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+    const int cnt = w.nz_count[base + i];
+    for (int e = 0; e < cnt; ++e) {
       const int j = w.nz_var[e0 + e];
       const int p = w.pos_of[j];
       if (p >= nf) b -= w.nz_val[e0 + e] * w.x[j];
-      else touched = touched || p < F.col0;
+      else touched |= p < c0;
     }
-    w.act[m] = i;
-    w.flag[m] = touched ? 1 : 0;
-    w.bval[m] = b;
-    ++m;
-  }
-  F.m = m;
-  F.rank = 0;
-  int top = F.row0, bottom = F.row0 + m - 1;
-  for (int c = 0; c < m; ++c) {
-    const int r = w.flag[c] ? top++ : bottom--;
-    w.rpos[c] = r;
-    w.rowmap[r] = w.act[c];
-    w.rhs[r] = lev.weight[w.act[c]] * w.bval[c];
-  }
-  F.touched = top - F.row0;
-  // Dense rows: all rows of a level but the last (whose touched rows are built reduced by
-  // reduceLastLevel and whose untouched rows stay sparse).
-  const int dense = last ? 0 : m;
-  if (dense == 0) return;
-  for (int p = 0; p < nf; ++p) w.M.col(p).segment(F.row0, dense).setZero();
-  for (int c = 0; c < m; ++c) {
-    const int r = w.rpos[c];
-    if (r >= F.row0 + dense) continue;
-    const int i = w.act[c];
+    const int r = touched ? top++ : bottom--;
     const double wt = lev.weight[i];
-    const std::size_t e0 = (base + i) * nv;
-    for (int e = 0; e < w.nz_count[base + i]; ++e) {
+    w.rowmap[r] = i;
+    w.rhs[r] = wt * b;
+    if (!dense) continue;
+    for (int e = 0; e < cnt; ++e) {
       const int p = w.pos_of[w.nz_var[e0 + e]];
       if (p < nf) w.M(r, p) = wt * w.nz_val[e0 + e];
     }
   }
+  F.touched = top - F.row0;
 }
 
 void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k);
@@ -177,16 +170,61 @@ void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   if (j > 0) A.topLeftCorner(j, j).triangularView<Eigen::Lower>().solveInPlace(g.head(j));
 }
 
+/// eliminate() for T ≤ 4 touched rows against level i (rank r ≤ kMaxRank): the rows of G are kept
+/// contiguous in buf ((T + 1) × r) so that every product is T dot products sharing one pass over a column of R
+/// or of level i's pivot equations.
+template <int T>
+void eliminateRows(SolverWorkspace& w, const LevelFactor& F, const LevelFactor& Fi, double* buf) {
+  const int r = Fi.rank, nf = w.nf;
+  double* g[T];
+  for (int q = 0; q < T; ++q) {
+    g[q] = buf + q * r;
+    for (int c = 0; c < r; ++c) g[q][c] = w.M(F.row0 + q, Fi.col0 + c);
+  }
+  // G R = A_P, column by column; the reciprocals of R's diagonal first (independent divisions, off the
+  // chain of dependent columns), kept in the last row of buf.
+  double* inv = buf + T * r;
+  for (int c = 0; c < r; ++c) inv[c] = 1.0 / w.M(Fi.row0 + c, Fi.col0 + c);
+  double s[T];
+  for (int c = 0; c < r; ++c) {
+    const double* Rc = &w.M(Fi.row0, Fi.col0 + c);
+    dotRows<T>(g, Rc, c, s);
+    for (int q = 0; q < T; ++q) g[q][c] = (g[q][c] - s[q]) * inv[c];
+  }
+  for (int q = 0; q < T; ++q)
+    for (int c = 0; c < r; ++c) w.M(F.row0 + q, Fi.col0 + c) = g[q][c];
+  // Level i's pivot equations are often zero on many columns (variables it does not involve).
+  for (int p = Fi.col0 + r; p < nf; ++p) {
+    const double* E = &w.M(Fi.row0, p);
+    if (allZero(E, r)) continue;
+    dotRows<T>(g, E, r, s);
+    for (int q = 0; q < T; ++q) w.M(F.row0 + q, p) -= s[q];
+  }
+  dotRows<T>(g, &w.rhs[Fi.row0], r, s);
+  for (int q = 0; q < T; ++q) w.rhs[F.row0 + q] -= s[q];
+}
+
 /// Substitutes the pivot variables of every higher level into the touched rows of level k. The
 /// elimination multipliers G_{k,i} = M_k[:, P_i] R_i⁻¹ overwrite the pivot positions P_i.
 void eliminate(SolverWorkspace& w, int k) {
   const LevelFactor& F = w.lf[k];
   const int t = F.touched, nf = w.nf;
   if (t == 0) return;
+  constexpr int kMaxRank = 256;
+  double buf[5 * kMaxRank];  // rows of G and reciprocals for the small-block kernels (no allocation)
   for (int i = 0; i < k; ++i) {
     const LevelFactor& Fi = w.lf[i];
     const int r = Fi.rank;
     if (r == 0) continue;
+    if (t <= 4 && r <= kMaxRank) {
+      switch (t) {
+        case 1: eliminateRows<1>(w, F, Fi, buf); break;
+        case 2: eliminateRows<2>(w, F, Fi, buf); break;
+        case 3: eliminateRows<3>(w, F, Fi, buf); break;
+        default: eliminateRows<4>(w, F, Fi, buf); break;
+      }
+      continue;
+    }
     auto G = w.M.block(F.row0, Fi.col0, t, r);
     const auto R = w.M.block(Fi.row0, Fi.col0, r, r);
     for (int c = 0; c < r; ++c) {
@@ -292,60 +330,116 @@ void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k) {
 }
 
 /// Column-pivoted Householder QR of level k's block on positions [col0, nf), applied to its rhs.
+/// The row pattern of every column is tracked (RowMask, blocks of ≤ 64 rows): a reflector touches only the
+/// rows where its pivot column may be nonzero and only the columns with an entry on those rows (the
+/// others, structurally zero columns included, are unchanged and keep their norms). Larger blocks are
+/// factorised as dense, their zero columns moved out of the reflectors' way.
 void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   LevelFactor& F = w.lf[k];
-  const int m = F.m, c0 = F.col0, nf = w.nf;
-  const int rows_so_far = F.row0 + m;
+  const int m = F.m, c0 = F.col0, nf = w.nf, b = F.row0;
+  const int rows_so_far = b + m;
   F.rank = 0;
   if (m == 0 || c0 >= nf) return;
-  // Column norms; structurally zero columns go to the end so the reflectors skip them.
+  constexpr int kMaxCols = 256;  // patterns and column lists on the stack (no allocation)
+  const bool tracked = m <= 64 && nf - c0 <= kMaxCols;
+  RowMask mask_storage[kMaxCols];
+  int list[kMaxCols];
+  RowMask* mask = mask_storage - c0;  // mask[p], p in [c0, nf)
   double maxnorm = 0.0;
   for (int p = c0; p < nf; ++p) {
-    const double c = w.M.col(p).segment(F.row0, m).squaredNorm();
+    const double c = tracked ? squaredNormAndPattern(&w.M(b, p), m, mask[p]) : w.M.col(p).segment(b, m).squaredNorm();
     w.colnorm[p] = c;
     w.colnorm0[p] = c;
     maxnorm = std::max(maxnorm, c);
   }
+  // Structurally zero columns go to the end (cheaper than skipping them at every step).
   int end = nf;
   for (int p = c0; p < end;) {
-    if (w.colnorm[p] == 0.0) swapPositions(w, p, --end, rows_so_far);
-    else ++p;
+    if (w.colnorm[p] == 0.0) {
+      swapPositions(w, p, --end, rows_so_far);
+      if (tracked) std::swap(mask[p], mask[end]);
+    } else {
+      ++p;
+    }
   }
   const double threshold = st.rank_tolerance * std::max(1.0, maxnorm);
   const int steps = std::min(m, end - c0);
+  int off[64];
+  double vs[64];
+  double* ys[4];
   int j = 0;
   for (; j < steps; ++j) {
     const int pc = c0 + j;
-    int best = pc;
-    for (int p = pc + 1; p < end; ++p)
-      if (w.colnorm[p] > w.colnorm[best]) best = p;
-    if (w.colnorm[best] <= threshold) break;
-    // Threshold pivoting: among columns within a factor 4 of the largest squared norm, prefer a variable
-    // without a simple bound, so that activating bounds later rarely hits a pivot of this level (which
-    // would force refactorising it).
-    if (w.bound_of[w.perm[best]] >= 0) {
-      const double good = 0.25 * w.colnorm[best];
-      int alt = -1;
-      for (int p = pc; p < end; ++p)
-        if (w.bound_of[w.perm[p]] < 0 && w.colnorm[p] >= good && (alt < 0 || w.colnorm[p] > w.colnorm[alt]))
-          alt = p;
-      if (alt >= 0) best = alt;
+    // Pivot: the largest remaining norm; threshold pivoting: among columns within a factor 4 of it, prefer
+    // a variable without a simple bound (the largest such), so that activating bounds later rarely hits a
+    // pivot of this level (which would force refactorising it).
+    int best = pc, alt = -1;
+    double cbest = w.colnorm[pc], calt = -1.0;
+    for (int p = pc; p < end; ++p) {
+      const double c = w.colnorm[p];
+      if (c > cbest) {
+        cbest = c;
+        best = p;
+      }
+      if (c > calt && w.bound_of[w.perm[p]] < 0) {
+        calt = c;
+        alt = p;
+      }
     }
+    if (w.colnorm[best] <= threshold) break;
+    if (w.bound_of[w.perm[best]] >= 0 && alt >= 0 && w.colnorm[alt] >= 0.25 * w.colnorm[best]) best = alt;
     swapPositions(w, pc, best, rows_so_far);
-    auto col = w.M.col(pc).segment(F.row0 + j, m - j);
+    if (tracked) std::swap(mask[pc], mask[best]);
     double tau = 0.0, beta = 0.0;
-    col.makeHouseholderInPlace(tau, beta);
-    w.tau[F.row0 + j] = tau;
-    w.M(F.row0 + j, pc) = beta;
-    const double* v = &w.M(F.row0 + j + 1, pc);
-    const int len = m - j - 1;
-    reflect(v, len, tau, &w.rhs[F.row0 + j]);
-    for (int p = pc + 1; p < end; ++p) {
-      reflect(v, len, tau, &w.M(F.row0 + j, p));
-      const double top = w.M(F.row0 + j, p);
+    makeReflector(&w.M(b + j, pc), m - j - 1, tau, beta);
+    w.tau[b + j] = tau;
+    w.M(b + j, pc) = beta;
+    const double* v = &w.M(b + j + 1, pc);
+    // Support of the reflector (rows j .. j + hi, n of them below j at offsets off) and the columns it
+    // changes or whose norm loses row j.
+    int n = m - j - 1, hi = n, nc = 0;
+    if (tracked) {
+      const RowMask below = tau == 0.0 ? 0 : mask[pc] & ~((RowMask{2} << j) - 1);
+      const RowMask support = below | (RowMask{1} << j);
+      n = 0;
+      for (RowMask bits = below; bits != 0; bits &= bits - 1) {
+        const int i = std::countr_zero(bits);
+        off[n] = i - j;
+        vs[n] = v[i - j - 1];
+        ++n;
+      }
+      hi = n == 0 ? 0 : off[n - 1];
+      for (int p = pc + 1; p < end; ++p) {
+        if ((mask[p] & support) == 0) continue;
+        mask[p] |= support;
+        list[nc++] = p;
+      }
+    } else {
+      for (int p = pc + 1; p < end; ++p) list[nc++] = p;
+    }
+    if (tau != 0.0) {
+      // The vector kernel over rows j .. j + hi when the support fills at least half of them, else only
+      // the support rows. The right-hand side is one more column; groups of 4, then one group of 1–3.
+      const bool dense = !tracked || 2 * n >= hi;
+      for (int c = -1; c < nc;) {
+        const int g = std::min(4, nc - c);
+        for (int q = 0; q < g; ++q) ys[q] = c + q < 0 ? &w.rhs[b + j] : &w.M(b + j, list[c + q]);
+        switch (g) {
+          case 4: dense ? reflectColumns<4>(v, hi, tau, ys) : reflectColumnsSparse<4>(vs, off, n, tau, ys); break;
+          case 3: dense ? reflectColumns<3>(v, hi, tau, ys) : reflectColumnsSparse<3>(vs, off, n, tau, ys); break;
+          case 2: dense ? reflectColumns<2>(v, hi, tau, ys) : reflectColumnsSparse<2>(vs, off, n, tau, ys); break;
+          default: dense ? reflectColumns<1>(v, hi, tau, ys) : reflectColumnsSparse<1>(vs, off, n, tau, ys); break;
+        }
+        c += g;
+      }
+    }
+    if (j + 1 == steps) continue;  // no pivot to choose after the last step
+    for (int c = 0; c < nc; ++c) {
+      const int p = list[c];
+      const double top = w.M(b + j, p);
       w.colnorm[p] -= top * top;
       if (w.colnorm[p] <= 1e-6 * w.colnorm0[p])  // cancellation: recompute the remaining norm
-        w.colnorm[p] = w.M.col(p).segment(F.row0 + j + 1, m - j - 1).squaredNorm();
+        w.colnorm[p] = squaredNorm(&w.M(b + j + 1, p), m - j - 1);
     }
   }
   F.rank = j;
