@@ -179,8 +179,8 @@ void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
 }
 
 /// eliminate() for T ≤ 4 touched rows against level i (rank r ≤ kMaxRank): the rows of G are kept
-/// contiguous in buf ((T + 1) × r) so that every product is T dot products sharing one pass over a column of R
-/// or of level i's pivot equations.
+/// contiguous in buf ((T + 1) × r) so that every product is T dot products sharing one pass over a
+/// column of R or of level i's pivot equations.
 template <int T>
 void eliminateRows(SolverWorkspace& w, const LevelFactor& F, const LevelFactor& Fi, double* buf) {
   const int r = Fi.rank, nf = w.nf;
@@ -349,12 +349,12 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   if (m == 0 || c0 >= nf) return;
   constexpr int kMaxCols = 256;  // patterns and column lists on the stack (no allocation)
   const bool tracked = m <= 64 && nf - c0 <= kMaxCols;
-  RowMask mask_storage[kMaxCols];
-  int list[kMaxCols];
-  RowMask* mask = mask_storage - c0;  // mask[p], p in [c0, nf)
+  RowMask mask[kMaxCols];  // tracked: the row pattern of position p is mask[p - c0]
+  int list[kMaxCols];  // tracked: the columns a step changes
   double maxnorm = 0.0;
   for (int p = c0; p < nf; ++p) {
-    const double c = tracked ? squaredNormAndPattern(&w.M(b, p), m, mask[p]) : w.M.col(p).segment(b, m).squaredNorm();
+    const double c =
+        tracked ? squaredNormAndPattern(&w.M(b, p), m, mask[p - c0]) : squaredNorm(&w.M(b, p), m);
     w.colnorm[p] = c;
     w.colnorm0[p] = c;
     maxnorm = std::max(maxnorm, c);
@@ -364,7 +364,7 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   for (int p = c0; p < end;) {
     if (w.colnorm[p] == 0.0) {
       swapPositions(w, p, --end, rows_so_far);
-      if (tracked) std::swap(mask[p], mask[end]);
+      if (tracked) std::swap(mask[p - c0], mask[end - c0]);
     } else {
       ++p;
     }
@@ -396,7 +396,7 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     if (w.colnorm[best] <= threshold) break;
     if (w.bound_of[w.perm[best]] >= 0 && alt >= 0 && w.colnorm[alt] >= 0.25 * w.colnorm[best]) best = alt;
     swapPositions(w, pc, best, rows_so_far);
-    if (tracked) std::swap(mask[pc], mask[best]);
+    if (tracked) std::swap(mask[pc - c0], mask[best - c0]);
     double tau = 0.0, beta = 0.0;
     makeReflector(&w.M(b + j, pc), m - j - 1, tau, beta);
     w.tau[b + j] = tau;
@@ -406,7 +406,7 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     // changes or whose norm loses row j.
     int n = m - j - 1, hi = n, nc = 0;
     if (tracked) {
-      const RowMask below = tau == 0.0 ? 0 : mask[pc] & ~((RowMask{2} << j) - 1);
+      const RowMask below = tau == 0.0 ? 0 : mask[pc - c0] & ~((RowMask{2} << j) - 1);
       const RowMask support = below | (RowMask{1} << j);
       n = 0;
       for (RowMask bits = below; bits != 0; bits &= bits - 1) {
@@ -417,37 +417,42 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
       }
       hi = n == 0 ? 0 : off[n - 1];
       for (int p = pc + 1; p < end; ++p) {
-        if ((mask[p] & support) == 0) continue;
-        mask[p] |= support;
+        if ((mask[p - c0] & support) == 0) continue;
+        mask[p - c0] |= support;
         list[nc++] = p;
       }
     } else {
-      for (int p = pc + 1; p < end; ++p) list[nc++] = p;
+      nc = end - pc - 1;  // every column
     }
-    if (tau != 0.0) {
-      // The vector kernel over rows j .. j + hi when the support fills at least half of them, else only
-      // the support rows. The right-hand side is one more column; groups of 4, then one group of 1–3.
-      const bool dense = !tracked || 2 * n >= hi;
-      for (int c = -1; c < nc;) {
-        const int g = std::min(4, nc - c);
-        for (int q = 0; q < g; ++q) ys[q] = c + q < 0 ? &w.rhs[b + j] : &w.M(b + j, list[c + q]);
-        switch (g) {
-          case 4: dense ? reflectColumns<4>(v, hi, tau, ys) : reflectColumnsSparse<4>(vs, off, n, tau, ys); break;
-          case 3: dense ? reflectColumns<3>(v, hi, tau, ys) : reflectColumnsSparse<3>(vs, off, n, tau, ys); break;
-          case 2: dense ? reflectColumns<2>(v, hi, tau, ys) : reflectColumnsSparse<2>(vs, off, n, tau, ys); break;
-          default: dense ? reflectColumns<1>(v, hi, tau, ys) : reflectColumnsSparse<1>(vs, off, n, tau, ys); break;
+    // Reflects the right-hand side and the nc columns col(0 .. nc−1), then downdates their norms.
+    const auto reflectAndDowndate = [&](auto col) {
+      if (tau != 0.0) {
+        // The vector kernel over rows j .. j + hi when the support fills at least half of them, else
+        // only the support rows. The right-hand side is one more column; groups of 4, then one of 1–3.
+        const bool dense = !tracked || 2 * n >= hi;
+        for (int c = -1; c < nc;) {
+          const int g = std::min(4, nc - c);
+          for (int q = 0; q < g; ++q) ys[q] = c + q < 0 ? &w.rhs[b + j] : &w.M(b + j, col(c + q));
+          switch (g) {
+            case 4: reflectGroup<4>(dense, v, hi, vs, off, n, tau, ys); break;
+            case 3: reflectGroup<3>(dense, v, hi, vs, off, n, tau, ys); break;
+            case 2: reflectGroup<2>(dense, v, hi, vs, off, n, tau, ys); break;
+            default: reflectGroup<1>(dense, v, hi, vs, off, n, tau, ys); break;
+          }
+          c += g;
         }
-        c += g;
       }
-    }
-    if (j + 1 == steps) continue;  // no pivot to choose after the last step
-    for (int c = 0; c < nc; ++c) {
-      const int p = list[c];
-      const double top = w.M(b + j, p);
-      w.colnorm[p] -= top * top;
-      if (w.colnorm[p] <= 1e-6 * w.colnorm0[p])  // cancellation: recompute the remaining norm
-        w.colnorm[p] = squaredNorm(&w.M(b + j + 1, p), m - j - 1);
-    }
+      if (j + 1 == steps) return;  // no pivot to choose after the last step
+      for (int c = 0; c < nc; ++c) {
+        const int p = col(c);
+        const double top = w.M(b + j, p);
+        w.colnorm[p] -= top * top;
+        if (w.colnorm[p] <= 1e-6 * w.colnorm0[p])  // cancellation: recompute the remaining norm
+          w.colnorm[p] = squaredNorm(&w.M(b + j + 1, p), m - j - 1);
+      }
+    };
+    if (tracked) reflectAndDowndate([&](int c) { return list[c]; });
+    else reflectAndDowndate([&](int c) { return pc + 1 + c; });
   }
   F.rank = j;
 }

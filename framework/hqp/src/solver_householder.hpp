@@ -13,7 +13,7 @@
 namespace stride::hqp::detail {
 
 /// Row pattern of one column of a level's block: bit i set when row i may be nonzero (a superset of the
-/// nonzeros). Blocks of more than 64 rows are factorised as dense.
+/// nonzeros). Blocks of more than 64 rows (or 256 columns) are factorised as dense.
 using RowMask = std::uint64_t;
 
 /// Two doubles in one vector register (GCC/Clang vector extension; SSE2 on x86-64, NEON on AArch64).
@@ -86,6 +86,15 @@ inline unsigned nonzeroBits(Double2 x) {
 #else
   return static_cast<unsigned>(x[0] != 0.0) | (static_cast<unsigned>(x[1] != 0.0) << 1);
 #endif
+}
+
+/// One pass of a reflector over C columns: over the rows 0 .. hi (dense: reflectColumns with v) or over
+/// the support rows only (reflectColumnsSparse with the n values vs at offsets off).
+template <int C>
+inline void reflectGroup(bool dense, const double* v, int hi, const double* vs, const int* off, int n, double tau,
+                         double* const* y) {
+  if (dense) reflectColumns<C>(v, hi, tau, y);
+  else reflectColumnsSparse<C>(vs, off, n, tau, y);
 }
 
 /// Squared norm of x[0 .. m) (m ≤ 64) and its pattern (bit i set when x[i] ≠ 0), in one pass.
