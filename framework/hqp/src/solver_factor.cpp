@@ -350,13 +350,15 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   constexpr int kMaxCols = 256;  // patterns and column lists on the stack (no allocation)
   const bool tracked = m <= 64 && nf - c0 <= kMaxCols;
   RowMask mask[kMaxCols];  // tracked: the row pattern of position p is mask[p - c0]
-  int list[kMaxCols];  // tracked: the columns a step changes
+  int list[kMaxCols];      // tracked: the columns a step changes
+  bool bounded[kMaxCols];  // tracked: position p − c0 holds a variable with a simple bound
   double maxnorm = 0.0;
   for (int p = c0; p < nf; ++p) {
     const double c =
         tracked ? squaredNormAndPattern(&w.M(b, p), m, mask[p - c0]) : squaredNorm(&w.M(b, p), m);
     w.colnorm[p] = c;
     w.colnorm0[p] = c;
+    if (tracked) bounded[p - c0] = w.bound_of[w.perm[p]] >= 0;
     maxnorm = std::max(maxnorm, c);
   }
   // Structurally zero columns go to the end (cheaper than skipping them at every step).
@@ -364,7 +366,10 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   for (int p = c0; p < end;) {
     if (w.colnorm[p] == 0.0) {
       swapPositions(w, p, --end, rows_so_far);
-      if (tracked) std::swap(mask[p - c0], mask[end - c0]);
+      if (tracked) {
+        std::swap(mask[p - c0], mask[end - c0]);
+        std::swap(bounded[p - c0], bounded[end - c0]);
+      }
     } else {
       ++p;
     }
@@ -388,7 +393,7 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
         cbest = c;
         best = p;
       }
-      if (c > calt && w.bound_of[w.perm[p]] < 0) {
+      if (c > calt && !(tracked ? bounded[p - c0] : w.bound_of[w.perm[p]] >= 0)) {
         calt = c;
         alt = p;
       }
@@ -396,7 +401,10 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     if (w.colnorm[best] <= threshold) break;
     if (w.bound_of[w.perm[best]] >= 0 && alt >= 0 && w.colnorm[alt] >= 0.25 * w.colnorm[best]) best = alt;
     swapPositions(w, pc, best, rows_so_far);
-    if (tracked) std::swap(mask[pc - c0], mask[best - c0]);
+    if (tracked) {
+      std::swap(mask[pc - c0], mask[best - c0]);
+      std::swap(bounded[pc - c0], bounded[best - c0]);
+    }
     double tau = 0.0, beta = 0.0;
     makeReflector(&w.M(b + j, pc), m - j - 1, tau, beta);
     w.tau[b + j] = tau;
