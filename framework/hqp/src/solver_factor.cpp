@@ -337,7 +337,7 @@ void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k) {
 }
 
 /// Column-pivoted Householder QR of level k's block on positions [col0, nf), applied to its rhs.
-/// The row pattern of every column is tracked (RowMask, blocks of ≤ 64 rows): a reflector touches only the
+/// The row pattern of every column is tracked (RowMask, blocks of 5–64 rows): a reflector touches only the
 /// rows where its pivot column may be nonzero and only the columns with an entry on those rows (the
 /// others, structurally zero columns included, are unchanged and keep their norms). Larger blocks are
 /// factorised as dense, their zero columns moved out of the reflectors' way.
@@ -348,7 +348,8 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   F.rank = 0;
   if (m == 0 || c0 >= nf) return;
   constexpr int kMaxCols = 256;  // patterns and column lists on the stack (no allocation)
-  const bool tracked = m <= 64 && nf - c0 <= kMaxCols;
+  // Row patterns pay from a few rows on (below, the bookkeeping costs more than the rows it skips).
+  const bool tracked = m > 4 && m <= 64 && nf - c0 <= kMaxCols;
   RowMask mask[kMaxCols];  // tracked: the row pattern of position p is mask[p - c0]
   int list[kMaxCols];      // tracked: the columns a step changes
   bool bounded[kMaxCols];  // tracked: position p − c0 holds a variable with a simple bound

@@ -13,7 +13,7 @@
 namespace stride::hqp::detail {
 
 /// Row pattern of one column of a level's block: bit i set when row i may be nonzero (a superset of the
-/// nonzeros). Blocks of more than 64 rows (or 256 columns) are factorised as dense.
+/// nonzeros). Blocks of at most 4 or more than 64 rows (or more than 256 columns) are factorised as dense.
 using RowMask = std::uint64_t;
 
 /// Two doubles in one vector register (GCC/Clang vector extension; SSE2 on x86-64, NEON on AArch64).
