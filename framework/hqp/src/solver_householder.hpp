@@ -91,8 +91,8 @@ inline unsigned nonzeroBits(Double2 x) {
 /// One pass of a reflector over C columns: over the rows 0 .. hi (dense: reflectColumns with v) or over
 /// the support rows only (reflectColumnsSparse with the n values vs at offsets off).
 template <int C>
-inline void reflectGroup(bool dense, const double* v, int hi, const double* vs, const int* off, int n, double tau,
-                         double* const* y) {
+inline void reflectGroup(bool dense, const double* v, int hi, const double* vs, const int* off, int n,
+                         double tau, double* const* y) {
   if (dense) reflectColumns<C>(v, hi, tau, y);
   else reflectColumnsSparse<C>(vs, off, n, tau, y);
 }
