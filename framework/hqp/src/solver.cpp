@@ -127,6 +127,8 @@ void Solver::reserve(const Hierarchy& shape) {
   w.sign_row.assign(w.bounds_cap + w.rows_cap + 1, 0);
   w.sign_upper.assign(w.bounds_cap + w.rows_cap + 1, 0);
   w.sign_end.assign(L + 1, 0);
+  w.lam_all.setZero(std::max(w.rows_cap, 1), std::max(L, 1));
+  w.mu_all.setZero(std::max(w.rows_cap, 1), std::max(L, 1));
 }
 
 namespace {

@@ -53,7 +53,7 @@ inline void solveUpperTransposed(const double* r0, Eigen::Index ld, int r, doubl
 /// reduced through the pivot map). Since Ã_l = M_l + Σ_{i<l} G_{l,i} E_i with M_l zero on the pivot
 /// positions P of the levels above, the gradient g = Ã_lᵀ r_l satisfies g_P = Σ_i E_i[:, P]ᵀ μ_i: a forward
 /// substitution down the staircase, R_iᵀ μ_i = g_{P_i} − Σ_{j<i} E_j[:, P_i]ᵀ μ_j.
-void lastLevelPivotMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
+void lastLevelPivotMultipliers(SolverWorkspace& w, const Hierarchy& h, int l, const double* lam, double* mu_col) {
   const LevelFactor& F = w.lf[l];
   const int c0 = F.col0;
   if (c0 == 0) return;
@@ -64,7 +64,7 @@ void lastLevelPivotMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
   const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
   for (int q = F.row0; q < F.row0 + F.touched; ++q) {  // untouched rows are zero on P
     const int i = w.rowmap[q];
-    const double c = lev.weight[i] * w.lam_m[q];
+    const double c = lev.weight[i] * lam[q];
     if (c == 0.0) continue;
     const std::size_t e0 = (base + i) * nv;
     for (int e = 0; e < w.nz_count[base + i]; ++e) {
@@ -76,58 +76,81 @@ void lastLevelPivotMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
     const LevelFactor& Fi = w.lf[i];
     const int r = Fi.rank;
     if (r == 0) continue;
-    auto mu = w.mu.segment(Fi.row0, r);
-    mu = g.segment(Fi.col0, r);
-    solveUpperTransposed(&w.M(Fi.row0, Fi.col0), w.M.outerStride(), r, mu.data());
+    double* mu = mu_col + Fi.row0;
+    for (int c = 0; c < r; ++c) mu[c] = g[Fi.col0 + c];
+    solveUpperTransposed(&w.M(Fi.row0, Fi.col0), w.M.outerStride(), r, mu);
     const int rest = c0 - Fi.col0 - r;
     if (rest > 0)
-      productTransposed(&w.M(Fi.row0, Fi.col0 + r), w.M.outerStride(), r, rest, mu.data(), &g[Fi.col0 + r], true);
+      productTransposed(&w.M(Fi.row0, Fi.col0 + r), w.M.outerStride(), r, rest, mu, &g[Fi.col0 + r], true);
   }
 }
 
-/// Multipliers (by M row, in w.lam_m) of problem l for the active rows of levels ≤ l.
-void levelMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
+/// Start of problem l (multipliers by M row in lam, pivot-equation multipliers in mu, columns l of
+/// w.lam_all, w.mu_all): its own rows' weighted residuals and the μ_i of the levels i above.
+void startProblem(SolverWorkspace& w, const Hierarchy& h, int l) {
   const LevelFactor& F = w.lf[l];
   const GeneralLevel& lev = h.levels[l];
+  double* lam = w.lam_all.col(l).data();
+  double* mu = w.mu_all.col(l).data();
   for (int q = F.row0; q < F.row0 + F.m; ++q) {
     const int i = w.rowmap[q];
     const double b = lev.status[i] == RowStatus::Upper ? lev.ub[i] : lev.lb[i];
-    w.lam_m[q] = lev.weight[i] * (w.s[l][i] - b);
+    lam[q] = lev.weight[i] * (w.s[l][i] - b);
   }
   if (l + 1 < static_cast<int>(h.levels.size())) {
     for (int i = 0; i < l; ++i) {
       const LevelFactor& Fi = w.lf[i];
       if (Fi.rank == 0) continue;
       if (F.touched > 0)
-        productTransposed(&w.M(F.row0, Fi.col0), w.M.outerStride(), F.touched, Fi.rank, &w.lam_m[F.row0],
-                          &w.mu[Fi.row0], false);
+        productTransposed(&w.M(F.row0, Fi.col0), w.M.outerStride(), F.touched, Fi.rank, lam + F.row0,
+                          mu + Fi.row0, false);
       else
-        w.mu.segment(Fi.row0, Fi.rank).setZero();
+        for (int c = 0; c < Fi.rank; ++c) mu[Fi.row0 + c] = 0.0;
     }
   } else {
-    lastLevelPivotMultipliers(w, h, l);
-  }
-  for (int j = l - 1; j >= 0; --j) {
-    const LevelFactor& Fj = w.lf[j];
-    if (Fj.m == 0) continue;
-    auto y = w.lam_m.segment(Fj.row0, Fj.m);
-    y.setZero();
-    y.head(Fj.rank) = w.mu.segment(Fj.row0, Fj.rank);
-    for (int jj = Fj.rank - 1; jj >= 0; --jj)
-      reflect(&w.M(Fj.row0 + jj + 1, Fj.col0 + jj), Fj.m - jj - 1, w.tau[Fj.row0 + jj], &y[jj]);
-    if (Fj.touched > 0) {
-      for (int i = 0; i < j; ++i) {
-        const LevelFactor& Fi = w.lf[i];
-        if (Fi.rank == 0) continue;
-        productTransposed(&w.M(Fj.row0, Fi.col0), w.M.outerStride(), Fj.touched, Fi.rank, y.data(),
-                          &w.mu[Fi.row0], true);
-      }
-    }
-    y = -y;
+    lastLevelPivotMultipliers(w, h, l, lam, mu);
   }
 }
 
-/// Stores w.lam_m (problem l) into the per-level tables, computes the bound multipliers.
+/// Multipliers of every problem (columns of w.lam_all) for the active rows of the levels ≤ its level. Going
+/// up from the second-to-last level j: for every problem l > j, y_j = Q_j [μ_j; 0], μ_i −= G_{j,i}ᵀ y_j
+/// (i < j), λ_j = −y_j. The reflectors of level j are applied to the columns of all those problems in
+/// turn: the chains of dot products of different problems are independent, so they overlap (level 0's
+/// reflectors serve L − 1 problems).
+void allMultipliers(SolverWorkspace& w, const Hierarchy& h) {
+  const int L = static_cast<int>(h.levels.size());
+  for (int l = 0; l < L; ++l) startProblem(w, h, l);
+  for (int j = L - 2; j >= 0; --j) {
+    const LevelFactor& Fj = w.lf[j];
+    if (Fj.m == 0) continue;
+    for (int l = j + 1; l < L; ++l) {
+      double* y = &w.lam_all(Fj.row0, l);
+      const double* mu = &w.mu_all(Fj.row0, l);
+      for (int q = 0; q < Fj.m; ++q) y[q] = q < Fj.rank ? mu[q] : 0.0;
+    }
+    for (int jj = Fj.rank - 1; jj >= 0; --jj) {
+      const double* v = &w.M(Fj.row0 + jj + 1, Fj.col0 + jj);
+      const int len = Fj.m - jj - 1;
+      const double tau = w.tau[Fj.row0 + jj];
+      for (int l = j + 1; l < L; ++l) reflect(v, len, tau, &w.lam_all(Fj.row0 + jj, l));
+    }
+    for (int l = j + 1; l < L; ++l) {
+      double* y = &w.lam_all(Fj.row0, l);
+      if (Fj.touched > 0) {
+        for (int i = 0; i < j; ++i) {
+          const LevelFactor& Fi = w.lf[i];
+          if (Fi.rank == 0) continue;
+          productTransposed(&w.M(Fj.row0, Fi.col0), w.M.outerStride(), Fj.touched, Fi.rank, y,
+                            &w.mu_all(Fi.row0, l), true);
+        }
+      }
+      for (int q = 0; q < Fj.m; ++q) y[q] = -y[q];
+    }
+  }
+}
+
+/// Stores problem l's multipliers (column l of w.lam_all) into the per-level tables, computes the bound
+/// multipliers.
 void storeMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
   const int hb = h.has_bounds ? 1 : 0;
   const int col = l + hb;
@@ -135,7 +158,7 @@ void storeMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
     const LevelFactor& Fj = w.lf[j];
     auto lam = w.lam_lex[j + hb].col(col);
     lam.head(h.levels[j].rows).setZero();
-    for (int q = Fj.row0; q < Fj.row0 + Fj.m; ++q) lam[w.rowmap[q]] = w.lam_m[q];
+    for (int q = Fj.row0; q < Fj.row0 + Fj.m; ++q) lam[w.rowmap[q]] = w.lam_all(q, l);
   }
   if (!hb) return;
   auto lamb = w.lam_lex[0].col(col);
@@ -188,8 +211,10 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
   drop_row = -1;
   listSignCandidates(w, h);
   const double tol = st.multiplier_tolerance;
+  // All problems are computed before the first test: a drop at an early problem wastes the later ones'
+  // multipliers, small next to the refactorisation that follows every drop.
+  allMultipliers(w, h);
   for (int l = 0; l < L; ++l) {
-    levelMultipliers(w, h, l);
     storeMultipliers(w, h, l);
     const int col = l + hb;
     // Problem l tests the candidates on the bounds and levels 0..l that no earlier problem decided (a

@@ -116,6 +116,10 @@ struct SolverWorkspace {
   std::vector<int> sign_row;
   std::vector<char> sign_upper;
   std::vector<int> sign_end;
+  // Multipliers of every problem at once (solver_multipliers.cpp): column l = problem l's multipliers and
+  // pivot-equation multipliers by M row (rows_cap x general levels), so that each level's Householder
+  // reflectors are applied to all the problems below it in one sweep.
+  Eigen::MatrixXd lam_all, mu_all;
 };
 
 }  // namespace stride::hqp
