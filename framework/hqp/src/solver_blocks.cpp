@@ -121,10 +121,12 @@ int chooseHubs(SolverWorkspace& w, const LastLevel& L) {
     w.piv_cnt[q] = 0;
     if (w.piv_rows[q] == 0) continue;
     const double* col = &w.St(0, q);
+    const int lv = w.pivot_level[q];
+    const int* cand = &w.pm_cols[lv * L.nv];  // where the pivot map of q's level can be nonzero
     int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
     int c = 0;
-    for (int n = 0; n < L.nr; ++n)
-      if (col[n] != 0.0) list[c++] = n;
+    for (int e = 0; e < w.pm_count[lv]; ++e)
+      if (col[cand[e]] != 0.0) list[c++] = cand[e];
     w.piv_cnt[q] = c;
     if (w.piv_rows[q] < min_rows || c < 4) continue;
     if (nh < kMaxHubs) {
@@ -150,7 +152,8 @@ int findComponents(SolverWorkspace& w, const LastLevel& L, int nh) {
   for (int q = 0; q < L.c0; ++q) {
     if (w.piv_rows[q] == 0 || w.hub_of[q] >= 0) continue;
     const int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
-    for (int c = 1; c < w.piv_cnt[q]; ++c) unite(w.uf, list[0], list[c]);
+    for (int c = 1; c < w.piv_cnt[q]; ++c)
+      if (w.uf[list[c]] != w.uf[list[0]]) unite(w.uf, list[0], list[c]);
   }
   for (int r = 0; r < L.m; ++r) {
     const int i = L.row(w, r);

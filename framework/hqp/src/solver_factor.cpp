@@ -221,12 +221,17 @@ void eliminate(SolverWorkspace& w, int k) {
 /// right-hand side is zero (a level usually involves few of the last level's variables).
 void pivotMap(SolverWorkspace& w, int k) {
   const int c0 = w.lf[k].col0, nf = w.nf, nr = nf - c0;
+  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
+  for (int i = 0; i < k; ++i)
+    for (int p = w.lf[i].col0; p < w.lf[i].col0 + w.lf[i].rank; ++p) w.pivot_level[p] = i;
   for (int i = k - 1; i >= 0; --i) {
     const LevelFactor& F = w.lf[i];
     const int r = F.rank;
+    w.pm_count[i] = 0;
     if (r == 0) continue;
     const int later0 = F.col0 + r, lp = c0 - later0;
-    // C = T_{i,N} − T_{i,later} Ŝ_later (r × nr), in w.C; p_i likewise.
+    // C = T_{i,N} − T_{i,later} Ŝ_later (r × nr), in w.C; p_i likewise. A later pivot's row of Ŝ is
+    // nonzero only on its level's list.
     auto C = w.C.topLeftCorner(r, nr);
     C = w.M.block(F.row0, c0, r, nr);
     auto pi = w.sp.segment(F.col0, r);
@@ -234,23 +239,28 @@ void pivotMap(SolverWorkspace& w, int k) {
     for (int l = 0; l < lp; ++l) {
       const auto t = w.M.col(later0 + l).segment(F.row0, r);
       if (t.isZero(0.0)) continue;
-      C.noalias() -= t * w.St.col(later0 + l).head(nr).transpose();
+      const int j = w.pivot_level[later0 + l];
+      const int* list = &w.pm_cols[j * nv];
+      const double* srow = &w.St(0, later0 + l);
+      for (int c = 0; c < w.pm_count[j]; ++c) C.col(list[c]) -= srow[list[c]] * t;
       pi -= t * w.sp[later0 + l];
     }
     const auto R = w.M.block(F.row0, F.col0, r, r).triangularView<Eigen::Upper>();
     R.solveInPlace(pi);
     // Nonzero columns of C, solved together (St's columns of these pivots are cleared whole: contiguous).
+    int* list = &w.pm_cols[i * nv];
     int nz = 0;
     for (int n = 0; n < nr; ++n) {
       if (C.col(n).isZero(0.0)) continue;
       if (nz != n) C.col(nz) = C.col(n);
-      w.cols[nz++] = n;
+      list[nz++] = n;
     }
+    w.pm_count[i] = nz;
     w.St.block(0, F.col0, nr, r).setZero();
     if (nz == 0) continue;
     auto Cn = w.C.topLeftCorner(r, nz);
     R.solveInPlace(Cn);
-    for (int c = 0; c < nz; ++c) w.St.row(w.cols[c]).segment(F.col0, r) = Cn.col(c).transpose();
+    for (int c = 0; c < nz; ++c) w.St.row(list[c]).segment(F.col0, r) = Cn.col(c).transpose();
   }
 }
 

@@ -64,6 +64,8 @@ struct SolverWorkspace {
   // last level's touched rows reduced through the pivot map of the levels above (solver_factor.cpp)
   Eigen::MatrixXd St;          // nv_cap x nv_cap: St(n, q) = Ŝ(q, n), x_P = sp − Ŝ x_N
   Eigen::VectorXd sp;          // nv_cap
+  std::vector<int> pivot_level;  // pivot position -> its level
+  std::vector<int> pm_cols, pm_count;  // per level above the last: the N columns where its rows of Ŝ can be nonzero
   Eigen::MatrixXd C;           // nv_cap x nv_cap scratch (one level's right-hand sides of Ŝ)
   Eigen::MatrixXd Bt;          // nv_cap x (last level capacity): reduced touched rows as columns
   Eigen::VectorXd gpos;        // nv_cap: gradient on the pivot positions (multipliers of the last problem)
