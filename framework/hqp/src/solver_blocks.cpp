@@ -45,10 +45,18 @@ void unite(std::vector<int>& parent, int a, int b) {
 bool choleskyBlock(double* A, int ld, int s, double floor, double* inv) {
   for (int j = 0; j < s; ++j) {
     double* cj = A + static_cast<std::size_t>(j) * ld;
-    for (int k = 0; k < j; ++k) {
+    int k = 0;
+    for (; k + 3 < j; k += 4) {  // four previous columns per pass over column j
+      const double* c0 = A + static_cast<std::size_t>(k) * ld;
+      const double* c1 = c0 + ld;
+      const double* c2 = c1 + ld;
+      const double* c3 = c2 + ld;
+      const double l0 = c0[j], l1 = c1[j], l2 = c2[j], l3 = c3[j];
+      for (int i = j; i < s; ++i) cj[i] -= (l0 * c0[i] + l1 * c1[i]) + (l2 * c2[i] + l3 * c3[i]);
+    }
+    for (; k < j; ++k) {
       const double* ck = A + static_cast<std::size_t>(k) * ld;
       const double l = ck[j];
-      if (l == 0.0) continue;
       for (int i = j; i < s; ++i) cj[i] -= l * ck[i];
     }
     if (!(cj[j] > floor)) return false;
