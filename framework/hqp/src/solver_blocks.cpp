@@ -33,10 +33,12 @@ int findRoot(std::vector<int>& parent, int a) {
   return a;
 }
 
-void unite(std::vector<int>& parent, int a, int b) {
-  a = findRoot(parent, a);
+/// Joins b's tree to the tree of root `root`; returns the root of the union (the smaller index).
+int join(std::vector<int>& parent, int root, int b) {
   b = findRoot(parent, b);
-  if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  if (b == root) return root;
+  parent[std::max(root, b)] = std::min(root, b);
+  return std::min(root, b);
 }
 
 /// Unpivoted Cholesky L Lᵀ of the s × s lower triangle of the block at A (column stride ld), in place,
@@ -160,13 +162,14 @@ int findComponents(SolverWorkspace& w, const LastLevel& L, int nh) {
   for (int q = 0; q < L.c0; ++q) {
     if (w.piv_rows[q] == 0 || w.hub_of[q] >= 0) continue;
     const int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
+    int root = findRoot(w.uf, list[0]);
     for (int c = 1; c < w.piv_cnt[q]; ++c)
-      if (w.uf[list[c]] != w.uf[list[0]]) unite(w.uf, list[0], list[c]);
+      if (w.uf[list[c]] != root) root = join(w.uf, root, list[c]);
   }
   for (int r = 0; r < L.m; ++r) {
     const int i = L.row(w, r);
     const std::size_t e0 = L.entries(i);
-    int first = -1;
+    int first = -1, root = -1;
     for (int e = 0; e < w.nz_count[L.base + i]; ++e) {
       const int p = w.pos_of[w.nz_var[e0 + e]];
       int a = -1;
@@ -175,8 +178,12 @@ int findComponents(SolverWorkspace& w, const LastLevel& L, int nh) {
       else if (w.hub_of[p] >= 0) a = L.nr + w.hub_of[p];
       else if (w.piv_cnt[p] > 0) a = w.piv_nz[static_cast<std::size_t>(p) * L.nv];
       if (a < 0) continue;
-      if (first < 0) first = a;
-      else unite(w.uf, first, a);
+      if (first < 0) {
+        first = a;
+        root = findRoot(w.uf, a);
+      } else if (w.uf[a] != root) {
+        root = join(w.uf, root, a);
+      }
     }
     w.row_first[r] = first;
   }
