@@ -33,10 +33,12 @@ int findRoot(std::vector<int>& parent, int a) {
   return a;
 }
 
-void unite(std::vector<int>& parent, int a, int b) {
-  a = findRoot(parent, a);
+/// Joins b's tree to the tree of root `root`; returns the root of the union (the smaller index).
+int join(std::vector<int>& parent, int root, int b) {
   b = findRoot(parent, b);
-  if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  if (b == root) return root;
+  parent[std::max(root, b)] = std::min(root, b);
+  return std::min(root, b);
 }
 
 /// Unpivoted Cholesky L Lᵀ of the s × s lower triangle of the block at A (column stride ld), in place,
@@ -45,10 +47,18 @@ void unite(std::vector<int>& parent, int a, int b) {
 bool choleskyBlock(double* A, int ld, int s, double floor, double* inv) {
   for (int j = 0; j < s; ++j) {
     double* cj = A + static_cast<std::size_t>(j) * ld;
-    for (int k = 0; k < j; ++k) {
+    int k = 0;
+    for (; k + 3 < j; k += 4) {  // four previous columns per pass over column j
+      const double* c0 = A + static_cast<std::size_t>(k) * ld;
+      const double* c1 = c0 + ld;
+      const double* c2 = c1 + ld;
+      const double* c3 = c2 + ld;
+      const double l0 = c0[j], l1 = c1[j], l2 = c2[j], l3 = c3[j];
+      for (int i = j; i < s; ++i) cj[i] -= (l0 * c0[i] + l1 * c1[i]) + (l2 * c2[i] + l3 * c3[i]);
+    }
+    for (; k < j; ++k) {
       const double* ck = A + static_cast<std::size_t>(k) * ld;
       const double l = ck[j];
-      if (l == 0.0) continue;
       for (int i = j; i < s; ++i) cj[i] -= l * ck[i];
     }
     if (!(cj[j] > floor)) return false;
@@ -121,10 +131,12 @@ int chooseHubs(SolverWorkspace& w, const LastLevel& L) {
     w.piv_cnt[q] = 0;
     if (w.piv_rows[q] == 0) continue;
     const double* col = &w.St(0, q);
+    const int lv = w.pivot_level[q];
+    const int* cand = &w.pm_cols[lv * L.nv];  // where the pivot map of q's level can be nonzero
     int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
     int c = 0;
-    for (int n = 0; n < L.nr; ++n)
-      if (col[n] != 0.0) list[c++] = n;
+    for (int e = 0; e < w.pm_count[lv]; ++e)
+      if (col[cand[e]] != 0.0) list[c++] = cand[e];
     w.piv_cnt[q] = c;
     if (w.piv_rows[q] < min_rows || c < 4) continue;
     if (nh < kMaxHubs) {
@@ -150,12 +162,14 @@ int findComponents(SolverWorkspace& w, const LastLevel& L, int nh) {
   for (int q = 0; q < L.c0; ++q) {
     if (w.piv_rows[q] == 0 || w.hub_of[q] >= 0) continue;
     const int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
-    for (int c = 1; c < w.piv_cnt[q]; ++c) unite(w.uf, list[0], list[c]);
+    int root = findRoot(w.uf, list[0]);
+    for (int c = 1; c < w.piv_cnt[q]; ++c)
+      if (w.uf[list[c]] != root) root = join(w.uf, root, list[c]);
   }
   for (int r = 0; r < L.m; ++r) {
     const int i = L.row(w, r);
     const std::size_t e0 = L.entries(i);
-    int first = -1;
+    int first = -1, root = -1;
     for (int e = 0; e < w.nz_count[L.base + i]; ++e) {
       const int p = w.pos_of[w.nz_var[e0 + e]];
       int a = -1;
@@ -164,8 +178,12 @@ int findComponents(SolverWorkspace& w, const LastLevel& L, int nh) {
       else if (w.hub_of[p] >= 0) a = L.nr + w.hub_of[p];
       else if (w.piv_cnt[p] > 0) a = w.piv_nz[static_cast<std::size_t>(p) * L.nv];
       if (a < 0) continue;
-      if (first < 0) first = a;
-      else unite(w.uf, first, a);
+      if (first < 0) {
+        first = a;
+        root = findRoot(w.uf, a);
+      } else if (w.uf[a] != root) {
+        root = join(w.uf, root, a);
+      }
     }
     w.row_first[r] = first;
   }
