@@ -110,8 +110,6 @@ void Solver::reserve(const Hierarchy& shape) {
   w.dx.setZero(nv);
   w.xpos.setZero(nv);
   w.g.setZero(nv);
-  w.mu.setZero(std::max(w.rows_cap, 1));
-  w.lam_m.setZero(std::max(w.rows_cap, 1));
   w.ytmp.setZero(std::max(w.rows_cap, 1));
   w.s.assign(L, Eigen::VectorXd());
   w.ds.assign(L, Eigen::VectorXd());

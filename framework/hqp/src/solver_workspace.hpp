@@ -104,8 +104,6 @@ struct SolverWorkspace {
 
   // multipliers
   Eigen::VectorXd g;                     // nv_cap gradient
-  Eigen::VectorXd mu;                    // rows_cap (pivot-equation multipliers, by M row)
-  Eigen::VectorXd lam_m;                 // rows_cap (multipliers by M row for the current problem level)
   Eigen::VectorXd ytmp;                  // rows_cap
   std::vector<Eigen::MatrixXd> lam_lex;  // per hierarchy level: multipliers of its rows (rows x problem level)
   std::vector<std::vector<char>> decided;// per hierarchy level: row had a nonzero correct-sign multiplier
