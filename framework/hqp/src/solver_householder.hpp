@@ -116,30 +116,36 @@ inline double squaredNormAndPattern(const double* x, int m, RowMask& pattern) {
   return sum;
 }
 
+/// Σ x_i² over x[0 .. n).
+inline double squaredNorm(const double* x, int n) {
+  Double2 acc{0.0, 0.0};
+  int i = 0;
+  for (; i + 2 <= n; i += 2) {
+    const Double2 xi = load2(x + i);
+    acc += xi * xi;
+  }
+  double sum = acc[0] + acc[1];
+  if (i < n) sum += x[i] * x[i];
+  return sum;
+}
+
 /// Householder reflector of x = [α; t] (t of length len): H = I − τ u uᵀ, u = [1; v], H x = β e_0. v
 /// overwrites t. Eigen's makeHouseholder formulas (β = −sign(α) ‖x‖, v = t / (α − β), τ = (β − α) / β; τ = 0,
 /// β = α when t is zero), with one reciprocal instead of len divisions.
 inline void makeReflector(double* x, int len, double& tau, double& beta) {
   const double alpha = x[0];
   double* t = x + 1;
-  Double2 acc{0.0, 0.0};
-  int i = 0;
-  for (; i + 2 <= len; i += 2) {
-    const Double2 ti = load2(t + i);
-    acc += ti * ti;
-  }
-  double tail = acc[0] + acc[1];
-  if (i < len) tail += t[i] * t[i];
+  const double tail = squaredNorm(t, len);
   if (tail <= std::numeric_limits<double>::min()) {
     tau = 0.0;
     beta = alpha;
-    for (i = 0; i < len; ++i) t[i] = 0.0;
+    for (int i = 0; i < len; ++i) t[i] = 0.0;
     return;
   }
   beta = std::sqrt(alpha * alpha + tail);
   if (alpha >= 0.0) beta = -beta;
   const double scale = 1.0 / (alpha - beta);
-  for (i = 0; i < len; ++i) t[i] *= scale;
+  for (int i = 0; i < len; ++i) t[i] *= scale;
   tau = (beta - alpha) / beta;
 }
 
@@ -182,17 +188,5 @@ inline void setZero(double* x, int n) {
   }
 }
 
-/// Σ x_i² over x[0 .. n).
-inline double squaredNorm(const double* x, int n) {
-  Double2 acc{0.0, 0.0};
-  int i = 0;
-  for (; i + 2 <= n; i += 2) {
-    const Double2 xi = load2(x + i);
-    acc += xi * xi;
-  }
-  double sum = acc[0] + acc[1];
-  if (i < n) sum += x[i] * x[i];
-  return sum;
-}
 
 }  // namespace stride::hqp::detail
