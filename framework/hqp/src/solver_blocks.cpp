@@ -70,6 +70,30 @@ bool choleskyBlock(double* A, int ld, int s, double floor, double* inv) {
   return true;
 }
 
+/// N += B Bᵀ on the lower triangle of the s × s block at N (column stride ldn), B = the s × t block at B
+/// (column stride ldb), four columns of B per pass (small blocks: plain loops beat the library's
+/// packing).
+void gramLower(const double* B, int ldb, int s, int t, double* N, int ldn) {
+  for (int j = 0; j < s; ++j) {
+    double* nj = N + static_cast<std::size_t>(j) * ldn;
+    int q = 0;
+    for (; q + 3 < t; q += 4) {
+      const double* b0 = B + static_cast<std::size_t>(q) * ldb;
+      const double* b1 = b0 + ldb;
+      const double* b2 = b1 + ldb;
+      const double* b3 = b2 + ldb;
+      const double a0 = b0[j], a1 = b1[j], a2 = b2[j], a3 = b3[j];
+      for (int i = j; i < s; ++i) nj[i] += (a0 * b0[i] + a1 * b1[i]) + (a2 * b2[i] + a3 * b3[i]);
+    }
+    for (; q < t; ++q) {
+      const double* bq = B + static_cast<std::size_t>(q) * ldb;
+      const double a = bq[j];
+      if (a != 0.0)
+        for (int i = j; i < s; ++i) nj[i] += a * bq[i];
+    }
+  }
+}
+
 /// v ← L⁻¹ v for the s × s lower triangular L (column stride ld, inverse diagonal inv); zeros of v are
 /// skipped.
 void forwardSolve(const double* L, int ld, int s, const double* inv, double* v) {
@@ -254,8 +278,8 @@ void formBlocks(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st
     auto Nc = w.blkN.block(o, o, s, s);
     Nc.triangularView<Eigen::Lower>().setZero();
     if (tr == 0) continue;
+    gramLower(&w.Bt(0, q0), static_cast<int>(w.Bt.rows()), s, tr, &w.blkN(o, o), static_cast<int>(w.blkN.rows()));
     const auto Bc = w.Bt.block(0, q0, s, tr);
-    Nc.selfadjointView<Eigen::Lower>().rankUpdate(Bc);
     g.segment(o, s).noalias() = Bc * w.blk_b.segment(q0, tr);
   }
   const int k = static_cast<int>(h.levels.size()) - 1;
