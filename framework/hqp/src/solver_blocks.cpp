@@ -1,10 +1,11 @@
 // The last level by blocks: its normal equations formed, and when possible solved, block by block.
 //
 // Why: substituting the pivot map x_P = p − Ŝ x_N into the last level's rows fills every row that uses a
-// pivot q with the support of Ŝ_q. In the walking controller the preview's first CoM jerks are pivots of
-// the dynamics level whose Ŝ rows span the whole-body variables, and half of the last level's rows use
-// them: the substituted rows are dense (on test_01, 47 rows over 50 variables), although the rows of the
-// x preview, of the y preview and of the whole body are independent once those few pivots stay variables.
+// pivot q with the support of Ŝ_q. In the paper's controller (the LexLS snapshot test_01) the preview's
+// first CoM jerks are pivots of the dynamics level whose Ŝ rows span the whole-body variables, and half
+// of the last level's rows use them: the substituted rows are dense (47 rows over 50 variables), although
+// the rows of the x preview, of the y preview and of the whole body are independent once those few
+// pivots stay variables.
 //
 // Keeping those "hub" pivots H as variables, the rows are B̃ z over z = [x_N; x_H] and the pivot map of
 // the hubs is the constraint C z = p_H, C = [Ŝ_H  I]. Then
@@ -278,7 +279,8 @@ void formBlocks(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st
     auto Nc = w.blkN.block(o, o, s, s);
     Nc.triangularView<Eigen::Lower>().setZero();
     if (tr == 0) continue;
-    gramLower(&w.Bt(0, q0), static_cast<int>(w.Bt.rows()), s, tr, &w.blkN(o, o), static_cast<int>(w.blkN.rows()));
+    gramLower(&w.Bt(0, q0), static_cast<int>(w.Bt.rows()), s, tr, &w.blkN(o, o),
+              static_cast<int>(w.blkN.rows()));
     const auto Bc = w.Bt.block(0, q0, s, tr);
     g.segment(o, s).noalias() = Bc * w.blk_b.segment(q0, tr);
   }

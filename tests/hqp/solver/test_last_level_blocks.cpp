@@ -1,8 +1,9 @@
 // The last level by blocks (SolverSettings::last_level_blocks, framework/hqp/src/solver_blocks.cpp)
 // against the dense pivoted Cholesky of the substituted normal equations (last_level_blocks = false),
 // which is the independently tested path (cascade oracle, KKT, test_01): same level norms, same x, same
-// lexicographic multipliers, on hierarchies with the walking controller's coupling, where the blocks are
-// used, and on the cases where they must not be (a singular block, dense random hierarchies).
+// lexicographic multipliers, on hierarchies with the coupling of the paper's controller (test_01), where
+// the blocks are used, and on the cases where they must not be (a singular block, dense random
+// hierarchies).
 #include "solver_test_support.hpp"
 
 #include <stride/hqp/lexls_io.hpp>
@@ -12,13 +13,13 @@
 namespace stride::hqp::test {
 namespace {
 
-/// The controller's coupling in miniature: whole-body variables W (nw), two preview chains X and Y (nx
-/// each), hubs hx, hy (last two variables). The first level ties each hub to W with a large coefficient
-/// (the CoM dynamics: the hubs become its pivots), the second ties each chain to its hub (capturability);
-/// the last level has chain rows over the hub and the chain's first inputs (CoP = sums of jerks), a few
-/// whole-body tasks, and regularisation rows on every W, X, Y variable. With `orphan`, one W variable
-/// appears only in the hubs' rows of the first level: no last-level row touches it, so its block is
-/// singular although the substituted normal equations are positive definite.
+/// The coupling of the paper's controller (test_01) in miniature: whole-body variables W (nw), two preview
+/// chains X and Y (nx each), hubs hx, hy (last two variables). The first level ties each hub to W with a
+/// large coefficient (the CoM dynamics: the hubs become its pivots), the second ties each chain to its hub
+/// (capturability); the last level has chain rows over the hub and the chain's first inputs (CoP = sums of
+/// jerks), a few whole-body tasks, and regularisation rows on every W, X, Y variable. With `orphan`, one W
+/// variable appears only in the hubs' rows of the first level: no last-level row touches it, so its block
+/// is singular although the substituted normal equations are positive definite.
 Hierarchy hubHierarchy(std::mt19937& rng, int nw, int nx, bool orphan) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   std::uniform_real_distribution<double> P(0.0, 1.0);
