@@ -432,6 +432,8 @@ LastLevelBlocks factorLastLevelByBlocks(SolverWorkspace& w, const Hierarchy& h, 
   if (!st.last_level_blocks || L.m == 0 || L.nr <= 0) return LastLevelBlocks::NotUsed;
   int nh = L.t > 0 ? chooseHubs(w, L) : 0;
   int ncomp = findComponents(w, L, nh);
+  // One block even with the hubs kept: substituting them only merges blocks, nothing to gain.
+  if (ncomp == 1) return LastLevelBlocks::NotUsed;
   // A hub whose Ŝ row and own variable lie in one component joins nothing: substitute it instead.
   int kept = 0;
   for (int a = 0; a < nh; ++a) {
