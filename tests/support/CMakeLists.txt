@@ -1,6 +1,12 @@
-# Test support (no tests of its own): stride_test_allocation_counter, a malloc-family interposer with a
+# Test support (no tests of its own). stride_test_allocation_counter: a malloc-family interposer with a
 # scoped counter. Linking it into a test program replaces that program's allocator entry points, so link it
 # only into programs of their own that exist to count allocations.
 add_library(stride_test_allocation_counter STATIC allocation_counter.cpp)
 target_include_directories(stride_test_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stride_test_allocation_counter PRIVATE stride_compile_options)
+
+# stride_test_hrp2: the HRP-2 model loaded once by the test and uniform random vectors, for the term tests.
+add_library(stride_test_hrp2 STATIC hrp2.cpp)
+target_include_directories(stride_test_hrp2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(stride_test_hrp2 PUBLIC stride_model PRIVATE stride_compile_options)
+target_compile_definitions(stride_test_hrp2 PRIVATE STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")

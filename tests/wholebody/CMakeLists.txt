@@ -5,7 +5,6 @@ if(NOT EXISTS ${lexls_test01} AND EXISTS "${PROJECT_SOURCE_DIR}/../../shared/dat
   set(lexls_test01 "${PROJECT_SOURCE_DIR}/../../shared/data/lexls/test_01.dat")
 endif()
 set(wholebody_test_definitions
-  STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf"
   STRIDE_LEXLS_TEST01="${lexls_test01}")
 
 add_executable(test_wholebody_rows
@@ -15,7 +14,8 @@ add_executable(test_wholebody_rows
   support.cpp
   joint_rows_test.cpp
   snapshot_test.cpp)
-target_link_libraries(test_wholebody_rows PRIVATE stride_wholebody_rows GTest::gtest_main stride_compile_options)
+target_link_libraries(test_wholebody_rows PRIVATE stride_wholebody_rows stride_test_hrp2 GTest::gtest_main
+  stride_compile_options)
 target_compile_definitions(test_wholebody_rows PRIVATE ${wholebody_test_definitions})
 gtest_discover_tests(test_wholebody_rows PROPERTIES LABELS controller DISCOVERY_TIMEOUT 30)
 
@@ -23,7 +23,8 @@ gtest_discover_tests(test_wholebody_rows PROPERTIES LABELS controller DISCOVERY_
 file(GLOB wholebody_sources ${PROJECT_SOURCE_DIR}/plugins/wholebody/src/*.cpp)
 add_executable(test_wholebody_allocation allocation_test.cpp support.cpp ${wholebody_sources})
 target_include_directories(test_wholebody_allocation PRIVATE ${PROJECT_SOURCE_DIR}/plugins/wholebody/include)
-target_link_libraries(test_wholebody_allocation PRIVATE stride_model GTest::gtest_main stride_compile_options)
+target_link_libraries(test_wholebody_allocation PRIVATE stride_model stride_test_hrp2 GTest::gtest_main
+  stride_compile_options)
 target_compile_definitions(test_wholebody_allocation PRIVATE ${wholebody_test_definitions} EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(test_wholebody_allocation PRIVATE "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/eigen_checks.hpp")
 gtest_discover_tests(test_wholebody_allocation PROPERTIES LABELS controller DISCOVERY_TIMEOUT 30)
@@ -36,15 +37,14 @@ if(TARGET stride_wholebody AND TARGET stride_core)
   stride_add_plugin(stride_wholebody_fixtures SOURCES plugins/fixtures.cpp
     LINK stride::plugin_interfaces OUTPUT_DIRECTORY ${wholebody_fixture_dir} NO_INSTALL)
   set(wholebody_plugin_definitions
-    STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf"
     STRIDE_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
     STRIDE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
     STRIDE_WHOLEBODY_PLUGIN_DIR="$<TARGET_FILE_DIR:stride_wholebody>"
     STRIDE_WHOLEBODY_FIXTURE_DIR="${wholebody_fixture_dir}"
     STRIDE_CHECK_EXE="$<TARGET_FILE:stride-check>")
   add_library(wholebody_plugin_test_support STATIC plugin_support.cpp)
-  target_link_libraries(wholebody_plugin_test_support PUBLIC stride_core stride_wholebody_rows GTest::gtest
-    PRIVATE stride_compile_options)
+  target_link_libraries(wholebody_plugin_test_support PUBLIC stride_core stride_wholebody_rows stride_test_hrp2
+    GTest::gtest PRIVATE stride_compile_options)
   target_compile_definitions(wholebody_plugin_test_support PUBLIC ${wholebody_plugin_definitions})
   foreach(t plugin_terms plugin_standing plugin_allocation)
     add_executable(test_wholebody_${t} ${t}_test.cpp)

@@ -30,11 +30,6 @@ std::string scriptedContacts(const std::string& support, const std::string& extr
          "    <component name=\"contacts\" type=\"contact_wrenches\" schedule=\"schedule\"/>\n" + extra;
 }
 
-const Model& hrp2() {
-  static const Model model = loadUrdf(STRIDE_HRP2_URDF);
-  return model;
-}
-
 core::RobotState randomState(const Model& model, std::mt19937& rng) {
   core::RobotState s;
   s.q = randomConfiguration(model, rng);

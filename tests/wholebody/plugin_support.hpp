@@ -12,6 +12,7 @@
 #include <stride/core/controller.hpp>
 
 #include "stride/model/all.hpp"
+#include "stride/testing/hrp2.hpp"
 #include "stride/wholebody/all.hpp"
 
 namespace stride::wholebody::plugin_test {
@@ -27,8 +28,7 @@ std::string header(const std::string& components);
 /// contact_wrenches named "contacts" on it.
 std::string scriptedContacts(const std::string& support, const std::string& extra = "");
 
-/// The HRP-2 model loaded from the URDF by the test (not the controller's).
-const Model& hrp2();
+using stride::testing::hrp2;  // the HRP-2 model loaded from the URDF by the test (not the controller's)
 
 /// A random state: q from randomConfiguration, v uniform in [−0.5, 0.5]^nv.
 core::RobotState randomState(const Model& model, std::mt19937& rng);

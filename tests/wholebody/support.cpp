@@ -2,18 +2,6 @@
 
 namespace stride::wholebody::test {
 
-const Model& hrp2() {
-  static const Model model = loadUrdf(STRIDE_HRP2_URDF);
-  return model;
-}
-
-Eigen::VectorXd uniform(std::mt19937& rng, Eigen::Index n, double lo, double hi) {
-  std::uniform_real_distribution<double> u(lo, hi);
-  Eigen::VectorXd x(n);
-  for (Eigen::Index i = 0; i < n; ++i) x[i] = u(rng);
-  return x;
-}
-
 State randomState(const Model& model, std::mt19937& rng) {
   return State{randomConfiguration(model, rng), uniform(rng, model.nv, -1.0, 1.0), uniform(rng, model.nv, -2.0, 2.0)};
 }

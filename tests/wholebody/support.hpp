@@ -9,21 +9,19 @@
 #include <gtest/gtest.h>
 
 #include "stride/model/all.hpp"
+#include "stride/testing/hrp2.hpp"
 #include "stride/wholebody/all.hpp"
 
 namespace stride::wholebody::test {
 
-/// The HRP-2 model, loaded once.
-const Model& hrp2();
+using stride::testing::hrp2;
+using stride::testing::uniform;
 
 /// A random state: q from randomConfiguration, v uniform in [−1, 1]^nv, a uniform in [−2, 2]^nv.
 struct State {
   Eigen::VectorXd q, v, a;
 };
 State randomState(const Model& model, std::mt19937& rng);
-
-/// Uniform random vector in [lo, hi]^n.
-Eigen::VectorXd uniform(std::mt19937& rng, Eigen::Index n, double lo, double hi);
 
 /// Sole frames of HRP-2 with default parameters.
 std::vector<Contact> soles(const Model& model);

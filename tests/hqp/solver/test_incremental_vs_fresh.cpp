@@ -115,12 +115,15 @@ TEST_P(HqpSolverIncremental, KeptFactorisationMatchesFreshOne) {
     Solver s;
     s.reserve(h);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(h.n);
-    const SolveInfo cold = s.solve(h, x, false);
-    ASSERT_EQ(cold.status, SolveStatus::Solved);
-    changes += cold.iterations;
-    updates += cold.updates;
-    expectKkt(h, s, x, 1e-8);
-    expectFreshAgrees(h, s, x);
+    auto solveAndCompare = [&](bool warm) {
+      const SolveInfo info = s.solve(h, x, warm);
+      ASSERT_EQ(info.status, SolveStatus::Solved);
+      changes += info.iterations;
+      updates += info.updates;
+      expectKkt(h, s, x, 1e-8);
+      expectFreshAgrees(h, s, x);
+    };
+    ASSERT_NO_FATAL_FAILURE(solveAndCompare(false));
     // Next cycles: targets move, warm start from the previous solution (activations and deactivations).
     for (int cycle = 0; cycle < 3; ++cycle) {
       for (GeneralLevel& lev : h.levels)
@@ -129,12 +132,7 @@ TEST_P(HqpSolverIncremental, KeptFactorisationMatchesFreshOne) {
           lev.lb[i] += d;
           lev.ub[i] += d;
         }
-      const SolveInfo warm = s.solve(h, x, true);
-      ASSERT_EQ(warm.status, SolveStatus::Solved);
-      changes += warm.iterations;
-      updates += warm.updates;
-      expectKkt(h, s, x, 1e-8);
-      expectFreshAgrees(h, s, x);
+      ASSERT_NO_FATAL_FAILURE(solveAndCompare(true));
     }
   }
   // The kept-factorisation paths were exercised: several changes per solve on average, and bounds fixing
