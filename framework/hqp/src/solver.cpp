@@ -78,6 +78,8 @@ void Solver::reserve(const Hierarchy& shape) {
   w.hubs.assign(8, 0);
   for (auto* v : {&w.uf, &w.comp_of, &w.loc, &w.comp_size, &w.comp_rows, &w.comp_off, &w.comp_col, &w.comp_fill, &w.var_at})
     v->assign(nv + 1, 0);
+  w.blk_fixed.assign(nv + 1, 0);
+  w.blk_p.setZero(8);
   w.row_first.assign(std::max(L > 0 ? w.level_cap[L - 1] : 1, 1), -1);
   w.blk_b.setZero(std::max(L > 0 ? w.level_cap[L - 1] : 1, 1));
   w.blk_g.setZero(nv + 1);

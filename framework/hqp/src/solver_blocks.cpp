@@ -291,19 +291,67 @@ void formBlocks(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st
     for (int n = 0; n < L.nr; ++n) w.blkN(bi(n), bi(n)) += mu * mu;
 }
 
+/// Ñ(a, b) of two augmented variables (lower triangles of the blocks; 0 across components).
+double blockEntry(const SolverWorkspace& w, int a, int b) {
+  if (w.comp_of[a] != w.comp_of[b]) return 0.0;
+  const int o = w.comp_off[w.comp_of[a]], ia = o + w.loc[a], ib = o + w.loc[b];
+  return w.blkN(std::max(ia, ib), std::min(ia, ib));
+}
+
+/// Diagonal entry j of the substituted normal equations N = Zᵀ Ñ Z (Z = [I; −Ŝ_H]):
+/// N_jj = Ñ_jj − 2 Σ_a Ŝ_aj Ñ_{j,a} + Σ_{a,b} Ŝ_aj Ŝ_bj Ñ_{a,b} over the hubs a, b.
+double substitutedDiagonal(const SolverWorkspace& w, const LastLevel& L, int nh, int j) {
+  double d = blockEntry(w, j, j);
+  for (int a = 0; a < nh; ++a) {
+    const double sa = w.St(j, w.hubs[a]);
+    if (sa == 0.0) continue;
+    d -= 2.0 * sa * blockEntry(w, j, L.nr + a);
+    for (int b = 0; b < nh; ++b) d += sa * w.St(j, w.hubs[b]) * blockEntry(w, L.nr + a, L.nr + b);
+  }
+  return d;
+}
+
 /// Solves the last level from the blocks (see the file comment) into w.blk_x; false when a block of Ñ is
 /// not positive definite with a margin of 10⁴ over the rank threshold.
-bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel& L, int nh, int ncomp) {
+/// A variable j of x_N whose diagonal entry of the substituted normal equations N_jj is ≤ rank_tolerance
+/// (below any threshold of the dense path's pivoted Cholesky: never one of its pivots) is left
+/// undetermined as the dense path leaves it: it keeps its value x_j, Ñ's column j·x_j and the hubs'
+/// Ŝ_Hj·x_j go to the right-hand sides (these are roundoff-sized couplings: N_jj bounds them). Such
+/// variables (contact forces that no row of the last level uses, once a working set frees them) would
+/// otherwise make their block singular. Their count is returned in `undetermined`.
+bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel& L, int nh, int ncomp,
+                   int& undetermined) {
   const int na = L.nr + nh;
   auto bi = [&](int a) { return w.comp_off[w.comp_of[a]] + w.loc[a]; };
   double maxd = 0.0;
   for (int a = 0; a < na; ++a) maxd = std::max(maxd, w.blkN(a, a));
   const double floor = 1e4 * st.rank_tolerance * std::max(1.0, maxd);
-
+  auto y = w.blk_z.head(na);
+  y = w.blk_g.head(na);
+  for (int a = 0; a < nh; ++a) w.blk_p[a] = w.sp[w.hubs[a]];
+  std::fill_n(w.blk_fixed.begin(), L.nr, 0);
+  undetermined = 0;
   const int ld = static_cast<int>(w.N.rows());
   for (int c = 0; c < ncomp; ++c) {
     const int o = w.comp_off[c], s = w.comp_size[c];
-    w.N.block(o, o, s, s).triangularView<Eigen::Lower>() = w.blkN.block(o, o, s, s);
+    auto B = w.N.block(o, o, s, s);
+    B.triangularView<Eigen::Lower>() = w.blkN.block(o, o, s, s);
+    for (int jb = 0; jb < s; ++jb) {
+      const int j = w.var_at[o + jb];
+      if (j >= L.nr || !(B(jb, jb) <= st.rank_tolerance) ||
+          !(substitutedDiagonal(w, L, nh, j) <= st.rank_tolerance))
+        continue;
+      const double xj = w.x[w.perm[L.c0 + j]];
+      for (int i = 0; i < s; ++i)
+        if (i != jb) y[o + i] -= B(std::max(i, jb), std::min(i, jb)) * xj;
+      for (int a = 0; a < nh; ++a) w.blk_p[a] -= w.St(j, w.hubs[a]) * xj;
+      B.row(jb).head(jb).setZero();
+      B.col(jb).tail(s - jb - 1).setZero();
+      B(jb, jb) = 1.0;
+      y[o + jb] = xj;
+      w.blk_fixed[j] = 1;
+      ++undetermined;
+    }
     if (!choleskyBlock(&w.N(o, o), ld, s, floor, &w.blk_inv[o])) return false;
   }
   // With Ñ = L Lᵀ and y = L⁻¹ g̃, U = L⁻¹ Cᵀ: S = C Ñ⁻¹ Cᵀ = Uᵀ U, λ = S⁻¹ (Uᵀ y − p_H) and
@@ -312,8 +360,6 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
     const int o = w.comp_off[c];
     forwardSolve(&w.N(o, o), ld, w.comp_size[c], &w.blk_inv[o], v + o);
   };
-  auto y = w.blk_z.head(na);
-  y = w.blk_g.head(na);
   for (int c = 0; c < ncomp; ++c) forward(c, y.data());
   if (nh > 0) {
     double S[kMaxHubs][kMaxHubs], lam[kMaxHubs];
@@ -327,6 +373,7 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
       w.comp_fill[w.comp_of[L.nr + a]] = 1;
       const int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
       for (int c = 0; c < w.piv_cnt[q]; ++c) {
+        if (w.blk_fixed[list[c]]) continue;
         u[bi(list[c])] = w.St(list[c], q);
         w.comp_fill[w.comp_of[list[c]]] = 1;
       }
@@ -334,7 +381,7 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
         if (w.comp_fill[c]) forward(c, u.data());
     }
     for (int a = 0; a < nh; ++a) {
-      lam[a] = U.col(a).dot(y) - w.sp[w.hubs[a]];
+      lam[a] = U.col(a).dot(y) - w.blk_p[a];
       for (int b = 0; b <= a; ++b) S[a][b] = U.col(a).dot(U.col(b));
     }
     // S is symmetric positive definite (C has full row rank): Cholesky, then λ.
@@ -389,11 +436,7 @@ void formNormalEquations(SolverWorkspace& w, const LastLevel& L, int nh, int nco
   for (int n = 0; n < nr; ++n) g[n] = w.blk_g[bi(n)];
   if (nh > 0) {
     // E = Ñ_NH (nr × nh), F = Ñ_HH, Y = Ŝ_Hᵀ (nr × nh, columns of w.St); W = ½ Y F − E in w.C.
-    auto blk = [&](int a, int b) {  // Ñ(a, b) of two augmented variables (0 across components)
-      if (w.comp_of[a] != w.comp_of[b]) return 0.0;
-      const int ia = bi(a), ib = bi(b);
-      return w.blkN(std::max(ia, ib), std::min(ia, ib));
-    };
+    auto blk = [&](int a, int b) { return blockEntry(w, a, b); };
     auto W = w.C.topLeftCorner(nr, nh);
     auto Y = w.C.block(0, nh, nr, nh);
     double F[kMaxHubs][kMaxHubs], u[kMaxHubs];
@@ -460,9 +503,10 @@ LastLevelBlocks factorLastLevelByBlocks(SolverWorkspace& w, const Hierarchy& h, 
   }
   if (2.0 * blocks > dense) return LastLevelBlocks::NotUsed;
   formBlocks(w, h, st, L, nh, ncomp);
-  const bool ok = solveByBlocks(w, st, L, nh, ncomp);
+  int undetermined = 0;
+  const bool ok = solveByBlocks(w, st, L, nh, ncomp, undetermined);
   if (ok) {
-    w.lf[k].rank = L.nr;
+    w.lf[k].rank = L.nr - undetermined;
     w.gram_valid = false;
     w.blocks_used = true;
     ++w.block_solves;

@@ -79,6 +79,8 @@ struct SolverWorkspace {
   std::vector<int> uf, comp_of, loc;  // augmented variable -> union-find parent, component, index in it
   std::vector<int> comp_size, comp_rows, comp_off, comp_col, comp_fill;  // per component
   std::vector<int> var_at;     // block order -> augmented variable
+  std::vector<char> blk_fixed; // x_N variable -> left undetermined by the blocks (keeps its value)
+  Eigen::VectorXd blk_p;       // the hubs' pivot-map right-hand sides less the fixed variables' terms
   Eigen::MatrixXd blkN;        // Ñ's diagonal blocks (lower triangles), block order
   std::vector<int> row_first;  // last-level row -> first augmented variable it touches (-1: none)
   Eigen::VectorXd blk_b, blk_g, blk_z, blk_x, blk_inv;        // reduced right-hand sides, Ñ's gradient, solution

@@ -2,8 +2,8 @@
 // against the dense pivoted Cholesky of the substituted normal equations (last_level_blocks = false),
 // which is the independently tested path (cascade oracle, KKT, test_01): same level norms, same x, same
 // lexicographic multipliers, on hierarchies with the coupling of the paper's controller (test_01), where
-// the blocks are used, and on the cases where they must not be (a singular block, dense random
-// hierarchies).
+// the blocks are used (also with variables that the last level leaves undetermined), and on the cases
+// where they must not be (a singular block, dense random hierarchies).
 #include "solver_test_support.hpp"
 
 #include <stride/hqp/lexls_io.hpp>
@@ -182,8 +182,9 @@ TEST(HqpLastLevelBlocks, SameSolutionWhenAVariableIsTiedOnlyThroughAHub) {
 }
 
 /// Last level only (no pivots above, no hubs): two independent blocks of rows over variables [0, 6) and
-/// [6, 12); with `singular`, variable 11 is in no row.
-Hierarchy twoBlocks(std::mt19937& rng, bool singular) {
+/// [6, 12). Variable 11 is in no row (Unused) or a copy of variable 10 (Copy).
+enum class Column11 { Own, Unused, Copy };
+Hierarchy twoBlocks(std::mt19937& rng, Column11 c11) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   const int n = 12, m = 16;
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, n);
@@ -191,7 +192,8 @@ Hierarchy twoBlocks(std::mt19937& rng, bool singular) {
   for (int i = 0; i < m; ++i) {
     const int c0 = i < m / 2 ? 0 : 6;
     for (int j = c0; j < c0 + 6; ++j) A(i, j) = U(rng);
-    if (singular) A(i, 11) = 0.0;
+    if (c11 == Column11::Unused) A(i, 11) = 0.0;
+    if (c11 == Column11::Copy) A(i, 11) = A(i, 10);
     b[i] = U(rng);
   }
   Hierarchy h;
@@ -203,15 +205,25 @@ Hierarchy twoBlocks(std::mt19937& rng, bool singular) {
 TEST(HqpLastLevelBlocks, IndependentBlocksAreSolvedByBlocksUnlessOneIsSingular) {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 10; ++trial) {
-    const Hierarchy regular = twoBlocks(rng, false), singular = twoBlocks(rng, true);
+    const Hierarchy regular = twoBlocks(rng, Column11::Own);
     const Outcome by_blocks = solveWith(regular, true, nullptr, nullptr);
     EXPECT_EQ(by_blocks.info.block_solves, 1);
     expectSameSolution(by_blocks, solveWith(regular, false, nullptr, nullptr), "regular");
-    // Variable 11 is undetermined: the rank-revealing dense path decides (it keeps its value, 0).
-    const Outcome fallback = solveWith(singular, true, nullptr, nullptr);
+    // Variable 11 in no row: undetermined; as on the dense path it keeps its value (the warm guess), the
+    // others are solved by blocks.
+    const Hierarchy unused = twoBlocks(rng, Column11::Unused);
+    Eigen::VectorXd guess = Eigen::VectorXd::Zero(12);
+    guess[11] = 0.7;
+    const Outcome kept = solveWith(unused, true, &guess, &unused);
+    EXPECT_EQ(kept.info.block_solves, 1);
+    EXPECT_EQ(kept.x[11], 0.7);
+    expectSameSolution(kept, solveWith(unused, false, &guess, &unused), "unused variable");
+    // Variable 11 a copy of 10: the block is singular without a zero column; the rank-revealing dense
+    // path decides which of the two keeps its value.
+    const Hierarchy copy = twoBlocks(rng, Column11::Copy);
+    const Outcome fallback = solveWith(copy, true, nullptr, nullptr);
     EXPECT_EQ(fallback.info.block_solves, 0);
-    EXPECT_EQ(fallback.x[11], 0.0);
-    expectSameSolution(fallback, solveWith(singular, false, nullptr, nullptr), "singular");
+    expectSameSolution(fallback, solveWith(copy, false, nullptr, nullptr), "copied column");
   }
 }
 
@@ -238,6 +250,17 @@ TEST(HqpLastLevelBlocks, Test01WarmIsSolvedByBlocks) {
   EXPECT_EQ(blocks.info.block_solves, 1);
   expectSameSolution(blocks, dense, "test_01 warm");
   EXPECT_LT((blocks.x - *extras.solution).norm(), 1e-6);
+  // Warm from its own cold solution: the final working set frees a contact force that no row of the last
+  // level uses (its pivot-map entries are roundoff): undetermined, it keeps its value on both paths.
+  Hierarchy hs = h;
+  Solver s;
+  s.reserve(hs);
+  Eigen::VectorXd xs = Eigen::VectorXd::Zero(h.n);
+  ASSERT_EQ(s.solve(hs, xs, false).status, SolveStatus::Solved);
+  const Outcome from_solution = solveWith(h, true, &xs, &hs);
+  EXPECT_EQ(from_solution.info.factorizations, 1);
+  EXPECT_EQ(from_solution.info.block_solves, 1);
+  expectSameSolution(from_solution, solveWith(h, false, &xs, &hs), "test_01 warm from its solution");
   // Cold, the working sets on the way leave free contact forces that only the hubs tie to the preview:
   // their block is singular and the normal equations are formed from the blocks.
   const Outcome cold = solveWith(h, true, nullptr, nullptr);
