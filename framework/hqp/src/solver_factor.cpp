@@ -297,7 +297,8 @@ void pivotMap(SolverWorkspace& w, int k) {
     w.St.block(0, F.col0, nr, r).setZero();
     if (nz == 0) continue;
     auto Cn = w.C.topLeftCorner(r, nz);
-    R.solveInPlace(Cn);
+    solveUpperInPlace(&w.M(F.row0, F.col0), static_cast<int>(w.M.outerStride()), r, Cn.data(),
+                      static_cast<int>(w.C.outerStride()), nz);
     for (int c = 0; c < nz; ++c) w.St.row(list[c]).segment(F.col0, r) = Cn.col(c).transpose();
   }
 }
