@@ -72,26 +72,39 @@ bool choleskyBlock(double* A, int ld, int s, double floor, double* inv) {
 }
 
 /// N += B Bᵀ on the lower triangle of the s × s block at N (column stride ldn), B = the s × t block at B
-/// (column stride ldb), four columns of B per pass (small blocks: plain loops beat the library's
-/// packing).
+/// (column stride ldb): two columns of N and four columns of B per pass, so that each load of B serves
+/// two updates (small blocks: plain loops beat the library's packing).
 void gramLower(const double* B, int ldb, int s, int t, double* N, int ldn) {
-  for (int j = 0; j < s; ++j) {
-    double* nj = N + static_cast<std::size_t>(j) * ldn;
+  auto colB = [&](int q) { return B + static_cast<std::size_t>(q) * ldb; };
+  int j = 0;
+  for (; j + 1 < s; j += 2) {
+    double* n0 = N + static_cast<std::size_t>(j) * ldn;
+    double* n1 = n0 + ldn;
     int q = 0;
     for (; q + 3 < t; q += 4) {
-      const double* b0 = B + static_cast<std::size_t>(q) * ldb;
-      const double* b1 = b0 + ldb;
-      const double* b2 = b1 + ldb;
-      const double* b3 = b2 + ldb;
+      const double *b0 = colB(q), *b1 = colB(q + 1), *b2 = colB(q + 2), *b3 = colB(q + 3);
       const double a0 = b0[j], a1 = b1[j], a2 = b2[j], a3 = b3[j];
-      for (int i = j; i < s; ++i) nj[i] += (a0 * b0[i] + a1 * b1[i]) + (a2 * b2[i] + a3 * b3[i]);
+      const double e0 = b0[j + 1], e1 = b1[j + 1], e2 = b2[j + 1], e3 = b3[j + 1];
+      n0[j] += (a0 * a0 + a1 * a1) + (a2 * a2 + a3 * a3);
+      for (int i = j + 1; i < s; ++i) {
+        const double x0 = b0[i], x1 = b1[i], x2 = b2[i], x3 = b3[i];
+        n0[i] += (a0 * x0 + a1 * x1) + (a2 * x2 + a3 * x3);
+        n1[i] += (e0 * x0 + e1 * x1) + (e2 * x2 + e3 * x3);
+      }
     }
     for (; q < t; ++q) {
-      const double* bq = B + static_cast<std::size_t>(q) * ldb;
-      const double a = bq[j];
-      if (a != 0.0)
-        for (int i = j; i < s; ++i) nj[i] += a * bq[i];
+      const double* bq = colB(q);
+      const double a = bq[j], e = bq[j + 1];
+      n0[j] += a * a;
+      for (int i = j + 1; i < s; ++i) {
+        n0[i] += a * bq[i];
+        n1[i] += e * bq[i];
+      }
     }
+  }
+  if (j < s) {  // the last column: its diagonal entry only
+    double* n0 = N + static_cast<std::size_t>(j) * ldn;
+    for (int q = 0; q < t; ++q) n0[j] += colB(q)[j] * colB(q)[j];
   }
 }
 
