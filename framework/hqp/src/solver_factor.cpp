@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 
 namespace stride::hqp::detail {
 
@@ -356,14 +357,14 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   const bool tracked = m > 4 && m <= 64 && nf - c0 <= kMaxCols;
   RowMask mask[kMaxCols];  // tracked: the row pattern of position p is mask[p - c0]
   int list[kMaxCols];      // tracked: the columns a step changes
-  bool bounded[kMaxCols];  // tracked: position p − c0 holds a variable with a simple bound
+  double pen[kMaxCols];    // tracked: −∞ when position p − c0 holds a variable with a simple bound, else 0
   double maxnorm = 0.0;
   for (int p = c0; p < nf; ++p) {
     const double c =
         tracked ? squaredNormAndPattern(&w.M(b, p), m, mask[p - c0]) : squaredNorm(&w.M(b, p), m);
     w.colnorm[p] = c;
     w.colnorm0[p] = c;
-    if (tracked) bounded[p - c0] = w.bound_of[w.perm[p]] >= 0;
+    if (tracked) pen[p - c0] = w.bound_of[w.perm[p]] >= 0 ? -std::numeric_limits<double>::infinity() : 0.0;
     maxnorm = std::max(maxnorm, c);
   }
   // Structurally zero columns go to the end (cheaper than skipping them at every step).
@@ -373,7 +374,7 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
       swapPositions(w, p, --end, rows_so_far);
       if (tracked) {
         std::swap(mask[p - c0], mask[end - c0]);
-        std::swap(bounded[p - c0], bounded[end - c0]);
+        std::swap(pen[p - c0], pen[end - c0]);
       }
     } else {
       ++p;
@@ -391,16 +392,22 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     // a variable without a simple bound (the largest such), so that activating bounds later rarely hits a
     // pivot of this level (which would force refactorising it).
     int best = pc, alt = -1;
-    double cbest = w.colnorm[pc], calt = -1.0;
-    for (int p = pc; p < end; ++p) {
-      const double c = w.colnorm[p];
-      if (c > cbest) {
-        cbest = c;
-        best = p;
-      }
-      if (c > calt && !(tracked ? bounded[p - c0] : w.bound_of[w.perm[p]] >= 0)) {
-        calt = c;
-        alt = p;
+    if (tracked) {
+      pivotSearch(&w.colnorm[pc], &pen[pc - c0], end - pc, best, alt);
+      best += pc;
+      if (alt >= 0) alt += pc;
+    } else {
+      double cbest = w.colnorm[pc], calt = -1.0;
+      for (int p = pc; p < end; ++p) {
+        const double c = w.colnorm[p];
+        if (c > cbest) {
+          cbest = c;
+          best = p;
+        }
+        if (c > calt && w.bound_of[w.perm[p]] < 0) {
+          calt = c;
+          alt = p;
+        }
       }
     }
     if (w.colnorm[best] <= threshold) break;
@@ -408,7 +415,7 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     swapPositions(w, pc, best, rows_so_far);
     if (tracked) {
       std::swap(mask[pc - c0], mask[best - c0]);
-      std::swap(bounded[pc - c0], bounded[best - c0]);
+      std::swap(pen[pc - c0], pen[best - c0]);
     }
     double tau = 0.0, beta = 0.0;
     makeReflector(&w.M(b + j, pc), m - j - 1, tau, beta);

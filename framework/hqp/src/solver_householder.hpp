@@ -27,6 +27,31 @@ inline Double2 load2(const double* p) {
 
 inline void store2(double* p, Double2 x) { std::memcpy(p, &x, sizeof x); }
 
+/// Pivot search of the QR over i ∈ [0, n), n ≥ 1: best = the first i with the largest x[i], alt = the first
+/// i with the largest x[i] + pen[i] (pen[i] is 0 or −∞; alt = −1 when all are −∞). Maxima two lanes at a
+/// time, then the first positions that reach them (the same choice as a scalar scan with strict >).
+inline void pivotSearch(const double* x, const double* pen, int n, int& best, int& alt) {
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
+  Double2 vb = {kNone, kNone}, va = vb;
+  int i = 0;
+  for (; i + 2 <= n; i += 2) {
+    const Double2 c = load2(x + i), d = c + load2(pen + i);
+    vb = c > vb ? c : vb;
+    va = d > va ? d : va;
+  }
+  double mb = vb[0] > vb[1] ? vb[0] : vb[1], ma = va[0] > va[1] ? va[0] : va[1];
+  for (; i < n; ++i) {
+    mb = x[i] > mb ? x[i] : mb;
+    ma = x[i] + pen[i] > ma ? x[i] + pen[i] : ma;
+  }
+  best = 0;
+  while (x[best] != mb) ++best;
+  alt = -1;
+  if (ma == kNone) return;
+  alt = 0;
+  while (x[alt] + pen[alt] != ma) ++alt;
+}
+
 /// Applies H = I − τ u uᵀ, u = [1; v] (v of length len), to the C columns y[c] (each of length len + 1) in
 /// one pass: C independent dot products two rows at a time, then C axpys, so the loads of v are shared and
 /// the dependency chains of the sums overlap.
