@@ -67,6 +67,7 @@ void Solver::reserve(const Hierarchy& shape) {
   w.pivot_level.assign(nv + 1, 0);
   w.pm_cols.assign(static_cast<std::size_t>(std::max(L, 1)) * nv + 1, 0);
   w.pm_count.assign(std::max(L, 1), 0);
+  w.pm_at.assign(nv + 1, -1);
   w.C.setZero(std::max(nv, 1), std::max(nv, 1));
   w.Bt.setZero(std::max(nv, 1), std::max(L > 0 ? w.level_cap[L - 1] : 1, 1));
   w.gpos.setZero(nv + 1);

@@ -254,53 +254,76 @@ void eliminate(SolverWorkspace& w, int k) {
 /// Pivot map of the levels above the last one (k = last level): x_P = p − Ŝ x_N, where P = positions
 /// [0, c0) are the pivots of the levels above, N = [c0, nf) the last level's positions (c0 = its col0).
 /// Level i's pivot equations R_i x_{P_i} + T_i x_rest = rhs_i give, bottom-up,
-///   p_{P_i} = R_i⁻¹ (rhs_i − T_{i,later} p_later),   Ŝ_{P_i} = R_i⁻¹ (T_{i,N} − T_{i,later} Ŝ_later)
+///   p_{P_i} = R_i⁻¹ (rhs_i − T_{i,later} p_later),   Ŝ_{P_i} = R_i⁻¹ T_{i,N} − (R_i⁻¹ T_{i,later}) Ŝ_later
 /// (later = pivots of the levels between i and the last). Stored transposed, w.St(n, q) = Ŝ(q, n), so that
-/// a pivot's row of Ŝ is a contiguous column. The triangular solves skip the N columns on which level i's
-/// right-hand side is zero (a level usually involves few of the last level's variables).
+/// a pivot's row of Ŝ is a contiguous column. The triangular solves take only the N columns on which T_i
+/// is nonzero (a level usually involves few of the last level's variables) and the few later pivots it
+/// uses: the later levels' Ŝ rows (in the paper's controller, the capturability pivots span every preview
+/// variable) enter through a rank-|later| product after the solve, not as right-hand sides of it.
 void pivotMap(SolverWorkspace& w, int k) {
   const int c0 = w.lf[k].col0, nf = w.nf, nr = nf - c0;
   const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
   for (int i = 0; i < k; ++i)
     for (int p = w.lf[i].col0; p < w.lf[i].col0 + w.lf[i].rank; ++p) w.pivot_level[p] = i;
+  const int ldc = static_cast<int>(w.C.outerStride());
   for (int i = k - 1; i >= 0; --i) {
     const LevelFactor& F = w.lf[i];
     const int r = F.rank;
     w.pm_count[i] = 0;
     if (r == 0) continue;
     const int later0 = F.col0 + r, lp = c0 - later0;
-    // C = T_{i,N} − T_{i,later} Ŝ_later (r × nr), in w.C; p_i likewise. A later pivot's row of Ŝ is
-    // nonzero only on its level's list.
-    auto C = w.C.topLeftCorner(r, nr);
-    C = w.M.block(F.row0, c0, r, nr);
+    // Right-hand sides in w.C: the nonzero columns of T_{i,N} (list U, w.pm_at[n] = their index), then
+    // the columns of T_{i,later} that are nonzero (later pivots in w.cols).
+    int* list = &w.pm_cols[i * nv];
+    int nd = 0;
+    for (int n = 0; n < nr; ++n) {
+      const auto t = w.M.col(c0 + n).segment(F.row0, r);
+      if (t.isZero(0.0)) continue;
+      w.C.col(nd).head(r) = t;
+      w.pm_at[n] = nd;
+      list[nd++] = n;
+    }
     auto pi = w.sp.segment(F.col0, r);
     pi = w.rhs.segment(F.row0, r);
+    int ng = 0;
     for (int l = 0; l < lp; ++l) {
       const auto t = w.M.col(later0 + l).segment(F.row0, r);
       if (t.isZero(0.0)) continue;
-      const int j = w.pivot_level[later0 + l];
-      const int* list = &w.pm_cols[j * nv];
-      const double* srow = &w.St(0, later0 + l);
-      for (int c = 0; c < w.pm_count[j]; ++c) C.col(list[c]) -= srow[list[c]] * t;
       pi -= t * w.sp[later0 + l];
+      w.C.col(nd + ng).head(r) = t;
+      w.cols[ng++] = later0 + l;
     }
     const auto R = w.M.block(F.row0, F.col0, r, r).triangularView<Eigen::Upper>();
     R.solveInPlace(pi);
-    // Nonzero columns of C, solved together (St's columns of these pivots are cleared whole: contiguous).
-    int* list = &w.pm_cols[i * nv];
-    int nz = 0;
-    for (int n = 0; n < nr; ++n) {
-      if (C.col(n).isZero(0.0)) continue;
-      if (nz != n) C.col(nz) = C.col(n);
-      list[nz++] = n;
+    solveUpperInPlace(&w.M(F.row0, F.col0), static_cast<int>(w.M.outerStride()), r, w.C.data(), ldc, nd + ng);
+    // Ŝ_{P_i} = X − G Ŝ_later over the union of the lists (the columns only the later rows reach follow
+    // the solved ones, from a zero column), written into St.
+    int nz = nd;
+    const int g0 = nd, e0 = nd + ng;  // G's columns; then the columns added to the list
+    for (int g = 0; g < ng; ++g) {
+      const int q = w.cols[g], j = w.pivot_level[q];
+      const int* lj = &w.pm_cols[j * nv];
+      const double* srow = &w.St(0, q);
+      const auto G = w.C.col(g0 + g).head(r);
+      for (int c = 0; c < w.pm_count[j]; ++c) {
+        const int n = lj[c];
+        const double sv = srow[n];
+        if (sv == 0.0) continue;
+        if (w.pm_at[n] < 0) {
+          w.pm_at[n] = e0 + (nz - nd);
+          w.C.col(w.pm_at[n]).head(r).setZero();
+          list[nz++] = n;
+        }
+        w.C.col(w.pm_at[n]).head(r) -= sv * G;
+      }
     }
     w.pm_count[i] = nz;
     w.St.block(0, F.col0, nr, r).setZero();
-    if (nz == 0) continue;
-    auto Cn = w.C.topLeftCorner(r, nz);
-    solveUpperInPlace(&w.M(F.row0, F.col0), static_cast<int>(w.M.outerStride()), r, Cn.data(),
-                      static_cast<int>(w.C.outerStride()), nz);
-    for (int c = 0; c < nz; ++c) w.St.row(list[c]).segment(F.col0, r) = Cn.col(c).transpose();
+    for (int c = 0; c < nz; ++c) {
+      const int n = list[c];
+      w.St.row(n).segment(F.col0, r) = w.C.col(w.pm_at[n]).head(r).transpose();
+      w.pm_at[n] = -1;
+    }
   }
 }
 

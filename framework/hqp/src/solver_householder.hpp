@@ -27,6 +27,43 @@ inline Double2 load2(const double* p) {
 
 inline void store2(double* p, Double2 x) { std::memcpy(p, &x, sizeof x); }
 
+/// X ← R⁻¹ X for the r × r upper triangular R (column stride ldr) and the r × nc block X (column stride
+/// ldx): column axpys (R read in storage order), four columns of X per pass, two rows per vector
+/// operation. The sizes here (r ≤ ~30, tens of columns) are below those where the library's blocked solve
+/// pays for its packing.
+inline void solveUpperInPlace(const double* R, int ldr, int r, double* X, int ldx, int nc) {
+  auto col = [&](int j) { return R + static_cast<std::size_t>(j) * ldr; };
+  int c = 0;
+  for (; c + 3 < nc; c += 4) {
+    double* x[4];
+    for (int q = 0; q < 4; ++q) x[q] = X + static_cast<std::size_t>(c + q) * ldx;
+    for (int j = r - 1; j >= 0; --j) {
+      const double* rj = col(j);
+      const double inv = 1.0 / rj[j];
+      double a[4];
+      for (int q = 0; q < 4; ++q) a[q] = x[q][j] *= inv;
+      int i = 0;
+      for (; i + 2 <= j; i += 2) {
+        const Double2 ri = load2(rj + i);
+        for (int q = 0; q < 4; ++q) store2(x[q] + i, load2(x[q] + i) - a[q] * ri);
+      }
+      for (; i < j; ++i)
+        for (int q = 0; q < 4; ++q) x[q][i] -= a[q] * rj[i];
+    }
+  }
+  for (; c < nc; ++c) {
+    double* x0 = X + static_cast<std::size_t>(c) * ldx;
+    for (int j = r - 1; j >= 0; --j) {
+      const double* rj = col(j);
+      const double a0 = x0[j] /= rj[j];
+      if (a0 == 0.0) continue;
+      int i = 0;
+      for (; i + 2 <= j; i += 2) store2(x0 + i, load2(x0 + i) - a0 * load2(rj + i));
+      for (; i < j; ++i) x0[i] -= a0 * rj[i];
+    }
+  }
+}
+
 /// Pivot search of the QR over i ∈ [0, n), n ≥ 1: best = the first i with the largest x[i], alt = the first
 /// i with the largest x[i] + pen[i] (pen[i] is 0 or −∞; alt = −1 when all are −∞). Maxima two lanes at a
 /// time, then the first positions that reach them (the same choice as a scalar scan with strict >).

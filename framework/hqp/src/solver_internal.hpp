@@ -24,42 +24,6 @@ inline void reflect(const double* v, int len, double tau, double* y) {
   for (i = 0; i < len; ++i) y[1 + i] -= d * v[i];
 }
 
-/// X ← R⁻¹ X for the r × r upper triangular R (column stride ldr) and the r × nc block X (column stride
-/// ldx), four columns of X per pass over R's columns (column axpys: R is read in storage order). The
-/// sizes here (r ≤ ~30, tens of columns) are below those where the library's blocked solve pays for its
-/// packing.
-inline void solveUpperInPlace(const double* R, int ldr, int r, double* X, int ldx, int nc) {
-  auto col = [&](int j) { return R + static_cast<std::size_t>(j) * ldr; };
-  int c = 0;
-  for (; c + 3 < nc; c += 4) {
-    double* x0 = X + static_cast<std::size_t>(c) * ldx;
-    double* x1 = x0 + ldx;
-    double* x2 = x1 + ldx;
-    double* x3 = x2 + ldx;
-    for (int j = r - 1; j >= 0; --j) {
-      const double* rj = col(j);
-      const double inv = 1.0 / rj[j];
-      const double a0 = x0[j] *= inv, a1 = x1[j] *= inv, a2 = x2[j] *= inv, a3 = x3[j] *= inv;
-      for (int i = 0; i < j; ++i) {
-        const double ri = rj[i];
-        x0[i] -= a0 * ri;
-        x1[i] -= a1 * ri;
-        x2[i] -= a2 * ri;
-        x3[i] -= a3 * ri;
-      }
-    }
-  }
-  for (; c < nc; ++c) {
-    double* x0 = X + static_cast<std::size_t>(c) * ldx;
-    for (int j = r - 1; j >= 0; --j) {
-      const double* rj = col(j);
-      const double a0 = x0[j] /= rj[j];
-      if (a0 != 0.0)
-        for (int i = 0; i < j; ++i) x0[i] -= a0 * rj[i];
-    }
-  }
-}
-
 /// Checks sizes, finiteness and lb ≤ ub; formats the first problem into w.message. Allocation-free.
 bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eigen::VectorXd>& x, bool warm,
               const SolverSettings& settings);

@@ -66,6 +66,7 @@ struct SolverWorkspace {
   Eigen::VectorXd sp;          // nv_cap
   std::vector<int> pivot_level;  // pivot position -> its level
   std::vector<int> pm_cols, pm_count;  // per level above the last: the N columns where its rows of Ŝ can be nonzero
+  std::vector<int> pm_at;      // pivotMap scratch: N column -> its right-hand side in w.C (−1 between uses)
   Eigen::MatrixXd C;           // nv_cap x nv_cap scratch (one level's right-hand sides of Ŝ)
   Eigen::MatrixXd Bt;          // nv_cap x (last level capacity): reduced touched rows as columns
   Eigen::VectorXd gpos;        // nv_cap: gradient on the pivot positions (multipliers of the last problem)
