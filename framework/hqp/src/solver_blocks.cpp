@@ -17,6 +17,7 @@
 // (N = Zᵀ Ñ Z is then positive definite too: the last level has full rank and determines all of x_N).
 // Otherwise N is formed from the blocks as above for the rank-revealing pivoted Cholesky.
 #include "solver_internal.hpp"
+#include "solver_householder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -108,15 +109,34 @@ void gramLower(const double* B, int ldb, int s, int t, double* N, int ldn) {
   }
 }
 
-/// v ← L⁻¹ v for the s × s lower triangular L (column stride ld, inverse diagonal inv); zeros of v are
-/// skipped.
-void forwardSolve(const double* L, int ld, int s, const double* inv, double* v) {
+/// v[q] ← L⁻¹ v[q] for the s × s lower triangular L (column stride ld, inverse diagonal inv) and G
+/// vectors at once: they share the loads of L's columns and their dependency
+/// chains (each step waits for the previous one's update) overlap.
+template <int G>
+void forwardSolveGroup(const double* L, int ld, int s, const double* inv, double* const* v) {
   for (int j = 0; j < s; ++j) {
     const double* cj = L + static_cast<std::size_t>(j) * ld;
-    const double x = v[j] * inv[j];
-    v[j] = x;
-    if (x != 0.0)
-      for (int i = j + 1; i < s; ++i) v[i] -= x * cj[i];
+    double x[G];
+    for (int q = 0; q < G; ++q) x[q] = v[q][j] *= inv[j];
+    int i = j + 1;
+    for (; i + 2 <= s; i += 2) {
+      const Double2 l = load2(cj + i);
+      for (int q = 0; q < G; ++q) store2(v[q] + i, load2(v[q] + i) - x[q] * l);
+    }
+    for (; i < s; ++i)
+      for (int q = 0; q < G; ++q) v[q][i] -= x[q] * cj[i];
+  }
+}
+
+/// forwardSolveGroup over any number of vectors, four at a time.
+void forwardSolveMany(const double* L, int ld, int s, const double* inv, double* const* v, int count) {
+  for (int k = 0; k < count; k += 4) {
+    switch (std::min(4, count - k)) {
+      case 4: forwardSolveGroup<4>(L, ld, s, inv, v + k); break;
+      case 3: forwardSolveGroup<3>(L, ld, s, inv, v + k); break;
+      case 2: forwardSolveGroup<2>(L, ld, s, inv, v + k); break;
+      default: forwardSolveGroup<1>(L, ld, s, inv, v + k); break;
+    }
   }
 }
 
@@ -369,30 +389,34 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
   }
   // With Ñ = L Lᵀ and y = L⁻¹ g̃, U = L⁻¹ Cᵀ: S = C Ñ⁻¹ Cᵀ = Uᵀ U, λ = S⁻¹ (Uᵀ y − p_H) and
   // z = L⁻ᵀ (y − U λ): forward solves for the hubs, one backward solve.
-  auto forward = [&](int c, double* v) {
+  // C's row a = e_{hub a} + Ŝ_{hub a} touches few components: w.comp_fill[c] = the hubs touching c.
+  auto U = w.C.topLeftCorner(na, std::max(nh, 1));
+  for (int c = 0; c < ncomp; ++c) w.comp_fill[c] = 0;
+  for (int a = 0; a < nh; ++a) {
+    const int q = w.hubs[a];
+    auto u = U.col(a);
+    u.setZero();
+    u[bi(L.nr + a)] = 1.0;
+    w.comp_fill[w.comp_of[L.nr + a]] |= 1 << a;
+    const int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
+    for (int c = 0; c < w.piv_cnt[q]; ++c) {
+      if (w.blk_fixed[list[c]]) continue;
+      u[bi(list[c])] = w.St(list[c], q);
+      w.comp_fill[w.comp_of[list[c]]] |= 1 << a;
+    }
+  }
+  // Per component, y and the hubs' columns touching it in one pass of forward solves.
+  for (int c = 0; c < ncomp; ++c) {
     const int o = w.comp_off[c];
-    forwardSolve(&w.N(o, o), ld, w.comp_size[c], &w.blk_inv[o], v + o);
-  };
-  for (int c = 0; c < ncomp; ++c) forward(c, y.data());
+    double* v[1 + kMaxHubs];
+    int count = 0;
+    v[count++] = y.data() + o;
+    for (int a = 0; a < nh; ++a)
+      if (w.comp_fill[c] >> a & 1) v[count++] = U.col(a).data() + o;
+    forwardSolveMany(&w.N(o, o), ld, w.comp_size[c], &w.blk_inv[o], v, count);
+  }
   if (nh > 0) {
     double S[kMaxHubs][kMaxHubs], lam[kMaxHubs];
-    auto U = w.C.topLeftCorner(na, nh);
-    for (int a = 0; a < nh; ++a) {  // C's row a = e_{hub a} + Ŝ_{hub a}: only the components it touches
-      const int q = w.hubs[a];
-      auto u = U.col(a);
-      u.setZero();
-      for (int c = 0; c < ncomp; ++c) w.comp_fill[c] = 0;
-      u[bi(L.nr + a)] = 1.0;
-      w.comp_fill[w.comp_of[L.nr + a]] = 1;
-      const int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
-      for (int c = 0; c < w.piv_cnt[q]; ++c) {
-        if (w.blk_fixed[list[c]]) continue;
-        u[bi(list[c])] = w.St(list[c], q);
-        w.comp_fill[w.comp_of[list[c]]] = 1;
-      }
-      for (int c = 0; c < ncomp; ++c)
-        if (w.comp_fill[c]) forward(c, u.data());
-    }
     for (int a = 0; a < nh; ++a) {
       lam[a] = U.col(a).dot(y) - w.blk_p[a];
       for (int b = 0; b <= a; ++b) S[a][b] = U.col(a).dot(U.col(b));
