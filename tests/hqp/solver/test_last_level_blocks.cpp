@@ -17,13 +17,16 @@ namespace {
 /// chains X and Y (nx each), hubs hx, hy (last two variables). The first level ties each hub to W with a
 /// large coefficient (the CoM dynamics: the hubs become its pivots), the second ties each chain to its hub
 /// (capturability); the last level has chain rows over the hub and the chain's first inputs (CoP = sums of
-/// jerks), a few whole-body tasks, and regularisation rows on every W, X, Y variable. With `orphan`, one W
-/// variable appears only in the hubs' rows of the first level: no last-level row touches it, so its block
-/// is singular although the substituted normal equations are positive definite.
-Hierarchy hubHierarchy(std::mt19937& rng, int nw, int nx, bool orphan) {
+/// jerks), a few whole-body tasks, and regularisation rows on every W, X, Y variable. With orphan > 0, one W
+/// variable appears only in the hubs' rows of the first level, with coefficients orphan · [1, 2): no
+/// last-level row touches it, so its block is singular. At orphan = 0.1 the substituted normal equations
+/// are positive definite (the hubs determine it); at orphan = 1e-9 its diagonal there is ~1e-18, below
+/// the rank tolerance: the last level leaves it undetermined (a contact force of test_01 whose hub entries
+/// of Ŝ are roundoff).
+Hierarchy hubHierarchy(std::mt19937& rng, int nw, int nx, double orphan = 0.0) {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   std::uniform_real_distribution<double> P(0.0, 1.0);
-  const int xw = orphan ? nw + 1 : nw;  // W plus the orphan
+  const int xw = orphan > 0.0 ? nw + 1 : nw;  // W plus the orphan
   const int x0 = xw, y0 = xw + nx, hx = xw + 2 * nx, hy = hx + 1, n = hy + 1;
   Hierarchy h;
   h.n = n;
@@ -53,7 +56,7 @@ Hierarchy hubHierarchy(std::mt19937& rng, int nw, int nx, bool orphan) {
   for (int a = 0; a < 2; ++a) {  // hub rows: 0.1 · W − 5 · hub = t
     const int i = nw / 2 + a;
     for (int j = 0; j < nw; ++j) A1(i, j) = 0.1 * U(rng);
-    if (orphan) A1(i, nw) = 0.1 + 0.1 * P(rng);
+    if (orphan > 0.0) A1(i, nw) = orphan * (1.0 + P(rng));
     A1(i, a == 0 ? hx : hy) = -5.0;
     lb1[i] = ub1[i] = U(rng);
   }
@@ -147,7 +150,7 @@ TEST(HqpLastLevelBlocks, SameSolutionAsTheDenseCholeskyOnHubCoupledHierarchies) 
   int used = 0, solves = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const int nw = 16 + static_cast<int>(rng() % 10), nx = 10 + static_cast<int>(rng() % 6);
-    const Hierarchy h = hubHierarchy(rng, nw, nx, false);
+    const Hierarchy h = hubHierarchy(rng, nw, nx);
     const std::string what = "trial " + std::to_string(trial);
     const Outcome dense = solveWith(h, false, nullptr, nullptr);
     const Outcome blocks = solveWith(h, true, nullptr, nullptr);
@@ -175,10 +178,33 @@ TEST(HqpLastLevelBlocks, SameSolutionWhenAVariableIsTiedOnlyThroughAHub) {
   // normal equations from the blocks (the hub correction) for the pivoted Cholesky.
   std::mt19937 rng(7);
   for (int trial = 0; trial < 30; ++trial) {
-    const Hierarchy h = hubHierarchy(rng, 10, 6, true);
+    const Hierarchy h = hubHierarchy(rng, 10, 6, 0.1);
     const std::string what = "trial " + std::to_string(trial);
     expectSameSolution(solveWith(h, true, nullptr, nullptr), solveWith(h, false, nullptr, nullptr), what);
   }
+}
+
+TEST(HqpLastLevelBlocks, AVariableTiedThroughAHubByRoundoffIsLeftUndeterminedByBlocks) {
+  std::mt19937 rng(13);
+  int used = 0, trials = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const Hierarchy h = hubHierarchy(rng, 10, 6, 1e-9);
+    const int orphan = 10;
+    const std::string what = "trial " + std::to_string(trial);
+    Hierarchy hw = h;
+    Solver s;
+    s.reserve(hw);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(h.n);
+    ASSERT_EQ(s.solve(hw, x, false).status, SolveStatus::Solved) << what;
+    x[orphan] = 0.3;  // undetermined: both paths keep the guess
+    const Outcome blocks = solveWith(h, true, &x, &hw), dense = solveWith(h, false, &x, &hw);
+    EXPECT_EQ(blocks.x[orphan], 0.3) << what;
+    expectSameSolution(blocks, dense, what);
+    used += blocks.info.block_solves > 0 ? 1 : 0;
+    ++trials;
+  }
+  // Without the rule every one of these would take the dense path (the orphan's block is singular).
+  EXPECT_GE(used, trials * 9 / 10);
 }
 
 /// Last level only (no pivots above, no hubs): two independent blocks of rows over variables [0, 6) and
