@@ -51,6 +51,7 @@ void Solver::reserve(const Hierarchy& shape) {
   w.tau.setZero(std::max(w.rows_cap, 1));
   w.colnorm.setZero(nv + 1);
   w.colnorm0.setZero(nv + 1);
+  w.col_pen.setZero(nv + 1);
   w.rowmap.assign(std::max(w.rows_cap, 1), 0);
   w.lf.assign(L, LevelFactor{});
   w.valid_levels = 0;
@@ -76,11 +77,11 @@ void Solver::reserve(const Hierarchy& shape) {
   w.piv_cnt.assign(nv + 1, 0);
   w.piv_nz.assign(static_cast<std::size_t>(nv + 1) * nv + 1, 0);
   w.hub_of.assign(nv + 1, -1);
-  w.hubs.assign(8, 0);
+  w.hubs.assign(kMaxHubs, 0);
   for (auto* v : {&w.uf, &w.comp_of, &w.loc, &w.comp_size, &w.comp_rows, &w.comp_off, &w.comp_col, &w.comp_fill, &w.var_at})
     v->assign(nv + 1, 0);
   w.blk_fixed.assign(nv + 1, 0);
-  w.blk_p.setZero(8);
+  w.blk_p.setZero(kMaxHubs);
   w.row_first.assign(std::max(L > 0 ? w.level_cap[L - 1] : 1, 1), -1);
   w.blk_b.setZero(std::max(L > 0 ? w.level_cap[L - 1] : 1, 1));
   w.blk_g.setZero(nv + 1);

@@ -25,8 +25,6 @@
 namespace stride::hqp::detail {
 namespace {
 
-constexpr int kMaxHubs = 8;
-
 int findRoot(std::vector<int>& parent, int a) {
   while (parent[a] != a) {
     parent[a] = parent[parent[a]];
@@ -166,6 +164,9 @@ struct LastLevel {
   std::size_t entries(int i) const { return (base + i) * nv; }
 };
 
+/// Index in block order (w.blkN, w.blk_g, w.N) of augmented variable a (x_N: 0 .. nr−1, hubs after).
+int blockIndex(const SolverWorkspace& w, int a) { return w.comp_off[w.comp_of[a]] + w.loc[a]; }
+
 /// Pivots used by the touched rows (w.piv_rows), the nonzeros of their rows of Ŝ (w.piv_nz/piv_cnt), and
 /// the hubs: pivots used by at least max(4, t/8) rows with at least 4 nonzeros in Ŝ, largest fill
 /// (rows × nonzeros) first, at most kMaxHubs. Returns the hub count.
@@ -276,7 +277,6 @@ int findComponents(SolverWorkspace& w, const LastLevel& L, int nh) {
 void formBlocks(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, const LastLevel& L, int nh,
                 int ncomp) {
   const int na = L.nr + nh;
-  auto bi = [&](int a) { return w.comp_off[w.comp_of[a]] + w.loc[a]; };
   for (int c = 0; c < ncomp; ++c) w.comp_fill[c] = 0;
   for (int r = 0; r < L.t; ++r) {
     if (w.row_first[r] < 0) continue;
@@ -318,16 +318,19 @@ void formBlocks(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st
     g.segment(o, s).noalias() = Bc * w.blk_b.segment(q0, tr);
   }
   const int k = static_cast<int>(h.levels.size()) - 1;
-  accumulateUntouchedRows(w, h, k, [&](int n) { return bi(n); }, w.blkN, w.blk_g);
+  accumulateUntouchedRows(w, h, k, [&](int n) { return blockIndex(w, n); }, w.blkN, w.blk_g);
   const double mu = lastLevelDamping(h, st);
   if (mu > 0.0)
-    for (int n = 0; n < L.nr; ++n) w.blkN(bi(n), bi(n)) += mu * mu;
+    for (int n = 0; n < L.nr; ++n) {
+      const int d = blockIndex(w, n);
+      w.blkN(d, d) += mu * mu;
+    }
 }
 
 /// Ñ(a, b) of two augmented variables (lower triangles of the blocks; 0 across components).
 double blockEntry(const SolverWorkspace& w, int a, int b) {
   if (w.comp_of[a] != w.comp_of[b]) return 0.0;
-  const int o = w.comp_off[w.comp_of[a]], ia = o + w.loc[a], ib = o + w.loc[b];
+  const int ia = blockIndex(w, a), ib = blockIndex(w, b);
   return w.blkN(std::max(ia, ib), std::min(ia, ib));
 }
 
@@ -355,7 +358,6 @@ double substitutedDiagonal(const SolverWorkspace& w, const LastLevel& L, int nh,
 bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel& L, int nh, int ncomp,
                    int& undetermined) {
   const int na = L.nr + nh;
-  auto bi = [&](int a) { return w.comp_off[w.comp_of[a]] + w.loc[a]; };
   double maxd = 0.0;
   for (int a = 0; a < na; ++a) maxd = std::max(maxd, w.blkN(a, a));
   const double floor = 1e4 * st.rank_tolerance * std::max(1.0, maxd);
@@ -396,12 +398,12 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
     const int q = w.hubs[a];
     auto u = U.col(a);
     u.setZero();
-    u[bi(L.nr + a)] = 1.0;
+    u[blockIndex(w, L.nr + a)] = 1.0;
     w.comp_fill[w.comp_of[L.nr + a]] |= 1 << a;
     const int* list = &w.piv_nz[static_cast<std::size_t>(q) * L.nv];
     for (int c = 0; c < w.piv_cnt[q]; ++c) {
       if (w.blk_fixed[list[c]]) continue;
-      u[bi(list[c])] = w.St(list[c], q);
+      u[blockIndex(w, list[c])] = w.St(list[c], q);
       w.comp_fill[w.comp_of[list[c]]] |= 1 << a;
     }
   }
@@ -447,7 +449,7 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
     backwardSolve(&w.N(w.comp_off[c], w.comp_off[c]), ld, w.comp_size[c], &w.blk_inv[w.comp_off[c]],
                   y.data() + w.comp_off[c]);
   const auto& z = y;
-  for (int n = 0; n < L.nr; ++n) w.blk_x[n] = z[bi(n)];
+  for (int n = 0; n < L.nr; ++n) w.blk_x[n] = z[blockIndex(w, n)];
   return true;
 }
 
@@ -455,7 +457,6 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
 /// blocks: N = Ñ_NN + W Ŝ_H + Ŝ_Hᵀ Wᵀ, W = ½ Ŝ_Hᵀ Ñ_HH − Ñ_NH, g = g̃_N − Ñ_NH p_H − Ŝ_Hᵀ (g̃_H − Ñ_HH p_H).
 void formNormalEquations(SolverWorkspace& w, const LastLevel& L, int nh, int ncomp) {
   const int nr = L.nr;
-  auto bi = [&](int a) { return w.comp_off[w.comp_of[a]] + w.loc[a]; };
   auto A = w.gram.topLeftCorner(nr, nr);
   auto g = w.gram_g.head(nr);
   A.setZero();
@@ -470,25 +471,24 @@ void formNormalEquations(SolverWorkspace& w, const LastLevel& L, int nh, int nco
       }
     }
   }
-  for (int n = 0; n < nr; ++n) g[n] = w.blk_g[bi(n)];
+  for (int n = 0; n < nr; ++n) g[n] = w.blk_g[blockIndex(w, n)];
   if (nh > 0) {
     // E = Ñ_NH (nr × nh), F = Ñ_HH, Y = Ŝ_Hᵀ (nr × nh, columns of w.St); W = ½ Y F − E in w.C.
-    auto blk = [&](int a, int b) { return blockEntry(w, a, b); };
     auto W = w.C.topLeftCorner(nr, nh);
     auto Y = w.C.block(0, nh, nr, nh);
     double F[kMaxHubs][kMaxHubs], u[kMaxHubs];
     for (int a = 0; a < nh; ++a) {
       Y.col(a) = w.St.col(w.hubs[a]).head(nr);
-      for (int b = 0; b < nh; ++b) F[a][b] = blk(nr + a, nr + b);
+      for (int b = 0; b < nh; ++b) F[a][b] = blockEntry(w, nr + a, nr + b);
     }
     for (int a = 0; a < nh; ++a) {
-      u[a] = w.blk_g[bi(nr + a)];
+      u[a] = w.blk_g[blockIndex(w, nr + a)];
       for (int b = 0; b < nh; ++b) u[a] -= F[a][b] * w.sp[w.hubs[b]];
     }
     for (int n = 0; n < nr; ++n) {
       double gn = 0.0;
       for (int a = 0; a < nh; ++a) {
-        const double e = blk(n, nr + a);
+        const double e = blockEntry(w, n, nr + a);
         double yf = 0.0;
         for (int b = 0; b < nh; ++b) yf += Y(n, b) * F[b][a];
         W(n, a) = 0.5 * yf - e;

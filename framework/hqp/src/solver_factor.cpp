@@ -380,14 +380,13 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   const bool tracked = m > 4 && m <= 64 && nf - c0 <= kMaxCols;
   RowMask mask[kMaxCols];  // tracked: the row pattern of position p is mask[p - c0]
   int list[kMaxCols];      // tracked: the columns a step changes
-  double pen[kMaxCols];    // tracked: −∞ when position p − c0 holds a variable with a simple bound, else 0
   double maxnorm = 0.0;
   for (int p = c0; p < nf; ++p) {
     const double c =
         tracked ? squaredNormAndPattern(&w.M(b, p), m, mask[p - c0]) : squaredNorm(&w.M(b, p), m);
     w.colnorm[p] = c;
     w.colnorm0[p] = c;
-    if (tracked) pen[p - c0] = w.bound_of[w.perm[p]] >= 0 ? -std::numeric_limits<double>::infinity() : 0.0;
+    w.col_pen[p] = w.bound_of[w.perm[p]] >= 0 ? -std::numeric_limits<double>::infinity() : 0.0;
     maxnorm = std::max(maxnorm, c);
   }
   // Structurally zero columns go to the end (cheaper than skipping them at every step).
@@ -395,10 +394,8 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   for (int p = c0; p < end;) {
     if (w.colnorm[p] == 0.0) {
       swapPositions(w, p, --end, rows_so_far);
-      if (tracked) {
-        std::swap(mask[p - c0], mask[end - c0]);
-        std::swap(pen[p - c0], pen[end - c0]);
-      }
+      std::swap(w.col_pen[p], w.col_pen[end]);
+      if (tracked) std::swap(mask[p - c0], mask[end - c0]);
     } else {
       ++p;
     }
@@ -414,32 +411,15 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     // Pivot: the largest remaining norm; threshold pivoting: among columns within a factor 4 of it, prefer
     // a variable without a simple bound (the largest such), so that activating bounds later rarely hits a
     // pivot of this level (which would force refactorising it).
-    int best = pc, alt = -1;
-    if (tracked) {
-      pivotSearch(&w.colnorm[pc], &pen[pc - c0], end - pc, best, alt);
-      best += pc;
-      if (alt >= 0) alt += pc;
-    } else {
-      double cbest = w.colnorm[pc], calt = -1.0;
-      for (int p = pc; p < end; ++p) {
-        const double c = w.colnorm[p];
-        if (c > cbest) {
-          cbest = c;
-          best = p;
-        }
-        if (c > calt && w.bound_of[w.perm[p]] < 0) {
-          calt = c;
-          alt = p;
-        }
-      }
-    }
+    int best = 0, alt = -1;
+    pivotSearch(&w.colnorm[pc], &w.col_pen[pc], end - pc, best, alt);
+    best += pc;
+    if (alt >= 0) alt += pc;
     if (w.colnorm[best] <= threshold) break;
     if (w.bound_of[w.perm[best]] >= 0 && alt >= 0 && w.colnorm[alt] >= 0.25 * w.colnorm[best]) best = alt;
     swapPositions(w, pc, best, rows_so_far);
-    if (tracked) {
-      std::swap(mask[pc - c0], mask[best - c0]);
-      std::swap(pen[pc - c0], pen[best - c0]);
-    }
+    std::swap(w.col_pen[pc], w.col_pen[best]);
+    if (tracked) std::swap(mask[pc - c0], mask[best - c0]);
     double tau = 0.0, beta = 0.0;
     makeReflector(&w.M(b + j, pc), m - j - 1, tau, beta);
     w.tau[b + j] = tau;

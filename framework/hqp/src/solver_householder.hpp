@@ -1,4 +1,5 @@
-// Householder kernels of the per-level QR (solver_factor.cpp; not installed).
+// Small dense kernels of the factorisation (not installed): Householder reflectors and row patterns of the
+// per-level QR, its pivot search, multi-right-hand-side triangular solves (solver_factor.cpp, solver_blocks.cpp).
 #pragma once
 
 #include <cmath>

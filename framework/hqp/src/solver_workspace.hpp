@@ -27,6 +27,9 @@ struct LevelFactor {
   int rank = 0;     ///< r_k
 };
 
+/// Most pivots the last level by blocks keeps as variables (solver_blocks.cpp).
+constexpr int kMaxHubs = 8;
+
 struct SolverWorkspace {
   // capacity
   int nv_cap = 0;
@@ -46,6 +49,7 @@ struct SolverWorkspace {
   Eigen::VectorXd rhs;         // rows_cap
   Eigen::VectorXd tau;         // rows_cap (Householder coefficient of the reflector stored in that row)
   Eigen::VectorXd colnorm, colnorm0;  // nv_cap (squared remaining norms, initial ones)
+  Eigen::VectorXd col_pen;            // nv_cap: QR pivot search, −∞ on a variable with a simple bound, else 0
   std::vector<int> rowmap;     // M row -> row index in its level
   std::vector<LevelFactor> lf; // per general level
   int valid_levels = 0;        // levels [0, valid_levels) of the factorisation are up to date
