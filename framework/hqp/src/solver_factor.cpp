@@ -59,6 +59,19 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
     double b = activeBound(lev.status[i], lev.lb[i], lev.ub[i]);
     const std::size_t e0 = (base + i) * nv;
     const int cnt = w.nz_count[base + i];
+    const double wt = lev.weight[i];
+    if (c0 == 0) {  // no pivots above: the row is untouched, its slot known before the pass over it
+      const int r = bottom--;
+      for (int e = 0; e < cnt; ++e) {
+        const int j = w.nz_var[e0 + e];
+        const int p = w.pos_of[j];
+        if (p >= nf) b -= w.nz_val[e0 + e] * w.x[j];
+        else if (dense) w.M(r, p) = wt * w.nz_val[e0 + e];
+      }
+      w.rowmap[r] = i;
+      w.rhs[r] = wt * b;
+      continue;
+    }
     for (int e = 0; e < cnt; ++e) {
       const int j = w.nz_var[e0 + e];
       const int p = w.pos_of[j];
@@ -66,7 +79,6 @@ void gather(SolverWorkspace& w, const Hierarchy& h, int k, bool last) {
       else touched |= p < c0;
     }
     const int r = touched ? top++ : bottom--;
-    const double wt = lev.weight[i];
     w.rowmap[r] = i;
     w.rhs[r] = wt * b;
     if (!dense) continue;
@@ -389,16 +401,17 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     w.col_pen[p] = w.bound_of[w.perm[p]] >= 0 ? -std::numeric_limits<double>::infinity() : 0.0;
     maxnorm = std::max(maxnorm, c);
   }
-  // Structurally zero columns go to the end (cheaper than skipping them at every step).
+  // Structurally zero columns go to the end (cheaper than skipping them at every step): each swap brings
+  // the last nonzero column into the first zero one (the fewest column moves).
   int end = nf;
-  for (int p = c0; p < end;) {
-    if (w.colnorm[p] == 0.0) {
-      swapPositions(w, p, --end, rows_so_far);
-      std::swap(w.col_pen[p], w.col_pen[end]);
-      if (tracked) std::swap(mask[p - c0], mask[end - c0]);
-    } else {
-      ++p;
-    }
+  for (int p = c0;; ++p) {
+    while (p < end && w.colnorm[p] != 0.0) ++p;
+    while (end > p && w.colnorm[end - 1] == 0.0) --end;
+    if (end <= p) break;
+    --end;
+    swapPositions(w, p, end, rows_so_far);
+    std::swap(w.col_pen[p], w.col_pen[end]);
+    if (tracked) std::swap(mask[p - c0], mask[end - c0]);
   }
   const double threshold = st.rank_tolerance * std::max(1.0, maxnorm);
   const int steps = std::min(m, end - c0);

@@ -1,7 +1,9 @@
 // Small dense kernels of the factorisation (not installed): Householder reflectors and row patterns of the
-// per-level QR, its pivot search, multi-right-hand-side triangular solves (solver_factor.cpp, solver_blocks.cpp).
+// per-level QR, its pivot search, multi-right-hand-side triangular solves (solver_factor.cpp, solver_blocks.cpp,
+// solver_multipliers.cpp).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -118,6 +120,18 @@ inline void reflectColumns(const double* v, int len, double tau, double* const* 
   }
   if (i < len)
     for (int c = 0; c < C; ++c) y[c][1 + i] -= d[c] * v[i];
+}
+
+/// reflectColumns over any number of columns, four at a time.
+inline void reflectMany(const double* v, int len, double tau, double* const* y, int count) {
+  for (int k = 0; k < count; k += 4) {
+    switch (std::min(4, count - k)) {
+      case 4: reflectColumns<4>(v, len, tau, y + k); break;
+      case 3: reflectColumns<3>(v, len, tau, y + k); break;
+      case 2: reflectColumns<2>(v, len, tau, y + k); break;
+      default: reflectColumns<1>(v, len, tau, y + k); break;
+    }
+  }
 }
 
 /// As reflectColumns for a reflector with sparse support u = e_0 + Σ_s v[s] e_{off[s]} (len entries, off

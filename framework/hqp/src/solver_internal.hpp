@@ -7,23 +7,6 @@
 
 namespace stride::hqp::detail {
 
-/// y ← (I − τ u uᵀ) y with u = [1; v] (v of length len) for one column y of length len + 1, in one pass
-/// over y (the block version of Eigen makes a product pass and an update pass over the whole block). Two
-/// partial sums let the dot product use both lanes of a vector register.
-inline void reflect(const double* v, int len, double tau, double* y) {
-  double d0 = y[0], d1 = 0.0;
-  int i = 0;
-  for (; i + 1 < len; i += 2) {
-    d0 += v[i] * y[1 + i];
-    d1 += v[i + 1] * y[2 + i];
-  }
-  if (i < len) d0 += v[i] * y[1 + i];
-  const double d = tau * (d0 + d1);
-  if (d == 0.0) return;
-  y[0] -= d;
-  for (i = 0; i < len; ++i) y[1 + i] -= d * v[i];
-}
-
 /// Checks sizes, finiteness and lb ≤ ub; formats the first problem into w.message. Allocation-free.
 bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eigen::VectorXd>& x, bool warm,
               const SolverSettings& settings);

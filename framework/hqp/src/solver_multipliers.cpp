@@ -7,6 +7,7 @@
 // M_i = Ã_i − Σ_{l<i} G_{i,l} E_l, hence going up from i = ℓ−1: y_i = Q_i [μ_i; 0], λ_i = −y_i, and
 // μ_l −= G_{i,l}ᵀ y_i for l < i. The bound multipliers close the condition on the fixed columns.
 #include "solver_internal.hpp"
+#include "solver_householder.hpp"
 
 #include <Eigen/Householder>
 
@@ -132,7 +133,12 @@ void allMultipliers(SolverWorkspace& w, const Hierarchy& h) {
       const double* v = &w.M(Fj.row0 + jj + 1, Fj.col0 + jj);
       const int len = Fj.m - jj - 1;
       const double tau = w.tau[Fj.row0 + jj];
-      for (int l = j + 1; l < L; ++l) reflect(v, len, tau, &w.lam_all(Fj.row0 + jj, l));
+      for (int l = j + 1; l < L; l += 4) {  // the problems' columns four at a time, sharing the loads of v
+        double* ys[4];
+        const int g = std::min(4, L - l);
+        for (int q = 0; q < g; ++q) ys[q] = &w.lam_all(Fj.row0 + jj, l + q);
+        reflectMany(v, len, tau, ys, g);
+      }
     }
     for (int l = j + 1; l < L; ++l) {
       double* y = &w.lam_all(Fj.row0, l);
