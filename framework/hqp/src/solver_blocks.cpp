@@ -54,18 +54,29 @@ bool choleskyBlock(double* A, int ld, int s, double floor, double* inv) {
       const double* c2 = c1 + ld;
       const double* c3 = c2 + ld;
       const double l0 = c0[j], l1 = c1[j], l2 = c2[j], l3 = c3[j];
-      for (int i = j; i < s; ++i) cj[i] -= (l0 * c0[i] + l1 * c1[i]) + (l2 * c2[i] + l3 * c3[i]);
+      const Double2 L0{l0, l0}, L1{l1, l1}, L2{l2, l2}, L3{l3, l3};
+      int i = j;
+      for (; i + 2 <= s; i += 2)
+        store2(cj + i, load2(cj + i) - ((L0 * load2(c0 + i) + L1 * load2(c1 + i)) +
+                                        (L2 * load2(c2 + i) + L3 * load2(c3 + i))));
+      if (i < s) cj[i] -= (l0 * c0[i] + l1 * c1[i]) + (l2 * c2[i] + l3 * c3[i]);
     }
     for (; k < j; ++k) {
       const double* ck = A + static_cast<std::size_t>(k) * ld;
       const double l = ck[j];
-      for (int i = j; i < s; ++i) cj[i] -= l * ck[i];
+      const Double2 L{l, l};
+      int i = j;
+      for (; i + 2 <= s; i += 2) store2(cj + i, load2(cj + i) - L * load2(ck + i));
+      if (i < s) cj[i] -= l * ck[i];
     }
     if (!(cj[j] > floor)) return false;
     const double ljj = std::sqrt(cj[j]);
     cj[j] = ljj;
     inv[j] = 1.0 / ljj;
-    for (int i = j + 1; i < s; ++i) cj[i] *= inv[j];
+    const Double2 V{inv[j], inv[j]};
+    int i = j + 1;
+    for (; i + 2 <= s; i += 2) store2(cj + i, load2(cj + i) * V);
+    if (i < s) cj[i] *= inv[j];
   }
   return true;
 }
@@ -85,7 +96,15 @@ void gramLower(const double* B, int ldb, int s, int t, double* N, int ldn) {
       const double a0 = b0[j], a1 = b1[j], a2 = b2[j], a3 = b3[j];
       const double e0 = b0[j + 1], e1 = b1[j + 1], e2 = b2[j + 1], e3 = b3[j + 1];
       n0[j] += (a0 * a0 + a1 * a1) + (a2 * a2 + a3 * a3);
-      for (int i = j + 1; i < s; ++i) {
+      const Double2 A0{a0, a0}, A1{a1, a1}, A2{a2, a2}, A3{a3, a3};
+      const Double2 E0{e0, e0}, E1{e1, e1}, E2{e2, e2}, E3{e3, e3};
+      int i = j + 1;
+      for (; i + 2 <= s; i += 2) {
+        const Double2 x0 = load2(b0 + i), x1 = load2(b1 + i), x2 = load2(b2 + i), x3 = load2(b3 + i);
+        store2(n0 + i, load2(n0 + i) + ((A0 * x0 + A1 * x1) + (A2 * x2 + A3 * x3)));
+        store2(n1 + i, load2(n1 + i) + ((E0 * x0 + E1 * x1) + (E2 * x2 + E3 * x3)));
+      }
+      if (i < s) {
         const double x0 = b0[i], x1 = b1[i], x2 = b2[i], x3 = b3[i];
         n0[i] += (a0 * x0 + a1 * x1) + (a2 * x2 + a3 * x3);
         n1[i] += (e0 * x0 + e1 * x1) + (e2 * x2 + e3 * x3);
@@ -95,7 +114,14 @@ void gramLower(const double* B, int ldb, int s, int t, double* N, int ldn) {
       const double* bq = colB(q);
       const double a = bq[j], e = bq[j + 1];
       n0[j] += a * a;
-      for (int i = j + 1; i < s; ++i) {
+      const Double2 A{a, a}, E{e, e};
+      int i = j + 1;
+      for (; i + 2 <= s; i += 2) {
+        const Double2 x = load2(bq + i);
+        store2(n0 + i, load2(n0 + i) + A * x);
+        store2(n1 + i, load2(n1 + i) + E * x);
+      }
+      if (i < s) {
         n0[i] += a * bq[i];
         n1[i] += e * bq[i];
       }

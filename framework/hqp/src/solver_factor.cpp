@@ -249,7 +249,7 @@ void eliminate(SolverWorkspace& w, int k) {
     // only the nonzero ones, column by column, unless most are nonzero.
     int nz = 0;
     for (int q = Fi.col0 + r; q < nf; ++q)
-      if (!w.M.col(q).segment(Fi.row0, r).isZero(0.0)) w.cols[nz++] = q;
+      if (!allZero(&w.M(Fi.row0, q), r)) w.cols[nz++] = q;
     if (4 * nz >= 3 * rest) {
       if (rest > 0)
         w.M.block(F.row0, Fi.col0 + r, t, rest).noalias() -= G * w.M.block(Fi.row0, Fi.col0 + r, r, rest);
@@ -290,8 +290,8 @@ void pivotMap(SolverWorkspace& w, int k) {
     int nd = 0;
     for (int n = 0; n < nr; ++n) {
       const auto t = w.M.col(c0 + n).segment(F.row0, r);
-      if (t.isZero(0.0)) continue;
-      w.C.col(nd).head(r) = t;
+      if (allZero(t.data(), r)) continue;
+      copy(t.data(), &w.C(0, nd), r);
       w.pm_at[n] = nd;
       list[nd++] = n;
     }
@@ -300,9 +300,9 @@ void pivotMap(SolverWorkspace& w, int k) {
     int ng = 0;
     for (int l = 0; l < lp; ++l) {
       const auto t = w.M.col(later0 + l).segment(F.row0, r);
-      if (t.isZero(0.0)) continue;
-      pi -= t * w.sp[later0 + l];
-      w.C.col(nd + ng).head(r) = t;
+      if (allZero(t.data(), r)) continue;
+      axpy(-w.sp[later0 + l], t.data(), pi.data(), r);
+      copy(t.data(), &w.C(0, nd + ng), r);
       w.cols[ng++] = later0 + l;
     }
     const auto R = w.M.block(F.row0, F.col0, r, r).triangularView<Eigen::Upper>();
@@ -326,7 +326,7 @@ void pivotMap(SolverWorkspace& w, int k) {
           w.C.col(w.pm_at[n]).head(r).setZero();
           list[nz++] = n;
         }
-        w.C.col(w.pm_at[n]).head(r) -= sv * G;
+        axpy(-sv, G.data(), &w.C(0, w.pm_at[n]), r);
       }
     }
     w.pm_count[i] = nz;

@@ -241,9 +241,34 @@ inline void dotRows(const double* const* g, const double* x, int len, double* s)
     for (int q = 0; q < T; ++q) s[q] += g[q][i] * x[i];
 }
 
-/// Whether x[0 .. n) is all zero (two entries per test).
+/// y[0 .. n) += a x[0 .. n) (short vectors: no alignment prologue).
+inline void axpy(double a, const double* x, double* y, int n) {
+  const Double2 a2{a, a};
+  int i = 0;
+  for (; i + 2 <= n; i += 2) store2(y + i, load2(y + i) + a2 * load2(x + i));
+  if (i < n) y[i] += a * x[i];
+}
+
+/// y[0 .. n) = x[0 .. n) (short vectors).
+inline void copy(const double* x, double* y, int n) {
+  int i = 0;
+  for (; i + 2 <= n; i += 2) store2(y + i, load2(x + i));
+  if (i < n) y[i] = x[i];
+}
+
+/// Bitwise or of the entries of a and b: ±0 only when all four are ±0 (a nonzero or nan keeps a bit set
+/// besides the sign), so that one comparison tests several entries.
+inline Double2 orBits(Double2 a, Double2 b) {
+  using Bits2 = long long __attribute__((vector_size(16)));
+  return reinterpret_cast<Double2>(reinterpret_cast<Bits2>(a) | reinterpret_cast<Bits2>(b));
+}
+
+/// Whether x[0 .. n) is all zero (eight entries per test, then two).
 inline bool allZero(const double* x, int n) {
   int i = 0;
+  for (; i + 8 <= n; i += 8)
+    if (nonzeroBits(orBits(orBits(load2(x + i), load2(x + i + 2)), orBits(load2(x + i + 4), load2(x + i + 6)))) != 0)
+      return false;
   for (; i + 2 <= n; i += 2)
     if (nonzeroBits(load2(x + i)) != 0) return false;
   return i == n || x[i] == 0.0;
