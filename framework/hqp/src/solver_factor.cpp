@@ -415,6 +415,7 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   }
   const double threshold = st.rank_tolerance * std::max(1.0, maxnorm);
   const int steps = std::min(m, end - c0);
+  bool patterns = tracked;  // the current step uses the row patterns
   int off[64];
   double vs[64];
   double* ys[4];
@@ -440,8 +441,9 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     const double* v = &w.M(b + j + 1, pc);
     // Support of the reflector (rows j .. j + hi, n of them below j at offsets off) and the columns it
     // changes or whose norm loses row j.
+    const bool listed = patterns;
     int n = m - j - 1, hi = n, nc = 0;
-    if (tracked) {
+    if (listed) {
       const RowMask below = tau == 0.0 ? 0 : mask[pc - c0] & ~((RowMask{2} << j) - 1);
       const RowMask support = below | (RowMask{1} << j);
       n = 0;
@@ -457,6 +459,9 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
         mask[p - c0] |= support;
         list[nc++] = p;
       }
+      // A reflector over every remaining row fills every column it changes: from the next step on, the
+      // patterns would select all the columns that are not zero below, at the cost of the lists.
+      if (n == m - j - 1) patterns = false;
     } else {
       nc = end - pc - 1;  // every column
     }
@@ -465,7 +470,7 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
       if (tau != 0.0) {
         // The vector kernel over rows j .. j + hi when the support fills at least half of them, else
         // only the support rows. The right-hand side is one more column; groups of 4, then one of 1–3.
-        const bool dense = !tracked || 2 * n >= hi;
+        const bool dense = !listed || 2 * n >= hi;
         for (int c = -1; c < nc;) {
           const int g = std::min(4, nc - c);
           for (int q = 0; q < g; ++q) ys[q] = c + q < 0 ? &w.rhs[b + j] : &w.M(b + j, col(c + q));
@@ -487,7 +492,7 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
           w.colnorm[p] = squaredNorm(&w.M(b + j + 1, p), m - j - 1);
       }
     };
-    if (tracked) reflectAndDowndate([&](int c) { return list[c]; });
+    if (listed) reflectAndDowndate([&](int c) { return list[c]; });
     else reflectAndDowndate([&](int c) { return pc + 1 + c; });
   }
   F.rank = j;
