@@ -425,12 +425,13 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     // Pivot: the largest remaining norm; threshold pivoting: among columns within a factor 4 of it, prefer
     // a variable without a simple bound (the largest such), so that activating bounds later rarely hits a
     // pivot of this level (which would force refactorising it).
-    int best = 0, alt = -1;
-    pivotSearch(&w.colnorm[pc], &w.col_pen[pc], end - pc, best, alt);
+    int best = 0;
+    double alt_max = 0.0;  // the largest norm of an unbounded variable's column (−∞: none)
+    pivotSearch(&w.colnorm[pc], &w.col_pen[pc], end - pc, best, alt_max);
     best += pc;
-    if (alt >= 0) alt += pc;
     if (w.colnorm[best] <= threshold) break;
-    if (w.bound_of[w.perm[best]] >= 0 && alt >= 0 && w.colnorm[alt] >= 0.25 * w.colnorm[best]) best = alt;
+    if (w.bound_of[w.perm[best]] >= 0 && alt_max >= 0.25 * w.colnorm[best])
+      best = pc + firstReaching(&w.colnorm[pc], &w.col_pen[pc], alt_max);
     swapPositions(w, pc, best, rows_so_far);
     std::swap(w.col_pen[pc], w.col_pen[best]);
     if (tracked) std::swap(mask[pc - c0], mask[best - c0]);

@@ -67,10 +67,11 @@ inline void solveUpperInPlace(const double* R, int ldr, int r, double* X, int ld
   }
 }
 
-/// Pivot search of the QR over i ∈ [0, n), n ≥ 1: best = the first i with the largest x[i], alt = the first
-/// i with the largest x[i] + pen[i] (pen[i] is 0 or −∞; alt = −1 when all are −∞). Maxima two lanes at a
-/// time, then the first positions that reach them (the same choice as a scalar scan with strict >).
-inline void pivotSearch(const double* x, const double* pen, int n, int& best, int& alt) {
+/// Pivot search of the QR over i ∈ [0, n), n ≥ 1: best = the first i with the largest x[i]; alt_max = the
+/// largest x[i] + pen[i] (pen[i] is 0 or −∞: the largest x over the unpenalised entries, −∞ when there are
+/// none), whose position firstReaching() finds when the caller needs it. Maxima two lanes at a time, then
+/// the first position that reaches the largest (the same choice as a scalar scan with strict >).
+inline void pivotSearch(const double* x, const double* pen, int n, int& best, double& alt_max) {
   constexpr double kNone = -std::numeric_limits<double>::infinity();
   Double2 vb = {kNone, kNone}, va = vb;
   int i = 0;
@@ -86,10 +87,14 @@ inline void pivotSearch(const double* x, const double* pen, int n, int& best, in
   }
   best = 0;
   while (x[best] != mb) ++best;
-  alt = -1;
-  if (ma == kNone) return;
-  alt = 0;
-  while (x[alt] + pen[alt] != ma) ++alt;
+  alt_max = ma;
+}
+
+/// The first i with x[i] + pen[i] == value (present).
+inline int firstReaching(const double* x, const double* pen, double value) {
+  int i = 0;
+  while (x[i] + pen[i] != value) ++i;
+  return i;
 }
 
 /// Applies H = I − τ u uᵀ, u = [1; v] (v of length len), to the C columns y[c] (each of length len + 1) in
