@@ -379,8 +379,9 @@ void reduceLastLevel(SolverWorkspace& w, const Hierarchy& h, int k) {
 /// Column-pivoted Householder QR of level k's block on positions [col0, nf), applied to its rhs.
 /// The row pattern of every column is tracked (RowMask, blocks of 5–64 rows): a reflector touches only the
 /// rows where its pivot column may be nonzero and only the columns with an entry on those rows (the
-/// others, structurally zero columns included, are unchanged and keep their norms). Larger blocks are
-/// factorised as dense, their zero columns moved out of the reflectors' way.
+/// others, structurally zero columns included, are unchanged and keep their norms), until a reflector
+/// spans every remaining row. Larger blocks are factorised as dense, their zero columns moved out of the
+/// reflectors' way.
 void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   LevelFactor& F = w.lf[k];
   const int m = F.m, c0 = F.col0, nf = w.nf, b = F.row0;
