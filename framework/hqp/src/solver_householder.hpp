@@ -268,12 +268,17 @@ inline Double2 orBits(Double2 a, Double2 b) {
   return reinterpret_cast<Double2>(reinterpret_cast<Bits2>(a) | reinterpret_cast<Bits2>(b));
 }
 
+/// Whether any of x[0 .. 8) is nonzero (nan counts as nonzero), by one comparison.
+inline bool anyNonzero8(const double* x) {
+  const Double2 lo = orBits(load2(x), load2(x + 2)), hi = orBits(load2(x + 4), load2(x + 6));
+  return nonzeroBits(orBits(lo, hi)) != 0;
+}
+
 /// Whether x[0 .. n) is all zero (eight entries per test, then two).
 inline bool allZero(const double* x, int n) {
   int i = 0;
   for (; i + 8 <= n; i += 8)
-    if (nonzeroBits(orBits(orBits(load2(x + i), load2(x + i + 2)), orBits(load2(x + i + 4), load2(x + i + 6)))) != 0)
-      return false;
+    if (anyNonzero8(x + i)) return false;
   for (; i + 2 <= n; i += 2)
     if (nonzeroBits(load2(x + i)) != 0) return false;
   return i == n || x[i] == 0.0;

@@ -1,13 +1,10 @@
 // Input checks of Solver::solve(): sizes against the reserved capacity, finiteness, lb ≤ ub.
 #include "solver_internal.hpp"
+#include "solver_householder.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace stride::hqp::detail {
 
@@ -24,30 +21,8 @@ const char* pre(const GeneralLevel& lev) { return lev.name.empty() ? "" : " ("; 
 const char* nm(const GeneralLevel& lev) { return lev.name.c_str(); }
 const char* post(const GeneralLevel& lev) { return lev.name.empty() ? "" : ")"; }
 
-/// Whether any of a[0..7] is nonzero (nan counts as nonzero), without a branch per element: the bit patterns
-/// are or-ed (only ±0 give ±0) and compared once.
-bool anyNonzero8(const double* a) {
-#if defined(__SSE2__)
-  const __m128d lo = _mm_or_pd(_mm_loadu_pd(a), _mm_loadu_pd(a + 2));
-  const __m128d hi = _mm_or_pd(_mm_loadu_pd(a + 4), _mm_loadu_pd(a + 6));
-  return _mm_movemask_pd(_mm_cmpneq_pd(_mm_or_pd(lo, hi), _mm_setzero_pd())) != 0;
-#else
-  bool any = false;
-  for (int q = 0; q < 8; ++q) any |= a[q] != 0.0;
-  return any;
-#endif
-}
-
 /// Bit q set when a[q] ≠ 0 (nan included), q < 4.
-unsigned nonzeroMask4(const double* a) {
-#if defined(__SSE2__)
-  const __m128d zero = _mm_setzero_pd();
-  return static_cast<unsigned>(_mm_movemask_pd(_mm_cmpneq_pd(_mm_loadu_pd(a), zero)) |
-                               (_mm_movemask_pd(_mm_cmpneq_pd(_mm_loadu_pd(a + 2), zero)) << 2));
-#else
-  return (a[0] != 0.0) | (a[1] != 0.0) << 1 | (a[2] != 0.0) << 2 | (a[3] != 0.0) << 3;
-#endif
-}
+unsigned nonzeroMask4(const double* a) { return nonzeroBits(load2(a)) | nonzeroBits(load2(a + 2)) << 2; }
 
 /// Nonzero lists of the rows of the column-major block A (rows × n, leading dimension lda): row i's list
 /// holds count[i] entries at var/val[i * nv ...] in column order. Returns whether an entry is not finite.
