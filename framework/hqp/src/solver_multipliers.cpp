@@ -223,8 +223,20 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
   for (int l = 0; l < L; ++l) {
     storeMultipliers(w, h, l);
     const int col = l + hb;
-    // Problem l tests the candidates on the bounds and levels 0..l that no earlier problem decided (a
-    // multiplier beyond the tolerance): a wrong sign picks the largest |λ| (the first one on ties).
+    // Problem l tests the candidates on the bounds and levels 0..l that no earlier problem decided: a
+    // wrong sign beyond the tolerance picks the largest |λ| (the first one on ties). A correct sign
+    // decides the row (it stays active for the problems below) only when it stands out of the roundoff
+    // of this problem's multipliers, kDecided of their largest magnitude: in a degenerate working set a
+    // multiplier that is zero in exact arithmetic came out as 4e-9 of the largest, and deciding on it
+    // hid the row's wrong sign in the next problem (the solve ended at a point not optimal for it).
+    // 1e-6 is too much: genuine small multipliers then go undecided and the solve cycles.
+    constexpr double kDecided = 1e-8;
+    double scale = 0.0;
+    for (int c = 0; c < w.sign_end[l]; ++c)
+      scale = std::max(scale, std::abs(w.lam_lex[w.sign_level[c]](w.sign_row[c], col)));
+    const auto own = w.lam_lex[l + hb].col(col).head(h.levels[l].rows);  // level l's residuals
+    if (own.size() > 0) scale = std::max(scale, own.cwiseAbs().maxCoeff());
+    const double decide = std::max(tol, kDecided * scale);
     double best = tol;
     for (int c = 0; c < w.sign_end[l]; ++c) {
       const int q = w.sign_level[c], i = w.sign_row[c];
@@ -238,7 +250,7 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
           drop_level = q - hb;  // −1: a simple bound
           drop_row = i;
         }
-      } else if (signed_lam > tol) {
+      } else if (signed_lam > decide) {
         decided = 1;
       }
     }

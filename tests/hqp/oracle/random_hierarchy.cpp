@@ -11,6 +11,9 @@
 //   degenerate  low-rank levels, duplicated / scaled / combined rows from this and higher levels
 //   bounds      simple-bound level 0 (some fixed, some one-sided), general levels made of e_jᵀ rows,
 //               hierarchies that are only a bound level
+//   sparse      12..30 variables, rows over random subsets of them (10–60 % dense) with a few dense
+//               rows among them: the QR's row patterns, structurally zero columns and the switch to the
+//               dense kernels within a level
 //   unique      any of the above plus a last level I·x = 0, so the lexicographic x is unique
 // Every third file carries a random active-set guess and an x guess (HierType 210 + #SolGuess).
 // Files are DIR/<family>_<i>.dat; the same (family, seed) always gives the same files.
@@ -77,6 +80,8 @@ struct Recipe {
   double p_conflict = 0.0;     // probability that a level targets another reference point
   double p_disjoint = 0.0;     // probability that an inequality row gets a disjoint duplicate
   double p_unit_rows = 0.0;    // probability that a general level is made of e_jᵀ rows
+  double p_sparse_rows = 0.0;  // probability that a general level's rows get random sparsity patterns
+  bool wide = false;           // 12..30 variables (levels of several rows over many columns)
   double p_bounds = 0.4;       // probability of a simple-bound level 0
   bool bounds_only = false;    // the hierarchy is a single bound level
 };
@@ -103,7 +108,7 @@ void rowBounds(Random& rnd, double r, bool equality, bool noisy, double& lb, dou
 }
 
 Hierarchy generate(Random& rnd, const Recipe& recipe, bool append_identity) {
-  const int n = rnd.chance(0.6) ? rnd.integer(2, 10) : rnd.integer(11, 30);
+  const int n = recipe.wide ? rnd.integer(12, 30) : rnd.chance(0.6) ? rnd.integer(2, 10) : rnd.integer(11, 30);
   Hierarchy h;
   h.n = n;
   const Eigen::VectorXd x_ref = rnd.gaussian(n, 1);
@@ -153,6 +158,17 @@ Hierarchy generate(Random& rnd, const Recipe& recipe, bool append_identity) {
       A = rnd.ofRank(m, n, rnd.integer(0, std::max(0, std::min(m, n) - 1)));
     } else {
       A = rnd.gaussian(m, n);
+    }
+    // Rows as a controller writes them: each over a random subset of the variables (density 10–60 %, at
+    // least one entry), a few dense ones among them (dynamics-like rows that couple every column).
+    if (recipe.p_sparse_rows > 0.0 && rnd.chance(recipe.p_sparse_rows)) {
+      for (int i = 0; i < m; ++i) {
+        if (rnd.chance(0.15)) continue;
+        const double density = rnd.uniform(0.1, 0.6);
+        const int keep = rnd.integer(0, n - 1);
+        for (int j = 0; j < n; ++j)
+          if (j != keep && !rnd.chance(density)) A(i, j) = 0.0;
+      }
     }
     for (int i = 0; i < m; ++i) {
       if (!earlier.empty() && rnd.chance(recipe.p_duplicate)) {
@@ -247,6 +263,12 @@ Recipe recipeFor(const std::string& family, Random& rnd) {
     r.p_unit_rows = 0.6;
     r.p_equality = 0.2;
     r.bounds_only = rnd.chance(0.15);
+  } else if (family == "sparse") {
+    r.p_sparse_rows = 0.85;
+    r.wide = true;
+    r.p_low_rank = 0.2;
+    r.p_duplicate = 0.1;
+    r.p_equality = 0.35;
   } else if (family == "unique") {
     const char* names[] = {"equality", "inequality", "conflict", "degenerate", "bounds"};
     return recipeFor(names[rnd.integer(0, 4)], rnd);
@@ -257,7 +279,7 @@ Recipe recipeFor(const std::string& family, Random& rnd) {
 }
 
 int usage() {
-  std::fputs("usage: stride-hqp-gen --family equality|inequality|conflict|degenerate|bounds|unique --count N "
+  std::fputs("usage: stride-hqp-gen --family equality|inequality|conflict|degenerate|bounds|sparse|unique --count N "
              "--seed S --out DIR\n", stderr);
   return 1;
 }

@@ -41,9 +41,11 @@
 /// Sign convention of the multipliers (scaled rows ã = w a, b̃ = w b): in level ℓ's problem (levels above
 /// frozen at their optimum) stationarity reads Σ_{k ≤ ℓ} Ã_kᵀ λ_k^{(ℓ)} = 0, with λ of level ℓ's own active
 /// rows equal to their residual ã x − b̃ and λ of simple bounds on unit rows e_j. Optimality (lexicographic)
-/// requires, for every active inequality row, that its first multiplier with |λ| > multiplier_tolerance
-/// (problems ℓ = own level, own level + 1, ...) is ≥ 0 on an Upper-active row and ≤ 0 on a Lower-active
-/// row; Equality rows may have either sign. A row that would rather move inside its bounds thus shows a
+/// requires, for every active inequality row, that its first significant multiplier (problems ℓ = own
+/// level, own level + 1, ...) is ≥ 0 on an Upper-active row and ≤ 0 on a Lower-active row; Equality rows
+/// may have either sign. Significant: a wrong sign beyond multiplier_tolerance, a correct sign beyond
+/// max(multiplier_tolerance, 1e-8 · the largest |λ| of that problem) (roundoff of a degenerate working
+/// set stays below it). A row that would rather move inside its bounds thus shows a
 /// wrong sign. Inactive rows have λ = 0; LB and UB of a row are never active together (one status).
 #pragma once
 
