@@ -152,18 +152,6 @@ void forwardSolveGroup(const double* L, int ld, int s, const double* inv, double
   }
 }
 
-/// forwardSolveGroup over any number of vectors, four at a time.
-void forwardSolveMany(const double* L, int ld, int s, const double* inv, double* const* v, int count) {
-  for (int k = 0; k < count; k += 4) {
-    switch (std::min(4, count - k)) {
-      case 4: forwardSolveGroup<4>(L, ld, s, inv, v + k); break;
-      case 3: forwardSolveGroup<3>(L, ld, s, inv, v + k); break;
-      case 2: forwardSolveGroup<2>(L, ld, s, inv, v + k); break;
-      default: forwardSolveGroup<1>(L, ld, s, inv, v + k); break;
-    }
-  }
-}
-
 /// v ← L⁻ᵀ v (dot products with four partial sums: the rows of Lᵀ are L's columns).
 void backwardSolve(const double* L, int ld, int s, const double* inv, double* v) {
   for (int j = s - 1; j >= 0; --j) {
@@ -441,7 +429,9 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
     v[count++] = y.data() + o;
     for (int a = 0; a < nh; ++a)
       if (w.comp_fill[c] >> a & 1) v[count++] = U.col(a).data() + o;
-    forwardSolveMany(&w.N(o, o), ld, w.comp_size[c], &w.blk_inv[o], v, count);
+    inGroupsOf4(count, [&]<int G>(int k) {
+      forwardSolveGroup<G>(&w.N(o, o), ld, w.comp_size[c], &w.blk_inv[o], v + k);
+    });
   }
   if (nh > 0) {
     double S[kMaxHubs][kMaxHubs], lam[kMaxHubs];

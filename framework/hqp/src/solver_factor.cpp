@@ -473,17 +473,10 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
         // The vector kernel over rows j .. j + hi when the support fills at least half of them, else
         // only the support rows. The right-hand side is one more column; groups of 4, then one of 1–3.
         const bool dense = !listed || 2 * n >= hi;
-        for (int c = -1; c < nc;) {
-          const int g = std::min(4, nc - c);
-          for (int q = 0; q < g; ++q) ys[q] = c + q < 0 ? &w.rhs[b + j] : &w.M(b + j, col(c + q));
-          switch (g) {
-            case 4: reflectGroup<4>(dense, v, hi, vs, off, n, tau, ys); break;
-            case 3: reflectGroup<3>(dense, v, hi, vs, off, n, tau, ys); break;
-            case 2: reflectGroup<2>(dense, v, hi, vs, off, n, tau, ys); break;
-            default: reflectGroup<1>(dense, v, hi, vs, off, n, tau, ys); break;
-          }
-          c += g;
-        }
+        inGroupsOf4(nc + 1, [&]<int G>(int k) {  // group position k holds column k − 1
+          for (int q = 0; q < G; ++q) ys[q] = k + q == 0 ? &w.rhs[b + j] : &w.M(b + j, col(k + q - 1));
+          reflectGroup<G>(dense, v, hi, vs, off, n, tau, ys);
+        });
       }
       if (j + 1 == steps) return;  // no pivot to choose after the last step
       for (int c = 0; c < nc; ++c) {

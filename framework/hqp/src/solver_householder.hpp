@@ -30,6 +30,21 @@ inline Double2 load2(const double* p) {
 
 inline void store2(double* p, Double2 x) { std::memcpy(p, &x, sizeof x); }
 
+/// Runs body.template operator()<G>(k) for k = 0, 4, 8, … < count with G = min(4, count − k): the kernels
+/// below take their column count as a compile-time constant, so that the columns' accumulators stay in
+/// registers.
+template <typename Body>
+inline void inGroupsOf4(int count, Body&& body) {
+  for (int k = 0; k < count; k += 4) {
+    switch (std::min(4, count - k)) {
+      case 4: body.template operator()<4>(k); break;
+      case 3: body.template operator()<3>(k); break;
+      case 2: body.template operator()<2>(k); break;
+      default: body.template operator()<1>(k); break;
+    }
+  }
+}
+
 /// X ← R⁻¹ X for the r × r upper triangular R (column stride ldr) and the r × nc block X (column stride
 /// ldx): column axpys (R read in storage order), four columns of X per pass, two rows per vector
 /// operation. The sizes here (r ≤ ~30, tens of columns) are below those where the library's blocked solve
@@ -125,18 +140,6 @@ inline void reflectColumns(const double* v, int len, double tau, double* const* 
   }
   if (i < len)
     for (int c = 0; c < C; ++c) y[c][1 + i] -= d[c] * v[i];
-}
-
-/// reflectColumns over any number of columns, four at a time.
-inline void reflectMany(const double* v, int len, double tau, double* const* y, int count) {
-  for (int k = 0; k < count; k += 4) {
-    switch (std::min(4, count - k)) {
-      case 4: reflectColumns<4>(v, len, tau, y + k); break;
-      case 3: reflectColumns<3>(v, len, tau, y + k); break;
-      case 2: reflectColumns<2>(v, len, tau, y + k); break;
-      default: reflectColumns<1>(v, len, tau, y + k); break;
-    }
-  }
 }
 
 /// As reflectColumns for a reflector with sparse support u = e_0 + Σ_s v[s] e_{off[s]} (len entries, off

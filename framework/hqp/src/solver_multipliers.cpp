@@ -133,12 +133,11 @@ void allMultipliers(SolverWorkspace& w, const Hierarchy& h) {
       const double* v = &w.M(Fj.row0 + jj + 1, Fj.col0 + jj);
       const int len = Fj.m - jj - 1;
       const double tau = w.tau[Fj.row0 + jj];
-      for (int l = j + 1; l < L; l += 4) {  // the problems' columns four at a time, sharing the loads of v
-        double* ys[4];
-        const int g = std::min(4, L - l);
-        for (int q = 0; q < g; ++q) ys[q] = &w.lam_all(Fj.row0 + jj, l + q);
-        reflectMany(v, len, tau, ys, g);
-      }
+      inGroupsOf4(L - j - 1, [&]<int G>(int k) {  // the problems' columns, sharing the loads of v
+        double* ys[G];
+        for (int q = 0; q < G; ++q) ys[q] = &w.lam_all(Fj.row0 + jj, j + 1 + k + q);
+        reflectColumns<G>(v, len, tau, ys);
+      });
     }
     for (int l = j + 1; l < L; ++l) {
       double* y = &w.lam_all(Fj.row0, l);
