@@ -7,19 +7,25 @@
 <stride version="1">
   <include file="hrp2_walking_components.xml"/>
 
-  <!-- The bounds as general rows need more active-set changes at a cold start than the 5-level file. -->
+  <!-- The bounds as general rows need more active-set changes at a cold start than the 5-level file
+       (the largest cold start of the shipped scenarios: docs/hqp-solver.md, "Degenerate problems"). -->
   <solver max_iterations="1000"/>
 
   <hierarchy>
+    <!-- The terms and their parameters are those of hrp2_walking.xml (without its collision level, which
+         the paper does not have); only the levels differ. -->
     <level name="constraints">
-      <term name="joint_limits" type="joint_acceleration_limits" horizon="0.1" max_acceleration="50"/>
+      <!-- a_max 100 rad/s², as hrp2_walking.xml (the snapshot's 50 keeps the chest pitch from braking
+           after the 15 N·s push at 7 s of reach_push; on ODE the robot falls at 7.1 s with it). -->
+      <term name="joint_limits" type="joint_acceleration_limits" horizon="0.1" max_acceleration="100"/>
       <term name="friction_cone" type="friction_cone" contacts="contacts"/>
       <term name="footstep_bounds" type="footstep_bounds"/>
       <term name="cop_bounds" type="cop_bounds"/>
       <term name="dynamics" type="newton_euler" contacts="contacts"/>
       <term name="torque_limits" type="joint_torque_limits" contacts="contacts"/>
       <term name="contact" type="contact_maintenance" contacts="contacts"/>
-      <term name="wrench_limits" type="contact_wrench_limits" contacts="contacts"/>
+      <!-- the CoP kept 1 cm inside the sole's edges, as hrp2_walking.xml (docs/sim.md, ODE results) -->
+      <term name="wrench_limits" type="contact_wrench_limits" contacts="contacts" cop_margin="0.01"/>
       <term name="com_height" type="com_height" kp="100" kd="20"/>
       <term name="com_coupling" type="com_coupling" variable="com_acc"/>
       <term name="swing_foot" type="swing_foot_coupling"/>

@@ -82,6 +82,7 @@ struct Controller::Impl {
   std::function<void(const CycleResult&)> on_failure;
   Logger* logger = nullptr;
   std::ostream* dump = nullptr;
+  hqp::Hierarchy dumped;  // the problem as handed to the solver (only while dumping)
 
   ~Impl();
   void build();

@@ -114,7 +114,7 @@ void Solver::reserve(const Hierarchy& shape) {
   w.dx.setZero(nv);
   w.xpos.setZero(nv);
   w.g.setZero(nv);
-  w.ytmp.setZero(std::max(w.rows_cap, 1));
+  w.ytmp.setZero(std::max({w.rows_cap, nv, 1}));  // backSubstitute: one entry per pivot of the last level
   w.s.assign(L, Eigen::VectorXd());
   w.ds.assign(L, Eigen::VectorXd());
   w.vh.assign(L, Eigen::VectorXd());
@@ -131,6 +131,7 @@ void Solver::reserve(const Hierarchy& shape) {
   w.decided.assign(P, std::vector<char>());
   w.dropped.assign(P, std::vector<char>());
   w.held.assign(P, std::vector<char>());
+  w.drops.assign(P, std::vector<int>());
   w.viol_norm2.assign(P, 0.0);
   for (int q = 0; q < P; ++q) {
     const int cap = (shape.has_bounds && q == 0) ? w.bounds_cap : w.level_cap[q - (shape.has_bounds ? 1 : 0)];
@@ -140,6 +141,7 @@ void Solver::reserve(const Hierarchy& shape) {
     w.decided[q].assign(cap, 0);
     w.dropped[q].assign(cap, 0);
     w.held[q].assign(cap, 0);
+    w.drops[q].assign(cap, 0);
   }
   w.out_rows.assign(P, 0);
   w.reserved_bounds = shape.has_bounds;
@@ -148,6 +150,10 @@ void Solver::reserve(const Hierarchy& shape) {
   w.sign_upper.assign(w.bounds_cap + w.rows_cap + 1, 0);
   w.sign_end.assign(L + 1, 0);
   w.lam_all.setZero(std::max(w.rows_cap, 1), std::max(L, 1));
+  w.best_f.setZero(std::max(L, 1));
+  w.cur_f.setZero(std::max(L, 1));
+  w.cur_eps.setZero(std::max(L, 1));
+  w.level_satisfied.assign(std::max(L, 1), 0);
   w.mu_all.setZero(std::max(w.rows_cap, 1), std::max(L, 1));
 }
 
@@ -162,19 +168,6 @@ bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
 
 // Rows whose step length is within this of the smallest one are added together.
 constexpr double kTieTolerance = 1e-12;
-
-// A step moves x when max|α dx_j| > kMoveTolerance · max(1, max|x_j|); shorter ones are "zero steps".
-constexpr double kMoveTolerance = 1e-13;
-
-/// Forgets the anti-cycling marks (x moved: the lexicographic objective decreased).
-void clearCyclingMarks(SolverWorkspace& w) {
-  if (!w.any_dropped) return;
-  for (std::size_t q = 0; q < w.dropped.size(); ++q) {
-    std::fill(w.dropped[q].begin(), w.dropped[q].end(), 0);
-    std::fill(w.held[q].begin(), w.held[q].end(), 0);
-  }
-  w.any_dropped = false;
-}
 
 }  // namespace
 
@@ -219,7 +212,9 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   w.updates = 0;
   w.block_solves = 0;
   w.any_dropped = true;
-  clearCyclingMarks(w);
+  detail::clearCyclingMarks(w);
+  w.have_best = false;
+  for (auto& c : w.drops) std::fill(c.begin(), c.end(), 0);
 
   const int max_iter = st.max_iterations;
   // Adding every row that ties at the smallest step length (frequent at α = 0) was measured to cost more
@@ -285,11 +280,6 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       }
     }
 
-    // Anti-cycling: rows dropped while x stays put are marked; one that a zero step re-adds is held.
-    const double x_scale = n > 0 ? std::max(1.0, w.x.head(n).cwiseAbs().maxCoeff()) : 1.0;
-    const bool moved = n > 0 && alpha * w.dx.head(n).cwiseAbs().maxCoeff() > kMoveTolerance * x_scale;
-    if (moved) clearCyclingMarks(w);
-
     if (blocked) {
       // Blocked: move to the blocking point and add the first blocking row (up to max_batch tied rows).
       w.x.head(n) += alpha * w.dx.head(n);
@@ -299,6 +289,10 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
         detail::rowProducts(w, h, k, w.x, w.s[k], true);  // the ratio test reads the inactive rows only
         w.vh[k].head(m) *= (1.0 - alpha);
       }
+      if (std::getenv("STRIDE_HQP_TRACE")) {
+        for (int i = 0; hb && i < h.bounds.count; ++i) if (w.step_b[i] <= alpha + kTieTolerance) std::fprintf(stderr, "it %d ADD B%d alpha=%.3e\n", info.iterations, i, alpha);
+        for (int k = 0; k < L; ++k) for (int i = 0; i < h.levels[k].rows; ++i) if (w.step[k][i] <= alpha + kTieTolerance) std::fprintf(stderr, "it %d ADD L%d r%d %s alpha=%.3e slope=%.3e\n", info.iterations, k, i, w.side[k][i]==RowStatus::Upper?"U":"L", alpha, w.ds[k][i]+w.vh[k][i]);
+      }
       const double tie = alpha + kTieTolerance;
       bool bounds_changed = false;
       int added = 0, last_bound = -1;
@@ -306,7 +300,6 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
         if (w.step_b[i] > tie) continue;
         ++added;
         h.bounds.status[i] = w.side_b[i];
-        if (!moved && w.dropped[0][i]) w.held[0][i] = 1;
         w.x[h.bounds.index[i]] = w.side_b[i] == RowStatus::Upper ? h.bounds.ub[i] : h.bounds.lb[i];
         bounds_changed = true;
         last_bound = i;
@@ -318,7 +311,6 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
           if (w.step[k][i] > tie) continue;
           ++added;
           h.levels[k].status[i] = w.side[k][i];
-          if (!moved && w.dropped[k + hb][i]) w.held[k + hb][i] = 1;
           w.vh[k][i] = 0.0;
           w.valid_levels = std::min(w.valid_levels, k);
           ++info.iterations;
@@ -342,10 +334,22 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
         w.vh[k].head(m).setZero();
       }
       s_current = true;
+      // Anti-cycling (docs/hqp-solver.md): the drops since the best working-set optimum so far paid only
+      // if this one is lexicographically better; otherwise the dropped rows that came back are held.
+      const bool prog = detail::lexicographicProgress(w, h);
+      if (prog) detail::clearCyclingMarks(w);
+      int nh = prog ? 0 : detail::holdReturnedRows(w, h);
+      if (std::getenv("STRIDE_HQP_TRACE")) { std::fprintf(stderr, "it %d FULL prog=%d newheld=%d f=", info.iterations, (int)prog, nh); for (int k = 0; k < L; ++k) std::fprintf(stderr, "%.12e ", w.cur_f[k]); std::fprintf(stderr, "\n"); }
       int drop_level = -2, drop_row = -1;
       detail::findWrongSign(w, h, st, drop_level, drop_row);
+      if (std::getenv("STRIDE_HQP_TRACE")) {
+        if (drop_level == -2) std::fprintf(stderr, "it %d OPTIMAL held_wrong=%d\n", info.iterations, w.held_wrong_sign);
+        else { std::fprintf(stderr, "it %d DROP L%d r%d lam:", info.iterations, drop_level, drop_row); for (int c = 0; c < L + hb; ++c) std::fprintf(stderr, " %.2e", w.lam_lex[drop_level+hb](drop_row, c)); std::fprintf(stderr, "\n"); }
+        for (std::size_t q = 0; q < w.held.size(); ++q) for (std::size_t i = 0; i < w.held[q].size(); ++i) if (w.held[q][i]) std::fprintf(stderr, "   held L%d r%d\n", (int)q - hb, (int)i);
+      }
       if (drop_level == -2) break;  // optimal
       w.dropped[drop_level + hb][drop_row] = 1;
+      ++w.drops[drop_level + hb][drop_row];
       w.any_dropped = true;
       if (drop_level == -1) {
         h.bounds.status[drop_row] = RowStatus::Inactive;
@@ -363,15 +367,18 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
 
     if (info.iterations >= max_iter) {
       info.status = SolveStatus::IterationLimit;
+      detail::describeCap(w, h, "iteration cap");
       break;
     }
     if (st.time_budget_s > 0.0 && nowSeconds() - t0 > st.time_budget_s) {
       info.status = SolveStatus::TimeLimit;
+      detail::describeCap(w, h, "time budget");
       break;
     }
   }
 
   x_io = w.x.head(n);
+  info.held_wrong_sign = info.status == SolveStatus::Solved ? w.held_wrong_sign : 0;
   info.updates = w.updates;
   info.block_solves = w.block_solves;
   if (!s_current)

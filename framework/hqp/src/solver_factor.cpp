@@ -393,14 +393,12 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
   const bool tracked = m > 4 && m <= 64 && nf - c0 <= kMaxCols;
   RowMask mask[kMaxCols];  // tracked: the row pattern of position p is mask[p - c0]
   int list[kMaxCols];      // tracked: the columns a step changes
-  double maxnorm = 0.0;
   for (int p = c0; p < nf; ++p) {
     const double c =
         tracked ? squaredNormAndPattern(&w.M(b, p), m, mask[p - c0]) : squaredNorm(&w.M(b, p), m);
     w.colnorm[p] = c;
     w.colnorm0[p] = c;
     w.col_pen[p] = w.bound_of[w.perm[p]] >= 0 ? -std::numeric_limits<double>::infinity() : 0.0;
-    maxnorm = std::max(maxnorm, c);
   }
   // Structurally zero columns go to the end (cheaper than skipping them at every step): each swap brings
   // the last nonzero column into the first zero one (the fewest column moves).
@@ -414,7 +412,12 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     std::swap(w.col_pen[p], w.col_pen[end]);
     if (tracked) std::swap(mask[p - c0], mask[end - c0]);
   }
-  const double threshold = st.rank_tolerance * std::max(1.0, maxnorm);
+  // Absolute, as LexLS: a threshold relative to the level's largest column (1e5 in the walking
+  // controller's first level) declared its rows of norm ~1e-3 dependent, and the active-set loop cycled on
+  // the truncated problem (docs/hqp-solver.md, "Rank decisions"). The roundoff of a remaining squared norm
+  // is ~(1e-16 ‖a_j‖)², far below it. (The last level's Cholesky keeps a relative threshold: the roundoff
+  // of its Schur complements is ~1e-16 of the largest diagonal.)
+  const double threshold = st.rank_tolerance;
   const int steps = std::min(m, end - c0);
   bool patterns = tracked;  // the current step uses the row patterns
   int off[64];

@@ -97,6 +97,21 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
 void rowProducts(const SolverWorkspace& w, const Hierarchy& h, int k, const Eigen::VectorXd& y,
                  Eigen::VectorXd& out, bool inactive_only);
 
+/// Anti-cycling (solver_cycling.cpp). Forgets every mark (after progress).
+void clearCyclingMarks(SolverWorkspace& w);
+
+/// Holds every row dropped since the last progress that is active again; returns how many were newly held.
+int holdReturnedRows(SolverWorkspace& w, const Hierarchy& h);
+
+/// At a full step (w.s = A x on every row): whether the working-set optimum improves lexicographically on
+/// the best one so far by more than the roundoff of the level objectives (then it becomes the best). Also
+/// marks the levels satisfied to roundoff (w.level_satisfied), whose problems the sign test skips.
+bool lexicographicProgress(SolverWorkspace& w, const Hierarchy& h);
+
+/// Formats why a solve stopped at `limit` ("iteration cap", "time budget") into w.message: the row
+/// dropped most often and the number of rows held.
+void describeCap(SolverWorkspace& w, const Hierarchy& h, const char* limit);
+
 /// Violations (from w.s, which must hold A x at the final x on every row in use), their norms and the
 /// per-level multipliers for the accessors.
 void computeOutputs(SolverWorkspace& w, const Hierarchy& h);

@@ -184,13 +184,13 @@ void storeMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
   for (int p = w.nf; p < n; ++p) lamb[w.fixed_by[w.perm[p]]] = -w.g[p];
 }
 
-/// Lists the candidates of the wrong-sign test (w.sign_*): the active inequality rows (Lower or Upper) not
-/// held by the anti-cycling rule, in test order; clears their decided flags.
+/// Lists the candidates of the wrong-sign test (w.sign_*): the active inequality rows (Lower or Upper), in
+/// test order; clears their decided flags.
 void listSignCandidates(SolverWorkspace& w, const Hierarchy& h) {
   const int hb = h.has_bounds ? 1 : 0;
   int c = 0;
   auto take = [&](int q, int i, RowStatus s) {
-    if ((s != RowStatus::Lower && s != RowStatus::Upper) || w.held[q][i]) return;
+    if (s != RowStatus::Lower && s != RowStatus::Upper) return;
     w.sign_level[c] = q;
     w.sign_row[c] = i;
     w.sign_upper[c] = s == RowStatus::Upper ? 1 : 0;
@@ -214,6 +214,7 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
   const int hb = h.has_bounds ? 1 : 0;
   drop_level = -2;
   drop_row = -1;
+  w.held_wrong_sign = 0;
   listSignCandidates(w, h);
   const double tol = st.multiplier_tolerance;
   // All problems are computed before the first test: a drop at an early problem wastes the later ones'
@@ -221,6 +222,10 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
   allMultipliers(w, h);
   for (int l = 0; l < L; ++l) {
     storeMultipliers(w, h, l);
+    // A level satisfied to roundoff cannot decrease: its problem's multipliers are linear in its residuals,
+    // zero but for roundoff amplified by the factors' conditioning (1e-9 seen with rows scaled 1e-2..1e2).
+    // Its candidates stay undecided for the problems below.
+    if (w.level_satisfied[l]) continue;
     const int col = l + hb;
     // Problem l tests the candidates on the bounds and levels 0..l that no earlier problem decided: a
     // wrong sign beyond the tolerance picks the largest |λ| (the first one on ties). A correct sign
@@ -236,15 +241,22 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
     const auto own = w.lam_lex[l + hb].col(col).head(h.levels[l].rows);  // level l's residuals
     if (own.size() > 0) scale = std::max(scale, own.cwiseAbs().maxCoeff());
     const double decide = std::max(tol, kDecided * scale);
-    double best = tol;
+    // A wrong sign counts beyond the same roundoff, kWrongSign of the largest: 1e-9 next to multipliers of
+    // 1e3 (rows scaled up to 1e3) is noise, and dropping its row only brought it back at a zero step.
+    constexpr double kWrongSign = 1e-10;
+    const double wrong = std::max(tol, kWrongSign * scale);
+    double best = wrong;
     for (int c = 0; c < w.sign_end[l]; ++c) {
       const int q = w.sign_level[c], i = w.sign_row[c];
       char& decided = w.decided[q][i];
       if (decided) continue;
       const double lam = w.lam_lex[q](i, col);
       const double signed_lam = w.sign_upper[c] ? lam : -lam;  // ≥ 0 when correct
-      if (signed_lam < -tol) {
-        if (-signed_lam > best) {
+      if (signed_lam < -wrong) {
+        if (w.held[q][i]) {  // the anti-cycling rule keeps it: its wrong sign is reported, not acted upon
+          decided = 1;
+          ++w.held_wrong_sign;
+        } else if (-signed_lam > best) {
           best = -signed_lam;
           drop_level = q - hb;  // −1: a simple bound
           drop_row = i;

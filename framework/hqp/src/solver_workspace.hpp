@@ -111,13 +111,21 @@ struct SolverWorkspace {
 
   // multipliers
   Eigen::VectorXd g;                     // nv_cap gradient
-  Eigen::VectorXd ytmp;                  // rows_cap
+  Eigen::VectorXd ytmp;                  // max(rows_cap, nv_cap): a row scratch, and the last level's pivots
   std::vector<Eigen::MatrixXd> lam_lex;  // per hierarchy level: multipliers of its rows (rows x problem level)
   std::vector<std::vector<char>> decided;// per hierarchy level: row had a nonzero correct-sign multiplier
-  // Anti-cycling (solver.cpp): per hierarchy level (0 = bounds when present), row dropped since x last
-  // moved, and row held (re-added at a zero step after its drop: not dropped again until x moves).
+  // Anti-cycling (solver_cycling.cpp): per hierarchy level (0 = bounds when present), row dropped since the
+  // last progress, row held (dropped since then and active again at a full step without progress: not
+  // dropped again until the next progress), and drops per row in this solve (the cap's reason).
   std::vector<std::vector<char>> dropped, held;
+  std::vector<std::vector<int>> drops;
   bool any_dropped = false;
+  // Objective of each general level at the best working-set optimum so far, at the current full step, and
+  // the roundoff allowed on the current one.
+  Eigen::VectorXd best_f, cur_f, cur_eps;
+  std::vector<char> level_satisfied;  // per general level at the current full step: residuals at roundoff
+  bool have_best = false;
+  int held_wrong_sign = 0;  // held rows whose first significant multiplier had the wrong sign (last test)
 
   // outputs
   std::vector<Eigen::VectorXd> viol;     // per hierarchy level (bounds first when present)

@@ -1,5 +1,5 @@
-// stride-sim SCENARIO.xml [--engine ode|ideal] [--out DIR] [--duration S] [--period S] [--dump-problems]
-//            [--plots|--no-plots] [--python EXE]
+// stride-sim SCENARIO.xml [--engine ode|ideal] [--hierarchy FILE] [--out DIR] [--duration S] [--period S]
+//            [--dump-problems] [--plots|--no-plots] [--python EXE]
 #include <stride/core/errors.hpp>
 #include <stride/sim/host.hpp>
 
@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 namespace {
@@ -14,10 +15,11 @@ namespace {
 int usage(const char* message) {
   if (message) std::fprintf(stderr, "stride-sim: %s\n", message);
   std::fprintf(stderr,
-               "usage: stride-sim SCENARIO.xml [--engine ode|ideal] [--out DIR] [--duration S] [--period S]\n"
-               "                  [--dump-problems] [--plots | --no-plots] [--python EXE]\n"
+               "usage: stride-sim SCENARIO.xml [--engine ode|ideal] [--hierarchy FILE] [--out DIR] [--duration S]\n"
+               "                  [--period S] [--dump-problems] [--plots | --no-plots] [--python EXE]\n"
                "Runs a scenario (configs/scenarios/*.xml) and writes DIR/log.csv, DIR/summary.json and figures\n"
-               "(default DIR: out/<scenario name>). Exit status: 0 ran (see summary.json), 1 error, 2 usage.\n");
+               "(default DIR: out/<scenario name>). --hierarchy runs it with another hierarchy file than the\n"
+               "scenario's <controller hierarchy=...>. Exit status: 0 ran (see summary.json), 1 error, 2 usage.\n");
   return 2;
 }
 
@@ -30,7 +32,7 @@ bool number(const char* text, double& x) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string file;
+  std::string file, hierarchy;
   stride::sim::RunOptions opt;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -43,6 +45,10 @@ int main(int argc, char** argv) {
       } catch (const std::exception& e) {
         return usage(e.what());
       }
+    } else if (a == "--hierarchy") {
+      const char* v = value();
+      if (!v) return usage("--hierarchy needs a hierarchy XML file");
+      hierarchy = v;
     } else if (a == "--out") {
       const char* v = value();
       if (!v) return usage("--out needs a directory");
@@ -75,7 +81,8 @@ int main(int argc, char** argv) {
   }
   if (file.empty()) return usage("no scenario file");
   try {
-    const stride::sim::Scenario scenario = stride::sim::loadScenario(file);
+    stride::sim::Scenario scenario = stride::sim::loadScenario(file);
+    if (!hierarchy.empty()) scenario.hierarchy = std::filesystem::absolute(hierarchy).string();
     stride::sim::runScenario(scenario, opt);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

@@ -84,12 +84,26 @@ struct Recipe {
   bool wide = false;           // 12..30 variables (levels of several rows over many columns)
   double p_bounds = 0.4;       // probability of a simple-bound level 0
   bool bounds_only = false;    // the hierarchy is a single bound level
+  // Degenerate on purpose ("vertex"): bounds passing exactly through the reference point, so that many
+  // rows (more than the variables) are active together at the optimum, weakly or strongly.
+  double p_tight = 0.0;        // probability that a simple bound or an inequality row is tight at the reference
+  double p_unit_row = 0.0;     // probability that a row of a general level is e_jᵀ of a bounded variable
+  double scale_lo = 0.3, scale_hi = 3.0;  // rows of levels satisfied at the reference scaled by a log-uniform
+                                          // factor in [scale_lo, scale_hi] (the others: [0.3, 3])
 };
 
-/// Bounds of a row whose reference value is r: an equality, a two-sided box or a one-sided row.
-void rowBounds(Random& rnd, double r, bool equality, bool noisy, double& lb, double& ub) {
+/// Bounds of a row whose reference value is r: an equality, a two-sided box or a one-sided row. A tight
+/// row has its bound (one side of its box) exactly at r.
+void rowBounds(Random& rnd, double r, bool equality, bool noisy, bool tight, double& lb, double& ub) {
   if (equality) {
     lb = ub = r + (noisy ? rnd.normal() : 0.0);
+    return;
+  }
+  if (tight) {
+    const int kind = rnd.integer(0, 3);
+    const double width = rnd.uniform(0.1, 2.0) * std::max(1.0, std::abs(r));
+    lb = kind == 0 ? -kInfiniteBound : kind == 1 ? r : kind == 2 ? r - width : r;
+    ub = kind == 0 ? r : kind == 1 ? kInfiniteBound : kind == 2 ? r : r + width;
     return;
   }
   const double centre = r + rnd.normal();
@@ -124,7 +138,8 @@ Hierarchy generate(Random& rnd, const Recipe& recipe, bool append_identity) {
     for (int i = 0; i < count; ++i) {
       const int j = vars[static_cast<std::size_t>(i)];
       h.bounds.index[static_cast<std::size_t>(i)] = j;
-      const double centre = x_ref[j] + (rnd.chance(0.5) ? rnd.normal() : 0.0);
+      const bool tight = recipe.p_tight > 0.0 && rnd.chance(recipe.p_tight);  // (no draw: same files as before)
+      const double centre = x_ref[j] + (!tight && rnd.chance(0.5) ? rnd.normal() : 0.0);
       const int kind = rnd.integer(0, 5);
       double lb, ub;
       if (kind == 0) {
@@ -133,6 +148,9 @@ Hierarchy generate(Random& rnd, const Recipe& recipe, bool append_identity) {
         lb = -kInfiniteBound, ub = centre;
       } else if (kind == 2) {
         lb = centre, ub = kInfiniteBound;
+      } else if (tight) {  // a box with one side at the reference
+        const double width = rnd.uniform(0.05, 2.0);
+        lb = kind == 3 ? centre : centre - width, ub = kind == 3 ? centre + width : centre;
       } else {
         const double width = rnd.uniform(0.05, 2.0);
         lb = centre - width / 2, ub = centre + width / 2;
@@ -149,7 +167,13 @@ Hierarchy generate(Random& rnd, const Recipe& recipe, bool append_identity) {
     const int m = rnd.integer(1, std::max(1, std::min(2 * n, 3 * n / std::max(1, general) + 2)));
     const bool all_equality = rnd.chance(recipe.p_equality >= 1.0 ? 1.0 : 0.2 * recipe.p_equality);
     const bool noisy = rnd.chance(recipe.p_inconsistent);
-    const Eigen::VectorXd target = rnd.chance(recipe.p_conflict) ? Eigen::VectorXd(rnd.gaussian(n, 1) * 2.0) : x_ref;
+    const bool conflict = rnd.chance(recipe.p_conflict);
+    const Eigen::VectorXd target = conflict ? Eigen::VectorXd(rnd.gaussian(n, 1) * 2.0) : x_ref;
+    // Wide row scales on the levels satisfied at the reference only (as in the controller, whose badly
+    // scaled first level is feasible): on a level that pulls elsewhere they would make its optimal value
+    // (and so the tolerance of every comparison below it) huge.
+    const bool pulls = conflict || noisy;
+    const double scale_lo = pulls ? 0.3 : recipe.scale_lo, scale_hi = pulls ? 3.0 : recipe.scale_hi;
     Eigen::MatrixXd A;
     if (rnd.chance(recipe.p_unit_rows)) {
       A.setZero(m, n);
@@ -177,7 +201,11 @@ Hierarchy generate(Random& rnd, const Recipe& recipe, bool append_identity) {
         if (earlier.size() > 1 && rnd.chance(0.3))
           A.row(i) += earlier[static_cast<std::size_t>(rnd.integer(0, static_cast<int>(earlier.size()) - 1))];
       }
-      A.row(i) *= rnd.logUniform(0.3, 3.0);
+      if (h.has_bounds && recipe.p_unit_row > 0.0 && rnd.chance(recipe.p_unit_row)) {  // a general row on a bounded variable
+        A.row(i).setZero();
+        A(i, h.bounds.index[static_cast<std::size_t>(rnd.integer(0, h.bounds.count - 1))]) = 1.0;
+      }
+      A.row(i) *= rnd.logUniform(scale_lo, scale_hi);
     }
     GeneralLevel level;
     level.reserve(m, n);
@@ -187,7 +215,8 @@ Hierarchy generate(Random& rnd, const Recipe& recipe, bool append_identity) {
     for (int i = 0; i < m; ++i) {
       const bool eq = all_equality || rnd.chance(recipe.p_equality);
       const double r = A.row(i).dot(target);
-      rowBounds(rnd, r, eq, noisy, level.lb[i], level.ub[i]);
+      const bool tight = !eq && recipe.p_tight > 0.0 && rnd.chance(recipe.p_tight);
+      rowBounds(rnd, r, eq, noisy, tight, level.lb[i], level.ub[i]);
       level.status[static_cast<std::size_t>(i)] = eq ? RowStatus::Equality : RowStatus::Inactive;
     }
     // infeasible level: a row repeated with an interval disjoint from its own
@@ -269,6 +298,23 @@ Recipe recipeFor(const std::string& family, Random& rnd) {
     r.p_low_rank = 0.2;
     r.p_duplicate = 0.1;
     r.p_equality = 0.35;
+  } else if (family == "vertex") {
+    // Many inequalities active together at the optimum (tight rows and bounds, more than the variables),
+    // duplicated and combined rows, general rows on bounded variables, rows of the feasible levels scaled
+    // over four decades (the walking controller's first level spans five, 6e-3 to 7e2; at six the cascade
+    // oracle itself is no longer certified), levels pulling elsewhere (strong activity) next to levels
+    // satisfied at the reference (weak activity).
+    r.p_tight = 0.7;
+    r.p_unit_row = 0.15;
+    r.scale_lo = 1e-2;
+    r.scale_hi = 1e2;
+    r.p_duplicate = 0.3;
+    r.p_conflict = 0.3;
+    r.p_equality = 0.15;
+    r.p_sparse_rows = 0.5;
+    r.p_low_rank = 0.2;
+    r.wide = true;
+    r.p_bounds = 0.7;
   } else if (family == "unique") {
     const char* names[] = {"equality", "inequality", "conflict", "degenerate", "bounds"};
     return recipeFor(names[rnd.integer(0, 4)], rnd);
@@ -279,7 +325,7 @@ Recipe recipeFor(const std::string& family, Random& rnd) {
 }
 
 int usage() {
-  std::fputs("usage: stride-hqp-gen --family equality|inequality|conflict|degenerate|bounds|sparse|unique --count N "
+  std::fputs("usage: stride-hqp-gen --family equality|inequality|conflict|degenerate|bounds|sparse|vertex|unique --count N "
              "--seed S --out DIR\n", stderr);
   return 1;
 }

@@ -120,8 +120,12 @@ struct SolveInfo {
                            ///< variable of the last level: Givens deletion from its Cholesky factor)
   int block_solves = 0;    ///< factorisations whose last level was solved by blocks
                            ///< (SolverSettings::last_level_blocks)
+  int held_wrong_sign = 0; ///< Solved only: active rows the anti-cycling rule kept although their first
+                           ///< significant multiplier has the wrong sign (0: every sign test passed, the
+                           ///< point is optimal; > 0: optimal up to those rows, see docs/hqp-solver.md)
   double time_s = 0.0;     ///< wall-clock time of solve()
-  std::string message;     ///< set only for InvalidInput: names the level and the row
+  std::string message;     ///< set only for InvalidInput: names the level and the row (the other statuses
+                           ///< leave it empty: Solver::lastMessage() tells why a limit was reached)
 };
 
 struct SolverWorkspace;
@@ -165,7 +169,8 @@ class Solver {
   /// are unit rows e_jᵀ); inactive rows have λ = 0. Meaningful when the status is Solved.
   Eigen::Ref<const Eigen::MatrixXd> lexicographicMultipliers(int level) const;
 
-  /// The InvalidInput message of the last solve() ("" otherwise), without allocation.
+  /// Why the last solve() did not end Solved, without allocation: the InvalidInput message (level and row),
+  /// or at IterationLimit / TimeLimit the row the loop dropped most often and the rows held ("" when Solved).
   const char* lastMessage() const;
 
   /// The settings (may be changed between solves; regularization must have ≤ reserved general levels).

@@ -1,0 +1,123 @@
+// Anti-cycling of the active-set loop (docs/hqp-solver.md, "Anti-cycling"): the progress test on the
+// lexicographic objective at the working-set optima, the rows it holds, and the reason reported at the cap.
+//
+// Termination: at each full step x is the optimum of the working set W, and F(W) — each level's objective
+// there — depends on W only. The best F seen so far is kept; a full step that improves on it by more than
+// the roundoff of F is progress and forgets every mark. Otherwise each row dropped since the last progress
+// that is active again is held: the sign test no longer drops it until the next progress. Between two
+// progress steps every row is thus dropped at most once (a drop needs it active and not held; being active
+// again at a full step holds it), so at most R drops and R additions each follow; and F strictly decreases
+// from one progress step to the next, so no working set is the optimum of two of them. Both counts are
+// finite: the loop ends, at Solved, without relying on the iteration cap.
+#include "solver_internal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace stride::hqp::detail {
+
+namespace {
+
+bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
+
+/// Relative roundoff allowed on each residual w (a x − b) when comparing level objectives: a few hundred
+/// units in the last place of |a x| + |b| (dot products over up to ~100 variables).
+constexpr double kResidualRoundoff = 1e-13;
+
+/// Relative roundoff allowed on a level objective itself.
+constexpr double kObjectiveRoundoff = 1e-12;
+
+/// A level whose residuals are all within this of |a x| + |b| (in the root-sum-square sense) is satisfied:
+/// its problem's multipliers, linear in those residuals, are zero but for roundoff.
+constexpr double kSatisfied = 1e-10;
+
+}  // namespace
+
+void clearCyclingMarks(SolverWorkspace& w) {
+  if (!w.any_dropped) return;
+  for (std::size_t q = 0; q < w.dropped.size(); ++q) {
+    std::fill(w.dropped[q].begin(), w.dropped[q].end(), 0);
+    std::fill(w.held[q].begin(), w.held[q].end(), 0);
+  }
+  w.any_dropped = false;
+}
+
+int holdReturnedRows(SolverWorkspace& w, const Hierarchy& h) {
+  if (!w.any_dropped) return 0;
+  const int hb = h.has_bounds ? 1 : 0;
+  int count = 0;
+  auto hold = [&](int q, int i, RowStatus s) {
+    if (w.dropped[q][i] && !w.held[q][i] && isActive(s)) {
+      w.held[q][i] = 1;
+      ++count;
+    }
+  };
+  for (int i = 0; hb && i < h.bounds.count; ++i) hold(0, i, h.bounds.status[i]);
+  for (int k = 0; k < static_cast<int>(h.levels.size()); ++k)
+    for (int i = 0; i < h.levels[k].rows; ++i) hold(k + hb, i, h.levels[k].status[i]);
+  return count;
+}
+
+bool lexicographicProgress(SolverWorkspace& w, const Hierarchy& h) {
+  const int L = static_cast<int>(h.levels.size());
+  for (int k = 0; k < L; ++k) {
+    const GeneralLevel& lev = h.levels[k];
+    double f = 0.0, e = 0.0, zero = 0.0;
+    for (int i = 0; i < lev.rows; ++i) {
+      const double si = w.s[k][i];
+      const RowStatus st = lev.status[i];
+      const double b = !isActive(st) ? std::clamp(si, lev.lb[i], lev.ub[i]) : st == RowStatus::Upper ? lev.ub[i] : lev.lb[i];
+      const double r = lev.weight[i] * (si - b);
+      const double d = kResidualRoundoff * lev.weight[i] * (std::abs(si) + std::abs(b));
+      const double z = kSatisfied * lev.weight[i] * (std::abs(si) + std::abs(b));
+      f += r * r;
+      e += d * (2.0 * std::abs(r) + d);
+      zero += z * z;
+    }
+    w.cur_f[k] = f;
+    w.cur_eps[k] = e + kObjectiveRoundoff * f;
+    w.level_satisfied[k] = f <= zero ? 1 : 0;
+  }
+  bool better = !w.have_best;
+  for (int k = 0; k < L && !better; ++k) {
+    const double tol = w.cur_eps[k] + kObjectiveRoundoff * w.best_f[k];
+    if (w.cur_f[k] < w.best_f[k] - tol) better = true;
+    else if (w.cur_f[k] > w.best_f[k] + tol) return false;
+  }
+  if (!better) return false;
+  w.best_f.head(L) = w.cur_f.head(L);
+  w.have_best = true;
+  return true;
+}
+
+void describeCap(SolverWorkspace& w, const Hierarchy& h, const char* limit) {
+  const int hb = h.has_bounds ? 1 : 0;
+  int best_q = -1, best_i = -1, most = 0, held = 0;
+  for (std::size_t q = 0; q < w.drops.size(); ++q) {
+    const int rows = hb && q == 0 ? h.bounds.count : h.levels[q - hb].rows;
+    for (int i = 0; i < rows; ++i) {
+      held += w.held[q][i];
+      if (w.drops[q][i] > most) {
+        most = w.drops[q][i];
+        best_q = static_cast<int>(q);
+        best_i = i;
+      }
+    }
+  }
+  if (best_q < 0) {
+    std::snprintf(w.message, sizeof(w.message), "%s reached while adding rows (no row was dropped)", limit);
+    return;
+  }
+  if (hb && best_q == 0) {
+    std::snprintf(w.message, sizeof(w.message),
+                  "%s reached; most dropped: simple bound %d (variable %d), %d times; %d rows held", limit, best_i, h.bounds.index[static_cast<std::size_t>(best_i)], most, held);
+    return;
+  }
+  const GeneralLevel& lev = h.levels[best_q - hb];
+  std::snprintf(w.message, sizeof(w.message),
+                "%s reached; most dropped: level %d%s%s%s, row %d, %d times; %d rows held", limit, best_q,
+                lev.name.empty() ? "" : " (", lev.name.c_str(), lev.name.empty() ? "" : ")", best_i, most, held);
+}
+
+}  // namespace stride::hqp::detail
