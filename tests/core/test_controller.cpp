@@ -7,7 +7,9 @@
 #include "test_util.hpp"
 
 #include <limits>
+#include <fstream>
 #include <sstream>
+#include <vector>
 
 using namespace stride::core;
 using stride::core::test::writeFile;
@@ -339,6 +341,52 @@ TEST(Controller, ProblemDumpIsReadableLexls) {
     const int m = ref.levels[k].rows;
     ASSERT_EQ(back.levels[k].rows, m);
     EXPECT_TRUE(back.levels[k].A.topLeftCorner(m, 5).isApprox(ref.levels[k].A.topLeftCorner(m, 5)));
+  }
+}
+
+// The dump holds each cycle as the solver received it (the hot-start active set and x guess, not the final
+// ones): solving a dumped cycle again warm gives the controller's own solve back.
+TEST(Controller, ProblemDumpReplaysTheSolveOfEachCycle) {
+  const std::string path = (stride::core::test::tempDir() / "replay.lexls").string();
+  std::vector<CycleResult> results;
+  std::vector<Eigen::VectorXd> solutions;
+  {
+    Controller c(toyFile(), toyOptions());
+    std::ofstream dump(path);
+    c.setProblemDump(&dump);
+    for (int k = 0; k < 3; ++k) {
+      results.push_back(c.update(c.initialState(), 0.005 * k));
+      solutions.push_back(c.value("qdd"));
+    }
+    c.setProblemDump(nullptr);
+  }
+  ASSERT_EQ(hqp::lexlsCycles(path), (std::vector<long>{0, 1, 2}));
+  std::ifstream in(path);
+  std::string line, headers;
+  while (std::getline(in, line))
+    if (line.rfind("# stride cycle ", 0) == 0) headers += line + "\n";
+  EXPECT_NE(headers.find("# stride cycle 0 t=0 status=Solved iterations=" + std::to_string(results[0].iterations) +
+                         " cold"),
+            std::string::npos)
+      << headers;
+  EXPECT_NE(headers.find("# stride cycle 1 t=0.005 status=Solved iterations=" +
+                         std::to_string(results[1].iterations) + " warm"),
+            std::string::npos)
+      << headers;
+  for (long k = 0; k < 3; ++k) {
+    stride::hqp::LexlsExtras extras;
+    hqp::Hierarchy h = hqp::readLexlsCycle(path, k, &extras);
+    ASSERT_TRUE(extras.sol_guess.has_value());
+    ASSERT_TRUE(extras.solution.has_value());
+    hqp::Solver s;
+    s.reserve(h);
+    Eigen::VectorXd x = *extras.sol_guess;
+    const hqp::SolveInfo info = s.solve(h, x, k > 0);
+    EXPECT_EQ(info.status, hqp::SolveStatus::Solved);
+    EXPECT_EQ(info.iterations, results[static_cast<std::size_t>(k)].iterations) << "cycle " << k;
+    EXPECT_LT((x - *extras.solution).norm(), 1e-12) << "cycle " << k;
+    EXPECT_LT((x.head(solutions[static_cast<std::size_t>(k)].size()) - solutions[static_cast<std::size_t>(k)]).norm(),
+              1e-12);
   }
 }
 

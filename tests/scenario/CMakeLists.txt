@@ -28,17 +28,23 @@ endforeach()
 gtest_discover_tests(stride_test_scenario PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
 # stride_scenario_test(NAME <test> SCENARIO <file in configs/scenarios> [ENGINE ode|ideal] [DURATION s]
-#                      [PERIOD s] [FULL] CHECKS "key<op>value" ...)
-# Runs stride-sim on the scenario (shortened by DURATION) and checks summary.json. FULL: label
-# scenario_full, registered only with STRIDE_SCENARIO_FULL. A scenario whose hierarchy file does not exist
-# yet is not registered (the walking hierarchies land with the walking plugins).
+#                      [PERIOD s] [HIERARCHY <file in configs>] [FULL] CHECKS "key<op>value" ...)
+# Runs stride-sim on the scenario (shortened by DURATION; with HIERARCHY instead of the scenario's own
+# hierarchy file) and checks summary.json. FULL: label scenario_full, registered only with
+# STRIDE_SCENARIO_FULL. A scenario whose hierarchy file does not exist yet is not registered (the walking
+# hierarchies land with the walking plugins).
 function(stride_scenario_test)
-  cmake_parse_arguments(ARG "FULL" "NAME;SCENARIO;ENGINE;DURATION;PERIOD" "CHECKS" ${ARGN})
+  cmake_parse_arguments(ARG "FULL" "NAME;SCENARIO;ENGINE;DURATION;PERIOD;HIERARCHY" "CHECKS" ${ARGN})
   if(ARG_FULL AND NOT STRIDE_SCENARIO_FULL)
     return()
   endif()
   set(file ${PROJECT_SOURCE_DIR}/configs/scenarios/${ARG_SCENARIO})
   file(READ ${file} text)
+  set(override "")
+  if(ARG_HIERARCHY)
+    set(override ${PROJECT_SOURCE_DIR}/configs/${ARG_HIERARCHY})
+    set(text "hierarchy=\"${override}\"")
+  endif()
   if(text MATCHES "hierarchy=\"([^\"]+)\"")
     get_filename_component(hierarchy ${CMAKE_MATCH_1} ABSOLUTE BASE_DIR ${PROJECT_SOURCE_DIR}/configs/scenarios)
     if(NOT EXISTS ${hierarchy})
@@ -51,7 +57,7 @@ function(stride_scenario_test)
       -DSTRIDE_SIM=$<TARGET_FILE:stride-sim>
       -DSCENARIO=${file}
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${ARG_NAME}
-      -DENGINE=${ARG_ENGINE} -DDURATION=${ARG_DURATION} -DPERIOD=${ARG_PERIOD}
+      -DENGINE=${ARG_ENGINE} -DDURATION=${ARG_DURATION} -DPERIOD=${ARG_PERIOD} -DHIERARCHY=${override}
       "-DCHECKS=${ARG_CHECKS}"
       -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run_scenario.cmake)
   if(ARG_FULL)
@@ -94,6 +100,25 @@ stride_scenario_test(NAME scenario_reach_push_ideal_short SCENARIO reach_push.xm
 stride_scenario_test(NAME scenario_walk_in_place_ideal SCENARIO walk_in_place.xml ENGINE ideal
   CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "base_drift_m<0.05" "cop_inside_support_ratio>=0.99"
          "violated_cycles.whole_body==0")
+
+# The paper's own 3-level hierarchy (configs/hrp2_walking_3level.xml: the same terms on the paper's
+# levels, bounds as general rows among the dynamics) drives Test 2 and walking in place, whole runs, on both
+# engines (ODE: ~5 s of wall clock each). Its degenerate first level made the solver cycle (docs/hqp-solver.md,
+# "Degenerate problems"); so beyond the runs' own checks (those of the 5-level file's full runs), every cycle
+# must end Solved, with no row held with a wrong sign by the anti-cycling rule and the constraint level met.
+set(solver_clean "solver_status.IterationLimit==0" "solver_status.TimeLimit==0" "status.fallback==0"
+    "status.degraded==0" "held_wrong_sign_cycles==0")
+foreach(engine ideal ode)
+  stride_scenario_test(NAME scenario_reach_push_3level_${engine} SCENARIO reach_push.xml ENGINE ${engine}
+    HIERARCHY hrp2_walking_3level.xml
+    CHECKS "fell=false" "cop_inside_support_ratio>=0.99" "pushes.0.complete=true" "pushes.1.complete=true"
+           "pushes.0.landing_shift_m>=0.03" "pushes.1.landing_shift_m>=0.03" "steps_taken>4" ${solver_clean}
+           "violated_cycles.constraints==0")
+  stride_scenario_test(NAME scenario_walk_in_place_3level_${engine} SCENARIO walk_in_place.xml ENGINE ${engine}
+    HIERARCHY hrp2_walking_3level.xml
+    CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "cop_inside_support_ratio>=0.99" ${solver_clean}
+           "violated_cycles.constraints==0")
+endforeach()
 
 # Reaching behind a pole (configs/scenarios/reach_around_obstacle.xml), the whole 10 s on both engines (ODE:
 # ~5 s of wall clock): no fall, the simulated geometry keeps the 3 cm margin from the pole in every cycle

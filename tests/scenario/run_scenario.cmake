@@ -1,5 +1,6 @@
 # Runs one scenario through stride-sim and checks its summary.json (used by stride_scenario_test()).
 #   -DSTRIDE_SIM=<exe> -DSCENARIO=<xml> -DOUT=<dir> [-DENGINE=ode|ideal] [-DDURATION=s] [-DPERIOD=s]
+#   [-DHIERARCHY=<xml>] (instead of the scenario's own hierarchy file)
 #   -DCHECKS="key<op>value;..."   keys are summary.json paths (a.b for nested objects), op one of
 #                                 == != < <= > >= (numbers) or = (text, e.g. fell=false)
 set(args ${SCENARIO} --out ${OUT} --no-plots)
@@ -11,6 +12,9 @@ if(DURATION)
 endif()
 if(PERIOD)
   list(APPEND args --period ${PERIOD})
+endif()
+if(HIERARCHY)
+  list(APPEND args --hierarchy ${HIERARCHY})
 endif()
 execute_process(COMMAND ${STRIDE_SIM} ${args} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

@@ -187,16 +187,14 @@ void Controller::Impl::applyPolicy(const hqp::SolveInfo& info, bool assembled) {
         const int hl = l.simple_bounds ? 0 : l.h_index + (h.has_bounds ? 1 : 0);
         critical_ok = critical_ok && solver.violationNormSq(hl) <= tolerance;
       }
+      // The solver's own reason (the row it dropped most often, the rows it held), without allocation.
+      std::snprintf(limit_message, sizeof(limit_message), "solver: %s; %s", solver.lastMessage(),
+                    critical_ok ? "the critical levels are satisfied, its point is used"
+                                : "a critical level is violated");
+      result.message = limit_message;
       if (critical_ok) {
         result.status = CycleStatus::Degraded;
-        result.message = info.status == hqp::SolveStatus::IterationLimit
-                             ? "solver hit its iteration cap; the critical levels are satisfied, its point is used"
-                             : "solver hit its time budget; the critical levels are satisfied, its point is used";
         accept = true;
-      } else {
-        result.message = info.status == hqp::SolveStatus::IterationLimit
-                             ? "solver hit its iteration cap with a critical level violated"
-                             : "solver hit its time budget with a critical level violated";
       }
     } else if (!finite) {
       result.message = "solver returned a non-finite x";
@@ -343,6 +341,7 @@ const CycleResult& Controller::update(const RobotState& state, double time) {
   const auto t3 = Clock::now();
   s.result.solver_status = info.status;
   s.result.iterations = info.iterations;
+  s.result.held_wrong_sign = info.held_wrong_sign;
   s.result.variables = s.h.n;
   s.applyPolicy(info, ok);
   s.postSolve();

@@ -83,6 +83,7 @@ struct Controller::Impl {
   Logger* logger = nullptr;
   std::ostream* dump = nullptr;
   hqp::Hierarchy dumped;  // the problem as handed to the solver (only while dumping)
+  char limit_message[512] = {0};  // CycleResult::message when the solver stopped at a limit
 
   ~Impl();
   void build();

@@ -214,6 +214,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   w.any_dropped = true;
   detail::clearCyclingMarks(w);
   w.have_best = false;
+  w.last_drop_level = -1;
   for (auto& c : w.drops) std::fill(c.begin(), c.end(), 0);
 
   const int max_iter = st.max_iterations;
@@ -289,10 +290,6 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
         detail::rowProducts(w, h, k, w.x, w.s[k], true);  // the ratio test reads the inactive rows only
         w.vh[k].head(m) *= (1.0 - alpha);
       }
-      if (std::getenv("STRIDE_HQP_TRACE")) {
-        for (int i = 0; hb && i < h.bounds.count; ++i) if (w.step_b[i] <= alpha + kTieTolerance) std::fprintf(stderr, "it %d ADD B%d alpha=%.3e\n", info.iterations, i, alpha);
-        for (int k = 0; k < L; ++k) for (int i = 0; i < h.levels[k].rows; ++i) if (w.step[k][i] <= alpha + kTieTolerance) std::fprintf(stderr, "it %d ADD L%d r%d %s alpha=%.3e slope=%.3e\n", info.iterations, k, i, w.side[k][i]==RowStatus::Upper?"U":"L", alpha, w.ds[k][i]+w.vh[k][i]);
-      }
       const double tie = alpha + kTieTolerance;
       bool bounds_changed = false;
       int added = 0, last_bound = -1;
@@ -335,22 +332,33 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       }
       s_current = true;
       // Anti-cycling (docs/hqp-solver.md): the drops since the best working-set optimum so far paid only
-      // if this one is lexicographically better; otherwise the dropped rows that came back are held.
-      const bool prog = detail::lexicographicProgress(w, h);
-      if (prog) detail::clearCyclingMarks(w);
-      int nh = prog ? 0 : detail::holdReturnedRows(w, h);
-      if (std::getenv("STRIDE_HQP_TRACE")) { std::fprintf(stderr, "it %d FULL prog=%d newheld=%d f=", info.iterations, (int)prog, nh); for (int k = 0; k < L; ++k) std::fprintf(stderr, "%.12e ", w.cur_f[k]); std::fprintf(stderr, "\n"); }
+      // if this one is lexicographically better; otherwise the dropped rows that came back are held, and
+      // a drop that made a level worse is undone.
+      const detail::Progress progress = detail::compareWithBest(w, h);
+      if (progress == detail::Progress::Better) {
+        detail::clearCyclingMarks(w);
+      } else {
+        detail::holdReturnedRows(w, h);
+        if (progress == detail::Progress::Worse && detail::undoLastDrop(w, h)) {
+          s_current = false;
+          ++info.iterations;
+          if (info.iterations >= max_iter) {
+            info.status = SolveStatus::IterationLimit;
+            detail::describeCap(w, h, "iteration cap");
+            break;
+          }
+          continue;
+        }
+      }
       int drop_level = -2, drop_row = -1;
       detail::findWrongSign(w, h, st, drop_level, drop_row);
-      if (std::getenv("STRIDE_HQP_TRACE")) {
-        if (drop_level == -2) std::fprintf(stderr, "it %d OPTIMAL held_wrong=%d\n", info.iterations, w.held_wrong_sign);
-        else { std::fprintf(stderr, "it %d DROP L%d r%d lam:", info.iterations, drop_level, drop_row); for (int c = 0; c < L + hb; ++c) std::fprintf(stderr, " %.2e", w.lam_lex[drop_level+hb](drop_row, c)); std::fprintf(stderr, "\n"); }
-        for (std::size_t q = 0; q < w.held.size(); ++q) for (std::size_t i = 0; i < w.held[q].size(); ++i) if (w.held[q][i]) std::fprintf(stderr, "   held L%d r%d\n", (int)q - hb, (int)i);
-      }
       if (drop_level == -2) break;  // optimal
       w.dropped[drop_level + hb][drop_row] = 1;
       ++w.drops[drop_level + hb][drop_row];
       w.any_dropped = true;
+      w.last_drop_level = drop_level + hb;
+      w.last_drop_row = drop_row;
+      w.last_drop_status = drop_level == -1 ? h.bounds.status[drop_row] : h.levels[drop_level].status[drop_row];
       if (drop_level == -1) {
         h.bounds.status[drop_row] = RowStatus::Inactive;
         detail::setupVariables(w, h);

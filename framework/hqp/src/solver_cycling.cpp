@@ -8,7 +8,9 @@
 // progress steps every row is thus dropped at most once (a drop needs it active and not held; being active
 // again at a full step holds it), so at most R drops and R additions each follow; and F strictly decreases
 // from one progress step to the next, so no working set is the optimum of two of them. Both counts are
-// finite: the loop ends, at Solved, without relying on the iteration cap.
+// finite: the loop ends, at Solved, without relying on the iteration cap. A full step worse than the best
+// (in exact arithmetic impossible: a drop decided on a multiplier the roundoff test misjudged, whose row
+// mattered to a level above) undoes the last drop and holds its row: one more change, same argument.
 #include "solver_internal.hpp"
 
 #include <algorithm>
@@ -59,7 +61,7 @@ int holdReturnedRows(SolverWorkspace& w, const Hierarchy& h) {
   return count;
 }
 
-bool lexicographicProgress(SolverWorkspace& w, const Hierarchy& h) {
+Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h) {
   const int L = static_cast<int>(h.levels.size());
   for (int k = 0; k < L; ++k) {
     const GeneralLevel& lev = h.levels[k];
@@ -75,19 +77,49 @@ bool lexicographicProgress(SolverWorkspace& w, const Hierarchy& h) {
       e += d * (2.0 * std::abs(r) + d);
       zero += z * z;
     }
+    // Below the level of a satisfied level, objectives are roundoff: residuals cancel terms of |a x| much
+    // larger than |a x| + |b| itself (1e-26 next to 6e-26 between two working sets of the same optimum).
     w.cur_f[k] = f;
-    w.cur_eps[k] = e + kObjectiveRoundoff * f;
+    w.cur_eps[k] = std::max(e + kObjectiveRoundoff * f, zero);
     w.level_satisfied[k] = f <= zero ? 1 : 0;
   }
   bool better = !w.have_best;
   for (int k = 0; k < L && !better; ++k) {
     const double tol = w.cur_eps[k] + kObjectiveRoundoff * w.best_f[k];
     if (w.cur_f[k] < w.best_f[k] - tol) better = true;
-    else if (w.cur_f[k] > w.best_f[k] + tol) return false;
+    else if (w.cur_f[k] > w.best_f[k] + tol) return Progress::Worse;
   }
-  if (!better) return false;
+  if (!better) return Progress::Same;
   w.best_f.head(L) = w.cur_f.head(L);
   w.have_best = true;
+  return Progress::Better;
+}
+
+bool undoLastDrop(SolverWorkspace& w, Hierarchy& h) {
+  const int q = w.last_drop_level, i = w.last_drop_row;
+  w.last_drop_level = -1;
+  const int hb = h.has_bounds ? 1 : 0;
+  if (q < 0) return false;
+  if (hb && q == 0) {
+    if (isActive(h.bounds.status[i])) return false;  // came back already: held
+    h.bounds.status[i] = w.last_drop_status;
+    setupVariables(w, h);  // the variable goes back to its bound: a jump of x
+    w.valid_levels = 0;
+    // Rows the jump moved out of their bounds get a homotopy violation, as at a start.
+    for (int k = 0; k < static_cast<int>(h.levels.size()); ++k) {
+      const GeneralLevel& lev = h.levels[k];
+      rowProducts(w, h, k, w.x, w.s[k], true);
+      for (int r = 0; r < lev.rows; ++r)
+        w.vh[k][r] = isActive(lev.status[r]) ? 0.0 : w.s[k][r] - std::clamp(w.s[k][r], lev.lb[r], lev.ub[r]);
+    }
+  } else {
+    const int k = q - hb;
+    if (isActive(h.levels[k].status[i])) return false;
+    h.levels[k].status[i] = w.last_drop_status;  // a soft equality again: no jump
+    w.vh[k][i] = 0.0;
+    w.valid_levels = std::min(w.valid_levels, k);
+  }
+  w.held[q][i] = 1;
   return true;
 }
 

@@ -103,10 +103,17 @@ void clearCyclingMarks(SolverWorkspace& w);
 /// Holds every row dropped since the last progress that is active again; returns how many were newly held.
 int holdReturnedRows(SolverWorkspace& w, const Hierarchy& h);
 
-/// At a full step (w.s = A x on every row): whether the working-set optimum improves lexicographically on
-/// the best one so far by more than the roundoff of the level objectives (then it becomes the best). Also
-/// marks the levels satisfied to roundoff (w.level_satisfied), whose problems the sign test skips.
-bool lexicographicProgress(SolverWorkspace& w, const Hierarchy& h);
+/// How a working-set optimum compares with the best one so far (lexicographically, beyond roundoff).
+enum class Progress { Better, Same, Worse };
+
+/// At a full step (w.s = A x on every row): compares the working-set optimum with the best one so far, by
+/// more than the roundoff of the level objectives (Better: it becomes the best). Also marks the levels
+/// satisfied to roundoff (w.level_satisfied), whose problems the sign test skips.
+Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h);
+
+/// After a full step worse than the best: the row dropped last, if still inactive, is active again with
+/// its former status, and held. Returns whether it did so.
+bool undoLastDrop(SolverWorkspace& w, Hierarchy& h);
 
 /// Formats why a solve stopped at `limit` ("iteration cap", "time budget") into w.message: the row
 /// dropped most often and the number of rows held.

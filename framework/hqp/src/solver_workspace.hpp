@@ -125,6 +125,8 @@ struct SolverWorkspace {
   Eigen::VectorXd best_f, cur_f, cur_eps;
   std::vector<char> level_satisfied;  // per general level at the current full step: residuals at roundoff
   bool have_best = false;
+  int last_drop_level = -1, last_drop_row = -1;  // the last drop (hierarchy level, row), -1: none to undo
+  RowStatus last_drop_status = RowStatus::Inactive;  // ... and its status before it
   int held_wrong_sign = 0;  // held rows whose first significant multiplier had the wrong sign (last test)
 
   // outputs

@@ -291,6 +291,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   std::vector<std::array<double, 4>> footsteps;  // x, y, yaw, foot index
   long cop_cycles = 0, cop_inside = 0;
   long status_count[3] = {0, 0, 0};
+  long solver_count[4] = {0, 0, 0, 0};  // per hqp::SolveStatus
+  long held_cycles = 0;                 // Solved with rows held by the anti-cycling rule
   std::vector<long> violated_cycles(levels.size(), 0);  // per level: cycles with ‖v_k‖² > kViolationTolerance
   int have_plan_cop = 0, have_footsteps = 0, have_plan = 0;
   bool checked_signals = false, checked_tau = false;
@@ -367,6 +369,12 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       tau = controller.output(sc.torque_output);
     }
     ++status_count[static_cast<int>(r.status)];
+    ++solver_count[static_cast<int>(r.solver_status)];
+    if (r.held_wrong_sign > 0) ++held_cycles;
+    // Every cycle the solver did not finish is reported with its reason (a cap is a guard, not an exit).
+    if (r.solver_status != hqp::SolveStatus::Solved)
+      spdlog::warn("t = {:.3f} s: {} after {} iterations, command {}: {}", t, hqp::toString(r.solver_status),
+                   r.iterations, core::toString(r.status), r.message);
 
     // Measurements at this cycle's state.
     jacobianCenterOfMass(model, data, state.q);
@@ -675,6 +683,10 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     js << "},\n";
     js << "  \"status\": {\"solved\": " << status_count[0] << ", \"degraded\": " << status_count[1]
        << ", \"fallback\": " << status_count[2] << "},\n";
+    js << "  \"solver_status\": {";
+    for (int q = 0; q < 4; ++q)
+      js << (q ? ", " : "") << jsonString(hqp::toString(static_cast<hqp::SolveStatus>(q))) << ": " << solver_count[q];
+    js << "},\n  \"held_wrong_sign_cycles\": " << held_cycles << ",\n";
     js << "  \"cop_inside_support_ratio\": " << (sum.cop_inside_support_ratio >= 0 ? num(sum.cop_inside_support_ratio) : "null") << ",\n";
     if (!sc.obstacles.empty()) {
       js << "  \"min_obstacle_distance_m\": " << num(sum.min_obstacle_distance) << ",\n";

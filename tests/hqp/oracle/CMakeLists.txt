@@ -74,9 +74,11 @@ add_test(NAME hqp_oracle_detects_errors
           --workdir ${CMAKE_CURRENT_BINARY_DIR}/detects_errors)
 set_tests_properties(hqp_oracle_detects_errors PROPERTIES LABELS hqp TIMEOUT 120)
 
-# hierarchies on which stride-hqp once disagreed with the cascade (regressions/README.md says where from)
+# hierarchies on which stride-hqp once disagreed with the cascade (regressions/README.md says where from),
+# with the iteration cap of the walking hierarchies (hrp2_walking_3level.xml: 1000; from the perturbed
+# cascade solution its cycles take up to 207 changes)
 add_test(NAME hqp_oracle_regressions
-  COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/run_oracle.py --tool $<TARGET_FILE:stride-hqp>
+  COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/run_oracle.py --tool "$<TARGET_FILE:stride-hqp> --max-iterations 1000"
           --input-dir ${CMAKE_CURRENT_SOURCE_DIR}/regressions --family regressions --perturbed-every 1
           --workdir ${CMAKE_CURRENT_BINARY_DIR}/regressions)
 set_tests_properties(hqp_oracle_regressions PROPERTIES LABELS hqp TIMEOUT 120)

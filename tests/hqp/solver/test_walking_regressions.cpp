@@ -1,8 +1,9 @@
 // Hierarchies of the walking controller (configs/hrp2_walking.xml, hand target out of reach) on which the
 // active set cycled at the iteration cap: a bound with a multiplier of noise size (1.6e-10 > the 1e-10
 // tolerance, in a level satisfied to 1e-26) was dropped and re-added at a zero step, forever. With the
-// anti-cycling rule (solver.cpp: a row re-added at a zero step right after its drop is held) they solve
-// in a few active-set changes, to a KKT point, with the level norms the capped runs stalled at.
+// anti-cycling rule (solver_cycling.cpp; the problem of a satisfied level is not even sign-tested now)
+// they solve in a few active-set changes, to a KKT point, with the level norms the capped runs stalled at.
+// The degenerate cycles of both walking hierarchies: test_degenerate.cpp.
 #include "solver_test_support.hpp"
 
 #include <stride/hqp/lexls_io.hpp>

@@ -71,9 +71,12 @@ struct CycleResult {
   CycleStatus status = CycleStatus::Solved;
   hqp::SolveStatus solver_status = hqp::SolveStatus::Solved;
   int iterations = 0;        ///< active-set changes in the solve
+  int held_wrong_sign = 0;   ///< Solved with rows the solver's anti-cycling rule kept despite a wrong-sign
+                             ///< multiplier (hqp::SolveInfo::held_wrong_sign; 0: the optimum)
   int variables = 0;         ///< n this cycle
   CycleTiming timing;
-  const char* message = "";  ///< why the status is not Solved (static text or the solver's message)
+  const char* message = "";  ///< why the status is not Solved (static text or the solver's message: at
+                             ///< its iteration cap or time budget, the row it dropped most often)
   long index = 0;            ///< cycle number
   double time = 0.0;
 };

@@ -34,18 +34,22 @@
 /// are refactorised; activating a bound on a variable that is not a pivot of the levels above keeps them,
 /// and on a variable of the last level deletes it from the last level's Cholesky factor by Givens
 /// rotations when the rank stays (SolveInfo::updates), instead of refactorising it.
-/// Anti-cycling: a row dropped and then re-added by a zero step (x has not moved: max|α dx| ≤ 1e-13 ·
-/// max(1, max|x|)) is held — not dropped again — until x moves; its multiplier was noise (docs/hqp-solver.md).
-/// A solve can thus end Solved with a held row whose wrong-sign multiplier exceeds multiplier_tolerance.
+/// Anti-cycling (docs/hqp-solver.md, "Anti-cycling"): at each full step the level objectives of the
+/// working-set optimum are compared with the best so far; without a lexicographic improvement beyond their
+/// roundoff, every row dropped since that came back is held — not dropped again — until the next
+/// improvement. Each row is then dropped at most once between improvements, which strictly decrease the
+/// objective: the loop terminates. A solve can thus end Solved with a held row whose first significant
+/// multiplier has the wrong sign: SolveInfo::held_wrong_sign counts them (0 on every shipped scenario).
 ///
 /// Sign convention of the multipliers (scaled rows ã = w a, b̃ = w b): in level ℓ's problem (levels above
 /// frozen at their optimum) stationarity reads Σ_{k ≤ ℓ} Ã_kᵀ λ_k^{(ℓ)} = 0, with λ of level ℓ's own active
 /// rows equal to their residual ã x − b̃ and λ of simple bounds on unit rows e_j. Optimality (lexicographic)
 /// requires, for every active inequality row, that its first significant multiplier (problems ℓ = own
 /// level, own level + 1, ...) is ≥ 0 on an Upper-active row and ≤ 0 on a Lower-active row; Equality rows
-/// may have either sign. Significant: a wrong sign beyond multiplier_tolerance, a correct sign beyond
-/// max(multiplier_tolerance, 1e-8 · the largest |λ| of that problem) (roundoff of a degenerate working
-/// set stays below it). A row that would rather move inside its bounds thus shows a
+/// may have either sign. Significant: a wrong sign beyond max(multiplier_tolerance, 1e-10 · the largest
+/// |λ| of that problem), a correct sign beyond max(multiplier_tolerance, 1e-8 · that largest |λ|)
+/// (roundoff of a degenerate working set stays below both); the problem of a level satisfied to roundoff
+/// has none (its multipliers are linear in its residuals). A row that would rather move inside its bounds thus shows a
 /// wrong sign. Inactive rows have λ = 0; LB and UB of a row are never active together (one status).
 #pragma once
 
@@ -80,11 +84,13 @@ struct SolverSettings {
   /// pivoting on the variables still free after the higher levels; the pivot chosen next is the variable
   /// with the largest squared remaining column norm (its column in this level's rows, projected off the
   /// higher levels and off the pivots already chosen). Factorisation of the level stops (its rank is fixed)
-  /// when that largest squared norm is ≤ rank_tolerance · max(1, largest initial squared column norm of
-  /// the level). With the default 1e-12, a row whose remaining norm is below ~1e-6 of the level's scale is
-  /// linearly dependent on the rows above: it is satisfied in the least-squares sense only. The same rule
-  /// (on the Schur-complement diagonal, which is that squared norm) is used by the last level's pivoted
-  /// Cholesky factorisation of its normal equations.
+  /// when that largest squared norm is ≤ rank_tolerance, absolutely, as in LexLS: with the default 1e-12
+  /// a row whose remaining norm is below 1e-6 is linearly dependent on the rows above and is satisfied in
+  /// the least-squares sense only, whatever the scale of the other rows of its level (a threshold relative
+  /// to the level's largest column truncated the walking controller's first level and made the active
+  /// set cycle; docs/hqp-solver.md, "Degenerate problems"). The last level's pivoted Cholesky of its
+  /// normal equations stops when the largest Schur-complement diagonal (the same squared norm) is
+  /// ≤ rank_tolerance · max(1, its largest diagonal): its roundoff is relative to that diagonal.
   double rank_tolerance = 1e-12;
   /// Feasibility tolerance of the ratio test: an inactive row is blocking when it would exceed one of its
   /// bounds by more than this (absolute, in units of the weighted row).

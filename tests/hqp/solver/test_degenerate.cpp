@@ -1,0 +1,163 @@
+// Degenerate working sets: rows of very different scales on one level, many tight rows at one vertex
+// (duplicated, scaled, combined, a simple bound and a general row on the same variable), weak and strong
+// activity, every warm guess; the cycles of the walking controller on which the loop cycled or stopped
+// short; the reason reported at the iteration cap.
+#include "solver_test_support.hpp"
+
+#include <stride/hqp/lexls_io.hpp>
+
+#include <ostream>
+#include <string>
+
+namespace stride::hqp::test {
+namespace {
+
+constexpr double kInf = 1e20;
+
+/// Rows of norm 1e3 and 1e-3 on one (non-last) level: the small row is not dependent on the large one.
+/// A rank threshold relative to the level's largest column (1e6) declared it dependent, and the level
+/// below set x₂ = 5 instead of 1 (level 1 violated by 1.6e-5).
+TEST(HqpSolverDegenerate, RowsOfDifferentScalesKeepTheirRank) {
+  Hierarchy h;
+  h.n = 2;
+  Eigen::MatrixXd A(2, 2);
+  A << 1e3, 0.0, 0.0, 1e-3;
+  Eigen::VectorXd b(2);
+  b << 0.0, 1e-3;
+  h.levels.push_back(makeEq(A, b));
+  h.levels.push_back(makeEq(Eigen::MatrixXd::Identity(2, 2), Eigen::Vector2d(5.0, 5.0)));
+  Solver s;
+  s.reserve(h);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(2);
+  ASSERT_EQ(s.solve(h, x, false).status, SolveStatus::Solved);
+  EXPECT_LT(s.violationNormSq(0), 1e-24);
+  EXPECT_NEAR(x[0], 0.0, 1e-12);
+  EXPECT_NEAR(x[1], 1.0, 1e-9);
+  EXPECT_NEAR(s.violationNormSq(1), 25.0 + 16.0, 1e-8);
+}
+
+/// Six rows tight at the origin of R² (x₁ ≤ 0 three times at scales 1, 100 and 2, x₁ + x₂ ≤ 0 twice at
+/// scales 1 and 0.01, x₂ ≤ 0), optionally with the simple bound x₁ ≤ 0 as well, below them x = target.
+Hierarchy vertexProblem(const Eigen::Vector2d& target, bool with_bound) {
+  Hierarchy h;
+  h.n = 2;
+  if (with_bound) {
+    h.has_bounds = true;
+    h.bounds.reserve(1);
+    h.bounds.count = 1;
+    h.bounds.index[0] = 0;
+    h.bounds.lb[0] = -kInf;
+    h.bounds.ub[0] = 0.0;
+  }
+  Eigen::MatrixXd A(6, 2);
+  A << 1, 0, 100, 0, 2, 0, 1, 1, 0.01, 0.01, 0, 1;
+  h.levels.push_back(makeLevel(A, Eigen::VectorXd::Constant(6, -kInf), Eigen::VectorXd::Zero(6)));
+  h.levels.push_back(makeEq(Eigen::MatrixXd::Identity(2, 2), target));
+  return h;
+}
+
+struct VertexCase {
+  Eigen::Vector2d target, optimum;
+  double value;  // ‖x − target‖² at the optimum
+};
+
+/// Strong activity (pulled out of the cone), weak activity (pulled to the vertex itself, every multiplier
+/// zero), and a mix: cold, and warm from each of the 2⁶ guesses on the six rows.
+TEST(HqpSolverDegenerate, TightRowsAtAVertexFromEveryGuess) {
+  const VertexCase cases[] = {
+      {{1.0, 1.0}, {0.0, 0.0}, 2.0},    // every row strongly active or weakly at once
+      {{1.0, -1.0}, {0.0, -1.0}, 1.0},  // the x₁ rows strong, the others inactive
+      {{-1.0, 1.0}, {-1.0, 0.0}, 1.0},  // x₂ ≤ 0 strong, x₁ + x₂ = −1 inactive
+      {{0.0, 0.0}, {0.0, 0.0}, 0.0},    // all weakly active: zero multipliers
+  };
+  for (const bool with_bound : {false, true}) {
+    for (const VertexCase& c : cases) {
+      for (int guess = -1; guess < 64; ++guess) {
+        Hierarchy h = vertexProblem(c.target, with_bound);
+        for (int i = 0; guess >= 0 && i < 6; ++i)
+          h.levels[0].status[i] = (guess >> i) & 1 ? RowStatus::Upper : RowStatus::Inactive;
+        Solver s;
+        s.reserve(h);
+        Eigen::VectorXd x = guess >= 0 ? Eigen::VectorXd(c.target) : Eigen::VectorXd::Zero(2);
+        const SolveInfo info = s.solve(h, x, guess >= 0);
+        const std::string where = "target (" + std::to_string(c.target[0]) + ", " + std::to_string(c.target[1]) +
+                                  "), bound " + std::to_string(with_bound) + ", guess " + std::to_string(guess);
+        ASSERT_EQ(info.status, SolveStatus::Solved) << where << ": " << s.lastMessage();
+        EXPECT_EQ(info.held_wrong_sign, 0) << where;
+        EXPECT_LE(info.iterations, 20) << where;
+        EXPECT_LT((x - c.optimum).norm(), 1e-10) << where;
+        const int hb = with_bound ? 1 : 0;
+        EXPECT_LT(s.violationNormSq(hb), 1e-24) << where;
+        EXPECT_NEAR(s.violationNormSq(hb + 1), c.value, 1e-10) << where;
+        expectKkt(h, s, x, 1e-9);
+      }
+    }
+  }
+}
+
+TEST(HqpSolverDegenerate, IterationCapSaysWhichRowTheLoopDropped) {
+  // Pulled out of the cone from a guess with every row inactive: at least a few changes are needed.
+  Hierarchy h = vertexProblem({1.0, 1.0}, false);
+  SolverSettings st;
+  st.max_iterations = 1;
+  Solver s(st);
+  s.reserve(h);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(2);
+  const SolveInfo info = s.solve(h, x, false);
+  ASSERT_EQ(info.status, SolveStatus::IterationLimit);
+  const std::string why = s.lastMessage();
+  EXPECT_NE(why.find("iteration cap reached"), std::string::npos) << why;
+  EXPECT_TRUE(info.message.empty());  // the reason is read without allocation, through lastMessage()
+  // A solve that ends Solved leaves no message.
+  s.settings().max_iterations = 200;
+  ASSERT_EQ(s.solve(h, x, true).status, SolveStatus::Solved);
+  EXPECT_STREQ(s.lastMessage(), "");
+}
+
+/// Cycles of the walking controller (tests/hqp/oracle/regressions/README.md says where each comes from);
+/// the cascade oracle checks their optimum in hqp_oracle_regressions, here: the status, that no row was
+/// held with a wrong sign, the iteration counts, the satisfiable levels satisfied, and a KKT certificate.
+struct WalkingDump {
+  const char* file;
+  int satisfiable_levels;  // levels 0 .. satisfiable_levels - 1 are feasible
+  int cold_iterations;     // bound on the cold solve (measured: see the README)
+  int warm_iterations;     // bound on the warm solve from the dumped guess
+};
+
+void PrintTo(const WalkingDump& d, std::ostream* os) { *os << d.file; }
+
+class HqpSolverDegenerateDump : public ::testing::TestWithParam<WalkingDump> {};
+
+void expectSolvedToTheOptimum(const char* file, bool warm, int max_iterations, int satisfiable) {
+  LexlsExtras extras;
+  Hierarchy h = readLexls(std::string(STRIDE_HQP_REGRESSIONS) + "/" + file, &extras);
+  SolverSettings st;
+  st.max_iterations = 1000;
+  Solver s(st);
+  s.reserve(h);
+  Eigen::VectorXd x = warm && extras.sol_guess ? *extras.sol_guess : Eigen::VectorXd::Zero(h.n);
+  const SolveInfo info = s.solve(h, x, warm);
+  ASSERT_EQ(info.status, SolveStatus::Solved) << file << (warm ? " warm: " : " cold: ") << s.lastMessage();
+  EXPECT_EQ(info.held_wrong_sign, 0) << file;
+  EXPECT_LE(info.iterations, max_iterations) << file << (warm ? " warm" : " cold");
+  for (int q = 0; q < satisfiable; ++q) EXPECT_LT(s.violationNormSq(q), 1e-20) << file << " level " << q;
+  expectKkt(h, s, x, 1e-7);
+}
+
+TEST_P(HqpSolverDegenerateDump, ColdSolvesToTheOptimum) {
+  expectSolvedToTheOptimum(GetParam().file, false, GetParam().cold_iterations, GetParam().satisfiable_levels);
+}
+
+TEST_P(HqpSolverDegenerateDump, WarmSolvesToTheOptimum) {
+  expectSolvedToTheOptimum(GetParam().file, true, GetParam().warm_iterations, GetParam().satisfiable_levels);
+}
+
+// Bounds: twice the measured counts (README), far below the 1000 cap.
+INSTANTIATE_TEST_SUITE_P(WalkingController, HqpSolverDegenerateDump,
+                         ::testing::Values(WalkingDump{"walking3_reach_push_t1.805.dat", 2, 20, 10},
+                                           WalkingDump{"walking3_reach_push_t7.400.dat", 2, 20, 10},
+                                           WalkingDump{"walking5_reach_push_t5.505.dat", 5, 260, 10},
+                                           WalkingDump{"walking5_reach_push_t6.780.dat", 5, 100, 70}));
+
+}  // namespace
+}  // namespace stride::hqp::test
