@@ -261,7 +261,10 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
           drop_level = q - hb;  // −1: a simple bound
           drop_row = i;
         }
-      } else if (signed_lam > decide) {
+      } else if (signed_lam > (w.held[q][i] ? tol : decide)) {
+        // A held row came back right after its drop: it binds, so a correct sign above the absolute
+        // tolerance decides it even where the relative test could not tell it from roundoff (2.5e-4
+        // next to multipliers of 1e5 on the walking controller's cycles).
         decided = 1;
       }
     }

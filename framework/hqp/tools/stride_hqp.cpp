@@ -1,6 +1,6 @@
 // stride-hqp: solves the hierarchy of a LexLS text file and prints the outcome.
 //
-//   stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--cycle K]
+//   stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--cycle K] [--save OUT.dat]
 //
 // Warm start (default) uses the file's active-set guess (HierType 210) and #SolGuess when it has them;
 // --cold ignores both. Exit codes: 0 solved, 1 usage error, 2 unreadable or malformed file (or data the
@@ -27,12 +27,13 @@ constexpr int kExitNotConverged = 3;
 
 void usage(std::FILE* to) {
   std::fputs(
-      "usage: stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--cycle K]\n"
+      "usage: stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--cycle K] [--save OUT.dat]\n"
       "  Solves the hierarchy stored in FILE.dat (LexLS text format) with the Stride active-set HQP solver.\n"
       "  --cold   ignore the file's active-set guess and #SolGuess (default: warm start from them if present)\n"
       "  --json   print one JSON object: status, iterations, factorizations, time_us, level_norms_sq, x\n"
       "  --max-iterations N   active-set changes allowed (default: the solver's, 200)\n"
       "  --cycle K   read cycle K of a multi-cycle dump (lines '# stride cycle K ...' of Controller::setProblemDump)\n"
+      "  --save OUT.dat   write the hierarchy with the final active set and x as its guesses (to restart from)\n"
       "exit codes: 0 solved, 1 usage error, 2 unreadable/malformed file or invalid data,\n"
       "            3 iteration or time limit reached (results are still printed)\n",
       to);
@@ -56,7 +57,7 @@ std::string jsonArray(const std::vector<double>& values) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string path;
+  std::string path, save;
   bool cold = false, json = false;
   long cycle = -1;
   stride::hqp::SolverSettings settings;
@@ -83,6 +84,13 @@ int main(int argc, char** argv) {
       }
       cycle = value;
       ++i;
+    } else if (arg == "--save") {
+      if (i + 1 >= argc) {
+        std::fputs("stride-hqp: --save expects an output file\n", stderr);
+        usage(stderr);
+        return kExitUsage;
+      }
+      save = argv[++i];
     } else if (arg == "--cold") {
       cold = true;
     } else if (arg == "--json") {
@@ -136,6 +144,15 @@ int main(int argc, char** argv) {
   if (info.status == stride::hqp::SolveStatus::InvalidInput) {
     std::fprintf(stderr, "stride-hqp: %s: the solver rejected the data: %s\n", path.c_str(), info.message.c_str());
     return kExitBadInput;
+  }
+
+  if (!save.empty()) {
+    try {
+      stride::hqp::writeLexls(save, h, &x, &x);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "stride-hqp: %s\n", e.what());
+      return kExitBadInput;
+    }
   }
 
   std::vector<double> norms;

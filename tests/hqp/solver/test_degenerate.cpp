@@ -114,7 +114,8 @@ TEST(HqpSolverDegenerate, IterationCapSaysWhichRowTheLoopDropped) {
   EXPECT_STREQ(s.lastMessage(), "");
 }
 
-/// Cycles of the walking controller (tests/hqp/oracle/regressions/README.md says where each comes from);
+/// Cycles of the walking controller (tests/hqp/oracle/regressions/README.md says where each comes from:
+/// the ones on which the loop cycled or stopped short, and the hardest of the shipped scenarios' dumps);
 /// the cascade oracle checks their optimum in hqp_oracle_regressions, here: the status, that no row was
 /// held with a wrong sign, the iteration counts, the satisfiable levels satisfied, and a KKT certificate.
 struct WalkingDump {
@@ -157,7 +158,11 @@ INSTANTIATE_TEST_SUITE_P(WalkingController, HqpSolverDegenerateDump,
                          ::testing::Values(WalkingDump{"walking3_reach_push_t1.805.dat", 2, 20, 10},
                                            WalkingDump{"walking3_reach_push_t7.400.dat", 2, 20, 10},
                                            WalkingDump{"walking5_reach_push_t5.505.dat", 5, 260, 10},
-                                           WalkingDump{"walking5_reach_push_t6.780.dat", 5, 100, 70}));
+                                           WalkingDump{"walking5_reach_push_t6.780.dat", 5, 100, 70},
+                                           WalkingDump{"walking5_reach_push_t2.505.dat", 5, 260, 290},
+                                           WalkingDump{"walking5_reach_push_ode_t7.900.dat", 5, 450, 30},
+                                           WalkingDump{"walking3_reach_push_pulse_t2.840.dat", 2, 290, 10},
+                                           WalkingDump{"walking3_walk_in_place_ode_t0.035.dat", 2, 10, 10}));
 
 }  // namespace
 }  // namespace stride::hqp::test
