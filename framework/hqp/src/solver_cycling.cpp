@@ -24,13 +24,13 @@ namespace {
 bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
 
 /// Relative roundoff allowed on each residual w (a x − b) when comparing level objectives: a few hundred
-/// units in the last place of |a x| + |b| (dot products over up to ~100 variables).
+/// units in the last place of Σ_j |a_ij x_j| + |b| (dot products over up to ~100 variables).
 constexpr double kResidualRoundoff = 1e-13;
 
 /// Relative roundoff allowed on a level objective itself.
 constexpr double kObjectiveRoundoff = 1e-12;
 
-/// A level whose residuals are all within this of |a x| + |b| (in the root-sum-square sense) is satisfied:
+/// A level whose residuals are all within this of Σ_j |a_ij x_j| + |b| (root-sum-square) is satisfied:
 /// its problem's multipliers, linear in those residuals, are zero but for roundoff.
 constexpr double kSatisfied = 1e-10;
 
@@ -63,22 +63,29 @@ int holdReturnedRows(SolverWorkspace& w, const Hierarchy& h) {
 
 Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h) {
   const int L = static_cast<int>(h.levels.size());
+  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
   for (int k = 0; k < L; ++k) {
     const GeneralLevel& lev = h.levels[k];
+    const int base = w.row_base[k];
     double f = 0.0, e = 0.0, zero = 0.0;
     for (int i = 0; i < lev.rows; ++i) {
       const double si = w.s[k][i];
       const RowStatus st = lev.status[i];
       const double b = !isActive(st) ? std::clamp(si, lev.lb[i], lev.ub[i]) : st == RowStatus::Upper ? lev.ub[i] : lev.lb[i];
       const double r = lev.weight[i] * (si - b);
-      const double d = kResidualRoundoff * lev.weight[i] * (std::abs(si) + std::abs(b));
-      const double z = kSatisfied * lev.weight[i] * (std::abs(si) + std::abs(b));
+      // The residual's roundoff scales with the terms it sums, Σ_j |a_ij x_j| + |b|, not with |a x|: rows
+      // that cancel to ~0 (1e-29 next to 3e-29 on the walking controller's orientation level) are noise.
+      double terms = std::abs(b);
+      const std::size_t e0 = (base + i) * nv;
+      for (int q = 0; q < w.nz_count[base + i]; ++q) terms += std::abs(w.nz_val[e0 + q] * w.x[w.nz_var[e0 + q]]);
+      const double d = kResidualRoundoff * lev.weight[i] * terms;
+      const double z = kSatisfied * lev.weight[i] * terms;
       f += r * r;
       e += d * (2.0 * std::abs(r) + d);
       zero += z * z;
     }
-    // Below the level of a satisfied level, objectives are roundoff: residuals cancel terms of |a x| much
-    // larger than |a x| + |b| itself (1e-26 next to 6e-26 between two working sets of the same optimum).
+    // Below a satisfied level's floor, objectives are roundoff (1e-26 next to 6e-26 between two working
+    // sets of the same optimum).
     w.cur_f[k] = f;
     w.cur_eps[k] = std::max(e + kObjectiveRoundoff * f, zero);
     w.level_satisfied[k] = f <= zero ? 1 : 0;

@@ -162,7 +162,8 @@ INSTANTIATE_TEST_SUITE_P(WalkingController, HqpSolverDegenerateDump,
                                            WalkingDump{"walking5_reach_push_t2.505.dat", 5, 260, 290},
                                            WalkingDump{"walking5_reach_push_ode_t7.900.dat", 5, 450, 30},
                                            WalkingDump{"walking3_reach_push_pulse_t2.840.dat", 2, 290, 10},
-                                           WalkingDump{"walking3_walk_in_place_ode_t0.035.dat", 2, 10, 10}));
+                                           WalkingDump{"walking3_walk_in_place_ode_t0.035.dat", 2, 10, 10},
+                                           WalkingDump{"walking5_walk_in_place_t0.035.dat", 5, 10, 10}));
 
 }  // namespace
 }  // namespace stride::hqp::test
