@@ -1,6 +1,6 @@
 // stride-hqp: solves the hierarchy of a LexLS text file and prints the outcome.
 //
-//   stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--cycle K] [--save OUT.dat]
+//   stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--rank-tolerance T] [--cycle K] [--save OUT.dat]
 //
 // Warm start (default) uses the file's active-set guess (HierType 210) and #SolGuess when it has them;
 // --cold ignores both. Exit codes: 0 solved, 1 usage error, 2 unreadable or malformed file (or data the
@@ -27,11 +27,13 @@ constexpr int kExitNotConverged = 3;
 
 void usage(std::FILE* to) {
   std::fputs(
-      "usage: stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--cycle K] [--save OUT.dat]\n"
+      "usage: stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--rank-tolerance T] [--cycle K]\n"
+      "                  [--save OUT.dat]\n"
       "  Solves the hierarchy stored in FILE.dat (LexLS text format) with the Stride active-set HQP solver.\n"
       "  --cold   ignore the file's active-set guess and #SolGuess (default: warm start from them if present)\n"
       "  --json   print one JSON object: status, iterations, factorizations, time_us, level_norms_sq, x\n"
       "  --max-iterations N   active-set changes allowed (default: the solver's, 200)\n"
+      "  --rank-tolerance T   the solver's rank threshold on squared remaining column norms (default 1e-12)\n"
       "  --cycle K   read cycle K of a multi-cycle dump (lines '# stride cycle K ...' of Controller::setProblemDump)\n"
       "  --save OUT.dat   write the hierarchy with the final active set and x as its guesses (to restart from)\n"
       "exit codes: 0 solved, 1 usage error, 2 unreadable/malformed file or invalid data,\n"
@@ -73,6 +75,17 @@ int main(int argc, char** argv) {
         return kExitUsage;
       }
       settings.max_iterations = static_cast<int>(value);
+      ++i;
+    } else if (arg == "--rank-tolerance") {
+      char* end = nullptr;
+      const double value = i + 1 < argc ? std::strtod(argv[i + 1], &end) : -1.0;
+      if (i + 1 >= argc || *end != '\0' || !(value > 0.0) || !(value < 1.0)) {
+        std::fprintf(stderr, "stride-hqp: --rank-tolerance expects a number in (0, 1), found '%s'\n",
+                     i + 1 < argc ? argv[i + 1] : "");
+        usage(stderr);
+        return kExitUsage;
+      }
+      settings.rank_tolerance = value;
       ++i;
     } else if (arg == "--cycle") {
       char* end = nullptr;

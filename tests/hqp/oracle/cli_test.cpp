@@ -72,6 +72,9 @@ TEST(StrideHqpCli, UsageErrorsExitWith1) {
   EXPECT_EQ(runTool("a.dat --max-iterations").exit_code, 1);
   EXPECT_EQ(runTool("a.dat --max-iterations 0").exit_code, 1);
   EXPECT_EQ(runTool("a.dat --max-iterations 12x").exit_code, 1);
+  EXPECT_EQ(runTool("a.dat --rank-tolerance 0").exit_code, 1);
+  EXPECT_EQ(runTool("a.dat --rank-tolerance 2").exit_code, 1);
+  EXPECT_EQ(runTool("a.dat --save").exit_code, 1);
   const ToolRun help = runTool("--help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("usage"), std::string::npos);
@@ -150,6 +153,22 @@ TEST(StrideHqpCli, IterationLimitExitsWith3AndStillReports) {
   if (r.exit_code == 0) GTEST_SKIP() << "solved within one iteration: " << r.out;
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.out.find("\"status\": \"IterationLimit\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"reason\": \"iteration cap reached"), std::string::npos) << r.out;
+}
+
+// --save writes the problem with the final active set and x as guesses: solving it again warm needs no change.
+TEST(StrideHqpCli, SaveWritesTheFinalActiveSetAsTheGuess) {
+  const std::string path = writeFile("small_save.dat", kSmall), saved = tmpPath("small_saved.dat");
+  const ToolRun first = runTool("'" + path + "' --json --cold --save '" + saved + "'");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const ToolRun again = runTool("'" + saved + "' --json");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("\"iterations\": 0,"), std::string::npos) << again.out;
+  EXPECT_EQ(jsonArray(again.out, "x"), jsonArray(first.out, "x"));
+  EXPECT_NE(again.out.find("\"held_wrong_sign\": 0"), std::string::npos) << again.out;
+  const ToolRun unwritable = runTool("'" + path + "' --save /nonexistent/dir/out.dat");
+  EXPECT_EQ(unwritable.exit_code, 2);
+  EXPECT_NE(unwritable.err.find("/nonexistent/dir/out.dat"), std::string::npos) << unwritable.err;
 }
 
 TEST(StrideHqpCli, TextOutputListsEveryLevel) {

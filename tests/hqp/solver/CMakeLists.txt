@@ -11,7 +11,8 @@ add_executable(stride-test-hqp-solver
   test_walking_regressions.cpp test_incremental_vs_fresh.cpp test_last_level_blocks.cpp test_degenerate.cpp)
 target_link_libraries(stride-test-hqp-solver PRIVATE stride_hqp GTest::gtest GTest::gtest_main stride_compile_options)
 target_compile_definitions(stride-test-hqp-solver PRIVATE STRIDE_LEXLS_TEST01="${STRIDE_LEXLS_TEST01}"
-  STRIDE_HQP_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/hqp/oracle/regressions")
+  STRIDE_HQP_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/hqp/oracle/regressions"
+  STRIDE_HQP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(stride-test-hqp-solver PROPERTIES LABELS hqp)
 
 # Separate program: it links the malloc-family interposer of tests/support to count allocations made anywhere.

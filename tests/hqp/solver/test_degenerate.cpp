@@ -6,6 +6,7 @@
 
 #include <stride/hqp/lexls_io.hpp>
 
+#include <cmath>
 #include <ostream>
 #include <string>
 
@@ -164,6 +165,40 @@ INSTANTIATE_TEST_SUITE_P(WalkingController, HqpSolverDegenerateDump,
                                            WalkingDump{"walking3_reach_push_pulse_t2.840.dat", 2, 290, 10},
                                            WalkingDump{"walking3_walk_in_place_ode_t0.035.dat", 2, 10, 10},
                                            WalkingDump{"walking5_walk_in_place_t0.035.dat", 5, 10, 10}));
+
+/// The one cycle of the shipped scenarios' dumps (reach_around_obstacle on ODE, 5-level file, cycle 666)
+/// whose cold and warm solves end at different points, 3.3e-8 apart on level 4 (of 6, bounds first): the
+/// final working sets differ in one simple bound, and with the rank threshold at a remaining norm of 1e-8
+/// (rank_tolerance 1e-16) instead of 1e-6 both reach the warm one's point — a rank decision on a column
+/// whose remaining norm lies between the two. The cascade oracle is not certified on this level (it gives
+/// 19817.987, worse than both).
+double lastButOneLevel(double rank_tolerance, bool warm, SolveInfo& info) {
+  LexlsExtras extras;
+  Hierarchy h = readLexls(std::string(STRIDE_HQP_TEST_DATA) + "/walking5_reach_around_obstacle_ode_t3.330.dat", &extras);
+  SolverSettings st;
+  st.rank_tolerance = rank_tolerance;
+  Solver s(st);
+  s.reserve(h);
+  Eigen::VectorXd x = warm ? *extras.sol_guess : Eigen::VectorXd::Zero(h.n);
+  info = s.solve(h, x, warm);
+  for (int q = 0; q < 4; ++q) EXPECT_LT(s.violationNormSq(q), 1e-20) << "level " << q;
+  expectKkt(h, s, x, 1e-7);
+  return s.violationNormSq(4);
+}
+
+TEST(HqpSolverDegenerate, ColdAndWarmDifferOnlyByARankDecision) {
+  SolveInfo cold, warm;
+  const double fc = lastButOneLevel(1e-12, false, cold), fw = lastButOneLevel(1e-12, true, warm);
+  for (const SolveInfo* i : {&cold, &warm}) {
+    EXPECT_EQ(i->status, SolveStatus::Solved);
+    EXPECT_EQ(i->held_wrong_sign, 0);
+  }
+  EXPECT_NEAR(fc, fw, 5e-8 * fw);   // measured: 3.3e-8
+  EXPECT_GT(std::abs(fc - fw), 1e-9 * fw);  // the difference this test documents (remove when it is gone)
+  const double fc16 = lastButOneLevel(1e-16, false, cold), fw16 = lastButOneLevel(1e-16, true, warm);
+  EXPECT_NEAR(fc16, fw16, 1e-12 * fw16);
+  EXPECT_NEAR(fw16, fw, 1e-12 * fw);  // the warm solve at the default threshold already reached it
+}
 
 }  // namespace
 }  // namespace stride::hqp::test
