@@ -15,18 +15,6 @@
 namespace stride::core {
 namespace {
 
-#ifdef STRIDE_CORE_HAVE_LEXLS_IO
-/// The statuses a cold start begins with (rows with lb = ub Equality, the others Inactive), for the dump.
-void coldStatuses(hqp::Hierarchy& h) {
-  auto reset = [](auto& status, const auto& lb, const auto& ub, int rows) {
-    for (int i = 0; i < rows; ++i)
-      status[static_cast<std::size_t>(i)] = lb[i] == ub[i] ? hqp::RowStatus::Equality : hqp::RowStatus::Inactive;
-  };
-  if (h.has_bounds) reset(h.bounds.status, h.bounds.lb, h.bounds.ub, h.bounds.count);
-  for (auto& lev : h.levels) reset(lev.status, lev.lb, lev.ub, lev.rows);
-}
-#endif
-
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
@@ -330,7 +318,7 @@ const CycleResult& Controller::update(const RobotState& state, double time) {
     info = s.solver.solve(s.h, s.x.head(n), s.warm);
 #ifdef STRIDE_CORE_HAVE_LEXLS_IO
     if (s.dump) {
-      if (!s.warm) coldStatuses(s.dumped);
+      if (!s.warm) hqp::setColdStartStatuses(s.dumped);
       const Eigen::VectorXd g = s.guess.head(n), sol = s.x.head(n);
       *s.dump << "# stride cycle " << s.index << " t=" << time << " status=" << hqp::toString(info.status)
               << " iterations=" << info.iterations << (s.warm ? " warm" : " cold") << "\n";

@@ -164,7 +164,7 @@ double nowSeconds() {
   return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
 }
 
-bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
+using detail::isActive;
 
 // Rows whose step length is within this of the smallest one are added together.
 constexpr double kTieTolerance = 1e-12;
@@ -194,18 +194,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   if (warm) w.x.head(n) = x_io;
   else w.x.head(n).setZero();
   detail::setupVariables(w, h);  // fixes variables of active bounds, clamps x into the bounds
-  for (int k = 0; k < L; ++k) {
-    const GeneralLevel& lev = h.levels[k];
-    const int m = lev.rows;
-    if (m == 0) continue;
-    // A x of the inactive rows only: the active rows' values are first read after a full step, which
-    // recomputes them.
-    detail::rowProducts(w, h, k, w.x, w.s[k], true);
-    for (int i = 0; i < m; ++i) {
-      const double si = w.s[k][i];
-      w.vh[k][i] = isActive(lev.status[i]) ? 0.0 : si - std::clamp(si, lev.lb[i], lev.ub[i]);
-    }
-  }
+  detail::startHomotopy(w, h);
   w.valid_levels = 0;
   w.gram_valid = false;
   w.gram_only = false;
@@ -335,40 +324,31 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       // if this one is lexicographically better; otherwise the dropped rows that came back are held, and
       // a drop that made a level worse is undone.
       const detail::Progress progress = detail::compareWithBest(w, h);
-      if (progress == detail::Progress::Better) {
-        detail::clearCyclingMarks(w);
+      if (progress == detail::Progress::Better) detail::clearCyclingMarks(w);
+      else detail::holdReturnedRows(w, h);
+      if (progress == detail::Progress::Worse && detail::undoLastDrop(w, h)) {
+        s_current = false;
       } else {
-        detail::holdReturnedRows(w, h);
-        if (progress == detail::Progress::Worse && detail::undoLastDrop(w, h)) {
-          s_current = false;
-          ++info.iterations;
-          if (info.iterations >= max_iter) {
-            info.status = SolveStatus::IterationLimit;
-            detail::describeCap(w, h, "iteration cap");
-            break;
-          }
-          continue;
+        int drop_level = -2, drop_row = -1;
+        detail::findWrongSign(w, h, st, drop_level, drop_row);
+        if (drop_level == -2) break;  // optimal
+        w.dropped[drop_level + hb][drop_row] = 1;
+        ++w.drops[drop_level + hb][drop_row];
+        w.any_dropped = true;
+        w.last_drop_level = drop_level + hb;
+        w.last_drop_row = drop_row;
+        w.last_drop_status = drop_level == -1 ? h.bounds.status[drop_row] : h.levels[drop_level].status[drop_row];
+        if (drop_level == -1) {
+          h.bounds.status[drop_row] = RowStatus::Inactive;
+          detail::setupVariables(w, h);
+          w.valid_levels = 0;
+        } else {
+          const GeneralLevel& lev = h.levels[drop_level];
+          h.levels[drop_level].status[drop_row] = RowStatus::Inactive;
+          const double si = w.s[drop_level][drop_row];
+          w.vh[drop_level][drop_row] = si - std::clamp(si, lev.lb[drop_row], lev.ub[drop_row]);
+          w.valid_levels = std::min(w.valid_levels, drop_level);
         }
-      }
-      int drop_level = -2, drop_row = -1;
-      detail::findWrongSign(w, h, st, drop_level, drop_row);
-      if (drop_level == -2) break;  // optimal
-      w.dropped[drop_level + hb][drop_row] = 1;
-      ++w.drops[drop_level + hb][drop_row];
-      w.any_dropped = true;
-      w.last_drop_level = drop_level + hb;
-      w.last_drop_row = drop_row;
-      w.last_drop_status = drop_level == -1 ? h.bounds.status[drop_row] : h.levels[drop_level].status[drop_row];
-      if (drop_level == -1) {
-        h.bounds.status[drop_row] = RowStatus::Inactive;
-        detail::setupVariables(w, h);
-        w.valid_levels = 0;
-      } else {
-        const GeneralLevel& lev = h.levels[drop_level];
-        h.levels[drop_level].status[drop_row] = RowStatus::Inactive;
-        const double si = w.s[drop_level][drop_row];
-        w.vh[drop_level][drop_row] = si - std::clamp(si, lev.lb[drop_row], lev.ub[drop_row]);
-        w.valid_levels = std::min(w.valid_levels, drop_level);
       }
       ++info.iterations;
     }

@@ -21,8 +21,6 @@ namespace stride::hqp::detail {
 
 namespace {
 
-bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
-
 /// Relative roundoff allowed on each residual w (a x − b) when comparing level objectives: a few hundred
 /// units in the last place of Σ_j |a_ij x_j| + |b| (dot products over up to ~100 variables).
 constexpr double kResidualRoundoff = 1e-13;
@@ -45,20 +43,15 @@ void clearCyclingMarks(SolverWorkspace& w) {
   w.any_dropped = false;
 }
 
-int holdReturnedRows(SolverWorkspace& w, const Hierarchy& h) {
-  if (!w.any_dropped) return 0;
+void holdReturnedRows(SolverWorkspace& w, const Hierarchy& h) {
+  if (!w.any_dropped) return;
   const int hb = h.has_bounds ? 1 : 0;
-  int count = 0;
   auto hold = [&](int q, int i, RowStatus s) {
-    if (w.dropped[q][i] && !w.held[q][i] && isActive(s)) {
-      w.held[q][i] = 1;
-      ++count;
-    }
+    if (w.dropped[q][i] && isActive(s)) w.held[q][i] = 1;
   };
   for (int i = 0; hb && i < h.bounds.count; ++i) hold(0, i, h.bounds.status[i]);
   for (int k = 0; k < static_cast<int>(h.levels.size()); ++k)
     for (int i = 0; i < h.levels[k].rows; ++i) hold(k + hb, i, h.levels[k].status[i]);
-  return count;
 }
 
 Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h) {
@@ -112,13 +105,7 @@ bool undoLastDrop(SolverWorkspace& w, Hierarchy& h) {
     h.bounds.status[i] = w.last_drop_status;
     setupVariables(w, h);  // the variable goes back to its bound: a jump of x
     w.valid_levels = 0;
-    // Rows the jump moved out of their bounds get a homotopy violation, as at a start.
-    for (int k = 0; k < static_cast<int>(h.levels.size()); ++k) {
-      const GeneralLevel& lev = h.levels[k];
-      rowProducts(w, h, k, w.x, w.s[k], true);
-      for (int r = 0; r < lev.rows; ++r)
-        w.vh[k][r] = isActive(lev.status[r]) ? 0.0 : w.s[k][r] - std::clamp(w.s[k][r], lev.lb[r], lev.ub[r]);
-    }
+    startHomotopy(w, h);   // rows the jump moved out of their bounds get a homotopy violation
   } else {
     const int k = q - hb;
     if (isActive(h.levels[k].status[i])) return false;

@@ -15,8 +15,6 @@ namespace stride::hqp::detail {
 
 namespace {
 
-bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
-
 double activeBound(RowStatus s, double lb, double ub) { return s == RowStatus::Upper ? ub : lb; }
 
 /// Swaps positions a and b in the rows [0, rows) of M and in the variable permutation.
@@ -535,6 +533,18 @@ void setupVariables(SolverWorkspace& w, const Hierarchy& h) {
   for (int j = 0; j < n; ++j)
     if (w.fixed_by[j] >= 0) w.perm[p++] = j;
   for (int q = 0; q < n; ++q) w.pos_of[w.perm[q]] = q;
+}
+
+void startHomotopy(SolverWorkspace& w, const Hierarchy& h) {
+  for (int k = 0; k < static_cast<int>(h.levels.size()); ++k) {
+    const GeneralLevel& lev = h.levels[k];
+    if (lev.rows == 0) continue;
+    rowProducts(w, h, k, w.x, w.s[k], true);
+    for (int i = 0; i < lev.rows; ++i) {
+      const double si = w.s[k][i];
+      w.vh[k][i] = isActive(lev.status[i]) ? 0.0 : si - std::clamp(si, lev.lb[i], lev.ub[i]);
+    }
+  }
 }
 
 namespace {

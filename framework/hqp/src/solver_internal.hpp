@@ -7,6 +7,9 @@
 
 namespace stride::hqp::detail {
 
+/// Whether a row or bound is in the working set.
+inline bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
+
 /// Checks sizes, finiteness and lb ≤ ub; formats the first problem into w.message. Allocation-free.
 bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eigen::VectorXd>& x, bool warm,
               const SolverSettings& settings);
@@ -97,11 +100,16 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
 void rowProducts(const SolverWorkspace& w, const Hierarchy& h, int k, const Eigen::VectorXd& y,
                  Eigen::VectorXd& out, bool inactive_only);
 
+/// A x on the inactive rows (the active rows' values are first read after a full step, which recomputes
+/// them) and the homotopy violation of those x violates: the point is feasible for the relaxed rows
+/// lb ≤ A x − v_h ≤ ub, v_h shrinking to 0 along the steps (no phase 1). At a start, and after x jumps.
+void startHomotopy(SolverWorkspace& w, const Hierarchy& h);
+
 /// Anti-cycling (solver_cycling.cpp). Forgets every mark (after progress).
 void clearCyclingMarks(SolverWorkspace& w);
 
-/// Holds every row dropped since the last progress that is active again; returns how many were newly held.
-int holdReturnedRows(SolverWorkspace& w, const Hierarchy& h);
+/// Holds every row dropped since the last progress that is active again.
+void holdReturnedRows(SolverWorkspace& w, const Hierarchy& h);
 
 /// How a working-set optimum compares with the best one so far (lexicographically, beyond roundoff).
 enum class Progress { Better, Same, Worse };

@@ -158,9 +158,12 @@ bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eig
 }
 
 void initialWorkingSet(Hierarchy& h, bool warm) {
-  auto fix = [warm](RowStatus& s, double lo, double up) {
+  if (!warm) {
+    setColdStartStatuses(h);
+    return;
+  }
+  auto fix = [](RowStatus& s, double lo, double up) {
     if (lo == up) s = RowStatus::Equality;
-    else if (!warm) s = RowStatus::Inactive;
     else if (s == RowStatus::Equality) s = RowStatus::Lower;
     // An active bound at ±∞ cannot be reached.
     if (s == RowStatus::Lower && !std::isfinite(lo)) s = RowStatus::Inactive;
@@ -173,3 +176,16 @@ void initialWorkingSet(Hierarchy& h, bool warm) {
 }
 
 }  // namespace stride::hqp::detail
+
+namespace stride::hqp {
+
+void setColdStartStatuses(Hierarchy& h) {
+  auto reset = [](std::vector<RowStatus>& status, const Eigen::VectorXd& lb, const Eigen::VectorXd& ub, int rows) {
+    for (int i = 0; i < rows; ++i)
+      status[static_cast<std::size_t>(i)] = lb[i] == ub[i] ? RowStatus::Equality : RowStatus::Inactive;
+  };
+  if (h.has_bounds) reset(h.bounds.status, h.bounds.lb, h.bounds.ub, h.bounds.count);
+  for (GeneralLevel& lev : h.levels) reset(lev.status, lev.lb, lev.ub, lev.rows);
+}
+
+}  // namespace stride::hqp

@@ -80,4 +80,8 @@ struct Hierarchy {
   int levelCount() const { return static_cast<int>(levels.size()) + (has_bounds ? 1 : 0); }
 };
 
+/// Sets the statuses a cold Solver::solve() starts from: Equality where lb = ub, Inactive elsewhere
+/// (simple bounds and general rows in use).
+void setColdStartStatuses(Hierarchy& h);
+
 }  // namespace stride::hqp
