@@ -155,6 +155,23 @@ void Solver::reserve(const Hierarchy& shape) {
   w.cur_eps.setZero(std::max(L, 1));
   w.level_satisfied.assign(std::max(L, 1), 0);
   w.mu_all.setZero(std::max(w.rows_cap, 1), std::max(L, 1));
+  DescentWorkspace& c = w.descent;
+  const int generators = 2 * (w.rows_cap + w.bounds_cap) + 1;
+  c.A.setZero(std::max(nv, 1), generators);
+  for (auto* v : {&c.f, &c.r, &c.d, &c.qrhs, &c.qz}) v->setZero(nv + 1);
+  for (auto* v : {&c.mu, &c.z, &c.wgrad, &c.qwork}) v->setZero(generators);
+  c.passive.assign(generators, 0);
+  c.list.assign(nv + 1, 0);
+  c.qperm.assign(generators, 0);
+  c.qr.setZero(std::max(nv, 1), generators);
+  c.t.setZero(max_level_cap);
+  c.forced_b.assign(w.bounds_cap + 1, RowStatus::Inactive);
+  c.forced.assign(L, std::vector<RowStatus>());
+  for (int k = 0; k < L; ++k) c.forced[k].assign(w.level_cap[k] + 1, RowStatus::Inactive);
+  c.saved_x.setZero(nv + 1);
+  c.saved_bounds.assign(w.bounds_cap + 1, RowStatus::Inactive);
+  c.saved_status.assign(L, std::vector<RowStatus>());
+  for (int k = 0; k < L; ++k) c.saved_status[k].assign(w.level_cap[k] + 1, RowStatus::Inactive);
 }
 
 namespace {
@@ -165,6 +182,11 @@ double nowSeconds() {
 }
 
 using detail::isActive;
+
+// Descents past held rows in one solve: each is progress, but steps along a first-order direction can
+// zig-zag towards an optimum the active set then reaches in one; past this many, the solve ends with the
+// held rows reported (SolveInfo::held_wrong_sign).
+constexpr int kMaxDescents = 8;
 
 // Rows whose step length is within this of the smallest one are added together.
 constexpr double kTieTolerance = 1e-12;
@@ -203,7 +225,6 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   w.any_dropped = true;
   detail::clearCyclingMarks(w);
   w.have_best = false;
-  w.last_drop_level = -1;
   for (auto& c : w.drops) std::fill(c.begin(), c.end(), 0);
 
   const int max_iter = st.max_iterations;
@@ -213,6 +234,8 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   const double ftol = st.feasibility_tolerance;
   info.status = SolveStatus::Solved;
   bool s_current = false;  // w.s = A x on every row in use (after a full step)
+  int descents_left = kMaxDescents;
+  bool descended = false;  // x jumped along a descent since the last full step
 
   for (;;) {
     // --- x* of the equality problem on the working set ---------------------------------------------
@@ -321,33 +344,34 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       }
       s_current = true;
       // Anti-cycling (docs/hqp-solver.md): the drops since the best working-set optimum so far paid only
-      // if this one is lexicographically better; otherwise the dropped rows that came back are held, and
-      // a drop that made a level worse is undone.
+      // if this one is lexicographically better; otherwise the dropped rows that came back are held.
       const detail::Progress progress = detail::compareWithBest(w, h);
-      if (progress == detail::Progress::Better) detail::clearCyclingMarks(w);
-      else detail::holdReturnedRows(w, h);
-      if (progress == detail::Progress::Worse && detail::undoLastDrop(w, h)) {
+      const bool futile_descent = descended && progress != detail::Progress::Better;
+      descended = false;
+      if (futile_descent) {
+        // The descent's working set did not reach a better optimum at once: its gain was roundoff's. Back
+        // to the point before it (whose optimum the next full step finds again), and no more descents.
+        descents_left = 0;
+        detail::undoDescent(w, h);
         s_current = false;
       } else {
+        if (progress == detail::Progress::Better) detail::clearCyclingMarks(w);
+        else detail::holdReturnedRows(w, h);
         int drop_level = -2, drop_row = -1;
         detail::findWrongSign(w, h, st, drop_level, drop_row);
-        if (drop_level == -2) break;  // optimal
-        w.dropped[drop_level + hb][drop_row] = 1;
-        ++w.drops[drop_level + hb][drop_row];
-        w.any_dropped = true;
-        w.last_drop_level = drop_level + hb;
-        w.last_drop_row = drop_row;
-        w.last_drop_status = drop_level == -1 ? h.bounds.status[drop_row] : h.levels[drop_level].status[drop_row];
-        if (drop_level == -1) {
-          h.bounds.status[drop_row] = RowStatus::Inactive;
-          detail::setupVariables(w, h);
-          w.valid_levels = 0;
+        if (drop_level == -2) {
+          // Where the multipliers are not unique (dependent rows above the last level) or rows were held
+          // on a wrong sign, the sign test is one representation's: each problem's first-order test on
+          // the cone of the levels above decides, and descends where it finds one not optimal (a jump of
+          // x, the working set of the rows at their bounds there).
+          if (descents_left == 0 || !detail::multipliersAmbiguous(w, h) || !detail::descendWhereNotOptimal(w, h))
+            break;
+          --descents_left;
+          descended = true;
+          s_current = false;
+          ++info.descents;
         } else {
-          const GeneralLevel& lev = h.levels[drop_level];
-          h.levels[drop_level].status[drop_row] = RowStatus::Inactive;
-          const double si = w.s[drop_level][drop_row];
-          w.vh[drop_level][drop_row] = si - std::clamp(si, lev.lb[drop_row], lev.ub[drop_row]);
-          w.valid_levels = std::min(w.valid_levels, drop_level);
+          detail::dropRow(w, h, drop_level, drop_row);
         }
       }
       ++info.iterations;

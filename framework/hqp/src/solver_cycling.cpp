@@ -9,8 +9,8 @@
 // again at a full step holds it), so at most R drops and R additions each follow; and F strictly decreases
 // from one progress step to the next, so no working set is the optimum of two of them. Both counts are
 // finite: the loop ends, at Solved, without relying on the iteration cap. A full step worse than the best
-// (in exact arithmetic impossible: a drop decided on a multiplier the roundoff test misjudged, whose row
-// mattered to a level above) undoes the last drop and holds its row: one more change, same argument.
+// (in exact arithmetic impossible; roundoff judged 1e-24 worse than 1e-25) is no progress, like an equal
+// one: undoing the drop before it, as once done, moved x back to a bound and lost more than it saved.
 #include "solver_internal.hpp"
 
 #include <algorithm>
@@ -95,26 +95,22 @@ Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h) {
   return Progress::Better;
 }
 
-bool undoLastDrop(SolverWorkspace& w, Hierarchy& h) {
-  const int q = w.last_drop_level, i = w.last_drop_row;
-  w.last_drop_level = -1;
-  const int hb = h.has_bounds ? 1 : 0;
-  if (q < 0) return false;
-  if (hb && q == 0) {
-    if (isActive(h.bounds.status[i])) return false;  // came back already: held
-    h.bounds.status[i] = w.last_drop_status;
-    setupVariables(w, h);  // the variable goes back to its bound: a jump of x
+void dropRow(SolverWorkspace& w, Hierarchy& h, int level, int row) {
+  const int q = level + (h.has_bounds ? 1 : 0);
+  w.dropped[q][row] = 1;
+  ++w.drops[q][row];
+  w.any_dropped = true;
+  if (level == -1) {
+    h.bounds.status[row] = RowStatus::Inactive;
+    setupVariables(w, h);
     w.valid_levels = 0;
-    startHomotopy(w, h);   // rows the jump moved out of their bounds get a homotopy violation
-  } else {
-    const int k = q - hb;
-    if (isActive(h.levels[k].status[i])) return false;
-    h.levels[k].status[i] = w.last_drop_status;  // a soft equality again: no jump
-    w.vh[k][i] = 0.0;
-    w.valid_levels = std::min(w.valid_levels, k);
+    return;
   }
-  w.held[q][i] = 1;
-  return true;
+  const GeneralLevel& lev = h.levels[level];
+  h.levels[level].status[row] = RowStatus::Inactive;
+  const double si = w.s[level][row];
+  w.vh[level][row] = si - std::clamp(si, lev.lb[row], lev.ub[row]);
+  w.valid_levels = std::min(w.valid_levels, level);
 }
 
 void describeCap(SolverWorkspace& w, const Hierarchy& h, const char* limit) {

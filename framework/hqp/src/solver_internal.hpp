@@ -119,9 +119,22 @@ enum class Progress { Better, Same, Worse };
 /// satisfied to roundoff (w.level_satisfied), whose problems the sign test skips.
 Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h);
 
-/// After a full step worse than the best: the row dropped last, if still inactive, is active again with
-/// its former status, and held. Returns whether it did so.
-bool undoLastDrop(SolverWorkspace& w, Hierarchy& h);
+/// Drops row `row` of general level `level` (−1: simple bound `row`) from the working set, marks it dropped
+/// for the anti-cycling rule. A dropped row keeps its current violation as homotopy violation.
+void dropRow(SolverWorkspace& w, Hierarchy& h, int level, int row);
+
+/// At a working-set optimum the sign test passed: whether its multipliers may be one representation among
+/// several (a level above the last has dependent active rows) or rows were held on a wrong sign.
+bool multipliersAmbiguous(const SolverWorkspace& w, const Hierarchy& h);
+
+/// The first problem whose first-order condition on the cone of the levels above fails is descended along
+/// the nearest direction that condition gives (solver_descent.cpp): x jumps and the working set becomes the
+/// rows at their bounds there. Returns false when every problem is optimal to first order (then
+/// w.held_wrong_sign = 0) or no step beyond roundoff exists (w.held_wrong_sign kept).
+bool descendWhereNotOptimal(SolverWorkspace& w, Hierarchy& h);
+
+/// Back to x and the working set before the last descent.
+void undoDescent(SolverWorkspace& w, Hierarchy& h);
 
 /// Formats why a solve stopped at `limit` ("iteration cap", "time budget") into w.message: the row
 /// dropped most often and the number of rows held.

@@ -30,6 +30,29 @@ struct LevelFactor {
 /// Most pivots the last level by blocks keeps as variables (solver_blocks.cpp).
 constexpr int kMaxHubs = 8;
 
+/// Descent past held rows (solver_descent.cpp): the cone of the levels above one problem, its
+/// non-negative least squares, the step.
+struct DescentWorkspace {
+  Eigen::MatrixXd A;                 // nv_cap × (2 (rows_cap + bounds_cap)): the cone's generators as columns
+  int cols = 0;                      // generators in use
+  Eigen::VectorXd f, r, d, qrhs, qz; // nv_cap: the problem's gradient, the NNLS residual, the step, QR scratch
+  Eigen::VectorXd mu, z, wgrad;      // generators: multipliers, passive least-squares solution, Aᵀ r
+  std::vector<char> passive;         // generators: in the passive set
+  std::vector<int> list, qperm;      // the passive generators (≤ nv_cap), the QR's column order
+  Eigen::MatrixXd qr;                // nv_cap × generators: QR of the passive generators
+  Eigen::VectorXd qwork;             // generators: the reflectors' workspace
+  Eigen::VectorXd t;                 // largest level capacity: A_l d on the problem's rows
+  // Rows just inside a bound that cut a step to nothing join the cone at that bound (Inactive: not forced).
+  std::vector<RowStatus> forced_b;
+  std::vector<std::vector<RowStatus>> forced;
+  int limit_level = -2, limit_row = -1;  // what limited the last step (−1: a bound, −2: nothing)
+  RowStatus limit_side = RowStatus::Inactive;
+  // x and the working set before the last descent (restored when it leads to no better optimum)
+  Eigen::VectorXd saved_x;
+  std::vector<RowStatus> saved_bounds;
+  std::vector<std::vector<RowStatus>> saved_status;
+};
+
 struct SolverWorkspace {
   // capacity
   int nv_cap = 0;
@@ -125,8 +148,6 @@ struct SolverWorkspace {
   Eigen::VectorXd best_f, cur_f, cur_eps;
   std::vector<char> level_satisfied;  // per general level at the current full step: residuals at roundoff
   bool have_best = false;
-  int last_drop_level = -1, last_drop_row = -1;  // the last drop (hierarchy level, row), -1: none to undo
-  RowStatus last_drop_status = RowStatus::Inactive;  // ... and its status before it
   int held_wrong_sign = 0;  // held rows whose first significant multiplier had the wrong sign (last test)
 
   // outputs
@@ -151,6 +172,8 @@ struct SolverWorkspace {
   // pivot-equation multipliers by M row (rows_cap x general levels), so that each level's Householder
   // reflectors are applied to all the problems below it in one sweep.
   Eigen::MatrixXd lam_all, mu_all;
+
+  DescentWorkspace descent;
 };
 
 }  // namespace stride::hqp

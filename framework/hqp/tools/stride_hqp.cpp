@@ -176,9 +176,9 @@ int main(int argc, char** argv) {
   if (json) {
     std::printf(
         "{\"status\": \"%s\", \"reason\": \"%s\", \"iterations\": %d, \"factorizations\": %d, "
-        "\"held_wrong_sign\": %d, \"time_us\": %s, \"level_norms_sq\": %s, \"x\": %s}\n",
+        "\"held_wrong_sign\": %d, \"descents\": %d, \"time_us\": %s, \"level_norms_sq\": %s, \"x\": %s}\n",
         stride::hqp::toString(info.status), solver.lastMessage(), info.iterations, info.factorizations,
-        info.held_wrong_sign, number(time_us, true).c_str(), jsonArray(norms).c_str(), jsonArray(xs).c_str());
+        info.held_wrong_sign, info.descents, number(time_us, true).c_str(), jsonArray(norms).c_str(), jsonArray(xs).c_str());
   } else {
     std::printf("file            %s (HierType %d, %d variables, %d levels)\n", path.c_str(), extras.hier_type, h.n,
                 h.levelCount());
@@ -191,7 +191,8 @@ int main(int argc, char** argv) {
     if (info.held_wrong_sign > 0)
       std::printf("held rows       %d with a wrong-sign multiplier (kept by the anti-cycling rule)\n",
                   info.held_wrong_sign);
-    std::printf("iterations      %d (factorizations %d)\n", info.iterations, info.factorizations);
+    std::printf("iterations      %d (factorizations %d, descents past held rows %d)\n", info.iterations,
+                info.factorizations, info.descents);
     std::printf("solve time      %.1f us\n", time_us);
     for (int k = 0; k < h.levelCount(); ++k) {
       const bool bounds = h.has_bounds && k == 0;

@@ -6,9 +6,11 @@
 
 #include <stride/hqp/lexls_io.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace stride::hqp::test {
 namespace {
@@ -167,11 +169,12 @@ INSTANTIATE_TEST_SUITE_P(WalkingController, HqpSolverDegenerateDump,
                                            WalkingDump{"walking5_walk_in_place_t0.035.dat", 5, 10, 10}));
 
 /// The one cycle of the shipped scenarios' dumps (reach_around_obstacle on ODE, 5-level file, cycle 666)
-/// whose cold and warm solves end at different points, 3.3e-8 apart on level 4 (of 6, bounds first): the
-/// final working sets differ in one simple bound, and with the rank threshold at a remaining norm of 1e-8
-/// (rank_tolerance 1e-16) instead of 1e-6 both reach the warm one's point — a rank decision on a column
-/// whose remaining norm lies between the two. The cascade oracle is not certified on this level (it gives
-/// 19817.987, worse than both).
+/// that the default rank threshold does not settle: cold and warm end at the same point, but 3.2e-6 above
+/// level 4's optimum (of 6, bounds first), which the threshold at a remaining norm of 1e-8 (rank_tolerance
+/// 1e-16) instead of 1e-6 reaches from both starts — a rank decision on a column whose remaining norm lies
+/// between the two. The first-order test of that level gives a residual of 8e-7 of its gradient at the
+/// default threshold's point (under its 1e-6 stationarity bound), 1e-12 at the other. The cascade oracle
+/// is not certified on this level (19817.987, between the two).
 double lastButOneLevel(double rank_tolerance, bool warm, SolveInfo& info) {
   LexlsExtras extras;
   Hierarchy h = readLexls(std::string(STRIDE_HQP_TEST_DATA) + "/walking5_reach_around_obstacle_ode_t3.330.dat", &extras);
@@ -186,18 +189,59 @@ double lastButOneLevel(double rank_tolerance, bool warm, SolveInfo& info) {
   return s.violationNormSq(4);
 }
 
-TEST(HqpSolverDegenerate, ColdAndWarmDifferOnlyByARankDecision) {
+TEST(HqpSolverDegenerate, ARankDecisionWithinTheToleranceCostsLevel4ThreeMillionths) {
   SolveInfo cold, warm;
   const double fc = lastButOneLevel(1e-12, false, cold), fw = lastButOneLevel(1e-12, true, warm);
+  const double fc16 = lastButOneLevel(1e-16, false, cold), fw16 = lastButOneLevel(1e-16, true, warm);
   for (const SolveInfo* i : {&cold, &warm}) {
     EXPECT_EQ(i->status, SolveStatus::Solved);
     EXPECT_EQ(i->held_wrong_sign, 0);
   }
-  EXPECT_NEAR(fc, fw, 5e-8 * fw);   // measured: 3.3e-8
-  EXPECT_GT(std::abs(fc - fw), 1e-9 * fw);  // the difference this test documents (remove when it is gone)
-  const double fc16 = lastButOneLevel(1e-16, false, cold), fw16 = lastButOneLevel(1e-16, true, warm);
+  EXPECT_NEAR(fc, fw, 1e-12 * fw);
   EXPECT_NEAR(fc16, fw16, 1e-12 * fw16);
-  EXPECT_NEAR(fw16, fw, 1e-12 * fw);  // the warm solve at the default threshold already reached it
+  EXPECT_LT(fw16, fw);
+  EXPECT_NEAR(fw16, fw, 5e-6 * fw);      // measured: 3.2e-6
+  EXPECT_GT(fw - fw16, 1e-6 * fw);       // the gap this test documents (remove when it is gone)
+}
+
+/// ‖v_k‖² of every hierarchy level (bounds first) at x: Σ (w_i (a_i x − clamp(a_i x, lb_i, ub_i)))².
+std::vector<double> levelNormsAt(const Hierarchy& h, const Eigen::VectorXd& x) {
+  std::vector<double> f;
+  if (h.has_bounds) {
+    double sum = 0.0;
+    for (int i = 0; i < h.bounds.count; ++i) {
+      const double xj = x[h.bounds.index[i]];
+      sum += std::pow(xj - std::clamp(xj, h.bounds.lb[i], h.bounds.ub[i]), 2);
+    }
+    f.push_back(sum);
+  }
+  for (const GeneralLevel& lev : h.levels) {
+    const Eigen::VectorXd s = lev.A.topLeftCorner(lev.rows, h.n) * x;
+    double sum = 0.0;
+    for (int i = 0; i < lev.rows; ++i) sum += std::pow(lev.weight[i] * (s[i] - std::clamp(s[i], lev.lb[i], lev.ub[i])), 2);
+    f.push_back(sum);
+  }
+  return f;
+}
+
+/// A vertex-family hierarchy (seed 7001, file 119) whose solve once ended with four rows held on a wrong
+/// sign, level 4 at 0.3258 instead of the cascade's 0.3010: the first-order test of that level's problem
+/// finds the descent the held rows hid. `#Solution` is the cascade oracle's point (KKT-certified).
+TEST(HqpSolverDegenerate, TheFirstOrderTestDescendsWhereHeldRowsHidABetterOptimum) {
+  LexlsExtras extras;
+  Hierarchy h = readLexls(std::string(STRIDE_HQP_TEST_DATA) + "/vertex_seed7001_0119_with_solution.dat", &extras);
+  ASSERT_TRUE(extras.solution.has_value());
+  Solver s;
+  s.reserve(h);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(h.n);
+  const SolveInfo info = s.solve(h, x, false);
+  EXPECT_EQ(info.status, SolveStatus::Solved);
+  EXPECT_GE(info.descents, 1);
+  EXPECT_EQ(info.held_wrong_sign, 0);
+  expectKkt(h, s, x, 1e-7);
+  const std::vector<double> mine = levelNormsAt(h, x), oracle = levelNormsAt(h, *extras.solution);
+  for (std::size_t k = 0; k < mine.size(); ++k)  // lexicographically equal, as the oracle driver compares
+    EXPECT_NEAR(mine[k], oracle[k], 1e-8 * (1.0 + oracle[k])) << "level " << k;
 }
 
 }  // namespace

@@ -127,8 +127,10 @@ struct SolveInfo {
   int block_solves = 0;    ///< factorisations whose last level was solved by blocks
                            ///< (SolverSettings::last_level_blocks)
   int held_wrong_sign = 0; ///< Solved only: active rows the anti-cycling rule kept although their first
-                           ///< significant multiplier has the wrong sign (0: every sign test passed, the
-                           ///< point is optimal; > 0: optimal up to those rows, see docs/hqp-solver.md)
+                           ///< significant multiplier has the wrong sign and whose problem the first-order
+                           ///< test could not certify (0: the point is optimal; see docs/hqp-solver.md,
+                           ///< "Degenerate optima")
+  int descents = 0;        ///< steps along a first-order descent past held rows (counted in iterations)
   double time_s = 0.0;     ///< wall-clock time of solve()
   std::string message;     ///< set only for InvalidInput: names the level and the row (the other statuses
                            ///< leave it empty: Solver::lastMessage() tells why a limit was reached)
