@@ -360,12 +360,11 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
         int drop_level = -2, drop_row = -1;
         detail::findWrongSign(w, h, st, drop_level, drop_row);
         if (drop_level == -2) {
-          // Where the multipliers are not unique (dependent rows above the last level) or rows were held
-          // on a wrong sign, the sign test is one representation's: each problem's first-order test on
-          // the cone of the levels above decides, and descends where it finds one not optimal (a jump of
-          // x, the working set of the rows at their bounds there).
-          if (descents_left == 0 || !detail::multipliersAmbiguous(w, h) || !detail::descendWhereNotOptimal(w, h))
-            break;
+          // Rows held on a wrong sign: the sign test cannot tell this optimum from where the hold stopped
+          // the descent. Each problem's first-order test on the cone of the levels above decides, and
+          // descends where it finds one not optimal (a jump of x, the working set of the rows at their
+          // bounds there).
+          if (descents_left == 0 || w.held_wrong_sign == 0 || !detail::descendWhereNotOptimal(w, h)) break;
           --descents_left;
           descended = true;
           s_current = false;

@@ -1,11 +1,10 @@
 // The first-order test of each problem on the cone of the levels above, and the step it gives where the
 // sign test cannot be trusted (docs/hqp-solver.md, "Degenerate optima").
 //
-// When the active rows of the levels above the last are dependent, or rows were held on a wrong sign, the
-// sign test's multipliers are one representation among many: they cannot tell an optimum from a point
-// where the hold stopped the descent, and a row "decided" on a correct sign may be one the problem below
-// needs released. Problem l's own first-order condition can: at x, the directions that keep every level
-// above at its optimum form the polyhedral cone
+// When rows were held on a wrong sign, the sign test cannot tell an optimum from a point where the hold
+// stopped the descent: in a dependent working set its multipliers are one representation among many.
+// Problem l's own first-order condition can: at x, the directions that keep every level above at its
+// optimum form the polyhedral cone
 //   T = { d : a_i·d = 0 (rows of levels < l violated at x, equality rows), σ_i a_i·d ≥ 0 (rows of levels < l
 //         and simple bounds at a bound, σ_i = +1 at the lower, −1 at the upper) },
 // and x is optimal for problem l iff g_l·d ≥ 0 on T, g_l = Σ_i w_i² v_i a_i (v the violation of level l's
@@ -419,13 +418,6 @@ void undoDescent(SolverWorkspace& w, Hierarchy& h) {
   w.valid_levels = 0;
   w.gram_valid = false;
   w.gram_only = false;
-}
-
-bool multipliersAmbiguous(const SolverWorkspace& w, const Hierarchy& h) {
-  if (w.held_wrong_sign > 0) return true;
-  for (int k = 0; k + 1 < static_cast<int>(h.levels.size()); ++k)
-    if (w.lf[k].rank < w.lf[k].m) return true;
-  return false;
 }
 
 bool descendWhereNotOptimal(SolverWorkspace& w, Hierarchy& h) {

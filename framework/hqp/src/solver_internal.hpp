@@ -123,11 +123,8 @@ Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h);
 /// for the anti-cycling rule. A dropped row keeps its current violation as homotopy violation.
 void dropRow(SolverWorkspace& w, Hierarchy& h, int level, int row);
 
-/// At a working-set optimum the sign test passed: whether its multipliers may be one representation among
-/// several (a level above the last has dependent active rows) or rows were held on a wrong sign.
-bool multipliersAmbiguous(const SolverWorkspace& w, const Hierarchy& h);
-
-/// The first problem whose first-order condition on the cone of the levels above fails is descended along
+/// At a working-set optimum where the sign test found no row to drop but held rows of wrong sign: the
+/// first problem whose first-order condition on the cone of the levels above fails is descended along
 /// the nearest direction that condition gives (solver_descent.cpp): x jumps and the working set becomes the
 /// rows at their bounds there. Returns false when every problem is optimal to first order (then
 /// w.held_wrong_sign = 0) or no step beyond roundoff exists (w.held_wrong_sign kept).
