@@ -1,4 +1,4 @@
-"""Checks the cascade oracle itself on small hierarchies whose level norms are known in closed form."""
+"""Checks the cascade oracle and the first-order test on small hierarchies known in closed form."""
 import os
 import sys
 import tempfile
@@ -7,6 +7,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cascade  # noqa: E402
+import first_order  # noqa: E402
 import lexls_dat  # noqa: E402
 
 INF = 1e12
@@ -64,6 +65,14 @@ def main():
             back = lexls_dat.read(path)
             same = all(np.array_equal(a[key], b[key]) for a, b in zip(h['levels'], back['levels'])
                        for key in ('A', 'lb', 'ub', 'status'))
+        if x is not None:  # the first-order test passes at the optimum, fails 1e-3 away from it
+            x = np.array(x, dtype=float)
+            passes = first_order.first_failing_level(h, x) is None
+            moved = [first_order.first_failing_level(h, x + 1e-3 * e) is not None for e in np.eye(x.size)]
+            if not passes or not all(moved):
+                print('   first-order test: at the optimum %s, 1e-3 away along each axis %s'
+                      % ('passes' if passes else 'FAILS', moved))
+                ok = False
         print('%-70s %s  norms %s' % (name, 'ok' if ok and same else 'FAIL', got['norms']))
         if not (ok and same):
             print('   expected norms %s x %s, got x %s, file round trip %s' % (norms, x, got['x'], same))

@@ -7,7 +7,9 @@ For every generated file: the cascade (cascade.py) gives per-level ||v_k||^2; st
 warm when the file carries guesses, and (every --perturbed-every-th file) warm from a perturbed copy of the
 cascade's solution and active set. Each run must report status Solved, its reported level norms must match
 those recomputed here from its x, and those must equal the cascade's lexicographically (first differing
-level decides) to --tol (relative to 1 + |value|). For the 'unique' family (last level I x = 0) x itself
+level decides) to --tol (relative to 1 + |value|); where the cascade could not KKT-certify the deciding
+level or one above it, stride-hqp's x must instead pass the first-order test on every level
+(first_order.py). For the 'unique' family (last level I x = 0) x itself
 must match the cascade's to --x-tol. Failing files are copied to DIR/failures/ with a report; exit 1 then.
 """
 import argparse
@@ -23,9 +25,14 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cascade  # noqa: E402
+import first_order  # noqa: E402
 import lexls_dat  # noqa: E402
 
 ACTIVE_TOL = 1e-9
+
+# Runs that disagreed with a cascade not certified down to the deciding level and were accepted because
+# stride-hqp's x passes the first-order test on every level (their deciding levels).
+FIRST_ORDER_ACCEPTED = []
 
 
 def run_tool(tool, path, cold):
@@ -59,7 +66,15 @@ def check(h, result, oracle, tol, x_tol, unique):
     k = cascade.lex_compare(mine, oracle['norms'], tol)
     if k is not None:
         worse = 'worse' if mine[k] > oracle['norms'][k] else 'better'
-        return 'level %d: |v|^2 = %.17g, cascade %.17g (stride-hqp %s)' % (k, mine[k], oracle['norms'][k], worse)
+        reason = 'level %d: |v|^2 = %.17g, cascade %.17g (stride-hqp %s)' % (k, mine[k], oracle['norms'][k], worse)
+        if all(oracle['certified'][:k + 1]):
+            return reason
+        # The cascade cannot vouch for this level or one above it (the levels below rest on those): stride-
+        # hqp's point is judged by its own first-order certificate on every level instead (first_order.py).
+        failing = first_order.first_failing_level(h, x)
+        if failing is not None:
+            return reason + ', and its x fails the first-order test on level %d' % failing
+        FIRST_ORDER_ACCEPTED.append(k)
     if unique:
         err = np.max(np.abs(x - oracle['x'])) if x.size else 0.0
         if err > x_tol * (1.0 + np.max(np.abs(oracle['x']))):
@@ -170,9 +185,9 @@ def main():
     print('family %s: %d files, %d runs (cold %d, warm %d, perturbed warm %d) in %.1f s' % (
         args.family, len(files), total, runs['cold'], runs['warm'], runs['perturbed'], time.time() - t0))
     print('agree: %d runs; disagree: %d runs (%d files); cascade failed: %d files; cascade KKT-certified on '
-          'every level: %d of %d files' % (total - len(failures), len(failures), len(set(f[0] for f in failures)),
-                                            len(oracle_errors), len(files) - len(oracle_errors) - uncertified,
-                                            len(files)))
+          'every level: %d of %d files; agreeing by the first-order test where the cascade is not certified: '
+          '%d runs' % (total - len(failures), len(failures), len(set(f[0] for f in failures)), len(oracle_errors),
+                       len(files) - len(oracle_errors) - uncertified, len(files), len(FIRST_ORDER_ACCEPTED)))
     for name, mode, reason, result, oracle in failures[:50]:
         print('  DISAGREE %s [%s]: %s' % (name, mode, reason))
     for name, err in oracle_errors:
