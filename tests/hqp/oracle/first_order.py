@@ -7,50 +7,23 @@ optimum form the cone
 level l's objective f_l = sum_i v_i^2 (v the violation; the LexLS format folds the weights into the rows)
 is convex and C^1 with gradient g = sum_i v_i a_i, so x minimises f_l over the levels above iff g.d >= 0 on
 T, i.e. iff g is a combination of the generators with non-negative weights on the s_i a_i. The equality
-generators are projected out (an SVD null basis), the rest is a non-negative least-squares problem
-(Lawson-Hanson); its residual r is the test. Applied to levels 0, 1, ... in turn this certifies a point as
+generators are projected out (the cascade's SVD null basis), the rest is a non-negative least-squares
+problem (the cascade's Lawson-Hanson); its residual r is the test. Applied to levels 0, 1, ... in turn this certifies a point as
 the lexicographic optimum, each level's cone resting on the levels above being optimal.
 
 A row is at a bound (or violated) beyond AT_BOUND * (1 + sum_j |a_ij x_j|); a level passes when
 |r| <= STATIONARY * (1 + |g|), the cascade's own stationarity tolerance (cascade.py).
 """
+import os
+import sys
+
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cascade import _nnls_residual, _null_basis  # noqa: E402  (the oracle's one NNLS and null space)
 
 AT_BOUND = 1e-9
 STATIONARY = 1e-8
-
-
-def _null_basis(E, n, tol=1e-10):
-    if len(E) == 0:
-        return np.eye(n)
-    _, s, vt = np.linalg.svd(np.array(E), full_matrices=True)
-    rank = int((s > tol * max(1.0, s[0])).sum())
-    return vt[rank:].T
-
-
-def _nnls(A, f):
-    """min |A mu - f| over mu >= 0 (Lawson and Hanson)."""
-    a = A.shape[1]
-    mu = np.zeros(a)
-    passive = np.zeros(a, dtype=bool)
-    for _ in range(3 * a + 10):
-        w = A.T @ (f - A @ mu)
-        cand = ~passive & (w > 1e-12 * (1 + np.abs(w).max()))
-        if not cand.any():
-            break
-        passive[np.argmax(np.where(cand, w, -np.inf))] = True
-        while True:
-            z = np.zeros(a)
-            z[passive] = np.linalg.lstsq(A[:, passive], f, rcond=1e-12)[0]
-            if np.all(z[passive] > 0):
-                mu = z
-                break
-            neg = passive & (z <= 0)
-            alpha = np.min(mu[neg] / (mu[neg] - z[neg]))
-            mu = mu + alpha * (z - mu)
-            passive &= mu > 1e-15
-            mu[~passive] = 0.0
-    return mu
 
 
 def residuals(h, x):
@@ -73,12 +46,11 @@ def residuals(h, x):
                     C.append(-a)
         s = level['A'] @ x
         g = level['A'].T @ (s - np.clip(s, level['lb'], level['ub']))
-        Z = _null_basis(E, x.size)
+        Z = _null_basis(np.array(E).reshape(len(E), x.size), x.size)
         gz = Z.T @ g
-        if C:
-            Cz = np.array(C) @ Z
-            gz = gz - Cz.T @ _nnls(Cz.T, gz)
-        out.append((l, float(np.linalg.norm(g)), float(np.linalg.norm(gz))))
+        # min over mu >= 0 of |gz - Cz^T mu| = |K^T mu + gz| with K = -Cz
+        r = _nnls_residual(-np.array(C) @ Z, gz) if C else np.linalg.norm(gz)
+        out.append((l, float(np.linalg.norm(g)), float(r)))
     return out
 
 
