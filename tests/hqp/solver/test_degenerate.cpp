@@ -244,5 +244,29 @@ TEST(HqpSolverDegenerate, TheFirstOrderTestDescendsWhereHeldRowsHidABetterOptimu
     EXPECT_NEAR(mine[k], oracle[k], 1e-8 * (1.0 + oracle[k])) << "level " << k;
 }
 
+/// A vertex-family hierarchy (seed 9001, file 74) that once ended Solved with no held row, 1.4e5 above the
+/// cascade on level 4: five bounds were decided on multipliers of 1e-7 next to 4e4 and their wrong signs
+/// one problem lower were never looked at. Counted as held wrong signs, they send the solve through the
+/// first-order test, which descends. The solver ends 1.6e-8 (relative) below the cascade's point here, so
+/// the check is one-sided: no level worse than the certified cascade, lexicographically.
+TEST(HqpSolverDegenerate, AWeaklyDecidedRowsWrongSignBelowIsNotIgnored) {
+  LexlsExtras extras;
+  Hierarchy h = readLexls(std::string(STRIDE_HQP_TEST_DATA) + "/vertex_seed9001_0074_with_solution.dat", &extras);
+  ASSERT_TRUE(extras.solution.has_value());
+  Solver s;
+  s.reserve(h);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(h.n);
+  const SolveInfo info = s.solve(h, x, false);
+  EXPECT_EQ(info.status, SolveStatus::Solved);
+  EXPECT_GE(info.descents, 1);
+  EXPECT_EQ(info.held_wrong_sign, 0);
+  const std::vector<double> mine = levelNormsAt(h, x), oracle = levelNormsAt(h, *extras.solution);
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const double tol = 1e-8 * (1.0 + oracle[k]);
+    ASSERT_LE(mine[k], oracle[k] + tol) << "level " << k;
+    if (mine[k] < oracle[k] - tol) break;  // lexicographically better from here on
+  }
+}
+
 }  // namespace
 }  // namespace stride::hqp::test
