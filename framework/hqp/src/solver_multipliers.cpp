@@ -19,9 +19,6 @@ namespace stride::hqp::detail {
 
 namespace {
 
-/// w.decided value of a held row decided on a multiplier below the relative threshold.
-constexpr char kDecidedWeakly = 2;
-
 // The blocks below are small (a few rows to a few tens): plain loops over contiguous columns beat the call
 // overhead of Eigen's general matrix-vector and triangular kernels at these sizes.
 
@@ -252,18 +249,9 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
     for (int c = 0; c < w.sign_end[l]; ++c) {
       const int q = w.sign_level[c], i = w.sign_row[c];
       char& decided = w.decided[q][i];
+      if (decided) continue;
       const double lam = w.lam_lex[q](i, col);
       const double signed_lam = w.sign_upper[c] ? lam : -lam;  // ≥ 0 when correct
-      if (decided) {
-        // A held row decided on a multiplier within the roundoff of its problem's: a wrong sign below is
-        // reported as a held one (vertex 74 at seed 9001 ended silently 1.4e5 above its optimum after
-        // five bounds were decided on 1e-7 next to 4e4).
-        if (decided == kDecidedWeakly && signed_lam < -wrong) {
-          decided = 1;
-          ++w.held_wrong_sign;
-        }
-        continue;
-      }
       if (signed_lam < -wrong) {
         if (w.held[q][i]) {  // the anti-cycling rule keeps it: its wrong sign is reported, not acted upon
           decided = 1;
@@ -277,7 +265,7 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
         // A held row came back right after its drop: it binds, so a correct sign above the absolute
         // tolerance decides it even where the relative test could not tell it from roundoff (2.5e-4
         // next to multipliers of 1e5 on the walking controller's cycles).
-        decided = signed_lam > decide ? 1 : kDecidedWeakly;
+        decided = 1;
       }
     }
     if (drop_level != -2) return;

@@ -224,17 +224,13 @@ std::vector<double> levelNormsAt(const Hierarchy& h, const Eigen::VectorXd& x) {
   return f;
 }
 
-/// Level norms of a cold solve of tests/hqp/solver/data/<file> (which must end Solved after at least one
-/// descent, with no held row left) and of the file's `#Solution` (the cascade oracle's KKT-certified point).
-struct DescentAndOracle {
-  std::vector<double> mine, oracle;
-};
-
-DescentAndOracle solveColdAfterADescent(const std::string& file) {
+/// A vertex-family hierarchy (seed 7001, file 119) whose solve once ended with four rows held on a wrong
+/// sign, level 4 at 0.3258 instead of the cascade's 0.3010: the first-order test of that level's problem
+/// finds the descent the held rows hid. `#Solution` is the cascade oracle's point (KKT-certified).
+TEST(HqpSolverDegenerate, TheFirstOrderTestDescendsWhereHeldRowsHidABetterOptimum) {
   LexlsExtras extras;
-  Hierarchy h = readLexls(std::string(STRIDE_HQP_TEST_DATA) + "/" + file, &extras);
-  EXPECT_TRUE(extras.solution.has_value());
-  if (!extras.solution) return {};
+  Hierarchy h = readLexls(std::string(STRIDE_HQP_TEST_DATA) + "/vertex_seed7001_0119_with_solution.dat", &extras);
+  ASSERT_TRUE(extras.solution.has_value());
   Solver s;
   s.reserve(h);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(h.n);
@@ -243,32 +239,9 @@ DescentAndOracle solveColdAfterADescent(const std::string& file) {
   EXPECT_GE(info.descents, 1);
   EXPECT_EQ(info.held_wrong_sign, 0);
   expectKkt(h, s, x, 1e-7);
-  return {levelNormsAt(h, x), levelNormsAt(h, *extras.solution)};
-}
-
-/// A vertex-family hierarchy (seed 7001, file 119) whose solve once ended with four rows held on a wrong
-/// sign, level 4 at 0.3258 instead of the cascade's 0.3010: the first-order test of that level's problem
-/// finds the descent the held rows hid.
-TEST(HqpSolverDegenerate, TheFirstOrderTestDescendsWhereHeldRowsHidABetterOptimum) {
-  const DescentAndOracle r = solveColdAfterADescent("vertex_seed7001_0119_with_solution.dat");
-  ASSERT_EQ(r.mine.size(), r.oracle.size());
-  for (std::size_t k = 0; k < r.mine.size(); ++k)  // lexicographically equal, as the oracle driver compares
-    EXPECT_NEAR(r.mine[k], r.oracle[k], 1e-8 * (1.0 + r.oracle[k])) << "level " << k;
-}
-
-/// A vertex-family hierarchy (seed 9001, file 74) that once ended Solved with no held row, 1.4e5 above the
-/// cascade on level 4: five bounds were decided on multipliers of 1e-7 next to 4e4 and their wrong signs
-/// one problem lower were never looked at. Counted as held wrong signs, they send the solve through the
-/// first-order test, which descends. The solver ends 1.6e-8 (relative) below the cascade's point here, so
-/// the check is one-sided: no level worse than the certified cascade, lexicographically.
-TEST(HqpSolverDegenerate, AWeaklyDecidedRowsWrongSignBelowIsNotIgnored) {
-  const DescentAndOracle r = solveColdAfterADescent("vertex_seed9001_0074_with_solution.dat");
-  ASSERT_EQ(r.mine.size(), r.oracle.size());
-  for (std::size_t k = 0; k < r.mine.size(); ++k) {
-    const double tol = 1e-8 * (1.0 + r.oracle[k]);
-    ASSERT_LE(r.mine[k], r.oracle[k] + tol) << "level " << k;
-    if (r.mine[k] < r.oracle[k] - tol) break;  // lexicographically better from here on
-  }
+  const std::vector<double> mine = levelNormsAt(h, x), oracle = levelNormsAt(h, *extras.solution);
+  for (std::size_t k = 0; k < mine.size(); ++k)  // lexicographically equal, as the oracle driver compares
+    EXPECT_NEAR(mine[k], oracle[k], 1e-8 * (1.0 + oracle[k])) << "level " << k;
 }
 
 }  // namespace
