@@ -56,10 +56,8 @@ void holdReturnedRows(SolverWorkspace& w, const Hierarchy& h) {
 
 Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h) {
   const int L = static_cast<int>(h.levels.size());
-  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
   for (int k = 0; k < L; ++k) {
     const GeneralLevel& lev = h.levels[k];
-    const int base = w.row_base[k];
     double f = 0.0, e = 0.0, zero = 0.0;
     for (int i = 0; i < lev.rows; ++i) {
       const double si = w.s[k][i];
@@ -68,9 +66,7 @@ Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h) {
       const double r = lev.weight[i] * (si - b);
       // The residual's roundoff scales with the terms it sums, Σ_j |a_ij x_j| + |b|, not with |a x|: rows
       // that cancel to ~0 (1e-29 next to 3e-29 on the walking controller's orientation level) are noise.
-      double terms = std::abs(b);
-      const std::size_t e0 = (base + i) * nv;
-      for (int q = 0; q < w.nz_count[base + i]; ++q) terms += std::abs(w.nz_val[e0 + q] * w.x[w.nz_var[e0 + q]]);
+      const double terms = rowTerms(w, k, i, b);
       const double d = kResidualRoundoff * lev.weight[i] * terms;
       const double z = kSatisfied * lev.weight[i] * terms;
       f += r * r;

@@ -44,14 +44,6 @@ constexpr double kKeptShare = 1e-3;
 /// Columns of the non-negative least squares whose pivot is below this of the largest are dependent.
 constexpr double kRank = 1e-12;
 
-/// Σ_j |a_ij x_j| + |b| of row i of general level k.
-double rowTerms(const SolverWorkspace& w, int k, int i, double b) {
-  const std::size_t e0 = (w.row_base[k] + i) * static_cast<std::size_t>(w.nv_cap);
-  double t = std::abs(b);
-  for (int e = 0; e < w.nz_count[w.row_base[k] + i]; ++e) t += std::abs(w.nz_val[e0 + e] * w.x[w.nz_var[e0 + e]]);
-  return t;
-}
-
 /// Keeps x and the working set (w.descent.saved_*) to come back to when a descent turns out roundoff's.
 void saveWorkingSet(SolverWorkspace& w, const Hierarchy& h) {
   DescentWorkspace& c = w.descent;
@@ -100,8 +92,12 @@ void buildCone(SolverWorkspace& w, const Hierarchy& h, int l) {
       const int j = b.index[i];
       const double tol = kAtBound * std::abs(w.x[j]);
       const RowStatus side = coneSide(w, -1, i, w.x[j], b.lb[i], b.ub[i], tol);
-      if (side == RowStatus::Equality) continue;  // fixed for good: no direction moves it
-      if (side != RowStatus::Inactive) addGenerator(w, h, -1, j, side == RowStatus::Lower ? 1.0 : -1.0);
+      if (side == RowStatus::Equality) {  // fixed for good: zero in every direction
+        addGenerator(w, h, -1, j, 1.0);
+        addGenerator(w, h, -1, j, -1.0);
+      } else if (side != RowStatus::Inactive) {
+        addGenerator(w, h, -1, j, side == RowStatus::Lower ? 1.0 : -1.0);
+      }
     }
   }
   for (int k = 0; k < l; ++k) {
@@ -121,13 +117,6 @@ void buildCone(SolverWorkspace& w, const Hierarchy& h, int l) {
       }
     }
   }
-  // Fixed-for-good variables (lb == ub bounds) are zero in every direction: their unit vectors as ± pairs.
-  if (h.has_bounds)
-    for (int i = 0; i < h.bounds.count; ++i)
-      if (h.bounds.lb[i] == h.bounds.ub[i]) {
-        addGenerator(w, h, -1, h.bounds.index[i], 1.0);
-        addGenerator(w, h, -1, h.bounds.index[i], -1.0);
-      }
 }
 
 /// g_l = Σ_i w_i² v_i a_i over level l's rows (w.descent.f), its violations at w.s.

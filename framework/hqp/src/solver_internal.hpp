@@ -4,11 +4,21 @@
 #include "solver_workspace.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace stride::hqp::detail {
 
 /// Whether a row or bound is in the working set.
 inline bool isActive(RowStatus s) { return s != RowStatus::Inactive; }
+
+/// Σ_j |a_ij x_j| + |b| of row i of general level k at w.x: the size of the terms its residual a_i x − b
+/// sums, which sets that residual's roundoff.
+inline double rowTerms(const SolverWorkspace& w, int k, int i, double b) {
+  const std::size_t e0 = (w.row_base[k] + i) * static_cast<std::size_t>(w.nv_cap);
+  double t = std::abs(b);
+  for (int e = 0; e < w.nz_count[w.row_base[k] + i]; ++e) t += std::abs(w.nz_val[e0 + e] * w.x[w.nz_var[e0 + e]]);
+  return t;
+}
 
 /// Checks sizes, finiteness and lb ≤ ub; formats the first problem into w.message. Allocation-free.
 bool validate(SolverWorkspace& w, const Hierarchy& h, const Eigen::Ref<const Eigen::VectorXd>& x, bool warm,

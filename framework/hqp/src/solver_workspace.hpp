@@ -39,8 +39,8 @@ struct DescentWorkspace {
   Eigen::VectorXd mu, z, wgrad;      // generators: multipliers, passive least-squares solution, Aᵀ r
   std::vector<char> passive;         // generators: in the passive set
   std::vector<int> list, qperm;      // the passive generators (≤ nv_cap), the QR's column order
-  Eigen::MatrixXd qr;                // nv_cap × generators: QR of the passive generators
-  Eigen::VectorXd qwork;             // generators: the reflectors' workspace
+  Eigen::MatrixXd qr;                // nv_cap × nv_cap: QR of the passive generators (at most nv_cap)
+  Eigen::VectorXd qwork;             // nv_cap: the reflectors' workspace
   Eigen::VectorXd t;                 // largest level capacity: A_l d on the problem's rows
   // Rows just inside a bound that cut a step to nothing join the cone at that bound (Inactive: not forced).
   std::vector<RowStatus> forced_b;
