@@ -31,6 +31,9 @@ add_library(stride_sim_host SHARED
   src/impact.cpp
   src/ideal_engine.cpp
   src/ode_engine.cpp
+  src/perturbed_urdf.cpp
+  src/recovery.cpp
+  src/overrides.cpp
   src/support.cpp
   src/obstacles.cpp
   src/host.cpp)

@@ -9,7 +9,10 @@ if(NOT TARGET stride_sim_host)
 endif()
 option(STRIDE_SCENARIO_FULL "Register the full-length scenario runs (label scenario_full)" OFF)
 
-add_executable(stride_test_scenario test_scenario_parse.cpp test_scenario_obstacles.cpp test_impact.cpp test_host.cpp)
+add_executable(stride_test_scenario test_scenario_parse.cpp test_scenario_obstacles.cpp test_impact.cpp test_host.cpp
+  test_overrides.cpp test_recovery.cpp)
+# The recovery monitor and the polygon helpers are the host's own (sim/host/src), tested directly.
+target_include_directories(stride_test_scenario PRIVATE ${PROJECT_SOURCE_DIR}/sim/host/src)
 target_link_libraries(stride_test_scenario PRIVATE stride_sim_host stride_model stride_compile_options GTest::gtest_main)
 target_compile_definitions(stride_test_scenario PRIVATE
   STRIDE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/configs/scenarios"
@@ -28,13 +31,14 @@ endforeach()
 gtest_discover_tests(stride_test_scenario PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
 # stride_scenario_test(NAME <test> SCENARIO <file in configs/scenarios> [ENGINE ode|ideal] [DURATION s]
-#                      [PERIOD s] [HIERARCHY <file in configs>] [FULL] CHECKS "key<op>value" ...)
+#                      [PERIOD s] [HIERARCHY <file in configs>] [ARGS stride-sim options ...] [FULL]
+#                      CHECKS "key<op>value" ...)
 # Runs stride-sim on the scenario (shortened by DURATION; with HIERARCHY instead of the scenario's own
 # hierarchy file) and checks summary.json. FULL: label scenario_full, registered only with
 # STRIDE_SCENARIO_FULL. A scenario whose hierarchy file does not exist yet is not registered (the walking
 # hierarchies land with the walking plugins).
 function(stride_scenario_test)
-  cmake_parse_arguments(ARG "FULL" "NAME;SCENARIO;ENGINE;DURATION;PERIOD;HIERARCHY" "CHECKS" ${ARGN})
+  cmake_parse_arguments(ARG "FULL" "NAME;SCENARIO;ENGINE;DURATION;PERIOD;HIERARCHY" "CHECKS;ARGS" ${ARGN})
   if(ARG_FULL AND NOT STRIDE_SCENARIO_FULL)
     return()
   endif()
@@ -60,7 +64,7 @@ function(stride_scenario_test)
       -DSCENARIO=${file}
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${ARG_NAME}
       -DENGINE=${ARG_ENGINE} -DDURATION=${ARG_DURATION} -DPERIOD=${ARG_PERIOD} -DHIERARCHY=${override}
-      "-DCHECKS=${ARG_CHECKS}"
+      "-DCHECKS=${ARG_CHECKS}" "-DEXTRA=${ARG_ARGS}"
       -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run_scenario.cmake)
   if(ARG_FULL)
     set_tests_properties(${ARG_NAME} PROPERTIES LABELS scenario_full TIMEOUT 3600)
@@ -158,3 +162,29 @@ stride_scenario_test(NAME scenario_reach_push_pulse_full SCENARIO reach_push_pul
          "pushes.1.landing_shift_m>=0.03")
 stride_scenario_test(NAME scenario_walk_in_place_full SCENARIO walk_in_place.xml ENGINE ode FULL
   CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05")
+
+# The command line's changes of a scenario (docs/sim.md, "Command line"), as the sweeps use them, and the
+# strict survival of a push: walking in place, one torso push from the side.
+# A 0.1 s, 8 N·s pulse in mid-swing is survived: the run lasts 4 s past it and the robot settles again.
+stride_scenario_test(NAME scenario_push_option_survived SCENARIO walk_in_place.xml ENGINE ideal DURATION 7.5
+  ARGS --push 2.5,torso,0,8,0,0.1
+  CHECKS "fell=false" "survived=true" "recovery.settled=true" "pushes.0.complete=true" "pushes.0.duration_s==0.1"
+         "pushes.0.delivered_Ns.1>7.999" "recovery.settle_time_s>=2.6" "recovery.max_capture_point_error_m<0.05")
+# The same push in a run that ends 2.5 s after it: no fall, but not long enough to count as survived.
+stride_scenario_test(NAME scenario_push_option_too_short SCENARIO walk_in_place.xml ENGINE ideal DURATION 5
+  ARGS --push 2.5,torso,0,8,0,0.1
+  CHECKS "fell=false" "survived=false")
+# 25 N·s sideways: a fall, never settled.
+stride_scenario_test(NAME scenario_push_option_fall SCENARIO walk_in_place.xml ENGINE ideal DURATION 7.5
+  ARGS --push 2.9,torso,0,25,0,0.1
+  CHECKS "fell=true" "survived=false" "recovery.settled=false")
+# --set comes after the file's own t = 0 entries: a schedule that starts at 100 s never steps.
+stride_scenario_test(NAME scenario_set_option_overrides_the_file SCENARIO walk_in_place.xml ENGINE ideal DURATION 3
+  ARGS --set schedule.start_time=100
+  CHECKS "fell=false" "steps_taken==0" "survived=true")
+# A perturbed ODE robot (masses, CoMs, friction, sensing noise, one period of latency) still stands.
+stride_scenario_test(NAME scenario_perturbed_ode_stands SCENARIO stand.xml ENGINE ode DURATION 1.0
+  ARGS --perturb mass=0.05 --perturb com=0.005 --perturb friction=0.8 --perturb q_noise=0.0005
+       --perturb v_noise=0.005 --perturb latency=1 --perturb seed=3
+  CHECKS "fell=false" "perturbation.mass==0.05" "perturbation.friction==0.8" "perturbation.latency_periods==1"
+         "perturbation.seed==3")

@@ -1,6 +1,6 @@
 # Runs one scenario through stride-sim and checks its summary.json (used by stride_scenario_test()).
 #   -DSTRIDE_SIM=<exe> -DSCENARIO=<xml> -DOUT=<dir> [-DENGINE=ode|ideal] [-DDURATION=s] [-DPERIOD=s]
-#   [-DHIERARCHY=<xml>] (instead of the scenario's own hierarchy file)
+#   [-DHIERARCHY=<xml>] (instead of the scenario's own hierarchy file) [-DEXTRA="option;value;..."]
 #   -DCHECKS="key<op>value;..."   keys are summary.json paths (a.b for nested objects), op one of
 #                                 == != < <= > >= (numbers) or = (text, e.g. fell=false)
 set(args ${SCENARIO} --out ${OUT} --no-plots)
@@ -15,6 +15,9 @@ if(PERIOD)
 endif()
 if(HIERARCHY)
   list(APPEND args --hierarchy ${HIERARCHY})
+endif()
+if(EXTRA)
+  list(APPEND args ${EXTRA})
 endif()
 execute_process(COMMAND ${STRIDE_SIM} ${args} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

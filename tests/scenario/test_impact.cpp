@@ -127,6 +127,7 @@ TEST(IdealEngine, PushOnAStandingRobotKeepsTheFeetStillAndReportsTheImpulse) {
   push.time = 0.002;
   push.body = "torso";
   push.impulse = Eigen::Vector3d(0, 15, 0);
+  push.duration = 1e-3;  // one step: a single impact
   engine->addPush(push);
   const Eigen::VectorXd qdd = Eigen::VectorXd::Zero(fx.model.nv), tau;
   // Three steps of 1 ms: the push is applied at the start of the third (t = 2 ms), where the stance is
@@ -147,6 +148,38 @@ TEST(IdealEngine, PushOnAStandingRobotKeepsTheFeetStillAndReportsTheImpulse) {
   // The robot moves toward +y (the exact balance with the contact impulses is checked above).
   jacobianCenterOfMass(fx.model, fx.data, q1);
   EXPECT_GT(fx.data.mass * (fx.data.com_jacobian * v1).y(), 0.0);
+}
+
+TEST(IdealEngine, APulseIsItsImpulseSpreadEvenlyOverTheSubStepsItLasts) {
+  // A 10 ms pulse is the same as ten 1 ms impacts of a tenth each, one per sub-step; its report counts what
+  // was delivered so far. Free flight (no stance foot), q̈ = 0: nothing else changes the velocity.
+  Fixture fx;
+  Eigen::VectorXd q = neutralConfiguration(fx.model);
+  q[2] += 1.0;
+  sim::EngineSetup setup;
+  setup.model = &fx.model;
+  setup.feet = {"r_sole", "l_sole"};
+  setup.step = 1e-3;
+  const Eigen::Vector3d impulse(4, -10, 2);
+  auto pulse = sim::makeIdealEngine(setup), impacts = sim::makeIdealEngine(setup);
+  pulse->reset(q, Eigen::VectorXd::Zero(fx.model.nv));
+  impacts->reset(q, Eigen::VectorXd::Zero(fx.model.nv));
+  pulse->addPush(sim::Push{0.0, "torso", impulse, 0.01});
+  for (int i = 0; i < 10; ++i) impacts->addPush(sim::Push{1e-3 * i, "torso", impulse / 10, 1e-3});
+  const Eigen::VectorXd qdd = Eigen::VectorXd::Zero(fx.model.nv), tau;
+  pulse->advance(qdd, tau, 0.005);
+  EXPECT_FALSE(pulse->pushReports()[0].done);
+  EXPECT_LT((pulse->pushReports()[0].delivered - 0.5 * impulse).norm(), 1e-12);
+  pulse->advance(qdd, tau, 0.01);
+  impacts->advance(qdd, tau, 0.015);
+  EXPECT_TRUE(pulse->pushReports()[0].done);
+  EXPECT_LT((pulse->pushReports()[0].delivered - impulse).norm(), 1e-12);
+  Eigen::VectorXd q1, v1, q2, v2;
+  pulse->state(q1, v1);
+  impacts->state(q2, v2);
+  EXPECT_LT((v1 - v2).norm(), 1e-12);
+  EXPECT_LT((q1 - q2).norm(), 1e-12);
+  EXPECT_GT(v1.norm(), 0.1);  // it did move
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <stride/model/kinematics.hpp>
 
 #include "obstacles.hpp"
+#include "recovery.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -20,11 +21,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <optional>
+#include <random>
 #include <sstream>
 
 #ifndef STRIDE_SIM_PYTHON
@@ -45,6 +49,7 @@ constexpr double kFallTilt = 30.0 * M_PI / 180;  // rad
 constexpr double kStepMinAirTime = 0.05;         // s: a touch-down after at least this long in the air is a step
 constexpr double kCopMargin = 1e-3;              // m: CoP on the support boundary counts as inside
 constexpr double kViolationTolerance = 1e-6;     // ‖v_k‖² above this: the level was not met in that cycle
+constexpr double kSurvivalAfterPush = 4.0;       // s a run must last after the last pulse to count as survived
 
 Stats stats(std::vector<double> x) {
   Stats s;
@@ -88,6 +93,33 @@ std::string cpuModel() {
   return "unknown";
 }
 
+std::string survivalDefinition(const ScenarioOutputs& o) {
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "no fall until the end of the run, the run lasting at least %.3g s after the end of the last pulse, and "
+                "settled again: for a whole %.3g s after the pulse the capture point within %.3g m of the hull of both "
+                "soles (each where it last stood) and the horizontal CoM speed below its largest value over the %.3g s "
+                "before the push + %.3g m/s",
+                kSurvivalAfterPush, o.recovery_window, o.recovery_capture_margin, o.recovery_window, o.recovery_speed_margin);
+  return b;
+}
+
+std::string recoveryJson(const detail::RecoveryReport& r) {
+  return "{\"push_time_s\": " + json(r.push_time) + ", \"pulse_end_s\": " + json(r.push_end) +
+         ", \"settled\": " + (r.settled ? "true" : "false") +
+         ", \"settle_time_s\": " + (r.settled ? json(r.settle_time) : "null") +
+         ", \"steps_to_recover\": " + std::to_string(r.steps_to_recover) +
+         ", \"max_capture_point_error_m\": " + json(r.max_capture_point_error) +
+         ", \"speed_band_mps\": " + json(r.speed_band) + ", \"peak_cycle_ms\": " + json(r.peak_cycle_ms) + "}";
+}
+
+std::string perturbationJson(const Perturbation& p) {
+  return "{\"mass\": " + json(p.mass) + ", \"com_m\": " + json(p.com) +
+         ", \"friction\": " + (p.friction ? json(*p.friction) : "null") + ", \"q_noise\": " + json(p.q_noise) +
+         ", \"v_noise\": " + json(p.v_noise) + ", \"latency_periods\": " + std::to_string(p.latency) +
+         ", \"seed\": " + std::to_string(p.seed) + "}";
+}
+
 [[noreturn]] void failAt(const Scenario& sc, int line, const std::string& what) {
   throw ScenarioError(sc.file + ":" + std::to_string(line) + ": " + what);
 }
@@ -103,6 +135,8 @@ void applyTimeline(core::Controller& c, const Scenario& sc, const TimelineEntry&
       c.setParameterText(e.object, e.parameter, e.value);
     }
   } catch (const std::exception& ex) {
+    if (e.line == 0)
+      throw ScenarioError("command line: --set " + e.object + "." + e.parameter + "=" + e.value + ": " + ex.what());
     failAt(sc, e.line, "<set time=\"" + std::to_string(e.time) + "\">: " + ex.what());
   }
 }
@@ -132,6 +166,55 @@ struct TargetSpan {
 };
 
 double tiltOf(const Eigen::Matrix3d& R) { return std::acos(std::clamp(R(2, 2), -1.0, 1.0)); }
+
+/// What the controller reads: the simulated state with the perturbation's Gaussian noise (the base
+/// orientation turned by a random small rotation of the same std).
+class Sensing {
+ public:
+  explicit Sensing(const Perturbation& p) : p_(p), rng_(p.seed + 7919u) {}
+  void read(const Eigen::VectorXd& q, const Eigen::VectorXd& v, bool floating_base, Eigen::VectorXd& q_read,
+            Eigen::VectorXd& v_read) {
+    q_read = q;
+    v_read = v;
+    if (p_.q_noise > 0) {
+      const int first_joint = floating_base ? 7 : 0;
+      for (int i = 0; i < (floating_base ? 3 : 0); ++i) q_read[i] += p_.q_noise * gauss_(rng_);
+      for (int i = first_joint; i < q.size(); ++i) q_read[i] += p_.q_noise * gauss_(rng_);
+      if (floating_base) {
+        const Eigen::Vector3d w(gauss_(rng_), gauss_(rng_), gauss_(rng_));
+        Eigen::Quaterniond r(q[6], q[3], q[4], q[5]);
+        const double angle = p_.q_noise * w.norm();
+        if (angle > 0) r = r * Eigen::Quaterniond(Eigen::AngleAxisd(angle, w.normalized()));
+        q_read.segment<4>(3) << r.x(), r.y(), r.z(), r.w();
+      }
+    }
+    if (p_.v_noise > 0)
+      for (int i = 0; i < v.size(); ++i) v_read[i] += p_.v_noise * gauss_(rng_);
+  }
+
+ private:
+  Perturbation p_;
+  std::mt19937 rng_;
+  std::normal_distribution<double> gauss_{0.0, 1.0};
+};
+
+/// Commands applied `latency` control periods after they were computed (before the first is due, the first).
+class CommandDelay {
+ public:
+  explicit CommandDelay(int latency) : latency_(static_cast<std::size_t>(latency)) {}
+  /// Queues this cycle's command and replaces it by the one to apply now.
+  void apply(Eigen::VectorXd& qdd, Eigen::VectorXd& tau) {
+    if (latency_ == 0) return;
+    queue_.emplace_back(qdd, tau);
+    qdd = queue_.front().first;
+    tau = queue_.front().second;
+    if (queue_.size() > latency_) queue_.pop_front();
+  }
+
+ private:
+  std::size_t latency_;
+  std::deque<std::pair<Eigen::VectorXd, Eigen::VectorXd>> queue_;
+};
 
 }  // namespace
 
@@ -196,6 +279,12 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   setup.model = &model;
   setup.feet = sc.outputs.feet;
   setup.step = h;
+  setup.perturbation = opt.perturbation;
+  if (opt.perturbation.any())
+    spdlog::info("perturbed: mass ±{:.3g}, CoM ±{:.3g} m, friction {}, q noise {:.3g}, v noise {:.3g}, latency {} periods, seed {}",
+                 opt.perturbation.mass, opt.perturbation.com,
+                 opt.perturbation.friction ? std::to_string(*opt.perturbation.friction) : std::string("(engine's)"),
+                 opt.perturbation.q_noise, opt.perturbation.v_noise, opt.perturbation.latency, opt.perturbation.seed);
   std::unique_ptr<Engine> engine = engine_kind == EngineKind::Ode ? makeOdeEngine(setup) : makeIdealEngine(setup);
   for (const auto& p : sc.pushes) engine->addPush(p);
   for (const auto& o : sc.obstacles) engine->addObstacle(o);
@@ -317,6 +406,19 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   Eigen::Vector2d feet_start = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> last_contact(feet.size(), Eigen::Vector2d::Zero());
   std::vector<Eigen::Vector2d> corners, hull;
+  // Recovery from the last push (the one that starts last): the support is both soles where each last stood.
+  std::optional<detail::RecoveryMonitor> recovery;
+  if (!sc.pushes.empty()) {
+    const Push& last = sc.pushes.back();
+    recovery.emplace(last.time, last.time + last.duration, sc.outputs.recovery_window, sc.outputs.recovery_speed_margin,
+                     sc.outputs.recovery_capture_margin);
+  }
+  std::vector<std::vector<Eigen::Vector2d>> stood(feet.size());  // per foot: sole corners where it last stood
+  std::vector<Eigen::Vector2d> stood_corners, stood_hull;
+  Sensing sensing(opt.perturbation);
+  CommandDelay delay(opt.perturbation.latency);
+  const bool noisy = opt.perturbation.q_noise > 0 || opt.perturbation.v_noise > 0;
+  core::RobotState measured = state;
   const auto wall_start = Clock::now();
   auto second_start = wall_start;
   double second_solve = 0, second_solve_max = 0;
@@ -344,7 +446,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
         sum.min_obstacle_distance_link = link;
       }
     }
-    const core::CycleResult& r = controller.update(state, t);
+    if (noisy) sensing.read(state.q, state.v, model.nq != model.nv, measured.q, measured.v);
+    const core::CycleResult& r = controller.update(noisy ? measured : state, t);
     if (!checked_signals) {
       have_plan_cop = optionalSignal(sc.outputs.planned_cop);
       have_footsteps = optionalSignal(sc.outputs.footsteps);
@@ -434,12 +537,14 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     corners.clear();
     Eigen::Vector2d support = Eigen::Vector2d::Zero();
     int in_contact = 0;
+    bool touchdown = false;
     for (std::size_t i = 0; i < feet.size(); ++i) {
       const Eigen::Matrix3d& R = data.frame_rotation[feet[i]];
       const Eigen::Vector3d& p = data.frame_translation[feet[i]];
       if (k > 0 && contact[i]) {
         if (!was_in_contact[i] && air_time[i] >= kStepMinAirTime) {
           ++sum.steps_taken;
+          touchdown = true;
           footsteps.push_back({p.x(), p.y(), std::atan2(R(1, 0), R(0, 0)), static_cast<double>(i)});
           // First landing after a push: how far from where the plan at the push put it. The contact
           // flags seen at t are those at the end of the period before, and the push is applied in the
@@ -471,9 +576,13 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
         last_contact[i] = p.head<2>();
         support += p.head<2>();
         ++in_contact;
+        stood[i].clear();
         if (soles[i].known)
           for (double x : {soles[i].x_min, soles[i].x_max})
-            for (double y : {soles[i].y_min, soles[i].y_max}) corners.push_back((p + R * Eigen::Vector3d(x, y, 0)).head<2>());
+            for (double y : {soles[i].y_min, soles[i].y_max}) {
+              corners.push_back((p + R * Eigen::Vector3d(x, y, 0)).head<2>());
+              stood[i].push_back(corners.back());
+            }
       }
     }
     base_xy.push_back(state.q.head<2>());
@@ -488,6 +597,15 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       detail::convexHull(corners, hull);
       ++cop_cycles;
       if (detail::insideConvex(hull, cop_for_support, kCopMargin)) ++cop_inside;
+    }
+    if (recovery) {
+      stood_corners.clear();
+      for (const auto& c : stood) stood_corners.insert(stood_corners.end(), c.begin(), c.end());
+      stood_hull.clear();
+      if (!stood_corners.empty()) detail::convexHull(stood_corners, stood_hull);
+      const double omega = std::sqrt(9.81 / std::max(com.z(), 1e-3));
+      recovery->cycle(t, com.head<2>() + comv.head<2>() / omega, comv.head<2>().norm(), stood_hull, touchdown,
+                      r.timing.total * 1e3);
     }
     if (!target_object.empty()) {
       if (targets.empty() || targets.back().target != target) {
@@ -506,7 +624,9 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
         sum.max_hand_error_after_settle = std::max(sum.max_hand_error_after_settle, hand_error);
     }
 
-    // Advance the engine over one control period with the command held.
+    // Advance the engine over one control period with the command held (the one computed `latency`
+    // periods ago when the run is perturbed so).
+    delay.apply(qdd, tau);
     const auto sim_start = Clock::now();
     bool diverged = false;
     try {
@@ -624,6 +744,10 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   sum.iterations_mean = iterations.empty() ? 0 : std::accumulate(iterations.begin(), iterations.end(), 0.0) / static_cast<double>(iterations.size());
   if (cop_cycles > 0) sum.cop_inside_support_ratio = static_cast<double>(cop_inside) / static_cast<double>(cop_cycles);
   sum.out_dir = out.string();
+  double last_pulse_end = -std::numeric_limits<double>::infinity();
+  for (const auto& p : sc.pushes) last_pulse_end = std::max(last_pulse_end, p.time + p.duration);
+  sum.survived = !sum.fell && (!recovery || (sum.simulated_time >= last_pulse_end + kSurvivalAfterPush - 1e-9 &&
+                                             recovery->report().settled));
 
   // summary.json
   {
@@ -639,6 +763,10 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     js << "  \"fall_reason\": " << (sum.fell ? jsonString(sum.fall_reason) : "null") << ",\n";
     js << "  \"fall_time_s\": " << (sum.fell ? num(sum.fall_time) : "null") << ",\n";
     js << "  \"fall_definition\": \"CoM below 0.5 m, torso tilt above 30 deg, a non-foot body touching the ground, or a diverged simulation\",\n";
+    js << "  \"survived\": " << (sum.survived ? "true" : "false") << ",\n";
+    js << "  \"survival_definition\": " << jsonString(survivalDefinition(sc.outputs)) << ",\n";
+    js << "  \"recovery\": " << (recovery ? recoveryJson(recovery->report()) : "null") << ",\n";
+    js << "  \"perturbation\": " << perturbationJson(opt.perturbation) << ",\n";
     js << "  \"final_hand_error_m\": " << (sum.final_hand_error >= 0 ? num(sum.final_hand_error) : "null") << ",\n";
     js << "  \"max_hand_error_after_settle_m\": "
        << (sum.max_hand_error_after_settle >= 0 ? num(sum.max_hand_error_after_settle) : "null") << ",\n";

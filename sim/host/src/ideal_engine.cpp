@@ -1,5 +1,5 @@
 // The ideal engine: the paper's own simulation. The controller's q̈ is integrated on the model; stance feet
-// are kept still kinematically and pushes are velocity jumps (eq. 23-24).
+// are kept still kinematically and pushes are velocity jumps (eq. 23-24), spread over the sub-steps of a pulse.
 #include <stride/sim/engine.hpp>
 #include <stride/sim/impact.hpp>
 #include <stride/sim/ode_world.hpp>
@@ -7,6 +7,7 @@
 #include <stride/model/configuration.hpp>
 #include <stride/model/kinematics.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -67,6 +68,7 @@ class IdealEngine final : public Engine {
     r.push = push;
     push_frames_.push_back(model_.frameId(push.body));  // throws naming the frame
     pushes_.push_back(r);
+    delivered_parts_.push_back(0);
   }
 
   void advance(const Eigen::VectorXd& qdd, const Eigen::VectorXd& /*tau*/, double duration) override {
@@ -106,11 +108,16 @@ class IdealEngine final : public Engine {
     const double t = static_cast<double>(steps_) * step_;
     findStance(qdd, period_start);
     for (std::size_t p = 0; p < pushes_.size(); ++p) {
-      if (pushes_[p].done || t + 0.5 * step_ < pushes_[p].push.time) continue;
-      impact_.solve(model_, data_, q_, v_, stance_, push_frames_[p], pushes_[p].push.impulse);
+      PushReport& r = pushes_[p];
+      if (r.done || t + 0.5 * step_ < r.push.time) continue;
+      // A push no longer than a step is one impact (eq. 23-24); a longer pulse is its impulse spread over
+      // the sub-steps it spans, one small impact each, so the controller meets it while it still acts.
+      const long parts = std::max(1L, std::lround(r.push.duration / step_));
+      const Eigen::Vector3d part = r.push.impulse / static_cast<double>(parts);
+      impact_.solve(model_, data_, q_, v_, stance_, push_frames_[p], part);
       v_ = impact_.velocity();
-      pushes_[p].delivered = pushes_[p].push.impulse;
-      pushes_[p].done = true;
+      r.delivered += part;
+      if (++delivered_parts_[p] >= parts) r.done = true;
     }
     v_.noalias() += step_ * qdd;
     integrate(model_, q_, v_, step_, q_next_);
@@ -130,6 +137,7 @@ class IdealEngine final : public Engine {
   std::vector<FrameIndex> feet_, stance_, push_frames_;
   std::vector<bool> in_contact_;
   std::vector<PushReport> pushes_;
+  std::vector<long> delivered_parts_;  // per push: sub-steps of its pulse applied so far
   Matrix6X J_;
   Eigen::VectorXd q_, v_, q_next_;
   long steps_ = 0;
@@ -141,6 +149,9 @@ class IdealEngine final : public Engine {
 
 std::unique_ptr<Engine> makeIdealEngine(const EngineSetup& setup) {
   if (!setup.model) throw std::invalid_argument("ideal engine: no model");
+  if (setup.perturbation.changesRobot())
+    throw std::invalid_argument("the ideal engine integrates the controller's own model: mass, com and friction "
+                                "perturbations need the ode engine");
   return std::make_unique<IdealEngine>(setup);
 }
 

@@ -13,7 +13,10 @@ namespace {
 class OdeEngine final : public Engine {
  public:
   explicit OdeEngine(const EngineSetup& setup)
-      : world_(OdeWorld::fromUrdfFile(setup.urdf, settings(setup))), in_contact_(setup.feet.size(), false) {
+      : world_(setup.perturbation.changesRobot()
+                   ? OdeWorld::fromUrdfString(perturbedUrdf(setup.urdf, setup.perturbation), settings(setup), setup.urdf)
+                   : OdeWorld::fromUrdfFile(setup.urdf, settings(setup))),
+        in_contact_(setup.feet.size(), false) {
     // A sole frame belongs to the body of its moving link: that body's name is OdeWorld's foot link.
     for (const auto& f : setup.feet) {
       const auto& frame = setup.model->frames[static_cast<std::size_t>(setup.model->frameId(f))];
@@ -117,6 +120,7 @@ class OdeEngine final : public Engine {
   static OdeSettings settings(const EngineSetup& setup) {
     OdeSettings s;
     s.time_step = setup.step;
+    if (setup.perturbation.friction) s.friction = *setup.perturbation.friction;
     return s;
   }
 

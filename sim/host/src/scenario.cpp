@@ -231,7 +231,8 @@ Scenario loadScenario(const std::string& path) {
                                obstaclesText(sc.obstacles), e->GetLineNum()});
       }
     } else if (tag == "outputs") {
-      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "drift_window", "planned_cop", "footsteps",
+      r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "drift_window", "recovery_window",
+                              "recovery_speed_margin", "recovery_capture_margin", "planned_cop", "footsteps",
                               "footstep_plan", "plan_feet", "plots", "signals"});
       auto& o = sc.outputs;
       o.hand_frame = r.text(e, "hand", false, o.hand_frame);
@@ -247,6 +248,9 @@ Scenario loadScenario(const std::string& path) {
       o.torso_frame = r.text(e, "torso", false, o.torso_frame);
       o.settle_time = r.nonNegative(e, "settle_time", false, o.settle_time);
       o.drift_window = r.positive(e, "drift_window", false, o.drift_window);
+      o.recovery_window = r.positive(e, "recovery_window", false, o.recovery_window);
+      o.recovery_speed_margin = r.nonNegative(e, "recovery_speed_margin", false, o.recovery_speed_margin);
+      o.recovery_capture_margin = r.nonNegative(e, "recovery_capture_margin", false, o.recovery_capture_margin);
       o.planned_cop = r.text(e, "planned_cop", false);
       o.footsteps = r.text(e, "footsteps", false);
       o.footstep_plan = r.text(e, "footstep_plan", false);

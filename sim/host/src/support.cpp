@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace stride::sim::detail {
 
@@ -61,6 +62,21 @@ bool insideConvex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2
     if (d < -margin) return false;
   }
   return true;
+}
+
+double distanceOutsideConvex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p) {
+  if (hull.empty()) return std::numeric_limits<double>::infinity();
+  if (hull.size() >= 3 && insideConvex(hull, p, 0.0)) return 0.0;
+  // Outside (or a degenerate polygon): the nearest point lies on an edge.
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d e = hull[(i + 1) % hull.size()] - a;
+    const double n2 = e.squaredNorm();
+    const double s = n2 > 0 ? std::clamp((p - a).dot(e) / n2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + s * e - p).norm());
+  }
+  return best;
 }
 
 }  // namespace stride::sim::detail

@@ -23,5 +23,8 @@ std::vector<SoleRectangle> readSoles(const std::string& description, const std::
 void convexHull(std::vector<Eigen::Vector2d>& points, std::vector<Eigen::Vector2d>& hull);
 /// Point inside (or on, within `margin` m) a counter-clockwise convex polygon.
 bool insideConvex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p, double margin);
+/// Euclidean distance from p to a counter-clockwise convex polygon: 0 inside or on it [m]; +inf for an
+/// empty polygon.
+double distanceOutsideConvex(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p);
 
 }  // namespace stride::sim::detail

@@ -1,7 +1,9 @@
 // stride-sim SCENARIO.xml [--engine ode|ideal] [--hierarchy FILE] [--out DIR] [--duration S] [--period S]
+//            [--push T,BODY,JX,JY,JZ,DURATION]... [--set OBJECT.PARAMETER=VALUE]... [--perturb KEY=VALUE]...
 //            [--dump-problems] [--plots|--no-plots] [--python EXE]
 #include <stride/core/errors.hpp>
 #include <stride/sim/host.hpp>
+#include <stride/sim/overrides.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -9,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -16,10 +19,14 @@ int usage(const char* message) {
   if (message) std::fprintf(stderr, "stride-sim: %s\n", message);
   std::fprintf(stderr,
                "usage: stride-sim SCENARIO.xml [--engine ode|ideal] [--hierarchy FILE] [--out DIR] [--duration S]\n"
-               "                  [--period S] [--dump-problems] [--plots | --no-plots] [--python EXE]\n"
+               "                  [--period S] [--push T,BODY,JX,JY,JZ,DURATION]... [--set OBJECT.PARAMETER=VALUE]...\n"
+               "                  [--perturb KEY=VALUE]... [--dump-problems] [--plots | --no-plots] [--python EXE]\n"
                "Runs a scenario (configs/scenarios/*.xml) and writes DIR/log.csv, DIR/summary.json and figures\n"
                "(default DIR: out/<scenario name>). --hierarchy runs it with another hierarchy file than the\n"
-               "scenario's <controller hierarchy=...>. Exit status: 0 ran (see summary.json), 1 error, 2 usage.\n");
+               "scenario's <controller hierarchy=...>. --push adds a push (impulse J N·s, world frame, on frame\n"
+               "BODY at T s over DURATION s); --set a parameter change at t = 0 after the scenario's own;\n"
+               "--perturb (ode engine) KEY = mass (fraction), com (m), friction, q_noise, v_noise (std), latency\n"
+               "(control periods), seed. Exit status: 0 ran (a fall is a result: see summary.json), 1 error, 2 usage.\n");
   return 2;
 }
 
@@ -34,6 +41,8 @@ bool number(const char* text, double& x) {
 int main(int argc, char** argv) {
   std::string file, hierarchy;
   stride::sim::RunOptions opt;
+  std::vector<stride::sim::Push> pushes;
+  std::vector<stride::sim::TimelineEntry> overrides;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -58,6 +67,16 @@ int main(int argc, char** argv) {
       double x = 0;
       if (!v || !number(v, x)) return usage((a + " needs a positive number of seconds").c_str());
       (a == "--duration" ? opt.duration : opt.control_period) = x;
+    } else if (a == "--push" || a == "--set" || a == "--perturb") {
+      const char* v = value();
+      if (!v) return usage((a + " needs a value").c_str());
+      try {
+        if (a == "--push") pushes.push_back(stride::sim::parsePushOption(v));
+        else if (a == "--set") overrides.push_back(stride::sim::parseSetOption(v));
+        else stride::sim::parsePerturbOption(v, opt.perturbation);
+      } catch (const std::exception& e) {
+        return usage(e.what());
+      }
     } else if (a == "--dump-problems") {
       opt.dump_problems = true;
     } else if (a == "--plots") {
@@ -83,6 +102,8 @@ int main(int argc, char** argv) {
   try {
     stride::sim::Scenario scenario = stride::sim::loadScenario(file);
     if (!hierarchy.empty()) scenario.hierarchy = std::filesystem::absolute(hierarchy).string();
+    for (const auto& p : pushes) stride::sim::addPush(scenario, p);
+    for (const auto& e : overrides) stride::sim::addOverride(scenario, e);
     stride::sim::runScenario(scenario, opt);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

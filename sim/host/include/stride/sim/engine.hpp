@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,17 +66,38 @@ class Engine {
   virtual std::vector<std::string> obstacleContacts() const = 0;
 };
 
+/// Perturbations of the simulated robot against the controller's model, for robustness maps (docs/sim.md,
+/// "Perturbations"). The engine applies the robot's (ODE only); the host applies the sensing and the delay.
+struct Perturbation {
+  double mass = 0;                  ///< each link's mass and inertia × (1 + u), u uniform in [−mass, mass]
+  double com = 0;                   ///< each link's centre of mass moved by a uniform vector in [−com, com]³ [m]
+  std::optional<double> friction;   ///< ground friction coefficient μ (none: the engine's own)
+  double q_noise = 0;               ///< std of Gaussian noise on the q the controller reads [rad; m for the base]
+  double v_noise = 0;               ///< std of Gaussian noise on the v the controller reads [rad/s; m/s for the base]
+  int latency = 0;                  ///< control periods between a command's computation and its application
+  unsigned seed = 1;                ///< of every random draw above
+  /// Any perturbation of the simulated robot itself (not of its sensing or timing).
+  bool changesRobot() const { return mass != 0 || com != 0 || friction.has_value(); }
+  bool any() const { return changesRobot() || q_noise != 0 || v_noise != 0 || latency != 0; }
+};
+
+/// The URDF text of `urdf_file` with every <inertial> perturbed as `p` says (mass, inertia, CoM; seeded).
+/// Throws std::runtime_error naming the file when it cannot be read or parsed.
+std::string perturbedUrdf(const std::string& urdf_file, const Perturbation& p);
+
 /// Construction data common to both engines.
 struct EngineSetup {
   std::string urdf;                 ///< URDF of the robot (the one the controller's model was loaded from)
   const stride::Model* model = nullptr;  ///< the controller's model (ideal engine; frames of the feet)
   std::vector<std::string> feet;    ///< sole frames
   double step = 1e-3;               ///< simulation step h [s]
+  Perturbation perturbation;        ///< of the simulated robot (ODE); the ideal engine rejects changesRobot()
 };
 
 /// ODE engine (sim/ode's OdeWorld, dWorldStep at `step`). Throws std::runtime_error on a bad URDF.
 std::unique_ptr<Engine> makeOdeEngine(const EngineSetup& setup);
-/// Ideal engine on a copy of the model.
+/// Ideal engine on a copy of the model. Throws std::invalid_argument when the setup perturbs the robot (the
+/// ideal engine integrates the controller's own model).
 std::unique_ptr<Engine> makeIdealEngine(const EngineSetup& setup);
 
 }  // namespace stride::sim

@@ -21,6 +21,7 @@ struct RunOptions {
   bool dump_problems = false;            ///< every cycle's hierarchy to <out>/problems.lexls
   std::optional<bool> plots;             ///< overrides <outputs plots>
   std::string python;                    ///< interpreter for the plots ("" = the one found at build time)
+  Perturbation perturbation;             ///< of the simulated robot, its sensing and its timing
 };
 
 /// Statistics of a per-cycle quantity.
@@ -36,6 +37,9 @@ struct RunSummary {
   double final_hand_error = -1;            ///< m, −1 without a target
   double max_hand_error_after_settle = -1; ///< m, −1 without a target or no settled cycle
   int steps_taken = 0;
+  /// Strict: no fall, the run lasts ≥ 4 s after the end of the last pulse, and the robot settled again
+  /// (ScenarioOutputs::recovery_window). Without pushes: no fall.
+  bool survived = false;
   double cop_inside_support_ratio = -1;    ///< −1 when no CoP was available
   /// Smallest signed distance between the robot's simulated collision geometry and the scenario's
   /// obstacles over all cycles [m] (+∞ without obstacles), when and which link.

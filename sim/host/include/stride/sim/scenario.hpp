@@ -57,6 +57,13 @@ struct ScenarioOutputs {
   /// s: base_drift_m compares the base's start with its mean over the last drift_window of the run (one
   /// gait cycle, two 0.8 s steps, so that the sway over the feet averages out)
   double drift_window = 1.6;
+  /// Recovery after the last push (summary "recovery", "survived"): settled once, for a whole
+  /// recovery_window (one gait cycle) after the pulse, the capture point stays within
+  /// recovery_capture_margin of the hull of both soles (each where it last stood) and the horizontal CoM
+  /// speed below its largest value over the recovery_window before the push + recovery_speed_margin.
+  double recovery_window = 1.6;          ///< s
+  double recovery_speed_margin = 0.05;   ///< m/s
+  double recovery_capture_margin = 0.01; ///< m
   std::string planned_cop;                        ///< signal "object.name" (≥ 2: x, y) or ""
   std::string footsteps;                          ///< signal "object.name" (x, y pairs) or ""
   /// Signal "object.name" of the whole footstep plan in landing order, (x, y, foot) triples with foot an

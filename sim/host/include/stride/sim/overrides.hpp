@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// Changes of a scenario given on the command line (stride-sim --push, --set, --perturb; docs/sim.md,
+/// "Command line"): the sweeps run one base scenario with many of them.
+
+#include <stride/sim/engine.hpp>
+#include <stride/sim/scenario.hpp>
+
+#include <string>
+
+namespace stride::sim {
+
+/// "TIME,BODY,JX,JY,JZ,DURATION": impulse (JX, JY, JZ) N·s, world frame, on frame BODY from TIME s over
+/// DURATION s. Throws std::invalid_argument saying what was expected.
+Push parsePushOption(const std::string& text);
+
+/// "OBJECT.PARAMETER=VALUE": a parameter change at t = 0 (VALUE in the parameter's text form). Throws
+/// std::invalid_argument saying what was expected.
+TimelineEntry parseSetOption(const std::string& text);
+
+/// "KEY=VALUE" with KEY one of mass, com, friction, q_noise, v_noise, latency, seed (Perturbation);
+/// sets that field of `p`. Throws std::invalid_argument naming the key and the values it takes.
+void parsePerturbOption(const std::string& text, Perturbation& p);
+
+/// Adds a push, keeping the pushes in time order.
+void addPush(Scenario& scenario, const Push& push);
+
+/// Adds a t = 0 parameter change after the scenario's own t = 0 entries, so that it overrides them.
+void addOverride(Scenario& scenario, const TimelineEntry& entry);
+
+}  // namespace stride::sim

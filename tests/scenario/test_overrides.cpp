@@ -1,0 +1,119 @@
+// Command-line changes of a scenario (stride/sim/overrides.hpp): the forms they take, the errors they give,
+// where they land in the scenario.
+#include <stride/sim/overrides.hpp>
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+using namespace stride::sim;
+
+std::string errorOf(void (*f)()) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Overrides, APushOptionGivesTimeBodyImpulseAndDuration) {
+  const Push p = parsePushOption("2.5,torso,0,-15,0.5,0.1");
+  EXPECT_DOUBLE_EQ(p.time, 2.5);
+  EXPECT_EQ(p.body, "torso");
+  EXPECT_EQ(p.impulse, Eigen::Vector3d(0, -15, 0.5));
+  EXPECT_DOUBLE_EQ(p.duration, 0.1);
+}
+
+TEST(Overrides, ABadPushOptionSaysWhatWasExpected) {
+  EXPECT_NE(errorOf([] { parsePushOption("2.5,torso,0,15"); }).find("TIME,BODY,JX,JY,JZ,DURATION (6 fields, got 4)"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { parsePushOption("2.5,torso,0,1x,0,0.1"); }).find("JY: '1x' is not a number"), std::string::npos);
+  EXPECT_NE(errorOf([] { parsePushOption("2.5,torso,0,1,0,0"); }).find("DURATION must be > 0"), std::string::npos);
+  EXPECT_NE(errorOf([] { parsePushOption("-1,torso,0,1,0,0.1"); }).find("TIME must be"), std::string::npos);
+  EXPECT_NE(errorOf([] { parsePushOption("1,,0,1,0,0.1"); }).find("BODY must name a frame"), std::string::npos);
+  EXPECT_NE(errorOf([] { parsePushOption("1,torso,0,nan,0,0.1"); }).find("is not a number"), std::string::npos);
+}
+
+TEST(Overrides, ASetOptionSplitsAtTheFirstDotAndTheFirstEqualSign) {
+  const TimelineEntry e = parseSetOption("preview.cop_bounds=0.1 0.02=x");
+  EXPECT_EQ(e.object, "preview");
+  EXPECT_EQ(e.parameter, "cop_bounds");
+  EXPECT_EQ(e.value, "0.1 0.02=x");
+  EXPECT_DOUBLE_EQ(e.time, 0.0);
+  EXPECT_EQ(e.line, 0);
+  for (const char* bad : {"preview=1", ".x=1", "preview.=1", "preview.x"})
+    EXPECT_THROW(parseSetOption(bad), std::invalid_argument) << bad;
+}
+
+TEST(Overrides, PerturbOptionsSetTheirFieldAndRejectOutOfRangeValues) {
+  Perturbation p;
+  EXPECT_FALSE(p.any());
+  parsePerturbOption("mass=0.05", p);
+  parsePerturbOption("com=0.01", p);
+  parsePerturbOption("friction=0.6", p);
+  parsePerturbOption("q_noise=0.001", p);
+  parsePerturbOption("v_noise=0.02", p);
+  parsePerturbOption("latency=2", p);
+  parsePerturbOption("seed=7", p);
+  EXPECT_DOUBLE_EQ(p.mass, 0.05);
+  EXPECT_DOUBLE_EQ(p.com, 0.01);
+  ASSERT_TRUE(p.friction.has_value());
+  EXPECT_DOUBLE_EQ(*p.friction, 0.6);
+  EXPECT_DOUBLE_EQ(p.q_noise, 0.001);
+  EXPECT_DOUBLE_EQ(p.v_noise, 0.02);
+  EXPECT_EQ(p.latency, 2);
+  EXPECT_EQ(p.seed, 7u);
+  EXPECT_TRUE(p.changesRobot());
+  for (const char* bad : {"mass=1", "mass=-0.1", "friction=0", "latency=1.5", "q_noise=-1", "seed=x", "latency"})
+    EXPECT_THROW(parsePerturbOption(bad, p), std::invalid_argument) << bad;
+  Perturbation q;
+  const std::string unknown = [&] {
+    try {
+      parsePerturbOption("gravity=1", q);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(unknown.find("unknown key 'gravity'; expected one of mass, com, friction"), std::string::npos);
+  Perturbation sensing_only;
+  sensing_only.latency = 1;
+  EXPECT_TRUE(sensing_only.any());
+  EXPECT_FALSE(sensing_only.changesRobot());
+}
+
+TEST(Overrides, PushesStayInTimeOrderAndOverridesComeAfterTheFilesOwnStartEntries) {
+  Scenario sc;
+  sc.pushes = {Push{1.0, "torso", Eigen::Vector3d::UnitX(), 0.1}, Push{3.0, "torso", Eigen::Vector3d::UnitY(), 0.1}};
+  addPush(sc, Push{2.0, "chest", Eigen::Vector3d::UnitZ(), 0.001});
+  addPush(sc, Push{3.0, "head", Eigen::Vector3d::UnitZ(), 0.001});
+  ASSERT_EQ(sc.pushes.size(), 4u);
+  EXPECT_EQ(sc.pushes[1].body, "chest");
+  EXPECT_EQ(sc.pushes[2].body, "torso");
+  EXPECT_EQ(sc.pushes[3].body, "head");  // same time: after the file's own
+
+  sc.timeline = {TimelineEntry{0.0, "a", "x", "1", 3}, TimelineEntry{0.0, "b", "y", "2", 4},
+                 TimelineEntry{1.0, "a", "x", "3", 5}};
+  addOverride(sc, parseSetOption("a.x=9"));
+  ASSERT_EQ(sc.timeline.size(), 4u);
+  EXPECT_EQ(sc.timeline[2].value, "9");
+  EXPECT_EQ(sc.timeline[3].time, 1.0);
+}
+
+TEST(Overrides, APerturbedUrdfChangesMassesAndCentresReproduciblyBySeed) {
+  Perturbation p;
+  p.mass = 0.1;
+  p.com = 0.02;
+  p.seed = 3;
+  const std::string a = perturbedUrdf(STRIDE_HRP2_URDF, p), b = perturbedUrdf(STRIDE_HRP2_URDF, p);
+  EXPECT_EQ(a, b);
+  p.seed = 4;
+  EXPECT_NE(a, perturbedUrdf(STRIDE_HRP2_URDF, p));
+  EXPECT_THROW(perturbedUrdf("/nonexistent.urdf", p), std::runtime_error);
+}
+
+}  // namespace
