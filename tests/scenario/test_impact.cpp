@@ -150,6 +150,35 @@ TEST(IdealEngine, PushOnAStandingRobotKeepsTheFeetStillAndReportsTheImpulse) {
   EXPECT_GT(fx.data.mass * (fx.data.com_jacobian * v1).y(), 0.0);
 }
 
+TEST(IdealEngine, ABodyOtherThanAFootAtTheGroundIsANonFootContact) {
+  // The ideal engine has no ground geometry; a knee at the ground must still count as a fall. Standing in
+  // half-sitting no body but the feet is near the ground; the same posture 0.3 m lower puts the knees
+  // (0.3 m above the soles) there.
+  Fixture fx;
+  Eigen::VectorXd q = neutralConfiguration(fx.model);
+  for (const char* leg : {"RLEG", "LLEG"}) {
+    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT2"))] = -0.45;
+    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT3"))] = 0.87;
+    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT4"))] = -0.42;
+  }
+  forwardKinematics(fx.model, fx.data, q);
+  updateFramePlacement(fx.model, fx.data, fx.feet[0]);
+  q[2] -= fx.data.frame_translation[static_cast<std::size_t>(fx.feet[0])].z();
+  sim::EngineSetup setup;
+  setup.model = &fx.model;
+  setup.feet = {"r_sole", "l_sole"};
+  setup.step = 1e-3;
+  auto engine = sim::makeIdealEngine(setup);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(fx.model.nv), tau;
+  engine->reset(q, zero);
+  engine->advance(zero, tau, 0.002);
+  EXPECT_FALSE(engine->nonFootContact());
+  q[2] -= 0.3;
+  engine->reset(q, zero);
+  engine->advance(zero, tau, 0.002);
+  EXPECT_TRUE(engine->nonFootContact());
+}
+
 TEST(IdealEngine, APulseIsItsImpulseSpreadEvenlyOverTheSubStepsItLasts) {
   // A 10 ms pulse is the same as ten 1 ms impacts of a tenth each, one per sub-step; its report counts what
   // was delivered so far. Free flight (no stance foot), q̈ = 0: nothing else changes the velocity.

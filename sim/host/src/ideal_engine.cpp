@@ -22,6 +22,10 @@ constexpr double kStanceHeight = 1e-3;
 /// "lift" a stance foot the controller holds on the ground (it did: the robot then floated after the
 /// 15 N s push of reach_push.xml). Touch-downs are still detected at every sub-step.
 constexpr double kLiftOffAcceleration = 0.05;
+/// The ideal engine has no ground geometry: a body other than a foot whose frame origin (its joint) comes
+/// this close to the ground counts as touching it [m] (a knee on the ground is a fall). HRP-2's lowest
+/// joints above the soles, the ankles, stand 0.105 m high; its knees 0.3 m in half-sitting.
+constexpr double kNonFootClearance = 0.03;
 
 class IdealEngine final : public Engine {
  public:
@@ -30,6 +34,8 @@ class IdealEngine final : public Engine {
         impact_(model_, static_cast<int>(setup.feet.size())), in_contact_(setup.feet.size(), false),
         J_(6, model_.nv) {
     for (const auto& f : setup.feet) feet_.push_back(model_.frameId(f));
+    foot_body_.assign(model_.bodies.size(), false);
+    for (auto f : feet_) foot_body_[static_cast<std::size_t>(model_.frames[static_cast<std::size_t>(f)].body)] = true;
     stance_.reserve(feet_.size());
     urdf_ = setup.urdf;
   }
@@ -61,6 +67,7 @@ class IdealEngine final : public Engine {
     v_ = v;
     q_next_ = q;
     steps_ = 0;
+    non_foot_contact_ = false;
   }
 
   void addPush(const Push& push) override {
@@ -83,7 +90,7 @@ class IdealEngine final : public Engine {
   double time() const override { return static_cast<double>(steps_) * step_; }
   const std::vector<bool>& feetInContact() const override { return in_contact_; }
   bool measuredCop(Eigen::Vector2d&) const override { return false; }
-  bool nonFootContact() const override { return false; }
+  bool nonFootContact() const override { return non_foot_contact_; }
   std::vector<PushReport> pushReports() const override { return pushes_; }
 
  private:
@@ -91,6 +98,8 @@ class IdealEngine final : public Engine {
   /// stance until the next period and only feet in the air are checked (touch-down).
   void findStance(const Eigen::VectorXd& qdd, bool period_start) {
     forwardKinematics(model_, data_, q_, v_);
+    for (std::size_t b = 0; b < foot_body_.size(); ++b)
+      if (!foot_body_[b] && data_.body_translation[b].z() < kNonFootClearance) non_foot_contact_ = true;
     stance_.clear();
     for (std::size_t i = 0; i < feet_.size(); ++i) {
       const FrameIndex f = feet_[i];
@@ -136,6 +145,8 @@ class IdealEngine final : public Engine {
   ImpactSolver impact_;
   std::vector<FrameIndex> feet_, stance_, push_frames_;
   std::vector<bool> in_contact_;
+  std::vector<bool> foot_body_;      // per body: carries a sole frame
+  bool non_foot_contact_ = false;    // a non-foot body reached the ground (latched)
   std::vector<PushReport> pushes_;
   std::vector<long> delivered_parts_;  // per push: sub-steps of its pulse applied so far
   Matrix6X J_;
