@@ -157,13 +157,8 @@ void Solver::reserve(const Hierarchy& shape) {
   w.mu_all.setZero(std::max(w.rows_cap, 1), std::max(L, 1));
   DescentWorkspace& c = w.descent;
   const int generators = 2 * (w.rows_cap + w.bounds_cap) + 1;
-  c.A.setZero(std::max(nv, 1), generators);
-  for (auto* v : {&c.f, &c.r, &c.d, &c.qrhs, &c.qz, &c.qwork}) v->setZero(nv + 1);
-  for (auto* v : {&c.mu, &c.z, &c.wgrad}) v->setZero(generators);
-  c.passive.assign(generators, 0);
-  c.list.assign(nv + 1, 0);  // the passive set never exceeds the variables
-  c.qperm.assign(nv + 1, 0);
-  c.qr.setZero(std::max(nv, 1), nv + 1);
+  detail::reserveNonNegativeLeastSquares(c, nv, generators);
+  c.d.setZero(nv + 1);
   c.t.setZero(max_level_cap);
   c.forced_b.assign(w.bounds_cap + 1, RowStatus::Inactive);
   c.forced.assign(L, std::vector<RowStatus>());

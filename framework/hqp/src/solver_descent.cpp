@@ -18,6 +18,7 @@
 #include "solver_internal.hpp"
 
 #include <Eigen/Householder>
+#include <Eigen/Jacobi>
 
 #include <algorithm>
 #include <cmath>
@@ -131,55 +132,88 @@ void levelGradient(SolverWorkspace& w, const Hierarchy& h, int l) {
   }
 }
 
-/// z_P = argmin ‖A_P z − f‖ over the passive columns (w.descent.list, count p) by a column-pivoted
-/// Householder QR of their copy; columns beyond the numerical rank get z = 0. Writes z into c.z (zero
-/// elsewhere).
-void passiveLeastSquares(DescentWorkspace& c, int n, int p) {
-  for (int q = 0; q < p; ++q) c.qr.col(q).head(n) = c.A.col(c.list[q]).head(n);
-  auto y = c.qrhs.head(n);
-  y = c.f.head(n);
-  for (int q = 0; q < p; ++q) c.qperm[q] = q;
-  double first = 0.0;
-  int rank = 0;
-  for (int j = 0; j < std::min(n, p); ++j) {
-    int best = j;
-    double best_norm = -1.0;
-    for (int q = j; q < p; ++q) {
-      const double s = c.qr.col(q).segment(j, n - j).squaredNorm();
-      if (s > best_norm) { best_norm = s; best = q; }
-    }
-    if (j == 0) first = std::sqrt(best_norm);
-    if (std::sqrt(best_norm) <= kRank * first || best_norm == 0.0) break;
-    if (best != j) {
-      c.qr.col(j).head(n).swap(c.qr.col(best).head(n));
-      std::swap(c.qperm[j], c.qperm[best]);
-    }
-    // Eigen's elementary reflector zeroing column j below row j, applied to the columns after it and to f.
-    auto col = c.qr.col(j).segment(j, n - j);
-    double tau = 0.0, beta = 0.0;
-    col.makeHouseholderInPlace(tau, beta);
-    const auto essential = c.qr.col(j).segment(j + 1, n - j - 1);
-    if (p > j + 1) c.qr.block(j, j + 1, n - j, p - j - 1).applyHouseholderOnTheLeft(essential, tau, c.qwork.data());
-    y.segment(j, n - j).applyHouseholderOnTheLeft(essential, tau, c.qwork.data());
-    c.qr(j, j) = beta;
-    rank = j + 1;
-  }
-  for (int j = rank - 1; j >= 0; --j) {  // R z = Qᵀ f on the leading rank
-    double s = y[j];
-    for (int q = j + 1; q < rank; ++q) s -= c.qr(j, q) * c.qz[q];
-    c.qz[j] = s / c.qr(j, j);
-  }
-  for (int q = 0; q < p; ++q) c.z[c.list[q]] = 0.0;
-  for (int j = 0; j < rank; ++j) c.z[c.list[c.qperm[j]]] = c.qz[j];
+}  // namespace
+
+// The passive set's QR, kept up to date as generators enter and leave (Lawson and Hanson's method only
+// ever appends one column or deletes some): A_P = Q R with Q explicit (c.qq, n × n), R upper triangular
+// (c.qr, p columns in the order of c.list) and y = Qᵀ f (c.qrhs). An update costs O(n²), a new QR of the
+// passive columns O(n p²) — that refactorisation at every step made the test cost 75 ms on a 81-variable
+// walking problem after a push.
+
+namespace {
+
+/// Q = I, y = f, no passive column.
+void startPassive(DescentWorkspace& c, int n) {
+  c.qq.topLeftCorner(n, n).setIdentity();
+  c.qrhs.head(n) = c.f.head(n);
 }
 
-/// min ‖A μ − f‖ over μ ≥ 0 (Lawson and Hanson's active-set method) for the c.cols generators; leaves the
-/// residual f − A μ in c.r.
+/// Appends generator i as passive column p; false (nothing changed) when it depends on the passive ones
+/// to kRank of its norm.
+bool appendPassive(DescentWorkspace& c, int n, int p, int i) {
+  if (p >= n) return false;
+  auto v = c.qcol.head(n);
+  v.noalias() = c.qq.topLeftCorner(n, n).transpose() * c.A.col(i).head(n);
+  if (v.tail(n - p).norm() <= kRank * c.A.col(i).head(n).norm()) return false;
+  double tau = 0.0, beta = 0.0;
+  v.segment(p, n - p).makeHouseholderInPlace(tau, beta);
+  const auto essential = v.segment(p + 1, n - p - 1);
+  c.qrhs.segment(p, n - p).applyHouseholderOnTheLeft(essential, tau, c.qwork.data());
+  c.qq.block(0, p, n, n - p).applyHouseholderOnTheRight(essential, tau, c.qwork.data());
+  c.qr.col(p).head(p) = v.head(p);
+  c.qr(p, p) = beta;
+  c.qr.col(p).segment(p + 1, n - p - 1).setZero();
+  c.list[p] = i;
+  return true;
+}
+
+/// Deletes passive column q of p: the columns after it shift left and Givens rotations restore R's
+/// triangle (and Q, y with it).
+void deletePassive(DescentWorkspace& c, int n, int p, int q) {
+  for (int j = q; j + 1 < p; ++j) {
+    c.qr.col(j).head(j + 2) = c.qr.col(j + 1).head(j + 2);
+    c.list[j] = c.list[j + 1];
+  }
+  for (int j = q; j + 1 < p; ++j) {
+    Eigen::JacobiRotation<double> G;
+    G.makeGivens(c.qr(j, j), c.qr(j + 1, j));
+    c.qr.middleCols(j, p - 1 - j).applyOnTheLeft(j, j + 1, G.adjoint());
+    c.qr(j + 1, j) = 0.0;
+    c.qrhs.head(n).applyOnTheLeft(j, j + 1, G.adjoint());
+    c.qq.topLeftCorner(n, n).applyOnTheRight(j, j + 1, G);
+  }
+  c.qr.col(p - 1).head(p).setZero();
+}
+
+/// z_P = argmin ‖A_P z − f‖ = R⁻¹ y (the first p entries) into c.z (the passive generators' entries).
+void passiveLeastSquares(DescentWorkspace& c, int p) {
+  for (int j = p - 1; j >= 0; --j) {
+    double s = c.qrhs[j];
+    for (int q = j + 1; q < p; ++q) s -= c.qr(j, q) * c.qz[q];
+    c.qz[j] = s / c.qr(j, j);
+  }
+  for (int q = 0; q < p; ++q) c.z[c.list[q]] = c.qz[q];
+}
+
+}  // namespace
+
+void reserveNonNegativeLeastSquares(DescentWorkspace& c, int nv, int generators) {
+  c.A.setZero(std::max(nv, 1), generators);
+  for (auto* v : {&c.f, &c.r, &c.qrhs, &c.qz, &c.qcol, &c.qwork}) v->setZero(nv + 1);
+  for (auto* v : {&c.mu, &c.z, &c.wgrad}) v->setZero(generators);
+  c.passive.assign(generators, 0);
+  c.list.assign(nv + 1, 0);  // the passive set never exceeds the variables
+  c.qq.setZero(std::max(nv, 1), std::max(nv, 1));
+  c.qr.setZero(std::max(nv, 1), nv + 1);
+}
+
 void nonNegativeLeastSquares(DescentWorkspace& c, int n) {
+  constexpr char kZero = 0, kPassive = 1, kDependent = 2;
   const int m = c.cols;
   auto mu = c.mu.head(m);
   mu.setZero();
-  std::fill(c.passive.begin(), c.passive.begin() + m, 0);
+  std::fill(c.passive.begin(), c.passive.begin() + m, kZero);
+  startPassive(c, n);
   int p = 0;
   auto r = c.r.head(n);
   r = c.f.head(n);
@@ -190,12 +224,16 @@ void nonNegativeLeastSquares(DescentWorkspace& c, int n) {
     const double wtol = 1e-12 * (1.0 + wgrad.cwiseAbs().maxCoeff());
     int enter = -1;
     for (int q = 0; q < m; ++q)
-      if (!c.passive[q] && wgrad[q] > wtol && (enter < 0 || wgrad[q] > wgrad[enter])) enter = q;
+      if (c.passive[q] == kZero && wgrad[q] > wtol && (enter < 0 || wgrad[q] > wgrad[enter])) enter = q;
     if (enter < 0) break;
-    c.passive[enter] = 1;
-    c.list[p++] = enter;
+    if (!appendPassive(c, n, p, enter)) {
+      c.passive[enter] = kDependent;
+      continue;
+    }
+    c.passive[enter] = kPassive;
+    ++p;
     for (int inner = 0; inner <= m; ++inner) {
-      passiveLeastSquares(c, n, p);
+      passiveLeastSquares(c, p);
       double alpha = 1.0;
       bool all_positive = true;
       for (int q = 0; q < p; ++q) {
@@ -208,20 +246,24 @@ void nonNegativeLeastSquares(DescentWorkspace& c, int n) {
         for (int q = 0; q < p; ++q) mu[c.list[q]] = c.z[c.list[q]];
         break;
       }
-      int kept = 0;
-      for (int q = 0; q < p; ++q) {
+      for (int q = 0; q < p; ++q) mu[c.list[q]] += alpha * (c.z[c.list[q]] - mu[c.list[q]]);
+      for (int q = p - 1; q >= 0; --q) {  // from the back: the positions before q stay valid
         const int i = c.list[q];
-        mu[i] += alpha * (c.z[i] - mu[i]);
-        if (mu[i] > 1e-15) c.list[kept++] = i;
-        else { mu[i] = 0.0; c.passive[i] = 0; }
+        if (mu[i] > 1e-15) continue;
+        mu[i] = 0.0;
+        c.passive[i] = kZero;
+        deletePassive(c, n, p--, q);
       }
-      p = kept;
+      for (int q = 0; q < m; ++q)  // the span shrank: dependent generators may enter again
+        if (c.passive[q] == kDependent) c.passive[q] = kZero;
       if (p == 0) break;
     }
     r = c.f.head(n);
     r.noalias() -= c.A.topLeftCorner(n, m) * mu;
   }
 }
+
+namespace {
 
 /// Whether d = −r is in the cone: every generator's a·d ≥ 0, to the roundoff of the products (the NNLS's
 /// optimality conditions, which its iteration limits could have cut short).

@@ -140,6 +140,13 @@ void dropRow(SolverWorkspace& w, Hierarchy& h, int level, int row);
 /// w.held_wrong_sign = 0) or no step beyond roundoff exists (w.held_wrong_sign kept).
 bool descendWhereNotOptimal(SolverWorkspace& w, Hierarchy& h);
 
+/// min ‖A μ − f‖ over μ ≥ 0 for the c.cols columns of c.A (n rows) and c.f, by Lawson and Hanson's
+/// active-set method on a QR of the passive columns that is updated, not refactored, as they change; μ in
+/// c.mu, the residual f − A μ in c.r. No allocation once sized by reserveNonNegativeLeastSquares.
+void nonNegativeLeastSquares(DescentWorkspace& c, int n);
+/// Sizes the non-negative least squares of `c` for up to nv rows and `generators` columns.
+void reserveNonNegativeLeastSquares(DescentWorkspace& c, int nv, int generators);
+
 /// Back to x and the working set before the last descent.
 void undoDescent(SolverWorkspace& w, Hierarchy& h);
 

@@ -38,9 +38,9 @@ struct DescentWorkspace {
   Eigen::VectorXd f, r, d, qrhs, qz; // nv_cap: the problem's gradient, the NNLS residual, the step, QR scratch
   Eigen::VectorXd mu, z, wgrad;      // generators: multipliers, passive least-squares solution, Aᵀ r
   std::vector<char> passive;         // generators: in the passive set
-  std::vector<int> list, qperm;      // the passive generators (≤ nv_cap), the QR's column order
-  Eigen::MatrixXd qr;                // nv_cap × nv_cap: QR of the passive generators (at most nv_cap)
-  Eigen::VectorXd qwork;             // nv_cap: the reflectors' workspace
+  std::vector<int> list;             // the passive generators in R's column order (≤ nv_cap)
+  Eigen::MatrixXd qq, qr;            // nv_cap × nv_cap: Q and R of the passive generators' QR
+  Eigen::VectorXd qcol, qwork;       // nv_cap: Qᵀ a of an entering generator, the reflectors' workspace
   Eigen::VectorXd t;                 // largest level capacity: A_l d on the problem's rows
   // Rows just inside a bound that cut a step to nothing join the cone at that bound (Inactive: not forced).
   std::vector<RowStatus> forced_b;

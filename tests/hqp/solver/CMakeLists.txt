@@ -8,8 +8,11 @@ endif()
 
 add_executable(stride-test-hqp-solver
   test_closed_form.cpp test_kkt_random.cpp test_hot_start_limits.cpp test_invalid_input.cpp test_lexls_test01.cpp
-  test_walking_regressions.cpp test_incremental_vs_fresh.cpp test_last_level_blocks.cpp test_degenerate.cpp)
+  test_walking_regressions.cpp test_incremental_vs_fresh.cpp test_last_level_blocks.cpp test_degenerate.cpp
+  test_nnls.cpp)
 target_link_libraries(stride-test-hqp-solver PRIVATE stride_hqp GTest::gtest GTest::gtest_main stride_compile_options)
+# The first-order test's non-negative least squares is the solver's own (framework/hqp/src), tested directly.
+target_include_directories(stride-test-hqp-solver PRIVATE ${PROJECT_SOURCE_DIR}/framework/hqp/src)
 target_compile_definitions(stride-test-hqp-solver PRIVATE STRIDE_LEXLS_TEST01="${STRIDE_LEXLS_TEST01}"
   STRIDE_HQP_REGRESSIONS="${PROJECT_SOURCE_DIR}/tests/hqp/oracle/regressions"
   STRIDE_HQP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
