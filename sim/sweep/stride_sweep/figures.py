@@ -1,0 +1,109 @@
+"""Figures of a sweep, drawn from its summary.json alone:
+
+  polar_<variant>_<engine>_<body>.png   all-phase limit per direction, one line per pulse (J* dashed)
+  map_<variant>_<engine>_<body>_d<deg>.png   per direction: phase × magnitude, one panel per pulse; every
+                                        run (survived ●, fell ×), the cell limit, and J* per phase
+"""
+import math
+import os
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+JSTAR_MISSING = "J* missing"
+
+
+def _jstar_note(summary):
+    m = summary["model_limit"]
+    return None if m["available"] else f"{JSTAR_MISSING}: {m['reason']}"
+
+
+def _groups(summary):
+    groups = defaultdict(list)
+    for cell in summary["cells"]:
+        groups[(cell["variant"], cell["engine"], cell["body"])].append(cell)
+    return groups
+
+
+def polar_figure(summary, variant, engine, body, path):
+    limits = [a for a in summary["all_phase_limits"]
+              if (a["variant"], a["engine"], a["body"]) == (variant, engine, body)]
+    fig = plt.figure(figsize=(6.4, 6.4))
+    ax = fig.add_subplot(projection="polar")
+    pulses = sorted({a["pulse_s"] for a in limits})
+    for k, pulse in enumerate(pulses):
+        rows = sorted((a for a in limits if a["pulse_s"] == pulse), key=lambda a: a["direction_deg"])
+        theta = [math.radians(a["direction_deg"]) for a in rows]
+        radius = [a["limit_Ns"] if a["limit_Ns"] is not None else 0.0 for a in rows]
+        color = f"C{k}"
+        ax.plot(theta + theta[:1], radius + radius[:1], "o-", color=color, label=f"pulse {pulse:g} s")
+        if all(a["jstar_min_Ns"] is not None for a in rows):
+            js = [a["jstar_min_Ns"] for a in rows]
+            ax.plot(theta + theta[:1], js + js[:1], "--", color=color, label=f"J* (pulse {pulse:g} s)")
+    ax.set_title(f"{summary['sweep']}: impulse survived at every phase [N·s]\n{variant}, {engine}, push on {body}",
+                 fontsize=10)
+    ax.legend(loc="lower left", bbox_to_anchor=(-0.12, -0.14), fontsize=8)
+    note = _jstar_note(summary)
+    if note:
+        fig.text(0.5, 0.01, note, ha="center", fontsize=7, color="tab:red", wrap=True)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+
+
+def _map_panel(ax, cells, summary, pulse):
+    cells = sorted(cells, key=lambda c: c["phase_index"])
+    for c in cells:
+        for magnitude, survived in c["tried"]:
+            ax.plot(c["push_time_s"], magnitude, "o" if survived else "x",
+                    color="tab:green" if survived else "tab:red", markersize=4)
+    times = [c["push_time_s"] for c in cells]
+    ax.step(times, [c["survived_Ns"] if c["survived_Ns"] is not None else float("nan") for c in cells],
+            where="mid", color="black", linewidth=1.2, label="limit (largest survived)")
+    if summary["model_limit"]["available"]:
+        ax.plot(times, [c["jstar_Ns"] if c["jstar_Ns"] is not None else float("nan") for c in cells],
+                "s--", color="tab:blue", markersize=3, label="model limit J*")
+    else:
+        ax.text(0.98, 0.97, JSTAR_MISSING, transform=ax.transAxes, ha="right", va="top", color="tab:red")
+    tried = [m for c in cells for m, _ in c["tried"]] + [c["jstar_Ns"] or 0 for c in cells]
+    ax.set_ylim(0, 1.25 * max(tried + [1.0]))  # room above the runs for the legend
+    ax.set_title(f"pulse {pulse:g} s", fontsize=9)
+    ax.set_xlabel("push time [s] (phase of the gait cycle)")
+    ax.set_ylabel("impulse [N·s]")
+    ax.grid(alpha=0.3)
+
+
+def map_figure(summary, variant, engine, body, direction, cells, path):
+    pulses = sorted({c["pulse_s"] for c in cells})
+    fig, axes = plt.subplots(1, len(pulses), figsize=(4.2 * len(pulses), 4.0), squeeze=False, sharey=True)
+    for ax, pulse in zip(axes[0], pulses):
+        _map_panel(ax, [c for c in cells if c["pulse_s"] == pulse], summary, pulse)
+    axes[0][0].legend(fontsize=7, loc="upper left")
+    fig.suptitle(f"{summary['sweep']}: push towards {direction:g}° ({variant}, {engine}, on {body}); "
+                 "● survived  × fell", fontsize=10)
+    note = _jstar_note(summary)
+    if note:
+        fig.text(0.5, -0.02, note, ha="center", fontsize=7, color="tab:red")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+
+
+def write_figures(summary, out_dir):
+    """Returns the paths written."""
+    written = []
+    for (variant, engine, body), cells in sorted(_groups(summary).items()):
+        stem = f"{variant}_{engine}_{body}"
+        path = os.path.join(out_dir, f"polar_{stem}.png")
+        polar_figure(summary, variant, engine, body, path)
+        written.append(path)
+        by_direction = defaultdict(list)
+        for c in cells:
+            by_direction[c["direction_deg"]].append(c)
+        for direction, dcells in sorted(by_direction.items()):
+            path = os.path.join(out_dir, f"map_{stem}_d{direction:g}.png")
+            map_figure(summary, variant, engine, body, direction, dcells, path)
+            written.append(path)
+    return written

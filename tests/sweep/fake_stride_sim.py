@@ -1,0 +1,35 @@
+#!/usr/bin/python3
+"""A stand-in for stride-sim in the sweep's unit tests: takes its command line, writes a summary.json whose
+outcome is a closed form (survived iff |J| <= 20 + 10 cos(direction) N·s), optionally after a delay
+(FAKE_SIM_SECONDS), so the sweep's machinery is tested without the controller."""
+import json
+import math
+import os
+import sys
+import time
+
+
+def main(argv):
+    args = {argv[i]: argv[i + 1] for i in range(2, len(argv) - 1) if argv[i].startswith("--")}
+    t, body, jx, jy, jz, pulse = args["--push"].split(",")
+    jx, jy = float(jx), float(jy)
+    magnitude = math.hypot(jx, jy)
+    direction = math.atan2(jy, jx)
+    time.sleep(float(os.environ.get("FAKE_SIM_SECONDS", "0")))
+    survived = magnitude <= 20 + 10 * math.cos(direction) + 1e-9
+    summary = {"survived": survived, "fell": not survived, "fall_reason": None if survived else "com below 0.5 m",
+               "fall_time_s": None if survived else float(t) + 0.5, "duration_s": float(args["--duration"]),
+               "survival_definition": "fake: |J| <= 20 + 10 cos(direction)",
+               "recovery": {"push_time_s": float(t), "settled": survived, "settle_time_s": None,
+                            "steps_to_recover": 1, "max_capture_point_error_m": magnitude / 1000,
+                            "peak_cycle_ms": 1.0},
+               "pushes": [{"delivered_Ns": magnitude}], "solve_ms": {"max": 0.5}}
+    with open(os.path.join(args["--out"], "summary.json"), "w") as f:
+        json.dump(summary, f)
+    with open(os.path.join(args["--out"], "log.csv"), "w") as f:
+        f.write("time\n0\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
