@@ -6,6 +6,7 @@ Both offer submit(task_id, task) and next_done() -> (task_id, result or exceptio
 import concurrent.futures as cf
 import logging
 import os
+import threading
 import uuid
 
 from . import runner
@@ -24,12 +25,25 @@ class LocalBackend:
         self.jobs = jobs or os.cpu_count() or 1
         self._pool = cf.ThreadPoolExecutor(max_workers=self.jobs, thread_name_prefix="run")
         self._pending = {}
+        self._live = set()  # running stride-sim processes, killed when the sweep is stopped
+        self._lock = threading.Lock()
+        self._stopping = False
+
+    def _started(self, proc):
+        with self._lock:
+            self._live.add(proc)
+            if self._stopping:
+                proc.kill()
+
+    def _ended(self, proc):
+        with self._lock:
+            self._live.discard(proc)
 
     def describe(self):
         return f"local pool of {self.jobs} process(es)"
 
     def submit(self, task_id, task):
-        self._pending[self._pool.submit(runner.run_task, task)] = task_id
+        self._pending[self._pool.submit(runner.run_task, task, self._started, self._ended)] = task_id
 
     def next_done(self):
         done, _ = cf.wait(self._pending, return_when=cf.FIRST_COMPLETED)
@@ -42,7 +56,12 @@ class LocalBackend:
         return bool(self._pending)
 
     def close(self, cancel=False):
-        self._pool.shutdown(wait=not cancel, cancel_futures=cancel)
+        if cancel:
+            with self._lock:
+                self._stopping = True
+                for proc in self._live:
+                    proc.kill()
+        self._pool.shutdown(wait=True, cancel_futures=cancel)
 
 
 class DaskBackend:

@@ -6,7 +6,6 @@ import os
 import signal
 import sys
 
-from . import runner
 from .backends import BackendError, DaskBackend, LocalBackend
 from .cells import expand_cells
 from .driver import RunFailed, Sweep
@@ -109,7 +108,6 @@ def run(args):
     except BaseException:
         if progress is not None:
             progress.close()
-        runner.terminate_all()
         backend.close(cancel=True)
         store.close()
         kept = len(store.rows)

@@ -8,13 +8,8 @@ import os
 import shutil
 import socket
 import subprocess
-import threading
 import time
 import uuid
-
-_live = set()  # stride-sim processes of this process, stopped by terminate_all() on an interrupt
-_live_lock = threading.Lock()
-_stopping = threading.Event()
 
 LOG_FILES = ("log.csv", "footsteps_plan.csv")  # the large per-cycle files
 
@@ -24,8 +19,9 @@ def _pdeathsig_prefix():
     return ["setpriv", "--pdeathsig", "KILL", "--"] if shutil.which("setpriv") else []
 
 
-def run_task(task):
-    """task: {"command": [...], "run_dir": str, "keep_logs": bool}. The command's '--out' value is replaced by a
+def run_task(task, started=None, ended=None):
+    """task: {"command": [...], "command_text": str, "run_dir": str, "keep_logs": bool}; started/ended are
+    called with the process (the local pool tracks its processes with them). The command's '--out' value is replaced by a
     fresh folder next to run_dir, renamed to run_dir once the run is complete, so that a run redone after a
     lost worker never meets a half-written folder."""
     run_dir = task["run_dir"]
@@ -36,15 +32,13 @@ def run_task(task):
     start = time.monotonic()
     proc = subprocess.Popen(_pdeathsig_prefix() + command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             text=True, errors="replace")
-    with _live_lock:
-        _live.add(proc)
-        if _stopping.is_set():
-            proc.kill()
+    if started:
+        started(proc)
     try:
         _, stderr = proc.communicate()
     finally:
-        with _live_lock:
-            _live.discard(proc)
+        if ended:
+            ended(proc)
     wall = time.monotonic() - start
     if proc.returncode != 0:
         shutil.rmtree(attempt, ignore_errors=True)
@@ -63,11 +57,3 @@ def run_task(task):
     os.rename(attempt, run_dir)
     return {"ok": True, "summary": summary, "wall_s": wall, "host": socket.gethostname()}
 
-
-def terminate_all():
-    """Stops the runs this process started (an interrupted sweep); their folders are attempts, never rows."""
-    with _live_lock:
-        _stopping.set()
-        procs = list(_live)
-    for proc in procs:
-        proc.kill()
