@@ -23,7 +23,7 @@ def main(argv):
                "recovery": {"push_time_s": float(t), "settled": survived, "settle_time_s": None,
                             "steps_to_recover": 1, "max_capture_point_error_m": magnitude / 1000,
                             "peak_cycle_ms": 1.0},
-               "pushes": [{"delivered_Ns": magnitude}], "solve_ms": {"max": 0.5}}
+               "pushes": [{"delivered_Ns": [jx, jy, 0.0]}], "solve_ms": {"max": 0.5}}
     with open(os.path.join(args["--out"], "summary.json"), "w") as f:
         json.dump(summary, f)
     with open(os.path.join(args["--out"], "log.csv"), "w") as f:

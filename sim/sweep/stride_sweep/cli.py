@@ -8,7 +8,7 @@ import sys
 
 from .backends import BackendError, DaskBackend, LocalBackend
 from .cells import expand_cells
-from .driver import RunFailed, Sweep
+from .driver import RunFailed, Sweep, remove_abandoned_attempts
 from .model_limit import compute_model_limits
 from .progress import Progress
 from .rows import SummaryError
@@ -114,6 +114,10 @@ def run(args):
         log.info("stopped: %d finished run(s) kept in runs.csv; the same command resumes", kept)
         raise
     log.info("%d run(s) done now, %d reused from runs.csv", sweep.ran, sweep.reused)
+    abandoned = remove_abandoned_attempts(out_dir)
+    if abandoned:
+        log.info("%d abandoned run folder(s) removed (runs lost with a worker or a stopped sweep, redone)",
+                 abandoned)
     _finish(spec, out_dir, sweep, store, args)
     store.close()
     return 0

@@ -1,7 +1,9 @@
 """The sweep loop: each cell asks for its next magnitudes, runs are submitted to a backend, every finished
 run is stored at once and fed back to its cell. Cells run in parallel; a bisecting cell runs one at a time."""
+import glob
 import logging
 import os
+import shutil
 
 from .bisection import bisection_limit, expected_bisection_runs, grid_limit, next_bisection_probe
 from .cells import Run
@@ -118,3 +120,12 @@ class Sweep:
         search.in_flight.add(run.magnitude_Ns)
         self.backend.submit(task_id, {"command": command, "run_dir": run_dir, "keep_logs": self.keep_logs,
                                       "command_text": text})
+
+
+def remove_abandoned_attempts(out_dir):
+    """Folders of runs that never finished (a worker lost, a sweep stopped); their runs were redone or will
+    be. Returns how many were removed."""
+    abandoned = glob.glob(os.path.join(out_dir, "runs", "*.attempt-*"))
+    for path in abandoned:
+        shutil.rmtree(path, ignore_errors=True)
+    return len(abandoned)

@@ -1,5 +1,7 @@
 """One row of runs.csv per finished run: every axis value, the outcome read from stride-sim's summary.json,
 and the command that reproduces it."""
+import math
+
 from .cells import canonical
 
 AXIS_COLUMNS = ["variant", "engine", "body", "direction_deg", "pulse_s", "phase_index", "magnitude_Ns"]
@@ -24,6 +26,13 @@ def _text(value):
     return str(value)
 
 
+def _norm(vector):
+    """The delivered impulse's magnitude (stride-sim reports the vector)."""
+    if vector is None:
+        return None
+    return round(math.sqrt(sum(float(x) ** 2 for x in vector)), 9)
+
+
 def row_key(row):
     return tuple(row[c] for c in AXIS_COLUMNS)
 
@@ -41,7 +50,7 @@ def make_row(run, summary, wall_s, run_dir, command):
         "direction_deg": canonical(c.direction_deg), "pulse_s": canonical(c.pulse_s),
         "phase_index": str(c.phase_index), "magnitude_Ns": canonical(run.magnitude_Ns),
         "push_time_s": c.push_time_s, "impulse_x_Ns": jx, "impulse_y_Ns": jy,
-        "delivered_Ns": pushes[-1].get("delivered_Ns") if pushes else None,
+        "delivered_Ns": _norm(pushes[-1].get("delivered_Ns")) if pushes else None,
         "duration_s": summary.get("duration_s"),
         "survived": bool(summary["survived"]), "fell": summary.get("fell"),
         "fall_reason": summary.get("fall_reason"), "fall_time_s": summary.get("fall_time_s"),

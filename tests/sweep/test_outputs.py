@@ -1,0 +1,80 @@
+"""runs.csv, summary.json and the figures, with a closed-form stand-in for stride-sim (fake_stride_sim.py:
+survived iff |J| <= 20 + 10 cos(direction)) and for stride-jstar (fake_stride_jstar.py)."""
+import os
+import unittest
+
+import sweep_testing as t
+
+FAKE_SIM = os.path.join(t.HERE, "fake_stride_sim.py")
+FAKE_JSTAR = os.path.join(t.HERE, "fake_stride_jstar.py")
+
+
+class Outputs(unittest.TestCase):
+    def test_limits_summary_and_figures_without_jstar(self):
+        out = t.fresh_dir("outputs")
+        t.run_sweep("tiny_bisect.xml", out, sim=FAKE_SIM)
+        s = t.summary(out)
+        self.assertFalse(s["model_limit"]["available"])
+        self.assertIn("stride-jstar not found", s["model_limit"]["reason"])
+        limits = {a["direction_deg"]: a["limit_Ns"] for a in s["all_phase_limits"]}
+        self.assertEqual(limits, {0.0: 30.0, 90.0: 20.0})  # closed form 30 and 20, on the 5 N·s bisection grid
+        for cell in s["cells"]:
+            self.assertEqual(cell["status"], "bracketed")
+            self.assertIsNone(cell["jstar_Ns"])
+            self.assertEqual(cell["fell_Ns"] - cell["survived_Ns"], 5)
+        self.assertEqual(s["survival_definition"], "fake: |J| <= 20 + 10 cos(direction)")
+        for name in ("polar_base_ideal_torso.png", "map_base_ideal_torso_d0.png", "map_base_ideal_torso_d90.png"):
+            self.assertGreater(os.path.getsize(os.path.join(out, name)), 10000, name)
+        rows = t.read_rows(out)
+        self.assertEqual(len(rows), 16)
+        run_dir = os.path.join(out, rows[0]["run_dir"])
+        self.assertEqual(sorted(os.listdir(run_dir)), ["command.txt", "summary.json"])  # log.csv removed
+        with open(os.path.join(run_dir, "command.txt")) as f:
+            self.assertEqual(f.read().strip(), rows[0]["command"])
+
+    def test_jstar_ratio(self):
+        out = t.fresh_dir("outputs-jstar")
+        proc = t.run_sweep("tiny.xml", out, "--jstar", FAKE_JSTAR, sim=FAKE_SIM)
+        s = t.summary(out)
+        self.assertTrue(s["model_limit"]["available"], proc.stderr)
+        self.assertEqual(s["model_limit"]["inputs"]["base"]["start_time_s"], 0.2)  # walk_in_place's schedule
+        for cell in s["cells"]:
+            self.assertEqual(cell["jstar_Ns"], 25 + cell["phase_index"])
+            self.assertAlmostEqual(cell["ratio_to_jstar"], cell["survived_Ns"] / cell["jstar_Ns"], places=6)
+
+    def test_keep_logs(self):
+        out = t.fresh_dir("outputs-logs")
+        t.run_sweep("tiny.xml", out, "--keep-logs", "--no-figures", sim=FAKE_SIM)
+        self.assertIn("log.csv", os.listdir(os.path.join(out, t.read_rows(out)[0]["run_dir"])))
+
+    def test_a_partial_last_line_is_dropped_and_its_run_redone(self):
+        out = t.fresh_dir("outputs-partial")
+        t.run_sweep("tiny.xml", out, "--no-figures", sim=FAKE_SIM)
+        path = os.path.join(out, "runs.csv")
+        with open(path) as f:
+            lines = f.readlines()
+        with open(path, "w") as f:
+            f.writelines(lines[:-1])
+            f.write(lines[-1][:20])  # a write cut short by a kill
+        proc = t.run_sweep("tiny.xml", out, "--no-figures", sim=FAKE_SIM)
+        self.assertIn("dropping an incomplete last line", proc.stderr)
+        self.assertIn("1 run(s) done now, 7 reused", proc.stderr)
+        rows = t.read_rows(out)
+        self.assertEqual(len(rows), 8)
+        self.assertEqual(len({tuple(r[c] for c in t.KEY) for r in rows}), 8)
+
+    def test_other_settings_in_the_same_folder_are_refused(self):
+        out = t.fresh_dir("outputs-settings")
+        t.run_sweep("tiny.xml", out, "--no-figures", sim=FAKE_SIM)
+        other = os.path.join(t.WORK, os.path.basename(out) + "-other.xml")
+        with open(os.path.join(t.HERE, "tiny.xml")) as f:
+            text = f.read().replace("<contact", '<run after_push="5"/>\n  <contact')
+        with open(other, "w") as f:
+            f.write(text.replace("../../configs", os.path.join(t.REPO, "configs")))
+        proc = t.run_sweep(other, out, "--no-figures", sim=FAKE_SIM, check=False)
+        self.assertEqual(proc.returncode, 1)
+        self.assertIn("'after_push_s' was 4.0", proc.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
