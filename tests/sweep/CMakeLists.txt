@@ -1,0 +1,39 @@
+# The sweep runner (sim/sweep, docs/sweeps.md), label `sweep`: the sweep file, the bisection and the outputs
+# with closed-form stand-ins for stride-sim and stride-jstar; then the tiny sweeps through the real stride-sim
+# (ideal engine), resumed after SIGKILL and SIGINT, and on a real Dask cluster on 127.0.0.1.
+set(sweep_python /usr/bin/python3)
+if(NOT EXISTS ${sweep_python})
+  message(STATUS "tests/sweep: no /usr/bin/python3; the sweep tests are not registered")
+  return()
+endif()
+execute_process(COMMAND ${sweep_python} -c "import tqdm, matplotlib" RESULT_VARIABLE sweep_python_missing
+                OUTPUT_QUIET ERROR_QUIET)
+if(sweep_python_missing)
+  message(STATUS "tests/sweep: /usr/bin/python3 lacks tqdm or matplotlib (packages.debian); not registered")
+  return()
+endif()
+execute_process(COMMAND ${sweep_python} -c "import distributed" RESULT_VARIABLE sweep_no_dask
+                OUTPUT_QUIET ERROR_QUIET)
+
+set(sweep_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(MAKE_DIRECTORY ${sweep_work})
+
+function(stride_sweep_test name script)
+  add_test(NAME ${name} COMMAND ${sweep_python} -W ignore::DeprecationWarning -W ignore::ResourceWarning
+           ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS sweep TIMEOUT 300
+    ENVIRONMENT "STRIDE_SIM=$<TARGET_FILE:stride-sim>;SWEEP_TEST_WORK=${sweep_work}")
+endfunction()
+
+stride_sweep_test(sweep_file test_sweep_file.py)
+stride_sweep_test(sweep_bisection test_bisection.py)
+stride_sweep_test(sweep_outputs test_outputs.py)
+stride_sweep_test(sweep_tiny_sim test_tiny_sim.py)
+stride_sweep_test(sweep_resume_sigkill test_resume.py KILL)
+stride_sweep_test(sweep_resume_sigint test_resume.py INT)
+if(sweep_no_dask)
+  message(STATUS "tests/sweep: no Dask distributed for /usr/bin/python3 (python3-distributed); Dask tests skipped")
+else()
+  stride_sweep_test(sweep_dask_vs_local test_dask.py local)
+  stride_sweep_test(sweep_dask_worker_death test_dask.py death)
+endif()
