@@ -83,8 +83,10 @@ def _finish(spec, out_dir, sweep, store, args):
         figures = write_figures(summary, out_dir)
         log.info("%d figure(s) written", len(figures))
     for a in summary["all_phase_limits"]:
-        log.info("%s %s %s pulse %g s direction %g°: survived %s N·s at every phase", a["variant"], a["engine"],
-                 a["body"], a["pulse_s"], a["direction_deg"], a["limit_Ns"])
+        limit = (f"survived {a['limit_Ns']:g} N·s at every phase" if a["limit_Ns"] is not None else
+                 f"fell at the smallest magnitude tried in phase {a['weakest_phase_index']}")
+        log.info("%s %s %s pulse %g s direction %g°: %s", a["variant"], a["engine"], a["body"], a["pulse_s"],
+                 a["direction_deg"], limit)
     log.info("results: %s (runs.csv, summary.json, figures)", out_dir)
 
 
