@@ -7,7 +7,8 @@ import textwrap
 import unittest
 
 import sweep_testing as t
-from stride_sweep.cells import expand_cells
+from stride_sweep.cells import Run, expand_cells
+from stride_sweep.commands import sim_command
 from stride_sweep.spec import load_sweep
 from stride_sweep.xmlfile import SweepFileError
 
@@ -62,6 +63,16 @@ class ShippedFiles(unittest.TestCase):
         self.assertEqual(spec.variants[0].sets, (("torso.kd", "10"),))
         self.assertTrue(spec.variants[1].hierarchy.endswith("hrp2_walking_3level.xml"))
 
+    def test_perturbed_variant(self):
+        spec = load_sweep(write(minimal("""
+          <variants>
+            <variant name="heavy"><perturb key="mass" value="0.05"/><perturb key="seed" value="3"/></variant>
+          </variants>""")))
+        self.assertEqual(spec.variants[0].perturbs, (("mass", "0.05"), ("seed", "3")))
+        run = Run(expand_cells(spec)[0], 5.0)
+        command = sim_command(spec, {v.name: v for v in spec.variants}, run, "stride-sim", t.WORK)
+        self.assertEqual(command[-4:], ["--perturb", "mass=0.05", "--perturb", "seed=3"])
+
 
 class BadFiles(unittest.TestCase):
     def expect(self, text, line, element, words):
@@ -111,6 +122,10 @@ class BadFiles(unittest.TestCase):
     def test_unexpected_element(self):
         self.expect(minimal('  <variants><set object="a" parameter="b" value="1"/></variants>'), 5, "set",
                     "unexpected element inside <variants>")
+        self.expect(minimal('  <variants><variant name="v"><perturb key="gravity" value="1"/></variant></variants>'), 5,
+                    "perturb", "'gravity' is not one of mass, com")
+        self.expect(minimal('  <variants><variant name="v"><perturb key="mass" value="-1"/></variant></variants>'), 5,
+                    "perturb", "value")
 
     def test_duplicate_variant(self):
         self.expect(minimal('  <variants>\n<variant name="a"/>\n<variant name="a"/>\n</variants>'), 7, "variant",

@@ -25,6 +25,8 @@ def sim_command(spec, variants, run, sim_binary, run_dir):
         command += ["--hierarchy", variant.hierarchy]
     for target, value in variant.sets:
         command += ["--set", f"{target}={value}"]
+    for key, value in variant.perturbs:
+        command += ["--perturb", f"{key}={value}"]
     return command
 
 

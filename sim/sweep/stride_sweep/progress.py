@@ -22,6 +22,7 @@ class Progress:
     def __init__(self, searches, enabled=True):
         self.cells = {id(s): _CellCount(s.expected_runs()) for s in searches}
         self.fell = 0
+        self.done = 0  # counted here: a disabled tqdm bar does not count its updates
         # disable=None: a bar on a terminal; elsewhere (ctest, a pipe) a log line every 30 s instead.
         self.bar = tqdm(total=self._total(), unit="run", dynamic_ncols=True, file=sys.stderr,
                         disable=None if enabled else True, smoothing=0.1)
@@ -36,6 +37,7 @@ class Progress:
 
     def advance(self, search, row):
         self.cells[id(search)].ran += 1
+        self.done += 1
         self.fell += row["survived"] != "true"
         self._retotal()
         self.bar.set_postfix_str(f"fell {self.fell}", refresh=False)
@@ -56,9 +58,10 @@ class Progress:
         if now - self._last_log < 30:
             return
         self._last_log = now
-        rate = self.bar.n / max(now - self._started, 1e-9)
-        left = max(self.bar.total - self.bar.n, 0)
-        log.info("%d run(s) done, about %d left, ETA %.0f s", self.bar.n, left, left / rate if rate else 0)
+        rate = self.done / max(now - self._started, 1e-9)
+        left = max(self._total() - self.done, 0)
+        log.info("%d run(s) done (%d not survived), about %d left, ETA %.0f s", self.done, self.fell, left,
+                 left / rate if rate else float("nan"))
 
     def close(self):
         self.bar.close()

@@ -23,7 +23,8 @@ def run_settings(spec):
         "period_s": spec.period_s,
         "variants": [{"name": v.name, "hierarchy": v.hierarchy,
                       "hierarchy_sha256": _sha256(v.hierarchy) if v.hierarchy else None,
-                      "sets": [list(s) for s in v.sets]} for v in spec.variants],
+                      "sets": [list(s) for s in v.sets],
+                      "perturbs": [list(p) for p in v.perturbs]} for v in spec.variants],
     }
 
 

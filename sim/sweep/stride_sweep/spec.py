@@ -12,10 +12,12 @@ NAME = re.compile(r"^[A-Za-z0-9_.-]+$")
 
 @dataclass(frozen=True)
 class Variant:
-    """One controller set-up of the map: another hierarchy file and/or parameter values at t = 0."""
+    """One set-up of the map: another hierarchy file, parameter values at t = 0, perturbations of the
+    simulated robot."""
     name: str
     hierarchy: str = None          # absolute path, None = the scenario's own
     sets: tuple = ()               # ("object.parameter", "value") pairs, passed as stride-sim --set
+    perturbs: tuple = ()           # ("key", "value") pairs, passed as stride-sim --perturb key=value
 
 
 @dataclass(frozen=True)
@@ -173,6 +175,19 @@ def _bodies(element):
     return _unique(element, "bodies", element.words("bodies"))
 
 
+PERTURBATIONS = ("mass", "com", "friction", "q_noise", "v_noise", "latency", "seed")
+
+
+def _perturbation(element):
+    """<perturb key="mass" value="0.05"/>: one stride-sim --perturb (docs/sim.md, "Perturbations")."""
+    element.check(("key", "value"))
+    key = element.text("key")
+    if key not in PERTURBATIONS:
+        raise element.error(f"attribute 'key': '{key}' is not one of {', '.join(PERTURBATIONS)}")
+    element.number("value", minimum=0)  # stride-sim checks each key's own range
+    return key, element.text("value")
+
+
 def _variants(element):
     if element is None:
         return (Variant("base"),)
@@ -181,20 +196,23 @@ def _variants(element):
         raise element.error("no <variant> inside (remove <variants> to use the scenario as it is)")
     variants, seen = [], set()
     for v in element.children:
-        v.check(("name", "hierarchy"), ("set",))
+        v.check(("name", "hierarchy"), ("set", "perturb"))
         name = _name(v, "name")
         if name in seen:
             raise v.error(f"variant name '{name}' is used twice")
         seen.add(name)
-        sets = []
+        sets, perturbs = [], []
         for s in v.children:
+            if s.tag == "perturb":
+                perturbs.append(_perturbation(s))
+                continue
             s.check(("object", "parameter", "value"))
             obj, parameter, value = s.text("object"), s.text("parameter"), s.text("value")
             if "=" in obj or "." in obj or "=" in parameter:
                 raise s.error("object and parameter are plain names (no '.' in the object, no '=')")
             sets.append((f"{obj}.{parameter}", value))
         hierarchy = v.path("hierarchy") if "hierarchy" in v.attrs else None
-        variants.append(Variant(name, hierarchy, tuple(sets)))
+        variants.append(Variant(name, hierarchy, tuple(sets), tuple(perturbs)))
     return tuple(variants)
 
 
