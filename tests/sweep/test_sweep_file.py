@@ -43,6 +43,12 @@ class ShippedFiles(unittest.TestCase):
         self.assertEqual([spec.phases.time(i) for i in (0, 7, 15)], [2.05, 2.75, 3.55])
         self.assertEqual(spec.duration(3.55, 0.3), 9.45)
 
+    def test_shipped_coarse_map_samples_both_double_supports(self):
+        spec = load_sweep(os.path.join(t.REPO, "configs", "sweeps", "push_map_coarse.xml"))
+        self.assertEqual(len(expand_cells(spec)), 8 * 8 * 2)
+        # walk_in_place: touchdowns at 2.7 and 3.5 s, each followed by 0.1 s of double support
+        self.assertEqual([spec.phases.time(i) for i in (3, 7)], [2.75, 3.55])
+
     def test_defaults(self):
         spec = load_sweep(write(minimal("")))
         self.assertEqual(spec.engines, ("ode",))
