@@ -5,7 +5,8 @@ add_library(stride_walking_preview STATIC
   src/point_mass.cpp
   src/preview.cpp
   src/swing_foot.cpp
-  src/step_heading.cpp)
+  src/step_heading.cpp
+  src/parameters.cpp)
 add_library(stride::walking_preview ALIAS stride_walking_preview)
 set_target_properties(stride_walking_preview PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(stride_walking_preview PUBLIC
@@ -15,6 +16,13 @@ target_link_libraries(stride_walking_preview PUBLIC Eigen3::Eigen PRIVATE stride
 install(TARGETS stride_walking_preview EXPORT strideTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# The preview solved alone with the HQP solver: its closed loop and J*, the recoverable impulse of the model.
+add_library(stride_walking_balance STATIC src/recoverable_impulse.cpp)
+add_library(stride::walking_balance ALIAS stride_walking_balance)
+set_target_properties(stride_walking_balance PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(stride_walking_balance PUBLIC stride_walking_preview stride_hqp PRIVATE stride_compile_options)
+install(TARGETS stride_walking_balance EXPORT strideTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 find_package(tinyxml2 REQUIRED CONFIG)
 # Plugin library stride_walking: components step_schedule, point_mass_preview and the walking terms.
@@ -26,3 +34,8 @@ stride_add_plugin(stride_walking
     src/plugin/swing_terms.cpp
     src/plugin/register.cpp
   LINK stride_walking_preview stride::plugin_interfaces tinyxml2::tinyxml2)
+
+# stride-jstar (build/bin): J* of a hierarchy's walking model, read through the core's Controller.
+if(TARGET stride_core)
+  add_subdirectory(tools)
+endif()

@@ -8,10 +8,15 @@ add_executable(stride_walking_tests
   test_lexls_structure.cpp
   test_closed_loop.cpp
   test_step_heading.cpp)
-target_link_libraries(stride_walking_tests PRIVATE stride_walking_preview stride_hqp GTest::gtest_main stride_compile_options)
+target_link_libraries(stride_walking_tests PRIVATE stride_walking_balance stride_hqp GTest::gtest_main stride_compile_options)
 target_compile_definitions(stride_walking_tests PRIVATE
   STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(stride_walking_tests PROPERTIES LABELS controller)
+
+# J*, the recoverable impulse of the walking model: closed forms and properties (library only).
+add_executable(stride_walking_jstar_tests test_jstar.cpp)
+target_link_libraries(stride_walking_jstar_tests PRIVATE stride_walking_balance GTest::gtest_main stride_compile_options)
+gtest_discover_tests(stride_walking_jstar_tests TEST_PREFIX jstar. PROPERTIES LABELS controller)
 
 # Separate program: it links the malloc interposer to count allocations.
 add_executable(stride_walking_alloc_tests test_no_allocation.cpp)

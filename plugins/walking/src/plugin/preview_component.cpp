@@ -1,5 +1,7 @@
 #include "preview_component.hpp"
 
+#include "context_parameters.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -9,28 +11,7 @@ using namespace stride::core;
 
 namespace {
 
-PreviewParameters parametersFrom(SetupContext& ctx) {
-  PreviewParameters p;
-  p.gravity = *ctx.param<double>("gravity");
-  p.cop.single_half_length = *ctx.param<double>("cop_half_length");
-  p.cop.single_half_width = *ctx.param<double>("cop_half_width");
-  p.cop.double_half_length = *ctx.param<double>("cop_double_half_length");
-  p.cop.double_half_width = *ctx.param<double>("cop_double_half_width");
-  p.footsteps.x_min = *ctx.param<double>("step_x_min");
-  p.footsteps.x_max = *ctx.param<double>("step_x_max");
-  p.footsteps.lateral_min = *ctx.param<double>("step_lateral_min");
-  p.footsteps.lateral_max = *ctx.param<double>("step_lateral_max");
-  p.sole_center = ctx.param<Eigen::VectorXd>("sole_center")->head<2>();
-  p.max_steps = *ctx.param<int>("max_steps");
-  if (p.gravity <= 0.0) ctx.fail("gravity must be > 0");
-  if (p.cop.single_half_length <= 0.0 || p.cop.single_half_width <= 0.0 || p.cop.double_half_length <= 0.0 ||
-      p.cop.double_half_width <= 0.0)
-    ctx.fail("CoP half sizes must be > 0");
-  if (p.footsteps.x_min > p.footsteps.x_max || p.footsteps.lateral_min > p.footsteps.lateral_max)
-    ctx.fail("footstep bounds: need step_x_min <= step_x_max and step_lateral_min <= step_lateral_max");
-  if (p.max_steps < 2 || p.max_steps > 8) ctx.fail("max_steps must be in [2, 8]");
-  return p;
-}
+PreviewParameters parametersFrom(SetupContext& ctx) { return previewParametersFrom(ContextParameters(ctx)); }
 
 double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
@@ -67,14 +48,12 @@ PreviewComponent::PreviewComponent(SetupContext& ctx)
       schedule_(ctx.component<ScheduleComponent>("schedule")),
       preview_{PointMassPreview(schedule_.schedule().sampling().samples, parametersFrom(ctx)),
                PointMassPreview(schedule_.schedule().sampling().samples, parametersFrom(ctx))},
-      freeze_(*ctx.param<double>("touchdown_freeze")),
+      freeze_(touchdownFreezeFrom(ContextParameters(ctx))),
       step_height_(ctx.param<double>("step_height")),
       ground_height_(ctx.param<double>("ground_height")),
-      min_remaining_(*ctx.param<double>("touchdown_freeze")) {
-  if (min_remaining_ <= 0.0) ctx.fail("touchdown_freeze must be > 0");
+      min_remaining_(touchdownFreezeFrom(ContextParameters(ctx))) {
   if (*step_height_ <= 0.0) ctx.fail("step_height must be > 0");
-  com_height_ = *ctx.param<double>("com_height");
-  if (com_height_ < 0.0) ctx.fail("com_height must be >= 0 (0 = measured)");
+  com_height_ = comHeightFrom(ContextParameters(ctx));
   if (const std::string& f = *ctx.param<std::string>("heading_frame"); !f.empty()) {
     if (!robot_.model().hasFrame(f)) ctx.fail("heading_frame '" + f + "' is not a frame of the robot");
     heading_frame_ = static_cast<int>(robot_.useFrame(f));

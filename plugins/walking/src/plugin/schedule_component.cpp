@@ -1,5 +1,7 @@
 #include "schedule_component.hpp"
 
+#include "context_parameters.hpp"
+
 #include <stride/core/robot_model.hpp>
 
 #include <tinyxml2.h>
@@ -30,27 +32,10 @@ void ScheduleComponent::declare(ParameterSchema& s) {
       .doc("right sole rectangle x_min x_max y_min y_max in its frame (empty: the robot description's <contacts>)");
 }
 
-StepTiming ScheduleComponent::timingFrom(SetupContext& ctx) {
-  StepTiming t;
-  t.step_duration = *ctx.param<double>("step_duration");
-  t.double_support = *ctx.param<double>("double_support");
-  t.initial_double_support = *ctx.param<double>("start_delay");
-  const std::string& f = *ctx.param<std::string>("first_swing");
-  if (f == "left") t.first_swing = Foot::Left;
-  else if (f == "right") t.first_swing = Foot::Right;
-  else ctx.fail("first_swing must be 'left' or 'right', got '" + f + "'");
-  return t;
-}
+StepTiming ScheduleComponent::timingFrom(SetupContext& ctx) { return stepTimingFrom(ContextParameters(ctx)); }
 
 PreviewSampling ScheduleComponent::samplingFrom(SetupContext& ctx) {
-  PreviewSampling s;
-  s.samples = *ctx.param<int>("samples");
-  s.period = *ctx.param<double>("sampling_period");
-  const std::string& p = *ctx.param<std::string>("sampling_policy");
-  if (p == "shrink_first_interval") s.policy = SamplingPolicy::ShrinkFirstInterval;
-  else if (p == "shift_whole_horizon") s.policy = SamplingPolicy::ShiftWholeHorizon;
-  else ctx.fail("sampling_policy must be 'shrink_first_interval' or 'shift_whole_horizon', got '" + p + "'");
-  return s;
+  return previewSamplingFrom(ContextParameters(ctx));
 }
 
 namespace {

@@ -1,0 +1,157 @@
+/// \file
+/// J*, the largest impulse from which the walking preview itself still has a feasible recovery: a
+/// yardstick for push recovery that depends only on the model (point mass, step timing, CoP and footstep
+/// bounds, terminal capturability), not on the whole body (docs/balance.md, "The yardstick J*").
+///
+/// 1. Nominal walk (NominalWalk): the preview alone in closed loop from the schedule start, walking in
+///    place — every control period the closed-loop hierarchy of preview_alone.hpp is solved and the point
+///    mass integrated exactly with the solved c̈₀ and the first interval's CoP velocity. It gives the CoM
+///    state, the gait, the supports and the touchdown freeze at any schedule time t (WalkState).
+/// 2. Feasibility (RecoveryProblem): from a post-push state at t, the controller's preview rows — CoP
+///    bounds (eq. 11), footstep bounds (eq. 12, the frozen next step inside the freeze window), the current
+///    CoP box, terminal capturability (eq. 14) — as one level above the simple bounds; feasible iff that
+///    level's residual ‖v‖ ≤ kFeasibilityTolerance.
+/// 3. J*(t, d, P) by bisection on J ∈ [0, J_max] (recoverableImpulse).
+///
+/// A push of impulse J [N·s] along the unit world direction d on a mass m [kg]:
+///  - P = 0 (impulse): Δċ = J d / m, the CoM position unchanged.
+///  - P > 0 (pulse): the model knows the force F = J d / P acting on [t, t + P], c̈ = ω²(c − z) + F/m. The
+///    model is linear, so c = y + w with ÿ = ω²(y − z) (the preview's own system, from the pre-push state)
+///    and ẅ = ω² w + F/m, w(t) = ẇ(t) = 0 (the push alone, CoP 0). Only the terminal row sees w:
+///    ċ_N + c̈_N/ω = (ẏ_N + ÿ_N/ω) + ω ξ_w(t_N), ξ_w = w + ẇ/ω, ξ̇_w = ω ξ_w + F/(mω), so
+///      ξ_w(t + P) = F/(mω²) (e^{ωP} − 1),   ξ_w(t_N) = ξ_w(t + P) e^{ω(t_N − t − P)},
+///    and eq. 14 becomes ẏ_N + ÿ_N/ω = −ω ξ_w(t_N) (CoP bounds unchanged: the force is external). This is
+///    the model's most optimistic reading of a pulse (the force is known when it starts). As P → 0 it
+///    tends to the impulse: ξ_w(t_N) → J/(mω) e^{ω(t_N − t)}.
+#pragma once
+
+#include "stride/walking/preview.hpp"
+#include "stride/walking/preview_alone.hpp"
+#include "stride/walking/step_schedule.hpp"
+
+#include <stride/hqp/hierarchy.hpp>
+#include <stride/hqp/solver.hpp>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace stride::walking {
+
+/// Everything the walking model of one controller needs (read from its hierarchy file by stride-jstar).
+struct WalkingModel {
+  StepTiming timing;
+  PreviewSampling sampling;
+  PreviewParameters preview;
+  double com_height = 0.81;         ///< c_z [m]
+  double mass = 58.0;               ///< total mass m [kg]
+  double touchdown_freeze = 0.05;   ///< the next footstep is frozen this long before touchdown [s]
+  double control_period = 0.005;    ///< period of the nominal closed loop [s] (the shipped scenarios')
+  Eigen::Vector2d com = Eigen::Vector2d::Zero();   ///< initial CoM, world [m] (at rest)
+  Eigen::Vector2d left_sole = Eigen::Vector2d(0.0, 0.095);    ///< initial left sole origin, world [m]
+  Eigen::Vector2d right_sole = Eigen::Vector2d(0.0, -0.095);  ///< initial right sole origin, world [m]
+  double yaw = 0.0;                 ///< yaw of the soles [rad] (every footstep keeps it, paper's fixed heading)
+  PreviewObjectives objectives;     ///< objectives of the nominal loop (do not enter the feasibility test)
+};
+
+/// The model at one schedule time: what the controller's preview would see there.
+struct WalkState {
+  double time = 0.0;                ///< schedule time t [s]
+  GaitState gait;
+  Eigen::Vector2d com_position = Eigen::Vector2d::Zero();      ///< c [m], world
+  Eigen::Vector2d com_velocity = Eigen::Vector2d::Zero();      ///< ċ [m/s]
+  Eigen::Vector2d com_acceleration = Eigen::Vector2d::Zero();  ///< c̈ [m/s²]
+  Eigen::Vector2d support = Eigen::Vector2d::Zero();           ///< p₀, world (mid frame in the standing start)
+  Eigen::Vector2d previous_support = Eigen::Vector2d::Zero();  ///< the support before p₀, world
+  Eigen::Vector2d first_step_on_ground = Eigen::Vector2d(0.0, -0.095);  ///< standing start: footstep 1 in p₀'s frame
+  bool frozen = false;              ///< inside the touchdown freeze: Δp̂₁ fixed
+  Eigen::Vector2d frozen_next_step = Eigen::Vector2d::Zero();  ///< the frozen Δp̂₁ (p₀'s frame) [m]
+  Eigen::Vector2d planned_next_step = Eigen::Vector2d::Zero(); ///< Δp̂₁ of the nominal plan (p₀'s frame) [m]
+};
+
+/// The preview alone, walking in place from the schedule start. Cycles are computed on demand and kept.
+class NominalWalk {
+ public:
+  /// Throws std::invalid_argument for a bad model (via StepSchedule / PointMassPreview).
+  explicit NominalWalk(const WalkingModel& model);
+  ~NominalWalk();
+  NominalWalk(const NominalWalk&) = delete;
+  NominalWalk& operator=(const NominalWalk&) = delete;
+
+  /// The state at schedule time t ≥ 0: the last control cycle at or before t, integrated exactly to t
+  /// with that cycle's CoP velocity; gait, supports and freeze as the controller's preview sees them at t.
+  /// Throws std::runtime_error if a cycle of the loop is not solved.
+  WalkState at(double t);
+  const WalkingModel& model() const { return model_; }
+
+ private:
+  struct Loop;  // the closed loop's preview, hierarchy, solver and footstep record
+  void step();  // one more control cycle
+  WalkingModel model_;
+  StepSchedule schedule_;
+  std::unique_ptr<Loop> loop_;
+  std::vector<WalkState> cycles_;              // cycle i: the state at t_i = i · control_period and its solution
+  std::vector<Eigen::Vector2d> cop_velocity_;  // ż held over [t_i, t_i+1)
+};
+
+/// Residual ‖v‖ of the recovery level below which the preview is feasible [m for the CoP rows, m/s for
+/// eq. 14]. Roundoff of the solve is ~1e-13 (rows O(e^{ωT_N}) ≈ 10²); 1e-8 m/s of terminal capture
+/// velocity moves the initial capture point by 1e-8/(ω e^{ωT_N}) ≈ 1e-11 m, i.e. J by ~1e-9 N·s.
+inline constexpr double kFeasibilityTolerance = 1e-8;
+
+/// Outcome of one feasibility test.
+struct Feasibility {
+  bool feasible = false;
+  double residual = 0.0;   ///< ‖v‖ of the recovery level
+  int iterations = 0;      ///< active-set changes of the solve
+};
+
+/// The preview's feasibility from post-push states at one instant.
+class RecoveryProblem {
+ public:
+  explicit RecoveryProblem(const WalkingModel& model);
+  ~RecoveryProblem();
+  RecoveryProblem(const RecoveryProblem&) = delete;
+  RecoveryProblem& operator=(const RecoveryProblem&) = delete;
+
+  /// Feasibility of the preview at state s after a push of impulse J·d [N·s] (world, horizontal) spread
+  /// over `pulse` seconds (0 = an impulse), as defined in the file comment. Throws std::invalid_argument
+  /// when the pulse is negative or outlasts the horizon, std::runtime_error when the solver does not end
+  /// Solved.
+  Feasibility check(const WalkState& s, const Eigen::Vector2d& impulse, double pulse);
+  /// t_N − t of the horizon at state s [s] (the longest pulse the model can see).
+  double horizonLength(const WalkState& s);
+  const WalkingModel& model() const { return model_; }
+
+ private:
+  void updatePreview(const WalkState& s, const Eigen::Vector2d& com_velocity);
+  WalkingModel model_;
+  StepSchedule schedule_;
+  PreviewHorizon horizon_;
+  PointMassPreview preview_;
+  PreviewInput input_;
+  hqp::Hierarchy h_;
+  hqp::Solver solver_;
+  Eigen::VectorXd x_;
+};
+
+/// Result of the bisection.
+struct RecoverableImpulse {
+  double jstar = 0.0;          ///< largest J found feasible [N·s] (J* ∈ [jstar, jstar + resolution))
+  bool nominal_feasible = true;///< J = 0 is feasible (otherwise jstar = 0)
+  bool capped = false;         ///< J = max is still feasible (jstar = max)
+  int solves = 0;
+  double max_residual_feasible = 0.0;  ///< largest ‖v‖ among the feasible solves
+};
+
+/// J*(s, d, P): bisection on J ∈ [0, max] to `resolution` [N·s]; direction d is normalised (world, xy).
+RecoverableImpulse recoverableImpulse(RecoveryProblem& problem, const WalkState& s, const Eigen::Vector2d& direction,
+                                      double pulse, double resolution = 0.01, double max = 100.0);
+
+/// ξ_w(t_N) of the file comment: the capture point that a push J·d over `pulse` seconds alone (CoP 0)
+/// reaches at `horizon` seconds after its start [m]; mass m [kg], ω [1/s].
+Eigen::Vector2d pushCapturePoint(const Eigen::Vector2d& impulse, double pulse, double horizon, double mass,
+                                 double omega);
+
+}  // namespace stride::walking

@@ -1,0 +1,239 @@
+// J*, the recoverable impulse of the walking preview (stride/walking/recoverable_impulse.hpp), against
+// closed forms of the point mass and for the properties its bisection relies on.
+//
+// Notation: m mass, ω = √(g/c_z), a = CoP half length, b = CoP half width, ξ = c + ċ/ω the capture point,
+// δ = ξ₀ − p₀ its offset from the support foot before the push. A push J along d moves ξ by J d/(mω).
+#include "stride/walking/point_mass.hpp"
+#include "stride/walking/recoverable_impulse.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace sw = stride::walking;
+
+namespace {
+
+constexpr double kResolution = 1e-4;  // N·s: the bisection's; every comparison below is within it
+
+sw::WalkingModel model(double step_duration) {
+  sw::WalkingModel m;
+  m.timing.step_duration = step_duration;  // T_d 0.1, D₀ 0.2, first swing left: footstep 1 = right foot
+  m.mass = 58.0;
+  m.com_height = 0.81;
+  return m;
+}
+
+double omega(const sw::WalkingModel& m) { return sw::pendulumFrequency(m.preview.gravity, m.com_height); }
+
+/// Single support on footstep 1 (the right foot at (0, −0.095)) at schedule time t, CoM at rest at
+/// p₀ + δ; optionally inside the touchdown freeze with Δp̂₁ = frozen.
+sw::WalkState standing(const sw::WalkingModel& m, double t, const Eigen::Vector2d& delta) {
+  sw::WalkState s;
+  s.time = t;
+  s.gait = sw::StepSchedule(m.timing, m.sampling).state(t);
+  s.support = Eigen::Vector2d(0.0, -0.095);
+  s.previous_support = Eigen::Vector2d::Zero();
+  s.com_position = s.support + delta;
+  return s;
+}
+
+double jstar(sw::RecoveryProblem& p, const sw::WalkState& s, double deg, double pulse = 0.0) {
+  const double r = deg * std::numbers::pi / 180.0;
+  const sw::RecoverableImpulse j =
+      sw::recoverableImpulse(p, s, Eigen::Vector2d(std::cos(r), std::sin(r)), pulse, kResolution, 100.0);
+  EXPECT_TRUE(j.nominal_feasible);
+  EXPECT_FALSE(j.capped);
+  EXPECT_LE(j.max_residual_feasible, sw::kFeasibilityTolerance);
+  return j.jstar;
+}
+
+/// J* is the largest feasible J found by bisection: J* ∈ (exact − resolution, exact].
+void expectBisected(double found, double exact, const char* what) {
+  EXPECT_LE(found, exact + 1e-9) << what;
+  EXPECT_GT(found, exact - kResolution - 1e-9) << what;
+}
+
+int stepsInHorizon(const sw::WalkingModel& m, double t) {
+  sw::StepSchedule schedule(m.timing, m.sampling);
+  sw::PreviewHorizon h;
+  schedule.reserve(h);
+  schedule.horizon(t, h);
+  return h.steps;
+}
+
+/// (1 − e^{−ωT_d})/(ωT_d) · e^{−ωτ}: how much of a landing offset Δ the initial capture point may carry
+/// when the CoP moves linearly from the old foot's edge to the new one's during the double support T_d
+/// that starts τ from now (see OneStepCapturePointBound).
+double landingGain(double w, double Td, double tau) { return -std::expm1(-w * Td) / (w * Td) * std::exp(-w * tau); }
+
+}  // namespace
+
+TEST(RecoverableImpulse, JstarStandingOnOneFootIsMassOmegaTimesCopMargin) {
+  // 4 s steps: at t = 0.5 the right foot supports for 3.6 s more, beyond the 1.6 s horizon (no footstep
+  // in it). The CoP stays in the box |x| ≤ a, |y| ≤ b around p₀; the capture point can be held iff it is
+  // in the box (CoP at the edge: ξ stays; beyond it ξ diverges and eq. 14 ξ_N = z_N fails), so
+  //   J*(d) = m ω · (distance from ξ₀ to the box edge along d) = m ω min((a − δ·x̂ sgn)/|dₓ|, (b − …)/|d_y|).
+  const sw::WalkingModel m = model(4.0);
+  ASSERT_EQ(stepsInHorizon(m, 0.5), 0);
+  sw::RecoveryProblem p(m);
+  const Eigen::Vector2d delta(0.01, -0.004);
+  const sw::WalkState s = standing(m, 0.5, delta);
+  const double mw = m.mass * omega(m), a = m.preview.cop.single_half_length, b = m.preview.cop.single_half_width;
+  expectBisected(jstar(p, s, 0), mw * (a - delta.x()), "+x");
+  expectBisected(jstar(p, s, 180), mw * (a + delta.x()), "-x");
+  expectBisected(jstar(p, s, 90), mw * (b - delta.y()), "+y");
+  expectBisected(jstar(p, s, 270), mw * (b + delta.y()), "-y");
+  const double c45 = std::sqrt(0.5);  // 45°: the first edge reached along (1, 1)/√2
+  expectBisected(jstar(p, s, 45), mw * std::min((a - delta.x()) / c45, (b - delta.y()) / c45), "45 deg");
+  // About 13.8 N·s along x and 5.8 N·s along y for HRP-2 at rest over the sole.
+  EXPECT_NEAR(mw * a, 13.8, 0.1);
+  EXPECT_NEAR(mw * b, 5.84, 0.05);
+}
+
+TEST(RecoverableImpulse, JstarOfAPulseStandingOnOneFoot) {
+  // A force F = J/P over P, known to the model: ξ_w(t+P) = J/(mω)(e^{ωP} − 1)/(ωP) from the push alone
+  // (CoP 0), ξ_w grows by e^{ω(H−P)} afterwards, while the CoP held at the edge a keeps ξ = a e^{...}:
+  // ξ_y(H) = a(1 − e^{ωH}) from ξ₀ = 0, and eq. 14 ξ_y(H) + ξ_w(H) = a gives ξ_w(P) = a e^{ωP}, i.e.
+  //   J* = m ω a · ωP / (1 − e^{−ωP}).
+  const sw::WalkingModel m = model(4.0);
+  sw::RecoveryProblem p(m);
+  const sw::WalkState s = standing(m, 0.5, Eigen::Vector2d::Zero());
+  const double w = omega(m), a = m.preview.cop.single_half_length, b = m.preview.cop.single_half_width;
+  for (const double P : {0.1, 0.3}) {
+    const double gain = w * P / -std::expm1(-w * P);
+    expectBisected(jstar(p, s, 0, P), m.mass * w * a * gain, "pulse +x");
+    expectBisected(jstar(p, s, 270, P), m.mass * w * b * gain, "pulse -y");
+  }
+}
+
+TEST(RecoverableImpulse, OneStepCapturePointBoundWithABoxOfLandingPositions) {
+  // 2 s steps: at t = 1.5 the right foot supports until the touchdown at L = 2.1 (τ = 0.6 s), the double
+  // support lasts T_d = 0.1, then the left foot supports beyond the horizon (3.1): one footstep, p₁ − p₀
+  // in the box x ∈ [x_min, x_max], y ∈ [0.19, 0.30]. With ξ̇ = ω(ξ − z), to push ξ₀ furthest along +x:
+  // z = p₀ + a until L, then linear to p₁ + a over T_d (the preview's CoP is piecewise linear and the
+  // double support is one interval), then p₁ + a with ξ = p₁ + a (eq. 14). Backwards: over the ramp,
+  // with slope r = (p₁ − p₀)/T_d, ξ = z + r/ω + C e^{ωs}, so ξ(L) = p₀ + a + (r/ω)(1 − e^{−ωT_d}); over the
+  // single support ξ₀ = p₀ + a + (ξ(L) − p₀ − a) e^{−ωτ}. Hence, with G = (1 − e^{−ωT_d})/(ωT_d) e^{−ωτ},
+  //   ξ₀,max − p₀ = a + G·x_max,     ξ₀,min − p₀ = −a + G·x_min,
+  //   ξ₀,max − p₀ = b + G·0.30 (y),  ξ₀,min − p₀ = −b + G·0.19 (y: the left foot must land ≥ 0.19 to the left),
+  // and J*(d) = m ω · the distance from ξ₀ = p₀ + δ to that bound.
+  const sw::WalkingModel m = model(2.0);
+  ASSERT_EQ(stepsInHorizon(m, 1.5), 1);
+  sw::RecoveryProblem p(m);
+  const Eigen::Vector2d delta(0.004, 0.002);
+  const sw::WalkState s = standing(m, 1.5, delta);
+  const double w = omega(m), mw = m.mass * w, a = m.preview.cop.single_half_length, b = m.preview.cop.single_half_width;
+  const double G = landingGain(w, m.timing.double_support, 0.6);
+  const sw::FootstepBounds& f = m.preview.footsteps;
+  expectBisected(jstar(p, s, 0), mw * (a + G * f.x_max - delta.x()), "+x");
+  expectBisected(jstar(p, s, 180), mw * (a - G * f.x_min + delta.x()), "-x");
+  expectBisected(jstar(p, s, 90), mw * (b + G * f.lateral_max - delta.y()), "+y");
+  expectBisected(jstar(p, s, 270), mw * (b - G * f.lateral_min + delta.y()), "-y");
+  // 0.6 s before touchdown the step adds 4.2 N·s along +x to the 13.8 N·s of standing.
+  EXPECT_NEAR(mw * G * f.x_max, 4.2, 0.1);
+}
+
+TEST(RecoverableImpulse, InsideTheTouchdownFreezeTheLandingPointIsFixed) {
+  // Same schedule at t = 2.07: 0.03 s before touchdown, inside the 0.05 s freeze. Δp̂₁ is fixed, so the
+  // one-step bound of the previous test holds with the box shrunk to the frozen point Δ (τ = 0.03 s):
+  // ξ₀ − p₀ ∈ [−a + GΔₓ, a + GΔₓ] × [−b + GΔ_y, b + GΔ_y]. The CoM starts in the middle of that box (this
+  // close to touchdown a capture point over the old foot could not reach a foot landing 0.2 m away).
+  const sw::WalkingModel m = model(2.0);
+  sw::RecoveryProblem p(m);
+  const double w = omega(m), mw = m.mass * w, a = m.preview.cop.single_half_length, b = m.preview.cop.single_half_width;
+  const double G = landingGain(w, m.timing.double_support, 2.1 - 2.07);
+  const Eigen::Vector2d frozen(0.05, 0.2);
+  sw::WalkState s = standing(m, 2.07, Eigen::Vector2d(0.0, G * frozen.y()));
+  ASSERT_EQ(s.gait.phase, sw::Phase::Single);
+  ASSERT_LT(s.gait.step_remaining, m.touchdown_freeze);
+  s.frozen = true;
+  s.frozen_next_step = frozen;
+  expectBisected(jstar(p, s, 0), mw * (a + G * frozen.x()), "+x");
+  expectBisected(jstar(p, s, 180), mw * (a - G * frozen.x()), "-x");
+  expectBisected(jstar(p, s, 90), mw * b, "+y");
+  expectBisected(jstar(p, s, 270), mw * b, "-y");
+  // Unfrozen, the same instant may still land anywhere in the box: x_max instead of Δₓ along +x.
+  s.frozen = false;
+  expectBisected(jstar(p, s, 0), mw * (a + G * m.preview.footsteps.x_max), "+x unfrozen");
+}
+
+TEST(RecoverableImpulse, PulseScalesTheImpulseLimitAndTendsToIt) {
+  // The pulse enters only eq. 14's target, through ξ_w(t_N) = J/(mω) (1 − e^{−ωP})/(ωP) e^{ω(t_N − t)};
+  // the impulse enters as Δċ = J/m. Both paths must agree: J*(P) = J*(0) · ωP/(1 − e^{−ωP}) for every
+  // state, and J*(P → 0) = J*(0). Checked on states of the nominal walk in place.
+  sw::WalkingModel m = model(0.8);
+  sw::NominalWalk walk(m);
+  sw::RecoveryProblem p(m);
+  const double w = omega(m);
+  for (const double t : {0.1, 0.45, 0.98, 1.7}) {
+    const sw::WalkState s = walk.at(t);
+    for (const double deg : {0.0, 135.0, 270.0}) {
+      const double j0 = jstar(p, s, deg);
+      EXPECT_NEAR(jstar(p, s, deg, 1e-7), j0, kResolution + 1e-6) << t << " " << deg;
+      const double gain = w * 0.3 / -std::expm1(-w * 0.3);
+      EXPECT_NEAR(jstar(p, s, deg, 0.3), j0 * gain, kResolution * (1.0 + gain)) << t << " " << deg;
+    }
+  }
+}
+
+TEST(RecoverableImpulse, FeasibleImpulsesFormAnIntervalAndGrowWithTheBounds) {
+  // Convexity: the feasible J along a direction are [0, J*]. Larger CoP or footstep boxes only add
+  // recoveries: J* does not decrease.
+  sw::WalkingModel m = model(0.8);
+  sw::NominalWalk walk(m);
+  sw::RecoveryProblem p(m);
+  const sw::WalkState s = walk.at(0.6);
+  const Eigen::Vector2d d(1.0, 0.0);
+  const double j = jstar(p, s, 0);
+  for (const double f : {0.0, 0.25, 0.5, 0.75, 0.99}) EXPECT_TRUE(p.check(s, f * j * d, 0.0).feasible) << f;
+  for (const double f : {1.01, 1.5, 3.0}) EXPECT_FALSE(p.check(s, (f * j + kResolution) * d, 0.0).feasible) << f;
+  sw::WalkingModel wider = m;
+  wider.preview.cop.single_half_length *= 1.2;
+  sw::RecoveryProblem pw(wider);
+  EXPECT_GT(jstar(pw, s, 0), j + 0.5);
+  sw::WalkingModel longer = m;
+  longer.preview.footsteps.x_max = 0.3;
+  sw::RecoveryProblem pl(longer);
+  EXPECT_GE(jstar(pl, s, 0), j - kResolution);
+}
+
+TEST(RecoverableImpulse, NominalWalkStepsInPlaceAndIsAlwaysRecoverable) {
+  // The nominal state is the preview's own plan: J = 0 is feasible at every phase, the feet land at the
+  // narrowest stance (in place, 0.19 m apart, x unchanged), and one gait cycle later the state repeats.
+  const sw::WalkingModel m = model(0.8);
+  sw::NominalWalk walk(m);
+  sw::RecoveryProblem p(m);
+  for (int i = 0; i < 40; ++i) {
+    const sw::WalkState s = walk.at(0.1 * i);
+    EXPECT_TRUE(p.check(s, Eigen::Vector2d::Zero(), 0.0).feasible) << s.time;
+  }
+  const sw::WalkState late = walk.at(3.3), later = walk.at(3.3 + 1.6);
+  EXPECT_NEAR(std::abs(late.support.y() - late.previous_support.y()), 0.19, 1e-6);
+  EXPECT_NEAR(late.support.x(), 0.0, 1e-6);
+  EXPECT_LT((late.com_position - later.com_position).norm(), 2e-3);
+  EXPECT_LT((late.com_velocity - later.com_velocity).norm(), 5e-3);
+  // Between control cycles the state is the exact integration: at a cycle instant it is the cycle's.
+  const sw::WalkState on = walk.at(1.0), off = walk.at(1.0 + 0.5 * m.control_period);
+  EXPECT_LT((off.com_position - on.com_position).norm(), 0.5 * m.control_period * on.com_velocity.norm() + 1e-6);
+}
+
+TEST(RecoverableImpulse, RejectsBadInput) {
+  const sw::WalkingModel m = model(4.0);
+  sw::RecoveryProblem p(m);
+  const sw::WalkState s = standing(m, 0.5, Eigen::Vector2d::Zero());
+  EXPECT_THROW(p.check(s, Eigen::Vector2d(1.0, 0.0), -0.1), std::invalid_argument);
+  EXPECT_THROW(p.check(s, Eigen::Vector2d(1.0, 0.0), 2.0), std::invalid_argument);  // outlasts the 1.6 s horizon
+  EXPECT_THROW(sw::recoverableImpulse(p, s, Eigen::Vector2d::Zero(), 0.0), std::invalid_argument);
+  EXPECT_THROW(sw::recoverableImpulse(p, s, Eigen::Vector2d(1.0, 0.0), 0.0, 0.0), std::invalid_argument);
+  sw::WalkingModel bad = m;
+  bad.mass = 0.0;
+  EXPECT_THROW(sw::RecoveryProblem{bad}, std::invalid_argument);
+  sw::WalkingModel odd = m;
+  odd.timing.step_duration = 0.85;  // not a multiple of the 0.1 s sampling period
+  EXPECT_THROW(sw::NominalWalk{odd}, std::invalid_argument);
+  sw::NominalWalk walk(m);
+  EXPECT_THROW(walk.at(-1.0), std::invalid_argument);
+}
