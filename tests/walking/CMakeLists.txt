@@ -49,4 +49,13 @@ if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
   stride_walking_hierarchy_test(stride_walking_closed_loop_tests test_walking_closed_loop.cpp stride::plugin_interfaces)
   # No heap allocation in Controller::update while walking (separate program: it interposes malloc).
   stride_walking_hierarchy_test(stride_walking_plugin_alloc_tests test_plugin_allocation.cpp stride_test_allocation_counter)
+  # stride-jstar's command line on configs/hrp2_walking.xml (it loads the collision plugin too).
+  if(TARGET stride-jstar AND TARGET stride_collision)
+    add_executable(stride_walking_jstar_tool_tests test_jstar_tool.cpp)
+    target_link_libraries(stride_walking_jstar_tool_tests PRIVATE GTest::gtest_main stride_compile_options)
+    target_compile_definitions(stride_walking_jstar_tool_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      STRIDE_JSTAR="$<TARGET_FILE:stride-jstar>")
+    add_dependencies(stride_walking_jstar_tool_tests stride-jstar stride_walking stride_wholebody stride_collision)
+    gtest_discover_tests(stride_walking_jstar_tool_tests TEST_PREFIX jstar. PROPERTIES LABELS controller)
+  endif()
 endif()
