@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -23,7 +24,10 @@ struct ToolRun {
 };
 
 ToolRun run(const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "jstar_stderr.txt";
+  // One stderr file per test program and call: ctest runs the tests of this program in parallel.
+  static int calls = 0;
+  const std::string err_file = ::testing::TempDir() + "jstar_stderr_" + std::to_string(getpid()) + "_" +
+                               std::to_string(calls++) + ".txt";
   ToolRun r;
   FILE* p = popen((kTool + " " + args + " 2>" + err_file).c_str(), "r");
   if (!p) return r;
@@ -46,7 +50,7 @@ double jsonNumber(const std::string& json, const std::string& key) {
 }
 
 std::string writeFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = ::testing::TempDir() + std::to_string(getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
 }
@@ -79,7 +83,7 @@ TEST(JstarTool, SingleCellPrintsOneJsonObjectWithTheModelOfTheFile) {
 TEST(JstarTool, BatchAddsJstarToEveryRowAndAgreesWithSingleCells) {
   const std::string in = writeFile("jstar_cells.csv",
                                    "time_s,direction_deg,pulse_s,label\n0.5,0,0,a\n\n1.35,225,0.1,b\n2.0,90,0.3,c\n");
-  const std::string out = ::testing::TempDir() + "jstar_out.csv";
+  const std::string out = ::testing::TempDir() + std::to_string(getpid()) + "_jstar_out.csv";
   const ToolRun r = run(kHierarchy + " --start-time 0.2 --cells " + in + " --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream f(out);
@@ -148,7 +152,7 @@ TEST(JstarTool, BadInputExitsWith1NamingWhere) {
   const std::string cells = writeFile("jstar_bad.csv", "time_s,direction_deg,pulse_s\n1.0,0,0\n1.0,east,0\n");
   const ToolRun c = run(kHierarchy + " --start-time 0.2 --cells " + cells + " --out " + ::testing::TempDir() + "x.csv");
   EXPECT_EQ(c.status, 1);
-  EXPECT_NE(c.err.find("jstar_bad.csv:3: direction_deg is not a number"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("_jstar_bad.csv:3: direction_deg is not a number"), std::string::npos) << c.err;
   const std::string header = writeFile("jstar_header.csv", "time,direction_deg,pulse_s\n1.0,0,0\n");
   const ToolRun h = run(kHierarchy + " --start-time 0.2 --cells " + header + " --out " + ::testing::TempDir() + "x.csv");
   EXPECT_EQ(h.status, 1);
