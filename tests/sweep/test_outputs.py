@@ -41,6 +41,12 @@ class Outputs(unittest.TestCase):
         for cell in s["cells"]:
             self.assertEqual(cell["jstar_Ns"], 25 + cell["phase_index"])
             self.assertAlmostEqual(cell["ratio_to_jstar"], cell["survived_Ns"] / cell["jstar_Ns"], places=6)
+        with open(os.path.join(out, "tables.md")) as f:
+            tables = f.read()
+        for cell in s["cells"]:  # every cell's limit, J* and ratio, as docs/balance.md quotes them
+            text = f"{cell['survived_Ns']:g}" + ("+" if cell["status"] == "above_range" else "")
+            self.assertIn(f"{text} / {cell['jstar_Ns']:.1f} ({cell['ratio_to_jstar']:.2f})", tables)
+        self.assertIn("| dir | ", tables)
 
     def test_keep_logs(self):
         out = t.fresh_dir("outputs-logs")

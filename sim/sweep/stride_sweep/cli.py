@@ -16,6 +16,7 @@ from .settings import SettingsMismatch, check_or_write
 from .spec import ENGINES, load_sweep
 from .store import RunStore, StoreError
 from .summary import write_summary
+from .tables import write_tables
 from .xmlfile import SweepFileError
 
 log = logging.getLogger("stride.sweep")
@@ -78,6 +79,7 @@ def _finish(spec, out_dir, sweep, store, args):
               "reused": sweep.reused}
     summary = write_summary(os.path.join(out_dir, "summary.json"), spec, sweep.searches, sweep.search_rows,
                             limits, counts, out_dir)
+    write_tables(summary, os.path.join(out_dir, "tables.md"))
     if not args.no_figures:
         from .figures import write_figures
         figures = write_figures(summary, out_dir)
@@ -87,7 +89,7 @@ def _finish(spec, out_dir, sweep, store, args):
                  f"fell at the smallest magnitude tried in phase {a['weakest_phase_index']}")
         log.info("%s %s %s pulse %g s direction %g°: %s", a["variant"], a["engine"], a["body"], a["pulse_s"],
                  a["direction_deg"], limit)
-    log.info("results: %s (runs.csv, summary.json, figures)", out_dir)
+    log.info("results: %s (runs.csv, summary.json, tables.md, figures)", out_dir)
 
 
 def run(args):
