@@ -81,8 +81,8 @@ def _run_variant(spec, variant, inputs, cells, binary, out_dir, values):
             w.writerow([time_s, direction, pulse, phase])
     command = [binary, inputs["hierarchy"], "--start-time", canonical(inputs["start_time_s"]),
                "--cells", cells_in, "--out", cells_out]
-    if spec.magnitudes.bisect:
-        command += ["--resolution", canonical(spec.magnitudes.resolution)]
+    # At stride-jstar's own resolution (0.01 N·s), not the map's: a bisection on the point mass costs
+    # milliseconds, and the ratio J / J* should carry only the map's own rounding.
     log.info("J* for variant %s: %s", variant, " ".join(command))
     proc = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, errors="replace")
     if proc.returncode != 0:

@@ -34,7 +34,8 @@ def check_or_write(out_dir, spec):
     if os.path.exists(path):
         with open(path) as f:
             theirs = json.load(f)
-        stored = {v["name"]: v for v in theirs.get("variants", [])}
+        # A variant stored before perturbations were part of its definition had none.
+        stored = {v["name"]: {"perturbs": [], **v} for v in theirs.get("variants", [])}
         for v in mine["variants"]:
             if v["name"] in stored and stored[v["name"]] != v:
                 raise SettingsMismatch(f"{path}: variant '{v['name']}' was defined otherwise when these runs "

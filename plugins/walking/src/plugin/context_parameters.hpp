@@ -4,6 +4,8 @@
 #include <stride/core/object.hpp>
 #include <stride/walking/parameters.hpp>
 
+#include <cstdlib>
+
 namespace stride::walking::plugin {
 
 class ContextParameters final : public ParameterSource {
@@ -13,7 +15,10 @@ class ContextParameters final : public ParameterSource {
   int integer(const char* name) const override { return *ctx_.param<int>(name); }
   std::string text(const char* name) const override { return *ctx_.param<std::string>(name); }
   Eigen::VectorXd vector(const char* name) const override { return *ctx_.param<Eigen::VectorXd>(name); }
-  [[noreturn]] void fail(const std::string& message) const override { ctx_.fail(message); }
+  [[noreturn]] void fail(const std::string& message) const override {
+    ctx_.fail(message);
+    std::abort();  // not reached: SetupContext::fail throws (GCC does not carry [[noreturn]] through the virtual call)
+  }
 
  private:
   core::SetupContext& ctx_;
