@@ -37,3 +37,20 @@ else()
   stride_sweep_test(sweep_dask_vs_local test_dask.py local)
   stride_sweep_test(sweep_dask_worker_death test_dask.py death)
 endif()
+
+# The full maps of docs/balance.md (label sweep_full; tens of minutes on 2 cores), registered only with
+#   cmake -B build -DSTRIDE_SWEEP_FULL=ON && ctest --test-dir build -L sweep_full
+# Each checks that every cell is decided and has its J*, and that no all-phase limit is below the floor
+# (the smallest all-phase limit measured on that map, rounded down).
+option(STRIDE_SWEEP_FULL "Register the full push-recovery maps (label sweep_full)" OFF)
+function(stride_sweep_full_map file engine floor)
+  add_test(NAME sweep_full_${file}_${engine}
+           COMMAND ${sweep_python} ${CMAKE_CURRENT_SOURCE_DIR}/check_full_map.py
+                   ${PROJECT_SOURCE_DIR}/configs/sweeps/${file}.xml ${engine} ${sweep_work}/full_${file}_${engine} ${floor})
+  set_tests_properties(sweep_full_${file}_${engine} PROPERTIES LABELS sweep_full TIMEOUT 7200
+    ENVIRONMENT "STRIDE_SIM=$<TARGET_FILE:stride-sim>;STRIDE_JSTAR=$<TARGET_FILE:stride-jstar>")
+endfunction()
+if(STRIDE_SWEEP_FULL AND TARGET stride-jstar)
+  stride_sweep_full_map(push_map ideal 9)
+  stride_sweep_full_map(push_map_coarse ode 8)
+endif()
