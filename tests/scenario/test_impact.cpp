@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
 
 namespace {
@@ -25,6 +26,29 @@ struct Fixture {
 Matrix6X jacobian(const Model& m, Data& d, const Eigen::VectorXd& q, FrameIndex f) {
   computeFrameJacobian(m, d, q, f);
   return d.frame_jacobian[static_cast<std::size_t>(f)];
+}
+
+/// Half-sitting-like: legs bent symmetrically, soles flat on z = 0.
+Eigen::VectorXd halfSittingOnTheGround(Fixture& fx) {
+  Eigen::VectorXd q = neutralConfiguration(fx.model);
+  for (const char* leg : {"RLEG", "LLEG"}) {
+    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT2"))] = -0.45;
+    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT3"))] = 0.87;
+    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT4"))] = -0.42;
+  }
+  forwardKinematics(fx.model, fx.data, q);
+  updateFramePlacement(fx.model, fx.data, fx.feet[0]);
+  q[2] -= fx.data.frame_translation[static_cast<std::size_t>(fx.feet[0])].z();
+  return q;
+}
+
+/// The ideal engine on the fixture's model, both soles, 1 ms steps.
+std::unique_ptr<sim::Engine> idealEngine(const Fixture& fx) {
+  sim::EngineSetup setup;
+  setup.model = &fx.model;
+  setup.feet = {"r_sole", "l_sole"};
+  setup.step = 1e-3;
+  return sim::makeIdealEngine(setup);
 }
 
 TEST(IdealImpact, SatisfiesTheImpactEquationsAndMatchesADenseKktSolve) {
@@ -106,22 +130,9 @@ TEST(IdealImpact, WithoutPushIsTheInertiaWeightedProjection) {
 
 TEST(IdealEngine, PushOnAStandingRobotKeepsTheFeetStillAndReportsTheImpulse) {
   Fixture fx;
-  // Half-sitting-like: legs bent symmetrically, soles flat on z = 0.
-  Eigen::VectorXd q = neutralConfiguration(fx.model);
-  for (const char* leg : {"RLEG", "LLEG"}) {
-    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT2"))] = -0.45;
-    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT3"))] = 0.87;
-    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT4"))] = -0.42;
-  }
-  forwardKinematics(fx.model, fx.data, q);
-  updateFramePlacement(fx.model, fx.data, fx.feet[0]);
-  q[2] -= fx.data.frame_translation[static_cast<std::size_t>(fx.feet[0])].z();
+  Eigen::VectorXd q = halfSittingOnTheGround(fx);
 
-  sim::EngineSetup setup;
-  setup.model = &fx.model;
-  setup.feet = {"r_sole", "l_sole"};
-  setup.step = 1e-3;
-  auto engine = sim::makeIdealEngine(setup);
+  auto engine = idealEngine(fx);
   engine->reset(q, Eigen::VectorXd::Zero(fx.model.nv));
   sim::Push push;
   push.time = 0.002;
@@ -155,28 +166,18 @@ TEST(IdealEngine, ABodyOtherThanAFootAtTheGroundIsANonFootContact) {
   // half-sitting no body but the feet is near the ground; the same posture 0.3 m lower puts the knees
   // (0.3 m above the soles) there.
   Fixture fx;
-  Eigen::VectorXd q = neutralConfiguration(fx.model);
-  for (const char* leg : {"RLEG", "LLEG"}) {
-    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT2"))] = -0.45;
-    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT3"))] = 0.87;
-    q[Model::idxQ(fx.model.jointIndex(std::string(leg) + "_JOINT4"))] = -0.42;
-  }
-  forwardKinematics(fx.model, fx.data, q);
-  updateFramePlacement(fx.model, fx.data, fx.feet[0]);
-  q[2] -= fx.data.frame_translation[static_cast<std::size_t>(fx.feet[0])].z();
-  sim::EngineSetup setup;
-  setup.model = &fx.model;
-  setup.feet = {"r_sole", "l_sole"};
-  setup.step = 1e-3;
-  auto engine = sim::makeIdealEngine(setup);
+  Eigen::VectorXd q = halfSittingOnTheGround(fx);
+  auto engine = idealEngine(fx);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(fx.model.nv), tau;
   engine->reset(q, zero);
   engine->advance(zero, tau, 0.002);
   EXPECT_FALSE(engine->nonFootContact());
+  EXPECT_EQ(engine->nonFootContactLink(), "");
   q[2] -= 0.3;
   engine->reset(q, zero);
   engine->advance(zero, tau, 0.002);
   EXPECT_TRUE(engine->nonFootContact());
+  EXPECT_NE(engine->nonFootContactLink().find("LEG_LINK"), std::string::npos) << engine->nonFootContactLink();
 }
 
 TEST(IdealEngine, APulseIsItsImpulseSpreadEvenlyOverTheSubStepsItLasts) {
@@ -185,12 +186,8 @@ TEST(IdealEngine, APulseIsItsImpulseSpreadEvenlyOverTheSubStepsItLasts) {
   Fixture fx;
   Eigen::VectorXd q = neutralConfiguration(fx.model);
   q[2] += 1.0;
-  sim::EngineSetup setup;
-  setup.model = &fx.model;
-  setup.feet = {"r_sole", "l_sole"};
-  setup.step = 1e-3;
   const Eigen::Vector3d impulse(4, -10, 2);
-  auto pulse = sim::makeIdealEngine(setup), impacts = sim::makeIdealEngine(setup);
+  auto pulse = idealEngine(fx), impacts = idealEngine(fx);
   pulse->reset(q, Eigen::VectorXd::Zero(fx.model.nv));
   impacts->reset(q, Eigen::VectorXd::Zero(fx.model.nv));
   pulse->addPush(sim::Push{0.0, "torso", impulse, 0.01});

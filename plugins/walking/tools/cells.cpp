@@ -1,5 +1,7 @@
 #include "cells.hpp"
 
+#include <stride/core/number_text.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -30,16 +32,9 @@ std::string trim(std::string s) {
 
 double field(const std::string& file, int line, const std::vector<std::string>& f, int column, const char* name) {
   const std::string text = trim(f[static_cast<std::size_t>(column)]);
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    fail(file, line, std::string(name) + " is not a number: '" + text + "'");
-  return v;
+  const auto v = core::finiteNumber(text);
+  if (!v) fail(file, line, std::string(name) + " is not a number: '" + text + "'");
+  return *v;
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "walking_model_loader.hpp"
 
 #include <stride/core/errors.hpp>
+#include <stride/core/number_text.hpp>
 #include <stride/walking/point_mass.hpp>
 #include <stride/walking/recoverable_impulse.hpp>
 
@@ -55,16 +56,9 @@ struct UsageError : std::runtime_error {
 };
 
 double number(const std::string& flag, const char* text) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || text[used] != '\0' || !std::isfinite(v))
-    throw UsageError(flag + " needs a number, got '" + text + "'");
-  return v;
+  const auto v = stride::core::finiteNumber(text);
+  if (!v) throw UsageError(flag + " needs a number, got '" + text + "'");
+  return *v;
 }
 
 Options parse(int argc, char** argv) {

@@ -699,7 +699,9 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       sum.fell = true;
       sum.fall_reason = reason;
       sum.fall_time = t;
-      spdlog::warn("t = {:.3f} s: the robot fell ({}); stopping", t, reason);
+      if (std::string(reason) == "non_foot_contact") sum.fall_link = engine->nonFootContactLink();
+      spdlog::warn("t = {:.3f} s: the robot fell ({}{}); stopping", t, reason,
+                   sum.fall_link.empty() ? "" : ": " + sum.fall_link);
       ++k;
       break;
     }
@@ -762,6 +764,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     js << "  \"fell\": " << (sum.fell ? "true" : "false") << ",\n";
     js << "  \"fall_reason\": " << (sum.fell ? jsonString(sum.fall_reason) : "null") << ",\n";
     js << "  \"fall_time_s\": " << (sum.fell ? num(sum.fall_time) : "null") << ",\n";
+    js << "  \"fall_link\": " << (sum.fall_link.empty() ? "null" : jsonString(sum.fall_link)) << ",\n";
     js << "  \"fall_definition\": \"CoM below 0.5 m, torso tilt above 30 deg, a non-foot body touching the ground, or a diverged simulation\",\n";
     js << "  \"survived\": " << (sum.survived ? "true" : "false") << ",\n";
     js << "  \"survival_definition\": " << jsonString(survivalDefinition(sc.outputs)) << ",\n";

@@ -67,7 +67,7 @@ class IdealEngine final : public Engine {
     v_ = v;
     q_next_ = q;
     steps_ = 0;
-    non_foot_contact_ = false;
+    non_foot_link_.clear();
   }
 
   void addPush(const Push& push) override {
@@ -90,7 +90,8 @@ class IdealEngine final : public Engine {
   double time() const override { return static_cast<double>(steps_) * step_; }
   const std::vector<bool>& feetInContact() const override { return in_contact_; }
   bool measuredCop(Eigen::Vector2d&) const override { return false; }
-  bool nonFootContact() const override { return non_foot_contact_; }
+  bool nonFootContact() const override { return !non_foot_link_.empty(); }
+  std::string nonFootContactLink() const override { return non_foot_link_; }
   std::vector<PushReport> pushReports() const override { return pushes_; }
 
  private:
@@ -98,8 +99,8 @@ class IdealEngine final : public Engine {
   /// stance until the next period and only feet in the air are checked (touch-down).
   void findStance(const Eigen::VectorXd& qdd, bool period_start) {
     forwardKinematics(model_, data_, q_, v_);
-    for (std::size_t b = 0; b < foot_body_.size(); ++b)
-      if (!foot_body_[b] && data_.body_translation[b].z() < kNonFootClearance) non_foot_contact_ = true;
+    for (std::size_t b = 0; b < foot_body_.size() && non_foot_link_.empty(); ++b)
+      if (!foot_body_[b] && data_.body_translation[b].z() < kNonFootClearance) non_foot_link_ = model_.bodies[b].name;
     stance_.clear();
     for (std::size_t i = 0; i < feet_.size(); ++i) {
       const FrameIndex f = feet_[i];
@@ -146,7 +147,7 @@ class IdealEngine final : public Engine {
   std::vector<FrameIndex> feet_, stance_, push_frames_;
   std::vector<bool> in_contact_;
   std::vector<bool> foot_body_;      // per body: carries a sole frame
-  bool non_foot_contact_ = false;    // a non-foot body reached the ground (latched)
+  std::string non_foot_link_;        // the first non-foot body that reached the ground (latched)
   std::vector<PushReport> pushes_;
   std::vector<long> delivered_parts_;  // per push: sub-steps of its pulse applied so far
   Matrix6X J_;

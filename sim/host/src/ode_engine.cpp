@@ -90,6 +90,11 @@ class OdeEngine final : public Engine {
   }
 
   bool nonFootContact() const override { return world_.fallen(); }
+  std::string nonFootContactLink() const override {
+    for (const auto& e : world_.events())
+      if (e.kind == SimEvent::Kind::Fall) return e.link;
+    return "";
+  }
 
   std::vector<PushReport> pushReports() const override {
     std::vector<PushReport> out;

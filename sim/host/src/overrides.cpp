@@ -1,5 +1,7 @@
 #include <stride/sim/overrides.hpp>
 
+#include <stride/core/number_text.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -20,16 +22,9 @@ std::vector<std::string> split(const std::string& text, char sep) {
 
 /// The whole of `text` as a finite number, or throws naming `what`.
 double number(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(x))
-    throw std::invalid_argument(what + ": '" + text + "' is not a number");
-  return x;
+  const auto x = core::finiteNumber(text);
+  if (!x) throw std::invalid_argument(what + ": '" + text + "' is not a number");
+  return *x;
 }
 
 }  // namespace

@@ -54,6 +54,8 @@ class Engine {
   /// true once a body other than a foot has touched the ground (ode) — the ideal engine has no ground
   /// geometry and reports false.
   virtual bool nonFootContact() const = 0;
+  /// The first body other than a foot that touched the ground ("" while none has): a URDF link name.
+  virtual std::string nonFootContactLink() const = 0;
   virtual std::vector<PushReport> pushReports() const = 0;
   /// Adds a static obstacle before the run: `ode` creates it in the world (the robot collides with it);
   /// `ideal` has no collisions and only measures it.

@@ -33,6 +33,7 @@ struct Stats {
 struct RunSummary {
   bool fell = false;
   std::string fall_reason;  ///< "com_low", "torso_tilt", "non_foot_contact", "diverged"
+  std::string fall_link;    ///< non_foot_contact: the link that touched the ground
   double fall_time = -1;
   double final_hand_error = -1;            ///< m, −1 without a target
   double max_hand_error_after_settle = -1; ///< m, −1 without a target or no settled cycle
