@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- The coarse push map (push_map_coarse.xml's axes) of the walking hierarchy on a simulated robot that is
      not its model (docs/sim.md, "Perturbations"; docs/balance.md, "Robustness"): every link's mass and
-     inertia off by up to ±10 % with the command one control period late; the ground's friction coefficient
+     inertia off by up to ±10 % with the command one control period late, and each of the two alone; the ground's friction coefficient
      0.5 instead of 0.9; noise on the state the controller reads. ODE only (the ideal engine integrates the
      controller's own model). -->
 <sweep name="robustness" version="1">
@@ -17,6 +17,8 @@
     <variant name="mass10_latency1">
       <perturb key="mass" value="0.1"/><perturb key="latency" value="1"/><perturb key="seed" value="1"/>
     </variant>
+    <variant name="mass10"><perturb key="mass" value="0.1"/><perturb key="seed" value="1"/></variant>
+    <variant name="latency1"><perturb key="latency" value="1"/></variant>
     <variant name="friction05"><perturb key="friction" value="0.5"/></variant>
     <variant name="sensing_noise">
       <perturb key="q_noise" value="0.001"/><perturb key="v_noise" value="0.01"/><perturb key="seed" value="1"/>

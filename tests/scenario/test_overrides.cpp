@@ -1,9 +1,11 @@
 // Command-line changes of a scenario (stride/sim/overrides.hpp): the forms they take, the errors they give,
 // where they land in the scenario.
+#include <stride/sim/ode_world.hpp>
 #include <stride/sim/overrides.hpp>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -114,6 +116,24 @@ TEST(Overrides, APerturbedUrdfChangesMassesAndCentresReproduciblyBySeed) {
   p.seed = 4;
   EXPECT_NE(a, perturbedUrdf(STRIDE_HRP2_URDF, p));
   EXPECT_THROW(perturbedUrdf("/nonexistent.urdf", p), std::runtime_error);
+}
+
+TEST(Overrides, ThePerturbedRobotWeighsWithinTheMassBoundAndItsCentreMoves) {
+  // Every link mass × (1 + u), |u| ≤ 0.1: the total stays within ±10 % of the nominal and moves (a sum of
+  // independent draws is not zero); the CoM moves by at most the per-link bound when only CoMs move.
+  const OdeWorld nominal = OdeWorld::fromUrdfFile(STRIDE_HRP2_URDF);
+  Perturbation heavy;
+  heavy.mass = 0.1;
+  const OdeWorld h = OdeWorld::fromUrdfString(perturbedUrdf(STRIDE_HRP2_URDF, heavy));
+  EXPECT_LE(std::abs(h.totalMass() - nominal.totalMass()), 0.1 * nominal.totalMass());
+  EXPECT_GT(std::abs(h.totalMass() - nominal.totalMass()), 1e-6);
+  Perturbation shifted;
+  shifted.com = 0.01;
+  const OdeWorld c = OdeWorld::fromUrdfString(perturbedUrdf(STRIDE_HRP2_URDF, shifted));
+  EXPECT_NEAR(c.totalMass(), nominal.totalMass(), 1e-9);
+  const double moved = (c.centerOfMass() - nominal.centerOfMass()).norm();
+  EXPECT_GT(moved, 1e-6);
+  EXPECT_LE(moved, 0.01 * std::sqrt(3.0));
 }
 
 }  // namespace
