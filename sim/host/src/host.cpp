@@ -12,6 +12,7 @@
 #include <stride/model/kinematics.hpp>
 
 #include "obstacles.hpp"
+#include "perturbed_sensing.hpp"
 #include "recovery.hpp"
 
 #include <spdlog/spdlog.h>
@@ -21,14 +22,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <memory>
 #include <numeric>
 #include <optional>
-#include <random>
 #include <sstream>
 
 #ifndef STRIDE_SIM_PYTHON
@@ -166,55 +165,6 @@ struct TargetSpan {
 };
 
 double tiltOf(const Eigen::Matrix3d& R) { return std::acos(std::clamp(R(2, 2), -1.0, 1.0)); }
-
-/// What the controller reads: the simulated state with the perturbation's Gaussian noise (the base
-/// orientation turned by a random small rotation of the same std).
-class Sensing {
- public:
-  explicit Sensing(const Perturbation& p) : p_(p), rng_(p.seed + 7919u) {}
-  void read(const Eigen::VectorXd& q, const Eigen::VectorXd& v, bool floating_base, Eigen::VectorXd& q_read,
-            Eigen::VectorXd& v_read) {
-    q_read = q;
-    v_read = v;
-    if (p_.q_noise > 0) {
-      const int first_joint = floating_base ? 7 : 0;
-      for (int i = 0; i < (floating_base ? 3 : 0); ++i) q_read[i] += p_.q_noise * gauss_(rng_);
-      for (int i = first_joint; i < q.size(); ++i) q_read[i] += p_.q_noise * gauss_(rng_);
-      if (floating_base) {
-        const Eigen::Vector3d w(gauss_(rng_), gauss_(rng_), gauss_(rng_));
-        Eigen::Quaterniond r(q[6], q[3], q[4], q[5]);
-        const double angle = p_.q_noise * w.norm();
-        if (angle > 0) r = r * Eigen::Quaterniond(Eigen::AngleAxisd(angle, w.normalized()));
-        q_read.segment<4>(3) << r.x(), r.y(), r.z(), r.w();
-      }
-    }
-    if (p_.v_noise > 0)
-      for (int i = 0; i < v.size(); ++i) v_read[i] += p_.v_noise * gauss_(rng_);
-  }
-
- private:
-  Perturbation p_;
-  std::mt19937 rng_;
-  std::normal_distribution<double> gauss_{0.0, 1.0};
-};
-
-/// Commands applied `latency` control periods after they were computed (before the first is due, the first).
-class CommandDelay {
- public:
-  explicit CommandDelay(int latency) : latency_(static_cast<std::size_t>(latency)) {}
-  /// Queues this cycle's command and replaces it by the one to apply now.
-  void apply(Eigen::VectorXd& qdd, Eigen::VectorXd& tau) {
-    if (latency_ == 0) return;
-    queue_.emplace_back(qdd, tau);
-    qdd = queue_.front().first;
-    tau = queue_.front().second;
-    if (queue_.size() > latency_) queue_.pop_front();
-  }
-
- private:
-  std::size_t latency_;
-  std::deque<std::pair<Eigen::VectorXd, Eigen::VectorXd>> queue_;
-};
 
 }  // namespace
 
@@ -415,8 +365,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   }
   std::vector<std::vector<Eigen::Vector2d>> stood(feet.size());  // per foot: sole corners where it last stood
   std::vector<Eigen::Vector2d> stood_corners, stood_hull;
-  Sensing sensing(opt.perturbation);
-  CommandDelay delay(opt.perturbation.latency);
+  detail::Sensing sensing(opt.perturbation);
+  detail::CommandDelay delay(opt.perturbation.latency);
   const bool noisy = opt.perturbation.q_noise > 0 || opt.perturbation.v_noise > 0;
   core::RobotState measured = state;
   const auto wall_start = Clock::now();
