@@ -12,6 +12,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 JSTAR_MISSING = "J* missing"
 
@@ -43,6 +44,9 @@ def polar_figure(summary, variant, engine, body, path):
         if all(a["jstar_min_Ns"] is not None for a in rows):
             js = [a["jstar_min_Ns"] for a in rows]
             ax.plot(theta + theta[:1], js + js[:1], "--", color=color, label=f"J* (pulse {pulse:g} s)")
+    ax.yaxis.set_major_locator(MaxNLocator(5))  # a few radial labels, away from the 0° spoke
+    ax.set_rlabel_position(67.5)
+    ax.set_ylim(bottom=0.0)  # radius 0 at the centre: the directions compare as lengths
     ax.set_title(f"{summary['sweep']}: impulse survived at every phase [N·s]\n{variant}, {engine}, push on {body}",
                  fontsize=10)
     ax.legend(loc="lower left", bbox_to_anchor=(-0.12, -0.14), fontsize=8)
