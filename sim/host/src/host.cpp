@@ -549,10 +549,12 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       if (detail::insideConvex(hull, cop_for_support, kCopMargin)) ++cop_inside;
     }
     if (recovery) {
-      stood_corners.clear();
-      for (const auto& c : stood) stood_corners.insert(stood_corners.end(), c.begin(), c.end());
-      stood_hull.clear();
-      if (!stood_corners.empty()) detail::convexHull(stood_corners, stood_hull);
+      stood_hull.clear();  // the support counts only from the push on
+      if (t >= recovery->report().push_time) {
+        stood_corners.clear();
+        for (const auto& c : stood) stood_corners.insert(stood_corners.end(), c.begin(), c.end());
+        if (!stood_corners.empty()) detail::convexHull(stood_corners, stood_hull);
+      }
       const double omega = std::sqrt(9.81 / std::max(com.z(), 1e-3));
       recovery->cycle(t, com.head<2>() + comv.head<2>() / omega, comv.head<2>().norm(), stood_hull, touchdown,
                       r.timing.total * 1e3);

@@ -29,7 +29,7 @@ class RecoveryMonitor {
   RecoveryMonitor(double push_time, double push_end, double window, double speed_margin, double capture_margin);
 
   /// One cycle at time t: the capture point ξ = c + ċ/ω (horizontal, world), the horizontal CoM speed, the
-  /// support hull, whether a touch-down was seen, the cycle's computing time.
+  /// support hull (read from the push on only), whether a touch-down was seen, the cycle's computing time.
   void cycle(double t, const Eigen::Vector2d& capture_point, double com_speed, const std::vector<Eigen::Vector2d>& support,
              bool touchdown, double cycle_ms);
 

@@ -65,13 +65,13 @@ def compute_model_limits(spec, cells, binary, out_dir):
                                       "<model_limit start_time=...> in the sweep file")
         mine = sorted({(canonical(c.direction_deg), canonical(c.pulse_s), c.phase_index, canonical(c.push_time_s))
                        for c in cells if c.variant == variant.name})
-        error = _run_variant(spec, variant.name, inputs, mine, binary, out_dir, limits.values)
+        error = _run_variant(variant.name, inputs, mine, binary, out_dir, limits.values)
         if error:
             return ModelLimits(False, error)
     return limits
 
 
-def _run_variant(spec, variant, inputs, cells, binary, out_dir, values):
+def _run_variant(variant, inputs, cells, binary, out_dir, values):
     cells_in = os.path.join(out_dir, f"jstar_cells_{variant}.csv")
     cells_out = os.path.join(out_dir, f"jstar_{variant}.csv")
     with open(cells_in, "w", newline="") as f:
