@@ -359,7 +359,9 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
           // the descent. Each problem's first-order test on the cone of the levels above decides, and
           // descends where it finds one not optimal (a jump of x, the working set of the rows at their
           // bounds there).
-          if (descents_left == 0 || w.held_wrong_sign == 0 || !detail::descendWhereNotOptimal(w, h)) break;
+          if (descents_left == 0 || w.held_wrong_sign + w.weak_wrong_sign == 0 ||
+              !detail::descendWhereNotOptimal(w, h))
+            break;
           --descents_left;
           descended = true;
           s_current = false;

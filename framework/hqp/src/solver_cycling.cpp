@@ -26,7 +26,7 @@ namespace {
 constexpr double kResidualRoundoff = 1e-13;
 
 /// Relative roundoff allowed on a level objective itself.
-constexpr double kObjectiveRoundoff = 1e-12;
+constexpr double kObjectiveRoundoff = 1e-10;
 
 /// A level whose residuals are all within this of Σ_j |a_ij x_j| + |b| (root-sum-square) is satisfied:
 /// its problem's multipliers, linear in those residuals, are zero but for roundoff.

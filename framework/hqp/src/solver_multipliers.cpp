@@ -215,6 +215,7 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
   drop_level = -2;
   drop_row = -1;
   w.held_wrong_sign = 0;
+  w.weak_wrong_sign = 0;
   listSignCandidates(w, h);
   const double tol = st.multiplier_tolerance;
   // All problems are computed before the first test: a drop at an early problem wastes the later ones'
@@ -249,23 +250,31 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
     for (int c = 0; c < w.sign_end[l]; ++c) {
       const int q = w.sign_level[c], i = w.sign_row[c];
       char& decided = w.decided[q][i];
-      if (decided) continue;
+      if (decided == kDecidedFirm) continue;
       const double lam = w.lam_lex[q](i, col);
       const double signed_lam = w.sign_upper[c] ? lam : -lam;  // ≥ 0 when correct
       if (signed_lam < -wrong) {
-        if (w.held[q][i]) {  // the anti-cycling rule keeps it: its wrong sign is reported, not acted upon
-          decided = 1;
+        if (decided == kDecidedWeakly) {  // bound above by a multiplier within roundoff, wrong here
+          decided = kDecidedFirm;
+          ++w.weak_wrong_sign;
+        } else if (w.held[q][i]) {  // the anti-cycling rule keeps it: its wrong sign is reported, not acted upon
+          decided = kDecidedFirm;
           ++w.held_wrong_sign;
         } else if (-signed_lam > best) {
           best = -signed_lam;
           drop_level = q - hb;  // −1: a simple bound
           drop_row = i;
         }
-      } else if (signed_lam > (w.held[q][i] ? tol : decide)) {
+      } else if (signed_lam > decide) {
+        decided = kDecidedFirm;
+      } else if (signed_lam > tol && w.held[q][i]) {
         // A held row came back right after its drop: it binds, so a correct sign above the absolute
-        // tolerance decides it even where the relative test could not tell it from roundoff (2.5e-4
-        // next to multipliers of 1e5 on the walking controller's cycles).
-        decided = 1;
+        // tolerance keeps it active even where the relative test could not tell it from roundoff (2.5e-4
+        // next to multipliers of 1e5 on the walking controller's cycles). The problems below still read
+        // its sign: a weak binding above says nothing about them (vertex 74 at seed 9001 held five bounds
+        // on 1e-7 next to 4e4 and ended 1.4e5 above the optimum of the next problem, where they had
+        // wrong signs of 3.6e4).
+        decided = kDecidedWeakly;
       }
     }
     if (drop_level != -2) return;

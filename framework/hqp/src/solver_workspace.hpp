@@ -27,6 +27,12 @@ struct LevelFactor {
   int rank = 0;     ///< r_k
 };
 
+/// Decisions of the wrong-sign test (solver_multipliers.cpp): a row decided firmly stays active for every
+/// problem below; one decided weakly (a held row on a correct sign within roundoff) stays active, and the
+/// problems below still read its sign.
+constexpr char kDecidedWeakly = 1;
+constexpr char kDecidedFirm = 2;
+
 /// Most pivots the last level by blocks keeps as variables (solver_blocks.cpp).
 constexpr int kMaxHubs = 8;
 
@@ -136,7 +142,7 @@ struct SolverWorkspace {
   Eigen::VectorXd g;                     // nv_cap gradient
   Eigen::VectorXd ytmp;                  // max(rows_cap, nv_cap): a row scratch, and the last level's pivots
   std::vector<Eigen::MatrixXd> lam_lex;  // per hierarchy level: multipliers of its rows (rows x problem level)
-  std::vector<std::vector<char>> decided;// per hierarchy level: row had a nonzero correct-sign multiplier
+  std::vector<std::vector<char>> decided;// per hierarchy level: 0, kDecidedWeakly or kDecidedFirm
   // Anti-cycling (solver_cycling.cpp): per hierarchy level (0 = bounds when present), row dropped since the
   // last progress, row held (dropped since then and active again at a full step without progress: not
   // dropped again until the next progress), and drops per row in this solve (the cap's reason).
@@ -149,6 +155,7 @@ struct SolverWorkspace {
   std::vector<char> level_satisfied;  // per general level at the current full step: residuals at roundoff
   bool have_best = false;
   int held_wrong_sign = 0;  // held rows whose first significant multiplier had the wrong sign (last test)
+  int weak_wrong_sign = 0;  // held rows kept on a correct sign within roundoff, wrong in a problem below
 
   // outputs
   std::vector<Eigen::VectorXd> viol;     // per hierarchy level (bounds first when present)

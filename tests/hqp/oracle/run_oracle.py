@@ -33,6 +33,9 @@ ACTIVE_TOL = 1e-9
 # Runs that disagreed with a cascade not certified down to the deciding level and were accepted because
 # stride-hqp's x passes the first-order test on every level (their deciding levels).
 FIRST_ORDER_ACCEPTED = []
+# Runs lower than a certified cascade on their deciding level whose x passes the first-order test on every
+# level (the cascade's certificate holds to its solver's accuracy only).
+BETTER_ACCEPTED = []
 
 
 def run_tool(tool, path, cold):
@@ -67,14 +70,16 @@ def check(h, result, oracle, tol, x_tol, unique):
     if k is not None:
         worse = 'worse' if mine[k] > oracle['norms'][k] else 'better'
         reason = 'level %d: |v|^2 = %.17g, cascade %.17g (stride-hqp %s)' % (k, mine[k], oracle['norms'][k], worse)
-        if all(oracle['certified'][:k + 1]):
+        if all(oracle['certified'][:k + 1]) and worse == 'worse':
             return reason
-        # The cascade cannot vouch for this level or one above it (the levels below rest on those): stride-
-        # hqp's point is judged by its own first-order certificate on every level instead (first_order.py).
+        # The cascade cannot vouch for this level or one above it (the levels below rest on those), or
+        # stride-hqp is lower than a certified cascade (a KKT certificate to cvxopt's accuracy: 1.6e-8 of a
+        # level of 4e5 seen): stride-hqp's point is judged by its own first-order certificate on every
+        # level instead (first_order.py).
         failing = first_order.first_failing_level(h, x)
         if failing is not None:
             return reason + ', and its x fails the first-order test on level %d' % failing
-        FIRST_ORDER_ACCEPTED.append(k)
+        (FIRST_ORDER_ACCEPTED if not all(oracle['certified'][:k + 1]) else BETTER_ACCEPTED).append(k)
     if unique:
         err = np.max(np.abs(x - oracle['x'])) if x.size else 0.0
         if err > x_tol * (1.0 + np.max(np.abs(oracle['x']))):
@@ -186,8 +191,10 @@ def main():
         args.family, len(files), total, runs['cold'], runs['warm'], runs['perturbed'], time.time() - t0))
     print('agree: %d runs; disagree: %d runs (%d files); cascade failed: %d files; cascade KKT-certified on '
           'every level: %d of %d files; agreeing by the first-order test where the cascade is not certified: '
-          '%d runs' % (total - len(failures), len(failures), len(set(f[0] for f in failures)), len(oracle_errors),
-                       len(files) - len(oracle_errors) - uncertified, len(files), len(FIRST_ORDER_ACCEPTED)))
+          '%d runs; lower than a certified cascade and first-order certified: %d runs' % (
+              total - len(failures), len(failures), len(set(f[0] for f in failures)), len(oracle_errors),
+              len(files) - len(oracle_errors) - uncertified, len(files), len(FIRST_ORDER_ACCEPTED),
+              len(BETTER_ACCEPTED)))
     for name, mode, reason, result, oracle in failures[:50]:
         print('  DISAGREE %s [%s]: %s' % (name, mode, reason))
     for name, err in oracle_errors:

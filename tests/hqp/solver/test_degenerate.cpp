@@ -244,5 +244,51 @@ TEST(HqpSolverDegenerate, TheFirstOrderTestDescendsWhereHeldRowsHidABetterOptimu
     EXPECT_NEAR(mine[k], oracle[k], 1e-8 * (1.0 + oracle[k])) << "level " << k;
 }
 
+/// Cold and warm from the file's guesses (the generator's), both to the cascade's optimum or below it
+/// (lexicographically, to 1e-8 of each level: a KKT certificate holds to cvxopt's accuracy), with the
+/// KKT conditions of the solver's own point.
+void expectAtTheCascadesOptimum(const std::string& file, bool warm, SolveInfo& info) {
+  LexlsExtras extras;
+  Hierarchy h = readLexls(std::string(STRIDE_HQP_TEST_DATA) + "/" + file, &extras);
+  ASSERT_TRUE(extras.solution.has_value());
+  Solver s;
+  s.reserve(h);
+  Eigen::VectorXd x = warm && extras.sol_guess ? *extras.sol_guess : Eigen::VectorXd::Zero(h.n);
+  info = s.solve(h, x, warm);
+  EXPECT_EQ(info.status, SolveStatus::Solved);
+  EXPECT_EQ(info.held_wrong_sign, 0);
+  expectKkt(h, s, x, 1e-7);
+  const std::vector<double> mine = levelNormsAt(h, x), oracle = levelNormsAt(h, *extras.solution);
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const double tol = 1e-8 * (1.0 + oracle[k]);
+    EXPECT_LE(mine[k], oracle[k] + tol) << file << " level " << k;
+    if (mine[k] < oracle[k] - tol) break;  // lower here: the levels below are not compared
+  }
+}
+
+/// Vertex-family file 74 at seed 9001 once ended Solved with no held row, level 4 549 692 instead of
+/// 403 888: five held bounds kept on correct-sign multipliers of 1e-7 next to 4e4 were decided for every
+/// problem below, where their signs were wrong by up to 3.6e4. Decided weakly, their wrong sign below runs
+/// the first-order test, which descends.
+TEST(HqpSolverDegenerate, ARowHeldOnARoundoffMultiplierIsReadByTheProblemsBelow) {
+  for (bool warm : {false, true}) {
+    SolveInfo info;
+    expectAtTheCascadesOptimum("vertex_seed9001_0074_with_solution.dat", warm, info);
+    EXPECT_GE(info.descents, 1) << (warm ? "warm" : "cold");
+  }
+}
+
+/// Vertex-family file 208 at seed 7001 once ended with two rows held on a wrong sign, level 6 at 4.12
+/// instead of 3.71: level 5's objective (0.0741, at its optimum) moved by up to 3e-12 between working sets,
+/// above a roundoff bound of 1e-12 of the level, so every later full step read as worse and the holds
+/// piled up. With 1e-10 of the level, no hold is needed.
+TEST(HqpSolverDegenerate, RoundoffOfALevelAtItsOptimumIsNoLossOfProgress) {
+  for (bool warm : {false, true}) {
+    SolveInfo info;
+    expectAtTheCascadesOptimum("vertex_seed7001_0208_with_solution.dat", warm, info);
+    EXPECT_EQ(info.descents, 0) << (warm ? "warm" : "cold");
+  }
+}
+
 }  // namespace
 }  // namespace stride::hqp::test
