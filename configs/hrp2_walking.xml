@@ -78,6 +78,10 @@
       <term name="cop_centering" type="cop_centering" weight="12.247"/>
       <!-- eq. 22: humoto wpg04's CoP-velocity gain √0.05. -->
       <term name="cop_velocity" type="cop_velocity" weight="0.2236"/>
+      <!-- Holds the robot's place where no task moves it (walk_in_place switches it on): the midpoints of
+           consecutive previewed footsteps at the soles' midpoint of its first cycle. Weight 20: 60 s of walking in
+           place drift 1 cm (25 cm without, 2 cm at 10, 0.3 cm at 40), push limits unchanged (docs/balance.md). -->
+      <term name="anchor" type="footstep_anchor" weight="20" active="false"/>
       <!-- The last level leaves the internal forces between the feet in double support free (8 wrench
            variables); least cone coefficients and moments at 1e-3 pick them without bending the motion. -->
       <term name="wrenches" type="wrench_regularization" weight="1e-3"/>

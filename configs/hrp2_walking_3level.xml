@@ -46,6 +46,8 @@
       <term name="swing_foot_jerk" type="swing_foot_jerk" weight="0.01"/>
       <term name="cop_centering" type="cop_centering" weight="12.247"/>
       <term name="cop_velocity" type="cop_velocity" weight="0.2236"/>
+      <!-- The robot's place, as in hrp2_walking.xml (walk_in_place switches it on). -->
+      <term name="anchor" type="footstep_anchor" weight="20" active="false"/>
       <!-- The last level leaves the internal forces between the feet in double support free (8 wrench
            variables); least cone coefficients and moments at 1e-3 pick them without bending the motion. -->
       <term name="wrenches" type="wrench_regularization" weight="1e-3"/>

@@ -32,6 +32,7 @@ stride_add_plugin(stride_walking
     src/plugin/preview_component.cpp
     src/plugin/preview_terms.cpp
     src/plugin/swing_terms.cpp
+    src/plugin/anchor_term.cpp
     src/plugin/register.cpp
   LINK stride_walking_preview stride::plugin_interfaces tinyxml2::tinyxml2)
 

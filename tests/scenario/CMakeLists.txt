@@ -107,6 +107,16 @@ stride_scenario_test(NAME scenario_walk_in_place_ideal SCENARIO walk_in_place.xm
   CHECKS "fell=false" "steps_taken>4" "feet_drift_m<0.05" "base_drift_m<0.05" "cop_inside_support_ratio>=0.99"
          "violated_cycles.whole_body==0")
 
+# Standing still means standing still: 60 s of walking in place (its footstep anchor on) on both engines
+# (ODE: ~16 s of wall clock). The feet where they last stood, the CoM over the last gait cycle: within 2 cm
+# of where they started (25 cm without the anchor; docs/balance.md, "Standing still").
+foreach(engine ideal ode)
+  stride_scenario_test(NAME scenario_walk_in_place_60s_${engine} SCENARIO walk_in_place.xml ENGINE ${engine}
+    DURATION 60
+    CHECKS "fell=false" "steps_taken>70" "feet_drift_m<0.02" "com_drift_m<0.02" "cop_inside_support_ratio>=0.99"
+           "violated_cycles.whole_body==0")
+endforeach()
+
 # The paper's own 3-level hierarchy (configs/hrp2_walking_3level.xml: the same terms on the paper's
 # levels, bounds as general rows among the dynamics) drives Test 2 and walking in place, whole runs, on both
 # engines (ODE: ~5 s of wall clock each). Its degenerate first level made the solver cycle (docs/hqp-solver.md,

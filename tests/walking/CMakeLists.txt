@@ -26,7 +26,7 @@ gtest_discover_tests(stride_walking_alloc_tests PROPERTIES LABELS controller)
 
 # The walking plugin (stride_walking) through the Controller: terms vs the library maps, components.
 if(TARGET stride_walking AND TARGET stride_core)
-  add_executable(stride_walking_plugin_tests test_plugin_terms.cpp test_planned_footsteps.cpp)
+  add_executable(stride_walking_plugin_tests test_plugin_terms.cpp test_planned_footsteps.cpp test_anchor_term.cpp)
   target_link_libraries(stride_walking_plugin_tests PRIVATE stride_core stride_walking_preview
     stride::plugin_interfaces GTest::gtest_main stride_compile_options)
   target_compile_definitions(stride_walking_plugin_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

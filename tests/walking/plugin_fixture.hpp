@@ -3,6 +3,7 @@
 #pragma once
 
 #include <stride/core/controller.hpp>
+#include <stride/core/robot_model.hpp>
 #include <stride/walking/preview.hpp>
 #include <stride/walking/step_schedule.hpp>
 
@@ -58,5 +59,32 @@ inline std::string previewOnlyXml() {
 </stride>
 )";
 }
+
+/// The library preview for the controller's state at schedule time t (the oracle).
+struct Oracle {
+  stride::walking::StepSchedule schedule;
+  stride::walking::PreviewHorizon horizon;
+  stride::walking::PointMassPreview preview{16};
+  stride::walking::PreviewInput input;
+  Oracle(const core::RobotModel& robot, double t) {
+    schedule.reserve(horizon);
+    schedule.horizon(t, horizon);
+    const auto& d = robot.data();
+    const auto& m = robot.model();
+    const Eigen::Vector2d l = d.frame_translation[m.frameId("l_sole")].head<2>();
+    const Eigen::Vector2d r = d.frame_translation[m.frameId("r_sole")].head<2>();
+    input.com_position = d.com.head<2>();
+    input.com_velocity.setZero();
+    input.com_height = d.com.z();
+    if (horizon.now.support_step == 0) {
+      input.support_position = 0.5 * (l + r);
+      input.first_step_on_ground = r - input.support_position;  // footstep 1 = right (left swings first)
+    } else {
+      input.support_position = horizon.now.support_foot == stride::walking::Foot::Left ? l : r;
+    }
+    input.previous_support_position = input.support_position;
+    preview.update(horizon, input);
+  }
+};
 
 }  // namespace stride::walking::testing

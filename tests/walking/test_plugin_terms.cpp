@@ -55,33 +55,6 @@ LevelRows extract(const stride::hqp::GeneralLevel& L, int first, int count, cons
   return r;
 }
 
-/// The library preview for the controller's state at schedule time t (the oracle).
-struct Oracle {
-  sw::StepSchedule schedule;
-  sw::PreviewHorizon horizon;
-  sw::PointMassPreview preview{16};
-  sw::PreviewInput input;
-  Oracle(const sc::RobotModel& robot, double t) {
-    schedule.reserve(horizon);
-    schedule.horizon(t, horizon);
-    const auto& d = robot.data();
-    const auto& m = robot.model();
-    const Eigen::Vector2d l = d.frame_translation[m.frameId("l_sole")].head<2>();
-    const Eigen::Vector2d r = d.frame_translation[m.frameId("r_sole")].head<2>();
-    input.com_position = d.com.head<2>();
-    input.com_velocity.setZero();
-    input.com_height = d.com.z();
-    if (horizon.now.support_step == 0) {
-      input.support_position = 0.5 * (l + r);
-      input.first_step_on_ground = r - input.support_position;  // footstep 1 = right (left swings first)
-    } else {
-      input.support_position = horizon.now.support_foot == sw::Foot::Left ? l : r;
-    }
-    input.previous_support_position = input.support_position;
-    preview.update(horizon, input);
-  }
-};
-
 class WalkingTerms : public ::testing::TestWithParam<double> {};
 
 TEST_P(WalkingTerms, RowsAreTheLibraryMaps) {
@@ -90,7 +63,7 @@ TEST_P(WalkingTerms, RowsAreTheLibraryMaps) {
   const sc::RobotState s = c.initialState();
   c.assemble(s, t);
   const auto& robot = c.component<sc::RobotModel>("robot");
-  Oracle o(robot, t);
+  sw::testing::Oracle o(robot, t);
   const sw::PointMassPreview& p = o.preview;
   const int N = 16, nv = robot.model().nv;
   const Columns k = columns(c);

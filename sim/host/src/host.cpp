@@ -164,6 +164,16 @@ struct TargetSpan {
   double error_at_end = 0, min_error = std::numeric_limits<double>::infinity(), min_error_time = 0;
 };
 
+/// |mean of the last `window_cycles` samples − the first sample| (NaN without samples): a walk that sways
+/// around a place does not count, a walk away from it does.
+double windowDrift(const std::vector<Eigen::Vector2d>& xy, double window_cycles) {
+  if (xy.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t window = std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(window_cycles)), 1, xy.size());
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (std::size_t i = xy.size() - window; i < xy.size(); ++i) mean += xy[i];
+  return (mean / static_cast<double>(window) - xy.front()).norm();
+}
+
 double tiltOf(const Eigen::Matrix3d& R) { return std::acos(std::clamp(R(2, 2), -1.0, 1.0)); }
 
 }  // namespace
@@ -322,8 +332,9 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   std::size_t next_set = 0;
   double last_target_change = 0.0;
   std::vector<TargetSpan> targets;
-  std::vector<Eigen::Vector2d> base_xy;  // floating-base origin per cycle (base_drift_m)
+  std::vector<Eigen::Vector2d> base_xy, com_xy;  // floating-base origin and CoM per cycle (*_drift_m)
   base_xy.reserve(static_cast<std::size_t>(cycles));
+  com_xy.reserve(static_cast<std::size_t>(cycles));
   Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   std::vector<double> air_time(feet.size(), 0.0);
   std::vector<bool> was_in_contact(feet.size(), true), contact(feet.size(), false);
@@ -536,6 +547,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       }
     }
     base_xy.push_back(state.q.head<2>());
+    com_xy.push_back(com.head<2>());
     if (k == 0) {
       for (const auto& c : last_contact) feet_start += c;
       feet_start /= static_cast<double>(feet.size());
@@ -681,15 +693,9 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   Eigen::Vector2d feet_end = Eigen::Vector2d::Zero();
   for (const auto& c : last_contact) feet_end += c;
   feet_end /= static_cast<double>(std::max<std::size_t>(feet.size(), 1));
-  // Base drift: the floating base's start against its mean over the last drift_window of the run.
-  double base_drift = std::numeric_limits<double>::quiet_NaN();
-  if (!base_xy.empty()) {
-    const std::size_t window = std::clamp<std::size_t>(
-        static_cast<std::size_t>(std::lround(sc.outputs.drift_window / period)), 1, base_xy.size());
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (std::size_t i = base_xy.size() - window; i < base_xy.size(); ++i) mean += base_xy[i];
-    base_drift = (mean / static_cast<double>(window) - base_xy.front()).norm();
-  }
+  // Base and CoM drift: the start against the mean over the last drift_window of the run.
+  const double base_drift = windowDrift(base_xy, sc.outputs.drift_window / period);
+  const double com_drift = windowDrift(com_xy, sc.outputs.drift_window / period);
   sum.cycles = k;
   sum.simulated_time = static_cast<double>(k) * period;
   sum.cycle_ms = stats(cycle_ms);
@@ -734,7 +740,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     js << "],\n";
     js << "  \"steps_taken\": " << sum.steps_taken << ",\n";
     js << "  \"feet_drift_m\": " << num((feet_end - feet_start).norm()) << ",\n";
-    js << "  \"base_drift_m\": " << num(base_drift) << ",\n  \"drift_window_s\": " << num(sc.outputs.drift_window) << ",\n";
+    js << "  \"base_drift_m\": " << num(base_drift) << ",\n  \"com_drift_m\": " << num(com_drift)
+     << ",\n  \"drift_window_s\": " << num(sc.outputs.drift_window) << ",\n";
     js << "  \"footsteps\": [";
     for (std::size_t i = 0; i < footsteps.size(); ++i)
       js << (i ? ", " : "") << "{\"foot\": " << jsonString(sc.outputs.feet[static_cast<std::size_t>(footsteps[i][3])])

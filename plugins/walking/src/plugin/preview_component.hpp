@@ -48,13 +48,14 @@ class PreviewComponent final : public core::Component {
   /// World position and yaw of the current support footstep (j = 0).
   const Eigen::Vector2d& supportPosition() const { return support_position_; }
   double supportYaw() const { return support_yaw_; }
+  /// World position of foot f's sole frame, measured this cycle (xy) [m].
+  Eigen::Vector2d solePosition(Foot f) const;
   /// The measured CoM state this cycle (world).
   const Eigen::Vector3d& comPosition() const { return com_; }
   const Eigen::Vector3d& comVelocity() const { return com_velocity_; }
 
  private:
   void trackSupport(const GaitState& g);
-  Eigen::Vector2d solePosition(Foot f) const;
   double soleYaw(Foot f) const;
 
   core::RobotModel& robot_;

@@ -13,4 +13,5 @@ STRIDE_PLUGIN(registry) {
       "point_mass_preview", "condensed point-mass preview (eq. 10-14): blocks com_acc, cop, footsteps");
   registerPreviewTerms(registry);
   registerSwingTerms(registry);
+  registerAnchorTerm(registry);
 }

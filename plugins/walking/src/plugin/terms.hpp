@@ -6,4 +6,5 @@
 namespace stride::walking::plugin {
 void registerPreviewTerms(core::PluginRegistry& registry);
 void registerSwingTerms(core::PluginRegistry& registry);
+void registerAnchorTerm(core::PluginRegistry& registry);
 }  // namespace stride::walking::plugin
