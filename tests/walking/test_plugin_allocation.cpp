@@ -31,4 +31,17 @@ TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWhileWalking) {
                         << n.first_cycle << " in the first)";
 }
 
+/// Walking in place as walk_in_place.xml sets it up: the hand off, the footstep anchor on.
+TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWithTheFootstepAnchor) {
+  namespace sc = stride::core;
+  sc::Controller c(std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking.xml");
+  c.setActive("hand", false);
+  c.setActive("anchor", true);
+  sc::RobotState s = c.initialState();
+  const auto n = stride::testing::countUpdateAllocations(c, s, 1.8, 0.005);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  EXPECT_EQ(n.later, 0) << "heap allocations inside Controller::update after the first cycle ("
+                        << n.first_cycle << " in the first)";
+}
+
 }  // namespace
