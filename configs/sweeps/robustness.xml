@@ -19,6 +19,14 @@
     </variant>
     <variant name="mass10"><perturb key="mass" value="0.1"/><perturb key="seed" value="1"/></variant>
     <variant name="latency1"><perturb key="latency" value="1"/></variant>
+    <!-- The same delays with the controller told of them (<latency periods="1">: it plans for the state one
+         period ahead). -->
+    <variant name="mass10_latency1_compensated" hierarchy="hrp2_walking_latency1.xml">
+      <perturb key="mass" value="0.1"/><perturb key="latency" value="1"/><perturb key="seed" value="1"/>
+    </variant>
+    <variant name="latency1_compensated" hierarchy="hrp2_walking_latency1.xml">
+      <perturb key="latency" value="1"/>
+    </variant>
     <variant name="friction05"><perturb key="friction" value="0.5"/></variant>
     <variant name="sensing_noise">
       <perturb key="q_noise" value="0.001"/><perturb key="v_noise" value="0.01"/><perturb key="seed" value="1"/>

@@ -263,3 +263,13 @@ TEST(ConfigInclude, SecondHierarchyIsRefused) {
                              ConfigErrorKind::DuplicateName, 3);
   EXPECT_TRUE(contains(e.what(), "a second <hierarchy>")) << e.what();
 }
+
+TEST(ConfigErrors, LatencyNeedsARobotThatPredictsItsState) {
+  // toyHeader() has 8 lines; <latency> is line 9.
+  const std::string xml = toyHeader() + "  <latency periods=\"1\"/>\n" +
+                          "  <hierarchy>\n    <level name=\"goals\">\n"
+                          "      <term name=\"g\" type=\"toy_target\" variable=\"qdd\" target=\"0 0 0\"/>\n"
+                          "    </level>\n  </hierarchy>\n</stride>\n";
+  const auto e = configError("latency_toy.xml", xml, ConfigErrorKind::InvalidValue, 9);
+  EXPECT_TRUE(contains(e.what(), "type 'toy_robot' does not")) << e.what();
+}

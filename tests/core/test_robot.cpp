@@ -2,6 +2,7 @@
 // description's default posture as initial state, state-size errors reported as a Fallback, damping safe value.
 #include <stride/core/controller.hpp>
 #include <stride/core/robot_model.hpp>
+#include <stride/model/configuration.hpp>
 
 #include "test_util.hpp"
 
@@ -10,7 +11,7 @@ using stride::core::test::writeFile;
 
 namespace {
 
-std::string robotXml(const std::string& frame, const std::string& policy = "last") {
+std::string robotXml(const std::string& frame, const std::string& policy = "last", const std::string& extra = "") {
   std::string target;
   for (int i = 0; i < 36; ++i) {
     if (i) target += ' ';
@@ -19,7 +20,7 @@ std::string robotXml(const std::string& frame, const std::string& policy = "last
   return std::string("<stride>\n  <plugins path=\"") + STRIDE_TEST_PLUGIN_DIR +
          "\"><library name=\"stride_toy\"/></plugins>\n"
          "  <robot description=\"" STRIDE_TEST_ROBOTS_DIR "/hrp2/hrp2.robot.xml\" damping=\"4\"/>\n"
-         "  <failure policy=\"" + policy + "\"/>\n"
+         "  <failure policy=\"" + policy + "\"/>\n" + extra +
          "  <hierarchy>\n    <level name=\"a\">\n"
          "      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" frame=\"" + frame + "\" target=\"" + target + "\"/>\n"
          "    </level>\n  </hierarchy>\n</stride>\n";
@@ -79,4 +80,86 @@ TEST(RobotModel, ComputesTheModelTermsOfTheState) {
   // At rest, the bias of the equations of motion is gravity alone: h_z of the base = m g.
   EXPECT_NEAR(robot.data().h[2], 58.0 * 9.81, 1e-6);
   EXPECT_THROW(c.component<RobotModel>("blocks"), ConfigError);
+}
+
+// ---- latency compensation (<latency periods>) ----------------------------------------------------------
+
+namespace {
+
+/// The hierarchy above, told that its commands act `periods` control periods late (line 4).
+std::string latencyXml(const std::string& periods) {
+  return robotXml("r_hand", "last", "  <latency periods=\"" + periods + "\"/>\n");
+}
+
+}  // namespace
+
+TEST(RobotModelLatency, TheFirstCycleSeesTheMeasuredState) {
+  Controller c(writeFile("hrp2_latency_first.xml", latencyXml("2")));
+  RobotState s = c.initialState();
+  s.v.setConstant(0.1);
+  c.update(s, 0.0);
+  const auto& robot = c.component<RobotModel>("robot");
+  EXPECT_EQ(robot.state().q, s.q);
+  EXPECT_EQ(robot.state().v, s.v);
+}
+
+/// The toy target commands q̈ = 0 on the base and 0.5 on every joint. Two periods ahead, before a second
+/// command was given, both periods execute the first one: for the joints the closed form of a constant
+/// acceleration, q + 2T v + ½ q̈ (2T)², v + 2T q̈; the base, at rest, stays.
+TEST(RobotModelLatency, TheControllerPlansForTheStatePredictedUnderItsCommands) {
+  Controller c(writeFile("hrp2_latency.xml", latencyXml("2")));
+  RobotState s = c.initialState();
+  s.v.tail(30).setConstant(0.1);
+  const double T = 0.005;
+  c.update(s, 0.0);
+  ASSERT_NEAR(c.value("qdd")[10], 0.5, 1e-12);
+  const auto& r = c.update(s, T);
+  ASSERT_EQ(r.status, CycleStatus::Solved) << r.message;
+  EXPECT_DOUBLE_EQ(r.time, T);  // the result keeps the measured instant
+  const auto& robot = c.component<RobotModel>("robot");
+  const RobotState& p = robot.state();
+  for (int j = 7; j < 37; ++j) EXPECT_NEAR(p.q[j], s.q[j] + 2 * T * 0.1 + 0.5 * 0.5 * (2 * T) * (2 * T), 1e-14) << j;
+  for (int j = 6; j < 36; ++j) EXPECT_NEAR(p.v[j], 0.1 + 2 * T * 0.5, 1e-14) << j;
+  EXPECT_LT((p.q.head(7) - s.q.head(7)).norm(), 1e-15);
+  EXPECT_LT(p.v.head(6).norm(), 1e-15);
+}
+
+/// Once commands were given every cycle, period i ahead executes the command of `periods − i` cycles ago:
+/// with a different command each cycle the prediction is the sum over them, checked against the model's own
+/// integrate() step by step.
+TEST(RobotModelLatency, EachPeriodAheadExecutesTheCommandGivenThatManyCyclesBefore) {
+  Controller c(writeFile("hrp2_latency_order.xml", latencyXml("2")));
+  const RobotState s = c.initialState();
+  const double T = 0.005;
+  std::vector<Eigen::VectorXd> given;
+  const char* targets[] = {"0.5", "-0.25", "1.0"};
+  for (int k = 0; k < 3; ++k) {
+    std::string target;
+    for (int i = 0; i < 36; ++i) target += std::string(i ? " " : "") + (i < 6 ? "0.1" : targets[k]);
+    c.setParameterText("t", "target", target);
+    c.update(s, k * T);
+    given.emplace_back(c.value("qdd"));
+  }
+  // Cycle 2 planned for the state two periods on: commands 0 then 1 executed over them.
+  const auto& robot = c.component<RobotModel>("robot");
+  Eigen::VectorXd q = s.q, v = s.v;
+  for (int k = 0; k < 2; ++k) {
+    q = stride::integrate(robot.model(), q, T * v + 0.5 * T * T * given[static_cast<std::size_t>(k)], 1.0);
+    v += T * given[static_cast<std::size_t>(k)];
+  }
+  EXPECT_LT((robot.state().q - q).norm(), 1e-14);
+  EXPECT_LT((robot.state().v - v).norm(), 1e-14);
+  EXPECT_GT((robot.state().q - s.q).norm(), 1e-6);  // it did move
+}
+
+TEST(RobotModelLatency, PeriodsOutsideZeroToEightAreRefusedWithTheLine) {
+  for (const std::string bad : {"-1", "9", "one"}) {
+    try {
+      Controller c(writeFile("hrp2_latency_bad.xml", latencyXml(bad)));
+      ADD_FAILURE() << "no error for periods=" << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.where().line, 5) << e.what();
+      EXPECT_NE(std::string(e.what()).find("periods"), std::string::npos) << e.what();
+    }
+  }
 }

@@ -31,6 +31,18 @@ TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWhileWalking) {
                         << n.first_cycle << " in the first)";
 }
 
+/// With latency compensation (the state predicted one period ahead each cycle).
+TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWithLatencyCompensation) {
+  namespace sc = stride::core;
+  sc::Controller c(std::string(STRIDE_SOURCE_DIR) + "/configs/sweeps/hrp2_walking_latency1.xml");
+  c.setActive("hand", false);
+  sc::RobotState s = c.initialState();
+  const auto n = stride::testing::countUpdateAllocations(c, s, 1.8, 0.005);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  EXPECT_EQ(n.later, 0) << "heap allocations inside Controller::update after the first cycle ("
+                        << n.first_cycle << " in the first)";
+}
+
 /// Walking in place as walk_in_place.xml sets it up: the hand off, the footstep anchor on.
 TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWithTheFootstepAnchor) {
   namespace sc = stride::core;

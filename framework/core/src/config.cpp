@@ -263,12 +263,19 @@ class Parser {
         doc.failure.tolerance = realAttr(f, e, path, "tolerance", doc.failure.tolerance);
         if (doc.failure.critical_levels < 0 || doc.failure.tolerance < 0)
           fail(ConfigErrorKind::InvalidValue, f, e, path, "critical_levels and tolerance must be >= 0");
+      } else if (name == "latency") {
+        checkAttributes(f, e, path, {"periods"});
+        doc.latency.where = at(f, e, path);
+        doc.latency.periods = intAttr(f, e, path, "periods", doc.latency.periods);
+        if (doc.latency.periods < 0 || doc.latency.periods > LatencyDecl::max_periods)
+          fail(ConfigErrorKind::InvalidValue, f, e, path,
+               "periods must be between 0 and " + std::to_string(LatencyDecl::max_periods) + " (control periods)");
       } else if (name == "override") {
         applyOverride(f, e, path);
       } else {
         fail(ConfigErrorKind::UnknownElement, f, e, path,
              "<" + name + "> is not a Stride element; expected one of <include>, <plugins>, <robot>, <components>, "
-             "<hierarchy>, <solver>, <failure>, <override>");
+             "<hierarchy>, <solver>, <failure>, <latency>, <override>");
       }
     }
   }

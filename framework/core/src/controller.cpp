@@ -281,7 +281,7 @@ void Controller::Impl::postSolve() {
   }
   have_prev = true;
   if (logger) {
-    logger->beginCycle(in.time);
+    logger->beginCycle(result.time);  // the measured instant (in.time is later under latency compensation)
     for (std::size_t i = 0; i < signals.size(); ++i)
       logger->record(static_cast<int>(i), signals[i].data.head(signals[i].size));
     logger->endCycle();
@@ -295,6 +295,13 @@ const CycleResult& Controller::update(const RobotState& state, double time) {
   s.in.time = time;
   s.in.dt = s.index == 0 ? 0.0 : time - s.last_time;
   s.in.index = s.index;
+  // Latency compensation: the command reaches the robot `periods` control periods from now; plan it for the
+  // state and time it will act at, predicted with the commands the robot executes until then.
+  if (const int periods = s.doc.latency.periods; periods > 0 && s.index > 0 &&
+                                                 s.robot->predict(state, periods, s.in.dt, s.predicted)) {
+    s.in.state = &s.predicted;
+    s.in.time = time + periods * s.in.dt;
+  }
   s.result = CycleResult{};
   s.result.index = s.index;
   s.result.time = time;

@@ -399,6 +399,15 @@ void Controller::Impl::build() {
     }
   }
 
+  if (doc.latency.periods > 0) {
+    if (!robot || !robot->predicts())
+      throw ConfigError(ConfigErrorKind::InvalidValue, doc.latency.where,
+                        std::string("<latency periods> needs a <robot> whose component predicts its state") +
+                            (robot ? " (type '" + robot_slot->decl.type + "' does not)" : " (the hierarchy has none)"));
+    predicted.q.setZero(robot->nq());
+    predicted.v.setZero(robot->nv());
+  }
+
   // 4. Terms, level by level.
   for (const auto& ld : doc.levels) {
     LevelInfo level;

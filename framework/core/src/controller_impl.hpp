@@ -75,6 +75,7 @@ struct Controller::Impl {
 
   CycleInput in;
   RobotState state_copy;
+  RobotState predicted;  // the state `<latency periods>` ahead (latency compensation)
   double last_time = 0.0;
   long index = 0;
   CycleResult result;

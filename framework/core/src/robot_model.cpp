@@ -1,5 +1,7 @@
 #include <stride/core/robot_model.hpp>
 
+#include <stride/core/config.hpp>
+
 #include <stride/model/configuration.hpp>
 #include <stride/model/cycle_terms.hpp>
 #include <stride/model/urdf.hpp>
@@ -99,6 +101,9 @@ RobotModel::RobotModel(SetupContext& ctx) : damping_(ctx.param<double>("damping"
   }
   data_ = std::make_unique<stride::Data>(*model_);
   qdd_ = ctx.declareVariable("qdd", model_->nv, model_->nv);
+  commanded_.assign(LatencyDecl::max_periods, Eigen::VectorXd::Zero(model_->nv));
+  step_.setZero(model_->nv);
+  q_next_.setZero(model_->nq);
 }
 
 RobotModel::~RobotModel() = default;
@@ -135,6 +140,29 @@ std::vector<std::string> RobotModel::frameNames() const {
   std::vector<std::string> names;
   for (const auto& f : model_->frames) names.push_back(f.name);
   return names;
+}
+
+void RobotModel::afterSolve(const CycleInput&, const Solution& solution) {
+  commanded_[static_cast<std::size_t>(next_)] = solution.value(qdd_);
+  next_ = (next_ + 1) % LatencyDecl::max_periods;
+  given_ = std::min(given_ + 1, LatencyDecl::max_periods);
+}
+
+bool RobotModel::predict(const RobotState& measured, int periods, double dt, RobotState& out) const {
+  out.q = measured.q;
+  out.v = measured.v;
+  if (given_ == 0) return false;
+  const int size = LatencyDecl::max_periods;
+  for (int i = 0; i < periods; ++i) {
+    // Period i from now executes the command given `periods − i` cycles ago (the oldest one kept if older).
+    const int back = std::min(periods - i, given_);
+    const Eigen::VectorXd& qdd = commanded_[static_cast<std::size_t>((next_ - back + size) % size)];
+    step_ = dt * out.v + (0.5 * dt * dt) * qdd;
+    stride::integrate(*model_, out.q, step_, 1.0, q_next_);
+    out.q = q_next_;
+    out.v += dt * qdd;
+  }
+  return true;
 }
 
 RobotState RobotModel::initialState() const {

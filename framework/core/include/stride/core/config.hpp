@@ -50,6 +50,14 @@ struct SolverDecl {
   Location where;
 };
 
+/// `<latency>`: how many control periods after the state was measured its command reaches the robot. The
+/// controller predicts the state that far ahead with its own last commands (Controller::update).
+struct LatencyDecl {
+  static constexpr int max_periods = 8;
+  int periods = 0;  ///< 0 = the command acts at once; at most max_periods
+  Location where;
+};
+
 /// `<failure>`: what the controller does when the solver fails or hits its cap (see controller.hpp).
 struct FailureDecl {
   std::string policy = "last";     ///< "last" or "safe"
@@ -70,6 +78,7 @@ struct ConfigDocument {
   std::vector<LevelDecl> levels;
   SolverDecl solver;
   FailureDecl failure;
+  LatencyDecl latency;
 };
 
 /// Reads a hierarchy file, its includes, and applies its overrides. Throws ConfigError with file:line and

@@ -29,6 +29,21 @@ class RobotInterface {
   virtual std::vector<std::string> frameNames() const = 0;
   /// The state the robot starts in (e.g. half-sitting at rest).
   virtual RobotState initialState() const = 0;
+
+  /// Latency compensation (`<latency periods>` of the hierarchy file, Controller::update): whether predict()
+  /// is implemented. A hierarchy that asks for it with a robot that cannot is refused at load time.
+  virtual bool predicts() const { return false; }
+  /// `out` = `measured` advanced by `periods` control periods of `dt` under the commands the robot will
+  /// execute meanwhile: the ones it was given in the last `periods` cycles, oldest first (the oldest one it
+  /// has where fewer were given), each held over its period. `out` has the sizes of `measured`. Returns
+  /// false when no command was given yet (`out` = `measured`). No allocation.
+  virtual bool predict(const RobotState& measured, int periods, double dt, RobotState& out) const {
+    (void)periods;
+    (void)dt;
+    out.q = measured.q;
+    out.v = measured.v;
+    return false;
+  }
 };
 
 }  // namespace stride::core

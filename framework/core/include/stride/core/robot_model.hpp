@@ -11,6 +11,8 @@
 ///   frame some plugin asked for with useFrame(): data.frame_jacobian[f] (6×nv, [linear; angular],
 ///   world-aligned at the frame origin) and data.frame_bias[f] (J̇_f q̇).
 /// Its safe value for the `safe` failure policy is q̈ = −damping · v.
+/// For latency compensation it keeps the q̈ of its last commands and predicts the state under them:
+/// v ← v + q̈ dt, q ← q ⊕ (v dt + q̈ dt²/2) per period (RobotInterface::predict).
 ///
 /// A plugin uses it through a Component-type parameter:
 /// \code
@@ -23,6 +25,7 @@
 /// \endcode
 #pragma once
 
+#include <stride/core/cycle.hpp>
 #include <stride/core/object.hpp>
 #include <stride/core/robot.hpp>
 #include <stride/model/data.hpp>
@@ -64,6 +67,7 @@ class RobotModel final : public Component, public RobotInterface {
   // Component
   void update(const CycleInput& in) override;
   void safeValue(const VariableRef& block, const CycleInput& in, Eigen::Ref<Eigen::VectorXd> out) const override;
+  void afterSolve(const CycleInput& in, const Solution& solution) override;
 
   // RobotInterface
   int nq() const override { return model_->nq; }
@@ -71,6 +75,8 @@ class RobotModel final : public Component, public RobotInterface {
   bool hasFrame(std::string_view name) const override;
   std::vector<std::string> frameNames() const override;
   RobotState initialState() const override;
+  bool predicts() const override { return true; }
+  bool predict(const RobotState& measured, int periods, double dt, RobotState& out) const override;
 
  private:
   std::unique_ptr<stride::Model> model_;
@@ -82,6 +88,10 @@ class RobotModel final : public Component, public RobotInterface {
   Param<double> damping_;
   VariableHandle qdd_;
   const RobotState* state_ = nullptr;
+  // Latency compensation: q̈ of the last commands (a ring, newest at commanded_[(next_ + size − 1) % size]).
+  std::vector<Eigen::VectorXd> commanded_;
+  int next_ = 0, given_ = 0;
+  mutable Eigen::VectorXd step_, q_next_;
   std::string name_;
   Location where_;
 };
