@@ -6,54 +6,44 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 int* volatile sink = nullptr;  // volatile: the compiler cannot elide the new/delete pair
-}  // namespace
 
-namespace {
+namespace sc = stride::core;
+
+/// Walks 1.8 s (standing start, first swing 0.2-0.9 s, second from 1.0 s) on `file` (in configs/) with the
+/// terms switched as given, and expects no allocation after the first cycle.
+void expectNoAllocationWhileWalking(const std::string& file, const std::vector<std::pair<std::string, bool>>& active) {
+  sc::Controller c(std::string(STRIDE_SOURCE_DIR) + "/configs/" + file);
+  for (const auto& [term, on] : active) c.setActive(term, on);
+  sc::RobotState s = c.initialState();
+  const auto n = stride::testing::countUpdateAllocations(c, s, 1.8, 0.005);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  EXPECT_EQ(n.later, 0) << "heap allocations inside Controller::update after the first cycle (" << n.first_cycle
+                        << " in the first)";
+}
 
 TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWhileWalking) {
-  namespace sc = stride::core;
-  sc::Controller c(std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking.xml");
-  c.setActive("hand", false);
-  sc::RobotState s = c.initialState();
   {
     stride::testing::AllocationCounter counter;
     sink = new int(3);
     delete sink;
     ASSERT_EQ(counter.count(), 1);
   }
-  // Standing start, first swing (0.2-0.9 s), second swing from 1.0 s.
-  const auto n = stride::testing::countUpdateAllocations(c, s, 1.8, 0.005);
-  ASSERT_FALSE(::testing::Test::HasFailure());
-  EXPECT_EQ(n.later, 0) << "heap allocations inside Controller::update after the first cycle ("
-                        << n.first_cycle << " in the first)";
+  expectNoAllocationWhileWalking("hrp2_walking.xml", {{"hand", false}});
 }
 
 /// With latency compensation (the state predicted one period ahead each cycle).
 TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWithLatencyCompensation) {
-  namespace sc = stride::core;
-  sc::Controller c(std::string(STRIDE_SOURCE_DIR) + "/configs/sweeps/hrp2_walking_latency1.xml");
-  c.setActive("hand", false);
-  sc::RobotState s = c.initialState();
-  const auto n = stride::testing::countUpdateAllocations(c, s, 1.8, 0.005);
-  ASSERT_FALSE(::testing::Test::HasFailure());
-  EXPECT_EQ(n.later, 0) << "heap allocations inside Controller::update after the first cycle ("
-                        << n.first_cycle << " in the first)";
+  expectNoAllocationWhileWalking("sweeps/hrp2_walking_latency1.xml", {{"hand", false}});
 }
 
 /// Walking in place as walk_in_place.xml sets it up: the hand off, the footstep anchor on.
 TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWithTheFootstepAnchor) {
-  namespace sc = stride::core;
-  sc::Controller c(std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking.xml");
-  c.setActive("hand", false);
-  c.setActive("anchor", true);
-  sc::RobotState s = c.initialState();
-  const auto n = stride::testing::countUpdateAllocations(c, s, 1.8, 0.005);
-  ASSERT_FALSE(::testing::Test::HasFailure());
-  EXPECT_EQ(n.later, 0) << "heap allocations inside Controller::update after the first cycle ("
-                        << n.first_cycle << " in the first)";
+  expectNoAllocationWhileWalking("hrp2_walking.xml", {{"hand", false}, {"anchor", true}});
 }
 
 }  // namespace
