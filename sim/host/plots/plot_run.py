@@ -5,7 +5,7 @@ Writes, in OUT_DIR:
   top_view.png   footstep rectangles, CoM, hand and target paths seen from above (the paper's Fig. 3)
   x_time.png     x of target, hand, current support and CoM velocity against time, pushes marked (Fig. 4)
   y_time.png     the same for y (Fig. 5)
-  solver.png     solver time and active-set iterations per cycle (Fig. 2)
+  solver.png     solver time and active-set iterations per cycle (Fig. 2), their histograms beside
 """
 import csv
 import json
@@ -140,7 +140,13 @@ def main(out):
         plt.close(fig)
 
     # Solver time and iterations.
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
+    # Per cycle on the left (the paper's Fig. 2), the distribution over the run on the right (log counts:
+    # the rare slow cycles are what a real-time loop must bound).
+    fig, axes = plt.subplots(2, 2, figsize=(11, 5.5), gridspec_kw={"width_ratios": [4, 1]})
+    (a1, h1), (a2, h2) = axes
+    a2.sharex(a1)
+    h1.sharey(a1)
+    h2.sharey(a2)
     a1.plot(t, num("ms_solve"), color="tab:blue", linewidth=0.7, label="solve")
     a1.plot(t, num("ms_total"), color="tab:gray", linewidth=0.5, alpha=0.7, label="whole cycle")
     a1.set_ylabel("time [ms]")
@@ -154,6 +160,18 @@ def main(out):
     a2.set_xlabel("time [s]")
     a2.grid(True, linewidth=0.3)
     mark_pushes(a2, summary)
+    solve = [v for v in num("ms_solve") if math.isfinite(v)]
+    iterations = [v for v in num("iterations") if math.isfinite(v)]
+    if solve:
+        h1.hist(solve, bins=50, orientation="horizontal", color="tab:blue", log=True)
+    if iterations:
+        h2.hist(iterations, bins=range(0, int(max(iterations)) + 2), orientation="horizontal", color="tab:green",
+                log=True)
+    h1.set_title("cycles", fontsize=9)
+    h2.set_xlabel("cycles (log)")
+    for h in (h1, h2):
+        h.grid(True, linewidth=0.3)
+        h.tick_params(labelleft=False)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "solver.png"), dpi=110)
     plt.close(fig)
