@@ -71,7 +71,9 @@ class FootstepBoundsTerm final : public Term {
 };
 
 /// value(v) = target rows of an affine preview map: A v = −b (equalities). Shared by eq. 14, 21, 22.
-template <const AffineRows& (PointMassPreview::*Map)() const>
+/// `Terminal`: the map has 2 rows (the horizon's end), else 2 per sample (2N). A flag rather than a
+/// comparison of Map in a constant expression, which GCC does not fold under -fsanitize=undefined.
+template <const AffineRows& (PointMassPreview::*Map)() const, bool Terminal>
 class PreviewEquality final : public Term {
  public:
   static void declare(ParameterSchema& s) { declarePreview(s); }
@@ -88,7 +90,7 @@ class PreviewEquality final : public Term {
 
  private:
   static int maxRows(const PreviewComponent& p) {
-    if constexpr (Map == &PointMassPreview::capturability) return 2;
+    if constexpr (Terminal) return 2;
     else return 2 * p.preview().samples();
   }
   const PreviewComponent& p_;
@@ -100,11 +102,11 @@ void registerPreviewTerms(PluginRegistry& r) {
   r.addTerm<CopBoundsTerm>("cop_bounds", "eq. 11: previewed CoP inside the support sole (simple bounds on cop, foot frames)");
   r.addTerm<FootstepBoundsTerm>("footstep_bounds",
                                 "eq. 12: footstep displacement inside its box relative to the previous foot (simple bounds on footsteps)");
-  r.addTerm<PreviewEquality<&PointMassPreview::capturability>>(
+  r.addTerm<PreviewEquality<&PointMassPreview::capturability, true>>(
       "capturability", "eq. 14: terminal capturability of the preview, dc_N + ddc_N / omega = 0 (2 rows)");
-  r.addTerm<PreviewEquality<&PointMassPreview::copCentering>>(
+  r.addTerm<PreviewEquality<&PointMassPreview::copCentering, false>>(
       "cop_centering", "eq. 21: previewed CoP at the sole centre, in foot frames (2N rows)");
-  r.addTerm<PreviewEquality<&PointMassPreview::copVelocity>>(
+  r.addTerm<PreviewEquality<&PointMassPreview::copVelocity, false>>(
       "cop_velocity", "eq. 22: previewed CoP velocity (z_k - z_{k-1}) / T_k = 0, world (2N rows)");
 }
 
