@@ -23,6 +23,14 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 # Warnings and optimisation flags for every target of ours (not for third-party code).
+# AddressSanitizer + UndefinedBehaviorSanitizer on everything this build compiles (`./stride test --sanitize`,
+# its own build folder; docs/reliability.md). Debian's GCC runtimes (libasan8, libubsan1).
+option(STRIDE_SANITIZE "Build with -fsanitize=address,undefined (a test build, not for timing)" OFF)
+if(STRIDE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_library(stride_compile_options INTERFACE)
 target_compile_options(stride_compile_options INTERFACE -Wall -Wextra -Wpedantic)
 if(STRIDE_NATIVE)

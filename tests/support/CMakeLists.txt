@@ -1,4 +1,4 @@
-# Test support (no tests of its own). stride_test_allocation_counter: a malloc-family interposer with a
+# Test support (no tests of its own but the sanitizer canaries). stride_test_allocation_counter: a malloc-family interposer with a
 # scoped counter. Linking it into a test program replaces that program's allocator entry points, so link it
 # only into programs of their own that exist to count allocations.
 add_library(stride_test_allocation_counter STATIC allocation_counter.cpp)
@@ -10,3 +10,14 @@ add_library(stride_test_hrp2 STATIC hrp2.cpp)
 target_include_directories(stride_test_hrp2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stride_test_hrp2 PUBLIC stride_model PRIVATE stride_compile_options)
 target_compile_definitions(stride_test_hrp2 PRIVATE STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
+
+# The sanitizer build proves its checks fire: known-bad code, each report expected in the output.
+if(STRIDE_SANITIZE)
+  add_executable(stride_sanitizer_canary sanitizer_canary.cpp)
+  add_test(NAME sanitizer_catches_heap_overflow COMMAND stride_sanitizer_canary heap)
+  set_tests_properties(sanitizer_catches_heap_overflow PROPERTIES LABELS sanitize
+    PASS_REGULAR_EXPRESSION "AddressSanitizer: heap-buffer-overflow")
+  add_test(NAME sanitizer_catches_signed_overflow COMMAND stride_sanitizer_canary overflow)
+  set_tests_properties(sanitizer_catches_signed_overflow PROPERTIES LABELS sanitize
+    PASS_REGULAR_EXPRESSION "runtime error: signed integer overflow")
+endif()

@@ -1,5 +1,5 @@
 // The malloc-family interposer and the scoped counter, in one object file: a program that uses
-// AllocationCounter links this object, and with it the interposer.
+// AllocationCounter links this object, and with it the interposer (under AddressSanitizer: its hooks).
 #include "stride/testing/allocation_counter.hpp"
 
 #include <atomic>
@@ -8,14 +8,6 @@
 #include <cstdio>
 #include <cstdlib>
 
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void __libc_free(void*);
-}
-
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<long> allocations{0};
@@ -23,6 +15,26 @@ void count() {
   if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer the allocator is the sanitizer's, and a second malloc would bypass its checks:
+// count through the hooks its runtime calls on every allocation instead (sanitizer/allocator_interface.h,
+// not installed by Debian's GCC 12, hence the declaration).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void onMalloc(const volatile void*, std::size_t) { count(); }
+void onFree(const volatile void*) {}
+[[maybe_unused]] const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(onMalloc, onFree);
+}  // namespace
+#else
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+}
 
 extern "C" {
 void* malloc(std::size_t n) {
@@ -52,6 +64,8 @@ int posix_memalign(void** out, std::size_t a, std::size_t n) {
 }
 void free(void* p) { __libc_free(p); }
 }
+
+#endif
 
 namespace stride::testing {
 
