@@ -14,6 +14,8 @@ target_compile_definitions(stride_test_hrp2 PRIVATE STRIDE_HRP2_URDF="${PROJECT_
 # The sanitizer build proves its checks fire: known-bad code, each report expected in the output.
 if(STRIDE_SANITIZE)
   add_executable(stride_sanitizer_canary sanitizer_canary.cpp)
+  # UBSan's object-size check would catch the heap read first; the canary is for AddressSanitizer's report.
+  target_compile_options(stride_sanitizer_canary PRIVATE -fno-sanitize=object-size)
   add_test(NAME sanitizer_catches_heap_overflow COMMAND stride_sanitizer_canary heap)
   set_tests_properties(sanitizer_catches_heap_overflow PROPERTIES LABELS sanitize
     PASS_REGULAR_EXPRESSION "AddressSanitizer: heap-buffer-overflow")

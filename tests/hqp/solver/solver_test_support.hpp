@@ -159,11 +159,12 @@ inline void expectKkt(const Hierarchy& h, const Solver& s, const Eigen::VectorXd
       const int q = k + hb;
       if (q > l) break;
       const GeneralLevel& lev = h.levels[k];
-      const auto lam = s.lexicographicMultipliers(q).col(l);
+      // A copy: .col() of the Ref returned by value would outlive it (AddressSanitizer: stack-use-after-scope).
+      const Eigen::VectorXd lam = s.lexicographicMultipliers(q).col(l);
       g += lev.A.topLeftCorner(lev.rows, h.n).transpose() * lev.weight.head(lev.rows).cwiseProduct(lam);
     }
     if (hb) {
-      const auto lam = s.lexicographicMultipliers(0).col(l);
+      const Eigen::VectorXd lam = s.lexicographicMultipliers(0).col(l);
       for (int i = 0; i < h.bounds.count; ++i) g[h.bounds.index[i]] += lam[i];
     }
     EXPECT_LT(g.cwiseAbs().maxCoeff(), tol * scale * 10.0) << "stationarity of problem " << l;
