@@ -6,6 +6,10 @@ foreach(broken throws no_entry abi unresolved segfault)
   stride_add_plugin(stride_broken_${broken} SOURCES plugins/broken_${broken}.cpp
     OUTPUT_DIRECTORY ${fixture_dir} NO_INSTALL)
 endforeach()
+if(STRIDE_SANITIZE)
+  # The fixture's null store must crash, not stop at UndefinedBehaviorSanitizer's report.
+  target_compile_options(stride_broken_segfault PRIVATE -fno-sanitize=undefined)
+endif()
 set(fixtures stride_toy stride_broken_throws stride_broken_no_entry stride_broken_abi stride_broken_unresolved
   stride_broken_segfault)
 
@@ -18,7 +22,13 @@ function(stride_core_test name)
     STRIDE_TEST_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
     STRIDE_CHECK_EXE="$<TARGET_FILE:stride-check>")
   add_dependencies(${name} ${fixtures} stride-check)
-  gtest_discover_tests(${name} PROPERTIES LABELS plugins DISCOVERY_TIMEOUT 60)
+  set(env "")
+  if(STRIDE_SANITIZE)
+    # stride-check reports a plugin that crashes from its own signal handler: AddressSanitizer's must not
+    # take the signal first.
+    set(env ENVIRONMENT "ASAN_OPTIONS=handle_segv=0:detect_leaks=1:strict_string_checks=1")
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS plugins ${env} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 stride_core_test(test_core_parameters test_parameters.cpp)
@@ -40,5 +50,6 @@ add_test(NAME core_sdk_out_of_tree
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/sdk
     -DEXAMPLE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/sdk_example
     -DGENERATOR=${CMAKE_GENERATOR}
+    -DSANITIZE=${STRIDE_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_test.cmake)
 set_tests_properties(core_sdk_out_of_tree PROPERTIES LABELS plugins TIMEOUT 600)

@@ -13,8 +13,15 @@ run("install (needs the whole build)" ${CMAKE_COMMAND} --install ${BUILD_DIR} --
 if(NOT EXISTS ${prefix}/lib/cmake/stride/strideConfig.cmake)
   message(FATAL_ERROR "no strideConfig.cmake in ${prefix}/lib/cmake/stride")
 endif()
+# A sanitized framework needs a sanitized program (the sanitizer's runtime must come first).
+set(sanitize_flags "")
+if(SANITIZE)
+  set(sanitize_flags "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+      "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined")
+endif()
 run("configure example" ${CMAKE_COMMAND} -S ${EXAMPLE_DIR} -B ${WORK_DIR}/build -G ${GENERATOR}
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DSTRIDE_ROBOTS_DIR=${EXAMPLE_DIR}/../../../robots)
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DSTRIDE_ROBOTS_DIR=${EXAMPLE_DIR}/../../../robots
+    ${sanitize_flags})
 run("build example" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j 2)
 run("run example" ${WORK_DIR}/build/check_posture ${WORK_DIR}/build/posture.xml)
 message(STATUS "${last_output}")
