@@ -28,6 +28,17 @@ inline std::string writeConfig(const std::string& name, const std::string& xml) 
   return path.string();
 }
 
+/// The message of the error loading `xml` (written as `name`) raises; a test failure and "" when none.
+inline std::string loadError(const std::string& name, const std::string& xml) {
+  try {
+    core::Controller c(writeConfig(name, xml));
+  } catch (const core::Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << name << ": expected a load error";
+  return "";
+}
+
 /// The walking plugin alone on the HRP-2 model: bounds / swing coupling / capturability / objectives.
 inline std::string previewOnlyXml() {
   return R"(<?xml version="1.0"?>

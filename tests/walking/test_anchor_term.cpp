@@ -106,15 +106,10 @@ TEST(FootstepAnchorDefault, SwitchedOnAgainItTakesWhereTheRobotStandsThen) {
 }
 
 TEST(FootstepAnchorDefault, APositionOfThreeNumbersIsRefusedWithItsFile) {
-  try {
-    sc::Controller c(sw::testing::writeConfig("anchor_bad.xml", anchorXml("position=\"1 2 3\"")));
-    FAIL() << "expected an error";
-  } catch (const sc::Error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("anchor_bad.xml"), std::string::npos) << m;
-    EXPECT_NE(m.find("position"), std::string::npos) << m;
-    EXPECT_NE(m.find("2 numbers"), std::string::npos) << m;
-  }
+  const std::string m = sw::testing::loadError("anchor_bad.xml", anchorXml("position=\"1 2 3\""));
+  EXPECT_NE(m.find("anchor_bad.xml"), std::string::npos) << m;
+  EXPECT_NE(m.find("position"), std::string::npos) << m;
+  EXPECT_NE(m.find("2 numbers"), std::string::npos) << m;
 }
 
 }  // namespace

@@ -196,14 +196,9 @@ TEST(WalkingComponents, SoleRectangleParameterOverridesTheDescription) {
 TEST(WalkingComponents, BadParametersAreLocated) {
   std::string xml = sw::testing::previewOnlyXml();
   xml.replace(xml.find("type=\"step_schedule\""), 20, "type=\"step_schedule\" first_swing=\"middle\"");
-  try {
-    sc::Controller c(sw::testing::writeConfig("bad.xml", xml));
-    FAIL() << "expected a ConfigError";
-  } catch (const sc::Error& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("first_swing"), std::string::npos) << m;
-    EXPECT_NE(m.find("bad.xml"), std::string::npos) << m;
-  }
+  const std::string m = sw::testing::loadError("bad.xml", xml);
+  EXPECT_NE(m.find("first_swing"), std::string::npos) << m;
+  EXPECT_NE(m.find("bad.xml"), std::string::npos) << m;
 }
 
 }  // namespace
