@@ -34,7 +34,7 @@ stride_add_plugin(stride_walking
     src/plugin/swing_terms.cpp
     src/plugin/anchor_term.cpp
     src/plugin/register.cpp
-  LINK stride_walking_preview stride::plugin_interfaces tinyxml2::tinyxml2)
+  LINK stride_walking_balance stride::plugin_interfaces tinyxml2::tinyxml2)
 
 # stride-jstar (build/bin): J* of a hierarchy's walking model, read through the core's Controller.
 if(TARGET stride_core)

@@ -136,6 +136,81 @@ TEST(RecoverableImpulse, OneStepCapturePointBoundWithABoxOfLandingPositions) {
   EXPECT_NEAR(mw * G * f.x_max, 4.2, 0.1);
 }
 
+TEST(RecoverableImpulse, StepTimingAdaptationLandsAsEarlyAsTheBoundsAllow) {
+  // The one-step bound above with the touchdown allowed to come earlier: τ ∈ {0.6, 0.55, …, 0.3} (the
+  // nominal 0.6 s, advances of 0.05 s, τ_min = 0.3 s). x and y are independent (rectangular boxes), so a
+  // state is recoverable at τ iff both axes are: with G(τ) = (1 − e^{−ωT_d})/(ωT_d) e^{−ωτ},
+  //   −a + G x_min ≤ ξ₀ₓ − p₀ₓ ≤ a + G x_max,   −b + G·0.19 ≤ ξ₀_y − p₀_y ≤ b + G·0.30.
+  // G grows as τ shrinks. A push toward the swing side (+y) is best caught by the earliest touchdown,
+  // G(τ_min). A push toward the stance side (−y) needs the least offset G·0.19: the nominal τ stays the
+  // limit. Along ±x an earlier touchdown widens the x bound but needs the capture point nearer the
+  // landing side, G(τ)·0.19 ≤ b + δ_y: the limit is at the earliest τ that the lateral state allows.
+  sw::WalkingModel m = model(2.0);
+  m.adaptation.enabled = true;
+  m.adaptation.min_remaining = 0.3;
+  m.adaptation.resolution = 0.05;
+  sw::RecoveryProblem p(m);
+  const Eigen::Vector2d delta(0.004, 0.002);
+  const sw::WalkState s = standing(m, 1.5, delta);
+  const double w = omega(m), mw = m.mass * w, a = m.preview.cop.single_half_length, b = m.preview.cop.single_half_width;
+  const sw::FootstepBounds& f = m.preview.footsteps;
+  const auto G = [&](double tau) { return landingGain(w, m.timing.double_support, tau); };
+  double along_x = 0.0;  // the largest G among the timings the lateral state allows
+  for (int k = 0; k <= 6; ++k)
+    if (G(0.6 - 0.05 * k) * f.lateral_min <= b + delta.y()) along_x = std::max(along_x, G(0.6 - 0.05 * k));
+  ASSERT_GT(along_x, G(0.6));  // some advance is possible along x, not all of them
+  ASSERT_LT(along_x, G(0.3));
+  expectBisected(jstar(p, s, 0), mw * (a + along_x * f.x_max - delta.x()), "+x");
+  expectBisected(jstar(p, s, 180), mw * (a - along_x * f.x_min + delta.x()), "-x");
+  expectBisected(jstar(p, s, 90), mw * (b + G(0.3) * f.lateral_max - delta.y()), "+y");
+  expectBisected(jstar(p, s, 270), mw * (b - G(0.6) * f.lateral_min + delta.y()), "-y");
+  // Toward the swing side the earliest touchdown adds 11.7 N·s to the fixed timing's 12.2 N·s.
+  EXPECT_NEAR(mw * (b + G(0.6) * f.lateral_max), 12.2, 0.1);
+  EXPECT_NEAR(mw * (G(0.3) - G(0.6)) * f.lateral_max, 11.7, 0.1);
+}
+
+TEST(RecoverableImpulse, RecoverChoosesTheSmallestAdvanceThatIsFeasible) {
+  // A push toward the swing side (+y) that needs G(τ) ≥ G(0.42 s): the touchdown must come 0.18 s early
+  // at least, so of the advances 0.05, 0.10, … the first feasible one is 0.20 s; with J just below the
+  // nominal limit no advance is made; at fixed timing recover() is check(). An advanced state keeps its
+  // support step.
+  sw::WalkingModel m = model(2.0);
+  m.adaptation.enabled = true;
+  sw::RecoveryProblem p(m);
+  const sw::WalkState s = standing(m, 1.5, Eigen::Vector2d::Zero());
+  const double w = omega(m), mw = m.mass * w, b = m.preview.cop.single_half_width, Td = m.timing.double_support;
+  const double y_max = m.preview.footsteps.lateral_max;
+  const Eigen::Vector2d needs_042(0.0, mw * (b + landingGain(w, Td, 0.42) * y_max) - 1e-3);
+  const sw::Recovery r = p.recover(s, needs_042, 0.0);
+  EXPECT_TRUE(r.feasible);
+  EXPECT_NEAR(r.advance, 0.20, 1e-12);
+  EXPECT_EQ(r.checks, 1 + 4);
+  EXPECT_FALSE(p.check(sw::advancedState(p.schedule(), s, 0.15), needs_042, 0.0).feasible);
+  const sw::WalkState advanced = sw::advancedState(p.schedule(), s, 0.2);
+  EXPECT_EQ(advanced.gait.support_step, s.gait.support_step);
+  EXPECT_NEAR(advanced.gait.step_remaining, 0.4, 1e-12);
+  const Eigen::Vector2d nominal_limit(0.0, mw * (b + landingGain(w, Td, 0.6) * y_max) - 1e-3);
+  const sw::Recovery kept = p.recover(s, nominal_limit, 0.0);
+  EXPECT_TRUE(kept.feasible);
+  EXPECT_EQ(kept.advance, 0.0);
+  EXPECT_EQ(kept.checks, 1);
+  // Beyond every timing: infeasible after trying them all (the least residual reported).
+  const sw::Recovery none = p.recover(s, 2.0 * needs_042, 0.0);
+  EXPECT_FALSE(none.feasible);
+  EXPECT_EQ(none.checks, 1 + 6);
+  EXPECT_GT(none.advance, 0.0);
+  sw::WalkingModel fixed = model(2.0);
+  sw::RecoveryProblem pf(fixed);
+  const sw::Recovery at_fixed = pf.recover(s, needs_042, 0.0);
+  EXPECT_FALSE(at_fixed.feasible);
+  EXPECT_EQ(at_fixed.advance, 0.0);
+  EXPECT_EQ(at_fixed.checks, 1);
+  // With less than min_remaining left before touchdown the timing is not touched.
+  const sw::WalkState late = standing(m, 1.85, Eigen::Vector2d::Zero());
+  ASSERT_LT(late.gait.step_remaining, m.adaptation.min_remaining);
+  EXPECT_EQ(p.recover(late, needs_042, 0.0).checks, 1);
+}
+
 TEST(RecoverableImpulse, InsideTheTouchdownFreezeTheLandingPointIsFixed) {
   // Same schedule at t = 2.07: 0.03 s before touchdown, inside the 0.05 s freeze. Δp̂₁ is fixed, so the
   // one-step bound of the previous test holds with the box shrunk to the frozen point Δ (τ = 0.03 s):

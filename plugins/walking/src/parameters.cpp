@@ -54,6 +54,21 @@ double touchdownFreezeFrom(const ParameterSource& s) {
   return freeze;
 }
 
+StepTimingAdaptation stepTimingAdaptationFrom(const ParameterSource& s) {
+  StepTimingAdaptation a;
+  const std::string mode = s.text("step_timing");
+  if (mode == "adaptive") a.enabled = true;
+  else if (mode != "fixed") s.fail("step_timing must be 'fixed' or 'adaptive', got '" + mode + "'");
+  a.min_remaining = s.real("min_step_remaining");
+  a.resolution = s.real("timing_resolution");
+  const double freeze = touchdownFreezeFrom(s);
+  if (!(a.min_remaining > freeze))
+    s.fail("min_step_remaining (" + std::to_string(a.min_remaining) + " s) must exceed touchdown_freeze (" +
+           std::to_string(freeze) + " s): the timing is chosen before the landing point is frozen");
+  if (!(a.resolution > 0.0)) s.fail("timing_resolution must be > 0");
+  return a;
+}
+
 double comHeightFrom(const ParameterSource& s) {
   const double h = s.real("com_height");
   if (h < 0.0) s.fail("com_height must be >= 0 (0 = measured)");

@@ -101,6 +101,7 @@ void NominalWalk::step() {
   s.com_acceleration = v.head<2>();
   s.support = in.support_position;
   s.previous_support = in.previous_support_position;
+  s.yaw = model_.yaw;
   s.first_step_on_ground = in.first_step_on_ground;
   s.frozen = in.freeze_next_step;
   s.frozen_next_step = in.frozen_next_step;
@@ -170,6 +171,7 @@ void RecoveryProblem::updatePreview(const WalkState& s, const Eigen::Vector2d& c
   input_.com_velocity = com_velocity;
   input_.support_position = s.support;
   input_.previous_support_position = s.previous_support;
+  input_.support_yaw = input_.previous_support_yaw = s.yaw;
   input_.first_step_on_ground = s.first_step_on_ground;
   input_.freeze_next_step = s.frozen;
   input_.frozen_next_step = s.frozen_next_step;
@@ -207,6 +209,41 @@ Feasibility RecoveryProblem::check(const WalkState& s, const Eigen::Vector2d& im
   return f;
 }
 
+void RecoveryProblem::setComHeight(double com_height) {
+  if (!(com_height > 0.0)) throw std::invalid_argument("RecoveryProblem::setComHeight: c_z must be > 0");
+  model_.com_height = input_.com_height = com_height;
+}
+
+WalkState advancedState(const StepSchedule& schedule, const WalkState& s, double advance) {
+  WalkState a = s;
+  a.time = s.time + advance;
+  a.gait = schedule.state(a.time);
+  return a;
+}
+
+Recovery RecoveryProblem::recover(const WalkState& s, const Eigen::Vector2d& impulse, double pulse) {
+  Recovery r;
+  r.best = check(s, impulse, pulse);
+  r.checks = 1;
+  r.feasible = r.best.feasible;
+  const StepTimingAdaptation& a = model_.adaptation;
+  const double room = s.gait.step_remaining - a.min_remaining;  // the most the touchdown may come earlier
+  if (r.feasible || !a.enabled || s.gait.phase != Phase::Single || s.frozen || !(room > 0.0)) return r;
+  for (int k = 1;; ++k) {
+    const double on_grid = k * a.resolution;
+    const double advance = room - on_grid < 1e-9 ? room : on_grid;  // the grid's roundoff is not a candidate
+    const Feasibility f = check(advancedState(schedule_, s, advance), impulse, pulse);
+    ++r.checks;
+    if (f.feasible || f.residual < r.best.residual) {
+      r.best = f;
+      r.advance = advance;
+    }
+    if (f.feasible || advance >= room) break;
+  }
+  r.feasible = r.best.feasible;
+  return r;
+}
+
 Eigen::Vector2d pushCapturePoint(const Eigen::Vector2d& impulse, double pulse, double horizon, double mass,
                                  double omega) {
   const double wp = omega * pulse;
@@ -223,9 +260,9 @@ RecoverableImpulse recoverableImpulse(RecoveryProblem& problem, const WalkState&
   const Eigen::Vector2d d = direction.normalized();
   RecoverableImpulse r;
   const auto feasible = [&](double J) {
-    const Feasibility f = problem.check(s, J * d, pulse);
-    ++r.solves;
-    if (f.feasible) r.max_residual_feasible = std::max(r.max_residual_feasible, f.residual);
+    const Recovery f = problem.recover(s, J * d, pulse);
+    r.solves += f.checks;
+    if (f.feasible) r.max_residual_feasible = std::max(r.max_residual_feasible, f.best.residual);
     return f.feasible;
   };
   if (!feasible(0.0)) {

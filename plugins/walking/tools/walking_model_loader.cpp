@@ -117,6 +117,7 @@ LoadedModel loadWalkingModel(const std::string& hierarchy_file) {
   m.preview = previewParametersFrom(pp);
   m.touchdown_freeze = touchdownFreezeFrom(pp);
   m.com_height = comHeightFrom(pp);
+  m.adaptation = stepTimingAdaptationFrom(pp);
   if (!pp.text("heading_frame").empty())
     spdlog::warn("{}: '{}' turns its footsteps toward heading_frame; J* keeps the support's heading",
                  preview.where.str(), preview.name);

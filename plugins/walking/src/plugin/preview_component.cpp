@@ -2,6 +2,8 @@
 
 #include "context_parameters.hpp"
 
+#include <stride/model/model.hpp>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -40,6 +42,13 @@ void PreviewComponent::declare(ParameterSchema& s) {
   s.string("heading_frame").value("")
       .doc("extension: footstep headings turn toward this frame's yaw (e.g. torso), max_step_turn per step; "
            "empty = the paper's fixed orientation");
+  s.string("step_timing").value("fixed")
+      .doc("extension: fixed (the paper) or adaptive — the current step lands earlier when only a shorter "
+           "step has a recovery");
+  s.real("min_step_remaining").value(0.3).unit("s")
+      .doc("extension, adaptive timing: shortest time to touchdown an advance may leave (> touchdown_freeze)");
+  s.real("timing_resolution").value(0.05).unit("s")
+      .doc("extension, adaptive timing: spacing of the advances tried (the largest one is always tried)");
   s.real("max_step_turn").value(0.3).unit("rad").doc("extension: largest yaw change from one footstep to the next");
 }
 
@@ -59,6 +68,17 @@ PreviewComponent::PreviewComponent(SetupContext& ctx)
     heading_frame_ = static_cast<int>(robot_.useFrame(f));
   }
   max_step_turn_ = *ctx.param<double>("max_step_turn");
+  if (const StepTimingAdaptation a = stepTimingAdaptationFrom(ContextParameters(ctx)); a.enabled) {
+    WalkingModel m;
+    m.timing = schedule_.schedule().timing();
+    m.sampling = schedule_.schedule().sampling();
+    m.preview = parametersFrom(ctx);
+    m.com_height = com_height_ > 0.0 ? com_height_ : 1.0;  // measured ones are set at the first cycle
+    m.mass = totalMass(robot_.model());
+    m.touchdown_freeze = min_remaining_;
+    m.adaptation = a;
+    recovery_ = std::make_unique<RecoveryProblem>(m);
+  }
   if (!(max_step_turn_ >= 0.0)) ctx.fail("max_step_turn must be >= 0");
   for (int i = 0; i < 2; ++i) sole_frame_[static_cast<std::size_t>(i)] = robot_.useFrame(schedule_.surface(i).frame);
   for (auto& h : horizon_) schedule_.schedule().reserve(h);
@@ -80,6 +100,7 @@ PreviewComponent::PreviewComponent(SetupContext& ctx)
   // Every planned footstep, in landing order: world x, y [m] and the surface that lands there (0 left,
   // 1 right), 3K values (K changes with the phase). Lets a host tell which planned step a landing was.
   planned_footsteps_ = ctx.declareSignal("planned_footsteps", 3 * kmax, "m, m, surface");
+  touchdown_advance_ = ctx.declareSignal("touchdown_advance", 2, "s");
 }
 
 Eigen::Vector2d PreviewComponent::solePosition(Foot f) const {
@@ -115,17 +136,41 @@ void PreviewComponent::trackSupport(const GaitState& g) {
   support_step_ = g.support_step;
 }
 
+void PreviewComponent::adaptTiming() {
+  cycle_advance_ = 0.0;
+  const GaitState& g = horizon_[cur_].now;
+  if (g.phase != Phase::Single) return;
+  WalkState s;
+  s.time = schedule_.scheduleTime();
+  s.gait = g;
+  s.com_position = com_.head<2>();
+  s.com_velocity = com_velocity_.head<2>();
+  s.support = support_position_;
+  s.previous_support = input_.previous_support_position;
+  s.yaw = support_yaw_;
+  s.first_step_on_ground = input_.first_step_on_ground;
+  const Recovery r = recovery_->recover(s, Eigen::Vector2d::Zero(), 0.0);
+  if (r.advance <= 0.0) return;
+  schedule_.advance(r.advance);
+  horizon_[cur_] = schedule_.horizon();
+  cycle_advance_ = r.advance;
+}
+
 void PreviewComponent::update(const CycleInput&) {
   if (cycle_ > 0) cur_ = 1 - cur_;
   horizon_[cur_] = schedule_.horizon();  // same capacities: no allocation
-  shift_ = cycle_ > 0 ? StepSchedule::shift(horizon_[1 - cur_], horizon_[cur_]) : HorizonShift{};
-  const GaitState& g = horizon_[cur_].now;
   const stride::Data& d = robot_.data();
   const RobotState& s = robot_.state();
   com_ = d.com;
   com_velocity_.noalias() = d.com_jacobian * s.v;
-  if (com_height_ <= 0.0) com_height_ = com_.z();
-  trackSupport(g);
+  if (com_height_ <= 0.0) {
+    com_height_ = com_.z();
+    if (recovery_) recovery_->setComHeight(com_height_);
+  }
+  trackSupport(horizon_[cur_].now);
+  if (recovery_) adaptTiming();  // keeps the support step: an advance never passes the touchdown
+  shift_ = cycle_ > 0 ? StepSchedule::shift(horizon_[1 - cur_], horizon_[cur_]) : HorizonShift{};
+  const GaitState& g = horizon_[cur_].now;
   input_.com_position = com_.head<2>();
   input_.com_velocity = com_velocity_.head<2>();
   input_.com_height = com_height_;
@@ -209,6 +254,7 @@ void PreviewComponent::afterSolve(const CycleInput& in, const Solution& solution
     f(2) = surfaceOf(horizon_[cur_].step_foot[static_cast<std::size_t>(j - 1)]);
   }
   capture_point_.value() = com_.head<2>() + com_velocity_.head<2>() / p.omega();
+  touchdown_advance_.value() << cycle_advance_, schedule_.advanced();
   support_signal_.value() = support_position_;
 }
 

@@ -7,10 +7,12 @@
 #include <stride/core/plugin.hpp>
 #include <stride/core/robot_model.hpp>
 #include <stride/walking/preview.hpp>
+#include <stride/walking/recoverable_impulse.hpp>
 #include <stride/walking/step_heading.hpp>
 #include <stride/walking/swing_foot.hpp>
 
 #include <array>
+#include <memory>
 
 namespace stride::walking::plugin {
 
@@ -20,6 +22,10 @@ namespace stride::walking::plugin {
 ///   footsteps (2K)    Δp̂_j relative to the previous footstep, in its frame [m]; K changes with the phase
 /// Footstep positions: the current support is where the support sole frame was measured at its touchdown
 /// (the standing start: the middle of both soles); the yaw is the sole frame's yaw.
+/// Step-timing adaptation (step_timing = adaptive): before the rows are built, the walking model's
+/// feasibility from the measured CoM state is tested (RecoveryProblem::recover); when the nominal timing
+/// has no recovery and a shorter one does, the schedule's clock is advanced so the current touchdown
+/// comes that much earlier (never below min_step_remaining before touchdown).
 class PreviewComponent final : public core::Component {
  public:
   static void declare(core::ParameterSchema& s);
@@ -56,10 +62,11 @@ class PreviewComponent final : public core::Component {
 
  private:
   void trackSupport(const GaitState& g);
+  void adaptTiming();
   double soleYaw(Foot f) const;
 
   core::RobotModel& robot_;
-  const ScheduleComponent& schedule_;
+  ScheduleComponent& schedule_;
   std::array<FrameIndex, 2> sole_frame_{};
   std::array<PointMassPreview, 2> preview_;
   std::array<PreviewHorizon, 2> horizon_;
@@ -74,11 +81,14 @@ class PreviewComponent final : public core::Component {
   FrozenCubic frozen_cubic_;
   core::Param<double> step_height_, ground_height_;
   double min_remaining_;
+  std::unique_ptr<RecoveryProblem> recovery_;  // step-timing adaptation; null at fixed timing
+  double cycle_advance_ = 0.0;                  // advance of this cycle's touchdown [s]
   int heading_frame_ = -1;      // extension (step_heading.hpp): frame whose yaw the footsteps turn to; −1 = off
   double max_step_turn_ = 0.3;  // rad per footstep
   core::VariableHandle com_acc_, cop_, footsteps_;
   core::SignalHandle planned_cop_, next_footstep_, capture_point_, support_signal_;
-  core::SignalHandle planned_footsteps_;  // (x, y, surface) of footsteps 1..K, world
+  core::SignalHandle planned_footsteps_;
+  core::SignalHandle touchdown_advance_;  // (advance this cycle, sum of the advances) [s]  // (x, y, surface) of footsteps 1..K, world
   // Footstep tracking.
   int support_step_ = -1;
   Eigen::Vector2d support_position_ = Eigen::Vector2d::Zero();

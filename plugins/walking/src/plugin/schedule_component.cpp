@@ -104,7 +104,14 @@ ScheduleComponent::ScheduleComponent(SetupContext& ctx)
 }
 
 void ScheduleComponent::update(const CycleInput& in) {
-  time_ = std::max(0.0, in.time - *start_time_);
+  time_ = std::max(0.0, in.time - *start_time_) + advance_;
+  schedule_.horizon(time_, horizon_);
+}
+
+void ScheduleComponent::advance(double dt) {
+  if (!(dt >= 0.0)) throw std::invalid_argument("step_schedule: the clock only moves ahead, got " + std::to_string(dt));
+  advance_ += dt;
+  time_ += dt;
   schedule_.horizon(time_, horizon_);
 }
 

@@ -18,7 +18,8 @@ inline constexpr int kRightSurface = 1;
 constexpr int surfaceOf(Foot f) { return f == Foot::Left ? kLeftSurface : kRightSurface; }
 
 /// The step schedule of one controller. Each cycle: gait state and preview horizon at the cycle's time
-/// t_s = max(0, time − start_time). Support: both soles in the initial and transitional double supports,
+/// t_s = max(0, time − start_time) + advance, where advance is the sum of the clock advances that the
+/// step-timing adaptation made (0 at fixed timing). Support: both soles in the initial and transitional double supports,
 /// the support foot alone in single support.
 class ScheduleComponent final : public core::Component, public plugins::SupportState {
  public:
@@ -43,6 +44,11 @@ class ScheduleComponent final : public core::Component, public plugins::SupportS
   const GaitState& gait() const { return horizon_.now; }
   /// Schedule time of this cycle [s].
   double scheduleTime() const { return time_; }
+  /// Moves the schedule's clock `dt` ≥ 0 seconds ahead from this cycle on (the current touchdown comes
+  /// earlier, later phases keep their durations) and recomputes this cycle's horizon. No allocation.
+  void advance(double dt);
+  /// Sum of the advances so far [s].
+  double advanced() const { return advance_; }
 
  private:
   static StepTiming timingFrom(core::SetupContext& ctx);
@@ -53,6 +59,7 @@ class ScheduleComponent final : public core::Component, public plugins::SupportS
   std::array<plugins::ContactSurface, 2> surfaces_;
   core::Param<double> start_time_;
   double time_ = 0.0;
+  double advance_ = 0.0;
 };
 
 }  // namespace stride::walking::plugin

@@ -35,6 +35,9 @@ PreviewSampling previewSamplingFrom(const ParameterSource& s);
 PreviewParameters previewParametersFrom(const ParameterSource& s);
 /// `point_mass_preview`: touchdown_freeze [s] (> 0), the time before touchdown at which Δp̂₁ is frozen.
 double touchdownFreezeFrom(const ParameterSource& s);
+/// `point_mass_preview`: step_timing (fixed | adaptive), min_step_remaining (> touchdown_freeze) and
+/// timing_resolution (> 0) [s]: the step-timing adaptation of the extended model.
+StepTimingAdaptation stepTimingAdaptationFrom(const ParameterSource& s);
 /// `point_mass_preview`: com_height [m] (≥ 0; 0 = the CoM height measured at the first cycle).
 double comHeightFrom(const ParameterSource& s);
 

@@ -12,6 +12,10 @@
 ///    CoP box, terminal capturability (eq. 14) — as one level above the simple bounds; feasible iff that
 ///    level's residual ‖v‖ ≤ kFeasibilityTolerance.
 /// 3. J*(t, d, P) by bisection on J ∈ [0, J_max] (recoverableImpulse).
+/// 4. With step-timing adaptation (WalkingModel::adaptation), a state is recoverable when the nominal
+///    timing or one of the shortened ones is feasible (RecoveryProblem::recover); J* is then the limit of
+///    the extended model. The feasible J of each timing form an interval [0, J*_Δ] (convexity), so their
+///    union is [0, max_Δ J*_Δ] and the bisection still applies.
 ///
 /// A push of impulse J [N·s] along the unit world direction d on a mass m [kg]:
 ///  - P = 0 (impulse): Δċ = J d / m, the CoM position unchanged.
@@ -53,6 +57,7 @@ struct WalkingModel {
   Eigen::Vector2d right_sole = Eigen::Vector2d(0.0, -0.095);  ///< initial right sole origin, world [m]
   double yaw = 0.0;                 ///< yaw of the soles [rad] (every footstep keeps it, paper's fixed heading)
   PreviewObjectives objectives;     ///< objectives of the nominal loop (do not enter the feasibility test)
+  StepTimingAdaptation adaptation;  ///< off: the paper's fixed timing (the nominal walk never adapts)
 };
 
 /// The model at one schedule time: what the controller's preview would see there.
@@ -64,6 +69,7 @@ struct WalkState {
   Eigen::Vector2d com_acceleration = Eigen::Vector2d::Zero();  ///< c̈ [m/s²]
   Eigen::Vector2d support = Eigen::Vector2d::Zero();           ///< p₀, world (mid frame in the standing start)
   Eigen::Vector2d previous_support = Eigen::Vector2d::Zero();  ///< the support before p₀, world
+  double yaw = 0.0;                 ///< yaw of p₀ and of the support before it [rad] (fixed heading)
   Eigen::Vector2d first_step_on_ground = Eigen::Vector2d(0.0, -0.095);  ///< standing start: footstep 1 in p₀'s frame
   bool frozen = false;              ///< inside the touchdown freeze: Δp̂₁ fixed
   Eigen::Vector2d frozen_next_step = Eigen::Vector2d::Zero();  ///< the frozen Δp̂₁ (p₀'s frame) [m]
@@ -107,6 +113,18 @@ struct Feasibility {
   int iterations = 0;      ///< active-set changes of the solve
 };
 
+/// Outcome of RecoveryProblem::recover.
+struct Recovery {
+  bool feasible = false;
+  double advance = 0.0;      ///< how much earlier than nominal the current touchdown comes [s] (0: nominal)
+  Feasibility best;          ///< the feasibility test of the chosen timing (the least residual if none is feasible)
+  int checks = 0;            ///< feasibility tests run (1 at fixed timing or when the nominal one is feasible)
+};
+
+/// The state s with the schedule's clock advanced by `advance` seconds: the same CoM state and supports
+/// at schedule time s.time + advance (gait from `schedule`). The caller keeps the support step unchanged.
+WalkState advancedState(const StepSchedule& schedule, const WalkState& s, double advance);
+
 /// The preview's feasibility from post-push states at one instant.
 class RecoveryProblem {
  public:
@@ -120,6 +138,14 @@ class RecoveryProblem {
   /// when the pulse is negative or outlasts the horizon, std::runtime_error when the solver does not end
   /// Solved.
   Feasibility check(const WalkState& s, const Eigen::Vector2d& impulse, double pulse);
+  /// Feasibility with the model's step-timing adaptation: the nominal timing first; if it is infeasible
+  /// and s is in single support outside the freeze, the touchdown advanced by k·resolution (k = 1, 2, …)
+  /// and by the most the bound allows (time to touchdown ≥ min_remaining), the smallest feasible advance
+  /// kept, else the one of least residual. At fixed timing, check() alone. Throws as check().
+  Recovery recover(const WalkState& s, const Eigen::Vector2d& impulse, double pulse);
+  /// Sets c_z [m] (a controller that measures it at its first cycle).
+  void setComHeight(double com_height);
+  const StepSchedule& schedule() const { return schedule_; }
   /// t_N − t of the horizon at state s [s] (the longest pulse the model can see).
   double horizonLength(const WalkState& s);
   const WalkingModel& model() const { return model_; }
@@ -146,6 +172,7 @@ struct RecoverableImpulse {
 };
 
 /// J*(s, d, P): bisection on J ∈ [0, max] to `resolution` [N·s]; direction d is normalised (world, xy).
+/// Feasibility is RecoveryProblem::recover, so the model's step-timing adaptation counts.
 RecoverableImpulse recoverableImpulse(RecoveryProblem& problem, const WalkState& s, const Eigen::Vector2d& direction,
                                       double pulse, double resolution = 0.01, double max = 100.0);
 
