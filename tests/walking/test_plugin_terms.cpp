@@ -201,4 +201,20 @@ TEST(WalkingComponents, BadParametersAreLocated) {
   EXPECT_NE(m.find("bad.xml"), std::string::npos) << m;
 }
 
+TEST(WalkingComponents, BadStepTimingParametersAreLocated) {
+  const auto error = [](const std::string& attributes) {
+    std::string xml = sw::testing::previewOnlyXml();
+    const std::string type = "type=\"point_mass_preview\"";
+    xml.replace(xml.find(type), type.size(), type + " " + attributes);
+    return sw::testing::loadError("bad_timing.xml", xml);
+  };
+  for (const auto& [attributes, parameter] : {std::pair<std::string, std::string>{"step_timing=\"sometimes\"", "step_timing"},
+                                              {"step_timing=\"adaptive\" min_step_remaining=\"0.04\"", "min_step_remaining"},
+                                              {"step_timing=\"adaptive\" timing_resolution=\"0\"", "timing_resolution"}}) {
+    const std::string m = error(attributes);
+    EXPECT_NE(m.find(parameter), std::string::npos) << attributes << ": " << m;
+    EXPECT_NE(m.find("bad_timing.xml"), std::string::npos) << m;
+  }
+}
+
 }  // namespace

@@ -229,6 +229,31 @@ TEST(WalkingClosedLoop, RecoversFromALateralPush) {
   EXPECT_GT(s.min_com_height, 0.7);
 }
 
+TEST(WalkingClosedLoop, AnEarlierTouchdownCatchesAPushTheFixedTimingCannot) {
+  // +14 N s along +y (toward the swinging left foot) 0.15 s after the left lift-off at 1.8 s. The walking
+  // model's limit there is 7.6 N s with the paper's fixed timing and 17.6 N s when the current step may
+  // land earlier (stride-jstar, configs/hrp2_walking[_adaptive_timing].xml at the same phase of walking in
+  // place): the fixed timing falls, the adaptive one brings the touchdown forward and recovers.
+  Push push;
+  push.time = 1.95;
+  push.impulse = Eigen::Vector3d(0.0, 14.0, 0.0);
+  sc::Controller fixed(config()), adaptive(std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking_adaptive_timing.xml");
+  fixed.setActive("hand", false);
+  adaptive.setActive("hand", false);
+  const LoopStats a = walk(fixed, 4.5, nullptr, push), b = walk(adaptive, 4.5, nullptr, push);
+  print("fixed timing, push +14 N s along y at 1.95 s", a);
+  print("adaptive timing, the same push", b);
+  EXPECT_GE(a.fall_time, 0.0);
+  EXPECT_LT(b.fall_time, 0.0);
+  EXPECT_EQ(b.fallbacks, 0);
+  EXPECT_EQ(b.alternation_errors, 0);
+  EXPECT_GE(b.touchdowns, 4);
+  const double advanced = adaptive.signal("preview.touchdown_advance")(1);
+  std::printf("[ loop     ] touchdowns advanced by %.3f s in all\n", advanced);
+  EXPECT_GT(advanced, 0.05);
+  EXPECT_LE(advanced, 0.7 - 0.15 - 0.3 + 1e-9);  // at most what min_step_remaining leaves of this swing
+}
+
 TEST(WalkingClosedLoop, LessBalancedWithoutCapturability) {
   sc::Controller with(config()), without(config());
   with.setActive("hand", false);
