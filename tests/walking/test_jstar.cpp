@@ -176,6 +176,7 @@ TEST(RecoverableImpulse, RecoverChoosesTheSmallestAdvanceThatIsFeasible) {
   // support step.
   sw::WalkingModel m = model(2.0);
   m.adaptation.enabled = true;
+  m.adaptation.resolution = 0.05;
   sw::RecoveryProblem p(m);
   const sw::WalkState s = standing(m, 1.5, Eigen::Vector2d::Zero());
   const double w = omega(m), mw = m.mass * w, b = m.preview.cop.single_half_width, Td = m.timing.double_support;
@@ -194,7 +195,7 @@ TEST(RecoverableImpulse, RecoverChoosesTheSmallestAdvanceThatIsFeasible) {
   EXPECT_TRUE(kept.feasible);
   EXPECT_EQ(kept.advance, 0.0);
   EXPECT_EQ(kept.checks, 1);
-  // Beyond every timing: infeasible after trying them all (the least residual reported).
+  // Beyond every timing: infeasible after trying them all (the least residual kept if below the nominal).
   const sw::Recovery none = p.recover(s, 2.0 * needs_042, 0.0);
   EXPECT_FALSE(none.feasible);
   EXPECT_EQ(none.checks, 1 + 6);

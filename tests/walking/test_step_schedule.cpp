@@ -173,6 +173,33 @@ TEST(StepSchedule, ShiftDescriptionForHotStart) {
   }
 }
 
+TEST(StepSchedule, StandingHorizonHasNoStepAhead) {
+  // Standing (steps on demand): N samples T apart from now, all in the initial double support on the
+  // mid frame, no footstep variable; the walking horizon at the same instant would have its lift-off.
+  sw::StepTiming timing;
+  timing.first_swing = sw::Foot::Right;
+  const sw::StepSchedule schedule(timing, {});
+  sw::PreviewHorizon h;
+  schedule.reserve(h);
+  schedule.standingHorizon(12.34, h);
+  EXPECT_EQ(h.now.phase, sw::Phase::InitialDouble);
+  EXPECT_EQ(h.now.support_step, 0);
+  EXPECT_EQ(h.now.swing_foot, sw::Foot::Right);
+  EXPECT_EQ(h.now.support_foot, sw::Foot::Left);
+  EXPECT_EQ(h.now.step_remaining, 0.0);
+  EXPECT_EQ(h.steps, 0);
+  for (int k = 0; k < 16; ++k) {
+    const sw::PreviewSample& s = h.samples[static_cast<std::size_t>(k)];
+    EXPECT_NEAR(s.time, 12.34 + 0.1 * (k + 1), 1e-12);
+    EXPECT_NEAR(s.interval, 0.1, 1e-12);
+    EXPECT_EQ(s.phase, sw::Phase::InitialDouble);
+    EXPECT_EQ(s.support_step, 0);
+    EXPECT_EQ(s.step_var, -1);
+  }
+  schedule.horizon(0.0, h);
+  EXPECT_GT(h.steps, 0);
+}
+
 TEST(StepSchedule, RejectsBadParameters) {
   EXPECT_THROW(sw::StepSchedule(sw::StepTiming{0.0, 0.1, 0.2, sw::Foot::Left}), std::invalid_argument);
   EXPECT_THROW(sw::StepSchedule(sw::StepTiming{0.8, 0.8, 0.2, sw::Foot::Left}), std::invalid_argument);

@@ -254,6 +254,31 @@ TEST(WalkingClosedLoop, AnEarlierTouchdownCatchesAPushTheFixedTimingCannot) {
   EXPECT_LE(advanced, 0.7 - 0.15 - 0.3 + 1e-9);  // at most what min_step_remaining leaves of this swing
 }
 
+TEST(WalkingClosedLoop, StepsOnDemandStandStillStepWhenPushedAndStandAgain) {
+  // configs/hrp2_walking_on_demand.xml: standing, nothing makes it step (1.5 s). Pushed forward at 1.5 s by
+  // 16 N s, more than the standing CoP box holds (m ω · 0.0686 m = 13.8 N s), it steps (measured: two
+  // touchdowns) and stands again: no further step in the 3 s after them.
+  const std::string file = std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking_on_demand.xml";
+  sc::Controller still(file), pushed(file);
+  still.setActive("hand", false);
+  pushed.setActive("hand", false);
+  const LoopStats a = walk(still, 1.5);
+  print("on demand, not pushed", a);
+  EXPECT_LT(a.fall_time, 0.0);
+  EXPECT_EQ(a.touchdowns, 0);
+  EXPECT_LT(a.base_drift, 0.01);
+  Push push;
+  push.time = 1.5;
+  push.impulse = Eigen::Vector3d(16.0, 0.0, 0.0);
+  const LoopStats b = walk(pushed, 5.0, nullptr, push);
+  print("on demand, pushed +16 N s along x at 1.5 s", b);
+  EXPECT_LT(b.fall_time, 0.0);
+  EXPECT_GE(b.touchdowns, 2);
+  EXPECT_LE(b.touchdowns, 3);  // walking on would have landed 5 steps by 5 s
+  EXPECT_EQ(b.alternation_errors, 0);
+  EXPECT_EQ(pushed.component<stride::plugins::SupportState>("schedule").swingSurface(), -1) << "not standing again";
+}
+
 TEST(WalkingClosedLoop, LessBalancedWithoutCapturability) {
   sc::Controller with(config()), without(config());
   with.setActive("hand", false);

@@ -214,6 +214,11 @@ void RecoveryProblem::setComHeight(double com_height) {
   model_.com_height = input_.com_height = com_height;
 }
 
+void RecoveryProblem::setFirstSwing(Foot first_swing) {
+  model_.timing.first_swing = first_swing;
+  schedule_ = StepSchedule(model_.timing, model_.sampling);
+}
+
 WalkState advancedState(const StepSchedule& schedule, const WalkState& s, double advance) {
   WalkState a = s;
   a.time = s.time + advance;
@@ -229,16 +234,15 @@ Recovery RecoveryProblem::recover(const WalkState& s, const Eigen::Vector2d& imp
   const StepTimingAdaptation& a = model_.adaptation;
   const double room = s.gait.step_remaining - a.min_remaining;  // the most the touchdown may come earlier
   if (r.feasible || !a.enabled || s.gait.phase != Phase::Single || s.frozen || !(room > 0.0)) return r;
-  for (int k = 1;; ++k) {
-    const double on_grid = k * a.resolution;
-    const double advance = room - on_grid < 1e-9 ? room : on_grid;  // the grid's roundoff is not a candidate
+  for (int k = 1; k * a.resolution <= room + 1e-9; ++k) {
+    const double advance = k * a.resolution;
     const Feasibility f = check(advancedState(schedule_, s, advance), impulse, pulse);
     ++r.checks;
     if (f.feasible || f.residual < r.best.residual) {
       r.best = f;
       r.advance = advance;
     }
-    if (f.feasible || advance >= room) break;
+    if (f.feasible) break;
   }
   r.feasible = r.best.feasible;
   return r;

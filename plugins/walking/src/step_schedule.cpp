@@ -167,6 +167,30 @@ void StepSchedule::horizon(double t, PreviewHorizon& h) const {
   }
 }
 
+void StepSchedule::standingHorizon(double t, PreviewHorizon& h) const {
+  const int n = sampling_.samples;
+  const double T = sampling_.period;
+  if (static_cast<int>(h.samples.size()) != n || static_cast<int>(h.step_index.size()) < kMaxSteps)
+    throw std::invalid_argument("StepSchedule::standingHorizon: PreviewHorizon not sized; call reserve() first");
+  GaitState& g = h.now;
+  g = GaitState{};
+  g.phase = Phase::InitialDouble;
+  g.support_step = 0;
+  g.support_foot = footOf(1);
+  g.swing_foot = timing_.first_swing;
+  g.single_support_duration = timing_.step_duration - timing_.double_support;
+  for (int k = 0; k < n; ++k) {
+    PreviewSample& s = h.samples[k];
+    s.time = t + (k + 1) * T;
+    s.interval = T;
+    s.phase = Phase::InitialDouble;
+    s.support_step = 0;
+    s.step_var = -1;
+    s.blend = 0.0;
+  }
+  h.steps = 0;
+}
+
 HorizonShift StepSchedule::shift(const PreviewHorizon& previous, const PreviewHorizon& now) {
   HorizonShift s;
   if (previous.samples.empty() || previous.samples.size() != now.samples.size()) return s;

@@ -3,7 +3,9 @@
 #include "context_parameters.hpp"
 
 #include <stride/model/model.hpp>
+#include <stride/walking/point_mass.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -47,8 +49,14 @@ void PreviewComponent::declare(ParameterSchema& s) {
            "step has a recovery");
   s.real("min_step_remaining").value(0.3).unit("s")
       .doc("extension, adaptive timing: shortest time to touchdown an advance may leave (> touchdown_freeze)");
-  s.real("timing_resolution").value(0.05).unit("s")
-      .doc("extension, adaptive timing: spacing of the advances tried (the largest one is always tried)");
+  s.real("timing_resolution").value(0.1).unit("s")
+      .doc("extension, adaptive timing: spacing of the advances tried (a multiple of the schedule's "
+           "sampling_period under shrink_first_interval)");
+  s.real("stand_margin").value(0.02).unit("m")
+      .doc("steps on demand: a step is demanded when the capture point comes this close to the standing CoP "
+           "box's edge; the robot stands again with the capture point twice as far inside");
+  s.real("stand_stagger").value(0.05).unit("m")
+      .doc("steps on demand: the robot stands again only with its soles at most this far apart along x");
   s.real("max_step_turn").value(0.3).unit("rad").doc("extension: largest yaw change from one footstep to the next");
 }
 
@@ -68,11 +76,24 @@ PreviewComponent::PreviewComponent(SetupContext& ctx)
     heading_frame_ = static_cast<int>(robot_.useFrame(f));
   }
   max_step_turn_ = *ctx.param<double>("max_step_turn");
+  const PreviewParameters pp = parametersFrom(ctx);
+  gravity_ = pp.gravity;
+  standing_box_ = pp.cop;
+  stand_margin_ = *ctx.param<double>("stand_margin");
+  stand_stagger_ = *ctx.param<double>("stand_stagger");
+  if (!(stand_margin_ >= 0.0 && 2.0 * stand_margin_ < std::min(standing_box_.double_half_length, standing_box_.double_half_width)))
+    ctx.fail("stand_margin must be >= 0 and twice it below the standing CoP box's half sizes");
+  if (!(stand_stagger_ >= 0.0)) ctx.fail("stand_stagger must be >= 0");
   if (const StepTimingAdaptation a = stepTimingAdaptationFrom(ContextParameters(ctx)); a.enabled) {
+    const PreviewSampling& sampling = schedule_.schedule().sampling();
+    const double steps = a.resolution / sampling.period;
+    if (sampling.policy == SamplingPolicy::ShrinkFirstInterval && std::abs(steps - std::round(steps)) > 1e-9)
+      ctx.fail("timing_resolution (" + std::to_string(a.resolution) + " s) must be a multiple of the schedule's "
+               "sampling_period (" + std::to_string(sampling.period) + " s) under shrink_first_interval");
     WalkingModel m;
     m.timing = schedule_.schedule().timing();
     m.sampling = schedule_.schedule().sampling();
-    m.preview = parametersFrom(ctx);
+    m.preview = pp;
     m.com_height = com_height_ > 0.0 ? com_height_ : 1.0;  // measured ones are set at the first cycle
     m.mass = totalMass(robot_.model());
     m.touchdown_freeze = min_remaining_;
@@ -156,7 +177,32 @@ void PreviewComponent::adaptTiming() {
   cycle_advance_ = r.advance;
 }
 
-void PreviewComponent::update(const CycleInput&) {
+void PreviewComponent::changeGait(double time) {
+  const GaitState& g = horizon_[cur_].now;
+  const double w = pendulumFrequency(gravity_, com_height_);
+  const Eigen::Vector2d xi = com_.head<2>() + com_velocity_.head<2>() / w;
+  const Eigen::Vector2d l = solePosition(Foot::Left), r = solePosition(Foot::Right);
+  const double yaw = soleYaw(g.support_foot), c = std::cos(yaw), sn = std::sin(yaw);
+  const auto local = [&](const Eigen::Vector2d& v) { return Eigen::Vector2d(c * v.x() + sn * v.y(), -sn * v.x() + c * v.y()); };
+  const Eigen::Vector2d offset = local(xi - 0.5 * (l + r));  // capture point in the mid frame
+  const auto inside = [&](double margin) {
+    return std::abs(offset.x()) <= standing_box_.double_half_length - margin &&
+           std::abs(offset.y()) <= standing_box_.double_half_width - margin;
+  };
+  if (schedule_.standing()) {
+    if (inside(stand_margin_)) return;
+    schedule_.demandStep(time, offset.y() >= 0.0 ? Foot::Left : Foot::Right);
+    if (recovery_) recovery_->setFirstSwing(schedule_.schedule().timing().first_swing);
+    support_step_ = -1;  // a new walk: footstep 0 is the mid frame of the soles as they stand now
+  } else {
+    if (g.phase != Phase::Double || g.support_step < 2) return;
+    if (std::abs(local(l - r).x()) > stand_stagger_ || !inside(2.0 * stand_margin_)) return;
+    schedule_.stand();
+  }
+  horizon_[cur_] = schedule_.horizon();
+}
+
+void PreviewComponent::update(const CycleInput& in) {
   if (cycle_ > 0) cur_ = 1 - cur_;
   horizon_[cur_] = schedule_.horizon();  // same capacities: no allocation
   const stride::Data& d = robot_.data();
@@ -167,6 +213,7 @@ void PreviewComponent::update(const CycleInput&) {
     com_height_ = com_.z();
     if (recovery_) recovery_->setComHeight(com_height_);
   }
+  if (schedule_.onDemand()) changeGait(in.time);
   trackSupport(horizon_[cur_].now);
   if (recovery_) adaptTiming();  // keeps the support step: an advance never passes the touchdown
   shift_ = cycle_ > 0 ? StepSchedule::shift(horizon_[1 - cur_], horizon_[cur_]) : HorizonShift{};

@@ -26,6 +26,11 @@ namespace stride::walking::plugin {
 /// feasibility from the measured CoM state is tested (RecoveryProblem::recover); when the nominal timing
 /// has no recovery and a shorter one does, the schedule's clock is advanced so the current touchdown
 /// comes that much earlier (never below min_step_remaining before touchdown).
+/// Steps on demand (the schedule's gait = on_demand): standing, a step is demanded when the measured
+/// capture point leaves the standing CoP box (cop_double_half_*, mid frame) shrunk by stand_margin — the
+/// foot on the capture point's side swings; walking, after a touchdown of the walk's second step or later,
+/// the robot stands again when the feet are side by side (stagger ≤ stand_stagger) and the capture point
+/// is inside that box shrunk by twice the margin (hysteresis).
 class PreviewComponent final : public core::Component {
  public:
   static void declare(core::ParameterSchema& s);
@@ -63,6 +68,7 @@ class PreviewComponent final : public core::Component {
  private:
   void trackSupport(const GaitState& g);
   void adaptTiming();
+  void changeGait(double time);  // steps on demand: demand a step, or stand
   double soleYaw(Foot f) const;
 
   core::RobotModel& robot_;
@@ -81,6 +87,9 @@ class PreviewComponent final : public core::Component {
   FrozenCubic frozen_cubic_;
   core::Param<double> step_height_, ground_height_;
   double min_remaining_;
+  double gravity_ = 9.81;
+  CopBounds standing_box_;                  // cop_double_half_*: the standing CoP box (mid frame)
+  double stand_margin_ = 0.02, stand_stagger_ = 0.05;
   std::unique_ptr<RecoveryProblem> recovery_;  // step-timing adaptation; null at fixed timing
   double cycle_advance_ = 0.0;                  // advance of this cycle's touchdown [s]
   int heading_frame_ = -1;      // extension (step_heading.hpp): frame whose yaw the footsteps turn to; −1 = off

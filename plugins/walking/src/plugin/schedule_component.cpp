@@ -7,6 +7,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace stride::walking::plugin {
@@ -20,6 +21,11 @@ void ScheduleComponent::declare(ParameterSchema& s) {
   s.real("start_delay").value(0.2).unit("s").doc("D0: initial double support (standing start) before the first lift-off");
   s.string("first_swing").value("left").doc("foot that lifts first: left or right");
   s.real("start_time").value(0.0).unit("s").doc("controller time at which the schedule starts (t_s = time - start_time)");
+  s.string("gait").value("walk")
+      .doc("walk (step from start_time on, forever) or on_demand (stand; step when the walking preview asks, "
+           "stand again when it may)");
+  s.real("step_lead").value(0.1).unit("s")
+      .doc("on_demand: time from a demanded step to its lift-off (0 < step_lead <= start_delay)");
   s.integer("samples").value(16).doc("N: number of preview samples");
   s.real("sampling_period").value(0.1).unit("s").doc("T: nominal preview sampling interval");
   s.string("sampling_policy").value("shrink_first_interval")
@@ -32,7 +38,11 @@ void ScheduleComponent::declare(ParameterSchema& s) {
       .doc("right sole rectangle x_min x_max y_min y_max in its frame (empty: the robot description's <contacts>)");
 }
 
-StepTiming ScheduleComponent::timingFrom(SetupContext& ctx) { return stepTimingFrom(ContextParameters(ctx)); }
+StepTiming ScheduleComponent::timingFrom(SetupContext& ctx, Foot first_swing) {
+  StepTiming t = stepTimingFrom(ContextParameters(ctx));
+  t.first_swing = first_swing;
+  return t;
+}
 
 PreviewSampling ScheduleComponent::samplingFrom(SetupContext& ctx) {
   return previewSamplingFrom(ContextParameters(ctx));
@@ -93,26 +103,69 @@ plugins::ContactSurface makeSurface(SetupContext& ctx, const std::string& descri
 }  // namespace
 
 ScheduleComponent::ScheduleComponent(SetupContext& ctx)
-    : schedule_(makeSchedule(ctx, timingFrom(ctx), samplingFrom(ctx))), start_time_(ctx.param<double>("start_time")) {
+    : schedules_{makeSchedule(ctx, timingFrom(ctx, Foot::Left), samplingFrom(ctx)),
+                 makeSchedule(ctx, timingFrom(ctx, Foot::Right), samplingFrom(ctx))},
+      first_swing_(stepTimingFrom(ContextParameters(ctx)).first_swing == Foot::Left ? 0 : 1),
+      start_time_(ctx.param<double>("start_time")) {
+  const std::string& gait = *ctx.param<std::string>("gait");
+  if (gait == "on_demand") on_demand_ = standing_ = true;
+  else if (gait != "walk") ctx.fail("gait must be 'walk' or 'on_demand', got '" + gait + "'");
+  step_lead_ = *ctx.param<double>("step_lead");
+  const StepTiming& timing = schedule().timing();
+  const double T = schedule().sampling().period;
+  if (!(step_lead_ > 0.0 && step_lead_ <= timing.initial_double_support + 1e-12))
+    ctx.fail("step_lead must be in (0, start_delay = " + std::to_string(timing.initial_double_support) + "] s");
+  if (schedule().sampling().policy == SamplingPolicy::ShrinkFirstInterval &&
+      std::abs(step_lead_ / T - std::round(step_lead_ / T)) > 1e-9)
+    ctx.fail("step_lead must be a multiple of sampling_period (" + std::to_string(T) +
+             " s) under shrink_first_interval: the walk's grid is anchored to its lift-off");
   auto& robot = ctx.component<RobotInterface>("robot");
   const auto* model = dynamic_cast<const RobotModel*>(&robot);
   const std::string description = model ? model->descriptionFile() : std::string();
   surfaces_[kLeftSurface] = makeSurface(ctx, description, "left_sole", "left_sole", "left_sole_rectangle");
   surfaces_[kRightSurface] = makeSurface(ctx, description, "right_sole", "right_sole", "right_sole_rectangle");
-  schedule_.reserve(horizon_);
-  schedule_.horizon(0.0, horizon_);
+  schedule().reserve(horizon_);
+  computeHorizon();
+}
+
+void ScheduleComponent::computeHorizon() {
+  if (standing_) schedule().standingHorizon(now_, horizon_);
+  else schedule().horizon(time_, horizon_);
 }
 
 void ScheduleComponent::update(const CycleInput& in) {
-  time_ = std::max(0.0, in.time - *start_time_) + advance_;
-  schedule_.horizon(time_, horizon_);
+  now_ = in.time;
+  if (standing_) time_ = 0.0;
+  else time_ = std::max(0.0, in.time - (on_demand_ ? origin_ : *start_time_)) + advance_;
+  computeHorizon();
+}
+
+void ScheduleComponent::demandStep(double time, Foot swing) {
+  if (!standing_) throw std::logic_error("step_schedule: a step was demanded while walking");
+  standing_ = false;
+  first_swing_ = swing == Foot::Left ? 0 : 1;
+  advance_ = 0.0;
+  time_ = schedule().timing().initial_double_support - step_lead_;
+  origin_ = time - time_;
+  now_ = time;
+  computeHorizon();
+}
+
+void ScheduleComponent::stand() {
+  if (!on_demand_ || standing_ || horizon_.now.phase == Phase::Single)
+    throw std::logic_error("step_schedule: stand() needs an on-demand walk with both feet on the ground");
+  standing_ = true;
+  time_ = 0.0;
+  advance_ = 0.0;
+  computeHorizon();
 }
 
 void ScheduleComponent::advance(double dt) {
   if (!(dt >= 0.0)) throw std::invalid_argument("step_schedule: the clock only moves ahead, got " + std::to_string(dt));
   advance_ += dt;
+  total_advance_ += dt;
   time_ += dt;
-  schedule_.horizon(time_, horizon_);
+  computeHorizon();
 }
 
 void ScheduleComponent::onParameterChanged(std::string_view name) {

@@ -19,7 +19,13 @@ constexpr int surfaceOf(Foot f) { return f == Foot::Left ? kLeftSurface : kRight
 
 /// The step schedule of one controller. Each cycle: gait state and preview horizon at the cycle's time
 /// t_s = max(0, time − start_time) + advance, where advance is the sum of the clock advances that the
-/// step-timing adaptation made (0 at fixed timing). Support: both soles in the initial and transitional double supports,
+/// step-timing adaptation made (0 at fixed timing).
+///
+/// gait = on_demand (steps on demand): the controller starts standing (StepSchedule::standingHorizon: both
+/// feet on the ground, no lift-off ahead). demandStep() starts a walk whose first lift-off comes
+/// `step_lead` later, with the swing foot asked for: t_s = time − origin + advance with the origin set so
+/// that t_s = D₀ − step_lead at the demand. stand() ends it (after a touchdown, both feet on the ground).
+/// Who demands and when is the walking preview's policy (point_mass_preview, `stand_margin`). Support: both soles in the initial and transitional double supports,
 /// the support foot alone in single support.
 class ScheduleComponent final : public core::Component, public plugins::SupportState {
  public:
@@ -36,8 +42,17 @@ class ScheduleComponent final : public core::Component, public plugins::SupportS
   int swingSurface() const override;
   double swingTimeLeft() const override;
 
-  /// The schedule (timing and sampling).
-  const StepSchedule& schedule() const { return schedule_; }
+  /// The schedule of the current walk (timing and sampling; its first_swing is the current walk's).
+  const StepSchedule& schedule() const { return schedules_[first_swing_]; }
+  /// gait = on_demand.
+  bool onDemand() const { return on_demand_; }
+  /// Standing (on demand, no walk going on).
+  bool standing() const { return standing_; }
+  /// On demand and standing: starts a walk at controller time `time` (this cycle's), `swing` lifting
+  /// step_lead later; recomputes this cycle's horizon. No allocation.
+  void demandStep(double time, Foot swing);
+  /// On demand and walking, both feet on the ground: stands from this cycle on. No allocation.
+  void stand();
   /// The horizon of this cycle (valid after update()).
   const PreviewHorizon& horizon() const { return horizon_; }
   /// The gait state of this cycle.
@@ -47,19 +62,28 @@ class ScheduleComponent final : public core::Component, public plugins::SupportS
   /// Moves the schedule's clock `dt` ≥ 0 seconds ahead from this cycle on (the current touchdown comes
   /// earlier, later phases keep their durations) and recomputes this cycle's horizon. No allocation.
   void advance(double dt);
-  /// Sum of the advances so far [s].
-  double advanced() const { return advance_; }
+  /// Sum of all the advances so far [s].
+  double advanced() const { return total_advance_; }
 
  private:
-  static StepTiming timingFrom(core::SetupContext& ctx);
+  static StepTiming timingFrom(core::SetupContext& ctx, Foot first_swing);
   static PreviewSampling samplingFrom(core::SetupContext& ctx);
 
-  StepSchedule schedule_;
+  void computeHorizon();
+
+  std::array<StepSchedule, 2> schedules_;  // by first swing foot: [0] left first, [1] right first
+  int first_swing_ = 0;
   PreviewHorizon horizon_;
   std::array<plugins::ContactSurface, 2> surfaces_;
   core::Param<double> start_time_;
   double time_ = 0.0;
-  double advance_ = 0.0;
+  double advance_ = 0.0;        // of the current walk's clock
+  double total_advance_ = 0.0;
+  bool on_demand_ = false;
+  bool standing_ = false;
+  double step_lead_ = 0.1;
+  double origin_ = 0.0;      // on demand: controller time at which the current walk's t_s would be 0
+  double now_ = 0.0;         // controller time of this cycle
 };
 
 }  // namespace stride::walking::plugin

@@ -139,12 +139,14 @@ class RecoveryProblem {
   /// Solved.
   Feasibility check(const WalkState& s, const Eigen::Vector2d& impulse, double pulse);
   /// Feasibility with the model's step-timing adaptation: the nominal timing first; if it is infeasible
-  /// and s is in single support outside the freeze, the touchdown advanced by k·resolution (k = 1, 2, …)
-  /// and by the most the bound allows (time to touchdown ≥ min_remaining), the smallest feasible advance
-  /// kept, else the one of least residual. At fixed timing, check() alone. Throws as check().
+  /// and s is in single support outside the freeze, the touchdown advanced by k·resolution (k = 1, 2, …,
+  /// time to touchdown ≥ min_remaining): the smallest feasible advance is kept, else the one of least
+  /// residual if it is below the nominal one (else none). At fixed timing, check() alone. Throws as check().
   Recovery recover(const WalkState& s, const Eigen::Vector2d& impulse, double pulse);
   /// Sets c_z [m] (a controller that measures it at its first cycle).
   void setComHeight(double com_height);
+  /// Sets the foot that lifts first (a walk started on demand with either foot). No allocation.
+  void setFirstSwing(Foot first_swing);
   const StepSchedule& schedule() const { return schedule_; }
   /// t_N − t of the horizon at state s [s] (the longest pulse the model can see).
   double horizonLength(const WalkState& s);

@@ -69,7 +69,10 @@ struct StepTiming {
 struct StepTimingAdaptation {
   bool enabled = false;        ///< false: the paper's fixed timing
   double min_remaining = 0.3;  ///< shortest time to touchdown the adaptation may leave [s] (> the freeze)
-  double resolution = 0.05;    ///< spacing of the candidate advances [s]; the largest advance is always tried
+  /// Spacing of the candidate advances [s]. Under ShrinkFirstInterval a multiple of the sampling period,
+  /// so that every candidate keeps the first interval of the nominal horizon: a horizon whose first
+  /// interval is cut differently is a different discretisation, and its residual is not comparable.
+  double resolution = 0.1;
 };
 
 /// Preview sampling parameters.
@@ -144,6 +147,11 @@ class StepSchedule {
 
   /// Fills `h` with the horizon at time t. `h` must have been sized by reserve() (no allocation).
   void horizon(double t, PreviewHorizon& h) const;
+  /// Fills `h` with a horizon of standing (no lift-off ahead; steps on demand): every sample in the
+  /// initial double support on footstep 0 (the mid frame), on the grid t_k = t + kT, K = 0; the gait
+  /// state is InitialDouble with phase_elapsed = step_remaining = phase_remaining = 0 (nothing is
+  /// scheduled). The feet named are those of the walk that would start (first_swing). No allocation.
+  void standingHorizon(double t, PreviewHorizon& h) const;
   /// Sizes `h` (allocates): N samples and up to 8 footsteps.
   void reserve(PreviewHorizon& h) const;
 
