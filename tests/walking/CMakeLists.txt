@@ -48,7 +48,8 @@ if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
   # Closed loop on an ideal integrator (a few seconds of simulated time).
   stride_walking_hierarchy_test(stride_walking_closed_loop_tests test_walking_closed_loop.cpp stride::plugin_interfaces)
   # No heap allocation in Controller::update while walking (separate program: it interposes malloc).
-  stride_walking_hierarchy_test(stride_walking_plugin_alloc_tests test_plugin_allocation.cpp stride_test_allocation_counter)
+  stride_walking_hierarchy_test(stride_walking_plugin_alloc_tests test_plugin_allocation.cpp stride_test_allocation_counter
+    stride::plugin_interfaces)
   # stride-jstar's command line on configs/hrp2_walking.xml (it loads the collision plugin too).
   if(TARGET stride-jstar AND TARGET stride_collision)
     add_executable(stride_walking_jstar_tool_tests test_jstar_tool.cpp)

@@ -1,6 +1,7 @@
 // Controller::update with the HRP-2 walking hierarchy allocates nothing once the first cycle has run, across
 // lift-off, swing, the touchdown freeze and touchdown (blocks and rows change size). Every malloc-family call
 // is counted (shared interposer, covers operator new); the integration between cycles is outside the count.
+#include <stride/plugins/support_state.hpp>
 #include <stride/testing/update_allocations.hpp>
 
 #include <gtest/gtest.h>
@@ -15,17 +16,19 @@ int* volatile sink = nullptr;  // volatile: the compiler cannot elide the new/de
 
 namespace sc = stride::core;
 
-/// Walks 1.8 s (standing start, first swing 0.2-0.9 s, second from 1.0 s) on `file` (in configs/) with the
+/// Walks 1.8 s by default (standing start, first swing 0.2-0.9 s, second from 1.0 s) on `file` (in configs/) with the
 /// terms switched as given, and expects no allocation after the first cycle.
-/// `base_velocity_y` [m/s] starts the robot moving sideways (a push before the first cycle). Returns the
+/// `base_velocity` [m/s] (x, y) starts the robot moving (a push before the first cycle). Returns the
 /// controller after the walk.
-std::unique_ptr<sc::Controller> expectNoAllocationWhileWalking(const std::string& file, const std::vector<std::pair<std::string, bool>>& active,
-                                    double base_velocity_y = 0.0) {
+std::unique_ptr<sc::Controller> expectNoAllocationWhileWalking(const std::string& file,
+                                                               const std::vector<std::pair<std::string, bool>>& active,
+                                                               const Eigen::Vector2d& base_velocity = Eigen::Vector2d::Zero(),
+                                                               double duration = 1.8) {
   auto c = std::make_unique<sc::Controller>(std::string(STRIDE_SOURCE_DIR) + "/configs/" + file);
   for (const auto& [term, on] : active) c->setActive(term, on);
   sc::RobotState s = c->initialState();
-  s.v(1) = base_velocity_y;
-  const auto n = stride::testing::countUpdateAllocations(*c, s, 1.8, 0.005);
+  s.v.head<2>() = base_velocity;
+  const auto n = stride::testing::countUpdateAllocations(*c, s, duration, 0.005);
   EXPECT_FALSE(::testing::Test::HasFailure());
   EXPECT_EQ(n.later, 0) << "heap allocations inside Controller::update after the first cycle (" << n.first_cycle
                         << " in the first)";
@@ -55,8 +58,20 @@ TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWithTheFootstepAnchor) {
 /// With step-timing adaptation, started with a sideways velocity toward the first swing foot so that
 /// the nominal timing has no recovery and the earlier touchdowns are tried (and one is taken).
 TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWithAdaptiveStepTiming) {
-  const auto c = expectNoAllocationWhileWalking("hrp2_walking_adaptive_timing.xml", {{"hand", false}}, 0.15);
+  const auto c = expectNoAllocationWhileWalking("hrp2_walking_adaptive_timing.xml", {{"hand", false}}, Eigen::Vector2d(0.0, 0.15));
   EXPECT_GT(c->signal("preview.touchdown_advance")(1), 0.0) << "no touchdown was advanced: the test tried nothing";
+}
+
+/// Steps on demand, started with a forward velocity beyond what standing holds: it stands, steps and
+/// stands again within the run (demandStep and stand() switch the schedule's horizons in place).
+TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWithStepsOnDemand) {
+  const auto c = expectNoAllocationWhileWalking("hrp2_walking_on_demand.xml", {{"hand", false}}, Eigen::Vector2d(0.3, 0.0), 4.0);
+  const auto& robot = c->component<sc::RobotModel>("robot");
+  const auto sole = [&](const char* f) { return robot.data().frame_translation[robot.model().frameId(f)].head<2>(); };
+  const Eigen::Vector2d mid = 0.5 * (sole("l_sole") + sole("r_sole"));
+  EXPECT_GT((mid - c->initialState().q.head<2>()).norm(), 0.05) << "it did not step";
+  // Standing, the support footstep is the soles' mid frame as measured when it stood (a sole would be 0.095 m away).
+  EXPECT_LT((Eigen::Vector2d(c->signal("preview.support")) - mid).norm(), 0.03) << "not standing again";
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <cmath>
 
 namespace sc = stride::core;
@@ -214,6 +216,25 @@ TEST(WalkingComponents, BadStepTimingParametersAreLocated) {
     const std::string m = error(attributes);
     EXPECT_NE(m.find(parameter), std::string::npos) << attributes << ": " << m;
     EXPECT_NE(m.find("bad_timing.xml"), std::string::npos) << m;
+  }
+}
+
+TEST(WalkingComponents, BadOnDemandParametersAreLocated) {
+  const auto error = [](const std::string& type, const std::string& attributes) {
+    std::string xml = sw::testing::previewOnlyXml();
+    const std::string t = "type=\"" + type + "\"";
+    xml.replace(xml.find(t), t.size(), t + " " + attributes);
+    return sw::testing::loadError("bad_gait.xml", xml);
+  };
+  for (const auto& [type, attributes, parameter] :
+       {std::tuple<std::string, std::string, std::string>{"step_schedule", "gait=\"sometimes\"", "gait"},
+        {"step_schedule", "gait=\"on_demand\" step_lead=\"0.3\"", "step_lead"},
+        {"step_schedule", "gait=\"on_demand\" step_lead=\"0.05\"", "step_lead"},
+        {"point_mass_preview", "stand_margin=\"0.2\"", "stand_margin"},
+        {"point_mass_preview", "stand_stagger=\"-1\"", "stand_stagger"}}) {
+    const std::string m = error(type, attributes);
+    EXPECT_NE(m.find(parameter), std::string::npos) << attributes << ": " << m;
+    EXPECT_NE(m.find("bad_gait.xml"), std::string::npos) << m;
   }
 }
 

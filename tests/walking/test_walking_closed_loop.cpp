@@ -275,6 +275,15 @@ TEST(WalkingClosedLoop, StepsOnDemandStandStillStepWhenPushedAndStandAgain) {
   EXPECT_LT(b.fall_time, 0.0);
   EXPECT_GE(b.touchdowns, 2);
   EXPECT_LE(b.touchdowns, 3);  // walking on would have landed 5 steps by 5 s
+  EXPECT_EQ(pushed.component<stride::plugins::SupportState>("schedule").swingSurface(), -1) << "not standing again";
+  // Sideways by 20 N s the capture point stays inside the standing box (m ω · 0.124 m = 25 N s): no step.
+  sc::Controller sideways(file);
+  sideways.setActive("hand", false);
+  push.impulse = Eigen::Vector3d(0.0, 20.0, 0.0);
+  const LoopStats c = walk(sideways, 3.0, nullptr, push);
+  print("on demand, pushed +20 N s along y at 1.5 s", c);
+  EXPECT_LT(c.fall_time, 0.0);
+  EXPECT_EQ(c.touchdowns, 0);
   EXPECT_EQ(b.alternation_errors, 0);
   EXPECT_EQ(pushed.component<stride::plugins::SupportState>("schedule").swingSurface(), -1) << "not standing again";
 }

@@ -52,9 +52,9 @@ void PreviewComponent::declare(ParameterSchema& s) {
   s.real("timing_resolution").value(0.1).unit("s")
       .doc("extension, adaptive timing: spacing of the advances tried (a multiple of the schedule's "
            "sampling_period under shrink_first_interval)");
-  s.real("stand_margin").value(0.02).unit("m")
-      .doc("steps on demand: a step is demanded when the capture point comes this close to the standing CoP "
-           "box's edge; the robot stands again with the capture point twice as far inside");
+  s.real("stand_margin").value(0.03).unit("m")
+      .doc("steps on demand: a step is demanded when the capture point leaves the standing CoP box (standing "
+           "has no recovery then); the robot stands again only with it this far inside the box");
   s.real("stand_stagger").value(0.05).unit("m")
       .doc("steps on demand: the robot stands again only with its soles at most this far apart along x");
   s.real("max_step_turn").value(0.3).unit("rad").doc("extension: largest yaw change from one footstep to the next");
@@ -81,8 +81,8 @@ PreviewComponent::PreviewComponent(SetupContext& ctx)
   standing_box_ = pp.cop;
   stand_margin_ = *ctx.param<double>("stand_margin");
   stand_stagger_ = *ctx.param<double>("stand_stagger");
-  if (!(stand_margin_ >= 0.0 && 2.0 * stand_margin_ < std::min(standing_box_.double_half_length, standing_box_.double_half_width)))
-    ctx.fail("stand_margin must be >= 0 and twice it below the standing CoP box's half sizes");
+  if (!(stand_margin_ >= 0.0 && stand_margin_ < std::min(standing_box_.double_half_length, standing_box_.double_half_width)))
+    ctx.fail("stand_margin must be >= 0 and below the standing CoP box's half sizes (cop_double_half_*)");
   if (!(stand_stagger_ >= 0.0)) ctx.fail("stand_stagger must be >= 0");
   if (const StepTimingAdaptation a = stepTimingAdaptationFrom(ContextParameters(ctx)); a.enabled) {
     const PreviewSampling& sampling = schedule_.schedule().sampling();
@@ -190,13 +190,13 @@ void PreviewComponent::changeGait(double time) {
            std::abs(offset.y()) <= standing_box_.double_half_width - margin;
   };
   if (schedule_.standing()) {
-    if (inside(stand_margin_)) return;
+    if (inside(0.0)) return;
     schedule_.demandStep(time, offset.y() >= 0.0 ? Foot::Left : Foot::Right);
     if (recovery_) recovery_->setFirstSwing(schedule_.schedule().timing().first_swing);
     support_step_ = -1;  // a new walk: footstep 0 is the mid frame of the soles as they stand now
   } else {
     if (g.phase != Phase::Double || g.support_step < 2) return;
-    if (std::abs(local(l - r).x()) > stand_stagger_ || !inside(2.0 * stand_margin_)) return;
+    if (std::abs(local(l - r).x()) > stand_stagger_ || !inside(stand_margin_)) return;
     schedule_.stand();
   }
   horizon_[cur_] = schedule_.horizon();

@@ -27,10 +27,11 @@ namespace stride::walking::plugin {
 /// has no recovery and a shorter one does, the schedule's clock is advanced so the current touchdown
 /// comes that much earlier (never below min_step_remaining before touchdown).
 /// Steps on demand (the schedule's gait = on_demand): standing, a step is demanded when the measured
-/// capture point leaves the standing CoP box (cop_double_half_*, mid frame) shrunk by stand_margin — the
-/// foot on the capture point's side swings; walking, after a touchdown of the walk's second step or later,
-/// the robot stands again when the feet are side by side (stagger ≤ stand_stagger) and the capture point
-/// is inside that box shrunk by twice the margin (hysteresis).
+/// capture point leaves the standing CoP box (cop_double_half_*, mid frame) — the point-mass model can
+/// then no longer recover without a step (docs/balance.md, closed form) — and the foot on the capture
+/// point's side swings; walking, after a touchdown of the walk's second step or later, the robot stands
+/// again when the feet are side by side (stagger ≤ stand_stagger) and the capture point is stand_margin
+/// inside that box.
 class PreviewComponent final : public core::Component {
  public:
   static void declare(core::ParameterSchema& s);
