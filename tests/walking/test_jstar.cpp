@@ -212,6 +212,52 @@ TEST(RecoverableImpulse, RecoverChoosesTheSmallestAdvanceThatIsFeasible) {
   EXPECT_EQ(p.recover(late, needs_042, 0.0).checks, 1);
 }
 
+TEST(RecoverableImpulse, StepsOnDemandStandUntilAStepIsBetter) {
+  // Steps on demand: the nominal state stands at rest in the middle of the soles. Standing holds the
+  // capture point iff it stays in the standing CoP box (±a_d × ±b_d, mid frame), so without a step
+  // J*(d) = m ω · (distance from ξ₀ to the box edge along d) — laterally the step does not add to it
+  // (the pushed-toward foot must lift, its partner's CoP is the far side). Along x a walk started now
+  // adds: J* is the better of standing and the two walks, each checked with the fixed-timing test.
+  sw::WalkingModel m = model(0.8);
+  m.on_demand = true;
+  m.step_lead = 0.1;
+  m.com = Eigen::Vector2d(0.004, 0.0);
+  m.left_sole = Eigen::Vector2d(0.0, 0.095);
+  m.right_sole = Eigen::Vector2d(0.0, -0.095);
+  sw::NominalWalk walk(m);
+  sw::RecoveryProblem p(m);
+  const sw::WalkState s = walk.at(1.234);
+  ASSERT_TRUE(s.standing);
+  EXPECT_EQ(s.com_velocity, Eigen::Vector2d::Zero());
+  const double mw = m.mass * omega(m), ad = m.preview.cop.double_half_length, bd = m.preview.cop.double_half_width;
+  expectBisected(jstar(p, s, 90), mw * bd, "+y");
+  expectBisected(jstar(p, s, 270), mw * bd, "-y");
+  sw::WalkingModel standing_only = m;
+  standing_only.on_demand = false;
+  sw::RecoveryProblem ps(standing_only);
+  expectBisected(jstar(ps, s, 0), mw * (ad - 0.004), "+x, standing only");
+  const double forward = jstar(p, s, 0);
+  EXPECT_GT(forward, mw * (ad - 0.004) + 1.0);  // a step forward adds more than 1 N·s
+  // The same limit from the walks' own states: the left foot lifting 0.1 s from now, at schedule time
+  // D₀ − 0.1 with footstep 1 (the right sole) on the ground.
+  sw::WalkingModel left_first = model(0.8);
+  left_first.timing.first_swing = sw::Foot::Left;
+  sw::RecoveryProblem pl(left_first);
+  sw::WalkState w = s;
+  w.standing = false;
+  w.time = m.timing.initial_double_support - m.step_lead;
+  w.gait = pl.schedule().state(w.time);
+  w.first_step_on_ground = Eigen::Vector2d(0.0, -0.095);
+  sw::WalkingModel right_first = left_first;
+  right_first.timing.first_swing = sw::Foot::Right;
+  sw::RecoveryProblem pr(right_first);
+  sw::WalkState wr = w;
+  wr.gait = pr.schedule().state(w.time);
+  wr.first_step_on_ground = Eigen::Vector2d(0.0, 0.095);
+  const double walks = std::max(jstar(pl, w, 0), jstar(pr, wr, 0));
+  EXPECT_NEAR(forward, std::max(walks, mw * (ad - 0.004)), kResolution);
+}
+
 TEST(RecoverableImpulse, InsideTheTouchdownFreezeTheLandingPointIsFixed) {
   // Same schedule at t = 2.07: 0.03 s before touchdown, inside the 0.05 s freeze. Δp̂₁ is fixed, so the
   // one-step bound of the previous test holds with the box shrunk to the frozen point Δ (τ = 0.03 s):

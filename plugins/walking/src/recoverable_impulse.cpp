@@ -121,8 +121,22 @@ void NominalWalk::step() {
   cop_velocity_.push_back(zdot);
 }
 
+WalkState NominalWalk::standingState(double t) const {
+  WalkState s;
+  s.time = t;
+  s.standing = true;
+  s.gait = schedule_.state(0.0);
+  s.com_position = model_.com;
+  s.support = s.previous_support = 0.5 * (model_.left_sole + model_.right_sole);
+  s.yaw = model_.yaw;
+  const Eigen::Vector2d first = s.gait.support_foot == Foot::Left ? model_.left_sole : model_.right_sole;
+  s.first_step_on_ground = rotation(model_.yaw).transpose() * (first - s.support);
+  return s;
+}
+
 WalkState NominalWalk::at(double t) {
   if (!(t >= 0.0)) throw std::invalid_argument("NominalWalk::at: schedule time must be >= 0, got " + std::to_string(t));
+  if (model_.on_demand) return standingState(t);
   const auto i = static_cast<std::size_t>(std::floor(t / model_.control_period + 1e-9));
   while (cycles_.size() <= i) step();
   const WalkState& c = cycles_[i];
@@ -166,7 +180,8 @@ RecoveryProblem::RecoveryProblem(const WalkingModel& model)
 RecoveryProblem::~RecoveryProblem() = default;
 
 void RecoveryProblem::updatePreview(const WalkState& s, const Eigen::Vector2d& com_velocity) {
-  schedule_.horizon(s.time, horizon_);
+  if (s.standing) schedule_.standingHorizon(s.time, horizon_);
+  else schedule_.horizon(s.time, horizon_);
   input_.com_position = s.com_position;
   input_.com_velocity = com_velocity;
   input_.support_position = s.support;
@@ -179,7 +194,8 @@ void RecoveryProblem::updatePreview(const WalkState& s, const Eigen::Vector2d& c
 }
 
 double RecoveryProblem::horizonLength(const WalkState& s) {
-  schedule_.horizon(s.time, horizon_);
+  if (s.standing) schedule_.standingHorizon(s.time, horizon_);
+  else schedule_.horizon(s.time, horizon_);
   return horizon_.samples.back().time - s.time;
 }
 
@@ -226,11 +242,40 @@ WalkState advancedState(const StepSchedule& schedule, const WalkState& s, double
   return a;
 }
 
+WalkState RecoveryProblem::walkStart(const WalkState& standing, Foot swing) const {
+  WalkState w = standing;
+  w.standing = false;
+  w.time = model_.timing.initial_double_support - model_.step_lead;
+  w.gait = schedule_.state(w.time);  // schedule_ lifts `swing` first (setFirstSwing)
+  const Foot support = opposite(swing);
+  // Footstep 1 (the first support foot, on the ground): the soles keep the stance of the model's start.
+  const Eigen::Vector2d offset = 0.5 * (model_.left_sole - model_.right_sole);
+  const Eigen::Vector2d first = standing.support + (support == Foot::Left ? offset : Eigen::Vector2d(-offset));
+  w.first_step_on_ground = rotation(standing.yaw).transpose() * (first - standing.support);
+  return w;
+}
+
 Recovery RecoveryProblem::recover(const WalkState& s, const Eigen::Vector2d& impulse, double pulse) {
   Recovery r;
   r.best = check(s, impulse, pulse);
   r.checks = 1;
   r.feasible = r.best.feasible;
+  if (s.standing) {
+    if (r.feasible || !model_.on_demand) return r;
+    const Foot first = model_.timing.first_swing;
+    for (const Foot swing : {Foot::Left, Foot::Right}) {
+      setFirstSwing(swing);
+      const Feasibility f = check(walkStart(s, swing), impulse, pulse);
+      ++r.checks;
+      if (f.feasible) {
+        r.best = f;
+        r.feasible = true;
+        break;
+      }
+    }
+    setFirstSwing(first);
+    return r;
+  }
   const StepTimingAdaptation& a = model_.adaptation;
   const double room = s.gait.step_remaining - a.min_remaining;  // the most the touchdown may come earlier
   if (r.feasible || !a.enabled || s.gait.phase != Phase::Single || s.frozen || !(room > 0.0)) return r;

@@ -114,6 +114,8 @@ LoadedModel loadWalkingModel(const std::string& hierarchy_file) {
   WalkingModel& m = out.model;
   m.timing = stepTimingFrom(sp);
   m.sampling = previewSamplingFrom(sp);
+  m.on_demand = sp.text("gait") == "on_demand";  // checked by the component when the controller loaded
+  m.step_lead = sp.real("step_lead");
   m.preview = previewParametersFrom(pp);
   m.touchdown_freeze = touchdownFreezeFrom(pp);
   m.com_height = comHeightFrom(pp);

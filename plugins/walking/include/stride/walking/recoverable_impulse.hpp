@@ -16,6 +16,10 @@
 ///    timing or one of the shortened ones is feasible (RecoveryProblem::recover); J* is then the limit of
 ///    the extended model. The feasible J of each timing form an interval [0, J*_Δ] (convexity), so their
 ///    union is [0, max_Δ J*_Δ] and the bisection still applies.
+/// 5. With steps on demand (WalkingModel::on_demand), the nominal state stands at rest (the standing
+///    horizon of StepSchedule::standingHorizon); a state is recoverable when standing is, or when a walk
+///    started now with either foot lifting step_lead later is (the controller lifts the foot on the
+///    capture point's side; the model takes the better one).
 ///
 /// A push of impulse J [N·s] along the unit world direction d on a mass m [kg]:
 ///  - P = 0 (impulse): Δċ = J d / m, the CoM position unchanged.
@@ -58,6 +62,8 @@ struct WalkingModel {
   double yaw = 0.0;                 ///< yaw of the soles [rad] (every footstep keeps it, paper's fixed heading)
   PreviewObjectives objectives;     ///< objectives of the nominal loop (do not enter the feasibility test)
   StepTimingAdaptation adaptation;  ///< off: the paper's fixed timing (the nominal walk never adapts)
+  bool on_demand = false;           ///< steps on demand: the robot stands until it must step
+  double step_lead = 0.1;           ///< on demand: from the demand to the lift-off [s]
 };
 
 /// The model at one schedule time: what the controller's preview would see there.
@@ -70,6 +76,7 @@ struct WalkState {
   Eigen::Vector2d support = Eigen::Vector2d::Zero();           ///< p₀, world (mid frame in the standing start)
   Eigen::Vector2d previous_support = Eigen::Vector2d::Zero();  ///< the support before p₀, world
   double yaw = 0.0;                 ///< yaw of p₀ and of the support before it [rad] (fixed heading)
+  bool standing = false;            ///< steps on demand: standing (no step scheduled; p₀ the mid frame)
   Eigen::Vector2d first_step_on_ground = Eigen::Vector2d(0.0, -0.095);  ///< standing start: footstep 1 in p₀'s frame
   bool frozen = false;              ///< inside the touchdown freeze: Δp̂₁ fixed
   Eigen::Vector2d frozen_next_step = Eigen::Vector2d::Zero();  ///< the frozen Δp̂₁ (p₀'s frame) [m]
@@ -94,6 +101,7 @@ class NominalWalk {
  private:
   struct Loop;  // the closed loop's preview, hierarchy, solver and footstep record
   void step();  // one more control cycle
+  WalkState standingState(double t) const;  // steps on demand: the nominal state stands at rest
   WalkingModel model_;
   StepSchedule schedule_;
   std::unique_ptr<Loop> loop_;
@@ -138,7 +146,8 @@ class RecoveryProblem {
   /// when the pulse is negative or outlasts the horizon, std::runtime_error when the solver does not end
   /// Solved.
   Feasibility check(const WalkState& s, const Eigen::Vector2d& impulse, double pulse);
-  /// Feasibility with the model's step-timing adaptation: the nominal timing first; if it is infeasible
+  /// Feasibility with the model's extensions. A standing state (steps on demand): standing, else a walk
+  /// started now with either foot. A walking state, with step-timing adaptation: the nominal timing first; if it is infeasible
   /// and s is in single support outside the freeze, the touchdown advanced by k·resolution (k = 1, 2, …,
   /// time to touchdown ≥ min_remaining): the smallest feasible advance is kept, else the one of least
   /// residual if it is below the nominal one (else none). At fixed timing, check() alone. Throws as check().
@@ -154,6 +163,8 @@ class RecoveryProblem {
 
  private:
   void updatePreview(const WalkState& s, const Eigen::Vector2d& com_velocity);
+  /// Steps on demand: the state of a walk started from `standing` now, `swing` lifting step_lead later.
+  WalkState walkStart(const WalkState& standing, Foot swing) const;
   WalkingModel model_;
   StepSchedule schedule_;
   PreviewHorizon horizon_;
