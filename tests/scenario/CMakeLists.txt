@@ -117,6 +117,24 @@ foreach(engine ideal ode)
            "violated_cycles.whole_body==0")
 endforeach()
 
+# Steps on demand (configs/hrp2_walking_on_demand.xml, docs/balance.md "Steps on demand"): standing 60 s
+# takes no step and holds its place; pushed forward by 16 N s (beyond the 13.8 N s standing holds) it
+# steps, stands again and, with the footstep anchor of walk_in_place.xml, comes back within 5 cm.
+foreach(engine ideal ode)
+  stride_scenario_test(NAME scenario_stand_on_demand_60s_${engine} SCENARIO walk_in_place.xml ENGINE ${engine}
+    HIERARCHY hrp2_walking_on_demand.xml DURATION 60
+    CHECKS "fell=false" "steps_taken==0" "com_drift_m<0.02" "cop_inside_support_ratio>=0.99"
+           "violated_cycles.whole_body==0")
+endforeach()
+# The whole-body level is met in every cycle on the ideal engine; on ODE it is not in 5 cycles (around the
+# lift-off that follows the demand and mid-swing), a known defect left open (docs/balance.md).
+stride_scenario_test(NAME scenario_stand_on_demand_push_ideal SCENARIO walk_in_place.xml ENGINE ideal
+  HIERARCHY hrp2_walking_on_demand.xml DURATION 10 ARGS --push 3.0,torso,16,0,0,0.001
+  CHECKS "fell=false" "steps_taken>=2" "steps_taken<=5" "com_drift_m<0.05" "violated_cycles.whole_body==0")
+stride_scenario_test(NAME scenario_stand_on_demand_push_ode SCENARIO walk_in_place.xml ENGINE ode
+  HIERARCHY hrp2_walking_on_demand.xml DURATION 10 ARGS --push 3.0,torso,16,0,0,0.001
+  CHECKS "fell=false" "steps_taken>=2" "steps_taken<=5" "com_drift_m<0.05")
+
 # The paper's own 3-level hierarchy (configs/hrp2_walking_3level.xml: the same terms on the paper's
 # levels, bounds as general rows among the dynamics) drives Test 2 and walking in place, whole runs, on both
 # engines (ODE: ~5 s of wall clock each). Its degenerate first level made the solver cycle (docs/hqp-solver.md,
