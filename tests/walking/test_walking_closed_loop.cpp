@@ -231,7 +231,7 @@ TEST(WalkingClosedLoop, RecoversFromALateralPush) {
 
 TEST(WalkingClosedLoop, AnEarlierTouchdownCatchesAPushTheFixedTimingCannot) {
   // +14 N s along +y (toward the swinging left foot) 0.15 s after the left lift-off at 1.8 s. The walking
-  // model's limit there is 7.6 N s with the paper's fixed timing and 17.6 N s when the current step may
+  // model's limit there is 7.6 N s with the paper's fixed timing and 14.9 N s when the current step may
   // land earlier (stride-jstar, configs/hrp2_walking[_adaptive_timing].xml at the same phase of walking in
   // place): the fixed timing falls, the adaptive one brings the touchdown forward and recovers.
   Push push;
