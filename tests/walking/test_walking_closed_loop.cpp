@@ -234,9 +234,7 @@ TEST(WalkingClosedLoop, AnEarlierTouchdownCatchesAPushTheFixedTimingCannot) {
   // model's limit there is 7.6 N s with the paper's fixed timing and 14.9 N s when the current step may
   // land earlier (stride-jstar, configs/hrp2_walking[_adaptive_timing].xml at the same phase of walking in
   // place): the fixed timing falls, the adaptive one brings the touchdown forward and recovers.
-  Push push;
-  push.time = 1.95;
-  push.impulse = Eigen::Vector3d(0.0, 14.0, 0.0);
+  const Push push{1.95, Eigen::Vector3d(0.0, 14.0, 0.0)};
   sc::Controller fixed(config()), adaptive(std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking_adaptive_timing.xml");
   fixed.setActive("hand", false);
   adaptive.setActive("hand", false);
@@ -257,35 +255,27 @@ TEST(WalkingClosedLoop, AnEarlierTouchdownCatchesAPushTheFixedTimingCannot) {
 TEST(WalkingClosedLoop, StepsOnDemandStandStillStepWhenPushedAndStandAgain) {
   // configs/hrp2_walking_on_demand.xml: standing, nothing makes it step (1.5 s). Pushed forward at 1.5 s by
   // 16 N s, more than the standing CoP box holds (m ω · 0.0686 m = 13.8 N s), it steps (measured: two
-  // touchdowns) and stands again: no further step in the 3 s after them.
+  // touchdowns) and stands again: no further step in the 3 s after them. Sideways by 20 N s the capture
+  // point stays inside the standing box (m ω · 0.124 m = 25 N s): no step.
   const std::string file = std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking_on_demand.xml";
-  sc::Controller still(file), pushed(file);
-  still.setActive("hand", false);
-  pushed.setActive("hand", false);
-  const LoopStats a = walk(still, 1.5);
-  print("on demand, not pushed", a);
-  EXPECT_LT(a.fall_time, 0.0);
-  EXPECT_EQ(a.touchdowns, 0);
-  EXPECT_LT(a.base_drift, 0.01);
-  Push push;
-  push.time = 1.5;
-  push.impulse = Eigen::Vector3d(16.0, 0.0, 0.0);
-  const LoopStats b = walk(pushed, 5.0, nullptr, push);
-  print("on demand, pushed +16 N s along x at 1.5 s", b);
-  EXPECT_LT(b.fall_time, 0.0);
-  EXPECT_GE(b.touchdowns, 2);
-  EXPECT_LE(b.touchdowns, 3);  // walking on would have landed 5 steps by 5 s
-  EXPECT_EQ(pushed.component<stride::plugins::SupportState>("schedule").swingSurface(), -1) << "not standing again";
-  // Sideways by 20 N s the capture point stays inside the standing box (m ω · 0.124 m = 25 N s): no step.
-  sc::Controller sideways(file);
-  sideways.setActive("hand", false);
-  push.impulse = Eigen::Vector3d(0.0, 20.0, 0.0);
-  const LoopStats c = walk(sideways, 3.0, nullptr, push);
-  print("on demand, pushed +20 N s along y at 1.5 s", c);
-  EXPECT_LT(c.fall_time, 0.0);
-  EXPECT_EQ(c.touchdowns, 0);
-  EXPECT_EQ(b.alternation_errors, 0);
-  EXPECT_EQ(pushed.component<stride::plugins::SupportState>("schedule").swingSurface(), -1) << "not standing again";
+  const auto run = [&](const Push& push, double duration, const char* name) {
+    sc::Controller c(file);
+    c.setActive("hand", false);
+    const LoopStats s = walk(c, duration, nullptr, push);
+    print(name, s);
+    EXPECT_LT(s.fall_time, 0.0) << name;
+    EXPECT_EQ(s.alternation_errors, 0) << name;
+    EXPECT_EQ(c.component<stride::plugins::SupportState>("schedule").swingSurface(), -1) << name << ": not standing";
+    return s;
+  };
+  const LoopStats still = run(Push{}, 1.5, "on demand, not pushed");
+  EXPECT_EQ(still.touchdowns, 0);
+  EXPECT_LT(still.base_drift, 0.01);
+  const LoopStats forward = run(Push{1.5, Eigen::Vector3d(16.0, 0.0, 0.0)}, 5.0, "on demand, pushed +16 N s along x at 1.5 s");
+  EXPECT_GE(forward.touchdowns, 2);
+  EXPECT_LE(forward.touchdowns, 3);  // walking on would have landed 5 steps by 5 s
+  const LoopStats sideways = run(Push{1.5, Eigen::Vector3d(0.0, 20.0, 0.0)}, 3.0, "on demand, pushed +20 N s along y at 1.5 s");
+  EXPECT_EQ(sideways.touchdowns, 0);
 }
 
 TEST(WalkingClosedLoop, LessBalancedWithoutCapturability) {
