@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """A stand-in for stride-sim in the sweep's unit tests: takes its command line, writes a summary.json whose
-outcome is a closed form (survived iff |J| <= 20 + 10 cos(direction) N·s), optionally after a delay
-(FAKE_SIM_SECONDS), so the sweep's machinery is tested without the controller."""
+outcome is a closed form (survived iff |J| <= 20 + 10 cos(direction) + margin N·s, margin from
+`--set fake.margin=M`, else 0), optionally after a delay (FAKE_SIM_SECONDS), so the sweep's machinery is
+tested without the controller."""
 import json
 import math
 import os
@@ -16,7 +17,8 @@ def main(argv):
     magnitude = math.hypot(jx, jy)
     direction = math.atan2(jy, jx)
     time.sleep(float(os.environ.get("FAKE_SIM_SECONDS", "0")))
-    survived = magnitude <= 20 + 10 * math.cos(direction) + 1e-9
+    margin = float(args["--set"].split("=")[1]) if args.get("--set", "").startswith("fake.margin=") else 0.0
+    survived = magnitude <= 20 + 10 * math.cos(direction) + margin + 1e-9
     summary = {"survived": survived, "fell": not survived, "fall_reason": None if survived else "com below 0.5 m",
                "fall_time_s": None if survived else float(t) + 0.5, "duration_s": float(args["--duration"]),
                "survival_definition": "fake: |J| <= 20 + 10 cos(direction)",

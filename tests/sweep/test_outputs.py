@@ -32,6 +32,16 @@ class Outputs(unittest.TestCase):
         with open(os.path.join(run_dir, "command.txt")) as f:
             self.assertEqual(f.read().strip(), rows[0]["command"])
 
+    def test_variants_side_by_side(self):
+        out = t.fresh_dir("outputs-variants")
+        t.run_sweep("tiny_variants.xml", out, sim=FAKE_SIM)
+        limits = {(a["variant"], a["direction_deg"]): a["limit_Ns"] for a in t.summary(out)["all_phase_limits"]}
+        self.assertEqual(limits, {("base", 0.0): 30.0, ("base", 90.0): 20.0, ("wider", 0.0): 35.0, ("wider", 90.0): 25.0})
+        self.assertGreater(os.path.getsize(os.path.join(out, "variants_ideal_torso.png")), 10000)
+        single = t.fresh_dir("outputs-single")
+        t.run_sweep("tiny_bisect.xml", single, sim=FAKE_SIM)
+        self.assertFalse(os.path.exists(os.path.join(single, "variants_ideal_torso.png")))  # one variant: no comparison
+
     def test_jstar_ratio(self):
         out = t.fresh_dir("outputs-jstar")
         proc = t.run_sweep("tiny.xml", out, "--jstar", FAKE_JSTAR, sim=FAKE_SIM)

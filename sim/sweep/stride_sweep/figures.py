@@ -3,6 +3,8 @@
   polar_<variant>_<engine>_<body>.png   all-phase limit per direction, one line per pulse (J* dashed)
   map_<variant>_<engine>_<body>_d<deg>.png   per direction: phase × magnitude, one panel per pulse; every
                                         run (survived ●, fell ×), the cell limit, and J* per phase
+  variants_<engine>_<body>.png          with two variants or more: their all-phase limits side by side,
+                                        one polar panel per pulse (before / after an extension)
 """
 import math
 import os
@@ -50,6 +52,36 @@ def polar_figure(summary, variant, engine, body, path):
     ax.set_title(f"{summary['sweep']}: impulse survived at every phase [N·s]\n{variant}, {engine}, push on {body}",
                  fontsize=10)
     ax.legend(loc="lower left", bbox_to_anchor=(-0.12, -0.14), fontsize=8)
+    note = _jstar_note(summary)
+    if note:
+        fig.text(0.5, 0.01, note, ha="center", fontsize=7, color="tab:red", wrap=True)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+
+
+def variants_figure(summary, engine, body, path):
+    limits = [a for a in summary["all_phase_limits"] if (a["engine"], a["body"]) == (engine, body)]
+    present = {a["variant"] for a in limits}
+    variants = [v for v in summary["axes"]["variants"] if v in present]  # the sweep file's order
+    pulses = sorted({a["pulse_s"] for a in limits})
+    fig = plt.figure(figsize=(5.6 * len(pulses), 5.8))
+    for k, pulse in enumerate(pulses):
+        ax = fig.add_subplot(1, len(pulses), k + 1, projection="polar")
+        for j, variant in enumerate(variants):
+            rows = sorted((a for a in limits if a["pulse_s"] == pulse and a["variant"] == variant),
+                          key=lambda a: a["direction_deg"])
+            theta = [math.radians(a["direction_deg"]) for a in rows]
+            radius = [a["limit_Ns"] if a["limit_Ns"] is not None else 0.0 for a in rows]
+            ax.plot(theta + theta[:1], radius + radius[:1], "o-", color=f"C{j}", label=variant)
+            if all(a["jstar_min_Ns"] is not None for a in rows):
+                js = [a["jstar_min_Ns"] for a in rows]
+                ax.plot(theta + theta[:1], js + js[:1], "--", color=f"C{j}", lw=1, label=f"J* ({variant})")
+        ax.yaxis.set_major_locator(MaxNLocator(5))
+        ax.set_rlabel_position(67.5)
+        ax.set_ylim(bottom=0.0)
+        ax.set_title(f"pulse {pulse:g} s", fontsize=10)
+        ax.legend(loc="lower left", bbox_to_anchor=(-0.12, -0.16), fontsize=8)
+    fig.suptitle(f"{summary['sweep']}: impulse survived at every phase [N·s], {engine}, push on {body}", fontsize=11)
     note = _jstar_note(summary)
     if note:
         fig.text(0.5, 0.01, note, ha="center", fontsize=7, color="tab:red", wrap=True)
@@ -109,5 +141,13 @@ def write_figures(summary, out_dir):
         for direction, dcells in sorted(by_direction.items()):
             path = os.path.join(out_dir, f"map_{stem}_d{direction:g}.png")
             map_figure(summary, variant, engine, body, direction, dcells, path)
+            written.append(path)
+    by_setup = defaultdict(set)
+    for (variant, engine, body) in _groups(summary):
+        by_setup[(engine, body)].add(variant)
+    for (engine, body), variants in sorted(by_setup.items()):
+        if len(variants) > 1:
+            path = os.path.join(out_dir, f"variants_{engine}_{body}.png")
+            variants_figure(summary, engine, body, path)
             written.append(path)
     return written
