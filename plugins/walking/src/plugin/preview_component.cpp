@@ -160,9 +160,7 @@ void PreviewComponent::trackSupport(const GaitState& g) {
 void PreviewComponent::adaptTiming() {
   cycle_advance_ = 0.0;
   const GaitState& g = horizon_[cur_].now;
-  // The last cycle's plan met eq. 14 with every bound of the whole problem: the nominal timing has a
-  // recovery (the test below would say so), and the test is skipped.
-  if (g.phase != Phase::Single || (has_previous_ && capturability_met_)) return;
+  if (g.phase != Phase::Single) return;
   WalkState s;
   s.time = schedule_.scheduleTime();
   s.gait = g;
@@ -303,10 +301,6 @@ void PreviewComponent::afterSolve(const CycleInput& in, const Solution& solution
     f(2) = surfaceOf(horizon_[cur_].step_foot[static_cast<std::size_t>(j - 1)]);
   }
   capture_point_.value() = com_.head<2>() + com_velocity_.head<2>() / p.omega();
-  Eigen::Vector2d terminal;  // eq. 14 of the plan just solved (2 rows)
-  terminal.noalias() = p.capturability().matrix() * v;
-  terminal += p.capturability().offset();
-  capturability_met_ = terminal.norm() <= kCapturabilityMet;
   touchdown_advance_.value() << cycle_advance_, schedule_.advanced();
   support_signal_.value() = support_position_;
 }

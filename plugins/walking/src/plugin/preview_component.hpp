@@ -93,8 +93,6 @@ class PreviewComponent final : public core::Component {
   double stand_margin_ = 0.02, stand_stagger_ = 0.05;
   std::unique_ptr<RecoveryProblem> recovery_;  // step-timing adaptation; null at fixed timing
   double cycle_advance_ = 0.0;                  // advance of this cycle's touchdown [s]
-  bool capturability_met_ = false;              // the last solved plan met eq. 14
-  static constexpr double kCapturabilityMet = 1e-6;  // m/s: a met level is ~1e-13, a violated one ≳ 1e-2
   int heading_frame_ = -1;      // extension (step_heading.hpp): frame whose yaw the footsteps turn to; −1 = off
   double max_step_turn_ = 0.3;  // rad per footstep
   core::VariableHandle com_acc_, cop_, footsteps_;
