@@ -29,7 +29,7 @@ namespace stride::walking::plugin {
 /// Steps on demand (the schedule's gait = on_demand): standing, a step is demanded when the measured
 /// capture point leaves the standing CoP box (cop_double_half_*, mid frame) — the point-mass model can
 /// then no longer recover without a step (docs/balance.md, closed form) — and the foot on the capture
-/// point's side swings; walking, after a touchdown of the walk's second step or later, the robot stands
+/// point's side swings; walking, in the double support after any touchdown, the robot stands
 /// again when the feet are side by side (stagger ≤ stand_stagger) and the capture point is stand_margin
 /// inside that box.
 class PreviewComponent final : public core::Component {
