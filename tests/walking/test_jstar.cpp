@@ -212,6 +212,32 @@ TEST(RecoverableImpulse, RecoverChoosesTheSmallestAdvanceThatIsFeasible) {
   EXPECT_EQ(p.recover(late, needs_042, 0.0).checks, 1);
 }
 
+TEST(RecoverableImpulse, AdaptiveJstarIsTheBestOfItsTimings) {
+  // The extended model's J* is the largest fixed-timing J* among the admissible timings: the nominal
+  // state and the states advanced by 0.1, 0.2, … s (time to the next touchdown ≥ 0.3 s). Checked on the
+  // nominal walk in place in a single support and in a transitional double support (there the lift-off
+  // comes earlier too), where it is worth most along x: the next step is a whole swing away.
+  sw::WalkingModel m = model(0.8);
+  sw::NominalWalk walk(m);
+  sw::RecoveryProblem fixed(m);
+  sw::WalkingModel am = m;
+  am.adaptation.enabled = true;
+  sw::RecoveryProblem adaptive(am);
+  for (const double t : {0.35, 0.95, 1.75}) {
+    const sw::WalkState s = walk.at(t);
+    ASSERT_NE(s.gait.phase, sw::Phase::InitialDouble);
+    for (const double deg : {0.0, 90.0, 180.0, 270.0}) {
+      double best = 0.0;
+      for (int k = 0; k * 0.1 <= s.gait.step_remaining - 0.3 + 1e-9; ++k)
+        best = std::max(best, jstar(fixed, sw::advancedState(fixed.schedule(), s, 0.1 * k), deg));
+      EXPECT_NEAR(jstar(adaptive, s, deg), best, kResolution) << t << " s, " << deg << " deg";
+    }
+  }
+  const sw::WalkState ds = walk.at(0.95);  // the double support after the first touchdown (0.9 s)
+  ASSERT_EQ(ds.gait.phase, sw::Phase::Double);
+  EXPECT_GT(jstar(adaptive, ds, 0.0), jstar(fixed, ds, 0.0) + 5.0);
+}
+
 TEST(RecoverableImpulse, StepsOnDemandStandUntilAStepIsBetter) {
   // Steps on demand: the nominal state stands at rest in the middle of the soles. Standing holds the
   // capture point iff it stays in the standing CoP box (±a_d × ±b_d, mid frame), so without a step
