@@ -29,6 +29,10 @@ option(STRIDE_SANITIZE "Build with -fsanitize=address,undefined (a test build, n
 if(STRIDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's flow analysis under the sanitizers' instrumentation reports uninitialised reads inside
+  # libstdc++'s <regex> (std::function moves) that the normal build does not: -Wmaybe-uninitialized
+  # is off in this build only; the sanitizers check those reads at run time instead.
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
 add_library(stride_compile_options INTERFACE)
