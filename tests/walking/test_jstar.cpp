@@ -214,28 +214,29 @@ TEST(RecoverableImpulse, RecoverChoosesTheSmallestAdvanceThatIsFeasible) {
 
 TEST(RecoverableImpulse, AdaptiveJstarIsTheBestOfItsTimings) {
   // The extended model's J* is the largest fixed-timing J* among the admissible timings: the nominal
-  // state and the states advanced by 0.1, 0.2, … s (time to the next touchdown ≥ 0.3 s). Checked on the
-  // nominal walk in place in a single support and in a transitional double support (there the lift-off
-  // comes earlier too), where it is worth most along x: the next step is a whole swing away.
+  // state and the states advanced by 0.1, 0.2, … s (time to touchdown ≥ 0.3 s), in single support. In a
+  // transitional double support no advance is admissible: J* is the fixed timing's. Checked on the
+  // nominal walk in place.
   sw::WalkingModel m = model(0.8);
   sw::NominalWalk walk(m);
   sw::RecoveryProblem fixed(m);
   sw::WalkingModel am = m;
   am.adaptation.enabled = true;
   sw::RecoveryProblem adaptive(am);
-  for (const double t : {0.35, 0.95, 1.75}) {
+  for (const double t : {0.35, 0.95, 1.35}) {
     const sw::WalkState s = walk.at(t);
     ASSERT_NE(s.gait.phase, sw::Phase::InitialDouble);
+    const bool single = s.gait.phase == sw::Phase::Single;
+    EXPECT_EQ(single, t != 0.95);  // 0.95 s: the double support after the first touchdown (0.9 s)
     for (const double deg : {0.0, 90.0, 180.0, 270.0}) {
       double best = 0.0;
-      for (int k = 0; k * 0.1 <= s.gait.step_remaining - 0.3 + 1e-9; ++k)
+      for (int k = 0; k == 0 || (single && k * 0.1 <= s.gait.step_remaining - 0.3 + 1e-9); ++k)
         best = std::max(best, jstar(fixed, sw::advancedState(fixed.schedule(), s, 0.1 * k), deg));
       EXPECT_NEAR(jstar(adaptive, s, deg), best, kResolution) << t << " s, " << deg << " deg";
     }
   }
-  const sw::WalkState ds = walk.at(0.95);  // the double support after the first touchdown (0.9 s)
-  ASSERT_EQ(ds.gait.phase, sw::Phase::Double);
-  EXPECT_GT(jstar(adaptive, ds, 0.0), jstar(fixed, ds, 0.0) + 5.0);
+  const sw::WalkState early = walk.at(0.35);  // 0.15 s into the first swing: the advance is worth most
+  EXPECT_GT(jstar(adaptive, early, 90.0), jstar(fixed, early, 90.0) + 3.0);
 }
 
 TEST(RecoverableImpulse, StepsOnDemandStandUntilAStepIsBetter) {

@@ -278,7 +278,7 @@ Recovery RecoveryProblem::recover(const WalkState& s, const Eigen::Vector2d& imp
   }
   const StepTimingAdaptation& a = model_.adaptation;
   const double room = s.gait.step_remaining - a.min_remaining;  // the most the touchdown may come earlier
-  if (r.feasible || !a.enabled || s.gait.phase == Phase::InitialDouble || s.frozen || !(room > 0.0)) return r;
+  if (r.feasible || !a.enabled || s.gait.phase != Phase::Single || s.frozen || !(room > 0.0)) return r;
   for (int k = 1; k * a.resolution <= room + 1e-9; ++k) {
     const double advance = k * a.resolution;
     const Feasibility f = check(advancedState(schedule_, s, advance), impulse, pulse);

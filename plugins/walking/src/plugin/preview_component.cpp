@@ -160,7 +160,7 @@ void PreviewComponent::trackSupport(const GaitState& g) {
 void PreviewComponent::adaptTiming() {
   cycle_advance_ = 0.0;
   const GaitState& g = horizon_[cur_].now;
-  if (g.phase == Phase::InitialDouble) return;  // no step scheduled yet (or standing)
+  if (g.phase != Phase::Single) return;  // in a double support an advance cuts the CoP's transfer short
   WalkState s;
   s.time = schedule_.scheduleTime();
   s.gait = g;

@@ -22,10 +22,10 @@ namespace stride::walking::plugin {
 ///   footsteps (2K)    Δp̂_j relative to the previous footstep, in its frame [m]; K changes with the phase
 /// Footstep positions: the current support is where the support sole frame was measured at its touchdown
 /// (the standing start: the middle of both soles); the yaw is the sole frame's yaw.
-/// Step-timing adaptation (step_timing = adaptive): while walking, before the rows are built, the walking
-/// model's feasibility from the measured CoM state is tested (RecoveryProblem::recover); when the nominal
-/// timing has no recovery and a shorter one does, the schedule's clock is advanced so the next touchdown
-/// comes that much earlier (never below min_step_remaining before it).
+/// Step-timing adaptation (step_timing = adaptive): in single support, before the rows are built, the
+/// walking model's feasibility from the measured CoM state is tested (RecoveryProblem::recover); when the
+/// nominal timing has no recovery and a shorter one does, the schedule's clock is advanced so the current
+/// touchdown comes that much earlier (never below min_step_remaining before it).
 /// Steps on demand (the schedule's gait = on_demand): standing, a step is demanded when the measured
 /// capture point leaves the standing CoP box (cop_double_half_*, mid frame) — the point-mass model can
 /// then no longer recover without a step (docs/balance.md, closed form) — and the foot on the capture

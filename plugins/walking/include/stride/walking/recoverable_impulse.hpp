@@ -148,9 +148,8 @@ class RecoveryProblem {
   Feasibility check(const WalkState& s, const Eigen::Vector2d& impulse, double pulse);
   /// Feasibility with the model's extensions. A standing state (steps on demand): standing, else a walk
   /// started now with either foot. A walking state, with step-timing adaptation: the nominal timing first; if it is infeasible
-  /// and s is walking (single support outside the freeze, or a transitional double support: then the
-  /// lift-off comes earlier too), the next touchdown advanced by k·resolution (k = 1, 2, …, time to it
-  /// ≥ min_remaining): the smallest feasible advance is kept, else the one of least
+  /// and s is in single support outside the freeze, the touchdown advanced by k·resolution (k = 1, 2, …,
+  /// time to touchdown ≥ min_remaining): the smallest feasible advance is kept, else the one of least
   /// residual if it is below the nominal one (else none). At fixed timing, check() alone. Throws as check().
   Recovery recover(const WalkState& s, const Eigen::Vector2d& impulse, double pulse);
   /// Sets c_z [m] (a controller that measures it at its first cycle).

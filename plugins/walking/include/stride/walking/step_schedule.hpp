@@ -61,12 +61,12 @@ struct StepTiming {
   Foot first_swing = Foot::Left;         ///< the foot that lifts first (footstep 1 is the other one)
 };
 
-/// Step-timing adaptation (an extension of the paper, which keeps the timing fixed): while walking
-/// (single support before the touchdown freeze, or a transitional double support), the time to the next
-/// touchdown may be shortened when the walking model cannot recover with the nominal timing. The
-/// controller then advances the schedule's clock by the chosen amount — the next touchdown (and, from a
-/// double support, the lift-off before it) comes earlier, every later phase keeps its nominal duration
-/// (RecoveryProblem::recover, docs/balance.md "Step-timing adaptation").
+/// Step-timing adaptation (an extension of the paper, which keeps the timing fixed): during single
+/// support, before the touchdown freeze, the remaining time of the current step may be shortened when
+/// the walking model cannot recover with the nominal timing. The controller then advances the schedule's
+/// clock by the chosen amount — the current touchdown comes earlier, every later phase keeps its nominal
+/// duration (RecoveryProblem::recover, docs/balance.md "Step-timing adaptation"). Not in a double
+/// support: there the CoP moves to the new support foot, and a lift-off brought forward cuts that short.
 struct StepTimingAdaptation {
   bool enabled = false;        ///< false: the paper's fixed timing
   double min_remaining = 0.3;  ///< shortest time to touchdown the adaptation may leave [s] (> the freeze)
