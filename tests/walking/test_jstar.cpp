@@ -239,6 +239,26 @@ TEST(RecoverableImpulse, AdaptiveJstarIsTheBestOfItsTimings) {
   EXPECT_GT(jstar(adaptive, early, 90.0), jstar(fixed, early, 90.0) + 3.0);
 }
 
+TEST(RecoverableImpulse, AWarmTestGivesTheColdVerdict) {
+  // A controller tests one state per cycle and starts each solve from the last one (warm). Over a walk
+  // in place, every 5 ms, with pushes on both sides of the limit, the warm verdict and residual are the
+  // cold ones.
+  const sw::WalkingModel m = model(0.8);
+  sw::NominalWalk walk(m);
+  sw::RecoveryProblem warm(m), cold(m);
+  int feasible = 0, infeasible = 0;
+  for (int i = 0; i < 320; ++i) {
+    const sw::WalkState s = walk.at(0.005 * i);
+    const Eigen::Vector2d push = (i % 3 == 0 ? 0.0 : i % 3 == 1 ? 8.0 : 30.0) * Eigen::Vector2d(std::cos(0.1 * i), std::sin(0.1 * i));
+    const sw::Feasibility w = warm.check(s, push, 0.0, true), c = cold.check(s, push, 0.0);
+    ASSERT_EQ(w.feasible, c.feasible) << s.time;
+    EXPECT_NEAR(w.residual, c.residual, 1e-9 * (1.0 + c.residual)) << s.time;
+    (c.feasible ? feasible : infeasible) += 1;
+  }
+  EXPECT_GT(feasible, 100);
+  EXPECT_GT(infeasible, 50);
+}
+
 TEST(RecoverableImpulse, StepsOnDemandStandUntilAStepIsBetter) {
   // Steps on demand: the nominal state stands at rest in the middle of the soles. Standing holds the
   // capture point iff it stays in the standing CoP box (±a_d × ±b_d, mid frame), so without a step

@@ -199,7 +199,7 @@ double RecoveryProblem::horizonLength(const WalkState& s) {
   return horizon_.samples.back().time - s.time;
 }
 
-Feasibility RecoveryProblem::check(const WalkState& s, const Eigen::Vector2d& impulse, double pulse) {
+Feasibility RecoveryProblem::check(const WalkState& s, const Eigen::Vector2d& impulse, double pulse, bool warm) {
   if (!(pulse >= 0.0)) throw std::invalid_argument("RecoveryProblem::check: pulse must be >= 0 s");
   Eigen::Vector2d target = Eigen::Vector2d::Zero();
   if (pulse == 0.0) {
@@ -214,7 +214,7 @@ Feasibility RecoveryProblem::check(const WalkState& s, const Eigen::Vector2d& im
     target = -w * pushCapturePoint(impulse, pulse, H, model_.mass, w);
   }
   buildFeasibilityHierarchy(preview_, target, h_);
-  const hqp::SolveInfo info = solver_.solve(h_, x_.head(h_.n), false);
+  const hqp::SolveInfo info = solver_.solve(h_, x_.head(h_.n), warm);
   if (info.status != hqp::SolveStatus::Solved)
     throw std::runtime_error(std::string("RecoveryProblem::check: the recovery level at t = ") +
                              std::to_string(s.time) + " s ended " + statusText(info) + ": " + solver_.lastMessage());
@@ -255,9 +255,9 @@ WalkState RecoveryProblem::walkStart(const WalkState& standing, Foot swing) cons
   return w;
 }
 
-Recovery RecoveryProblem::recover(const WalkState& s, const Eigen::Vector2d& impulse, double pulse) {
+Recovery RecoveryProblem::recover(const WalkState& s, const Eigen::Vector2d& impulse, double pulse, bool warm) {
   Recovery r;
-  r.best = check(s, impulse, pulse);
+  r.best = check(s, impulse, pulse, warm);
   r.checks = 1;
   r.feasible = r.best.feasible;
   if (s.standing) {

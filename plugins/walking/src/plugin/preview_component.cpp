@@ -170,7 +170,7 @@ void PreviewComponent::adaptTiming() {
   s.previous_support = input_.previous_support_position;
   s.yaw = support_yaw_;
   s.first_step_on_ground = input_.first_step_on_ground;
-  const Recovery r = recovery_->recover(s, Eigen::Vector2d::Zero(), 0.0);
+  const Recovery r = recovery_->recover(s, Eigen::Vector2d::Zero(), 0.0, /*warm=*/true);
   if (r.advance <= 0.0) return;
   schedule_.advance(r.advance);
   horizon_[cur_] = schedule_.horizon();

@@ -145,13 +145,16 @@ class RecoveryProblem {
   /// over `pulse` seconds (0 = an impulse), as defined in the file comment. Throws std::invalid_argument
   /// when the pulse is negative or outlasts the horizon, std::runtime_error when the solver does not end
   /// Solved.
-  Feasibility check(const WalkState& s, const Eigen::Vector2d& impulse, double pulse);
+  /// warm: start the solve from the active set and point the last one ended with (a controller testing
+  /// one state per cycle); the verdict is the same, the solve shorter.
+  Feasibility check(const WalkState& s, const Eigen::Vector2d& impulse, double pulse, bool warm = false);
   /// Feasibility with the model's extensions. A standing state (steps on demand): standing, else a walk
   /// started now with either foot. A walking state, with step-timing adaptation: the nominal timing first; if it is infeasible
   /// and s is in single support outside the freeze, the touchdown advanced by k·resolution (k = 1, 2, …,
   /// time to touchdown ≥ min_remaining): the smallest feasible advance is kept, else the one of least
   /// residual if it is below the nominal one (else none). At fixed timing, check() alone. Throws as check().
-  Recovery recover(const WalkState& s, const Eigen::Vector2d& impulse, double pulse);
+  /// warm: the nominal test warm (check()); the advanced candidates are other horizons and start cold.
+  Recovery recover(const WalkState& s, const Eigen::Vector2d& impulse, double pulse, bool warm = false);
   /// Sets c_z [m] (a controller that measures it at its first cycle).
   void setComHeight(double com_height);
   /// Sets the foot that lifts first (a walk started on demand with either foot). No allocation.
