@@ -31,32 +31,45 @@ def _groups(summary):
     return groups
 
 
-def polar_figure(summary, variant, engine, body, path):
-    limits = [a for a in summary["all_phase_limits"]
-              if (a["variant"], a["engine"], a["body"]) == (variant, engine, body)]
-    fig = plt.figure(figsize=(6.4, 6.4))
-    ax = fig.add_subplot(projection="polar")
-    pulses = sorted({a["pulse_s"] for a in limits})
-    for k, pulse in enumerate(pulses):
-        rows = sorted((a for a in limits if a["pulse_s"] == pulse), key=lambda a: a["direction_deg"])
-        theta = [math.radians(a["direction_deg"]) for a in rows]
-        radius = [a["limit_Ns"] if a["limit_Ns"] is not None else 0.0 for a in rows]
-        color = f"C{k}"
-        ax.plot(theta + theta[:1], radius + radius[:1], "o-", color=color, label=f"pulse {pulse:g} s")
-        if all(a["jstar_min_Ns"] is not None for a in rows):
-            js = [a["jstar_min_Ns"] for a in rows]
-            ax.plot(theta + theta[:1], js + js[:1], "--", color=color, label=f"J* (pulse {pulse:g} s)")
+def _polar_limits(ax, rows, color, label, jstar_label, jstar_width=None):
+    """One closed line of all-phase limits over the directions of `rows`, and J* dashed when known."""
+    rows = sorted(rows, key=lambda a: a["direction_deg"])
+    theta = [math.radians(a["direction_deg"]) for a in rows]
+    radius = [a["limit_Ns"] if a["limit_Ns"] is not None else 0.0 for a in rows]
+    ax.plot(theta + theta[:1], radius + radius[:1], "o-", color=color, label=label)
+    if all(a["jstar_min_Ns"] is not None for a in rows):
+        js = [a["jstar_min_Ns"] for a in rows]
+        ax.plot(theta + theta[:1], js + js[:1], "--", color=color, label=jstar_label,
+                **({"lw": jstar_width} if jstar_width else {}))
+
+
+def _polar_axes(ax):
     ax.yaxis.set_major_locator(MaxNLocator(5))  # a few radial labels, away from the 0° spoke
     ax.set_rlabel_position(67.5)
     ax.set_ylim(bottom=0.0)  # radius 0 at the centre: the directions compare as lengths
-    ax.set_title(f"{summary['sweep']}: impulse survived at every phase [N·s]\n{variant}, {engine}, push on {body}",
-                 fontsize=10)
-    ax.legend(loc="lower left", bbox_to_anchor=(-0.12, -0.14), fontsize=8)
+
+
+def _save(fig, summary, path):
     note = _jstar_note(summary)
     if note:
         fig.text(0.5, 0.01, note, ha="center", fontsize=7, color="tab:red", wrap=True)
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
+
+
+def polar_figure(summary, variant, engine, body, path):
+    limits = [a for a in summary["all_phase_limits"]
+              if (a["variant"], a["engine"], a["body"]) == (variant, engine, body)]
+    fig = plt.figure(figsize=(6.4, 6.4))
+    ax = fig.add_subplot(projection="polar")
+    for k, pulse in enumerate(sorted({a["pulse_s"] for a in limits})):
+        _polar_limits(ax, [a for a in limits if a["pulse_s"] == pulse], f"C{k}", f"pulse {pulse:g} s",
+                      f"J* (pulse {pulse:g} s)")
+    _polar_axes(ax)
+    ax.set_title(f"{summary['sweep']}: impulse survived at every phase [N·s]\n{variant}, {engine}, push on {body}",
+                 fontsize=10)
+    ax.legend(loc="lower left", bbox_to_anchor=(-0.12, -0.14), fontsize=8)
+    _save(fig, summary, path)
 
 
 def variants_figure(summary, engine, body, path):
@@ -68,25 +81,13 @@ def variants_figure(summary, engine, body, path):
     for k, pulse in enumerate(pulses):
         ax = fig.add_subplot(1, len(pulses), k + 1, projection="polar")
         for j, variant in enumerate(variants):
-            rows = sorted((a for a in limits if a["pulse_s"] == pulse and a["variant"] == variant),
-                          key=lambda a: a["direction_deg"])
-            theta = [math.radians(a["direction_deg"]) for a in rows]
-            radius = [a["limit_Ns"] if a["limit_Ns"] is not None else 0.0 for a in rows]
-            ax.plot(theta + theta[:1], radius + radius[:1], "o-", color=f"C{j}", label=variant)
-            if all(a["jstar_min_Ns"] is not None for a in rows):
-                js = [a["jstar_min_Ns"] for a in rows]
-                ax.plot(theta + theta[:1], js + js[:1], "--", color=f"C{j}", lw=1, label=f"J* ({variant})")
-        ax.yaxis.set_major_locator(MaxNLocator(5))
-        ax.set_rlabel_position(67.5)
-        ax.set_ylim(bottom=0.0)
+            _polar_limits(ax, [a for a in limits if a["pulse_s"] == pulse and a["variant"] == variant], f"C{j}",
+                          variant, f"J* ({variant})", jstar_width=1)
+        _polar_axes(ax)
         ax.set_title(f"pulse {pulse:g} s", fontsize=10)
         ax.legend(loc="lower left", bbox_to_anchor=(-0.12, -0.16), fontsize=8)
     fig.suptitle(f"{summary['sweep']}: impulse survived at every phase [N·s], {engine}, push on {body}", fontsize=11)
-    note = _jstar_note(summary)
-    if note:
-        fig.text(0.5, 0.01, note, ha="center", fontsize=7, color="tab:red", wrap=True)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
+    _save(fig, summary, path)
 
 
 def _map_panel(ax, cells, summary, pulse):
