@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <tuple>
+#include <vector>
 
 #include <cmath>
 
@@ -203,39 +204,31 @@ TEST(WalkingComponents, BadParametersAreLocated) {
   EXPECT_NE(m.find("bad.xml"), std::string::npos) << m;
 }
 
-TEST(WalkingComponents, BadStepTimingParametersAreLocated) {
-  const auto error = [](const std::string& attributes) {
-    std::string xml = sw::testing::previewOnlyXml();
-    const std::string type = "type=\"point_mass_preview\"";
-    xml.replace(xml.find(type), type.size(), type + " " + attributes);
-    return sw::testing::loadError("bad_timing.xml", xml);
-  };
-  for (const auto& [attributes, parameter] : {std::pair<std::string, std::string>{"step_timing=\"sometimes\"", "step_timing"},
-                                              {"step_timing=\"adaptive\" min_step_remaining=\"0.04\"", "min_step_remaining"},
-                                              {"step_timing=\"adaptive\" timing_resolution=\"0\"", "timing_resolution"}}) {
-    const std::string m = error(attributes);
-    EXPECT_NE(m.find(parameter), std::string::npos) << attributes << ": " << m;
-    EXPECT_NE(m.find("bad_timing.xml"), std::string::npos) << m;
-  }
-}
-
-TEST(WalkingComponents, BadOnDemandParametersAreLocated) {
-  const auto error = [](const std::string& type, const std::string& attributes) {
+/// Each bad attribute set on a component of the preview-only file: the load error names the file and the
+/// parameter.
+void expectLocatedErrors(const std::vector<std::tuple<std::string, std::string, std::string>>& cases) {
+  for (const auto& [type, attributes, parameter] : cases) {
     std::string xml = sw::testing::previewOnlyXml();
     const std::string t = "type=\"" + type + "\"";
     xml.replace(xml.find(t), t.size(), t + " " + attributes);
-    return sw::testing::loadError("bad_gait.xml", xml);
-  };
-  for (const auto& [type, attributes, parameter] :
-       {std::tuple<std::string, std::string, std::string>{"step_schedule", "gait=\"sometimes\"", "gait"},
-        {"step_schedule", "gait=\"on_demand\" step_lead=\"0.3\"", "step_lead"},
-        {"step_schedule", "gait=\"on_demand\" step_lead=\"0.05\"", "step_lead"},
-        {"point_mass_preview", "stand_margin=\"0.2\"", "stand_margin"},
-        {"point_mass_preview", "stand_stagger=\"-1\"", "stand_stagger"}}) {
-    const std::string m = error(type, attributes);
+    const std::string m = sw::testing::loadError("bad_parameter.xml", xml);
     EXPECT_NE(m.find(parameter), std::string::npos) << attributes << ": " << m;
-    EXPECT_NE(m.find("bad_gait.xml"), std::string::npos) << m;
+    EXPECT_NE(m.find("bad_parameter.xml"), std::string::npos) << m;
   }
+}
+
+TEST(WalkingComponents, BadStepTimingParametersAreLocated) {
+  expectLocatedErrors({{"point_mass_preview", "step_timing=\"sometimes\"", "step_timing"},
+                       {"point_mass_preview", "step_timing=\"adaptive\" min_step_remaining=\"0.04\"", "min_step_remaining"},
+                       {"point_mass_preview", "step_timing=\"adaptive\" timing_resolution=\"0\"", "timing_resolution"}});
+}
+
+TEST(WalkingComponents, BadOnDemandParametersAreLocated) {
+  expectLocatedErrors({{"step_schedule", "gait=\"sometimes\"", "gait"},
+                       {"step_schedule", "gait=\"on_demand\" step_lead=\"0.3\"", "step_lead"},
+                       {"step_schedule", "gait=\"on_demand\" step_lead=\"0.05\"", "step_lead"},
+                       {"point_mass_preview", "stand_margin=\"0.2\"", "stand_margin"},
+                       {"point_mass_preview", "stand_stagger=\"-1\"", "stand_stagger"}});
 }
 
 }  // namespace
