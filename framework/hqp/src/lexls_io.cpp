@@ -502,12 +502,15 @@ void writeLexls(std::ostream& out, const Hierarchy& h, const Eigen::VectorXd* x_
   for (std::size_t g = 0; g < h.levels.size(); ++g) out << kObjGeneral << (g + 1 < h.levels.size() ? " " : "");
   out << "\n";
 
+  auto put_bound = [&](double b, double w) {
+    put(out, std::isinf(b) ? std::copysign(kLexlsInfinity, b) : w == 1.0 ? b : w * b);
+  };
   auto bounds_and_status = [&](double lb, double ub, RowStatus s, double w = 1.0) {
     out << ' ';
-    put(out, w == 1.0 ? lb : w * lb);
+    put_bound(lb, w);
     if (!one_bound) {
       out << ' ';
-      put(out, w == 1.0 ? ub : w * ub);
+      put_bound(ub, w);
     }
     if (with_as) out << ' ' << static_cast<int>(s);
     out << '\n';

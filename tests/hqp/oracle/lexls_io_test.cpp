@@ -216,6 +216,56 @@ TEST(LexlsWrite, RoundTripIsBitIdentical) {
   }
 }
 
+// LexLS reads every number of a row with `std::istream >> double`, which takes no `inf`: each token of a
+// written file must read that way, and the problem read back must solve to the same point.
+TEST(LexlsWrite, InfiniteBoundsAreWrittenAsLexlsReadsThem) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Hierarchy h;
+  h.n = 2;
+  h.has_bounds = true;
+  h.bounds.reserve(2);
+  h.bounds.count = 2;
+  h.bounds.index = {0, 1};
+  h.bounds.lb << 0.5, -inf;
+  h.bounds.ub << inf, 2.0;
+  h.bounds.status = {RowStatus::Inactive, RowStatus::Inactive};
+  GeneralLevel level;
+  level.reserve(2, 2);
+  level.rows = 2;
+  level.A << 1, 1, 1, -1;
+  level.lb << -inf, 3.0;
+  level.ub << 1.0, inf;
+  level.weight << 2.0, 1.0;
+  level.status = {RowStatus::Inactive, RowStatus::Inactive};
+  h.levels.push_back(level);
+
+  std::stringstream text;
+  writeLexls(text, h);
+  const std::string written = text.str();
+  EXPECT_EQ(written.find("inf"), std::string::npos) << written;
+  std::istringstream lines(written);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    double v = 0.0;
+    int tokens = 0;
+    while (row >> v) ++tokens;
+    EXPECT_TRUE(row.eof()) << "a token of '" << line << "' does not read as a double";
+    EXPECT_GT(tokens, 0) << line;
+  }
+
+  Hierarchy back = readLexls(text, "written");
+  EXPECT_EQ(back.bounds.ub[0], stride::hqp::kLexlsInfinity);
+  EXPECT_EQ(back.bounds.lb[1], -stride::hqp::kLexlsInfinity);
+  EXPECT_EQ(back.levels[0].lb[0], -stride::hqp::kLexlsInfinity);  // a stand-in is not weighted
+  stride::hqp::Solver solver;
+  solver.reserve(h);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(2), y = Eigen::VectorXd::Zero(2);
+  ASSERT_EQ(solver.solve(h, x, false).status, stride::hqp::SolveStatus::Solved);
+  ASSERT_EQ(solver.solve(back, y, false).status, stride::hqp::SolveStatus::Solved);
+  EXPECT_TRUE(sameBits(x[0], y[0]) && sameBits(x[1], y[1])) << x.transpose() << " vs " << y.transpose();
+}
+
 TEST(LexlsWrite, ChoosesHierTypeFromTheData) {
   Hierarchy h;
   h.n = 2;

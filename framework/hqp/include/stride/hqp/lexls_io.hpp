@@ -58,6 +58,9 @@ class FormatError : public std::runtime_error {
   int line_;
 };
 
+/// Written in place of an infinite bound (writeLexls).
+inline constexpr double kLexlsInfinity = 1e12;
+
 /// What a LexLS file carries besides the hierarchy itself.
 struct LexlsExtras {
   int hier_type = 0;                         ///< the #HierType value: 100, 200 or 210
@@ -92,9 +95,12 @@ Hierarchy readLexlsCycle(const std::string& path, long cycle, LexlsExtras* extra
 
 /// Writes h (the n columns and the rows in use) in the LexLS format. Every number is written in the
 /// shortest form that reads back to the identical double, so writeLexls → readLexls reproduces the data
-/// bit for bit. HierType: 210 when some row status differs from the default (Equality iff lb == ub, else
+/// bit for bit (infinite bounds aside, see below). HierType: 210 when some row status differs from the default (Equality iff lb == ub, else
 /// Inactive) — the statuses are then written as `as`; otherwise 100 when every row and bound has
 /// lb == ub, else 200.
+/// An infinite bound is written as ±kLexlsInfinity: LexLS reads numbers with `operator>>`, which takes no
+/// `inf`, and its own files (test_01.dat) say "no bound" with 1e12; it reads back as ±1e12, which no
+/// solution reaches, so the solve of the file is the solve of h. Every finite number is exact.
 /// Row weights w ≠ 1 are folded into the rows: w·a_i, w·lb_i, w·ub_i (the bounds apply to the unweighted
 /// row and the weight scales its violation, as in hierarchy.hpp and solver.hpp); they must be positive. `x_guess` and `solution` (may be null; size h.n)
 /// become #SolGuess and #Solution.
