@@ -291,6 +291,29 @@ TEST(ControllerFailure, IterationCapWithSatisfiedCriticalLevelsIsDegradedNotSile
   EXPECT_TRUE(contains(r.message, "iteration cap")) << r.message;
 }
 
+// A solve stopped at its cap with a critical level violated falls back, and the next cycle goes on from the
+// working set it reached instead of starting cold again: with one change allowed per cycle, the three
+// bound activations the target needs are made over three cycles and the fourth solves.
+TEST(ControllerFailure, ASolveStoppedAtItsCapIsContinuedByTheNextCycle) {
+  std::string xml = faultyXml("last");
+  xml.replace(xml.find("<failure"), 0, "<solver max_iterations=\"1\"/>\n  ");
+  xml.replace(xml.find("policy=\"last\""), 13, "policy=\"last\" critical_levels=\"2\"");
+  Controller c(writeFile("capped_continued.xml", xml));
+  c.setParameter("goal", "target", Eigen::VectorXd(Eigen::Vector3d(3, -3, 3)));  // every bound binds
+  const RobotState s = c.initialState();
+  for (int k = 0; k < 3; ++k) {
+    const auto& r = c.update(s, 0.005 * k);
+    ASSERT_EQ(r.solver_status, hqp::SolveStatus::IterationLimit) << "cycle " << k;
+    EXPECT_EQ(r.status, CycleStatus::Fallback) << "cycle " << k;  // the goals level is violated
+    EXPECT_TRUE(contains(r.message, "continues from its working set")) << r.message;
+  }
+  const auto& r = c.update(s, 0.015);
+  EXPECT_EQ(r.solver_status, hqp::SolveStatus::Solved);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_EQ(r.status, CycleStatus::Solved);
+  EXPECT_LT((c.value("qdd") - Eigen::Vector3d(1, -1, 1)).norm(), 1e-12);
+}
+
 namespace {
 struct MemoryLogger final : Logger {
   std::vector<std::string> names;

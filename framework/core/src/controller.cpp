@@ -178,7 +178,7 @@ void Controller::Impl::applyPolicy(const hqp::SolveInfo& info, bool assembled) {
       // The solver's own reason (the row it dropped most often, the rows it held), without allocation.
       std::snprintf(limit_message, sizeof(limit_message), "solver: %s; %s", solver.lastMessage(),
                     critical_ok ? "the critical levels are satisfied, its point is used"
-                                : "a critical level is violated");
+                                : "a critical level is violated; the next cycle continues from its working set");
       result.message = limit_message;
       if (critical_ok) {
         result.status = CycleStatus::Degraded;
@@ -198,9 +198,13 @@ void Controller::Impl::applyPolicy(const hqp::SolveInfo& info, bool assembled) {
     warm = true;
     return;
   }
-  // Fallback: never send an unchecked solver output.
+  // Fallback: never send an unchecked solver output. A solve stopped at a limit keeps its working set for
+  // the next cycle: restarting cold would repeat the changes it already made (after a push, a cold start
+  // needs more of them than the whole warm solve), so a 1 ms budget would never catch up.
   result.status = CycleStatus::Fallback;
-  warm = false;
+  const bool limited = assembled && x.head(n).allFinite() &&
+                       (info.status == hqp::SolveStatus::IterationLimit || info.status == hqp::SolveStatus::TimeLimit);
+  warm = limited;
   const bool use_last = !safe_policy && have_prev;
   for (int b = 0; b < vars.count(); ++b) {
     const VariableRef ref(&vars, b);
@@ -213,8 +217,9 @@ void Controller::Impl::applyPolicy(const hqp::SolveInfo& info, bool assembled) {
     }
     if (!out.allFinite()) out.setZero();
   }
-  for (auto& level : levels)
-    for (Slot* t : level.terms) std::fill(t->status.begin(), t->status.end(), hqp::RowStatus::Inactive);
+  if (!limited)
+    for (auto& level : levels)
+      for (Slot* t : level.terms) std::fill(t->status.begin(), t->status.end(), hqp::RowStatus::Inactive);
 }
 
 void Controller::Impl::postSolve() {

@@ -19,7 +19,9 @@
 ///   - otherwise (or InvalidInput, or a non-finite x) → CycleStatus::Fallback: the command is
 ///       policy "last": last cycle's accepted command (blocks shifted like a hot start), or
 ///       policy "safe": each block's safe value (PluginObject::safeValue: q̈ = −k_d v for the robot);
-///     "last" without a previous command uses "safe". The next solve is a cold start.
+///     "last" without a previous command uses "safe". The next solve is a cold start, except after a
+///     solver limit: the working set it reached is progress (each change a step of the same active-set
+///     path), so the next cycle continues from it.
 ///   Whenever the status is not Solved the failure callback (if set) is called with the result.
 /// The returned command is therefore never an unchecked solver output.
 ///
