@@ -111,6 +111,16 @@ TEST(Host, SummaryHasEveryFieldWithSaneValues) {
   EXPECT_LE(s.solve_ms.p50, s.solve_ms.p99);
   EXPECT_LE(s.solve_ms.p99, s.solve_ms.max);
   EXPECT_LE(s.solve_ms.mean, s.cycle_ms.mean);
+  // The four phases tile the cycle (CycleTiming: consecutive clock readings), so their means add up to its.
+  EXPECT_NEAR(s.model_ms.mean + s.assembly_ms.mean + s.solve_ms.mean + s.post_ms.mean, s.cycle_ms.mean,
+              1e-9 * s.cycle_ms.mean + 1e-12);
+  for (const Stats* p : {&s.model_ms, &s.assembly_ms, &s.post_ms}) EXPECT_LE(p->max, s.cycle_ms.max);
+  EXPECT_NE(js.find("\"phases_ms\": {\"model\": {\"mean\": "), std::string::npos) << js;
+  // The slowest cycle is named: the one whose total is the maximum.
+  ASSERT_GE(s.slowest_cycle, 0);
+  ASSERT_LT(s.slowest_cycle, 440);
+  EXPECT_NEAR(s.slowest_cycle_time, 0.005 * static_cast<double>(s.slowest_cycle), 1e-9);
+  EXPECT_NE(js.find("\"slowest_cycle\": {\"index\": " + std::to_string(s.slowest_cycle) + ","), std::string::npos) << js;
   // log.csv: one header plus one row per cycle.
   std::ifstream log(fs::path(s.out_dir) / "log.csv");
   long lines = 0;

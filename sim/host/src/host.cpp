@@ -324,10 +324,11 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   };
 
   RunSummary sum;
-  std::vector<double> cycle_ms, solve_ms;
+  std::vector<double> cycle_ms, solve_ms, model_ms, assembly_ms, post_ms;
+  double slowest_ms = -1.0;
   std::vector<int> iterations;
   cycle_ms.reserve(static_cast<std::size_t>(cycles));
-  solve_ms.reserve(static_cast<std::size_t>(cycles));
+  for (auto* v : {&solve_ms, &model_ms, &assembly_ms, &post_ms}) v->reserve(static_cast<std::size_t>(cycles));
   iterations.reserve(static_cast<std::size_t>(cycles));
   std::size_t next_set = 0;
   double last_target_change = 0.0;
@@ -645,8 +646,18 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     }
     std::fputc('\n', log);
 
+    if (r.timing.total * 1e3 > slowest_ms) {
+      slowest_ms = r.timing.total * 1e3;
+      sum.slowest_cycle = r.index;
+      sum.slowest_cycle_time = r.time;
+      sum.slowest_cycle_iterations = r.iterations;
+      sum.slowest_cycle_solver_status = hqp::toString(r.solver_status);
+    }
     cycle_ms.push_back(r.timing.total * 1e3);
     solve_ms.push_back(r.timing.solve * 1e3);
+    model_ms.push_back(r.timing.model * 1e3);
+    assembly_ms.push_back(r.timing.assembly * 1e3);
+    post_ms.push_back(r.timing.post * 1e3);
     iterations.push_back(r.iterations);
     second_solve += r.timing.solve * 1e3;
     second_solve_max = std::max(second_solve_max, r.timing.solve * 1e3);
@@ -700,6 +711,9 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   sum.simulated_time = static_cast<double>(k) * period;
   sum.cycle_ms = stats(cycle_ms);
   sum.solve_ms = stats(solve_ms);
+  sum.model_ms = stats(model_ms);
+  sum.assembly_ms = stats(assembly_ms);
+  sum.post_ms = stats(post_ms);
   sum.iterations_max = iterations.empty() ? 0 : *std::max_element(iterations.begin(), iterations.end());
   sum.iterations_mean = iterations.empty() ? 0 : std::accumulate(iterations.begin(), iterations.end(), 0.0) / static_cast<double>(iterations.size());
   if (cop_cycles > 0) sum.cop_inside_support_ratio = static_cast<double>(cop_inside) / static_cast<double>(cop_cycles);
@@ -766,6 +780,11 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     }
     js << "],\n";
     js << "  \"cycle_ms\": " << json(sum.cycle_ms) << ",\n  \"solve_ms\": " << json(sum.solve_ms) << ",\n";
+    js << "  \"phases_ms\": {\"model\": " << json(sum.model_ms) << ", \"assembly\": " << json(sum.assembly_ms)
+       << ", \"solve\": " << json(sum.solve_ms) << ", \"post\": " << json(sum.post_ms) << "},\n";
+    js << "  \"slowest_cycle\": {\"index\": " << sum.slowest_cycle << ", \"time_s\": " << num(sum.slowest_cycle_time)
+       << ", \"ms\": " << num(sum.cycle_ms.max) << ", \"iterations\": " << sum.slowest_cycle_iterations
+       << ", \"solver_status\": " << jsonString(sum.slowest_cycle_solver_status) << "},\n";
     js << "  \"iterations\": {\"mean\": " << num(sum.iterations_mean) << ", \"max\": " << sum.iterations_max << "},\n";
     js << "  \"violated_cycles\": {";
     for (std::size_t l = 0; l < levels.size(); ++l)

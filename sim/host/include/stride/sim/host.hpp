@@ -48,6 +48,13 @@ struct RunSummary {
   double min_obstacle_distance_time = -1;
   std::string min_obstacle_distance_link;
   Stats cycle_ms, solve_ms;
+  /// Per phase of the control cycle (core::CycleTiming): component updates, row assembly, solve, post.
+  Stats model_ms, assembly_ms, post_ms;
+  /// The cycle that set cycle_ms.max: its index, time [s], active-set changes and solver status.
+  long slowest_cycle = -1;
+  double slowest_cycle_time = -1;
+  int slowest_cycle_iterations = 0;
+  const char* slowest_cycle_solver_status = "";
   double iterations_mean = 0;
   int iterations_max = 0;
   long cycles = 0;
