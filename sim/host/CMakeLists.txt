@@ -36,6 +36,7 @@ add_library(stride_sim_host SHARED
   src/overrides.cpp
   src/support.cpp
   src/obstacles.cpp
+  src/timeline.cpp
   src/host.cpp)
 add_library(stride::sim_host ALIAS stride_sim_host)
 target_include_directories(stride_sim_host PUBLIC

@@ -5,6 +5,7 @@
 #include "support.hpp"
 
 #include <stride/sim/impact.hpp>
+#include <stride/sim/timeline.hpp>
 
 #include <stride/core/controller.hpp>
 #include <stride/core/robot_model.hpp>
@@ -117,27 +118,6 @@ std::string perturbationJson(const Perturbation& p) {
          ", \"friction\": " + (p.friction ? json(*p.friction) : "null") + ", \"q_noise\": " + json(p.q_noise) +
          ", \"v_noise\": " + json(p.v_noise) + ", \"latency_periods\": " + std::to_string(p.latency) +
          ", \"seed\": " + std::to_string(p.seed) + "}";
-}
-
-[[noreturn]] void failAt(const Scenario& sc, int line, const std::string& what) {
-  throw ScenarioError(sc.file + ":" + std::to_string(line) + ": " + what);
-}
-
-/// Applies one timeline entry to the controller.
-void applyTimeline(core::Controller& c, const Scenario& sc, const TimelineEntry& e) {
-  try {
-    if (e.parameter == "active") {
-      c.setActive(e.object, e.value == "true" || e.value == "1");
-    } else if (e.parameter == "weight") {
-      c.setWeight(e.object, std::stod(e.value));
-    } else {
-      c.setParameterText(e.object, e.parameter, e.value);
-    }
-  } catch (const std::exception& ex) {
-    if (e.line == 0)
-      throw ScenarioError("command line: --set " + e.object + "." + e.parameter + "=" + e.value + ": " + ex.what());
-    failAt(sc, e.line, "<set time=\"" + std::to_string(e.time) + "\">: " + ex.what());
-  }
 }
 
 Eigen::Vector3d targetOf(const core::Controller& c, const std::string& object, const std::string& parameter) {
@@ -391,7 +371,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   for (; k < cycles; ++k) {
     const double t = static_cast<double>(k) * period;
     while (next_set < sc.timeline.size() && sc.timeline[next_set].time <= t + 1e-9) {
-      applyTimeline(controller, sc, sc.timeline[next_set]);
+      applyTimelineEntry(controller, sc, sc.timeline[next_set]);
       if (sc.timeline[next_set].object == target_object) last_target_change = t;
       ++next_set;
     }

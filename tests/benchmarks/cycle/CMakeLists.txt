@@ -1,0 +1,24 @@
+# stride-bench-cycle: a recorded run replayed through the whole controller, the cycle per phase
+# (docs/performance.md, "The control cycle replayed"). The recording shipped with it: Test 2
+# (configs/scenarios/reach_push.xml, ideal engine) up to 0.3 s after its first push, the log's time, q and v
+# columns as stride-sim wrote them.
+if(NOT TARGET stride_sim_host)
+  return()
+endif()
+find_package(spdlog REQUIRED)
+add_executable(stride-bench-cycle bench_cycle.cpp)
+target_link_libraries(stride-bench-cycle PRIVATE stride_sim_host stride_core stride_compile_options spdlog::spdlog)
+target_compile_definitions(stride-bench-cycle PRIVATE
+  STRIDE_BENCH_CYCLE_SCENARIO="${PROJECT_SOURCE_DIR}/configs/scenarios/reach_push.xml"
+  STRIDE_BENCH_CYCLE_RECORDING="${CMAKE_CURRENT_SOURCE_DIR}/reach_push_ideal_2.8s.csv")
+# Not a timing test: the replays must agree with each other (the controller is deterministic) and the
+# report must name its slowest cycles; a broken recording must be refused with its line.
+add_test(NAME bench_cycle_replays_deterministically
+         COMMAND stride-bench-cycle --repeat 2 --top 3)
+set_tests_properties(bench_cycle_replays_deterministically PROPERTIES LABELS "bench;sim"
+  PASS_REGULAR_EXPRESSION "slowest cycles:\n  cycle +[0-9]+  t = ")
+add_test(NAME bench_cycle_refuses_a_log_without_the_robots_columns
+         COMMAND stride-bench-cycle ${PROJECT_SOURCE_DIR}/configs/scenarios/reach_push.xml
+                 ${CMAKE_CURRENT_SOURCE_DIR}/too_few_columns.csv)
+set_tests_properties(bench_cycle_refuses_a_log_without_the_robots_columns PROPERTIES LABELS "bench;sim"
+  PASS_REGULAR_EXPRESSION "too_few_columns.csv:1: expected a column 'time', 37 columns q_\\* and 36 columns v_\\*")
