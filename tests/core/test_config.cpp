@@ -60,6 +60,12 @@ TEST(ConfigErrors, UnknownElementNamesWhatIsAllowed) {
   EXPECT_TRUE(contains(e.what(), "attribute 'max_iter' is not allowed on <solver>; expected: max_iterations")) << e.what();
 }
 
+TEST(ConfigErrors, BudgetClockIsWallOrThread) {
+  const auto e = configError("budget_clock.xml", toyHeader() + "  <solver time_budget=\"0.001\" budget_clock=\"cpu\"/>\n</stride>\n",
+                             ConfigErrorKind::InvalidValue, 9);
+  EXPECT_TRUE(contains(e.what(), "budget_clock must be \"wall\" or \"thread\", got \"cpu\"")) << e.what();
+}
+
 TEST(ConfigErrors, UnknownParameterListsTheDeclaredOnes) {
   const auto e = configError("unknown_param.xml",
                              oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\" tagret=\"1\"/>\n"),

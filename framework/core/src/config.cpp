@@ -231,13 +231,19 @@ class Parser {
       } else if (name == "hierarchy") {
         readHierarchy(f, e, path);
       } else if (name == "solver") {
-        checkAttributes(f, e, path, {"max_iterations", "time_budget", "regularization"});
+        checkAttributes(f, e, path, {"max_iterations", "time_budget", "budget_clock", "regularization"});
         doc.solver.where = at(f, e, path);
         doc.solver.max_iterations = intAttr(f, e, path, "max_iterations", doc.solver.max_iterations);
         if (doc.solver.max_iterations < 1)
           fail(ConfigErrorKind::InvalidValue, f, e, path, "max_iterations must be >= 1");
         doc.solver.time_budget = realAttr(f, e, path, "time_budget", doc.solver.time_budget);
         if (doc.solver.time_budget < 0) fail(ConfigErrorKind::InvalidValue, f, e, path, "time_budget must be >= 0 (s)");
+        if (const char* c = e->Attribute("budget_clock")) {
+          doc.solver.budget_clock = c;
+          if (doc.solver.budget_clock != "wall" && doc.solver.budget_clock != "thread")
+            fail(ConfigErrorKind::InvalidValue, f, e, path,
+                 "budget_clock must be \"wall\" or \"thread\", got \"" + doc.solver.budget_clock + "\"");
+        }
         if (const char* r = e->Attribute("regularization")) {
           doc.solver.regularization.clear();
           std::stringstream s(r);

@@ -473,6 +473,8 @@ void Controller::Impl::build() {
   hqp::SolverSettings settings;
   settings.max_iterations = doc.solver.max_iterations;
   settings.time_budget_s = doc.solver.time_budget;
+  settings.budget_clock = doc.solver.budget_clock == "thread" ? hqp::SolverSettings::BudgetClock::ThreadCpu
+                                                              : hqp::SolverSettings::BudgetClock::Wall;
   if (static_cast<int>(doc.solver.regularization.size()) > general)
     throw ConfigError(ConfigErrorKind::InvalidValue, doc.solver.where,
                       "regularization has " + std::to_string(doc.solver.regularization.size()) +

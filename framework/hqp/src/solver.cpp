@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 
 namespace stride::hqp {
 
@@ -176,6 +177,17 @@ double nowSeconds() {
   return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
 }
 
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Now on the budget's clock.
+double budgetNow(SolverSettings::BudgetClock c) {
+  return c == SolverSettings::BudgetClock::ThreadCpu ? threadCpuSeconds() : nowSeconds();
+}
+
 using detail::isActive;
 
 // Descents past held rows in one solve: each is progress, but steps along a first-order direction can
@@ -191,6 +203,7 @@ constexpr double kTieTolerance = 1e-12;
 SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool warm) {
   const double t0 = nowSeconds();
   SolveInfo info;
+  const double budget_t0 = settings_.time_budget_s > 0.0 ? budgetNow(settings_.budget_clock) : 0.0;
   SolverWorkspace& w = *ws_;
   const SolverSettings& st = settings_;
 
@@ -378,7 +391,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       detail::describeCap(w, h, "iteration cap");
       break;
     }
-    if (st.time_budget_s > 0.0 && nowSeconds() - t0 > st.time_budget_s) {
+    if (st.time_budget_s > 0.0 && budgetNow(st.budget_clock) - budget_t0 > st.time_budget_s) {
       info.status = SolveStatus::TimeLimit;
       detail::describeCap(w, h, "time budget");
       break;

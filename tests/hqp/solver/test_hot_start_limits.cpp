@@ -93,5 +93,32 @@ TEST(HqpSolverLimits, TimeBudget) {
   EXPECT_STREQ(toString(info.status), "TimeLimit");
 }
 
+// The budget on the solving thread's CPU clock stops the same way, and a budget it does not reach changes
+// nothing (same iterations as without one).
+TEST(HqpSolverLimits, TimeBudgetOnTheThreadsCpuClock) {
+  Hierarchy h = boxProblem(40);
+  Hierarchy h2 = h;
+  SolverSettings st;
+  st.budget_clock = SolverSettings::BudgetClock::ThreadCpu;
+  st.time_budget_s = 1e-12;
+  Solver s(st);
+  s.reserve(h);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(h.n);
+  const SolveInfo capped = s.solve(h, x, false);
+  EXPECT_EQ(capped.status, SolveStatus::TimeLimit);
+  EXPECT_EQ(capped.iterations, 1);
+  s.settings().time_budget_s = 60.0;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(h.n);
+  const SolveInfo done = s.solve(h2, y, false);
+  Solver unlimited;
+  unlimited.reserve(h);
+  Hierarchy h3 = h;
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(h.n);
+  const SolveInfo ref = unlimited.solve(h3, z, false);
+  EXPECT_EQ(done.status, SolveStatus::Solved);
+  EXPECT_EQ(done.iterations, ref.iterations);
+  EXPECT_EQ(y, z);
+}
+
 }  // namespace
 }  // namespace stride::hqp::test

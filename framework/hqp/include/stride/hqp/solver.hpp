@@ -78,8 +78,13 @@ const char* toString(SolveStatus status);
 struct SolverSettings {
   /// Maximum number of active-set changes (activations + deactivations) per solve().
   int max_iterations = 200;
-  /// Wall-clock budget per solve() in seconds; 0 = no limit. Checked once per iteration.
+  /// Budget per solve() in seconds of `budget_clock`; 0 = no limit. Checked once per iteration.
   double time_budget_s = 0.0;
+  /// The clock of time_budget_s: Wall (steady clock, what a real-time loop lives by) or ThreadCpu (the CPU
+  /// time of the calling thread: the solver's own work, whatever else shares the cores — for measuring
+  /// the budget's effect on a machine that is not quiet). SolveInfo::time_s is wall-clock either way.
+  enum class BudgetClock { Wall, ThreadCpu };
+  BudgetClock budget_clock = BudgetClock::Wall;
   /// Rank-revealing threshold (LexLS's tol_linear_dependence). Each level is factorised with column
   /// pivoting on the variables still free after the higher levels; the pivot chosen next is the variable
   /// with the largest squared remaining column norm (its column in this level's rows, projected off the
