@@ -67,6 +67,7 @@ class IdealEngine final : public Engine {
     v_ = v;
     q_next_ = q;
     steps_ = 0;
+    placed_at_q_ = false;
     non_foot_link_.clear();
   }
 
@@ -98,7 +99,10 @@ class IdealEngine final : public Engine {
   /// period_start: judge every foot (height and commanded lift-off); otherwise a foot in stance stays in
   /// stance until the next period and only feet in the air are checked (touch-down).
   void findStance(const Eigen::VectorXd& qdd, bool period_start) {
-    forwardKinematics(model_, data_, q_, v_);
+    // The last projection left data_ at q_ (positions only); the velocities are computed only when a sole
+    // near the ground needs the acceleration bias of the lift-off test.
+    if (!placed_at_q_) forwardKinematics(model_, data_, q_);
+    bool with_velocity = false;
     for (std::size_t b = 0; b < foot_body_.size() && non_foot_link_.empty(); ++b)
       if (!foot_body_[b] && data_.body_translation[b].z() < kNonFootClearance) non_foot_link_ = model_.bodies[b].name;
     stance_.clear();
@@ -106,9 +110,16 @@ class IdealEngine final : public Engine {
       const FrameIndex f = feet_[i];
       if (period_start || !in_contact_[i]) {
         updateFramePlacement(model_, data_, f);
-        frameJacobian(model_, data_, f, J_);
-        const double a_z = J_.row(2).dot(qdd) + frameAccelerationBias(model_, data_, f)[2];
-        in_contact_[i] = data_.frame_translation[f].z() < kStanceHeight && a_z < kLiftOffAcceleration;
+        in_contact_[i] = data_.frame_translation[f].z() < kStanceHeight;
+        if (in_contact_[i]) {
+          if (!with_velocity) {
+            forwardKinematics(model_, data_, q_, v_);
+            with_velocity = true;
+          }
+          frameJacobian(model_, data_, f, J_);
+          const double a_z = J_.row(2).dot(qdd) + frameAccelerationBias(model_, data_, f)[2];
+          in_contact_[i] = a_z < kLiftOffAcceleration;
+        }
       }
       if (in_contact_[i]) stance_.push_back(f);
     }
@@ -133,6 +144,7 @@ class IdealEngine final : public Engine {
     integrate(model_, q_, v_, step_, q_next_);
     q_.swap(q_next_);
     // Re-project at the new configuration, so the state handed out has J_c(q) q̇ = 0 for the stance feet.
+    placed_at_q_ = !stance_.empty();  // the projection's crba places the bodies at the new q_
     if (!stance_.empty()) {
       impact_.solve(model_, data_, q_, v_, stance_, -1, Eigen::Vector3d::Zero());
       v_ = impact_.velocity();
@@ -153,6 +165,7 @@ class IdealEngine final : public Engine {
   Matrix6X J_;
   Eigen::VectorXd q_, v_, q_next_;
   long steps_ = 0;
+  bool placed_at_q_ = false;  // data_ holds the body placements at q_ (from the last projection)
   std::string urdf_;
   std::unique_ptr<OdeWorld> geometry_;  // placement of the collision geometries (obstacles only)
 };

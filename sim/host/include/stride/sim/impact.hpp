@@ -17,9 +17,9 @@ namespace stride::sim {
 ///
 ///     H (q̇⁺ − q̇⁻) = J_cᵀ r_c + J_dᵀ r_d,     J_c q̇⁺ = 0,
 ///
-/// H = H(q) (nv×nv, crba), J_c the stacked 6×nv Jacobians of the contact frames (rigid flat feet: linear
-/// and angular velocity zero), J_d the 3×nv linear Jacobian of the pushed frame at its origin and r_d the
-/// push impulse [N·s] (world frame). With the Schur complement S = J_c H⁻¹ J_cᵀ (6k×6k):
+/// H = H(q) (nv×nv, crba; factored as Lᵀ D L on the tree, factorizeInertia), J_c the stacked 6×nv
+/// Jacobians of the contact frames (rigid flat feet: linear and angular velocity zero), J_d the 3×nv
+/// linear Jacobian of the pushed frame at its origin and r_d the push impulse [N·s] (world frame). With the Schur complement S = J_c H⁻¹ J_cᵀ (6k×6k):
 ///     r_c = −S⁻¹ J_c (q̇⁻ + H⁻¹ J_dᵀ r_d),  q̇⁺ = q̇⁻ + H⁻¹ (J_cᵀ r_c + J_dᵀ r_d).
 /// With r_d = 0 this is the H-metric projection of q̇⁻ onto {J_c q̇ = 0} (a perfectly inelastic touch-down).
 /// Buffers are sized for up to `max_contacts` contacts at construction.
@@ -36,11 +36,14 @@ class ImpactSolver {
   Eigen::Ref<const Eigen::VectorXd> contactImpulse() const { return r_c_.head(contacts_ * 6); }
 
  private:
-  Eigen::LDLT<Eigen::MatrixXd> h_ldlt_;
   Eigen::LDLT<Eigen::MatrixXd> s_ldlt_;
-  Eigen::MatrixXd Jc_, HinvJcT_, S_;
+  /// X ← L⁻ᵀ X and x ← L⁻¹ x with the unit lower factor L of H = Lᵀ D L (factorizeInertia).
+  static void applyInverseFactorTransposed(const Data& data, Eigen::Ref<Eigen::MatrixXd> X);
+  static void applyInverseFactor(const Data& data, Eigen::Ref<Eigen::VectorXd> x);
+
+  Eigen::MatrixXd Jc_, W_, DinvW_, S_;
   Matrix6X J_;
-  Eigen::VectorXd rhs_, v_plus_, r_c_, tmp_;
+  Eigen::VectorXd Dinv_, rhs_, v_plus_, r_c_, tmp_;
   int contacts_ = 0;
 };
 
