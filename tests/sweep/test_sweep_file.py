@@ -151,5 +151,24 @@ class BadFiles(unittest.TestCase):
         self.assertNotIn("Traceback", proc.stderr)
 
 
+class DefaultJobs(unittest.TestCase):
+    """Without --jobs the local pool runs one stride-sim per core the process may use."""
+
+    def test_one_per_core_of_the_affinity_mask(self):
+        from unittest import mock
+        from stride_sweep import backends
+        with mock.patch.object(backends.os, "sched_getaffinity", return_value={0, 3, 5}, create=True):
+            self.assertEqual(backends.default_jobs(), 3)
+            backend = backends.LocalBackend(None)
+            try:
+                self.assertEqual(backend.jobs, 3)
+            finally:
+                backend.close()
+        with mock.patch.object(backends.os, "sched_getaffinity", side_effect=AttributeError, create=True), \
+                mock.patch.object(backends.os, "cpu_count", return_value=7):
+            self.assertEqual(backends.default_jobs(), 7)
+        self.assertEqual(backends.LocalBackend(2).jobs, 2)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -18,11 +18,20 @@ class BackendError(Exception):
     pass
 
 
+def default_jobs():
+    """One stride-sim per core this process may run on (its affinity mask, e.g. under taskset or a
+    container's cpuset), else per core of the machine: each run is single-threaded."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
+
+
 class LocalBackend:
     """Threads that each wait on one stride-sim process: the processes do the work, one per core."""
 
     def __init__(self, jobs):
-        self.jobs = jobs or os.cpu_count() or 1
+        self.jobs = jobs or default_jobs()
         self._pool = cf.ThreadPoolExecutor(max_workers=self.jobs, thread_name_prefix="run")
         self._pending = {}
         self._live = set()  # running stride-sim processes, killed when the sweep is stopped

@@ -36,7 +36,7 @@ def _parser():
     p.add_argument("file", metavar="FILE", help="sweep file (configs/sweeps/*.xml)")
     p.add_argument("--engine", choices=ENGINES, help="run only this engine (replaces the file's <engines>)")
     p.add_argument("--out", metavar="DIR", help="output folder (default: out/sweeps/<name>[_<engine>])")
-    p.add_argument("--jobs", type=int, metavar="N", help="local pool size (default: the number of cores)")
+    p.add_argument("--jobs", type=int, metavar="N", help="local pool size (default: one per core the process may use)")
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask distributed scheduler")
     p.add_argument("--keep-logs", action="store_true", help="keep each run's log.csv and footsteps_plan.csv")
     p.add_argument("--sim", metavar="EXE", default=os.path.join(REPO, "build", "bin", "stride-sim"),
