@@ -1,8 +1,7 @@
 <?xml version="1.0"?>
 <!-- The coarse push map (push_map_coarse.xml's axes) of the walking hierarchy without a time budget
      (`base`) and with 1 ms per solve (`budget_1ms`: hrp2_walking_budget1ms.xml): a bounded cycle must not
-     cost a cell its limit (docs/performance.md, "A bounded cycle"). The budget is wall-clock: run it on a
-     quiet machine, one map process per core. -->
+     cost a cell its limit (docs/performance.md, "A bounded cycle"). -->
 <sweep name="time_budget" version="1">
   <scenario file="../scenarios/walk_in_place.xml"/>
   <engines names="ideal ode"/>
