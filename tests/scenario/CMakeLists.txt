@@ -154,6 +154,20 @@ foreach(engine ideal ode)
            "violated_cycles.constraints==0")
 endforeach()
 
+# Test 2 with the solver's work bounded (40 active-set changes per cycle, tests/scenario/fixtures/
+# hrp2_walking_cap40.xml; the pushes take up to 143 unbounded): the cap binds, and the cycles after it
+# continue from the working set reached instead of restarting cold, so both pushes are caught.
+foreach(engine ideal ode)
+  add_test(NAME scenario_reach_push_cap40_${engine}
+    COMMAND ${CMAKE_COMMAND}
+      -DSTRIDE_SIM=$<TARGET_FILE:stride-sim> -DSCENARIO=${PROJECT_SOURCE_DIR}/configs/scenarios/reach_push.xml
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/scenario_reach_push_cap40_${engine} -DENGINE=${engine}
+      -DHIERARCHY=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/hrp2_walking_cap40.xml
+      "-DCHECKS=fell=false;pushes.0.complete=true;pushes.1.complete=true;steps_taken>4;iterations.max<=40;solver_status.IterationLimit>0"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_scenario.cmake)
+  set_tests_properties(scenario_reach_push_cap40_${engine} PROPERTIES LABELS scenario TIMEOUT 300)
+endforeach()
+
 # Reaching behind a pole (configs/scenarios/reach_around_obstacle.xml), the whole 10 s on both engines (ODE:
 # ~5 s of wall clock): no fall, the simulated geometry keeps the 3 cm margin from the pole in every cycle
 # (measured on the ODE geometry for ode), no contact with it, the hand reaches the target behind it.
