@@ -22,3 +22,9 @@ add_test(NAME bench_cycle_refuses_a_log_without_the_robots_columns
                  ${CMAKE_CURRENT_SOURCE_DIR}/too_few_columns.csv)
 set_tests_properties(bench_cycle_refuses_a_log_without_the_robots_columns PROPERTIES LABELS "bench;sim"
   PASS_REGULAR_EXPRESSION "too_few_columns.csv:1: expected a column 'time', 37 columns q_\\* and 36 columns v_\\*")
+# A whole stride-sim log has text columns (the statuses) after the numbers: they are not read.
+add_test(NAME bench_cycle_reads_a_whole_sim_log
+         COMMAND stride-bench-cycle ${PROJECT_SOURCE_DIR}/configs/scenarios/reach_push.xml
+                 ${CMAKE_CURRENT_SOURCE_DIR}/with_text_columns.csv --repeat 1)
+set_tests_properties(bench_cycle_reads_a_whole_sim_log PROPERTIES LABELS "bench;sim"
+  PASS_REGULAR_EXPRESSION "with_text_columns.csv: 3 cycles of ")

@@ -63,14 +63,15 @@ Recording readRecording(const std::string& path, int nq, int nv) {
     if (line.empty()) continue;
     row.clear();
     std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');) {
+    // Only the columns up to the last one read are parsed: a log's later columns hold text (statuses).
+    const int need = std::max({time_col, q_col.back(), v_col.back()}) + 1;
+    for (std::string f; static_cast<int>(row.size()) < need && std::getline(fields, f, ',');) {
       try {
-        row.push_back(f.empty() ? 0.0 : std::stod(f));
+        row.push_back(std::stod(f));
       } catch (const std::exception&) {
         fail(path + ":" + std::to_string(ln) + ": column " + std::to_string(row.size() + 1) + ": expected a number, found '" + f + "'");
       }
     }
-    const int need = std::max({time_col, q_col.back(), v_col.back()}) + 1;
     if (static_cast<int>(row.size()) < need)
       fail(path + ":" + std::to_string(ln) + ": expected at least " + std::to_string(need) + " columns, found " +
            std::to_string(row.size()));
