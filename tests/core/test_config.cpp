@@ -229,6 +229,19 @@ TEST(ConfigInclude, OverrideWithAnUnknownParameterIsLocatedAtTheOverride) {
   EXPECT_TRUE(contains(e.what(), "has no parameter 'kp'")) << e.what();
 }
 
+// A level override takes a weight only: a child element (a term meant to be added, a typo) is an error at
+// the child's line, not dropped.
+TEST(ConfigInclude, ALevelOverrideWithAChildElementIsAnErrorAtTheChild) {
+  writeFile("inc5/base.xml", baseHierarchy());
+  for (const std::string child : {"<term name=\"extra\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\"/>", "<foo/>"}) {
+    const auto e = configError("inc5/scenario.xml",
+                               "<stride>\n  <include file=\"base.xml\"/>\n  <override level=\"goals\">\n    " + child +
+                                   "\n  </override>\n</stride>\n",
+                               ConfigErrorKind::UnknownElement, 4);
+    EXPECT_TRUE(contains(e.what(), "<override level> takes only a weight attribute, found the element <")) << e.what();
+  }
+}
+
 TEST(ConfigInclude, ErrorsInsideAnIncludedFileNameThatFile) {
   const std::string base = writeFile("inc4/base.xml", toyHeader() + "  <hierarchy>\n    <level name=\"a\">\n"
                                                                      "      <term type=\"toy_target\" variable=\"qdd\" target=\"x\"/>\n"

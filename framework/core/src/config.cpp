@@ -371,6 +371,10 @@ class Parser {
     const char* level_name = e->Attribute("level");
     if (level_name) {
       checkAttributes(f, e, path, {"level", "weight"});
+      if (const XMLElement* c = e->FirstChildElement())
+        fail(ConfigErrorKind::UnknownElement, f, c, childPath(path, c),
+             std::string("<override level> takes only a weight attribute, found the element <") + c->Name() +
+                 ">; terms are added in a <level> of a <hierarchy>");
       for (auto& l : doc.levels)
         if (l.name == level_name) {
           l.weight = realAttr(f, e, path, "weight", l.weight);
