@@ -22,3 +22,21 @@ add_test(NAME bench_cycle_refuses_a_log_without_the_robots_columns
                  ${CMAKE_CURRENT_SOURCE_DIR}/too_few_columns.csv)
 set_tests_properties(bench_cycle_refuses_a_log_without_the_robots_columns PROPERTIES LABELS "bench;sim"
   PASS_REGULAR_EXPRESSION "too_few_columns.csv:1: expected a column 'time', 37 columns q_\\* and 36 columns v_\\*")
+# The cost curves' script (docs/performance.md, "Cost curves") in its quick mode: two points per curve, one
+# replay each. Not a timing test: every variant hierarchy must load (stride-check) and replay, and the script
+# must write its CSVs and its figure.
+if(EXISTS /usr/bin/python3)
+  execute_process(COMMAND /usr/bin/python3 -c "import matplotlib, numpy" RESULT_VARIABLE cost_curves_missing
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(cost_curves_missing)
+    message(STATUS "tests/benchmarks/cycle: /usr/bin/python3 lacks matplotlib or numpy; cost_curves_quick not registered")
+  else()
+    set(cost_curves_out ${CMAKE_CURRENT_BINARY_DIR}/cost_curves_quick)
+    add_test(NAME cost_curves_quick
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cost_curves.py --quick --repeat 1
+                     --out ${cost_curves_out} --bench $<TARGET_FILE:stride-bench-cycle>
+                     --check $<TARGET_FILE:stride-check> --sim $<TARGET_FILE:stride-sim> --verify)
+    set_tests_properties(cost_curves_quick PROPERTIES LABELS "bench;sim" TIMEOUT 120
+      PASS_REGULAR_EXPRESSION "verified: [0-9]+ variants loaded and replayed, results.csv, fits.csv and cost_curves.png written")
+  endif()
+endif()
