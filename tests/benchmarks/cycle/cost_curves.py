@@ -39,6 +39,7 @@ RECORDING = os.path.join(HERE, "reach_push_ideal_2.8s.csv")
 HRP2_URDF = os.path.join(ROOT, "robots", "hrp2", "hrp2.urdf")
 HRP2_DESCRIPTION = os.path.join(ROOT, "robots", "hrp2", "hrp2.robot.xml")
 BUDGET_MS = 1.0
+FINGER_MASS = 0.005  # kg per finger link
 
 FULL = {
     "tasks": [0, 1, 2, 4, 8, 16, 30],
@@ -75,18 +76,22 @@ EXTRA_SHAPES = """
         CHEST_LINK0 capsule   0 0 -0.01   0 0 -0.15   0.085
 """
 
-# The shipped levels regrouped: each entry lists, per level, the shipped levels merged into it; the
-# objectives level is split (by term) for 7 and 8 levels. Level 0 (simple bounds) stays alone.
+# The shipped terms regrouped into 2 to 8 levels, highest priority first; "level:term,term" takes only those
+# terms of a shipped level. Level 0 (simple bounds) stays alone. Fewer levels merge the shipped ones from
+# the top (the feasible whole body and collision levels first), more levels split the whole-body level's
+# equalities, which are feasible together: the split leaves the optimum where it is.
+WB_DYNAMICS = "whole_body:dynamics,torque_limits"
+WB_CONTACT = "whole_body:contact,wrench_limits"
 LEVEL_PLANS = {
     2: [["bounds"], ["whole_body", "collision", "capturability", "orientations", "objectives"]],
     3: [["bounds"], ["whole_body", "collision"], ["capturability", "orientations", "objectives"]],
-    4: [["bounds"], ["whole_body"], ["collision", "capturability", "orientations"], ["objectives"]],
-    5: [["bounds"], ["whole_body"], ["collision"], ["capturability", "orientations"], ["objectives"]],
+    4: [["bounds"], ["whole_body", "collision"], ["capturability", "orientations"], ["objectives"]],
+    5: [["bounds"], ["whole_body", "collision"], ["capturability"], ["orientations"], ["objectives"]],
     6: [["bounds"], ["whole_body"], ["collision"], ["capturability"], ["orientations"], ["objectives"]],
-    7: [["bounds"], ["whole_body"], ["collision"], ["capturability"], ["orientations"],
-        ["objectives:hand,posture"], ["objectives"]],
-    8: [["bounds"], ["whole_body"], ["collision"], ["capturability"], ["orientations"],
-        ["objectives:hand"], ["objectives:posture,swing_foot_jerk"], ["objectives"]],
+    7: [["bounds"], [WB_DYNAMICS, WB_CONTACT], ["whole_body"], ["collision"], ["capturability"], ["orientations"],
+        ["objectives"]],
+    8: [["bounds"], [WB_DYNAMICS], [WB_CONTACT], ["whole_body"], ["collision"], ["capturability"],
+        ["orientations"], ["objectives"]],
 }
 
 PHASES = ["model", "assembly", "solve", "post", "total"]
@@ -237,7 +242,10 @@ def levels_variant(path, n):
                 if key not in taken and (not names or key in names.split(",")):
                     terms.append(t)
                     taken.add(key)
-        levels.append((f"level{k}_{'_'.join(m.split(':')[0] for m in members)}", terms))
+        levels.append((f"level{k}", terms))
+    missing = {t.get("name") for _, terms in shipped for t in terms} - taken
+    if missing:
+        raise VariantError(f"levels_{n}: LEVEL_PLANS leaves out the terms {sorted(missing)}")
     hierarchy_file(path, levels, f"cost curve 'levels': the shipped terms on {n} levels")
 
 
@@ -251,7 +259,12 @@ def finger_joints(fingers):
 
 
 def finger_urdf(fingers):
-    """URDF text of the fingers: per hand `fingers` chains of 3 pitch joints on the wrist-pitch link."""
+    """URDF text of the fingers: per hand `fingers` chains of 3 pitch joints on the wrist-pitch link.
+
+    Light links (FINGER_MASS): the robot keeps HRP-2's mass within 0.12 kg, so the replayed problems are
+    HRP-2's in more columns. (At 20 g a link the 0.24 kg per hand change the problems: at nv 60 the
+    active-set changes double, p99 10 -> 32.)
+    """
     out = []
     for side in "RL":
         for f in range(fingers):
@@ -271,8 +284,8 @@ def finger_urdf(fingers):
   <link name="{link}">
     <inertial>
       <origin xyz="0 0 -0.015" rpy="0 0 0"/>
-      <mass value="0.02"/>
-      <inertia ixx="2e-6" ixy="0" ixz="0" iyy="2e-6" iyz="0" izz="1e-6"/>
+      <mass value="{FINGER_MASS}"/>
+      <inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/>
     </inertial>
   </link>""")
                 parent = link
@@ -408,7 +421,7 @@ def measure(tools, args, scratch):
         if curve == "dofs" and size != 36:
             recording = extended_recording(tools, path, args.recording, os.path.join(scratch, label + ".csv"))
         stats = bench(tools, path, label, recording, args.repeat)
-        row = {"curve": curve, "series": series, "size": size, "variant": label, "nv": nv,
+        row = {"curve": curve, "series": series, "size": size, "variant": label, "repeat": args.repeat, "nv": nv,
                "rows_self_collision": rows.get("self_collision", ""),
                "rows_total": sum(rows.values())}
         for phase in PHASES + ["changes"]:
@@ -420,50 +433,84 @@ def measure(tools, args, scratch):
     return results
 
 
-def loglog_slope(x, y):
-    """Least-squares slope of log y against log x (None with fewer than two usable points)."""
-    pts = [(a, b) for a, b in zip(x, y) if a > 0 and b > 0]
-    if len(pts) < 2:
-        return None
-    lx, ly = np.log([p[0] for p in pts]), np.log([p[1] for p in pts])
-    return float(np.polyfit(lx, ly, 1)[0])
+# How each curve's size is read: "added" curves (tasks, pairs) fit the increment over the variant without
+# any (y - y0 = c x^b, x the number added); "size" curves fit the cycle itself (y = a x^b).
+ADDED = ("tasks", "pairs")
+# Fits start at these sizes: below 16 samples (two steps) the preview is a different problem for the
+# replayed states (2-3x the active-set changes), not less work; the curve shows those points unfitted.
+FIT_FROM = {"samples": 16}
+FITTED = ["total_mean", "total_p99", "model_mean", "assembly_mean", "solve_mean"]
 
 
-def budget_size(x0, y0, dx, dy, budget=BUDGET_MS):
-    """Size at which y0 + c (x - x0)^b reaches the budget, (c, b) fitted to the increments (dx, dy)."""
-    pts = [(a, b) for a, b in zip(dx, dy) if a > 0 and b > 0]
-    if y0 >= budget:
-        return x0
+def power_fit(x, y):
+    """(a, b) of y = a x^b by least squares in log-log over the points with x, y > 0; None if fewer than 2."""
+    pts = [(u, v) for u, v in zip(x, y) if u > 0 and v > 0]
     if len(pts) < 2:
         return None
-    b, logc = np.polyfit(np.log([p[0] for p in pts]), np.log([p[1] for p in pts]), 1)
+    b, loga = np.polyfit(np.log([p[0] for p in pts]), np.log([p[1] for p in pts]), 1)
+    return math.exp(loga), float(b)
+
+
+def curve_fit(curve, x, y):
+    """The curve's growth: (exponent, size at which the fit reaches the 1 ms budget, or None)."""
+    if curve in ADDED:
+        fit = power_fit(x, [v - y[0] for v in y])
+        if fit is None:
+            return None, None
+        (c, b), y0 = fit, y[0]
+        return b, (0.0 if y0 >= BUDGET_MS else power_reach(c, b, BUDGET_MS - y0))
+    fit = power_fit(x, y)
+    if fit is None:
+        return None, None
+    a, b = fit
+    return b, power_reach(a, b, BUDGET_MS)
+
+
+def power_reach(a, b, y):
+    """x with a x^b = y (b > 0; None otherwise), at most 1e6."""
     if b <= 0:
         return None
-    return x0 + ((budget - y0) / math.exp(logc)) ** (1.0 / b)
+    return math.exp(min(math.log(y / a) / b, math.log(1e6)))
+
+
+def series_rows(results, curve, series):
+    """The variants of one series by size; the task series share the variant without extra tasks."""
+    rs = [r for r in results if r["curve"] == curve and r["series"] == series]
+    if curve == "tasks" and all(r["size"] != 0 for r in rs):
+        rs += [r for r in results if r["variant"] == "tasks_frame_0"]
+    return sorted(rs, key=lambda r: r["size"])
 
 
 def fits(results):
-    """Per curve and series: exponents of the mean and p99 total (against the size and of the increment
-    over the smallest variant) and the size at which the fit reaches the 1 ms budget."""
+    """Per curve and series: the exponent of each FITTED statistic and, for the mean and p99 of the
+    cycle, the size at which the fit reaches 1 ms (for added curves: how many can be added)."""
     out = []
-    for key in sorted({(r["curve"], r["series"]) for r in results}, key=lambda k: list(FULL).index(k[0])):
-        rs = sorted((r for r in results if (r["curve"], r["series"]) == key), key=lambda r: r["size"])
-        if key[0] == "tasks" and rs[0]["size"] != 0:
-            base = [r for r in results if r["variant"] == "tasks_frame_0"]
-            rs = base + rs
-        row = {"curve": key[0], "series": key[1], "sizes": " ".join(str(r["size"]) for r in rs)}
+    for curve, series in dict.fromkeys((r["curve"], r["series"]) for r in results):
+        rs = [r for r in series_rows(results, curve, series) if r["size"] >= FIT_FROM.get(curve, 0)]
         x = [r["size"] for r in rs]
-        for stat in ("mean", "p99"):
-            y = [r[f"total_{stat}"] for r in rs]
-            dx = [a - x[0] for a in x]
-            dy = [b - y[0] for b in y]
-            row[f"exponent_{stat}"] = loglog_slope(x, y)
-            row[f"exponent_{stat}_increment"] = loglog_slope(dx, dy)
-            row[f"{stat}_first_ms"] = y[0]
-            row[f"{stat}_last_ms"] = y[-1]
-            row[f"size_at_1ms_{stat}"] = budget_size(x[0], y[0], dx, dy)
+        row = {"curve": curve, "series": series, "fit": "increment" if curve in ADDED else "cycle",
+               "sizes": " ".join(str(v) for v in x)}
+        for stat in FITTED:
+            b, reach = curve_fit(curve, x, [r[stat] for r in rs])
+            row[f"exponent_{stat}"] = b
+            if stat.startswith("total"):
+                row[f"at_1ms_{stat}"] = reach
         out.append(row)
     return out
+
+
+def read_results(path):
+    """results.csv as written by write_csv, numbers as numbers."""
+    def value(v):
+        try:
+            return int(v)
+        except ValueError:
+            try:
+                return float(v)
+            except ValueError:
+                return v
+    with open(path) as f:
+        return [{k: value(v) for k, v in r.items()} for r in csv.DictReader(f)]
 
 
 def write_csv(path, rows):
@@ -489,35 +536,54 @@ def plot(results, fit_rows, path, title):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     curves = [c for c in FULL if any(r["curve"] == c for r in results)]
-    fig, axes = plt.subplots(2, 3, figsize=(15, 8.5))
+    fig, axes = plt.subplots(2, 3, figsize=(15, 10))
     for ax, curve in zip(axes.flat, curves):
         for j, series in enumerate(dict.fromkeys(r["series"] for r in results if r["curve"] == curve)):
-            rs = sorted((r for r in results if r["curve"] == curve and r["series"] == series), key=lambda r: r["size"])
-            if curve == "tasks" and rs[0]["size"] != 0:
-                rs = [r for r in results if r["variant"] == "tasks_frame_0"] + rs
+            rs = series_rows(results, curve, series)
             fr = next(f for f in fit_rows if f["curve"] == curve and f["series"] == series)
             x = [r["size"] for r in rs]
             color = f"C{j}"
             for stat, style, marker in (("mean", "-", "o"), ("p99", "--", "s")):
-                e = fr[f"exponent_{stat}_increment" if curve in ("tasks", "pairs") else f"exponent_{stat}"]
-                exp = "" if e is None else f", exponent {e:.2f}"
-                name = f"{series}: {stat}{exp}" if curve == "tasks" else f"{stat}{exp}"
+                e = fr[f"exponent_total_{stat}"]
+                exp = "" if e is None else f" (b = {e:.2f})"
+                name = f"{series.split()[0]}: {stat}{exp}" if curve == "tasks" else f"{stat}{exp}"
                 ax.plot(x, [r[f"total_{stat}"] for r in rs], style, marker=marker, color=color, label=name)
             if curve != "tasks" or j == 0:
-                ax.plot(x, [r["solve_mean"] for r in rs], ":", marker=".", color="grey",
-                        label="solve phase, mean" if curve != "tasks" else "solve phase, mean (Cartesian)")
+                tag = " (Cartesian)" if curve == "tasks" else ""
+                ax.plot(x, [r["solve_mean"] for r in rs], ":", marker=".", color="grey", label="solve, mean" + tag)
+                ax.plot(x, [r["model_mean"] + r["assembly_mean"] for r in rs], "-.", marker=".", color="tab:green",
+                        label="model + assembly, mean" + tag)
         ax.axhline(BUDGET_MS, color="red", lw=1, label="1 ms budget")
+        fitted = f", fitted from {FIT_FROM[curve]}" if curve in FIT_FROM else ""
+        ax.set_title(f"{curve}: " + ("increment over none added ∝ sizeᵇ" if curve in ADDED else "cycle ∝ sizeᵇ")
+                     + f" (b: exponent{fitted})", fontsize=10)
         ax.set_yscale("log")
+        ax.set_ylim(0.015, 12)  # room above the budget line for the legend
         ax.set_xlabel(XLABELS[curve])
         ax.set_ylabel("cycle time [ms]")
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8, loc="best")
+        ax.legend(fontsize=7.5, loc="upper left", ncol=2 if curve == "tasks" else 1, columnspacing=0.8)
     for ax in list(axes.flat)[len(curves):]:
         ax.axis("off")
+    if len(curves) < 6:
+        axes.flat[5].text(0, 0.95, summary_text(fit_rows), va="top", family="monospace", fontsize=9,
+                          transform=axes.flat[5].transAxes)
     fig.suptitle(title, fontsize=11)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def summary_text(fit_rows):
+    """The fitted exponents and the sizes at 1 ms, as a small table for the figure."""
+    fmt = lambda v, f: "–" if v is None else ">1e6" if v >= 1e6 * (1 - 1e-9) else format(v, f)
+    lines = ["fitted exponent b and the size at which", "the fit reaches 1 ms (past the last", "point: extrapolated)", "",
+             f"{'':<13}{'b mean':>7}{'b p99':>7}{'1 ms: mean':>11}{'p99':>6}"]
+    for f in fit_rows:
+        name = f["curve"] + (" joint" if "joint" in f["series"] else " Cart." if f["curve"] == "tasks" else "")
+        lines.append(f"{name:<13}{fmt(f['exponent_total_mean'], '.2f'):>7}{fmt(f['exponent_total_p99'], '.2f'):>7}"
+                     f"{fmt(f['at_1ms_total_mean'], '.0f'):>11}{fmt(f['at_1ms_total_p99'], '.0f'):>6}")
+    return "\n".join(lines)
 
 
 # ----------------------------------------------------------------------------------------------------
@@ -543,6 +609,7 @@ def main():
     ap.add_argument("--repeat", type=int, default=5, help="replays per variant (each cycle: the fastest)")
     ap.add_argument("--quick", action="store_true", help="two points per curve (a test of the script)")
     ap.add_argument("--verify", action="store_true", help="check the outputs afterwards (the ctest)")
+    ap.add_argument("--replot", action="store_true", help="fit and plot OUT/results.csv again, measure nothing")
     ap.add_argument("--bench", help="stride-bench-cycle")
     ap.add_argument("--check", help="stride-check")
     ap.add_argument("--sim", help="stride-sim")
@@ -550,21 +617,23 @@ def main():
     tools = Tools(args)
     scratch = args.scratch or os.path.join(args.out, "variants")
     os.makedirs(scratch, exist_ok=True)
-    try:
-        results = measure(tools, args, scratch)
-    except VariantError as e:
-        sys.exit(f"cost_curves: {e}")
+    if args.replot:
+        results = read_results(os.path.join(args.out, "results.csv"))
+    else:
+        try:
+            results = measure(tools, args, scratch)
+        except VariantError as e:
+            sys.exit(f"cost_curves: {e}")
+        write_csv(os.path.join(args.out, "results.csv"), results)
     fit_rows = fits(results)
-    write_csv(os.path.join(args.out, "results.csv"), results)
     write_csv(os.path.join(args.out, "fits.csv"), fit_rows)
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
     title = (f"Control cycle of the walking hierarchy, {os.path.basename(args.recording)} replayed "
-             f"(each cycle: fastest of {args.repeat}); {cpu}, {os.cpu_count()} cores, Release")
+             f"(each cycle: fastest of {results[0]['repeat']}); {cpu}, {os.cpu_count()} cores, Release")
     plot(results, fit_rows, os.path.join(args.out, "cost_curves.png"), title)
     for f in fit_rows:
-        print(f"{f['curve']:>8} {f['series']:<36} exponent mean {f['exponent_mean']}, increment "
-              f"{f['exponent_mean_increment']}; 1 ms at size {f['size_at_1ms_mean']} (mean), "
-              f"{f['size_at_1ms_p99']} (p99)")
+        print(f"{f['curve']:>8} {f['series']:<36} exponents (of the {f['fit']}): mean {f['exponent_total_mean']}, "
+              f"p99 {f['exponent_total_p99']}; 1 ms at {f['at_1ms_total_mean']} (mean), {f['at_1ms_total_p99']} (p99)")
     print(f"wrote {args.out}/results.csv, fits.csv, cost_curves.png ({len(results)} variants)")
     if args.verify:
         verify(args.out, QUICK if args.quick else FULL)
