@@ -34,7 +34,7 @@ if(EXISTS /usr/bin/python3)
     set(cost_curves_out ${CMAKE_CURRENT_BINARY_DIR}/cost_curves_quick)
     add_test(NAME cost_curves_quick
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cost_curves.py --quick --repeat 1
-                     --out ${cost_curves_out} --bench $<TARGET_FILE:stride-bench-cycle>
+                     --out ${cost_curves_out} --scratch ${cost_curves_out}/variants --bench $<TARGET_FILE:stride-bench-cycle>
                      --check $<TARGET_FILE:stride-check> --sim $<TARGET_FILE:stride-sim> --verify)
     set_tests_properties(cost_curves_quick PROPERTIES LABELS "bench;sim" TIMEOUT 120
       PASS_REGULAR_EXPRESSION "verified: [0-9]+ variants loaded and replayed, results.csv, fits.csv and cost_curves.png written")

@@ -26,6 +26,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -604,7 +605,7 @@ class Tools:
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "cost_curves"), help="output folder")
-    ap.add_argument("--scratch", help="folder of the variant files (default: OUT/variants)")
+    ap.add_argument("--scratch", help="folder of the variant files (default: a new folder under $TMPDIR)")
     ap.add_argument("--recording", default=RECORDING, help="stride-sim log.csv of a reach_push run")
     ap.add_argument("--repeat", type=int, default=5, help="replays per variant (each cycle: the fastest)")
     ap.add_argument("--quick", action="store_true", help="two points per curve (a test of the script)")
@@ -615,8 +616,12 @@ def main():
     ap.add_argument("--sim", help="stride-sim")
     args = ap.parse_args()
     tools = Tools(args)
-    scratch = args.scratch or os.path.join(args.out, "variants")
-    os.makedirs(scratch, exist_ok=True)
+    os.makedirs(args.out, exist_ok=True)
+    if args.scratch:
+        os.makedirs(args.scratch, exist_ok=True)
+    scratch = args.scratch or tempfile.mkdtemp(prefix="stride_cost_curves_")
+    if not args.replot:
+        print(f"variant files in {scratch}", flush=True)
     if args.replot:
         results = read_results(os.path.join(args.out, "results.csv"))
     else:
