@@ -11,10 +11,10 @@ results.csv (one row per variant), fits.csv (growth exponents, what fits in 1 ms
 Curves (docs/performance.md, "Cost curves"):
   tasks    extra frame_position terms (3 rows each, different frames) and, as a second series, extra
            one-joint joint_pd terms (1 row each), on the objectives level, weight 0.1;
-  pairs    distance pairs of the self_collision term (the shipped collision model with the left arm and
-           the head added, pairs of links that are not parent and child);
+  pairs    distance pairs of the self_collision term, 0 to 200 (the shipped collision model with shapes
+           for the left arm, the head and the chest-yaw link; links more than two joints apart);
   samples  N of the step schedule (the preview's samples), 8 to 32;
-  levels   the shipped terms regrouped into 2 to 8 levels (merged upward, the objectives split below);
+  levels   the shipped terms regrouped into 2 to 8 levels (LEVEL_PLANS);
   dofs     HRP-2 (nv 36) with 0 to 4 generated three-joint fingers per hand (nv 60), same hierarchy; the
            recording is extended with the fingers at rest.
 """
