@@ -23,6 +23,14 @@ Hierarchy boxProblem(int n) {
   return h;
 }
 
+/// A cold solve of h with `settings`; x (size h.n) receives the point.
+SolveInfo solveCold(Hierarchy& h, const SolverSettings& settings, Eigen::VectorXd& x) {
+  Solver s(settings);
+  s.reserve(h);
+  x = Eigen::VectorXd::Zero(h.n);
+  return s.solve(h, x, false);
+}
+
 TEST(HqpSolverHotStart, CorrectGuessSolvesInOneFactorisation) {
   Hierarchy h = boxProblem(10);
   Solver s;
@@ -84,10 +92,8 @@ TEST(HqpSolverLimits, TimeBudget) {
   Hierarchy h = boxProblem(40);
   SolverSettings st;
   st.time_budget_s = 1e-12;  // exhausted after the first iteration
-  Solver s(st);
-  s.reserve(h);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(h.n);
-  const SolveInfo info = s.solve(h, x, false);
+  Eigen::VectorXd x;
+  const SolveInfo info = solveCold(h, st, x);
   EXPECT_EQ(info.status, SolveStatus::TimeLimit);
   EXPECT_EQ(info.iterations, 1);
   EXPECT_STREQ(toString(info.status), "TimeLimit");
@@ -96,25 +102,17 @@ TEST(HqpSolverLimits, TimeBudget) {
 // The budget on the solving thread's CPU clock stops the same way, and a budget it does not reach changes
 // nothing (same iterations as without one).
 TEST(HqpSolverLimits, TimeBudgetOnTheThreadsCpuClock) {
-  Hierarchy h = boxProblem(40);
-  Hierarchy h2 = h;
   SolverSettings st;
   st.budget_clock = SolverSettings::BudgetClock::ThreadCpu;
   st.time_budget_s = 1e-12;
-  Solver s(st);
-  s.reserve(h);
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(h.n);
-  const SolveInfo capped = s.solve(h, x, false);
+  Hierarchy h = boxProblem(40), h2 = h, h3 = h;
+  Eigen::VectorXd x, y, z;
+  const SolveInfo capped = solveCold(h, st, x);
   EXPECT_EQ(capped.status, SolveStatus::TimeLimit);
   EXPECT_EQ(capped.iterations, 1);
-  s.settings().time_budget_s = 60.0;
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(h.n);
-  const SolveInfo done = s.solve(h2, y, false);
-  Solver unlimited;
-  unlimited.reserve(h);
-  Hierarchy h3 = h;
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(h.n);
-  const SolveInfo ref = unlimited.solve(h3, z, false);
+  st.time_budget_s = 60.0;
+  const SolveInfo done = solveCold(h2, st, y);
+  const SolveInfo ref = solveCold(h3, SolverSettings{}, z);
   EXPECT_EQ(done.status, SolveStatus::Solved);
   EXPECT_EQ(done.iterations, ref.iterations);
   EXPECT_EQ(y, z);
