@@ -10,7 +10,10 @@ if(STRIDE_SANITIZE)
   # The fixture's null store must crash, not stop at UndefinedBehaviorSanitizer's report.
   target_compile_options(stride_broken_segfault PRIVATE -fno-sanitize=undefined)
 endif()
-set(fixtures stride_toy stride_broken_throws stride_broken_no_entry stride_broken_abi stride_broken_unresolved
+# The fault terms (docs/reliability.md, "Faults injected at run time"): in the framework's plugin directory,
+# so that the hierarchies the simulation host runs find them as well as the core tests.
+stride_add_plugin(stride_faults SOURCES plugins/faults.cpp NO_INSTALL)
+set(fixtures stride_toy stride_faults stride_broken_throws stride_broken_no_entry stride_broken_abi stride_broken_unresolved
   stride_broken_segfault)
 
 function(stride_core_test name)
@@ -28,7 +31,11 @@ function(stride_core_test name)
     # take the signal first.
     set(env ENVIRONMENT "ASAN_OPTIONS=handle_segv=0:detect_leaks=1:strict_string_checks=1")
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS plugins ${env} DISCOVERY_TIMEOUT 60)
+  set(prefix "")
+  if(name STREQUAL "test_core_faults")
+    set(prefix TEST_PREFIX "core_fault.")  # `ctest -R fault` selects every fault test
+  endif()
+  gtest_discover_tests(${name} ${prefix} PROPERTIES LABELS plugins ${env} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 stride_core_test(test_core_parameters test_parameters.cpp)
@@ -37,6 +44,8 @@ stride_core_test(test_core_config test_config.cpp)
 stride_core_test(test_core_controller test_controller.cpp)
 stride_core_test(test_core_allocation test_allocation.cpp)
 target_link_libraries(test_core_allocation PRIVATE stride_test_allocation_counter)
+stride_core_test(test_core_faults test_faults.cpp)
+target_link_libraries(test_core_faults PRIVATE stride_test_allocation_counter)
 stride_core_test(test_core_check test_check.cpp)
 stride_core_test(test_core_number_text test_number_text.cpp)
 if(TARGET stride_model AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_robot.cpp)

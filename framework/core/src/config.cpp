@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -257,7 +258,7 @@ class Parser {
           }
         }
       } else if (name == "failure") {
-        checkAttributes(f, e, path, {"policy", "critical_levels", "tolerance"});
+        checkAttributes(f, e, path, {"policy", "critical_levels", "tolerance", "cycle_budget"});
         doc.failure.where = at(f, e, path);
         if (const char* p = e->Attribute("policy")) {
           const std::string s = p;
@@ -269,6 +270,9 @@ class Parser {
         doc.failure.tolerance = realAttr(f, e, path, "tolerance", doc.failure.tolerance);
         if (doc.failure.critical_levels < 0 || doc.failure.tolerance < 0)
           fail(ConfigErrorKind::InvalidValue, f, e, path, "critical_levels and tolerance must be >= 0");
+        doc.failure.cycle_budget = realAttr(f, e, path, "cycle_budget", doc.failure.cycle_budget);
+        if (!(doc.failure.cycle_budget >= 0) || !std::isfinite(doc.failure.cycle_budget))
+          fail(ConfigErrorKind::InvalidValue, f, e, path, "cycle_budget must be a finite time >= 0 (s; 0 = none)");
       } else if (name == "latency") {
         checkAttributes(f, e, path, {"periods"});
         doc.latency.where = at(f, e, path);

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace stride::core {
@@ -186,6 +187,9 @@ void Controller::Impl::applyPolicy(const hqp::SolveInfo& info, bool assembled) {
       }
     } else if (!finite) {
       result.message = "solver returned a non-finite x";
+    } else if (info.status == hqp::SolveStatus::InvalidInput) {
+      describeInvalidRows(solver.lastMessage());
+      result.message = fault_message;
     } else {
       message = "solver: " + info.message;
       result.message = message.c_str();
@@ -220,6 +224,63 @@ void Controller::Impl::applyPolicy(const hqp::SolveInfo& info, bool assembled) {
   if (!limited)
     for (auto& level : levels)
       for (Slot* t : level.terms) std::fill(t->status.begin(), t->status.end(), hqp::RowStatus::Inactive);
+}
+
+namespace {
+/// A bound pair the solver refuses: NaN, or infinite on the side where it would exclude every value.
+bool invalidBounds(double lo, double up) { return std::isnan(lo) || std::isnan(up) || lo == INFINITY || up == -INFINITY || lo > up; }
+}  // namespace
+
+void Controller::Impl::describeInvalidRows(const char* solver_message) {
+  const int n = h.n;
+  for (const auto& level : levels)
+    for (const Slot* t : level.terms) {
+      const char* name = t->decl.name.c_str();
+      if (t->bounds && level.simple_bounds) {
+        for (int i = 0; i < t->rows; ++i)
+          if (invalidBounds(t->bound_lb[i], t->bound_ub[i])) {
+            std::snprintf(fault_message, sizeof(fault_message), "term '%s' (level '%s') wrote an invalid bound %d: [%g, %g]",
+                          name, level.name.c_str(), i, t->bound_lb[i], t->bound_ub[i]);
+            return;
+          }
+        continue;
+      }
+      const auto& g = h.levels[static_cast<std::size_t>(level.h_index)];
+      for (int i = 0; i < t->rows; ++i) {
+        const int row = t->first_row + i;
+        if (invalidBounds(g.lb[row], g.ub[row])) {
+          std::snprintf(fault_message, sizeof(fault_message), "term '%s' (level '%s') wrote invalid bounds in its row %d: [%g, %g]",
+                        name, level.name.c_str(), i, g.lb[row], g.ub[row]);
+          return;
+        }
+        for (int j = 0; j < n; ++j)
+          if (!std::isfinite(g.A(row, j))) {
+            std::snprintf(fault_message, sizeof(fault_message),
+                          "term '%s' (level '%s') wrote a non-finite coefficient in its row %d, column %d: %g", name,
+                          level.name.c_str(), i, j, g.A(row, j));
+            return;
+          }
+      }
+    }
+  std::snprintf(fault_message, sizeof(fault_message), "solver: %s", solver_message);
+}
+
+bool Controller::Impl::acceptState(const RobotState& state) {
+  const auto bad = [](const Eigen::VectorXd& v) {
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i])) return i;
+    return Eigen::Index{-1};
+  };
+  const Eigen::Index iq = bad(state.q), iv = iq < 0 ? bad(state.v) : -1;
+  if (iq < 0 && iv < 0) {
+    state_copy.q = state.q;  // same sizes every cycle: no allocation after the first
+    state_copy.v = state.v;
+    return true;
+  }
+  std::snprintf(fault_message, sizeof(fault_message),
+                "the state handed to the controller is not finite (%s[%ld] = %g): refused, no plugin saw it",
+                iq >= 0 ? "q" : "v", static_cast<long>(iq >= 0 ? iq : iv), iq >= 0 ? state.q[iq] : state.v[iv]);
+  return false;
 }
 
 void Controller::Impl::postSolve() {
@@ -296,13 +357,16 @@ void Controller::Impl::postSolve() {
 const CycleResult& Controller::update(const RobotState& state, double time) {
   Impl& s = *impl_;
   const auto t0 = Clock::now();
-  s.in.state = &state;
+  // A non-finite measurement would turn every plugin's rows and outputs non-finite: it is refused, and
+  // the plugins see the last state accepted (the robot's initial one before any).
+  const bool state_ok = s.acceptState(state);
+  s.in.state = state_ok ? &state : &s.state_copy;
   s.in.time = time;
   s.in.dt = s.index == 0 ? 0.0 : time - s.last_time;
   s.in.index = s.index;
   // Latency compensation: the command reaches the robot `periods` control periods from now; plan it for the
   // state and time it will act at, predicted with the commands the robot executes until then.
-  if (const int periods = s.doc.latency.periods; periods > 0 && s.index > 0 &&
+  if (const int periods = s.doc.latency.periods; state_ok && periods > 0 && s.index > 0 &&
                                                  s.robot->predict(state, periods, s.in.dt, s.predicted)) {
     s.in.state = &s.predicted;
     s.in.time = time + periods * s.in.dt;
@@ -311,7 +375,10 @@ const CycleResult& Controller::update(const RobotState& state, double time) {
   s.result.index = s.index;
   s.result.time = time;
 
-  bool ok = s.updateComponents();
+  // A refused first state: the components still update once (on the initial state) so that their
+  // outputs are defined; nothing is solved.
+  bool ok = (state_ok || s.index == 0) && s.updateComponents();
+  ok = ok && state_ok;
   const auto t1 = Clock::now();
   if (ok) ok = s.assembleRows();
   s.buildGuess();  // also the command of the "last" fallback policy
@@ -344,10 +411,20 @@ const CycleResult& Controller::update(const RobotState& state, double time) {
   s.result.held_wrong_sign = info.held_wrong_sign;
   s.result.variables = s.h.n;
   s.applyPolicy(info, ok);
+  if (!state_ok) s.result.message = s.fault_message;
   s.postSolve();
   const auto t4 = Clock::now();
 
   s.result.timing = CycleTiming{seconds(t0, t1), seconds(t1, t2), seconds(t2, t3), seconds(t3, t4), seconds(t0, t4)};
+  // Over budget: reported, not interrupted (a plugin cannot be stopped safely mid-hook); the host decides.
+  if (s.cycle_budget > 0.0 && s.result.timing.total > s.cycle_budget) {
+    s.result.over_budget = true;
+    if (s.result.status == CycleStatus::Solved) {
+      std::snprintf(s.fault_message, sizeof(s.fault_message), "the cycle took %.3f ms, over its budget of %.3f ms",
+                    s.result.timing.total * 1e3, s.cycle_budget * 1e3);
+      s.result.message = s.fault_message;
+    }
+  }
   s.last_time = time;
   ++s.index;
   if (s.result.status != CycleStatus::Solved && s.on_failure) s.on_failure(s.result);

@@ -491,6 +491,8 @@ void Controller::Impl::build() {
   safe_policy = doc.failure.policy == "safe";
   critical_levels = doc.failure.critical_levels;
   tolerance = doc.failure.tolerance;
+  cycle_budget = doc.failure.cycle_budget;
+  if (robot) state_copy = robot->initialState();  // sized once; a refused first state plans from it
   message.reserve(512);
 
   // 7. One residual signal per term.

@@ -74,7 +74,8 @@ struct Controller::Impl {
   double tolerance = 1e-6;
 
   CycleInput in;
-  RobotState state_copy;
+  RobotState state_copy;  // the last state accepted (finite), what plugins see when a state is refused
+  double cycle_budget = 0.0;
   RobotState predicted;  // the state `<latency periods>` ahead (latency compensation)
   double last_time = 0.0;
   long index = 0;
@@ -85,6 +86,7 @@ struct Controller::Impl {
   std::ostream* dump = nullptr;
   hqp::Hierarchy dumped;  // the problem as handed to the solver (only while dumping)
   char limit_message[512] = {0};  // CycleResult::message when the solver stopped at a limit
+  char fault_message[512] = {0};  // CycleResult::message for a refused state, an invalid row, a cycle over budget
 
   ~Impl();
   void build();
@@ -93,6 +95,8 @@ struct Controller::Impl {
   std::string objectNames() const;
 
   // cycle steps; return false with `message` set on a plugin failure
+  bool acceptState(const RobotState& state);
+  void describeInvalidRows(const char* solver_message);
   bool updateComponents();
   bool assembleRows();
   void buildGuess();

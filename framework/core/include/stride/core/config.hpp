@@ -64,6 +64,7 @@ struct FailureDecl {
   std::string policy = "last";     ///< "last" or "safe"
   int critical_levels = 1;         ///< levels that must be satisfied to keep the solver's point
   double tolerance = 1e-6;         ///< on ‖v_k‖² of those levels
+  double cycle_budget = 0.0;       ///< s, 0 = none: a cycle that takes longer is marked over budget
   Location where;
 };
 

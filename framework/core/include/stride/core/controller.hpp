@@ -22,7 +22,11 @@
 ///     "last" without a previous command uses "safe". The next solve is a cold start, except after a
 ///     solver limit: the working set it reached is progress (each change a step of the same active-set
 ///     path), so the next cycle continues from it.
+///   A state with a non-finite q or v is refused: no plugin sees it, the status is Fallback (the policy's
+///   command, the safe value computed from the last accepted state).
 ///   Whenever the status is not Solved the failure callback (if set) is called with the result.
+///   With `<failure cycle_budget>`, a cycle longer than the budget is marked over_budget (its command and
+///   status are kept: nothing is interrupted).
 /// The returned command is therefore never an unchecked solver output.
 ///
 /// Threads: a Controller is used from one thread; the run-time setters (setParameter, setActive, setWeight…)
@@ -77,6 +81,7 @@ struct CycleResult {
                              ///< multiplier (hqp::SolveInfo::held_wrong_sign; 0: the optimum)
   int variables = 0;         ///< n this cycle
   CycleTiming timing;
+  bool over_budget = false;  ///< timing.total exceeded `<failure cycle_budget>` (the command is kept)
   const char* message = "";  ///< why the status is not Solved (static text or the solver's message: at
                              ///< its iteration cap or time budget, the row it dropped most often)
   long index = 0;            ///< cycle number
@@ -125,8 +130,9 @@ class Controller {
   Controller& operator=(const Controller&) = delete;
 
   /// Runs one control cycle at `time` (s) with the measured `state` (q of size nq, v of size nv).
-  /// Never throws: a solver failure, a plugin hook that throws, or a term that exceeds its declared rows
-  /// all end in the failure policy, with the reason in CycleResult::message.
+  /// Never throws: a non-finite state, a solver failure, a plugin hook that throws, a term that exceeds its
+  /// declared rows or writes a non-finite row all end in the failure policy, with the reason in
+  /// CycleResult::message.
   const CycleResult& update(const RobotState& state, double time);
 
   /// Steps 1–2 only (no solve): the hierarchy as it would be sent to the solver. Used by stride-check.
