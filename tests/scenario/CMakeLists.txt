@@ -38,7 +38,7 @@ gtest_discover_tests(stride_test_scenario PROPERTIES LABELS scenario DISCOVERY_T
 # STRIDE_SCENARIO_FULL. A scenario whose hierarchy file does not exist yet is not registered (the walking
 # hierarchies land with the walking plugins).
 function(stride_scenario_test)
-  cmake_parse_arguments(ARG "FULL" "NAME;SCENARIO;ENGINE;DURATION;PERIOD;HIERARCHY" "CHECKS;ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "FULL;LOG_COMPLETE" "NAME;SCENARIO;ENGINE;DURATION;PERIOD;HIERARCHY;EXIT" "CHECKS;ARGS" ${ARGN})
   if(ARG_FULL AND NOT STRIDE_SCENARIO_FULL)
     return()
   endif()
@@ -46,7 +46,7 @@ function(stride_scenario_test)
   set(override "")
   set(hierarchy "")
   if(ARG_HIERARCHY)
-    set(override ${PROJECT_SOURCE_DIR}/configs/${ARG_HIERARCHY})
+    get_filename_component(override ${ARG_HIERARCHY} ABSOLUTE BASE_DIR ${PROJECT_SOURCE_DIR}/configs)
     set(hierarchy ${override})
   else()
     file(READ ${file} text)
@@ -64,7 +64,7 @@ function(stride_scenario_test)
       -DSCENARIO=${file}
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${ARG_NAME}
       -DENGINE=${ARG_ENGINE} -DDURATION=${ARG_DURATION} -DPERIOD=${ARG_PERIOD} -DHIERARCHY=${override}
-      "-DCHECKS=${ARG_CHECKS}" "-DEXTRA=${ARG_ARGS}"
+      "-DCHECKS=${ARG_CHECKS}" "-DEXTRA=${ARG_ARGS}" -DEXIT=${ARG_EXIT} -DLOG_COMPLETE=${ARG_LOG_COMPLETE}
       -P ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run_scenario.cmake)
   if(ARG_FULL)
     set_tests_properties(${ARG_NAME} PROPERTIES LABELS scenario_full TIMEOUT 3600)
@@ -230,3 +230,48 @@ stride_scenario_test(NAME scenario_perturbed_ode_stands SCENARIO stand.xml ENGIN
        --perturb v_noise=0.005 --perturb latency=1 --perturb seed=3
   CHECKS "fell=false" "perturbation.mass==0.05" "perturbation.friction==0.8" "perturbation.latency_periods==1"
          "perturbation.seed==3")
+
+# Faults injected at run time (docs/reliability.md, "Faults injected at run time"), HRP-2 standing on the
+# ideal engine (one on ODE): each fault's defined outcome in summary.json (status and solver counts), no
+# fall, every command finite and within the URDF's efforts (command.max_torque_ratio <= 1), and a log row
+# for every cycle (LOG_COMPLETE).
+set(fault_safe "fell=false" "command.non_finite_cycles==0" "command.max_torque_ratio<=1")
+# NaN / Inf in the state handed to the controller (one joint's q as read): refused, Fallback while it lasts.
+stride_scenario_test(NAME scenario_fault_state_nan_ideal SCENARIO stand.xml ENGINE ideal DURATION 2 LOG_COMPLETE
+  ARGS --fault state_nan@0.5+0.1
+  CHECKS ${fault_safe} "cycles==400" "status.fallback==20" "solver_status.InvalidInput==20" "status.solved==380")
+stride_scenario_test(NAME scenario_fault_state_inf_ode SCENARIO stand.xml ENGINE ode DURATION 1 LOG_COMPLETE
+  ARGS --fault state_inf@0.3+0.05,RLEG_JOINT3
+  CHECKS ${fault_safe} "cycles==200" "status.fallback==10" "solver_status.InvalidInput==10" "status.solved==190")
+# A stuck and a noisy reading of the right knee from 0.5 s to the end: not detectable by the controller,
+# every cycle Solved, the robot still stands.
+stride_scenario_test(NAME scenario_fault_stuck_joint_ideal SCENARIO stand.xml ENGINE ideal LOG_COMPLETE
+  ARGS --fault stuck@0.5,RLEG_JOINT3
+  CHECKS ${fault_safe} "cycles==600" "status.solved==600")
+stride_scenario_test(NAME scenario_fault_noisy_joint_ideal SCENARIO stand.xml ENGINE ideal LOG_COMPLETE
+  ARGS --fault noisy@0.5,RLEG_JOINT3,0.01,0.1
+  CHECKS ${fault_safe} "cycles==600" "status.solved==600")
+# The solver at its cap (one active-set change per solve): it binds where the working set must change
+# (around the push at 2 s); those cycles are Degraded or fall back, never an unchecked point.
+stride_scenario_test(NAME scenario_fault_solver_cap_ideal SCENARIO stand.xml ENGINE ideal LOG_COMPLETE
+  HIERARCHY ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/hrp2_stand_cap1.xml
+  CHECKS ${fault_safe} "cycles==600" "solver_status.IterationLimit>0" "iterations.max<=1" "pushes.0.complete=true")
+# The fault terms (library stride_faults) on cycles 100-109 (0.5-0.545 s): Fallback on those cycles only,
+# Solved again after; an infinite bound is legitimate (Solved); a slow term is marked over the cycle budget.
+set(fault_hierarchy ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/hrp2_stand_faults.xml)
+foreach(fault throw nan_coefficient inf_coefficient nan_bound too_many_rows)
+  stride_scenario_test(NAME scenario_fault_plugin_${fault}_ideal SCENARIO stand.xml ENGINE ideal DURATION 2
+    LOG_COMPLETE HIERARCHY ${fault_hierarchy}
+    ARGS --set fault.fault=${fault} --set fault.from=100 --set fault.cycles=10
+    CHECKS ${fault_safe} "cycles==400" "status.fallback==10" "solver_status.InvalidInput==10" "status.solved==390")
+endforeach()
+stride_scenario_test(NAME scenario_fault_plugin_inf_bound_ideal SCENARIO stand.xml ENGINE ideal DURATION 2
+  LOG_COMPLETE HIERARCHY ${fault_hierarchy}
+  ARGS --set fault.fault=inf_bound --set fault.from=100 --set fault.cycles=10
+  CHECKS ${fault_safe} "cycles==400" "status.solved==400")
+# 6 ms asleep against a 4 ms budget: marked (>= 10: a loaded machine may push other cycles over too), the
+# command kept (Solved).
+stride_scenario_test(NAME scenario_fault_plugin_sleep_ideal SCENARIO stand.xml ENGINE ideal DURATION 2
+  LOG_COMPLETE HIERARCHY ${fault_hierarchy}
+  ARGS --set fault.fault=sleep --set fault.sleep=0.006 --set fault.from=100 --set fault.cycles=10
+  CHECKS ${fault_safe} "cycles==400" "status.solved==400" "over_budget_cycles>=10")

@@ -137,3 +137,33 @@ TEST(Overrides, ThePerturbedRobotWeighsWithinTheMassBoundAndItsCentreMoves) {
 }
 
 }  // namespace
+
+// stride-sim --fault KIND@T[+DURATION][,JOINT[,Q_STD[,V_STD]]] (docs/sim.md, "Faults").
+TEST(Overrides, FaultOptionParsesAndSaysWhatIsWrong) {
+  const SensingFault nan = parseFaultOption("state_nan@0.5+0.1");
+  EXPECT_EQ(nan.kind, SensingFault::Kind::StateNan);
+  EXPECT_DOUBLE_EQ(nan.time, 0.5);
+  EXPECT_DOUBLE_EQ(nan.duration, 0.1);
+  EXPECT_TRUE(nan.joint.empty());
+  EXPECT_TRUE(nan.on(0.55));
+  EXPECT_FALSE(nan.on(0.6));
+  const SensingFault noisy = parseFaultOption("noisy@1,RLEG_JOINT3,0.01,0.2");
+  EXPECT_EQ(noisy.kind, SensingFault::Kind::Noisy);
+  EXPECT_EQ(noisy.joint, "RLEG_JOINT3");
+  EXPECT_DOUBLE_EQ(noisy.q_std, 0.01);
+  EXPECT_DOUBLE_EQ(noisy.v_std, 0.2);
+  EXPECT_TRUE(std::isinf(noisy.duration));
+  auto message = [](const std::string& text) {
+    try {
+      parseFaultOption(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(message("frozen@1,X").find("unknown fault 'frozen'; expected one of state_nan"), std::string::npos);
+  EXPECT_NE(message("stuck@1").find("stuck needs a JOINT"), std::string::npos);
+  EXPECT_NE(message("noisy@1,J").find("noisy needs Q_STD"), std::string::npos);
+  EXPECT_NE(message("state_nan@x").find("--fault state_nan@x: T: 'x' is not a number"), std::string::npos);
+  EXPECT_NE(message("state_nan").find("expected KIND@T"), std::string::npos);
+}

@@ -359,7 +359,10 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   std::vector<Eigen::Vector2d> stood_corners, stood_hull;
   detail::Sensing sensing(opt.perturbation);
   detail::CommandDelay delay(opt.perturbation.latency);
+  detail::SensingFaults sensing_faults(opt.faults, model, opt.perturbation.seed);
   const bool noisy = opt.perturbation.q_noise > 0 || opt.perturbation.v_noise > 0;
+  const bool altered = noisy || sensing_faults.any();  // the controller reads `measured`, not the state
+  bool have_tau = false;
   core::RobotState measured = state;
   const auto wall_start = Clock::now();
   auto second_start = wall_start;
@@ -388,8 +391,17 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
         sum.min_obstacle_distance_link = link;
       }
     }
-    if (noisy) sensing.read(state.q, state.v, model.nq != model.nv, measured.q, measured.v);
-    const core::CycleResult& r = controller.update(noisy ? measured : state, t);
+    if (noisy) {
+      sensing.read(state.q, state.v, model.nq != model.nv, measured.q, measured.v);
+    } else if (altered) {
+      measured.q = state.q;
+      measured.v = state.v;
+    }
+    if (sensing_faults.any())
+      sensing_faults.apply(t, measured.q, measured.v, [t](const SensingFault& f, const std::string& joint, bool starts) {
+        spdlog::warn("t = {:.3f} s: injected fault {} on joint {} {}", t, toString(f.kind), joint, starts ? "starts" : "ends");
+      });
+    const core::CycleResult& r = controller.update(altered ? measured : state, t);
     if (!checked_signals) {
       have_plan_cop = optionalSignal(sc.outputs.planned_cop);
       have_footsteps = optionalSignal(sc.outputs.footsteps);
@@ -401,17 +413,28 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
       checked_signals = true;
     }
     qdd = controller.value(sc.acceleration);
-    if (engine_kind == EngineKind::Ode) {
-      if (!checked_tau) {
-        try {
-          (void)controller.output(sc.torque_output);
-        } catch (const std::exception& e) {
+    // The ode engine is driven by τ; on the ideal engine τ is logged and checked against the limits only.
+    if (!checked_tau) {
+      try {
+        (void)controller.output(sc.torque_output);
+        have_tau = true;
+      } catch (const std::exception& e) {
+        if (engine_kind == EngineKind::Ode)
           throw ScenarioError(sc.file + ": <controller torque_output=\"" + sc.torque_output +
                               "\">: the ode engine needs the joint torques from the controller: " + e.what());
-        }
-        checked_tau = true;
       }
-      tau = controller.output(sc.torque_output);
+      checked_tau = true;
+    }
+    if (have_tau) tau = controller.output(sc.torque_output);
+    const bool finite_command = qdd.allFinite() && tau.allFinite();
+    if (!finite_command) ++sum.non_finite_commands;
+    for (int j = 0; j < nj; ++j)
+      if (const double limit = model.joints[static_cast<std::size_t>(j)].effort_limit; limit > 0 && std::isfinite(limit))
+        sum.max_torque_ratio = std::max(sum.max_torque_ratio, std::abs(tau[j]) / limit);
+    if (r.over_budget) {
+      ++sum.over_budget_cycles;
+      spdlog::warn("t = {:.3f} s: the cycle took {:.3f} ms, over its cycle budget; command {}", t, r.timing.total * 1e3,
+                   core::toString(r.status));
     }
     ++status_count[static_cast<int>(r.status)];
     ++solver_count[static_cast<int>(r.solver_status)];
@@ -574,11 +597,18 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     delay.apply(qdd, tau);
     const auto sim_start = Clock::now();
     bool diverged = false;
-    try {
-      engine->advance(qdd, tau, period);
-    } catch (const std::exception& e) {
-      spdlog::error("t = {:.3f} s: the simulation diverged: {}", t, e.what());
-      diverged = true;
+    if (!finite_command) {
+      // Never handed to the engine: the run stops after this cycle's row (stride-sim exits non-zero).
+      sum.stop_reason = "non_finite_command";
+      spdlog::error("t = {:.3f} s: the controller's command is not finite (status {}: {}); stopping", t,
+                    core::toString(r.status), r.message);
+    } else {
+      try {
+        engine->advance(qdd, tau, period);
+      } catch (const std::exception& e) {
+        spdlog::error("t = {:.3f} s: the simulation diverged: {}", t, e.what());
+        diverged = true;
+      }
     }
     const double ms_sim = std::chrono::duration<double, std::milli>(Clock::now() - sim_start).count();
 
@@ -645,6 +675,10 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     ++second_cycles;
 
     // Fall: CoM low, torso tilted, a non-foot body on the ground, or a diverged simulation.
+    if (!sum.stop_reason.empty()) {
+      ++k;
+      break;
+    }
     const char* reason = nullptr;
     if (diverged) reason = "diverged";
     else if (com.z() < kFallComHeight) reason = "com_low";
@@ -713,6 +747,17 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     js << "  \"control_period_s\": " << num(period) << ",\n  \"sim_step_s\": " << num(h) << ",\n";
     js << "  \"duration_s\": " << num(duration) << ",\n  \"simulated_s\": " << num(sum.simulated_time) << ",\n";
     js << "  \"cycles\": " << sum.cycles << ",\n";
+    js << "  \"stop_reason\": " << (sum.stop_reason.empty() ? "null" : jsonString(sum.stop_reason)) << ",\n";
+    js << "  \"faults\": [";
+    for (std::size_t i = 0; i < opt.faults.size(); ++i) {
+      const SensingFault& f = opt.faults[i];
+      js << (i ? ", " : "") << "{\"kind\": " << jsonString(toString(f.kind)) << ", \"time_s\": " << num(f.time)
+         << ", \"duration_s\": " << num(f.duration) << ", \"joint\": " << jsonString(f.joint) << "}";
+    }
+    js << "],\n";
+    js << "  \"over_budget_cycles\": " << sum.over_budget_cycles << ",\n";
+    js << "  \"command\": {\"non_finite_cycles\": " << sum.non_finite_commands
+       << ", \"max_torque_ratio\": " << num(sum.max_torque_ratio) << "},\n";
     js << "  \"fell\": " << (sum.fell ? "true" : "false") << ",\n";
     js << "  \"fall_reason\": " << (sum.fell ? jsonString(sum.fall_reason) : "null") << ",\n";
     js << "  \"fall_time_s\": " << (sum.fell ? num(sum.fall_time) : "null") << ",\n";

@@ -90,6 +90,51 @@ void parsePerturbOption(const std::string& text, Perturbation& p) {
   }
 }
 
+const char* toString(SensingFault::Kind kind) {
+  switch (kind) {
+    case SensingFault::Kind::StateNan: return "state_nan";
+    case SensingFault::Kind::StateInf: return "state_inf";
+    case SensingFault::Kind::Stuck: return "stuck";
+    case SensingFault::Kind::Noisy: return "noisy";
+  }
+  return "?";
+}
+
+SensingFault parseFaultOption(const std::string& text) {
+  const std::string what = "--fault " + text;
+  const auto at = text.find('@');
+  if (at == std::string::npos) throw std::invalid_argument(what + ": expected KIND@T[+DURATION][,JOINT[,Q_STD[,V_STD]]]");
+  SensingFault f;
+  const std::string kind = text.substr(0, at);
+  bool found = false;
+  for (auto k : {SensingFault::Kind::StateNan, SensingFault::Kind::StateInf, SensingFault::Kind::Stuck,
+                 SensingFault::Kind::Noisy})
+    if (kind == toString(k)) {
+      f.kind = k;
+      found = true;
+    }
+  if (!found)
+    throw std::invalid_argument(what + ": unknown fault '" + kind + "'; expected one of state_nan, state_inf, stuck, noisy");
+  const auto fields = split(text.substr(at + 1), ',');
+  const std::string& when = fields.empty() ? std::string() : fields[0];
+  const auto plus = when.find('+');
+  f.time = number(when.substr(0, plus), what + ": T");
+  if (plus != std::string::npos) f.duration = number(when.substr(plus + 1), what + ": DURATION");
+  if (f.time < 0 || !(f.duration > 0)) throw std::invalid_argument(what + ": T must be >= 0 s and DURATION > 0 s");
+  if (fields.size() > 1) f.joint = fields[1];
+  const bool needs_joint = f.kind == SensingFault::Kind::Stuck || f.kind == SensingFault::Kind::Noisy;
+  if (needs_joint && f.joint.empty()) throw std::invalid_argument(what + ": " + kind + " needs a JOINT");
+  const std::size_t max_fields = f.kind == SensingFault::Kind::Noisy ? 4 : 2;
+  if (fields.size() > max_fields) throw std::invalid_argument(what + ": too many fields for " + kind);
+  if (f.kind == SensingFault::Kind::Noisy) {
+    if (fields.size() < 3) throw std::invalid_argument(what + ": noisy needs Q_STD (rad)");
+    f.q_std = number(fields[2], what + ": Q_STD");
+    if (fields.size() > 3) f.v_std = number(fields[3], what + ": V_STD");
+    if (f.q_std < 0 || f.v_std < 0) throw std::invalid_argument(what + ": Q_STD and V_STD must be >= 0");
+  }
+  return f;
+}
+
 void addPush(Scenario& scenario, const Push& push) {
   const auto at = std::upper_bound(scenario.pushes.begin(), scenario.pushes.end(), push.time,
                                    [](double t, const Push& p) { return t < p.time; });

@@ -1,6 +1,6 @@
 // stride-sim SCENARIO.xml [--engine ode|ideal] [--hierarchy FILE] [--out DIR] [--duration S] [--period S]
 //            [--push T,BODY,JX,JY,JZ,DURATION]... [--set OBJECT.PARAMETER=VALUE]... [--perturb KEY=VALUE]...
-//            [--dump-problems] [--plots|--no-plots] [--python EXE]
+//            [--fault KIND@T[+D][,JOINT[,Q_STD[,V_STD]]]]... [--dump-problems] [--plots|--no-plots] [--python EXE]
 #include <stride/core/errors.hpp>
 #include <stride/sim/host.hpp>
 #include <stride/sim/overrides.hpp>
@@ -20,13 +20,16 @@ int usage(const char* message) {
   std::fprintf(stderr,
                "usage: stride-sim SCENARIO.xml [--engine ode|ideal] [--hierarchy FILE] [--out DIR] [--duration S]\n"
                "                  [--period S] [--push T,BODY,JX,JY,JZ,DURATION]... [--set OBJECT.PARAMETER=VALUE]...\n"
-               "                  [--perturb KEY=VALUE]... [--dump-problems] [--plots | --no-plots] [--python EXE]\n"
+               "                  [--perturb KEY=VALUE]... [--fault SPEC]... [--dump-problems] [--plots | --no-plots] [--python EXE]\n"
                "Runs a scenario (configs/scenarios/*.xml) and writes DIR/log.csv, DIR/summary.json and figures\n"
                "(default DIR: out/<scenario name>). --hierarchy runs it with another hierarchy file than the\n"
                "scenario's <controller hierarchy=...>. --push adds a push (impulse J N·s, world frame, on frame\n"
                "BODY at T s over DURATION s); --set a parameter change at t = 0 after the scenario's own;\n"
                "--perturb (ode engine) KEY = mass (fraction), com (m), friction, q_noise, v_noise (std), latency\n"
-               "(control periods), seed. Exit status: 0 ran (a fall is a result: see summary.json), 1 error, 2 usage.\n");
+               "(control periods), seed; --fault KIND@T[+DURATION][,JOINT[,Q_STD[,V_STD]]] a fault of the state the\n"
+               "controller reads: state_nan, state_inf, stuck, noisy (docs/sim.md, \"Faults\").\n"
+               "Exit status: 0 ran (a fall is a result: see summary.json), 1 error, 2 usage, 3 stopped on a\n"
+               "non-finite command (summary.json stop_reason).\n");
   return 2;
 }
 
@@ -67,12 +70,13 @@ int main(int argc, char** argv) {
       double x = 0;
       if (!v || !number(v, x)) return usage((a + " needs a positive number of seconds").c_str());
       (a == "--duration" ? opt.duration : opt.control_period) = x;
-    } else if (a == "--push" || a == "--set" || a == "--perturb") {
+    } else if (a == "--push" || a == "--set" || a == "--perturb" || a == "--fault") {
       const char* v = value();
       if (!v) return usage((a + " needs a value").c_str());
       try {
         if (a == "--push") pushes.push_back(stride::sim::parsePushOption(v));
         else if (a == "--set") overrides.push_back(stride::sim::parseSetOption(v));
+        else if (a == "--fault") opt.faults.push_back(stride::sim::parseFaultOption(v));
         else stride::sim::parsePerturbOption(v, opt.perturbation);
       } catch (const std::exception& e) {
         return usage(e.what());
@@ -104,7 +108,7 @@ int main(int argc, char** argv) {
     if (!hierarchy.empty()) scenario.hierarchy = std::filesystem::absolute(hierarchy).string();
     for (const auto& p : pushes) stride::sim::addPush(scenario, p);
     for (const auto& e : overrides) stride::sim::addOverride(scenario, e);
-    stride::sim::runScenario(scenario, opt);
+    if (!stride::sim::runScenario(scenario, opt).stop_reason.empty()) return 3;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

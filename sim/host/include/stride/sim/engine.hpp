@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -82,6 +83,25 @@ struct Perturbation {
   bool changesRobot() const { return mass != 0 || com != 0 || friction.has_value(); }
   bool any() const { return changesRobot() || q_noise != 0 || v_noise != 0 || latency != 0; }
 };
+
+/// A fault of the state the controller reads, injected by the host (stride-sim --fault; docs/sim.md,
+/// "Faults"): the engine's state is untouched, only the reading handed to Controller::update changes.
+struct SensingFault {
+  enum class Kind {
+    StateNan,  ///< the joint's q reads NaN
+    StateInf,  ///< the joint's q reads +∞
+    Stuck,     ///< the joint's q and v read the values they had when the fault started
+    Noisy,     ///< Gaussian noise of std q_std on the joint's q and v_std on its v (seeded by Perturbation::seed)
+  };
+  Kind kind = Kind::StateNan;
+  double time = 0;                                              ///< start [s]
+  double duration = std::numeric_limits<double>::infinity();    ///< [s]; ∞: to the end of the run
+  std::string joint;                                            ///< URDF joint name ("" = the first joint)
+  double q_std = 0, v_std = 0;                                  ///< Noisy [rad, rad/s]
+  bool on(double t) const { return t >= time - 1e-9 && t < time + duration - 1e-9; }
+};
+/// "state_nan", "state_inf", "stuck", "noisy".
+const char* toString(SensingFault::Kind kind);
 
 /// The URDF text of `urdf_file` with every <inertial> perturbed as `p` says (mass, inertia, CoM; seeded).
 /// Throws std::runtime_error naming the file when it cannot be read or parsed.

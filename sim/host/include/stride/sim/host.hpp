@@ -9,6 +9,7 @@
 #include <optional>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace stride::sim {
 
@@ -22,6 +23,7 @@ struct RunOptions {
   std::optional<bool> plots;             ///< overrides <outputs plots>
   std::string python;                    ///< interpreter for the plots ("" = the one found at build time)
   Perturbation perturbation;             ///< of the simulated robot, its sensing and its timing
+  std::vector<SensingFault> faults;      ///< of the state the controller reads (stride-sim --fault)
 };
 
 /// Statistics of a per-cycle quantity.
@@ -58,6 +60,10 @@ struct RunSummary {
   double iterations_mean = 0;
   int iterations_max = 0;
   long cycles = 0;
+  std::string stop_reason;      ///< "" or "non_finite_command": the run was stopped (stride-sim exits 3)
+  long over_budget_cycles = 0;  ///< cycles marked over `<failure cycle_budget>`
+  long non_finite_commands = 0; ///< cycles whose q̈ or τ was not finite (never expected: a defect)
+  double max_torque_ratio = 0;  ///< max over cycles and joints of |τ_j| / effort limit_j (URDF)
   double simulated_time = 0;  ///< s
   std::string out_dir;
 };
