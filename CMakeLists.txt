@@ -35,6 +35,23 @@ if(STRIDE_SANITIZE)
   add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
+# libFuzzer targets (`./stride fuzz`, its own build folder; tests/fuzz, docs/reliability.md): clang only. Every
+# library the targets link is compiled with the fuzzer's coverage instrumentation and ASan + UBSan; only the
+# targets themselves link libFuzzer's main.
+option(STRIDE_FUZZ "Build only the input readers and their libFuzzer targets (clang; a test build)" OFF)
+if(STRIDE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STRIDE_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  if(STRIDE_SANITIZE)
+    message(FATAL_ERROR "STRIDE_FUZZ brings its own sanitizers; do not combine it with STRIDE_SANITIZE")
+  endif()
+  # -O1 and line tables only: fast enough to fuzz, quick to build, stack traces with file:line.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_library(stride_compile_options INTERFACE)
 target_compile_options(stride_compile_options INTERFACE -Wall -Wextra -Wpedantic)
 if(STRIDE_NATIVE)
@@ -46,6 +63,17 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(StrideAddPlugin)
+
+if(STRIDE_FUZZ)
+  # The readers and what they need, nothing else: the rest of those folders is built only when a fuzz
+  # target depends on it (no tools, plugins, engines or GoogleTest suites).
+  add_subdirectory(framework EXCLUDE_FROM_ALL)
+  add_subdirectory(plugins/collision EXCLUDE_FROM_ALL)
+  add_subdirectory(sim/host EXCLUDE_FROM_ALL)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(framework)
 add_subdirectory(plugins)

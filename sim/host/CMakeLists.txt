@@ -1,10 +1,27 @@
 # stride_sim_host: scenarios, the ode and ideal engines, the host loop; stride-sim.
-if(NOT TARGET stride_sim_ode OR NOT TARGET stride_core OR NOT TARGET stride_model OR NOT TARGET stride_collision_geometry)
-  message(STATUS "sim/host: needs sim/ode, framework/core, framework/model and plugins/collision's geometry; skipped")
+if(NOT TARGET stride_core OR NOT TARGET stride_collision_geometry)
+  message(STATUS "sim/host: needs framework/core and plugins/collision's geometry; skipped")
   return()
 endif()
 find_package(tinyxml2 REQUIRED CONFIG)
 find_package(spdlog REQUIRED CONFIG)
+
+# stride_sim_scenario: what reads the scenario file and the command line's changes to it (--push, --set,
+# --perturb), an object library of its own so that the readers' fuzz targets (tests/fuzz) build without ODE
+# or the engines. Its objects are part of stride_sim_host.
+add_library(stride_sim_scenario OBJECT src/scenario.cpp src/overrides.cpp src/obstacles.cpp)
+target_include_directories(stride_sim_scenario PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  # stride/sim/ode_geometry.hpp (SimGeometry, header only) without linking the ODE world
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../ode/include>)
+target_link_libraries(stride_sim_scenario
+  PUBLIC stride_core Eigen3::Eigen stride_collision_geometry
+  PRIVATE stride_compile_options tinyxml2::tinyxml2)
+
+if(NOT TARGET stride_sim_ode OR NOT TARGET stride_model)
+  message(STATUS "sim/host: the host needs sim/ode and framework/model; only the scenario reader is built")
+  return()
+endif()
 
 # The figures are drawn by a Python interpreter that imports matplotlib (Debian's /usr/bin/python3 first).
 set(STRIDE_SIM_PYTHON "" CACHE FILEPATH "Python interpreter with matplotlib for stride-sim's figures")
@@ -27,15 +44,13 @@ else()
 endif()
 
 add_library(stride_sim_host SHARED
-  src/scenario.cpp
+  $<TARGET_OBJECTS:stride_sim_scenario>
   src/impact.cpp
   src/ideal_engine.cpp
   src/ode_engine.cpp
   src/perturbed_urdf.cpp
   src/recovery.cpp
-  src/overrides.cpp
   src/support.cpp
-  src/obstacles.cpp
   src/host.cpp)
 add_library(stride::sim_host ALIAS stride_sim_host)
 target_include_directories(stride_sim_host PUBLIC

@@ -9,6 +9,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
@@ -27,45 +28,59 @@ Eigen::VectorXd numbers(const char* text, int expected, const std::string& what)
   return Eigen::Map<Eigen::VectorXd>(v.data(), expected);
 }
 
-/// Reads the <urdf file> and <posture> elements of a robot description file.
-std::string readDescription(const std::string& file, const stride::Model* model, std::vector<Posture>* postures,
-                            std::string* default_posture) {
+std::string where(const std::string& file, const tinyxml2::XMLElement* e) {
+  return file + ":" + std::to_string(e->GetLineNum()) + ": <" + e->Name() + ">";
+}
+
+/// A `<posture>` element as a configuration of `model`.
+Posture readPosture(const std::string& file, const tinyxml2::XMLElement* p, const stride::Model& model) {
+  Posture posture;
+  const char* name = p->Attribute("name");
+  if (!name || !*name) throw std::invalid_argument(where(file, p) + ": needs the attribute name=\"...\"");
+  posture.name = name;
+  posture.q = stride::neutralConfiguration(model);
+  if (const auto* b = p->FirstChildElement("base")) {
+    const std::string at = where(file, b);
+    if (b->Attribute("xyz")) posture.q.head<3>() = numbers(b->Attribute("xyz"), 3, at + " xyz");
+    if (b->Attribute("quaternion_xyzw"))
+      posture.q.segment<4>(3) = numbers(b->Attribute("quaternion_xyzw"), 4, at + " quaternion_xyzw");
+  }
+  for (const auto* j = p->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const char* joint = j->Attribute("name");
+    if (!joint || !model.hasJoint(joint))
+      throw std::invalid_argument(where(file, j) + ": posture '" + posture.name + "' names the joint '" +
+                                  (joint ? joint : "") + "', which the URDF does not have");
+    double q = 0.0;
+    // A missing q is 0 (the neutral angle); a q that is there must be a number.
+    if (j->Attribute("q") && (j->QueryDoubleAttribute("q", &q) != tinyxml2::XML_SUCCESS || !std::isfinite(q)))
+      throw std::invalid_argument(where(file, j) + ": attribute 'q' of joint '" + joint + "': expected a finite number, got '" +
+                                  j->Attribute("q") + "'");
+    posture.q[stride::Model::idxQ(model.jointIndex(joint))] = q;
+  }
+  return posture;
+}
+
+}  // namespace
+
+DescriptionFile readDescriptionFile(const std::string& file, const stride::Model* model) {
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
     throw std::invalid_argument("cannot read robot description '" + file + "': " + doc.ErrorStr());
   const auto* root = doc.FirstChildElement("robot_description");
   if (!root) throw std::invalid_argument("'" + file + "' has no <robot_description> root element");
-  std::string urdf;
+  DescriptionFile d;
   if (const auto* u = root->FirstChildElement("urdf"); u && u->Attribute("file")) {
     fs::path p = u->Attribute("file");
     if (p.is_relative()) p = fs::path(file).parent_path() / p;
-    urdf = p.lexically_normal().string();
+    d.urdf = p.lexically_normal().string();
   }
-  if (!model) return urdf;
+  if (!model) return d;
   for (const auto* p = root->FirstChildElement("posture"); p; p = p->NextSiblingElement("posture")) {
-    const std::string where = file + ":" + std::to_string(p->GetLineNum()) + ": posture";
-    Posture posture;
-    posture.name = p->Attribute("name") ? p->Attribute("name") : "";
-    posture.q = stride::neutralConfiguration(*model);
-    if (const auto* b = p->FirstChildElement("base")) {
-      if (b->Attribute("xyz")) posture.q.head<3>() = numbers(b->Attribute("xyz"), 3, where + " base xyz");
-      if (b->Attribute("quaternion_xyzw"))
-        posture.q.segment<4>(3) = numbers(b->Attribute("quaternion_xyzw"), 4, where + " base quaternion_xyzw");
-    }
-    for (const auto* j = p->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
-      const char* name = j->Attribute("name");
-      if (!name || !model->hasJoint(name))
-        throw std::invalid_argument(file + ":" + std::to_string(j->GetLineNum()) + ": posture '" + posture.name +
-                                    "' names the joint '" + (name ? name : "") + "', which the URDF does not have");
-      posture.q[stride::Model::idxQ(model->jointIndex(name))] = j->DoubleAttribute("q", 0.0);
-    }
-    if (p->BoolAttribute("default", false) && default_posture) *default_posture = posture.name;
-    postures->push_back(std::move(posture));
+    d.postures.push_back(readPosture(file, p, *model));
+    if (p->BoolAttribute("default", false)) d.default_posture = d.postures.back().name;
   }
-  return urdf;
+  return d;
 }
-
-}  // namespace
 
 void RobotModel::declare(ParameterSchema& s) {
   s.string("description").value("").doc("robot description file (URDF path, postures); relative to the XML file");
@@ -78,11 +93,15 @@ RobotModel::RobotModel(SetupContext& ctx) : damping_(ctx.param<double>("damping"
   description_ = *ctx.param<std::string>("description");
   std::string urdf = *ctx.param<std::string>("urdf");
   try {
-    if (urdf.empty() && !description_.empty()) urdf = readDescription(description_, nullptr, nullptr, nullptr);
+    if (urdf.empty() && !description_.empty()) urdf = readDescriptionFile(description_, nullptr).urdf;
     if (urdf.empty()) ctx.fail("give description=\"robot.robot.xml\" or urdf=\"robot.urdf\"");
     model_ = std::make_unique<stride::Model>(stride::loadUrdf(urdf));
     std::string default_posture;
-    if (!description_.empty()) readDescription(description_, model_.get(), &postures_, &default_posture);
+    if (!description_.empty()) {
+      DescriptionFile d = readDescriptionFile(description_, model_.get());
+      postures_ = std::move(d.postures);
+      default_posture = d.default_posture;
+    }
     const std::string wanted = ctx.param<std::string>("posture")->empty() ? default_posture : *ctx.param<std::string>("posture");
     q0_ = stride::neutralConfiguration(*model_);
     if (!wanted.empty()) {

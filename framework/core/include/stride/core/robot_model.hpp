@@ -28,6 +28,7 @@
 #include <stride/core/cycle.hpp>
 #include <stride/core/object.hpp>
 #include <stride/core/robot.hpp>
+#include <stride/core/robot_description.hpp>
 #include <stride/model/data.hpp>
 #include <stride/model/model.hpp>
 
@@ -36,12 +37,6 @@
 #include <vector>
 
 namespace stride::core {
-
-/// A named posture of a robot description: the initial state when the robot is at rest.
-struct Posture {
-  std::string name;
-  Eigen::VectorXd q;  ///< nq
-};
 
 class RobotModel final : public Component, public RobotInterface {
  public:
