@@ -266,21 +266,14 @@ Hierarchy Reader::read(LexlsExtras* extras) {
     }
   }
 
-  // --- storage sized exactly to the file ---
+  // --- storage sized exactly to the file, each level once its block has the rows and columns the header
+  // declares: a header alone (#nVar 2000000000) must not decide how much memory is taken ---
   Hierarchy h;
   h.n = n;
   h.has_bounds = types[0] == kObjSimple;
-  if (h.has_bounds) {
-    h.bounds.reserve(rows[0]);
-    h.bounds.count = rows[0];
-  }
   h.levels.resize(static_cast<std::size_t>(p - (h.has_bounds ? 1 : 0)));
-  for (int k = h.has_bounds ? 1 : 0, g = 0; k < p; ++k, ++g) {
-    auto& level = h.levels[static_cast<std::size_t>(g)];
-    level.reserve(rows[static_cast<std::size_t>(k)], n);
-    level.rows = rows[static_cast<std::size_t>(k)];
-    level.name = "objective " + std::to_string(k);
-  }
+  for (int k = h.has_bounds ? 1 : 0, g = 0; k < p; ++k, ++g)
+    h.levels[static_cast<std::size_t>(g)].name = "objective " + std::to_string(k);
 
   // --- #OBJECTIVE blocks, in order ---
   const bool one_bound = hier_type == kHierEqualities;
@@ -303,16 +296,28 @@ Hierarchy Reader::read(LexlsExtras* extras) {
       fail(b.data_lines[static_cast<std::size_t>(m)],
            "expected " + std::to_string(m) + " rows in " + expected + " (#nCtr), found more");
     const int coeffs = simple ? 1 : n;
-    const int width = coeffs + (one_bound ? 1 : 2) + (with_as ? 1 : 0);
+    // Wider than int: #nVar may be INT_MAX (the row then has fewer words, an error, not an overflow).
+    const long long width = static_cast<long long>(coeffs) + (one_bound ? 1 : 2) + (with_as ? 1 : 0);
     const std::string layout = std::string(simple ? "index" : std::to_string(n) + " coefficients") +
                                (one_bound ? ", b" : ", lb, ub") + (with_as ? ", active-set code" : "");
+    for (int i = 0; i < m; ++i) {
+      const int ln = b.data_lines[static_cast<std::size_t>(i)];
+      const std::size_t words = splitWords(text(ln)).size();
+      if (static_cast<long long>(words) != width)
+        fail(ln, "expected " + std::to_string(width) + " numbers on row " + std::to_string(i + 1) + " of " + expected +
+                     " (" + layout + "), found " + std::to_string(words));
+    }
     GeneralLevel* level = simple ? nullptr : &h.levels[static_cast<std::size_t>(k - (h.has_bounds ? 1 : 0))];
+    if (simple) {
+      h.bounds.reserve(m);
+      h.bounds.count = m;
+    } else {
+      level->reserve(m, n);
+      level->rows = m;
+    }
     for (int i = 0; i < m; ++i) {
       const int ln = b.data_lines[static_cast<std::size_t>(i)];
       const auto words = splitWords(text(ln));
-      if (static_cast<int>(words.size()) != width)
-        fail(ln, "expected " + std::to_string(width) + " numbers on row " + std::to_string(i + 1) + " of " + expected +
-                     " (" + layout + "), found " + std::to_string(words.size()));
       auto tok = [&](int j) { return Token{words[static_cast<std::size_t>(j)], ln}; };
       const std::string row_name = "row " + std::to_string(i + 1) + " of " + expected;
       const double lb = number(tok(coeffs), (one_bound ? "b of " : "lb of ") + row_name);
@@ -326,7 +331,7 @@ Hierarchy Reader::read(LexlsExtras* extras) {
                      " > ub = " + std::string(words[static_cast<std::size_t>(coeffs + 1)]));
       RowStatus status = lb == ub ? RowStatus::Equality : RowStatus::Inactive;
       if (with_as) {
-        const int code = integer(tok(width - 1), "the active-set code of " + row_name);
+        const int code = integer(tok(static_cast<int>(width - 1)), "the active-set code of " + row_name);
         if (code < 0 || code > 3)
           fail(ln, "expected active-set code 0 (inactive), 1 (lower), 2 (upper) or 3 (equality) on " + row_name +
                        ", found " + std::to_string(code));

@@ -397,6 +397,10 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"file ends before the last level", dropLines(kV, 21, 33), 20, "end of file"},
         Malformed{"too few rows", replaceLine(kV, 13, "2 4"), 26, "found 3"},
         Malformed{"too many rows", replaceLine(kV, 13, "1 3"), 20, "found more"},
+        // Found by fuzzing (tests/fuzz/regressions/lexls): the header alone sized the storage, so these
+        // few bytes asked for tens of gigabytes before the rows were read (and n + 3 overflowed an int).
+        Malformed{"row count far above the block", replaceLine(kV, 13, "2 2000000000"), 26, "found 3"},
+        Malformed{"nVar far above the row width", replaceLine(kV, 7, "2147483647"), 23, "2147483650 numbers"},
         Malformed{"too few numbers on a general row", replaceLine(kV, 24, " 0 1 0 -1e12 4"), 24, "found 5"},
         Malformed{"too many numbers on a general row", replaceLine(kV, 24, " 0 1 0 -1e12 4 2 9"), 24, "found 7"},
         Malformed{"too few numbers on a bound row", replaceLine(kV, 19, " 3 -1 2"), 19, "found 3"},
