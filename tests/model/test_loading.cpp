@@ -120,6 +120,30 @@ TEST(UrdfLoading, WorldLinkWithFloatingJointIsSkipped) {
   EXPECT_FALSE(model.hasFrame("world"));
 }
 
+/// The message loadUrdfString throws for `xml` ("no exception" when it loads).
+std::string loadError(const std::string& xml) {
+  try {
+    loadUrdfString(xml, "fuzzed.urdf");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no exception";
+}
+
+const char* const kInertial =
+    "<inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>";
+
+// Found by fuzzing (tests/fuzz/regressions/urdf): urdfdom accepts a joint whose parent is its child; the link
+// was left out of the model without a word, and urdfdom's links, owning each other, leaked.
+TEST(UrdfLoading, LinksTheRootDoesNotReachAreAnError) {
+  const std::string xml = std::string("<robot name=\"r\"><link name=\"base\">") + kInertial +
+                          "</link><link name=\"loop\"/>"
+                          "<joint name=\"self\" type=\"fixed\"><parent link=\"loop\"/><child link=\"loop\"/></joint></robot>";
+  const std::string message = loadError(xml);
+  EXPECT_NE(message.find("fuzzed.urdf"), std::string::npos) << message;
+  EXPECT_NE(message.find("link 'loop' is not connected to the root link 'base'"), std::string::npos) << message;
+}
+
 TEST(Configuration, IntegrateDifferenceRoundTrip) {
   const Model model = loadUrdf(dataFile("floating_tree.urdf"));
   std::mt19937 rng(7);

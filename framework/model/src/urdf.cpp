@@ -154,6 +154,14 @@ Model build(const urdf::ModelInterface& urdf_model, const std::string& source) {
   base.name = root->name;
   model.bodies.push_back(base);
   TreeBuilder(model, source).visit(*root, 0, Placement{}, true);
+  // urdfdom accepts links that the root does not reach (a joint whose child is its parent, joints in a cycle):
+  // they would be dropped silently.
+  const std::size_t skipped_root = root == urdf_model.getRoot() ? 0 : 1;
+  if (model.frames.size() + skipped_root != urdf_model.links_.size())
+    for (const auto& [name, link] : urdf_model.links_)
+      if (name != urdf_model.getRoot()->name && !model.hasFrame(name))
+        fail(source, "link '" + name + "' is not connected to the root link '" + urdf_model.getRoot()->name +
+                         "' (its joints form a cycle)");
   model.nj = static_cast<int>(model.joints.size());
   model.nq = 7 + model.nj;
   model.nv = 6 + model.nj;
@@ -180,9 +188,31 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
   return m;
 }
 
+/// urdfdom's links own their children (shared pointers): links whose joints form a cycle would keep each other
+/// alive after the model is dropped. Emptying the child lists on the way out frees them whatever happened.
+class ReleaseLinks {
+ public:
+  explicit ReleaseLinks(urdf::ModelInterface& model) : model_(model) {}
+  ReleaseLinks(const ReleaseLinks&) = delete;
+  ReleaseLinks& operator=(const ReleaseLinks&) = delete;
+  ~ReleaseLinks() {
+    for (auto& entry : model_.links_) {
+      entry.second->child_links.clear();
+      entry.second->child_joints.clear();
+    }
+  }
+
+ private:
+  urdf::ModelInterface& model_;
+};
+
 }  // namespace
 
-Model loadUrdfString(const std::string& xml, const std::string& source) { return build(*parse(xml, source), source); }
+Model loadUrdfString(const std::string& xml, const std::string& source) {
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, source);
+  const ReleaseLinks release(*urdf_model);
+  return build(*urdf_model, source);
+}
 
 Model loadUrdf(const std::string& path) {
   std::ifstream in(path);
