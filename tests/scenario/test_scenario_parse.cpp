@@ -122,6 +122,21 @@ TEST(ScenarioParse, BadValues) {
             std::string::npos) << m;
 }
 
+// Found by fuzzing (tests/fuzz/regressions/scenario): "0.1e308.30 1.6" read as the three numbers 1e307, .30
+// and 1.6, and a capsule from the origin to there got an infinite length and a NaN orientation.
+TEST(ScenarioParse, VectorsAreWholeNumbersAndShapesStayFinite) {
+  const std::string head = std::string(kHead) + "  <controller hierarchy=\"h.xml\"/>\n  <simulation duration=\"1\"/>\n";
+  auto m = errorOf("glued.xml", head + "  <pushes>\n    <push time=\"0.5\" body=\"torso\" impulse=\"1.5.3 2\"/>\n"
+                                       "  </pushes>\n</scenario>\n");
+  EXPECT_NE(m.find("glued.xml:6: <push>: attribute 'impulse': expected three numbers, got '1.5.3 2'"), std::string::npos) << m;
+  m = errorOf("four.xml", head + "  <pushes>\n    <push time=\"0.5\" body=\"torso\" impulse=\"1 2 3 4\"/>\n"
+                                 "  </pushes>\n</scenario>\n");
+  EXPECT_NE(m.find("four.xml:6: <push>: attribute 'impulse': expected three numbers"), std::string::npos) << m;
+  m = errorOf("far.xml", head + "  <obstacles>\n    <capsule a=\"0 0 0\" b=\"1e307 -1e307 1e307\" radius=\"0.05\"/>\n"
+                                "  </obstacles>\n</scenario>\n");
+  EXPECT_NE(m.find("far.xml:6: <capsule>: the shape's size or pose is not finite"), std::string::npos) << m;
+}
+
 TEST(ScenarioParse, MissingAndRepeatedElements) {
   auto m = errorOf("nocontroller.xml", std::string(kHead) + "  <simulation duration=\"1\"/>\n</scenario>\n");
   EXPECT_NE(m.find("nocontroller.xml:2: <scenario>: missing element <controller"), std::string::npos) << m;

@@ -3,6 +3,8 @@
 
 #include "obstacles.hpp"
 
+#include <stride/core/number_text.hpp>
+
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -81,16 +83,20 @@ class Reader {
     return x;
   }
 
+  /// Three whitespace-separated words, each of them wholly a finite number ("1.2.3" is not two numbers).
   Eigen::Vector3d vec3(const XMLElement* e, const char* name) const {
     const std::string v = text(e, name, true);
     std::istringstream in(v);
-    Eigen::Vector3d x;
-    for (int i = 0; i < 3; ++i)
-      if (!(in >> x[i]) || !std::isfinite(x[i]))
-        fail(e, std::string("attribute '") + name + "': expected three numbers, got '" + v + "'");
-    std::string rest;
-    if (in >> rest) fail(e, std::string("attribute '") + name + "': expected three numbers, got '" + v + "'");
-    return x;
+    std::vector<double> x;
+    bool all_numbers = true;
+    for (std::string word; in >> word;) {
+      const auto number = core::finiteNumber(word);
+      all_numbers = all_numbers && number;
+      if (number) x.push_back(*number);
+    }
+    if (!all_numbers || x.size() != 3)
+      fail(e, std::string("attribute '") + name + "': expected three numbers, got '" + v + "'");
+    return Eigen::Vector3d(x[0], x[1], x[2]);
   }
 
   bool boolean(const XMLElement* e, const char* name, bool fallback) const {
@@ -223,6 +229,9 @@ Scenario loadScenario(const std::string& path) {
         } else {
           r.fail(s, "unknown element; expected <sphere center radius>, <capsule a b radius> or <box center size rpy>");
         }
+        // Finite coordinates can still be too far apart for a finite length (a capsule from 0 to 1e308).
+        if (!g.size.allFinite() || !g.pose.matrix().allFinite())
+          r.fail(s, "the shape's size or pose is not finite (its coordinates are too large)");
         sc.obstacles.push_back(g);
       }
       if (!sc.obstacles_target.empty() && !sc.obstacles.empty()) {
