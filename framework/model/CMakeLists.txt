@@ -1,5 +1,6 @@
 # stride_model: URDF loading, kinematic tree and rigid-body algorithms (Eigen, urdfdom).
 find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED CONFIG)  # urdfdom's own parser: the joint graph is checked before urdfdom builds it
 
 add_library(stride_model SHARED
   src/model.cpp
@@ -14,7 +15,7 @@ add_library(stride::model ALIAS stride_model)
 target_include_directories(stride_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(stride_model PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model stride_compile_options)
+target_link_libraries(stride_model PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 stride_compile_options)
 install(TARGETS stride_model EXPORT strideTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 

@@ -133,15 +133,28 @@ std::string loadError(const std::string& xml) {
 const char* const kInertial =
     "<inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>";
 
-// Found by fuzzing (tests/fuzz/regressions/urdf): urdfdom accepts a joint whose parent is its child; the link
-// was left out of the model without a word, and urdfdom's links, owning each other, leaked.
-TEST(UrdfLoading, LinksTheRootDoesNotReachAreAnError) {
-  const std::string xml = std::string("<robot name=\"r\"><link name=\"base\">") + kInertial +
-                          "</link><link name=\"loop\"/>"
-                          "<joint name=\"self\" type=\"fixed\"><parent link=\"loop\"/><child link=\"loop\"/></joint></robot>";
-  const std::string message = loadError(xml);
-  EXPECT_NE(message.find("fuzzed.urdf"), std::string::npos) << message;
-  EXPECT_NE(message.find("link 'loop' is not connected to the root link 'base'"), std::string::npos) << message;
+/// A robot of links base, a and b, with the joints `joints` (the base carries the mass).
+std::string threeLinks(const std::string& joints) {
+  return std::string("<robot name=\"r\"><link name=\"base\">") + kInertial +
+         "</link><link name=\"a\"/><link name=\"b\"/>" + joints + "</robot>";
+}
+
+std::string joint(const std::string& name, const std::string& parent, const std::string& child) {
+  return "<joint name=\"" + name + "\" type=\"fixed\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+         "\"/></joint>";
+}
+
+// Found by fuzzing (tests/fuzz/regressions/urdf): urdfdom accepts a joint whose child is its own parent, leaves
+// that link out of the tree, and its links, owning each other, leak (also when urdfdom then fails on
+// something else).
+TEST(UrdfLoading, JointCyclesAndSecondParentsAreErrors) {
+  std::string m = loadError(threeLinks(joint("j", "base", "a") + joint("self", "b", "b")));
+  EXPECT_NE(m.find("URDF 'fuzzed.urdf': the joints form a cycle through link 'b'"), std::string::npos) << m;
+  m = loadError(threeLinks(joint("j", "base", "a") + joint("ab", "a", "b") + joint("ba", "b", "a")));
+  EXPECT_NE(m.find("the joints form a cycle through link"), std::string::npos) << m;
+  m = loadError(threeLinks(joint("j1", "base", "b") + joint("j2", "a", "b")));
+  EXPECT_NE(m.find("joint 'j2' (line 1): link 'b' is already the child of another joint"), std::string::npos) << m;
+  EXPECT_EQ(loadError(threeLinks(joint("j1", "base", "a") + joint("j2", "a", "b"))), "no exception");
 }
 
 TEST(Configuration, IntegrateDifferenceRoundTrip) {

@@ -1,12 +1,15 @@
 #include "stride/model/urdf.hpp"
 
 #include <cmath>
+#include <map>
+#include <set>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 namespace stride {
@@ -154,14 +157,6 @@ Model build(const urdf::ModelInterface& urdf_model, const std::string& source) {
   base.name = root->name;
   model.bodies.push_back(base);
   TreeBuilder(model, source).visit(*root, 0, Placement{}, true);
-  // urdfdom accepts links that the root does not reach (a joint whose child is its parent, joints in a cycle):
-  // they would be dropped silently.
-  const std::size_t skipped_root = root == urdf_model.getRoot() ? 0 : 1;
-  if (model.frames.size() + skipped_root != urdf_model.links_.size())
-    for (const auto& [name, link] : urdf_model.links_)
-      if (name != urdf_model.getRoot()->name && !model.hasFrame(name))
-        fail(source, "link '" + name + "' is not connected to the root link '" + urdf_model.getRoot()->name +
-                         "' (its joints form a cycle)");
   model.nj = static_cast<int>(model.joints.size());
   model.nq = 7 + model.nj;
   model.nv = 6 + model.nj;
@@ -169,7 +164,36 @@ Model build(const urdf::ModelInterface& urdf_model, const std::string& source) {
   return model;
 }
 
+/// Every link is the child of at most one joint and following parents never comes back: urdfdom accepts a joint
+/// whose child is its own parent (or joints in a cycle) and builds links that own each other (a leak, and
+/// links the root never reaches), and a link with two parents twice in the tree. Checked on the XML, before
+/// urdfdom builds anything; a document that does not parse is left to urdfdom's message.
+void checkJointGraph(const std::string& xml, const std::string& source) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) return;
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
+  for (const auto* j = doc.RootElement()->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const auto* parent = j->FirstChildElement("parent");
+    const auto* child = j->FirstChildElement("child");
+    const char* p = parent ? parent->Attribute("link") : nullptr;
+    const char* c = child ? child->Attribute("link") : nullptr;
+    if (!p || !c) continue;  // urdfdom names what is missing
+    const std::string joint = j->Attribute("name") ? j->Attribute("name") : "";
+    if (!parent_of.emplace(c, p).second)
+      fail(source, "joint '" + joint + "' (line " + std::to_string(j->GetLineNum()) + "): link '" + c +
+                       "' is already the child of another joint");
+  }
+  std::set<std::string> reach_a_root;  // links whose chain of parents is known to end
+  for (const auto& entry : parent_of) {
+    std::set<std::string> chain;
+    for (std::string link = entry.first; parent_of.count(link) && !reach_a_root.count(link); link = parent_of.at(link))
+      if (!chain.insert(link).second) fail(source, "the joints form a cycle through link '" + link + "'");
+    reach_a_root.insert(chain.begin(), chain.end());
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
+  checkJointGraph(xml, source);
   CaptureHandler capture;
   console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
   console_bridge::useOutputHandler(&capture);
@@ -188,31 +212,9 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
   return m;
 }
 
-/// urdfdom's links own their children (shared pointers): links whose joints form a cycle would keep each other
-/// alive after the model is dropped. Emptying the child lists on the way out frees them whatever happened.
-class ReleaseLinks {
- public:
-  explicit ReleaseLinks(urdf::ModelInterface& model) : model_(model) {}
-  ReleaseLinks(const ReleaseLinks&) = delete;
-  ReleaseLinks& operator=(const ReleaseLinks&) = delete;
-  ~ReleaseLinks() {
-    for (auto& entry : model_.links_) {
-      entry.second->child_links.clear();
-      entry.second->child_joints.clear();
-    }
-  }
-
- private:
-  urdf::ModelInterface& model_;
-};
-
 }  // namespace
 
-Model loadUrdfString(const std::string& xml, const std::string& source) {
-  const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, source);
-  const ReleaseLinks release(*urdf_model);
-  return build(*urdf_model, source);
-}
+Model loadUrdfString(const std::string& xml, const std::string& source) { return build(*parse(xml, source), source); }
 
 Model loadUrdf(const std::string& path) {
   std::ifstream in(path);
