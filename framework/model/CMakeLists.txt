@@ -1,6 +1,6 @@
 # stride_model: URDF loading, kinematic tree and rigid-body algorithms (Eigen, urdfdom).
 find_package(urdfdom REQUIRED)
-find_package(tinyxml2 REQUIRED CONFIG)  # urdfdom's own parser: the joint graph is checked before urdfdom builds it
+find_package(tinyxml2 REQUIRED CONFIG)  # the document and its joint graph are checked before urdfdom reads them
 
 add_library(stride_model SHARED
   src/model.cpp

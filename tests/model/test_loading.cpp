@@ -157,6 +157,13 @@ TEST(UrdfLoading, JointCyclesAndSecondParentsAreErrors) {
   EXPECT_EQ(loadError(threeLinks(joint("j1", "base", "a") + joint("j2", "a", "b"))), "no exception");
 }
 
+// Found by fuzzing: urdfdom's TinyXML reads on through markup such as "<</robot>" (and then builds the cycle the
+// check above refuses), so the document must be well-formed XML first.
+TEST(UrdfLoading, MalformedXmlIsAnErrorWithItsLine) {
+  const std::string m = loadError(threeLinks(joint("self", "b", "b")).replace(3, 0, "\n<</robot>"));
+  EXPECT_NE(m.find("URDF 'fuzzed.urdf': line 2: not well-formed XML"), std::string::npos) << m;
+}
+
 TEST(Configuration, IntegrateDifferenceRoundTrip) {
   const Model model = loadUrdf(dataFile("floating_tree.urdf"));
   std::mt19937 rng(7);

@@ -164,13 +164,16 @@ Model build(const urdf::ModelInterface& urdf_model, const std::string& source) {
   return model;
 }
 
-/// Every link is the child of at most one joint and following parents never comes back: urdfdom accepts a joint
-/// whose child is its own parent (or joints in a cycle) and builds links that own each other (a leak, and
-/// links the root never reaches), and a link with two parents twice in the tree. Checked on the XML, before
-/// urdfdom builds anything; a document that does not parse is left to urdfdom's message.
-void checkJointGraph(const std::string& xml, const std::string& source) {
+/// The document is well-formed XML, every link is the child of at most one joint and following parents never
+/// comes back. Checked before urdfdom builds anything: urdfdom accepts a joint whose child is its own parent
+/// (or joints in a cycle) and builds links that own each other (a leak, and links the root never reaches), and
+/// a link with two parents twice in the tree; its XML parser (TinyXML 1) reads on through some malformed
+/// markup, so the graph is read here from the strict parse.
+void checkDocument(const std::string& xml, const std::string& source) {
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) return;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+    fail(source, "line " + std::to_string(doc.ErrorLineNum()) + ": not well-formed XML (" + doc.ErrorName() + ")");
+  if (!doc.RootElement()) fail(source, "no root element; expected <robot>");
   std::map<std::string, std::string> parent_of;  // child link -> parent link
   for (const auto* j = doc.RootElement()->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const auto* parent = j->FirstChildElement("parent");
@@ -193,7 +196,7 @@ void checkJointGraph(const std::string& xml, const std::string& source) {
 }
 
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
-  checkJointGraph(xml, source);
+  checkDocument(xml, source);
   CaptureHandler capture;
   console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
   console_bridge::useOutputHandler(&capture);
