@@ -160,7 +160,9 @@ TEST(UrdfLoading, JointCyclesAndSecondParentsAreErrors) {
 // Found by fuzzing: urdfdom's TinyXML reads on through markup such as "<</robot>" (and then builds the cycle the
 // check above refuses), so the document must be well-formed XML first.
 TEST(UrdfLoading, MalformedXmlIsAnErrorWithItsLine) {
-  const std::string m = loadError(threeLinks(joint("self", "b", "b")).replace(3, 0, "\n<</robot>"));
+  std::string xml = threeLinks(joint("self", "b", "b"));
+  xml.insert(xml.find('>') + 1, "\n<</robot>");
+  const std::string m = loadError(xml);
   EXPECT_NE(m.find("URDF 'fuzzed.urdf': line 2: not well-formed XML"), std::string::npos) << m;
 }
 
