@@ -1,6 +1,5 @@
 # stride_model: URDF loading, kinematic tree and rigid-body algorithms (Eigen, urdfdom).
 find_package(urdfdom REQUIRED)
-find_package(tinyxml2 REQUIRED CONFIG)  # the document and its joint graph are checked before urdfdom reads them
 
 add_library(stride_model SHARED
   src/model.cpp
@@ -15,7 +14,7 @@ add_library(stride::model ALIAS stride_model)
 target_include_directories(stride_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(stride_model PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 stride_compile_options)
+target_link_libraries(stride_model PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model stride_compile_options)
 install(TARGETS stride_model EXPORT strideTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 

@@ -157,13 +157,16 @@ TEST(UrdfLoading, JointCyclesAndSecondParentsAreErrors) {
   EXPECT_EQ(loadError(threeLinks(joint("j1", "base", "a") + joint("j2", "a", "b"))), "no exception");
 }
 
-// Found by fuzzing: urdfdom's TinyXML reads on through markup such as "<</robot>" (and then builds the cycle the
-// check above refuses), so the document must be well-formed XML first.
-TEST(UrdfLoading, MalformedXmlIsAnErrorWithItsLine) {
+// Found by fuzzing: the graph must be read as urdfdom reads the document. Its parser, TinyXML, reads on through
+// "<</robot>" and reads link="b&" as "b"; a strict parser either refused the document (and the check did not
+// run) or saw another link name.
+TEST(UrdfLoading, JointGraphIsReadAsUrdfdomReadsIt) {
   std::string xml = threeLinks(joint("self", "b", "b"));
   xml.insert(xml.find('>') + 1, "\n<</robot>");
-  const std::string m = loadError(xml);
-  EXPECT_NE(m.find("URDF 'fuzzed.urdf': line 2: not well-formed XML"), std::string::npos) << m;
+  std::string m = loadError(xml);
+  EXPECT_NE(m.find("the joints form a cycle through link 'b'"), std::string::npos) << m;
+  m = loadError(threeLinks(joint("j", "base", "a") + joint("self", "b&", "b")));
+  EXPECT_NE(m.find("the joints form a cycle through link 'b'"), std::string::npos) << m;
 }
 
 TEST(Configuration, IntegrateDifferenceRoundTrip) {

@@ -9,7 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <console_bridge/console.h>
-#include <tinyxml2.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 namespace stride {
@@ -164,27 +164,26 @@ Model build(const urdf::ModelInterface& urdf_model, const std::string& source) {
   return model;
 }
 
-/// The document is well-formed XML, every link is the child of at most one joint and following parents never
-/// comes back. Checked before urdfdom builds anything: urdfdom accepts a joint whose child is its own parent
-/// (or joints in a cycle) and builds links that own each other (a leak, and links the root never reaches), and
-/// a link with two parents twice in the tree; its XML parser (TinyXML 1) reads on through some malformed
-/// markup, so the graph is read here from the strict parse.
-void checkDocument(const std::string& xml, const std::string& source) {
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
-    fail(source, "line " + std::to_string(doc.ErrorLineNum()) + ": not well-formed XML (" + doc.ErrorName() + ")");
-  if (!doc.RootElement()) fail(source, "no root element; expected <robot>");
+/// Every link is the child of at most one joint and following parents never comes back: urdfdom accepts a joint
+/// whose child is its own parent (or joints in a cycle) and builds links that own each other (a leak, also when
+/// it fails on something else afterwards, and links the root never reaches), and puts a link with two parents
+/// twice in the tree. Checked before urdfdom builds anything, on the document as urdfdom reads it: with its
+/// own parser, TinyXML (lenient: another parser may read other link names), and its own element look-ups.
+void checkJointGraph(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (!robot) return;  // urdfdom reports it
   std::map<std::string, std::string> parent_of;  // child link -> parent link
-  for (const auto* j = doc.RootElement()->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+  for (const auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const auto* parent = j->FirstChildElement("parent");
     const auto* child = j->FirstChildElement("child");
     const char* p = parent ? parent->Attribute("link") : nullptr;
     const char* c = child ? child->Attribute("link") : nullptr;
     if (!p || !c) continue;  // urdfdom names what is missing
-    const std::string joint = j->Attribute("name") ? j->Attribute("name") : "";
     if (!parent_of.emplace(c, p).second)
-      fail(source, "joint '" + joint + "' (line " + std::to_string(j->GetLineNum()) + "): link '" + c +
-                       "' is already the child of another joint");
+      fail(source, "joint '" + std::string(j->Attribute("name") ? j->Attribute("name") : "") + "' (line " +
+                       std::to_string(j->Row()) + "): link '" + c + "' is already the child of another joint");
   }
   std::set<std::string> reach_a_root;  // links whose chain of parents is known to end
   for (const auto& entry : parent_of) {
@@ -196,7 +195,7 @@ void checkDocument(const std::string& xml, const std::string& source) {
 }
 
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
-  checkDocument(xml, source);
+  checkJointGraph(xml, source);
   CaptureHandler capture;
   console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
   console_bridge::useOutputHandler(&capture);
