@@ -150,7 +150,7 @@ std::string joint(const std::string& name, const std::string& parent, const std:
 TEST(UrdfLoading, JointCyclesAndSecondParentsAreErrors) {
   std::string m = loadError(threeLinks(joint("j", "base", "a") + joint("self", "b", "b")));
   EXPECT_NE(m.find("URDF 'fuzzed.urdf': the joints form a cycle through link 'b'"), std::string::npos) << m;
-  m = loadError(threeLinks(joint("j", "base", "a") + joint("ab", "a", "b") + joint("ba", "b", "a")));
+  m = loadError(threeLinks(joint("ab", "a", "b") + joint("ba", "b", "a")));
   EXPECT_NE(m.find("the joints form a cycle through link"), std::string::npos) << m;
   m = loadError(threeLinks(joint("j1", "base", "b") + joint("j2", "a", "b")));
   EXPECT_NE(m.find("joint 'j2' (line 1): link 'b' is already the child of another joint"), std::string::npos) << m;
