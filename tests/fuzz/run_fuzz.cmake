@@ -22,9 +22,15 @@ execute_process(
   COMMAND ${FUZZER} -max_total_time=${seconds} -timeout=${timeout} -rss_limit_mb=2048
     -dict=${SOURCE_DIR}/dict/${INPUT}.dict -artifact_prefix=${WORK_DIR}/artifacts/ -print_final_stats=1
     ${WORK_DIR}/corpus ${seeds}
-  RESULT_VARIABLE rc)
+  RESULT_VARIABLE rc
+  OUTPUT_FILE ${WORK_DIR}/fuzz.log ERROR_FILE ${WORK_DIR}/fuzz.log)
 if(NOT rc EQUAL 0)
+  file(READ ${WORK_DIR}/fuzz.log log)
   file(GLOB found ${WORK_DIR}/artifacts/*)
-  message(FATAL_ERROR "fuzz_${INPUT} failed (exit ${rc}); reproducer: ${found}\n"
+  message(FATAL_ERROR "${log}\nfuzz_${INPUT} failed (exit ${rc}); reproducer: ${found}\n"
     "replay it with: ${FUZZER} ${found}")
 endif()
+# The run's numbers (ctest -V shows them; docs/reliability.md quotes them).
+file(STRINGS ${WORK_DIR}/fuzz.log stats REGEX "DONE|stat::(number_of_executed_units|average_exec_per_sec)")
+string(REPLACE ";" "\n" stats "${stats}")
+message(STATUS "fuzz_${INPUT}, ${seconds} s:\n${stats}")
