@@ -3,6 +3,7 @@
 #include <stride/core/controller.hpp>
 #include <stride/core/robot_model.hpp>
 #include <stride/model/configuration.hpp>
+#include <stride/model/urdf.hpp>
 
 #include "test_util.hpp"
 
@@ -162,4 +163,31 @@ TEST(RobotModelLatency, PeriodsOutsideZeroToEightAreRefusedWithTheLine) {
       EXPECT_NE(std::string(e.what()).find("periods"), std::string::npos) << e.what();
     }
   }
+}
+
+namespace {
+/// The message readDescriptionFile throws for a description whose only posture is `posture` ("" if none).
+std::string postureError(const std::string& file, const std::string& posture) {
+  static const stride::Model model = stride::loadUrdf(STRIDE_TEST_ROBOTS_DIR "/hrp2/hrp2.urdf");
+  const std::string path = writeFile(file, "<?xml version=\"1.0\"?>\n<robot_description>\n" + posture + "\n</robot_description>\n");
+  try {
+    readDescriptionFile(path, &model);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+// Written with the robot description's fuzz target (tests/fuzz): a joint angle that is not a number read as 0,
+// and a posture without a name was accepted.
+TEST(RobotDescription, PostureValuesAreCheckedWithTheirLine) {
+  std::string m = postureError("q.robot.xml", "  <posture name=\"p\"><joint name=\"RLEG_JOINT3\" q=\"abc\"/></posture>");
+  EXPECT_NE(m.find("q.robot.xml:3: <joint>: attribute 'q' of joint 'RLEG_JOINT3': expected a finite number, got 'abc'"),
+            std::string::npos) << m;
+  m = postureError("inf.robot.xml", "  <posture name=\"p\"><joint name=\"RLEG_JOINT3\" q=\"inf\"/></posture>");
+  EXPECT_NE(m.find("expected a finite number, got 'inf'"), std::string::npos) << m;
+  m = postureError("noname.robot.xml", "  <posture><joint name=\"RLEG_JOINT3\" q=\"0.1\"/></posture>");
+  EXPECT_NE(m.find("noname.robot.xml:3: <posture>: needs the attribute name=\"...\""), std::string::npos) << m;
+  EXPECT_EQ(postureError("ok.robot.xml", "  <posture name=\"p\"><joint name=\"RLEG_JOINT3\" q=\"0.1\"/><joint name=\"LLEG_JOINT3\"/></posture>"), "");
 }
