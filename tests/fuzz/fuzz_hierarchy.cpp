@@ -14,15 +14,16 @@ namespace {
 
 using stride::fuzz::require;
 
-/// Writes the top file `main.xml` and the parts it may include; returns their paths, the top file first.
-std::vector<std::string> writeFiles(const std::string& input) {
+/// The top file and at most three parts (more files add nothing an include of an include does not).
+constexpr std::size_t kFiles = 4;
+
+/// Writes the top file `main.xml` and the parts it may include; returns the top file's path.
+std::string writeFiles(const std::string& input) {
   const auto parts = stride::fuzz::splitParts(input, "<!--next-file-->");
-  std::vector<std::string> paths;
-  for (std::size_t i = 0; i < parts.size() && i < 4; ++i)
-    paths.push_back(stride::fuzz::writeScratch(i == 0 ? "main.xml" : "part" + std::to_string(i) + ".xml", parts[i]));
-  // A part the last input had and this one lacks must not be read in its place.
-  for (std::size_t i = paths.size(); i < 4; ++i) stride::fuzz::writeScratch("part" + std::to_string(i) + ".xml", "");
-  return paths;
+  const auto name = [](std::size_t i) { return i == 0 ? std::string("main.xml") : "part" + std::to_string(i) + ".xml"; };
+  // A part the last input had and this one lacks is written empty: it must not be read in its place.
+  for (std::size_t i = 0; i < kFiles; ++i) stride::fuzz::writeScratch(name(i), i < parts.size() ? parts[i] : "");
+  return stride::fuzz::scratchDir() + "/" + name(0);
 }
 
 void checkDocument(const stride::core::ConfigDocument& doc) {
@@ -54,9 +55,9 @@ void checkError(const stride::core::Error& e) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto paths = writeFiles(stride::fuzz::text(data, size));
+  const std::string path = writeFiles(stride::fuzz::text(data, size));
   try {
-    checkDocument(stride::core::parseConfigFile(paths.front()));
+    checkDocument(stride::core::parseConfigFile(path));
   } catch (const stride::core::Error& e) {
     checkError(e);
   } catch (const std::exception& e) {
