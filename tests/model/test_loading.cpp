@@ -120,6 +120,55 @@ TEST(UrdfLoading, WorldLinkWithFloatingJointIsSkipped) {
   EXPECT_FALSE(model.hasFrame("world"));
 }
 
+/// The message loadUrdfString throws for `xml` ("no exception" when it loads).
+std::string loadError(const std::string& xml) {
+  try {
+    loadUrdfString(xml, "fuzzed.urdf");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no exception";
+}
+
+const char* const kInertial =
+    "<inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>";
+
+/// A robot of links base, a and b, with the joints `joints` (the base carries the mass).
+std::string threeLinks(const std::string& joints) {
+  return std::string("<robot name=\"r\"><link name=\"base\">") + kInertial +
+         "</link><link name=\"a\"/><link name=\"b\"/>" + joints + "</robot>";
+}
+
+std::string joint(const std::string& name, const std::string& parent, const std::string& child) {
+  return "<joint name=\"" + name + "\" type=\"fixed\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+         "\"/></joint>";
+}
+
+// Found by fuzzing (tests/fuzz/regressions/urdf): urdfdom accepts a joint whose child is its own parent, leaves
+// that link out of the tree, and its links, owning each other, leak (also when urdfdom then fails on
+// something else).
+TEST(UrdfLoading, JointCyclesAndSecondParentsAreErrors) {
+  std::string m = loadError(threeLinks(joint("j", "base", "a") + joint("self", "b", "b")));
+  EXPECT_NE(m.find("URDF 'fuzzed.urdf': the joints form a cycle through link 'b'"), std::string::npos) << m;
+  m = loadError(threeLinks(joint("ab", "a", "b") + joint("ba", "b", "a")));
+  EXPECT_NE(m.find("the joints form a cycle through link"), std::string::npos) << m;
+  m = loadError(threeLinks(joint("j1", "base", "b") + joint("j2", "a", "b")));
+  EXPECT_NE(m.find("joint 'j2' (line 1): link 'b' is already the child of another joint"), std::string::npos) << m;
+  EXPECT_EQ(loadError(threeLinks(joint("j1", "base", "a") + joint("j2", "a", "b"))), "no exception");
+}
+
+// Found by fuzzing: the graph must be read as urdfdom reads the document. Its parser, TinyXML, reads on through
+// "<</robot>" and reads link="b&" as "b"; a strict parser either refused the document (and the check did not
+// run) or saw another link name.
+TEST(UrdfLoading, JointGraphIsReadAsUrdfdomReadsIt) {
+  std::string xml = threeLinks(joint("self", "b", "b"));
+  xml.insert(xml.find('>') + 1, "\n<</robot>");
+  std::string m = loadError(xml);
+  EXPECT_NE(m.find("the joints form a cycle through link 'b'"), std::string::npos) << m;
+  m = loadError(threeLinks(joint("j", "base", "a") + joint("self", "b&", "b")));
+  EXPECT_NE(m.find("the joints form a cycle through link 'b'"), std::string::npos) << m;
+}
+
 TEST(Configuration, IntegrateDifferenceRoundTrip) {
   const Model model = loadUrdf(dataFile("floating_tree.urdf"));
   std::mt19937 rng(7);

@@ -1,12 +1,15 @@
 #include "stride/model/urdf.hpp"
 
 #include <cmath>
+#include <map>
+#include <set>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 namespace stride {
@@ -161,7 +164,38 @@ Model build(const urdf::ModelInterface& urdf_model, const std::string& source) {
   return model;
 }
 
+/// Every link is the child of at most one joint and following parents never comes back: urdfdom accepts a joint
+/// whose child is its own parent (or joints in a cycle) and builds links that own each other (a leak, also when
+/// it fails on something else afterwards, and links the root never reaches), and puts a link with two parents
+/// twice in the tree. Checked before urdfdom builds anything, on the document as urdfdom reads it: with its
+/// own parser, TinyXML (lenient: another parser may read other link names), and its own element look-ups.
+void checkJointGraph(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.Error() ? nullptr : doc.FirstChildElement("robot");
+  if (!robot) return;  // urdfdom reports it
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
+  for (const auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const auto* parent = j->FirstChildElement("parent");
+    const auto* child = j->FirstChildElement("child");
+    const char* p = parent ? parent->Attribute("link") : nullptr;
+    const char* c = child ? child->Attribute("link") : nullptr;
+    if (!p || !c) continue;  // urdfdom names what is missing
+    if (!parent_of.emplace(c, p).second)
+      fail(source, "joint '" + std::string(j->Attribute("name") ? j->Attribute("name") : "") + "' (line " +
+                       std::to_string(j->Row()) + "): link '" + c + "' is already the child of another joint");
+  }
+  std::set<std::string> reach_a_root;  // links whose chain of parents is known to end
+  for (const auto& entry : parent_of) {
+    std::set<std::string> chain;
+    for (std::string link = entry.first; parent_of.count(link) && !reach_a_root.count(link); link = parent_of.at(link))
+      if (!chain.insert(link).second) fail(source, "the joints form a cycle through link '" + link + "'");
+    reach_a_root.insert(chain.begin(), chain.end());
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
+  checkJointGraph(xml, source);
   CaptureHandler capture;
   console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
   console_bridge::useOutputHandler(&capture);
