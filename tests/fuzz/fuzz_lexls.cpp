@@ -1,11 +1,12 @@
 // Fuzz target: the LexLS text format (stride/hqp/lexls_io.hpp): readLexls from memory, the multi-cycle
 // reader from a file, and the writer. Contract: a hierarchy that writeLexls writes and readLexls reads back
-// bit for bit, or a FormatError naming the source and a line of it.
+// bit for bit (an infinite bound as ±kLexlsInfinity), or a FormatError naming the source and a line of it.
 #include "fuzz_support.hpp"
 
 #include <stride/hqp/lexls_io.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace {
@@ -14,12 +15,19 @@ using stride::fuzz::require;
 
 constexpr const char* kSource = "fuzz.dat";
 
+/// The bounds as written: bit for bit, an infinite one as ±kLexlsInfinity (the writer's documented stand-in).
+bool sameBounds(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!(a[i] == b[i] || (std::isinf(a[i]) && b[i] == std::copysign(stride::hqp::kLexlsInfinity, a[i])))) return false;
+  return true;
+}
+
 /// Same sizes, values (bit for bit: the writer's promise) and statuses.
 bool sameHierarchy(const stride::hqp::Hierarchy& a, const stride::hqp::Hierarchy& b) {
   if (a.n != b.n || a.has_bounds != b.has_bounds || a.levels.size() != b.levels.size()) return false;
   if (a.has_bounds) {
     const int c = a.bounds.count;
-    if (c != b.bounds.count || a.bounds.lb.head(c) != b.bounds.lb.head(c) || a.bounds.ub.head(c) != b.bounds.ub.head(c) ||
+    if (c != b.bounds.count || !sameBounds(a.bounds.lb, b.bounds.lb, c) || !sameBounds(a.bounds.ub, b.bounds.ub, c) ||
         !std::equal(a.bounds.index.begin(), a.bounds.index.begin() + c, b.bounds.index.begin()) ||
         !std::equal(a.bounds.status.begin(), a.bounds.status.begin() + c, b.bounds.status.begin()))
       return false;
@@ -28,8 +36,8 @@ bool sameHierarchy(const stride::hqp::Hierarchy& a, const stride::hqp::Hierarchy
     const auto& x = a.levels[k];
     const auto& y = b.levels[k];
     const int r = x.rows;
-    if (r != y.rows || x.A.topLeftCorner(r, a.n) != y.A.topLeftCorner(r, a.n) || x.lb.head(r) != y.lb.head(r) ||
-        x.ub.head(r) != y.ub.head(r) || !std::equal(x.status.begin(), x.status.begin() + r, y.status.begin()))
+    if (r != y.rows || x.A.topLeftCorner(r, a.n) != y.A.topLeftCorner(r, a.n) || !sameBounds(x.lb, y.lb, r) ||
+        !sameBounds(x.ub, y.ub, r) || !std::equal(x.status.begin(), x.status.begin() + r, y.status.begin()))
       return false;
   }
   return true;
