@@ -162,13 +162,15 @@ void Controller::Impl::buildGuess() {
 void Controller::Impl::applyPolicy(const hqp::SolveInfo& info, bool assembled) {
   const int n = h.n;
   bool accept = false;
+  const bool finite = assembled && x.head(n).allFinite();
+  // Stopped at the iteration cap or the time budget with a usable point: its working set is progress.
+  const bool limited = finite && (info.status == hqp::SolveStatus::IterationLimit ||
+                                  info.status == hqp::SolveStatus::TimeLimit);
   if (assembled) {
-    const bool finite = x.head(n).allFinite();
     if (info.status == hqp::SolveStatus::Solved && finite) {
       result.status = CycleStatus::Solved;
       accept = true;
-    } else if ((info.status == hqp::SolveStatus::IterationLimit || info.status == hqp::SolveStatus::TimeLimit) &&
-               finite) {
+    } else if (limited) {
       bool critical_ok = true;
       const int count = std::min(critical_levels, static_cast<int>(levels.size()));
       for (int k = 0; k < count; ++k) {
@@ -206,8 +208,6 @@ void Controller::Impl::applyPolicy(const hqp::SolveInfo& info, bool assembled) {
   // the next cycle: restarting cold would repeat the changes it already made (after a push, a cold start
   // needs more of them than the whole warm solve), so a 1 ms budget would never catch up.
   result.status = CycleStatus::Fallback;
-  const bool limited = assembled && x.head(n).allFinite() &&
-                       (info.status == hqp::SolveStatus::IterationLimit || info.status == hqp::SolveStatus::TimeLimit);
   warm = limited;
   const bool use_last = !safe_policy && have_prev;
   for (int b = 0; b < vars.count(); ++b) {
