@@ -1,4 +1,5 @@
 // Parameter schemas: declaration, parsing of XML text per type, conversion of API values.
+#include <stride/core/object.hpp>
 #include <stride/core/parameters.hpp>
 
 #include <gtest/gtest.h>
@@ -30,7 +31,8 @@ TEST(Parameters, DuplicateOrMistypedDeclarationIsAPluginBug) {
   ParameterSchema s;
   s.real("kp");
   EXPECT_THROW(s.real("kp"), std::logic_error);
-  EXPECT_THROW(s.integer("n").value("three"), std::logic_error);
+  // A default of the wrong C++ type does not compile with the typed declarations; the untyped one checks.
+  EXPECT_THROW(ParamDecl(s, s.integer("n").key().index).defaultValue(std::string("three")), std::logic_error);
   EXPECT_THROW(s.vec3("p").value(Eigen::VectorXd(Eigen::VectorXd::Zero(2))), std::logic_error);
   EXPECT_NO_THROW(s.real("r").value(2));  // an int default of a real parameter is converted
   EXPECT_EQ(std::get<double>(*s.specs()[3].default_value), 2.0);
@@ -38,7 +40,7 @@ TEST(Parameters, DuplicateOrMistypedDeclarationIsAPluginBug) {
 
 TEST(Parameters, ParsesEveryType) {
   ParameterSchema s;
-  s.real("r");
+  s.real("r").infinite();
   s.integer("i");
   s.boolean("b");
   s.string("s");
@@ -117,4 +119,82 @@ TEST(Parameters, FormatsTheShortestTextThatReadsBackExactly) {
     EXPECT_EQ(std::get<double>(parseParamValue(s.specs()[0], formatParamValue(x))), x) << formatParamValue(x);
   }
   EXPECT_THROW(parseParamValue(s.specs()[0], "1e400"), std::invalid_argument);  // overflow is not a value
+}
+
+TEST(Parameters, TypedDeclarationsReturnKeysInDeclarationOrder) {
+  ParameterSchema s;
+  const ParamKey<double> kp = s.real("kp").value(1.0);
+  const ParamKey<Eigen::Vector3d> target = s.vec3("target");
+  const ParamKey<std::string> mode = s.choice("mode", {"fixed", "on_demand"}).value("fixed");
+  EXPECT_EQ(kp.index, 0);
+  EXPECT_EQ(target.index, 1);
+  EXPECT_EQ(mode.index, 2);
+  EXPECT_EQ(s.specs()[2].type, ParamType::Choice);
+}
+
+TEST(Parameters, RangeFinitenessAndChoicesAreCheckedOnEveryValue) {
+  ParameterSchema s;
+  s.real("kp").value(10.0).min(0.0);
+  s.real("max_velocity").value(std::numeric_limits<double>::infinity()).min(0.0).infinite();
+  s.integer("n").value(2).range(1, 4);
+  s.vector("weights").value(Eigen::VectorXd::Ones(2)).range(0.0, 1.0);
+  s.choice("gait", {"fixed", "on_demand"}).value("fixed");
+  const auto& sp = s.specs();
+  auto domainError = [](const ParameterSpec& spec, const char* text) {
+    try {
+      parseParamValue(spec, text);
+    } catch (const std::domain_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no domain error");
+  };
+  EXPECT_EQ(domainError(sp[0], "-1"), "the value must be >= 0, got -1");
+  EXPECT_EQ(domainError(sp[0], "nan"), "the value is NaN");
+  EXPECT_EQ(domainError(sp[0], "inf"), "the value must be finite, got inf");
+  EXPECT_TRUE(std::isinf(std::get<double>(parseParamValue(sp[1], "inf"))));
+  EXPECT_EQ(domainError(sp[1], "-inf"), "the value must be >= 0, got -inf");
+  EXPECT_EQ(domainError(sp[2], "5"), "the value must be in [1, 4], got 5");
+  EXPECT_EQ(domainError(sp[3], "0.5 1.5"), "element 2 must be in [0, 1], got 1.5");
+  EXPECT_EQ(domainError(sp[4], "walk"), "expected one of fixed, on_demand, got 'walk'");
+  EXPECT_EQ(std::get<std::string>(parseParamValue(sp[4], "on_demand")), "on_demand");
+  // The same checks on values given through the API (Controller::setParameter).
+  EXPECT_THROW(convertParamValue(sp[0], -0.5), std::domain_error);
+  EXPECT_THROW(convertParamValue(sp[2], 0), std::domain_error);
+  EXPECT_EQ(std::get<double>(convertParamValue(sp[0], 3)), 3.0);
+}
+
+TEST(Parameters, ADefaultOutsideItsDeclarationIsAPluginBug) {
+  auto checked = [](auto declare) {
+    ParameterSchema s;
+    declare(s);
+    s.checkDefaults();
+  };
+  // In either order of the fluent calls.
+  EXPECT_THROW(checked([](ParameterSchema& s) { s.real("kp").value(-1.0).min(0.0); }), std::logic_error);
+  EXPECT_THROW(checked([](ParameterSchema& s) { s.real("kd").min(0.0).value(-1.0); }), std::logic_error);
+  EXPECT_THROW(checked([](ParameterSchema& s) { s.real("m").value(std::numeric_limits<double>::infinity()); }),
+               std::logic_error);  // no infinite()
+  EXPECT_NO_THROW(checked([](ParameterSchema& s) {
+    s.real("m").value(std::numeric_limits<double>::infinity()).infinite();
+  }));
+  EXPECT_THROW(checked([](ParameterSchema& s) { s.choice("c", {"a", "b"}).value("z"); }), std::logic_error);
+  ParameterSchema s;
+  EXPECT_THROW(s.choice("none", {}), std::logic_error);
+  EXPECT_THROW(s.string("name").range(0.0, 1.0), std::logic_error);
+  EXPECT_THROW(s.integer("i").infinite(), std::logic_error);
+  EXPECT_THROW(s.real("empty").range(1.0, 0.0), std::logic_error);
+  EXPECT_THROW(ParamDecl(s, s.component<Component>("robot").value("robot").operator ComponentKey<Component>().index).live(),
+               std::logic_error);  // a component reference is fixed at load time
+}
+
+TEST(Parameters, DescribeSaysTypeRangeUnitLivenessAndDoc) {
+  ParameterSchema s;
+  s.real("kp").value(10.0).min(0.0).unit("1/s^2").live().doc("stiffness");
+  s.integer("n").value(2).range(1, 4);
+  s.choice("gait", {"fixed", "on_demand"}).value("fixed").doc("when steps are taken");
+  s.vector("v").fixedSize(3);
+  EXPECT_EQ(s.specs()[0].describe(), "'kp' (real >= 0, 1/s^2, live): stiffness");
+  EXPECT_EQ(s.specs()[1].describe(), "'n' (int in [1, 4])");
+  EXPECT_EQ(s.specs()[2].describe(), "'gait' (choice: fixed|on_demand): when steps are taken");
+  EXPECT_EQ(s.specs()[3].describe(), "'v' (vector of 3)");
 }

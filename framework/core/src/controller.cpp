@@ -510,11 +510,18 @@ void Controller::setParameter(std::string_view object, std::string_view paramete
   if (spec.type == ParamType::Component)
     throw ConfigError(ConfigErrorKind::InvalidValue, {},
                       "'" + s->decl.name + "." + spec.name + "' is a component reference; those are fixed at load time");
+  if (!spec.live && s->type->typed_keys)
+    throw ConfigError(ConfigErrorKind::InvalidValue, {},
+                      "'" + s->decl.name + "." + spec.name + "' (type " + s->decl.type +
+                          ") is read at load time; only parameters declared live() change between cycles "
+                          "(stride-check --describe " + s->decl.type + " marks them)");
   ParamValue converted;
   try {
     converted = convertParamValue(spec, value);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(ConfigErrorKind::WrongType, {}, "'" + s->decl.name + "." + spec.name + "': " + e.what());
+  } catch (const std::domain_error& e) {
+    throw ConfigError(ConfigErrorKind::InvalidValue, {}, "'" + s->decl.name + "." + spec.name + "': " + e.what());
   }
   if (spec.type == ParamType::Frame && impl_->robot && !impl_->robot->hasFrame(std::get<std::string>(converted)))
     throw ConfigError(ConfigErrorKind::UnknownFrame, {},
@@ -546,6 +553,8 @@ void Controller::setParameterText(std::string_view object, std::string_view para
     v = parseParamValue(spec, text);
   } catch (const std::invalid_argument& e) {
     throw ConfigError(ConfigErrorKind::WrongType, {}, "'" + s->decl.name + "." + spec.name + "': " + e.what());
+  } catch (const std::domain_error& e) {
+    throw ConfigError(ConfigErrorKind::InvalidValue, {}, "'" + s->decl.name + "." + spec.name + "': " + e.what());
   }
   setParameter(object, parameter, v);
 }

@@ -6,6 +6,7 @@
 #include <cxxabi.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <functional>
 #include <map>
 
@@ -20,20 +21,26 @@ std::string demangle(const std::type_info& t) {
   return out;
 }
 
-std::string describeSpec(const ParameterSpec& s) {
-  std::string d = "'" + s.name + "' (" + toString(s.type);
-  if (s.type == ParamType::Vector && s.size >= 0) d += " of " + std::to_string(s.size);
-  if (!s.unit.empty()) d += ", " + s.unit;
-  d += ")";
-  if (!s.doc.empty()) d += ": " + s.doc;
-  return d;
-}
-
 Location paramLocation(const Slot& slot, std::string_view name) {
   for (const auto& p : slot.decl.params)
     if (p.name == name) return p.where;
   Location l = slot.decl.where;
   return l;
+}
+
+/// A Path parameter's value: absolute, relative to the directory of the file that wrote it, and existing
+/// (an empty value means "none" and stays empty).
+std::string resolvePath(const ParameterSpec& spec, const std::string& text, const Location& where) {
+  if (text.empty()) return text;
+  std::filesystem::path p(text);
+  if (p.is_relative() && !where.file.empty()) p = std::filesystem::path(where.file).parent_path() / p;
+  std::error_code ec;
+  std::filesystem::path abs = std::filesystem::weakly_canonical(std::filesystem::absolute(p, ec), ec);
+  if (ec || !std::filesystem::exists(abs))
+    throw ConfigError(ConfigErrorKind::InvalidValue, where,
+                      "parameter " + spec.describe() + ": the file '" + text + "' does not exist (looked for " +
+                          (abs.empty() ? p.string() : abs.string()) + ")");
+  return abs.string();
 }
 
 /// The SetupContext given to one object's constructor.
@@ -82,53 +89,74 @@ class SetupContextImpl final : public SetupContext {
   }
 
  protected:
-  const ParamValue* paramValue(std::string_view name) override {
+  int indexOf(std::string_view name) const override {
     const int i = slot_.params.schema().find(name);
     if (i < 0)
       throw std::logic_error("type '" + slot_.decl.type + "' reads parameter '" + std::string(name) +
                              "', which it does not declare (declared: " + slot_.params.schema().names() + ")");
-    return &slot_.params.at(i);
+    return i;
   }
 
-  std::logic_error paramTypeMismatch(std::string_view name, const std::type_info& requested) override {
-    return std::logic_error("type '" + slot_.decl.type + "' reads parameter '" + std::string(name) + "' as " +
-                           demangle(requested) + ", but declares it as " +
-                           toString(slot_.params.schema().specs()[static_cast<std::size_t>(
-                                                                      slot_.params.schema().find(name))]
-                                        .type));
+  const ParamValue* paramValueAt(int index) override {
+    checkIndex(index);
+    return &slot_.params.at(index);
   }
 
-  Component& componentByParam(std::string_view param_name) override {
-    const int i = slot_.params.schema().find(param_name);
-    if (i < 0 || slot_.params.schema().specs()[static_cast<std::size_t>(i)].type != ParamType::Component)
-      throw std::logic_error("type '" + slot_.decl.type + "' looks up a component through '" + std::string(param_name) +
+  std::logic_error paramTypeMismatch(int index, const std::type_info& requested) override {
+    const ParameterSpec& spec = specAt(index);
+    return std::logic_error("type '" + slot_.decl.type + "' reads parameter '" + spec.name + "' as " +
+                            demangle(requested) + ", but declares it as " + toString(spec.type));
+  }
+
+  Component& componentAt(int index) override {
+    checkIndex(index);
+    const ParameterSpec& spec = specAt(index);
+    if (spec.type != ParamType::Component)
+      throw std::logic_error("type '" + slot_.decl.type + "' looks up a component through '" + spec.name +
                              "', which is not a component-type parameter of its schema");
-    const std::string& target = std::get<std::string>(slot_.params.at(i));
+    const std::string& target = std::get<std::string>(slot_.params.at(index));
     for (const auto& c : impl_.components)
       if (c->decl.name == target && c->built) return *c->component;
     // Only reachable for a term (components are built after their dependencies, checked before).
-    throw ConfigError(ConfigErrorKind::UnknownComponent, paramLocation(slot_, param_name),
-                      "parameter '" + std::string(param_name) + "' names the component '" + target +
+    throw ConfigError(ConfigErrorKind::UnknownComponent, paramLocation(slot_, spec.name),
+                      "parameter '" + spec.name + "' names the component '" + target +
                           "', which is not declared; components: " + componentNames());
   }
 
-  ConfigError wrongComponentType(std::string_view param_name, const Component& found,
-                                 const std::type_info& requested) override {
-    const int i = slot_.params.schema().find(param_name);
-    const std::string& target = std::get<std::string>(slot_.params.at(i));
+  ConfigError wrongComponentType(int index, const Component& found, const std::type_info& requested) override {
+    const ParameterSpec& spec = specAt(index);
+    const std::string& target = std::get<std::string>(slot_.params.at(index));
     std::string type = "?";
     for (const auto& c : impl_.components)
       if (c->decl.name == target) type = c->decl.type;
-    return ConfigError(ConfigErrorKind::WrongComponentType, paramLocation(slot_, param_name),
-                      "parameter '" + std::string(param_name) + "': component '" + target + "' is of type '" + type +
-                          "' (" + demangle(typeid(found)) + "), which does not provide " + demangle(requested) +
-                          ", needed by " + slot_.decl.type);
+    return ConfigError(ConfigErrorKind::WrongComponentType, paramLocation(slot_, spec.name),
+                       "parameter '" + spec.name + "': component '" + target + "' is of type '" + type + "' (" +
+                           demangle(typeid(found)) + "), which does not provide " + demangle(requested) +
+                           ", needed by " + slot_.decl.type);
+  }
+
+  ConfigError errorAt(int index, const std::string& message) const override {
+    checkIndex(index);
+    const ParameterSpec& spec = specAt(index);
+    return ConfigError(ConfigErrorKind::InvalidValue, paramLocation(slot_, spec.name),
+                      std::string(toString(slot_.type->kind)) + " '" + slot_.decl.name + "' (type " +
+                          slot_.decl.type + "), parameter '" + spec.name + "': " + message);
   }
 
  private:
   Controller::Impl& impl_;
   Slot& slot_;
   bool is_term_;
+
+  void checkIndex(int index) const {
+    if (index < 0 || index >= slot_.params.schema().size())
+      throw std::logic_error("type '" + slot_.decl.type + "' reads parameter #" + std::to_string(index) +
+                             " of a schema with " + std::to_string(slot_.params.schema().size()) +
+                             " (a key from another type's declare()?)");
+  }
+  const ParameterSpec& specAt(int index) const {
+    return slot_.params.schema().specs()[static_cast<std::size_t>(index)];
+  }
 
   std::string componentNames() const {
     std::string s;
@@ -250,17 +278,23 @@ void Controller::Impl::build() {
       try {
         values[static_cast<std::size_t>(i)] = parseParamValue(spec, p.text);
       } catch (const std::invalid_argument& e) {
-        throw ConfigError(ConfigErrorKind::WrongType, p.where, "parameter " + describeSpec(spec) + ": " + e.what());
+        throw ConfigError(ConfigErrorKind::WrongType, p.where, "parameter " + spec.describe() + ": " + e.what());
+      } catch (const std::domain_error& e) {
+        throw ConfigError(ConfigErrorKind::InvalidValue, p.where, "parameter " + spec.describe() + ": " + e.what());
       }
+      if (spec.type == ParamType::Path)
+        values[static_cast<std::size_t>(i)] = resolvePath(spec, std::get<std::string>(*values[static_cast<std::size_t>(i)]), p.where);
     }
     std::vector<ParamValue> final_values;
     for (std::size_t i = 0; i < values.size(); ++i) {
       const ParameterSpec& spec = schema.specs()[i];
       if (values[i]) final_values.push_back(std::move(*values[i]));
+      else if (spec.default_value && spec.type == ParamType::Path)
+        final_values.push_back(resolvePath(spec, std::get<std::string>(*spec.default_value), slot.decl.where));
       else if (spec.default_value) final_values.push_back(*spec.default_value);
       else
         throw ConfigError(ConfigErrorKind::MissingValue, slot.decl.where,
-                          "type '" + slot.decl.type + "' requires the parameter " + describeSpec(spec) +
+                          "type '" + slot.decl.type + "' requires the parameter " + spec.describe() +
                               "; write it as an attribute " + spec.name + "=\"...\" or as <param name=\"" + spec.name +
                               "\">...</param>");
     }

@@ -1,5 +1,7 @@
 #include <stride/core/parameters.hpp>
 
+#include <cxxabi.h>
+
 #include <cctype>
 #include <charconv>
 #include <cerrno>
@@ -18,6 +20,8 @@ const char* toString(ParamType type) {
     case ParamType::Integer: return "int";
     case ParamType::Boolean: return "bool";
     case ParamType::String: return "string";
+    case ParamType::Path: return "path";
+    case ParamType::Choice: return "choice";
     case ParamType::Vector: return "vector";
     case ParamType::Vec3: return "vec3";
     case ParamType::Frame: return "frame";
@@ -27,6 +31,15 @@ const char* toString(ParamType type) {
 }
 
 namespace {
+
+// Shortest text that reads back to the same double (0.3, not 0.29999999999999999).
+void appendShortestText(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+std::optional<ParamValue> convertType(const ParameterSpec& spec, const ParamValue& value);
 
 std::string trim(std::string_view s) {
   std::size_t b = 0, e = s.size();
@@ -81,6 +94,17 @@ ParamDecl ParameterSchema::add(std::string name, ParamType type) {
   return ParamDecl(*this, static_cast<int>(specs_.size()) - 1);
 }
 
+void ParameterSchema::checkDefaults() const {
+  for (const auto& spec : specs_) {
+    if (!spec.default_value) continue;
+    try {
+      convertParamValue(spec, *spec.default_value);
+    } catch (const std::exception& e) {
+      throw std::logic_error("default of parameter '" + spec.name + "': " + e.what());
+    }
+  }
+}
+
 int ParameterSchema::find(std::string_view name) const {
   for (std::size_t i = 0; i < specs_.size(); ++i)
     if (specs_[i].name == name) return static_cast<int>(i);
@@ -93,26 +117,35 @@ std::string ParameterSchema::names() const {
   return s.empty() ? "(none)" : s;
 }
 
+std::string ParameterSchema::interfaceName(const std::type_info& t) {
+  int status = 0;
+  char* d = abi::__cxa_demangle(t.name(), nullptr, nullptr, &status);
+  std::string out = status == 0 && d ? d : t.name();
+  std::free(d);
+  return out;
+}
+
+Decl<std::string> ParameterSchema::choice(std::string name, std::vector<std::string> choices) {
+  if (choices.empty()) throw std::logic_error("choice parameter '" + name + "' declared without choices");
+  ParamDecl d = add(std::move(name), ParamType::Choice);
+  d.spec().choices = std::move(choices);
+  return Decl<std::string>(d);
+}
+
 ParameterSpec& ParamDecl::spec() const { return schema_->spec(index_); }
 
-namespace {
-ParamDecl& setDefault(ParamDecl& d, const ParamValue& v) {
+ParamDecl& ParamDecl::defaultValue(const ParamValue& v) {
+  std::optional<ParamValue> converted;
   try {
-    d.spec().default_value = convertParamValue(d.spec(), v);
+    converted = convertType(spec(), v);
   } catch (const std::invalid_argument& e) {
-    throw std::logic_error("default of parameter '" + d.spec().name + "': " + e.what());
+    throw std::logic_error("default of parameter '" + spec().name + "': " + e.what());
   }
-  return d;
+  if (!converted)
+    throw std::logic_error("default of parameter '" + spec().name + "' is not a " + toString(spec().type));
+  spec().default_value = std::move(*converted);  // range, finiteness and choices: ParameterSchema::checkDefaults
+  return *this;
 }
-}  // namespace
-
-ParamDecl& ParamDecl::value(double v) { return setDefault(*this, v); }
-ParamDecl& ParamDecl::value(int v) { return setDefault(*this, v); }
-ParamDecl& ParamDecl::value(bool v) { return setDefault(*this, v); }
-ParamDecl& ParamDecl::value(const char* v) { return setDefault(*this, std::string(v)); }
-ParamDecl& ParamDecl::value(std::string v) { return setDefault(*this, std::move(v)); }
-ParamDecl& ParamDecl::value(Eigen::VectorXd v) { return setDefault(*this, std::move(v)); }
-ParamDecl& ParamDecl::value(const Eigen::Vector3d& v) { return setDefault(*this, v); }
 ParamDecl& ParamDecl::unit(std::string u) {
   spec().unit = std::move(u);
   return *this;
@@ -121,14 +154,65 @@ ParamDecl& ParamDecl::doc(std::string d) {
   spec().doc = std::move(d);
   return *this;
 }
+ParamDecl& ParamDecl::range(double min, double max) {
+  ParameterSpec& s = spec();
+  const bool numeric = s.type == ParamType::Real || s.type == ParamType::Integer || s.type == ParamType::Vector ||
+                       s.type == ParamType::Vec3;
+  if (!numeric) throw std::logic_error(std::string("range on the ") + toString(s.type) + " parameter '" + s.name + "'");
+  if (!(min <= max)) throw std::logic_error("range of parameter '" + s.name + "' is empty");
+  s.min = min;
+  s.max = max;
+  return *this;
+}
+ParamDecl& ParamDecl::infinite() {
+  ParameterSpec& s = spec();
+  if (s.type != ParamType::Real && s.type != ParamType::Vector && s.type != ParamType::Vec3)
+    throw std::logic_error("infinite() on the " + std::string(toString(s.type)) + " parameter '" + s.name + "'");
+  s.infinite = true;
+  return *this;
+}
+ParamDecl& ParamDecl::live() {
+  if (spec().type == ParamType::Component)
+    throw std::logic_error("component parameter '" + spec().name + "' declared live; references are fixed at load time");
+  spec().live = true;
+  return *this;
+}
 ParamDecl& ParamDecl::fixedSize(int n) {
   if (spec().type != ParamType::Vector) throw std::logic_error("fixedSize() on non-vector parameter " + spec().name);
   spec().size = n;
   return *this;
 }
 
-ParamValue parseParamValue(const ParameterSpec& spec, std::string_view text_in) {
-  const std::string text = trim(text_in);
+namespace {
+std::string formatBound(double v) {
+  std::string out;
+  appendShortestText(out, v);
+  return out;
+}
+}  // namespace
+
+std::string ParameterSpec::describe() const {
+  std::string d = "'" + name + "' (" + toString(type);
+  if (type == ParamType::Vector && size >= 0) d += " of " + std::to_string(size);
+  const bool lo = min > -std::numeric_limits<double>::infinity(), hi = max < std::numeric_limits<double>::infinity();
+  if (lo && hi) d += " in [" + formatBound(min) + ", " + formatBound(max) + "]";
+  else if (lo) d += " >= " + formatBound(min);
+  else if (hi) d += " <= " + formatBound(max);
+  if (type == ParamType::Choice) {
+    d += ":";
+    for (std::size_t i = 0; i < choices.size(); ++i) d += (i ? "|" : " ") + choices[i];
+  }
+  if (type == ParamType::Component && !interface.empty()) d += " providing " + interface;
+  if (!unit.empty()) d += ", " + unit;
+  if (live) d += ", live";
+  d += ")";
+  if (!doc.empty()) d += ": " + doc;
+  return d;
+}
+
+namespace {
+
+ParamValue parseText(const ParameterSpec& spec, const std::string& text) {
   switch (spec.type) {
     case ParamType::Real: {
       double d;
@@ -148,15 +232,15 @@ ParamValue parseParamValue(const ParameterSpec& spec, std::string_view text_in) 
       if (text == "false" || text == "0") return false;
       throw std::invalid_argument("expected true or false, got '" + text + "'");
     case ParamType::String:
+    case ParamType::Path:
+    case ParamType::Choice:
       return text;
     case ParamType::Frame:
     case ParamType::Component:
       if (text.empty()) throw std::invalid_argument(std::string("expected a ") + toString(spec.type) + " name");
       return text;
-    case ParamType::Vector: {
-      Eigen::VectorXd v = parseVector(text, "a vector");
-      return convertParamValue(spec, v);
-    }
+    case ParamType::Vector:
+      return parseVector(text, "a vector");
     case ParamType::Vec3: {
       Eigen::VectorXd v = parseVector(text, "3 numbers");
       if (v.size() != 3)
@@ -167,8 +251,8 @@ ParamValue parseParamValue(const ParameterSpec& spec, std::string_view text_in) 
   throw std::invalid_argument("unknown type");
 }
 
-ParamValue convertParamValue(const ParameterSpec& spec, const ParamValue& value) {
-  const std::string expected = std::string("expected a value of type ") + toString(spec.type);
+/// A value of the right C++ type, converted from what was given (int → real, vec3 ↔ vector), unchecked.
+std::optional<ParamValue> convertType(const ParameterSpec& spec, const ParamValue& value) {
   switch (spec.type) {
     case ParamType::Real:
       if (auto* d = std::get_if<double>(&value)) return *d;
@@ -181,20 +265,16 @@ ParamValue convertParamValue(const ParameterSpec& spec, const ParamValue& value)
       if (auto* b = std::get_if<bool>(&value)) return *b;
       break;
     case ParamType::String:
+    case ParamType::Path:
+    case ParamType::Choice:
     case ParamType::Frame:
     case ParamType::Component:
       if (auto* s = std::get_if<std::string>(&value)) return *s;
       break;
-    case ParamType::Vector: {
-      Eigen::VectorXd v;
-      if (auto* x = std::get_if<Eigen::VectorXd>(&value)) v = *x;
-      else if (auto* y = std::get_if<Eigen::Vector3d>(&value)) v = *y;
-      else break;
-      if (spec.size >= 0 && v.size() != spec.size)
-        throw std::invalid_argument("expected a vector of " + std::to_string(spec.size) + " elements, got " +
-                                    std::to_string(v.size()));
-      return v;
-    }
+    case ParamType::Vector:
+      if (auto* x = std::get_if<Eigen::VectorXd>(&value)) return *x;
+      if (auto* y = std::get_if<Eigen::Vector3d>(&value)) return Eigen::VectorXd(*y);
+      break;
     case ParamType::Vec3:
       if (auto* y = std::get_if<Eigen::Vector3d>(&value)) return *y;
       if (auto* x = std::get_if<Eigen::VectorXd>(&value)) {
@@ -203,17 +283,61 @@ ParamValue convertParamValue(const ParameterSpec& spec, const ParamValue& value)
       }
       break;
   }
-  throw std::invalid_argument(expected);
+  return std::nullopt;
 }
 
-namespace {
-// Shortest text that reads back to the same double (0.3, not 0.29999999999999999).
-void appendShortest(std::string& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+/// Throws std::invalid_argument when number `x` (element `element` of a vector, -1 for a scalar) breaks the
+/// declaration: NaN, ±∞ without infinite(), or outside [min, max] (std::domain_error).
+void checkNumber(const ParameterSpec& spec, double x, int element) {
+  const std::string what = element < 0 ? std::string("the value") : "element " + std::to_string(element + 1);
+  std::string text;
+  appendShortestText(text, x);
+  if (std::isnan(x)) throw std::domain_error(what + " is NaN");
+  if (std::isinf(x) && !spec.infinite) throw std::domain_error(what + " must be finite, got " + text);
+  if (x < spec.min || x > spec.max) {
+    const bool lo = spec.min > -std::numeric_limits<double>::infinity();
+    const bool hi = spec.max < std::numeric_limits<double>::infinity();
+    std::string a, b;
+    appendShortestText(a, spec.min);
+    appendShortestText(b, spec.max);
+    throw std::domain_error(what + " must be " +
+                                (lo && hi ? "in [" + a + ", " + b + "]" : lo ? ">= " + a : "<= " + b) + ", got " + text);
+  }
 }
+
+void checkValue(const ParameterSpec& spec, const ParamValue& v) {
+  if (auto* d = std::get_if<double>(&v)) checkNumber(spec, *d, -1);
+  else if (auto* i = std::get_if<int>(&v)) checkNumber(spec, static_cast<double>(*i), -1);
+  else if (auto* x = std::get_if<Eigen::VectorXd>(&v)) {
+    if (spec.size >= 0 && x->size() != spec.size)
+      throw std::invalid_argument("expected a vector of " + std::to_string(spec.size) + " elements, got " +
+                                  std::to_string(x->size()));
+    for (Eigen::Index k = 0; k < x->size(); ++k) checkNumber(spec, (*x)[k], static_cast<int>(k));
+  } else if (auto* y = std::get_if<Eigen::Vector3d>(&v)) {
+    for (int k = 0; k < 3; ++k) checkNumber(spec, (*y)[k], k);
+  } else if (spec.type == ParamType::Choice) {
+    const std::string& word = std::get<std::string>(v);
+    for (const auto& c : spec.choices)
+      if (c == word) return;
+    std::string list;
+    for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
+    throw std::domain_error("expected one of " + list + ", got '" + word + "'");
+  }
+}
+
 }  // namespace
+
+ParamValue parseParamValue(const ParameterSpec& spec, std::string_view text_in) {
+  return convertParamValue(spec, parseText(spec, trim(text_in)));
+}
+
+ParamValue convertParamValue(const ParameterSpec& spec, const ParamValue& value) {
+  std::optional<ParamValue> v = convertType(spec, value);
+  if (!v) throw std::invalid_argument(std::string("expected a value of type ") + toString(spec.type));
+  checkValue(spec, *v);
+  return std::move(*v);
+}
+
 
 std::string formatParamValue(const ParamValue& value) {
   std::string out;
@@ -224,9 +348,9 @@ std::string formatParamValue(const ParamValue& value) {
         else if constexpr (std::is_same_v<T, Eigen::VectorXd> || std::is_same_v<T, Eigen::Vector3d>) {
           for (Eigen::Index i = 0; i < v.size(); ++i) {
             if (i) out += ' ';
-            appendShortest(out, v[i]);
+            appendShortestText(out, v[i]);
           }
-        } else if constexpr (std::is_same_v<T, double>) appendShortest(out, v);
+        } else if constexpr (std::is_same_v<T, double>) appendShortestText(out, v);
         else if constexpr (std::is_same_v<T, std::string>) out = v;
         else out = std::to_string(v);
       },

@@ -98,7 +98,7 @@ class Gaze final : public AlignmentTerm {
     s.vec3("target_velocity").value(Eigen::Vector3d(Eigen::Vector3d::Zero())).unit("m/s").doc("target velocity (feed-forward)");
     s.vec3("target_acceleration").value(Eigen::Vector3d(Eigen::Vector3d::Zero())).unit("m/s^2").doc("target acceleration (feed-forward)");
     declarePd(s);
-    s.real("max_velocity").value(std::numeric_limits<double>::infinity()).unit("rad/s")
+    s.real("max_velocity").value(std::numeric_limits<double>::infinity()).infinite().unit("rad/s")
         .doc("bound on the desired rate of the gaze error (needs kd > 0)");
   }
 

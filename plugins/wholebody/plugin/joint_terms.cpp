@@ -23,7 +23,7 @@ class JointAccelerationLimits final : public core::Term {
   static void declare(ParameterSchema& s) {
     s.component("robot").value("robot").doc("the robot");
     s.real("horizon").value(0.1).unit("s").doc("T: limits hold for q + T dq + T^2/2 ddq (eq. 9)");
-    s.real("max_acceleration").value(kInfinity).unit("rad/s^2").doc("a_max: every bound is clipped to [-a_max, a_max]");
+    s.real("max_acceleration").value(kInfinity).infinite().unit("rad/s^2").doc("a_max: every bound is clipped to [-a_max, a_max]");
   }
   explicit JointAccelerationLimits(SetupContext& ctx)
       : robot_(ctx.component<core::RobotModel>("robot")),

@@ -117,8 +117,8 @@ class FramePosition final : public core::Term {
     s.vec3("target_acceleration").value(Eigen::Vector3d(Eigen::Vector3d::Zero())).unit("m/s^2").doc("target acceleration (feed-forward)");
     s.real("kp").value(25.0).unit("1/s^2").doc("stiffness of the PD");
     s.real("kd").value(10.0).unit("1/s").doc("damping of the PD (critical for kp = 25)");
-    s.real("max_velocity").value(kInfinity).unit("m/s").doc("saturation of the PD's desired velocity (needs kd > 0)");
-    s.real("max_acceleration").value(kInfinity).unit("m/s^2").doc("saturation of the commanded acceleration");
+    s.real("max_velocity").value(kInfinity).infinite().unit("m/s").doc("saturation of the PD's desired velocity (needs kd > 0)");
+    s.real("max_acceleration").value(kInfinity).infinite().unit("m/s^2").doc("saturation of the commanded acceleration");
   }
   explicit FramePosition(SetupContext& ctx)
       : robot_(ctx.component<core::RobotModel>("robot")),

@@ -117,8 +117,8 @@ class Box final : public Term {
  public:
   static void declare(ParameterSchema& s) {
     s.string("variable").doc("variable block");
-    s.real("lower").doc("lower bound");
-    s.real("upper").doc("upper bound");
+    s.real("lower").infinite().doc("lower bound");
+    s.real("upper").infinite().doc("upper bound");
   }
   explicit Box(SetupContext& ctx) : lo_(ctx.param<double>("lower")), hi_(ctx.param<double>("upper")) {
     v_ = ctx.variable(*ctx.param<std::string>("variable"));
@@ -146,8 +146,8 @@ class Sum final : public Term {
  public:
   static void declare(ParameterSchema& s) {
     s.component("source").value("blocks").doc("a toy_blocks component");
-    s.real("lower").value(-std::numeric_limits<double>::infinity()).doc("lower bound of the sum");
-    s.real("upper").doc("upper bound of the sum");
+    s.real("lower").value(-std::numeric_limits<double>::infinity()).infinite().doc("lower bound of the sum");
+    s.real("upper").infinite().doc("upper bound of the sum");
   }
   explicit Sum(SetupContext& ctx)
       : blocks_(ctx.component<ToyBlocks>("source")), lo_(ctx.param<double>("lower")), hi_(ctx.param<double>("upper")) {

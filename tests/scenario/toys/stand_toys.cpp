@@ -8,7 +8,7 @@
 //   toy_posture:    q̈_j = kp (q_ref,j − q_j) − kd q̇_j on every joint, [p̈; ω̇] = −kd_base v_base.
 // They ignore friction cones and CoP limits: a test tool, not a controller.
 #include <stride/core/plugin.hpp>
-#include <stride/core/robot_model.hpp>
+#include <stride/core/robot_term.hpp>
 
 #include <Eigen/Cholesky>
 
@@ -19,22 +19,26 @@ namespace stride::sim::toys {
 
 using namespace stride::core;
 
-class FixedFeet final : public Term {
+class FixedFeet final : public RobotTerm {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("robot").value("robot").doc("the robot component");
-    s.string("feet").value("r_sole l_sole").doc("sole frames held still, separated by spaces");
-    s.real("kd").value(10.0).unit("1/s").doc("damping of a residual foot velocity");
-    s.real("moment_arm").value(0.02).unit("m").doc("ρ: weight of the foot moments in the wrench distribution");
+  struct Parameters {
+    ComponentKey<RobotModel> robot;
+    ParamKey<std::string> feet;
+    ParamKey<double> kd, moment_arm;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.robot = declareRobot(s),
+            .feet = s.string("feet").value("r_sole l_sole").doc("sole frames held still, separated by spaces"),
+            .kd = s.real("kd").value(10.0).min(0.0).unit("1/s").doc("damping of a residual foot velocity"),
+            .moment_arm = s.real("moment_arm").value(0.02).min(1e-9).unit("m")
+                              .doc("ρ: weight of the foot moments in the wrench distribution")};
   }
-  explicit FixedFeet(SetupContext& ctx) : robot_(ctx.component<RobotModel>("robot")), kd_(ctx.param<double>("kd")) {
-    std::istringstream in(*ctx.param<std::string>("feet"));
-    for (std::string f; in >> f;) feet_.push_back(robot_.useFrame(f));
-    if (feet_.empty()) ctx.fail("feet: expected at least one sole frame");
-    if (*kd_ < 0) ctx.fail("kd must be >= 0");
-    const double rho = *ctx.param<double>("moment_arm");
-    if (!(rho > 0)) ctx.fail("moment_arm must be > 0");
-    const int nv = robot_.model().nv, nj = robot_.model().nj, m = 6 * static_cast<int>(feet_.size());
+  FixedFeet(SetupContext& ctx, const Parameters& p) : RobotTerm(ctx, p.robot), kd_(ctx.get(p.kd)) {
+    std::istringstream in(*ctx.get(p.feet));
+    for (std::string f; in >> f;) feet_.push_back(useFrame(f));
+    if (feet_.empty()) ctx.fail(p.feet, "expected at least one sole frame");
+    const double rho = *ctx.get(p.moment_arm);
+    const int nv = model().nv, nj = model().nj, m = 6 * static_cast<int>(feet_.size());
     ctx.declareRows(m);
     tau_ = ctx.declareOutput("tau", nj, "N m");
     wrench_ = ctx.declareSignal("wrenches", m, "N, N m");
@@ -46,20 +50,19 @@ class FixedFeet final : public Term {
   }
   int rowCount(const CycleInput&) override { return 6 * static_cast<int>(feet_.size()); }
   void fillRows(const CycleInput&, Rows& rows) override {
-    const auto& d = robot_.data();
-    const RobotState& s = robot_.state();
     auto b = rows.lb();
     for (std::size_t i = 0; i < feet_.size(); ++i) {
       const int r = 6 * static_cast<int>(i);
-      rows.A(robot_.qdd()).middleRows(r, 6) = d.frame_jacobian[feet_[i]];
-      b.segment<6>(r) = -d.frame_bias[feet_[i]] - *kd_ * (d.frame_jacobian[feet_[i]] * s.v);
+      const FrameKinematics f = frame(feet_[i]);
+      rows.A(qdd()).middleRows(r, 6) = f.jacobian;
+      b.segment<6>(r) = -f.bias - *kd_ * (f.jacobian * state().v);
     }
     rows.ub() = b;
   }
   void afterSolve(const CycleInput&, const Solution& solution) override {
-    const auto& d = robot_.data();
-    const int nj = robot_.model().nj;
-    gen_.noalias() = d.H * solution.value(robot_.qdd());
+    const auto& d = data();
+    const int nj = model().nj;
+    gen_.noalias() = d.H * solution.value(qdd());
     gen_ += d.h;
     for (std::size_t i = 0; i < feet_.size(); ++i) Jb_.middleCols<6>(6 * static_cast<int>(i)) = d.frame_jacobian[feet_[i]].leftCols<6>().transpose();
     // Weighted least-norm w with Jb w = gen_base: w = W Jbᵀ (Jb W Jbᵀ)⁻¹ gen_base, W = diag(1, ρ²).
@@ -74,7 +77,6 @@ class FixedFeet final : public Term {
   }
 
  private:
-  RobotModel& robot_;
   Param<double> kd_;
   std::vector<stride::FrameIndex> feet_;
   SignalHandle tau_, wrench_;
@@ -82,30 +84,34 @@ class FixedFeet final : public Term {
   Eigen::VectorXd gen_, w_, weight_;
 };
 
-class Posture final : public Term {
+class Posture final : public RobotTerm {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("robot").value("robot").doc("the robot component");
-    s.real("kp").value(25.0).unit("1/s^2").doc("joint stiffness");
-    s.real("kd").value(10.0).unit("1/s").doc("joint damping");
-    s.real("kd_base").value(2.0).unit("1/s").doc("damping of the base motion");
-    s.boolean("base").value(true).doc("add the 6 base rows (false: joints only; the feet then set the base)");
+  struct Parameters {
+    ComponentKey<RobotModel> robot;
+    ParamKey<double> kp, kd, kd_base;
+    ParamKey<bool> base;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.robot = declareRobot(s),
+            .kp = s.real("kp").value(25.0).min(0.0).unit("1/s^2").live().doc("joint stiffness"),
+            .kd = s.real("kd").value(10.0).min(0.0).unit("1/s").live().doc("joint damping"),
+            .kd_base = s.real("kd_base").value(2.0).min(0.0).unit("1/s").live().doc("damping of the base motion"),
+            .base = s.boolean("base").value(true).doc("add the 6 base rows (false: joints only; the feet then set the base)")};
   }
-  explicit Posture(SetupContext& ctx)
-      : robot_(ctx.component<RobotModel>("robot")), kp_(ctx.param<double>("kp")), kd_(ctx.param<double>("kd")),
-        kd_base_(ctx.param<double>("kd_base")), base_(*ctx.param<bool>("base")) {
-    if (*kp_ < 0 || *kd_ < 0 || *kd_base_ < 0) ctx.fail("gains must be >= 0");
-    q_ref_ = robot_.initialState().q.tail(robot_.model().nj);
-    ctx.declareRows(robot_.model().nv);
+  Posture(SetupContext& ctx, const Parameters& p)
+      : RobotTerm(ctx, p.robot), kp_(ctx.get(p.kp)), kd_(ctx.get(p.kd)), kd_base_(ctx.get(p.kd_base)),
+        base_(*ctx.get(p.base)) {
+    q_ref_ = robot().initialState().q.tail(model().nj);
+    ctx.declareRows(model().nv);
   }
-  int rowCount(const CycleInput&) override { return base_ ? robot_.model().nv : robot_.model().nj; }
+  int rowCount(const CycleInput&) override { return base_ ? model().nv : model().nj; }
   void fillRows(const CycleInput&, Rows& rows) override {
-    const RobotState& s = robot_.state();
-    const int nj = robot_.model().nj, first = base_ ? 6 : 0;
-    rows.A(robot_.qdd()).rightCols(nj).bottomRows(nj).setIdentity();
+    const RobotState& s = state();
+    const int nj = model().nj, first = base_ ? 6 : 0;
+    rows.A(qdd()).rightCols(nj).bottomRows(nj).setIdentity();
     auto b = rows.lb();
     if (base_) {
-      rows.A(robot_.qdd()).topLeftCorner<6, 6>().setIdentity();
+      rows.A(qdd()).topLeftCorner<6, 6>().setIdentity();
       b.head<6>() = -*kd_base_ * s.v.head<6>();
     }
     b.segment(first, nj) = *kp_ * (q_ref_ - s.q.tail(nj)) - *kd_ * s.v.tail(nj);
@@ -113,42 +119,43 @@ class Posture final : public Term {
   }
 
  private:
-  RobotModel& robot_;
   Param<double> kp_, kd_, kd_base_;
   bool base_;
   Eigen::VectorXd q_ref_;
 };
 
-class FramePosition final : public Term {
+class FramePosition final : public RobotTerm {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("robot").value("robot").doc("the robot component");
-    s.frame("frame").doc("frame whose origin is driven to the target");
-    s.vec3("target").doc("target position, world frame").unit("m");
-    s.real("kp").value(10.0).unit("1/s^2").doc("stiffness");
-    s.real("kd").value(2.0 * std::sqrt(10.0)).unit("1/s").doc("damping");
+  struct Parameters {
+    ComponentKey<RobotModel> robot;
+    ParamKey<std::string> frame;
+    ParamKey<Eigen::Vector3d> target;
+    ParamKey<double> kp, kd;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.robot = declareRobot(s),
+            .frame = s.frame("frame").doc("frame whose origin is driven to the target"),
+            .target = s.vec3("target").unit("m").live().doc("target position, world frame"),
+            .kp = s.real("kp").value(10.0).min(0.0).unit("1/s^2").live().doc("stiffness"),
+            .kd = s.real("kd").value(2.0 * std::sqrt(10.0)).min(0.0).unit("1/s").live().doc("damping")};
   }
-  explicit FramePosition(SetupContext& ctx)
-      : robot_(ctx.component<RobotModel>("robot")), target_(ctx.param<Eigen::Vector3d>("target")),
-        kp_(ctx.param<double>("kp")), kd_(ctx.param<double>("kd")) {
-    frame_ = robot_.useFrame(*ctx.param<std::string>("frame"));
-    if (*kp_ < 0 || *kd_ < 0) ctx.fail("gains must be >= 0");
+  FramePosition(SetupContext& ctx, const Parameters& p)
+      : RobotTerm(ctx, p.robot), target_(ctx.get(p.target)), kp_(ctx.get(p.kp)), kd_(ctx.get(p.kd)),
+        frame_(useFrame(ctx, p.frame)) {
     ctx.declareRows(3);
   }
   int rowCount(const CycleInput&) override { return 3; }
   void fillRows(const CycleInput&, Rows& rows) override {
-    const auto& d = robot_.data();
-    const auto J = d.frame_jacobian[frame_].topRows<3>();
-    rows.A(robot_.qdd()) = J;
-    const Eigen::Vector3d x = d.frame_translation[frame_];
-    rows.setEqual(*kp_ * (*target_ - x) - *kd_ * (J * robot_.state().v) - d.frame_bias[frame_].head<3>());
+    const FrameKinematics f = frame(frame_);
+    const auto J = f.jacobian.topRows<3>();
+    rows.A(qdd()) = J;
+    rows.setEqual(*kp_ * (*target_ - f.position) - *kd_ * (J * state().v) - f.bias.head<3>());
   }
 
  private:
-  RobotModel& robot_;
   Param<Eigen::Vector3d> target_;
   Param<double> kp_, kd_;
-  stride::FrameIndex frame_ = 0;
+  stride::FrameIndex frame_;
 };
 
 }  // namespace stride::sim::toys

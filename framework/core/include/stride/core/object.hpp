@@ -94,23 +94,32 @@ class SetupContext {
   /// Where the object was declared (for messages).
   virtual const Location& where() const = 0;
 
-  /// Handle on a declared parameter. T must match the declared type (Frame and Component parameters
-  /// are std::string); a mismatch is a plugin bug and throws std::logic_error.
+  /// Handle on the current value of a declared parameter (see parameters.hpp): one pointer, always the
+  /// current value, also after a run-time change.
   template <class T>
-  Param<T> param(std::string_view name) {
-    const ParamValue* v = paramValue(name);
-    if (!std::holds_alternative<T>(*v)) throw paramTypeMismatch(name, typeid(T));
+  Param<T> get(ParamKey<T> key) {
+    const ParamValue* v = paramValueAt(key.index);
+    if (!std::holds_alternative<T>(*v)) throw paramTypeMismatch(key.index, typeid(T));
     return Param<T>(v);
   }
 
-  /// The component named by the Component-type parameter `param_name`, as interface T. Throws
-  /// ConfigError (UnknownComponent / WrongComponentType) located at the parameter when it is missing
-  /// or does not implement T.
+  /// The component a Component-type parameter names, as interface C (checked by the core before this
+  /// object is built: ConfigError UnknownComponent / WrongComponentType at the parameter's line).
+  template <class C>
+  C& get(ComponentKey<C> key) {
+    Component& c = componentAt(key.index);
+    if (C* t = dynamic_cast<C*>(&c)) return *t;
+    throw wrongComponentType(key.index, c, typeid(C));
+  }
+
+  /// By name (the first API; the typed keys above replace it). T must match the declared type.
+  template <class T>
+  Param<T> param(std::string_view name) {
+    return get(ParamKey<T>{indexOf(name)});
+  }
   template <class T>
   T& component(std::string_view param_name) {
-    Component& c = componentByParam(param_name);
-    if (T* t = dynamic_cast<T*>(&c)) return *t;
-    throw wrongComponentType(param_name, c, typeid(T));
+    return get(ComponentKey<T>{indexOf(param_name)});
   }
 
   /// Declares a block of decision variables owned by this object (sizes may change per cycle up to max).
@@ -130,15 +139,22 @@ class SetupContext {
   /// A vector that is part of the command (read by the host with Controller::output("<object>.<name>")).
   virtual SignalHandle declareOutput(std::string name, int size, std::string unit = {}) = 0;
 
-  /// Throws ConfigError(InvalidValue) located at this object's element, e.g. "kp must be ≥ 0".
+  /// Throws ConfigError(InvalidValue) located at this object's element, e.g. "frames must differ".
   [[noreturn]] virtual void fail(const std::string& message) const = 0;
+  /// The same, located at the parameter's attribute or element.
+  template <class K>
+  [[noreturn]] void fail(const K& key, const std::string& message) const {
+    throw errorAt(key.index, message);
+  }
 
  protected:
-  virtual const ParamValue* paramValue(std::string_view name) = 0;
-  virtual std::logic_error paramTypeMismatch(std::string_view name, const std::type_info& requested) = 0;
-  virtual Component& componentByParam(std::string_view param_name) = 0;
-  virtual ConfigError wrongComponentType(std::string_view param_name, const Component& found,
-                                         const std::type_info& requested) = 0;
+  /// Index of a declared parameter (std::logic_error naming the declared ones if none).
+  virtual int indexOf(std::string_view name) const = 0;
+  virtual const ParamValue* paramValueAt(int index) = 0;
+  virtual std::logic_error paramTypeMismatch(int index, const std::type_info& requested) = 0;
+  virtual Component& componentAt(int index) = 0;
+  virtual ConfigError wrongComponentType(int index, const Component& found, const std::type_info& requested) = 0;
+  virtual ConfigError errorAt(int index, const std::string& message) const = 0;
 };
 
 }  // namespace stride::core

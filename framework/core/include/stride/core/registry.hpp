@@ -2,8 +2,11 @@
 /// What a plugin library registers: named term types and component types, each with its parameter
 /// schema and a one-line doc. A type T registered with `addTerm<T>` / `addComponent<T>` provides
 ///
-///   static void declare(stride::core::ParameterSchema& schema);   // its parameters
-///   explicit T(stride::core::SetupContext& ctx);                   // its constructor
+///   static Parameters declare(stride::core::ParameterSchema& schema);   // its parameters, as typed keys
+///   T(stride::core::SetupContext& ctx, const Parameters& p);             // its constructor
+///
+/// where `Parameters` is the type's own struct of keys (parameters.hpp). `declare` runs once, when the
+/// library is loaded; the keys it returns are handed to every object of the type.
 #pragma once
 
 #include <stride/core/object.hpp>
@@ -13,6 +16,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace stride::core {
@@ -27,14 +32,26 @@ struct TypeInfo {
   std::string doc;   ///< one line
   ParameterSchema schema;
   std::function<std::unique_ptr<PluginObject>(SetupContext&)> create;
+  bool typed_keys = false;  ///< declared with keys (declare returns them); only then does live() gate changes
 };
 
+/// The struct of keys `T::declare` returns (void for a type declared with the first API, whose constructor
+/// reads parameters by name).
 template <class T>
-concept TermType = std::derived_from<T, Term> && std::constructible_from<T, SetupContext&> &&
-                   requires(ParameterSchema& s) { T::declare(s); };
+using DeclaredKeys = decltype(T::declare(std::declval<ParameterSchema&>()));
+
+/// T can be built from a SetupContext and its keys (or from the context alone when declare returns void).
+template <class T, class Keys = DeclaredKeys<T>>
+inline constexpr bool kBuildable = std::constructible_from<T, SetupContext&, const Keys&>;
 template <class T>
-concept ComponentType = std::derived_from<T, Component> && std::constructible_from<T, SetupContext&> &&
-                        requires(ParameterSchema& s) { T::declare(s); };
+inline constexpr bool kBuildable<T, void> = std::constructible_from<T, SetupContext&>;
+
+template <class T>
+concept PluginType = requires(ParameterSchema& s) { T::declare(s); } && kBuildable<T>;
+template <class T>
+concept TermType = std::derived_from<T, Term> && PluginType<T>;
+template <class T>
+concept ComponentType = std::derived_from<T, Component> && PluginType<T>;
 
 /// Filled by a library's registration function (see STRIDE_PLUGIN in plugin.hpp).
 class PluginRegistry {
@@ -60,8 +77,17 @@ class PluginRegistry {
     t.name = std::move(name);
     t.kind = kind;
     t.doc = std::move(doc);
-    T::declare(t.schema);
-    t.create = [](SetupContext& ctx) -> std::unique_ptr<PluginObject> { return std::make_unique<T>(ctx); };
+    if constexpr (std::is_void_v<DeclaredKeys<T>>) {
+      T::declare(t.schema);
+      t.create = [](SetupContext& ctx) -> std::unique_ptr<PluginObject> { return std::make_unique<T>(ctx); };
+    } else {
+      t.typed_keys = true;
+      auto keys = std::make_shared<const DeclaredKeys<T>>(T::declare(t.schema));
+      t.create = [keys](SetupContext& ctx) -> std::unique_ptr<PluginObject> {
+        return std::make_unique<T>(ctx, *keys);
+      };
+    }
+    t.schema.checkDefaults();
     return t;
   }
   std::vector<TypeInfo> types_;
