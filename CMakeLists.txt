@@ -68,7 +68,6 @@ if(STRIDE_FUZZ)
   # The readers and what they need, nothing else: the rest of those folders is built only when a fuzz
   # target depends on it (no tools, plugins, engines or GoogleTest suites).
   add_subdirectory(framework EXCLUDE_FROM_ALL)
-  add_subdirectory(plugins/collision EXCLUDE_FROM_ALL)
   add_subdirectory(sim/host EXCLUDE_FROM_ALL)
   enable_testing()
   add_subdirectory(tests/fuzz)

@@ -1,8 +1,9 @@
-# The framework is three rooms, each a library; stride::framework is all of them.
-#   model/  URDF loading, kinematic tree, rigid-body algorithms   (Eigen, urdfdom)
-#   hqp/    hierarchy data type, active-set HQP solver, LexLS I/O  (Eigen only)
-#   core/   plugin API, loader, XML hierarchy, Controller          (model, hqp, tinyxml2, spdlog)
-foreach(room model hqp core)
+# The framework is four rooms, each a library; stride::framework is all of them.
+#   model/     URDF loading, kinematic tree, rigid-body algorithms        (Eigen, urdfdom)
+#   hqp/       hierarchy data type, active-set HQP solver, LexLS I/O       (Eigen only)
+#   geometry/  primitive shapes, exact distances, text form of shapes     (Eigen only)
+#   core/      plugin API, loader, XML hierarchy, Controller               (model, hqp, tinyxml2, spdlog)
+foreach(room model hqp geometry core)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()
@@ -10,7 +11,7 @@ endforeach()
 
 add_library(stride_framework INTERFACE)
 add_library(stride::framework ALIAS stride_framework)
-foreach(lib stride_model stride_hqp stride_core)
+foreach(lib stride_model stride_hqp stride_geometry stride_core)
   if(TARGET ${lib})
     target_link_libraries(stride_framework INTERFACE ${lib})
   endif()

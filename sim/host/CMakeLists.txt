@@ -1,6 +1,6 @@
 # stride_sim_host: scenarios, the ode and ideal engines, the host loop; stride-sim.
-if(NOT TARGET stride_core OR NOT TARGET stride_collision_geometry)
-  message(STATUS "sim/host: needs framework/core and plugins/collision's geometry; skipped")
+if(NOT TARGET stride_core OR NOT TARGET stride_geometry)
+  message(STATUS "sim/host: needs framework/core and framework/geometry; skipped")
   return()
 endif()
 find_package(tinyxml2 REQUIRED CONFIG)
@@ -15,7 +15,7 @@ target_include_directories(stride_sim_scenario PUBLIC
   # stride/sim/ode_geometry.hpp (SimGeometry, header only) without linking the ODE world
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../ode/include>)
 target_link_libraries(stride_sim_scenario
-  PUBLIC stride_core Eigen3::Eigen stride_collision_geometry
+  PUBLIC stride_core stride_geometry Eigen3::Eigen
   PRIVATE stride_compile_options tinyxml2::tinyxml2)
 
 if(NOT TARGET stride_sim_ode OR NOT TARGET stride_model)
@@ -59,7 +59,7 @@ target_include_directories(stride_sim_host PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(stride_sim_host
   PUBLIC stride_core stride_model stride_sim_ode Eigen3::Eigen
-  PRIVATE stride_compile_options tinyxml2::tinyxml2 spdlog::spdlog stride_collision_geometry)
+  PRIVATE stride_geometry stride_compile_options tinyxml2::tinyxml2 spdlog::spdlog)
 target_compile_definitions(stride_sim_host PRIVATE
   STRIDE_SIM_PYTHON="${STRIDE_SIM_PYTHON}"
   STRIDE_SIM_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plots/plot_run.py")

@@ -1,19 +1,19 @@
-# Collision avoidance (plugins/collision): distances against brute-force sampling, the damper in closed form,
-# rows against finite differences on the HRP-2 model (label controller); the plugin through the Controller,
+# Collision avoidance (plugins/collision): the damper in closed form, rows against finite differences on the
+# HRP-2 model (label controller); the plugin through the Controller,
 # its error messages and an out-of-tree build of the family loaded by the already-built stride-sim (label
 # plugins).
-if(NOT TARGET stride_collision_geometry)
+if(NOT TARGET stride_collision_rows OR NOT TARGET stride_geometry)
   return()
 endif()
-add_executable(test_collision_geometry test_distance.cpp test_damper.cpp test_rows.cpp)
-target_link_libraries(test_collision_geometry PRIVATE stride_collision_geometry stride_model GTest::gtest_main
+add_executable(test_collision_rows test_damper.cpp test_rows.cpp)
+target_link_libraries(test_collision_rows PRIVATE stride_collision_rows stride_geometry stride_model GTest::gtest_main
   stride_compile_options)
-target_compile_definitions(test_collision_geometry PRIVATE STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
-gtest_discover_tests(test_collision_geometry PROPERTIES LABELS controller DISCOVERY_TIMEOUT 30)
+target_compile_definitions(test_collision_rows PRIVATE STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
+gtest_discover_tests(test_collision_rows PROPERTIES LABELS controller DISCOVERY_TIMEOUT 30)
 
 if(TARGET stride_collision AND TARGET stride_core)
   add_executable(test_collision_plugin test_plugin.cpp)
-  target_link_libraries(test_collision_plugin PRIVATE stride_core stride_model stride_collision_geometry
+  target_link_libraries(test_collision_plugin PRIVATE stride_core stride_model stride_geometry stride_collision_rows
     stride_test_allocation_counter GTest::gtest_main stride_compile_options)
   target_compile_definitions(test_collision_plugin PRIVATE
     STRIDE_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"

@@ -3,12 +3,12 @@
 // command respects every active damper row (recomputed here from the library), rows are infinite out of
 // the influence zone, and bad input gives errors naming the file, the line and the element.
 #include <stride/collision/damper.hpp>
-#include <stride/collision/distance.hpp>
 #include <stride/collision/distance_rows.hpp>
-#include <stride/collision/shape_text.hpp>
 #include <stride/core/controller.hpp>
 #include <stride/core/errors.hpp>
 #include <stride/core/robot_model.hpp>
+#include <stride/geometry/distance.hpp>
+#include <stride/geometry/shape_text.hpp>
 #include <stride/model/all.hpp>
 #include <stride/testing/allocation_counter.hpp>
 
@@ -22,6 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 namespace sc = stride::core;
 using namespace stride::collision;
+using namespace stride::geometry;
 
 const char* kForearm = "RARM_LINK3 capsule 0 0 -0.04  0 0 -0.21  0.04";
 

@@ -2,8 +2,8 @@
 //  - g q̈ + β is the second derivative of nᵀ (p_b − p_a) for body-fixed points and a frozen normal;
 //  - g v is the rate of the true distance between a capsule on the forearm and a box on the chest, and
 //    between the forearm and a world-fixed pole (envelope theorem).
-#include <stride/collision/distance.hpp>
 #include <stride/collision/distance_rows.hpp>
+#include <stride/geometry/distance.hpp>
 #include <stride/model/all.hpp>
 
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 namespace {
 
 using namespace stride::collision;
+using namespace stride::geometry;
 using Eigen::Vector3d;
 
 struct Fixture {

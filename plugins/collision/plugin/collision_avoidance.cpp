@@ -3,8 +3,8 @@
 #include "collision_model.hpp"
 
 #include <stride/collision/damper.hpp>
-#include <stride/collision/distance.hpp>
-#include <stride/collision/shape_text.hpp>
+#include <stride/geometry/distance.hpp>
+#include <stride/geometry/shape_text.hpp>
 
 #include <limits>
 #include <stdexcept>
@@ -56,19 +56,19 @@ class CollisionAvoidance final : public core::Term {
       }
       return idx;
     };
-    for (const std::string& entry : splitList(*ctx.param<std::string>("pairs"), " \t\n;")) {
-      const auto sides = splitList(entry, ":");
+    for (const std::string& entry : geometry::splitList(*ctx.param<std::string>("pairs"), " \t\n;")) {
+      const auto sides = geometry::splitList(entry, ":");
       if (sides.size() != 2 || entry.find(':') != entry.rfind(':'))
         ctx.fail("parameter 'pairs': '" + entry + "': expected 'A1,A2:B1,B2' (links before and after one ':')");
-      for (const std::string& la : splitList(sides[0], ","))
-        for (const std::string& lb : splitList(sides[1], ","))
+      for (const std::string& la : geometry::splitList(sides[0], ","))
+        for (const std::string& lb : geometry::splitList(sides[1], ","))
           for (int a : shapesOf(la, "pairs"))
             for (int b : shapesOf(lb, "pairs")) {
               if (a == b) ctx.fail("parameter 'pairs': '" + entry + "' pairs link '" + la + "' with itself");
               pairs_.push_back({a, b, -1});
             }
     }
-    for (const std::string& link : splitList(*ctx.param<std::string>("obstacle_links"), " \t\n,;"))
+    for (const std::string& link : geometry::splitList(*ctx.param<std::string>("obstacle_links"), " \t\n,;"))
       for (int a : shapesOf(link, "obstacle_links"))
         for (int k = 0; k < model_.maxObstacles(); ++k) pairs_.push_back({a, -1, k});
     if (pairs_.empty()) ctx.fail("no pair: set 'pairs' and/or 'obstacle_links' (and max_obstacles > 0 on the component)");
@@ -101,10 +101,10 @@ class CollisionAvoidance final : public core::Term {
       lb[r] = -kInf;
       dist[r] = kInf;
       if (p.obstacle >= static_cast<int>(obstacles.size())) continue;  // empty obstacle slot
-      const Shape& sa = shapes[static_cast<std::size_t>(p.a)].world;
-      const Shape& sb = p.obstacle >= 0 ? obstacles[static_cast<std::size_t>(p.obstacle)]
+      const geometry::Shape& sa = shapes[static_cast<std::size_t>(p.a)].world;
+      const geometry::Shape& sb = p.obstacle >= 0 ? obstacles[static_cast<std::size_t>(p.obstacle)]
                                         : shapes[static_cast<std::size_t>(p.b)].world;
-      const Distance d = distance(sa, sb);
+      const geometry::Distance d = geometry::distance(sa, sb);
       dist[r] = d.distance;
       if (d.distance >= settings_.influence) continue;  // no constraint: the row stays, with infinite bounds
       const PointAttachment at_a = model_.attachment(p.a);

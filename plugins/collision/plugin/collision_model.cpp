@@ -1,6 +1,8 @@
 // Component `collision_model` (see collision_model.hpp).
 #include "collision_model.hpp"
 
+#include <stride/geometry/shape_text.hpp>
+
 #include <stdexcept>
 
 namespace stride::collision::plugin {
@@ -21,15 +23,15 @@ CollisionModel::CollisionModel(core::SetupContext& ctx)
       obstacles_text_(ctx.param<std::string>("obstacles")),
       max_obstacles_(ctx.param<int>("max_obstacles")) {
   if (*max_obstacles_ < 0) ctx.fail("max_obstacles must be >= 0, got " + std::to_string(*max_obstacles_));
-  std::vector<NamedShape> parsed;
+  std::vector<geometry::NamedShape> parsed;
   try {
-    parsed = parseShapes(*shapes_text_, true);
+    parsed = geometry::parseShapes(*shapes_text_, true);
   } catch (const std::invalid_argument& e) {
     ctx.fail(std::string("parameter 'shapes': ") + e.what());
   }
   if (parsed.empty()) ctx.fail("parameter 'shapes' lists no shape");
   const auto& model = robot_.model();
-  for (const NamedShape& n : parsed) {
+  for (const geometry::NamedShape& n : parsed) {
     if (!model.hasFrame(n.link)) {
       std::string links;
       for (const auto& f : model.frames) links += (links.empty() ? "" : ", ") + f.name;
@@ -52,9 +54,9 @@ CollisionModel::CollisionModel(core::SetupContext& ctx)
 }
 
 void CollisionModel::setObstacles(const std::string& text) {
-  std::vector<NamedShape> parsed;
+  std::vector<geometry::NamedShape> parsed;
   try {
-    parsed = parseShapes(text, false);
+    parsed = geometry::parseShapes(text, false);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("parameter 'obstacles': ") + e.what());
   }
@@ -95,7 +97,7 @@ void CollisionModel::update(const core::CycleInput&) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = d.frame_rotation[f];
     T.translation() = d.frame_translation[f];
-    s.world = transformed(s.local, T);
+    s.world = geometry::transformed(s.local, T);
   }
 }
 

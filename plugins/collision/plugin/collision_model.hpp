@@ -3,9 +3,9 @@
 // placed in the world every cycle.
 
 #include <stride/collision/distance_rows.hpp>
-#include <stride/collision/shape_text.hpp>
 #include <stride/core/plugin.hpp>
 #include <stride/core/robot_model.hpp>
+#include <stride/geometry/shapes.hpp>
 
 #include <string>
 #include <vector>
@@ -16,8 +16,8 @@ namespace stride::collision::plugin {
 struct RobotShape {
   std::string link;
   stride::FrameIndex frame = 0;
-  Shape local;
-  Shape world;
+  geometry::Shape local;
+  geometry::Shape world;
   std::string text;
 };
 
@@ -31,7 +31,7 @@ class CollisionModel final : public core::Component {
   /// Indices into robotShapes() of the shapes of `link` (empty when it has none).
   std::vector<int> shapesOfLink(const std::string& link) const;
   /// The obstacles now (world frame), at most maxObstacles().
-  const std::vector<Shape>& obstacles() const { return obstacles_; }
+  const std::vector<geometry::Shape>& obstacles() const { return obstacles_; }
   int maxObstacles() const { return *max_obstacles_; }
   /// Where shape i's points are attached this cycle (Jacobian, bias and origin of its link frame).
   PointAttachment attachment(int i) const;
@@ -46,7 +46,7 @@ class CollisionModel final : public core::Component {
   core::Param<std::string> shapes_text_, obstacles_text_;
   core::Param<int> max_obstacles_;
   std::vector<RobotShape> shapes_;
-  std::vector<Shape> obstacles_;
+  std::vector<geometry::Shape> obstacles_;
 };
 
 }  // namespace stride::collision::plugin

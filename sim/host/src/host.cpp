@@ -229,7 +229,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   for (const auto& p : sc.pushes) engine->addPush(p);
   for (const auto& o : sc.obstacles) engine->addObstacle(o);
   engine->reset(state.q, state.v);
-  std::vector<collision::Shape> obstacle_shapes;
+  std::vector<geometry::Shape> obstacle_shapes;
   for (const auto& o : sc.obstacles) obstacle_shapes.push_back(toShape(o));
   std::vector<SimGeometry> robot_geometry;
 

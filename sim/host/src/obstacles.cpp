@@ -1,8 +1,8 @@
 // Static obstacles of a scenario (see obstacles.hpp).
 #include "obstacles.hpp"
 
-#include <stride/collision/distance.hpp>
-#include <stride/collision/shape_text.hpp>
+#include <stride/geometry/distance.hpp>
+#include <stride/geometry/shape_text.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -21,20 +21,20 @@ SimGeometry capsuleGeometry(const Eigen::Vector3d& a, const Eigen::Vector3d& b, 
   return g;
 }
 
-collision::Shape toShape(const SimGeometry& g) {
-  collision::Shape s;
+geometry::Shape toShape(const SimGeometry& g) {
+  geometry::Shape s;
   switch (g.kind) {
     case SimGeometry::Kind::Sphere:
-      s.kind = collision::ShapeKind::Sphere;
+      s.kind = geometry::ShapeKind::Sphere;
       s.sphere = {g.pose.translation(), g.size.x()};
       break;
     case SimGeometry::Kind::Box:
-      s.kind = collision::ShapeKind::Box;
+      s.kind = geometry::ShapeKind::Box;
       s.box = {g.pose, 0.5 * g.size};
       break;
     case SimGeometry::Kind::Cylinder:
     case SimGeometry::Kind::Capsule: {
-      s.kind = collision::ShapeKind::Capsule;
+      s.kind = geometry::ShapeKind::Capsule;
       const Eigen::Vector3d half = 0.5 * g.size.y() * g.pose.linear().col(2);
       s.capsule = {g.pose.translation() - half, g.pose.translation() + half, g.size.x()};
       break;
@@ -45,11 +45,11 @@ collision::Shape toShape(const SimGeometry& g) {
 
 std::string obstaclesText(const std::vector<SimGeometry>& obstacles) {
   std::string text;
-  for (const auto& o : obstacles) text += (text.empty() ? "" : "; ") + collision::formatShape(toShape(o));
+  for (const auto& o : obstacles) text += (text.empty() ? "" : "; ") + geometry::formatShape(toShape(o));
   return text;
 }
 
-std::string obstacleJson(const collision::Shape& s) {
+std::string obstacleJson(const geometry::Shape& s) {
   auto v3 = [](const Eigen::Vector3d& v) {
     char b[128];
     std::snprintf(b, sizeof b, "[%.9g, %.9g, %.9g]", v.x(), v.y(), v.z());
@@ -61,12 +61,12 @@ std::string obstacleJson(const collision::Shape& s) {
     return std::string(b);
   };
   switch (s.kind) {
-    case collision::ShapeKind::Sphere:
+    case geometry::ShapeKind::Sphere:
       return "{\"kind\": \"sphere\", \"center\": " + v3(s.sphere.center) + ", \"radius\": " + num(s.sphere.radius) + "}";
-    case collision::ShapeKind::Capsule:
+    case geometry::ShapeKind::Capsule:
       return "{\"kind\": \"capsule\", \"a\": " + v3(s.capsule.a) + ", \"b\": " + v3(s.capsule.b) +
              ", \"radius\": " + num(s.capsule.radius) + "}";
-    case collision::ShapeKind::Box: {
+    case geometry::ShapeKind::Box: {
       const Eigen::Matrix3d& R = s.box.pose.linear();
       return "{\"kind\": \"box\", \"center\": " + v3(s.box.pose.translation()) + ", \"size\": " + v3(2.0 * s.box.half) +
              ", \"yaw\": " + num(std::atan2(R(1, 0), R(0, 0))) + "}";
@@ -75,13 +75,13 @@ std::string obstacleJson(const collision::Shape& s) {
   return "{}";
 }
 
-double robotObstacleDistance(const std::vector<SimGeometry>& robot, const std::vector<collision::Shape>& obstacles,
+double robotObstacleDistance(const std::vector<SimGeometry>& robot, const std::vector<geometry::Shape>& obstacles,
                              std::string& link) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& g : robot) {
-    const collision::Shape s = toShape(g);
+    const geometry::Shape s = toShape(g);
     for (const auto& o : obstacles) {
-      const double d = collision::distance(s, o).distance;
+      const double d = geometry::distance(s, o).distance;
       if (d < best) {
         best = d;
         link = g.link;

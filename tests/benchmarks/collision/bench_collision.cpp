@@ -4,8 +4,8 @@
 //    the self-collision term (20 rows: right arm against trunk and right leg) on or off, and with the
 //    obstacle term on and a pole next to the right arm (56 rows, 14 of them near the pole).
 // Counters: µs per cycle of the assembly (where the terms fill their rows) and of the solve.
-#include <stride/collision/distance.hpp>
 #include <stride/core/controller.hpp>
+#include <stride/geometry/distance.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -13,7 +13,7 @@
 
 namespace {
 
-using namespace stride::collision;
+using namespace stride::geometry;
 
 Shape shape(ShapeKind kind, const Eigen::Vector3d& at) {
   Shape s;

@@ -91,7 +91,7 @@ struct Scenario {
   std::vector<Push> pushes;             ///< sorted by time (stable)
   /// Static obstacles (<obstacles>): world-fixed spheres, capsules and boxes, created in the engine's world
   /// (ODE: static geometries the robot collides with) and measured against the robot every cycle. Their
-  /// text form (stride/collision/shape_text.hpp) is given to the controller at t = 0 through a timeline
+  /// text form (stride/geometry/shape_text.hpp) is given to the controller at t = 0 through a timeline
   /// entry on `obstacles_target` ("object.parameter"; empty: not given).
   std::vector<SimGeometry> obstacles;
   std::string obstacles_target = "collision.obstacles";

@@ -1,12 +1,12 @@
 // Exact signed distances between spheres, capsules and boxes (see distance.hpp for the methods).
-#include <stride/collision/distance.hpp>
+#include <stride/geometry/distance.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
-namespace stride::collision {
+namespace stride::geometry {
 namespace {
 
 using Eigen::Vector3d;
@@ -161,24 +161,6 @@ Distance segmentBox(const Vector3d& p0, const Vector3d& p1, double r, const Box&
 
 }  // namespace
 
-const char* toString(ShapeKind kind) {
-  switch (kind) {
-    case ShapeKind::Sphere: return "sphere";
-    case ShapeKind::Capsule: return "capsule";
-    case ShapeKind::Box: return "box";
-  }
-  return "?";
-}
-
-Shape transformed(const Shape& shape, const Eigen::Isometry3d& T) {
-  Shape out = shape;
-  out.sphere.center = T * shape.sphere.center;
-  out.capsule.a = T * shape.capsule.a;
-  out.capsule.b = T * shape.capsule.b;
-  out.box.pose = T * shape.box.pose;
-  return out;
-}
-
 void closestSegmentParameters(const Vector3d& p0, const Vector3d& p1, const Vector3d& q0, const Vector3d& q1,
                               double& s, double& t) {
   // Minimise ‖r + s d1 − t d2‖², r = p0 − q0: normal equations [a −b; −b e] [s; t] = [−c; f], clamped.
@@ -325,4 +307,4 @@ double signedDistance(const Shape& s, const Vector3d& x) {
   return 0.0;
 }
 
-}  // namespace stride::collision
+}  // namespace stride::geometry

@@ -26,9 +26,9 @@
 /// Degenerate normals (coincident centres, a point on a segment) are resolved deterministically
 /// (a direction perpendicular to the segment, else +z). Allocation-free.
 
-#include <stride/collision/shapes.hpp>
+#include <stride/geometry/shapes.hpp>
 
-namespace stride::collision {
+namespace stride::geometry {
 
 /// Result of a distance query between shape A and shape B (see the file comment).
 struct Distance {
@@ -62,4 +62,4 @@ Distance distance(const Shape& a, const Shape& b);
 /// Signed distance of point x to shape s (negative inside; exact for every kind).
 double signedDistance(const Shape& s, const Eigen::Vector3d& x);
 
-}  // namespace stride::collision
+}  // namespace stride::geometry

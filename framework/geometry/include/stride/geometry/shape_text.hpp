@@ -10,13 +10,13 @@
 /// Robot shapes are prefixed by the name of the link (a URDF link, fixed links included) whose frame
 /// the numbers are expressed in: `RARM_LINK3 capsule 0 0 -0.04  0 0 -0.21  0.04`.
 
-#include <stride/collision/shapes.hpp>
+#include <stride/geometry/shapes.hpp>
 
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace stride::collision {
+namespace stride::geometry {
 
 /// A shape attached to a link (link empty: a world-fixed shape), and the entry's text for messages.
 struct NamedShape {
@@ -36,4 +36,4 @@ std::vector<std::string> splitList(std::string_view text, std::string_view separ
 /// The text of one shape (the form parseShapes reads back, without a link; full precision).
 std::string formatShape(const Shape& shape);
 
-}  // namespace stride::collision
+}  // namespace stride::geometry

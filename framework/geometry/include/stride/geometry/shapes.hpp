@@ -1,12 +1,12 @@
 #pragma once
 /// \file
-/// Primitive convex shapes of the collision model: spheres, capsules (segments swept by a sphere) and
-/// boxes. All coordinates in one frame (the world, or a link frame before placement). Units m.
+/// Primitive convex shapes: spheres, capsules (segments swept by a sphere) and boxes. All coordinates in
+/// one frame (the world, or a link frame before placement). Units m.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace stride::collision {
+namespace stride::geometry {
 
 /// Ball of radius `radius` (> 0) about `center`.
 struct Sphere {
@@ -45,4 +45,4 @@ struct Shape {
 /// `shape` expressed in another frame: every point x becomes T x.
 Shape transformed(const Shape& shape, const Eigen::Isometry3d& T);
 
-}  // namespace stride::collision
+}  // namespace stride::geometry

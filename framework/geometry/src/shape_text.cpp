@@ -1,5 +1,5 @@
 // Text form of shapes (see shape_text.hpp).
-#include <stride/collision/shape_text.hpp>
+#include <stride/geometry/shape_text.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace stride::collision {
+namespace stride::geometry {
 
 std::vector<std::string> splitList(std::string_view text, std::string_view separators) {
   std::vector<std::string> out;
@@ -143,4 +143,4 @@ std::string formatShape(const Shape& s) {
   return o.str();
 }
 
-}  // namespace stride::collision
+}  // namespace stride::geometry

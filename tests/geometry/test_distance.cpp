@@ -1,8 +1,8 @@
 // Exact primitive distances against brute-force sampling: for random poses of each pair of kinds, the
 // distance is ≤ the smallest sampled one (samples are feasible points) and ≥ it minus the sampling
 // resolution; witness points lie on the surfaces and point_b − point_a = d · normal.
-#include <stride/collision/distance.hpp>
-#include <stride/collision/shape_text.hpp>
+#include <stride/geometry/distance.hpp>
+#include <stride/geometry/shape_text.hpp>
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 
 namespace {
 
-using namespace stride::collision;
+using namespace stride::geometry;
 using Eigen::Vector3d;
 
 std::mt19937 rng(7);
@@ -149,16 +149,16 @@ void checkPair(ShapeKind ka, ShapeKind kb, int trials) {
   EXPECT_GT(separated, trials / 10) << "too few separated cases";
 }
 
-TEST(CollisionDistance, SphereSphere) { checkPair(ShapeKind::Sphere, ShapeKind::Sphere, 200); }
-TEST(CollisionDistance, SphereCapsule) { checkPair(ShapeKind::Sphere, ShapeKind::Capsule, 100); }
-TEST(CollisionDistance, CapsuleSphere) { checkPair(ShapeKind::Capsule, ShapeKind::Sphere, 100); }
-TEST(CollisionDistance, CapsuleCapsule) { checkPair(ShapeKind::Capsule, ShapeKind::Capsule, 30); }
-TEST(CollisionDistance, SphereBox) { checkPair(ShapeKind::Sphere, ShapeKind::Box, 200); }
-TEST(CollisionDistance, CapsuleBox) { checkPair(ShapeKind::Capsule, ShapeKind::Box, 100); }
-TEST(CollisionDistance, BoxCapsule) { checkPair(ShapeKind::Box, ShapeKind::Capsule, 20); }
-TEST(CollisionDistance, BoxBox) { checkPair(ShapeKind::Box, ShapeKind::Box, 40); }
+TEST(GeometryDistance, SphereSphere) { checkPair(ShapeKind::Sphere, ShapeKind::Sphere, 200); }
+TEST(GeometryDistance, SphereCapsule) { checkPair(ShapeKind::Sphere, ShapeKind::Capsule, 100); }
+TEST(GeometryDistance, CapsuleSphere) { checkPair(ShapeKind::Capsule, ShapeKind::Sphere, 100); }
+TEST(GeometryDistance, CapsuleCapsule) { checkPair(ShapeKind::Capsule, ShapeKind::Capsule, 30); }
+TEST(GeometryDistance, SphereBox) { checkPair(ShapeKind::Sphere, ShapeKind::Box, 200); }
+TEST(GeometryDistance, CapsuleBox) { checkPair(ShapeKind::Capsule, ShapeKind::Box, 100); }
+TEST(GeometryDistance, BoxCapsule) { checkPair(ShapeKind::Box, ShapeKind::Capsule, 20); }
+TEST(GeometryDistance, BoxBox) { checkPair(ShapeKind::Box, ShapeKind::Box, 40); }
 
-TEST(CollisionDistance, ClosedForms) {
+TEST(GeometryDistance, ClosedForms) {
   // Two parallel capsules 0.5 apart, radii 0.1 and 0.05: d = 0.35 along +y.
   const Capsule a{Vector3d(0, 0, 0), Vector3d(1, 0, 0), 0.1}, b{Vector3d(0.2, 0.5, 0), Vector3d(2, 0.5, 0), 0.05};
   const Distance d = distance(a, b);
@@ -174,7 +174,7 @@ TEST(CollisionDistance, ClosedForms) {
   EXPECT_NEAR(f.distance, -0.4 - 0.05, 1e-12);
 }
 
-TEST(CollisionShapeText, ParsesAndReportsErrors) {
+TEST(GeometryShapeText, ParsesAndReportsErrors) {
   const auto shapes = parseShapes("A sphere 0 0 0 0.1; B capsule 0 0 0 0 0 1 0.05\nC box 0 0 0 0 0 1.5707963267948966 1 2 3", true);
   ASSERT_EQ(shapes.size(), 3u);
   EXPECT_EQ(shapes[2].link, "C");
