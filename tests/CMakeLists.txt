@@ -1,5 +1,6 @@
 # Tests mirror the source folders. Each registers its ctest tests with a label:
-#   dynamics (model), hqp (solver), plugins (core and plugins), controller, scenario (sim).
+#   dynamics (model), hqp (solver), geometry (shapes and distances), plugins (core and plugins), controller,
+#   scenario (sim), architecture (the house rules on the include graph).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # Test support libraries first: the rooms below link them.
