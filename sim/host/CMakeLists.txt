@@ -52,6 +52,19 @@ add_library(stride_sim_host SHARED
   src/recovery.cpp
   src/support.cpp
   src/timeline.cpp
+  src/host_setup.cpp
+  src/measure.cpp
+  src/host_columns.cpp
+  src/support_tracker.cpp
+  src/footstep_plan.cpp
+  src/recovery_tracker.cpp
+  src/hand_tracker.cpp
+  src/fall_detector.cpp
+  src/cycle_stats.cpp
+  src/drift.cpp
+  src/obstacle_tracker.cpp
+  src/host_trackers.cpp
+  src/summary_json.cpp
   src/host.cpp)
 add_library(stride::sim_host ALIAS stride_sim_host)
 target_include_directories(stride_sim_host PUBLIC

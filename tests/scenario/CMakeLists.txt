@@ -10,8 +10,8 @@ endif()
 option(STRIDE_SCENARIO_FULL "Register the full-length scenario runs (label scenario_full)" OFF)
 
 add_executable(stride_test_scenario test_scenario_parse.cpp test_scenario_obstacles.cpp test_impact.cpp test_host.cpp
-  test_overrides.cpp test_recovery.cpp test_perturbed_sensing.cpp)
-# The recovery monitor and the polygon helpers are the host's own (sim/host/src), tested directly.
+  test_overrides.cpp test_recovery.cpp test_perturbed_sensing.cpp test_trackers.cpp)
+# The recovery monitor, the trackers and the polygon helpers are the host's own (sim/host/src), tested directly.
 target_include_directories(stride_test_scenario PRIVATE ${PROJECT_SOURCE_DIR}/sim/host/src)
 target_link_libraries(stride_test_scenario PRIVATE stride_sim_host stride_model stride_compile_options GTest::gtest_main)
 target_compile_definitions(stride_test_scenario PRIVATE

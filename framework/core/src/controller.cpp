@@ -477,12 +477,12 @@ Eigen::Ref<const Eigen::VectorXd> Controller::value(std::string_view name) const
 Eigen::Ref<const Eigen::VectorXd> Controller::command() const { return impl_->command.head(impl_->h.n); }
 
 namespace {
-Eigen::Ref<const Eigen::VectorXd> findSignal(const std::deque<NamedVector>& signals, std::string_view q, bool output) {
+const NamedVector& findSignal(const std::deque<NamedVector>& signals, std::string_view q, bool output) {
   std::string names;
   for (const auto& s : signals) {
     if (s.output != output) continue;
     const std::string full = s.owner + "." + s.name;
-    if (full == q) return s.data.head(s.size);
+    if (full == q) return s;
     names += (names.empty() ? "" : ", ") + full;
   }
   unknownName(output ? "output" : "signal", q, names.empty() ? "(none)" : names);
@@ -490,10 +490,15 @@ Eigen::Ref<const Eigen::VectorXd> findSignal(const std::deque<NamedVector>& sign
 }  // namespace
 
 Eigen::Ref<const Eigen::VectorXd> Controller::output(std::string_view q) const {
-  return findSignal(impl_->signals, q, true);
+  const NamedVector& s = findSignal(impl_->signals, q, true);
+  return s.data.head(s.size);
 }
 Eigen::Ref<const Eigen::VectorXd> Controller::signal(std::string_view q) const {
-  return findSignal(impl_->signals, q, false);
+  const NamedVector& s = findSignal(impl_->signals, q, false);
+  return s.data.head(s.size);
+}
+const NamedVector& Controller::namedVector(std::string_view q, bool output) const {
+  return findSignal(impl_->signals, q, output);
 }
 
 // ---- run-time changes ---------------------------------------------------------------------------------------

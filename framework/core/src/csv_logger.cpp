@@ -2,8 +2,8 @@
 
 #include <stride/core/errors.hpp>
 
+#include <algorithm>
 #include <cerrno>
-#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -12,7 +12,7 @@ namespace stride::core {
 CsvLogger::CsvLogger(const std::string& path) : path_(path) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw Error(Location{path, 0, ""}, std::string("cannot open the log file: ") + std::strerror(errno));
-  columns_.push_back("time");
+  columns_.add("time", "s", [this] { return time_; }, ColumnFormat::Exact);
 }
 
 CsvLogger::~CsvLogger() {
@@ -21,41 +21,30 @@ CsvLogger::~CsvLogger() {
 
 void CsvLogger::declare(int id, const NamedVector& s) {
   const auto i = static_cast<std::size_t>(id);
-  if (first_.size() <= i) first_.resize(i + 1, -1), max_.resize(i + 1, 0);
-  first_[i] = static_cast<int>(columns_.size());
-  max_[i] = static_cast<int>(s.data.size());
-  for (int k = 0; k < max_[i]; ++k) {
-    std::string column = s.owner;
-    column.append(".").append(s.name);
-    if (max_[i] > 1) column.append("[").append(std::to_string(k)).append("]");
-    columns_.push_back(std::move(column));
-  }
-  row_.assign(columns_.size(), std::numeric_limits<double>::quiet_NaN());
+  if (value_.size() <= i) value_.resize(i + 1);
+  const int n = static_cast<int>(s.data.size());
+  const std::string name = s.owner + "." + s.name;
+  std::vector<std::string> cells;
+  for (int k = 0; k < n; ++k) cells.push_back(n > 1 ? name + "[" + std::to_string(k) + "]" : name);
+  if (n == 0) return;  // no column
+  value_[i] = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+  columns_.add(ColumnSpec{name, s.unit, std::move(cells), ColumnFormat::Exact, false},
+               [this, i](std::span<double> out) { std::copy(value_[i].begin(), value_[i].end(), out.begin()); });
 }
 
 void CsvLogger::beginCycle(double time) {
-  if (!header_written_) {
-    for (std::size_t c = 0; c < columns_.size(); ++c) std::fprintf(file_, "%s%s", c ? "," : "", columns_[c].c_str());
-    std::fputc('\n', file_);
-    header_written_ = true;
-  }
-  std::fill(row_.begin(), row_.end(), std::numeric_limits<double>::quiet_NaN());
-  row_[0] = time;
+  if (!columns_.headerWritten()) columns_.writeHeader(file_);
+  for (auto& v : value_) v.setConstant(std::numeric_limits<double>::quiet_NaN());
+  time_ = time;
 }
 
 void CsvLogger::record(int id, const Eigen::Ref<const Eigen::VectorXd>& value) {
   const auto i = static_cast<std::size_t>(id);
-  if (i >= first_.size() || first_[i] < 0) return;
-  const int n = std::min(static_cast<int>(value.size()), max_[i]);
-  for (int k = 0; k < n; ++k) row_[static_cast<std::size_t>(first_[i] + k)] = value[k];
+  if (i >= value_.size()) return;
+  const auto n = std::min(value.size(), value_[i].size());
+  value_[i].head(n) = value.head(n);
 }
 
-void CsvLogger::endCycle() {
-  for (std::size_t c = 0; c < row_.size(); ++c) {
-    if (c) std::fputc(',', file_);
-    if (!std::isnan(row_[c])) std::fprintf(file_, "%.17g", row_[c]);
-  }
-  std::fputc('\n', file_);
-}
+void CsvLogger::endCycle() { columns_.writeRow(file_); }
 
 }  // namespace stride::core

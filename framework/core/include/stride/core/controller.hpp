@@ -159,6 +159,9 @@ class Controller {
   Eigen::Ref<const Eigen::VectorXd> output(std::string_view qualified_name) const;
   /// Signal `object.name` (including every term's `residual`).
   Eigen::Ref<const Eigen::VectorXd> signal(std::string_view qualified_name) const;
+  /// The signal (`output` false) or output `object.name` itself, at a stable address for the controller's
+  /// life: what a log reads every cycle without looking it up (core::addSignal). Throws like signal().
+  const NamedVector& namedVector(std::string_view qualified_name, bool output = false) const;
 
   /// Changes a parameter of a term or component between cycles (type-checked; frames checked against the
   /// robot). Throws ConfigError (UnknownName, UnknownParameter, WrongType, UnknownFrame).

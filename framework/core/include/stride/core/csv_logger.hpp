@@ -1,10 +1,12 @@
 /// \file
 /// A Logger that writes every signal of every cycle to one CSV file, for plotting (numpy, pandas, a
 /// spreadsheet). One row per cycle: `time`, then one column per element of each signal,
-/// `<object>.<signal>[i]` for i below the signal's maximum size; an element beyond this cycle's size is
-/// left empty. Every term's `residual` is among the signals.
+/// `<object>.<signal>[i]` for i below the signal's maximum size (`<object>.<signal>` for a size of 1); an
+/// element beyond this cycle's size is left empty. Every term's `residual` is among the signals. The columns
+/// are entries of a ColumnRegistry (stride/core/log_columns.hpp), one per signal.
 #pragma once
 
+#include <stride/core/log_columns.hpp>
 #include <stride/core/signals.hpp>
 
 #include <cstdio>
@@ -21,6 +23,7 @@ class CsvLogger final : public Logger {
   CsvLogger(const CsvLogger&) = delete;
   CsvLogger& operator=(const CsvLogger&) = delete;
 
+  /// Declares the signal's columns (before the first cycle; std::invalid_argument for a name declared twice).
   void declare(int id, const NamedVector& signal) override;
   void beginCycle(double time) override;
   void record(int id, const Eigen::Ref<const Eigen::VectorXd>& value) override;
@@ -29,10 +32,9 @@ class CsvLogger final : public Logger {
  private:
   std::FILE* file_ = nullptr;
   std::string path_;
-  std::vector<std::string> columns_;  // header, filled by declare()
-  std::vector<int> first_, max_;      // per signal id: first column, max size
-  std::vector<double> row_;           // this cycle's values (NaN = empty)
-  bool header_written_ = false;
+  ColumnRegistry columns_;
+  double time_ = 0;                     // this cycle's time [s]
+  std::vector<Eigen::VectorXd> value_;  // per signal id: this cycle's value, NaN = empty (size 0: not declared)
 };
 
 }  // namespace stride::core

@@ -1,0 +1,83 @@
+#pragma once
+// Per-cycle statistics of the controller: the command's sanity, the cycle and solver statuses, the level
+// violations, the computing times (for summary.json), and the once-a-second progress line.
+#include <stride/sim/host.hpp>
+
+#include <stride/core/controller.hpp>
+
+#include <chrono>
+#include <vector>
+
+namespace stride::sim::detail {
+
+/// Is the command finite, and how close are the torques to the joints' effort limits.
+class CommandCheck {
+ public:
+  /// Cycle with `qdd` (nv) and `tau` (nj) against the URDF's effort limits; returns whether both are finite.
+  bool cycle(const Model& model, const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau);
+  long nonFinite() const { return non_finite_; }            ///< cycles with a non-finite command
+  double maxTorqueRatio() const { return max_ratio_; }      ///< max |τ_j| / limit_j over the run
+
+ private:
+  long non_finite_ = 0;
+  double max_ratio_ = 0;
+};
+
+/// Per level of the hierarchy: the squared norm of this cycle's violation, and the cycles it was not met.
+class LevelViolations {
+ public:
+  /// ‖v_k‖² above this: the level was not met in that cycle.
+  static constexpr double kTolerance = 1e-6;
+  explicit LevelViolations(std::size_t levels) : now_(levels, 0.0), violated_(levels, 0) {}
+  /// Reads the last solve (0 for a level the solver did not see).
+  void cycle(const core::Controller& c);
+  const std::vector<double>& now() const { return now_; }       ///< ‖v_k‖² per level
+  const std::vector<long>& violated() const { return violated_; }  ///< cycles above kTolerance per level
+
+ private:
+  std::vector<double> now_;
+  std::vector<long> violated_;
+};
+
+/// Statuses, iterations and times of every cycle; warns about each cycle over budget or not Solved.
+class CycleStats {
+ public:
+  explicit CycleStats(long cycles);
+  void cycle(const core::CycleResult& r, double t);
+  /// Fills the timing, iteration and over-budget fields of `sum`.
+  void summarize(RunSummary& sum) const;
+  const long* status() const { return status_; }         ///< per core::CycleStatus
+  const long* solverStatus() const { return solver_; }   ///< per hqp::SolveStatus
+  long heldCycles() const { return held_; }              ///< Solved with rows held by the anti-cycling rule
+
+ private:
+  std::vector<double> cycle_ms_, solve_ms_, model_ms_, assembly_ms_, post_ms_;
+  std::vector<int> iterations_;
+  double slowest_ms_ = -1;
+  long slowest_ = -1;
+  double slowest_time_ = -1;
+  int slowest_iterations_ = 0;
+  const char* slowest_status_ = "";
+  long status_[3] = {0, 0, 0}, solver_[4] = {0, 0, 0, 0}, held_ = 0, over_budget_ = 0;
+};
+
+/// Once per simulated second: real-time factor, solve times, iterations and the status counts so far.
+class Progress {
+ public:
+  using Clock = std::chrono::steady_clock;
+  explicit Progress(double period) : period_(period), start_(Clock::now()) {}
+  /// After the cycle at step k (time k·period).
+  void cycle(long k, const core::CycleResult& r, const CycleStats& stats);
+
+ private:
+  double period_;
+  Clock::time_point start_;
+  double solve_ = 0, solve_max_ = 0;
+  int iter_max_ = 0;
+  long cycles_ = 0;
+};
+
+/// mean, p50, p99 and max of `x`.
+Stats stats(std::vector<double> x);
+
+}  // namespace stride::sim::detail

@@ -1,0 +1,34 @@
+#pragma once
+// The distance between the robot's simulated collision geometry and the scenario's obstacles, each cycle,
+// and its smallest value over the run.
+#include "obstacles.hpp"
+
+#include <stride/sim/engine.hpp>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace stride::sim::detail {
+
+class ObstacleTracker {
+ public:
+  explicit ObstacleTracker(const std::vector<SimGeometry>& obstacles);
+  bool any() const { return !shapes_.empty(); }
+  /// Measures at the engine's current state (the one this cycle's command is computed for), at t [s].
+  void cycle(double t, const Engine& engine);
+  double now() const { return now_; }  ///< this cycle's distance [m] (+∞ without obstacles)
+  double min() const { return min_; }  ///< smallest over the run [m]
+  double minTime() const { return min_time_; }
+  const std::string& minLink() const { return min_link_; }
+  const std::vector<collision::Shape>& shapes() const { return shapes_; }
+
+ private:
+  std::vector<collision::Shape> shapes_;
+  std::vector<SimGeometry> robot_;
+  std::string link_;
+  double now_ = std::numeric_limits<double>::infinity(), min_ = std::numeric_limits<double>::infinity(), min_time_ = -1;
+  std::string min_link_;
+};
+
+}  // namespace stride::sim::detail
