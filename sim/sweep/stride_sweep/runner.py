@@ -11,7 +11,7 @@ import subprocess
 import time
 import uuid
 
-LOG_FILES = ("log.csv", "footsteps_plan.csv")  # the large per-cycle files
+LOG_FILES = ("log.csv", "log_columns.csv", "footsteps_plan.csv")  # the per-cycle files and what log.csv holds
 
 
 def _pdeathsig_prefix():
