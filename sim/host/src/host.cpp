@@ -64,6 +64,38 @@ bool advance(Engine& engine, detail::CycleValues& v, double period, bool finite,
   return ok;
 }
 
+/// log.csv with its header, and log_columns.csv (what each column is).
+File openLog(core::ColumnRegistry& columns, const fs::path& out) {
+  File log = openOrThrow(out / "log.csv");
+  columns.writeHeader(log.get());
+  columns.writeUnits(openOrThrow(out / "log_columns.csv").get());
+  return log;
+}
+
+/// `--dump-problems`: every cycle's problem to <out>/problems.lexls while alive.
+class ProblemDump {
+ public:
+  ProblemDump(core::Controller& c, bool on, const fs::path& out) : c_(c) {
+    if (!on) return;
+    file_.open(out / "problems.lexls");
+    c_.setProblemDump(&file_);
+  }
+  ~ProblemDump() { c_.setProblemDump(nullptr); }
+  ProblemDump(const ProblemDump&) = delete;
+  ProblemDump& operator=(const ProblemDump&) = delete;
+
+ private:
+  core::Controller& c_;
+  std::ofstream file_;
+};
+
+void reportRun(const RunSummary& sum, double wall) {
+  spdlog::info("{} cycles, {:.2f} s simulated in {:.2f} s; cycle {:.3f} ms mean, {:.3f} ms p99; solve {:.3f} ms mean; "
+               "fell: {}; steps: {}; wrote {}",
+               sum.cycles, sum.simulated_time, wall, sum.cycle_ms.mean, sum.cycle_ms.p99, sum.solve_ms.mean,
+               sum.fell ? sum.fall_reason : "no", sum.steps_taken, sum.out_dir);
+}
+
 double controlPeriod(const Scenario& sc, const RunOptions& opt) {
   const double period = opt.control_period.value_or(sc.control_period), h = sc.sim_step;
   if (std::abs(period / h - std::round(period / h)) > 1e-9 || period < h)
@@ -87,22 +119,13 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   Data data(model);
   const long cycles = std::lround(duration / period);
   detail::HostTrackers trackers(sc, controller, robot, data, engine_kind, period, cycles, out);
-  detail::CycleValues v;
-  v.state = detail::initialState(sc, controller, robot);
-  v.qdd = Eigen::VectorXd::Zero(model.nv);
-  v.tau = Eigen::VectorXd::Zero(model.nj);
+  detail::CycleValues v(model, detail::initialState(sc, controller, robot));
   std::unique_ptr<Engine> engine = detail::makeEngine(sc, opt, engine_kind, model, v.state);
   const core::NamedVector* tau_output = detail::torqueOutput(sc, controller, engine_kind);
-  std::ofstream dump;
-  if (opt.dump_problems) {
-    dump.open(out / "problems.lexls");
-    controller.setProblemDump(&dump);
-  }
+  ProblemDump dump(controller, opt.dump_problems, out);
   core::ColumnRegistry columns;
   detail::declareHostColumns(columns, v, trackers.columnSources(sc, model, data, controller, *engine));
-  File log = openOrThrow(out / "log.csv");
-  columns.writeHeader(log.get());
-  columns.writeUnits(openOrThrow(out / "log_columns.csv").get());
+  File log = openLog(columns, out);
   detail::SensedState sensed(opt.perturbation, opt.faults, model, v.state);
   detail::CommandDelay delay(opt.perturbation.latency);
   detail::Progress progress(period);
@@ -132,17 +155,13 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     progress.cycle(k, r, trackers.stats);
   }
   log.reset();
-  controller.setProblemDump(nullptr);
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
   sum.cycles = k;
   sum.simulated_time = static_cast<double>(k) * period;
   sum.out_dir = out.string();
   trackers.summarize(sum);
   detail::writeSummaryJson(out / "summary.json", sum, trackers.summaryInputs(sc, opt, *engine, duration, wall));
-  spdlog::info("{} cycles, {:.2f} s simulated in {:.2f} s; cycle {:.3f} ms mean, {:.3f} ms p99; solve {:.3f} ms mean; "
-               "fell: {}; steps: {}; wrote {}",
-               sum.cycles, sum.simulated_time, wall, sum.cycle_ms.mean, sum.cycle_ms.p99, sum.solve_ms.mean,
-               sum.fell ? sum.fall_reason : "no", sum.steps_taken, out.string());
+  reportRun(sum, wall);
   detail::drawFigures(sc, opt, out);
   return sum;
 }

@@ -12,6 +12,9 @@ namespace stride::sim::detail {
 
 /// One cycle's values owned by the loop, at stable addresses for the getters.
 struct CycleValues {
+  /// At `initial`, with a zero command.
+  CycleValues(const Model& model, core::RobotState initial)
+      : state(std::move(initial)), qdd(Eigen::VectorXd::Zero(model.nv)), tau(Eigen::VectorXd::Zero(model.nj)) {}
   long k = 0;
   double t = 0;               ///< [s]
   core::RobotState state;     ///< the simulated state the command was computed for
