@@ -114,6 +114,7 @@ TEST(Loader, UnknownTermTypeListsTheTypesProvided) {
   const std::string file = writeFile("unknown_type.xml", xml);
   const auto e = expectThrow<UnknownTypeError>([&] { Controller c(file); });
   EXPECT_TRUE(contains(e.what(), "unknown term type 'toy_tagret'")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "did you mean 'toy_target'?")) << e.what();
   EXPECT_TRUE(contains(e.what(), file + ":11")) << e.what();
   bool listed = false;
   for (const auto& t : e.available()) listed = listed || t == "toy_target (stride_toy)";

@@ -51,6 +51,20 @@ TEST(RobotModel, FrameParametersAreCheckedAgainstTheUrdf) {
     EXPECT_EQ(e.kind(), ConfigErrorKind::UnknownFrame);
     EXPECT_EQ(e.where().line, 7);
     EXPECT_NE(std::string(e.what()).find("r_hand"), std::string::npos) << e.what();  // the list of frames
+    EXPECT_NE(std::string(e.what()).find("; did you mean 'r_hand'?"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotModel, AFrameAPluginAsksForByNameGetsAHint) {
+  Controller c(writeFile("hrp2_use_frame.xml", robotXml("r_hand")));
+  auto& robot = const_cast<RobotModel&>(c.component<RobotModel>("robot"));
+  try {
+    robot.useFrame("l_soel");
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.kind(), ConfigErrorKind::UnknownFrame);
+    EXPECT_NE(std::string(e.what()).find("robot 'robot' has no frame 'l_soel'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("; did you mean 'l_sole'?"), std::string::npos) << e.what();
   }
 }
 

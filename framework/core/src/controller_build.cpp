@@ -1,6 +1,8 @@
 // Loading and validation of a hierarchy: libraries, types, parameters, component order, construction.
 #include "controller_impl.hpp"
 
+#include <stride/core/suggest.hpp>
+
 #include <spdlog/spdlog.h>
 
 #include <cxxabi.h>
@@ -27,6 +29,12 @@ std::string describeSpec(const ParameterSpec& s) {
   d += ")";
   if (!s.doc.empty()) d += ": " + s.doc;
   return d;
+}
+
+std::vector<std::string> specNames(const ParameterSchema& schema) {
+  std::vector<std::string> names;
+  for (const auto& s : schema.specs()) names.push_back(s.name);
+  return names;
 }
 
 Location paramLocation(const Slot& slot, std::string_view name) {
@@ -201,14 +209,17 @@ void Controller::Impl::build() {
   // 2. Types and parameter values of every object.
   auto resolveType = [&](Slot& slot, TypeKind kind) {
     const ObjectDecl& d = slot.decl;
-    std::vector<std::string> available;
+    std::vector<std::string> available, type_names;
     std::vector<std::pair<std::shared_ptr<Library>, const TypeInfo*>> found;
     bool library_known = d.library.empty();
     for (const auto& lib : libraries) {
       if (!d.library.empty() && lib->name() != d.library) continue;
       library_known = true;
       for (const auto& t : lib->registry().types()) {
-        if (t.kind == kind) available.push_back(t.name + " (" + lib->name() + ")");
+        if (t.kind == kind) {
+          available.push_back(t.name + " (" + lib->name() + ")");
+          type_names.push_back(t.name);
+        }
         if (t.name == d.type) found.emplace_back(lib, &t);
       }
     }
@@ -222,7 +233,8 @@ void Controller::Impl::build() {
     if (found.empty())
       throw UnknownTypeError(d.where,
                              std::string("unknown ") + toString(kind) + " type '" + d.type + "'" +
-                                 (d.library.empty() ? " in the loaded libraries" : " in library '" + d.library + "'"),
+                                 (d.library.empty() ? " in the loaded libraries" : " in library '" + d.library + "'") +
+                                 didYouMean(d.type, type_names),
                              available);
     if (found.size() > 1)
       throw ConfigError(ConfigErrorKind::DuplicateName, d.where,
@@ -245,7 +257,8 @@ void Controller::Impl::build() {
       if (i < 0)
         throw ConfigError(ConfigErrorKind::UnknownParameter, p.where,
                           "type '" + slot.decl.type + "' has no parameter '" + p.name +
-                              "'; expected one of: " + schema.names() + " (stride-check --describe " + slot.decl.type + ")");
+                              "'; expected one of: " + schema.names() + " (stride-check --describe " + slot.decl.type + ")" +
+                              didYouMean(p.name, specNames(schema)));
       const ParameterSpec& spec = schema.specs()[static_cast<std::size_t>(i)];
       try {
         values[static_cast<std::size_t>(i)] = parseParamValue(spec, p.text);
@@ -278,7 +291,7 @@ void Controller::Impl::build() {
       for (const auto& n : robot->frameNames()) names += (names.empty() ? "" : ", ") + n;
       throw ConfigError(ConfigErrorKind::UnknownFrame, paramLocation(slot, specs[i].name),
                         "parameter '" + specs[i].name + "' names the frame '" + f + "', which the robot '" +
-                            robot_slot->decl.name + "' does not have; frames: " + names);
+                            robot_slot->decl.name + "' does not have; frames: " + names + didYouMean(f, robot->frameNames()));
     }
   };
 
@@ -289,14 +302,17 @@ void Controller::Impl::build() {
       const std::string& target = std::get<std::string>(slot.params.at(static_cast<int>(k)));
       bool ok = false;
       std::string names;
+      std::vector<std::string> list;
       for (const auto& c : components) {
         ok = ok || c->decl.name == target;
         names += (names.empty() ? "" : ", ") + c->decl.name;
+        list.push_back(c->decl.name);
       }
       if (!ok)
         throw ConfigError(ConfigErrorKind::UnknownComponent, paramLocation(slot, specs[k].name),
                           "parameter '" + specs[k].name + "' of '" + slot.decl.name + "' names the component '" +
-                              target + "', which is not declared; components: " + (names.empty() ? "(none)" : names));
+                              target + "', which is not declared; components: " + (names.empty() ? "(none)" : names) +
+                              didYouMean(target, list));
     }
   };
 
@@ -355,10 +371,15 @@ void Controller::Impl::build() {
       auto it = by_name.find(target);
       if (it == by_name.end()) {
         std::string names;
-        for (const auto& p : pending) names += (names.empty() ? "" : ", ") + p->decl.name;
+        std::vector<std::string> list;
+        for (const auto& p : pending) {
+          names += (names.empty() ? "" : ", ") + p->decl.name;
+          list.push_back(p->decl.name);
+        }
         throw ConfigError(ConfigErrorKind::UnknownComponent, paramLocation(*pending[i], specs[k].name),
                           "parameter '" + specs[k].name + "' of '" + pending[i]->decl.name + "' names the component '" +
-                              target + "', which is not declared; components: " + (names.empty() ? "(none)" : names));
+                              target + "', which is not declared; components: " + (names.empty() ? "(none)" : names) +
+                              didYouMean(target, list));
       }
       deps[i].push_back(it->second);
     }

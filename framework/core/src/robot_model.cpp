@@ -1,6 +1,7 @@
 #include <stride/core/robot_model.hpp>
 
 #include <stride/core/config.hpp>
+#include <stride/core/suggest.hpp>
 
 #include <stride/model/configuration.hpp>
 #include <stride/model/cycle_terms.hpp>
@@ -131,7 +132,8 @@ stride::FrameIndex RobotModel::useFrame(const std::string& name) {
   if (!model_->hasFrame(name)) {
     std::string names;
     for (const auto& n : frameNames()) names += (names.empty() ? "" : ", ") + n;
-    throw ConfigError(ConfigErrorKind::UnknownFrame, where_, "robot '" + name_ + "' has no frame '" + name + "'; frames: " + names);
+    throw ConfigError(ConfigErrorKind::UnknownFrame, where_, "robot '" + name_ + "' has no frame '" + name + "'; frames: " + names +
+                                                           didYouMean(name, frameNames()));
   }
   const stride::FrameIndex f = model_->frameId(name);
   if (std::find(frames_.begin(), frames_.end(), f) == frames_.end()) frames_.push_back(f);
