@@ -5,6 +5,8 @@
 
 #include "test_util.hpp"
 
+#include <algorithm>
+
 using namespace stride::core;
 using stride::core::test::toyHeader;
 using stride::core::test::writeFile;
@@ -73,6 +75,7 @@ TEST(ConfigErrors, UnknownParameterListsTheDeclaredOnes) {
   EXPECT_TRUE(contains(e.what(), "/stride/hierarchy/level[goals]/term[t]/@tagret")) << e.what();
   EXPECT_TRUE(contains(e.what(), "type 'toy_target' has no parameter 'tagret'; expected one of: variable, target, frame"))
       << e.what();
+  EXPECT_TRUE(contains(e.what(), "; did you mean 'target'?")) << e.what();
 }
 
 TEST(ConfigErrors, WrongTypeSaysWhatWasExpected) {
@@ -120,6 +123,11 @@ TEST(ConfigErrors, UnknownFrameListsTheRobotsFrames) {
                              ConfigErrorKind::UnknownFrame, 11);
   EXPECT_TRUE(contains(e.what(), "names the frame 'elbow', which the robot 'robot' does not have; frames: base, hand, foot"))
       << e.what();
+  EXPECT_FALSE(contains(e.what(), "did you mean")) << e.what();  // no frame is close to 'elbow'
+  const auto f = configError("frame_typo.xml",
+                             oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\" frame=\"hnad\"/>\n"),
+                             ConfigErrorKind::UnknownFrame, 11);
+  EXPECT_TRUE(contains(f.what(), "frames: base, hand, foot; did you mean 'hand'?")) << f.what();
 }
 
 TEST(ConfigErrors, EmptyLevel) {
@@ -136,6 +144,10 @@ TEST(ConfigErrors, UnknownAndWrongComponent) {
                        ConfigErrorKind::UnknownComponent, 11);
   EXPECT_TRUE(contains(e.what(), "names the component 'wrenches', which is not declared; components: robot, blocks"))
       << e.what();
+  EXPECT_FALSE(contains(e.what(), "did you mean")) << e.what();
+  e = configError("component_typo.xml", oneLevel("      <term name=\"s\" type=\"toy_sum\" source=\"blokcs\" upper=\"1\"/>\n"),
+                  ConfigErrorKind::UnknownComponent, 11);
+  EXPECT_TRUE(contains(e.what(), "components: robot, blocks; did you mean 'blocks'?")) << e.what();
   e = configError("wrong_component.xml", oneLevel("      <term name=\"s\" type=\"toy_sum\" source=\"robot\" upper=\"1\"/>\n"),
                   ConfigErrorKind::WrongComponentType, 11);
   EXPECT_TRUE(contains(e.what(), "component 'robot' is of type 'toy_robot'")) << e.what();
@@ -154,6 +166,20 @@ TEST(ConfigErrors, DependencyCycleIsReportedBeforeAnythingIsBuilt) {
                           "</stride>\n";
   const auto e = configError("cycle.xml", xml, ConfigErrorKind::DependencyCycle, 5);
   EXPECT_TRUE(contains(e.what(), "b1 -> b2 -> b1")) << e.what();
+}
+
+TEST(ConfigErrors, AComponentNamingAMisspelledComponentGetsAHint) {
+  const std::string xml = std::string("<stride>\n  <plugins path=\"") + STRIDE_TEST_PLUGIN_DIR +
+                          "\"><library name=\"stride_toy\"/></plugins>\n"
+                          "  <robot type=\"toy_robot\"/>\n"
+                          "  <components>\n"
+                          "    <component name=\"b1\" type=\"toy_blocks\" robot=\"robto\" block=\"y1\"/>\n"  // 5
+                          "  </components>\n"
+                          "  <hierarchy><level name=\"a\"><term type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\"/></level></hierarchy>\n"
+                          "</stride>\n";
+  const auto e = configError("component_ref_typo.xml", xml, ConfigErrorKind::UnknownComponent, 5);
+  EXPECT_TRUE(contains(e.what(), "names the component 'robto', which is not declared; components: robot, b1; did you mean 'robot'?"))
+      << e.what();
 }
 
 TEST(ConfigErrors, UnknownVariableListsTheBlocks) {
@@ -218,7 +244,16 @@ TEST(ConfigInclude, OverrideOfAnUnknownNameIsLocatedInTheScenario) {
                              "<stride>\n  <include file=\"base.xml\"/>\n  <override name=\"hnad\" kp=\"1\"/>\n</stride>\n",
                              ConfigErrorKind::UnknownName, 3);
   EXPECT_TRUE(contains(e.what(), "no term or component named 'hnad'")) << e.what();
-  EXPECT_TRUE(contains(e.what(), "robot, blocks, box, hand")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "robot, blocks, box, hand; did you mean 'hand'?")) << e.what();
+}
+
+TEST(ConfigInclude, OverrideOfAMisspelledLevelSuggestsTheLevel) {
+  writeFile("inc8/base.xml", baseHierarchy());
+  const auto e = configError("inc8/scenario.xml",
+                             "<stride>\n  <include file=\"base.xml\"/>\n  <override level=\"goal\" weight=\"2\"/>\n</stride>\n",
+                             ConfigErrorKind::UnknownName, 3);
+  EXPECT_TRUE(contains(e.what(), "no level named 'goal' to override")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "levels: limits, goals; did you mean 'goals'?")) << e.what();
 }
 
 TEST(ConfigInclude, OverrideWithAnUnknownParameterIsLocatedAtTheOverride) {
@@ -281,6 +316,140 @@ TEST(ConfigInclude, SecondHierarchyIsRefused) {
                              "  </hierarchy>\n</stride>\n",
                              ConfigErrorKind::DuplicateName, 3);
   EXPECT_TRUE(contains(e.what(), "a second <hierarchy>")) << e.what();
+}
+
+// ---- composition: levels and terms added to an included hierarchy -------------------------------------------
+
+namespace {
+
+/// A scenario that includes base.xml (written next to it) and then holds `body` (first line of body: 3).
+std::string composed(const std::string& dir, const std::string& body) {
+  writeFile(dir + "/base.xml", baseHierarchy());
+  return "<stride>\n  <include file=\"base.xml\"/>\n" + body + "</stride>\n";
+}
+
+std::string target(const std::string& name) {
+  return "<term name=\"" + name + "\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\"/>";
+}
+
+std::vector<std::string> levelNames(const Controller& c) {
+  std::vector<std::string> names;
+  for (const auto& l : c.levels()) names.push_back(l.name);
+  return names;
+}
+
+std::vector<std::string> termNames(const LevelSummary& l) {
+  std::vector<std::string> names;
+  for (const auto& t : l.terms) names.push_back(t.name);
+  return names;
+}
+
+}  // namespace
+
+TEST(ConfigCompose, LevelsGoBeforeOrAfterANamedLevelAndTermsAtTheEndOfOne) {
+  const std::string file = writeFile("comp1/scenario.xml",
+                                     composed("comp1", "  <level name=\"first\" before=\"limits\">" + target("a") + "</level>\n"
+                                                       "  <level name=\"middle\" after=\"limits\" weight=\"2\">" + target("b") + target("c") + "</level>\n"
+                                                       "  <level name=\"last\" after=\"goals\">" + target("d") + "</level>\n"
+                                                       "  <extend level=\"goals\">" + target("e") + "</extend>\n"
+                                                       "  <extend level=\"middle\">" + target("f") + "</extend>\n"
+                                                       "  <override name=\"e\" target=\"4 5 6\" weight=\"3\"/>\n"));
+  Controller c(file);
+  EXPECT_EQ(levelNames(c), (std::vector<std::string>{"first", "limits", "middle", "goals", "last"}));
+  const auto levels = c.levels();
+  EXPECT_EQ(termNames(levels[2]), (std::vector<std::string>{"b", "c", "f"}));
+  EXPECT_EQ(levels[2].weight, 2.0);
+  EXPECT_EQ(termNames(levels[3]), (std::vector<std::string>{"hand", "e"}));
+  EXPECT_EQ(levels[3].terms[1].weight, 3.0);  // an override applies to an added term like to any other
+  EXPECT_EQ(std::get<Eigen::VectorXd>(c.parameter("e", "target"))[2], 6.0);
+  EXPECT_EQ(termNames(levels[1]), (std::vector<std::string>{"box"}));
+}
+
+TEST(ConfigCompose, AddedElementsCarryTheirOwnFileAndLine) {
+  const ConfigDocument doc = parseConfigString(composed("comp2", "  <level name=\"x\" after=\"goals\">\n    " + target("a") +
+                                                                      "\n  </level>\n  <extend level=\"limits\">\n    " + target("b") +
+                                                                      "\n  </extend>\n"),
+                                               (test::tempDir() / "comp2/scenario.xml").string());
+  ASSERT_EQ(doc.levels.size(), 3u);
+  EXPECT_EQ(doc.levels[2].where.line, 3);
+  EXPECT_EQ(doc.levels[2].where.path, "/stride/level[x]");
+  EXPECT_EQ(doc.levels[2].terms[0].where.line, 4);
+  EXPECT_EQ(doc.levels[2].terms[0].where.path, "/stride/level[x]/term[a]");
+  EXPECT_EQ(doc.levels[0].terms[1].where.line, 7);
+  EXPECT_EQ(doc.levels[0].terms[1].where.path, "/stride/extend[limits]/term[b]");
+  EXPECT_EQ(doc.levels[0].terms[1].where.file, (test::tempDir() / "comp2/scenario.xml").string());
+}
+
+TEST(ConfigCompose, AnUnknownLevelIsListedWithAHint) {
+  auto e = configError("comp3/a.xml", composed("comp3", "  <level name=\"x\" after=\"goal\">" + target("a") + "</level>\n"),
+                       ConfigErrorKind::UnknownName, 3);
+  EXPECT_TRUE(contains(e.what(), "/stride/level[x]: unknown name: no level named 'goal' to put this level after")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "levels: limits, goals; did you mean 'goals'?")) << e.what();
+  e = configError("comp3/b.xml", composed("comp3", "  <extend level=\"limts\">" + target("a") + "</extend>\n"),
+                  ConfigErrorKind::UnknownName, 3);
+  EXPECT_TRUE(contains(e.what(), "/stride/extend[limts]: unknown name: no level named 'limts' to extend")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "did you mean 'limits'?")) << e.what();
+  // Levels are those defined above: a file without a hierarchy (yet) has none.
+  e = configError("comp3/c.xml", toyHeader() + "  <level name=\"x\" before=\"goals\">" + target("a") + "</level>\n</stride>\n",
+                  ConfigErrorKind::UnknownName, 9);
+  EXPECT_TRUE(contains(e.what(), "levels: (none)")) << e.what();
+}
+
+TEST(ConfigCompose, AnAddedLevelNeedsExactlyOnePlace) {
+  for (const std::string place : {"", " before=\"goals\" after=\"limits\""}) {
+    const auto e = configError("comp4/a.xml", composed("comp4", "  <level name=\"x\"" + place + ">" + target("a") + "</level>\n"),
+                               ConfigErrorKind::MissingValue, 3);
+    EXPECT_TRUE(contains(e.what(), "needs exactly one of before=\"LEVEL\" or after=\"LEVEL\"")) << e.what();
+  }
+}
+
+TEST(ConfigCompose, DuplicateLevelAndTermNamesAreRefused) {
+  auto e = configError("comp5/a.xml", composed("comp5", "  <level name=\"goals\" after=\"limits\">" + target("a") + "</level>\n"),
+                       ConfigErrorKind::DuplicateName, 3);
+  EXPECT_TRUE(contains(e.what(), "level 'goals' is defined twice (also at ")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "comp5/base.xml:11")) << e.what();
+  e = configError("comp5/b.xml", composed("comp5", "  <extend level=\"goals\">\n    " + target("hand") + "\n  </extend>\n"),
+                  ConfigErrorKind::DuplicateName, 4);
+  EXPECT_TRUE(contains(e.what(), "the name 'hand' is already used at")) << e.what();
+}
+
+TEST(ConfigCompose, AChildItCannotTakeIsAnErrorAtTheChild) {
+  auto e = configError("comp6/a.xml", composed("comp6", "  <level name=\"x\" after=\"goals\">\n    <param name=\"kp\">1</param>\n  </level>\n"),
+                       ConfigErrorKind::UnknownElement, 4);
+  EXPECT_TRUE(contains(e.what(), "<param> is not allowed inside <level>; expected <term name=\"...\" type=\"...\">")) << e.what();
+  e = configError("comp6/b.xml", composed("comp6", "  <extend level=\"goals\">\n    <level name=\"y\"/>\n  </extend>\n"),
+                  ConfigErrorKind::UnknownElement, 4);
+  EXPECT_TRUE(contains(e.what(), "<level> is not allowed inside <extend>; expected <term")) << e.what();
+}
+
+TEST(ConfigCompose, UnknownAttributesAndEmptyAdditionsAreRefused) {
+  auto e = configError("comp7/a.xml", composed("comp7", "  <extend level=\"goals\" weight=\"2\">" + target("a") + "</extend>\n"),
+                       ConfigErrorKind::UnknownElement, 3);
+  EXPECT_TRUE(contains(e.what(), "attribute 'weight' is not allowed on <extend>; expected: level")) << e.what();
+  e = configError("comp7/b.xml", composed("comp7", "  <level name=\"x\" after=\"goals\" active=\"false\">" + target("a") + "</level>\n"),
+                  ConfigErrorKind::UnknownElement, 3);
+  EXPECT_TRUE(contains(e.what(), "attribute 'active' is not allowed on <level>; expected: name, weight, before, after")) << e.what();
+  e = configError("comp7/c.xml", composed("comp7", "  <extend level=\"goals\"/>\n"), ConfigErrorKind::EmptyLevel, 3);
+  EXPECT_TRUE(contains(e.what(), "<extend level=\"goals\"> has no <term>")) << e.what();
+  e = configError("comp7/d.xml", composed("comp7", "  <level name=\"x\" after=\"goals\"/>\n"), ConfigErrorKind::EmptyLevel, 3);
+  EXPECT_TRUE(contains(e.what(), "level 'x' has no <term>")) << e.what();
+  e = configError("comp7/e.xml", composed("comp7", "  <extend/>\n"), ConfigErrorKind::MissingValue, 3);
+  EXPECT_TRUE(contains(e.what(), "<extend> needs the attribute level=")) << e.what();
+}
+
+// The shipped example: the walking hierarchy with a gaze level added before its objectives.
+TEST(ConfigCompose, TheShippedExampleAddsALevelToTheWalkingHierarchy) {
+  const ConfigDocument base = parseConfigFile(STRIDE_TEST_CONFIGS_DIR "/hrp2_walking.xml");
+  const ConfigDocument doc = parseConfigFile(STRIDE_TEST_CONFIGS_DIR "/hrp2_walking_look_at_hand.xml");
+  ASSERT_EQ(doc.levels.size(), base.levels.size() + 1);
+  std::vector<std::string> expected;
+  for (const auto& l : base.levels) expected.push_back(l.name);
+  const auto objectives = std::find(expected.begin(), expected.end(), "objectives");
+  ASSERT_NE(objectives, expected.end());
+  expected.insert(objectives, "gaze");
+  std::vector<std::string> got;
+  for (const auto& l : doc.levels) got.push_back(l.name);
+  EXPECT_EQ(got, expected);
 }
 
 TEST(ConfigErrors, LatencyNeedsARobotThatPredictsItsState) {

@@ -1,4 +1,5 @@
 #include <stride/core/config.hpp>
+#include <stride/core/suggest.hpp>
 
 #include <tinyxml2.h>
 
@@ -282,10 +283,14 @@ class Parser {
                "periods must be between 0 and " + std::to_string(LatencyDecl::max_periods) + " (control periods)");
       } else if (name == "override") {
         applyOverride(f, e, path);
+      } else if (name == "level") {
+        insertLevel(f, e, path);
+      } else if (name == "extend") {
+        extendLevel(f, e);
       } else {
         fail(ConfigErrorKind::UnknownElement, f, e, path,
              "<" + name + "> is not a Stride element; expected one of <include>, <plugins>, <robot>, <components>, "
-             "<hierarchy>, <solver>, <failure>, <latency>, <override>");
+             "<hierarchy>, <solver>, <failure>, <latency>, <override>, <level>, <extend>");
       }
     }
   }
@@ -341,7 +346,9 @@ class Parser {
   void readHierarchy(const FileCtx& f, const XMLElement* e, const std::string& path) {
     if (has_hierarchy_)
       fail(ConfigErrorKind::DuplicateName, f, e, path,
-           "a second <hierarchy>; the first is at " + hierarchy_where_.str() + " (change an included hierarchy with <override>)");
+           "a second <hierarchy>; the first is at " + hierarchy_where_.str() +
+               " (change an included hierarchy with <override>, add to it with <level before|after=\"...\"> and "
+               "<extend level=\"...\">)");
     has_hierarchy_ = true;
     hierarchy_where_ = at(f, e, path);
     checkAttributes(f, e, path, {});
@@ -350,25 +357,79 @@ class Parser {
       if (std::string(l->Name()) != "level")
         fail(ConfigErrorKind::UnknownElement, f, l, lpath, "expected <level name=\"...\">");
       checkAttributes(f, l, lpath, {"name", "weight"});
-      LevelDecl level;
-      level.where = at(f, l, lpath);
-      level.name = required(f, l, lpath, "name");
-      level.weight = realAttr(f, l, lpath, "weight", 1.0);
-      positiveWeight(f, l, lpath, level.weight);
-      for (const auto& other : doc.levels)
-        if (other.name == level.name)
-          fail(ConfigErrorKind::DuplicateName, f, l, lpath, "level '" + level.name + "' is defined twice (also at " + other.where.str() + ")");
-      for (const XMLElement* t = l->FirstChildElement(); t; t = t->NextSiblingElement()) {
-        const std::string tpath = childPath(lpath, t);
-        if (std::string(t->Name()) != "term")
-          fail(ConfigErrorKind::UnknownElement, f, t, tpath, "expected <term name=\"...\" type=\"...\">");
-        level.terms.push_back(readObject(f, t, tpath, true));
-      }
-      if (level.terms.empty())
-        fail(ConfigErrorKind::EmptyLevel, f, l, lpath, "level '" + level.name + "' has no <term>; a level needs at least one");
-      doc.levels.push_back(std::move(level));
+      doc.levels.push_back(readLevel(f, l, lpath));
     }
     if (doc.levels.empty()) fail(ConfigErrorKind::EmptyLevel, f, e, path, "<hierarchy> has no <level>");
+  }
+
+  /// A `<level>` with its terms (its attributes are checked by the caller); its name must be new.
+  LevelDecl readLevel(const FileCtx& f, const XMLElement* l, const std::string& lpath) {
+    LevelDecl level;
+    level.where = at(f, l, lpath);
+    level.name = required(f, l, lpath, "name");
+    level.weight = realAttr(f, l, lpath, "weight", 1.0);
+    positiveWeight(f, l, lpath, level.weight);
+    for (const auto& other : doc.levels)
+      if (other.name == level.name)
+        fail(ConfigErrorKind::DuplicateName, f, l, lpath, "level '" + level.name + "' is defined twice (also at " + other.where.str() + ")");
+    readTerms(f, l, lpath, level.terms);
+    if (level.terms.empty())
+      fail(ConfigErrorKind::EmptyLevel, f, l, lpath, "level '" + level.name + "' has no <term>; a level needs at least one");
+    return level;
+  }
+
+  /// The `<term>` children of `e`, appended to `terms`; any other child is an error.
+  void readTerms(const FileCtx& f, const XMLElement* e, const std::string& path, std::vector<ObjectDecl>& terms) {
+    for (const XMLElement* t = e->FirstChildElement(); t; t = t->NextSiblingElement()) {
+      const std::string tpath = childPath(path, t);
+      if (std::string(t->Name()) != "term")
+        fail(ConfigErrorKind::UnknownElement, f, t, tpath,
+             "<" + std::string(t->Name()) + "> is not allowed inside <" + e->Name() + ">; expected <term name=\"...\" type=\"...\">");
+      terms.push_back(readObject(f, t, tpath, true));
+    }
+  }
+
+  /// The index of the level called `name` defined above `e` (an error listing the levels if none).
+  std::size_t levelIndex(const FileCtx& f, const XMLElement* e, const std::string& path, const std::string& name,
+                         const std::string& purpose) {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < doc.levels.size(); ++i) {
+      if (doc.levels[i].name == name) return i;
+      names.push_back(doc.levels[i].name);
+    }
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    fail(ConfigErrorKind::UnknownName, f, e, path,
+         "no level named '" + name + "' " + purpose + " (levels are those defined above, including included files); levels: " +
+             (list.empty() ? "(none)" : list) + didYouMean(name, names));
+  }
+
+  /// `<level name before|after>` outside `<hierarchy>`: a new level placed next to a level defined above.
+  void insertLevel(const FileCtx& f, const XMLElement* e, const std::string& path) {
+    checkAttributes(f, e, path, {"name", "weight", "before", "after"});
+    const char* before = e->Attribute("before");
+    const char* after = e->Attribute("after");
+    if ((before != nullptr) == (after != nullptr))
+      fail(ConfigErrorKind::MissingValue, f, e, path,
+           "a <level> outside <hierarchy> adds a level to the hierarchy defined above (an include): it needs exactly one "
+           "of before=\"LEVEL\" or after=\"LEVEL\"");
+    const std::string anchor = before ? before : after;
+    const std::size_t i = levelIndex(f, e, path, anchor, std::string("to put this level ") + (before ? "before" : "after"));
+    LevelDecl level = readLevel(f, e, path);
+    doc.levels.insert(doc.levels.begin() + static_cast<std::ptrdiff_t>(before ? i : i + 1), std::move(level));
+  }
+
+  /// `<extend level="...">`: terms added at the end of a level defined above.
+  void extendLevel(const FileCtx& f, const XMLElement* e) {
+    const char* level_name = e->Attribute("level");
+    const std::string path = std::string("/stride/extend") + (level_name ? std::string("[") + level_name + "]" : "");
+    checkAttributes(f, e, path, {"level"});
+    const std::string name = required(f, e, path, "level");
+    LevelDecl& level = doc.levels[levelIndex(f, e, path, name, "to extend")];
+    const std::size_t before = level.terms.size();
+    readTerms(f, e, path, level.terms);
+    if (level.terms.size() == before)
+      fail(ConfigErrorKind::EmptyLevel, f, e, path, "<extend level=\"" + name + "\"> has no <term>; it adds the terms it holds");
   }
 
   void applyOverride(const FileCtx& f, const XMLElement* e, const std::string& path) {
@@ -378,38 +439,36 @@ class Parser {
       if (const XMLElement* c = e->FirstChildElement())
         fail(ConfigErrorKind::UnknownElement, f, c, childPath(path, c),
              std::string("<override level> takes only a weight attribute, found the element <") + c->Name() +
-                 ">; terms are added in a <level> of a <hierarchy>");
-      for (auto& l : doc.levels)
-        if (l.name == level_name) {
-          l.weight = realAttr(f, e, path, "weight", l.weight);
-          positiveWeight(f, e, path, l.weight);
-          return;
-        }
-      std::string names;
-      for (const auto& l : doc.levels) names += (names.empty() ? "" : ", ") + l.name;
-      fail(ConfigErrorKind::UnknownName, f, e, path, std::string("no level named '") + level_name + "' to override; levels: " + (names.empty() ? "(none)" : names));
+                 ">; add terms with <extend level=\"...\">, levels with <level name=\"...\" before|after=\"...\">");
+      LevelDecl& l = doc.levels[levelIndex(f, e, path, level_name, "to override")];
+      l.weight = realAttr(f, e, path, "weight", l.weight);
+      positiveWeight(f, e, path, l.weight);
+      return;
     }
     const std::string name = required(f, e, path, "name");
     ObjectDecl* target = nullptr;
     bool is_term = false;
-    std::string names;
+    std::vector<std::string> defined;
     if (doc.has_robot) {
-      names += doc.robot.name;
+      defined.push_back(doc.robot.name);
       if (doc.robot.name == name) target = &doc.robot;
     }
     for (auto& c : doc.components) {
-      names += (names.empty() ? "" : ", ") + c.name;
+      defined.push_back(c.name);
       if (c.name == name) target = &c;
     }
     for (auto& l : doc.levels)
       for (auto& t : l.terms) {
-        names += (names.empty() ? "" : ", ") + t.name;
+        defined.push_back(t.name);
         if (t.name == name) target = &t, is_term = true;
       }
-    if (!target)
+    if (!target) {
+      std::string names;
+      for (const auto& n : defined) names += (names.empty() ? "" : ", ") + n;
       fail(ConfigErrorKind::UnknownName, f, e, path,
            "no term or component named '" + name + "' to override (overrides apply to what is defined above them, "
-           "including included files); defined: " + (names.empty() ? "(none)" : names));
+           "including included files); defined: " + (names.empty() ? "(none)" : names) + didYouMean(name, defined));
+    }
     if (is_term) {
       target->weight = realAttr(f, e, path, "weight", target->weight);
       positiveWeight(f, e, path, target->weight);
