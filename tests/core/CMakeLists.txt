@@ -23,6 +23,7 @@ function(stride_core_test name)
     STRIDE_TEST_PLUGIN_DIR="${fixture_dir}"
     STRIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     STRIDE_TEST_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
+    STRIDE_TEST_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
     STRIDE_CHECK_EXE="$<TARGET_FILE:stride-check>")
   add_dependencies(${name} ${fixtures} stride-check)
   set(env "")
@@ -48,6 +49,7 @@ stride_core_test(test_core_faults test_faults.cpp)
 target_link_libraries(test_core_faults PRIVATE stride_test_allocation_counter)
 stride_core_test(test_core_check test_check.cpp)
 stride_core_test(test_core_number_text test_number_text.cpp)
+stride_core_test(test_core_suggest test_suggest.cpp)
 if(TARGET stride_model AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_robot.cpp)
   stride_core_test(test_core_robot test_robot.cpp)
 endif()
@@ -62,3 +64,15 @@ add_test(NAME core_sdk_out_of_tree
     -DSANITIZE=${STRIDE_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_test.cmake)
 set_tests_properties(core_sdk_out_of_tree PROPERTIES LABELS plugins TIMEOUT 600)
+
+# stride-check --schema: the shipped hierarchies validate with xmllint, broken ones do not.
+find_program(STRIDE_XMLLINT xmllint)
+add_test(NAME core_check_schema_xmllint
+  COMMAND ${CMAKE_COMMAND}
+    -DCHECK=$<TARGET_FILE:stride-check>
+    -DXMLLINT=${STRIDE_XMLLINT}
+    -DCONFIGS_DIR=${PROJECT_SOURCE_DIR}/configs
+    -DDATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/schema
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/schema_test.cmake)
+set_tests_properties(core_check_schema_xmllint PROPERTIES LABELS plugins TIMEOUT 300)

@@ -6,6 +6,7 @@
 
 #include "test_util.hpp"
 
+#include <functional>
 #include <limits>
 #include <fstream>
 #include <sstream>
@@ -229,6 +230,54 @@ TEST(Controller, RunTimeParameterChangesAreChecked) {
   EXPECT_EQ(std::get<Eigen::VectorXd>(c.parameter("qdd_goal", "target")).size(), 3);  // restored
   EXPECT_THROW(c.setParameter("blocks", "robot", std::string("x")), ConfigError);  // references are fixed
   EXPECT_THROW(c.setActive("nobody", false), ConfigError);
+}
+
+TEST(Controller, TermTimesAreMeasuredOnlyWhenAsked) {
+  Controller c(toyFile(), toyOptions());
+  auto total = [&] {
+    double sum = 0.0;
+    for (const auto& l : c.levels())
+      for (const auto& t : l.terms) sum += t.assembly_time;
+    return sum;
+  };
+  c.update(c.initialState(), 0.0);
+  EXPECT_EQ(total(), 0.0);
+  c.measureTermTimes(true);
+  c.setActive("y_goal", false);
+  c.update(c.initialState(), 0.005);
+  EXPECT_GT(total(), 0.0);
+  for (const auto& l : c.levels())
+    for (const auto& t : l.terms) {
+      EXPECT_GE(t.assembly_time, 0.0) << t.name;
+      EXPECT_LT(t.assembly_time, c.lastResult().timing.total) << t.name;
+      if (t.name == "y_goal") {
+        EXPECT_EQ(t.assembly_time, 0.0);  // inactive: not assembled
+      }
+    }
+  c.measureTermTimes(false);
+  c.update(c.initialState(), 0.01);
+  EXPECT_EQ(total(), 0.0);
+}
+
+// A misspelled name given to the run-time API gets the closest defined name as a hint.
+TEST(Controller, RunTimeNamesThatAreMisspelledGetAHint) {
+  Controller c(toyFile(), toyOptions());
+  auto message = [](const std::function<void()>& call) {
+    try {
+      call();
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_TRUE(contains(message([&] { c.setParameter("qdd_goal", "tagret", 1.0); }), "did you mean 'target'?"));
+  EXPECT_TRUE(contains(message([&] { c.parameter("qdd_goal", "fram"); }), "did you mean 'frame'?"));
+  EXPECT_TRUE(contains(message([&] { c.setParameter("qdd_gaol", "target", 1.0); }), "did you mean 'qdd_goal'?"));
+  EXPECT_TRUE(contains(message([&] { c.setLevelWeight("goal", 1.0); }), "did you mean 'goals'?"));
+  EXPECT_TRUE(contains(message([&] { c.setActive("y_gol", false); }), "did you mean 'y_goal'?"));
+  const std::string far = message([&] { c.setLevelWeight("nope", 1.0); });
+  EXPECT_TRUE(contains(far, "no level named 'nope'; defined: limits, hard, goals")) << far;
+  EXPECT_FALSE(contains(far, "did you mean")) << far;
 }
 
 namespace {

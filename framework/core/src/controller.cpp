@@ -1,6 +1,8 @@
 // The control cycle and the run-time API of the Controller.
 #include "controller_impl.hpp"
 
+#include <stride/core/suggest.hpp>
+
 #if __has_include(<stride/hqp/lexls_io.hpp>)
 #include <stride/hqp/lexls_io.hpp>
 #define STRIDE_CORE_HAVE_LEXLS_IO 1
@@ -19,9 +21,21 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
+/// The items of a list written "a, b, c" (as the messages write it).
+std::vector<std::string> splitNames(const std::string& names) {
+  std::vector<std::string> out;
+  for (std::size_t start = 0; start < names.size();) {
+    const std::size_t end = std::min(names.find(", ", start), names.size());
+    out.push_back(names.substr(start, end - start));
+    start = end + 2;
+  }
+  return out;
+}
+
 [[noreturn]] void unknownName(std::string_view what, std::string_view name, const std::string& names) {
   throw ConfigError(ConfigErrorKind::UnknownName, {},
-                    "no " + std::string(what) + " named '" + std::string(name) + "'; defined: " + names);
+                    "no " + std::string(what) + " named '" + std::string(name) + "'; defined: " + names +
+                        didYouMean(name, splitNames(names)));
 }
 
 }  // namespace
@@ -72,7 +86,9 @@ bool Controller::Impl::assembleRows() {
       t->previous_rows = t->rows;
       t->rows = 0;
       t->first_row = level.simple_bounds ? h.bounds.count : row;
+      t->assembly_time = 0.0;
       if (!t->active) continue;
+      const Clock::time_point start = measure_terms ? Clock::now() : Clock::time_point{};
       int m = 0;
       try {
         m = t->term->rowCount(in);
@@ -136,6 +152,7 @@ bool Controller::Impl::assembleRows() {
         message = "term '" + t->decl.name + "' threw while filling its rows: " + e.what();
         return false;
       }
+      if (measure_terms) t->assembly_time = seconds(start, Clock::now());
       if (g != nullptr) {
         for (int i = 0; i < m; ++i) g->status[static_cast<std::size_t>(row + i)] = t->status[static_cast<std::size_t>(i)];
         row += m;
@@ -505,7 +522,8 @@ void Controller::setParameter(std::string_view object, std::string_view paramete
   if (i < 0)
     throw ConfigError(ConfigErrorKind::UnknownParameter, {},
                       "'" + s->decl.name + "' (type " + s->decl.type + ") has no parameter '" + std::string(parameter) +
-                          "'; expected one of: " + s->params.schema().names());
+                          "'; expected one of: " + s->params.schema().names() +
+                          didYouMean(parameter, splitNames(s->params.schema().names())));
   const ParameterSpec& spec = s->params.schema().specs()[static_cast<std::size_t>(i)];
   if (spec.type == ParamType::Component)
     throw ConfigError(ConfigErrorKind::InvalidValue, {},
@@ -557,7 +575,8 @@ const ParamValue& Controller::parameter(std::string_view object, std::string_vie
   if (i < 0)
     throw ConfigError(ConfigErrorKind::UnknownParameter, {},
                       "'" + s->decl.name + "' has no parameter '" + std::string(parameter) +
-                          "'; expected one of: " + s->params.schema().names());
+                          "'; expected one of: " + s->params.schema().names() +
+                          didYouMean(parameter, splitNames(s->params.schema().names())));
   return s->params.at(i);
 }
 
@@ -594,6 +613,8 @@ void Controller::setLevelWeight(std::string_view level, double weight) {
   unknownName("level", level, names);
 }
 
+void Controller::measureTermTimes(bool on) { impl_->measure_terms = on; }
+
 void Controller::onFailure(std::function<void(const CycleResult&)> callback) { impl_->on_failure = std::move(callback); }
 
 void Controller::setLogger(Logger* logger) {
@@ -626,7 +647,8 @@ std::vector<LevelSummary> Controller::levels() const {
       for (int i = 0; i < g.rows; ++i) (g.lb[i] == g.ub[i] ? s.equalities : s.inequalities)++;
     }
     for (const Slot* t : l.terms)
-      s.terms.push_back({t->decl.name, t->decl.type, t->active, t->bounds, t->rows, t->max_rows, t->weight});
+      s.terms.push_back({t->decl.name, t->decl.type, t->active, t->bounds, t->rows, t->max_rows, t->weight,
+                         t->assembly_time});
     out.push_back(std::move(s));
   }
   return out;

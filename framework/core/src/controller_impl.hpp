@@ -37,6 +37,7 @@ struct Slot {
   Eigen::VectorXd bound_lb, bound_ub;
   Eigen::VectorXd row_scale;           // weight applied to each row this cycle
   int residual_signal = -1;
+  double assembly_time = 0.0;  // s, last cycle (only while Impl::measure_terms)
 };
 
 struct LevelInfo {
@@ -76,6 +77,7 @@ struct Controller::Impl {
   CycleInput in;
   RobotState state_copy;  // the last state accepted (finite), what plugins see when a state is refused
   double cycle_budget = 0.0;
+  bool measure_terms = false;  // Controller::measureTermTimes
   RobotState predicted;  // the state `<latency periods>` ahead (latency compensation)
   double last_time = 0.0;
   long index = 0;

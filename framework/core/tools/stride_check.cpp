@@ -1,19 +1,30 @@
-// stride-check: validates a hierarchy file and prints what it resolves to, or describes a plugin type.
-//
-//   stride-check FILE.xml [--json] [--plugin-path DIR]... [--no-fork]
-//   stride-check --describe TYPE [FILE.xml] [--plugin-path DIR]...
-//   stride-check --list [FILE.xml] [--plugin-path DIR]...
-//
-// Exit status: 0 valid, 1 invalid (the error is printed on stderr with file:line), 2 bad usage.
-// The work runs in a child process, so that a plugin that crashes while loading or constructing (a
-// segmentation fault in its constructor) is reported as such instead of killing the check silently.
+/// \file
+/// stride-check: validates a hierarchy file and prints what it resolves to, describes a plugin type, times
+/// the first cycles of a hierarchy, or writes the XML Schema (and the Schematron rules) of the format.
+///
+///   stride-check FILE.xml [--json] [--plugin-path DIR]... [--no-fork]
+///   stride-check --describe TYPE [FILE.xml] [--plugin-path DIR]...
+///   stride-check --list [FILE.xml] [--plugin-path DIR]...
+///   stride-check --time FILE.xml [--cycles N] [--period S] [--plugin-path DIR]...
+///   stride-check --schema [FILE.xml] [--plugin-path DIR]...
+///   stride-check --schematron [FILE.xml] [--plugin-path DIR]...
+///
+/// Exit status: 0 valid, 1 invalid (the error is printed on stderr with file:line), 2 bad usage.
+/// The work runs in a child process, so that a plugin that crashes while loading or constructing (a
+/// segmentation fault in its constructor) is reported as such instead of killing the check silently.
 #include <stride/core/config.hpp>
 #include <stride/core/controller.hpp>
 #include <stride/core/loader.hpp>
+#include <stride/core/suggest.hpp>
+
+#include "cycle_times.hpp"
+#include "xml_schema.hpp"
+#include "xml_schematron.hpp"
 
 #include <csignal>
 #include <cstdio>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
@@ -33,9 +44,15 @@ int usage() {
   std::cerr << "usage: stride-check FILE.xml [--json] [--plugin-path DIR]... [--no-fork]\n"
                "       stride-check --describe TYPE [FILE.xml] [--plugin-path DIR]...\n"
                "       stride-check --list [FILE.xml] [--plugin-path DIR]...\n"
+               "       stride-check --time FILE.xml [--cycles N] [--period S] [--plugin-path DIR]...\n"
+               "       stride-check --schema [FILE.xml] [--plugin-path DIR]...\n"
+               "       stride-check --schematron [FILE.xml] [--plugin-path DIR]...\n"
                "Validates a Stride hierarchy file and prints its levels, variable blocks and row counts at the\n"
                "robot's initial state; --json prints {\"variables\": n, \"levels\": [...]}; --describe prints the\n"
-               "parameters of a term or component type; --list prints every type found.\n"
+               "parameters of a term or component type; --list prints every type found; --time runs the first N\n"
+               "cycles (default 20, period S = 0.005 s) on the initial state and prints the median and maximum\n"
+               "time of each part, level and term; --schema writes the XML Schema of the format with the\n"
+               "parameters of every type found, --schematron the rules of each type that XSD cannot express.\n"
                "Plugin libraries are searched in the XML's <plugins path>, --plugin-path, STRIDE_PLUGIN_PATH,\n"
                "then the framework's plugin directory.\n";
   return 2;
@@ -102,6 +119,34 @@ void describe(const TypeInfo& t, const Library& lib) {
     std::cout << "    " << std::left << std::setw(18) << s.name << std::setw(12) << type << std::setw(10)
               << (s.unit.empty() ? "-" : s.unit) << def << s.doc << "\n";
   }
+}
+
+/// --list: every type; --describe TYPE: that type, or an error listing the types (with a hint).
+int describeOrList(const std::vector<std::shared_ptr<Library>>& libs, bool list, const std::string& type) {
+  std::vector<std::string> available, names;
+  for (const auto& lib : libs)
+    for (const auto& t : lib->registry().types()) {
+      if (list) std::cout << t.name << " (" << toString(t.kind) << ", " << lib->name() << "): " << t.doc << "\n";
+      else if (t.name == type) {
+        describe(t, *lib);
+        return 0;
+      }
+      available.push_back(t.name + " (" + lib->name() + ")");
+      names.push_back(t.name);
+    }
+  if (list) return 0;
+  throw UnknownTypeError({}, "no loaded library provides the type '" + type + "'" + didYouMean(type, names), available);
+}
+
+/// --time: the first `cycles` cycles on the initial state, the time of each part, level and term.
+int timeCycles(const std::string& file, const std::vector<std::string>& extra, int cycles, double period) {
+  ControllerOptions options;
+  options.plugin_dirs = extra;
+  Controller c(file, options);
+  const CycleTimes times = runCycles(c, cycles, period);
+  std::cout << file << ": " << cycles << " cycles on the initial state, period " << period * 1e3 << " ms\n";
+  printCycleTimes(std::cout, times);
+  return 0;
 }
 
 int check(const std::string& file, bool json, const std::vector<std::string>& extra) {
@@ -191,12 +236,28 @@ int main(int argc, char** argv) {
 
 int run(const std::vector<std::string>& args) {
   std::string file, describe_type;
-  bool json = false, list = false, want_describe = false;
+  bool json = false, list = false, want_describe = false, time = false, schema = false, schematron = false;
+  int cycles = 20;
+  double period = 0.005;
   std::vector<std::string> extra;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--json") json = true;
     else if (a == "--list") list = true;
+    else if (a == "--time") time = true;
+    else if (a == "--schema") schema = true;
+    else if (a == "--schematron") schematron = true;
+    else if (a == "--cycles" || a == "--period") {
+      if (++i >= args.size()) return usage();
+      char* end = nullptr;
+      const double v = std::strtod(args[i].c_str(), &end);
+      if (*end != '\0' || !(v > 0) || (a == "--cycles" && (v != static_cast<int>(v) || v > 1e6))) {
+        std::cerr << "stride-check: " << a << " needs a positive " << (a == "--cycles" ? "integer" : "number") << "\n";
+        return usage();
+      }
+      if (a == "--cycles") cycles = static_cast<int>(v);
+      else period = v;
+    }
     else if (a == "--describe") {
       if (++i >= args.size()) return usage();
       describe_type = args[i];
@@ -217,22 +278,21 @@ int run(const std::vector<std::string>& args) {
     }
   }
   try {
-    if (want_describe || list) {
-      const auto libs = librariesFor(file, extra);
-      std::vector<std::string> available;
-      for (const auto& lib : libs)
-        for (const auto& t : lib->registry().types()) {
-          if (list) std::cout << t.name << " (" << toString(t.kind) << ", " << lib->name() << "): " << t.doc << "\n";
-          else if (t.name == describe_type) {
-            describe(t, *lib);
-            return 0;
-          }
-          available.push_back(t.name + " (" + lib->name() + ")");
-        }
-      if (list) return 0;
-      throw UnknownTypeError({}, "no loaded library provides the type '" + describe_type + "'", available);
+    if (want_describe + list + time + schema + schematron > 1) {
+      std::cerr << "stride-check: give one of --describe, --list, --time, --schema, --schematron\n";
+      return usage();
     }
+    if (schema) {
+      std::cout << hierarchySchema(librariesFor(file, extra));
+      return 0;
+    }
+    if (schematron) {
+      std::cout << hierarchySchematron(librariesFor(file, extra));
+      return 0;
+    }
+    if (want_describe || list) return describeOrList(librariesFor(file, extra), list, describe_type);
     if (file.empty()) return usage();
+    if (time) return timeCycles(file, extra, cycles, period);
     return check(file, json, extra);
   } catch (const Error& e) {
     std::cerr << "stride-check: " << e.what() << "\n";

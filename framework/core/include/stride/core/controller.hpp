@@ -107,6 +107,8 @@ struct LevelSummary {
     int rows = 0;         ///< this cycle
     int max_rows = 0;
     double weight = 1.0;
+    double assembly_time = 0.0;  ///< s: its rowCount and fill in the last cycle (0 unless
+                                 ///< Controller::measureTermTimes is on, or the term is inactive)
   };
   std::vector<TermRows> terms;
   double weight = 1.0;
@@ -190,6 +192,11 @@ class Controller {
   /// Solver (e.g. for violation() and multipliers() of the last solve).
   const hqp::Solver& solver() const;
   const CycleResult& lastResult() const;
+
+  /// Measures, from the next cycle on, the wall-clock time of every term's part of the assembly (its
+  /// rowCount, fill and weighting), read in levels() as TermRows::assembly_time. Off by default: it costs
+  /// two clock reads per term and cycle. Used by `stride-check --time`.
+  void measureTermTimes(bool on);
 
   std::vector<LevelSummary> levels() const;
   std::vector<VariableSummary> variables() const;
