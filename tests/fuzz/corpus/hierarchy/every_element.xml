@@ -23,6 +23,10 @@
   <solver max_iterations="50" time_budget="0.002" regularization="0 1e-6"/>
   <failure policy="safe" critical_levels="1" tolerance="1e-5"/>
   <latency periods="2"/>
+  <level name="between" after="limits" weight="1.5">
+    <term name="middle" type="toy_target" variable="qdd" target="0 0 0"/>
+  </level>
+  <extend level="goals"><term name="more" type="toy_target" variable="qdd" target="1 1 1"/></extend>
   <override level="goals" weight="3"/>
   <override name="box" weight="1" active="true" lower="-2"/>
   <override name="blocks" size="3"/>
