@@ -30,7 +30,9 @@ struct SimpleType {
 /// The simple type of the values of one parameter: real → a double (xs:double or inf/-inf/nan as the
 /// loader reads them), int → xs:int, bool → xs:boolean, string → xs:string, frame and component → a
 /// non-empty token, vector → a list of reals (also separated by commas), of fixed length when the
-/// parameter fixes it, vec3 → a list of three reals.
+/// parameter fixes it, vec3 → a list of three reals. A spec that constrains its values further (choices, a
+/// range) maps to a restriction of its base type (xs:enumeration, xs:minInclusive...) named after the
+/// constraint, so that equal specs share one type.
 SimpleType simpleType(const ParameterSpec& spec);
 
 /// The whole schema: the elements of the format, with the term and component types of `libraries`.
