@@ -112,7 +112,7 @@ INSTANTIATE_TEST_SUITE_P(
     ControllerFault, ControllerFaultKinds,
     ::testing::Combine(
         ::testing::Values(
-            FaultCase{"throw", CycleStatus::Fallback, "term 'fault' threw while filling its rows: injected fault"},
+            FaultCase{"throw", CycleStatus::Fallback, "threw while filling its rows: injected fault"},
             FaultCase{"nan_coefficient", CycleStatus::Fallback,
                       "term 'fault' (level 'goals') wrote a non-finite coefficient in its row 0, column 0: nan"},
             FaultCase{"inf_coefficient", CycleStatus::Fallback,
@@ -121,11 +121,31 @@ INSTANTIATE_TEST_SUITE_P(
                       "term 'fault' (level 'goals') wrote invalid bounds in its row 0: [nan, "},
             FaultCase{"inf_bound", CycleStatus::Solved, ""},  // −∞ ≤ a x ≤ +∞: a free row, legitimate
             FaultCase{"too_many_rows", CycleStatus::Fallback,
-                      "term 'fault' returned 2 rows, outside its declared [0, 1]"}),
+                      "returned 2 rows, outside the [0, 1] it declared with declareRows/declareBounds"},
+            FaultCase{"wrong_size_block", CycleStatus::Fallback,
+                      "threw while filling its rows: rows.A(...) is 1 x "},
+            FaultCase{"wrong_size_bound", CycleStatus::Fallback,
+                      "threw while filling its rows: rows.lb()/ub()/weight() is 1 (this cycle's rows), the value "
+                      "written is 2 x 1"}),
         ::testing::Values("last", "safe")),
     [](const auto& info) {
       return std::string(std::get<0>(info.param).fault) + "_" + std::get<1>(info.param);
     });
+
+// A block of the wrong size is refused in every build type (Eigen checks sizes only with assertions on), and
+// the reason names the term, where it is declared, and both sizes.
+TEST(ControllerFault, AWrongSizedBlockNamesTheTermItsLineAndBothSizes) {
+  const std::string file = writeFile("fault_wrong_size.xml", faultXml("wrong_size_block", 0, -1));
+  Controller c(file, noOptions());
+  const RobotState s = c.initialState();
+  const CycleResult& r = c.update(s, 0.0);
+  ASSERT_EQ(r.status, CycleStatus::Fallback);
+  const std::string m = r.message;
+  EXPECT_TRUE(contains(m.c_str(), "term 'fault' (" + file + ":")) << m;
+  const std::string nv = std::to_string(s.v.size());
+  EXPECT_TRUE(contains(m.c_str(), "rows.A(...) is 1 x " + nv + " (this cycle's rows x the block), the value written is 2 x " + nv))
+      << m;
+}
 
 // A fault on the very first cycle: with no previous command "last" uses the safe value.
 TEST(ControllerFault, ThrowsAtCycleZeroUsesTheSafeValue) {

@@ -265,6 +265,16 @@ foreach(fault throw nan_coefficient inf_coefficient nan_bound too_many_rows)
     ARGS --set fault.fault=${fault} --set fault.from=100 --set fault.cycles=10
     CHECKS ${fault_safe} "cycles==400" "status.fallback==10" "solver_status.InvalidInput==10" "status.solved==390")
 endforeach()
+# A block of the wrong size written into a term's rows: refused in this Release build too, each such cycle
+# falls back and summary.json gives the reason with the term, its file:line and both sizes.
+foreach(fault wrong_size_block wrong_size_bound)
+  stride_scenario_test(NAME scenario_fault_plugin_${fault}_ideal SCENARIO stand.xml ENGINE ideal DURATION 2
+    LOG_COMPLETE HIERARCHY ${fault_hierarchy}
+    ARGS --set fault.fault=${fault} --set fault.from=100 --set fault.cycles=10
+    CHECKS ${fault_safe} "cycles==400" "status.fallback==10" "status.solved==390" "fallbacks.0.index==100"
+           "fallbacks.9.index==109" "fallbacks.0.reason~term 'fault' (" "fallbacks.0.reason~hrp2_stand_faults.xml:"
+           "fallbacks.0.reason~the value written is 2 x")
+endforeach()
 stride_scenario_test(NAME scenario_fault_plugin_inf_bound_ideal SCENARIO stand.xml ENGINE ideal DURATION 2
   LOG_COMPLETE HIERARCHY ${fault_hierarchy}
   ARGS --set fault.fault=inf_bound --set fault.from=100 --set fault.cycles=10

@@ -67,7 +67,7 @@ bool Controller::Impl::updateComponents() {
     try {
       c->component->update(in);
     } catch (const std::exception& e) {
-      message = "component '" + c->decl.name + "' threw in update(): " + e.what();
+      message = "component '" + c->decl.name + "' (" + c->decl.where.str() + ") threw in update(): " + e.what();
       h.n = vars.layout();
       return false;
     }
@@ -93,8 +93,8 @@ bool Controller::Impl::assembleRows() {
       try {
         m = t->term->rowCount(in);
         if (m < 0 || m > t->max_rows) {
-          message = "term '" + t->decl.name + "' returned " + std::to_string(m) + " rows, outside its declared [0, " +
-                    std::to_string(t->max_rows) + "]";
+          message = "term '" + t->decl.name + "' (" + t->decl.where.str() + ") returned " + std::to_string(m) +
+                    " rows, outside the [0, " + std::to_string(t->max_rows) + "] it declared with declareRows/declareBounds";
           return false;
         }
         t->rows = m;
@@ -105,7 +105,7 @@ bool Controller::Impl::assembleRows() {
           t->term->fillBounds(in, b);
           for (int i = 0; i < m; ++i)
             if (t->bound_col[static_cast<std::size_t>(i)] < 0 || t->bound_col[static_cast<std::size_t>(i)] >= n) {
-              message = "term '" + t->decl.name + "' set a bound on column " +
+              message = "term '" + t->decl.name + "' (" + t->decl.where.str() + ") set a bound on column " +
                         std::to_string(t->bound_col[static_cast<std::size_t>(i)]) + ", outside [0, " + std::to_string(n) + ")";
               return false;
             }
@@ -149,7 +149,7 @@ bool Controller::Impl::assembleRows() {
           g->weight.segment(row, m).setOnes();
         }
       } catch (const std::exception& e) {
-        message = "term '" + t->decl.name + "' threw while filling its rows: " + e.what();
+        message = "term '" + t->decl.name + "' (" + t->decl.where.str() + ") threw while filling its rows: " + e.what();
         return false;
       }
       if (measure_terms) t->assembly_time = seconds(start, Clock::now());

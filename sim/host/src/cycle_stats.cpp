@@ -46,6 +46,10 @@ void CycleStats::cycle(const core::CycleResult& r, double t) {
   if (r.solver_status != hqp::SolveStatus::Solved)
     spdlog::warn("t = {:.3f} s: {} after {} iterations, command {}: {}", t, hqp::toString(r.solver_status), r.iterations,
                  core::toString(r.status), r.message);
+  else if (r.status == core::CycleStatus::Fallback)  // a term, a component or the assembly failed
+    spdlog::warn("t = {:.3f} s: cycle {} fell back: {}", t, r.index, r.message);
+  if (r.status == core::CycleStatus::Fallback && fallbacks_.size() < kReportedFallbacks)
+    fallbacks_.push_back({r.index, t, r.message});
   if (r.timing.total * 1e3 > slowest_ms_) {
     slowest_ms_ = r.timing.total * 1e3;
     slowest_ = r.index;

@@ -6,6 +6,7 @@
 #include <stride/core/controller.hpp>
 
 #include <chrono>
+#include <string>
 #include <vector>
 
 namespace stride::sim::detail {
@@ -39,9 +40,18 @@ class LevelViolations {
   std::vector<long> violated_;
 };
 
-/// Statuses, iterations and times of every cycle; warns about each cycle over budget or not Solved.
+/// A cycle whose command the failure policy made, and why.
+struct Fallback {
+  long index;
+  double time;
+  std::string reason;
+};
+
+/// Statuses, iterations and times of every cycle; warns about each cycle over budget, not Solved, or
+/// fallen back (with the controller's reason; the first kReportedFallbacks are kept for summary.json).
 class CycleStats {
  public:
+  static constexpr std::size_t kReportedFallbacks = 20;
   explicit CycleStats(long cycles);
   void cycle(const core::CycleResult& r, double t);
   /// Fills the timing, iteration and over-budget fields of `sum`.
@@ -49,6 +59,7 @@ class CycleStats {
   const long* status() const { return status_; }         ///< per core::CycleStatus
   const long* solverStatus() const { return solver_; }   ///< per hqp::SolveStatus
   long heldCycles() const { return held_; }              ///< Solved with rows held by the anti-cycling rule
+  const std::vector<Fallback>& fallbacks() const { return fallbacks_; }  ///< the first kReportedFallbacks
 
  private:
   std::vector<double> cycle_ms_, solve_ms_, model_ms_, assembly_ms_, post_ms_;
@@ -59,6 +70,7 @@ class CycleStats {
   int slowest_iterations_ = 0;
   const char* slowest_status_ = "";
   long status_[3] = {0, 0, 0}, solver_[4] = {0, 0, 0, 0}, held_ = 0, over_budget_ = 0;
+  std::vector<Fallback> fallbacks_;
 };
 
 /// Once per simulated second: real-time factor, solve times, iterations and the status counts so far.

@@ -162,6 +162,12 @@ void writeSolver(std::ostream& js, const RunSummary& sum, const SummaryInputs& i
   js << "},\n";
   const long* status = in.stats.status();
   js << "  \"status\": {\"solved\": " << status[0] << ", \"degraded\": " << status[1] << ", \"fallback\": " << status[2] << "},\n";
+  js << "  \"fallbacks\": [";  // the first ones, with the controller's reason
+  const auto& fallbacks = in.stats.fallbacks();
+  for (std::size_t i = 0; i < fallbacks.size(); ++i)
+    js << (i ? ", " : "") << "{\"index\": " << fallbacks[i].index << ", \"time_s\": " << num(fallbacks[i].time)
+       << ", \"reason\": " << jsonString(fallbacks[i].reason) << "}";
+  js << "],\n";
   js << "  \"solver_status\": {";
   for (int q = 0; q < 4; ++q)
     js << (q ? ", " : "") << jsonString(hqp::toString(static_cast<hqp::SolveStatus>(q))) << ": " << in.stats.solverStatus()[q];

@@ -8,53 +8,48 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace faults {
 
 using namespace stride::core;
 
-/// What a fault term does while its fault is on.
-enum class Fault { None, Throw, NanCoefficient, InfCoefficient, NanBound, InfBound, TooManyRows, Sleep };
+/// What a fault term does while its fault is on, in the order of kFaultNames.
+enum class Fault { None, Throw, NanCoefficient, InfCoefficient, NanBound, InfBound, TooManyRows, WrongSizeBlock,
+                   WrongSizeBound, Sleep };
+const std::vector<std::string> kFaultNames{"none",          "throw",         "nan_coefficient", "inf_coefficient",
+                                           "nan_bound",     "inf_bound",     "too_many_rows",   "wrong_size_block",
+                                           "wrong_size_bound", "sleep"};
 
-/// Parses the `fault` parameter; throws std::invalid_argument listing the kinds.
 Fault parseFault(const std::string& s) {
-  if (s == "none") return Fault::None;
-  if (s == "throw") return Fault::Throw;
-  if (s == "nan_coefficient") return Fault::NanCoefficient;
-  if (s == "inf_coefficient") return Fault::InfCoefficient;
-  if (s == "nan_bound") return Fault::NanBound;
-  if (s == "inf_bound") return Fault::InfBound;
-  if (s == "too_many_rows") return Fault::TooManyRows;
-  if (s == "sleep") return Fault::Sleep;
-  throw std::invalid_argument("unknown fault '" + s +
-                              "'; expected none, throw, nan_coefficient, inf_coefficient, nan_bound, inf_bound, "
-                              "too_many_rows or sleep");
+  for (std::size_t i = 0; i < kFaultNames.size(); ++i)
+    if (kFaultNames[i] == s) return static_cast<Fault>(i);
+  throw std::logic_error("unknown fault '" + s + "'");  // the choice parameter lets only the names through
 }
 
 /// One harmless row −limit ≤ x_block[0] ≤ limit, faulty on cycles [from, from + cycles) (cycles < 0: to the
 /// end). The faults: throw while filling; NaN or +∞ as the coefficient; NaN as the lower bound; ±∞ as the
-/// bounds (legitimate: the row is then free); one row more than declared; sleep `sleep` s while filling.
+/// bounds (legitimate: the row is then free); one row more than declared; a 2-row block or bound vector
+/// written into the 1 row; sleep `sleep` s while filling.
 class FaultTerm final : public Term {
  public:
-  static void declare(ParameterSchema& s) {
-    s.string("variable").value("qdd").doc("variable block the row is written on");
-    s.string("fault").value("none").doc(
-        "none, throw, nan_coefficient, inf_coefficient, nan_bound, inf_bound, too_many_rows or sleep");
-    s.integer("from").value(0).doc("first faulty cycle (CycleInput::index)");
-    s.integer("cycles").value(-1).doc("number of faulty cycles (< 0: every cycle from `from` on)");
-    s.real("sleep").value(0.002).unit("s").doc("time spent filling while the fault is on (fault = sleep)");
-    s.real("limit").value(1e6).doc("bound of the harmless row");
+  struct Parameters {
+    ParamKey<std::string> variable, fault;
+    ParamKey<int> from, cycles;
+    ParamKey<double> sleep, limit;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.variable = s.string("variable").value("qdd").doc("variable block the row is written on"),
+            .fault = s.choice("fault", kFaultNames).value("none").live().doc("what goes wrong while the fault is on"),
+            .from = s.integer("from").value(0).live().doc("first faulty cycle (CycleInput::index)"),
+            .cycles = s.integer("cycles").value(-1).live().doc("number of faulty cycles (< 0: every cycle from `from` on)"),
+            .sleep = s.real("sleep").value(0.002).min(0.0).unit("s").live()
+                         .doc("time spent filling while the fault is on (fault = sleep)"),
+            .limit = s.real("limit").value(1e6).live().doc("bound of the harmless row")};
   }
-  explicit FaultTerm(SetupContext& ctx)
-      : fault_text_(ctx.param<std::string>("fault")), from_(ctx.param<int>("from")), cycles_(ctx.param<int>("cycles")), sleep_(ctx.param<double>("sleep")),
-        limit_(ctx.param<double>("limit")) {
-    try {
-      fault_ = parseFault(*fault_text_);
-    } catch (const std::invalid_argument& e) {
-      ctx.fail(e.what());
-    }
-    if (*sleep_ < 0) ctx.fail("sleep must be >= 0 s");
-    v_ = ctx.variable(*ctx.param<std::string>("variable"));
+  FaultTerm(SetupContext& ctx, const Parameters& p)
+      : fault_text_(ctx.get(p.fault)), from_(ctx.get(p.from)), cycles_(ctx.get(p.cycles)), sleep_(ctx.get(p.sleep)),
+        limit_(ctx.get(p.limit)), fault_(parseFault(*fault_text_)), v_(ctx.variable(*ctx.get(p.variable))) {
     ctx.declareRows(1);
   }
   void onParameterChanged(std::string_view name) override {
@@ -80,6 +75,8 @@ class FaultTerm final : public Term {
         rows.lb()[0] = -inf;
         rows.ub()[0] = inf;
         break;
+      case Fault::WrongSizeBlock: rows.A(v_) = Eigen::MatrixXd::Ones(2, v_.size()); break;
+      case Fault::WrongSizeBound: rows.lb() = Eigen::Vector2d::Zero(); break;
       case Fault::Sleep: std::this_thread::sleep_for(std::chrono::duration<double>(*sleep_)); break;
       case Fault::None:
       case Fault::TooManyRows: break;  // refused before filling
@@ -94,15 +91,15 @@ class FaultTerm final : public Term {
   Param<std::string> fault_text_;
   Param<int> from_, cycles_;
   Param<double> sleep_, limit_;
-  Fault fault_ = Fault::None;
-  bool on_ = false;
+  Fault fault_;
   VariableRef v_;
+  bool on_ = false;
 };
 
 }  // namespace faults
 
 STRIDE_PLUGIN(registry) {
   registry.addTerm<faults::FaultTerm>("fault_term",
-                                      "a harmless row that throws, writes NaN/Inf, exceeds its rows or sleeps "
+                                      "a harmless row that throws, writes NaN/Inf, exceeds its rows, writes a block of the wrong size or sleeps "
                                       "from cycle `from` on (fault tests)");
 }

@@ -7,6 +7,8 @@
 ///   lb ≤ A x ≤ ub,   A ∈ R^{m×n}, m = the term's rows this cycle, n = all variables,
 ///
 /// written block by block: `rows.A(qdd)` is the m × size(qdd) part of A that multiplies the block qdd.
+/// Writing a value of another size into `rows.A(...)`, `lb()`, `ub()` or `weight()` throws RowSizeError in
+/// every build type; the cycle then falls back and its message names the term, its file:line and both sizes.
 /// A is zero on entry; blocks a term does not touch stay zero. An equality has lb = ub (use `setEqual`).
 /// lb may be −∞ and ub +∞ (std::numeric_limits<double>::infinity()) for one-sided rows.
 ///
@@ -18,13 +20,97 @@
 
 #include <Eigen/Core>
 
+#include <stdexcept>
+
 namespace stride::core {
+
+/// Thrown when a term writes a value of another size than the block or segment it writes into; the core
+/// stops the cycle's assembly and reports it with the term's name and location (CycleResult::message).
+class RowSizeError : public std::length_error {
+ public:
+  using std::length_error::length_error;
+};
+
+namespace detail {
+[[noreturn]] void throwRowSizeError(const char* what, Eigen::Index rows, Eigen::Index cols, Eigen::Index value_rows,
+                                    Eigen::Index value_cols);
+}  // namespace detail
+
+/// The coefficients of A a term writes: an Eigen block (every Eigen operation works on it, and it passes
+/// as `Eigen::Ref<Eigen::MatrixXd>`) whose assignment from a matrix of another size throws RowSizeError in
+/// every build type, instead of writing a truncated or overrun block.
+class RowBlock : public Eigen::Block<Eigen::MatrixXd> {
+ public:
+  using Base = Eigen::Block<Eigen::MatrixXd>;
+  using Base::Base;
+  explicit RowBlock(const Base& b) : Base(b) {}
+  RowBlock(const RowBlock&) = default;
+
+  template <class Derived>
+  RowBlock& operator=(const Eigen::DenseBase<Derived>& value) {
+    check(value.rows(), value.cols());
+    Base::operator=(value.derived());
+    return *this;
+  }
+  RowBlock& operator=(const RowBlock& value) { return *this = static_cast<const Base&>(value); }
+  template <class Derived>
+  RowBlock& operator+=(const Eigen::DenseBase<Derived>& value) {
+    check(value.rows(), value.cols());
+    Base::operator+=(value.derived());
+    return *this;
+  }
+  template <class Derived>
+  RowBlock& operator-=(const Eigen::DenseBase<Derived>& value) {
+    check(value.rows(), value.cols());
+    Base::operator-=(value.derived());
+    return *this;
+  }
+
+ private:
+  void check(Eigen::Index r, Eigen::Index c) const {
+    if (r != rows() || c != cols()) detail::throwRowSizeError("rows.A(...)", rows(), cols(), r, c);
+  }
+};
+
+/// A term's lb, ub or weight this cycle: an Eigen segment whose assignment from a vector of another size
+/// throws RowSizeError in every build type.
+class RowSegment : public Eigen::VectorBlock<Eigen::VectorXd> {
+ public:
+  using Base = Eigen::VectorBlock<Eigen::VectorXd>;
+  using Base::Base;
+  RowSegment(const RowSegment&) = default;
+
+  template <class Derived>
+  RowSegment& operator=(const Eigen::DenseBase<Derived>& value) {
+    check(value.rows(), value.cols());
+    Base::operator=(value.derived());
+    return *this;
+  }
+  RowSegment& operator=(const RowSegment& value) { return *this = static_cast<const Base&>(value); }
+  template <class Derived>
+  RowSegment& operator+=(const Eigen::DenseBase<Derived>& value) {
+    check(value.rows(), value.cols());
+    Base::operator+=(value.derived());
+    return *this;
+  }
+  template <class Derived>
+  RowSegment& operator-=(const Eigen::DenseBase<Derived>& value) {
+    check(value.rows(), value.cols());
+    Base::operator-=(value.derived());
+    return *this;
+  }
+
+ private:
+  void check(Eigen::Index r, Eigen::Index c) const {
+    if (r != rows() || c != 1) detail::throwRowSizeError("rows.lb()/ub()/weight()", rows(), 1, r, c);
+  }
+};
 
 /// General rows of one term this cycle.
 class Rows {
  public:
-  using Block = Eigen::Block<Eigen::MatrixXd>;
-  using Segment = Eigen::VectorBlock<Eigen::VectorXd>;
+  using Block = RowBlock;
+  using Segment = RowSegment;
 
   Rows(Eigen::MatrixXd& A, Eigen::VectorXd& lb, Eigen::VectorXd& ub, Eigen::VectorXd& weight, int first_row,
        int rows)
@@ -33,16 +119,18 @@ class Rows {
   /// Rows this cycle (what the term's rowCount() returned).
   int size() const { return rows_; }
   /// The rows × v.size() coefficients of block v.
-  Block A(const VariableRef& v) { return A_->block(first_, v.offset(), rows_, v.size()); }
-  /// The rows × count coefficients of elements [first, first+count) of block v.
-  Block A(const VariableRef& v, int first, int count) {
-    return A_->block(first_, v.offset() + first, rows_, count);
+  RowBlock A(const VariableRef& v) { return RowBlock(*A_, first_, v.offset(), rows_, v.size()); }
+  /// The rows × count coefficients of elements [first, first+count) of block v (std::out_of_range if the
+  /// elements are not in the block).
+  RowBlock A(const VariableRef& v, int first, int count) {
+    if (first < 0 || count < 0 || first + count > v.size()) throwOutOfBlock(v, first, count);
+    return RowBlock(*A_, first_, v.offset() + first, rows_, count);
   }
   /// Lower and upper bounds (size()).
-  Segment lb() { return lb_->segment(first_, rows_); }
-  Segment ub() { return ub_->segment(first_, rows_); }
+  RowSegment lb() { return RowSegment(*lb_, first_, rows_); }
+  RowSegment ub() { return RowSegment(*ub_, first_, rows_); }
   /// Per-row weights (size(), 1 on entry, must be > 0); the core multiplies them by the term and level weights.
-  Segment weight() { return w_->segment(first_, rows_); }
+  RowSegment weight() { return RowSegment(*w_, first_, rows_); }
   /// lb = ub = b (equality rows).
   template <class Derived>
   void setEqual(const Eigen::MatrixBase<Derived>& b) {
@@ -51,6 +139,7 @@ class Rows {
   }
 
  private:
+  [[noreturn]] static void throwOutOfBlock(const VariableRef& v, int first, int count);
   Eigen::MatrixXd* A_;
   Eigen::VectorXd *lb_, *ub_, *w_;
   int first_, rows_;
