@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(stride VERSION 0.1.0 LANGUAGES CXX
+project(stride VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Plugin framework for composable whole-body tasks on humanoid robots")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

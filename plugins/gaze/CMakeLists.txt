@@ -19,4 +19,4 @@ elseif(TARGET stride::stride_compile_options)
   target_link_libraries(stride_gaze_rows PRIVATE stride::stride_compile_options)
 endif()
 
-stride_add_plugin(stride_gaze SOURCES src/terms.cpp LINK stride_gaze_rows)
+stride_add_plugin(stride_gaze SOURCES plugin/terms.cpp plugin/register.cpp LINK stride_gaze_rows)

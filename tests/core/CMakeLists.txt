@@ -2,7 +2,7 @@
 # Controller against the solver called directly, allocation-free cycles, stride-check, SDK round trip.
 set(fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 stride_add_plugin(stride_toy SOURCES plugins/toy.cpp OUTPUT_DIRECTORY ${fixture_dir} NO_INSTALL)
-foreach(broken throws no_entry abi unresolved segfault)
+foreach(broken throws no_entry abi abi1 unresolved segfault)
   stride_add_plugin(stride_broken_${broken} SOURCES plugins/broken_${broken}.cpp
     OUTPUT_DIRECTORY ${fixture_dir} NO_INSTALL)
 endforeach()
@@ -13,7 +13,7 @@ endif()
 # The fault terms (docs/reliability.md, "Faults injected at run time"): in the framework's plugin directory,
 # so that the hierarchies the simulation host runs find them as well as the core tests.
 stride_add_plugin(stride_faults SOURCES plugins/faults.cpp NO_INSTALL)
-set(fixtures stride_toy stride_faults stride_broken_throws stride_broken_no_entry stride_broken_abi stride_broken_unresolved
+set(fixtures stride_toy stride_faults stride_broken_throws stride_broken_no_entry stride_broken_abi stride_broken_abi1 stride_broken_unresolved
   stride_broken_segfault)
 
 function(stride_core_test name)
@@ -66,6 +66,11 @@ add_test(NAME core_sdk_out_of_tree
     -DSANITIZE=${STRIDE_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_test.cmake)
 set_tests_properties(core_sdk_out_of_tree PROPERTIES LABELS plugins TIMEOUT 600)
+# The guide's code blocks are those example files, verbatim: the SDK test above builds what the guide shows.
+add_test(NAME core_guide_code_is_the_example
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_guide_code.py
+    ${PROJECT_SOURCE_DIR}/docs/authoring-plugins.md ${CMAKE_CURRENT_SOURCE_DIR}/sdk_example)
+set_tests_properties(core_guide_code_is_the_example PROPERTIES LABELS plugins)
 
 # stride-check --schema: the shipped hierarchies validate with xmllint, broken ones do not.
 find_program(STRIDE_XMLLINT xmllint)

@@ -307,7 +307,8 @@ TEST(ControllerFailure, LastPolicyKeepsTheLastCommandAndCallsBack) {
   c.setParameter("fault", "fail", true);
   const auto& r = c.update(c.initialState(), 0.005);
   EXPECT_EQ(r.status, CycleStatus::Fallback);
-  EXPECT_TRUE(contains(r.message, "term 'fault' threw while filling its rows: sensor value out of range")) << r.message;
+  EXPECT_TRUE(contains(r.message, "term 'fault' (")) << r.message;  // then its file:line
+  EXPECT_TRUE(contains(r.message, ") threw while filling its rows: sensor value out of range")) << r.message;
   EXPECT_EQ(c.command(), good);
   EXPECT_EQ(calls, 1);
   EXPECT_EQ(seen, r.message);

@@ -84,6 +84,14 @@ TEST(Loader, WrongAbiVersionNamesBothVersions) {
   EXPECT_TRUE(contains(e.what(), "rebuild the plugin"));
 }
 
+// A plugin of the first API is refused with what to change and how to rebuild it.
+TEST(Loader, APluginOfTheFirstApiSaysWhatToPortAndRebuild) {
+  const auto e = expectThrow<AbiMismatchError>([] { loadLibrary("stride_broken_abi1", {kDir}, ""); });
+  EXPECT_TRUE(contains(e.what(), "plugin [abi 1, stride 0.1.0")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "written for the first plugin API: declare its parameters as typed keys")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "-DCMAKE_PREFIX_PATH=")) << e.what();
+}
+
 TEST(Loader, UnresolvedSymbolCarriesDlerrorText) {
   const auto e = expectThrow<LibraryLoadError>([] { loadLibrary("stride_broken_unresolved", {kDir}, ""); });
   EXPECT_TRUE(contains(e.dlerrorText(), "undefined symbol")) << e.what();

@@ -286,8 +286,10 @@ TEST(WholebodyStanding, EveryTypeIsDescribedWithUnitsAndDocs) {
     ASSERT_EQ(status, 0) << text;
     EXPECT_NE(text.find("stride_wholebody"), std::string::npos) << text;
     for (const auto& p : parameters) {
-      // name, type, unit, default and doc on one line (a long name may touch the type column)
-      const std::regex line("\n    " + p + " *(component|real|int|bool|string|vector|vec3|frame) +[^ ]+ +(default|required)[^\n]*[a-z]{3}");
+      // name, type, unit, load/live, default and doc on one line (a long name may touch the type column)
+      const std::regex line("\n    " + p +
+                            " *(component|real|int|bool|string|path|choice|vector|vec3|frame) +[^ ]+ +(load|live) +"
+                            "(default|required)[^\n]*[a-z]{3}");
       EXPECT_TRUE(std::regex_search(text, line)) << type << ": " << p << "\n" << text;
     }
   }

@@ -131,17 +131,6 @@ void readParams(const FileCtx& f, const XMLElement* e, const std::string& path,
   }
 }
 
-/// Parameters named `urdf`, `description`, `file` or ending in `_file` are paths relative to the file that
-/// sets them.
-void resolvePathParams(const FileCtx& f, ObjectDecl& d) {
-  for (auto& p : d.params) {
-    const bool is_path = p.name == "urdf" || p.name == "description" || p.name == "file" ||
-                         (p.name.size() > 5 && p.name.compare(p.name.size() - 5, 5, "_file") == 0);
-    if (is_path && !p.text.empty() && fs::path(p.text).is_relative())
-      p.text = (f.dir / p.text).lexically_normal().string();
-  }
-}
-
 ObjectDecl readObject(const FileCtx& f, const XMLElement* e, const std::string& path, bool is_term) {
   ObjectDecl d;
   d.where = at(f, e, path);
@@ -158,7 +147,6 @@ ObjectDecl readObject(const FileCtx& f, const XMLElement* e, const std::string& 
   } else {
     readParams(f, e, path, {"name", "type", "library"}, d.params);
   }
-  resolvePathParams(f, d);
   return d;
 }
 
@@ -219,7 +207,6 @@ class Parser {
         r.type = e->Attribute("type") ? e->Attribute("type") : "robot_model";
         if (const char* lib = e->Attribute("library")) r.library = lib;
         readParams(f, e, path, {"name", "type", "library"}, r.params);
-        resolvePathParams(f, r);
         doc.robot = std::move(r);
         doc.has_robot = true;
       } else if (name == "components") {
@@ -480,7 +467,6 @@ class Parser {
     readParams(f, e, path, {"name", "weight", "active"}, params);
     ObjectDecl tmp;
     tmp.params = std::move(params);
-    resolvePathParams(f, tmp);
     for (auto& p : tmp.params) {
       bool replaced = false;
       for (auto& q : target->params)

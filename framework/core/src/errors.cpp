@@ -84,7 +84,8 @@ AbiMismatchError::AbiMismatchError(Location where, std::string file, std::string
                                    std::string framework_abi)
     : PluginError(std::move(where), "plugin library '" + file + "' was built for an incompatible framework: " +
                                         "plugin [" + plugin_abi + "], framework [" + framework_abi +
-                                        "]; rebuild the plugin against this framework") {}
+                                        "]; rebuild the plugin against this framework (reconfigure its CMake project with "
+                                        "-DCMAKE_PREFIX_PATH=<the Stride install prefix> and build it again)") {}
 
 UnknownTypeError::UnknownTypeError(Location where, std::string detail, std::vector<std::string> available)
     : PluginError(std::move(where), detail + "; available: " + joinComma(available)),

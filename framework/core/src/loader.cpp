@@ -121,6 +121,10 @@ std::shared_ptr<Library> loadLibrary(const std::string& name, const std::vector<
   const std::string why = incompatibility(*abi, mine);
   if (!why.empty()) {
     std::string plugin = describe(*abi) + "; " + why;  // before dlclose: the record lives in the library
+    if (abi->abi_version == 1 && mine.abi_version >= 2)
+      plugin += "; it was written for the first plugin API: declare its parameters as typed keys "
+                "(static Parameters declare(ParameterSchema&), constructor T(SetupContext&, const Parameters&); "
+                "docs/authoring-plugins.md) and rebuild it";
     dlclose(handle);
     throw AbiMismatchError(where, file, std::move(plugin), describe(mine));
   }

@@ -83,16 +83,19 @@ DescriptionFile readDescriptionFile(const std::string& file, const stride::Model
   return d;
 }
 
-void RobotModel::declare(ParameterSchema& s) {
-  s.string("description").value("").doc("robot description file (URDF path, postures); relative to the XML file");
-  s.string("urdf").value("").doc("URDF file, when there is no description (or to override its URDF)");
-  s.string("posture").value("").doc("initial posture of the description (default: the one marked default)");
-  s.real("damping").value(20.0).unit("1/s").doc("safe-policy command: qdd = -damping * v");
+RobotModel::Parameters RobotModel::declare(ParameterSchema& s) {
+  return {.description = s.path("description").value("").doc("robot description file (URDF path, postures)"),
+          .urdf = s.path("urdf").value("").doc("URDF file, when there is no description (or to override its URDF)"),
+          .posture = s.string("posture").value("").doc("initial posture of the description (default: the one marked default)"),
+          .damping = s.real("damping").value(20.0).min(0.0).unit("1/s").live()
+                         .doc("safe-policy command: qdd = -damping * v")};
 }
 
-RobotModel::RobotModel(SetupContext& ctx) : damping_(ctx.param<double>("damping")), name_(ctx.name()), where_(ctx.where()) {
-  description_ = *ctx.param<std::string>("description");
-  std::string urdf = *ctx.param<std::string>("urdf");
+RobotModel::RobotModel(SetupContext& ctx, const Parameters& p)
+    : damping_(ctx.get(p.damping)), name_(ctx.name()), where_(ctx.where()) {
+  description_ = *ctx.get(p.description);
+  std::string urdf = *ctx.get(p.urdf);
+  const std::string& posture = *ctx.get(p.posture);
   try {
     if (urdf.empty() && !description_.empty()) urdf = readDescriptionFile(description_, nullptr).urdf;
     if (urdf.empty()) ctx.fail("give description=\"robot.robot.xml\" or urdf=\"robot.urdf\"");
@@ -103,14 +106,14 @@ RobotModel::RobotModel(SetupContext& ctx) : damping_(ctx.param<double>("damping"
       postures_ = std::move(d.postures);
       default_posture = d.default_posture;
     }
-    const std::string wanted = ctx.param<std::string>("posture")->empty() ? default_posture : *ctx.param<std::string>("posture");
+    const std::string wanted = posture.empty() ? default_posture : posture;
     q0_ = stride::neutralConfiguration(*model_);
     if (!wanted.empty()) {
       auto it = std::find_if(postures_.begin(), postures_.end(), [&](const Posture& p) { return p.name == wanted; });
       if (it == postures_.end()) {
         std::string names;
         for (const auto& p : postures_) names += (names.empty() ? "" : ", ") + p.name;
-        ctx.fail("no posture '" + wanted + "' in the description; postures: " + (names.empty() ? "(none)" : names));
+        ctx.fail(p.posture, "no posture '" + wanted + "' in the description; postures: " + (names.empty() ? "(none)" : names));
       }
       q0_ = it->q;
     }

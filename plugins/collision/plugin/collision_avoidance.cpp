@@ -23,53 +23,60 @@ struct Pair {
 
 class CollisionAvoidance final : public core::Term {
  public:
-  static void declare(core::ParameterSchema& s) {
-    s.component("collision").value("collision").doc("the collision_model component (shapes and obstacles)");
-    s.string("pairs").value("").doc(
-        "robot link pairs, 'A1,A2:B1,B2' entries separated by spaces or ';': every shape of the links before ':' "
-        "against every shape of the links after it");
-    s.string("obstacle_links").value("").doc("links whose shapes keep away from every obstacle (comma/space separated)");
-    s.real("margin").value(0.02).unit("m").doc("d_s, the smallest distance allowed");
-    s.real("influence").value(0.10).unit("m").doc("d_i, the distance below which the damper acts (> margin)");
-    s.real("approach_speed").value(0.2).unit("m/s").doc("xi, the largest approach speed at d = influence");
-    s.real("period").value(0.005).unit("s").doc("T, the control period over which the damper is discretised");
+  struct Parameters {
+    core::ComponentKey<CollisionModel> collision;
+    core::ParamKey<std::string> pairs, obstacle_links;
+    core::ParamKey<double> margin, influence, approach_speed, period;
+  };
+  static Parameters declare(core::ParameterSchema& s) {
+    return {
+        .collision = s.component<CollisionModel>("collision").value("collision")
+                         .doc("the collision_model component (shapes and obstacles)"),
+        .pairs = s.string("pairs").value("").doc(
+            "robot link pairs, 'A1,A2:B1,B2' entries separated by spaces or ';': every shape of the links before ':' "
+            "against every shape of the links after it"),
+        .obstacle_links = s.string("obstacle_links").value("")
+                              .doc("links whose shapes keep away from every obstacle (comma/space separated)"),
+        .margin = s.real("margin").value(0.02).min(0.0).unit("m").live().doc("d_s, the smallest distance allowed"),
+        .influence = s.real("influence").value(0.10).min(0.0).unit("m").live()
+                         .doc("d_i, the distance below which the damper acts (> margin)"),
+        .approach_speed = s.real("approach_speed").value(0.2).min(1e-9).unit("m/s").live()
+                              .doc("xi, the largest approach speed at d = influence"),
+        .period = s.real("period").value(0.005).min(1e-9).unit("s").live()
+                      .doc("T, the control period over which the damper is discretised")};
   }
 
-  explicit CollisionAvoidance(core::SetupContext& ctx)
-      : model_(ctx.component<CollisionModel>("collision")),
-        margin_(ctx.param<double>("margin")),
-        influence_(ctx.param<double>("influence")),
-        approach_speed_(ctx.param<double>("approach_speed")),
-        period_(ctx.param<double>("period")) {
-    try {
-      readSettings();
-    } catch (const std::invalid_argument& e) {
-      ctx.fail(e.what());
-    }
-    auto shapesOf = [&](const std::string& link, const std::string& param) {
+  CollisionAvoidance(core::SetupContext& ctx, const Parameters& p)
+      : model_(ctx.get(p.collision)),
+        margin_(ctx.get(p.margin)),
+        influence_(ctx.get(p.influence)),
+        approach_speed_(ctx.get(p.approach_speed)),
+        period_(ctx.get(p.period)) {
+    readSettings();
+    auto shapesOf = [&](const std::string& link, const core::ParamKey<std::string>& param) {
       const std::vector<int> idx = model_.shapesOfLink(link);
       if (idx.empty()) {
         std::string links;
         for (const auto& s : model_.robotShapes())
           if (links.find(s.link) == std::string::npos) links += (links.empty() ? "" : ", ") + s.link;
-        ctx.fail("parameter '" + param + "': link '" + link + "' has no collision shape; links with shapes: " + links);
+        ctx.fail(param, "link '" + link + "' has no collision shape; links with shapes: " + links);
       }
       return idx;
     };
-    for (const std::string& entry : geometry::splitList(*ctx.param<std::string>("pairs"), " \t\n;")) {
+    for (const std::string& entry : geometry::splitList(*ctx.get(p.pairs), " \t\n;")) {
       const auto sides = geometry::splitList(entry, ":");
       if (sides.size() != 2 || entry.find(':') != entry.rfind(':'))
-        ctx.fail("parameter 'pairs': '" + entry + "': expected 'A1,A2:B1,B2' (links before and after one ':')");
+        ctx.fail(p.pairs, "'" + entry + "': expected 'A1,A2:B1,B2' (links before and after one ':')");
       for (const std::string& la : geometry::splitList(sides[0], ","))
         for (const std::string& lb : geometry::splitList(sides[1], ","))
-          for (int a : shapesOf(la, "pairs"))
-            for (int b : shapesOf(lb, "pairs")) {
-              if (a == b) ctx.fail("parameter 'pairs': '" + entry + "' pairs link '" + la + "' with itself");
+          for (int a : shapesOf(la, p.pairs))
+            for (int b : shapesOf(lb, p.pairs)) {
+              if (a == b) ctx.fail(p.pairs, "'" + entry + "' pairs link '" + la + "' with itself");
               pairs_.push_back({a, b, -1});
             }
     }
-    for (const std::string& link : geometry::splitList(*ctx.param<std::string>("obstacle_links"), " \t\n,;"))
-      for (int a : shapesOf(link, "obstacle_links"))
+    for (const std::string& link : geometry::splitList(*ctx.get(p.obstacle_links), " \t\n,;"))
+      for (int a : shapesOf(link, p.obstacle_links))
         for (int k = 0; k < model_.maxObstacles(); ++k) pairs_.push_back({a, -1, k});
     if (pairs_.empty()) ctx.fail("no pair: set 'pairs' and/or 'obstacle_links' (and max_obstacles > 0 on the component)");
     const int nv = model_.robot().model().nv;
@@ -78,11 +85,7 @@ class CollisionAvoidance final : public core::Term {
     distance_ = ctx.declareSignal("distance", static_cast<int>(pairs_.size()), "m");
   }
 
-  void onParameterChanged(std::string_view name) override {
-    if (name == "pairs" || name == "obstacle_links")
-      throw std::invalid_argument("parameter '" + std::string(name) + "' cannot change at run time (it sizes the rows)");
-    readSettings();
-  }
+  void onParameterChanged(std::string_view) override { readSettings(); }
 
   int rowCount(const core::CycleInput&) override { return static_cast<int>(pairs_.size()); }
 

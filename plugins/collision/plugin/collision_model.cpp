@@ -7,35 +7,35 @@
 
 namespace stride::collision::plugin {
 
-void CollisionModel::declare(core::ParameterSchema& s) {
-  s.component("robot").value("robot").doc("the robot");
-  s.string("shapes").doc(
-      "robot collision shapes, one per entry (';' or new line): '<link> sphere cx cy cz r', "
-      "'<link> capsule ax ay az bx by bz r' or '<link> box cx cy cz roll pitch yaw sx sy sz', in the link frame");
-  s.string("obstacles").value("").doc(
-      "world-fixed obstacles, same entries without the link (the host sets them from the scenario)");
-  s.integer("max_obstacles").value(4).doc("most obstacles at a time (sizes the rows of the terms)");
+CollisionModel::Parameters CollisionModel::declare(core::ParameterSchema& s) {
+  return {.robot = s.component<core::RobotModel>("robot").value("robot").doc("the robot"),
+          .shapes = s.string("shapes").doc(
+              "robot collision shapes, one per entry (';' or new line): '<link> sphere cx cy cz r', "
+              "'<link> capsule ax ay az bx by bz r' or '<link> box cx cy cz roll pitch yaw sx sy sz', in the link frame"),
+          .obstacles = s.string("obstacles").value("").live().doc(
+              "world-fixed obstacles, same entries without the link (the host sets them from the scenario)"),
+          .max_obstacles = s.integer("max_obstacles").value(4).min(0)
+                               .doc("most obstacles at a time (sizes the rows of the terms)")};
 }
 
-CollisionModel::CollisionModel(core::SetupContext& ctx)
-    : robot_(ctx.component<core::RobotModel>("robot")),
-      shapes_text_(ctx.param<std::string>("shapes")),
-      obstacles_text_(ctx.param<std::string>("obstacles")),
-      max_obstacles_(ctx.param<int>("max_obstacles")) {
-  if (*max_obstacles_ < 0) ctx.fail("max_obstacles must be >= 0, got " + std::to_string(*max_obstacles_));
+CollisionModel::CollisionModel(core::SetupContext& ctx, const Parameters& p)
+    : robot_(ctx.get(p.robot)),
+      shapes_text_(ctx.get(p.shapes)),
+      obstacles_text_(ctx.get(p.obstacles)),
+      max_obstacles_(ctx.get(p.max_obstacles)) {
   std::vector<geometry::NamedShape> parsed;
   try {
     parsed = geometry::parseShapes(*shapes_text_, true);
   } catch (const std::invalid_argument& e) {
-    ctx.fail(std::string("parameter 'shapes': ") + e.what());
+    ctx.fail(p.shapes, e.what());
   }
-  if (parsed.empty()) ctx.fail("parameter 'shapes' lists no shape");
+  if (parsed.empty()) ctx.fail(p.shapes, "lists no shape");
   const auto& model = robot_.model();
   for (const geometry::NamedShape& n : parsed) {
     if (!model.hasFrame(n.link)) {
       std::string links;
       for (const auto& f : model.frames) links += (links.empty() ? "" : ", ") + f.name;
-      ctx.fail("parameter 'shapes': '" + n.text + "': the robot has no link '" + n.link + "'; links: " + links);
+      ctx.fail(p.shapes, "'" + n.text + "': the robot has no link '" + n.link + "'; links: " + links);
     }
     RobotShape r;
     r.link = n.link;
@@ -49,7 +49,7 @@ CollisionModel::CollisionModel(core::SetupContext& ctx)
   try {
     setObstacles(*obstacles_text_);
   } catch (const std::invalid_argument& e) {
-    ctx.fail(e.what());
+    ctx.fail(p.obstacles, e.what());
   }
 }
 
@@ -69,8 +69,6 @@ void CollisionModel::setObstacles(const std::string& text) {
 
 void CollisionModel::onParameterChanged(std::string_view name) {
   if (name == "obstacles") setObstacles(*obstacles_text_);
-  else if (name == "shapes" || name == "max_obstacles")
-    throw std::invalid_argument("parameter '" + std::string(name) + "' cannot change at run time (it sizes the rows)");
 }
 
 std::vector<int> CollisionModel::shapesOfLink(const std::string& link) const {

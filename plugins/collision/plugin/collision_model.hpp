@@ -23,8 +23,13 @@ struct RobotShape {
 
 class CollisionModel final : public core::Component {
  public:
-  static void declare(core::ParameterSchema& s);
-  explicit CollisionModel(core::SetupContext& ctx);
+  struct Parameters {
+    core::ComponentKey<core::RobotModel> robot;
+    core::ParamKey<std::string> shapes, obstacles;
+    core::ParamKey<int> max_obstacles;
+  };
+  static Parameters declare(core::ParameterSchema& s);
+  CollisionModel(core::SetupContext& ctx, const Parameters& p);
 
   const core::RobotModel& robot() const { return robot_; }
   const std::vector<RobotShape>& robotShapes() const { return shapes_; }

@@ -4,7 +4,7 @@ project(stride_posture_example LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(stride 0.1 REQUIRED)   # gives stride::framework and stride_add_plugin()
+find_package(stride 0.2 REQUIRED)   # gives stride::framework and stride_add_plugin()
 
 # libstride_posture.so in ${CMAKE_BINARY_DIR}/plugins
 stride_add_plugin(stride_posture SOURCES posture.cpp)

@@ -18,9 +18,10 @@
 #include <string>
 
 /// Incremented whenever a header of stride::core changes in a way that breaks built plugins.
-#define STRIDE_PLUGIN_ABI_VERSION 1
+/// 2: typed parameter keys (declare returns them; ranges, choices, paths, live()), checked row blocks.
+#define STRIDE_PLUGIN_ABI_VERSION 2
 #define STRIDE_VERSION_MAJOR 0
-#define STRIDE_VERSION_MINOR 1
+#define STRIDE_VERSION_MINOR 2
 #define STRIDE_VERSION_PATCH 0
 
 namespace stride::core {

@@ -14,14 +14,13 @@
 /// For latency compensation it keeps the q̈ of its last commands and predicts the state under them:
 /// v ← v + q̈ dt, q ← q ⊕ (v dt + q̈ dt²/2) per period (RobotInterface::predict).
 ///
-/// A plugin uses it through a Component-type parameter:
+/// A term uses it through a component key, most simply by deriving from RobotTerm (robot_term.hpp):
 /// \code
-///   s.component("robot").value("robot").doc("the robot");
+///   .robot = RobotTerm::declareRobot(s),                      // in declare()
 ///   ...
-///   auto& robot = ctx.component<stride::core::RobotModel>("robot");
-///   hand_ = robot.useFrame(*ctx.param<std::string>("frame"));   // in the constructor
+///   RobotTerm(ctx, p.robot), hand_(useFrame(ctx, p.frame))     // in the constructor
 ///   ...
-///   rows.A(robot.qdd()) = robot.data().frame_jacobian[hand_].topRows<3>();   // each cycle
+///   rows.A(qdd()) = frame(hand_).jacobian.topRows<3>();       // each cycle
 /// \endcode
 #pragma once
 
@@ -40,8 +39,12 @@ namespace stride::core {
 
 class RobotModel final : public Component, public RobotInterface {
  public:
-  static void declare(ParameterSchema& schema);
-  explicit RobotModel(SetupContext& ctx);
+  struct Parameters {
+    ParamKey<std::string> description, urdf, posture;
+    ParamKey<double> damping;
+  };
+  static Parameters declare(ParameterSchema& schema);
+  RobotModel(SetupContext& ctx, const Parameters& p);
   ~RobotModel() override;
 
   /// The model (immutable) and the results of this cycle's algorithms.
