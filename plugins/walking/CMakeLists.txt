@@ -28,12 +28,12 @@ find_package(tinyxml2 REQUIRED CONFIG)
 # Plugin library stride_walking: components step_schedule, point_mass_preview and the walking terms.
 stride_add_plugin(stride_walking
   SOURCES
-    src/plugin/schedule_component.cpp
-    src/plugin/preview_component.cpp
-    src/plugin/preview_terms.cpp
-    src/plugin/swing_terms.cpp
-    src/plugin/anchor_term.cpp
-    src/plugin/register.cpp
+    plugin/schedule_component.cpp
+    plugin/preview_component.cpp
+    plugin/preview_terms.cpp
+    plugin/swing_terms.cpp
+    plugin/anchor_term.cpp
+    plugin/register.cpp
   LINK stride_walking_balance stride::plugin_interfaces tinyxml2::tinyxml2)
 
 # stride-jstar (build/bin): J* of a hierarchy's walking model, read through the core's Controller.

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <tuple>
+#include <variant>
 #include <vector>
 
 #include <cmath>
@@ -229,6 +230,31 @@ TEST(WalkingComponents, BadOnDemandParametersAreLocated) {
                        {"step_schedule", "gait=\"on_demand\" step_lead=\"0.05\"", "step_lead"},
                        {"point_mass_preview", "stand_margin=\"0.2\"", "stand_margin"},
                        {"point_mass_preview", "stand_stagger=\"-1\"", "stand_stagger"}});
+}
+
+TEST(WalkingComponents, RunTimeChangesOnlyOfLiveParameters) {
+  sc::Controller c(sw::testing::writeConfig("live.xml", sw::testing::previewOnlyXml()));
+  c.update(c.initialState(), 0.0);
+  // Live: the schedule's start, the swing apex and ground, the orientation gains.
+  c.setParameter("schedule", "start_time", 0.5);
+  c.setParameter("preview", "step_height", 0.05);
+  c.setParameter("swing_foot_orientation", "kp", 50.0);
+  EXPECT_DOUBLE_EQ(std::get<double>(c.parameter("preview", "step_height")), 0.05);
+  // Read at load time: refused, the message naming the object, the parameter and the rule; value kept.
+  try {
+    c.setParameter("preview", "max_step_turn", 0.1);
+    ADD_FAILURE() << "max_step_turn changed at run time";
+  } catch (const sc::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'preview.max_step_turn'"), std::string::npos) << m;
+    EXPECT_NE(m.find("live"), std::string::npos) << m;
+  }
+  EXPECT_DOUBLE_EQ(std::get<double>(c.parameter("preview", "max_step_turn")), 0.3);
+  EXPECT_THROW(c.setParameterText("schedule", "gait", "on_demand"), sc::ConfigError);
+  // A live value out of its declared range is refused too.
+  EXPECT_THROW(c.setParameter("preview", "step_height", -0.01), sc::ConfigError);
+  EXPECT_THROW(c.setParameter("swing_foot_orientation", "kd", -1.0), sc::ConfigError);
+  c.update(c.initialState(), 0.005);
 }
 
 }  // namespace

@@ -20,28 +20,72 @@ namespace {
 using core::ConfigError;
 using core::ConfigErrorKind;
 
-/// Parameters of one component of a loaded controller (values as the component received them).
-class ControllerParameters final : public ParameterSource {
+/// Parameters of one component of a loaded controller, by name (values as the component received them:
+/// checked against its declaration and by the component when the controller was built).
+class ControllerParameters {
  public:
   ControllerParameters(const core::Controller& c, const core::ObjectDecl& decl) : c_(c), decl_(decl) {}
-  double real(const char* name) const override { return get<double>(name); }
-  int integer(const char* name) const override { return get<int>(name); }
-  std::string text(const char* name) const override { return get<std::string>(name); }
-  Eigen::VectorXd vector(const char* name) const override { return get<Eigen::VectorXd>(name); }
-  [[noreturn]] void fail(const std::string& message) const override {
-    throw ConfigError(ConfigErrorKind::InvalidValue, decl_.where, "component '" + decl_.name + "': " + message);
-  }
+  double real(const char* name) const { return get<double>(name); }
+  int integer(const char* name) const { return get<int>(name); }
+  std::string text(const char* name) const { return get<std::string>(name); }
+  Eigen::VectorXd vector(const char* name) const { return get<Eigen::VectorXd>(name); }
 
  private:
   template <class T>
   T get(const char* name) const {
     const core::ParamValue& v = c_.parameter(decl_.name, name);
     if (const T* t = std::get_if<T>(&v)) return *t;
-    fail(std::string("parameter '") + name + "' has an unexpected type");
+    throw ConfigError(ConfigErrorKind::WrongType, decl_.where,
+                      "component '" + decl_.name + "': parameter '" + name + "' has an unexpected type");
   }
   const core::Controller& c_;
   const core::ObjectDecl& decl_;
 };
+
+/// `step_schedule`: step_duration (T_s), double_support (T_d), start_delay (D₀), first_swing [s].
+StepTiming stepTiming(const ControllerParameters& s) {
+  StepTiming t;
+  t.step_duration = s.real("step_duration");
+  t.double_support = s.real("double_support");
+  t.initial_double_support = s.real("start_delay");
+  t.first_swing = footNamed(s.text("first_swing"));
+  return t;
+}
+
+/// `step_schedule`: samples (N), sampling_period (T) [s], sampling_policy.
+PreviewSampling previewSampling(const ControllerParameters& s) {
+  PreviewSampling p;
+  p.samples = s.integer("samples");
+  p.period = s.real("sampling_period");
+  p.policy = samplingPolicyNamed(s.text("sampling_policy"));
+  return p;
+}
+
+/// `point_mass_preview`: gravity, CoP half sizes (eq. 11), footstep bounds (eq. 12) [m], sole_center, max_steps.
+PreviewParameters previewParameters(const ControllerParameters& s) {
+  PreviewParameters p;
+  p.gravity = s.real("gravity");
+  p.cop.single_half_length = s.real("cop_half_length");
+  p.cop.single_half_width = s.real("cop_half_width");
+  p.cop.double_half_length = s.real("cop_double_half_length");
+  p.cop.double_half_width = s.real("cop_double_half_width");
+  p.footsteps.x_min = s.real("step_x_min");
+  p.footsteps.x_max = s.real("step_x_max");
+  p.footsteps.lateral_min = s.real("step_lateral_min");
+  p.footsteps.lateral_max = s.real("step_lateral_max");
+  p.sole_center = s.vector("sole_center").head<2>();
+  p.max_steps = s.integer("max_steps");
+  return p;
+}
+
+/// `point_mass_preview`: step_timing, min_step_remaining and timing_resolution [s].
+StepTimingAdaptation stepTimingAdaptation(const ControllerParameters& s) {
+  StepTimingAdaptation a;
+  a.enabled = adaptiveTimingNamed(s.text("step_timing"));
+  a.min_remaining = s.real("min_step_remaining");
+  a.resolution = s.real("timing_resolution");
+  return a;
+}
 
 const core::ObjectDecl& componentOfType(const core::ConfigDocument& doc, const std::string& type) {
   const core::ObjectDecl* found = nullptr;
@@ -112,14 +156,14 @@ LoadedModel loadWalkingModel(const std::string& hierarchy_file) {
   const core::ObjectDecl& schedule = componentNamed(doc, out.schedule_component);
   const ControllerParameters sp(controller, schedule);
   WalkingModel& m = out.model;
-  m.timing = stepTimingFrom(sp);
-  m.sampling = previewSamplingFrom(sp);
-  m.on_demand = sp.text("gait") == "on_demand";  // checked by the component when the controller loaded
+  m.timing = stepTiming(sp);
+  m.sampling = previewSampling(sp);
+  m.on_demand = onDemandNamed(sp.text("gait"));
   m.step_lead = sp.real("step_lead");
-  m.preview = previewParametersFrom(pp);
-  m.touchdown_freeze = touchdownFreezeFrom(pp);
-  m.com_height = comHeightFrom(pp);
-  m.adaptation = stepTimingAdaptationFrom(pp);
+  m.preview = previewParameters(pp);
+  m.touchdown_freeze = pp.real("touchdown_freeze");
+  m.com_height = pp.real("com_height");
+  m.adaptation = stepTimingAdaptation(pp);
   if (!pp.text("heading_frame").empty())
     spdlog::warn("{}: '{}' turns its footsteps toward heading_frame; J* keeps the support's heading",
                  preview.where.str(), preview.name);

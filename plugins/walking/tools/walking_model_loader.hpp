@@ -1,7 +1,8 @@
 // The walking model of a hierarchy file (stride::walking::WalkingModel), read through the core: the file
 // is loaded by a Controller (every plugin, parameter and frame checked as for a run), then the parameters
-// of its `point_mass_preview` component and of that component's `schedule` are mapped by the same
-// functions the components use (stride/walking/parameters.hpp).
+// of its `point_mass_preview` component and of that component's `schedule` are read from the controller
+// (Controller::parameter) and their words mapped by the functions the components use
+// (stride/walking/parameters.hpp).
 #pragma once
 
 #include <stride/walking/recoverable_impulse.hpp>

@@ -19,28 +19,25 @@ namespace {
 /// whichever foot is which; the first row pair places the next footstep opposite the support about a.
 class FootstepAnchorTerm final : public Term {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("preview").value("preview").doc("the point_mass_preview component");
-    s.vector("position")
-        .value(Eigen::VectorXd())
-        .unit("m")
-        .doc("anchor a (x y, world); empty = the midpoint of both soles when the term becomes active");
+  struct Parameters {
+    ComponentKey<PreviewComponent> preview;
+    ParamKey<Eigen::VectorXd> position;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.preview = declarePreview(s),
+            .position = s.vector("position").value(Eigen::VectorXd()).unit("m").live()
+                            .doc("anchor a (x y, world); empty = the midpoint of both soles when the term becomes active")};
   }
 
-  explicit FootstepAnchorTerm(SetupContext& ctx)
-      : p_(ctx.component<PreviewComponent>("preview")), position_(ctx.param<Eigen::VectorXd>("position")),
-        anchor_signal_(ctx.declareSignal("anchor", 2, "m")) {
-    try {
-      checkPosition();
-    } catch (const std::invalid_argument& e) {
-      ctx.fail(e.what());
-    }
+  FootstepAnchorTerm(SetupContext& ctx, const Parameters& p)
+      : p_(ctx.get(p.preview)), position_(ctx.get(p.position)), anchor_signal_(ctx.declareSignal("anchor", 2, "m")) {
+    if (const std::string e = positionError(); !e.empty()) ctx.fail(p.position, e);
     ctx.declareRows(p_.footsteps().maxSize());
   }
 
-  void onParameterChanged(std::string_view name) override {
-    if (name != "position") return;
-    checkPosition();
+  /// `position` (the only live parameter).
+  void onParameterChanged(std::string_view) override {
+    if (const std::string e = positionError(); !e.empty()) throw std::invalid_argument(e);
     last_index_ = -2;  // take the new value (or, emptied, the soles' midpoint) at the next cycle
   }
 
@@ -65,10 +62,10 @@ class FootstepAnchorTerm final : public Term {
   }
 
  private:
-  void checkPosition() const {
-    if (position_->size() != 0 && position_->size() != 2)
-      throw std::invalid_argument("footstep_anchor: parameter 'position' needs 2 numbers (x y) or none, got " +
-                                  std::to_string(position_->size()));
+  /// `position` has 2 numbers or none; the message otherwise (empty if fine).
+  std::string positionError() const {
+    if (position_->size() == 0 || position_->size() == 2) return {};
+    return "needs 2 numbers (x y) or none, got " + std::to_string(position_->size());
   }
   Eigen::Vector2d solesMidpoint() const {
     return 0.5 * (p_.solePosition(Foot::Left) + p_.solePosition(Foot::Right));

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <stride/core/plugin.hpp>
+#include <stride/core/robot.hpp>
 #include <stride/plugins/support_state.hpp>
 #include <stride/walking/step_schedule.hpp>
 
@@ -29,11 +30,22 @@ constexpr int surfaceOf(Foot f) { return f == Foot::Left ? kLeftSurface : kRight
 /// the support foot alone in single support.
 class ScheduleComponent final : public core::Component, public plugins::SupportState {
  public:
-  static void declare(core::ParameterSchema& s);
-  explicit ScheduleComponent(core::SetupContext& ctx);
+  struct Parameters {
+    core::ComponentKey<core::RobotInterface> robot;
+    core::ParamKey<double> step_duration, double_support, start_delay;
+    core::ParamKey<std::string> first_swing;
+    core::ParamKey<double> start_time;
+    core::ParamKey<std::string> gait;
+    core::ParamKey<double> step_lead;
+    core::ParamKey<int> samples;
+    core::ParamKey<double> sampling_period;
+    core::ParamKey<std::string> sampling_policy, left_sole, right_sole;
+    core::ParamKey<Eigen::VectorXd> left_sole_rectangle, right_sole_rectangle;
+  };
+  static Parameters declare(core::ParameterSchema& s);
+  ScheduleComponent(core::SetupContext& ctx, const Parameters& p);
 
   void update(const core::CycleInput& in) override;
-  void onParameterChanged(std::string_view name) override;
 
   // SupportState
   int surfaceCount() const override { return 2; }
@@ -66,8 +78,9 @@ class ScheduleComponent final : public core::Component, public plugins::SupportS
   double advanced() const { return total_advance_; }
 
  private:
-  static StepTiming timingFrom(core::SetupContext& ctx, Foot first_swing);
-  static PreviewSampling samplingFrom(core::SetupContext& ctx);
+  static StepTiming timingFrom(core::SetupContext& ctx, const Parameters& p, Foot first_swing);
+  static PreviewSampling samplingFrom(core::SetupContext& ctx, const Parameters& p);
+  void checkStepLead(core::SetupContext& ctx, const Parameters& p) const;
 
   void computeHorizon();
 

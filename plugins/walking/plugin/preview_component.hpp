@@ -34,14 +34,25 @@ namespace stride::walking::plugin {
 /// inside that box.
 class PreviewComponent final : public core::Component {
  public:
-  static void declare(core::ParameterSchema& s);
-  explicit PreviewComponent(core::SetupContext& ctx);
+  struct Parameters {
+    core::ComponentKey<core::RobotModel> robot;
+    core::ComponentKey<ScheduleComponent> schedule;
+    core::ParamKey<double> com_height, gravity;
+    core::ParamKey<double> cop_half_length, cop_half_width, cop_double_half_length, cop_double_half_width;
+    core::ParamKey<double> step_x_min, step_x_max, step_lateral_min, step_lateral_max;
+    core::ParamKey<Eigen::VectorXd> sole_center;
+    core::ParamKey<int> max_steps;
+    core::ParamKey<double> step_height, ground_height, touchdown_freeze;
+    core::ParamKey<std::string> heading_frame, step_timing;
+    core::ParamKey<double> min_step_remaining, timing_resolution, stand_margin, stand_stagger, max_step_turn;
+  };
+  static Parameters declare(core::ParameterSchema& s);
+  PreviewComponent(core::SetupContext& ctx, const Parameters& p);
 
   void update(const core::CycleInput& in) override;
   void shiftGuess(const core::VariableRef& block, const Eigen::Ref<const Eigen::VectorXd>& previous,
                   Eigen::Ref<Eigen::VectorXd> guess) const override;
   void afterSolve(const core::CycleInput& in, const core::Solution& solution) override;
-  void onParameterChanged(std::string_view name) override;
 
   const PointMassPreview& preview() const { return preview_[cur_]; }
   const PreviewHorizon& horizon() const { return horizon_[cur_]; }
@@ -67,6 +78,12 @@ class PreviewComponent final : public core::Component {
   const Eigen::Vector3d& comVelocity() const { return com_velocity_; }
 
  private:
+  PreviewComponent(core::SetupContext& ctx, const Parameters& p, const PreviewParameters& pp);
+  static PreviewParameters previewParameters(core::SetupContext& ctx, const Parameters& p);
+  void checkStanding(core::SetupContext& ctx, const Parameters& p) const;
+  void useHeadingFrame(core::SetupContext& ctx, const Parameters& p);
+  void makeRecovery(core::SetupContext& ctx, const Parameters& p, const PreviewParameters& pp);
+  void declareBlocksAndSignals(core::SetupContext& ctx, const Parameters& p);
   void trackSupport(const GaitState& g);
   void adaptTiming();
   void changeGait(double time);  // steps on demand: demand a step, or stand
@@ -112,6 +129,11 @@ class PreviewComponent final : public core::Component {
   mutable long guess_cycle_ = -1;
   long cycle_ = 0;
 };
+
+/// The `preview` parameter of a term on the walking preview (default: the component named "preview").
+inline core::ComponentKey<PreviewComponent> declarePreview(core::ParameterSchema& s) {
+  return s.component<PreviewComponent>("preview").value("preview").doc("the point_mass_preview component");
+}
 
 /// Writes rows [first, first + count) of the preview map `r` (value = A v + b) into rows
 /// [dst, dst + count) of a term, times `scale`, block by block (com_acc, cop, footsteps). No allocation.

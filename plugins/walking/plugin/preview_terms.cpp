@@ -22,15 +22,17 @@ void shiftStatuses(std::span<hqp::RowStatus> status, int previous_rows, int rows
   }
 }
 
-void declarePreview(ParameterSchema& s) {
-  s.component("preview").value("preview").doc("the point_mass_preview component");
-}
+/// The one parameter of a term on the preview variables.
+struct PreviewTermParameters {
+  ComponentKey<PreviewComponent> preview;
+};
+PreviewTermParameters declarePreviewTerm(ParameterSchema& s) { return {.preview = declarePreview(s)}; }
 
 /// eq. 11: ẑ_k inside the support rectangle of sample k, as simple bounds on the `cop` block.
 class CopBoundsTerm final : public Term {
  public:
-  static void declare(ParameterSchema& s) { declarePreview(s); }
-  explicit CopBoundsTerm(SetupContext& ctx) : p_(ctx.component<PreviewComponent>("preview")) {
+  static PreviewTermParameters declare(ParameterSchema& s) { return declarePreviewTerm(s); }
+  CopBoundsTerm(SetupContext& ctx, const PreviewTermParameters& p) : p_(ctx.get(p.preview)) {
     ctx.declareBounds(p_.cop().maxSize());
   }
   int rowCount(const CycleInput&) override { return p_.cop().size(); }
@@ -51,8 +53,8 @@ class CopBoundsTerm final : public Term {
 /// frozen landing point), as simple bounds on the `footsteps` block.
 class FootstepBoundsTerm final : public Term {
  public:
-  static void declare(ParameterSchema& s) { declarePreview(s); }
-  explicit FootstepBoundsTerm(SetupContext& ctx) : p_(ctx.component<PreviewComponent>("preview")) {
+  static PreviewTermParameters declare(ParameterSchema& s) { return declarePreviewTerm(s); }
+  FootstepBoundsTerm(SetupContext& ctx, const PreviewTermParameters& p) : p_(ctx.get(p.preview)) {
     ctx.declareBounds(p_.footsteps().maxSize());
   }
   int rowCount(const CycleInput&) override { return p_.footsteps().size(); }
@@ -76,16 +78,15 @@ class FootstepBoundsTerm final : public Term {
 template <const AffineRows& (PointMassPreview::*Map)() const, bool Terminal>
 class PreviewEquality final : public Term {
  public:
-  static void declare(ParameterSchema& s) { declarePreview(s); }
-  explicit PreviewEquality(SetupContext& ctx) : p_(ctx.component<PreviewComponent>("preview")) {
+  static PreviewTermParameters declare(ParameterSchema& s) { return declarePreviewTerm(s); }
+  PreviewEquality(SetupContext& ctx, const PreviewTermParameters& p) : p_(ctx.get(p.preview)) {
     ctx.declareRows(maxRows(p_));
   }
   int rowCount(const CycleInput&) override { return (p_.preview().*Map)().rows; }
   void fillRows(const CycleInput&, Rows& rows) override {
     const AffineRows& r = (p_.preview().*Map)();
     writePreviewRows(p_, r, 0, r.rows, rows);
-    rows.lb() = -r.b.head(r.rows);
-    rows.ub() = rows.lb();
+    rows.setEqual(-r.b.head(r.rows));
   }
 
  private:

@@ -1,8 +1,9 @@
 #include "preview_component.hpp"
 
-#include "context_parameters.hpp"
+#include "limits.hpp"
 
 #include <stride/model/model.hpp>
+#include <stride/walking/parameters.hpp>
 #include <stride/walking/point_mass.hpp>
 
 #include <algorithm>
@@ -15,97 +16,152 @@ using namespace stride::core;
 
 namespace {
 
-PreviewParameters parametersFrom(SetupContext& ctx) { return previewParametersFrom(ContextParameters(ctx)); }
-
 double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
 }  // namespace
 
-void PreviewComponent::declare(ParameterSchema& s) {
-  s.component("robot").value("robot").doc("the robot (CoM state and sole frames)");
-  s.component("schedule").value("schedule").doc("the step_schedule component");
-  s.real("com_height").value(0.0).unit("m").doc("c_z of the point-mass model; 0 = the CoM height measured at the first cycle");
-  s.real("gravity").value(9.81).unit("m/s^2").doc("|g| of the point-mass model");
-  s.real("cop_half_length").value(0.0686).unit("m").doc("eq. 11: |x| bound of the CoP in single support, sole frame");
-  s.real("cop_half_width").value(0.029).unit("m").doc("eq. 11: |y| bound of the CoP in single support, sole frame");
-  s.real("cop_double_half_length").value(0.0686).unit("m").doc("eq. 11: |x| bound in the initial double support (mid frame)");
-  s.real("cop_double_half_width").value(0.124).unit("m").doc("eq. 11: |y| bound in the initial double support (mid frame)");
-  s.real("step_x_min").value(-0.2).unit("m").doc("eq. 12: lower bound of a step along the previous foot's x");
-  s.real("step_x_max").value(0.2).unit("m").doc("eq. 12: upper bound of a step along the previous foot's x");
-  s.real("step_lateral_min").value(0.19).unit("m").doc("eq. 12: least lateral distance to the previous foot");
-  s.real("step_lateral_max").value(0.30).unit("m").doc("eq. 12: largest lateral distance to the previous foot");
-  s.vector("sole_center").value(Eigen::VectorXd(Eigen::VectorXd::Zero(2))).fixedSize(2).unit("m")
-      .doc("eq. 21: CoP-centering target in the left sole frame (y mirrored for the right sole)");
-  s.integer("max_steps").value(4).doc("capacity of K, the footsteps in the horizon");
-  s.real("step_height").value(0.07).unit("m").doc("eq. 16: apex of the swing foot above the ground");
-  s.real("ground_height").value(0.0).unit("m").doc("eq. 16: height of the ground the swing foot lands on");
-  s.real("touchdown_freeze").value(0.05).unit("s")
-      .doc("footstep adaptation frozen (and the swing cubic played feed-forward) this long before touchdown");
-  s.string("heading_frame").value("")
-      .doc("extension: footstep headings turn toward this frame's yaw (e.g. torso), max_step_turn per step; "
-           "empty = the paper's fixed orientation");
-  s.string("step_timing").value("fixed")
-      .doc("extension: fixed (the paper) or adaptive — the current step lands earlier when only a shorter "
-           "step has a recovery");
-  s.real("min_step_remaining").value(0.3).unit("s")
-      .doc("extension, adaptive timing: shortest time to touchdown an advance may leave (> touchdown_freeze)");
-  s.real("timing_resolution").value(0.1).unit("s")
-      .doc("extension, adaptive timing: spacing of the advances tried (a multiple of the schedule's "
-           "sampling_period under shrink_first_interval)");
-  s.real("stand_margin").value(0.03).unit("m")
-      .doc("steps on demand: a step is demanded when the capture point leaves the standing CoP box (standing "
-           "has no recovery then); the robot stands again only with it this far inside the box");
-  s.real("stand_stagger").value(0.05).unit("m")
-      .doc("steps on demand: the robot stands again only with its soles at most this far apart along x");
-  s.real("max_step_turn").value(0.3).unit("rad").doc("extension: largest yaw change from one footstep to the next");
+PreviewComponent::Parameters PreviewComponent::declare(ParameterSchema& s) {
+  return {
+      .robot = s.component<RobotModel>("robot").value("robot").doc("the robot (CoM state and sole frames)"),
+      .schedule = s.component<ScheduleComponent>("schedule").value("schedule").doc("the step_schedule component"),
+      .com_height = s.real("com_height").value(0.0).min(0.0).unit("m")
+                        .doc("c_z of the point-mass model; 0 = the CoM height measured at the first cycle"),
+      .gravity = s.real("gravity").value(9.81).min(kPositive).unit("m/s^2").doc("|g| of the point-mass model"),
+      .cop_half_length = s.real("cop_half_length").value(0.0686).min(kPositive).unit("m")
+                             .doc("eq. 11: |x| bound of the CoP in single support, sole frame"),
+      .cop_half_width = s.real("cop_half_width").value(0.029).min(kPositive).unit("m")
+                            .doc("eq. 11: |y| bound of the CoP in single support, sole frame"),
+      .cop_double_half_length = s.real("cop_double_half_length").value(0.0686).min(kPositive).unit("m")
+                                    .doc("eq. 11: |x| bound in the initial double support (mid frame)"),
+      .cop_double_half_width = s.real("cop_double_half_width").value(0.124).min(kPositive).unit("m")
+                                   .doc("eq. 11: |y| bound in the initial double support (mid frame)"),
+      .step_x_min = s.real("step_x_min").value(-0.2).unit("m")
+                        .doc("eq. 12: lower bound of a step along the previous foot's x"),
+      .step_x_max = s.real("step_x_max").value(0.2).unit("m")
+                        .doc("eq. 12: upper bound of a step along the previous foot's x (>= step_x_min)"),
+      .step_lateral_min = s.real("step_lateral_min").value(0.19).unit("m")
+                              .doc("eq. 12: least lateral distance to the previous foot"),
+      .step_lateral_max = s.real("step_lateral_max").value(0.30).unit("m")
+                              .doc("eq. 12: largest lateral distance to the previous foot (>= step_lateral_min)"),
+      .sole_center = s.vector("sole_center").value(Eigen::VectorXd(Eigen::VectorXd::Zero(2))).fixedSize(2).unit("m")
+                         .doc("eq. 21: CoP-centering target in the left sole frame (y mirrored for the right sole)"),
+      .max_steps = s.integer("max_steps").value(4).range(2, 8).doc("capacity of K, the footsteps in the horizon"),
+      .step_height = s.real("step_height").value(0.07).min(kPositive).unit("m").live()
+                         .doc("eq. 16: apex of the swing foot above the ground"),
+      .ground_height = s.real("ground_height").value(0.0).unit("m").live()
+                           .doc("eq. 16: height of the ground the swing foot lands on"),
+      .touchdown_freeze = s.real("touchdown_freeze").value(0.05).min(kPositive).unit("s")
+                              .doc("footstep adaptation frozen (and the swing cubic played feed-forward) this long "
+                                   "before touchdown"),
+      .heading_frame = s.string("heading_frame").value("")
+                           .doc("extension: footstep headings turn toward this frame's yaw (e.g. torso), max_step_turn "
+                                "per step; empty = the paper's fixed orientation"),
+      .step_timing = s.choice("step_timing", stepTimingWords()).value("fixed")
+                         .doc("extension: fixed (the paper) or adaptive — the current step lands earlier when only a "
+                              "shorter step has a recovery"),
+      .min_step_remaining = s.real("min_step_remaining").value(0.3).unit("s")
+                                .doc("extension, adaptive timing: shortest time to touchdown an advance may leave "
+                                     "(> touchdown_freeze)"),
+      .timing_resolution = s.real("timing_resolution").value(0.1).min(kPositive).unit("s")
+                               .doc("extension, adaptive timing: spacing of the advances tried (a multiple of the "
+                                    "schedule's sampling_period under shrink_first_interval)"),
+      .stand_margin = s.real("stand_margin").value(0.03).min(0.0).unit("m")
+                          .doc("steps on demand: a step is demanded when the capture point leaves the standing CoP box "
+                               "(standing has no recovery then); the robot stands again only with it this far inside "
+                               "the box (below its half sizes)"),
+      .stand_stagger = s.real("stand_stagger").value(0.05).min(0.0).unit("m")
+                           .doc("steps on demand: the robot stands again only with its soles at most this far apart "
+                                "along x"),
+      .max_step_turn = s.real("max_step_turn").value(0.3).min(0.0).unit("rad")
+                           .doc("extension: largest yaw change from one footstep to the next")};
 }
 
-PreviewComponent::PreviewComponent(SetupContext& ctx)
-    : robot_(ctx.component<RobotModel>("robot")),
-      schedule_(ctx.component<ScheduleComponent>("schedule")),
-      preview_{PointMassPreview(schedule_.schedule().sampling().samples, parametersFrom(ctx)),
-               PointMassPreview(schedule_.schedule().sampling().samples, parametersFrom(ctx))},
-      freeze_(touchdownFreezeFrom(ContextParameters(ctx))),
-      step_height_(ctx.param<double>("step_height")),
-      ground_height_(ctx.param<double>("ground_height")),
-      min_remaining_(touchdownFreezeFrom(ContextParameters(ctx))) {
-  if (*step_height_ <= 0.0) ctx.fail("step_height must be > 0");
-  com_height_ = comHeightFrom(ContextParameters(ctx));
-  if (const std::string& f = *ctx.param<std::string>("heading_frame"); !f.empty()) {
-    if (!robot_.model().hasFrame(f)) ctx.fail("heading_frame '" + f + "' is not a frame of the robot");
-    heading_frame_ = static_cast<int>(robot_.useFrame(f));
-  }
-  max_step_turn_ = *ctx.param<double>("max_step_turn");
-  const PreviewParameters pp = parametersFrom(ctx);
-  gravity_ = pp.gravity;
-  standing_box_ = pp.cop;
-  stand_margin_ = *ctx.param<double>("stand_margin");
-  stand_stagger_ = *ctx.param<double>("stand_stagger");
-  if (!(stand_margin_ >= 0.0 && stand_margin_ < std::min(standing_box_.double_half_length, standing_box_.double_half_width)))
-    ctx.fail("stand_margin must be >= 0 and below the standing CoP box's half sizes (cop_double_half_*)");
-  if (!(stand_stagger_ >= 0.0)) ctx.fail("stand_stagger must be >= 0");
-  if (const StepTimingAdaptation a = stepTimingAdaptationFrom(ContextParameters(ctx)); a.enabled) {
-    const PreviewSampling& sampling = schedule_.schedule().sampling();
-    const double steps = a.resolution / sampling.period;
-    if (sampling.policy == SamplingPolicy::ShrinkFirstInterval && std::abs(steps - std::round(steps)) > 1e-9)
-      ctx.fail("timing_resolution (" + std::to_string(a.resolution) + " s) must be a multiple of the schedule's "
-               "sampling_period (" + std::to_string(sampling.period) + " s) under shrink_first_interval");
-    WalkingModel m;
-    m.timing = schedule_.schedule().timing();
-    m.sampling = schedule_.schedule().sampling();
-    m.preview = pp;
-    m.com_height = com_height_ > 0.0 ? com_height_ : 1.0;  // measured ones are set at the first cycle
-    m.mass = totalMass(robot_.model());
-    m.touchdown_freeze = min_remaining_;
-    m.adaptation = a;
-    recovery_ = std::make_unique<RecoveryProblem>(m);
-  }
-  if (!(max_step_turn_ >= 0.0)) ctx.fail("max_step_turn must be >= 0");
+PreviewParameters PreviewComponent::previewParameters(SetupContext& ctx, const Parameters& p) {
+  PreviewParameters pp;
+  pp.gravity = *ctx.get(p.gravity);
+  pp.cop.single_half_length = *ctx.get(p.cop_half_length);
+  pp.cop.single_half_width = *ctx.get(p.cop_half_width);
+  pp.cop.double_half_length = *ctx.get(p.cop_double_half_length);
+  pp.cop.double_half_width = *ctx.get(p.cop_double_half_width);
+  pp.footsteps.x_min = *ctx.get(p.step_x_min);
+  pp.footsteps.x_max = *ctx.get(p.step_x_max);
+  pp.footsteps.lateral_min = *ctx.get(p.step_lateral_min);
+  pp.footsteps.lateral_max = *ctx.get(p.step_lateral_max);
+  pp.sole_center = ctx.get(p.sole_center)->head<2>();
+  pp.max_steps = *ctx.get(p.max_steps);
+  if (pp.footsteps.x_min > pp.footsteps.x_max) ctx.fail(p.step_x_max, "must be >= step_x_min");
+  if (pp.footsteps.lateral_min > pp.footsteps.lateral_max) ctx.fail(p.step_lateral_max, "must be >= step_lateral_min");
+  return pp;
+}
+
+PreviewComponent::PreviewComponent(SetupContext& ctx, const Parameters& p)
+    : PreviewComponent(ctx, p, previewParameters(ctx, p)) {}
+
+PreviewComponent::PreviewComponent(SetupContext& ctx, const Parameters& p, const PreviewParameters& pp)
+    : robot_(ctx.get(p.robot)),
+      schedule_(ctx.get(p.schedule)),
+      preview_{PointMassPreview(schedule_.schedule().sampling().samples, pp),
+               PointMassPreview(schedule_.schedule().sampling().samples, pp)},
+      com_height_(*ctx.get(p.com_height)),
+      freeze_(*ctx.get(p.touchdown_freeze)),
+      step_height_(ctx.get(p.step_height)),
+      ground_height_(ctx.get(p.ground_height)),
+      min_remaining_(*ctx.get(p.touchdown_freeze)),
+      gravity_(*ctx.get(p.gravity)),
+      standing_box_(pp.cop),
+      stand_margin_(*ctx.get(p.stand_margin)),
+      stand_stagger_(*ctx.get(p.stand_stagger)),
+      max_step_turn_(*ctx.get(p.max_step_turn)) {
+  checkStanding(ctx, p);
+  useHeadingFrame(ctx, p);
+  makeRecovery(ctx, p, pp);
   for (int i = 0; i < 2; ++i) sole_frame_[static_cast<std::size_t>(i)] = robot_.useFrame(schedule_.surface(i).frame);
   for (auto& h : horizon_) schedule_.schedule().reserve(h);
   schedule_.schedule().horizon(0.0, horizon_[0]);
-  const int N = preview_[0].samples(), kmax = *ctx.param<int>("max_steps");
-  if (horizon_[0].steps > kmax) ctx.fail("max_steps is below the footsteps of the horizon");
+  declareBlocksAndSignals(ctx, p);
+}
+
+void PreviewComponent::checkStanding(SetupContext& ctx, const Parameters& p) const {
+  if (stand_margin_ >= std::min(standing_box_.double_half_length, standing_box_.double_half_width))
+    ctx.fail(p.stand_margin, "must be below the standing CoP box's half sizes (cop_double_half_*)");
+}
+
+void PreviewComponent::useHeadingFrame(SetupContext& ctx, const Parameters& p) {
+  const std::string& f = *ctx.get(p.heading_frame);
+  if (f.empty()) return;
+  if (!robot_.model().hasFrame(f)) ctx.fail(p.heading_frame, "'" + f + "' is not a frame of the robot");
+  heading_frame_ = static_cast<int>(robot_.useFrame(f));
+}
+
+void PreviewComponent::makeRecovery(SetupContext& ctx, const Parameters& p, const PreviewParameters& pp) {
+  StepTimingAdaptation a;
+  a.enabled = adaptiveTimingNamed(*ctx.get(p.step_timing));
+  a.min_remaining = *ctx.get(p.min_step_remaining);
+  a.resolution = *ctx.get(p.timing_resolution);
+  if (!(a.min_remaining > min_remaining_))
+    ctx.fail(p.min_step_remaining, "(" + std::to_string(a.min_remaining) + " s) must exceed touchdown_freeze (" +
+                                       std::to_string(min_remaining_) +
+                                       " s): the timing is chosen before the landing point is frozen");
+  if (!a.enabled) return;
+  const PreviewSampling& sampling = schedule_.schedule().sampling();
+  const double steps = a.resolution / sampling.period;
+  if (sampling.policy == SamplingPolicy::ShrinkFirstInterval && std::abs(steps - std::round(steps)) > 1e-9)
+    ctx.fail(p.timing_resolution, "(" + std::to_string(a.resolution) + " s) must be a multiple of the schedule's "
+             "sampling_period (" + std::to_string(sampling.period) + " s) under shrink_first_interval");
+  WalkingModel m;
+  m.timing = schedule_.schedule().timing();
+  m.sampling = sampling;
+  m.preview = pp;
+  m.com_height = com_height_ > 0.0 ? com_height_ : 1.0;  // measured ones are set at the first cycle
+  m.mass = totalMass(robot_.model());
+  m.touchdown_freeze = min_remaining_;
+  m.adaptation = a;
+  recovery_ = std::make_unique<RecoveryProblem>(m);
+}
+
+void PreviewComponent::declareBlocksAndSignals(SetupContext& ctx, const Parameters& p) {
+  const int N = preview_[0].samples(), kmax = *ctx.get(p.max_steps);
+  if (horizon_[0].steps > kmax) ctx.fail(p.max_steps, "is below the footsteps of the horizon");
   const int nmax = 2 + 2 * N + 2 * kmax;
   com_acc_ = ctx.declareVariable("com_acc", 2, 2);
   cop_ = ctx.declareVariable("cop", 2 * N, 2 * N);
@@ -303,12 +359,6 @@ void PreviewComponent::afterSolve(const CycleInput& in, const Solution& solution
   capture_point_.value() = com_.head<2>() + com_velocity_.head<2>() / p.omega();
   touchdown_advance_.value() << cycle_advance_, schedule_.advanced();
   support_signal_.value() = support_position_;
-}
-
-void PreviewComponent::onParameterChanged(std::string_view name) {
-  if (name != "step_height" && name != "ground_height")
-    throw std::invalid_argument("parameter '" + std::string(name) +
-                                "' of point_mass_preview is fixed at load time (step_height and ground_height may change)");
 }
 
 void writePreviewRows(const PreviewComponent& p, const AffineRows& r, int first, int count, Rows& rows, int dst,
