@@ -139,7 +139,8 @@ TEST(JstarTool, BadInputExitsWith1NamingWhere) {
                                                          "\"/>\n<override name=\"preview\" cop_half_width=\"-0.01\"/>\n</stride>\n");
   const ToolRun r = run(bad + " --start-time 0.2 --time 1 --direction 0 --pulse 0");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("CoP half sizes must be > 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("parameter 'cop_half_width'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("must be >= 1e-09, got -0.01"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("preview"), std::string::npos) << r.err;
   // A hierarchy without a walking preview.
   const ToolRun stand = run(std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_stand.xml --start-time 0 --time 1 --direction 0 --pulse 0");
