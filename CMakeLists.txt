@@ -87,8 +87,12 @@ endif()
 include(CMakePackageConfigHelpers)
 install(EXPORT strideTargets NAMESPACE stride:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stride)
 configure_package_config_file(cmake/strideConfig.cmake.in ${PROJECT_BINARY_DIR}/strideConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stride)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stride PATH_VARS CMAKE_INSTALL_DATADIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/strideConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/strideConfig.cmake ${PROJECT_BINARY_DIR}/strideConfigVersion.cmake
   cmake/StrideAddPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stride)
+# The robots and the shipped hierarchies, side by side as in the source tree (the hierarchies name the
+# robot as ../robots/...); the package gives their directories (STRIDE_ROBOTS_DIR, STRIDE_CONFIGS_DIR).
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stride/robots)
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/stride/configs)

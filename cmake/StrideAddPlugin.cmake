@@ -34,6 +34,8 @@ function(stride_add_plugin name)
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
     LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY})
   if(NOT ARG_NO_INSTALL)
+    # Installed in <libdir>/stride/plugins: the framework libraries it needs are two folders up.
+    set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
     install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stride/plugins)
   endif()
 endfunction()

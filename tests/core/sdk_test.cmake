@@ -20,11 +20,21 @@ if(SANITIZE)
       "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined")
 endif()
 run("configure example" ${CMAKE_COMMAND} -S ${EXAMPLE_DIR} -B ${WORK_DIR}/build -G ${GENERATOR}
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DSTRIDE_ROBOTS_DIR=${EXAMPLE_DIR}/../../../robots
-    ${sanitize_flags})
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} ${sanitize_flags})
 run("build example" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j 2)
 run("run example" ${WORK_DIR}/build/check_posture ${WORK_DIR}/build/posture.xml)
 message(STATUS "${last_output}")
+# The robots and the shipped hierarchies are installed, and the installed tools load them as they are.
+foreach(f share/stride/robots/hrp2/hrp2.robot.xml share/stride/configs/hrp2_walking.xml)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "the install has no ${f}")
+  endif()
+endforeach()
+file(READ ${WORK_DIR}/build/posture.xml example_xml)
+if(NOT example_xml MATCHES "${prefix}/share/stride/robots/hrp2/hrp2.robot.xml")
+  message(FATAL_ERROR "the example does not use the installed robot: ${example_xml}")
+endif()
+run("stride-check installed hierarchy" ${prefix}/bin/stride-check ${prefix}/share/stride/configs/hrp2_walking.xml)
 # The installed stride-check sees the same rows.
 run("stride-check" ${prefix}/bin/stride-check --json ${WORK_DIR}/build/posture.xml)
 if(NOT last_output MATCHES "\"variables\": 36, \"levels\": \\[{\"name\": \"posture\", \"equalities\": 36, \"inequalities\": 0, \"bounds\": 0}\\]")

@@ -82,7 +82,7 @@ TEST(ConfigErrors, WrongTypeSaysWhatWasExpected) {
   auto e = configError("wrong_type.xml",
                        oneLevel("      <term name=\"t\" type=\"toy_box\" variable=\"qdd\" lower=\"-1\" upper=\"one\"/>\n"),
                        ConfigErrorKind::WrongType, 11);
-  EXPECT_TRUE(contains(e.what(), "parameter 'upper' (real): upper bound: expected a real number, got 'one'")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "parameter 'upper' (real, live): upper bound: expected a real number, got 'one'")) << e.what();
   e = configError("wrong_type_attr.xml",
                   oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\" weight=\"heavy\"/>\n"),
                   ConfigErrorKind::WrongType, 11);
@@ -92,7 +92,7 @@ TEST(ConfigErrors, WrongTypeSaysWhatWasExpected) {
 TEST(ConfigErrors, MissingRequiredValue) {
   const auto e = configError("missing.xml", oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\"/>\n"),
                              ConfigErrorKind::MissingValue, 11);
-  EXPECT_TRUE(contains(e.what(), "requires the parameter 'target' (vector)")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "requires the parameter 'target' (vector, live)")) << e.what();
   const auto f = configError("missing_type.xml", oneLevel("      <term name=\"t\" variable=\"qdd\"/>\n"),
                              ConfigErrorKind::MissingValue, 11);
   EXPECT_TRUE(contains(f.what(), "<term> needs the attribute type=")) << f.what();

@@ -1,6 +1,7 @@
 /// \file
 /// `stride-check --schema`: the XML Schema of the hierarchy format with the plugin types' parameters.
 #include "xml_schema.hpp"
+#include "xml_text.hpp"
 
 #include <limits>
 #include <map>
@@ -18,17 +19,7 @@ const std::string kNumber =
 /// What separates the numbers of a vector: spaces or commas.
 const std::string kSeparator = "[\\s,]+";
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
+std::string escape(const std::string& text) { return escapeXml(text); }
 
 std::string named(const std::string& name, const std::string& body) {
   return "  <xs:simpleType name=\"" + name + "\">\n    " + body + "\n  </xs:simpleType>\n";

@@ -1,23 +1,14 @@
 /// \file
 /// `stride-check --schematron`: the per-type rules of the hierarchy format.
 #include "xml_schematron.hpp"
+#include "xml_text.hpp"
 
 #include <sstream>
 
 namespace stride::core {
 namespace {
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
+std::string escape(const std::string& text) { return escapeXml(text); }
 
 /// XPath: the element is of type `type` (`robot_model` is also the robot's type when it has none).
 std::string isType(const std::string& element, const std::string& type) {

@@ -6,8 +6,8 @@ namespace {
 int* volatile nowhere = nullptr;
 class Segfaults final : public stride::core::Term {
  public:
-  static void declare(stride::core::ParameterSchema&) {}
-  explicit Segfaults(stride::core::SetupContext&) { *nowhere = 1; }
+  static stride::core::NoParameters declare(stride::core::ParameterSchema&) { return {}; }
+  Segfaults(stride::core::SetupContext&, const stride::core::NoParameters&) { *nowhere = 1; }
   int rowCount(const stride::core::CycleInput&) override { return 0; }
 };
 }  // namespace

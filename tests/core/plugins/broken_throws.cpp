@@ -6,8 +6,8 @@
 namespace {
 class Throws final : public stride::core::Term {
  public:
-  static void declare(stride::core::ParameterSchema&) {}
-  explicit Throws(stride::core::SetupContext&) { throw std::runtime_error("calibration table 'arm.csv' is missing"); }
+  static stride::core::NoParameters declare(stride::core::ParameterSchema&) { return {}; }
+  Throws(stride::core::SetupContext&, const stride::core::NoParameters&) { throw std::runtime_error("calibration table 'arm.csv' is missing"); }
   int rowCount(const stride::core::CycleInput&) override { return 0; }
 };
 }  // namespace

@@ -13,14 +13,18 @@ using namespace stride::core;
 /// A robot without a model: nv = dofs, named frames, block `qdd` (nv).
 class ToyRobot final : public Component, public RobotInterface {
  public:
-  static void declare(ParameterSchema& s) {
-    s.integer("dofs").value(3).doc("number of degrees of freedom");
-    s.string("frames").value("base hand foot").doc("frame names, separated by spaces");
-    s.real("damping").value(2.0).unit("1/s").doc("safe value of qdd: -damping * v");
+  struct Parameters {
+    ParamKey<int> dofs;
+    ParamKey<std::string> frames;
+    ParamKey<double> damping;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.dofs = s.integer("dofs").value(3).min(1).doc("number of degrees of freedom"),
+            .frames = s.string("frames").value("base hand foot").doc("frame names, separated by spaces"),
+            .damping = s.real("damping").value(2.0).unit("1/s").live().doc("safe value of qdd: -damping * v")};
   }
-  explicit ToyRobot(SetupContext& ctx) : dofs_(*ctx.param<int>("dofs")), damping_(ctx.param<double>("damping")) {
-    if (dofs_ < 1) ctx.fail("dofs must be >= 1");
-    std::istringstream in(*ctx.param<std::string>("frames"));
+  ToyRobot(SetupContext& ctx, const Parameters& p) : dofs_(*ctx.get(p.dofs)), damping_(ctx.get(p.damping)) {
+    std::istringstream in(*ctx.get(p.frames));
     for (std::string f; in >> f;) frames_.push_back(f);
     qdd_ = ctx.declareVariable("qdd", dofs_, dofs_);
   }
@@ -54,17 +58,21 @@ class ToyRobot final : public Component, public RobotInterface {
 /// A block of variables whose size is a run-time parameter (as contact wrenches or footsteps would be).
 class ToyBlocks final : public Component {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("robot").value("robot").doc("the robot this block belongs to");
-    s.string("block").value("y").doc("name of the variable block");
-    s.integer("size").value(2).doc("size of the block, may change at run time");
-    s.integer("max_size").value(4).doc("maximum size of the block");
+  struct Parameters {
+    ComponentKey<RobotInterface> robot;
+    ParamKey<std::string> block;
+    ParamKey<int> size, max_size;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.robot = s.component<RobotInterface>("robot").value("robot").doc("the robot this block belongs to"),
+            .block = s.string("block").value("y").doc("name of the variable block"),
+            .size = s.integer("size").value(2).min(0).live().doc("size of the block, may change at run time"),
+            .max_size = s.integer("max_size").value(4).min(0).doc("maximum size of the block")};
   }
-  explicit ToyBlocks(SetupContext& ctx) : size_(ctx.param<int>("size")) {
-    robot_ = &ctx.component<RobotInterface>("robot");
-    const int max = *ctx.param<int>("max_size");
-    if (*size_ < 0 || *size_ > max) ctx.fail("size must be in [0, max_size]");
-    block_ = ctx.declareVariable(*ctx.param<std::string>("block"), max, *size_);
+  ToyBlocks(SetupContext& ctx, const Parameters& p) : size_(ctx.get(p.size)), robot_(&ctx.get(p.robot)) {
+    const int max = *ctx.get(p.max_size);
+    if (*size_ > max) ctx.fail(p.size, "must be in [0, max_size]");
+    block_ = ctx.declareVariable(*ctx.get(p.block), max, *size_);
   }
   void update(const CycleInput&) override { block_.resize(*size_); }
   const VariableRef& block() const { return block_; }
@@ -78,13 +86,17 @@ class ToyBlocks final : public Component {
 /// x_block = target (one equality per element of the block this cycle).
 class Target final : public Term {
  public:
-  static void declare(ParameterSchema& s) {
-    s.string("variable").doc("variable block to drive");
-    s.vector("target").doc("target values (at least the block's maximum size)");
-    s.frame("frame").value("base").doc("a frame name (only checked)");
+  struct Parameters {
+    ParamKey<std::string> variable;
+    ParamKey<Eigen::VectorXd> target;
+    ParamKey<std::string> frame;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.variable = s.string("variable").doc("variable block to drive"),
+            .target = s.vector("target").live().doc("target values (at least the block's maximum size)"),
+            .frame = s.frame("frame").value("base").live().doc("a frame name (only checked)")};
   }
-  explicit Target(SetupContext& ctx) : target_(ctx.param<Eigen::VectorXd>("target")) {
-    v_ = ctx.variable(*ctx.param<std::string>("variable"));
+  Target(SetupContext& ctx, const Parameters& p) : target_(ctx.get(p.target)), v_(ctx.variable(*ctx.get(p.variable))) {
     if (target_->size() < v_.maxSize()) ctx.fail("target needs at least " + std::to_string(v_.maxSize()) + " values");
     ctx.declareRows(v_.maxSize());
     error_ = ctx.declareSignal("error", v_.maxSize());
@@ -115,13 +127,17 @@ class Target final : public Term {
 /// lower ≤ x_i ≤ upper for every element of a block (simple bounds).
 class Box final : public Term {
  public:
-  static void declare(ParameterSchema& s) {
-    s.string("variable").doc("variable block");
-    s.real("lower").infinite().doc("lower bound");
-    s.real("upper").infinite().doc("upper bound");
+  struct Parameters {
+    ParamKey<std::string> variable;
+    ParamKey<double> lower, upper;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.variable = s.string("variable").doc("variable block"),
+            .lower = s.real("lower").infinite().live().doc("lower bound"),
+            .upper = s.real("upper").infinite().live().doc("upper bound")};
   }
-  explicit Box(SetupContext& ctx) : lo_(ctx.param<double>("lower")), hi_(ctx.param<double>("upper")) {
-    v_ = ctx.variable(*ctx.param<std::string>("variable"));
+  Box(SetupContext& ctx, const Parameters& p)
+      : lo_(ctx.get(p.lower)), hi_(ctx.get(p.upper)), v_(ctx.variable(*ctx.get(p.variable))) {
     if (*lo_ > *hi_) ctx.fail("lower > upper");
     ctx.declareBounds(v_.maxSize());
     shift_ = ctx.declareSignal("shift", 3);
@@ -144,13 +160,18 @@ class Box final : public Term {
 /// lower ≤ Σ_i x_i ≤ upper over the block of a ToyBlocks component (one two-sided row).
 class Sum final : public Term {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("source").value("blocks").doc("a toy_blocks component");
-    s.real("lower").value(-std::numeric_limits<double>::infinity()).infinite().doc("lower bound of the sum");
-    s.real("upper").infinite().doc("upper bound of the sum");
+  struct Parameters {
+    ComponentKey<ToyBlocks> source;
+    ParamKey<double> lower, upper;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.source = s.component<ToyBlocks>("source").value("blocks").doc("a toy_blocks component"),
+            .lower = s.real("lower").value(-std::numeric_limits<double>::infinity()).infinite().live()
+                         .doc("lower bound of the sum"),
+            .upper = s.real("upper").infinite().live().doc("upper bound of the sum")};
   }
-  explicit Sum(SetupContext& ctx)
-      : blocks_(ctx.component<ToyBlocks>("source")), lo_(ctx.param<double>("lower")), hi_(ctx.param<double>("upper")) {
+  Sum(SetupContext& ctx, const Parameters& p)
+      : blocks_(ctx.get(p.source)), lo_(ctx.get(p.lower)), hi_(ctx.get(p.upper)) {
     ctx.declareRows(1);
   }
   int rowCount(const CycleInput&) override { return 1; }
@@ -168,13 +189,13 @@ class Sum final : public Term {
 /// x_a[i] − x_b[i] = 0 for i < min(size_a, size_b): a term over two blocks.
 class Coupling final : public Term {
  public:
-  static void declare(ParameterSchema& s) {
-    s.string("a").doc("first block");
-    s.string("b").doc("second block");
+  struct Parameters {
+    ParamKey<std::string> a, b;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.a = s.string("a").doc("first block"), .b = s.string("b").doc("second block")};
   }
-  explicit Coupling(SetupContext& ctx) {
-    a_ = ctx.variable(*ctx.param<std::string>("a"));
-    b_ = ctx.variable(*ctx.param<std::string>("b"));
+  Coupling(SetupContext& ctx, const Parameters& p) : a_(ctx.variable(*ctx.get(p.a))), b_(ctx.variable(*ctx.get(p.b))) {
     ctx.declareRows(std::min(a_.maxSize(), b_.maxSize()));
   }
   int rowCount(const CycleInput&) override { return std::min(a_.size(), b_.size()); }
@@ -192,12 +213,15 @@ class Coupling final : public Term {
 /// A term that fails at run time on request (tests the failure policy).
 class Faulty final : public Term {
  public:
-  static void declare(ParameterSchema& s) {
-    s.string("variable").doc("variable block");
-    s.boolean("fail").value(false).doc("throw while filling rows");
+  struct Parameters {
+    ParamKey<std::string> variable;
+    ParamKey<bool> fail;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.variable = s.string("variable").doc("variable block"),
+            .fail = s.boolean("fail").value(false).live().doc("throw while filling rows")};
   }
-  explicit Faulty(SetupContext& ctx) : fail_(ctx.param<bool>("fail")) {
-    v_ = ctx.variable(*ctx.param<std::string>("variable"));
+  Faulty(SetupContext& ctx, const Parameters& p) : fail_(ctx.get(p.fail)), v_(ctx.variable(*ctx.get(p.variable))) {
     ctx.declareRows(1);
   }
   int rowCount(const CycleInput&) override { return 1; }
@@ -216,18 +240,27 @@ class Faulty final : public Term {
 /// A term with parameters of every type (schema / parsing tests).
 class AllTypes final : public Term {
  public:
-  static void declare(ParameterSchema& s) {
-    s.real("r").value(1.5).unit("m").doc("a real");
-    s.integer("i").value(3).doc("an integer");
-    s.boolean("b").value(true).doc("a bool");
-    s.string("s").value("text").doc("a string");
-    s.vector("v").value(Eigen::VectorXd(Eigen::VectorXd::Zero(2))).fixedSize(2).doc("a vector of 2");
-    s.vec3("p").value(Eigen::Vector3d(1, 2, 3)).unit("m").doc("a point");
-    s.frame("f").value("hand").doc("a frame");
-    s.real("needed").unit("s").doc("a required real");
+  struct Parameters {
+    ParamKey<double> r;
+    ParamKey<int> i;
+    ParamKey<bool> b;
+    ParamKey<std::string> s;
+    ParamKey<Eigen::VectorXd> v;
+    ParamKey<Eigen::Vector3d> p;
+    ParamKey<std::string> f;
+    ParamKey<double> needed;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.r = s.real("r").value(1.5).unit("m").live().doc("a real"),
+            .i = s.integer("i").value(3).live().doc("an integer"),
+            .b = s.boolean("b").value(true).live().doc("a bool"),
+            .s = s.string("s").value("text").live().doc("a string"),
+            .v = s.vector("v").value(Eigen::VectorXd::Zero(2)).fixedSize(2).live().doc("a vector of 2"),
+            .p = s.vec3("p").value(Eigen::Vector3d(1, 2, 3)).unit("m").live().doc("a point"),
+            .f = s.frame("f").value("hand").live().doc("a frame"),
+            .needed = s.real("needed").unit("s").live().doc("a required real")};
   }
-  explicit AllTypes(SetupContext& ctx) {
-    v_ = ctx.variable("qdd");
+  AllTypes(SetupContext& ctx, const Parameters&) : v_(ctx.variable("qdd")) {
     ctx.declareRows(0);
   }
   int rowCount(const CycleInput&) override { return 0; }

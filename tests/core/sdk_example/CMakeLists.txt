@@ -4,13 +4,12 @@ project(stride_posture_example LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(stride 0.2 REQUIRED)   # gives stride::framework and stride_add_plugin()
+find_package(stride 0.2 REQUIRED)   # stride::framework, stride_add_plugin(), STRIDE_ROBOTS_DIR
 
 # libstride_posture.so in ${CMAKE_BINARY_DIR}/plugins
 stride_add_plugin(stride_posture SOURCES posture.cpp)
 
-# The hierarchy file, pointing at that directory and at the robot.
-set(STRIDE_ROBOTS_DIR "" CACHE PATH "directory holding hrp2/hrp2.robot.xml")
+# The hierarchy file, pointing at that directory and at the installed robot.
 set(EXAMPLE_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 configure_file(posture.xml.in ${CMAKE_BINARY_DIR}/posture.xml @ONLY)
 

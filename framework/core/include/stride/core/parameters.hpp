@@ -87,6 +87,9 @@ struct ParameterSpec {
   std::string describe() const;
 };
 
+/// The keys of a type without parameters: `static NoParameters declare(ParameterSchema&) { return {}; }`.
+struct NoParameters {};
+
 /// Typed key of a declared parameter: what `declare()` keeps and the constructor reads with `ctx.get(key)`.
 /// T is the value's C++ type: double, int, bool, std::string, Eigen::VectorXd or Eigen::Vector3d.
 template <class T>

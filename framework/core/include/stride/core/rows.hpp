@@ -36,31 +36,32 @@ namespace detail {
                                     Eigen::Index value_cols);
 }  // namespace detail
 
-/// The coefficients of A a term writes: an Eigen block (every Eigen operation works on it, and it passes
-/// as `Eigen::Ref<Eigen::MatrixXd>`) whose assignment from a matrix of another size throws RowSizeError in
-/// every build type, instead of writing a truncated or overrun block.
-class RowBlock : public Eigen::Block<Eigen::MatrixXd> {
+/// An Eigen block of a term's storage whose assignment from a value of another size throws RowSizeError
+/// in every build type, instead of writing a truncated or overrun block. Every Eigen operation works on it,
+/// and it passes as an `Eigen::Ref` (the callee then owns the sizes).
+template <class EigenBlock>
+class CheckedBlock : public EigenBlock {
  public:
-  using Base = Eigen::Block<Eigen::MatrixXd>;
+  using Base = EigenBlock;
   using Base::Base;
-  explicit RowBlock(const Base& b) : Base(b) {}
-  RowBlock(const RowBlock&) = default;
+  explicit CheckedBlock(const Base& b) : Base(b) {}
+  CheckedBlock(const CheckedBlock&) = default;
 
   template <class Derived>
-  RowBlock& operator=(const Eigen::DenseBase<Derived>& value) {
+  CheckedBlock& operator=(const Eigen::DenseBase<Derived>& value) {
     check(value.rows(), value.cols());
     Base::operator=(value.derived());
     return *this;
   }
-  RowBlock& operator=(const RowBlock& value) { return *this = static_cast<const Base&>(value); }
+  CheckedBlock& operator=(const CheckedBlock& value) { return *this = static_cast<const Base&>(value); }
   template <class Derived>
-  RowBlock& operator+=(const Eigen::DenseBase<Derived>& value) {
+  CheckedBlock& operator+=(const Eigen::DenseBase<Derived>& value) {
     check(value.rows(), value.cols());
     Base::operator+=(value.derived());
     return *this;
   }
   template <class Derived>
-  RowBlock& operator-=(const Eigen::DenseBase<Derived>& value) {
+  CheckedBlock& operator-=(const Eigen::DenseBase<Derived>& value) {
     check(value.rows(), value.cols());
     Base::operator-=(value.derived());
     return *this;
@@ -68,43 +69,16 @@ class RowBlock : public Eigen::Block<Eigen::MatrixXd> {
 
  private:
   void check(Eigen::Index r, Eigen::Index c) const {
-    if (r != rows() || c != cols()) detail::throwRowSizeError("rows.A(...)", rows(), cols(), r, c);
+    if (r != this->rows() || c != this->cols())
+      detail::throwRowSizeError(Base::IsVectorAtCompileTime ? "rows.lb()/ub()/weight()" : "rows.A(...)", this->rows(),
+                                this->cols(), r, c);
   }
 };
 
-/// A term's lb, ub or weight this cycle: an Eigen segment whose assignment from a vector of another size
-/// throws RowSizeError in every build type.
-class RowSegment : public Eigen::VectorBlock<Eigen::VectorXd> {
- public:
-  using Base = Eigen::VectorBlock<Eigen::VectorXd>;
-  using Base::Base;
-  RowSegment(const RowSegment&) = default;
-
-  template <class Derived>
-  RowSegment& operator=(const Eigen::DenseBase<Derived>& value) {
-    check(value.rows(), value.cols());
-    Base::operator=(value.derived());
-    return *this;
-  }
-  RowSegment& operator=(const RowSegment& value) { return *this = static_cast<const Base&>(value); }
-  template <class Derived>
-  RowSegment& operator+=(const Eigen::DenseBase<Derived>& value) {
-    check(value.rows(), value.cols());
-    Base::operator+=(value.derived());
-    return *this;
-  }
-  template <class Derived>
-  RowSegment& operator-=(const Eigen::DenseBase<Derived>& value) {
-    check(value.rows(), value.cols());
-    Base::operator-=(value.derived());
-    return *this;
-  }
-
- private:
-  void check(Eigen::Index r, Eigen::Index c) const {
-    if (r != rows() || c != 1) detail::throwRowSizeError("rows.lb()/ub()/weight()", rows(), 1, r, c);
-  }
-};
+/// The coefficients of A a term writes (rows this cycle × the block's columns).
+using RowBlock = CheckedBlock<Eigen::Block<Eigen::MatrixXd>>;
+/// A term's lb, ub or weight this cycle (rows this cycle).
+using RowSegment = CheckedBlock<Eigen::VectorBlock<Eigen::VectorXd>>;
 
 /// General rows of one term this cycle.
 class Rows {
