@@ -264,31 +264,55 @@ TEST(WholebodyStanding, StrideCheckAcceptsTheFile) {
 }
 
 TEST(WholebodyStanding, EveryTypeIsDescribedWithUnitsAndDocs) {
-  const std::vector<std::pair<std::string, std::vector<std::string>>> types = {
-      {"contact_wrenches", {"robot", "schedule", "surfaces", "friction", "torsional"}},
-      {"fixed_support", {"robot", "surfaces"}},
-      {"newton_euler", {"contacts"}},
-      {"friction_cone", {"contacts"}},
-      {"contact_wrench_limits", {"contacts"}},
-      {"contact_maintenance", {"contacts", "kd"}},
-      {"wrench_regularization", {"contacts", "moment_weight"}},
-      {"joint_acceleration_limits", {"horizon", "max_acceleration"}},
-      {"joint_torque_limits", {"contacts", "scale"}},
-      {"com_coupling", {"robot", "variable"}},
-      {"com_height", {"height", "kp", "kd"}},
-      {"frame_position", {"frame", "target", "target_velocity", "target_acceleration", "kp", "kd", "max_velocity", "max_acceleration"}},
-      {"frame_orientation", {"frame", "rpy", "quaternion", "kp", "kd"}},
-      {"joint_pd", {"kp", "kd", "kp_groups", "kd_groups", "joints", "posture", "reference"}},
+  struct Described {
+    std::string type;
+    std::vector<std::string> load, live;  // parameters read at load time, parameters that change between cycles
   };
-  for (const auto& [type, parameters] : types) {
+  const std::vector<Described> types = {
+      {"contact_wrenches", {"robot", "schedule"}, {"surfaces", "friction", "torsional"}},
+      {"fixed_support", {"robot"}, {"surfaces"}},
+      {"newton_euler", {"contacts"}, {}},
+      {"friction_cone", {"contacts"}, {}},
+      {"contact_wrench_limits", {"contacts"}, {"cop_margin"}},
+      {"contact_maintenance", {"contacts"}, {"kd"}},
+      {"wrench_regularization", {"contacts"}, {"moment_weight"}},
+      {"joint_acceleration_limits", {"robot"}, {"horizon", "max_acceleration"}},
+      {"joint_torque_limits", {"contacts"}, {"scale"}},
+      {"com_coupling", {"robot", "variable"}, {}},
+      {"com_height", {"robot"}, {"height", "kp", "kd"}},
+      {"frame_position", {"robot", "frame"},
+       {"target", "target_velocity", "target_acceleration", "kp", "kd", "max_velocity", "max_acceleration"}},
+      {"frame_orientation", {"robot", "frame"}, {"rpy", "quaternion", "kp", "kd"}},
+      {"joint_pd", {"robot"}, {"kp", "kd", "kp_groups", "kd_groups", "joints", "posture", "reference"}},
+  };
+  // The constraints the declarations give, printed after the doc.
+  const std::vector<std::array<std::string, 3>> constraints = {
+      {"contact_wrenches", "friction", "(>= 1e-09)"},
+      {"contact_wrenches", "torsional", "(>= 0)"},
+      {"contact_wrench_limits", "cop_margin", "(>= 0)"},
+      {"joint_torque_limits", "scale", "(in [1e-09, 1])"},
+      {"joint_acceleration_limits", "max_acceleration", "(>= 1e-09, inf allowed)"},
+      {"frame_position", "max_velocity", "(>= 1e-09, inf allowed)"},
+      {"joint_pd", "kp", "(>= 0)"},
+      {"newton_euler", "contacts", "(providing stride::wholebody::plugin::ContactWrenches)"},
+  };
+  for (const auto& [type, load, live] : types) {
     int status = -1;
     const std::string text = run("--describe " + type + " --plugin-path " STRIDE_WHOLEBODY_PLUGIN_DIR, &status);
     ASSERT_EQ(status, 0) << text;
     EXPECT_NE(text.find("stride_wholebody"), std::string::npos) << text;
-    for (const auto& p : parameters) {
-      // name, type, unit, default and doc on one line (a long name may touch the type column)
-      const std::regex line("\n    " + p + " *(component|real|int|bool|string|vector|vec3|frame) +[^ ]+ +(default|required)[^\n]*[a-z]{3}");
-      EXPECT_TRUE(std::regex_search(text, line)) << type << ": " << p << "\n" << text;
+    const auto expectLine = [&](const std::string& p, const std::string& when) {
+      // name, type, unit, load/live, default and doc on one line (a long name may touch the type column)
+      const std::regex line("\n    " + p + " *(component|real|int|bool|string|vector|vec3|frame) +[^ ]+ +" + when +
+                            " +(default|required)[^\n]*[a-z]{3}");
+      EXPECT_TRUE(std::regex_search(text, line)) << type << ": " << p << " (" << when << ")\n" << text;
+    };
+    for (const auto& p : load) expectLine(p, "load");
+    for (const auto& p : live) expectLine(p, "live");
+    for (const auto& [t, p, constraint] : constraints) {
+      if (t != type) continue;
+      const std::regex line("\n    " + p + " [^\n]*" + std::regex_replace(constraint, std::regex(R"([()\[\].])"), R"(\$&)") + "\n");
+      EXPECT_TRUE(std::regex_search(text, line)) << type << ": " << p << " " << constraint << "\n" << text;
     }
   }
 }

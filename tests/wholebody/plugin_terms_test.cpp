@@ -496,6 +496,30 @@ TEST(WholebodyTermsRuntime, TargetsAndSupportsChangeBetweenCycles) {
   EXPECT_EQ(findTerm(c, "posture").rows, 14);
 }
 
+TEST(WholebodyTermsRuntime, LoadTimeParametersAreRefusedByName) {
+  Controller c(writeFile("load_time.xml", allTerms("both")));
+  const auto refusal = [&](const std::string& object, const std::string& parameter, const core::ParamValue& value) {
+    try {
+      c.setParameter(object, parameter, value);
+    } catch (const core::ConfigError& e) {
+      EXPECT_EQ(e.kind(), core::ConfigErrorKind::InvalidValue) << e.what();
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  // The frame's Jacobian and the CoM block are set up at load: neither changes between cycles.
+  const std::string frame = refusal("hand", "frame", std::string("l_hand"));
+  EXPECT_NE(frame.find("'hand.frame'"), std::string::npos) << frame;
+  EXPECT_NE(frame.find("live"), std::string::npos) << frame;
+  EXPECT_EQ(std::get<std::string>(c.parameter("hand", "frame")), "r_hand");
+  const std::string variable = refusal("com", "variable", std::string("other"));
+  EXPECT_NE(variable.find("'com.variable'"), std::string::npos) << variable;
+  EXPECT_EQ(std::get<std::string>(c.parameter("com", "variable")), "com_acc");
+  // Another parameter of the same term is live.
+  c.setParameter("hand", "kd", 9.0);
+  EXPECT_DOUBLE_EQ(std::get<double>(c.parameter("hand", "kd")), 9.0);
+}
+
 core::ConfigError loadError(const std::string& name, const std::string& xml) {
   try {
     Controller c(writeFile(name, xml));

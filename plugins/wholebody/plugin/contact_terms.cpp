@@ -16,13 +16,22 @@
 namespace stride::wholebody::plugin {
 namespace {
 
+using core::ComponentKey;
 using core::CycleInput;
 using core::ParameterSchema;
+using core::ParamKey;
 using core::SetupContext;
 
-void declareContacts(ParameterSchema& s) {
-  s.component("contacts").value("contacts").doc("the contact_wrenches component (supports and their wrench block)");
+/// The parameter every contact term declares: `contacts`, the contact_wrenches component (default "contacts").
+ComponentKey<ContactWrenches> declareContacts(ParameterSchema& s) {
+  return s.component<ContactWrenches>("contacts").value("contacts").doc(
+      "the contact_wrenches component (supports and their wrench block)");
 }
+
+/// Parameters of the contact terms that have no other.
+struct ContactsOnly {
+  ComponentKey<ContactWrenches> contacts;
+};
 
 /// Hot start of terms with `block` rows per support: a surface that stays in support keeps its rows' statuses
 /// (its rows move when another surface lifts off or lands); a new support starts inactive. scratch: max rows.
@@ -42,8 +51,9 @@ void shiftPerSupport(const ContactWrenches& contacts, int block, std::span<hqp::
 /// Eq. 2: H₂ q̈ + h₂ = J_{c,2}ᵀ f, 6 equality rows on q̈ and the wrench block.
 class NewtonEuler final : public core::Term {
  public:
-  static void declare(ParameterSchema& s) { declareContacts(s); }
-  explicit NewtonEuler(SetupContext& ctx) : contacts_(ctx.component<ContactWrenches>("contacts")) {
+  using Parameters = ContactsOnly;
+  static Parameters declare(ParameterSchema& s) { return {.contacts = declareContacts(s)}; }
+  NewtonEuler(SetupContext& ctx, const Parameters& p) : contacts_(ctx.get(p.contacts)) {
     ctx.declareRows(kNewtonEulerRows);
   }
   int rowCount(const CycleInput&) override { return kNewtonEulerRows; }
@@ -53,7 +63,7 @@ class NewtonEuler final : public core::Term {
     auto A_w = rows.A(contacts_.wrench());
     auto b = rows.lb();
     newtonEulerRows(robot.model(), robot.data(), contacts_.supports(), A_qdd, A_w, b);
-    rows.ub() = rows.lb();
+    rows.setEqual(b);
   }
 
  private:
@@ -63,8 +73,9 @@ class NewtonEuler final : public core::Term {
 /// Eq. 5: λ ≥ 0, 4 simple bounds per support on the cone coefficients.
 class FrictionCone final : public core::Term {
  public:
-  static void declare(ParameterSchema& s) { declareContacts(s); }
-  explicit FrictionCone(SetupContext& ctx) : contacts_(ctx.component<ContactWrenches>("contacts")) {
+  using Parameters = ContactsOnly;
+  static Parameters declare(ParameterSchema& s) { return {.contacts = declareContacts(s)}; }
+  FrictionCone(SetupContext& ctx, const Parameters& p) : contacts_(ctx.get(p.contacts)) {
     ctx.declareBounds(kConeEdges * contacts_.surfaceCount());
     scratch_.resize(static_cast<std::size_t>(kConeEdges * contacts_.surfaceCount()));
   }
@@ -87,18 +98,19 @@ class FrictionCone final : public core::Term {
 /// 0 ≤ A w per support.
 class ContactWrenchLimits final : public core::Term {
  public:
-  static void declare(ParameterSchema& s) {
-    declareContacts(s);
-    s.real("cop_margin").value(0.0).unit("m").doc(
-        "the CoP stays at least this far inside every edge of the sole rectangle (0 = eq. 7 as published)");
+  struct Parameters {
+    ComponentKey<ContactWrenches> contacts;
+    ParamKey<double> cop_margin;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.contacts = declareContacts(s),
+            .cop_margin = s.real("cop_margin").value(0.0).min(0.0).unit("m").live().doc(
+                "the CoP stays at least this far inside every edge of the sole rectangle, below half of its smaller "
+                "side (0 = eq. 7 as published)")};
   }
-  explicit ContactWrenchLimits(SetupContext& ctx)
-      : contacts_(ctx.component<ContactWrenches>("contacts")), margin_(ctx.param<double>("cop_margin")) {
-    try {
-      checkMargin();
-    } catch (const std::exception& e) {
-      ctx.fail(e.what());
-    }
+  ContactWrenchLimits(SetupContext& ctx, const Parameters& p)
+      : contacts_(ctx.get(p.contacts)), margin_(ctx.get(p.cop_margin)) {
+    locatedAt(ctx, p.cop_margin, [&] { checkMargin(); });
     ctx.declareRows(kContactWrenchRows * contacts_.surfaceCount());
     scratch_.resize(static_cast<std::size_t>(kContactWrenchRows * contacts_.surfaceCount()));
   }
@@ -126,8 +138,8 @@ class ContactWrenchLimits final : public core::Term {
     for (int i = 0; i < contacts_.surfaceCount(); ++i) {
       const auto& surface = contacts_.surface(i);
       const double half_side = 0.5 * std::min(surface.x_max - surface.x_min, surface.y_max - surface.y_min);
-      if (!(*margin_ >= 0.0 && *margin_ < half_side))
-        throw std::invalid_argument("cop_margin must be >= 0 and below half of the smaller side of surface '" +
+      if (!(*margin_ < half_side))
+        throw std::invalid_argument("cop_margin must be below half of the smaller side of surface '" +
                                     surface.name + "' (" + std::to_string(half_side) + " m), got " +
                                     std::to_string(*margin_));
     }
@@ -141,17 +153,17 @@ class ContactWrenchLimits final : public core::Term {
 /// Eq. 8: J_c q̈ + J̇_c q̇ = a_c, 6 equality rows per support; a_c = 0 (eq. 8 as published) or −k_d v_c.
 class ContactMaintenance final : public core::Term {
  public:
-  static void declare(ParameterSchema& s) {
-    declareContacts(s);
-    s.real("kd").value(0.0).unit("1/s").doc("drift damping: a_c = -kd * (sole velocity); 0 = eq. 8 as published");
+  struct Parameters {
+    ComponentKey<ContactWrenches> contacts;
+    ParamKey<double> kd;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.contacts = declareContacts(s),
+            .kd = s.real("kd").value(0.0).min(0.0).unit("1/s").live().doc(
+                "drift damping: a_c = -kd * (sole velocity); 0 = eq. 8 as published")};
   }
-  explicit ContactMaintenance(SetupContext& ctx)
-      : contacts_(ctx.component<ContactWrenches>("contacts")), kd_(ctx.param<double>("kd")) {
-    if (!(*kd_ >= 0.0)) ctx.fail("kd must be >= 0");
+  ContactMaintenance(SetupContext& ctx, const Parameters& p) : contacts_(ctx.get(p.contacts)), kd_(ctx.get(p.kd)) {
     ctx.declareRows(kContactMaintenanceRows * contacts_.surfaceCount());
-  }
-  void onParameterChanged(std::string_view) override {
-    if (!(*kd_ >= 0.0)) throw std::invalid_argument("kd must be >= 0");
   }
   int rowCount(const CycleInput&) override { return kContactMaintenanceRows * contacts_.supportCount(); }
   void fillRows(const CycleInput& in, core::Rows& rows) override {
@@ -166,7 +178,7 @@ class ContactMaintenance final : public core::Term {
       auto b_k = b.segment(kContactMaintenanceRows * k, kContactMaintenanceRows);
       contactMaintenanceRows(robot.model(), robot.data(), f, A_k, b_k, a_c);
     }
-    rows.ub() = rows.lb();
+    rows.setEqual(b);
   }
 
  private:
@@ -177,17 +189,17 @@ class ContactMaintenance final : public core::Term {
 /// Eq. 1: −scale·τ_max ≤ H₁ q̈ + h₁ − J_{c,1}ᵀ f ≤ scale·τ_max, nj inequality rows.
 class JointTorqueLimits final : public core::Term {
  public:
-  static void declare(ParameterSchema& s) {
-    declareContacts(s);
-    s.real("scale").value(1.0).doc("fraction of the URDF effort limit allowed, in (0, 1]");
+  struct Parameters {
+    ComponentKey<ContactWrenches> contacts;
+    ParamKey<double> scale;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.contacts = declareContacts(s),
+            .scale = s.real("scale").value(1.0).range(kPositive, 1.0).live().doc(
+                "fraction of the URDF effort limit allowed, in (0, 1]")};
   }
-  explicit JointTorqueLimits(SetupContext& ctx)
-      : contacts_(ctx.component<ContactWrenches>("contacts")), scale_(ctx.param<double>("scale")) {
-    if (!(*scale_ > 0.0 && *scale_ <= 1.0)) ctx.fail("scale must be in (0, 1]");
+  JointTorqueLimits(SetupContext& ctx, const Parameters& p) : contacts_(ctx.get(p.contacts)), scale_(ctx.get(p.scale)) {
     ctx.declareRows(contacts_.robot().model().nj);
-  }
-  void onParameterChanged(std::string_view) override {
-    if (!(*scale_ > 0.0 && *scale_ <= 1.0)) throw std::invalid_argument("scale must be in (0, 1]");
   }
   int rowCount(const CycleInput&) override { return contacts_.robot().model().nj; }
   void fillRows(const CycleInput&, core::Rows& rows) override {
@@ -209,24 +221,23 @@ class JointTorqueLimits final : public core::Term {
 /// sole's load evenly over its cone edges (no internal tangential forces) and centres the CoPs.
 class WrenchRegularization final : public core::Term {
  public:
-  static void declare(ParameterSchema& s) {
-    declareContacts(s);
-    s.real("moment_weight").value(10.0).unit("1/m").doc("weight of the moment rows relative to the force rows (1/lever arm)");
+  struct Parameters {
+    ComponentKey<ContactWrenches> contacts;
+    ParamKey<double> moment_weight;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.contacts = declareContacts(s),
+            .moment_weight = s.real("moment_weight").value(10.0).min(kPositive).unit("1/m").live().doc(
+                "weight of the moment rows relative to the force rows (1/lever arm), > 0")};
   }
-  explicit WrenchRegularization(SetupContext& ctx)
-      : contacts_(ctx.component<ContactWrenches>("contacts")), moment_weight_(ctx.param<double>("moment_weight")) {
-    if (!(*moment_weight_ > 0.0) || !std::isfinite(*moment_weight_)) ctx.fail("moment_weight must be > 0 and finite");
+  WrenchRegularization(SetupContext& ctx, const Parameters& p)
+      : contacts_(ctx.get(p.contacts)), moment_weight_(ctx.get(p.moment_weight)) {
     ctx.declareRows(kWrenchVariables * contacts_.surfaceCount());
-  }
-  void onParameterChanged(std::string_view) override {
-    if (!(*moment_weight_ > 0.0) || !std::isfinite(*moment_weight_))
-      throw std::invalid_argument("moment_weight must be > 0 and finite");
   }
   int rowCount(const CycleInput&) override { return kWrenchVariables * contacts_.supportCount(); }
   void fillRows(const CycleInput&, core::Rows& rows) override {
     rows.A(contacts_.wrench()).setIdentity();
-    rows.lb().setZero();
-    rows.ub().setZero();
+    rows.setEqual(Eigen::VectorXd::Zero(rows.size()));
     auto w = rows.weight();
     for (int k = 0; k < contacts_.supportCount(); ++k)
       w.segment<3>(kWrenchVariables * k + kConeEdges).setConstant(*moment_weight_);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "description.hpp"
+#include "terms.hpp"
 #include "stride/wholebody/newton_euler.hpp"
 #include "stride/wholebody/torques.hpp"
 
@@ -16,41 +17,42 @@ using core::SetupContext;
 
 // ---- contact_wrenches ---------------------------------------------------------------------------------------
 
-void ContactWrenches::declare(ParameterSchema& s) {
-  s.component("robot").value("robot").doc("the robot the contact wrenches act on");
-  s.component("schedule").value("robot").doc("component giving the support state (stride::plugins::SupportState, e.g. the step schedule); the default, the robot, means none: give surfaces");
-  s.string("surfaces").value("").doc("without a schedule: fixed supports, 'both' (every surface of the robot description) or surface names, e.g. 'right_sole'");
-  s.real("friction").value(0.3).doc("Coulomb friction coefficient mu of the linearised cone (eq. 4)");
-  s.real("torsional").value(0.1).unit("m").doc("torsional coefficient gamma: |moment_z| <= gamma f_z (eq. 6)");
+ContactWrenches::Parameters ContactWrenches::declare(ParameterSchema& s) {
+  return {.robot = s.component<core::RobotModel>("robot").value("robot").doc("the robot the contact wrenches act on"),
+          .schedule = s.component<core::Component>("schedule").value("robot").doc(
+              "component giving the support state (stride::plugins::SupportState, e.g. the step schedule); the "
+              "default, the robot, means none: give surfaces"),
+          .surfaces = s.string("surfaces").value("").live().doc(
+              "without a schedule: fixed supports, 'both' (every surface of the robot description) or surface "
+              "names, e.g. 'right_sole'"),
+          .friction = s.real("friction").value(0.3).min(kPositive).live().doc(
+              "Coulomb friction coefficient mu > 0 of the linearised cone (eq. 4)"),
+          .torsional = s.real("torsional").value(0.1).min(0.0).unit("m").live().doc(
+              "torsional coefficient gamma: |moment_z| <= gamma f_z (eq. 6)")};
 }
 
-ContactWrenches::ContactWrenches(SetupContext& ctx)
-    : robot_(ctx.component<core::RobotModel>("robot")),
-      friction_(ctx.param<double>("friction")),
-      torsional_(ctx.param<double>("torsional")),
-      surfaces_param_(ctx.param<std::string>("surfaces")) {
-  const auto& schedule = ctx.component<core::Component>("schedule");
-  schedule_ = dynamic_cast<const stride::plugins::SupportState*>(&schedule);
-  const std::string& name = *ctx.param<std::string>("schedule");
-  try {
-    checkParameters();
-    if (schedule_ && !surfaces_param_->empty())
-      throw std::invalid_argument("give either schedule (the support state of '" + name +
-                                  "') or surfaces (fixed supports), not both");
-    if (!schedule_) {
-      if (surfaces_param_->empty())
-        throw core::ConfigError(core::ConfigErrorKind::WrongComponentType, ctx.where(),
-                                "schedule: the component '" + name +
-                                    "' gives no support state (stride::plugins::SupportState); name the step schedule "
-                                    "(schedule=\"schedule\") or give fixed supports (surfaces=\"both\")");
+ContactWrenches::ContactWrenches(SetupContext& ctx, const Parameters& p)
+    : robot_(ctx.get(p.robot)),
+      friction_(ctx.get(p.friction)),
+      torsional_(ctx.get(p.torsional)),
+      surfaces_param_(ctx.get(p.surfaces)) {
+  schedule_ = dynamic_cast<const stride::plugins::SupportState*>(&ctx.get(p.schedule));
+  const std::string& name = componentName(ctx, p.schedule);
+  if (schedule_ && !surfaces_param_->empty())
+    ctx.fail(p.surfaces, "give either schedule (the support state of '" + name + "') or surfaces (fixed supports), not both");
+  if (!schedule_) {
+    if (surfaces_param_->empty())
+      throw core::ConfigError(core::ConfigErrorKind::WrongComponentType, ctx.where(),
+                              "schedule: the component '" + name +
+                                  "' gives no support state (stride::plugins::SupportState); name the step schedule "
+                                  "(schedule=\"schedule\") or give fixed supports (surfaces=\"both\")");
+    try {
       fixed_.load(robot_);
-      fixed_.select(*surfaces_param_);
-      schedule_ = &fixed_;
+    } catch (const std::invalid_argument& e) {
+      ctx.fail(e.what());
     }
-  } catch (const core::Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    ctx.fail(e.what());
+    locatedAt(ctx, p.surfaces, [&] { fixed_.select(*surfaces_param_); });
+    schedule_ = &fixed_;
   }
   const int S = schedule_->surfaceCount();
   if (S < 1) ctx.fail("the schedule has no contact surface");
@@ -74,17 +76,9 @@ ContactWrenches::ContactWrenches(SetupContext& ctx)
   }
 }
 
-void ContactWrenches::checkParameters() const {
-  if (!(*friction_ > 0.0) || !std::isfinite(*friction_))
-    throw std::invalid_argument("friction must be > 0 and finite, got " + std::to_string(*friction_));
-  if (!(*torsional_ >= 0.0) || !std::isfinite(*torsional_))
-    throw std::invalid_argument("torsional must be >= 0 and finite, got " + std::to_string(*torsional_));
-}
-
 void ContactWrenches::onParameterChanged(std::string_view name) {
-  checkParameters();
   if (name != "surfaces") return;
-  if (schedule_ != &fixed_) throw std::invalid_argument("surfaces: the supports come from the schedule");
+  if (schedule_ != &fixed_) throw std::invalid_argument("the supports come from the schedule");
   fixed_.select(*surfaces_param_);
 }
 
@@ -158,20 +152,20 @@ void ContactWrenches::afterSolve(const core::CycleInput&, const core::Solution& 
 
 // ---- fixed_support ------------------------------------------------------------------------------------------
 
-void FixedSupport::declare(ParameterSchema& s) {
-  s.component("robot").value("robot").doc("the robot whose description lists the contact surfaces");
-  s.string("surfaces").value("both").doc("surfaces in support: 'both' (every surface of the description) or their names, e.g. 'right_sole'");
+FixedSupport::Parameters FixedSupport::declare(ParameterSchema& s) {
+  return {.robot = s.component<core::RobotModel>("robot").value("robot").doc(
+              "the robot whose description lists the contact surfaces"),
+          .surfaces = s.string("surfaces").value("both").live().doc(
+              "surfaces in support: 'both' (every surface of the description) or their names, e.g. 'right_sole'")};
 }
 
-FixedSupport::FixedSupport(SetupContext& ctx) : selection_(ctx.param<std::string>("surfaces")) {
+FixedSupport::FixedSupport(SetupContext& ctx, const Parameters& p) : selection_(ctx.get(p.surfaces)) {
   try {
-    load(ctx.component<core::RobotModel>("robot"));
-    select(*selection_);
-  } catch (const core::Error&) {
-    throw;
-  } catch (const std::exception& e) {
+    load(ctx.get(p.robot));
+  } catch (const std::invalid_argument& e) {
     ctx.fail(e.what());
   }
+  locatedAt(ctx, p.surfaces, [&] { select(*selection_); });
 }
 
 void FixedSupport::onParameterChanged(std::string_view name) {
@@ -205,10 +199,10 @@ void FixedSupportSet::select(const std::string& text) {
     if (!found) {
       std::string names;
       for (const auto& s : surfaces_) names += " " + s.name;
-      throw std::invalid_argument("surfaces: no surface '" + name + "'; expected 'both' or some of:" + names);
+      throw std::invalid_argument("no surface '" + name + "'; expected 'both' or some of:" + names);
     }
   }
-  if (tokens == 0) throw std::invalid_argument("surfaces: name at least one surface (or 'both')");
+  if (tokens == 0) throw std::invalid_argument("name at least one surface (or 'both')");
   support_ = std::move(support);
 }
 

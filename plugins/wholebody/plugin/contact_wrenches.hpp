@@ -47,8 +47,12 @@ class FixedSupportSet : public stride::plugins::SupportState {
 /// the parameter `surfaces`, changeable by the host between cycles.
 class FixedSupport final : public core::Component, public FixedSupportSet {
  public:
-  static void declare(core::ParameterSchema& s);
-  explicit FixedSupport(core::SetupContext& ctx);
+  struct Parameters {
+    core::ComponentKey<core::RobotModel> robot;
+    core::ParamKey<std::string> surfaces;
+  };
+  static Parameters declare(core::ParameterSchema& s);
+  FixedSupport(core::SetupContext& ctx, const Parameters& p);
   void update(const core::CycleInput&) override {}
   void onParameterChanged(std::string_view name) override;
 
@@ -66,8 +70,15 @@ class FixedSupport final : public core::Component, public FixedSupportSet {
 /// surface carries no load).
 class ContactWrenches final : public core::Component {
  public:
-  static void declare(core::ParameterSchema& s);
-  explicit ContactWrenches(core::SetupContext& ctx);
+  struct Parameters {
+    core::ComponentKey<core::RobotModel> robot;
+    /// Any component: a SupportState, or (the default, the robot) none.
+    core::ComponentKey<core::Component> schedule;
+    core::ParamKey<std::string> surfaces;
+    core::ParamKey<double> friction, torsional;
+  };
+  static Parameters declare(core::ParameterSchema& s);
+  ContactWrenches(core::SetupContext& ctx, const Parameters& p);
 
   /// The robot the wrenches act on.
   const core::RobotModel& robot() const { return robot_; }
@@ -97,7 +108,6 @@ class ContactWrenches final : public core::Component {
   void afterSolve(const core::CycleInput& in, const core::Solution& solution) override;
 
  private:
-  void checkParameters() const;
   void staticShare(int support, Eigen::Ref<Eigen::VectorXd> w) const;
 
   core::RobotModel& robot_;

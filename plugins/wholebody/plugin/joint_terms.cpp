@@ -2,8 +2,11 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
-#include <stride/core/robot_model.hpp>
+#include <stride/core/robot_term.hpp>
 
 #include "description.hpp"
 #include "stride/wholebody/joint_limits.hpp"
@@ -13,50 +16,46 @@
 namespace stride::wholebody::plugin {
 namespace {
 
+using core::ComponentKey;
 using core::CycleInput;
 using core::ParameterSchema;
+using core::ParamKey;
+using core::RobotModel;
 using core::SetupContext;
 
 /// Eq. 9: bounds on q̈' keeping q' + T q̇' + T²/2 q̈' within the position limits, clipped to ±a_max.
-class JointAccelerationLimits final : public core::Term {
+class JointAccelerationLimits final : public core::RobotTerm {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("robot").value("robot").doc("the robot");
-    s.real("horizon").value(0.1).unit("s").doc("T: limits hold for q + T dq + T^2/2 ddq (eq. 9)");
-    s.real("max_acceleration").value(kInfinity).infinite().unit("rad/s^2").doc("a_max: every bound is clipped to [-a_max, a_max]");
+  struct Parameters {
+    ComponentKey<RobotModel> robot;
+    ParamKey<double> horizon, max_acceleration;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.robot = declareRobot(s),
+            .horizon = s.real("horizon").value(0.1).min(kPositive).unit("s").live().doc(
+                "T > 0: limits hold for q + T dq + T^2/2 ddq (eq. 9)"),
+            .max_acceleration = s.real("max_acceleration").value(kInfinity).min(kPositive).infinite().unit("rad/s^2")
+                                    .live().doc("a_max > 0: every bound is clipped to [-a_max, a_max] (inf = none)")};
   }
-  explicit JointAccelerationLimits(SetupContext& ctx)
-      : robot_(ctx.component<core::RobotModel>("robot")),
-        horizon_(ctx.param<double>("horizon")),
-        max_acceleration_(ctx.param<double>("max_acceleration")) {
-    try {
-      check();
-    } catch (const std::exception& e) {
-      ctx.fail(e.what());
-    }
-    lb_.setZero(robot_.model().nj);
-    ub_.setZero(robot_.model().nj);
-    ctx.declareBounds(robot_.model().nj);
+  JointAccelerationLimits(SetupContext& ctx, const Parameters& p)
+      : RobotTerm(ctx, p.robot), horizon_(ctx.get(p.horizon)), max_acceleration_(ctx.get(p.max_acceleration)) {
+    lb_.setZero(model().nj);
+    ub_.setZero(model().nj);
+    ctx.declareBounds(model().nj);
   }
-  void onParameterChanged(std::string_view) override { check(); }
-  int rowCount(const CycleInput&) override { return robot_.model().nj; }
+  int rowCount(const CycleInput&) override { return model().nj; }
   void fillBounds(const CycleInput& in, core::Bounds& bounds) override {
-    jointAccelerationBounds(robot_.model(), in.state->q, in.state->v, {*horizon_, *max_acceleration_}, lb_, ub_);
-    for (int j = 0; j < robot_.model().nj; ++j) bounds.set(j, robot_.qdd(), 6 + j, lb_[j], ub_[j]);
+    jointAccelerationBounds(model(), in.state->q, in.state->v, {*horizon_, *max_acceleration_}, lb_, ub_);
+    for (int j = 0; j < model().nj; ++j) bounds.set(j, qdd(), 6 + j, lb_[j], ub_[j]);
   }
 
  private:
-  void check() const {
-    if (!(*horizon_ > 0.0) || !std::isfinite(*horizon_)) throw std::invalid_argument("horizon must be > 0 and finite");
-    if (!(*max_acceleration_ > 0.0)) throw std::invalid_argument("max_acceleration must be > 0");
-  }
-  const core::RobotModel& robot_;
   core::Param<double> horizon_, max_acceleration_;
   Eigen::VectorXd lb_, ub_;
 };
 
 /// Parses "PREFIX=value PREFIX=value" (also ':' instead of '=', commas as separators).
-std::vector<std::pair<std::string, double>> parseGroups(const std::string& parameter, const std::string& text) {
+std::vector<std::pair<std::string, double>> parseGroups(const std::string& text) {
   std::string cleaned = text;
   for (char& c : cleaned)
     if (c == ',') c = ' ';
@@ -76,136 +75,148 @@ std::vector<std::pair<std::string, double>> parseGroups(const std::string& param
       ok = ok && used == token.size() - sep - 1;
     }
     if (!ok)
-      throw std::invalid_argument(parameter + ": '" + token + "' is not PREFIX=value (e.g. 'RLEG_=0 LLEG_=0')");
+      throw std::invalid_argument("'" + token + "' is not PREFIX=value (e.g. 'RLEG_=0 LLEG_=0')");
     groups.emplace_back(token.substr(0, sep), value);
   }
   return groups;
 }
 
 /// Eq. 19: q̈'_j + K_d,j q̇'_j − K_p,j (q_ref,j − q'_j) = 0 for the selected joints.
-class JointPD final : public core::Term {
+class JointPD final : public core::RobotTerm {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("robot").value("robot").doc("the robot");
-    s.real("kp").value(10.0).unit("1/s^2").doc("stiffness of every joint not matched by kp_groups");
-    s.real("kd").value(2.0 * std::sqrt(10.0)).unit("1/s").doc("damping of every joint not matched by kd_groups (critical for kp = 10)");
-    s.string("kp_groups").value("").doc("per-group stiffness by joint-name prefix, e.g. 'RLEG_=0 LLEG_=0' (0 = damping only); longest prefix wins");
-    s.string("kd_groups").value("").doc("per-group damping by joint-name prefix, same syntax as kp_groups");
-    s.string("joints").value("").doc("joint-name prefixes of the joints to drive, separated by spaces ('' = every joint)");
-    s.string("posture").value("").doc("reference posture of the robot description ('' = its default posture, half_sitting for HRP-2)");
-    s.vector("reference").value(Eigen::VectorXd()).unit("rad").doc("reference joint positions, one per joint in model order (overrides posture)");
+  struct Parameters {
+    ComponentKey<RobotModel> robot;
+    ParamKey<double> kp, kd;
+    ParamKey<std::string> kp_groups, kd_groups, joints, posture;
+    ParamKey<Eigen::VectorXd> reference;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.robot = declareRobot(s),
+            .kp = s.real("kp").value(10.0).min(0.0).unit("1/s^2").live().doc("stiffness of every joint not matched by kp_groups"),
+            .kd = s.real("kd").value(2.0 * std::sqrt(10.0)).min(0.0).unit("1/s").live().doc(
+                "damping of every joint not matched by kd_groups (critical for kp = 10)"),
+            .kp_groups = s.string("kp_groups").value("").live().doc(
+                "per-group stiffness by joint-name prefix, e.g. 'RLEG_=0 LLEG_=0' (0 = damping only); longest prefix wins"),
+            .kd_groups = s.string("kd_groups").value("").live().doc("per-group damping by joint-name prefix, same syntax as kp_groups"),
+            .joints = s.string("joints").value("").live().doc(
+                "joint-name prefixes of the joints to drive, separated by spaces ('' = every joint)"),
+            .posture = s.string("posture").value("").live().doc(
+                "reference posture of the robot description ('' = its default posture, half_sitting for HRP-2)"),
+            .reference = s.vector("reference").value(Eigen::VectorXd()).unit("rad").live().doc(
+                "reference joint positions, one per joint in model order (overrides posture)")};
   }
-  explicit JointPD(SetupContext& ctx)
-      : robot_(ctx.component<core::RobotModel>("robot")),
-        kp_(ctx.param<double>("kp")),
-        kd_(ctx.param<double>("kd")),
-        kp_groups_(ctx.param<std::string>("kp_groups")),
-        kd_groups_(ctx.param<std::string>("kd_groups")),
-        joint_selection_(ctx.param<std::string>("joints")),
-        posture_(ctx.param<std::string>("posture")),
-        reference_(ctx.param<Eigen::VectorXd>("reference")) {
-    try {
-      selectJoints();
-      configure();
-    } catch (const std::exception& e) {
-      ctx.fail(e.what());
-    }
-    ctx.declareRows(robot_.model().nj);
+  JointPD(SetupContext& ctx, const Parameters& p)
+      : RobotTerm(ctx, p.robot),
+        kp_(ctx.get(p.kp)),
+        kd_(ctx.get(p.kd)),
+        kp_groups_(ctx.get(p.kp_groups)),
+        kd_groups_(ctx.get(p.kd_groups)),
+        joint_selection_(ctx.get(p.joints)),
+        posture_(ctx.get(p.posture)),
+        reference_(ctx.get(p.reference)) {
+    joints_ = locatedAt(ctx, p.joints, [&] { return selectJoints(); });
+    kp_values_ = locatedAt(ctx, p.kp_groups, [&] { return groupGains(*kp_, *kp_groups_); });
+    kd_values_ = locatedAt(ctx, p.kd_groups, [&] { return groupGains(*kd_, *kd_groups_); });
+    if (reference_->size() != 0) q_ref_ = locatedAt(ctx, p.reference, [&] { return referencePosture(); });
+    else q_ref_ = locatedAt(ctx, p.posture, [&] { return referencePosture(); });
+    ctx.declareRows(model().nj);
   }
+  /// Recomputes the selection, gains and reference (allocates: between cycles); a rejected value changes nothing.
   void onParameterChanged(std::string_view name) override {
-    const auto joints = joints_;  // put back if the new values are rejected
+    std::vector<JointIndex> joints = name == "joints" ? selectJoints() : joints_;
+    std::swap(joints, joints_);  // the gains and the reference are per selected joint
     try {
-      if (name == "joints") selectJoints();
-      configure();
+      Eigen::VectorXd kp = groupGains(*kp_, *kp_groups_);
+      Eigen::VectorXd kd = groupGains(*kd_, *kd_groups_);
+      q_ref_ = referencePosture();
+      kp_values_ = std::move(kp);
+      kd_values_ = std::move(kd);
     } catch (...) {
-      joints_ = joints;
+      joints_ = std::move(joints);
       throw;
     }
   }
   int rowCount(const CycleInput&) override { return static_cast<int>(joints_.size()); }
   void fillRows(const CycleInput& in, core::Rows& rows) override {
-    auto A = rows.A(robot_.qdd());
+    auto A = rows.A(qdd());
     auto b = rows.lb();
-    jointPDRows(robot_.model(), joints_, in.state->q, in.state->v, q_ref_, kp_values_, kd_values_, A, b);
-    rows.ub() = rows.lb();
+    jointPDRows(model(), joints_, in.state->q, in.state->v, q_ref_, kp_values_, kd_values_, A, b);
+    rows.setEqual(b);
   }
 
  private:
-  void selectJoints() {
-    const auto& model = robot_.model();
+  /// The joints whose names start with one of the prefixes of `joints` (every joint when it is empty).
+  std::vector<JointIndex> selectJoints() const {
     std::istringstream in(*joint_selection_);
     std::vector<std::string> prefixes;
     for (std::string p; in >> p;) prefixes.push_back(p);
     std::vector<JointIndex> joints;
-    for (JointIndex j = 0; j < model.nj; ++j) {
+    for (JointIndex j = 0; j < model().nj; ++j) {
       bool take = prefixes.empty();
-      for (const auto& p : prefixes) take = take || model.joints[static_cast<std::size_t>(j)].name.starts_with(p);
+      for (const auto& p : prefixes) take = take || model().joints[static_cast<std::size_t>(j)].name.starts_with(p);
       if (take) joints.push_back(j);
     }
-    for (const auto& p : prefixes) {
-      bool used = false;
-      for (const auto& joint : model.joints) used = used || joint.name.starts_with(p);
-      if (!used) throw std::invalid_argument("joints: the prefix '" + p + "' matches no joint of the robot");
-    }
-    joints_ = std::move(joints);
+    for (const auto& p : prefixes)
+      if (!matchesAJoint(p)) throw std::invalid_argument("the prefix '" + p + "' matches no joint of the robot");
+    return joints;
   }
 
-  /// Gains and reference per selected joint (allocates: load time and parameter changes only).
-  void configure() {
-    const auto& model = robot_.model();
-    const int m = static_cast<int>(joints_.size());
-    auto gains = [&](double fallback, const std::string& parameter, const std::string& text) {
-      const auto groups = parseGroups(parameter, text);
-      for (const auto& [prefix, value] : groups) {
-        bool used = false;
-        for (const auto& joint : model.joints) used = used || joint.name.starts_with(prefix);
-        if (!used) throw std::invalid_argument(parameter + ": the prefix '" + prefix + "' matches no joint of the robot");
-        if (!(value >= 0.0) || !std::isfinite(value))
-          throw std::invalid_argument(parameter + ": gain of '" + prefix + "' must be >= 0 and finite");
-      }
-      Eigen::VectorXd out(m);
-      for (int r = 0; r < m; ++r) {
-        const std::string& name = model.joints[static_cast<std::size_t>(joints_[static_cast<std::size_t>(r)])].name;
-        std::size_t best = 0;
-        out[r] = fallback;
-        for (const auto& [prefix, value] : groups)
-          if (name.starts_with(prefix) && prefix.size() > best) best = prefix.size(), out[r] = value;
-      }
-      return out;
-    };
-    if (!(*kp_ >= 0.0) || !std::isfinite(*kp_)) throw std::invalid_argument("kp must be >= 0 and finite");
-    if (!(*kd_ >= 0.0) || !std::isfinite(*kd_)) throw std::invalid_argument("kd must be >= 0 and finite");
-    Eigen::VectorXd kp = gains(*kp_, "kp_groups", *kp_groups_);
-    Eigen::VectorXd kd = gains(*kd_, "kd_groups", *kd_groups_);
+  bool matchesAJoint(const std::string& prefix) const {
+    for (const auto& joint : model().joints)
+      if (joint.name.starts_with(prefix)) return true;
+    return false;
+  }
 
+  /// Gain of every selected joint: the longest matching prefix of `text`, else `fallback`.
+  Eigen::VectorXd groupGains(double fallback, const std::string& text) const {
+    const auto groups = parseGroups(text);
+    for (const auto& [prefix, value] : groups) {
+      if (!matchesAJoint(prefix))
+        throw std::invalid_argument("the prefix '" + prefix + "' matches no joint of the robot");
+      if (!(value >= 0.0) || !std::isfinite(value))
+        throw std::invalid_argument("the gain of '" + prefix + "' must be >= 0 and finite");
+    }
+    const int m = static_cast<int>(joints_.size());
+    Eigen::VectorXd out(m);
+    for (int r = 0; r < m; ++r) {
+      const std::string& name = model().joints[static_cast<std::size_t>(joints_[static_cast<std::size_t>(r)])].name;
+      std::size_t best = 0;
+      out[r] = fallback;
+      for (const auto& [prefix, value] : groups)
+        if (name.starts_with(prefix) && prefix.size() > best) best = prefix.size(), out[r] = value;
+    }
+    return out;
+  }
+
+  /// Reference of every selected joint: `reference` if given, else the posture of the description.
+  Eigen::VectorXd referencePosture() const {
+    const int nj = model().nj;
     Eigen::VectorXd q;  // nq
     if (reference_->size() != 0) {
-      if (reference_->size() != model.nj)
-        throw std::invalid_argument("reference needs " + std::to_string(model.nj) + " values (one per joint), got " +
+      if (reference_->size() != nj)
+        throw std::invalid_argument("reference needs " + std::to_string(nj) + " values (one per joint), got " +
                                     std::to_string(reference_->size()));
-      q = robot_.initialState().q;
-      q.tail(model.nj) = *reference_;
+      q = robot().initialState().q;
+      q.tail(nj) = *reference_;
     } else {
       // '' = the description's default posture; without one, the robot's initial state.
-      const std::string wanted = posture_->empty() ? readRobotDescription(robot_.descriptionFile()).default_posture : *posture_;
+      const std::string wanted = posture_->empty() ? readRobotDescription(robot().descriptionFile()).default_posture : *posture_;
       std::string names;
-      for (const auto& p : robot_.postures()) {
+      for (const auto& p : robot().postures()) {
         if (p.name == wanted) q = p.q;
         names += " " + p.name;
       }
-      if (wanted.empty()) q = robot_.initialState().q;
+      if (wanted.empty()) q = robot().initialState().q;
       if (q.size() == 0)
-        throw std::invalid_argument("posture: the robot description has no posture '" + wanted + "'; postures:" +
+        throw std::invalid_argument("the robot description has no posture '" + wanted + "'; postures:" +
                                     (names.empty() ? " (none)" : names));
     }
+    const int m = static_cast<int>(joints_.size());
     Eigen::VectorXd q_ref(m);
     for (int r = 0; r < m; ++r) q_ref[r] = q[stride::Model::idxQ(joints_[static_cast<std::size_t>(r)])];
-    kp_values_ = std::move(kp);
-    kd_values_ = std::move(kd);
-    q_ref_ = std::move(q_ref);
+    return q_ref;
   }
 
-  const core::RobotModel& robot_;
   core::Param<double> kp_, kd_;
   core::Param<std::string> kp_groups_, kd_groups_, joint_selection_, posture_;
   core::Param<Eigen::VectorXd> reference_;

@@ -1,10 +1,12 @@
 // Task terms: CoM coupling to the preview (eq. 15), CoM height, frame position (eq. 17) and orientation (eq. 18).
 #include <cmath>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 
-#include <stride/core/robot_model.hpp>
+#include <stride/core/robot_term.hpp>
 
 #include "description.hpp"
 #include "stride/wholebody/com_coupling.hpp"
@@ -15,24 +17,27 @@
 namespace stride::wholebody::plugin {
 namespace {
 
+using core::ComponentKey;
 using core::CycleInput;
 using core::ParameterSchema;
+using core::ParamKey;
+using core::RobotModel;
 using core::SetupContext;
 
-void checkGain(double value, const char* name) {
-  if (!(value >= 0.0) || !std::isfinite(value))
-    throw std::invalid_argument(std::string(name) + " must be >= 0 and finite, got " + std::to_string(value));
-}
-
 /// Eq. 15: J_com^{xy} q̈ + J̇_com^{xy} q̇ = c̈₀, 2 equality rows on q̈ and the preview's CoM acceleration block.
-class ComCoupling final : public core::Term {
+class ComCoupling final : public core::RobotTerm {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("robot").value("robot").doc("the robot");
-    s.string("variable").value("com_acc").doc("block of the current CoM acceleration (x, y), declared by the walking preview");
+  struct Parameters {
+    ComponentKey<RobotModel> robot;
+    ParamKey<std::string> variable;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.robot = declareRobot(s),
+            .variable = s.string("variable").value("com_acc").doc(
+                "block of the current CoM acceleration (x, y), declared by the walking preview")};
   }
-  explicit ComCoupling(SetupContext& ctx) : robot_(ctx.component<core::RobotModel>("robot")) {
-    const std::string& name = *ctx.param<std::string>("variable");
+  ComCoupling(SetupContext& ctx, const Parameters& p) : RobotTerm(ctx, p.robot) {
+    const std::string& name = *ctx.get(p.variable);
     try {
       com_acc_ = ctx.variable(name);
     } catch (const core::ConfigError& e) {
@@ -42,129 +47,124 @@ class ComCoupling final : public core::Term {
                                   "add that component to <components> or set variable=\"...\" (" + e.detail() + ")");
     }
     if (com_acc_.maxSize() != 2)
-      ctx.fail("the block '" + name + "' has " + std::to_string(com_acc_.maxSize()) +
-               " variables; com_coupling needs the CoM acceleration (x, y): 2");
+      ctx.fail(p.variable, "the block '" + name + "' has " + std::to_string(com_acc_.maxSize()) +
+                               " variables; com_coupling needs the CoM acceleration (x, y): 2");
     ctx.declareRows(2);
   }
   int rowCount(const CycleInput&) override { return com_acc_.size() == 2 ? 2 : 0; }
   void fillRows(const CycleInput&, core::Rows& rows) override {
-    auto A_qdd = rows.A(robot_.qdd());
+    auto A_qdd = rows.A(qdd());
     auto A_com = rows.A(com_acc_);
     auto b = rows.lb();
-    comCouplingRows(robot_.model(), robot_.data(), A_qdd, A_com, b);
-    rows.ub() = rows.lb();
+    comCouplingRows(model(), data(), A_qdd, A_com, b);
+    rows.setEqual(b);
   }
 
  private:
-  const core::RobotModel& robot_;
   core::VariableRef com_acc_;
 };
 
 /// CoM height: J_com^z q̈ + J̇_com^z q̇ = K_p (z_ref − c_z) − K_d ċ_z, 1 equality row.
-class ComHeight final : public core::Term {
+class ComHeight final : public core::RobotTerm {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("robot").value("robot").doc("the robot");
-    s.real("height").value(0.0).unit("m").doc("reference CoM height; 0 = the robot description's <com_height>");
-    s.real("kp").value(100.0).unit("1/s^2").doc("stiffness of the height PD");
-    s.real("kd").value(20.0).unit("1/s").doc("damping of the height PD (critical for kp = 100)");
+  struct Parameters {
+    ComponentKey<RobotModel> robot;
+    ParamKey<double> height, kp, kd;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.robot = declareRobot(s),
+            .height = s.real("height").value(0.0).min(0.0).unit("m").live().doc(
+                "reference CoM height; 0 = the robot description's <com_height>"),
+            .kp = s.real("kp").value(100.0).min(0.0).unit("1/s^2").live().doc("stiffness of the height PD"),
+            .kd = s.real("kd").value(20.0).min(0.0).unit("1/s").live().doc("damping of the height PD (critical for kp = 100)")};
   }
-  explicit ComHeight(SetupContext& ctx)
-      : robot_(ctx.component<core::RobotModel>("robot")),
-        height_(ctx.param<double>("height")),
-        kp_(ctx.param<double>("kp")),
-        kd_(ctx.param<double>("kd")) {
+  ComHeight(SetupContext& ctx, const Parameters& p)
+      : RobotTerm(ctx, p.robot), height_(ctx.get(p.height)), kp_(ctx.get(p.kp)), kd_(ctx.get(p.kd)) {
     try {
-      description_height_ = readRobotDescription(robot_.descriptionFile()).com_height;
-      check();
+      description_height_ = readRobotDescription(robot().descriptionFile()).com_height;
     } catch (const std::exception& e) {
       ctx.fail(e.what());
     }
+    locatedAt(ctx, p.height, [&] { checkHeight(); });
     ctx.declareRows(1);
   }
-  void onParameterChanged(std::string_view) override { check(); }
+  void onParameterChanged(std::string_view) override { checkHeight(); }
   int rowCount(const CycleInput&) override { return 1; }
   void fillRows(const CycleInput& in, core::Rows& rows) override {
-    auto A = rows.A(robot_.qdd());
+    auto A = rows.A(qdd());
     auto b = rows.lb();
     const double z = *height_ != 0.0 ? *height_ : *description_height_;
-    comHeightRow(robot_.model(), robot_.data(), in.state->v, {z, *kp_, *kd_}, A, b);
-    rows.ub() = rows.lb();
+    comHeightRow(model(), data(), in.state->v, {z, *kp_, *kd_}, A, b);
+    rows.setEqual(b);
   }
 
  private:
-  void check() const {
+  /// height = 0 needs the description's height.
+  void checkHeight() const {
     if (*height_ == 0.0 && !description_height_)
       throw std::invalid_argument("height = 0 takes the robot description's <controller_defaults><com_height>, "
                                   "which it does not give; set height");
-    if (!std::isfinite(*height_) || *height_ < 0.0) throw std::invalid_argument("height must be >= 0 and finite");
-    checkGain(*kp_, "kp");
-    checkGain(*kd_, "kd");
   }
-  const core::RobotModel& robot_;
   core::Param<double> height_, kp_, kd_;
   std::optional<double> description_height_;
 };
 
 /// Eq. 17: J_lin q̈ + J̇_lin q̇ = saturated PD toward the target, 3 equality rows.
-class FramePosition final : public core::Term {
+class FramePosition final : public core::RobotTerm {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("robot").value("robot").doc("the robot");
-    s.frame("frame").doc("frame whose origin is driven to the target");
-    s.vec3("target").unit("m").doc("target position p* of the frame origin, world frame");
-    s.vec3("target_velocity").value(Eigen::Vector3d(Eigen::Vector3d::Zero())).unit("m/s").doc("target velocity (feed-forward)");
-    s.vec3("target_acceleration").value(Eigen::Vector3d(Eigen::Vector3d::Zero())).unit("m/s^2").doc("target acceleration (feed-forward)");
-    s.real("kp").value(25.0).unit("1/s^2").doc("stiffness of the PD");
-    s.real("kd").value(10.0).unit("1/s").doc("damping of the PD (critical for kp = 25)");
-    s.real("max_velocity").value(kInfinity).infinite().unit("m/s").doc("saturation of the PD's desired velocity (needs kd > 0)");
-    s.real("max_acceleration").value(kInfinity).infinite().unit("m/s^2").doc("saturation of the commanded acceleration");
+  struct Parameters {
+    ComponentKey<RobotModel> robot;
+    ParamKey<std::string> frame;
+    ParamKey<Eigen::Vector3d> target, target_velocity, target_acceleration;
+    ParamKey<double> kp, kd, max_velocity, max_acceleration;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+    return {.robot = declareRobot(s),
+            .frame = s.frame("frame").doc("frame whose origin is driven to the target"),
+            .target = s.vec3("target").unit("m").live().doc("target position p* of the frame origin, world frame"),
+            .target_velocity = s.vec3("target_velocity").value(zero).unit("m/s").live().doc("target velocity (feed-forward)"),
+            .target_acceleration = s.vec3("target_acceleration").value(zero).unit("m/s^2").live()
+                                       .doc("target acceleration (feed-forward)"),
+            .kp = s.real("kp").value(25.0).min(0.0).unit("1/s^2").live().doc("stiffness of the PD"),
+            .kd = s.real("kd").value(10.0).min(0.0).unit("1/s").live().doc("damping of the PD (critical for kp = 25)"),
+            .max_velocity = s.real("max_velocity").value(kInfinity).min(kPositive).infinite().unit("m/s").live()
+                                .doc("saturation of the PD's desired velocity, > 0 (needs kd > 0; inf = none)"),
+            .max_acceleration = s.real("max_acceleration").value(kInfinity).min(kPositive).infinite().unit("m/s^2").live()
+                                    .doc("saturation of the commanded acceleration, > 0 (inf = none)")};
   }
-  explicit FramePosition(SetupContext& ctx)
-      : robot_(ctx.component<core::RobotModel>("robot")),
-        target_(ctx.param<Eigen::Vector3d>("target")),
-        target_velocity_(ctx.param<Eigen::Vector3d>("target_velocity")),
-        target_acceleration_(ctx.param<Eigen::Vector3d>("target_acceleration")),
-        kp_(ctx.param<double>("kp")),
-        kd_(ctx.param<double>("kd")),
-        max_velocity_(ctx.param<double>("max_velocity")),
-        max_acceleration_(ctx.param<double>("max_acceleration")) {
-    frame_ = ctx.component<core::RobotModel>("robot").useFrame(*ctx.param<std::string>("frame"));
-    try {
-      check();
-    } catch (const std::exception& e) {
-      ctx.fail(e.what());
-    }
+  FramePosition(SetupContext& ctx, const Parameters& p)
+      : RobotTerm(ctx, p.robot),
+        target_(ctx.get(p.target)),
+        target_velocity_(ctx.get(p.target_velocity)),
+        target_acceleration_(ctx.get(p.target_acceleration)),
+        kp_(ctx.get(p.kp)),
+        kd_(ctx.get(p.kd)),
+        max_velocity_(ctx.get(p.max_velocity)),
+        max_acceleration_(ctx.get(p.max_acceleration)),
+        frame_(useFrame(ctx, p.frame)) {
+    locatedAt(ctx, p.max_velocity, [&] { checkSaturation(); });
     error_ = ctx.declareSignal("error", 3, "m");
     ctx.declareRows(3);
   }
-  void onParameterChanged(std::string_view name) override {
-    if (name == "frame") throw std::invalid_argument("frame cannot change at run time (its Jacobian is set up at load)");
-    check();
-  }
+  void onParameterChanged(std::string_view) override { checkSaturation(); }
   int rowCount(const CycleInput&) override { return 3; }
   void fillRows(const CycleInput& in, core::Rows& rows) override {
-    auto A = rows.A(robot_.qdd());
+    auto A = rows.A(qdd());
     auto b = rows.lb();
     const PositionReference reference{*target_, *target_velocity_, *target_acceleration_};
-    framePositionTaskRows(robot_.model(), robot_.data(), frame_, in.state->v, reference, gains(), A, b);
-    rows.ub() = rows.lb();
-    error_.value() = *target_ - robot_.data().frame_translation[static_cast<std::size_t>(frame_)];
+    framePositionTaskRows(model(), data(), frame_, in.state->v, reference, gains(), A, b);
+    rows.setEqual(b);
+    error_.value() = *target_ - frame(frame_).position;
   }
 
  private:
   PositionGains gains() const { return {*kp_, *kd_, *max_velocity_, *max_acceleration_}; }
-  void check() const {
-    if (!target_->allFinite() || !target_velocity_->allFinite() || !target_acceleration_->allFinite())
-      throw std::invalid_argument("target, target_velocity and target_acceleration must be finite");
-    checkGain(*kp_, "kp");
-    checkGain(*kd_, "kd");
-    if (!(*max_velocity_ > 0.0) || !(*max_acceleration_ > 0.0))
-      throw std::invalid_argument("max_velocity and max_acceleration must be > 0 (inf = no saturation)");
+  /// The saturated PD is written on the desired velocity: a finite max_velocity needs kd > 0.
+  void checkSaturation() const {
     if (*kd_ == 0.0 && std::isfinite(*max_velocity_))
       throw std::invalid_argument("a finite max_velocity needs kd > 0 (the saturated PD is written on the desired velocity)");
   }
-  const core::RobotModel& robot_;
   core::Param<Eigen::Vector3d> target_, target_velocity_, target_acceleration_;
   core::Param<double> kp_, kd_, max_velocity_, max_acceleration_;
   FrameIndex frame_ = 0;
@@ -179,65 +179,65 @@ Matrix3 fromRollPitchYaw(const Eigen::VectorXd& rpy) {
 }
 
 /// Eq. 18: J_ang q̈ + J̇_ang q̇ = ω̇* + K_p log(R* Rᵀ) + K_d (ω* − ω), 3 equality rows.
-class FrameOrientation final : public core::Term {
+class FrameOrientation final : public core::RobotTerm {
  public:
-  static void declare(ParameterSchema& s) {
-    s.component("robot").value("robot").doc("the robot");
-    s.frame("frame").doc("frame whose orientation is driven");
-    s.vector("rpy").value(Eigen::VectorXd()).unit("rad").doc("target orientation as roll pitch yaw, R = Rz Ry Rx (empty: see quaternion)");
-    s.vector("quaternion").value(Eigen::VectorXd()).doc("target orientation as a quaternion x y z w (empty with rpy empty: the frame's orientation at the first cycle)");
-    s.real("kp").value(25.0).unit("1/s^2").doc("stiffness of the orientation PD");
-    s.real("kd").value(10.0).unit("1/s").doc("damping of the orientation PD (critical for kp = 25)");
+  struct Parameters {
+    ComponentKey<RobotModel> robot;
+    ParamKey<std::string> frame;
+    ParamKey<Eigen::VectorXd> rpy, quaternion;
+    ParamKey<double> kp, kd;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.robot = declareRobot(s),
+            .frame = s.frame("frame").doc("frame whose orientation is driven"),
+            .rpy = s.vector("rpy").value(Eigen::VectorXd()).unit("rad").live().doc(
+                "target orientation as roll pitch yaw, R = Rz Ry Rx (empty: see quaternion)"),
+            .quaternion = s.vector("quaternion").value(Eigen::VectorXd()).live().doc(
+                "target orientation as a quaternion x y z w (empty with rpy empty: the frame's orientation at the first cycle)"),
+            .kp = s.real("kp").value(25.0).min(0.0).unit("1/s^2").live().doc("stiffness of the orientation PD"),
+            .kd = s.real("kd").value(10.0).min(0.0).unit("1/s").live().doc("damping of the orientation PD (critical for kp = 25)")};
   }
-  explicit FrameOrientation(SetupContext& ctx)
-      : robot_(ctx.component<core::RobotModel>("robot")),
-        rpy_(ctx.param<Eigen::VectorXd>("rpy")),
-        quaternion_(ctx.param<Eigen::VectorXd>("quaternion")),
-        kp_(ctx.param<double>("kp")),
-        kd_(ctx.param<double>("kd")) {
-    frame_ = ctx.component<core::RobotModel>("robot").useFrame(*ctx.param<std::string>("frame"));
-    try {
-      configure(true);
-    } catch (const std::exception& e) {
-      ctx.fail(e.what());
-    }
+  FrameOrientation(SetupContext& ctx, const Parameters& p)
+      : RobotTerm(ctx, p.robot),
+        rpy_(ctx.get(p.rpy)),
+        quaternion_(ctx.get(p.quaternion)),
+        kp_(ctx.get(p.kp)),
+        kd_(ctx.get(p.kd)),
+        frame_(useFrame(ctx, p.frame)) {
+    locatedAt(ctx, rpy_->size() != 0 ? p.rpy : p.quaternion, [&] { setTarget(); });
     error_ = ctx.declareSignal("error", 3, "rad");
     ctx.declareRows(3);
   }
   void onParameterChanged(std::string_view name) override {
-    if (name == "frame") throw std::invalid_argument("frame cannot change at run time (its Jacobian is set up at load)");
-    configure(name == "rpy" || name == "quaternion");
+    if (name == "rpy" || name == "quaternion") setTarget();
   }
   int rowCount(const CycleInput&) override { return 3; }
   void fillRows(const CycleInput& in, core::Rows& rows) override {
-    const Matrix3& R = robot_.data().frame_rotation[static_cast<std::size_t>(frame_)];
+    const Matrix3& R = frame(frame_).rotation;
     if (!has_target_) {  // hold the orientation the frame has when the controller starts
       reference_.rotation = R;
       has_target_ = true;
     }
     reference_.kp = *kp_;
     reference_.kd = *kd_;
-    auto A = rows.A(robot_.qdd());
+    auto A = rows.A(qdd());
     auto b = rows.lb();
-    frameOrientationTaskRows(robot_.model(), robot_.data(), frame_, in.state->v, reference_, A, b);
-    rows.ub() = rows.lb();
+    frameOrientationTaskRows(model(), data(), frame_, in.state->v, reference_, A, b);
+    rows.setEqual(b);
     error_.value() = logSO3(reference_.rotation * R.transpose());
   }
 
  private:
-  /// Checks the parameters; when the target changed, sets it (both empty: taken at the next cycle).
-  void configure(bool target_changed) {
-    checkGain(*kp_, "kp");
-    checkGain(*kd_, "kd");
-    if (!target_changed) return;
+  /// Sets the target from rpy or quaternion (both empty: taken at the next cycle).
+  void setTarget() {
     if (rpy_->size() != 0 && quaternion_->size() != 0) throw std::invalid_argument("give rpy or quaternion, not both");
     if (rpy_->size() != 0) {
-      if (rpy_->size() != 3 || !rpy_->allFinite()) throw std::invalid_argument("rpy needs 3 finite angles (roll pitch yaw)");
+      if (rpy_->size() != 3) throw std::invalid_argument("rpy needs 3 angles (roll pitch yaw)");
       reference_.rotation = fromRollPitchYaw(*rpy_);
       has_target_ = true;
     } else if (quaternion_->size() != 0) {
-      if (quaternion_->size() != 4 || !quaternion_->allFinite() || quaternion_->norm() < 1e-9)
-        throw std::invalid_argument("quaternion needs 4 finite numbers x y z w, not all 0");
+      if (quaternion_->size() != 4 || quaternion_->norm() < 1e-9)
+        throw std::invalid_argument("quaternion needs 4 numbers x y z w, not all 0");
       const Eigen::Quaterniond q(Eigen::Vector4d(*quaternion_ / quaternion_->norm()));
       reference_.rotation = q.toRotationMatrix();
       has_target_ = true;
@@ -245,7 +245,6 @@ class FrameOrientation final : public core::Term {
       has_target_ = false;
     }
   }
-  const core::RobotModel& robot_;
   core::Param<Eigen::VectorXd> rpy_, quaternion_;
   core::Param<double> kp_, kd_;
   FrameIndex frame_ = 0;

@@ -2,12 +2,36 @@
 /// @file terms.hpp
 /// Registration of the term types of the whole-body plugin library `stride_wholebody`
 /// (docs/wholebody-terms.md, section "Plugins"). Each term is a thin wrapper around a row function of
-/// stride_wholebody_rows: it reads its parameters, asks the robot for its frames, and writes the rows
-/// into the hierarchy every cycle without allocating.
+/// stride_wholebody_rows: it declares its parameters as typed keys (with their ranges and whether they may change
+/// between cycles), asks the robot for its frames, and writes the rows into the hierarchy every cycle without
+/// allocating.
+
+#include <stdexcept>
+#include <string>
 
 #include <stride/core/plugin.hpp>
 
 namespace stride::wholebody::plugin {
+
+/// Lower bound of the parameters that must be > 0 (a declared range is closed: [kPositive, max]).
+inline constexpr double kPositive = 1e-9;
+
+/// The name of the component a Component-type parameter names (for messages).
+template <class C>
+const std::string& componentName(core::SetupContext& ctx, core::ComponentKey<C> key) {
+  return *ctx.get(core::ParamKey<std::string>{key.index});
+}
+
+/// Runs `check` at construction; a std::invalid_argument it throws (a value that does not fit the robot or
+/// another parameter) becomes a ConfigError located at the parameter `key`.
+template <class Key, class Check>
+decltype(auto) locatedAt(core::SetupContext& ctx, const Key& key, Check&& check) {
+  try {
+    return check();
+  } catch (const std::invalid_argument& e) {
+    ctx.fail(key, e.what());
+  }
+}
 
 /// newton_euler, friction_cone, contact_wrench_limits, contact_maintenance, wrench_regularization,
 /// joint_torque_limits.

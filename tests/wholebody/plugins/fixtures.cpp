@@ -15,18 +15,16 @@ using namespace stride::core;
 
 class ScriptedSupport final : public Component, public stride::plugins::SupportState {
  public:
-  static void declare(ParameterSchema& s) {
-    s.string("support").value("both").doc("both, right or left");
+  struct Parameters {
+    ParamKey<std::string> support;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.support = s.choice("support", {"both", "right", "left"}).value("both").live().doc("soles in support")};
   }
-  explicit ScriptedSupport(SetupContext& ctx) : support_(ctx.param<std::string>("support")) {
+  ScriptedSupport(SetupContext& ctx, const Parameters& p) : support_(ctx.get(p.support)) {
     // HRP-2's sole rectangles (robots/hrp2/hrp2.robot.xml), right first.
     surfaces_[0] = {"right_sole", "r_sole", -0.100, 0.130, -0.075, 0.056};
     surfaces_[1] = {"left_sole", "l_sole", -0.100, 0.130, -0.056, 0.075};
-    onParameterChanged("support");
-  }
-  void onParameterChanged(std::string_view) override {
-    if (*support_ != "both" && *support_ != "right" && *support_ != "left")
-      throw std::invalid_argument("support must be both, right or left");
   }
   void update(const CycleInput&) override {}
   int surfaceCount() const override { return 2; }
@@ -44,9 +42,12 @@ class ScriptedSupport final : public Component, public stride::plugins::SupportS
 
 class ComAccBlock final : public Component {
  public:
-  static void declare(ParameterSchema& s) { s.integer("size").value(2).doc("size of the block"); }
-  explicit ComAccBlock(SetupContext& ctx) {
-    const int n = *ctx.param<int>("size");
+  struct Parameters {
+    ParamKey<int> size;
+  };
+  static Parameters declare(ParameterSchema& s) { return {.size = s.integer("size").value(2).min(0).doc("size of the block")}; }
+  ComAccBlock(SetupContext& ctx, const Parameters& p) {
+    const int n = *ctx.get(p.size);
     block_ = ctx.declareVariable("com_acc", n, n);
   }
   void update(const CycleInput&) override {}
@@ -57,8 +58,13 @@ class ComAccBlock final : public Component {
 
 class FailOnDemand final : public Term {
  public:
-  static void declare(ParameterSchema& s) { s.boolean("fail").value(false).doc("throw while filling the rows"); }
-  explicit FailOnDemand(SetupContext& ctx) : fail_(ctx.param<bool>("fail")), qdd_(ctx.variable("qdd")) {
+  struct Parameters {
+    ParamKey<bool> fail;
+  };
+  static Parameters declare(ParameterSchema& s) {
+    return {.fail = s.boolean("fail").value(false).live().doc("throw while filling the rows")};
+  }
+  FailOnDemand(SetupContext& ctx, const Parameters& p) : fail_(ctx.get(p.fail)), qdd_(ctx.variable("qdd")) {
     ctx.declareRows(1);
   }
   int rowCount(const CycleInput&) override { return 1; }
