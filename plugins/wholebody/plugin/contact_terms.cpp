@@ -1,10 +1,8 @@
 // Terms on the contact wrenches: Newton–Euler (eq. 2), friction cone (eq. 5), torsion and CoP (eq. 6-7),
 // contact maintenance (eq. 8), torque limits (eq. 1).
 #include <algorithm>
-#include <cmath>
 #include <span>
 #include <vector>
-#include <limits>
 #include <stdexcept>
 
 #include "contact_wrenches.hpp"
