@@ -533,7 +533,7 @@ void Controller::setParameter(std::string_view object, std::string_view paramete
   if (spec.type == ParamType::Component)
     throw ConfigError(ConfigErrorKind::InvalidValue, {},
                       "'" + s->decl.name + "." + spec.name + "' is a component reference; those are fixed at load time");
-  if (!spec.live && s->type->typed_keys)
+  if (!spec.live)
     throw ConfigError(ConfigErrorKind::InvalidValue, {},
                       "'" + s->decl.name + "." + spec.name + "' (type " + s->decl.type +
                           ") is read at load time; only parameters declared live() change between cycles "

@@ -97,14 +97,6 @@ class SetupContextImpl final : public SetupContext {
   }
 
  protected:
-  int indexOf(std::string_view name) const override {
-    const int i = slot_.params.schema().find(name);
-    if (i < 0)
-      throw std::logic_error("type '" + slot_.decl.type + "' reads parameter '" + std::string(name) +
-                             "', which it does not declare (declared: " + slot_.params.schema().names() + ")");
-    return i;
-  }
-
   const ParamValue* paramValueAt(int index) override {
     checkIndex(index);
     return &slot_.params.at(index);

@@ -112,16 +112,6 @@ class SetupContext {
     throw wrongComponentType(key.index, c, typeid(C));
   }
 
-  /// By name (the first API; the typed keys above replace it). T must match the declared type.
-  template <class T>
-  Param<T> param(std::string_view name) {
-    return get(ParamKey<T>{indexOf(name)});
-  }
-  template <class T>
-  T& component(std::string_view param_name) {
-    return get(ComponentKey<T>{indexOf(param_name)});
-  }
-
   /// Declares a block of decision variables owned by this object (sizes may change per cycle up to max).
   /// Columns are laid out once per cycle, right after the components' update(): a component resizes its
   /// blocks in update(); a term resizes its own blocks only between cycles (e.g. in onParameterChanged).
@@ -148,8 +138,6 @@ class SetupContext {
   }
 
  protected:
-  /// Index of a declared parameter (std::logic_error naming the declared ones if none).
-  virtual int indexOf(std::string_view name) const = 0;
   virtual const ParamValue* paramValueAt(int index) = 0;
   virtual std::logic_error paramTypeMismatch(int index, const std::type_info& requested) = 0;
   virtual Component& componentAt(int index) = 0;

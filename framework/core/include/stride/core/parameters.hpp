@@ -203,11 +203,6 @@ class ParameterSchema {
     return ComponentDecl<C>(d);
   }
 
-  /// A component reference without an interface check (the first API; the typed one above replaces it).
-  ComponentDecl<Component> component(std::string name) {
-    return ComponentDecl<Component>(add(std::move(name), ParamType::Component));
-  }
-
   /// Adds a parameter (throws std::logic_error if the name is already declared: a plugin bug).
   ParamDecl add(std::string name, ParamType type);
 

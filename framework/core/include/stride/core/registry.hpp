@@ -32,22 +32,16 @@ struct TypeInfo {
   std::string doc;   ///< one line
   ParameterSchema schema;
   std::function<std::unique_ptr<PluginObject>(SetupContext&)> create;
-  bool typed_keys = false;  ///< declared with keys (declare returns them); only then does live() gate changes
 };
 
-/// The struct of keys `T::declare` returns (void for a type declared with the first API, whose constructor
-/// reads parameters by name).
+/// The struct of keys `T::declare` returns.
 template <class T>
 using DeclaredKeys = decltype(T::declare(std::declval<ParameterSchema&>()));
 
-/// T can be built from a SetupContext and its keys (or from the context alone when declare returns void).
-template <class T, class Keys = DeclaredKeys<T>>
-inline constexpr bool kBuildable = std::constructible_from<T, SetupContext&, const Keys&>;
 template <class T>
-inline constexpr bool kBuildable<T, void> = std::constructible_from<T, SetupContext&>;
-
-template <class T>
-concept PluginType = requires(ParameterSchema& s) { T::declare(s); } && kBuildable<T>;
+concept PluginType = requires(ParameterSchema& s) {
+  { T::declare(s) } -> std::copy_constructible;
+} && std::constructible_from<T, SetupContext&, const DeclaredKeys<T>&>;
 template <class T>
 concept TermType = std::derived_from<T, Term> && PluginType<T>;
 template <class T>
@@ -77,16 +71,8 @@ class PluginRegistry {
     t.name = std::move(name);
     t.kind = kind;
     t.doc = std::move(doc);
-    if constexpr (std::is_void_v<DeclaredKeys<T>>) {
-      T::declare(t.schema);
-      t.create = [](SetupContext& ctx) -> std::unique_ptr<PluginObject> { return std::make_unique<T>(ctx); };
-    } else {
-      t.typed_keys = true;
-      auto keys = std::make_shared<const DeclaredKeys<T>>(T::declare(t.schema));
-      t.create = [keys](SetupContext& ctx) -> std::unique_ptr<PluginObject> {
-        return std::make_unique<T>(ctx, *keys);
-      };
-    }
+    auto keys = std::make_shared<const DeclaredKeys<T>>(T::declare(t.schema));
+    t.create = [keys](SetupContext& ctx) -> std::unique_ptr<PluginObject> { return std::make_unique<T>(ctx, *keys); };
     t.schema.checkDefaults();
     return t;
   }

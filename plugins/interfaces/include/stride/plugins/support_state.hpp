@@ -3,7 +3,8 @@
 ///
 /// Implemented by the component that owns the support sequence (the walking family's step schedule) and read
 /// by the whole-body family (contact wrenches, Newton–Euler rows, contact maintenance) and by hosts (logs).
-/// Plugins find it through a Component-type parameter: `ctx.component<stride::plugins::SupportState>("schedule")`.
+/// Plugins find it through a typed component key: `.schedule = s.component<stride::plugins::SupportState>("schedule")`
+/// in declare(), then `ctx.get(p.schedule)`.
 /// Header-only on purpose: both sides include it, neither links the other.
 #pragma once
 
