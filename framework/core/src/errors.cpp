@@ -88,7 +88,10 @@ AbiMismatchError::AbiMismatchError(Location where, std::string file, std::string
                                         "-DCMAKE_PREFIX_PATH=<the Stride install prefix> and build it again)") {}
 
 UnknownTypeError::UnknownTypeError(Location where, std::string detail, std::vector<std::string> available)
-    : PluginError(std::move(where), detail + "; available: " + joinComma(available)),
+    : PluginError(std::move(where),
+                  // after a "did you mean 'x'?" hint the list starts a sentence of its own
+                  detail + (!detail.empty() && detail.back() == '?' ? " Available: " : "; available: ") +
+                      joinComma(available)),
       available_(std::move(available)) {}
 
 Error::~Error() = default;

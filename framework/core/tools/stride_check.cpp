@@ -133,7 +133,9 @@ void describe(const TypeInfo& t, const Library& lib) {
       def.append(v.empty() ? "(empty)" : v);
     }
     def += def.size() < 22 ? std::string(22 - def.size(), ' ') : std::string("  ");
-    std::cout << "    " << std::left << std::setw(18) << s.name << std::setw(12) << type << std::setw(10)
+    // A name as long as its column still gets a space before the type.
+    const std::string name = s.name.size() >= 18 ? s.name + " " : s.name;
+    std::cout << "    " << std::left << std::setw(18) << name << std::setw(12) << type << std::setw(10)
               << (s.unit.empty() ? "-" : s.unit) << std::setw(6) << (s.live ? "live" : "load") << def << s.doc
               << constraints(s) << "\n";
   }
