@@ -40,9 +40,9 @@ class CollisionAvoidance final : public core::Term {
         .margin = s.real("margin").value(0.02).min(0.0).unit("m").live().doc("d_s, the smallest distance allowed"),
         .influence = s.real("influence").value(0.10).min(0.0).unit("m").live()
                          .doc("d_i, the distance below which the damper acts (> margin)"),
-        .approach_speed = s.real("approach_speed").value(0.2).min(1e-9).unit("m/s").live()
+        .approach_speed = s.real("approach_speed").value(0.2).positive().unit("m/s").live()
                               .doc("xi, the largest approach speed at d = influence"),
-        .period = s.real("period").value(0.005).min(1e-9).unit("s").live()
+        .period = s.real("period").value(0.005).positive().unit("s").live()
                       .doc("T, the control period over which the damper is discretised")};
   }
 

@@ -99,7 +99,7 @@ class Gaze final : public AlignmentTerm {
                                .doc("target velocity (feed-forward)"),
         .target_acceleration = s.vec3("target_acceleration").value(Eigen::Vector3d::Zero()).unit("m/s^2").live()
                                    .doc("target acceleration (feed-forward)"),
-        .max_velocity = s.real("max_velocity").value(std::numeric_limits<double>::infinity()).min(1e-9).infinite()
+        .max_velocity = s.real("max_velocity").value(std::numeric_limits<double>::infinity()).positive().infinite()
                             .unit("rad/s").live().doc("bound on the desired rate of the gaze error (needs kd > 0)")};
   }
 

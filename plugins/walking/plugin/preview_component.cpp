@@ -1,6 +1,5 @@
 #include "preview_component.hpp"
 
-#include "limits.hpp"
 
 #include <stride/model/model.hpp>
 #include <stride/walking/parameters.hpp>
@@ -26,14 +25,14 @@ PreviewComponent::Parameters PreviewComponent::declare(ParameterSchema& s) {
       .schedule = s.component<ScheduleComponent>("schedule").value("schedule").doc("the step_schedule component"),
       .com_height = s.real("com_height").value(0.0).min(0.0).unit("m")
                         .doc("c_z of the point-mass model; 0 = the CoM height measured at the first cycle"),
-      .gravity = s.real("gravity").value(9.81).min(kPositive).unit("m/s^2").doc("|g| of the point-mass model"),
-      .cop_half_length = s.real("cop_half_length").value(0.0686).min(kPositive).unit("m")
+      .gravity = s.real("gravity").value(9.81).positive().unit("m/s^2").doc("|g| of the point-mass model"),
+      .cop_half_length = s.real("cop_half_length").value(0.0686).positive().unit("m")
                              .doc("eq. 11: |x| bound of the CoP in single support, sole frame"),
-      .cop_half_width = s.real("cop_half_width").value(0.029).min(kPositive).unit("m")
+      .cop_half_width = s.real("cop_half_width").value(0.029).positive().unit("m")
                             .doc("eq. 11: |y| bound of the CoP in single support, sole frame"),
-      .cop_double_half_length = s.real("cop_double_half_length").value(0.0686).min(kPositive).unit("m")
+      .cop_double_half_length = s.real("cop_double_half_length").value(0.0686).positive().unit("m")
                                     .doc("eq. 11: |x| bound in the initial double support (mid frame)"),
-      .cop_double_half_width = s.real("cop_double_half_width").value(0.124).min(kPositive).unit("m")
+      .cop_double_half_width = s.real("cop_double_half_width").value(0.124).positive().unit("m")
                                    .doc("eq. 11: |y| bound in the initial double support (mid frame)"),
       .step_x_min = s.real("step_x_min").value(-0.2).unit("m")
                         .doc("eq. 12: lower bound of a step along the previous foot's x"),
@@ -46,11 +45,11 @@ PreviewComponent::Parameters PreviewComponent::declare(ParameterSchema& s) {
       .sole_center = s.vector("sole_center").value(Eigen::VectorXd(Eigen::VectorXd::Zero(2))).fixedSize(2).unit("m")
                          .doc("eq. 21: CoP-centering target in the left sole frame (y mirrored for the right sole)"),
       .max_steps = s.integer("max_steps").value(4).range(2, 8).doc("capacity of K, the footsteps in the horizon"),
-      .step_height = s.real("step_height").value(0.07).min(kPositive).unit("m").live()
+      .step_height = s.real("step_height").value(0.07).positive().unit("m").live()
                          .doc("eq. 16: apex of the swing foot above the ground"),
       .ground_height = s.real("ground_height").value(0.0).unit("m").live()
                            .doc("eq. 16: height of the ground the swing foot lands on"),
-      .touchdown_freeze = s.real("touchdown_freeze").value(0.05).min(kPositive).unit("s")
+      .touchdown_freeze = s.real("touchdown_freeze").value(0.05).positive().unit("s")
                               .doc("footstep adaptation frozen (and the swing cubic played feed-forward) this long "
                                    "before touchdown"),
       .heading_frame = s.string("heading_frame").value("")
@@ -62,7 +61,7 @@ PreviewComponent::Parameters PreviewComponent::declare(ParameterSchema& s) {
       .min_step_remaining = s.real("min_step_remaining").value(0.3).unit("s")
                                 .doc("extension, adaptive timing: shortest time to touchdown an advance may leave "
                                      "(> touchdown_freeze)"),
-      .timing_resolution = s.real("timing_resolution").value(0.1).min(kPositive).unit("s")
+      .timing_resolution = s.real("timing_resolution").value(0.1).positive().unit("s")
                                .doc("extension, adaptive timing: spacing of the advances tried (a multiple of the "
                                     "schedule's sampling_period under shrink_first_interval)"),
       .stand_margin = s.real("stand_margin").value(0.03).min(0.0).unit("m")

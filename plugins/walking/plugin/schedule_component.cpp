@@ -1,6 +1,5 @@
 #include "schedule_component.hpp"
 
-#include "limits.hpp"
 
 #include <stride/core/robot_model.hpp>
 #include <stride/walking/parameters.hpp>
@@ -19,11 +18,11 @@ ScheduleComponent::Parameters ScheduleComponent::declare(ParameterSchema& s) {
   return {
       .robot = s.component<RobotInterface>("robot").value("robot")
                    .doc("the robot (its frames are checked against the sole frames)"),
-      .step_duration = s.real("step_duration").value(0.8).min(kPositive).unit("s")
+      .step_duration = s.real("step_duration").value(0.8).positive().unit("s")
                            .doc("T_s: duration of one step, single + double support"),
-      .double_support = s.real("double_support").value(0.1).min(kPositive).unit("s")
+      .double_support = s.real("double_support").value(0.1).positive().unit("s")
                             .doc("T_d: transitional double support after each touchdown (< step_duration)"),
-      .start_delay = s.real("start_delay").value(0.2).min(kPositive).unit("s")
+      .start_delay = s.real("start_delay").value(0.2).positive().unit("s")
                          .doc("D0: initial double support (standing start) before the first lift-off"),
       .first_swing = s.choice("first_swing", footWords()).value("left").doc("foot that lifts first"),
       .start_time = s.real("start_time").value(0.0).unit("s").live()
@@ -31,10 +30,10 @@ ScheduleComponent::Parameters ScheduleComponent::declare(ParameterSchema& s) {
       .gait = s.choice("gait", gaitWords()).value("walk")
                   .doc("walk (step from start_time on, forever) or on_demand (stand; step when the walking preview "
                        "asks, stand again when it may)"),
-      .step_lead = s.real("step_lead").value(0.1).min(kPositive).unit("s")
+      .step_lead = s.real("step_lead").value(0.1).positive().unit("s")
                        .doc("on_demand: time from a demanded step to its lift-off (0 < step_lead <= start_delay)"),
       .samples = s.integer("samples").value(16).min(1).doc("N: number of preview samples"),
-      .sampling_period = s.real("sampling_period").value(0.1).min(kPositive).unit("s")
+      .sampling_period = s.real("sampling_period").value(0.1).positive().unit("s")
                              .doc("T: nominal preview sampling interval"),
       .sampling_policy = s.choice("sampling_policy", samplingPolicyWords()).value("shrink_first_interval")
                              .doc("shrink_first_interval (grid anchored to the step timing) or shift_whole_horizon "

@@ -193,7 +193,7 @@ class JointTorqueLimits final : public core::Term {
   };
   static Parameters declare(ParameterSchema& s) {
     return {.contacts = declareContacts(s),
-            .scale = s.real("scale").value(1.0).range(kPositive, 1.0).live().doc(
+            .scale = s.real("scale").value(1.0).range(core::kSmallestPositive, 1.0).live().doc(
                 "fraction of the URDF effort limit allowed, in (0, 1]")};
   }
   JointTorqueLimits(SetupContext& ctx, const Parameters& p) : contacts_(ctx.get(p.contacts)), scale_(ctx.get(p.scale)) {
@@ -225,7 +225,7 @@ class WrenchRegularization final : public core::Term {
   };
   static Parameters declare(ParameterSchema& s) {
     return {.contacts = declareContacts(s),
-            .moment_weight = s.real("moment_weight").value(10.0).min(kPositive).unit("1/m").live().doc(
+            .moment_weight = s.real("moment_weight").value(10.0).positive().unit("1/m").live().doc(
                 "weight of the moment rows relative to the force rows (1/lever arm), > 0")};
   }
   WrenchRegularization(SetupContext& ctx, const Parameters& p)

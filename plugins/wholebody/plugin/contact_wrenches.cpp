@@ -25,7 +25,7 @@ ContactWrenches::Parameters ContactWrenches::declare(ParameterSchema& s) {
           .surfaces = s.string("surfaces").value("").live().doc(
               "without a schedule: fixed supports, 'both' (every surface of the robot description) or surface "
               "names, e.g. 'right_sole'"),
-          .friction = s.real("friction").value(0.3).min(kPositive).live().doc(
+          .friction = s.real("friction").value(0.3).positive().live().doc(
               "Coulomb friction coefficient mu > 0 of the linearised cone (eq. 4)"),
           .torsional = s.real("torsional").value(0.1).min(0.0).unit("m").live().doc(
               "torsional coefficient gamma: |moment_z| <= gamma f_z (eq. 6)")};

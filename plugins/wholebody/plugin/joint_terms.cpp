@@ -32,9 +32,9 @@ class JointAccelerationLimits final : public core::RobotTerm {
   };
   static Parameters declare(ParameterSchema& s) {
     return {.robot = declareRobot(s),
-            .horizon = s.real("horizon").value(0.1).min(kPositive).unit("s").live().doc(
+            .horizon = s.real("horizon").value(0.1).positive().unit("s").live().doc(
                 "T > 0: limits hold for q + T dq + T^2/2 ddq (eq. 9)"),
-            .max_acceleration = s.real("max_acceleration").value(kInfinity).min(kPositive).infinite().unit("rad/s^2")
+            .max_acceleration = s.real("max_acceleration").value(kInfinity).positive().infinite().unit("rad/s^2")
                                     .live().doc("a_max > 0: every bound is clipped to [-a_max, a_max] (inf = none)")};
   }
   JointAccelerationLimits(SetupContext& ctx, const Parameters& p)

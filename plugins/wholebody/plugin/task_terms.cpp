@@ -128,9 +128,9 @@ class FramePosition final : public core::RobotTerm {
                                        .doc("target acceleration (feed-forward)"),
             .kp = s.real("kp").value(25.0).min(0.0).unit("1/s^2").live().doc("stiffness of the PD"),
             .kd = s.real("kd").value(10.0).min(0.0).unit("1/s").live().doc("damping of the PD (critical for kp = 25)"),
-            .max_velocity = s.real("max_velocity").value(kInfinity).min(kPositive).infinite().unit("m/s").live()
+            .max_velocity = s.real("max_velocity").value(kInfinity).positive().infinite().unit("m/s").live()
                                 .doc("saturation of the PD's desired velocity, > 0 (needs kd > 0; inf = none)"),
-            .max_acceleration = s.real("max_acceleration").value(kInfinity).min(kPositive).infinite().unit("m/s^2").live()
+            .max_acceleration = s.real("max_acceleration").value(kInfinity).positive().infinite().unit("m/s^2").live()
                                     .doc("saturation of the commanded acceleration, > 0 (inf = none)")};
   }
   FramePosition(SetupContext& ctx, const Parameters& p)

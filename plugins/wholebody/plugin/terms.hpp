@@ -13,9 +13,6 @@
 
 namespace stride::wholebody::plugin {
 
-/// Lower bound of the parameters that must be > 0 (a declared range is closed: [kPositive, max]).
-inline constexpr double kPositive = 1e-9;
-
 /// The name of the component a Component-type parameter names (for messages).
 template <class C>
 const std::string& componentName(core::SetupContext& ctx, core::ComponentKey<C> key) {

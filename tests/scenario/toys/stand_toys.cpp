@@ -30,7 +30,7 @@ class FixedFeet final : public RobotTerm {
     return {.robot = declareRobot(s),
             .feet = s.string("feet").value("r_sole l_sole").doc("sole frames held still, separated by spaces"),
             .kd = s.real("kd").value(10.0).min(0.0).unit("1/s").doc("damping of a residual foot velocity"),
-            .moment_arm = s.real("moment_arm").value(0.02).min(1e-9).unit("m")
+            .moment_arm = s.real("moment_arm").value(0.02).positive().unit("m")
                               .doc("ρ: weight of the foot moments in the wrench distribution")};
   }
   FixedFeet(SetupContext& ctx, const Parameters& p) : RobotTerm(ctx, p.robot), kd_(ctx.get(p.kd)) {

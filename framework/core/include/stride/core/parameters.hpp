@@ -87,6 +87,9 @@ struct ParameterSpec {
   std::string describe() const;
 };
 
+/// The lower bound `positive()` declares: ranges are closed, so "> 0" is ">= 1e-9".
+inline constexpr double kSmallestPositive = 1e-9;
+
 /// The keys of a type without parameters: `static NoParameters declare(ParameterSchema&) { return {}; }`.
 struct NoParameters {};
 
@@ -149,6 +152,8 @@ class Decl {
   Decl& range(double min, double max) { return d_.range(min, max), *this; }
   Decl& min(double m) { return d_.range(m, d_.spec().max), *this; }
   Decl& max(double m) { return d_.range(d_.spec().min, m), *this; }
+  /// A value > 0 (ranges are closed: the smallest value accepted is kSmallestPositive).
+  Decl& positive() { return min(kSmallestPositive); }
   /// Accepts ±∞ (e.g. "no saturation"); without it a value must be finite.
   Decl& infinite() { return d_.infinite(), *this; }
   /// The host may change it between cycles; without it Controller::setParameter refuses it.
