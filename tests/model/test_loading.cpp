@@ -169,6 +169,54 @@ TEST(UrdfLoading, JointGraphIsReadAsUrdfdomReadsIt) {
   EXPECT_NE(m.find("the joints form a cycle through link 'b'"), std::string::npos) << m;
 }
 
+std::string revolute(const std::string& name, const std::string& child, const std::string& axis) {
+  return "<joint name=\"" + name + "\" type=\"continuous\"><parent link=\"base\"/><child link=\"" + child +
+         "\"/><axis xyz=\"" + axis + "\"/></joint>";
+}
+
+std::string fixedAt(const std::string& name, const std::string& parent, const std::string& child,
+                    const std::string& xyz) {
+  return "<joint name=\"" + name + "\" type=\"fixed\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+         "\"/><origin xyz=\"" + xyz + "\"/></joint>";
+}
+
+// Found by fuzzing: an axis component near the largest double overflowed the plain norm, and the axis became
+// zero; two finite offsets can add up to an infinite one.
+TEST(UrdfLoading, AxesAndOffsetsNearTheLargestDoubleAreHandled) {
+  const Model m =
+      loadUrdfString(threeLinks(revolute("j", "a", "0 1 1e308") + joint("k", "a", "b")), "huge-axis.urdf");
+  ASSERT_EQ(m.nj, 1);
+  EXPECT_EQ(m.joints[0].axis, Vector3(0, 0, 1));
+  std::string e = loadError(threeLinks(revolute("j", "a", "0 3e-200 4e-200") + joint("k", "a", "b")));
+  EXPECT_NE(e.find("joint 'j': axis is zero"), std::string::npos) << e;
+  e = loadError(threeLinks(fixedAt("ab", "base", "a", "1e308 0 0") + fixedAt("bc", "a", "b", "1e308 0 0")));
+  EXPECT_NE(e.find("URDF 'fuzzed.urdf': joint 'bc': its <origin> is not finite"), std::string::npos) << e;
+  const std::string heavy = std::string("<robot name=\"r\"><link name=\"base\">") + kInertial +
+                            "</link><link name=\"a\"><inertial><mass value=\"1e308\"/><inertia ixx=\"1\" ixy=\"0\" "
+                            "ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>" +
+                            fixedAt("ba", "base", "a", "1e200 0 0") + "</robot>";
+  e = loadError(heavy);
+  EXPECT_NE(e.find("link 'a': its <inertial> is not finite"), std::string::npos) << e;
+}
+
+// Found by fuzzing: TinyXML, urdfdom's parser, read past the end of a text ending in the lead byte of a
+// multi-byte character (a heap overflow that ASan saw only when the bytes beyond happened to continue a name).
+TEST(UrdfLoading, TextThatIsNotUtf8IsRefusedBeforeParsing) {
+  const std::string good = threeLinks(joint("j1", "base", "a") + joint("j2", "a", "b"));
+  EXPECT_EQ(loadError(good), "no exception");
+  std::string e = loadError(good + "\n\xc3");
+  EXPECT_NE(e.find("URDF 'fuzzed.urdf': line 2, byte " + std::to_string(good.size() + 1) + ": not UTF-8 text"),
+            std::string::npos) << e;
+  e = loadError(std::string("<robot name=\"r\"><link name=\"\xed\x3d\"/></robot>"));
+  EXPECT_NE(e.find("not UTF-8 text"), std::string::npos) << e;
+  e = loadError(good.substr(0, 10) + std::string(1, '\0') + good.substr(10));
+  EXPECT_NE(e.find("line 1, byte 10: a NUL byte"), std::string::npos) << e;
+  // Real UTF-8 in names and comments stays accepted.
+  std::string accented = good;
+  accented.insert(accented.find("<link name=\"a\"/>"), "<!-- caf\xc3\xa9, \xe2\x82\xac -->");
+  EXPECT_EQ(loadError(accented), "no exception");
+}
+
 TEST(Configuration, IntegrateDifferenceRoundTrip) {
   const Model model = loadUrdf(dataFile("floating_tree.urdf"));
   std::mt19937 rng(7);

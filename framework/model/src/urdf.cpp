@@ -71,6 +71,8 @@ class TreeBuilder {
     body.inertia = body.inertia + shift(body.mass, body.com - com) + Ib + shift(in.mass, c.p - com);
     body.com = com;
     body.mass = m;
+    if (!std::isfinite(m) || !com.allFinite() || !body.inertia.allFinite())
+      fail(source_, "link '" + link.name + "': its <inertial> is not finite (mass, origin or inertia out of range)");
   }
 
   // Depth-first walk: `link` sits at `in_body` in the frame of moving body b.
@@ -80,6 +82,8 @@ class TreeBuilder {
       const urdf::Joint& uj = *link.child_joints[k];
       const urdf::Link& child = *link.child_links[k];
       const Placement origin = in_body * toPlacement(uj.parent_to_joint_origin_transform);
+      if (!origin.p.allFinite() || !origin.R.allFinite())
+        fail(source_, "joint '" + uj.name + "': its <origin> is not finite (or sums to an infinite offset)");
       switch (uj.type) {
         case urdf::Joint::FIXED:
           visit(child, b, origin, false);
@@ -112,8 +116,9 @@ class TreeBuilder {
     j.origin_translation = origin.p;
     j.origin_rotation_is_identity = (origin.R.array() == Matrix3::Identity().array()).all();
     const Vector3 axis(uj.axis.x, uj.axis.y, uj.axis.z);
-    if (!(axis.norm() > 1e-12)) fail(source_, "joint '" + uj.name + "': axis is zero");
-    j.axis = axis.normalized();
+    if (!axis.allFinite()) fail(source_, "joint '" + uj.name + "': axis is not finite");
+    if (!(axis.stableNorm() > 1e-12)) fail(source_, "joint '" + uj.name + "': axis is zero");
+    j.axis = axis.stableNormalized();  // scaled first: components near 1e308 would overflow the plain norm
     for (int k = 0; k < 3; ++k) {
       if (std::abs(std::abs(j.axis[k]) - 1.0) < 1e-15) {
         j.axis = Vector3::Zero();
@@ -194,7 +199,26 @@ void checkJointGraph(const std::string& xml, const std::string& source) {
   }
 }
 
+/// The document is text: well-formed UTF-8 without NUL bytes. TinyXML (urdfdom's parser) skips a multi-byte
+/// character by its lead byte without checking what follows, so a lead byte at the end of the text (or before a
+/// NUL) makes it read past the end of the buffer.
+void checkUtf8Text(const std::string& xml, const std::string& source) {
+  int line = 1;
+  for (std::size_t i = 0; i < xml.size();) {
+    const auto lead = static_cast<unsigned char>(xml[i]);
+    const std::size_t length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3 : (lead >> 3) == 0x1E ? 4 : 0;
+    bool valid = length != 0 && i + length <= xml.size() && lead != 0 && !(lead == 0xC0 || lead == 0xC1) && lead <= 0xF4;
+    for (std::size_t k = 1; valid && k < length; ++k) valid = (static_cast<unsigned char>(xml[i + k]) & 0xC0) == 0x80;
+    if (!valid)
+      fail(source, "line " + std::to_string(line) + ", byte " + std::to_string(i) + ": " +
+                       (lead == 0 ? std::string("a NUL byte") : "not UTF-8 text") + " (a URDF is an XML document in UTF-8)");
+    if (lead == '\n') ++line;
+    i += length;
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
+  checkUtf8Text(xml, source);
   checkJointGraph(xml, source);
   CaptureHandler capture;
   console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
