@@ -4,8 +4,9 @@ find_package(spdlog REQUIRED CONFIG)
 
 file(GLOB stride_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(NOT TARGET stride_model)
-  # The built-in robot component needs framework/model.
-  list(REMOVE_ITEM stride_core_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/robot_model.cpp)
+  # The built-in robot component and the robot description need framework/model.
+  list(REMOVE_ITEM stride_core_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/robot_model.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/robot_description.cpp)
 endif()
 add_library(stride_core SHARED ${stride_core_sources})
 add_library(stride::core ALIAS stride_core)

@@ -18,4 +18,3 @@ target_link_libraries(stride_model PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom
 install(TARGETS stride_model EXPORT strideTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-add_subdirectory(tools)

@@ -24,7 +24,6 @@ set_target_properties(stride_walking_balance PROPERTIES POSITION_INDEPENDENT_COD
 target_link_libraries(stride_walking_balance PUBLIC stride_walking_preview stride_hqp PRIVATE stride_compile_options)
 install(TARGETS stride_walking_balance EXPORT strideTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-find_package(tinyxml2 REQUIRED CONFIG)
 # Plugin library stride_walking: components step_schedule, point_mass_preview and the walking terms.
 stride_add_plugin(stride_walking
   SOURCES
@@ -34,7 +33,7 @@ stride_add_plugin(stride_walking
     plugin/swing_terms.cpp
     plugin/anchor_term.cpp
     plugin/register.cpp
-  LINK stride_walking_balance stride::plugin_interfaces tinyxml2::tinyxml2)
+  LINK stride_walking_balance stride::plugin_interfaces)
 
 # stride-jstar (build/bin): J* of a hierarchy's walking model, read through the core's Controller.
 if(TARGET stride_core)

@@ -24,13 +24,11 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # stride_wholebody: the plugin library wrapping the row library (components contact_wrenches and fixed_support,
 # every whole-body term type); see docs/wholebody-terms.md, section "Plugins".
-find_package(tinyxml2 REQUIRED CONFIG)
 stride_add_plugin(stride_wholebody
   SOURCES
     plugin/register.cpp
-    plugin/description.cpp
     plugin/contact_wrenches.cpp
     plugin/contact_terms.cpp
     plugin/joint_terms.cpp
     plugin/task_terms.cpp
-  LINK stride_wholebody_rows stride::plugin_interfaces tinyxml2::tinyxml2)
+  LINK stride_wholebody_rows stride::plugin_interfaces)

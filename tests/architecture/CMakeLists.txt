@@ -10,4 +10,10 @@ add_test(NAME architecture_include_graph
   COMMAND ${STRIDE_ARCHITECTURE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py --root ${PROJECT_SOURCE_DIR})
 add_test(NAME architecture_checker_self_test
   COMMAND ${STRIDE_ARCHITECTURE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py --self-test)
-set_tests_properties(architecture_include_graph architecture_checker_self_test PROPERTIES LABELS architecture TIMEOUT 60)
+# The naming rules (docs/architecture.md, Names): test files and programs, public headers, Doxygen commands.
+add_test(NAME architecture_names
+  COMMAND ${STRIDE_ARCHITECTURE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_names.py --root ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture_names_self_test
+  COMMAND ${STRIDE_ARCHITECTURE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_names.py --self-test)
+set_tests_properties(architecture_include_graph architecture_checker_self_test architecture_names
+  architecture_names_self_test PROPERTIES LABELS architecture TIMEOUT 60)

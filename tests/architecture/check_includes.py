@@ -28,7 +28,7 @@ FRAMEWORK = {"framework/model", "framework/hqp", "framework/geometry", "framewor
 # room -> (Stride rooms it may use besides itself, third-party libraries it may use). `plugins/*` is every
 # family but plugins/interfaces. Kept equal to the "may use" column of docs/architecture.md.
 RULES = {
-    "framework/model": (set(), {"Eigen", "urdfdom", "TinyXML", "tinyxml2"}),
+    "framework/model": (set(), {"Eigen", "urdfdom", "TinyXML"}),
     "framework/hqp": (set(), {"Eigen"}),
     "framework/geometry": (set(), {"Eigen"}),
     "framework/core": ({"framework/model", "framework/hqp"}, {"Eigen", "tinyxml2", "spdlog"}),

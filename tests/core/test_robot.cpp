@@ -180,12 +180,15 @@ TEST(RobotModelLatency, PeriodsOutsideZeroToEightAreRefusedWithTheLine) {
 }
 
 namespace {
-/// The message readDescriptionFile throws for a description whose only posture is `posture` ("" if none).
-std::string postureError(const std::string& file, const std::string& posture) {
+/// The message the robot description at `file` with `body` inside <robot_description> gives when read and
+/// checked against HRP-2 ("" if none).
+std::string descriptionError(const std::string& file, const std::string& body) {
   static const stride::Model model = stride::loadUrdf(STRIDE_TEST_ROBOTS_DIR "/hrp2/hrp2.urdf");
-  const std::string path = writeFile(file, "<?xml version=\"1.0\"?>\n<robot_description>\n" + posture + "\n</robot_description>\n");
+  const std::string path = writeFile(file, "<?xml version=\"1.0\"?>\n<robot_description>\n" + body + "\n</robot_description>\n");
   try {
-    readDescriptionFile(path, &model);
+    const RobotDescription d = readRobotDescription(path);
+    checkAgainst(d, model);
+    for (const auto& p : d.postures) postureConfiguration(p, model);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -196,12 +199,78 @@ std::string postureError(const std::string& file, const std::string& posture) {
 // Written with the robot description's fuzz target (tests/fuzz): a joint angle that is not a number read as 0,
 // and a posture without a name was accepted.
 TEST(RobotDescription, PostureValuesAreCheckedWithTheirLine) {
-  std::string m = postureError("q.robot.xml", "  <posture name=\"p\"><joint name=\"RLEG_JOINT3\" q=\"abc\"/></posture>");
-  EXPECT_NE(m.find("q.robot.xml:3: <joint>: attribute 'q' of joint 'RLEG_JOINT3': expected a finite number, got 'abc'"),
-            std::string::npos) << m;
-  m = postureError("inf.robot.xml", "  <posture name=\"p\"><joint name=\"RLEG_JOINT3\" q=\"inf\"/></posture>");
+  std::string m = descriptionError("q.robot.xml", "  <posture name=\"p\"><joint name=\"RLEG_JOINT3\" q=\"abc\"/></posture>");
+  EXPECT_NE(m.find("q.robot.xml:3: <joint>: attribute 'q': expected a finite number, got 'abc'"), std::string::npos) << m;
+  m = descriptionError("inf.robot.xml", "  <posture name=\"p\"><joint name=\"RLEG_JOINT3\" q=\"inf\"/></posture>");
   EXPECT_NE(m.find("expected a finite number, got 'inf'"), std::string::npos) << m;
-  m = postureError("noname.robot.xml", "  <posture><joint name=\"RLEG_JOINT3\" q=\"0.1\"/></posture>");
+  m = descriptionError("noname.robot.xml", "  <posture><joint name=\"RLEG_JOINT3\" q=\"0.1\"/></posture>");
   EXPECT_NE(m.find("noname.robot.xml:3: <posture>: needs the attribute name=\"...\""), std::string::npos) << m;
-  EXPECT_EQ(postureError("ok.robot.xml", "  <posture name=\"p\"><joint name=\"RLEG_JOINT3\" q=\"0.1\"/><joint name=\"LLEG_JOINT3\"/></posture>"), "");
+  m = descriptionError("noq.robot.xml", "  <posture name=\"p\"><joint name=\"LLEG_JOINT3\"/></posture>");
+  EXPECT_NE(m.find("noq.robot.xml:3: <joint>: needs the attribute q=\"...\""), std::string::npos) << m;
+  m = descriptionError("nojoint.robot.xml", "  <posture name=\"p\">\n<joint name=\"LLEG_JOINT33\" q=\"1\"/></posture>");
+  EXPECT_NE(m.find("nojoint.robot.xml:4: <joint>: posture 'p' names the joint 'LLEG_JOINT33', which the URDF does not have"),
+            std::string::npos) << m;
+  EXPECT_NE(m.find("LLEG_JOINT3"), std::string::npos) << "did-you-mean hint: " << m;
+  EXPECT_EQ(descriptionError("ok.robot.xml", "  <posture name=\"p\"><joint name=\"RLEG_JOINT3\" q=\"0.1\"/></posture>"), "");
+}
+
+// One reader, one policy: what the format does not have is refused at its line, never skipped.
+TEST(RobotDescription, UnknownElementsAttributesAndDuplicatesAreErrors) {
+  std::string m = descriptionError("typo.robot.xml", "  <posturee name=\"p\"/>");
+  EXPECT_NE(m.find("typo.robot.xml:3: <posturee>: is not an element of <robot_description>"), std::string::npos) << m;
+  EXPECT_NE(m.find("did you mean 'posture'"), std::string::npos) << m;
+  m = descriptionError("attr.robot.xml", "  <contacts><surface name=\"s\" frame=\"r_sole\" lnk=\"RLEG_LINK5\">"
+                                         "<rectangle x_min=\"-1\" x_max=\"1\" y_min=\"-1\" y_max=\"1\"/></surface></contacts>");
+  EXPECT_NE(m.find("attr.robot.xml:3: <surface>: has no attribute 'lnk'"), std::string::npos) << m;
+  m = descriptionError("twice.robot.xml", "  <posture name=\"p\"/>\n  <posture name=\"p\"/>");
+  EXPECT_NE(m.find("twice.robot.xml:4: <posture>: 'p' is given twice"), std::string::npos) << m;
+  m = descriptionError("defaults.robot.xml", "  <posture name=\"a\" default=\"true\"/>\n  <posture name=\"b\" default=\"true\"/>");
+  EXPECT_NE(m.find("defaults.robot.xml:4: <posture>: a second posture marked default=\"true\" (the first is at line 3)"),
+            std::string::npos) << m;
+  m = descriptionError("rect.robot.xml", "  <contacts><surface name=\"s\" frame=\"r_sole\">\n"
+                                         "<rectangle x_min=\"1\" x_max=\"-1\" y_min=\"-1\" y_max=\"1\"/></surface></contacts>");
+  EXPECT_NE(m.find("rect.robot.xml:4: <rectangle>: needs x_min < x_max and y_min < y_max"), std::string::npos) << m;
+  m = descriptionError("frame.robot.xml", "  <frames>\n<hand side=\"right\" frame=\"r_hnd\"/></frames>");
+  EXPECT_NE(m.find("frame.robot.xml:4: <hand>: the URDF has no frame 'r_hnd'"), std::string::npos) << m;
+  EXPECT_NE(m.find("r_hand"), std::string::npos) << "did-you-mean hint: " << m;
+  m = descriptionError("link.robot.xml", "  <contacts><surface name=\"s\" frame=\"r_sole\" link=\"r_sole\">"
+                                         "<rectangle x_min=\"-1\" x_max=\"1\" y_min=\"-1\" y_max=\"1\"/></surface></contacts>");
+  EXPECT_NE(m.find("link.robot.xml:3: <surface>: the URDF has no moving link 'r_sole'"), std::string::npos) << m;
+  m = descriptionError("axis.robot.xml", "  <frames><camera name=\"c\" frame=\"gaze\" optical_axis=\"w\"/></frames>");
+  EXPECT_NE(m.find("axis.robot.xml:3: <camera>: attribute 'optical_axis': expected x, y, z, -x, -y or -z, got 'w'"),
+            std::string::npos) << m;
+  m = descriptionError("quat.robot.xml", "  <posture name=\"p\"><base xyz=\"0 0 1\" quaternion_xyzw=\"0 0 0 2\"/></posture>");
+  EXPECT_NE(m.find("quat.robot.xml:3: <base>: attribute 'quaternion_xyzw': expected a unit quaternion"), std::string::npos) << m;
+  m = descriptionError("xyz.robot.xml", "  <posture name=\"p\"><base xyz=\"0 0\"/></posture>");
+  EXPECT_NE(m.find("xyz.robot.xml:3: <base>: attribute 'xyz': expected 3 finite numbers, got '0 0'"), std::string::npos) << m;
+  m = descriptionError("xyz4.robot.xml", "  <posture name=\"p\"><base xyz=\"0 0 1 2\"/></posture>");
+  EXPECT_NE(m.find("expected 3 finite numbers, got '0 0 1 2'"), std::string::npos) << m;
+}
+
+// The shipped description read by the one reader: every entry, its values, and its frames on the model.
+TEST(RobotDescription, TheShippedHrp2DescriptionReadsWhole) {
+  const RobotDescription d = readRobotDescription(STRIDE_TEST_ROBOTS_DIR "/hrp2/hrp2.robot.xml");
+  EXPECT_EQ(d.name, "hrp2");
+  EXPECT_NE(d.urdf.find("robots/hrp2/hrp2.urdf"), std::string::npos) << d.urdf;
+  ASSERT_EQ(d.surfaces.size(), 2u);
+  const DescriptionSurface* right = d.surfaceOnFrame("r_sole");
+  ASSERT_NE(right, nullptr);
+  EXPECT_EQ(right->name, "right_sole");
+  EXPECT_EQ(right->link, "RLEG_LINK5");
+  EXPECT_DOUBLE_EQ(right->x_min, -0.100);
+  EXPECT_DOUBLE_EQ(right->y_max, 0.056);
+  ASSERT_EQ(right->corners.size(), 4u);
+  EXPECT_EQ(right->corners[0].collision, "r_sole_corner_fr");
+  EXPECT_EQ(right->corners[0].xyz, Eigen::Vector3d(0.130, -0.075, 0));
+  EXPECT_EQ(d.frames.size(), 7u);
+  ASSERT_NE(d.defaultPosture(), nullptr);
+  EXPECT_EQ(d.defaultPosture()->name, "half_sitting");
+  EXPECT_EQ(d.defaultPosture()->joints.size(), 30u);
+  ASSERT_TRUE(d.com_height.has_value());
+  ASSERT_TRUE(d.contact_friction.has_value());
+  const stride::Model model = stride::loadUrdf(d.urdf);
+  EXPECT_NO_THROW(checkAgainst(d, model));
+  const Eigen::VectorXd q = postureConfiguration(*d.defaultPosture(), model);
+  EXPECT_DOUBLE_EQ(q[2], 0.648702);
+  EXPECT_DOUBLE_EQ(q[stride::Model::idxQ(model.jointIndex("RLEG_JOINT3"))], 0.872665);
 }

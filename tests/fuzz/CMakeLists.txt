@@ -39,13 +39,9 @@ stride_fuzz_target(scenario LINK stride_sim_scenario)
 stride_fuzz_target(sweep_options LINK stride_sim_scenario)
 stride_fuzz_target(urdf LINK stride_model)
 stride_fuzz_target(lexls LINK stride_hqp)
-# The whole-body plugins' reader is compiled in from its source (it lives inside their plugin library).
-stride_fuzz_target(robot_description LINK stride_core stride_model tinyxml2::tinyxml2
-  SOURCES ${PROJECT_SOURCE_DIR}/plugins/wholebody/plugin/description.cpp)
+stride_fuzz_target(robot_description LINK stride_core stride_model)
 foreach(t fuzz_robot_description fuzz_robot_description_replay)
   if(TARGET ${t})
-    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/plugins/wholebody/plugin
-      ${PROJECT_SOURCE_DIR}/plugins/interfaces/include)
     target_compile_definitions(${t} PRIVATE STRIDE_FUZZ_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
   endif()
 endforeach()

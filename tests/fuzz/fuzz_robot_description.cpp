@@ -1,13 +1,11 @@
 // Fuzz target: the robot description file (robots/hrp2/hrp2.robot.xml, format in robots/hrp2/README.md), read
-// by the robot component (stride::core::readDescriptionFile: URDF path, postures, against the HRP-2 model)
-// and by the whole-body plugins (readRobotDescription: contact surfaces, controller defaults). Contract:
-// the values, or std::invalid_argument naming the file.
+// once by stride::core::readRobotDescription and checked against the HRP-2 model (checkAgainst, then every
+// posture as a configuration). Contract: a description whose surfaces, frames and postures are consistent
+// with the model, or std::invalid_argument naming the file.
 #include "fuzz_support.hpp"
 
 #include <stride/core/robot_description.hpp>
 #include <stride/model/urdf.hpp>
-
-#include "description.hpp"  // plugins/wholebody/plugin
 
 #include <cmath>
 
@@ -32,26 +30,25 @@ void readOrRefuse(const std::string& file, Read&& read) {
   }
 }
 
-void checkPostures(const stride::core::DescriptionFile& d) {
-  bool has_default = d.default_posture.empty();
+void check(const stride::core::RobotDescription& d) {
+  stride::core::checkAgainst(d, hrp2());
+  int defaults = 0;
   for (const auto& p : d.postures) {
     require(!p.name.empty(), "a posture without a name was accepted", "");
-    require(p.q.size() == hrp2().nq && p.q.allFinite(), "a posture with a bad configuration", p.name);
-    has_default = has_default || p.name == d.default_posture;
+    const Eigen::VectorXd q = stride::core::postureConfiguration(p, hrp2());
+    require(q.size() == hrp2().nq && q.allFinite(), "a posture with a bad configuration", p.name);
+    defaults += p.is_default;
   }
-  require(has_default, "the default posture is not one of the postures", d.default_posture);
-}
-
-void checkSurfaces(const stride::wholebody::plugin::RobotDescription& d) {
+  require(defaults <= 1, "two default postures were accepted", d.file);
   for (const auto& s : d.surfaces)
-    require(s.x_min < s.x_max && s.y_min < s.y_max && !s.frame.empty(), "a bad contact surface was accepted", s.name);
+    require(s.x_min < s.x_max && s.y_min < s.y_max && !s.frame.empty() && hrp2().hasFrame(s.frame),
+            "a bad contact surface was accepted", s.name);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = stride::fuzz::writeScratch("robot.robot.xml", stride::fuzz::text(data, size));
-  readOrRefuse(path, [&] { checkPostures(stride::core::readDescriptionFile(path, &hrp2())); });
-  readOrRefuse(path, [&] { checkSurfaces(stride::wholebody::plugin::readRobotDescription(path)); });
+  readOrRefuse(path, [&] { check(stride::core::readRobotDescription(path)); });
   return 0;
 }

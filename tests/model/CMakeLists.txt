@@ -6,26 +6,26 @@ set(model_test_defs
   STRIDE_MODEL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(stride-test-model
+add_executable(test_model
   test_loading.cpp test_closed_form.cpp test_derivatives.cpp test_consistency.cpp)
-target_link_libraries(stride-test-model PRIVATE stride_model GTest::gtest_main stride_compile_options)
-target_compile_definitions(stride-test-model PRIVATE ${model_test_defs})
-gtest_discover_tests(stride-test-model PROPERTIES LABELS dynamics)
+target_link_libraries(test_model PRIVATE stride_model GTest::gtest_main stride_compile_options)
+target_compile_definitions(test_model PRIVATE ${model_test_defs})
+gtest_discover_tests(test_model PROPERTIES LABELS dynamics)
 
 # Counts every malloc while the algorithms run: a program of its own because it replaces the allocator.
-add_executable(stride-test-model-allocation test_allocation.cpp)
-target_link_libraries(stride-test-model-allocation PRIVATE stride_model stride_test_allocation_counter GTest::gtest_main
+add_executable(test_model_allocation test_allocation.cpp)
+target_link_libraries(test_model_allocation PRIVATE stride_model stride_test_allocation_counter GTest::gtest_main
                       stride_compile_options)
-target_compile_definitions(stride-test-model-allocation PRIVATE ${model_test_defs})
-gtest_discover_tests(stride-test-model-allocation PROPERTIES LABELS dynamics)
+target_compile_definitions(test_model_allocation PRIVATE ${model_test_defs})
+gtest_discover_tests(test_model_allocation PROPERTIES LABELS dynamics)
 
 if(MUJOCO_LIBRARY AND MUJOCO_INCLUDE_DIR)
-  add_executable(stride-test-model-mujoco test_mujoco.cpp)
-  target_include_directories(stride-test-model-mujoco PRIVATE ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(stride-test-model-mujoco PRIVATE stride_model ${MUJOCO_LIBRARY} GTest::gtest_main
+  add_executable(test_model_mujoco test_mujoco.cpp)
+  target_include_directories(test_model_mujoco PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(test_model_mujoco PRIVATE stride_model ${MUJOCO_LIBRARY} GTest::gtest_main
                         stride_compile_options)
-  target_compile_definitions(stride-test-model-mujoco PRIVATE ${model_test_defs})
-  gtest_discover_tests(stride-test-model-mujoco PROPERTIES LABELS dynamics)
+  target_compile_definitions(test_model_mujoco PRIVATE ${model_test_defs})
+  gtest_discover_tests(test_model_mujoco PROPERTIES LABELS dynamics)
 else()
   message(WARNING "MuJoCo (libmujoco-dev) not found: the MuJoCo oracle tests of the model are not built")
 endif()

@@ -19,13 +19,13 @@ function(stride_robot_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS dynamics DISCOVERY_TIMEOUT 30)
 endfunction()
 
-stride_robot_test(test_hrp2_urdf hrp2_urdf_test.cpp)
+stride_robot_test(test_hrp2_urdf test_hrp2_urdf.cpp)
 
-stride_robot_test(test_hrp2_description hrp2_description_test.cpp)
+stride_robot_test(test_hrp2_description test_hrp2_description.cpp)
 target_link_libraries(test_hrp2_description PRIVATE tinyxml2::tinyxml2)
 
 if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
-  stride_robot_test(test_hrp2_mujoco hrp2_mujoco_test.cpp)
+  stride_robot_test(test_hrp2_mujoco test_hrp2_mujoco.cpp)
   target_include_directories(test_hrp2_mujoco PRIVATE ${MUJOCO_INCLUDE_DIR})
   target_link_libraries(test_hrp2_mujoco PRIVATE ${MUJOCO_LIBRARY})
   target_compile_definitions(test_hrp2_mujoco PRIVATE STRIDE_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")

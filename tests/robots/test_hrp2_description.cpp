@@ -1,4 +1,4 @@
-/// @file
+/// \file
 /// robots/hrp2/hrp2.robot.xml against its URDF: every frame, contact corner and posture joint it names
 /// exists, its corners are the URDF's contact spheres, and its default posture stands on both soles.
 

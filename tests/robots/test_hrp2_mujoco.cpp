@@ -1,4 +1,4 @@
-/// @file
+/// \file
 /// MuJoCo 2.2.2 as an independent reader of robots/hrp2/hrp2.urdf: it must accept every mass and inertia
 /// (its compiler checks positivity and the triangle inequality) and agree with our own kinematics.
 

@@ -1,4 +1,4 @@
-/// @file
+/// \file
 /// The HRP-2-like URDF against the published numbers: joint names, axes and limits, mass, inertias,
 /// frames, contact spheres and the half-sitting posture (robots/hrp2/hrp2.urdf).
 

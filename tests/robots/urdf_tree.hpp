@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// Test-only kinematics over a urdfdom tree: link poses and mass properties, written independently of
 /// framework/model so that the robot files can be checked against it.
 

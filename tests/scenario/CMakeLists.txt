@@ -9,26 +9,26 @@ if(NOT TARGET stride_sim_host)
 endif()
 option(STRIDE_SCENARIO_FULL "Register the full-length scenario runs (label scenario_full)" OFF)
 
-add_executable(stride_test_scenario test_scenario_parse.cpp test_scenario_obstacles.cpp test_impact.cpp test_host.cpp
+add_executable(test_sim_scenario test_scenario_parse.cpp test_scenario_obstacles.cpp test_impact.cpp test_host.cpp
   test_overrides.cpp test_recovery.cpp test_perturbed_sensing.cpp test_trackers.cpp)
 # The recovery monitor, the trackers and the polygon helpers are the host's own (sim/host/src), tested directly.
-target_include_directories(stride_test_scenario PRIVATE ${PROJECT_SOURCE_DIR}/sim/host/src)
-target_link_libraries(stride_test_scenario PRIVATE stride_sim_host stride_model stride_compile_options GTest::gtest_main)
-target_compile_definitions(stride_test_scenario PRIVATE
+target_include_directories(test_sim_scenario PRIVATE ${PROJECT_SOURCE_DIR}/sim/host/src)
+target_link_libraries(test_sim_scenario PRIVATE stride_sim_host stride_model stride_compile_options GTest::gtest_main)
+target_compile_definitions(test_sim_scenario PRIVATE
   STRIDE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/configs/scenarios"
   STRIDE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"
   STRIDE_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
   STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
 # The toy standing hierarchy's plugin (fixtures/hrp2_stand_pd.xml): a test tool, not installed.
 stride_add_plugin(stride_sim_toys SOURCES toys/stand_toys.cpp NO_INSTALL)
-add_dependencies(stride_test_scenario stride_sim_toys)
+add_dependencies(test_sim_scenario stride_sim_toys)
 # The walking determinism test loads the walking hierarchy's plugin libraries.
 foreach(lib stride_walking stride_wholebody)
   if(TARGET ${lib})
-    add_dependencies(stride_test_scenario ${lib})
+    add_dependencies(test_sim_scenario ${lib})
   endif()
 endforeach()
-gtest_discover_tests(stride_test_scenario PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_sim_scenario PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
 # stride_scenario_test(NAME <test> SCENARIO <file in configs/scenarios> [ENGINE ode|ideal] [DURATION s]
 #                      [PERIOD s] [HIERARCHY <file in configs>] [ARGS stride-sim options ...] [FULL]

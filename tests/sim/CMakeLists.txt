@@ -3,7 +3,7 @@ if(NOT TARGET stride_sim_ode)
   return()
 endif()
 
-add_executable(stride_test_sim_ode
+add_executable(test_sim_ode
   test_ode_sign.cpp
   test_ode_pendulum.cpp
   test_ode_state.cpp
@@ -11,40 +11,40 @@ add_executable(stride_test_sim_ode
   test_ode_pulse.cpp
   test_ode_contacts.cpp
   test_ode_obstacles.cpp)
-target_link_libraries(stride_test_sim_ode PRIVATE stride_sim_ode stride_compile_options GTest::gtest_main)
-target_compile_definitions(stride_test_sim_ode PRIVATE
+target_link_libraries(test_sim_ode PRIVATE stride_sim_ode stride_compile_options GTest::gtest_main)
+target_compile_definitions(test_sim_ode PRIVATE
   STRIDE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
-gtest_discover_tests(stride_test_sim_ode PROPERTIES LABELS scenario)
+gtest_discover_tests(test_sim_ode PROPERTIES LABELS scenario)
 
 # ODE against our own rigid-body dynamics (needs the model room).
 if(TARGET stride_model)
-  add_executable(stride_test_sim_ode_vs_model test_ode_vs_model.cpp test_ode_standing.cpp)
-  target_link_libraries(stride_test_sim_ode_vs_model PRIVATE stride_sim_ode stride_model stride_compile_options
+  add_executable(test_sim_ode_vs_model test_ode_vs_model.cpp test_ode_standing.cpp)
+  target_link_libraries(test_sim_ode_vs_model PRIVATE stride_sim_ode stride_model stride_compile_options
                         GTest::gtest_main)
-  target_compile_definitions(stride_test_sim_ode_vs_model PRIVATE
+  target_compile_definitions(test_sim_ode_vs_model PRIVATE
     STRIDE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
-  gtest_discover_tests(stride_test_sim_ode_vs_model PROPERTIES LABELS scenario)
+  gtest_discover_tests(test_sim_ode_vs_model PROPERTIES LABELS scenario)
 endif()
 
 # No heap allocation while stepping (interposes malloc, hence its own executable).
-add_executable(stride_test_sim_ode_allocation test_ode_allocation.cpp)
-target_link_libraries(stride_test_sim_ode_allocation PRIVATE stride_sim_ode stride_test_allocation_counter
+add_executable(test_sim_ode_allocation test_ode_allocation.cpp)
+target_link_libraries(test_sim_ode_allocation PRIVATE stride_sim_ode stride_test_allocation_counter
                       stride_compile_options GTest::gtest_main)
-target_compile_definitions(stride_test_sim_ode_allocation PRIVATE
+target_compile_definitions(test_sim_ode_allocation PRIVATE
   STRIDE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
-gtest_discover_tests(stride_test_sim_ode_allocation PROPERTIES LABELS scenario)
+gtest_discover_tests(test_sim_ode_allocation PROPERTIES LABELS scenario)
 
 # The host's per-foot log columns on ODE (needs the host and the whole-body plugins of configs/hrp2_stand.xml).
 if(TARGET stride_sim_host AND TARGET stride_wholebody)
-  add_executable(stride_test_sim_host_foot_wrench test_host_foot_wrench.cpp)
-  target_link_libraries(stride_test_sim_host_foot_wrench PRIVATE stride_sim_host stride_compile_options GTest::gtest_main)
-  target_compile_definitions(stride_test_sim_host_foot_wrench PRIVATE
+  add_executable(test_sim_host_foot_wrench test_host_foot_wrench.cpp)
+  target_link_libraries(test_sim_host_foot_wrench PRIVATE stride_sim_host stride_compile_options GTest::gtest_main)
+  target_compile_definitions(test_sim_host_foot_wrench PRIVATE
     STRIDE_SIM_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
-  add_dependencies(stride_test_sim_host_foot_wrench stride_wholebody)
-  gtest_discover_tests(stride_test_sim_host_foot_wrench PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
+  add_dependencies(test_sim_host_foot_wrench stride_wholebody)
+  gtest_discover_tests(test_sim_host_foot_wrench PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 endif()
 
 # The walking controller on ODE, torque-controlled, through stride_scenario_test (tests/scenario: stride-sim

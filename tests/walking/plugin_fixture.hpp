@@ -21,7 +21,7 @@ inline std::string robotDescription() { return std::string(STRIDE_SOURCE_DIR) + 
 
 /// Writes `xml` to a file in the test's temporary directory and returns its path.
 inline std::string writeConfig(const std::string& name, const std::string& xml) {
-  const auto dir = std::filesystem::temp_directory_path() / "stride_walking_plugin_tests";
+  const auto dir = std::filesystem::temp_directory_path() / "test_walking_plugin";
   std::filesystem::create_directories(dir);
   const auto path = dir / name;
   std::ofstream(path) << xml;

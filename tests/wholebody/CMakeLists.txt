@@ -8,12 +8,12 @@ set(wholebody_test_definitions
   STRIDE_LEXLS_TEST01="${lexls_test01}")
 
 add_executable(test_wholebody_rows
-  contact_test.cpp
-  dynamics_rows_test.cpp
-  kinematic_rows_test.cpp
+  test_contact.cpp
+  test_dynamics_rows.cpp
+  test_kinematic_rows.cpp
   support.cpp
-  joint_rows_test.cpp
-  snapshot_test.cpp)
+  test_joint_rows.cpp
+  test_snapshot.cpp)
 target_link_libraries(test_wholebody_rows PRIVATE stride_wholebody_rows stride_test_hrp2 GTest::gtest_main
   stride_compile_options)
 target_compile_definitions(test_wholebody_rows PRIVATE ${wholebody_test_definitions})
@@ -21,7 +21,7 @@ gtest_discover_tests(test_wholebody_rows PROPERTIES LABELS controller DISCOVERY_
 
 # The same sources compiled with Eigen's run-time malloc check, to prove every term is allocation-free.
 file(GLOB wholebody_sources ${PROJECT_SOURCE_DIR}/plugins/wholebody/src/*.cpp)
-add_executable(test_wholebody_allocation allocation_test.cpp support.cpp ${wholebody_sources})
+add_executable(test_wholebody_allocation test_allocation.cpp support.cpp ${wholebody_sources})
 target_include_directories(test_wholebody_allocation PRIVATE ${PROJECT_SOURCE_DIR}/plugins/wholebody/include)
 target_link_libraries(test_wholebody_allocation PRIVATE stride_model stride_test_hrp2 GTest::gtest_main
   stride_compile_options)
@@ -47,7 +47,7 @@ if(TARGET stride_wholebody AND TARGET stride_core)
     GTest::gtest PRIVATE stride_compile_options)
   target_compile_definitions(wholebody_plugin_test_support PUBLIC ${wholebody_plugin_definitions})
   foreach(t plugin_terms plugin_standing plugin_allocation)
-    add_executable(test_wholebody_${t} ${t}_test.cpp)
+    add_executable(test_wholebody_${t} test_${t}.cpp)
     target_link_libraries(test_wholebody_${t} PRIVATE wholebody_plugin_test_support GTest::gtest_main
       stride_compile_options)
     add_dependencies(test_wholebody_${t} stride_wholebody stride_wholebody_fixtures stride-check)

@@ -7,81 +7,10 @@
 #include <stride/model/cycle_terms.hpp>
 #include <stride/model/urdf.hpp>
 
-#include <tinyxml2.h>
-
 #include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <sstream>
 #include <stdexcept>
 
-namespace fs = std::filesystem;
-
 namespace stride::core {
-namespace {
-
-Eigen::VectorXd numbers(const char* text, int expected, const std::string& what) {
-  std::istringstream in(text ? text : "");
-  std::vector<double> v;
-  for (double d; in >> d;) v.push_back(d);
-  if (static_cast<int>(v.size()) != expected || !in.eof())
-    throw std::invalid_argument(what + ": expected " + std::to_string(expected) + " numbers");
-  return Eigen::Map<Eigen::VectorXd>(v.data(), expected);
-}
-
-std::string where(const std::string& file, const tinyxml2::XMLElement* e) {
-  return file + ":" + std::to_string(e->GetLineNum()) + ": <" + e->Name() + ">";
-}
-
-/// A `<posture>` element as a configuration of `model`.
-Posture readPosture(const std::string& file, const tinyxml2::XMLElement* p, const stride::Model& model) {
-  Posture posture;
-  const char* name = p->Attribute("name");
-  if (!name || !*name) throw std::invalid_argument(where(file, p) + ": needs the attribute name=\"...\"");
-  posture.name = name;
-  posture.q = stride::neutralConfiguration(model);
-  if (const auto* b = p->FirstChildElement("base")) {
-    const std::string at = where(file, b);
-    if (b->Attribute("xyz")) posture.q.head<3>() = numbers(b->Attribute("xyz"), 3, at + " xyz");
-    if (b->Attribute("quaternion_xyzw"))
-      posture.q.segment<4>(3) = numbers(b->Attribute("quaternion_xyzw"), 4, at + " quaternion_xyzw");
-  }
-  for (const auto* j = p->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
-    const char* joint = j->Attribute("name");
-    if (!joint || !model.hasJoint(joint))
-      throw std::invalid_argument(where(file, j) + ": posture '" + posture.name + "' names the joint '" +
-                                  (joint ? joint : "") + "', which the URDF does not have");
-    double q = 0.0;
-    // A missing q is 0 (the neutral angle); a q that is there must be a number.
-    if (j->Attribute("q") && (j->QueryDoubleAttribute("q", &q) != tinyxml2::XML_SUCCESS || !std::isfinite(q)))
-      throw std::invalid_argument(where(file, j) + ": attribute 'q' of joint '" + joint + "': expected a finite number, got '" +
-                                  j->Attribute("q") + "'");
-    posture.q[stride::Model::idxQ(model.jointIndex(joint))] = q;
-  }
-  return posture;
-}
-
-}  // namespace
-
-DescriptionFile readDescriptionFile(const std::string& file, const stride::Model* model) {
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
-    throw std::invalid_argument("cannot read robot description '" + file + "': " + doc.ErrorStr());
-  const auto* root = doc.FirstChildElement("robot_description");
-  if (!root) throw std::invalid_argument("'" + file + "' has no <robot_description> root element");
-  DescriptionFile d;
-  if (const auto* u = root->FirstChildElement("urdf"); u && u->Attribute("file")) {
-    fs::path p = u->Attribute("file");
-    if (p.is_relative()) p = fs::path(file).parent_path() / p;
-    d.urdf = p.lexically_normal().string();
-  }
-  if (!model) return d;
-  for (const auto* p = root->FirstChildElement("posture"); p; p = p->NextSiblingElement("posture")) {
-    d.postures.push_back(readPosture(file, p, *model));
-    if (p->BoolAttribute("default", false)) d.default_posture = d.postures.back().name;
-  }
-  return d;
-}
 
 RobotModel::Parameters RobotModel::declare(ParameterSchema& s) {
   return {.description = s.path("description").value("").doc("robot description file (URDF path, postures)"),
@@ -93,27 +22,30 @@ RobotModel::Parameters RobotModel::declare(ParameterSchema& s) {
 
 RobotModel::RobotModel(SetupContext& ctx, const Parameters& p)
     : damping_(ctx.get(p.damping)), name_(ctx.name()), where_(ctx.where()) {
-  description_ = *ctx.get(p.description);
+  const std::string& description = *ctx.get(p.description);
   std::string urdf = *ctx.get(p.urdf);
   const std::string& posture = *ctx.get(p.posture);
   try {
-    if (urdf.empty() && !description_.empty()) urdf = readDescriptionFile(description_, nullptr).urdf;
-    if (urdf.empty()) ctx.fail("give description=\"robot.robot.xml\" or urdf=\"robot.urdf\"");
+    if (!description.empty()) description_ = readRobotDescription(description);
+    if (urdf.empty()) urdf = description_.urdf;
+    if (urdf.empty())
+      ctx.fail(description.empty() ? "give description=\"robot.robot.xml\" or urdf=\"robot.urdf\""
+                                   : "the robot description '" + description + "' has no <urdf file>: give urdf=\"...\"");
     model_ = std::make_unique<stride::Model>(stride::loadUrdf(urdf));
-    std::string default_posture;
-    if (!description_.empty()) {
-      DescriptionFile d = readDescriptionFile(description_, model_.get());
-      postures_ = std::move(d.postures);
-      default_posture = d.default_posture;
-    }
-    const std::string wanted = posture.empty() ? default_posture : posture;
+    checkAgainst(description_, *model_);
+    for (const auto& d : description_.postures) postures_.push_back({d.name, postureConfiguration(d, *model_)});
+    const DescriptionPosture* fallback = description_.defaultPosture();
+    const std::string wanted = posture.empty() ? (fallback ? fallback->name : "") : posture;
     q0_ = stride::neutralConfiguration(*model_);
     if (!wanted.empty()) {
-      auto it = std::find_if(postures_.begin(), postures_.end(), [&](const Posture& p) { return p.name == wanted; });
+      auto it = std::find_if(postures_.begin(), postures_.end(), [&](const Posture& q) { return q.name == wanted; });
       if (it == postures_.end()) {
-        std::string names;
-        for (const auto& p : postures_) names += (names.empty() ? "" : ", ") + p.name;
-        ctx.fail(p.posture, "no posture '" + wanted + "' in the description; postures: " + (names.empty() ? "(none)" : names));
+        std::vector<std::string> names;
+        for (const auto& q : postures_) names.push_back(q.name);
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        ctx.fail(p.posture, "no posture '" + wanted + "' in the description; postures: " +
+                                (list.empty() ? "(none)" : list) + didYouMean(wanted, names));
       }
       q0_ = it->q;
     }

@@ -2,17 +2,17 @@
 // dynamics update (computeCycleTerms) as a median over 2000 runs.
 //
 // The half-sitting posture comes from the robot description's default <posture> (by default the file next to the
-// URDF, <name>.robot.xml); without a description the published HRP-2 half-sitting below is used.
+// URDF, <name>.robot.xml), read and checked by the core's reader; without a description the published HRP-2
+// half-sitting below is used.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <tinyxml2.h>
+#include <stride/core/robot_description.hpp>
 
 #include "stride/model/all.hpp"
 
@@ -20,62 +20,33 @@ namespace {
 
 struct Posture {
   std::string source;
-  Eigen::Vector3d base{0.0, 0.0, 0.0};
-  Eigen::Vector4d quaternion_xyzw{0.0, 0.0, 0.0, 1.0};
-  std::map<std::string, double> joints;
+  Eigen::VectorXd q;
 };
 
 // Published HRP-2 half-sitting (sot-hrp2, hrp2_14/robot.py.in); used only when no robot description is found.
-Posture publishedHalfSitting() {
-  Posture p;
-  p.source = "published HRP-2 half-sitting (no robot description found)";
-  p.base = {0.0, 0.0, 0.648702};
+Posture publishedHalfSitting(const stride::Model& model) {
+  stride::core::DescriptionPosture p;
+  p.base_xyz = Eigen::Vector3d(0.0, 0.0, 0.648702);
   for (const char* side : {"RLEG", "LLEG"}) {
     const double leg[6] = {0.0, 0.0, -0.453786, 0.872665, -0.418879, 0.0};
-    for (int i = 0; i < 6; ++i) p.joints[std::string(side) + "_JOINT" + std::to_string(i)] = leg[i];
+    for (int i = 0; i < 6; ++i) p.joints.push_back({std::string(side) + "_JOINT" + std::to_string(i), leg[i], 0});
   }
   const double arm[7] = {0.261799, -0.17453, 0.0, -0.523599, 0.0, 0.0, 0.1};
   for (int i = 0; i < 7; ++i) {
-    p.joints["RARM_JOINT" + std::to_string(i)] = arm[i];
-    p.joints["LARM_JOINT" + std::to_string(i)] = i == 1 ? -arm[i] : arm[i];
+    p.joints.push_back({"RARM_JOINT" + std::to_string(i), arm[i], 0});
+    p.joints.push_back({"LARM_JOINT" + std::to_string(i), i == 1 ? -arm[i] : arm[i], 0});
   }
-  return p;
+  return {"published HRP-2 half-sitting (no robot description found)", stride::core::postureConfiguration(p, model)};
 }
 
-// Default <posture> of a robot description (format of robots/hrp2/hrp2.robot.xml).
-Posture readPosture(const std::string& path) {
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
-    throw std::runtime_error("robot description '" + path + "': " + doc.ErrorStr());
-  const tinyxml2::XMLElement* root = doc.FirstChildElement("robot_description");
-  if (!root) throw std::runtime_error("robot description '" + path + "': no <robot_description> element");
-  const tinyxml2::XMLElement* chosen = nullptr;
-  for (auto* e = root->FirstChildElement("posture"); e; e = e->NextSiblingElement("posture"))
-    if (!chosen || e->BoolAttribute("default")) chosen = e;
-  if (!chosen) throw std::runtime_error("robot description '" + path + "': no <posture>");
-  Posture p;
-  p.source = path + ", posture '" + (chosen->Attribute("name") ? chosen->Attribute("name") : "") + "'";
-  if (const auto* base = chosen->FirstChildElement("base")) {
-    if (const char* xyz = base->Attribute("xyz")) std::sscanf(xyz, "%lf %lf %lf", &p.base[0], &p.base[1], &p.base[2]);
-    if (const char* qt = base->Attribute("quaternion_xyzw"))
-      std::sscanf(qt, "%lf %lf %lf %lf", &p.quaternion_xyzw[0], &p.quaternion_xyzw[1], &p.quaternion_xyzw[2],
-                  &p.quaternion_xyzw[3]);
-  }
-  for (auto* j = chosen->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
-    const char* name = j->Attribute("name");
-    if (!name || j->QueryDoubleAttribute("q", &p.joints[name]) != tinyxml2::XML_SUCCESS)
-      throw std::runtime_error("robot description '" + path + "' line " + std::to_string(j->GetLineNum()) +
-                               ": <joint> needs name and q");
-  }
-  return p;
-}
-
-Eigen::VectorXd configuration(const stride::Model& model, const Posture& posture) {
-  Eigen::VectorXd q = stride::neutralConfiguration(model);
-  q.head<3>() = posture.base;
-  q.segment<4>(3) = posture.quaternion_xyzw.normalized();
-  for (const auto& [name, value] : posture.joints) q[stride::Model::idxQ(model.jointIndex(name))] = value;
-  return q;
+/// The default posture of the description at `path` (the first one if none is marked default).
+Posture descriptionPosture(const std::string& path, const stride::Model& model) {
+  const stride::core::RobotDescription d = stride::core::readRobotDescription(path);
+  stride::core::checkAgainst(d, model);
+  const stride::core::DescriptionPosture* p = d.defaultPosture();
+  if (!p && !d.postures.empty()) p = &d.postures.front();
+  if (!p) throw std::runtime_error("robot description '" + path + "': no <posture>");
+  return {path + ", posture '" + p->name + "'", stride::core::postureConfiguration(*p, model)};
 }
 
 }  // namespace
@@ -92,8 +63,8 @@ int main(int argc, char** argv) {
       const auto guess = std::filesystem::path(argv[1]).replace_extension(".robot.xml");
       if (std::filesystem::exists(guess)) description = guess.string();
     }
-    const Posture posture = description.empty() ? publishedHalfSitting() : readPosture(description);
-    const Eigen::VectorXd q = configuration(model, posture);
+    const Posture posture = description.empty() ? publishedHalfSitting(model) : descriptionPosture(description, model);
+    const Eigen::VectorXd& q = posture.q;
     const Eigen::VectorXd v = Eigen::VectorXd::Zero(model.nv);
 
     stride::Data data(model);

@@ -1,10 +1,7 @@
 #include "schedule_component.hpp"
 
-
 #include <stride/core/robot_model.hpp>
 #include <stride/walking/parameters.hpp>
-
-#include <tinyxml2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -67,27 +64,9 @@ PreviewSampling ScheduleComponent::samplingFrom(SetupContext& ctx, const Paramet
 }
 
 namespace {
-/// The rectangle of the `<contacts><surface frame="...">` of a robot description; false if none.
-bool rectangleFromDescription(const std::string& file, const std::string& frame, plugins::ContactSurface& c) {
-  if (file.empty()) return false;
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) return false;
-  const tinyxml2::XMLElement* root = doc.RootElement();
-  const tinyxml2::XMLElement* contacts = root ? root->FirstChildElement("contacts") : nullptr;
-  for (const tinyxml2::XMLElement* e = contacts ? contacts->FirstChildElement("surface") : nullptr; e;
-       e = e->NextSiblingElement("surface")) {
-    const char* f = e->Attribute("frame");
-    const tinyxml2::XMLElement* r = e->FirstChildElement("rectangle");
-    if (!f || frame != f || !r) continue;
-    return r->QueryDoubleAttribute("x_min", &c.x_min) == tinyxml2::XML_SUCCESS &&
-           r->QueryDoubleAttribute("x_max", &c.x_max) == tinyxml2::XML_SUCCESS &&
-           r->QueryDoubleAttribute("y_min", &c.y_min) == tinyxml2::XML_SUCCESS &&
-           r->QueryDoubleAttribute("y_max", &c.y_max) == tinyxml2::XML_SUCCESS;
-  }
-  return false;
-}
-
-plugins::ContactSurface makeSurface(SetupContext& ctx, const std::string& description, const char* name,
+/// The surface `name` on the frame of parameter `frame`: its rectangle from `rectangle`, or else from the robot
+/// description's `<contacts><surface>` on that frame.
+plugins::ContactSurface makeSurface(SetupContext& ctx, const core::RobotDescription& description, const char* name,
                                     ParamKey<std::string> frame, ParamKey<Eigen::VectorXd> rectangle) {
   plugins::ContactSurface c;
   c.name = name;
@@ -100,9 +79,14 @@ plugins::ContactSurface makeSurface(SetupContext& ctx, const std::string& descri
     c.y_max = r(3);
   } else if (r.size() != 0) {
     ctx.fail(rectangle, "needs 4 values (x_min x_max y_min y_max) or none, got " + std::to_string(r.size()));
-  } else if (!rectangleFromDescription(description, c.frame, c)) {
+  } else if (const core::DescriptionSurface* s = description.surfaceOnFrame(c.frame)) {
+    c.x_min = s->x_min;
+    c.x_max = s->x_max;
+    c.y_min = s->y_min;
+    c.y_max = s->y_max;
+  } else {
     ctx.fail(rectangle, "is empty and the robot description " +
-                            (description.empty() ? std::string("is not given") : "'" + description + "'") +
+                            (description.file.empty() ? std::string("is not given") : "'" + description.file + "'") +
                             " has no <contacts><surface frame=\"" + c.frame + "\"> with a <rectangle>: give the rectangle");
   }
   if (!(c.x_min < 0.0 && c.x_max > 0.0 && c.y_min < 0.0 && c.y_max > 0.0))
@@ -121,7 +105,8 @@ ScheduleComponent::ScheduleComponent(SetupContext& ctx, const Parameters& p)
       step_lead_(*ctx.get(p.step_lead)) {
   checkStepLead(ctx, p);
   const auto* model = dynamic_cast<const RobotModel*>(&ctx.get(p.robot));
-  const std::string description = model ? model->descriptionFile() : std::string();
+  static const core::RobotDescription kNone;
+  const core::RobotDescription& description = model ? model->description() : kNone;
   surfaces_[kLeftSurface] = makeSurface(ctx, description, "left_sole", p.left_sole, p.left_sole_rectangle);
   surfaces_[kRightSurface] = makeSurface(ctx, description, "right_sole", p.right_sole, p.right_sole_rectangle);
   schedule().reserve(horizon_);

@@ -5,7 +5,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "description.hpp"
 #include "terms.hpp"
 #include "stride/wholebody/newton_euler.hpp"
 #include "stride/wholebody/torques.hpp"
@@ -173,14 +172,13 @@ void FixedSupport::onParameterChanged(std::string_view name) {
 }
 
 void FixedSupportSet::load(const core::RobotModel& robot) {
-  if (robot.descriptionFile().empty())
+  const core::RobotDescription& description = robot.description();
+  if (description.file.empty())
     throw std::invalid_argument("the robot has no description file (its <contacts> list the surfaces)");
-  surfaces_ = readRobotDescription(robot.descriptionFile()).surfaces;
-  if (surfaces_.empty())
-    throw std::invalid_argument("the robot description '" + robot.descriptionFile() + "' lists no <contacts><surface>");
-  for (const auto& s : surfaces_)
-    if (!robot.hasFrame(s.frame))
-      throw std::invalid_argument("surface '" + s.name + "' names the frame '" + s.frame + "', which the robot does not have");
+  if (description.surfaces.empty())
+    throw std::invalid_argument("the robot description '" + description.file + "' lists no <contacts><surface>");
+  surfaces_.clear();
+  for (const auto& s : description.surfaces) surfaces_.push_back({s.name, s.frame, s.x_min, s.x_max, s.y_min, s.y_max});
   support_.assign(surfaces_.size(), 1);
 }
 

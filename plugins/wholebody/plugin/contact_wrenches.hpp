@@ -1,5 +1,5 @@
 #pragma once
-/// @file contact_wrenches.hpp
+/// \file
 /// Components of the whole-body plugin library:
 ///  - `contact_wrenches`: the contact wrench variables of the surfaces in support this cycle and the joint torques
 ///    of the solution (paper eq. 1, 3-5);

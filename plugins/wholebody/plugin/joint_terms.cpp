@@ -8,7 +8,6 @@
 
 #include <stride/core/robot_term.hpp>
 
-#include "description.hpp"
 #include "stride/wholebody/joint_limits.hpp"
 #include "stride/wholebody/joint_posture.hpp"
 #include "terms.hpp"
@@ -200,7 +199,8 @@ class JointPD final : public core::RobotTerm {
       q.tail(nj) = *reference_;
     } else {
       // '' = the description's default posture; without one, the robot's initial state.
-      const std::string wanted = posture_->empty() ? readRobotDescription(robot().descriptionFile()).default_posture : *posture_;
+      const core::DescriptionPosture* fallback = robot().description().defaultPosture();
+      const std::string wanted = posture_->empty() ? (fallback ? fallback->name : "") : *posture_;
       std::string names;
       for (const auto& p : robot().postures()) {
         if (p.name == wanted) q = p.q;

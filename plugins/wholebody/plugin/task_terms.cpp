@@ -8,7 +8,6 @@
 
 #include <stride/core/robot_term.hpp>
 
-#include "description.hpp"
 #include "stride/wholebody/com_coupling.hpp"
 #include "stride/wholebody/frame_tasks.hpp"
 #include "stride/wholebody/so3.hpp"
@@ -80,11 +79,7 @@ class ComHeight final : public core::RobotTerm {
   }
   ComHeight(SetupContext& ctx, const Parameters& p)
       : RobotTerm(ctx, p.robot), height_(ctx.get(p.height)), kp_(ctx.get(p.kp)), kd_(ctx.get(p.kd)) {
-    try {
-      description_height_ = readRobotDescription(robot().descriptionFile()).com_height;
-    } catch (const std::exception& e) {
-      ctx.fail(e.what());
-    }
+    description_height_ = robot().description().com_height;
     locatedAt(ctx, p.height, [&] { checkHeight(); });
     ctx.declareRows(1);
   }

@@ -1,5 +1,5 @@
 #pragma once
-/// @file terms.hpp
+/// \file
 /// Registration of the term types of the whole-body plugin library `stride_wholebody`
 /// (docs/wholebody-terms.md, section "Plugins"). Each term is a thin wrapper around a row function of
 /// stride_wholebody_rows: it declares its parameters as typed keys (with their ranges and whether they may change

@@ -10,7 +10,7 @@ HostTrackers::HostTrackers(const Scenario& sc, const core::Controller& c, const 
     : controller(c), sc(sc), engine_kind(engine), period(period), frames(resolveFrames(sc, robot.model())),
       target(resolveTarget(sc, c)), levels(c.levels()),
       measurer(robot.model(), data, frames, target, optionalVector(c, sc.outputs.planned_cop), engine),
-      support(readSoles(robot.descriptionFile(), sc.outputs.feet), frames.feet, period),
+      support(soleRectangles(robot.description(), sc.outputs.feet), frames.feet, period),
       plan(optionalVector(c, sc.outputs.footsteps), optionalVector(c, sc.outputs.footstep_plan), sc.outputs, out),
       landings(sc.pushes, period), recovery(sc), hand(sc.outputs.settle_time), stats(cycles), violations(levels.size()),
       drift(cycles), obstacles(sc.obstacles) {}

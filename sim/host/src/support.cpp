@@ -1,30 +1,16 @@
 #include "support.hpp"
 
-#include <tinyxml2.h>
-
 #include <algorithm>
 #include <limits>
 
 namespace stride::sim::detail {
 
-std::vector<SoleRectangle> readSoles(const std::string& description, const std::vector<std::string>& frames) {
+std::vector<SoleRectangle> soleRectangles(const core::RobotDescription& description, const std::vector<std::string>& frames) {
   std::vector<SoleRectangle> soles(frames.size());
-  for (std::size_t i = 0; i < frames.size(); ++i) soles[i].frame = frames[i];
-  tinyxml2::XMLDocument doc;
-  if (description.empty() || doc.LoadFile(description.c_str()) != tinyxml2::XML_SUCCESS) return soles;
-  const auto* contacts = doc.RootElement() ? doc.RootElement()->FirstChildElement("contacts") : nullptr;
-  for (auto* s = contacts ? contacts->FirstChildElement("surface") : nullptr; s; s = s->NextSiblingElement("surface")) {
-    const char* frame = s->Attribute("frame");
-    const auto* r = s->FirstChildElement("rectangle");
-    if (!frame || !r) continue;
-    for (auto& sole : soles)
-      if (sole.frame == frame) {
-        sole.x_min = r->DoubleAttribute("x_min");
-        sole.x_max = r->DoubleAttribute("x_max");
-        sole.y_min = r->DoubleAttribute("y_min");
-        sole.y_max = r->DoubleAttribute("y_max");
-        sole.known = true;
-      }
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    soles[i].frame = frames[i];
+    if (const core::DescriptionSurface* s = description.surfaceOnFrame(frames[i]))
+      soles[i] = {frames[i], s->x_min, s->x_max, s->y_min, s->y_max, true};
   }
   return soles;
 }

@@ -1,5 +1,7 @@
 #pragma once
 // Sole rectangles of the robot description and the support polygon they span.
+#include <stride/core/robot_description.hpp>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -15,9 +17,9 @@ struct SoleRectangle {
   bool known = false;
 };
 
-/// The <contacts><surface frame><rectangle/> of a robot description file, for the given frames (unknown
-/// ones stay known = false). An unreadable file gives all unknown.
-std::vector<SoleRectangle> readSoles(const std::string& description, const std::vector<std::string>& frames);
+/// The <contacts><surface frame><rectangle/> of the robot description, for the given frames (frames no
+/// surface is on stay known = false).
+std::vector<SoleRectangle> soleRectangles(const core::RobotDescription& description, const std::vector<std::string>& frames);
 
 /// Convex hull (counter-clockwise) of points; `hull` is overwritten.
 void convexHull(std::vector<Eigen::Vector2d>& points, std::vector<Eigen::Vector2d>& hull);

@@ -1,5 +1,5 @@
 # Oracle tests of the HQP solver (label hqp):
-#   stride_hqp_lexls_io_test   LexLS file format (round trip, 1-based indices, malformed files) and the
+#   test_hqp_lexls_io   LexLS file format (round trip, 1-based indices, malformed files) and the
 #                              stride-hqp command line (exit codes, JSON)            [GoogleTest]
 #   hqp_oracle_cascade_check   the cascade oracle itself on closed-form hierarchies  [Python]
 #   hqp_oracle_<family>        random hierarchies: stride-hqp vs the cascade of QPs  [Python + cvxopt]
@@ -14,14 +14,14 @@ target_link_libraries(stride-hqp-gen PRIVATE stride_hqp stride_compile_options)
 
 set(STRIDE_LEXLS_DEFAULT ${PROJECT_SOURCE_DIR}/../shared/data/lexls/test_01.dat)
 
-add_executable(stride_hqp_lexls_io_test lexls_io_test.cpp cli_test.cpp)
-target_link_libraries(stride_hqp_lexls_io_test PRIVATE stride_hqp GTest::gtest_main stride_compile_options)
-target_compile_definitions(stride_hqp_lexls_io_test PRIVATE
+add_executable(test_hqp_lexls_io test_lexls_io.cpp test_cli.cpp)
+target_link_libraries(test_hqp_lexls_io PRIVATE stride_hqp GTest::gtest_main stride_compile_options)
+target_compile_definitions(test_hqp_lexls_io PRIVATE
   STRIDE_HQP_TOOL="$<TARGET_FILE:stride-hqp>"
   STRIDE_LEXLS_DEFAULT="${STRIDE_LEXLS_DEFAULT}"
   STRIDE_TEST_TMPDIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(stride_hqp_lexls_io_test stride-hqp)
-gtest_discover_tests(stride_hqp_lexls_io_test PROPERTIES LABELS hqp)
+add_dependencies(test_hqp_lexls_io stride-hqp)
+gtest_discover_tests(test_hqp_lexls_io PROPERTIES LABELS hqp)
 
 # --- Python with cvxopt + numpy ---
 if(NOT STRIDE_ORACLE_PYTHON)

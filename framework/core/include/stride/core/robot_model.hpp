@@ -37,6 +37,12 @@
 
 namespace stride::core {
 
+/// A named posture of the robot description as a configuration of the model: an initial state at rest.
+struct Posture {
+  std::string name;
+  Eigen::VectorXd q;  ///< nq
+};
+
 class RobotModel final : public Component, public RobotInterface {
  public:
   struct Parameters {
@@ -57,9 +63,12 @@ class RobotModel final : public Component, public RobotInterface {
   const VariableRef& qdd() const { return qdd_; }
   /// The state of this cycle (valid from the first update()).
   const RobotState& state() const { return *state_; }
+  /// The robot description, read once at load and checked against the model (robot_description.hpp); empty,
+  /// with file "", when only a URDF was given.
+  const RobotDescription& description() const { return description_; }
   /// Robot description file ("" when only a URDF was given).
-  const std::string& descriptionFile() const { return description_; }
-  /// Postures of the description.
+  const std::string& descriptionFile() const { return description_.file; }
+  /// Postures of the description, as configurations of the model.
   const std::vector<Posture>& postures() const { return postures_; }
 
   // Component
@@ -82,7 +91,7 @@ class RobotModel final : public Component, public RobotInterface {
   std::vector<stride::FrameIndex> frames_;
   std::vector<Posture> postures_;
   Eigen::VectorXd q0_;
-  std::string description_;
+  RobotDescription description_;
   Param<double> damping_;
   VariableHandle qdd_;
   const RobotState* state_ = nullptr;

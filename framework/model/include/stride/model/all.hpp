@@ -1,5 +1,5 @@
 #pragma once
-/// @file all.hpp
+/// \file
 /// The whole model room: include this to use stride_model.
 
 #include "stride/model/center_of_mass.hpp"

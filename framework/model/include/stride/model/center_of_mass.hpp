@@ -1,5 +1,5 @@
 #pragma once
-/// @file center_of_mass.hpp
+/// \file
 /// Centre of mass, its Jacobian and its acceleration bias.
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-/// @file configuration.hpp
+/// \file
 /// Operations on configurations q = [p; quaternion xyzw; joints] (nq) with velocities v = [ṗ; ω; q̇] (nv).
 
 #include <random>

@@ -1,5 +1,5 @@
 #pragma once
-/// @file cycle_terms.hpp
+/// \file
 /// Everything one whole-body control cycle needs from the model, in one forward pass.
 
 #include <span>

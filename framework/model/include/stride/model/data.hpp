@@ -1,5 +1,5 @@
 #pragma once
-/// @file data.hpp
+/// \file
 /// Work space and results of the rigid-body algorithms; sized once from a Model, then reused allocation-free.
 
 #include <vector>

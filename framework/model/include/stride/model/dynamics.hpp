@@ -1,5 +1,5 @@
 #pragma once
-/// @file dynamics.hpp
+/// \file
 /// Joint-space dynamics H(q) v̇ + h(q, v) = τ of the floating-base tree (paper eq. 1–2 layout:
 /// rows 0..5 unactuated, rows 6.. actuated).
 

@@ -1,5 +1,5 @@
 #pragma once
-/// @file kinematics.hpp
+/// \file
 /// Forward kinematics, frame Jacobians and frame acceleration biases.
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-/// @file model.hpp
+/// \file
 /// Kinematic tree of a floating-base robot with 1-DoF joints.
 ///
 /// ## Configuration and velocity convention (shared by every part of Stride)

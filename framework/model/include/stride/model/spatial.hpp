@@ -1,5 +1,5 @@
 #pragma once
-/// @file spatial.hpp
+/// \file
 /// Fixed-size spatial algebra used by the rigid-body algorithms.
 ///
 /// All spatial vectors here are expressed in world axes about the world origin O ("spatial" coordinates in

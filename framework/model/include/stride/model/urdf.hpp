@@ -1,5 +1,5 @@
 #pragma once
-/// @file urdf.hpp
+/// \file
 /// Building a Model from URDF (parsed by urdfdom).
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-/// @file gaze_row.hpp
+/// \file
 /// Gaze (visual-servoing) task: point the optical axis of a camera frame at a 3-D point.
 ///
 /// Notation (world frame unless stated). Camera frame f with rotation R and origin p (data.frame_rotation/

@@ -1,5 +1,5 @@
 #pragma once
-/// @file all.hpp
+/// \file
 /// Every whole-body term (paper eq. 2-9, 15-19). Variable blocks: q̈ (nv, [p̈; ω̇; q̈']), per contact
 /// w_i = [λ_i (4); μ_i (3)], c̈₀^{xy} (2), plus whatever the swing-foot coupling's B multiplies.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// @file com_coupling.hpp
+/// \file
 /// Coupling of the whole body to the point-mass preview through the CoM (paper eq. 15) and the CoM height row.
 
 #include <Eigen/Core>

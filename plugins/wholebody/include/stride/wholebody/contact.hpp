@@ -1,5 +1,5 @@
 #pragma once
-/// @file contact.hpp
+/// \file
 /// Contact model of the controller (paper eq. 3-7): one wrench per foot at the sole reference point, written in
 /// the sole frame (z normal, pointing into the robot) as w = [λ (4); μ (3)]:
 ///  - force f_c = G λ, λ ≥ 0, with G the 4 unit edges of the linearised Coulomb cone (eq. 4-5);

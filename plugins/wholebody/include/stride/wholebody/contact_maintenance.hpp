@@ -1,5 +1,5 @@
 #pragma once
-/// @file contact_maintenance.hpp
+/// \file
 /// A support foot does not move: paper eq. 8.
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-/// @file frame_tasks.hpp
+/// \file
 /// Acceleration-level tasks on a frame: position with a saturated PD (paper eq. 17), orientation (eq. 18) and the
 /// swing-foot translation coupling to footstep variables (eq. 16). All rows are world-aligned at the frame origin.
 

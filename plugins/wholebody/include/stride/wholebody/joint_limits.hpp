@@ -1,5 +1,5 @@
 #pragma once
-/// @file joint_limits.hpp
+/// \file
 /// Joint position limits turned into bounds on the joint accelerations (paper eq. 9).
 
 #include <Eigen/Core>

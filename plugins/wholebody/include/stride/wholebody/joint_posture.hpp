@@ -1,5 +1,5 @@
 #pragma once
-/// @file joint_posture.hpp
+/// \file
 /// Joint PD objective (paper eq. 19): damping (K_p = 0) or a reference posture (K_p > 0).
 
 #include <span>

@@ -1,5 +1,5 @@
 #pragma once
-/// @file newton_euler.hpp
+/// \file
 /// Newton–Euler rows of the floating base (paper eq. 2) and the contact generalized forces J_cᵀ f.
 
 #include <span>

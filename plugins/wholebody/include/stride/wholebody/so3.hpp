@@ -1,5 +1,5 @@
 #pragma once
-/// @file so3.hpp
+/// \file
 /// Rotation-vector maps used by the orientation tasks.
 
 #include "stride/model/spatial.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-/// @file torques.hpp
+/// \file
 /// Joint torques from the actuated rows of the dynamics (paper eq. 1, first block) and their limits.
 
 #include <span>

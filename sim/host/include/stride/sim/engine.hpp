@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// The engines of the simulation host behind one interface: `ode` (OdeWorld driven by the controller's τ)
 /// and `ideal` (the controller's q̈ integrated on stride::Model, contacts enforced kinematically).
 

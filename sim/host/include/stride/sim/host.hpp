@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// The simulation host: runs a scenario (controller + engine + timeline + pushes), writes the per-cycle log
 /// (log.csv), summary.json and the figures.
 

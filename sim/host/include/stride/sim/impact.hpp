@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// Velocity jumps of a robot whose stance feet stay on the ground (the paper's eq. 23-24), used by the
 /// ideal engine for pushes and to keep stance feet still.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// Changes of a scenario given on the command line (stride-sim --push, --set, --perturb; docs/sim.md,
 /// "Command line"): the sweeps run one base scenario with many of them.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// A simulation scenario (configs/scenarios/*.xml): which hierarchy drives the robot, which engine
 /// simulates it, for how long, what changes on the way (parameter timeline, pushes) and what is measured.
 /// The format is documented in docs/sim.md, section "Scenario files".

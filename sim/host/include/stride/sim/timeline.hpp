@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// The scenario's parameter timeline (<set> entries, docs/sim.md) applied to a controller: shared by the
 /// host loop and by the tools that replay a recorded run through the controller.
 

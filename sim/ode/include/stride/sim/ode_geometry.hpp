@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// Geometry of an OdeWorld as plain values: the robot's collision geometries at their current poses and
 /// the static obstacles of the environment.
 

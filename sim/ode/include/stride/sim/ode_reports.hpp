@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// What an OdeWorld reports after each step: foot contact wrenches, events, force pulses.
 
 #include <Eigen/Core>

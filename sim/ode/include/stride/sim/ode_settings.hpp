@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// Parameters of the ODE world: stepper, global constraint softness, ground contact model.
 
 #include <Eigen/Core>

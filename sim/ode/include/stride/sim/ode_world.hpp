@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// An ODE 0.16 (double precision) world built from a URDF, driven by joint torques, read and written in
 /// the project's generalized coordinates.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// @file
+/// \file
 /// Counts heap allocations of the whole test program while an AllocationCounter is alive.
 ///
 /// Linking stride_test_allocation_counter interposes malloc, calloc, realloc, memalign, aligned_alloc and

@@ -1,5 +1,6 @@
 #pragma once
-// The HRP-2 model and random vectors shared by the term tests (library stride_test_hrp2).
+/// \file
+/// The HRP-2 model and random vectors shared by the term tests (library stride_test_hrp2).
 
 #include <random>
 

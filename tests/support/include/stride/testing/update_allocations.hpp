@@ -1,6 +1,7 @@
 #pragma once
-// Heap allocations inside Controller::update over a closed-loop run (header only; link
-// stride_test_allocation_counter and stride_core).
+/// \file
+/// Heap allocations inside Controller::update over a closed-loop run (header only; link
+/// stride_test_allocation_counter and stride_core).
 
 #include <stride/core/controller.hpp>
 #include <stride/core/robot_model.hpp>
