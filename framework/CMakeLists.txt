@@ -1,9 +1,10 @@
-# The framework is four rooms, each a library; stride::framework is all of them.
+# The framework is five rooms, each a library; stride::framework is the first four (testing is linked by tests).
 #   model/     URDF loading, kinematic tree, rigid-body algorithms        (Eigen, urdfdom)
 #   hqp/       hierarchy data type, active-set HQP solver, LexLS I/O       (Eigen only)
 #   geometry/  primitive shapes, exact distances, text form of shapes     (Eigen only)
 #   core/      plugin API, loader, XML hierarchy, Controller               (model, hqp, tinyxml2, spdlog)
-foreach(room model hqp geometry core)
+#   testing/   allocation counter and the closed-loop allocation host      (core, model)
+foreach(room model hqp geometry core testing)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()

@@ -32,6 +32,7 @@ RULES = {
     "framework/hqp": (set(), {"Eigen"}),
     "framework/geometry": (set(), {"Eigen"}),
     "framework/core": ({"framework/model", "framework/hqp"}, {"Eigen", "tinyxml2", "spdlog"}),
+    "framework/testing": ({"framework/core", "framework/model", "framework/hqp"}, {"Eigen"}),
     "plugins/interfaces": (set(), set()),
     "plugins/*": (FRAMEWORK | {"plugins/interfaces"}, {"Eigen", "spdlog", "tinyxml2"}),
     "sim/ode": (set(), {"Eigen", "ODE", "urdfdom", "spdlog"}),

@@ -19,7 +19,7 @@ import tempfile
 
 TEST_CASE_RE = re.compile(r"^\s*TEST(_F|_P)?\s*\(", re.M)
 EXECUTABLE_RE = re.compile(r"add_executable\(\s*([A-Za-z0-9_\-]+)")
-AT_COMMAND_RE = re.compile(r"^\s*(///|//!|\*|/\*\*).*@(file|brief|param|tparam|return|note|see)\b")
+AT_COMMAND_RE = re.compile(r"^\s*(///|//!|\*|/\*\*).*@(file|brief|param|tparam|return|note|see|code|endcode)\b")
 SOURCE_EXTENSIONS = (".cpp", ".hpp", ".h")
 SKIPPED_FOLDERS = {".git", "node_modules"}
 

@@ -24,6 +24,11 @@ run("configure example" ${CMAKE_COMMAND} -S ${EXAMPLE_DIR} -B ${WORK_DIR}/build 
 run("build example" ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j 2)
 run("run example" ${WORK_DIR}/build/check_posture ${WORK_DIR}/build/posture.xml)
 message(STATUS "${last_output}")
+run("count the example's allocations" ${WORK_DIR}/build/check_allocations ${WORK_DIR}/build/posture.xml)
+if(NOT last_output MATCHES "200 cycles: [0-9]+ allocations in the first, 0 in the others")
+  message(FATAL_ERROR "unexpected check_allocations output: ${last_output}")
+endif()
+message(STATUS "${last_output}")
 # The robots and the shipped hierarchies are installed, and the installed tools load them as they are.
 foreach(f share/stride/robots/hrp2/hrp2.robot.xml share/stride/configs/hrp2_walking.xml)
   if(NOT EXISTS ${prefix}/${f})

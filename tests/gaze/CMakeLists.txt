@@ -19,9 +19,9 @@ if(TARGET stride_gaze AND TARGET stride_core)
 endif()
 
 # No allocation in Controller::update with the gaze hierarchy (it loads the walking and whole-body plugins).
-if(TARGET stride_gaze AND TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_test_allocation_counter)
+if(TARGET stride_gaze AND TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_testing)
   add_executable(test_gaze_allocation test_gaze_allocation.cpp)
-  target_link_libraries(test_gaze_allocation PRIVATE stride_core stride_test_allocation_counter GTest::gtest_main
+  target_link_libraries(test_gaze_allocation PRIVATE stride_core stride_testing GTest::gtest_main
     stride_compile_options)
   target_compile_definitions(test_gaze_allocation PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_gaze_allocation stride_gaze stride_walking stride_wholebody)

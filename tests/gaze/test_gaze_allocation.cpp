@@ -16,7 +16,7 @@ TEST(GazeAllocation, NoHeapAllocationInUpdateWhileTurning) {
   c.setParameterText("gaze", "target", "-1.732 1.0 1.3");  // 150°: behind the left shoulder
   sc::RobotState s = c.initialState();
   const auto n = stride::testing::countUpdateAllocations(c, s, 1.8, 0.005);
-  ASSERT_FALSE(::testing::Test::HasFailure());
+  ASSERT_EQ(n.failure, "");
   // The loop did turn: the gaze error fell from 150° and the base yawed left.
   EXPECT_LT(c.signal("gaze.angle_error")[0], 2.0);
   EXPECT_GT(2.0 * std::atan2(s.q[5], s.q[6]), 0.2);  // yaw of a quaternion with x, y ≈ 0

@@ -14,7 +14,7 @@ gtest_discover_tests(test_model PROPERTIES LABELS dynamics)
 
 # Counts every malloc while the algorithms run: a program of its own because it replaces the allocator.
 add_executable(test_model_allocation test_allocation.cpp)
-target_link_libraries(test_model_allocation PRIVATE stride_model stride_test_allocation_counter GTest::gtest_main
+target_link_libraries(test_model_allocation PRIVATE stride_model stride_testing GTest::gtest_main
                       stride_compile_options)
 target_compile_definitions(test_model_allocation PRIVATE ${model_test_defs})
 gtest_discover_tests(test_model_allocation PROPERTIES LABELS dynamics)

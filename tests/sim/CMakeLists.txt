@@ -30,7 +30,7 @@ endif()
 
 # No heap allocation while stepping (interposes malloc, hence its own executable).
 add_executable(test_sim_ode_allocation test_ode_allocation.cpp)
-target_link_libraries(test_sim_ode_allocation PRIVATE stride_sim_ode stride_test_allocation_counter
+target_link_libraries(test_sim_ode_allocation PRIVATE stride_sim_ode stride_testing
                       stride_compile_options GTest::gtest_main)
 target_compile_definitions(test_sim_ode_allocation PRIVATE
   STRIDE_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

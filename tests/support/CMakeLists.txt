@@ -1,9 +1,5 @@
-# Test support (no tests of its own but the sanitizer canaries). stride_test_allocation_counter: a malloc-family interposer with a
-# scoped counter. Linking it into a test program replaces that program's allocator entry points, so link it
-# only into programs of their own that exist to count allocations.
-add_library(stride_test_allocation_counter STATIC allocation_counter.cpp)
-target_include_directories(stride_test_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(stride_test_allocation_counter PRIVATE stride_compile_options)
+# Test support (no tests of its own but the sanitizer canaries). The allocation counter is the SDK's
+# (framework/testing, stride::testing).
 
 # stride_test_hrp2: the HRP-2 model loaded once by the test and uniform random vectors, for the term tests.
 add_library(stride_test_hrp2 STATIC hrp2.cpp)

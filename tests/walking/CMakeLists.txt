@@ -20,7 +20,7 @@ gtest_discover_tests(test_walking_jstar TEST_PREFIX jstar. PROPERTIES LABELS con
 
 # Separate program: it links the malloc interposer to count allocations.
 add_executable(test_walking_allocation test_no_allocation.cpp)
-target_link_libraries(test_walking_allocation PRIVATE stride_walking_preview stride_test_allocation_counter
+target_link_libraries(test_walking_allocation PRIVATE stride_walking_preview stride_testing
   GTest::gtest_main stride_compile_options)
 gtest_discover_tests(test_walking_allocation PROPERTIES LABELS controller)
 
@@ -48,7 +48,7 @@ if(TARGET stride_walking AND TARGET stride_wholebody AND TARGET stride_core)
   # Closed loop on an ideal integrator (a few seconds of simulated time).
   stride_walking_hierarchy_test(test_walking_closed_loop test_walking_closed_loop.cpp stride::plugin_interfaces)
   # No heap allocation in Controller::update while walking (separate program: it interposes malloc).
-  stride_walking_hierarchy_test(test_walking_plugin_allocation test_plugin_allocation.cpp stride_test_allocation_counter
+  stride_walking_hierarchy_test(test_walking_plugin_allocation test_plugin_allocation.cpp stride_testing
     stride::plugin_interfaces)
   # stride-jstar's command line on configs/hrp2_walking.xml (it loads the collision plugin too).
   if(TARGET stride-jstar AND TARGET stride_collision)

@@ -29,7 +29,7 @@ std::unique_ptr<sc::Controller> expectNoAllocationWhileWalking(const std::string
   sc::RobotState s = c->initialState();
   s.v.head<2>() = base_velocity;
   const auto n = stride::testing::countUpdateAllocations(*c, s, duration, 0.005);
-  EXPECT_FALSE(::testing::Test::HasFailure());
+  EXPECT_EQ(n.failure, "");
   EXPECT_EQ(n.later, 0) << "heap allocations inside Controller::update after the first cycle (" << n.first_cycle
                         << " in the first)";
   return c;

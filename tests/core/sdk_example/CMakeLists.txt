@@ -16,3 +16,7 @@ configure_file(posture.xml.in ${CMAKE_BINARY_DIR}/posture.xml @ONLY)
 # A host that loads the hierarchy and checks the command.
 add_executable(check_posture check_posture.cpp)
 target_link_libraries(check_posture PRIVATE stride::framework)
+
+# Its allocation test: a program of its own, since stride::testing interposes malloc.
+add_executable(check_allocations check_allocations.cpp)
+target_link_libraries(check_allocations PRIVATE stride::framework stride::testing)

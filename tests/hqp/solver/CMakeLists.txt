@@ -20,7 +20,7 @@ gtest_discover_tests(test_hqp_solver PROPERTIES LABELS hqp)
 
 # Separate program: it links the malloc-family interposer of tests/support to count allocations made anywhere.
 add_executable(test_hqp_solver_allocation test_no_allocation.cpp)
-target_link_libraries(test_hqp_solver_allocation PRIVATE stride_hqp stride_test_allocation_counter GTest::gtest
+target_link_libraries(test_hqp_solver_allocation PRIVATE stride_hqp stride_testing GTest::gtest
   stride_compile_options)
 target_compile_definitions(test_hqp_solver_allocation PRIVATE STRIDE_LEXLS_TEST01="${STRIDE_LEXLS_TEST01}")
 add_test(NAME hqp.solver.NoAllocationInSolve COMMAND test_hqp_solver_allocation)

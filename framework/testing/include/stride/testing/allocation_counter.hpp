@@ -2,7 +2,7 @@
 /// \file
 /// Counts heap allocations of the whole test program while an AllocationCounter is alive.
 ///
-/// Linking stride_test_allocation_counter interposes malloc, calloc, realloc, memalign, aligned_alloc and
+/// Linking stride_testing interposes malloc, calloc, realloc, memalign, aligned_alloc and
 /// posix_memalign (forwarding to glibc's __libc_* functions), so every allocation is seen: ours, operator
 /// new (which calls malloc), Eigen's and those of third-party libraries (ODE, spdlog, ...). free is
 /// forwarded and not counted. The interposer lives in the same object file as this class, so using the
@@ -14,11 +14,11 @@ namespace stride::testing {
 ///
 /// Not nestable: at most one counter may be alive at a time (constructing a second one aborts the
 /// program with a message). To count several separate stretches, use one counter per stretch and add up.
-/// @code
+/// \code
 ///   stride::testing::AllocationCounter counter;
 ///   cycle();
 ///   EXPECT_EQ(counter.count(), 0);
-/// @endcode
+/// \endcode
 class AllocationCounter {
  public:
   /// Starts counting from zero.
