@@ -35,6 +35,18 @@ class HandPair : public ::testing::Test {
   }
   FramePair pair() const { return {frame(0), frame(1)}; }
 
+  /// A random state and the configurations ±kEps along v from it.
+  struct Probe {
+    Eigen::VectorXd q, v, plus, minus;
+  };
+  Probe randomProbe(std::mt19937& rng) const {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Probe p{stride::randomConfiguration(model_, rng), Eigen::VectorXd::NullaryExpr(model_.nv, [&] { return u(rng); }), {}, {}};
+    p.plus = stride::integrate(model_, p.q, p.v, kEps);
+    p.minus = stride::integrate(model_, p.q, p.v, -kEps);
+    return p;
+  }
+
   stride::Model model_;
   stride::Data data_;
   std::vector<stride::FrameIndex> frames_;
@@ -42,11 +54,8 @@ class HandPair : public ::testing::Test {
 
 TEST_F(HandPair, RelativePositionVelocityAndBiasMatchFiniteDifferences) {
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int k = 0; k < 10; ++k) {
-    const Eigen::VectorXd q = stride::randomConfiguration(model_, rng);
-    const Eigen::VectorXd v = Eigen::VectorXd::NullaryExpr(model_.nv, [&] { return u(rng); });
-    const Eigen::VectorXd qp = stride::integrate(model_, q, v, kEps), qm = stride::integrate(model_, q, v, -kEps);
+    const auto [q, v, qp, qm] = randomProbe(rng);
     at(qp, v);
     const Eigen::Vector3d dp = pair().position(), vp = pair().velocity(v);
     at(qm, v);
@@ -63,11 +72,8 @@ TEST_F(HandPair, RelativePositionVelocityAndBiasMatchFiniteDifferences) {
 
 TEST_F(HandPair, DistanceRateAndBiasMatchFiniteDifferences) {
   std::mt19937 rng(6);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int k = 0; k < 10; ++k) {
-    const Eigen::VectorXd q = stride::randomConfiguration(model_, rng);
-    const Eigen::VectorXd v = Eigen::VectorXd::NullaryExpr(model_.nv, [&] { return u(rng); });
-    const Eigen::VectorXd qp = stride::integrate(model_, q, v, kEps), qm = stride::integrate(model_, q, v, -kEps);
+    const auto [q, v, qp, qm] = randomProbe(rng);
     at(qp, v);
     const PointDistance plus = pointDistance(pair(), v);
     at(qm, v);
