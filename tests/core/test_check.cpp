@@ -91,7 +91,9 @@ TEST(StrideCheck, DescribeWithoutAFileLooksAtTheShippedPlugins) {
 TEST(StrideCheck, DescribeOfAMisspelledTypeSuggestsOne) {
   const Outcome r = run("--describe toy_tagret");
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(contains(r.out, "no loaded library provides the type 'toy_tagret'; did you mean 'toy_target'?")) << r.out;
+  EXPECT_TRUE(contains(r.out, "no loaded library provides the type 'toy_tagret' in the default plugin directories (a plugin "
+                              "of your own: give the hierarchy file that loads it, stride-check --describe toy_tagret "
+                              "FILE.xml); did you mean 'toy_target'?")) << r.out;
   EXPECT_TRUE(contains(r.out, "toy_box (stride_toy)")) << r.out;  // and lists what exists
 }
 

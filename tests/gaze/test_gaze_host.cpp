@@ -74,6 +74,23 @@ TEST(GazeHost, SignalsAreParsedAndLoggedAsColumns) {
   EXPECT_NEAR(logged, std::acos(data.frame_rotation[f].col(0).dot(d)), 1e-7);
 }
 
+// A term's residual is sized by the rows the term fills, which are known only after the first cycle: the
+// log has a column for each row it can fill (the gaze term: 2), and the rows are the residuals of the cycle.
+TEST(GazeHost, ATermsResidualIsLoggedWithAColumnPerRow) {
+  const auto sc = stride::sim::loadScenario(withOutputs("residual", "gaze.residual"));
+  const auto summary = stride::sim::runScenario(sc, options("residual", 0.02));
+  std::ifstream log(fs::path(summary.out_dir) / "log.csv");
+  std::string header, row;
+  std::getline(log, header);
+  std::getline(log, row);
+  EXPECT_TRUE(header.ends_with(",ms_sim,gaze.residual_0,gaze.residual_1")) << header.substr(header.size() - 80);
+  // The last two cells: the residual of each gaze row at the first cycle.
+  const std::size_t last = row.rfind(','), before = row.rfind(',', last - 1);
+  ASSERT_NE(before, std::string::npos) << row;
+  EXPECT_TRUE(std::isfinite(std::stod(row.substr(before + 1, last - before - 1)))) << row.substr(before);
+  EXPECT_TRUE(std::isfinite(std::stod(row.substr(last + 1)))) << row.substr(before);
+}
+
 TEST(GazeHost, BadOrMissingSignalsAreReported) {
   try {
     stride::sim::loadScenario(withOutputs("bad", "angle_error"));

@@ -560,7 +560,15 @@ TEST(WholebodyTermErrors, AreLocatedAndSayWhatIsExpected) {
                              oneTerm("    <component name=\"contacts\" type=\"contact_wrenches\" schedule=\"robot\"/>\n",
                                      "<term type=\"newton_euler\"/>"));
     EXPECT_EQ(e.kind(), core::ConfigErrorKind::WrongComponentType);
+    EXPECT_NE(std::string(e.what()).find("component 'robot' is of type 'robot_model'"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("SupportState"), std::string::npos) << e.what();
+  }
+  {
+    // schedule is optional (none by default): without it the supports must be given.
+    const auto e = loadError("no_supports.xml", oneTerm("    <component name=\"contacts\" type=\"contact_wrenches\"/>\n",
+                                                        "<term type=\"newton_euler\"/>"));
+    EXPECT_EQ(e.kind(), core::ConfigErrorKind::InvalidValue);
+    EXPECT_NE(std::string(e.what()).find("no_supports.xml"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("surfaces=\"both\""), std::string::npos) << e.what();
   }
   {

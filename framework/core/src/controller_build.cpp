@@ -326,6 +326,7 @@ void Controller::Impl::build() {
     for (std::size_t k = 0; k < specs.size(); ++k) {
       if (specs[k].type != ParamType::Component) continue;
       const std::string& target = std::get<std::string>(slot.params.at(static_cast<int>(k)));
+      if (target.empty() && specs[k].optional) continue;  // names none
       bool ok = false;
       std::string names;
       std::vector<std::string> list;
@@ -394,6 +395,7 @@ void Controller::Impl::build() {
     for (std::size_t k = 0; k < specs.size(); ++k) {
       if (specs[k].type != ParamType::Component) continue;
       const std::string& target = std::get<std::string>(pending[i]->params.at(static_cast<int>(k)));
+      if (target.empty() && specs[k].optional) continue;  // names none: no dependency
       auto it = by_name.find(target);
       if (it == by_name.end()) {
         std::string names;

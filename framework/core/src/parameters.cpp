@@ -203,6 +203,7 @@ std::string ParameterSpec::describe() const {
     for (std::size_t i = 0; i < choices.size(); ++i) d += (i ? "|" : " ") + choices[i];
   }
   if (type == ParamType::Component && !interface.empty()) d += " providing " + interface;
+  if (type == ParamType::Component && optional) d += ", or none";
   if (!unit.empty()) d += ", " + unit;
   if (live) d += ", live";
   d += ")";
@@ -237,7 +238,8 @@ ParamValue parseText(const ParameterSpec& spec, const std::string& text) {
       return text;
     case ParamType::Frame:
     case ParamType::Component:
-      if (text.empty()) throw std::invalid_argument(std::string("expected a ") + toString(spec.type) + " name");
+      if (text.empty() && !spec.optional)
+        throw std::invalid_argument(std::string("expected a ") + toString(spec.type) + " name");
       return text;
     case ParamType::Vector:
       return parseVector(text, "a vector");

@@ -111,6 +111,7 @@ std::string constraints(const ParameterSpec& s) {
     for (std::size_t i = 0; i < s.choices.size(); ++i) c += (i ? "|" : "") + s.choices[i];
   }
   if (s.type == ParamType::Component && !s.interface.empty()) c = "providing " + s.interface;
+  if (s.type == ParamType::Component && s.optional) c += ", or none";
   return c.empty() ? c : " (" + c + ")";
 }
 
@@ -142,7 +143,8 @@ void describe(const TypeInfo& t, const Library& lib) {
 }
 
 /// --list: every type; --describe TYPE: that type, or an error listing the types (with a hint).
-int describeOrList(const std::vector<std::shared_ptr<Library>>& libs, bool list, const std::string& type) {
+int describeOrList(const std::vector<std::shared_ptr<Library>>& libs, bool list, const std::string& type,
+                   bool from_file) {
   std::vector<std::string> available, names;
   for (const auto& lib : libs)
     for (const auto& t : lib->registry().types()) {
@@ -155,7 +157,10 @@ int describeOrList(const std::vector<std::shared_ptr<Library>>& libs, bool list,
       names.push_back(t.name);
     }
   if (list) return 0;
-  throw UnknownTypeError({}, "no loaded library provides the type '" + type + "'" + didYouMean(type, names), available);
+  // Without a file only the default plugin directories are searched; a plugin of the user's own is elsewhere.
+  const std::string where = from_file ? "" : " in the default plugin directories (a plugin of your own: give the hierarchy "
+                                             "file that loads it, stride-check --describe " + type + " FILE.xml)";
+  throw UnknownTypeError({}, "no loaded library provides the type '" + type + "'" + where + didYouMean(type, names), available);
 }
 
 /// --time: the first `cycles` cycles on the initial state, the time of each part, level and term.
@@ -310,7 +315,7 @@ int run(const std::vector<std::string>& args) {
       std::cout << hierarchySchematron(librariesFor(file, extra));
       return 0;
     }
-    if (want_describe || list) return describeOrList(librariesFor(file, extra), list, describe_type);
+    if (want_describe || list) return describeOrList(librariesFor(file, extra), list, describe_type, !file.empty());
     if (file.empty()) return usage();
     if (time) return timeCycles(file, extra, cycles, period);
     return check(file, json, extra);

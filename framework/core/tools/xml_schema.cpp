@@ -313,7 +313,9 @@ SimpleType simpleType(const ParameterSpec& spec) {
     case ParamType::Boolean: return {"bool", named("bool", restriction("xs:boolean", ""))};
     case ParamType::String: return {"string", named("string", restriction("xs:string", ""))};
     case ParamType::Frame: return {"frame", named("frame", restriction("name", ""))};
-    case ParamType::Component: return {"component", named("component", restriction("name", ""))};
+    case ParamType::Component:
+      if (spec.optional) return {"optional_component", named("optional_component", restriction("xs:token", ""))};
+      return {"component", named("component", restriction("name", ""))};
     case ParamType::Vector:
       return spec.size < 0 ? vectorType("vector", -1) : vectorType("vector_" + std::to_string(spec.size), spec.size);
     case ParamType::Vec3: return vectorType("vec3", 3);

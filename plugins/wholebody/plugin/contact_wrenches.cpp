@@ -18,9 +18,8 @@ using core::SetupContext;
 
 ContactWrenches::Parameters ContactWrenches::declare(ParameterSchema& s) {
   return {.robot = s.component<core::RobotModel>("robot").value("robot").doc("the robot the contact wrenches act on"),
-          .schedule = s.component<core::Component>("schedule").value("robot").doc(
-              "component giving the support state (stride::plugins::SupportState, e.g. the step schedule); the "
-              "default, the robot, means none: give surfaces"),
+          .schedule = s.optionalComponent<stride::plugins::SupportState>("schedule").doc(
+              "the component giving the support state (e.g. the step schedule); none: give surfaces"),
           .surfaces = s.string("surfaces").value("").live().doc(
               "without a schedule: fixed supports, 'both' (every surface of the robot description) or surface "
               "names, e.g. 'right_sole'"),
@@ -35,16 +34,14 @@ ContactWrenches::ContactWrenches(SetupContext& ctx, const Parameters& p)
       friction_(ctx.get(p.friction)),
       torsional_(ctx.get(p.torsional)),
       surfaces_param_(ctx.get(p.surfaces)) {
-  schedule_ = dynamic_cast<const stride::plugins::SupportState*>(&ctx.get(p.schedule));
-  const std::string& name = componentName(ctx, p.schedule);
+  schedule_ = ctx.get(p.schedule);
   if (schedule_ && !surfaces_param_->empty())
-    ctx.fail(p.surfaces, "give either schedule (the support state of '" + name + "') or surfaces (fixed supports), not both");
+    ctx.fail(p.surfaces, "give either schedule (the support state of '" + componentName(ctx, p.schedule) +
+                             "') or surfaces (fixed supports), not both");
   if (!schedule_) {
     if (surfaces_param_->empty())
-      throw core::ConfigError(core::ConfigErrorKind::WrongComponentType, ctx.where(),
-                              "schedule: the component '" + name +
-                                  "' gives no support state (stride::plugins::SupportState); name the step schedule "
-                                  "(schedule=\"schedule\") or give fixed supports (surfaces=\"both\")");
+      ctx.fail("give the support state (schedule=\"schedule\", the step schedule) or fixed supports "
+               "(surfaces=\"both\")");
     try {
       fixed_.load(robot_);
     } catch (const std::invalid_argument& e) {

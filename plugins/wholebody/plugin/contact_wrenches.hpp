@@ -61,7 +61,7 @@ class FixedSupport final : public core::Component, public FixedSupportSet {
 };
 
 /// Component `contact_wrenches`. The supports come from the component named by `schedule` (a SupportState, e.g.
-/// the walking family's step schedule) or, when `schedule` is left to the robot and `surfaces` is given, from
+/// the walking family's step schedule) or, when `schedule` names none and `surfaces` is given, from
 /// a fixed set of the robot description's surfaces (`surfaces="both"`: standing). Declares the block `wrench` (7 variables per support, supports in surface order:
 /// support k at columns 7k..7k+6 = [λ (4) cone-edge coefficients; μ (3) moment about the sole origin, sole axes]),
 /// sized 7 M each cycle, M = number of surfaces the schedule says are in support (≤ surfaceCount()).
@@ -72,8 +72,7 @@ class ContactWrenches final : public core::Component {
  public:
   struct Parameters {
     core::ComponentKey<core::RobotModel> robot;
-    /// Any component: a SupportState, or (the default, the robot) none.
-    core::ComponentKey<core::Component> schedule;
+    core::OptionalComponentKey<stride::plugins::SupportState> schedule;
     core::ParamKey<std::string> surfaces;
     core::ParamKey<double> friction, torsional;
   };

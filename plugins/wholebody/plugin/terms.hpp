@@ -14,8 +14,8 @@
 namespace stride::wholebody::plugin {
 
 /// The name of the component a Component-type parameter names (for messages).
-template <class C>
-const std::string& componentName(core::SetupContext& ctx, core::ComponentKey<C> key) {
+template <class Key>
+const std::string& componentName(core::SetupContext& ctx, Key key) {
   return *ctx.get(core::ParamKey<std::string>{key.index});
 }
 

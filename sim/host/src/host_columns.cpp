@@ -127,7 +127,9 @@ void declareSignals(ColumnRegistry& log, const ColumnSources& s) {
   for (const auto& name : s.sc.outputs.signals) {
     try {
       const core::NamedVector& signal = s.controller.namedVector(name);
-      core::addSignal(log, signal, ColumnRegistry::indexed(name, signal.size));
+      // One column per element the signal can hold: a term's residual has no rows before the first cycle and
+      // as many as the term fills afterwards (the columns it does not fill this cycle read NaN).
+      core::addSignal(log, signal, ColumnRegistry::indexed(name, static_cast<int>(signal.data.size())));
     } catch (const std::exception& e) {
       throw ScenarioError(s.sc.file + ": <outputs signals>: '" + name + "': " + e.what());
     }

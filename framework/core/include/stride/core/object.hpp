@@ -111,6 +111,13 @@ class SetupContext {
     if (C* t = dynamic_cast<C*>(&c)) return *t;
     throw wrongComponentType(key.index, c, typeid(C));
   }
+  /// The component an optional Component-type parameter names, as interface C; nullptr when it names none.
+  template <class C>
+  C* get(OptionalComponentKey<C> key) {
+    const auto* name = std::get_if<std::string>(paramValueAt(key.index));
+    if (name && name->empty()) return nullptr;
+    return &get(ComponentKey<C>{key.index});
+  }
 
   /// Declares a block of decision variables owned by this object (sizes may change per cycle up to max).
   /// Columns are laid out once per cycle, right after the components' update(): a component resizes its

@@ -81,6 +81,7 @@ struct ParameterSpec {
   std::vector<std::string> choices;  ///< Choice: the allowed words
   bool live = false;                 ///< the host may change it between cycles (Controller::setParameter)
   std::string interface;             ///< Component: the C++ interface it must provide (for docs and messages)
+  bool optional = false;             ///< Component: may name no component (the empty value, its default)
 
   bool required() const { return !default_value.has_value(); }
   /// One line for messages and `stride-check --describe`: `'kp' (real ≥ 0, 1/s^2, live): stiffness`.
@@ -103,6 +104,13 @@ struct ParamKey {
 /// Typed key of a Component-type parameter: `ctx.get(key)` is the component as interface C.
 template <class C>
 struct ComponentKey {
+  int index = -1;
+};
+
+/// Typed key of an optional Component-type parameter: `ctx.get(key)` is the component as interface C, or
+/// nullptr when the XML names none.
+template <class C>
+struct OptionalComponentKey {
   int index = -1;
 };
 
@@ -182,6 +190,19 @@ class ComponentDecl {
   ParamDecl d_;
 };
 
+/// Fluent declaration of an optional Component-type parameter providing interface C (default: none);
+/// converts to OptionalComponentKey<C>.
+template <class C>
+class OptionalComponentDecl {
+ public:
+  explicit OptionalComponentDecl(ParamDecl d) : d_(d) {}
+  OptionalComponentDecl& doc(std::string d) { return d_.doc(std::move(d)), *this; }
+  operator OptionalComponentKey<C>() const { return {d_.index()}; }
+
+ private:
+  ParamDecl d_;
+};
+
 /// The list of parameters of one plugin type, in declaration order.
 class ParameterSchema {
  public:
@@ -206,6 +227,16 @@ class ParameterSchema {
     ParamDecl d = add(std::move(name), ParamType::Component);
     d.spec().interface = interfaceName(typeid(C));
     return ComponentDecl<C>(d);
+  }
+  /// The same, but the XML may name no component (the default): `ctx.get(key)` is then nullptr. For a
+  /// collaborator the object can do without, e.g. a support state that only a walking hierarchy has.
+  template <class C>
+  OptionalComponentDecl<C> optionalComponent(std::string name) {
+    ParamDecl d = add(std::move(name), ParamType::Component);
+    d.spec().interface = interfaceName(typeid(C));
+    d.spec().optional = true;
+    d.defaultValue(ParamValue(std::string()));
+    return OptionalComponentDecl<C>(d);
   }
 
   /// Adds a parameter (throws std::logic_error if the name is already declared: a plugin bug).
