@@ -1,9 +1,10 @@
-# The framework is four rooms, each a library; stride::framework is all of them.
+# The framework is four rooms, each a library (stride::framework is all of them), and the Python package.
 #   model/     URDF loading, kinematic tree, rigid-body algorithms        (Eigen, urdfdom)
 #   hqp/       hierarchy data type, active-set HQP solver, LexLS I/O       (Eigen only)
 #   geometry/  primitive shapes, exact distances, text form of shapes     (Eigen only)
 #   core/      plugin API, loader, XML hierarchy, Controller               (model, hqp, tinyxml2, spdlog)
-foreach(room model hqp geometry core)
+#   python/    the `stride` Python package: Controller, Model, errors      (core, model, hqp; pybind11)
+foreach(room model hqp geometry core python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()

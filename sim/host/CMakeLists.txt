@@ -65,7 +65,8 @@ add_library(stride_sim_host SHARED
   src/obstacle_tracker.cpp
   src/host_trackers.cpp
   src/summary_json.cpp
-  src/host.cpp)
+  src/host.cpp
+  src/session.cpp)
 add_library(stride::sim_host ALIAS stride_sim_host)
 target_include_directories(stride_sim_host PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -36,6 +36,8 @@ RULES = {
     "plugins/*": (FRAMEWORK | {"plugins/interfaces"}, {"Eigen", "spdlog", "tinyxml2"}),
     "sim/ode": (set(), {"Eigen", "ODE", "urdfdom", "spdlog"}),
     "sim/host": (FRAMEWORK | {"sim/ode"}, {"Eigen", "tinyxml2", "spdlog"}),
+    "framework/python": ({"framework/model", "framework/hqp", "framework/core"}, {"Eigen", "pybind11"}),
+    "sim/python": (FRAMEWORK | {"framework/python", "sim/ode", "sim/host"}, {"Eigen", "pybind11", "spdlog"}),
 }
 
 # Third-party libraries by the include path's first component (or whole name).
@@ -46,6 +48,7 @@ LIBRARIES = {
     "tinyxml2.h": "tinyxml2",
     "spdlog": "spdlog", "fmt": "spdlog",
     "ode": "ODE",
+    "pybind11": "pybind11",
     "gtest": "GoogleTest", "gmock": "GoogleTest", "benchmark": "Google Benchmark", "mujoco": "MuJoCo",
 }
 # Angle includes of the C++ and C standard libraries and of the system: a bare name (<vector>, <unistd.h>,
@@ -173,7 +176,7 @@ def check_includes(root, files, index, errors):
 
 
 LINK_RE = re.compile(r"\b(target_link_libraries|add_dependencies|stride_add_plugin)\s*\(([^)]*)\)", re.S)
-TARGET_RE = re.compile(r"\b(?:add_library|add_executable|stride_add_plugin)\s*\(\s*([A-Za-z0-9_.+-]+)")
+TARGET_RE = re.compile(r"\b(?:add_library|add_executable|stride_add_plugin|pybind11_add_module)\s*\(\s*([A-Za-z0-9_.+-]+)")
 
 
 def cmake_without_comments(text):

@@ -594,6 +594,18 @@ const ParamValue& Controller::parameter(std::string_view object, std::string_vie
   return s->params.at(i);
 }
 
+const ParameterSchema& Controller::schema(std::string_view object) const {
+  Slot* s = impl_->findObject(object);
+  if (!s) unknownName("term or component", object, impl_->objectNames());
+  return s->params.schema();
+}
+
+const std::string& Controller::typeName(std::string_view object) const {
+  Slot* s = impl_->findObject(object);
+  if (!s) unknownName("term or component", object, impl_->objectNames());
+  return s->decl.type;
+}
+
 void Controller::setActive(std::string_view term, bool active) {
   Slot* s = impl_->findTerm(term);
   if (!s) unknownName("term", term, impl_->objectNames());
@@ -680,6 +692,12 @@ std::vector<VariableSummary> Controller::variables() const {
 std::vector<std::string> Controller::componentOrder() const {
   std::vector<std::string> out;
   for (const auto& c : impl_->components) out.push_back(c->decl.name);
+  return out;
+}
+
+std::vector<const NamedVector*> Controller::namedVectors() const {
+  std::vector<const NamedVector*> out;
+  for (const auto& s : impl_->signals) out.push_back(&s);
   return out;
 }
 

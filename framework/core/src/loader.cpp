@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <system_error>
 
 namespace fs = std::filesystem;
@@ -148,7 +149,10 @@ std::shared_ptr<Library> loadLibrary(const std::string& name, const std::vector<
 }
 
 std::shared_ptr<Library> builtinLibrary() {
+  // Shared by the controllers alive; controllers may be built on several threads at once.
+  static std::mutex mutex;
   static std::weak_ptr<Library> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
   if (auto lib = cache.lock()) return lib;
   auto lib = std::make_shared<Library>("builtin", "", nullptr, currentAbi());
   registerBuiltinTypes(lib->registry());

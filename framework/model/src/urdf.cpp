@@ -9,6 +9,8 @@
 
 #include <Eigen/Geometry>
 #include <console_bridge/console.h>
+
+#include <mutex>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -196,6 +198,9 @@ void checkJointGraph(const std::string& xml, const std::string& source) {
 
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
   checkJointGraph(xml, source);
+  // console_bridge's output handler is one per process: one parse at a time holds it.
+  static std::mutex parsing;
+  const std::lock_guard<std::mutex> lock(parsing);
   CaptureHandler capture;
   console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
   console_bridge::useOutputHandler(&capture);

@@ -96,19 +96,11 @@ void reportRun(const RunSummary& sum, double wall) {
                sum.fell ? sum.fall_reason : "no", sum.steps_taken, sum.out_dir);
 }
 
-double controlPeriod(const Scenario& sc, const RunOptions& opt) {
-  const double period = opt.control_period.value_or(sc.control_period), h = sc.sim_step;
-  if (std::abs(period / h - std::round(period / h)) > 1e-9 || period < h)
-    throw std::invalid_argument("control period " + std::to_string(period) + " s is not a whole multiple of the step " +
-                                std::to_string(h) + " s");
-  return period;
-}
-
 }  // namespace
 
 RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   const EngineKind engine_kind = opt.engine.value_or(sc.engine);
-  const double duration = opt.duration.value_or(sc.duration), period = controlPeriod(sc, opt);
+  const double duration = opt.duration.value_or(sc.duration), period = detail::controlPeriod(sc, opt);
   const fs::path out = opt.out_dir.empty() ? fs::path("out") / sc.name : fs::path(opt.out_dir);
   fs::create_directories(out);
   spdlog::info("scenario {} ({}): hierarchy {}, engine {}, {} s, control period {} ms", sc.name, sc.file, sc.hierarchy,

@@ -2,7 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 
 #ifndef STRIDE_SIM_PYTHON
 #define STRIDE_SIM_PYTHON ""
@@ -12,6 +14,14 @@
 #endif
 
 namespace stride::sim::detail {
+
+double controlPeriod(const Scenario& sc, const RunOptions& opt) {
+  const double period = opt.control_period.value_or(sc.control_period), h = sc.sim_step;
+  if (std::abs(period / h - std::round(period / h)) > 1e-9 || period < h)
+    throw std::invalid_argument("control period " + std::to_string(period) + " s is not a whole multiple of the step " +
+                                std::to_string(h) + " s");
+  return period;
+}
 
 HostFrames resolveFrames(const Scenario& sc, const Model& model) {
   auto frameOrFail = [&](const std::string& f, const char* what) {

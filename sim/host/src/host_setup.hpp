@@ -15,6 +15,10 @@
 
 namespace stride::sim::detail {
 
+/// The control period (the scenario's or the option's), checked to be a whole multiple of the simulation
+/// step; throws std::invalid_argument.
+double controlPeriod(const Scenario& sc, const RunOptions& opt);
+
 /// The frames of `<outputs>` (feet in the scenario's order, hand, torso), checked to exist.
 struct HostFrames {
   std::vector<FrameIndex> feet;

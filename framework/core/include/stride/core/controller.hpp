@@ -172,6 +172,12 @@ class Controller {
   void setParameterText(std::string_view object, std::string_view parameter, std::string_view text);
   /// Current value of a parameter.
   const ParamValue& parameter(std::string_view object, std::string_view parameter) const;
+  /// The declared parameters of a term or component (its type's schema, in declaration order: names, types,
+  /// ranges, units, whether live). Throws ConfigError UnknownName like parameter().
+  const ParameterSchema& schema(std::string_view object) const;
+  /// The type of a term or component, as written in the XML (e.g. "joint_pd"; "robot_model" for the robot).
+  /// Throws ConfigError UnknownName like parameter().
+  const std::string& typeName(std::string_view object) const;
   /// Activates or deactivates a term (an inactive term produces no rows; the hierarchy is not rebuilt).
   void setActive(std::string_view term, bool active);
   bool active(std::string_view term) const;
@@ -205,6 +211,9 @@ class Controller {
   std::vector<VariableSummary> variables() const;
   /// Names of every component in update order.
   std::vector<std::string> componentOrder() const;
+  /// Every signal and output every plugin declared (and every term's `residual`), in declaration order, at
+  /// stable addresses for the controller's life (e.g. to list what can be logged or read).
+  std::vector<const NamedVector*> namedVectors() const;
 
   struct Impl;
 

@@ -1,0 +1,36 @@
+# The `stride` Python package (label python; docs/python.md): pytest under Debian's /usr/bin/python3 on the
+# package assembled in <build>/python — the controller, the model against framework/model's own results (the
+# helper stride-test-python-model-values), the simulation host, and the examples of docs/python.md.
+if(NOT TARGET stride_python_core)
+  message(STATUS "tests/python: the Python package is not built; its tests are not registered")
+  return()
+endif()
+execute_process(COMMAND ${STRIDE_PYTHON_EXECUTABLE} -c "import pytest, numpy, pandas" RESULT_VARIABLE python_missing
+                OUTPUT_QUIET ERROR_QUIET)
+if(python_missing)
+  message(STATUS "tests/python: ${STRIDE_PYTHON_EXECUTABLE} lacks pytest, numpy or pandas (packages.debian); not registered")
+  return()
+endif()
+
+add_executable(stride-test-python-model-values model_values.cpp)
+target_link_libraries(stride-test-python-model-values PRIVATE stride_model stride_compile_options)
+
+function(stride_python_test name file)
+  add_test(NAME python_${name}
+           COMMAND ${STRIDE_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${file}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${STRIDE_PYTHON_PACKAGE_DIR};STRIDE_TEST_MODEL_VALUES=$<TARGET_FILE:stride-test-python-model-values>;STRIDE_CHECK=$<TARGET_FILE:stride-check>;MPLBACKEND=Agg")
+endfunction()
+
+stride_python_test(model test_model.py)
+stride_python_test(controller test_controller.py)
+if(TARGET stride_python_sim)
+  stride_python_test(sim test_sim.py)
+  stride_python_test(guide test_guide.py)
+endif()
+# The guide's example blocks are those files, verbatim (the same check as docs/authoring-plugins.md's).
+add_test(NAME python_guide_code_is_the_examples
+  COMMAND ${STRIDE_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/core/check_guide_code.py
+          ${PROJECT_SOURCE_DIR}/docs/python.md ${CMAKE_CURRENT_SOURCE_DIR}/examples)
+set_tests_properties(python_guide_code_is_the_examples PROPERTIES LABELS python)

@@ -1,0 +1,83 @@
+"""stride.sim: whole runs (summary and log), the stepped Sim on both engines, pushes, errors, and two
+simulations in parallel threads (the GIL is released while they run)."""
+import threading
+
+import numpy as np
+import pytest
+
+import stride
+import stride.sim
+from conftest import CONFIGS
+
+STAND = str(CONFIGS / "scenarios" / "stand.xml")
+
+
+def test_run_returns_the_summary_and_the_log(tmp_path):
+    run = stride.sim.run(STAND, engine="ideal", overrides={"duration": 0.2, "posture.kp": 12.0}, out_dir=tmp_path)
+    assert run.summary["fell"] is False and run.summary["cycles"] == 40
+    log = run.log
+    assert len(log) == 40 and "t" in log.columns
+    np.testing.assert_allclose(log["t"].to_numpy(), 0.005 * np.arange(40), atol=1e-9)
+    assert set(run.columns.columns) >= {"column", "unit"}
+
+
+def test_run_errors(tmp_path):
+    with pytest.raises(stride.ConfigError, match="posture"):
+        stride.sim.run(STAND, engine="ideal", overrides={"duration": 0.01, "posture.kq": 1}, out_dir=tmp_path)
+    with pytest.raises(ValueError, match="object.parameter"):
+        stride.sim.run(STAND, overrides={"length": 1})
+    broken = tmp_path / "broken.xml"
+    broken.write_text((CONFIGS / "scenarios" / "stand.xml").read_text().replace('duration="3"', 'duration="soon"')
+                      .replace('hierarchy="../', f'hierarchy="{CONFIGS}/'))
+    with pytest.raises(stride.sim.ScenarioError, match=f"{broken}:[0-9]+:") as info:
+        stride.sim.run(broken, out_dir=tmp_path)
+    assert isinstance(info.value, stride.Error)
+
+
+@pytest.mark.parametrize("engine", ["ideal", "ode"])
+def test_stepping_stands_and_a_push_moves_the_robot(engine):
+    sim = stride.sim.Sim(STAND, engine=engine)
+    assert sim.engine == engine and sim.time == 0 and sim.cycles == 0
+    q0 = sim.q.copy()
+    for _ in range(20):
+        result = sim.step()
+    assert result["status"] == "Solved" and sim.cycles == 20
+    assert sim.time == pytest.approx(20 * sim.control_period)
+    assert np.abs(sim.q[:3] - q0[:3]).max() < 1e-3  # standing still
+    assert all(sim.feet_in_contact) or engine == "ideal"
+    assert sim.tau.shape == (len(q0) - 7,)
+    sim.apply_push("torso", [10.0, 0.0, 0.0], duration=0.05)
+    sim.step(20)
+    assert sim.v[0] > 0.01  # the push moved the base forward
+    assert sim.push_reports[0]["done"]
+    sim.reset()
+    assert sim.time == 0 and np.allclose(sim.q, q0)
+
+
+def test_stepping_errors():
+    sim = stride.sim.Sim(STAND, engine="ideal")
+    with pytest.raises(ValueError, match="not a frame"):
+        sim.apply_push("tosro", [1, 0, 0])
+    sim.step(2)
+    with pytest.raises(ValueError, match="in the past"):
+        sim.apply_push("torso", [1, 0, 0], at=0.0)
+    with pytest.raises(ValueError, match="duration"):
+        stride.sim.Sim(STAND, overrides={"duration": 1})
+    with pytest.raises(stride.ConfigError):
+        sim.set_parameter("posture.kp", -3)
+
+
+def test_two_simulations_in_threads(tmp_path):
+    outputs = {}
+
+    def work(name):
+        outputs[name] = stride.sim.run(STAND, engine="ode", overrides={"duration": 0.3}, out_dir=tmp_path / name)
+
+    threads = [threading.Thread(target=work, args=(n,)) for n in ("a", "b")]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    a, b = outputs["a"].log, outputs["b"].log
+    assert len(a) == len(b) == 60
+    np.testing.assert_allclose(a["com_x"], b["com_x"], atol=1e-12)  # the same deterministic run
