@@ -1,14 +1,12 @@
 # The `stride` Python package (label python; docs/python.md): pytest under Debian's /usr/bin/python3 on the
 # package assembled in <build>/python — the controller, the model against framework/model's own results (the
 # helper stride-test-python-model-values), the simulation host, and the examples of docs/python.md.
-if(NOT TARGET stride_python_core)
-  message(STATUS "tests/python: the Python package is not built; its tests are not registered")
-  return()
+if(TARGET stride_python_core)
+  stride_python_lacks(python_missing ${STRIDE_PYTHON_EXECUTABLE} pytest numpy pandas)
 endif()
-execute_process(COMMAND ${STRIDE_PYTHON_EXECUTABLE} -c "import pytest, numpy, pandas" RESULT_VARIABLE python_missing
-                OUTPUT_QUIET ERROR_QUIET)
-if(python_missing)
-  message(STATUS "tests/python: ${STRIDE_PYTHON_EXECUTABLE} lacks pytest, numpy or pandas (packages.debian); not registered")
+if(NOT TARGET stride_python_core OR python_missing)
+  message(STATUS "tests/python: needs the Python package (framework/python) and pytest, numpy and pandas for "
+                 "${STRIDE_PYTHON_EXECUTABLE} (packages.debian); not registered")
   return()
 endif()
 

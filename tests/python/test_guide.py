@@ -15,6 +15,7 @@ def run_example(name, *args):
     out = subprocess.run([sys.executable, str(EXAMPLES / name), *map(str, args)], cwd=ROOT, capture_output=True,
                          text=True, env=dict(os.environ), timeout=240)
     assert out.returncode == 0, out.stderr
+    assert "Warning" not in out.stderr and "No artists" not in out.stderr, out.stderr
     return out.stdout
 
 

@@ -16,13 +16,14 @@ def test_run_returns_the_summary_and_the_log(tmp_path):
     run = stride.sim.run(STAND, engine="ideal", overrides={"duration": 0.2, "posture.kp": 12.0}, out_dir=tmp_path)
     assert run.summary["fell"] is False and run.summary["cycles"] == 40
     log = run.log
-    assert len(log) == 40 and "t" in log.columns
-    np.testing.assert_allclose(log["t"].to_numpy(), 0.005 * np.arange(40), atol=1e-9)
+    assert len(log) == 40 and "time" in log.columns
+    np.testing.assert_allclose(log["time"].to_numpy(), 0.005 * np.arange(40), atol=1e-9)
     assert set(run.columns.columns) >= {"column", "unit"}
 
 
 def test_run_errors(tmp_path):
-    with pytest.raises(stride.ConfigError, match="posture"):
+    # a change at t = 0 that the hierarchy refuses: located like stride-sim --set
+    with pytest.raises(stride.sim.ScenarioError, match="posture.kq=1: unknown parameter"):
         stride.sim.run(STAND, engine="ideal", overrides={"duration": 0.01, "posture.kq": 1}, out_dir=tmp_path)
     with pytest.raises(ValueError, match="object.parameter"):
         stride.sim.run(STAND, overrides={"length": 1})
@@ -47,9 +48,13 @@ def test_stepping_stands_and_a_push_moves_the_robot(engine):
     assert all(sim.feet_in_contact) or engine == "ideal"
     assert sim.tau.shape == (len(q0) - 7,)
     sim.apply_push("torso", [10.0, 0.0, 0.0], duration=0.05)
-    sim.step(20)
-    assert sim.v[0] > 0.01  # the push moved the base forward
-    assert sim.push_reports[0]["done"]
+    forward = 0.0
+    for _ in range(20):
+        sim.step()
+        forward = max(forward, sim.v[0])
+    assert forward > 0.05  # the push moved the base forward (then the controller brings it back)
+    report = sim.push_reports[0]
+    assert report["done"] and report["delivered"][0] == pytest.approx(10.0, rel=0.05)
     sim.reset()
     assert sim.time == 0 and np.allclose(sim.q, q0)
 

@@ -6,14 +6,12 @@ if(NOT EXISTS ${sweep_python})
   message(STATUS "tests/sweep: no /usr/bin/python3; the sweep tests are not registered")
   return()
 endif()
-execute_process(COMMAND ${sweep_python} -c "import tqdm, matplotlib" RESULT_VARIABLE sweep_python_missing
-                OUTPUT_QUIET ERROR_QUIET)
+stride_python_lacks(sweep_python_missing ${sweep_python} tqdm matplotlib)
 if(sweep_python_missing)
   message(STATUS "tests/sweep: /usr/bin/python3 lacks tqdm or matplotlib (packages.debian); not registered")
   return()
 endif()
-execute_process(COMMAND ${sweep_python} -c "import distributed" RESULT_VARIABLE sweep_no_dask
-                OUTPUT_QUIET ERROR_QUIET)
+stride_python_lacks(sweep_no_dask ${sweep_python} distributed)
 
 set(sweep_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${sweep_work})

@@ -4,34 +4,55 @@
 
 #include <stride/core/errors.hpp>
 
+#include <vector>
+
 namespace stride::python {
 
 namespace {
 
-/// The Python classes, created once in bindErrors (pybind11's exception objects live for the process).
-struct ErrorClasses {
-  PyObject* error = nullptr;
-  PyObject* config = nullptr;
-  PyObject* plugin = nullptr;
-  PyObject* library_not_found = nullptr;
-  PyObject* library_load = nullptr;
-  PyObject* not_a_plugin = nullptr;
-  PyObject* abi_mismatch = nullptr;
-  PyObject* unknown_type = nullptr;
-  PyObject* construction = nullptr;
+/// One Python class for one C++ error class.
+struct ErrorClass {
+  const char* name;
+  int base;  ///< index of the base class in the table, -1: RuntimeError
+  const char* doc;
+  bool (*is)(const core::Error&);
+  PyObject* cls = nullptr;  ///< created once in bindErrors, kept for the process
 };
-ErrorClasses classes;
 
-PyObject* newClass(py::module_& m, const char* name, PyObject* base, const char* doc) {
-  const std::string qualified = std::string("stride.") + name;
-  PyObject* cls = PyErr_NewExceptionWithDoc(qualified.c_str(), doc, base, nullptr);
-  if (!cls) throw py::error_already_set();
-  m.add_object(name, py::handle(cls));
-  return cls;
+template <class T>
+bool is(const core::Error& e) {
+  return dynamic_cast<const T*>(&e) != nullptr;
 }
 
-/// Raises `cls` with the C++ message and the parts of its location as attributes.
-void raise(PyObject* cls, const core::Error& e) {
+/// Bases before the classes derived from them.
+std::vector<ErrorClass> table = {
+    {"Error", -1,
+     "Base of every Stride error. str(e) is the full message 'file:line: element path: detail';\n"
+     "the attributes file, line (0 = unknown), path (element path) and detail hold its parts.",
+     &is<core::Error>},
+    {"ConfigError", 0,
+     "An error in a configuration file or in a value given through the API; kind names the\n"
+     "cause (e.g. 'unknown parameter', 'wrong type', 'unknown frame').",
+     &is<core::ConfigError>},
+    {"PluginError", 0, "Finding, loading or using a plugin library failed.", &is<core::PluginError>},
+    {"LibraryNotFoundError", 2, "No file for a plugin library was found (the message lists the paths tried).",
+     &is<core::LibraryNotFoundError>},
+    {"LibraryLoadError", 2, "dlopen() refused a plugin library (the loader's text in the message).",
+     &is<core::LibraryLoadError>},
+    {"NotAPluginError", 2, "The library loaded but has no Stride entry point.", &is<core::NotAPluginError>},
+    {"AbiMismatchError", 2, "The library was built against an incompatible framework ABI.", &is<core::AbiMismatchError>},
+    {"UnknownTypeError", 2, "A term or component type that no loaded library provides.", &is<core::UnknownTypeError>},
+    {"ConstructionError", 2, "A plugin's constructor threw (its message is included).", &is<core::ConstructionError>},
+};
+
+/// Raises the most derived class of `e` with the C++ message and the parts of its location as attributes.
+void raise(const core::Error& e) {
+  PyObject* cls = table.front().cls;
+  for (auto it = table.rbegin(); it != table.rend(); ++it)
+    if (it->is(e)) {
+      cls = it->cls;
+      break;
+    }
   py::object exc = py::reinterpret_steal<py::object>(PyObject_CallFunction(cls, "s", e.what()));
   if (!exc) throw py::error_already_set();
   exc.attr("file") = e.where().file;
@@ -45,43 +66,19 @@ void raise(PyObject* cls, const core::Error& e) {
 }  // namespace
 
 void bindErrors(py::module_& m) {
-  classes.error = newClass(m, "Error", PyExc_RuntimeError,
-                           "Base of every Stride error. str(e) is the full message 'file:line: element path: detail';\n"
-                           "the attributes file, line (0 = unknown), path (element path) and detail hold its parts.");
-  classes.config = newClass(m, "ConfigError", classes.error,
-                            "An error in a configuration file or in a value given through the API; kind names the\n"
-                            "cause (e.g. 'unknown parameter', 'wrong type', 'unknown frame').");
-  classes.plugin = newClass(m, "PluginError", classes.error, "Finding, loading or using a plugin library failed.");
-  classes.library_not_found =
-      newClass(m, "LibraryNotFoundError", classes.plugin, "No file for a plugin library was found (the message lists the paths tried).");
-  classes.library_load = newClass(m, "LibraryLoadError", classes.plugin, "dlopen() refused a plugin library (the loader's text in the message).");
-  classes.not_a_plugin = newClass(m, "NotAPluginError", classes.plugin, "The library loaded but has no Stride entry point.");
-  classes.abi_mismatch = newClass(m, "AbiMismatchError", classes.plugin, "The library was built against an incompatible framework ABI.");
-  classes.unknown_type = newClass(m, "UnknownTypeError", classes.plugin, "A term or component type that no loaded library provides.");
-  classes.construction = newClass(m, "ConstructionError", classes.plugin, "A plugin's constructor threw (its message is included).");
-
-  // Most derived first. Registered globally: stride._sim's functions throw the same C++ errors.
+  for (ErrorClass& c : table) {
+    const std::string qualified = std::string("stride.") + c.name;
+    PyObject* base = c.base < 0 ? PyExc_RuntimeError : table[static_cast<std::size_t>(c.base)].cls;
+    c.cls = PyErr_NewExceptionWithDoc(qualified.c_str(), c.doc, base, nullptr);
+    if (!c.cls) throw py::error_already_set();
+    m.add_object(c.name, py::handle(c.cls));
+  }
+  // Registered globally: stride._sim's functions throw the same C++ errors.
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const core::ConfigError& e) {
-      raise(classes.config, e);
-    } catch (const core::LibraryNotFoundError& e) {
-      raise(classes.library_not_found, e);
-    } catch (const core::LibraryLoadError& e) {
-      raise(classes.library_load, e);
-    } catch (const core::NotAPluginError& e) {
-      raise(classes.not_a_plugin, e);
-    } catch (const core::AbiMismatchError& e) {
-      raise(classes.abi_mismatch, e);
-    } catch (const core::UnknownTypeError& e) {
-      raise(classes.unknown_type, e);
-    } catch (const core::ConstructionError& e) {
-      raise(classes.construction, e);
-    } catch (const core::PluginError& e) {
-      raise(classes.plugin, e);
     } catch (const core::Error& e) {
-      raise(classes.error, e);
+      raise(e);
     }
   });
 }

@@ -55,6 +55,19 @@ auto compute(PyModel& m, F&& f) {
   return f(m.model, m.data);
 }
 
+/// A method (q, v, frame) → 6-vector: forwardKinematics(q, v), the frame's placement, then `f`.
+auto frameMotion(Vector6 (*f)(const Model&, const Data&, FrameIndex)) {
+  return [f](PyModel& s, const Vec& q, const Vec& v, const std::string& frame) {
+    s.qv(q, v);
+    const FrameIndex i = s.frame(frame);
+    return compute(s, [&](const Model& model, Data& data) {
+      forwardKinematics(model, data, q, v);
+      updateFramePlacement(model, data, i);
+      return Eigen::VectorXd(f(model, data, i));
+    });
+  };
+}
+
 }  // namespace
 
 void bindModel(py::module_& m) {
@@ -155,24 +168,10 @@ Every method computes from the arguments it is given and returns new arrays.)doc
           return Eigen::MatrixXd(data.frame_jacobian[static_cast<std::size_t>(f)]);
         });
       }, py::arg("q"), py::arg("frame"), "6 x nv Jacobian of the frame, rows [linear; angular], world-aligned at its origin")
-      .def("frame_velocity", [](PyModel& s, const Vec& q, const Vec& v, const std::string& frame) {
-        s.qv(q, v);
-        const FrameIndex f = s.frame(frame);
-        return compute(s, [&](const Model& model, Data& data) {
-          forwardKinematics(model, data, q, v);
-          updateFramePlacement(model, data, f);
-          return Eigen::VectorXd(frameVelocity(model, data, f));
-        });
-      }, py::arg("q"), py::arg("v"), py::arg("frame"), "[linear velocity of the origin; angular velocity] (6) = J v")
-      .def("frame_acceleration_bias", [](PyModel& s, const Vec& q, const Vec& v, const std::string& frame) {
-        s.qv(q, v);
-        const FrameIndex f = s.frame(frame);
-        return compute(s, [&](const Model& model, Data& data) {
-          forwardKinematics(model, data, q, v);
-          updateFramePlacement(model, data, f);
-          return Eigen::VectorXd(frameAccelerationBias(model, data, f));
-        });
-      }, py::arg("q"), py::arg("v"), py::arg("frame"), "J̇ q̇ of the frame (6): its classical acceleration at q̈ = 0")
+      .def("frame_velocity", frameMotion(&frameVelocity), py::arg("q"), py::arg("v"), py::arg("frame"),
+           "[linear velocity of the origin; angular velocity] (6) = J v")
+      .def("frame_acceleration_bias", frameMotion(&frameAccelerationBias), py::arg("q"), py::arg("v"), py::arg("frame"),
+           "J̇ q̇ of the frame (6): its classical acceleration at q̈ = 0")
       .def("com", [](PyModel& s, const Vec& q) {
         s.q(q);
         return compute(s, [&](const Model& model, Data& data) { return Eigen::Vector3d(centerOfMass(model, data, q)); });

@@ -8,15 +8,20 @@
 
 namespace stride::sim {
 
+void applyParameterChange(core::Controller& c, const std::string& object, const std::string& parameter,
+                          const std::string& value) {
+  if (parameter == "active") {
+    c.setActive(object, value == "true" || value == "1");
+  } else if (parameter == "weight") {
+    c.setWeight(object, std::stod(value));
+  } else {
+    c.setParameterText(object, parameter, value);
+  }
+}
+
 void applyTimelineEntry(core::Controller& c, const Scenario& sc, const TimelineEntry& e) {
   try {
-    if (e.parameter == "active") {
-      c.setActive(e.object, e.value == "true" || e.value == "1");
-    } else if (e.parameter == "weight") {
-      c.setWeight(e.object, std::stod(e.value));
-    } else {
-      c.setParameterText(e.object, e.parameter, e.value);
-    }
+    applyParameterChange(c, e.object, e.parameter, e.value);
   } catch (const std::exception& ex) {
     if (e.line == 0)
       throw ScenarioError("command line: --set " + e.object + "." + e.parameter + "=" + e.value + ": " + ex.what());

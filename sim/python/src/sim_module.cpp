@@ -138,7 +138,7 @@ PYBIND11_MODULE(_sim, m) {
       .def("set_parameter", [](PySession& s, const std::string& name, const std::string& value) {
         std::lock_guard<std::mutex> lock(s.mutex);
         const TimelineEntry e = parseSetOption(name + "=" + value);
-        applyTimelineEntry(s.session.controller(), s.session.scenario(), e);
+        applyParameterChange(s.session.controller(), e.object, e.parameter, e.value);
       })
       .def_property_readonly("time", [](PySession& s) { return s.session.time(); })
       .def_property_readonly("cycles", [](PySession& s) { return s.session.cycles(); })

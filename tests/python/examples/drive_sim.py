@@ -20,7 +20,7 @@ while sim.time < 1.0 - 1e-9:
         print(f"t = {result['time']:.3f} s: {result['status']} ({result['message']})")
     com, com_velocity = model.com(sim.q), model.com_jacobian(sim.q) @ sim.v
     capture_point = com[:2] + com_velocity[:2] / omega
-    if pushed_at is None and sim.time >= 0.2:
+    if pushed_at is None and sim.time >= 0.2 - 1e-9:
         sim.apply_push("torso", [5.0, 0.0, 0.0], duration=0.1)  # from now on
         pushed_at = sim.time
     if pushed_at is not None:

@@ -19,12 +19,12 @@ run = stride.sim.run("configs/scenarios/stand.xml", engine="ode", pushes=[push],
 log = run.log  # a pandas DataFrame, one row per control cycle; run.columns says what each column is
 
 fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(7, 5))
-top.plot(log["t"], 1000 * (log["com_x"] - log["com_x"].iloc[0]), label="CoM x")
+top.plot(log["time"], 1000 * (log["com_x"] - log["com_x"].iloc[0]), label="CoM x")
 top.axvspan(push.time, push.time + push.duration, color="0.9", label="push")
 top.set_ylabel("mm")
 top.legend()
-for column in [c for c in log.columns if c.startswith("tau_") and "knee" in c]:
-    bottom.plot(log["t"], log[column], label=column)
+for column in ["tau_RLEG_JOINT3", "tau_LLEG_JOINT3"]:  # the knees of HRP-2
+    bottom.plot(log["time"], log[column], label=column)
 bottom.set_xlabel("t [s]")
 bottom.set_ylabel("N m")
 bottom.legend()
