@@ -47,13 +47,15 @@ def test_stepping_stands_and_a_push_moves_the_robot(engine):
     assert np.abs(sim.q[:3] - q0[:3]).max() < 1e-3  # standing still
     assert all(sim.feet_in_contact) or engine == "ideal"
     assert sim.tau.shape == (len(q0) - 7,)
+    pushed_at = sim.time
     sim.apply_push("torso", [10.0, 0.0, 0.0], duration=0.05)
+    model = stride.Model(str(CONFIGS.parent / "robots" / "hrp2" / "hrp2.robot.xml"))
     forward = 0.0
     for _ in range(20):
         sim.step()
-        forward = max(forward, sim.v[0])
-    assert forward > 0.05  # the push moved the base forward (then the controller brings it back)
-    report = sim.push_reports[0]
+        forward = max(forward, (model.com_jacobian(sim.q) @ sim.v)[0])
+    assert forward > 0.05  # the push moved the centre of mass forward (10 N s on 58 kg: up to 0.17 m/s)
+    (report,) = [r for r in sim.push_reports if r["push"].time == pytest.approx(pushed_at)]
     assert report["done"] and report["delivered"][0] == pytest.approx(10.0, rel=0.05)
     sim.reset()
     assert sim.time == 0 and np.allclose(sim.q, q0)

@@ -29,7 +29,7 @@ std::vector<ErrorClass> table = {
     {"Error", -1,
      "Base of every Stride error. str(e) is the full message 'file:line: element path: detail';\n"
      "the attributes file, line (0 = unknown), path (element path) and detail hold its parts.",
-     &is<core::Error>},
+     [](const core::Error&) { return true; }},
     {"ConfigError", 0,
      "An error in a configuration file or in a value given through the API; kind names the\n"
      "cause (e.g. 'unknown parameter', 'wrong type', 'unknown frame').",
