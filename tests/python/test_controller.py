@@ -68,6 +68,10 @@ def test_set_live_parameters_and_refusals():
     assert c.parameter("posture", "kp") == 20.0
     c.set_parameter("torso", "kp", "30")  # the XML text form
     assert c.parameter("torso", "kp") == 30.0
+    c.set_parameter("posture", "kd", np.int64(7))  # NumPy scalars too
+    assert c.parameter("posture", "kd") == 7.0
+    c.set_parameter("posture", "reference", np.zeros(c.nv - 6))
+    np.testing.assert_array_equal(c.parameter("posture", "reference"), np.zeros(c.nv - 6))
     with pytest.raises(stride.ConfigError, match="live"):
         c.set_parameter("torso", "frame", "chest")
     with pytest.raises(stride.ConfigError):

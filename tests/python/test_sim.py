@@ -88,3 +88,17 @@ def test_two_simulations_in_threads(tmp_path):
     a, b = outputs["a"].log, outputs["b"].log
     assert len(a) == len(b) == 60
     np.testing.assert_allclose(a["com_x"], b["com_x"], atol=1e-12)  # the same deterministic run
+
+
+def test_two_stepped_simulations_in_threads_match_one_alone():
+    alone = stride.sim.Sim(STAND, engine="ode")
+    alone.step(40)
+    sims = [stride.sim.Sim(STAND, engine="ode") for _ in range(2)]
+    threads = [threading.Thread(target=s.step, args=(40,)) for s in sims]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for s in sims:
+        assert s.cycles == 40
+        np.testing.assert_array_equal(s.q, alone.q)

@@ -61,6 +61,9 @@ core::ParamValue fromPython(const core::ParameterSpec& spec, const py::handle& v
   if (py::isinstance<py::int_>(value)) return value.cast<int>();
   if (py::isinstance<py::float_>(value)) return value.cast<double>();
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  const py::module_ numpy = py::module_::import("numpy");  // NumPy scalars, e.g. from np.linspace
+  if (py::isinstance(value, numpy.attr("integer"))) return value.cast<int>();
+  if (py::isinstance(value, numpy.attr("floating"))) return value.cast<double>();
   try {
     return value.cast<Eigen::VectorXd>();
   } catch (const py::cast_error&) {

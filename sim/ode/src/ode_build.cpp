@@ -82,6 +82,7 @@ OdeWorld::Impl::~Impl() {
   if (plane) dGeomDestroy(plane);
   if (contact_group) dJointGroupDestroy(contact_group);
   if (world) dWorldDestroy(world);  // also destroys the bodies and joints
+  if (threading) dThreadingFreeImplementation(threading);
 }
 
 void OdeWorld::Impl::build() {
@@ -93,6 +94,11 @@ void OdeWorld::Impl::build() {
   if (!(s.friction >= 0.0)) throw std::invalid_argument(src + ": OdeSettings.friction must be >= 0");
 
   world = dWorldCreate();
+  // Its own threading implementation: ODE's default is one object for every world, and two worlds stepped on
+  // two threads at once corrupt it (ODE aborts inside dWorldStep).
+  threading = dThreadingAllocateSelfThreadedImplementation();
+  if (!threading) throw std::runtime_error(src + ": ODE could not allocate a threading implementation");
+  dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading), threading);
   dWorldSetGravity(world, s.gravity.x(), s.gravity.y(), s.gravity.z());
   dWorldSetERP(world, s.erp);
   dWorldSetCFM(world, s.cfm);

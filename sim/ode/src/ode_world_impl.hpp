@@ -56,6 +56,9 @@ struct OdeWorld::Impl {
   detail::RobotTree tree;
   OdeSettings settings;
   dWorldID world = nullptr;
+  /// The stepper's threading implementation of this world alone (ODE's default one is shared by every world
+  /// and breaks when two worlds step on two threads at once).
+  dThreadingImplementationID threading = nullptr;
   dJointGroupID contact_group = nullptr;
   dGeomID plane = nullptr;
   std::vector<detail::BodySlot> bodies;
