@@ -13,7 +13,7 @@ STAND = str(CONFIGS / "scenarios" / "stand.xml")
 
 
 def test_run_returns_the_summary_and_the_log(tmp_path):
-    run = stride.sim.run(STAND, engine="ideal", overrides={"duration": 0.2, "posture.kp": 12.0}, out_dir=tmp_path)
+    run = stride.sim.run(STAND, engine="ideal", overrides={"duration": 0.2, "posture.kp": np.int64(12)}, out_dir=tmp_path)
     assert run.summary["fell"] is False and run.summary["cycles"] == 40
     log = run.log
     assert len(log) == 40 and "time" in log.columns

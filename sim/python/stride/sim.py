@@ -18,10 +18,10 @@ The GIL is released while a simulation runs: threads can run simulations in para
 """
 
 import json
+import numbers
 import os
 
-from stride import _sim
-from stride._core import Error  # noqa: F401  (ScenarioError derives from it)
+from stride import _sim  # imports stride._core: ScenarioError derives from stride.Error
 
 ScenarioError = _sim.ScenarioError
 Push = _sim.Push
@@ -37,8 +37,10 @@ def _text(value):
     """A Python value in the text form of a hierarchy file's parameter (numbers, bools, vectors)."""
     if isinstance(value, bool):
         return "true" if value else "false"
-    if isinstance(value, (int, float)):
-        return repr(float(value)) if isinstance(value, float) else str(value)
+    if isinstance(value, numbers.Integral):  # NumPy's integers too
+        return str(int(value))
+    if isinstance(value, numbers.Real):
+        return repr(float(value))
     if isinstance(value, str):
         return value
     try:
