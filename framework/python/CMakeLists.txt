@@ -6,6 +6,12 @@ if(NOT EXISTS ${STRIDE_PYTHON_EXECUTABLE})
   message(STATUS "framework/python: no ${STRIDE_PYTHON_EXECUTABLE}; the Python package is not built")
   return()
 endif()
+# A sanitized or fuzzing build would give the interpreter a module it cannot load (the sanitizer's runtime must
+# be the first library of the process): the Python package belongs to the normal build.
+if(STRIDE_SANITIZE OR STRIDE_FUZZ)
+  message(STATUS "framework/python: not built in a sanitizer or fuzzing build (./stride build builds it)")
+  return()
+endif()
 set(PYTHON_EXECUTABLE ${STRIDE_PYTHON_EXECUTABLE})
 find_package(pybind11 CONFIG QUIET)
 if(NOT pybind11_FOUND OR NOT TARGET stride_core OR NOT TARGET stride_model)
