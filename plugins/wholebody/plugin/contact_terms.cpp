@@ -14,12 +14,6 @@
 namespace stride::wholebody::plugin {
 namespace {
 
-using core::ComponentKey;
-using core::CycleInput;
-using core::ParameterSchema;
-using core::ParamKey;
-using core::SetupContext;
-
 /// The parameter every contact term declares: `contacts`, the contact_wrenches component (default "contacts").
 ComponentKey<ContactWrenches> declareContacts(ParameterSchema& s) {
   return s.component<ContactWrenches>("contacts").value("contacts").doc(

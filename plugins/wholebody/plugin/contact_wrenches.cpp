@@ -11,9 +11,6 @@
 
 namespace stride::wholebody::plugin {
 
-using core::ParameterSchema;
-using core::SetupContext;
-
 // ---- contact_wrenches ---------------------------------------------------------------------------------------
 
 ContactWrenches::Parameters ContactWrenches::declare(ParameterSchema& s) {

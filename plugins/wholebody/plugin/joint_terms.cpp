@@ -15,13 +15,6 @@
 namespace stride::wholebody::plugin {
 namespace {
 
-using core::ComponentKey;
-using core::CycleInput;
-using core::ParameterSchema;
-using core::ParamKey;
-using core::RobotModel;
-using core::SetupContext;
-
 /// Eq. 9: bounds on q̈' keeping q' + T q̇' + T²/2 q̈' within the position limits, clipped to ±a_max.
 class JointAccelerationLimits final : public core::RobotTerm {
  public:

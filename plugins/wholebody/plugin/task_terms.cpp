@@ -16,13 +16,6 @@
 namespace stride::wholebody::plugin {
 namespace {
 
-using core::ComponentKey;
-using core::CycleInput;
-using core::ParameterSchema;
-using core::ParamKey;
-using core::RobotModel;
-using core::SetupContext;
-
 /// Eq. 15: J_com^{xy} q̈ + J̇_com^{xy} q̇ = c̈₀, 2 equality rows on q̈ and the preview's CoM acceleration block.
 class ComCoupling final : public core::RobotTerm {
  public:

@@ -13,6 +13,14 @@
 
 namespace stride::wholebody::plugin {
 
+// The core's plugin vocabulary, named once for the family's term and component files.
+using core::ComponentKey;
+using core::CycleInput;
+using core::ParameterSchema;
+using core::ParamKey;
+using core::RobotModel;
+using core::SetupContext;
+
 /// The name of the component a Component-type parameter names (for messages).
 template <class Key>
 const std::string& componentName(core::SetupContext& ctx, Key key) {
