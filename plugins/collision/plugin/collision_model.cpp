@@ -23,12 +23,8 @@ CollisionModel::CollisionModel(core::SetupContext& ctx, const Parameters& p)
       shapes_text_(ctx.get(p.shapes)),
       obstacles_text_(ctx.get(p.obstacles)),
       max_obstacles_(ctx.get(p.max_obstacles)) {
-  std::vector<geometry::NamedShape> parsed;
-  try {
-    parsed = geometry::parseShapes(*shapes_text_, true);
-  } catch (const std::invalid_argument& e) {
-    ctx.fail(p.shapes, e.what());
-  }
+  const std::vector<geometry::NamedShape> parsed =
+      ctx.locatedAt(p.shapes, [&] { return geometry::parseShapes(*shapes_text_, true); });
   if (parsed.empty()) ctx.fail(p.shapes, "lists no shape");
   const auto& model = robot_.model();
   for (const geometry::NamedShape& n : parsed) {
@@ -46,11 +42,7 @@ CollisionModel::CollisionModel(core::SetupContext& ctx, const Parameters& p)
     shapes_.push_back(std::move(r));
   }
   obstacles_.reserve(static_cast<std::size_t>(*max_obstacles_));
-  try {
-    setObstacles(*obstacles_text_);
-  } catch (const std::invalid_argument& e) {
-    ctx.fail(p.obstacles, e.what());
-  }
+  ctx.locatedAt(p.obstacles, [&] { setObstacles(*obstacles_text_); });
 }
 
 void CollisionModel::setObstacles(const std::string& text) {

@@ -102,7 +102,7 @@ class ContactWrenchLimits final : public core::Term {
   }
   ContactWrenchLimits(SetupContext& ctx, const Parameters& p)
       : contacts_(ctx.get(p.contacts)), margin_(ctx.get(p.cop_margin)) {
-    locatedAt(ctx, p.cop_margin, [&] { checkMargin(); });
+    ctx.locatedAt(p.cop_margin, [&] { checkMargin(); });
     ctx.declareRows(kContactWrenchRows * contacts_.surfaceCount());
     scratch_.resize(static_cast<std::size_t>(kContactWrenchRows * contacts_.surfaceCount()));
   }

@@ -44,7 +44,7 @@ ContactWrenches::ContactWrenches(SetupContext& ctx, const Parameters& p)
     } catch (const std::invalid_argument& e) {
       ctx.fail(e.what());
     }
-    locatedAt(ctx, p.surfaces, [&] { fixed_.select(*surfaces_param_); });
+    ctx.locatedAt(p.surfaces, [&] { fixed_.select(*surfaces_param_); });
     schedule_ = &fixed_;
   }
   const int S = schedule_->surfaceCount();
@@ -158,7 +158,7 @@ FixedSupport::FixedSupport(SetupContext& ctx, const Parameters& p) : selection_(
   } catch (const std::invalid_argument& e) {
     ctx.fail(e.what());
   }
-  locatedAt(ctx, p.surfaces, [&] { select(*selection_); });
+  ctx.locatedAt(p.surfaces, [&] { select(*selection_); });
 }
 
 void FixedSupport::onParameterChanged(std::string_view name) {

@@ -106,11 +106,11 @@ class JointPD final : public core::RobotTerm {
         joint_selection_(ctx.get(p.joints)),
         posture_(ctx.get(p.posture)),
         reference_(ctx.get(p.reference)) {
-    joints_ = locatedAt(ctx, p.joints, [&] { return selectJoints(); });
-    kp_values_ = locatedAt(ctx, p.kp_groups, [&] { return groupGains(*kp_, *kp_groups_); });
-    kd_values_ = locatedAt(ctx, p.kd_groups, [&] { return groupGains(*kd_, *kd_groups_); });
-    if (reference_->size() != 0) q_ref_ = locatedAt(ctx, p.reference, [&] { return referencePosture(); });
-    else q_ref_ = locatedAt(ctx, p.posture, [&] { return referencePosture(); });
+    joints_ = ctx.locatedAt(p.joints, [&] { return selectJoints(); });
+    kp_values_ = ctx.locatedAt(p.kp_groups, [&] { return groupGains(*kp_, *kp_groups_); });
+    kd_values_ = ctx.locatedAt(p.kd_groups, [&] { return groupGains(*kd_, *kd_groups_); });
+    if (reference_->size() != 0) q_ref_ = ctx.locatedAt(p.reference, [&] { return referencePosture(); });
+    else q_ref_ = ctx.locatedAt(p.posture, [&] { return referencePosture(); });
     ctx.declareRows(model().nj);
   }
   /// Recomputes the selection, gains and reference (allocates: between cycles); a rejected value changes nothing.

@@ -73,7 +73,7 @@ class ComHeight final : public core::RobotTerm {
   ComHeight(SetupContext& ctx, const Parameters& p)
       : RobotTerm(ctx, p.robot), height_(ctx.get(p.height)), kp_(ctx.get(p.kp)), kd_(ctx.get(p.kd)) {
     description_height_ = robot().description().com_height;
-    locatedAt(ctx, p.height, [&] { checkHeight(); });
+    ctx.locatedAt(p.height, [&] { checkHeight(); });
     ctx.declareRows(1);
   }
   void onParameterChanged(std::string_view) override { checkHeight(); }
@@ -131,7 +131,7 @@ class FramePosition final : public core::RobotTerm {
         max_velocity_(ctx.get(p.max_velocity)),
         max_acceleration_(ctx.get(p.max_acceleration)),
         frame_(useFrame(ctx, p.frame)) {
-    locatedAt(ctx, p.max_velocity, [&] { checkSaturation(); });
+    ctx.locatedAt(p.max_velocity, [&] { checkSaturation(); });
     error_ = ctx.declareSignal("error", 3, "m");
     ctx.declareRows(3);
   }
@@ -192,7 +192,7 @@ class FrameOrientation final : public core::RobotTerm {
         kp_(ctx.get(p.kp)),
         kd_(ctx.get(p.kd)),
         frame_(useFrame(ctx, p.frame)) {
-    locatedAt(ctx, rpy_->size() != 0 ? p.rpy : p.quaternion, [&] { setTarget(); });
+    ctx.locatedAt(rpy_->size() != 0 ? p.rpy : p.quaternion, [&] { setTarget(); });
     error_ = ctx.declareSignal("error", 3, "rad");
     ctx.declareRows(3);
   }

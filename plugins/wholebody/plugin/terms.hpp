@@ -27,17 +27,6 @@ const std::string& componentName(core::SetupContext& ctx, Key key) {
   return *ctx.get(core::ParamKey<std::string>{key.index});
 }
 
-/// Runs `check` at construction; a std::invalid_argument it throws (a value that does not fit the robot or
-/// another parameter) becomes a ConfigError located at the parameter `key`.
-template <class Key, class Check>
-decltype(auto) locatedAt(core::SetupContext& ctx, const Key& key, Check&& check) {
-  try {
-    return check();
-  } catch (const std::invalid_argument& e) {
-    ctx.fail(key, e.what());
-  }
-}
-
 /// newton_euler, friction_cone, contact_wrench_limits, contact_maintenance, wrench_regularization,
 /// joint_torque_limits.
 void registerContactTerms(core::PluginRegistry& registry);

@@ -143,6 +143,17 @@ class SetupContext {
   [[noreturn]] void fail(const K& key, const std::string& message) const {
     throw errorAt(key.index, message);
   }
+  /// Runs `check` (a parser or a check of a value against the robot or another parameter) and turns the
+  /// std::invalid_argument it throws into fail(key, what): the error names the parameter's file:line. Returns
+  /// what `check` returns. \code joints_ = ctx.locatedAt(p.joints, [&] { return selectJoints(); }); \endcode
+  template <class K, class Check>
+  decltype(auto) locatedAt(const K& key, Check&& check) const {
+    try {
+      return check();
+    } catch (const std::invalid_argument& e) {
+      fail(key, e.what());
+    }
+  }
 
  protected:
   virtual const ParamValue* paramValueAt(int index) = 0;
