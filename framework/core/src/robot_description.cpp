@@ -6,6 +6,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -210,11 +211,11 @@ void readDefaults(const Reader& r, const XMLElement* defaults, RobotDescription&
 /// A frame of the model named by an entry at `line`, else the error with the closest frame names.
 void requireFrame(const RobotDescription& d, const stride::Model& model, int line, const std::string& element,
                   const std::string& frame, bool must_be_link) {
-  std::vector<std::string> names;
+  const auto named = [&](const stride::Frame& f) { return f.name == frame && (!must_be_link || f.is_body); };
+  if (std::any_of(model.frames.begin(), model.frames.end(), named)) return;
+  std::vector<std::string> names;  // for the message only
   for (const auto& f : model.frames)
     if (!must_be_link || f.is_body) names.push_back(f.name);
-  for (const auto& n : names)
-    if (n == frame) return;
   throw std::invalid_argument(d.where(line, element) + ": the URDF" + (d.urdf.empty() ? "" : " '" + d.urdf + "'") + " has no " +
                               (must_be_link ? "moving link" : "frame") + " '" + frame + "'" + didYouMean(frame, names));
 }
