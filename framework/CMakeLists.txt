@@ -1,11 +1,12 @@
-# The framework is five rooms, each a library (stride::framework is the first four), and the Python package.
+# The framework is six rooms, each a library (stride::framework holds model, hqp, geometry, core and log), and the Python package.
 #   model/     URDF loading, kinematic tree, rigid-body algorithms        (Eigen, urdfdom)
 #   hqp/       hierarchy data type, active-set HQP solver, LexLS I/O       (Eigen only)
 #   geometry/  primitive shapes, exact distances, text form of shapes     (Eigen only)
 #   core/      plugin API, loader, XML hierarchy, Controller               (model, hqp, tinyxml2, spdlog)
+#   log/       the per-cycle log file: writer, reader, stride-log           (core, zstd)
 #   testing/   allocation counter and the closed-loop allocation host      (core, model)
 #   python/    the `stride` Python package: Controller, Model, errors      (core, model, hqp; pybind11)
-foreach(room model hqp geometry core testing python)
+foreach(room model hqp geometry core log testing python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt)
     add_subdirectory(${room})
   endif()
@@ -13,7 +14,7 @@ endforeach()
 
 add_library(stride_framework INTERFACE)
 add_library(stride::framework ALIAS stride_framework)
-foreach(lib stride_model stride_hqp stride_geometry stride_core)
+foreach(lib stride_model stride_hqp stride_geometry stride_core stride_log)
   if(TARGET ${lib})
     target_link_libraries(stride_framework INTERFACE ${lib})
   endif()

@@ -14,7 +14,7 @@ if(STRIDE_SANITIZE OR STRIDE_FUZZ)
 endif()
 set(PYTHON_EXECUTABLE ${STRIDE_PYTHON_EXECUTABLE})
 find_package(pybind11 CONFIG QUIET)
-if(NOT pybind11_FOUND OR NOT TARGET stride_core OR NOT TARGET stride_model)
+if(NOT pybind11_FOUND OR NOT TARGET stride_core OR NOT TARGET stride_model OR NOT TARGET stride_log)
   message(STATUS "framework/python: needs pybind11 (Debian pybind11-dev), framework/core and framework/model; "
                  "the Python package is not built")
   return()
@@ -28,11 +28,12 @@ add_library(stride_python_arrays INTERFACE)
 target_include_directories(stride_python_arrays INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(stride_python_arrays INTERFACE pybind11::headers Eigen3::Eigen)
 
-pybind11_add_module(stride_python_core MODULE NO_EXTRAS src/module.cpp src/errors.cpp src/controller.cpp src/model.cpp)
-target_link_libraries(stride_python_core PRIVATE stride_core stride_model stride_python_arrays stride_compile_options)
+pybind11_add_module(stride_python_core MODULE NO_EXTRAS src/module.cpp src/errors.cpp src/controller.cpp src/model.cpp src/log.cpp)
+target_link_libraries(stride_python_core PRIVATE stride_core stride_model stride_log stride_python_arrays stride_compile_options)
 set_target_properties(stride_python_core PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${STRIDE_PYTHON_PACKAGE_DIR}/stride
   # the framework libraries in <build>/lib
   BUILD_RPATH ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
 configure_file(stride/__init__.py ${STRIDE_PYTHON_PACKAGE_DIR}/stride/__init__.py COPYONLY)
+configure_file(stride/log.py ${STRIDE_PYTHON_PACKAGE_DIR}/stride/log.py COPYONLY)

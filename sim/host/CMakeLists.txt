@@ -55,6 +55,7 @@ add_library(stride_sim_host SHARED
   src/host_setup.cpp
   src/measure.cpp
   src/host_columns.cpp
+  src/run_log.cpp
   src/support_tracker.cpp
   src/footstep_plan.cpp
   src/recovery_tracker.cpp
@@ -73,10 +74,17 @@ target_include_directories(stride_sim_host PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(stride_sim_host
   PUBLIC stride_core stride_model stride_sim_ode Eigen3::Eigen
-  PRIVATE stride_geometry stride_compile_options tinyxml2::tinyxml2 spdlog::spdlog)
+  PRIVATE stride_log stride_geometry stride_compile_options tinyxml2::tinyxml2 spdlog::spdlog)
+# The figures read log.stlog with the package's stride.log: only a build with the Python package draws them.
+if(STRIDE_PYTHON_PACKAGE_DIR)
+  set(_stride_sim_plot_script ${CMAKE_CURRENT_SOURCE_DIR}/plots/plot_run.py)
+else()
+  set(_stride_sim_plot_script "")
+endif()
 target_compile_definitions(stride_sim_host PRIVATE
   STRIDE_SIM_PYTHON="${STRIDE_SIM_PYTHON}"
-  STRIDE_SIM_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plots/plot_run.py")
+  STRIDE_SIM_PLOT_SCRIPT="${_stride_sim_plot_script}"
+  STRIDE_SIM_PYTHON_PACKAGE_DIR="${STRIDE_PYTHON_PACKAGE_DIR}")
 install(TARGETS stride_sim_host EXPORT strideTargets)
 install(DIRECTORY include/stride DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 

@@ -23,7 +23,7 @@ import re
 import sys
 import tempfile
 
-FRAMEWORK = {"framework/model", "framework/hqp", "framework/geometry", "framework/core"}
+FRAMEWORK = {"framework/model", "framework/hqp", "framework/geometry", "framework/core", "framework/log"}
 
 # room -> (Stride rooms it may use besides itself, third-party libraries it may use). `plugins/*` is every
 # family but plugins/interfaces. Kept equal to the "may use" column of docs/architecture.md.
@@ -32,12 +32,13 @@ RULES = {
     "framework/hqp": (set(), {"Eigen"}),
     "framework/geometry": (set(), {"Eigen"}),
     "framework/core": ({"framework/model", "framework/hqp"}, {"Eigen", "tinyxml2", "spdlog"}),
+    "framework/log": ({"framework/core", "framework/model", "framework/hqp"}, {"Eigen", "zstd", "spdlog"}),
     "framework/testing": ({"framework/core", "framework/model", "framework/hqp"}, {"Eigen"}),
     "plugins/interfaces": (set(), set()),
     "plugins/*": (FRAMEWORK | {"plugins/interfaces"}, {"Eigen", "spdlog", "tinyxml2"}),
     "sim/ode": (set(), {"Eigen", "ODE", "urdfdom", "spdlog"}),
     "sim/host": (FRAMEWORK | {"sim/ode"}, {"Eigen", "tinyxml2", "spdlog"}),
-    "framework/python": ({"framework/model", "framework/hqp", "framework/core"}, {"Eigen", "pybind11"}),
+    "framework/python": ({"framework/model", "framework/hqp", "framework/core", "framework/log"}, {"Eigen", "pybind11"}),
     "sim/python": (FRAMEWORK | {"framework/python", "sim/ode", "sim/host"}, {"Eigen", "pybind11", "spdlog"}),
 }
 
@@ -49,6 +50,7 @@ LIBRARIES = {
     "tinyxml2.h": "tinyxml2",
     "spdlog": "spdlog", "fmt": "spdlog",
     "ode": "ODE",
+    "zstd.h": "zstd",
     "pybind11": "pybind11",
     "gtest": "GoogleTest", "gmock": "GoogleTest", "benchmark": "Google Benchmark", "mujoco": "MuJoCo",
 }

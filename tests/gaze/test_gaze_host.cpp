@@ -42,6 +42,7 @@ stride::sim::RunOptions options(const std::string& dir, double duration) {
   o.duration = duration;
   o.out_dir = (fs::temp_directory_path() / ("stride_gaze_host_" + dir)).string();
   o.plots = false;
+  o.csv_log = true;  // the tests read the CSV export
   return o;
 }
 

@@ -25,6 +25,8 @@ stride_python_test(model test_model.py)
 stride_python_test(controller test_controller.py)
 if(TARGET stride_python_sim)
   stride_python_test(sim test_sim.py)
+  stride_python_test(log test_log.py)
+  set_property(TEST python_log APPEND PROPERTY ENVIRONMENT "STRIDE_SIM=$<TARGET_FILE:stride-sim>")
   stride_python_test(guide test_guide.py)
 endif()
 # The guide's example blocks are those files, verbatim (the same check as docs/authoring-plugins.md's).

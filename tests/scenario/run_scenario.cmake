@@ -1,7 +1,7 @@
 # Runs one scenario through stride-sim and checks its summary.json (used by stride_scenario_test()).
-#   -DSTRIDE_SIM=<exe> -DSCENARIO=<xml> -DOUT=<dir> [-DENGINE=ode|ideal] [-DDURATION=s] [-DPERIOD=s]
+#   -DSTRIDE_SIM=<exe> [-DSTRIDE_LOG=<exe>] (for LOG_COMPLETE) -DSCENARIO=<xml> -DOUT=<dir> [-DENGINE=ode|ideal] [-DDURATION=s] [-DPERIOD=s]
 #   [-DHIERARCHY=<xml>] (instead of the scenario's own hierarchy file) [-DEXTRA="option;value;..."]
-#   [-DEXIT=<code>] (expected exit status, default 0) [-DLOG_COMPLETE=ON] (log.csv has one row per cycle)
+#   [-DEXIT=<code>] (expected exit status, default 0) [-DLOG_COMPLETE=ON] (log.stlog has one row per cycle)
 #   -DCHECKS="key<op>value;..."   keys are summary.json paths (a.b for nested objects), op one of
 #                                 == != < <= > >= (numbers), = (text, e.g. fell=false) or ~ (the text
 #                                 contains the value)
@@ -30,15 +30,17 @@ if(NOT rc EQUAL EXIT)
 endif()
 file(READ ${OUT}/summary.json summary)
 if(LOG_COMPLETE)
-  # Nothing logged is lost: a row for every cycle run (a stopped run included), after the header.
+  # Nothing logged is lost: a row for every cycle run (a stopped run included), every chunk complete.
   string(JSON cycles GET "${summary}" cycles)
-  file(STRINGS ${OUT}/log.csv rows)
-  list(LENGTH rows n)
-  math(EXPR n "${n} - 1")
-  if(NOT n EQUAL cycles)
-    message(FATAL_ERROR "${OUT}/log.csv has ${n} rows for ${cycles} cycles")
+  execute_process(COMMAND ${STRIDE_LOG} info ${OUT}/log.stlog OUTPUT_VARIABLE info RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 OR NOT info MATCHES " ([0-9]+) rows in [0-9]+ chunks")
+    message(FATAL_ERROR "stride-log info ${OUT}/log.stlog failed (${rc}): ${info}")
   endif()
-  message(STATUS "ok: log.csv has a row for each of the ${cycles} cycles")
+  set(n ${CMAKE_MATCH_1})
+  if(NOT n EQUAL cycles OR info MATCHES "incomplete chunk")
+    message(FATAL_ERROR "${OUT}/log.stlog has ${n} complete rows for ${cycles} cycles: ${info}")
+  endif()
+  message(STATUS "ok: log.stlog has a row for each of the ${cycles} cycles")
 endif()
 set(failed "")
 foreach(check IN LISTS CHECKS)

@@ -1,10 +1,13 @@
 // The host loop end to end on the stand scenario (toy standing hierarchy): the ODE engine with the torque
 // held over 5 ms does not fall, summary.json has its fields with sane values, and runs are deterministic.
+#include <stride/log/reader.hpp>
 #include <stride/sim/host.hpp>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -49,23 +52,30 @@ RunOptions options(const std::string& dir, EngineKind engine, double duration) {
   return o;
 }
 
-/// log.csv without the wall-clock columns (ms_*), which are the only ones allowed to differ between runs.
-std::vector<std::string> deterministicColumns(const fs::path& log) {
-  std::ifstream in(log);
-  std::vector<std::string> out;
-  std::vector<bool> keep;
-  for (std::string line; std::getline(in, line);) {
-    std::stringstream cells(line);
-    std::string cell, row;
-    std::size_t i = 0;
-    const bool header = keep.empty();
-    for (; std::getline(cells, cell, ','); ++i) {
-      if (header) keep.push_back(cell.rfind("ms_", 0) != 0);
-      if (i < keep.size() && keep[i]) row += cell + ",";
-    }
-    out.push_back(row);
+/// The log's columns but the wall-clock ones (ms_*), which are the only ones allowed to differ between runs,
+/// bit for bit (a NaN equals a NaN of the same bits), with their names.
+std::vector<std::pair<std::string, std::vector<std::uint64_t>>> deterministicColumns(const fs::path& path) {
+  const stride::log::LogFile log = stride::log::readLog(path);
+  std::vector<std::pair<std::string, std::vector<std::uint64_t>>> out;
+  for (const auto& c : log.schema.columns) {
+    if (c.wall_clock) continue;
+    std::vector<std::uint64_t> bits;
+    for (double x : log.column(c.name)) bits.push_back(std::bit_cast<std::uint64_t>(x));
+    out.emplace_back(c.name, std::move(bits));
   }
   return out;
+}
+
+/// Expects the two runs' logs to hold the same columns and rows, bit for bit, but the wall-clock ones.
+void expectSameLog(const fs::path& a, const fs::path& b, std::size_t rows, const std::string& what) {
+  const auto la = deterministicColumns(a), lb = deterministicColumns(b);
+  ASSERT_EQ(la.size(), lb.size()) << what;
+  ASSERT_GT(la.size(), 50u) << what;
+  for (std::size_t c = 0; c < la.size(); ++c) {
+    ASSERT_EQ(la[c].first, lb[c].first) << what;
+    ASSERT_EQ(la[c].second.size(), rows) << what << ": " << la[c].first;
+    ASSERT_EQ(la[c].second, lb[c].second) << what << ": column " << la[c].first;
+  }
 }
 
 TEST(Host, OdeStandsWithTheTorqueHeldOverFiveMilliseconds) {
@@ -121,11 +131,12 @@ TEST(Host, SummaryHasEveryFieldWithSaneValues) {
   ASSERT_LT(s.slowest_cycle, 440);
   EXPECT_NEAR(s.slowest_cycle_time, 0.005 * static_cast<double>(s.slowest_cycle), 1e-9);
   EXPECT_NE(js.find("\"slowest_cycle\": {\"index\": " + std::to_string(s.slowest_cycle) + ","), std::string::npos) << js;
-  // log.csv: one header plus one row per cycle.
-  std::ifstream log(fs::path(s.out_dir) / "log.csv");
-  long lines = 0;
-  for (std::string line; std::getline(log, line);) ++lines;
-  EXPECT_EQ(lines, 441);
+  // log.stlog: one row per cycle, every chunk complete.
+  const stride::log::LogFile log = stride::log::readLog(fs::path(s.out_dir) / "log.stlog");
+  EXPECT_EQ(log.rows.rows, 440u);
+  EXPECT_EQ(log.trailing_bytes, 0u);
+  EXPECT_EQ(log.schema.meta("scenario"), sc.name);
+  EXPECT_EQ(log.schema.meta("engine"), "ideal");
 }
 
 TEST(Host, SameRunTwiceGivesTheSameLog) {
@@ -134,11 +145,8 @@ TEST(Host, SameRunTwiceGivesTheSameLog) {
     const double duration = e == EngineKind::Ode ? 0.3 : 0.6;
     const auto a = runScenario(sc, options(std::string("det_a_") + toString(e), e, duration));
     const auto b = runScenario(sc, options(std::string("det_b_") + toString(e), e, duration));
-    const auto la = deterministicColumns(fs::path(a.out_dir) / "log.csv");
-    const auto lb = deterministicColumns(fs::path(b.out_dir) / "log.csv");
-    ASSERT_EQ(la.size(), lb.size());
-    ASSERT_GT(la.size(), 50u);
-    for (std::size_t i = 0; i < la.size(); ++i) ASSERT_EQ(la[i], lb[i]) << toString(e) << " row " << i;
+    expectSameLog(fs::path(a.out_dir) / "log.stlog", fs::path(b.out_dir) / "log.stlog",
+                  static_cast<std::size_t>(std::lround(duration / 0.005)), toString(e));
   }
 }
 
@@ -151,11 +159,7 @@ TEST(Host, WalkingRunTwiceGivesTheSameLog) {
   const auto a = runScenario(sc, options("walk_det_a", EngineKind::Ideal, 1.5));
   const auto b = runScenario(sc, options("walk_det_b", EngineKind::Ideal, 1.5));
   EXPECT_GE(a.steps_taken, 1);
-  const auto la = deterministicColumns(fs::path(a.out_dir) / "log.csv");
-  const auto lb = deterministicColumns(fs::path(b.out_dir) / "log.csv");
-  ASSERT_EQ(la.size(), lb.size());
-  ASSERT_EQ(la.size(), 301u);  // header + 300 cycles
-  for (std::size_t i = 0; i < la.size(); ++i) ASSERT_EQ(la[i], lb[i]) << "row " << i;
+  expectSameLog(fs::path(a.out_dir) / "log.stlog", fs::path(b.out_dir) / "log.stlog", 300, "walk_in_place");
 }
 
 /// A CSV file as a header and rows of numbers (non-numeric cells read as NaN).
@@ -199,10 +203,21 @@ std::vector<double> jsonArrayAfter(const std::string& json, const std::string& k
   return out;
 }
 
-/// Recomputes the first push's landing shift and both drifts from log.csv and footsteps_plan.csv, the
+/// The run's log.stlog in the same shape: the columns' names and the rows.
+Csv readRunLog(const fs::path& p) {
+  const stride::log::LogFile log = stride::log::readLog(p);
+  Csv c;
+  for (const auto& column : log.schema.columns) c.header.push_back(column.name);
+  c.rows.assign(log.rows.rows, std::vector<double>(c.header.size()));
+  for (std::size_t r = 0; r < log.rows.rows; ++r)
+    for (std::size_t k = 0; k < c.header.size(); ++k) c.rows[r][k] = log.rows.value(r, k);
+  return c;
+}
+
+/// Recomputes the first push's landing shift and both drifts from log.stlog and footsteps_plan.csv, the
 /// definitions of docs/sim.md written out again here, and compares them with summary.json.
 void expectMeasuresMatchTheLogs(const RunSummary& s, const Scenario& sc, const std::string& expected_foot) {
-  const Csv log = readCsv(fs::path(s.out_dir) / "log.csv", true);
+  const Csv log = readRunLog(fs::path(s.out_dir) / "log.stlog");
   const Csv plan = readCsv(fs::path(s.out_dir) / "footsteps_plan.csv", false);
   const std::string summary = readFile(fs::path(s.out_dir) / "summary.json");
   const double t_push = sc.pushes.at(0).time, T = 0.005;
@@ -341,18 +356,11 @@ TEST(Host, LogsControllerVectorsNamedInOutputs) {
   // plan_cop_x/y; the footsteps vector goes to footsteps_plan.csv whenever it changes.
   Scenario sc = scenarioWith("vectors", "", "  <outputs planned_cop=\"dynamics.tau\" footsteps=\"dynamics.wrenches\"/>\n");
   const RunSummary s = runScenario(sc, options("vectors", EngineKind::Ode, 0.02));
-  std::ifstream log(fs::path(s.out_dir) / "log.csv");
-  std::string header, row;
-  std::getline(log, header);
-  std::getline(log, row);
-  auto column = [&](const std::string& name) {
-    std::stringstream h(header), r(row);
-    for (std::string hc, rc; std::getline(h, hc, ',') && std::getline(r, rc, ',');)
-      if (hc == name) return rc;
-    return std::string("<missing>");
-  };
-  EXPECT_EQ(column("plan_cop_x"), column("tau_" + std::string("CHEST_JOINT0")));
-  EXPECT_NE(column("plan_cop_x"), "nan");
+  const stride::log::LogFile log = stride::log::readLog(fs::path(s.out_dir) / "log.stlog");
+  ASSERT_GE(log.rows.rows, 1u);
+  const double plan_cop_x = log.column("plan_cop_x").at(0);
+  EXPECT_EQ(plan_cop_x, log.column("tau_CHEST_JOINT0").at(0));
+  EXPECT_FALSE(std::isnan(plan_cop_x));
   std::ifstream plan(fs::path(s.out_dir) / "footsteps_plan.csv");
   int rows = 0;
   for (std::string line; std::getline(plan, line);) {

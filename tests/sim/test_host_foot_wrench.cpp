@@ -46,6 +46,7 @@ fs::path run(EngineKind engine, const std::string& dir) {
   o.engine = engine;
   o.duration = 0.5;
   o.plots = false;
+  o.csv_log = true;  // the CSV export's columns (log.stlog holds the same rows)
   o.out_dir = (fs::temp_directory_path() / "stride_sim_host_foot_wrench" / dir).string();
   const RunSummary s = runScenario(loadScenario(STRIDE_SIM_SCENARIOS "/stand_ode.xml"), o);
   EXPECT_FALSE(s.fell);

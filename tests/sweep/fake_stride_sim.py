@@ -28,8 +28,8 @@ def main(argv):
                "pushes": [{"delivered_Ns": [jx, jy, 0.0]}], "solve_ms": {"max": 0.5}}
     with open(os.path.join(args["--out"], "summary.json"), "w") as f:
         json.dump(summary, f)
-    with open(os.path.join(args["--out"], "log.csv"), "w") as f:
-        f.write("time\n0\n")
+    with open(os.path.join(args["--out"], "log.stlog"), "wb") as f:
+        f.write(b"SLOG")  # stands for the per-cycle log: the runner keeps or removes it by name
     return 0
 
 

@@ -28,7 +28,7 @@ class Outputs(unittest.TestCase):
         rows = t.read_rows(out)
         self.assertEqual(len(rows), 16)
         run_dir = os.path.join(out, rows[0]["run_dir"])
-        self.assertEqual(sorted(os.listdir(run_dir)), ["command.txt", "summary.json"])  # log.csv removed
+        self.assertEqual(sorted(os.listdir(run_dir)), ["command.txt", "summary.json"])  # log.stlog removed
         with open(os.path.join(run_dir, "command.txt")) as f:
             self.assertEqual(f.read().strip(), rows[0]["command"])
 
@@ -61,7 +61,7 @@ class Outputs(unittest.TestCase):
     def test_keep_logs(self):
         out = t.fresh_dir("outputs-logs")
         t.run_sweep("tiny.xml", out, "--keep-logs", "--no-figures", sim=FAKE_SIM)
-        self.assertIn("log.csv", os.listdir(os.path.join(out, t.read_rows(out)[0]["run_dir"])))
+        self.assertIn("log.stlog", os.listdir(os.path.join(out, t.read_rows(out)[0]["run_dir"])))
 
     def test_a_partial_last_line_is_dropped_and_its_run_redone(self):
         out = t.fresh_dir("outputs-partial")

@@ -25,7 +25,7 @@ void ColumnRegistry::check(const ColumnSpec& spec) const {
 void ColumnRegistry::add(ColumnSpec spec, Getter get) {
   check(spec);
   if (spec.format == ColumnFormat::Text) throw std::invalid_argument("log quantity '" + spec.name + "': a text quantity needs addText");
-  sources_.push_back({std::move(get), nullptr, values_.size()});
+  sources_.push_back({std::move(get), nullptr, values_.size(), ""});
   values_.resize(values_.size() + spec.columns.size(), std::numeric_limits<double>::quiet_NaN());
   specs_.push_back(std::move(spec));
 }
@@ -39,7 +39,7 @@ void ColumnRegistry::add(std::string name, std::string unit, std::function<doubl
 void ColumnRegistry::addText(std::string name, TextGetter get) {
   ColumnSpec spec{name, "", {name}, ColumnFormat::Text, false};
   check(spec);
-  sources_.push_back({nullptr, std::move(get), values_.size()});
+  sources_.push_back({nullptr, std::move(get), values_.size(), ""});
   values_.push_back(std::numeric_limits<double>::quiet_NaN());
   specs_.push_back(std::move(spec));
 }
@@ -69,34 +69,68 @@ void ColumnRegistry::writeHeader(std::FILE* out) {
   fixed_ = true;
 }
 
+void ColumnRegistry::sample() {
+  for (std::size_t q = 0; q < specs_.size(); ++q) {
+    Source& src = sources_[q];
+    if (specs_[q].format == ColumnFormat::Text)
+      src.last_text = src.text();
+    else
+      src.get(std::span<double>(values_.data() + src.first, specs_[q].columns.size()));
+  }
+}
+
 void ColumnRegistry::writeRow(std::FILE* out) {
+  sample();
+  writeSampledRow(out);
+}
+
+void ColumnRegistry::writeSampledRow(std::FILE* out) const {
   bool first = true;
   for (std::size_t q = 0; q < specs_.size(); ++q) {
-    const Source& src = sources_[q];
     const ColumnFormat format = specs_[q].format;
-    const std::span<double> v(values_.data() + src.first, specs_[q].columns.size());
     if (format == ColumnFormat::Text) {
       if (!first) std::fputc(',', out);
-      std::fputs(src.text(), out);
+      std::fputs(sources_[q].last_text, out);
       first = false;
       continue;
     }
-    src.get(v);
-    for (double x : v) {
+    for (std::size_t i = 0; i < specs_[q].columns.size(); ++i) {
       if (!first) std::fputc(',', out);
       first = false;
-      switch (format) {
-        case ColumnFormat::General: std::fprintf(out, "%.9g", x); break;
-        case ColumnFormat::Fixed: std::fprintf(out, "%.6f", x); break;
-        case ColumnFormat::Integer: std::fprintf(out, "%d", static_cast<int>(x)); break;
-        case ColumnFormat::Exact:
-          if (!std::isnan(x)) std::fprintf(out, "%.17g", x);
-          break;
-        case ColumnFormat::Text: break;
-      }
+      writeCsvCell(out, values_[sources_[q].first + i], format);
     }
   }
   std::fputc('\n', out);
+}
+
+void writeCsvCell(std::FILE* out, double x, ColumnFormat format) {
+  switch (format) {
+    case ColumnFormat::General: std::fprintf(out, "%.9g", x); break;
+    case ColumnFormat::Fixed: std::fprintf(out, "%.6f", x); break;
+    case ColumnFormat::Integer: std::fprintf(out, "%d", static_cast<int>(x)); break;
+    case ColumnFormat::Exact:
+      if (!std::isnan(x)) std::fprintf(out, "%.17g", x);
+      break;
+    case ColumnFormat::Text: break;
+  }
+}
+
+namespace {
+constexpr std::pair<ColumnFormat, const char*> kFormatNames[] = {
+    {ColumnFormat::General, "general"}, {ColumnFormat::Fixed, "fixed"}, {ColumnFormat::Integer, "integer"},
+    {ColumnFormat::Exact, "exact"},     {ColumnFormat::Text, "text"}};
+}  // namespace
+
+const char* toString(ColumnFormat format) {
+  for (const auto& [f, name] : kFormatNames)
+    if (f == format) return name;
+  return "general";
+}
+
+std::optional<ColumnFormat> columnFormatFromString(std::string_view name) {
+  for (const auto& [f, n] : kFormatNames)
+    if (name == n) return f;
+  return std::nullopt;
 }
 
 void ColumnRegistry::writeUnits(std::FILE* out) const {

@@ -12,5 +12,7 @@ void bindErrors(py::module_& m);
 void bindController(py::module_& m);
 /// stride.Model: kinematics and dynamics of a robot (model.cpp).
 void bindModel(py::module_& m);
+/// read_log and LogError: the per-cycle log file for stride.log (log.cpp).
+void bindLog(py::module_& m);
 
 }  // namespace stride::python

@@ -1,4 +1,4 @@
-// stride._core: the framework's controller and rigid-body model for Python (docs/python.md). The package
+// stride._core: the framework's controller, rigid-body model and log reader for Python (docs/python.md). The package
 // `stride` (framework/python/stride/__init__.py) re-exports what is public.
 #include "bindings.hpp"
 
@@ -7,4 +7,5 @@ PYBIND11_MODULE(_core, m) {
   stride::python::bindErrors(m);
   stride::python::bindController(m);
   stride::python::bindModel(m);
+  stride::python::bindLog(m);
 }

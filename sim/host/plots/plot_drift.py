@@ -36,7 +36,7 @@ def main(argv):
     fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
     for spec in argv[2:]:
         label, run = spec.split('=', 1)
-        _, num = read_log(os.path.join(run, 'log.csv'))
+        _, num = read_log(run)
         with open(os.path.join(run, 'summary.json')) as f:
             summary = json.load(f)
         t = num('time')

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Figures of one stride-sim run: plot_run.py OUT_DIR (reads OUT_DIR/log.csv and OUT_DIR/summary.json).
+"""Figures of one stride-sim run: plot_run.py OUT_DIR (reads OUT_DIR/log.stlog with the Python package's
+stride.log, and OUT_DIR/summary.json).
 
 Writes, in OUT_DIR:
   top_view.png   footstep rectangles, CoM, hand and target paths seen from above (the paper's Fig. 3)
@@ -7,7 +8,6 @@ Writes, in OUT_DIR:
   y_time.png     the same for y (Fig. 5)
   solver.png     solver time and active-set iterations per cycle (Fig. 2), their histograms beside
 """
-import csv
 import json
 import math
 import os
@@ -19,26 +19,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
 
+import stride.log  # noqa: E402
 
-def read_log(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    header, data = rows[0], rows[1:]
-    cols = {name: [] for name in header}
-    for r in data:
-        for name, value in zip(header, r):
-            cols[name].append(value)
+
+def read_log(out):
+    """OUT/log.stlog as a DataFrame (stride.log), and num(name): that column as floats ([] when the run did
+    not log it)."""
+    frame = stride.log.load(os.path.join(out, "log.stlog"))
 
     def num(name):
-        out = []
-        for v in cols.get(name, []):
-            try:
-                out.append(float(v))
-            except ValueError:
-                out.append(float("nan"))
-        return out
+        return frame[name].to_numpy(dtype=float) if name in frame else []
 
-    return cols, num
+    return frame, num
 
 
 def sole_polygon(x, y, yaw, sole):
@@ -77,7 +69,7 @@ def draw_obstacles(ax, summary):
 
 
 def main(out):
-    cols, num = read_log(os.path.join(out, "log.csv"))
+    frame, num = read_log(out)
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
     t = num("time")
@@ -176,7 +168,7 @@ def main(out):
     fig.savefig(os.path.join(out, "solver.png"), dpi=110)
     plt.close(fig)
     # Robot-obstacle distance (scenarios with <obstacles>), measured on the simulated geometry.
-    if "obstacle_distance" in cols:
+    if "obstacle_distance" in frame:
         fig, ax = plt.subplots(figsize=(9, 3.5))
         ax.plot(t, num("obstacle_distance"), color="tab:blue", linewidth=0.9, label="robot-obstacle distance")
         ax.axhline(0.0, color="black", linewidth=0.6)

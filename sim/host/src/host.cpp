@@ -7,6 +7,7 @@
 #include "host_setup.hpp"
 #include "host_trackers.hpp"
 #include "perturbed_sensing.hpp"
+#include "run_log.hpp"
 #include "sensed_state.hpp"
 #include "summary_json.hpp"
 
@@ -26,13 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
-
-File openOrThrow(const fs::path& path) {
-  File f(std::fopen(path.c_str(), "w"), &std::fclose);
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-  return f;
-}
 
 /// Applies the timeline entries due at t; tells the hand tracker when the target's object changes.
 void playTimeline(core::Controller& c, const Scenario& sc, std::size_t& next, double t, detail::HostTrackers& trackers) {
@@ -62,14 +56,6 @@ bool advance(Engine& engine, detail::CycleValues& v, double period, bool finite,
   }
   v.ms_sim = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   return ok;
-}
-
-/// log.csv with its header, and log_columns.csv (what each column is).
-File openLog(core::ColumnRegistry& columns, const fs::path& out) {
-  File log = openOrThrow(out / "log.csv");
-  columns.writeHeader(log.get());
-  columns.writeUnits(openOrThrow(out / "log_columns.csv").get());
-  return log;
 }
 
 /// `--dump-problems`: every cycle's problem to <out>/problems.lexls while alive.
@@ -117,7 +103,8 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   ProblemDump dump(controller, opt.dump_problems, out);
   core::ColumnRegistry columns;
   detail::declareHostColumns(columns, v, trackers.columnSources(sc, model, data, controller, *engine));
-  File log = openLog(columns, out);
+  detail::writeUnfinishedSummary(out / "summary.json", sc, engine_kind);
+  detail::RunLog log(columns, out, sc, engine_kind, period, duration, opt);
   detail::SensedState sensed(opt.perturbation, opt.faults, model, v.state);
   detail::CommandDelay delay(opt.perturbation.latency);
   detail::Progress progress(period);
@@ -139,14 +126,15 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     delay.apply(v.qdd, v.tau);  // the command computed `latency` periods ago, when the run is so perturbed
     const bool diverged = !advance(*engine, v, period, finite, r, sum);
     trackers.violations.cycle(controller);
-    columns.writeRow(log.get());
+    log.writeRow();
+    if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) sum.stop_reason = "interrupted";
     if (!sum.stop_reason.empty() || trackers.fell(v, diverged, *engine)) {
       ++k;
       break;
     }
     progress.cycle(k, r, trackers.stats);
   }
-  log.reset();
+  log.close();
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
   sum.cycles = k;
   sum.simulated_time = static_cast<double>(k) * period;

@@ -125,10 +125,13 @@ void drawFigures(const Scenario& sc, const RunOptions& opt, const std::filesyste
   const std::string python = !opt.python.empty() ? opt.python : STRIDE_SIM_PYTHON;
   const std::string script = STRIDE_SIM_PLOT_SCRIPT;
   if (python.empty() || script.empty()) {
-    spdlog::warn("no Python interpreter with matplotlib was found at build time: no figures (run sim/host/plots/plot_run.py {})", out.string());
+    spdlog::warn("no figures: this build has no Python interpreter with matplotlib or no Python package (run "
+                 "sim/host/plots/plot_run.py {} with the package of ./stride build)", out.string());
     return;
   }
-  const std::string cmd = "\"" + python + "\" \"" + script + "\" \"" + out.string() + "\"";
+  // The script reads log.stlog with the package's stride.log.
+  const std::string cmd = "PYTHONPATH=\"" STRIDE_SIM_PYTHON_PACKAGE_DIR "${PYTHONPATH:+:$PYTHONPATH}\" \"" + python +
+                          "\" \"" + script + "\" \"" + out.string() + "\"";
   if (std::system(cmd.c_str()) != 0) spdlog::warn("the plot script failed: {}", cmd);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 
 namespace stride::sim::detail {
 namespace {
@@ -194,10 +195,9 @@ void writeObstacles(std::ostream& js, const RunSummary& sum, const SummaryInputs
   js << "],\n";
 }
 
-}  // namespace
-
-void writeSummaryJson(const std::filesystem::path& path, const RunSummary& sum, const SummaryInputs& in) {
+void writeSummary(const std::filesystem::path& path, const RunSummary& sum, const SummaryInputs& in) {
   std::ofstream js(path);
+  if (!js) throw std::runtime_error("cannot write " + path.string());
   js << "{\n";
   writeRun(js, sum, in);
   writeHand(js, sum, in);
@@ -211,6 +211,24 @@ void writeSummaryJson(const std::filesystem::path& path, const RunSummary& sum, 
   js << "  \"real_time_factor\": " << json(sum.simulated_time / std::max(in.wall_s, 1e-9)) << ",\n";
   js << "  \"wall_s\": " << json(in.wall_s) << ",\n";
   js << "  \"cpu\": " << jsonString(cpuModel()) << "\n}\n";
+  if (!js.flush()) throw std::runtime_error("cannot write " + path.string());
+}
+
+}  // namespace
+
+void writeSummaryJson(const std::filesystem::path& path, const RunSummary& sum, const SummaryInputs& in) {
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  writeSummary(temporary, sum, in);
+  std::filesystem::rename(temporary, path);
+}
+
+void writeUnfinishedSummary(const std::filesystem::path& path, const Scenario& sc, EngineKind engine) {
+  std::ofstream js(path);
+  if (!js) throw std::runtime_error("cannot write " + path.string());
+  js << "{\n  \"scenario\": " << jsonString(sc.name) << ",\n  \"scenario_file\": " << jsonString(sc.file)
+     << ",\n  \"engine\": " << jsonString(toString(engine)) << ",\n  \"stop_reason\": \"interrupted\",\n"
+     << "  \"note\": \"the run has not finished (it is running, or it was killed): log.stlog holds its cycles up to "
+        "its last complete chunk (stride-log info)\"\n}\n";
 }
 
 }  // namespace stride::sim::detail

@@ -36,7 +36,11 @@ struct SummaryInputs {
 /// The `survived` rule and its text (ScenarioOutputs::recovery_window; docs/sim.md).
 constexpr double kSurvivalAfterPush = 4.0;  ///< s a run must last after the last pulse to count as survived
 
-/// Writes `path` (overwritten).
+/// Writes the summary of a run that has not finished to `path`: stop_reason "interrupted". The run writes
+/// it first, so that the folder of a killed run says so.
+void writeUnfinishedSummary(const std::filesystem::path& path, const Scenario& sc, EngineKind engine);
+
+/// Writes `path` (overwritten through a temporary file: a reader sees the unfinished summary or this one).
 void writeSummaryJson(const std::filesystem::path& path, const RunSummary& sum, const SummaryInputs& in);
 
 }  // namespace stride::sim::detail

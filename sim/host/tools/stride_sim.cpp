@@ -1,13 +1,17 @@
 // stride-sim SCENARIO.xml [--engine ode|ideal] [--hierarchy FILE] [--out DIR] [--duration S] [--period S]
 //            [--push T,BODY,JX,JY,JZ,DURATION]... [--set OBJECT.PARAMETER=VALUE]... [--perturb KEY=VALUE]...
-//            [--fault KIND@T[+D][,JOINT[,Q_STD[,V_STD]]]]... [--dump-problems] [--plots|--no-plots] [--python EXE]
+//            [--fault KIND@T[+D][,JOINT[,Q_STD[,V_STD]]]]... [--dump-problems] [--log-csv] [--plots|--no-plots]
+//            [--python EXE]
 #include <stride/core/errors.hpp>
 #include <stride/sim/host.hpp>
 #include <stride/sim/overrides.hpp>
 
 #include <spdlog/spdlog.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -15,21 +19,28 @@
 
 namespace {
 
+std::atomic<bool> interrupted{false};  // set by SIGINT / SIGTERM: the run stops after the cycle's row
+static_assert(std::atomic<bool>::is_always_lock_free);
+extern "C" void onSignal(int) { interrupted.store(true); }
+
 int usage(const char* message) {
   if (message) std::fprintf(stderr, "stride-sim: %s\n", message);
   std::fprintf(stderr,
                "usage: stride-sim SCENARIO.xml [--engine ode|ideal] [--hierarchy FILE] [--out DIR] [--duration S]\n"
                "                  [--period S] [--push T,BODY,JX,JY,JZ,DURATION]... [--set OBJECT.PARAMETER=VALUE]...\n"
-               "                  [--perturb KEY=VALUE]... [--fault SPEC]... [--dump-problems] [--plots | --no-plots] [--python EXE]\n"
-               "Runs a scenario (configs/scenarios/*.xml) and writes DIR/log.csv, DIR/summary.json and figures\n"
-               "(default DIR: out/<scenario name>). --hierarchy runs it with another hierarchy file than the\n"
+               "                  [--perturb KEY=VALUE]... [--fault SPEC]... [--dump-problems] [--log-csv] [--log-bits N]\n"
+               "                  [--plots | --no-plots] [--python EXE]\n"
+               "Runs a scenario (configs/scenarios/*.xml) and writes DIR/log.stlog (one row per cycle; stride-log\n"
+               "converts it), DIR/summary.json and figures (default DIR: out/<scenario name>). --log-csv also\n"
+               "writes DIR/log.csv and DIR/log_columns.csv; --log-bits N keeps N significant bits of the general\n"
+               "columns in log.stlog (default 53: all). --hierarchy runs it with another hierarchy file than the\n"
                "scenario's <controller hierarchy=...>. --push adds a push (impulse J N·s, world frame, on frame\n"
                "BODY at T s over DURATION s); --set a parameter change at t = 0 after the scenario's own;\n"
                "--perturb (ode engine) KEY = mass (fraction), com (m), friction, q_noise, v_noise (std), latency\n"
                "(control periods), seed; --fault KIND@T[+DURATION][,JOINT[,Q_STD[,V_STD]]] a fault of the state the\n"
                "controller reads: state_nan, state_inf, stuck, noisy (docs/sim.md, \"Faults\").\n"
                "Exit status: 0 ran (a fall is a result: see summary.json), 1 error, 2 usage, 3 stopped on a\n"
-               "non-finite command (summary.json stop_reason).\n");
+               "non-finite command, 130 stopped by SIGINT or SIGTERM (summary.json stop_reason).\n");
   return 2;
 }
 
@@ -81,6 +92,14 @@ int main(int argc, char** argv) {
       } catch (const std::exception& e) {
         return usage(e.what());
       }
+    } else if (a == "--log-csv") {
+      opt.csv_log = true;
+    } else if (a == "--log-bits") {
+      const char* v = value();
+      double bits = 0;
+      if (!v || !number(v, bits) || bits != std::floor(bits) || bits > 53)
+        return usage("--log-bits needs a whole number of significant bits, 1 to 53");
+      opt.log_significant_bits = static_cast<int>(bits);
     } else if (a == "--dump-problems") {
       opt.dump_problems = true;
     } else if (a == "--plots") {
@@ -108,7 +127,12 @@ int main(int argc, char** argv) {
     if (!hierarchy.empty()) scenario.hierarchy = std::filesystem::absolute(hierarchy).string();
     for (const auto& p : pushes) stride::sim::addPush(scenario, p);
     for (const auto& e : overrides) stride::sim::addOverride(scenario, e);
-    if (!stride::sim::runScenario(scenario, opt).stop_reason.empty()) return 3;
+    opt.cancel = &interrupted;
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    const std::string stop = stride::sim::runScenario(scenario, opt).stop_reason;
+    if (stop == "interrupted") return 130;
+    if (!stop.empty()) return 3;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

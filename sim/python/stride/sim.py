@@ -1,6 +1,6 @@
 """Stride's simulation host from Python (docs/python.md).
 
-Whole runs, as ``stride-sim`` does them (summary.json, log.csv and log_columns.csv in a folder)::
+Whole runs, as ``stride-sim`` does them (summary.json and log.stlog in a folder)::
 
     import stride.sim
     run = stride.sim.run("configs/scenarios/stand.xml", engine="ideal", overrides={"duration": 0.5})
@@ -21,6 +21,7 @@ import json
 import numbers
 import os
 
+import stride.log
 from stride import _sim  # imports stride._core: ScenarioError derives from stride.Error
 
 ScenarioError = _sim.ScenarioError
@@ -67,9 +68,9 @@ def _pushes(pushes):
 
 
 class Run:
-    """The outputs of a finished run: ``out_dir``, ``summary`` (summary.json as a dict), ``log`` (log.csv as
-    a pandas DataFrame, one row per control cycle, read on first use) and ``columns`` (log_columns.csv:
-    each column's unit and meaning, as a DataFrame)."""
+    """The outputs of a finished run: ``out_dir``, ``summary`` (summary.json as a dict), ``log`` (log.stlog
+    as a pandas DataFrame by stride.log.load, one row per control cycle, read on first use) and ``columns``
+    (stride.log.columns: each column's quantity, unit and format, as a DataFrame)."""
 
     def __init__(self, out_dir):
         self.out_dir = out_dir
@@ -81,15 +82,13 @@ class Run:
     @property
     def log(self):
         if self._log is None:
-            import pandas
-            self._log = pandas.read_csv(os.path.join(self.out_dir, "log.csv"))
+            self._log = stride.log.load(os.path.join(self.out_dir, "log.stlog"))
         return self._log
 
     @property
     def columns(self):
         if self._columns is None:
-            import pandas
-            self._columns = pandas.read_csv(os.path.join(self.out_dir, "log_columns.csv"))
+            self._columns = stride.log.columns(os.path.join(self.out_dir, "log.stlog"))
         return self._columns
 
     def __repr__(self):

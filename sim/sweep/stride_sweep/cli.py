@@ -38,7 +38,7 @@ def _parser():
     p.add_argument("--out", metavar="DIR", help="output folder (default: out/sweeps/<name>[_<engine>])")
     p.add_argument("--jobs", type=int, metavar="N", help="local pool size (default: one per core the process may use)")
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask distributed scheduler")
-    p.add_argument("--keep-logs", action="store_true", help="keep each run's log.csv (and log_columns.csv) and footsteps_plan.csv")
+    p.add_argument("--keep-logs", action="store_true", help="keep each run's log.stlog and footsteps_plan.csv")
     p.add_argument("--sim", metavar="EXE", default=os.path.join(REPO, "build", "bin", "stride-sim"),
                    help="stride-sim binary (default: build/bin/stride-sim)")
     p.add_argument("--jstar", metavar="EXE", default=os.path.join(REPO, "build", "bin", "stride-jstar"),

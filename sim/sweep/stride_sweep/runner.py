@@ -11,7 +11,7 @@ import subprocess
 import time
 import uuid
 
-LOG_FILES = ("log.csv", "log_columns.csv", "footsteps_plan.csv")  # the per-cycle files and what log.csv holds
+LOG_FILES = ("log.stlog", "footsteps_plan.csv")  # the per-cycle files of a run
 
 
 def _pdeathsig_prefix():

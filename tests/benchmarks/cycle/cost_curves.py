@@ -336,7 +336,7 @@ def extended_recording(tools, hierarchy, recording, path):
         root.remove(push)
     ET.ElementTree(root).write(scenario)
     out = os.path.join(folder, os.path.basename(path) + ".sim")
-    run([tools.sim, scenario, "--engine", "ideal", "--duration", "0.01", "--no-plots", "--out", out],
+    run([tools.sim, scenario, "--engine", "ideal", "--duration", "0.01", "--no-plots", "--log-csv", "--out", out],
         f"{os.path.basename(hierarchy)}: stride-sim (column order of the generated robot)")
     with open(os.path.join(out, "log.csv")) as f:
         columns = [c for c in f.readline().strip().split(",") if c == "time" or c[:2] in ("q_", "v_")]

@@ -1,5 +1,5 @@
 /// \file
-/// A column registry for per-cycle CSV logs. Each logged quantity is declared once: its name, its unit, one
+/// A column registry for per-cycle logs (the binary log of stride/log, CSV). Each logged quantity is declared once: its name, its unit, one
 /// header cell per element and how to get its value (a getter). The header and every row are written from
 /// the same entries, so a row cannot drift from its header. A host's own quantities and the signals the
 /// plugins publish (`addSignal`) are registered the same way. Once the header is written the shape is fixed
@@ -10,8 +10,10 @@
 
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace stride::core {
@@ -55,10 +57,23 @@ class ColumnRegistry {
   /// `name_0` … `name_<n−1>`.
   static std::vector<std::string> indexed(const std::string& name, int n);
 
-  /// Writes the header line (every quantity's columns, in declaration order) and fixes the shape.
+  /// Fixes the shape: no quantity can be declared after it. writeHeader and a log writer call it.
+  void fix() { fixed_ = true; }
+  /// Calls every getter once, in declaration order, into the row (row(), text()). No allocation.
+  void sample();
+  /// The numeric elements of the last sample, one per column (a Text quantity's element is NaN).
+  std::span<const double> row() const { return values_; }
+  /// The text of Text quantity `quantity` (index into specs()) at the last sample.
+  const char* text(std::size_t quantity) const { return sources_[quantity].last_text; }
+  /// Index into row() of the first element of quantity `quantity`.
+  std::size_t firstColumn(std::size_t quantity) const { return sources_[quantity].first; }
+
+  /// Writes the CSV header line (every quantity's columns, in declaration order) and fixes the shape.
   void writeHeader(std::FILE* out);
-  /// Writes one row: every getter called once, in declaration order. No allocation.
+  /// Samples (as sample()) and writes the row as one CSV line. No allocation.
   void writeRow(std::FILE* out);
+  /// Writes the last sample as one CSV line (another file's row of the same cycle). No allocation.
+  void writeSampledRow(std::FILE* out) const;
   /// Writes `column,quantity,unit,wall_clock`, one line per column: what each header cell is.
   void writeUnits(std::FILE* out) const;
 
@@ -73,7 +88,8 @@ class ColumnRegistry {
   struct Source {
     Getter get;
     TextGetter text;
-    std::size_t first = 0;  // first element in values_
+    std::size_t first = 0;            // first element in values_
+    const char* last_text = "";       // a Text quantity's string at the last sample
   };
   void check(const ColumnSpec& spec) const;
 
@@ -82,6 +98,15 @@ class ColumnRegistry {
   std::vector<double> values_;  // one row, sized as quantities are declared
   bool fixed_ = false;
 };
+
+/// Writes one element as a CSV cell in the quantity's format (the cell of writeRow; a Text quantity's
+/// string is written by the caller). No allocation.
+void writeCsvCell(std::FILE* out, double value, ColumnFormat format);
+
+/// The format's name in the log schema (`general`, `fixed`, `integer`, `exact`, `text`), and back
+/// (std::nullopt for a name that is none of them).
+const char* toString(ColumnFormat format);
+std::optional<ColumnFormat> columnFormatFromString(std::string_view name);
 
 /// Declares a plugin's signal or output (`Controller::namedVector`) as the quantity `<owner>.<name>` with
 /// the given header cells: each row holds its first `columns.size()` elements, NaN beyond this cycle's size.

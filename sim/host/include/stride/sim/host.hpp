@@ -1,11 +1,12 @@
 #pragma once
 /// \file
 /// The simulation host: runs a scenario (controller + engine + timeline + pushes), writes the per-cycle log
-/// (log.csv), summary.json and the figures.
+/// (log.stlog, docs/logs.md; log.csv on request), summary.json and the figures.
 
 #include <stride/sim/engine.hpp>
 #include <stride/sim/scenario.hpp>
 
+#include <atomic>
 #include <optional>
 #include <limits>
 #include <string>
@@ -24,6 +25,13 @@ struct RunOptions {
   std::string python;                    ///< interpreter for the plots ("" = the one found at build time)
   Perturbation perturbation;             ///< of the simulated robot, its sensing and its timing
   std::vector<SensingFault> faults;      ///< of the state the controller reads (stride-sim --fault)
+  bool csv_log = false;                  ///< also log.csv and log_columns.csv (the same rows as log.stlog)
+  /// Significant bits log.stlog keeps of the `general` columns (53: all, lossless; 24: float precision,
+  /// about half the size; log::LogWriterOptions::significant_bits). log.csv is written from the full values.
+  int log_significant_bits = 53;
+  /// When set and true, the run stops after the cycle's row: stop_reason "interrupted" (stride-sim: SIGINT,
+  /// SIGTERM). Read once per cycle.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Statistics of a per-cycle quantity.
@@ -60,7 +68,9 @@ struct RunSummary {
   double iterations_mean = 0;
   int iterations_max = 0;
   long cycles = 0;
-  std::string stop_reason;      ///< "" or "non_finite_command": the run was stopped (stride-sim exits 3)
+  /// "" or why the run was stopped: "non_finite_command" (stride-sim exits 3), "interrupted" (RunOptions::cancel;
+  /// stride-sim exits 130). A killed run's summary.json says "interrupted" too (it is written first).
+  std::string stop_reason;
   long over_budget_cycles = 0;  ///< cycles marked over `<failure cycle_budget>`
   long non_finite_commands = 0; ///< cycles whose q̈ or τ was not finite (never expected: a defect)
   double max_torque_ratio = 0;  ///< max over cycles and joints of |τ_j| / effort limit_j (URDF)

@@ -1,0 +1,132 @@
+// stride-bench-log LOG.stlog [benchmark flags]: writes the rows of a recorded run again, with the run's
+// own columns (names, formats, text values), to measure what logging costs a control loop:
+//   BinaryRow          LogWriter::writeRow, the loop's side (sample + copy; the writer's thread compresses)
+//   BinaryRowAllWork   the same plus the thread's encoding, compression and writing: process CPU per row
+//   CsvRow             ColumnRegistry::writeRow to a CSV file (what log.csv costs)
+// Counters: bytes per row of the file. Medians over repetitions: --benchmark_repetitions=5.
+#include <stride/log/reader.hpp>
+#include <stride/log/writer.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using stride::core::ColumnRegistry;
+
+stride::log::LogFile recording;
+std::size_t row = 0;  // the row the getters read
+
+/// The recording's columns as a registry reading row `row` (consecutive columns of a quantity: one quantity).
+void declare(ColumnRegistry& reg) {
+  const auto& cols = recording.schema.columns;
+  for (std::size_t i = 0; i < cols.size();) {
+    if (cols[i].format == stride::core::ColumnFormat::Text) {
+      reg.addText(cols[i].name, [i] {
+        return recording.schema.columns[i].labels[static_cast<std::size_t>(recording.rows.value(row, i))].c_str();
+      });
+      ++i;
+      continue;
+    }
+    std::size_t j = i + 1;
+    while (j < cols.size() && cols[j].quantity == cols[i].quantity && cols[j].format == cols[i].format) ++j;
+    std::vector<std::string> names;
+    for (std::size_t k = i; k < j; ++k) names.push_back(cols[k].name);
+    reg.add({cols[i].quantity + "#" + std::to_string(i), cols[i].unit, names, cols[i].format, cols[i].wall_clock},
+            [i](std::span<double> out) {
+              for (std::size_t k = 0; k < out.size(); ++k) out[k] = recording.rows.value(row, i + k);
+            });
+    i = j;
+  }
+}
+
+void nextRow() { row = (row + 1) % recording.rows.rows; }
+
+int chunkRows() {
+  const double period = std::stod(recording.schema.meta("control_period_s").empty() ? "0.005" : recording.schema.meta("control_period_s"));
+  return static_cast<int>(std::max(1L, std::lround(0.5 / period)));
+}
+
+void BinaryRow(benchmark::State& state) {
+  const fs::path path = fs::temp_directory_path() / "stride_bench_log.stlog";
+  ColumnRegistry reg;
+  declare(reg);
+  stride::log::LogWriterOptions o;
+  o.chunk_rows = chunkRows();
+  stride::log::LogWriter w(path, reg, o);
+  for (std::size_t k = 0; k < recording.rows.rows; ++k, nextRow()) w.writeRow();  // text values seen
+  for (auto _ : state) {
+    w.writeRow();
+    nextRow();
+  }
+  w.close();
+  state.counters["bytes_per_row"] = static_cast<double>(fs::file_size(path)) / static_cast<double>(w.rows());
+}
+
+void BinaryRowAllWork(benchmark::State& state) {
+  const fs::path path = fs::temp_directory_path() / "stride_bench_log_all.stlog";
+  std::int64_t rows = 0;
+  for (auto _ : state) {
+    ColumnRegistry reg;
+    declare(reg);
+    stride::log::LogWriterOptions o;
+    o.chunk_rows = chunkRows();
+    stride::log::LogWriter w(path, reg, o);
+    for (row = 0; row < recording.rows.rows; ++row) w.writeRow();
+    w.close();
+    rows += static_cast<std::int64_t>(recording.rows.rows);
+  }
+  row = 0;
+  state.SetItemsProcessed(rows);
+  state.counters["us_per_row"] = benchmark::Counter(static_cast<double>(rows) * 1e-6,
+                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["bytes_per_row"] = static_cast<double>(fs::file_size(path)) / static_cast<double>(recording.rows.rows);
+}
+
+void CsvRow(benchmark::State& state) {
+  const fs::path path = fs::temp_directory_path() / "stride_bench_log.csv";
+  ColumnRegistry reg;
+  declare(reg);
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  reg.writeHeader(f);
+  std::int64_t rows = 0;
+  for (auto _ : state) {
+    reg.writeRow(f);
+    nextRow();
+    ++rows;
+  }
+  std::fclose(f);
+  state.counters["bytes_per_row"] = static_cast<double>(fs::file_size(path)) / static_cast<double>(rows);
+}
+
+}  // namespace
+
+BENCHMARK(BinaryRow);
+BENCHMARK(BinaryRowAllWork)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(CsvRow);
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (argc != 2) {
+    std::cerr << "usage: stride-bench-log LOG.stlog [benchmark flags] (a stride-sim run's log)\n";
+    return 2;
+  }
+  try {
+    recording = stride::log::readLog(argv[1]);
+  } catch (const std::exception& e) {
+    std::cerr << "stride-bench-log: " << e.what() << "\n";
+    return 1;
+  }
+  if (recording.rows.rows == 0) {
+    std::cerr << "stride-bench-log: " << argv[1] << " has no rows\n";
+    return 1;
+  }
+  std::cout << argv[1] << ": " << recording.rows.rows << " rows of " << recording.schema.columns.size() << " columns\n";
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
