@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -206,7 +207,13 @@ int slice(const std::string& path, const Selection& s) {
   declareSelection(reg, log, cols, &row);
   stride::log::LogWriterOptions options;
   options.metadata = log.schema.metadata;
-  options.metadata.emplace_back("sliced_from", path);
+  // What the slice is, by the source's file name (a folder path says where it was, not what it is).
+  std::string what = std::filesystem::path(path).filename().string();
+  if (s.from || s.to)
+    what += ", time " + (s.from ? std::to_string(*s.from) : std::string("start")) + " .. " +
+            (s.to ? std::to_string(*s.to) : std::string("end")) + " s";
+  if (!s.patterns.empty()) what += ", " + std::to_string(cols.size()) + " columns";
+  options.metadata.emplace_back("sliced_from", what);
   stride::log::LogWriter writer(s.output, reg, options);
   for (std::size_t r : rows) {
     row = r;

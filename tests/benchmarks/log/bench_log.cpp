@@ -1,5 +1,6 @@
-// stride-bench-log LOG.stlog [benchmark flags]: writes the rows of a recorded run again, with the run's
-// own columns (names, formats, text values), to measure what logging costs a control loop:
+// stride-bench-log [LOG.stlog] [benchmark flags]: writes the rows of a recorded run again, with the run's
+// own columns (names, formats, text values), to measure what logging costs a control loop. The default
+// recording is 1.5 s of Test 2 on ODE around the first push (reach_push_ode_2.0-3.5s.stlog, every column):
 //   BinaryRow          LogWriter::writeRow, the loop's side (sample + copy; the writer's thread compresses)
 //   BinaryRowAllWork   the same plus the thread's encoding, compression and writing: process CPU per row
 //   CsvRow             ColumnRegistry::writeRow to a CSV file (what log.csv costs)
@@ -111,21 +112,22 @@ BENCHMARK(CsvRow);
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  if (argc != 2) {
-    std::cerr << "usage: stride-bench-log LOG.stlog [benchmark flags] (a stride-sim run's log)\n";
+  if (argc > 2) {
+    std::cerr << "usage: stride-bench-log [LOG.stlog] [benchmark flags] (a stride-sim run's log)\n";
     return 2;
   }
+  const std::string path = argc == 2 ? argv[1] : STRIDE_BENCH_LOG_RECORDING;
   try {
-    recording = stride::log::readLog(argv[1]);
+    recording = stride::log::readLog(path);
   } catch (const std::exception& e) {
     std::cerr << "stride-bench-log: " << e.what() << "\n";
     return 1;
   }
   if (recording.rows.rows == 0) {
-    std::cerr << "stride-bench-log: " << argv[1] << " has no rows\n";
+    std::cerr << "stride-bench-log: " << path << " has no rows\n";
     return 1;
   }
-  std::cout << argv[1] << ": " << recording.rows.rows << " rows of " << recording.schema.columns.size() << " columns\n";
+  std::cout << path << ": " << recording.rows.rows << " rows of " << recording.schema.columns.size() << " columns\n";
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
