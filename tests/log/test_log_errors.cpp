@@ -6,6 +6,7 @@
 #include <stride/log/writer.hpp>
 
 #include <gtest/gtest.h>
+#include <zstd.h>
 
 #include <cstring>
 #include <filesystem>
@@ -128,6 +129,42 @@ TEST(LogErrors, AnImpossibleRecordLengthIsRefusedNotAllocated) {
   writeBytes(p, bytes);
   const std::string byte = "byte " + std::to_string(at) + ": a record of";
   expectLogError(p, {byte.c_str(), "at most"});
+}
+
+TEST(LogErrors, AChunkClaimingMoreTextThanAReaderTakesIsRefusedBeforeItIsAllocated) {
+  // A header of one numeric column, then a chunk of 1 row whose zstd frame holds 17 MiB (zeros: tiny once
+  // compressed): more than its row and the text values a chunk may hold.
+  const fs::path p = tempFile("claims.stlog");
+  std::string bytes = header(1, "column\tx\tx\t\tgeneral\t0\t53\n");
+  const std::string raw(std::size_t{17} << 20, '\0');
+  std::string frame(ZSTD_compressBound(raw.size()), '\0');
+  frame.resize(ZSTD_compress(frame.data(), frame.size(), raw.data(), raw.size(), 1));
+  const auto at = bytes.size();
+  std::string chunk = "CHNK";
+  for (std::uint32_t x : {static_cast<std::uint32_t>(4 + frame.size()), 1u})
+    for (int i = 0; i < 4; ++i) chunk.push_back(static_cast<char>(x >> (8 * i)));
+  writeBytes(p, bytes + chunk + frame);
+  const std::string byte = "byte " + std::to_string(at) + ": a chunk of 1 rows claims";
+  expectLogError(p, {byte.c_str(), "new text values"});
+}
+
+TEST(LogErrors, AWriterRefusesAChunkOfMoreTextThanAReaderTakes) {
+  const std::string huge(stride::log::kMaxChunkTextBytes + 1, 'x');
+  ColumnRegistry reg;
+  reg.addText("status", [&huge] { return huge.c_str(); });
+  stride::log::LogWriterOptions o;
+  o.chunk_rows = 1;
+  const fs::path p = tempFile("huge_text.stlog");
+  stride::log::LogWriter w(p, reg, o);
+  w.writeRow();  // handed to the writer's thread, which refuses it
+  try {
+    w.flush();
+    FAIL() << "a chunk of more text than a reader takes was written";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("more than a reader takes"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(w.writeRow(), std::runtime_error);  // the writer stays failed: no chunk after a lost one
+  EXPECT_EQ(stride::log::readLog(p).rows.rows, 0u);  // what is in the file still reads
 }
 
 TEST(LogErrors, AnUnwritablePathIsNamed) {

@@ -127,6 +127,9 @@ bool LogReader::readChunk(LogRows& out) {
   if (content == ZSTD_CONTENTSIZE_ERROR || content == ZSTD_CONTENTSIZE_UNKNOWN || content > kMaxRecordLength)
     corrupt("the chunk's zstd frame has no valid content size");
   if (rows == 0 || content < 4 + rows * width * 8) corrupt("a chunk of " + std::to_string(rows) + " rows holds only " + std::to_string(content) + " bytes");
+  if (content > 4 + rows * width * 8 + kMaxChunkTextBytes)
+    corrupt("a chunk of " + std::to_string(rows) + " rows claims " + std::to_string(content) + " bytes (at most " +
+            std::to_string(kMaxChunkTextBytes) + " of them new text values)");
   raw_.resize(content);
   const std::size_t got = ZSTD_decompress(raw_.data(), raw_.size(), payload_.data() + 4, payload_.size() - 4);
   if (ZSTD_isError(got) || got != content) corrupt(std::string("the chunk does not decompress: ") + (ZSTD_isError(got) ? ZSTD_getErrorName(got) : "short"));

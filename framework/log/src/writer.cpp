@@ -197,6 +197,9 @@ void LogWriter::writeChunk(const Chunk& chunk) {
   const auto rows = static_cast<std::size_t>(chunk.rows);
   std::size_t additions = 4;
   for (const auto& a : chunk.additions) additions += 12 + a.text.size();
+  if (additions > kMaxChunkTextBytes)
+    throw std::runtime_error("log " + path_.string() + ": the chunk's new text values take " + std::to_string(additions) +
+                             " bytes, more than a reader takes (" + std::to_string(kMaxChunkTextBytes) + ")");
   raw_.resize(additions + rows * width_ * 8);
   std::uint8_t* p = raw_.data();
   detail::writeU32(p, static_cast<std::uint32_t>(chunk.additions.size()));

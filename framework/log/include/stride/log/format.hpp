@@ -22,6 +22,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace stride::log {
@@ -33,5 +34,8 @@ inline constexpr std::array<char, 4> kChunkTag{'C', 'H', 'N', 'K'};
 inline constexpr std::size_t kRecordHeaderSize = 8;
 /// A record longer than this is refused as corrupt (a chunk of 4 096 rows × 4 096 columns is 128 MiB).
 inline constexpr std::uint32_t kMaxRecordLength = 1u << 30;
+/// A chunk's new text values take at most this many bytes (a reader refuses a chunk that claims more
+/// before it allocates for it; a writer never comes near: a status text is a few bytes, taken once).
+inline constexpr std::size_t kMaxChunkTextBytes = 1u << 24;
 
 }  // namespace stride::log
