@@ -72,6 +72,12 @@ if(NOT first STREQUAL "${t},${com},${status}")
   message(FATAL_ERROR "csv slice: first row '${first}', log.csv has '${t},${com},${status}'")
 endif()
 
+# --exact: every number with 17 digits, the double itself (the run's time 0.005 s is not 0.005 exactly).
+run(0 ${STRIDE_LOG} csv ${OUT}/log.stlog --columns time --to 0.005 --exact)
+if(NOT out STREQUAL "time\n0\n0.0050000000000000001\n")
+  message(FATAL_ERROR "csv --exact: got\n${out}")
+endif()
+
 # slice: a smaller log with the same rows.
 run(0 ${STRIDE_LOG} slice ${OUT}/log.stlog -o ${OUT}/sliced.stlog --columns "q_*" --from 1.0)
 run(0 ${STRIDE_LOG} info ${OUT}/sliced.stlog)

@@ -5,6 +5,8 @@
 #include <stride/log/reader.hpp>
 #include <stride/log/writer.hpp>
 
+#include "temp_file.hpp"
+
 #include <gtest/gtest.h>
 #include <zstd.h>
 
@@ -15,14 +17,9 @@
 namespace {
 
 namespace fs = std::filesystem;
+using stride::log::test::tempFile;
 using stride::core::ColumnRegistry;
 using stride::log::LogError;
-
-fs::path tempFile(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "stride_test_log_errors";
-  fs::create_directories(dir);
-  return dir / name;
-}
 
 std::string readBytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -4,6 +4,8 @@
 #include <stride/log/format.hpp>
 #include <stride/log/reader.hpp>
 #include <stride/log/writer.hpp>
+
+#include "temp_file.hpp"
 #include <stride/testing/allocation_counter.hpp>
 
 #include <gtest/gtest.h>
@@ -19,6 +21,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using stride::log::test::tempFile;
 using stride::core::ColumnFormat;
 using stride::core::ColumnRegistry;
 using stride::core::ColumnSpec;
@@ -26,12 +29,6 @@ using stride::log::LogReader;
 using stride::log::LogRows;
 using stride::log::LogWriter;
 using stride::log::LogWriterOptions;
-
-fs::path tempFile(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "stride_test_log";
-  fs::create_directories(dir);
-  return dir / name;
-}
 
 /// A run's quantities: time, a 3-vector of awkward values, a flag, an exact value and a status text; row k
 /// is a function of k alone, so a reader can check every cell.

@@ -20,7 +20,7 @@ function(stride_sweep_test name script)
   add_test(NAME ${name} COMMAND ${sweep_python} -W ignore::DeprecationWarning -W ignore::ResourceWarning
            ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS sweep TIMEOUT 300
-    ENVIRONMENT "STRIDE_SIM=$<TARGET_FILE:stride-sim>;SWEEP_TEST_WORK=${sweep_work}")
+    ENVIRONMENT "STRIDE_SIM=$<TARGET_FILE:stride-sim>;STRIDE_LOG=$<TARGET_FILE:stride-log>;SWEEP_TEST_WORK=${sweep_work}")
 endfunction()
 
 stride_sweep_test(sweep_file test_sweep_file.py)

@@ -1,5 +1,6 @@
 """The tiny sweep end to end through stride-sim (ideal engine): every cell has a survived and a fallen
-magnitude, the rows carry stride-sim's recovery metrics, and a row's command reproduces its run."""
+magnitude, the rows carry stride-sim's recovery metrics, a row's command reproduces its run, and the same
+sweep on one worker gives every run's log again, number for number."""
 import json
 import os
 import shlex
@@ -13,7 +14,7 @@ class TinySweep(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.out = t.fresh_dir("tiny")
-        cls.proc = t.run_sweep("tiny.xml", cls.out, "--jobs", "2")
+        cls.proc = t.run_sweep("tiny.xml", cls.out, "--jobs", "2", "--keep-logs")
         cls.rows = t.read_rows(cls.out)
 
     def test_every_cell_brackets_its_limit(self):
@@ -49,6 +50,27 @@ class TinySweep(unittest.TestCase):
         for key in ("survived", "fell", "steps_taken", "footsteps"):
             self.assertEqual(fresh[key], kept[key], key)
         self.assertEqual(fresh["recovery"]["settle_time_s"], kept["recovery"]["settle_time_s"])
+
+
+    def test_one_worker_gives_the_same_logs_as_two(self):
+        alone = t.fresh_dir("tiny-one-worker")
+        t.run_sweep("tiny.xml", alone, "--jobs", "1", "--keep-logs", "--no-figures")
+        runs = sorted(r["run_dir"] for r in self.rows)
+        self.assertEqual(runs, sorted(r["run_dir"] for r in t.read_rows(alone)))
+        for run in runs:
+            a, b = (deterministic_csv(os.path.join(d, run, "log.stlog")) for d in (self.out, alone))
+            self.assertGreater(len(a), 100, run)  # a run of its cycles, not an empty log
+            self.assertEqual(a, b, f"{run}: the logs differ")
+
+
+def deterministic_csv(log):
+    """The log's rows with every number as its double (stride-log csv --exact), without the wall-clock
+    columns (the only ones allowed to differ from run to run)."""
+    stride_log = os.environ["STRIDE_LOG"]
+    columns = subprocess.run([stride_log, "columns", log], check=True, capture_output=True, text=True).stdout
+    kept = [line.split("\t")[0] for line in columns.splitlines()[1:] if line.split("\t")[4] == "0"]
+    return subprocess.run([stride_log, "csv", log, "--exact", "--columns", ",".join(kept)], check=True,
+                          capture_output=True, text=True).stdout.splitlines()
 
 
 if __name__ == "__main__":

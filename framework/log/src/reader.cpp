@@ -3,6 +3,7 @@
 
 #include "codec.hpp"
 
+#include <sys/stat.h>
 #include <zstd.h>
 
 #include <algorithm>
@@ -105,6 +106,9 @@ bool LogReader::readRecord(char tag[4], std::vector<std::uint8_t>& payload) {
   std::memcpy(tag, head, 4);
   if (offset_ == 0 && std::memcmp(tag, kHeaderTag.data(), 4) != 0) fail("not a Stride log (it does not begin with 'SLOG')");
   if (length > kMaxRecordLength) fail("a record of " + std::to_string(length) + " bytes (at most " + std::to_string(kMaxRecordLength) + ")");
+  struct stat file;  // a record longer than what the file holds now is not complete yet: nothing to allocate
+  if (::fstat(::fileno(file_), &file) != 0 || static_cast<std::uint64_t>(file.st_size) < offset_ + kRecordHeaderSize + length)
+    return false;
   payload.resize(length);
   if (std::fread(payload.data(), 1, length, file_) != length) return false;
   offset_ += kRecordHeaderSize + length;
@@ -130,13 +134,16 @@ bool LogReader::readChunk(LogRows& out) {
   if (content > 4 + rows * width * 8 + kMaxChunkTextBytes)
     corrupt("a chunk of " + std::to_string(rows) + " rows claims " + std::to_string(content) + " bytes (at most " +
             std::to_string(kMaxChunkTextBytes) + " of them new text values)");
-  raw_.resize(content);
-  const std::size_t got = ZSTD_decompress(raw_.data(), raw_.size(), payload_.data() + 4, payload_.size() - 4);
+  if (raw_capacity_ < content) {
+    raw_.reset(new std::uint8_t[content]);
+    raw_capacity_ = content;
+  }
+  const std::size_t got = ZSTD_decompress(raw_.get(), content, payload_.data() + 4, payload_.size() - 4);
   if (ZSTD_isError(got) || got != content) corrupt(std::string("the chunk does not decompress: ") + (ZSTD_isError(got) ? ZSTD_getErrorName(got) : "short"));
 
   // The text values first taken in this chunk, then the block.
-  const std::uint8_t* p = raw_.data();
-  const std::uint8_t* end = raw_.data() + raw_.size() - rows * width * 8;
+  const std::uint8_t* p = raw_.get();
+  const std::uint8_t* end = raw_.get() + content - rows * width * 8;
   const std::uint32_t additions = detail::readU32(p);
   p += 4;
   std::vector<std::pair<std::size_t, std::string>> labels;

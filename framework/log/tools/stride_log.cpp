@@ -21,13 +21,14 @@ using stride::log::LogSchema;
 constexpr const char* kUsage =
     "usage: stride-log info LOG\n"
     "       stride-log columns LOG [PATTERN...]\n"
-    "       stride-log csv LOG [-o FILE.csv] [--columns PATTERN,...] [--from T] [--to T]\n"
+    "       stride-log csv LOG [-o FILE.csv] [--columns PATTERN,...] [--from T] [--to T] [--exact]\n"
     "       stride-log slice LOG -o FILE.stlog [--columns PATTERN,...] [--from T] [--to T]\n"
     "\n"
     "  info     rows, time span, chunks, columns, metadata; whether the file ends in an incomplete chunk\n"
     "  columns  name, quantity, unit, format and wall-clock flag of each column (those matching a PATTERN)\n"
     "  csv      the rows as CSV (to standard output without -o), cells as the run's CSV log writes them;\n"
-    "           PlotJuggler and pandas open it\n"
+    "           PlotJuggler and pandas open it; --exact writes every number with 17 digits (it reads back\n"
+    "           to the same double)\n"
     "  slice    the selected rows and columns as a new log\n"
     "\n"
     "A PATTERN is a shell glob on a column's name or on its quantity ('q_*', 'com', 'ms_*'); the time\n"
@@ -37,6 +38,7 @@ struct Selection {
   std::vector<std::string> patterns;
   std::optional<double> from, to;
   std::string output;
+  bool exact = false;  // every number as %.17g
 };
 
 struct UsageError : std::runtime_error {
@@ -78,6 +80,7 @@ Selection parseSelection(int argc, char** argv, int first) {
     else if (a == "--columns") for (auto& p : splitCommas(value())) s.patterns.push_back(p);
     else if (a == "--from") s.from = parseTime(a, value());
     else if (a == "--to") s.to = parseTime(a, value());
+    else if (a == "--exact") s.exact = true;
     else throw UsageError("unknown argument '" + a + "'");
   }
   return s;
@@ -142,7 +145,8 @@ int columns(const std::string& path, const std::vector<std::string>& patterns) {
   return 0;
 }
 
-void writeCsv(std::FILE* out, const LogFile& log, const std::vector<std::size_t>& cols, const std::vector<std::size_t>& rows) {
+void writeCsv(std::FILE* out, const LogFile& log, const std::vector<std::size_t>& cols, const std::vector<std::size_t>& rows,
+              bool exact) {
   for (std::size_t i = 0; i < cols.size(); ++i) std::fprintf(out, "%s%s", i ? "," : "", log.schema.columns[cols[i]].name.c_str());
   std::fputc('\n', out);
   for (std::size_t r : rows) {
@@ -151,6 +155,7 @@ void writeCsv(std::FILE* out, const LogFile& log, const std::vector<std::size_t>
       const auto& c = log.schema.columns[cols[i]];
       const double x = log.rows.value(r, cols[i]);
       if (c.format == stride::core::ColumnFormat::Text) std::fputs(c.labels[static_cast<std::size_t>(x)].c_str(), out);
+      else if (exact && c.format != stride::core::ColumnFormat::Integer) std::fprintf(out, "%.17g", x);
       else stride::core::writeCsvCell(out, x, c.format);
     }
     std::fputc('\n', out);
@@ -163,7 +168,7 @@ int csv(const std::string& path, const Selection& s) {
   const auto rows = selectRows(log, s);
   std::FILE* out = s.output.empty() ? stdout : std::fopen(s.output.c_str(), "w");
   if (!out) throw std::runtime_error("cannot write " + s.output + ": " + std::strerror(errno));
-  writeCsv(out, log, cols, rows);
+  writeCsv(out, log, cols, rows, s.exact);
   if (out != stdout && std::fclose(out) != 0) throw std::runtime_error("cannot write " + s.output);
   return 0;
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -88,7 +89,11 @@ class LogReader {
   std::uint64_t offset_ = 0;
   std::size_t chunks_ = 0;
   LogSchema schema_;
-  std::vector<std::uint8_t> payload_, raw_;
+  std::vector<std::uint8_t> payload_;
+  // A chunk's decompressed bytes: not zero-filled, so a frame that claims more than it holds costs no
+  // memory (only what zstd writes is touched).
+  std::unique_ptr<std::uint8_t[]> raw_;
+  std::size_t raw_capacity_ = 0;
   std::vector<double> block_;
 };
 
