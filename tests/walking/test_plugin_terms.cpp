@@ -212,9 +212,11 @@ void expectLocatedErrors(const std::vector<std::tuple<std::string, std::string, 
     std::string xml = sw::testing::previewOnlyXml();
     const std::string t = "type=\"" + type + "\"";
     xml.replace(xml.find(t), t.size(), t + " " + attributes);
-    const std::string m = sw::testing::loadError("bad_parameter.xml", xml);
+    // A file of its own per parameter: ctest runs the tests that call this side by side.
+    const std::string file = "bad_" + parameter + ".xml";
+    const std::string m = sw::testing::loadError(file, xml);
     EXPECT_NE(m.find(parameter), std::string::npos) << attributes << ": " << m;
-    EXPECT_NE(m.find("bad_parameter.xml"), std::string::npos) << m;
+    EXPECT_NE(m.find(file), std::string::npos) << m;
   }
 }
 
