@@ -1,9 +1,11 @@
 // The discretised velocity damper in closed form: a 1-D point driven toward a wall at the largest
-// allowed rate and beyond never crosses the margin, within periods as well as at their ends.
+// allowed rate and beyond never crosses the margin, within periods as well as at their ends; inside the
+// margin the pair stops approaching at a bounded rate, continuously with the damper at the margin.
 #include <stride/collision/damper.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -12,7 +14,8 @@ namespace {
 using namespace stride::collision;
 
 TEST(CollisionDamper, BoundMakesTheDamperHoldAtTheEndOfThePeriod) {
-  const DamperSettings s{0.02, 0.10, 0.3, 0.005};
+  // The damper's law itself, on states inside and outside the set it keeps: no cap (a_r = 1e300).
+  const DamperSettings s{0.02, 0.10, 0.3, 0.005, 0.0, 1e300};
   const double c = damperGain(s), T = s.period;
   for (double d : {0.021, 0.05, 0.0999}) {
     for (double d_dot : {-0.3, -0.1, 0.0, 0.2}) {
@@ -46,11 +49,58 @@ TEST(CollisionDamper, PointApproachingAWallNeverCrossesTheMargin) {
   }
 }
 
+TEST(CollisionDamper, InsideTheMarginThePairStopsApproachingAtABoundedRate) {
+  // d < d_s: with v_r = 0 the bound ends the period with ḋ⁺ ≥ 0 exactly (never a push out), capped at a_r.
+  DamperSettings s{0.03, 0.15, 0.3, 0.005};
+  const double c = damperGain(s), T = s.period;
+  for (double d : {0.029, 0.0, -0.08}) {
+    for (double d_dot : {-0.02, 0.0, 0.1}) {
+      const double a = damperAccelerationLowerBound(d, d_dot, s);
+      const double unbounded = -(1.0 + c * T) * d_dot / (T * (1.0 + 0.5 * c * T));  // ḋ⁺ = c (d⁺ − d) ... ≥ 0
+      EXPECT_DOUBLE_EQ(a, std::min(unbounded, s.recovery_acceleration)) << "d " << d << " d_dot " << d_dot;
+      if (d_dot >= 0) {
+        EXPECT_LE(a, 0.0) << "a pair not approaching is never pushed out";
+      }
+    }
+  }
+  // Approaching fast inside the margin: the demand is a_r, not the 120 m/s² that stopping in a period takes.
+  EXPECT_DOUBLE_EQ(damperAccelerationLowerBound(-0.05, -0.6, s), s.recovery_acceleration);
+  // With v_r > 0 the damper's ḋ⁺ = −c (d − d_s) − c (d⁺ − d) with c (d − d_s) no lower than −v_r: the
+  // separation speed demanded is min(c (d_s − d), v_r), less what the period's own motion takes.
+  s.recovery_speed = 0.04;
+  s.recovery_acceleration = 1e9;
+  for (double d : {0.029, 0.02, -0.08}) {
+    const double a = damperAccelerationLowerBound(d, 0.0, s);
+    const double d1 = d + 0.5 * T * T * a, v1 = T * a;
+    EXPECT_NEAR(v1, -std::max(c * (d - s.margin), -s.recovery_speed) - c * (d1 - d), 1e-12) << "d " << d;
+  }
+}
+
+TEST(CollisionDamper, TheBoundIsContinuousAtTheMarginAndTheCapSparesWhatTheDamperKeeps) {
+  // Just above d_s the damper of the invariance proof, just below it the bounded recovery: the same value.
+  const DamperSettings s{0.03, 0.15, 0.3, 0.005};
+  for (double d_dot : {-0.2, -0.01, 0.0, 0.3})
+    EXPECT_NEAR(damperAccelerationLowerBound(s.margin - 1e-12, d_dot, s),
+                damperAccelerationLowerBound(s.margin + 1e-12, d_dot, s), 1e-9) << "d_dot " << d_dot;
+  // On the boundary of the set the damper keeps (ḋ = −c (d − d_s)) the bound is at most c ξ < a_r: the cap
+  // leaves the invariance proof alone.
+  const double c = damperGain(s);
+  for (double d = s.margin; d < s.influence; d += 0.005) {
+    DamperSettings uncapped = s;
+    uncapped.recovery_acceleration = 1e300;
+    const double kept = damperAccelerationLowerBound(d, -c * (d - s.margin), uncapped);
+    EXPECT_LE(kept, c * s.approach_speed + 1e-12) << "d " << d;
+    EXPECT_EQ(damperAccelerationLowerBound(d, -c * (d - s.margin), s), kept) << "d " << d;
+  }
+}
+
 TEST(CollisionDamper, RejectsBadSettings) {
   EXPECT_THROW(validate({0.02, 0.01, 0.2, 0.005}), std::invalid_argument);  // influence ≤ margin
   EXPECT_THROW(validate({0.02, 0.1, 0.0, 0.005}), std::invalid_argument);   // ξ = 0
   EXPECT_THROW(validate({0.02, 0.1, 0.2, 0.0}), std::invalid_argument);     // T = 0
   EXPECT_THROW(validate({0.0, 0.001, 1.0, 0.005}), std::invalid_argument);  // c T = 5 ≥ 2
+  EXPECT_THROW(validate({0.02, 0.1, 0.2, 0.005, -0.1, 10.0}), std::invalid_argument);  // v_r < 0
+  EXPECT_THROW(validate({0.02, 0.1, 0.2, 0.005, 0.0, 0.4}), std::invalid_argument);   // a_r < c ξ = 0.5
   EXPECT_NO_THROW(validate({0.02, 0.1, 0.2, 0.005}));
 }
 

@@ -26,7 +26,7 @@ class CollisionAvoidance final : public core::Term {
   struct Parameters {
     core::ComponentKey<CollisionModel> collision;
     core::ParamKey<std::string> pairs, obstacle_links;
-    core::ParamKey<double> margin, influence, approach_speed, period;
+    core::ParamKey<double> margin, influence, approach_speed, period, recovery_speed, recovery_acceleration;
   };
   static Parameters declare(core::ParameterSchema& s) {
     return {
@@ -43,7 +43,12 @@ class CollisionAvoidance final : public core::Term {
         .approach_speed = s.real("approach_speed").value(0.2).positive().unit("m/s").live()
                               .doc("xi, the largest approach speed at d = influence"),
         .period = s.real("period").value(0.005).positive().unit("s").live()
-                      .doc("T, the control period over which the damper is discretised")};
+                      .doc("T, the control period over which the damper is discretised"),
+        .recovery_speed = s.real("recovery_speed").value(0.0).min(0.0).unit("m/s").live()
+                              .doc("inside the margin, the separation speed demanded at most (0: the pair only stops "
+                                   "approaching; damper.hpp says why)"),
+        .recovery_acceleration = s.real("recovery_acceleration").value(10.0).positive().unit("m/s^2").live()
+                                     .doc("inside the margin, the largest acceleration of the distance demanded")};
   }
 
   CollisionAvoidance(core::SetupContext& ctx, const Parameters& p)
@@ -51,7 +56,9 @@ class CollisionAvoidance final : public core::Term {
         margin_(ctx.get(p.margin)),
         influence_(ctx.get(p.influence)),
         approach_speed_(ctx.get(p.approach_speed)),
-        period_(ctx.get(p.period)) {
+        period_(ctx.get(p.period)),
+        recovery_speed_(ctx.get(p.recovery_speed)),
+        recovery_acceleration_(ctx.get(p.recovery_acceleration)) {
     readSettings();
     auto shapesOf = [&](const std::string& link, const core::ParamKey<std::string>& param) {
       const std::vector<int> idx = model_.shapesOfLink(link);
@@ -121,13 +128,13 @@ class CollisionAvoidance final : public core::Term {
 
  private:
   void readSettings() {
-    DamperSettings s{*margin_, *influence_, *approach_speed_, *period_};
+    DamperSettings s{*margin_, *influence_, *approach_speed_, *period_, *recovery_speed_, *recovery_acceleration_};
     validate(s);
     settings_ = s;
   }
 
   const CollisionModel& model_;
-  core::Param<double> margin_, influence_, approach_speed_, period_;
+  core::Param<double> margin_, influence_, approach_speed_, period_, recovery_speed_, recovery_acceleration_;
   DamperSettings settings_;
   std::vector<Pair> pairs_;
   Eigen::RowVectorXd row_;

@@ -1,6 +1,7 @@
 // Velocity damper at the acceleration level (see damper.hpp).
 #include <stride/collision/damper.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,12 @@ void validate(const DamperSettings& s) {
   if (!(s.approach_speed > 0.0) || !std::isfinite(s.approach_speed))
     bad("approach_speed must be > 0 and finite, got " + std::to_string(s.approach_speed));
   if (!(s.period > 0.0) || !std::isfinite(s.period)) bad("period must be > 0 and finite, got " + std::to_string(s.period));
+  if (!(s.recovery_speed >= 0.0) || !std::isfinite(s.recovery_speed))
+    bad("recovery_speed must be >= 0 and finite, got " + std::to_string(s.recovery_speed));
+  if (!(s.recovery_acceleration >= damperGain(s) * s.approach_speed))
+    bad("recovery_acceleration must be >= approach_speed^2 / (influence - margin) = " +
+        std::to_string(damperGain(s) * s.approach_speed) + " (the most the damper asks of a state it keeps), got " +
+        std::to_string(s.recovery_acceleration));
   if (!(damperGain(s) * s.period < 2.0))
     bad("approach_speed / (influence - margin) * period must be < 2 (got " + std::to_string(damperGain(s) * s.period) +
         "): lower approach_speed or widen the influence zone");
@@ -25,7 +32,10 @@ double damperGain(const DamperSettings& s) { return s.approach_speed / (s.influe
 double damperAccelerationLowerBound(double d, double d_dot, const DamperSettings& s) {
   if (d >= s.influence) return -std::numeric_limits<double>::infinity();
   const double c = damperGain(s), T = s.period;
-  return -(c * (d - s.margin) + (1.0 + c * T) * d_dot) / (T * (1.0 + 0.5 * c * T));
+  // c (d − d_s) is minus the separation speed demanded at the end of the period: inside the margin at most v_r.
+  const double approach = std::max(c * (d - s.margin), -s.recovery_speed);
+  const double bound = -(approach + (1.0 + c * T) * d_dot) / (T * (1.0 + 0.5 * c * T));
+  return std::min(bound, s.recovery_acceleration);
 }
 
 }  // namespace stride::collision
