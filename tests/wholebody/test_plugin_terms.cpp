@@ -108,7 +108,9 @@ TEST_P(WholebodyTerms, RowsEqualTheRowLibrary) {
         EXPECT_EQ(B.ub[4 * k + e], std::numeric_limits<double>::infinity());
       }
     Eigen::VectorXd lb(nj), ub(nj);
-    jointAccelerationBounds(model, s.q, s.v, {0.2, 40.0}, lb, ub);
+    // The velocity limits are held for h = max(velocity_horizon, the cycle's Δt): 5 ms, then Δt = 10 ms.
+    const double h = std::max(0.005, trial > 0 ? 0.01 : 0.0);
+    jointAccelerationBounds(model, s.q, s.v, {.horizon = 0.2, .max_acceleration = 40.0, .velocity_horizon = h}, lb, ub);
     for (int j = 0; j < nj; ++j) {
       EXPECT_EQ(B.index[static_cast<std::size_t>(4 * M + j)], qdd.offset + 6 + j);
       EXPECT_NEAR(B.lb[4 * M + j], lb[j], kTol);

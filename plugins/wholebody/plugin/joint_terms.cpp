@@ -1,4 +1,6 @@
-// Terms on the joints: acceleration bounds from the position limits (eq. 9) and the joint PD objective (eq. 19).
+// Terms on the joints: acceleration bounds from the position (eq. 9) and velocity limits, and the joint PD
+// objective (eq. 19).
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -15,34 +17,53 @@
 namespace stride::wholebody::plugin {
 namespace {
 
-/// Eq. 9: bounds on q̈' keeping q' + T q̇' + T²/2 q̈' within the position limits, clipped to ±a_max.
+/// Eq. 9: bounds on q̈' keeping q' + T q̇' + T²/2 q̈' within the position limits, intersected with the velocity
+/// limits |q̇' + h q̈'| ≤ v_max (h = max(velocity_horizon, the cycle's Δt)), clipped to ±a_max.
 class JointAccelerationLimits final : public core::RobotTerm {
  public:
   struct Parameters {
     ComponentKey<RobotModel> robot;
     ParamKey<double> horizon, max_acceleration;
+    ParamKey<bool> velocity_limits;
+    ParamKey<double> velocity_horizon;
   };
   static Parameters declare(ParameterSchema& s) {
     return {.robot = declareRobot(s),
             .horizon = s.real("horizon").value(0.1).positive().unit("s").live().doc(
                 "T > 0: limits hold for q + T dq + T^2/2 ddq (eq. 9)"),
             .max_acceleration = s.real("max_acceleration").value(kInfinity).positive().infinite().unit("rad/s^2")
-                                    .live().doc("a_max > 0: every bound is clipped to [-a_max, a_max] (inf = none)")};
+                                    .live().doc("a_max > 0: every bound is clipped to [-a_max, a_max] (inf = none)"),
+            .velocity_limits = s.boolean("velocity_limits").value(true).live().doc(
+                "also keep |dq + h ddq| <= the URDF's velocity limit; the velocity limit wins where it and eq. 9 "
+                "disagree"),
+            .velocity_horizon = s.real("velocity_horizon").value(0.005).positive().unit("s").live().doc(
+                "h > 0: time the command is held (at least the cycle's dt is used); 0.005 = the shipped control "
+                "period")};
   }
   JointAccelerationLimits(SetupContext& ctx, const Parameters& p)
-      : RobotTerm(ctx, p.robot), horizon_(ctx.get(p.horizon)), max_acceleration_(ctx.get(p.max_acceleration)) {
+      : RobotTerm(ctx, p.robot),
+        horizon_(ctx.get(p.horizon)),
+        max_acceleration_(ctx.get(p.max_acceleration)),
+        velocity_limits_(ctx.get(p.velocity_limits)),
+        velocity_horizon_(ctx.get(p.velocity_horizon)) {
     lb_.setZero(model().nj);
     ub_.setZero(model().nj);
     ctx.declareBounds(model().nj);
   }
   int rowCount(const CycleInput&) override { return model().nj; }
   void fillBounds(const CycleInput& in, core::Bounds& bounds) override {
-    jointAccelerationBounds(model(), in.state->q, in.state->v, {*horizon_, *max_acceleration_}, lb_, ub_);
+    const JointLimitParameters parameters{.horizon = *horizon_,
+                                          .max_acceleration = *max_acceleration_,
+                                          .velocity_limits = *velocity_limits_,
+                                          .velocity_horizon = std::max(*velocity_horizon_, in.dt)};
+    jointAccelerationBounds(model(), in.state->q, in.state->v, parameters, lb_, ub_);
     for (int j = 0; j < model().nj; ++j) bounds.set(j, qdd(), 6 + j, lb_[j], ub_[j]);
   }
 
  private:
   core::Param<double> horizon_, max_acceleration_;
+  core::Param<bool> velocity_limits_;
+  core::Param<double> velocity_horizon_;
   Eigen::VectorXd lb_, ub_;
 };
 
@@ -221,7 +242,7 @@ class JointPD final : public core::RobotTerm {
 
 void registerJointTerms(core::PluginRegistry& registry) {
   registry.addTerm<JointAccelerationLimits>(
-      "joint_acceleration_limits", "joint accelerations that keep the joints within their position limits (eq. 9, simple bounds)");
+      "joint_acceleration_limits", "joint accelerations that keep the joints within their position (eq. 9) and velocity limits (simple bounds)");
   registry.addTerm<JointPD>("joint_pd", "joint PD toward a reference posture, per-group gains, damping only where kp = 0 (eq. 19)");
 }
 
