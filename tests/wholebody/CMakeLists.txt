@@ -13,7 +13,8 @@ add_executable(test_wholebody_rows
   test_kinematic_rows.cpp
   support.cpp
   test_joint_rows.cpp
-  test_snapshot.cpp)
+  test_snapshot.cpp
+  test_torque_guard.cpp)
 target_link_libraries(test_wholebody_rows PRIVATE stride_wholebody_rows stride_test_hrp2 GTest::gtest_main
   stride_compile_options)
 target_compile_definitions(test_wholebody_rows PRIVATE ${wholebody_test_definitions})
@@ -31,7 +32,7 @@ gtest_discover_tests(test_wholebody_allocation PROPERTIES LABELS controller DISC
 
 # Plugin tests (label plugins): every type of stride_wholebody loaded from XML through the Controller, rows
 # against the row library, the standing hierarchy configs/hrp2_stand.xml (eq. 1, 2, 8, forward dynamics, closed
-# loop on an ideal integrator), allocation-free cycles.
+# loop on an ideal integrator), allocation-free cycles, the safety limits (velocity bounds, the torque guard).
 if(TARGET stride_wholebody AND TARGET stride_core)
   set(wholebody_fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/plugins)
   stride_add_plugin(stride_wholebody_fixtures SOURCES plugins/fixtures.cpp
@@ -46,13 +47,17 @@ if(TARGET stride_wholebody AND TARGET stride_core)
   target_link_libraries(wholebody_plugin_test_support PUBLIC stride_core stride_wholebody_rows stride_test_hrp2
     GTest::gtest PRIVATE stride_compile_options)
   target_compile_definitions(wholebody_plugin_test_support PUBLIC ${wholebody_plugin_definitions})
-  foreach(t plugin_terms plugin_standing plugin_allocation)
+  foreach(t plugin_terms plugin_standing plugin_allocation plugin_safety)
     add_executable(test_wholebody_${t} test_${t}.cpp)
     target_link_libraries(test_wholebody_${t} PRIVATE wholebody_plugin_test_support GTest::gtest_main
       stride_compile_options)
     add_dependencies(test_wholebody_${t} stride_wholebody stride_wholebody_fixtures stride-check)
     if(t STREQUAL "plugin_allocation")
       target_link_libraries(test_wholebody_${t} PRIVATE stride_testing)
+    endif()
+    if(t STREQUAL "plugin_safety")  # captures the guard's warnings from the shared default logger
+      find_package(spdlog REQUIRED CONFIG)
+      target_link_libraries(test_wholebody_${t} PRIVATE spdlog::spdlog)
     endif()
     gtest_discover_tests(test_wholebody_${t} PROPERTIES LABELS plugins DISCOVERY_TIMEOUT 60)
   endforeach()

@@ -28,6 +28,7 @@ TEST(Allocation, EveryTermRunsWithoutHeapAllocation) {
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(80, 100);
   Eigen::VectorXd lb = Eigen::VectorXd::Zero(80), ub = Eigen::VectorXd::Zero(80), tau(model.nj), gf(model.nv);
   const Eigen::Index nv = model.nv, nj = model.nj;
+  const Eigen::VectorXd previous_tau = Eigen::VectorXd::Zero(nj);
   {
     NoMalloc guard;
     newtonEulerRows(model, data, contacts, A.block(0, 0, 6, nv), A.block(0, nv, 6, 14), lb.segment(0, 6));
@@ -47,6 +48,7 @@ TEST(Allocation, EveryTermRunsWithoutHeapAllocation) {
     jointPDRows(model, subset, s.q, s.v, ones3, ones3, ones3, A.block(64, 0, 3, nv), lb.segment(64, 3));
     jointAccelerationBounds(model, s.q, s.v, JointLimitParameters{0.1, 50.0}, lb.segment(0, nj), ub.segment(0, nj));
     jointTorques(model, data, contacts, s.a, w, tau);
+    guardTorques(model, previous_tau, TorqueGuardParameters{.max_rate = 100.0}, 0.005, tau);
     contactGeneralizedForce(model, data, contacts, w, gf);
   }
   Eigen::MatrixXd Ajp(nj, nv);

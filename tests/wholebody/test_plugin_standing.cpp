@@ -269,7 +269,7 @@ TEST(WholebodyStanding, EveryTypeIsDescribedWithUnitsAndDocs) {
     std::vector<std::string> load, live;  // parameters read at load time, parameters that change between cycles
   };
   const std::vector<Described> types = {
-      {"contact_wrenches", {"robot", "schedule"}, {"surfaces", "friction", "torsional"}},
+      {"contact_wrenches", {"robot", "schedule"}, {"surfaces", "friction", "torsional", "effort_guard", "max_torque_rate"}},
       {"fixed_support", {"robot"}, {"surfaces"}},
       {"newton_euler", {"contacts"}, {}},
       {"friction_cone", {"contacts"}, {}},
@@ -293,6 +293,7 @@ TEST(WholebodyStanding, EveryTypeIsDescribedWithUnitsAndDocs) {
       {"joint_torque_limits", "scale", "(in [1e-09, 1])"},
       {"joint_acceleration_limits", "max_acceleration", "(>= 1e-09, inf allowed)"},
       {"joint_acceleration_limits", "velocity_horizon", "(>= 1e-09)"},
+      {"contact_wrenches", "max_torque_rate", "(>= 1e-09, inf allowed)"},
       {"frame_position", "max_velocity", "(>= 1e-09, inf allowed)"},
       {"joint_pd", "kp", "(>= 0)"},
       {"newton_euler", "contacts", "(providing stride::wholebody::plugin::ContactWrenches)"},

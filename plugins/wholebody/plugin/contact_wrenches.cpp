@@ -4,9 +4,13 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
+
+#include <spdlog/spdlog.h>
 
 #include "terms.hpp"
 #include "stride/wholebody/newton_euler.hpp"
+#include "stride/wholebody/torque_guard.hpp"
 #include "stride/wholebody/torques.hpp"
 
 namespace stride::wholebody::plugin {
@@ -23,13 +27,19 @@ ContactWrenches::Parameters ContactWrenches::declare(ParameterSchema& s) {
           .friction = s.real("friction").value(0.3).positive().live().doc(
               "Coulomb friction coefficient mu > 0 of the linearised cone (eq. 4)"),
           .torsional = s.real("torsional").value(0.1).min(0.0).unit("m").live().doc(
-              "torsional coefficient gamma: |moment_z| <= gamma f_z (eq. 6)")};
+              "torsional coefficient gamma: |moment_z| <= gamma f_z (eq. 6)"),
+          .effort_guard = s.boolean("effort_guard").value(true).live().doc(
+              "clamp every |tau_j| of the output tau to the URDF's effort limit, counted in tau_effort_clamped"),
+          .max_torque_rate = s.real("max_torque_rate").value(kInfinity).positive().infinite().unit("Nm/s").live().doc(
+              "r > 0: limit every change of tau_j to r dt per cycle, counted in tau_rate_limited (inf = none)")};
 }
 
 ContactWrenches::ContactWrenches(SetupContext& ctx, const Parameters& p)
     : robot_(ctx.get(p.robot)),
       friction_(ctx.get(p.friction)),
       torsional_(ctx.get(p.torsional)),
+      effort_guard_(ctx.get(p.effort_guard)),
+      max_torque_rate_(ctx.get(p.max_torque_rate)),
       surfaces_param_(ctx.get(p.surfaces)) {
   schedule_ = ctx.get(p.schedule);
   if (schedule_ && !surfaces_param_->empty())
@@ -63,6 +73,9 @@ ContactWrenches::ContactWrenches(SetupContext& ctx, const Parameters& p)
   weight_ = stride::totalMass(robot_.model()) * std::abs(robot_.model().gravity.z());
   wrench_ = ctx.declareVariable("wrench", kWrenchVariables * S, 0);
   tau_ = ctx.declareOutput("tau", robot_.model().nj, "N m");
+  effort_clamped_ = ctx.declareSignal("tau_effort_clamped", 1, "joints");
+  rate_limited_ = ctx.declareSignal("tau_rate_limited", 1, "joints");
+  previous_tau_.setZero(robot_.model().nj);
   for (const auto& surface : surfaces_) {
     force_.push_back(ctx.declareSignal(surface.name + "_force", 3, "N"));
     cop_.push_back(ctx.declareSignal(surface.name + "_cop", 3, "m"));
@@ -124,9 +137,10 @@ void ContactWrenches::safeValue(const core::VariableRef&, const core::CycleInput
   for (int k = 0; k < count_; ++k) staticShare(k, out.segment<kWrenchVariables>(kWrenchVariables * k));
 }
 
-void ContactWrenches::afterSolve(const core::CycleInput&, const core::Solution& solution) {
+void ContactWrenches::afterSolve(const core::CycleInput& in, const core::Solution& solution) {
   const auto w = solution.value(wrench_);
   jointTorques(robot_.model(), robot_.data(), supports(), solution.value(robot_.qdd()), w, tau_.value());
+  guardTorqueOutput(in);
   for (int i = 0; i < surfaceCount(); ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const int k = current_support_[ui];
@@ -141,6 +155,43 @@ void ContactWrenches::afterSolve(const core::CycleInput&, const core::Solution& 
     if (r.has_cop) cop_[ui].value() = r.cop_world;
     else cop_[ui].value().setZero();
   }
+}
+
+void ContactWrenches::guardTorqueOutput(const core::CycleInput& in) {
+  auto tau = tau_.value();
+  const TorqueGuardParameters parameters{.effort_limits = *effort_guard_, .max_rate = *max_torque_rate_};
+  const TorqueGuardReport report =
+      guardTorques(robot_.model(), previous_tau_, parameters, have_previous_tau_ ? in.dt : 0.0, tau);
+  previous_tau_ = tau;  // same size: no allocation
+  have_previous_tau_ = true;
+  effort_clamped_.value()[0] = report.effort_clamped;
+  rate_limited_.value()[0] = report.rate_limited;
+  logGuard(in.time, report);
+}
+
+void ContactWrenches::logGuard(double time, const TorqueGuardReport& report) {
+  GuardLog& log = guard_log_;
+  if (report.effort_clamped > 0) ++log.effort_cycles;
+  if (report.rate_limited > 0) ++log.rate_cycles;
+  if (report.effort_clamped > 0 && report.max_effort_ratio > log.max_effort_ratio) {
+    log.max_effort_ratio = report.max_effort_ratio;
+    log.worst_joint = report.worst_joint;
+  }
+  if (log.effort_cycles + log.rate_cycles == 0 || time < log.last_time + GuardLog::kInterval) return;
+  // The first warning covers the cycles since the start of the run (t = 0 for the hosts).
+  const double span = std::isfinite(log.last_time) ? time - log.last_time : time;
+  if (log.effort_cycles > 0) {
+    const auto& joints = robot_.model().joints;
+    const std::string_view worst =
+        log.worst_joint >= 0 ? std::string_view(joints[static_cast<std::size_t>(log.worst_joint)].name) : "none";
+    spdlog::warn("t = {:.3f} s: torque guard, in the last {:.3f} s: {} cycles clamped to the URDF effort (largest "
+                 "|tau|/effort {:.3f}, {}), {} cycles rate-limited to {} N m/s",
+                 time, span, log.effort_cycles, log.max_effort_ratio, worst, log.rate_cycles, *max_torque_rate_);
+  } else {
+    spdlog::warn("t = {:.3f} s: torque guard, in the last {:.3f} s: {} cycles rate-limited to {} N m/s", time, span,
+                 log.rate_cycles, *max_torque_rate_);
+  }
+  log = GuardLog{.last_time = time};
 }
 
 // ---- fixed_support ------------------------------------------------------------------------------------------

@@ -15,6 +15,7 @@
 #include <stride/plugins/support_state.hpp>
 
 #include "stride/wholebody/contact.hpp"
+#include "stride/wholebody/torque_guard.hpp"
 
 namespace stride::wholebody::plugin {
 
@@ -68,6 +69,10 @@ class FixedSupport final : public core::Component, public FixedSupportSet {
 /// After the solve it publishes the output `tau` (nj, N·m): τ = H₁ q̈ + h₁ − J_{c,1}ᵀ f (eq. 1, first block),
 /// and per surface the signals `<surface>_force` (3, N, world) and `<surface>_cop` (3, m, world; 0 when the
 /// surface carries no load).
+/// `tau` is guarded (stride/wholebody/torque_guard.hpp): with `effort_guard` every |τ_j| above the URDF's
+/// effort is clamped to it, and with a finite `max_torque_rate` r every change above r Δt since the last cycle
+/// is limited to it. The signals `tau_effort_clamped` and `tau_rate_limited` (1 each) count the joints the
+/// guard changed this cycle; a warning names them at most once per second of controller time.
 class ContactWrenches final : public core::Component {
  public:
   struct Parameters {
@@ -75,6 +80,8 @@ class ContactWrenches final : public core::Component {
     core::OptionalComponentKey<stride::plugins::SupportState> schedule;
     core::ParamKey<std::string> surfaces;
     core::ParamKey<double> friction, torsional;
+    core::ParamKey<bool> effort_guard;
+    core::ParamKey<double> max_torque_rate;
   };
   static Parameters declare(core::ParameterSchema& s);
   ContactWrenches(core::SetupContext& ctx, const Parameters& p);
@@ -108,11 +115,26 @@ class ContactWrenches final : public core::Component {
 
  private:
   void staticShare(int support, Eigen::Ref<Eigen::VectorXd> w) const;
+  /// Guards tau_ against the effort and rate limits and publishes the counts.
+  void guardTorqueOutput(const core::CycleInput& in);
+  /// Counts the guarded cycles; warns on the first and then at most once per GuardLog::kInterval.
+  void logGuard(double time, const TorqueGuardReport& report);
+
+  /// What the guard did since its last warning.
+  struct GuardLog {
+    static constexpr double kInterval = 1.0;  // s of controller time between two warnings
+    double last_time = -kInfinity;            // time of the last warning
+    long effort_cycles = 0, rate_cycles = 0;  // cycles with a joint clamped / rate-limited since it
+    double max_effort_ratio = 0;              // largest |τ|/τ_max of those cycles
+    JointIndex worst_joint = -1;              // its joint
+  };
 
   core::RobotModel& robot_;
   const stride::plugins::SupportState* schedule_ = nullptr;  // the schedule component, or &fixed_
   FixedSupportSet fixed_;                                     // used without a schedule (parameter surfaces)
   core::Param<double> friction_, torsional_;
+  core::Param<bool> effort_guard_;
+  core::Param<double> max_torque_rate_;
   core::Param<std::string> surfaces_param_;
   std::vector<stride::plugins::ContactSurface> surfaces_;
   std::vector<FrameIndex> frames_;           // per surface
@@ -124,6 +146,10 @@ class ContactWrenches final : public core::Component {
   double weight_ = 0.0;                      // m g (N)
   core::VariableHandle wrench_;
   core::SignalHandle tau_;
+  core::SignalHandle effort_clamped_, rate_limited_;  // joints changed by the guard this cycle
+  Eigen::VectorXd previous_tau_;                     // the last guarded τ (nj)
+  bool have_previous_tau_ = false;
+  GuardLog guard_log_;
   std::vector<core::SignalHandle> force_, cop_;
 };
 

@@ -11,4 +11,5 @@
 #include "stride/wholebody/joint_posture.hpp"
 #include "stride/wholebody/newton_euler.hpp"
 #include "stride/wholebody/so3.hpp"
+#include "stride/wholebody/torque_guard.hpp"
 #include "stride/wholebody/torques.hpp"
