@@ -17,7 +17,23 @@ bool CommandCheck::cycle(const Model& model, const Eigen::VectorXd& qdd, const E
   for (int j = 0; j < model.nj; ++j)
     if (const double limit = model.joints[static_cast<std::size_t>(j)].effort_limit; limit > 0 && std::isfinite(limit))
       max_ratio_ = std::max(max_ratio_, std::abs(tau[j]) / limit);
+  if (!tau.allFinite()) return finite;
+  if (previous_tau_.size() == tau.size() && period_ > 0)
+    max_rate_ = std::max(max_rate_, (tau - previous_tau_).cwiseAbs().maxCoeff() / period_);
+  previous_tau_ = tau;
   return finite;
+}
+
+void JointVelocityCheck::cycle(const Model& model, const Eigen::VectorXd& v, double t) {
+  for (JointIndex j = 0; j < model.nj; ++j) {
+    const double limit = model.joints[static_cast<std::size_t>(j)].velocity_limit;
+    if (!(limit > 0) || !std::isfinite(limit)) continue;
+    if (const double ratio = std::abs(v[Model::idxV(j)]) / limit; ratio > max_ratio_) {
+      max_ratio_ = ratio;
+      joint_ = &model.joints[static_cast<std::size_t>(j)].name;
+      time_ = t;
+    }
+  }
 }
 
 void LevelViolations::cycle(const core::Controller& c) {

@@ -11,17 +11,41 @@
 
 namespace stride::sim::detail {
 
-/// Is the command finite, and how close are the torques to the joints' effort limits.
+/// Is the command finite, how close are the torques to the joints' effort limits, how fast do they change.
 class CommandCheck {
  public:
+  /// Commands one control period (s) apart.
+  explicit CommandCheck(double period) : period_(period) {}
   /// Cycle with `qdd` (nv) and `tau` (nj) against the URDF's effort limits; returns whether both are finite.
   bool cycle(const Model& model, const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau);
   long nonFinite() const { return non_finite_; }            ///< cycles with a non-finite command
   double maxTorqueRatio() const { return max_ratio_; }      ///< max |τ_j| / limit_j over the run
+  /// max |τ_j,k − τ_j,k−1| / period over the run and the joints (N·m/s; finite commands only)
+  double maxTorqueRate() const { return max_rate_; }
 
  private:
+  double period_;
   long non_finite_ = 0;
   double max_ratio_ = 0;
+  double max_rate_ = 0;
+  Eigen::VectorXd previous_tau_;  // the last finite τ (empty before the first)
+};
+
+/// How close the joints' velocities come to the URDF's velocity limits (of the state the engine hands out).
+class JointVelocityCheck {
+ public:
+  /// Cycle at time t (s) with the joint velocities of `v` (nv) against the joints' velocity limits.
+  void cycle(const Model& model, const Eigen::VectorXd& v, double t);
+  double maxRatio() const { return max_ratio_; }  ///< max |q̇_j| / velocity limit_j over the run
+  /// The name of the joint of maxRatio ("" before a joint with a velocity limit moved).
+  const std::string& joint() const { return joint_ ? *joint_ : none_; }
+  double time() const { return time_; }  ///< the time of maxRatio (s)
+
+ private:
+  double max_ratio_ = 0;
+  const std::string* joint_ = nullptr;  // in the model's joints
+  std::string none_;
+  double time_ = 0;
 };
 
 /// Per level of the hierarchy: the squared norm of this cycle's violation, and the cycles it was not met.

@@ -130,6 +130,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     v.t = static_cast<double>(k) * period;
     playTimeline(controller, sc, next_set, v.t, trackers);
     engine->state(v.state.q, v.state.v);
+    trackers.velocity.cycle(model, v.state.v, v.t);
     trackers.obstacles.cycle(v.t, *engine);  // at the state this cycle's command is computed for
     const core::CycleResult& r = controller.update(sensed.read(v.t, v.state), v.t);
     v.qdd = controller.value(sc.acceleration);

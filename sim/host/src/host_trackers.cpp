@@ -12,8 +12,8 @@ HostTrackers::HostTrackers(const Scenario& sc, const core::Controller& c, const 
       measurer(robot.model(), data, frames, target, optionalVector(c, sc.outputs.planned_cop), engine),
       support(soleRectangles(robot.description(), sc.outputs.feet), frames.feet, period),
       plan(optionalVector(c, sc.outputs.footsteps), optionalVector(c, sc.outputs.footstep_plan), sc.outputs, out),
-      landings(sc.pushes, period), recovery(sc), hand(sc.outputs.settle_time), stats(cycles), violations(levels.size()),
-      drift(cycles), obstacles(sc.obstacles) {}
+      landings(sc.pushes, period), recovery(sc), hand(sc.outputs.settle_time), command(period), stats(cycles),
+      violations(levels.size()), drift(cycles), obstacles(sc.obstacles) {}
 
 void HostTrackers::cycle(CycleValues& v, const core::CycleResult& r, const Engine& engine) {
   stats.cycle(r, v.t);
@@ -42,6 +42,10 @@ void HostTrackers::summarize(RunSummary& sum) {
   sum.max_hand_error_after_settle = hand.maxErrorAfterSettle();
   sum.non_finite_commands = command.nonFinite();
   sum.max_torque_ratio = command.maxTorqueRatio();
+  sum.max_torque_rate = command.maxTorqueRate();
+  sum.max_velocity_ratio = velocity.maxRatio();
+  sum.max_velocity_joint = velocity.joint();
+  sum.max_velocity_time = velocity.time();
   sum.fell = fall.fell();
   sum.fall_reason = fall.reason();
   sum.fall_link = fall.link();

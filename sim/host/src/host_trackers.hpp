@@ -54,6 +54,7 @@ struct HostTrackers {
   HandTracker hand;
   FallDetector fall;
   CommandCheck command;
+  JointVelocityCheck velocity;
   CycleStats stats;
   LevelViolations violations;
   DriftTracker drift;

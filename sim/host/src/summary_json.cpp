@@ -85,7 +85,11 @@ void writeRun(std::ostream& js, const RunSummary& sum, const SummaryInputs& in) 
   js << "],\n";
   js << "  \"over_budget_cycles\": " << sum.over_budget_cycles << ",\n";
   js << "  \"command\": {\"non_finite_cycles\": " << sum.non_finite_commands
-     << ", \"max_torque_ratio\": " << num(sum.max_torque_ratio) << "},\n";
+     << ", \"max_torque_ratio\": " << num(sum.max_torque_ratio)
+     << ", \"max_torque_rate_Nm_s\": " << num(sum.max_torque_rate) << "},\n";
+  js << "  \"joint_velocity\": {\"max_ratio\": " << num(sum.max_velocity_ratio) << ", \"joint\": "
+     << (sum.max_velocity_joint.empty() ? "null" : jsonString(sum.max_velocity_joint))
+     << ", \"time_s\": " << num(sum.max_velocity_time) << "},\n";
   js << "  \"fell\": " << (sum.fell ? "true" : "false") << ",\n";
   js << "  \"fall_reason\": " << (sum.fell ? jsonString(sum.fall_reason) : "null") << ",\n";
   js << "  \"fall_time_s\": " << (sum.fell ? num(sum.fall_time) : "null") << ",\n";
