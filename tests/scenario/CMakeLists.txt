@@ -285,3 +285,37 @@ stride_scenario_test(NAME scenario_fault_plugin_sleep_ideal SCENARIO stand.xml E
   LOG_COMPLETE HIERARCHY ${fault_hierarchy}
   ARGS --set fault.fault=sleep --set fault.sleep=0.006 --set fault.from=100 --set fault.cycles=10
   CHECKS ${fault_safe} "cycles==400" "status.solved==400" "over_budget_cycles>=10")
+
+# Safety limits (docs/reliability.md, "Safety limits"). Joint velocity limits: a fast turn of the right
+# wrist (fixtures/hrp2_stand_fast_wrist.xml, 1 s, before the stand scenario's push at 2 s). Without the
+# limits the wrist pitch reaches 3.4 × its URDF velocity (ideal; 3.2 × on ODE), so the "off" runs prove the
+# scenario exceeds them (> 2 ×). With them no joint exceeds its limit by more than:
+#  - ideal: 1e-6 relative. The engine applies the commanded q̈ exactly for the period (v += step q̈ on each
+#    1 ms sub-step) and the bound with h = Δt makes v + Δt q̈ ≤ v_max; what is left is rounding and the
+#    re-projection onto the stance contacts after each sub-step (measured ≤ 1e-6, the log's resolution);
+#  - ode: 1 %. The torques realise the commanded q̈ up to the model's change within the held period; a 10 %
+#    error on the largest commandable change of velocity per cycle, a_max Δt = 50 × 0.005 = 0.25 rad/s, is
+#    1 % of the wrist pitch's 2.4 rad/s (measured 0.9995: below the limit).
+set(fast_wrist ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/hrp2_stand_fast_wrist.xml)
+stride_scenario_test(NAME scenario_velocity_limits_ideal SCENARIO stand.xml ENGINE ideal DURATION 1 LOG_COMPLETE
+  HIERARCHY ${fast_wrist}
+  CHECKS ${fault_safe} "cycles==200" "status.solved==200" "joint_velocity.max_ratio<=1.000001")
+stride_scenario_test(NAME scenario_velocity_limits_off_ideal SCENARIO stand.xml ENGINE ideal DURATION 1
+  HIERARCHY ${fast_wrist} ARGS --set joint_limits.velocity_limits=false
+  CHECKS "fell=false" "joint_velocity.max_ratio>2" "joint_velocity.joint=RARM_JOINT5")
+stride_scenario_test(NAME scenario_velocity_limits_ode SCENARIO stand.xml ENGINE ode DURATION 1 LOG_COMPLETE
+  HIERARCHY ${fast_wrist}
+  CHECKS ${fault_safe} "cycles==200" "status.solved==200" "joint_velocity.max_ratio<=1.01")
+stride_scenario_test(NAME scenario_velocity_limits_off_ode SCENARIO stand.xml ENGINE ode DURATION 1
+  HIERARCHY ${fast_wrist} ARGS --set joint_limits.velocity_limits=false
+  CHECKS "fell=false" "joint_velocity.max_ratio>2" "joint_velocity.joint=RARM_JOINT5")
+# Output guard, rate limit: the stand scenario's push (2 s) makes the torques jump 2190 N m/s on ODE
+# (2326 on the ideal engine); limited to 2000 N m/s by contacts.max_torque_rate, the largest change the host
+# sees is exactly that, and the robot still stands. The effort clamp's fault (knees rated below what standing
+# needs) is tested through the Controller (test_wholebody_plugin_safety).
+stride_scenario_test(NAME scenario_torque_rate_limit_ode SCENARIO stand.xml ENGINE ode DURATION 3 LOG_COMPLETE
+  ARGS --set contacts.max_torque_rate=2000
+  CHECKS ${fault_safe} "cycles==600" "status.solved==600" "pushes.0.complete=true"
+         "command.max_torque_rate_Nm_s<=2000.000001")
+stride_scenario_test(NAME scenario_torque_rate_unlimited_ode SCENARIO stand.xml ENGINE ode DURATION 3
+  CHECKS "fell=false" "command.max_torque_rate_Nm_s>2000")
