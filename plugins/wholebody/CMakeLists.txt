@@ -23,8 +23,6 @@ target_link_libraries(stride_wholebody_rows PUBLIC stride_model Eigen3::Eigen PR
 install(TARGETS stride_wholebody_rows EXPORT strideTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-find_package(spdlog REQUIRED CONFIG)
-
 # stride_wholebody: the plugin library wrapping the row library (components contact_wrenches and fixed_support,
 # every whole-body term type); see docs/wholebody-terms.md, section "Plugins".
 stride_add_plugin(stride_wholebody
@@ -34,4 +32,4 @@ stride_add_plugin(stride_wholebody
     plugin/contact_terms.cpp
     plugin/joint_terms.cpp
     plugin/task_terms.cpp
-  LINK stride_wholebody_rows stride::plugin_interfaces spdlog::spdlog)
+  LINK stride_wholebody_rows stride::plugin_interfaces)

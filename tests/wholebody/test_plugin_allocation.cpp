@@ -48,15 +48,11 @@ TEST(WholebodyPluginAllocation, NoHeapAllocationInUpdateAfterTheFirstCycle) {
     ASSERT_EQ(counter.count(), 1);
   }
 
-  // The torque guard rate-limits every cycle from the second (1 N m/s) and warns on the first of them and
-  // then once per second (the warning, outside this count, may allocate in spdlog); the right shoulder
-  // pitch moves above its velocity limit (3.8 rad/s), so its velocity bound binds.
+  // The torque guard rate-limits every cycle from the second (1 N m/s); the right shoulder pitch moves above
+  // its velocity limit (3.8 rad/s), so its velocity bound binds.
   s.v[Model::idxV(hrp2().jointIndex("RARM_JOINT0"))] = 4.5;
-  double t = 0.005;
-  ASSERT_NE(c.update(s, t).status, core::CycleStatus::Fallback);
-  ASSERT_GT(c.signal("contacts.tau_rate_limited")[0], 0.0);
-
   long allocations = 0;
+  double t = 0.0;
   for (const char* support : {"both", "right_sole", "both", "left_sole", "both"}) {
     c.setParameterText("support", "surfaces", support);  // the host's call, outside the count
     for (int k = 0; k < 4; ++k) {

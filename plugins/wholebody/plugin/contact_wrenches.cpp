@@ -4,9 +4,6 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <string_view>
-
-#include <spdlog/spdlog.h>
 
 #include "terms.hpp"
 #include "stride/wholebody/newton_euler.hpp"
@@ -166,32 +163,6 @@ void ContactWrenches::guardTorqueOutput(const core::CycleInput& in) {
   have_previous_tau_ = true;
   effort_clamped_.value()[0] = report.effort_clamped;
   rate_limited_.value()[0] = report.rate_limited;
-  logGuard(in.time, report);
-}
-
-void ContactWrenches::logGuard(double time, const TorqueGuardReport& report) {
-  GuardLog& log = guard_log_;
-  if (report.effort_clamped > 0) ++log.effort_cycles;
-  if (report.rate_limited > 0) ++log.rate_cycles;
-  if (report.effort_clamped > 0 && report.max_effort_ratio > log.max_effort_ratio) {
-    log.max_effort_ratio = report.max_effort_ratio;
-    log.worst_joint = report.worst_joint;
-  }
-  if (log.effort_cycles + log.rate_cycles == 0 || time < log.last_time + GuardLog::kInterval) return;
-  // The first warning covers the cycles since the start of the run (t = 0 for the hosts).
-  const double span = std::isfinite(log.last_time) ? time - log.last_time : time;
-  if (log.effort_cycles > 0) {
-    const auto& joints = robot_.model().joints;
-    const std::string_view worst =
-        log.worst_joint >= 0 ? std::string_view(joints[static_cast<std::size_t>(log.worst_joint)].name) : "none";
-    spdlog::warn("t = {:.3f} s: torque guard, in the last {:.3f} s: {} cycles clamped to the URDF effort (largest "
-                 "|tau|/effort {:.3f}, {}), {} cycles rate-limited to {} N m/s",
-                 time, span, log.effort_cycles, log.max_effort_ratio, worst, log.rate_cycles, *max_torque_rate_);
-  } else {
-    spdlog::warn("t = {:.3f} s: torque guard, in the last {:.3f} s: {} cycles rate-limited to {} N m/s", time, span,
-                 log.rate_cycles, *max_torque_rate_);
-  }
-  log = GuardLog{.last_time = time};
 }
 
 // ---- fixed_support ------------------------------------------------------------------------------------------

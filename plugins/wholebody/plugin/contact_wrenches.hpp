@@ -72,7 +72,8 @@ class FixedSupport final : public core::Component, public FixedSupportSet {
 /// `tau` is guarded (stride/wholebody/torque_guard.hpp): with `effort_guard` every |τ_j| above the URDF's
 /// effort is clamped to it, and with a finite `max_torque_rate` r every change above r Δt since the last cycle
 /// is limited to it. The signals `tau_effort_clamped` and `tau_rate_limited` (1 each) count the joints the
-/// guard changed this cycle; a warning names them at most once per second of controller time.
+/// guard changed this cycle (a host logs them; the guard itself writes no log line, which would allocate in
+/// the cycle).
 class ContactWrenches final : public core::Component {
  public:
   struct Parameters {
@@ -117,17 +118,6 @@ class ContactWrenches final : public core::Component {
   void staticShare(int support, Eigen::Ref<Eigen::VectorXd> w) const;
   /// Guards tau_ against the effort and rate limits and publishes the counts.
   void guardTorqueOutput(const core::CycleInput& in);
-  /// Counts the guarded cycles; warns on the first and then at most once per GuardLog::kInterval.
-  void logGuard(double time, const TorqueGuardReport& report);
-
-  /// What the guard did since its last warning.
-  struct GuardLog {
-    static constexpr double kInterval = 1.0;  // s of controller time between two warnings
-    double last_time = -kInfinity;            // time of the last warning
-    long effort_cycles = 0, rate_cycles = 0;  // cycles with a joint clamped / rate-limited since it
-    double max_effort_ratio = 0;              // largest |τ|/τ_max of those cycles
-    JointIndex worst_joint = -1;              // its joint
-  };
 
   core::RobotModel& robot_;
   const stride::plugins::SupportState* schedule_ = nullptr;  // the schedule component, or &fixed_
@@ -149,7 +139,6 @@ class ContactWrenches final : public core::Component {
   core::SignalHandle effort_clamped_, rate_limited_;  // joints changed by the guard this cycle
   Eigen::VectorXd previous_tau_;                     // the last guarded τ (nj)
   bool have_previous_tau_ = false;
-  GuardLog guard_log_;
   std::vector<core::SignalHandle> force_, cop_;
 };
 
