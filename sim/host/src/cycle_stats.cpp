@@ -11,17 +11,43 @@
 
 namespace stride::sim::detail {
 
-bool CommandCheck::cycle(const Model& model, const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau) {
+bool CommandCheck::cycle(const Model& model, const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau, double t) {
   const bool finite = qdd.allFinite() && tau.allFinite();
   if (!finite) ++non_finite_;
-  for (int j = 0; j < model.nj; ++j)
-    if (const double limit = model.joints[static_cast<std::size_t>(j)].effort_limit; limit > 0 && std::isfinite(limit))
-      max_ratio_ = std::max(max_ratio_, std::abs(tau[j]) / limit);
+  const auto [ratio, joint] = largestRatio(model, tau);
+  max_ratio_ = std::max(max_ratio_, ratio);
+  if (ratio >= 1.0 - kAtEffort) {
+    ++at_effort_;
+    warnAtEffort(model, t, ratio, joint);
+  }
   if (!tau.allFinite()) return finite;
   if (previous_tau_.size() == tau.size() && period_ > 0)
     max_rate_ = std::max(max_rate_, (tau - previous_tau_).cwiseAbs().maxCoeff() / period_);
   previous_tau_ = tau;
   return finite;
+}
+
+std::pair<double, int> CommandCheck::largestRatio(const Model& model, const Eigen::VectorXd& tau) const {
+  std::pair<double, int> largest{0.0, -1};
+  for (JointIndex j = 0; j < model.nj; ++j)
+    if (const double limit = model.joints[static_cast<std::size_t>(j)].effort_limit; limit > 0 && std::isfinite(limit))
+      if (const double ratio = std::abs(tau[j]) / limit; ratio > largest.first) largest = {ratio, j};
+  return largest;
+}
+
+void CommandCheck::warnAtEffort(const Model& model, double t, double ratio, int joint) {
+  ++at_effort_since_warning_;
+  if (ratio > ratio_since_warning_) ratio_since_warning_ = ratio, joint_since_warning_ = joint;
+  if (t < last_warning_ + kWarningInterval - 1e-9) return;
+  const double since = std::max(last_warning_, 0.0);  // the first warning covers the run from its start
+  spdlog::warn("t = {:.3f} s: torque command at the URDF effort in {} cycles since t = {:.3f} s (largest |tau|/effort "
+               "{:.3f}, {})",
+               t, at_effort_since_warning_, since, ratio_since_warning_,
+               model.joints[static_cast<std::size_t>(joint_since_warning_)].name);
+  last_warning_ = t;
+  at_effort_since_warning_ = 0;
+  ratio_since_warning_ = 0;
+  joint_since_warning_ = -1;
 }
 
 void JointVelocityCheck::cycle(const Model& model, const Eigen::VectorXd& v, double t) {

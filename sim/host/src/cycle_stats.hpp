@@ -7,28 +7,46 @@
 
 #include <chrono>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace stride::sim::detail {
 
 /// Is the command finite, how close are the torques to the joints' effort limits, how fast do they change.
+/// Warns, at most once per kWarningInterval of simulated time, while some torque is at or above its effort
+/// (a torque guard clamps onto it exactly).
 class CommandCheck {
  public:
+  static constexpr double kWarningInterval = 1.0;  ///< s
+  /// |τ_j| ≥ (1 − kAtEffort) · effort_j counts as at the effort.
+  static constexpr double kAtEffort = 1e-9;
   /// Commands one control period (s) apart.
   explicit CommandCheck(double period) : period_(period) {}
-  /// Cycle with `qdd` (nv) and `tau` (nj) against the URDF's effort limits; returns whether both are finite.
-  bool cycle(const Model& model, const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau);
+  /// Cycle at time t (s) with `qdd` (nv) and `tau` (nj) against the URDF's effort limits; returns whether both
+  /// are finite.
+  bool cycle(const Model& model, const Eigen::VectorXd& qdd, const Eigen::VectorXd& tau, double t);
   long nonFinite() const { return non_finite_; }            ///< cycles with a non-finite command
   double maxTorqueRatio() const { return max_ratio_; }      ///< max |τ_j| / limit_j over the run
+  long atEffortCycles() const { return at_effort_; }        ///< cycles with some |τ_j| at or above its effort
   /// max |τ_j,k − τ_j,k−1| / period over the run and the joints (N·m/s; finite commands only)
   double maxTorqueRate() const { return max_rate_; }
 
  private:
+  /// The largest |τ_j| / effort_j of this cycle and its joint (−1 without effort limits).
+  std::pair<double, int> largestRatio(const Model& model, const Eigen::VectorXd& tau) const;
+  void warnAtEffort(const Model& model, double t, double ratio, int joint);
+
   double period_;
   long non_finite_ = 0;
   double max_ratio_ = 0;
   double max_rate_ = 0;
+  long at_effort_ = 0;
   Eigen::VectorXd previous_tau_;  // the last finite τ (empty before the first)
+  // The warning: the last one's time, and the cycles at the effort since it with their largest ratio.
+  double last_warning_ = -1e300;
+  long at_effort_since_warning_ = 0;
+  double ratio_since_warning_ = 0;
+  int joint_since_warning_ = -1;
 };
 
 /// How close the joints' velocities come to the URDF's velocity limits (of the state the engine hands out).

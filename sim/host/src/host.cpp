@@ -135,7 +135,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     const core::CycleResult& r = controller.update(sensed.read(v.t, v.state), v.t);
     v.qdd = controller.value(sc.acceleration);
     if (tau_output) v.tau = tau_output->data.head(tau_output->size);
-    const bool finite = trackers.command.cycle(model, v.qdd, v.tau);
+    const bool finite = trackers.command.cycle(model, v.qdd, v.tau, v.t);
     trackers.cycle(v, r, *engine);
     delay.apply(v.qdd, v.tau);  // the command computed `latency` periods ago, when the run is so perturbed
     const bool diverged = !advance(*engine, v, period, finite, r, sum);

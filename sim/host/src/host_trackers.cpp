@@ -43,6 +43,7 @@ void HostTrackers::summarize(RunSummary& sum) {
   sum.non_finite_commands = command.nonFinite();
   sum.max_torque_ratio = command.maxTorqueRatio();
   sum.max_torque_rate = command.maxTorqueRate();
+  sum.at_effort_cycles = command.atEffortCycles();
   sum.max_velocity_ratio = velocity.maxRatio();
   sum.max_velocity_joint = velocity.joint();
   sum.max_velocity_time = velocity.time();

@@ -86,7 +86,8 @@ void writeRun(std::ostream& js, const RunSummary& sum, const SummaryInputs& in) 
   js << "  \"over_budget_cycles\": " << sum.over_budget_cycles << ",\n";
   js << "  \"command\": {\"non_finite_cycles\": " << sum.non_finite_commands
      << ", \"max_torque_ratio\": " << num(sum.max_torque_ratio)
-     << ", \"max_torque_rate_Nm_s\": " << num(sum.max_torque_rate) << "},\n";
+     << ", \"max_torque_rate_Nm_s\": " << num(sum.max_torque_rate) << ", \"at_effort_cycles\": " << sum.at_effort_cycles
+     << "},\n";
   js << "  \"joint_velocity\": {\"max_ratio\": " << num(sum.max_velocity_ratio) << ", \"joint\": "
      << (sum.max_velocity_joint.empty() ? "null" : jsonString(sum.max_velocity_joint))
      << ", \"time_s\": " << num(sum.max_velocity_time) << "},\n";

@@ -65,6 +65,7 @@ struct RunSummary {
   long non_finite_commands = 0; ///< cycles whose q̈ or τ was not finite (never expected: a defect)
   double max_torque_ratio = 0;  ///< max over cycles and joints of |τ_j| / effort limit_j (URDF)
   double max_torque_rate = 0;   ///< max over cycles and joints of |τ_j,k − τ_j,k−1| / control period (N·m/s)
+  long at_effort_cycles = 0;    ///< cycles with some |τ_j| at or above its effort limit (a torque guard clamped)
   /// max over cycles and joints of |q̇_j| / velocity limit_j (URDF) of the engine's state, its joint and time (s)
   double max_velocity_ratio = 0;
   std::string max_velocity_joint;
