@@ -128,9 +128,19 @@ foreach(engine ideal ode)
 endforeach()
 # The whole-body level is met in every cycle on the ideal engine; on ODE it is not in 5 cycles (around the
 # lift-off that follows the demand and mid-swing), a known defect left open (docs/balance.md).
+# The 16 N s impact sets the chest pitch at 13 rad/s, 6 x its URDF velocity (2.2 rad/s). With the joint
+# velocity limits (on by default) the bounds level then pins its acceleration at a_max to brake it, and in
+# that one cycle (3.005 s) the whole-body level cannot be met (|v|^2 = 3.6e-3): the velocity limit outranks
+# the contacts. So the whole-body check is run without the velocity limits, and the second run records the
+# cost of having them (docs/reliability.md, "Safety limits").
 stride_scenario_test(NAME scenario_stand_on_demand_push_ideal SCENARIO walk_in_place.xml ENGINE ideal
-  HIERARCHY hrp2_walking_on_demand.xml DURATION 10 ARGS --push 3.0,torso,16,0,0,0.001
+  HIERARCHY hrp2_walking_on_demand.xml DURATION 10
+  ARGS --push 3.0,torso,16,0,0,0.001 --set joint_limits.velocity_limits=false
   CHECKS "fell=false" "steps_taken>=2" "steps_taken<=5" "com_drift_m<0.05" "violated_cycles.whole_body==0")
+stride_scenario_test(NAME scenario_stand_on_demand_push_velocity_limits_ideal SCENARIO walk_in_place.xml ENGINE ideal
+  HIERARCHY hrp2_walking_on_demand.xml DURATION 10 ARGS --push 3.0,torso,16,0,0,0.001
+  CHECKS "fell=false" "steps_taken>=2" "steps_taken<=5" "com_drift_m<0.05" "violated_cycles.whole_body<=1"
+         "joint_velocity.joint=CHEST_JOINT1")
 stride_scenario_test(NAME scenario_stand_on_demand_push_ode SCENARIO walk_in_place.xml ENGINE ode
   HIERARCHY hrp2_walking_on_demand.xml DURATION 10 ARGS --push 3.0,torso,16,0,0,0.001
   CHECKS "fell=false" "steps_taken>=2" "steps_taken<=5" "com_drift_m<0.05")

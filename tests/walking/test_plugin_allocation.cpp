@@ -56,16 +56,20 @@ TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWithTheFootstepAnchor) {
 }
 
 /// With step-timing adaptation, started with a sideways velocity toward the first swing foot so that
-/// the nominal timing has no recovery and the earlier touchdowns are tried (and one is taken).
+/// the nominal timing has no recovery and the earlier touchdowns are tried (and one is taken). 0.2 m/s:
+/// at 0.15 m/s the recovery without joint velocity limits swung the left shoulder roll at 1.18 × its URDF
+/// velocity; held to it, the nominal timing recovers and nothing is advanced.
 TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWithAdaptiveStepTiming) {
-  const auto c = expectNoAllocationWhileWalking("hrp2_walking_adaptive_timing.xml", {{"hand", false}}, Eigen::Vector2d(0.0, 0.15));
+  const auto c = expectNoAllocationWhileWalking("hrp2_walking_adaptive_timing.xml", {{"hand", false}}, Eigen::Vector2d(0.0, 0.2));
   EXPECT_GT(c->signal("preview.touchdown_advance")(1), 0.0) << "no touchdown was advanced: the test tried nothing";
 }
 
 /// Steps on demand, started with a forward velocity beyond what standing holds: it stands, steps and
-/// stands again within the run (demandStep and stand() switch the schedule's horizons in place).
+/// stands again within the run (demandStep and stand() switch the schedule's horizons in place). 0.25 m/s:
+/// at 0.3 m/s the recovery without joint velocity limits swung the right shoulder roll at 1.43 × its URDF
+/// velocity; held to it, the robot does not stand again by 4 s (its support 11 cm from the soles' middle).
 TEST(WalkingPluginAllocation, NoHeapAllocationInUpdateWithStepsOnDemand) {
-  const auto c = expectNoAllocationWhileWalking("hrp2_walking_on_demand.xml", {{"hand", false}}, Eigen::Vector2d(0.3, 0.0), 4.0);
+  const auto c = expectNoAllocationWhileWalking("hrp2_walking_on_demand.xml", {{"hand", false}}, Eigen::Vector2d(0.25, 0.0), 4.0);
   const auto& robot = c->component<sc::RobotModel>("robot");
   const auto sole = [&](const char* f) { return robot.data().frame_translation[robot.model().frameId(f)].head<2>(); };
   const Eigen::Vector2d mid = 0.5 * (sole("l_sole") + sole("r_sole"));
