@@ -15,7 +15,7 @@ namespace stride::wholebody {
 struct TorqueGuardParameters {
   /// Clamp every τ_j into [−τ_max,j, τ_max,j], τ_max,j = Joint::effort_limit (URDF `effort`; ∞ without one).
   bool effort_limits = true;
-  /// r (N·m/s or N/s): the largest change of any τ_j per second; kInfinity = none. Must be > 0.
+  /// r (N·m/s or N/s): the largest change of any τ_j per second; ∞ = none. Must be > 0.
   double max_rate = std::numeric_limits<double>::infinity();
 };
 
@@ -23,7 +23,7 @@ struct TorqueGuardParameters {
 struct TorqueGuardReport {
   int effort_clamped = 0;        ///< joints whose requested |τ_j| was above τ_max,j
   int rate_limited = 0;          ///< joints the rate limit held away from the effort-clamped request
-  double max_effort_ratio = 0;   ///< largest |τ_j| / τ_max,j before the guard (0 without effort limits)
+  double max_effort_ratio = 0;   ///< largest |τ_j| / τ_max,j before the guard (0 if no joint has an effort)
   JointIndex worst_joint = -1;   ///< the joint of max_effort_ratio when it is > 1, else −1
 };
 
