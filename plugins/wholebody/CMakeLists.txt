@@ -5,6 +5,7 @@ set(stride_wholebody_sources
   src/checks.cpp
   src/contact.cpp
   src/newton_euler.cpp
+  src/torque_guard.cpp
   src/torques.cpp
   src/contact_maintenance.cpp
   src/joint_limits.cpp

@@ -269,14 +269,14 @@ TEST(WholebodyStanding, EveryTypeIsDescribedWithUnitsAndDocs) {
     std::vector<std::string> load, live;  // parameters read at load time, parameters that change between cycles
   };
   const std::vector<Described> types = {
-      {"contact_wrenches", {"robot", "schedule"}, {"surfaces", "friction", "torsional"}},
+      {"contact_wrenches", {"robot", "schedule"}, {"surfaces", "friction", "torsional", "effort_guard", "max_torque_rate"}},
       {"fixed_support", {"robot"}, {"surfaces"}},
       {"newton_euler", {"contacts"}, {}},
       {"friction_cone", {"contacts"}, {}},
       {"contact_wrench_limits", {"contacts"}, {"cop_margin"}},
       {"contact_maintenance", {"contacts"}, {"kd"}},
       {"wrench_regularization", {"contacts"}, {"moment_weight"}},
-      {"joint_acceleration_limits", {"robot"}, {"horizon", "max_acceleration"}},
+      {"joint_acceleration_limits", {"robot"}, {"horizon", "max_acceleration", "velocity_limits", "velocity_horizon"}},
       {"joint_torque_limits", {"contacts"}, {"scale"}},
       {"com_coupling", {"robot", "variable"}, {}},
       {"com_height", {"robot"}, {"height", "kp", "kd"}},
@@ -292,6 +292,8 @@ TEST(WholebodyStanding, EveryTypeIsDescribedWithUnitsAndDocs) {
       {"contact_wrench_limits", "cop_margin", "(>= 0)"},
       {"joint_torque_limits", "scale", "(in [1e-09, 1])"},
       {"joint_acceleration_limits", "max_acceleration", "(>= 1e-09, inf allowed)"},
+      {"joint_acceleration_limits", "velocity_horizon", "(>= 1e-09)"},
+      {"contact_wrenches", "max_torque_rate", "(>= 1e-09, inf allowed)"},
       {"frame_position", "max_velocity", "(>= 1e-09, inf allowed)"},
       {"joint_pd", "kp", "(>= 0)"},
       {"newton_euler", "contacts", "(providing stride::wholebody::plugin::ContactWrenches)"},

@@ -15,6 +15,7 @@
 #include <stride/plugins/support_state.hpp>
 
 #include "stride/wholebody/contact.hpp"
+#include "stride/wholebody/torque_guard.hpp"
 
 namespace stride::wholebody::plugin {
 
@@ -68,6 +69,11 @@ class FixedSupport final : public core::Component, public FixedSupportSet {
 /// After the solve it publishes the output `tau` (nj, N·m): τ = H₁ q̈ + h₁ − J_{c,1}ᵀ f (eq. 1, first block),
 /// and per surface the signals `<surface>_force` (3, N, world) and `<surface>_cop` (3, m, world; 0 when the
 /// surface carries no load).
+/// `tau` is guarded (stride/wholebody/torque_guard.hpp): with `effort_guard` every |τ_j| above the URDF's
+/// effort is clamped to it, and with a finite `max_torque_rate` r every change above r Δt since the last cycle
+/// is limited to it. The signals `tau_effort_clamped` and `tau_rate_limited` (1 each) count the joints the
+/// guard changed this cycle (a host logs them; the guard itself writes no log line, which would allocate in
+/// the cycle).
 class ContactWrenches final : public core::Component {
  public:
   struct Parameters {
@@ -75,6 +81,8 @@ class ContactWrenches final : public core::Component {
     core::OptionalComponentKey<stride::plugins::SupportState> schedule;
     core::ParamKey<std::string> surfaces;
     core::ParamKey<double> friction, torsional;
+    core::ParamKey<bool> effort_guard;
+    core::ParamKey<double> max_torque_rate;
   };
   static Parameters declare(core::ParameterSchema& s);
   ContactWrenches(core::SetupContext& ctx, const Parameters& p);
@@ -108,11 +116,15 @@ class ContactWrenches final : public core::Component {
 
  private:
   void staticShare(int support, Eigen::Ref<Eigen::VectorXd> w) const;
+  /// Guards tau_ against the effort and rate limits and publishes the counts.
+  void guardTorqueOutput(const core::CycleInput& in);
 
   core::RobotModel& robot_;
   const stride::plugins::SupportState* schedule_ = nullptr;  // the schedule component, or &fixed_
   FixedSupportSet fixed_;                                     // used without a schedule (parameter surfaces)
   core::Param<double> friction_, torsional_;
+  core::Param<bool> effort_guard_;
+  core::Param<double> max_torque_rate_;
   core::Param<std::string> surfaces_param_;
   std::vector<stride::plugins::ContactSurface> surfaces_;
   std::vector<FrameIndex> frames_;           // per surface
@@ -124,6 +136,9 @@ class ContactWrenches final : public core::Component {
   double weight_ = 0.0;                      // m g (N)
   core::VariableHandle wrench_;
   core::SignalHandle tau_;
+  core::SignalHandle effort_clamped_, rate_limited_;  // joints changed by the guard this cycle
+  Eigen::VectorXd previous_tau_;                     // the last guarded τ (nj)
+  bool have_previous_tau_ = false;
   std::vector<core::SignalHandle> force_, cop_;
 };
 
