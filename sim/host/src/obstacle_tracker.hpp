@@ -15,12 +15,16 @@ class ObstacleTracker {
  public:
   explicit ObstacleTracker(const std::vector<SimGeometry>& obstacles);
   bool any() const { return !shapes_.empty(); }
-  /// Measures at the engine's current state (the one this cycle's command is computed for), at t [s].
+  /// Measures at the engine's current state (the one this cycle's command is computed for), at t [s]. At
+  /// the first cycle, warns when an obstacle intersects the robot: the collision rows start violated.
   void cycle(double t, const Engine& engine);
   double now() const { return now_; }  ///< this cycle's distance [m] (+∞ without obstacles)
   double min() const { return min_; }  ///< smallest over the run [m]
   double minTime() const { return min_time_; }
   const std::string& minLink() const { return min_link_; }
+  /// At the first cycle: the distance [m] and its link (+∞ and "" before it, or without obstacles).
+  double start() const { return start_; }
+  const std::string& startLink() const { return start_link_; }
   const std::vector<geometry::Shape>& shapes() const { return shapes_; }
 
  private:
@@ -29,6 +33,8 @@ class ObstacleTracker {
   std::string link_;
   double now_ = std::numeric_limits<double>::infinity(), min_ = std::numeric_limits<double>::infinity(), min_time_ = -1;
   std::string min_link_;
+  double start_ = std::numeric_limits<double>::infinity();
+  std::string start_link_;
 };
 
 }  // namespace stride::sim::detail

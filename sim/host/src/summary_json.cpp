@@ -190,6 +190,8 @@ void writeObstacles(std::ostream& js, const RunSummary& sum, const SummaryInputs
   js << "  \"min_obstacle_distance_m\": " << num(sum.min_obstacle_distance) << ",\n";
   js << "  \"min_obstacle_distance_time_s\": " << num(sum.min_obstacle_distance_time) << ",\n";
   js << "  \"min_obstacle_distance_link\": " << jsonString(sum.min_obstacle_distance_link) << ",\n";
+  js << "  \"start_obstacle_distance_m\": " << num(in.obstacles.start()) << ",\n";
+  js << "  \"start_obstacle_distance_link\": " << jsonString(in.obstacles.startLink()) << ",\n";
   js << "  \"obstacle_contacts\": [";
   const auto touched = in.engine.obstacleContacts();
   for (std::size_t i = 0; i < touched.size(); ++i) js << (i ? ", " : "") << jsonString(touched[i]);
