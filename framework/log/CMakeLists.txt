@@ -1,9 +1,9 @@
-# stride_log: the per-cycle log file (format.hpp) — its writer, fed by a core::ColumnRegistry, and its
-# reader; the tool stride-log (docs/logs.md).
+# stride_log: the per-cycle log file (format.hpp) — its writer, fed by a core::ColumnRegistry, the
+# Controller's Logger that writes it (SignalLogger), and its reader; the tool stride-log (docs/logs.md).
 find_package(zstd REQUIRED CONFIG)  # Debian libzstd-dev
 find_package(spdlog REQUIRED CONFIG)
 
-add_library(stride_log SHARED src/writer.cpp src/reader.cpp src/codec.cpp)
+add_library(stride_log SHARED src/writer.cpp src/reader.cpp src/codec.cpp src/signal_logger.cpp)
 add_library(stride::log ALIAS stride_log)
 target_include_directories(stride_log PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

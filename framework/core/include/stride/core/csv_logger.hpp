@@ -3,10 +3,10 @@
 /// spreadsheet). One row per cycle: `time`, then one column per element of each signal,
 /// `<object>.<signal>[i]` for i below the signal's maximum size (`<object>.<signal>` for a size of 1); an
 /// element beyond this cycle's size is left empty. Every term's `residual` is among the signals. The columns
-/// are entries of a ColumnRegistry (stride/core/log_columns.hpp), one per signal.
+/// are core::SignalColumns (stride/core/signal_columns.hpp); log::SignalLogger writes the same as a Stride log.
 #pragma once
 
-#include <stride/core/log_columns.hpp>
+#include <stride/core/signal_columns.hpp>
 #include <stride/core/signals.hpp>
 
 #include <cstdio>
@@ -32,9 +32,7 @@ class CsvLogger final : public Logger {
  private:
   std::FILE* file_ = nullptr;
   std::string path_;
-  ColumnRegistry columns_;
-  double time_ = 0;                     // this cycle's time [s]
-  std::vector<Eigen::VectorXd> value_;  // per signal id: this cycle's value, NaN = empty (size 0: not declared)
+  SignalColumns columns_;
 };
 
 }  // namespace stride::core
