@@ -40,6 +40,7 @@ RULES = {
     "sim/host": (FRAMEWORK | {"sim/ode"}, {"Eigen", "tinyxml2", "spdlog"}),
     "framework/python": ({"framework/model", "framework/hqp", "framework/core", "framework/log"}, {"Eigen", "pybind11"}),
     "sim/python": (FRAMEWORK | {"framework/python", "sim/ode", "sim/host"}, {"Eigen", "pybind11", "spdlog"}),
+    "sim/viewer": (set(), set()),  # JavaScript and Python: no C++ include, no Stride target
 }
 
 # Third-party libraries by the include path's first component (or whole name).

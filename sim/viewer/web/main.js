@@ -1,0 +1,112 @@
+// The replay page: loads the run folder's files and the robot, then draws the run at the timeline's row.
+// window.strideViewer is its read-only face for scripts and tests: ready, loadMs, state(), seek(t), plotValues().
+import 'uplot/dist/uPlot.min.css';
+import './viewer.css';
+import { readStlog } from './stlog.js';
+import { createScene } from './scene.js';
+import { loadRobot, robotPoser } from './robot.js';
+import { Overlays, LEGEND, parsePlan } from './overlays.js';
+import { Plots } from './plots.js';
+import { Timeline } from './timeline.js';
+
+async function fetchOk(url, what) {
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`${url}: ${response.status} ${response.statusText} (expected ${what})`);
+  return response;
+}
+
+// Optional files of a run folder: null when the run did not write them.
+async function fetchOptional(url, read) {
+  const response = await fetch(url);
+  return response.ok ? read(response) : null;
+}
+
+function legend(root, overlays, robot) {
+  const rows = [{ key: 'robot', label: 'robot', colour: '#4059a6' }, ...LEGEND];
+  root.innerHTML = rows.map((r) => `<label><input type="checkbox" data-key="${r.key}" checked><i style="background:${r.colour}"></i>${r.label}</label>`).join('')
+    + '<label><input type="checkbox" data-key="follow" checked>camera follows the robot</label>';
+  root.onchange = (e) => {
+    const { key } = e.target.dataset;
+    if (key === 'robot') robot.visible = e.target.checked;
+    else if (key !== 'follow') overlays.setVisible(key, e.target.checked);
+  };
+  return () => root.querySelector('[data-key=follow]').checked;
+}
+
+function describe(log, summary, row) {
+  const text = (name) => (log.has(name) ? log.text(name, row) : '');
+  const number = (name, digits, unit) => (log.has(name) ? `${log.column(name)[row].toFixed(digits)} ${unit}` : '—');
+  const lines = [
+    `<b>${log.meta.scenario ?? 'run'}</b> · ${log.meta.engine ?? ''} · T = ${(Number(log.meta.control_period_s) * 1000).toFixed(0)} ms${summary?.fell ? ` · <span class="bad">fell at ${summary.fall_time_s} s</span>` : ''}`,
+    `status ${text('status')} · solver ${text('solver_status')} · ${number('iterations', 0, 'iterations')}`,
+    `hand error ${number('hand_error', 3, 'm')} · solve ${number('ms_solve', 3, 'ms')}`,
+  ];
+  if (log.has('obstacle_distance')) lines.push(`obstacle distance ${number('obstacle_distance', 3, 'm')}`);
+  return lines.join('<br>');
+}
+
+async function main() {
+  const started = performance.now();
+  const config = await (await fetchOk('config.json', 'the viewer configuration')).json();
+  const [logBytes, summary, planText, robot] = await Promise.all([
+    fetchOk('run/log.stlog', 'the run\'s log.stlog').then((r) => r.arrayBuffer()),
+    fetchOptional('run/summary.json', (r) => r.json()),
+    fetchOptional('run/footsteps_plan.csv', (r) => r.text()),
+    loadRobot(config.urdf),
+  ]);
+  const log = readStlog(logBytes, `${config.run}/log.stlog`);
+  document.title = `${log.meta.scenario ?? config.run} — Stride viewer`;
+
+  const view = createScene(document.getElementById('view'));
+  view.scene.add(robot);
+  const poser = robotPoser(robot, log);
+  const overlays = new Overlays(view.scene, robot, log, summary, planText ? parsePlan(planText) : null);
+  const following = legend(document.getElementById('legend'), overlays, robot);
+  const hud = document.getElementById('hud');
+  const baseX = log.column('q_base_x');
+  const baseY = log.column('q_base_y');
+  let plots = null;
+  const show = (row) => {
+    poser.pose(row);
+    overlays.update(row);
+    hud.innerHTML = describe(log, summary, row);
+    if (following()) view.follow(baseX[row], baseY[row]);
+    plots?.setTime(log.column('time')[row], row);
+  };
+  const timeline = new Timeline(document.getElementById('timeline'), log.column('time'), show);
+  plots = new Plots(document.getElementById('plots'), log, (t) => timeline.seek(t));
+  // ?t=SECONDS opens the run at that instant (a link to a moment of a run).
+  timeline.seek(Number(new URLSearchParams(window.location.search).get('t') ?? 0));
+
+  const frames = [];
+  const animate = (now) => {
+    frames.push(now);
+    if (frames.length > 120) frames.shift();
+    timeline.tick(now);
+    view.render();
+    requestAnimationFrame(animate);
+  };
+  requestAnimationFrame(animate);
+
+  window.strideViewer = {
+    ready: true,
+    loadMs: performance.now() - started,
+    rows: log.rows,
+    // Frames per second over the last 120 animation frames.
+    fps: () => (frames.length < 2 ? 0 : (1000 * (frames.length - 1)) / (frames[frames.length - 1] - frames[0])),
+    seek: (t) => timeline.seek(t),
+    play: (speed = 1) => { timeline.speed = speed; timeline.setPlaying(true); },
+    setVisible: (key, visible) => (key === 'robot' ? (robot.visible = visible) : overlays.setVisible(key, visible)),
+    state: () => ({ row: timeline.row, time: log.column('time')[timeline.row], ...poser.state() }),
+    plotValues: () => plots.valuesAt(timeline.row),
+  };
+  document.body.dataset.ready = 'true';
+}
+
+main().catch((error) => {
+  const box = document.getElementById('error');
+  box.textContent = error.message;
+  box.hidden = false;
+  window.strideViewer = { ready: false, error: error.message };
+  document.body.dataset.ready = 'error';
+});

@@ -1,0 +1,106 @@
+// The log's signals against time (uPlot), with one cursor: the replay's time is a line on every plot, a
+// click on a plot jumps there, and zooming one plot's time axis zooms them all.
+import uPlot from 'uplot';
+
+const PALETTE = ['#d81b60', '#37474f', '#2e7d32', '#1565c0', '#ef6c00', '#6a1b9a', '#00897b'];
+
+// Each plot: a title and the columns it draws (those missing from the log are left out); `log` plots use
+// a logarithmic axis on which zeros are not drawn; `right` columns use a second axis.
+export const PLOT_DEFINITIONS = [
+  { title: 'x [m]', columns: ['target_x', 'hand_x', 'support_x', 'com_x'] },
+  { title: 'y [m]', columns: ['target_y', 'hand_y', 'support_y', 'com_y'] },
+  { title: 'CoM velocity [m/s]', columns: ['comv_x', 'comv_y'] },
+  { title: 'solve time [ms] · iterations (right)', columns: ['ms_solve'], right: ['iterations'] },
+  { title: 'violation ‖v‖² per level', columns: (log) => log.columns.filter((c) => c.name.startsWith('viol_')).map((c) => c.name), log: true },
+];
+
+function seriesData(log, name, logarithmic) {
+  const values = log.column(name);
+  if (!logarithmic) return values;
+  return Array.from(values, (x) => (x > 0 ? x : null));
+}
+
+function definitionColumns(def, log) {
+  const names = typeof def.columns === 'function' ? def.columns(log) : def.columns;
+  return { left: names.filter((n) => log.has(n)), right: (def.right ?? []).filter((n) => log.has(n)) };
+}
+
+export class Plots {
+  constructor(container, log, onSeek) {
+    this.time = log.column('time');
+    this.plots = [];
+    this.cursorLines = [];
+    const width = () => container.clientWidth - 16;
+    let syncing = false;
+    const syncScales = (u) => {
+      if (syncing) return;
+      syncing = true;
+      const { min, max } = u.scales.x;
+      for (const other of this.plots) if (other !== u) other.setScale('x', { min, max });
+      syncing = false;
+    };
+    PLOT_DEFINITIONS.forEach((def, p) => {
+      const { left, right } = definitionColumns(def, log);
+      if (left.length + right.length === 0) return;
+      const names = [...left, ...right];
+      const series = [{ label: 't [s]', value: (u, v) => (v == null ? '' : v.toFixed(3)) }, ...names.map((name, i) => ({
+        label: name,
+        stroke: PALETTE[i % PALETTE.length],
+        width: 1.25,
+        scale: right.includes(name) ? 'right' : 'y',
+        value: (u, v) => (v == null ? '—' : Math.abs(v) < 1e-3 && v !== 0 ? v.toExponential(2) : v.toFixed(3)),
+      }))];
+      const axes = [
+        { stroke: '#555', grid: { stroke: '#eceff1' }, ticks: { stroke: '#cfd8dc' } },
+        { stroke: '#555', grid: { stroke: '#eceff1' }, ticks: { stroke: '#cfd8dc' }, size: 56 },
+      ];
+      if (right.length) axes.push({ scale: 'right', side: 1, stroke: '#777', grid: { show: false }, size: 40 });
+      const opts = {
+        title: def.title,
+        width: width(),
+        height: 150,
+        series,
+        axes,
+        scales: { x: { time: false }, y: def.log ? { distr: 3 } : {}, right: {} },
+        cursor: { sync: { key: 'stride' }, drag: { x: true, y: false } },
+        legend: { live: true },
+        hooks: { setScale: [(u, key) => key === 'x' && syncScales(u)] },
+      };
+      const data = [this.time, ...names.map((n) => seriesData(log, n, def.log && !right.includes(n)))];
+      const u = new uPlot(opts, data, container);
+      u.definition = def;
+      const cursorLine = document.createElement('div');
+      cursorLine.className = 'time-cursor';
+      u.over.appendChild(cursorLine);
+      // A click (not the end of a zoom drag) jumps the replay to the time under the pointer.
+      let downX = null;
+      u.over.addEventListener('mousedown', (e) => { downX = e.clientX; });
+      u.over.addEventListener('mouseup', (e) => {
+        if (downX !== null && Math.abs(e.clientX - downX) < 3) onSeek(u.posToVal(e.offsetX, 'x'));
+        downX = null;
+      });
+      u.over.addEventListener('dblclick', () => this.plots.forEach((o) => o.setScale('x', { min: this.time[0], max: this.time[this.time.length - 1] })));
+      this.plots.push(u);
+      this.cursorLines.push(cursorLine);
+    });
+    new ResizeObserver(() => this.plots.forEach((u) => u.setSize({ width: width(), height: 150 }))).observe(container);
+  }
+
+  // Moves the time line of every plot (a CSS move: the plots are not redrawn) and shows the values at row r
+  // in the legends.
+  setTime(t, r) {
+    this.plots.forEach((u, i) => {
+      u.setLegend({ idx: r });
+      const x = u.valToPos(t, 'x');
+      const line = this.cursorLines[i];
+      line.style.display = x >= 0 && x <= u.over.clientWidth ? 'block' : 'none';
+      line.style.transform = `translateX(${x}px)`;
+    });
+  }
+
+  // What each plot draws at row r, by title and series label (read back by the tests).
+  valuesAt(r) {
+    return Object.fromEntries(this.plots.map((u) => [u.definition.title,
+      Object.fromEntries(u.series.slice(1).map((s, i) => [s.label, u.data[i + 1][r]]))]));
+  }
+}

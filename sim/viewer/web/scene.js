@@ -1,0 +1,55 @@
+// The 3D view: renderer, a z-up camera orbiting a target, lights and the ground grid.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+export function createScene(container) {
+  // preserveDrawingBuffer keeps the last frame readable for screenshots taken between frames.
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio);
+  container.appendChild(renderer.domElement);
+
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xf3f5f8);
+  const camera = new THREE.PerspectiveCamera(38, 1, 0.05, 200);
+  camera.up.set(0, 0, 1);  // the robot's world is z-up
+  camera.position.set(2.9, -3.3, 1.7);
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.target.set(0.1, 0, 0.65);
+  controls.update();
+
+  const sky = new THREE.HemisphereLight(0xffffff, 0x8d8f94, 1.6);
+  sky.position.set(0, 0, 1);
+  const sun = new THREE.DirectionalLight(0xffffff, 1.8);
+  sun.position.set(3, -2, 5);
+  scene.add(sky, sun);
+
+  const grid = new THREE.GridHelper(20, 80, 0x9aa3ad, 0xd3d8de);
+  grid.rotation.x = Math.PI / 2;  // GridHelper lies in x-z; the ground is x-y
+  scene.add(grid);
+  scene.add(new THREE.AxesHelper(0.25));
+
+  const resize = () => {
+    const { clientWidth: w, clientHeight: h } = container;
+    renderer.setSize(w, h, false);
+    camera.aspect = w / Math.max(h, 1);
+    camera.updateProjectionMatrix();
+  };
+  new ResizeObserver(resize).observe(container);
+  resize();
+
+  // Moves camera and orbit target together, so following the robot keeps the user's view angle.
+  const follow = (x, y) => {
+    const shift = new THREE.Vector3(x - controls.target.x, y - controls.target.y, 0);
+    controls.target.add(shift);
+    camera.position.add(shift);
+  };
+
+  return {
+    scene,
+    follow,
+    render() {
+      controls.update();
+      renderer.render(scene, camera);
+    },
+  };
+}
