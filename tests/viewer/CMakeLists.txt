@@ -1,0 +1,17 @@
+# The replay viewer in headless Chromium (label viewer; tests/viewer/test_replay.py): a short stride-sim run
+# served by sim/viewer/serve.py, the robot's pixels, the joint angles at a scrubbed time and the plots'
+# values against stride-log csv.
+find_program(STRIDE_CHROMIUM chromium)
+stride_python_lacks(viewer_python_lacks /usr/bin/python3 websocket)
+if(NOT TARGET stride_viewer OR NOT TARGET stride-sim OR NOT STRIDE_CHROMIUM OR viewer_python_lacks)
+  message(STATUS "Stride viewer tests: not registered (they need the viewer bundle (node, npm), chromium and "
+                 "python3-websocket; ./stride build installs them)")
+  return()
+endif()
+add_test(NAME viewer_replay
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_replay.py
+    --sim $<TARGET_FILE:stride-sim> --log-tool $<TARGET_FILE:stride-log>
+    --serve ${PROJECT_SOURCE_DIR}/sim/viewer/serve.py --bundle ${PROJECT_BINARY_DIR}/viewer
+    --urdf ${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf
+    --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/walk_in_place.xml --chromium ${STRIDE_CHROMIUM})
+set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 120)

@@ -1,0 +1,179 @@
+#!/usr/bin/python3
+"""The replay viewer in a real browser: a short run recorded by stride-sim, served by sim/viewer/serve.py,
+opened in headless Chromium.
+
+    - the page loads the run and says it is ready, with the log's number of rows;
+    - the robot is drawn: the 3D view with the robot differs from the view without it in a region of
+      robot size, and holds the robot's blue;
+    - scrubbing (the timeline's slider, and seek(t)) sets the joint angles and the base pose logged at t,
+      read back from the page's robot model, against `stride-log csv` of the same run;
+    - the plots hold the logged values at the cursor, and a click on a plot moves the replay to the time
+      under the pointer.
+
+Usage: test_replay.py --sim stride-sim --log-tool stride-log --serve serve.py --bundle DIR --urdf FILE
+                      --scenario FILE [--chromium chromium]
+"""
+
+import argparse
+import csv
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from chromium import Chromium  # noqa: E402
+from png import decode_png  # noqa: E402
+
+DURATION_S = "1.5"
+TOLERANCE = 1e-8  # the CSV keeps 9 significant digits
+FIXED_DIGITS = 5e-7  # and 6 decimals of the `fixed` columns: time and the ms_* durations
+WIDTH, HEIGHT = 1100, 700
+
+
+def record_run(args, folder):
+    run = os.path.join(folder, "run")
+    subprocess.run([args.sim, args.scenario, "--engine", "ideal", "--duration", DURATION_S, "--no-plots",
+                    "--out", run], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    table = os.path.join(folder, "log.csv")
+    subprocess.run([args.log_tool, "csv", os.path.join(run, "log.stlog"), "-o", table], check=True)
+    with open(table, newline="") as f:
+        rows = [{k: float(v) if v not in ("", None) and k not in ("status", "solver_status") else v
+                 for k, v in row.items()} for row in csv.DictReader(f)]
+    return run, rows
+
+
+class Server:
+    def __init__(self, args, run):
+        self.process = subprocess.Popen([sys.executable, args.serve, run, "--bundle", args.bundle,
+                                         "--urdf", args.urdf], stdout=subprocess.PIPE, text=True)
+        line = self.process.stdout.readline()
+        self.url = line[line.index("http://"):].split()[0] if "http://" in line else None
+        if not self.url:
+            raise RuntimeError(f"serve.py printed no URL: {line!r}")
+
+    def stop(self):
+        self.process.terminate()
+        self.process.wait(timeout=10)
+
+
+def close(a, b, column=""):
+    fixed = column == "time" or column.startswith("ms_")
+    return abs(a - b) <= (FIXED_DIGITS if fixed else TOLERANCE * max(1.0, abs(b)))
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+
+
+def row_at(rows, t):
+    return max((r for r in rows if r["time"] <= t + 1e-9), key=lambda r: r["time"])
+
+
+def view_pixels(browser):
+    box = browser.evaluate("(() => { const r = document.getElementById('view').getBoundingClientRect();"
+                           " return {x: r.x, y: r.y, width: r.width, height: r.height}; })()")
+    browser.next_frames()
+    width, height, pixels = decode_png(browser.screenshot(box))
+    return width, height, pixels
+
+
+def check_robot_drawn(browser):
+    browser.evaluate("strideViewer.seek(0.5)")
+    width, height, with_robot = view_pixels(browser)
+    browser.evaluate("strideViewer.setVisible('robot', false)")
+    _, _, without_robot = view_pixels(browser)
+    browser.evaluate("strideViewer.setVisible('robot', true)")
+    changed = [(x, y) for y in range(height) for x in range(width)
+               if sum(abs(a - b) for a, b in zip(with_robot[y][x], without_robot[y][x])) > 40]
+    check(len(changed) > 0.01 * width * height,
+          f"the robot changes {len(changed)} of {width * height} pixels of the 3D view (expected more than 1 %)")
+    ys = [y for _, y in changed]
+    check(max(ys) - min(ys) > 0.25 * height,
+          f"the robot spans {max(ys) - min(ys)} of {height} pixel rows (expected more than a quarter)")
+    blue = sum(1 for x, y in changed if with_robot[y][x][2] > with_robot[y][x][0] + 40)
+    check(blue > 0.05 * len(changed), f"{blue} of the robot's {len(changed)} pixels are its blue (expected > 5 %)")
+    print(f"robot drawn: {len(changed)} pixels changed of {width * height}, rows {min(ys)}..{max(ys)}, {blue} blue")
+
+
+def check_pose(browser, rows, t, how):
+    state = browser.evaluate("strideViewer.state()")
+    expected = row_at(rows, t)
+    check(close(state["time"], expected["time"], "time"), f"{how}: the page is at t = {state['time']}, expected {expected['time']}")
+    joints = state["joints"]
+    check(len(joints) == sum(1 for k in expected if k.startswith("q_") and not k.startswith("q_base_")),
+          f"{how}: the page poses {len(joints)} joints")
+    for name, angle in joints.items():
+        check(close(angle, expected[f"q_{name}"]), f"{how}: {name} = {angle} in the page, {expected[f'q_{name}']} logged at t = {t}")
+    for value, column in zip(state["base"], ["x", "y", "z", "qx", "qy", "qz", "qw"]):
+        check(close(value, expected[f"q_base_{column}"]), f"{how}: base {column} = {value}, logged {expected[f'q_base_{column}']}")
+    return state, expected
+
+
+def check_plots(browser, expected):
+    plots = browser.evaluate("strideViewer.plotValues()")
+    check(len(plots) >= 4, f"{len(plots)} plots (expected at least 4)")
+    compared = 0
+    for title, series in plots.items():
+        for column, value in series.items():
+            logged = expected[column]
+            if value is None:  # a zero on a logarithmic axis is not drawn
+                check(logged == 0 or math.isnan(logged), f"plot '{title}': {column} not drawn, logged {logged}")
+            else:
+                check(close(value, logged, column), f"plot '{title}': {column} = {value}, logged {logged}")
+            compared += 1
+    print(f"plots: {compared} series values equal to the log at t = {expected['time']}")
+
+
+def check_plot_click(browser, rows):
+    target = browser.evaluate("""(() => { const over = document.querySelector('#plots .u-over');
+        const r = over.getBoundingClientRect(); return {x: r.x + 0.75 * r.width, y: r.y + r.height / 2}; })()""")
+    before = browser.evaluate("strideViewer.state().time")
+    browser.click(target["x"], target["y"])
+    after = browser.evaluate("strideViewer.state().time")
+    end = rows[-1]["time"]
+    check(abs(after - 0.75 * end) < 0.05 * end, f"a click at 3/4 of the plot moved the replay from {before} to {after} s "
+          f"(expected about {0.75 * end:.3f} s)")
+    check_pose(browser, rows, after, "after a click on a plot")
+    print(f"click on a plot: t {before} -> {after} s")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    for option in ("--sim", "--log-tool", "--serve", "--bundle", "--urdf", "--scenario"):
+        parser.add_argument(option, required=True)
+    parser.add_argument("--chromium", default="chromium")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory(prefix="stride-viewer-test-") as folder:
+        run, rows = record_run(args, folder)
+        server = Server(args, run)
+        try:
+            with Chromium(args.chromium, WIDTH, HEIGHT) as browser:
+                browser.open(server.url)
+                browser.wait_for("document.body && document.body.dataset.ready", timeout=40)
+                error = browser.evaluate("window.strideViewer.error || null")
+                check(error is None, f"the page failed: {error}")
+                loaded = browser.evaluate("({rows: strideViewer.rows, ms: strideViewer.loadMs})")
+                check(loaded["rows"] == len(rows), f"the page read {loaded['rows']} rows, stride-log {len(rows)}")
+                print(f"loaded {loaded['rows']} rows in {loaded['ms']:.0f} ms")
+                check_robot_drawn(browser)
+                # The slider, as a user drags it: to the row of t = 0.777 s.
+                row = max(i for i, r in enumerate(rows) if r["time"] <= 0.777)
+                browser.evaluate(f"(() => {{ const s = document.querySelector('#timeline input');"
+                                 f" s.value = '{row}'; s.dispatchEvent(new Event('input')); }})()")
+                check_pose(browser, rows, 0.777, "slider at 0.777 s")
+                for t in (0.3, 1.2):
+                    browser.evaluate(f"strideViewer.seek({t})")
+                    _, expected = check_pose(browser, rows, t, f"seek({t})")
+                    check_plots(browser, expected)
+                print("scrubbing: joint angles and base pose equal to the log at 0.777, 0.3 and 1.2 s")
+                check_plot_click(browser, rows)
+        finally:
+            server.stop()
+    print("viewer replay: all checks passed")
+
+
+if __name__ == "__main__":
+    main()
