@@ -10,8 +10,8 @@ endif()
 
 set(viewer_dir ${PROJECT_BINARY_DIR}/viewer)
 set(installed ${viewer_dir}/node_modules/.package-lock.json)
+file(MAKE_DIRECTORY ${viewer_dir})  # the working directory of npm ci
 add_custom_command(OUTPUT ${installed}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${viewer_dir}
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/package.json ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json ${viewer_dir}
   COMMAND ${STRIDE_NPM} ci --no-audit --no-fund --loglevel=error
   WORKING_DIRECTORY ${viewer_dir}

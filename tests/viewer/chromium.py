@@ -34,6 +34,7 @@ class Chromium:
         self.size = (width, height)
         self.process = None
         self.next_id = 0
+        self.exceptions = []  # what the page threw and did not catch, as DevTools describes it
 
     def __enter__(self):
         self.folder = tempfile.TemporaryDirectory(prefix="stride-chromium-")
@@ -77,6 +78,9 @@ class Chromium:
         self.socket.send(json.dumps({"id": self.next_id, "method": method, "params": params}))
         while True:
             message = json.loads(self.socket.recv())
+            if message.get("method") == "Runtime.exceptionThrown":
+                details = message["params"]["exceptionDetails"]
+                self.exceptions.append(details.get("exception", {}).get("description") or details.get("text"))
             if message.get("id") == self.next_id:
                 if "error" in message:
                     raise BrowserError(f"{method}: {message['error']}")
@@ -84,6 +88,7 @@ class Chromium:
 
     def open(self, url):
         self.call("Page.enable")
+        self.call("Runtime.enable")
         self.call("Page.navigate", url=url)
 
     def evaluate(self, expression):

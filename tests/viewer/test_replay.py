@@ -119,10 +119,12 @@ def check_plots(browser, expected):
     for title, series in plots.items():
         for column, value in series.items():
             logged = expected[column]
-            if value is None:  # a zero on a logarithmic axis is not drawn
-                check(logged == 0 or math.isnan(logged), f"plot '{title}': {column} not drawn, logged {logged}")
+            if "log₁₀" in title:  # the plot draws the decimal logarithm, zeros not at all
+                logged = math.log10(logged) if logged > 0 else None
+            if value is None:
+                check(logged is None or math.isnan(logged), f"plot '{title}': {column} not drawn, logged {logged}")
             else:
-                check(close(value, logged, column), f"plot '{title}': {column} = {value}, logged {logged}")
+                check(logged is not None and close(value, logged, column), f"plot '{title}': {column} = {value}, logged {logged}")
             compared += 1
     print(f"plots: {compared} series values equal to the log at t = {expected['time']}")
 
@@ -157,6 +159,7 @@ def main():
                 check(error is None, f"the page failed: {error}")
                 loaded = browser.evaluate("({rows: strideViewer.rows, ms: strideViewer.loadMs})")
                 check(loaded["rows"] == len(rows), f"the page read {loaded['rows']} rows, stride-log {len(rows)}")
+                check(not browser.exceptions, f"the page threw: {browser.exceptions}")
                 print(f"loaded {loaded['rows']} rows in {loaded['ms']:.0f} ms")
                 check_robot_drawn(browser)
                 # The slider, as a user drags it: to the row of t = 0.777 s.
@@ -170,6 +173,7 @@ def main():
                     check_plots(browser, expected)
                 print("scrubbing: joint angles and base pose equal to the log at 0.777, 0.3 and 1.2 s")
                 check_plot_click(browser, rows)
+                check(not browser.exceptions, f"the page threw: {browser.exceptions}")
         finally:
             server.stop()
     print("viewer replay: all checks passed")

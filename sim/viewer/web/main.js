@@ -35,7 +35,10 @@ function legend(root, overlays, robot) {
 
 function describe(log, summary, row) {
   const text = (name) => (log.has(name) ? log.text(name, row) : '');
-  const number = (name, digits, unit) => (log.has(name) ? `${log.column(name)[row].toFixed(digits)} ${unit}` : '—');
+  const number = (name, digits, unit) => {
+    const x = log.has(name) ? log.column(name)[row] : NaN;
+    return Number.isFinite(x) ? `${x.toFixed(digits)} ${unit}` : '—';
+  };
   const lines = [
     `<b>${log.meta.scenario ?? 'run'}</b> · ${log.meta.engine ?? ''} · T = ${(Number(log.meta.control_period_s) * 1000).toFixed(0)} ms${summary?.fell ? ` · <span class="bad">fell at ${summary.fall_time_s} s</span>` : ''}`,
     `status ${text('status')} · solver ${text('solver_status')} · ${number('iterations', 0, 'iterations')}`,

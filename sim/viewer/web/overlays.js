@@ -28,6 +28,37 @@ export const LEGEND = [
 ].map(([key, label, colour]) => ({ key, label, colour: css(colour) }));
 
 const basic = (colour, extra = {}) => new THREE.MeshBasicMaterial({ color: colour, ...extra });
+// Markers that would hide inside the robot or under a foot (CoM, CoP, capture point) are drawn over it.
+const onTop = (mesh) => {
+  mesh.material.depthTest = false;
+  mesh.renderOrder = 10;
+  return mesh;
+};
+
+// An arrow of solid shaft and head along +z from its origin, scaled to its length by `setArrow`; drawn over
+// the robot, whose legs and arms would hide contact forces and pushes.
+function arrow(colour, radius) {
+  const group = new THREE.Group();
+  const material = new THREE.MeshBasicMaterial({ color: colour, depthTest: false, transparent: true, opacity: 0.9 });
+  const shaft = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, 1, 12), material);
+  const head = new THREE.Mesh(new THREE.ConeGeometry(2.5 * radius, 6 * radius, 16), material);
+  shaft.rotation.x = head.rotation.x = Math.PI / 2;  // cylinders and cones are built along y
+  shaft.renderOrder = head.renderOrder = 10;
+  group.add(shaft, head);
+  group.parts = { shaft, head, headLength: 6 * radius };
+  return group;
+}
+
+const Z = new THREE.Vector3(0, 0, 1);
+function setArrow(group, from, direction, length) {
+  const { shaft, head, headLength } = group.parts;
+  const body = Math.max(length - headLength, 1e-3);
+  group.position.copy(from);
+  group.quaternion.setFromUnitVectors(Z, direction);
+  shaft.scale.set(1, body, 1);
+  shaft.position.z = body / 2;
+  head.position.z = body + headLength / 2;
+}
 const line = (points, colour) =>
   new THREE.Line(new THREE.BufferGeometry().setFromPoints(points), new THREE.LineBasicMaterial({ color: colour }));
 
@@ -50,7 +81,8 @@ const ball = (radius, colour, extra) => new THREE.Mesh(new THREE.SphereGeometry(
 const diamond = (size, colour) => new THREE.Mesh(new THREE.CircleGeometry(size, 4), basic(colour));
 
 function obstacleMesh(o) {
-  const material = new THREE.MeshPhongMaterial({ color: COLOURS.obstacle, transparent: true, opacity: 0.75 });
+  // See-through: an obstacle must not hide the robot reaching around it.
+  const material = new THREE.MeshPhongMaterial({ color: COLOURS.obstacle, transparent: true, opacity: 0.45, depthWrite: false });
   if (o.kind === 'sphere') {
     const mesh = new THREE.Mesh(new THREE.SphereGeometry(o.radius, 24, 16), material);
     mesh.position.set(...o.center);
@@ -106,21 +138,21 @@ export class Overlays {
     this.soles = (summary?.soles ?? []).map((sole) => {
       const mesh = rectangle(sole, COLOURS.sole);
       this.groups.soles.add(mesh);
-      const arrow = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.1, COLOURS.force, 0.05, 0.03);
-      this.groups.forces.add(arrow);
+      const force = arrow(COLOURS.force, 0.008);
+      this.groups.forces.add(force);
       const c = (s) => col(`${sole.frame}_${s}`);
-      return { sole, mesh, arrow, x: c('x'), y: c('y'), yaw: c('yaw'), contact: c('contact'), fz: c('fz'), copX: c('cop_x'), copY: c('cop_y') };
+      return { sole, mesh, force, x: c('x'), y: c('y'), yaw: c('yaw'), contact: c('contact'), fz: c('fz'), copX: c('cop_x'), copY: c('cop_y') };
     });
     this.planMeshes = [];
-    this.com = ball(0.03, COLOURS.com);
-    this.comGround = disc(0.02, COLOURS.com);
-    this.comLine = line([new THREE.Vector3(), new THREE.Vector3(0, 0, 1)], COLOURS.com);
+    this.com = onTop(ball(0.03, COLOURS.com));
+    this.comGround = onTop(disc(0.02, COLOURS.com));
+    this.comLine = onTop(line([new THREE.Vector3(), new THREE.Vector3(0, 0, 1)], COLOURS.com));
     this.groups.com.add(this.com, this.comGround, this.comLine);
-    this.cop = disc(0.014, COLOURS.cop);
+    this.cop = onTop(disc(0.016, COLOURS.cop));
     this.groups.cop.add(this.cop);
-    this.planCop = ring(0.02, COLOURS.planCop);
+    this.planCop = onTop(ring(0.024, COLOURS.planCop));
     this.groups.planCop.add(this.planCop);
-    this.capture = diamond(0.022, COLOURS.capture);
+    this.capture = onTop(diamond(0.026, COLOURS.capture));
     this.groups.capture.add(this.capture);
     this.hand = ball(0.018, COLOURS.hand);
     this.target = ball(0.035, COLOURS.target, { wireframe: true });
@@ -129,9 +161,9 @@ export class Overlays {
     this.obstacles = (summary?.obstacles ?? []).map((o) => obstacleMesh(o));
     this.groups.obstacles.add(...this.obstacles);
     this.pushes = (summary?.pushes ?? []).map((p) => {
-      const arrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.3, COLOURS.push, 0.08, 0.05);
-      this.groups.pushes.add(arrow);
-      return { push: p, arrow };
+      const shown = arrow(COLOURS.push, 0.015);
+      this.groups.pushes.add(shown);
+      return { push: p, arrow: shown };
     });
     this.gaze = line([new THREE.Vector3(), new THREE.Vector3(GAZE_RAY_M, 0, 0)], COLOURS.gaze);
     this.groups.gaze.add(this.gaze);
@@ -154,11 +186,8 @@ export class Overlays {
       const inContact = s.contact?.[r] > 0.5;
       s.mesh.fill.material.opacity = inContact ? 0.45 : 0.08;
       const fz = s.fz?.[r];
-      s.arrow.visible = Number.isFinite(fz) && fz > 1 && Number.isFinite(s.copX[r]);
-      if (s.arrow.visible) {
-        s.arrow.position.set(s.copX[r], s.copY[r], GROUND);
-        s.arrow.setLength(fz / NEWTONS_PER_METRE, 0.05, 0.03);
-      }
+      s.force.visible = Number.isFinite(fz) && fz > 1 && Number.isFinite(s.copX[r]);
+      if (s.force.visible) setArrow(s.force, new THREE.Vector3(s.copX[r], s.copY[r], GROUND), Z, fz / NEWTONS_PER_METRE);
     }
     this.updatePlan(v('time'));
     const [cx, cy, cz] = [v('com_x'), v('com_y'), v('com_z')];
@@ -205,9 +234,7 @@ export class Overlays {
       const length = impulse.length() / NEWTON_SECONDS_PER_METRE;
       const at = link.getWorldPosition(new THREE.Vector3());
       const direction = impulse.normalize();
-      arrow.position.copy(at).addScaledVector(direction, -length);  // the arrow ends at the pushed body
-      arrow.setDirection(direction);
-      arrow.setLength(length, 0.08, 0.05);
+      setArrow(arrow, at.clone().addScaledVector(direction, -length), direction, length);  // ends at the pushed body
     }
   }
 

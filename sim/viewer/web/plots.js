@@ -4,20 +4,27 @@ import uPlot from 'uplot';
 
 const PALETTE = ['#d81b60', '#37474f', '#2e7d32', '#1565c0', '#ef6c00', '#6a1b9a', '#00897b'];
 
-// Each plot: a title and the columns it draws (those missing from the log are left out); `log` plots use
-// a logarithmic axis on which zeros are not drawn; `right` columns use a second axis.
+// Each plot: a title and the columns it draws (those missing from the log are left out); `log10` plots draw
+// the decimal logarithm (zeros are not drawn; uPlot's own log axis cannot span the 30 decades of the
+// violations); `right` columns use a second axis.
 export const PLOT_DEFINITIONS = [
   { title: 'x [m]', columns: ['target_x', 'hand_x', 'support_x', 'com_x'] },
   { title: 'y [m]', columns: ['target_y', 'hand_y', 'support_y', 'com_y'] },
   { title: 'CoM velocity [m/s]', columns: ['comv_x', 'comv_y'] },
   { title: 'solve time [ms] · iterations (right)', columns: ['ms_solve'], right: ['iterations'] },
-  { title: 'violation ‖v‖² per level', columns: (log) => log.columns.filter((c) => c.name.startsWith('viol_')).map((c) => c.name), log: true },
+  { title: 'violation per level: log₁₀ ‖v‖²', columns: (log) => log.columns.filter((c) => c.name.startsWith('viol_')).map((c) => c.name), log10: true },
 ];
 
-function seriesData(log, name, logarithmic) {
-  const values = log.column(name);
-  if (!logarithmic) return values;
-  return Array.from(values, (x) => (x > 0 ? x : null));
+// uPlot's gaps are nulls (a NaN would spoil the axis range).
+function seriesData(log, name, log10) {
+  if (log10) return Array.from(log.column(name), (x) => (x > 0 ? Math.log10(x) : null));
+  return Array.from(log.column(name), (x) => (Number.isNaN(x) ? null : x));
+}
+
+function legendValue(v, format) {
+  if (v == null) return '—';
+  if (format === 'integer') return v.toFixed(0);
+  return Math.abs(v) < 1e-3 && v !== 0 ? v.toExponential(2) : v.toFixed(3);
 }
 
 function definitionColumns(def, log) {
@@ -48,7 +55,7 @@ export class Plots {
         stroke: PALETTE[i % PALETTE.length],
         width: 1.25,
         scale: right.includes(name) ? 'right' : 'y',
-        value: (u, v) => (v == null ? '—' : Math.abs(v) < 1e-3 && v !== 0 ? v.toExponential(2) : v.toFixed(3)),
+        value: (u, v) => legendValue(v, log.columns.find((c) => c.name === name).format),
       }))];
       const axes = [
         { stroke: '#555', grid: { stroke: '#eceff1' }, ticks: { stroke: '#cfd8dc' } },
@@ -61,12 +68,12 @@ export class Plots {
         height: 150,
         series,
         axes,
-        scales: { x: { time: false }, y: def.log ? { distr: 3 } : {}, right: {} },
+        scales: { x: { time: false }, y: {}, right: {} },
         cursor: { sync: { key: 'stride' }, drag: { x: true, y: false } },
         legend: { live: true },
         hooks: { setScale: [(u, key) => key === 'x' && syncScales(u)] },
       };
-      const data = [this.time, ...names.map((n) => seriesData(log, n, def.log && !right.includes(n)))];
+      const data = [this.time, ...names.map((n) => seriesData(log, n, def.log10))];
       const u = new uPlot(opts, data, container);
       u.definition = def;
       const cursorLine = document.createElement('div');

@@ -12,9 +12,9 @@ export function createScene(container) {
   scene.background = new THREE.Color(0xf3f5f8);
   const camera = new THREE.PerspectiveCamera(38, 1, 0.05, 200);
   camera.up.set(0, 0, 1);  // the robot's world is z-up
-  camera.position.set(2.9, -3.3, 1.7);
+  camera.position.set(1.9, -2.1, 1.6);
   const controls = new OrbitControls(camera, renderer.domElement);
-  controls.target.set(0.1, 0, 0.65);
+  controls.target.set(0.1, 0, 0.6);
   controls.update();
 
   const sky = new THREE.HemisphereLight(0xffffff, 0x8d8f94, 1.6);
