@@ -51,13 +51,13 @@ function describe(log, summary, row) {
 async function main() {
   const started = performance.now();
   const config = await (await fetchOk('config.json', 'the viewer configuration')).json();
-  const [logBytes, summary, planText, robot] = await Promise.all([
-    fetchOk('run/log.stlog', 'the run\'s log.stlog').then((r) => r.arrayBuffer()),
+  // The log is read as soon as it has arrived, while the other files are still on their way.
+  const [log, summary, planText, robot] = await Promise.all([
+    fetchOk('run/log.stlog', 'the run\'s log.stlog').then((r) => r.arrayBuffer()).then((b) => readStlog(b, `${config.run}/log.stlog`)),
     fetchOptional('run/summary.json', (r) => r.json()),
     fetchOptional('run/footsteps_plan.csv', (r) => r.text()),
     loadRobot(config.urdf),
   ]);
-  const log = readStlog(logBytes, `${config.run}/log.stlog`);
   document.title = `${log.meta.scenario ?? config.run} — Stride viewer`;
 
   const view = createScene(document.getElementById('view'));

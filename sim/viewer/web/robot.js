@@ -4,9 +4,8 @@ import URDFLoader from 'urdf-loader';
 export async function loadRobot(url) {
   const response = await fetch(url);
   if (!response.ok) throw new Error(`${url}: ${response.status} ${response.statusText} (expected the robot's URDF)`);
-  const loader = new URDFLoader();
-  loader.packages = '';
-  return loader.parse(await response.text(), url.slice(0, url.lastIndexOf('/') + 1));
+  // Relative mesh paths of the URDF resolve against its folder (the HRP-2 model has primitives only).
+  return new URDFLoader().parse(await response.text(), url.slice(0, url.lastIndexOf('/') + 1));
 }
 
 /// Binds a loaded robot to the log's columns; `pose(row)` applies that row.

@@ -42,19 +42,19 @@ function parseSchema(name, text) {
   return { meta, columns };
 }
 
-// Undoes the byte planes (each spans the whole block: byte b of every word of every column) and the XOR
-// with the previous row, for column c of a block of `rows` rows, into `out` from row `at`.
-function decodeColumn(block, words, c, rows, out, at) {
-  const column = new Uint32Array(out.buffer, out.byteOffset + at * 8, rows * 2);
-  const p = (b, w) => block[b * words + w];
-  let lo = 0;
-  let hi = 0;
-  for (let r = 0, w = c * rows; r < rows; ++r, ++w) {
-    lo = (lo ^ (p(0, w) | (p(1, w) << 8) | (p(2, w) << 16) | (p(3, w) << 24))) >>> 0;
-    hi = (hi ^ (p(4, w) | (p(5, w) << 8) | (p(6, w) << 16) | (p(7, w) << 24))) >>> 0;
-    column[2 * r] = lo;
-    column[2 * r + 1] = hi;
+// Undoes the byte planes (byte b of every word of the block, column by column) and the XOR with the
+// previous row: the block's rows × columns doubles, column-major. One pass per plane, in memory order.
+function decodeBlock(block, rows, columns) {
+  const words = rows * columns;
+  const halves = new Uint32Array(2 * words);  // little-endian: low and high half of each word
+  for (let b = 0; b < 8; ++b) {
+    const plane = block.subarray(b * words, (b + 1) * words);
+    const shift = 8 * (b % 4);
+    for (let w = 0, h = b >> 2; w < words; ++w, h += 2) halves[h] |= plane[w] << shift;
   }
+  for (let c = 0; c < columns; ++c)
+    for (let h = 2 * c * rows + 2, end = 2 * (c + 1) * rows; h < end; ++h) halves[h] ^= halves[h - 2];
+  return new Float64Array(halves.buffer);
 }
 
 /// The whole log: `meta`, `columns` (name, quantity, unit, format, wallClock), `rows`, `column(name)`
@@ -94,8 +94,8 @@ export function readStlog(buffer, name = 'log.stlog') {
     }
     if (frame.length - at !== n * columns.length * 8)
       throw new StlogError(`${name}: the chunk at byte ${chunk.offset} holds ${frame.length - at} bytes of values, expected ${n} rows × ${columns.length} columns`);
-    const block = frame.subarray(at);
-    for (let c = 0; c < columns.length; ++c) decodeColumn(block, n * columns.length, c, n, data[c], row);
+    const values = decodeBlock(frame.subarray(at), n, columns.length);
+    for (let c = 0; c < columns.length; ++c) data[c].set(values.subarray(c * n, (c + 1) * n), row);
     row += n;
   }
   const index = new Map(columns.map((c, i) => [c.name, i]));
