@@ -2,7 +2,8 @@
 """The replay viewer in a real browser: a short run recorded by stride-sim, served by sim/viewer/serve.py,
 opened in headless Chromium.
 
-    - the page loads the run and says it is ready, with the log's number of rows;
+    - the page loads the run and says it is ready, with the log's number of rows; every column of rows on
+      both sides of chunk boundaries and of the last row, as the page decoded it, is the CSV's;
     - the robot is drawn: the 3D view with the robot differs from the view without it in a region of
       robot size, and holds the robot's blue;
     - scrubbing (the timeline's slider, and seek(t)) sets the joint angles and the base pose logged at t,
@@ -34,8 +35,9 @@ WIDTH, HEIGHT = 1100, 700
 
 def record_run(args, folder):
     run = os.path.join(folder, "run")
-    subprocess.run([args.sim, args.scenario, "--engine", "ideal", "--duration", DURATION_S, "--no-plots",
-                    "--out", run], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    sim = subprocess.run([args.sim, args.scenario, "--engine", "ideal", "--duration", DURATION_S, "--no-plots",
+                          "--out", run], capture_output=True, text=True)
+    check(sim.returncode == 0, f"stride-sim exited with {sim.returncode}:\n{sim.stderr[-2000:]}")
     table = os.path.join(folder, "log.csv")
     subprocess.run([args.log_tool, "csv", os.path.join(run, "log.stlog"), "-o", table], check=True)
     with open(table, newline="") as f:
@@ -78,6 +80,23 @@ def view_pixels(browser):
     browser.next_frames()
     width, height, pixels = decode_png(browser.screenshot(box))
     return width, height, pixels
+
+
+def check_decoded_rows(browser, rows):
+    """The page's reading of log.stlog against stride-log csv, on rows either side of the 0.5 s chunks."""
+    for r in (0, 99, 100, 201, len(rows) - 1):
+        decoded = browser.evaluate(f"strideViewer.logRow({r})")
+        check(decoded.keys() == rows[r].keys(), f"row {r}: the page has columns {sorted(decoded.keys() ^ rows[r].keys())} "
+              "that stride-log csv has not, or the other way round")
+        for column, value in decoded.items():
+            logged = rows[r][column]
+            if isinstance(logged, str):
+                check(value == logged, f"row {r}: {column} = {value!r} in the page, {logged!r} logged")
+            elif value is None:  # NaN, which JSON cannot carry
+                check(math.isnan(logged), f"row {r}: {column} is NaN in the page, {logged} logged")
+            else:
+                check(close(value, logged, column), f"row {r}: {column} = {value} in the page, {logged} logged")
+    print(f"log read by the page: {len(rows[0])} columns equal to stride-log csv on 5 rows")
 
 
 def check_robot_drawn(browser):
@@ -161,6 +180,7 @@ def main():
                 check(loaded["rows"] == len(rows), f"the page read {loaded['rows']} rows, stride-log {len(rows)}")
                 check(not browser.exceptions, f"the page threw: {browser.exceptions}")
                 print(f"loaded {loaded['rows']} rows in {loaded['ms']:.0f} ms")
+                check_decoded_rows(browser, rows)
                 check_robot_drawn(browser)
                 # The slider, as a user drags it: to the row of t = 0.777 s.
                 row = max(i for i, r in enumerate(rows) if r["time"] <= 0.777)

@@ -1,5 +1,6 @@
 // The replay page: loads the run folder's files and the robot, then draws the run at the timeline's row.
-// window.strideViewer is its read-only face for scripts and tests: ready, loadMs, state(), seek(t), plotValues().
+// window.strideViewer is its read-only face for scripts and tests: ready, loadMs, state(), seek(t), plotValues(),
+// logRow(r).
 import 'uplot/dist/uPlot.min.css';
 import './viewer.css';
 import { readStlog } from './stlog.js';
@@ -102,6 +103,8 @@ async function main() {
     setVisible: (key, visible) => (key === 'robot' ? (robot.visible = visible) : overlays.setVisible(key, visible)),
     state: () => ({ row: timeline.row, time: log.column('time')[timeline.row], ...poser.state() }),
     plotValues: () => plots.valuesAt(timeline.row),
+    // Every column of row r as the page decoded it (text columns as their text).
+    logRow: (r) => Object.fromEntries(log.columns.map((c) => [c.name, c.format === 'text' ? log.text(c.name, r) : log.column(c.name)[r]])),
   };
   document.body.dataset.ready = 'true';
 }

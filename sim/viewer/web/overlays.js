@@ -10,6 +10,9 @@ const NEWTON_SECONDS_PER_METRE = 40;  // push arrows: 15 N·s is 0.375 m
 const PUSH_SHOWN_S = 0.4;  // a push arrow stays this long after the push
 const DANGER_M = 0.05;  // an obstacle closer than this to the robot is drawn in red
 const GAZE_RAY_M = 3;
+// The frames of a planned step's foot index: the scenario's `plan_feet` as shipped (docs/sim.md), which
+// summary.json does not record.
+const PLAN_FEET = ['l_sole', 'r_sole'];
 
 export const COLOURS = {
   sole: 0x2e7d32, soleAir: 0x9e9e9e, plan: 0xef6c00, com: 0x1565c0, cop: 0xc62828, planCop: 0xff8f00,
@@ -143,7 +146,7 @@ export class Overlays {
       const c = (s) => col(`${sole.frame}_${s}`);
       return { sole, mesh, force, x: c('x'), y: c('y'), yaw: c('yaw'), contact: c('contact'), fz: c('fz'), copX: c('cop_x'), copY: c('cop_y') };
     });
-    this.planMeshes = [];
+    this.planMeshes = {};  // per sole frame: the rectangles of its planned steps
     this.com = onTop(ball(0.03, COLOURS.com));
     this.comGround = onTop(disc(0.02, COLOURS.com));
     this.comLine = onTop(line([new THREE.Vector3(), new THREE.Vector3(0, 0, 1)], COLOURS.com));
@@ -211,18 +214,24 @@ export class Overlays {
     this.updateGaze();
   }
 
+  // Planned steps drawn as the sole of their foot.
   updatePlan(t) {
     const steps = this.plan ? this.plan.at(t) : [];
     const soles = this.summary?.soles ?? [];
-    while (this.planMeshes.length < steps.length) {
-      const mesh = rectangle(soles[this.planMeshes.length % soles.length] ?? { x_min: -0.1, x_max: 0.13, y_min: -0.065, y_max: 0.065 }, COLOURS.plan);
-      this.planMeshes.push(mesh);
-      this.groups.plan.add(mesh);
+    const used = new Map();
+    for (const step of steps) {
+      const sole = soles.find((s) => s.frame === PLAN_FEET[step.foot]) ?? soles[0];
+      if (!sole || !Number.isFinite(step.x)) continue;
+      const pool = this.planMeshes[sole.frame] ??= [];
+      const n = used.get(pool) ?? 0;
+      if (n === pool.length) {
+        pool.push(rectangle(sole, COLOURS.plan));
+        this.groups.plan.add(pool[n]);
+      }
+      pool[n].position.set(step.x, step.y, 1.5 * GROUND);
+      used.set(pool, n + 1);
     }
-    this.planMeshes.forEach((mesh, i) => {
-      mesh.visible = i < steps.length && Number.isFinite(steps[i].x);
-      if (mesh.visible) mesh.position.set(steps[i].x, steps[i].y, 1.5 * GROUND);
-    });
+    for (const pool of Object.values(this.planMeshes)) pool.forEach((mesh, k) => { mesh.visible = k < (used.get(pool) ?? 0); });
   }
 
   updatePushes(t) {
