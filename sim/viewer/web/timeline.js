@@ -33,7 +33,7 @@ export class Timeline {
     root.querySelector('select').onchange = (e) => { this.speed = Number(e.target.value); };
     this.slider.oninput = () => this.setRow(Number(this.slider.value));
     window.addEventListener('keydown', (e) => {
-      if (e.target.tagName === 'SELECT') return;
+      if (e.target.tagName === 'SELECT' || e.target.tagName === 'INPUT') return;  // they take their own keys
       if (e.key === ' ') { this.setPlaying(!this.playing); e.preventDefault(); }
       if (e.key === 'ArrowLeft') this.step(e.shiftKey ? -10 : -1);
       if (e.key === 'ArrowRight') this.step(e.shiftKey ? 10 : 1);
