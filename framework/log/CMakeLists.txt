@@ -3,7 +3,7 @@
 find_package(zstd REQUIRED CONFIG)  # Debian libzstd-dev
 find_package(spdlog REQUIRED CONFIG)
 
-add_library(stride_log SHARED src/writer.cpp src/reader.cpp src/codec.cpp src/signal_logger.cpp)
+add_library(stride_log SHARED src/writer.cpp src/reader.cpp src/codec.cpp src/signal_logger.cpp src/replay.cpp)
 add_library(stride::log ALIAS stride_log)
 target_include_directories(stride_log PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -162,7 +162,7 @@ TEST(Host, WalkingRunTwiceGivesTheSameLog) {
   expectSameLog(fs::path(a.out_dir) / "log.stlog", fs::path(b.out_dir) / "log.stlog", 300, "walk_in_place");
 }
 
-/// A CSV file as a header and rows of numbers (non-numeric cells read as NaN).
+/// A table: column names and rows of numbers (non-numeric cells read as NaN).
 struct Csv {
   std::vector<std::string> header;
   std::vector<std::vector<double>> rows;
@@ -171,17 +171,14 @@ struct Csv {
     return it == header.end() ? -1 : static_cast<int>(it - header.begin());
   }
 };
-Csv readCsv(const fs::path& p, bool with_header) {
+/// A CSV file without a header (footsteps_plan.csv).
+Csv readCsv(const fs::path& p) {
   Csv c;
   std::ifstream in(p);
   for (std::string line; std::getline(in, line);) {
     std::stringstream cells(line);
     std::vector<std::string> words;
     for (std::string cell; std::getline(cells, cell, ',');) words.push_back(cell);
-    if (with_header && c.header.empty()) {
-      c.header = words;
-      continue;
-    }
     std::vector<double> row;
     for (const auto& w : words) {
       char* end = nullptr;
@@ -218,7 +215,7 @@ Csv readRunLog(const fs::path& p) {
 /// definitions of docs/sim.md written out again here, and compares them with summary.json.
 void expectMeasuresMatchTheLogs(const RunSummary& s, const Scenario& sc, const std::string& expected_foot) {
   const Csv log = readRunLog(fs::path(s.out_dir) / "log.stlog");
-  const Csv plan = readCsv(fs::path(s.out_dir) / "footsteps_plan.csv", false);
+  const Csv plan = readCsv(fs::path(s.out_dir) / "footsteps_plan.csv");
   const std::string summary = readFile(fs::path(s.out_dir) / "summary.json");
   const double t_push = sc.pushes.at(0).time, T = 0.005;
   // The plan of the last cycle before the push: the last plan row (written on change) with time < t_push.

@@ -147,6 +147,8 @@ bool LogReader::readChunk(LogRows& out) {
   const std::uint32_t additions = detail::readU32(p);
   p += 4;
   std::vector<std::pair<std::size_t, std::string>> labels;
+  std::vector<std::size_t> known(width);  // per column: the labels known once this chunk's are added
+  for (std::size_t c = 0; c < width; ++c) known[c] = schema_.columns[c].labels.size();
   for (std::uint32_t i = 0; i < additions; ++i) {
     if (end - p < 12) corrupt("the chunk's text values run past its header");
     const std::uint32_t column = detail::readU32(p), code = detail::readU32(p + 4), length = detail::readU32(p + 8);
@@ -154,8 +156,9 @@ bool LogReader::readChunk(LogRows& out) {
     if (static_cast<std::size_t>(end - p) < length) corrupt("the chunk's text values run past its header");
     if (column >= width || schema_.columns[column].format != core::ColumnFormat::Text)
       corrupt("a text value for column " + std::to_string(column) + ", which is not a text column");
-    if (code != schema_.columns[column].labels.size() + static_cast<std::size_t>(std::count_if(labels.begin(), labels.end(), [&](const auto& l) { return l.first == column; })))
+    if (code != known[column])
       corrupt("text value code " + std::to_string(code) + " of column '" + schema_.columns[column].name + "' out of order");
+    ++known[column];
     labels.emplace_back(column, std::string(reinterpret_cast<const char*>(p), length));
     p += length;
   }
@@ -164,12 +167,10 @@ bool LogReader::readChunk(LogRows& out) {
   detail::decodeBlock(std::span<const std::uint8_t>(end, rows * width * 8), rows, width, block_);
   for (std::size_t c = 0; c < width; ++c) {
     if (schema_.columns[c].format != core::ColumnFormat::Text) continue;
-    std::size_t known = schema_.columns[c].labels.size();
-    for (const auto& l : labels) known += l.first == c;
     for (std::size_t r = 0; r < rows; ++r) {
       const double code = block_[c * rows + r];
-      if (!(code >= 0 && code < static_cast<double>(known)) || code != static_cast<double>(static_cast<std::size_t>(code)))
-        corrupt("column '" + schema_.columns[c].name + "' holds text code " + std::to_string(code) + " of " + std::to_string(known));
+      if (!(code >= 0 && code < static_cast<double>(known[c])) || code != static_cast<double>(static_cast<std::size_t>(code)))
+        corrupt("column '" + schema_.columns[c].name + "' holds text code " + std::to_string(code) + " of " + std::to_string(known[c]));
     }
   }
   for (auto& [column, text] : labels) schema_.columns[column].labels.push_back(std::move(text));

@@ -1,5 +1,6 @@
 // stride-log: what a Stride log holds, and its rows as CSV or as a smaller log (docs/logs.md).
 #include <stride/log/reader.hpp>
+#include <stride/log/replay.hpp>
 #include <stride/log/writer.hpp>
 
 #include <fnmatch.h>
@@ -173,35 +174,6 @@ int csv(const std::string& path, const Selection& s) {
   return 0;
 }
 
-/// The selection as a registry whose getters read row `*row` of the log: consecutive columns of one
-/// quantity stay one quantity.
-void declareSelection(stride::core::ColumnRegistry& reg, const LogFile& log, const std::vector<std::size_t>& cols,
-                      const std::size_t* row) {
-  using stride::core::ColumnSpec;
-  for (std::size_t i = 0; i < cols.size();) {
-    const auto& first = log.schema.columns[cols[i]];
-    if (first.format == stride::core::ColumnFormat::Text) {
-      reg.addText(first.name, [&log, c = cols[i], row] {
-        return log.schema.columns[c].labels[static_cast<std::size_t>(log.rows.value(*row, c))].c_str();
-      });
-      ++i;
-      continue;
-    }
-    std::size_t j = i + 1;
-    while (j < cols.size() && cols[j] == cols[j - 1] + 1 && log.schema.columns[cols[j]].quantity == first.quantity &&
-           log.schema.columns[cols[j]].format != stride::core::ColumnFormat::Text)
-      ++j;
-    std::vector<std::string> names;
-    for (std::size_t k = i; k < j; ++k) names.push_back(log.schema.columns[cols[k]].name);
-    const std::string quantity = reg.specs().empty() || first.quantity != reg.specs().back().name ? first.quantity : first.name;
-    reg.add(ColumnSpec{quantity, first.unit, std::move(names), first.format, first.wall_clock},
-            [&log, c0 = cols[i], row](std::span<double> out) {
-              for (std::size_t k = 0; k < out.size(); ++k) out[k] = log.rows.value(*row, c0 + k);
-            });
-    i = j;
-  }
-}
-
 int slice(const std::string& path, const Selection& s) {
   if (s.output.empty()) throw UsageError("slice needs -o FILE");
   const LogFile log = stride::log::readLog(path);
@@ -209,7 +181,7 @@ int slice(const std::string& path, const Selection& s) {
   const auto rows = selectRows(log, s);
   stride::core::ColumnRegistry reg;
   std::size_t row = 0;
-  declareSelection(reg, log, cols, &row);
+  stride::log::declareReplay(reg, log, cols, row);
   stride::log::LogWriterOptions options;
   options.metadata = log.schema.metadata;
   // What the slice is, by the source's file name (a folder path says where it was, not what it is).

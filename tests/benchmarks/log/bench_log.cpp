@@ -6,6 +6,7 @@
 //   CsvRow             ColumnRegistry::writeRow to a CSV file (what log.csv costs)
 // Counters: bytes per row of the file. Medians over repetitions: --benchmark_repetitions=5.
 #include <stride/log/reader.hpp>
+#include <stride/log/replay.hpp>
 #include <stride/log/writer.hpp>
 
 #include <benchmark/benchmark.h>
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <numeric>
 
 namespace {
 
@@ -22,27 +24,11 @@ using stride::core::ColumnRegistry;
 stride::log::LogFile recording;
 std::size_t row = 0;  // the row the getters read
 
-/// The recording's columns as a registry reading row `row` (consecutive columns of a quantity: one quantity).
+/// The recording's columns as a registry reading row `row`.
 void declare(ColumnRegistry& reg) {
-  const auto& cols = recording.schema.columns;
-  for (std::size_t i = 0; i < cols.size();) {
-    if (cols[i].format == stride::core::ColumnFormat::Text) {
-      reg.addText(cols[i].name, [i] {
-        return recording.schema.columns[i].labels[static_cast<std::size_t>(recording.rows.value(row, i))].c_str();
-      });
-      ++i;
-      continue;
-    }
-    std::size_t j = i + 1;
-    while (j < cols.size() && cols[j].quantity == cols[i].quantity && cols[j].format == cols[i].format) ++j;
-    std::vector<std::string> names;
-    for (std::size_t k = i; k < j; ++k) names.push_back(cols[k].name);
-    reg.add({cols[i].quantity + "#" + std::to_string(i), cols[i].unit, names, cols[i].format, cols[i].wall_clock},
-            [i](std::span<double> out) {
-              for (std::size_t k = 0; k < out.size(); ++k) out[k] = recording.rows.value(row, i + k);
-            });
-    i = j;
-  }
+  std::vector<std::size_t> all(recording.schema.columns.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  stride::log::declareReplay(reg, recording, all, row);
 }
 
 void nextRow() { row = (row + 1) % recording.rows.rows; }
