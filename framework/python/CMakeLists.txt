@@ -37,3 +37,4 @@ set_target_properties(stride_python_core PROPERTIES
   BUILD_RPATH ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
 configure_file(stride/__init__.py ${STRIDE_PYTHON_PACKAGE_DIR}/stride/__init__.py COPYONLY)
 configure_file(stride/log.py ${STRIDE_PYTHON_PACKAGE_DIR}/stride/log.py COPYONLY)
+configure_file(stride/kinematics.py ${STRIDE_PYTHON_PACKAGE_DIR}/stride/kinematics.py COPYONLY)

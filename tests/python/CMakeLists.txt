@@ -23,6 +23,7 @@ endfunction()
 
 stride_python_test(model test_model.py)
 stride_python_test(controller test_controller.py)
+stride_python_test(kinematics test_kinematics.py)
 if(TARGET stride_python_sim)
   stride_python_test(sim test_sim.py)
   stride_python_test(log test_log.py)
