@@ -5,7 +5,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace stride::sim {
@@ -73,7 +75,7 @@ void OdeWorld::Impl::step() {
     for (std::size_t gi = 0; gi < geoms.size(); ++gi) {
       detail::GeomSlot& g = geoms[gi];
       const dBodyID body = bodies[static_cast<std::size_t>(g.body)].id;
-      if (!body) continue;
+      if (!body || groundOpen(g.body, step_index)) continue;  // a hole under this body: no ground contact
       const int k = dCollide(g.id, plane, g.max_contacts, &contacts[static_cast<std::size_t>(n)].geom, sizeof(dContact));
       if (k > 0 && !g.contact && !link_touching[gi]) {
         // One event per link: the first time one of its geometries touches the ground.
@@ -180,6 +182,43 @@ int OdeWorld::addForcePulse(const ForcePulse& pulse) {
   slot.report.steps_total = static_cast<int>(steps);
   w.pulses.push_back(slot);
   return static_cast<int>(w.pulses.size()) - 1;
+}
+
+bool OdeWorld::Impl::groundOpen(int body, long step) const {
+  for (const auto& h : holes)
+    if (h.body == body && step >= h.first_step && step < h.end_step) return true;
+  return false;
+}
+
+int OdeWorld::addGroundHole(const GroundHole& hole) {
+  Impl& w = *impl_;
+  const auto it = w.links.find(hole.link);
+  if (it == w.links.end()) throw std::invalid_argument(w.tree.source + ": ground hole under unknown link '" + hole.link + "'");
+  const int body = it->second.body;
+  if (!w.bodies[static_cast<std::size_t>(body)].id)
+    throw std::invalid_argument(w.tree.source + ": ground hole under link '" + hole.link + "', which is welded to the world");
+  bool has_geometry = false;
+  for (const auto& g : w.geoms) has_geometry = has_geometry || g.body == body;
+  if (!has_geometry)
+    throw std::invalid_argument(w.tree.source + ": ground hole under link '" + hole.link +
+                                "', whose body has no collision geometry (nothing touches the ground)");
+  if (!(hole.start_time >= 0.0) || !(hole.duration > 0.0))
+    throw std::invalid_argument(w.tree.source + ": ground hole under '" + hole.link +
+                                "': needs start_time >= 0 and a duration > 0 s");
+  const double h = w.settings.time_step;
+  detail::HoleSlot slot;
+  slot.body = body;
+  slot.first_step = std::lround(hole.start_time / h);
+  slot.end_step = std::isinf(hole.duration) ? std::numeric_limits<long>::max()
+                                            : slot.first_step + std::max(1L, std::lround(hole.duration / h));
+  w.holes.push_back(slot);
+  return static_cast<int>(w.holes.size()) - 1;
+}
+
+bool OdeWorld::groundOpenUnder(const std::string& link) const {
+  const auto it = impl_->links.find(link);
+  if (it == impl_->links.end()) throw std::out_of_range("OdeWorld::groundOpenUnder: unknown link '" + link + "'");
+  return impl_->groundOpen(it->second.body, impl_->step_index);
 }
 
 const PulseReport& OdeWorld::pulseReport(int id) const {

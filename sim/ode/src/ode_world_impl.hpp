@@ -44,6 +44,13 @@ struct PulseSlot {
   PulseReport report;
 };
 
+/// A hole of OdeWorld::addGroundHole: its body and its steps [first_step, end_step).
+struct HoleSlot {
+  int body = 0;
+  long first_step = 0;
+  long end_step = 0;  ///< LONG_MAX: to the end of the run
+};
+
 /// Where a URDF link lives: its body and its frame in the body's link frame.
 struct LinkPlace {
   int body = 0;
@@ -68,6 +75,7 @@ struct OdeWorld::Impl {
   std::unordered_map<std::string, detail::LinkPlace> links;
   Eigen::VectorXd tau;
   std::vector<detail::PulseSlot> pulses;
+  std::vector<detail::HoleSlot> holes;
   long step_index = 0;
 
   // Per-step buffers, sized at construction.
@@ -109,6 +117,8 @@ struct OdeWorld::Impl {
   void build();
   void forwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v);
   void step();
+  /// Whether a hole of `holes` under body `body` is open at step `step`.
+  bool groundOpen(int body, long step) const;
   /// Contacts of every robot geometry with every obstacle, from contacts[first]; returns how many.
   int obstacleContacts(int first, double t);
   /// Makes contact joints of contacts[first .. first + count) (filled by dCollide for geometry `geom`) between

@@ -69,6 +69,17 @@ struct ForcePulse {
   std::optional<Eigen::Vector3d> point;
 };
 
+/// A hole in the ground under one link: for a while, no contact is made between the geometries of that
+/// link's body and the ground (obstacles still touch them).
+struct GroundHole {
+  /// URDF link (a link merged by a fixed joint, e.g. a sole frame, names its parent body).
+  std::string link;
+  /// Start time t₀ [s]; the hole is open on the steps k with t₀ ≤ k·h < t₀ + T (rounded to whole steps).
+  double start_time = 0.0;
+  /// Duration T [s]; +∞: to the end of the run.
+  double duration = 0.0;
+};
+
 /// Bookkeeping of one force pulse: what has really been applied so far.
 struct PulseReport {
   /// Σ F·h over the steps applied so far [N·s], world frame.

@@ -86,6 +86,15 @@ class OdeWorld {
   /// What pulse `id` has delivered so far (Σ F·h).
   const PulseReport& pulseReport(int id) const;
 
+  /// Adds a hole in the ground under a link's body (GroundHole): on the steps it is open, the ground makes
+  /// no contact with that body's geometries (a non-foot geometry of it touching the ground is then no fall
+  /// either). Returns its index. Throws std::invalid_argument when the link is unknown, welded to the
+  /// world or without collision geometry, or the start or duration is not > 0 (start ≥ 0).
+  int addGroundHole(const GroundHole& hole);
+  /// Whether the ground under `link`'s body is open at the current step (a hole of addGroundHole).
+  /// Throws std::out_of_range for an unknown link.
+  bool groundOpenUnder(const std::string& link) const;
+
   /// Advances the simulation by one step h. Throws std::runtime_error naming the body when the state has
   /// diverged (a body faster than 1e4 m/s or rad/s, or not finite), typically from unstable gains; the
   /// world then refuses to step until setState().
