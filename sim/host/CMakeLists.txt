@@ -64,6 +64,7 @@ add_library(stride_sim_host SHARED
   src/cycle_stats.cpp
   src/drift.cpp
   src/obstacle_tracker.cpp
+  src/contact_mismatch.cpp
   src/host_trackers.cpp
   src/summary_json.cpp
   src/host.cpp

@@ -3,6 +3,7 @@
 // (host_columns); the summary and the figures come at the end.
 #include <stride/sim/host.hpp>
 
+#include "ground_fault_log.hpp"
 #include "host_columns.hpp"
 #include "host_setup.hpp"
 #include "host_trackers.hpp"
@@ -106,6 +107,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   detail::writeUnfinishedSummary(out / "summary.json", sc, engine_kind);
   detail::RunLog log(columns, out, sc, engine_kind, period, duration, opt);
   detail::SensedState sensed(opt.perturbation, opt.faults, model, v.state);
+  detail::GroundFaultLog ground_faults(opt.ground_faults);
   detail::CommandDelay delay(opt.perturbation.latency);
   detail::Progress progress(period);
   RunSummary sum;
@@ -116,6 +118,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     v.k = k;
     v.t = static_cast<double>(k) * period;
     playTimeline(controller, sc, next_set, v.t, trackers);
+    ground_faults.cycle(v.t);
     engine->state(v.state.q, v.state.v);
     trackers.velocity.cycle(model, v.state.v, v.t);
     trackers.obstacles.cycle(v.t, *engine);  // at the state this cycle's command is computed for

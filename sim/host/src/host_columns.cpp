@@ -134,6 +134,19 @@ void declareSignals(ColumnRegistry& log, const ColumnSources& s) {
       throw ScenarioError(s.sc.file + ": <outputs signals>: '" + name + "': " + e.what());
     }
   }
+  // The controller's missing-contact flags that exist (ContactMismatchTracker warns about the others),
+  // unless <outputs signals> logs them already.
+  const auto& logged = s.sc.outputs.signals;
+  for (const auto& name : s.sc.outputs.missing_contacts) {
+    if (std::find(logged.begin(), logged.end(), name) != logged.end()) continue;
+    const core::NamedVector* signal = nullptr;
+    try {
+      signal = &s.controller.namedVector(name);
+    } catch (const std::exception&) {
+      continue;
+    }
+    core::addSignal(log, *signal, ColumnRegistry::indexed(name, static_cast<int>(signal->data.size())));
+  }
 }
 
 }  // namespace

@@ -116,6 +116,7 @@ std::unique_ptr<Engine> makeEngine(const Scenario& sc, const RunOptions& opt, En
   std::unique_ptr<Engine> engine = kind == EngineKind::Ode ? makeOdeEngine(setup) : makeIdealEngine(setup);
   for (const auto& push : sc.pushes) engine->addPush(push);
   for (const auto& o : sc.obstacles) engine->addObstacle(o);
+  for (const auto& f : opt.ground_faults) engine->addGroundFault(f);
   engine->reset(state.q, state.v);
   return engine;
 }

@@ -13,7 +13,7 @@ HostTrackers::HostTrackers(const Scenario& sc, const core::Controller& c, const 
       support(soleRectangles(robot.description(), sc.outputs.feet), frames.feet, period),
       plan(optionalVector(c, sc.outputs.footsteps), optionalVector(c, sc.outputs.footstep_plan), sc.outputs, out),
       landings(sc.pushes, period), recovery(sc), hand(sc.outputs.settle_time), command(period), stats(cycles),
-      violations(levels.size()), drift(cycles), obstacles(sc.obstacles) {}
+      violations(levels.size()), drift(cycles), obstacles(sc.obstacles), contact_mismatch(sc, c) {}
 
 void HostTrackers::cycle(CycleValues& v, const core::CycleResult& r, const Engine& engine) {
   stats.cycle(r, v.t);
@@ -26,6 +26,7 @@ void HostTrackers::cycle(CycleValues& v, const core::CycleResult& r, const Engin
   drift.cycle(v.state.q.head<2>(), m.com.head<2>());
   recovery.cycle(v.t, m.com, m.comv, support, r.timing.total * 1e3);
   if (target.any()) hand.cycle(v.t, m.target, m.hand_error);
+  contact_mismatch.cycle(v.t);
 }
 
 bool HostTrackers::fell(const CycleValues& v, bool diverged, const Engine& engine) {
@@ -70,7 +71,7 @@ SummaryInputs HostTrackers::summaryInputs(const Scenario& s, const RunOptions& o
   // Base and CoM drift: the start against the mean over the last drift_window of the run.
   const double window = s.outputs.drift_window / period;
   return SummaryInputs{s, opt, engine_kind, period, duration, engine, levels, stats, violations, hand, support, landings,
-                       recovery, obstacles, drift.base(window), drift.com(window), wall_s};
+                       recovery, obstacles, contact_mismatch, drift.base(window), drift.com(window), wall_s};
 }
 
 }  // namespace stride::sim::detail

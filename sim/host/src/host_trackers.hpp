@@ -2,6 +2,7 @@
 // The trackers the host loop feeds each cycle, each with one job (its own file), gathered so that the loop
 // calls them in one place: measurements, support and steps, the footstep plan and the landings after the
 // pushes, recovery, hand error, falls, command and solver statistics, drift, obstacle distance.
+#include "contact_mismatch.hpp"
 #include "cycle_stats.hpp"
 #include "drift.hpp"
 #include "fall_detector.hpp"
@@ -26,7 +27,8 @@ struct HostTrackers {
                EngineKind engine, double period, long cycles, const std::filesystem::path& out);
 
   /// After the controller's update at v.t and before the engine advances: measures v.measured, then feeds
-  /// the trackers in their order (statistics, plan, landings, support, drift, recovery, hand).
+  /// the trackers in their order (statistics, plan, landings, support, drift, recovery, hand, the
+  /// controller's missing contacts).
   void cycle(CycleValues& v, const core::CycleResult& r, const Engine& engine);
   /// After the engine advanced: did the robot fall (recorded, with a warning)?
   bool fell(const CycleValues& v, bool diverged, const Engine& engine);
@@ -59,6 +61,7 @@ struct HostTrackers {
   LevelViolations violations;
   DriftTracker drift;
   ObstacleTracker obstacles;
+  ContactMismatchTracker contact_mismatch;
 };
 
 }  // namespace stride::sim::detail

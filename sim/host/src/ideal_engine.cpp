@@ -61,6 +61,11 @@ class IdealEngine final : public Engine {
     geometry_->robotGeometry(out);
   }
   std::vector<std::string> obstacleContacts() const override { return {}; }
+  void addGroundFault(const GroundFault& fault) override {
+    throw std::invalid_argument(std::string("--fault ") + kNoGroundFault + " under " + fault.frame +
+                                ": the ideal engine cannot remove the ground: it integrates the controller's q̈, "
+                                "which holds a stance foot still with or without ground; use the ode engine");
+  }
 
   void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& v) override {
     q_ = q;

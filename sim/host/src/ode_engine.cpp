@@ -16,7 +16,7 @@ class OdeEngine final : public Engine {
       : world_(setup.perturbation.changesRobot()
                    ? OdeWorld::fromUrdfString(perturbedUrdf(setup.urdf, setup.perturbation), settings(setup), setup.urdf)
                    : OdeWorld::fromUrdfFile(setup.urdf, settings(setup))),
-        in_contact_(setup.feet.size(), false) {
+        model_(*setup.model), feet_(setup.feet), in_contact_(setup.feet.size(), false) {
     // A sole frame belongs to the body of its moving link: that body's name is OdeWorld's foot link.
     for (const auto& f : setup.feet) {
       const auto& frame = setup.model->frames[static_cast<std::size_t>(setup.model->frameId(f))];
@@ -122,6 +122,27 @@ class OdeEngine final : public Engine {
     return links;
   }
 
+  void addGroundFault(const GroundFault& fault) override {
+    const std::string what = std::string("--fault ") + kNoGroundFault + " under " + fault.frame;
+    if (!model_.hasFrame(fault.frame)) {
+      std::string feet;
+      for (const auto& f : feet_) feet += " " + f;
+      throw std::invalid_argument(what + ": '" + fault.frame + "' is not a frame of " + model_.name +
+                                  " (its feet:" + feet + ")");
+    }
+    // The frame's moving body is what the ODE world simulates (a sole frame is welded to its ankle link).
+    const auto& frame = model_.frames[static_cast<std::size_t>(model_.frameId(fault.frame))];
+    GroundHole hole;
+    hole.link = model_.bodies[static_cast<std::size_t>(frame.body)].name;
+    hole.start_time = fault.time;
+    hole.duration = fault.duration;
+    try {
+      world_.addGroundHole(hole);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(what + ": " + e.what());
+    }
+  }
+
   static OdeSettings settings(const EngineSetup& setup) {
     OdeSettings s;
     s.time_step = setup.step;
@@ -130,6 +151,8 @@ class OdeEngine final : public Engine {
   }
 
   OdeWorld world_;
+  const stride::Model& model_;
+  std::vector<std::string> feet_;
   std::vector<std::string> foot_links_;
   std::vector<bool> in_contact_;
   std::vector<int> ids_;

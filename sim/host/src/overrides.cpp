@@ -100,12 +100,33 @@ const char* toString(SensingFault::Kind kind) {
   return "?";
 }
 
-SensingFault parseFaultOption(const std::string& text) {
+namespace {
+
+/// "no_ground@T[+DURATION],FRAME" (the text after '@' in `rest`).
+GroundFault parseGroundFault(const std::string& what, const std::string& rest) {
+  const auto fields = split(rest, ',');
+  const std::string& when = fields.empty() ? std::string() : fields[0];
+  const auto plus = when.find('+');
+  GroundFault f;
+  f.time = number(when.substr(0, plus), what + ": T");
+  if (plus != std::string::npos) f.duration = number(when.substr(plus + 1), what + ": DURATION");
+  if (f.time < 0 || !(f.duration > 0)) throw std::invalid_argument(what + ": T must be >= 0 s and DURATION > 0 s");
+  if (fields.size() < 2 || fields[1].empty())
+    throw std::invalid_argument(what + ": no_ground needs a FRAME (the foot whose ground is removed, e.g. r_sole)");
+  if (fields.size() > 2) throw std::invalid_argument(what + ": too many fields for no_ground (T[+DURATION],FRAME)");
+  f.frame = fields[1];
+  return f;
+}
+
+}  // namespace
+
+FaultOption parseFaultOption(const std::string& text) {
   const std::string what = "--fault " + text;
   const auto at = text.find('@');
-  if (at == std::string::npos) throw std::invalid_argument(what + ": expected KIND@T[+DURATION][,JOINT[,Q_STD[,V_STD]]]");
-  SensingFault f;
+  if (at == std::string::npos) throw std::invalid_argument(what + ": expected KIND@T[+DURATION][,JOINT[,Q_STD[,V_STD]]] or no_ground@T[+DURATION],FRAME");
   const std::string kind = text.substr(0, at);
+  if (kind == kNoGroundFault) return parseGroundFault(what, text.substr(at + 1));
+  SensingFault f;
   bool found = false;
   for (auto k : {SensingFault::Kind::StateNan, SensingFault::Kind::StateInf, SensingFault::Kind::Stuck,
                  SensingFault::Kind::Noisy})
@@ -114,7 +135,7 @@ SensingFault parseFaultOption(const std::string& text) {
       found = true;
     }
   if (!found)
-    throw std::invalid_argument(what + ": unknown fault '" + kind + "'; expected one of state_nan, state_inf, stuck, noisy");
+    throw std::invalid_argument(what + ": unknown fault '" + kind + "'; expected one of state_nan, state_inf, stuck, noisy, no_ground");
   const auto fields = split(text.substr(at + 1), ',');
   const std::string& when = fields.empty() ? std::string() : fields[0];
   const auto plus = when.find('+');

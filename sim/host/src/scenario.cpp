@@ -242,7 +242,7 @@ Scenario loadScenario(const std::string& path) {
     } else if (tag == "outputs") {
       r.checkAttributes(e, {"hand", "target", "feet", "torso", "settle_time", "drift_window", "recovery_window",
                               "recovery_speed_margin", "recovery_capture_margin", "planned_cop", "footsteps",
-                              "footstep_plan", "plan_feet", "plots", "signals"});
+                              "footstep_plan", "plan_feet", "plots", "signals", "missing_contacts"});
       auto& o = sc.outputs;
       o.hand_frame = r.text(e, "hand", false, o.hand_frame);
       o.target = r.text(e, "target", false);
@@ -279,6 +279,14 @@ Scenario loadScenario(const std::string& path) {
           if (w.find('.') == std::string::npos)
             r.fail(e, "attribute 'signals': expected object.signal names separated by spaces, got '" + w + "'");
           o.signals.push_back(w);
+        }
+      }
+      if (const char* f = e->Attribute("missing_contacts")) {
+        std::istringstream in(f);
+        for (std::string w; in >> w;) {
+          if (w.find('.') == std::string::npos)
+            r.fail(e, "attribute 'missing_contacts': expected object.signal names separated by spaces, got '" + w + "'");
+          o.missing_contacts.push_back(w);
         }
       }
     }

@@ -68,6 +68,27 @@ std::string perturbationJson(const Perturbation& p) {
          ", \"seed\": " + std::to_string(p.seed) + "}";
 }
 
+/// "contact_mismatch": the controller's missing-contact flags (null when none is checked).
+void writeContactMismatch(std::ostream& js, const ContactMismatchTracker& m) {
+  js << "  \"contact_mismatch\": ";
+  if (!m.checked()) {
+    js << "null,\n";
+    return;
+  }
+  js << "{\"cycles\": " << m.cycles() << ", \"episodes\": " << m.episodes() << ", \"first_time_s\": "
+     << (m.firstTime() < 0 ? "null" : json(m.firstTime())) << ", \"first_contact\": "
+     << (m.firstContact().empty() ? "null" : jsonString(m.firstContact())) << ", \"contacts\": [";
+  bool first = true;
+  for (std::size_t i = 0; i < m.names().size(); ++i)
+    if (m.everMissing()[i]) {
+      js << (first ? "" : ", ") << jsonString(m.names()[i]);
+      first = false;
+    }
+  js << "], \"signals\": [";
+  for (std::size_t i = 0; i < m.names().size(); ++i) js << (i ? ", " : "") << jsonString(m.names()[i]);
+  js << "]},\n";
+}
+
 void writeRun(std::ostream& js, const RunSummary& sum, const SummaryInputs& in) {
   auto num = [](double x) { return json(x); };
   const Scenario& sc = in.sc;
@@ -83,7 +104,14 @@ void writeRun(std::ostream& js, const RunSummary& sum, const SummaryInputs& in) 
     js << (i ? ", " : "") << "{\"kind\": " << jsonString(toString(f.kind)) << ", \"time_s\": " << num(f.time)
        << ", \"duration_s\": " << num(f.duration) << ", \"joint\": " << jsonString(f.joint) << "}";
   }
+  for (std::size_t i = 0; i < in.opt.ground_faults.size(); ++i) {
+    const GroundFault& f = in.opt.ground_faults[i];
+    js << (i || !in.opt.faults.empty() ? ", " : "") << "{\"kind\": " << jsonString(kNoGroundFault)
+       << ", \"time_s\": " << num(f.time) << ", \"duration_s\": " << num(f.duration) << ", \"frame\": "
+       << jsonString(f.frame) << "}";
+  }
   js << "],\n";
+  writeContactMismatch(js, in.contact_mismatch);
   js << "  \"over_budget_cycles\": " << sum.over_budget_cycles << ",\n";
   js << "  \"command\": {\"non_finite_cycles\": " << sum.non_finite_commands
      << ", \"max_torque_ratio\": " << num(sum.max_torque_ratio)

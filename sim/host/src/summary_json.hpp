@@ -1,5 +1,6 @@
 #pragma once
 // summary.json: the run's numbers (docs/sim.md), from the summary and the trackers.
+#include "contact_mismatch.hpp"
 #include "cycle_stats.hpp"
 #include "drift.hpp"
 #include "footstep_plan.hpp"
@@ -29,6 +30,7 @@ struct SummaryInputs {
   const PushLandings& landings;
   const RecoveryTracker& recovery;
   const ObstacleTracker& obstacles;
+  const ContactMismatchTracker& contact_mismatch;
   double base_drift, com_drift;  ///< [m]
   double wall_s;                 ///< wall-clock time of the loop [s]
 };

@@ -1,6 +1,6 @@
 // stride-sim SCENARIO.xml [--engine ode|ideal] [--hierarchy FILE] [--out DIR] [--duration S] [--period S]
 //            [--push T,BODY,JX,JY,JZ,DURATION]... [--set OBJECT.PARAMETER=VALUE]... [--perturb KEY=VALUE]...
-//            [--fault KIND@T[+D][,JOINT[,Q_STD[,V_STD]]]]... [--dump-problems] [--log-csv] [--plots|--no-plots]
+//            [--fault KIND@T[+D][,JOINT[,Q_STD[,V_STD]]] | no_ground@T[+D],FRAME]... [--dump-problems] [--log-csv] [--plots|--no-plots]
 //            [--python EXE]
 #include <stride/core/errors.hpp>
 #include <stride/sim/host.hpp>
@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace {
@@ -38,10 +39,16 @@ int usage(const char* message) {
                "BODY at T s over DURATION s); --set a parameter change at t = 0 after the scenario's own;\n"
                "--perturb (ode engine) KEY = mass (fraction), com (m), friction, q_noise, v_noise (std), latency\n"
                "(control periods), seed; --fault KIND@T[+DURATION][,JOINT[,Q_STD[,V_STD]]] a fault of the state the\n"
-               "controller reads: state_nan, state_inf, stuck, noisy (docs/sim.md, \"Faults\").\n"
+               "controller reads: state_nan, state_inf, stuck, noisy; --fault no_ground@T[+DURATION],FRAME no ground\n"
+               "under FRAME's foot (ode engine) (docs/sim.md, \"Faults\").\n"
                "Exit status: 0 ran (a fall is a result: see summary.json), 1 error, 2 usage, 3 stopped on a\n"
                "non-finite command, 130 stopped by SIGINT or SIGTERM (summary.json stop_reason).\n");
   return 2;
+}
+
+void addFault(const stride::sim::FaultOption& fault, stride::sim::RunOptions& opt) {
+  if (const auto* sensing = std::get_if<stride::sim::SensingFault>(&fault)) opt.faults.push_back(*sensing);
+  else opt.ground_faults.push_back(std::get<stride::sim::GroundFault>(fault));
 }
 
 bool number(const char* text, double& x) {
@@ -87,7 +94,7 @@ int main(int argc, char** argv) {
       try {
         if (a == "--push") pushes.push_back(stride::sim::parsePushOption(v));
         else if (a == "--set") overrides.push_back(stride::sim::parseSetOption(v));
-        else if (a == "--fault") opt.faults.push_back(stride::sim::parseFaultOption(v));
+        else if (a == "--fault") addFault(stride::sim::parseFaultOption(v), opt);
         else stride::sim::parsePerturbOption(v, opt.perturbation);
       } catch (const std::exception& e) {
         return usage(e.what());

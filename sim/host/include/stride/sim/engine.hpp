@@ -26,6 +26,18 @@ struct PushReport {
   bool done = false;                                     ///< the whole push has been applied
 };
 
+/// A contact the controller expects but the engine does not have (stride-sim --fault no_ground; docs/sim.md,
+/// "Faults"): from T s for DURATION s the ground makes no contact with the body of frame `frame`'s link
+/// (a hole under that foot). Only the ode engine can simulate it.
+struct GroundFault {
+  double time = 0;                                              ///< start [s]
+  double duration = std::numeric_limits<double>::infinity();    ///< [s]; ∞: to the end of the run
+  std::string frame;                                            ///< a frame of the robot, e.g. r_sole
+  bool on(double t) const { return t >= time - 1e-9 && t < time + duration - 1e-9; }
+};
+/// The --fault kind of a GroundFault: "no_ground".
+inline constexpr const char* kNoGroundFault = "no_ground";
+
 /// A simulated robot stepped by a host at the control period (zero-order hold on the command).
 class Engine {
  public:
@@ -67,6 +79,10 @@ class Engine {
   virtual void robotGeometry(std::vector<SimGeometry>& out) const = 0;
   /// Links that touched an obstacle so far (ode; always empty for ideal).
   virtual std::vector<std::string> obstacleContacts() const = 0;
+  /// Registers a hole in the ground under `fault.frame`'s body before the run (ode). Throws
+  /// std::invalid_argument naming the option when the frame is unknown, and on an engine that cannot
+  /// remove the ground (ideal: it holds a stance foot from the commanded q̈, ground or not).
+  virtual void addGroundFault(const GroundFault& fault) = 0;
 };
 
 /// Perturbations of the simulated robot against the controller's model, for robustness maps (docs/sim.md,
@@ -102,6 +118,7 @@ struct SensingFault {
 };
 /// "state_nan", "state_inf", "stuck", "noisy".
 const char* toString(SensingFault::Kind kind);
+
 
 /// The URDF text of `urdf_file` with every <inertial> perturbed as `p` says (mass, inertia, CoM; seeded).
 /// Throws std::runtime_error naming the file when it cannot be read or parsed.

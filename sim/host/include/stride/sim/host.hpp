@@ -25,6 +25,7 @@ struct RunOptions {
   std::string python;                    ///< interpreter for the plots ("" = the one found at build time)
   Perturbation perturbation;             ///< of the simulated robot, its sensing and its timing
   std::vector<SensingFault> faults;      ///< of the state the controller reads (stride-sim --fault)
+  std::vector<GroundFault> ground_faults;  ///< holes in the ground under a foot (stride-sim --fault no_ground)
   bool csv_log = false;                  ///< also log.csv and log_columns.csv (the same rows as log.stlog)
   /// Significant bits log.stlog keeps of the `general` columns (53: all, lossless; 24: float precision,
   /// about half the size; log::LogWriterOptions::significant_bits). log.csv is written from the full values.

@@ -7,6 +7,7 @@
 #include <stride/sim/scenario.hpp>
 
 #include <string>
+#include <variant>
 
 namespace stride::sim {
 
@@ -22,10 +23,14 @@ TimelineEntry parseSetOption(const std::string& text);
 /// sets that field of `p`. Throws std::invalid_argument naming the key and the values it takes.
 void parsePerturbOption(const std::string& text, Perturbation& p);
 
+/// A fault of the --fault option: of the state the controller reads, or of the ground under a foot.
+using FaultOption = std::variant<SensingFault, GroundFault>;
+
 /// "KIND@T[+DURATION][,JOINT[,Q_STD[,V_STD]]]": a fault of the state the controller reads (SensingFault),
 /// KIND one of state_nan, state_inf (JOINT optional), stuck (JOINT), noisy (JOINT, Q_STD [rad], V_STD
-/// [rad/s], default 0). Throws std::invalid_argument saying what was expected.
-SensingFault parseFaultOption(const std::string& text);
+/// [rad/s], default 0); or "no_ground@T[+DURATION],FRAME": no ground under FRAME's link (GroundFault).
+/// Throws std::invalid_argument saying what was expected.
+FaultOption parseFaultOption(const std::string& text);
 
 /// Adds a push, keeping the pushes in time order.
 void addPush(Scenario& scenario, const Push& push);

@@ -72,6 +72,10 @@ struct ScenarioOutputs {
   std::vector<std::string> plan_feet{"l_sole", "r_sole"};  ///< frames of the plan's foot indices 0, 1, ...
   bool plots = true;                              ///< run the plot script at the end
   std::vector<std::string> signals;               ///< controller signals "object.name" logged as columns name_i
+  /// Controller signals "object.name", one per contact the controller assumes, each 1 while it finds that
+  /// contact missing (e.g. contacts.right_sole_missing of contact_wrenches); logged as columns and counted
+  /// in summary "contact_mismatch". Empty: not checked.
+  std::vector<std::string> missing_contacts;
 };
 
 /// A parsed scenario file. Paths are absolute (resolved relative to the scenario file).
