@@ -4,6 +4,7 @@
 set(stride_wholebody_sources
   src/checks.cpp
   src/contact.cpp
+  src/contact_check.cpp
   src/newton_euler.cpp
   src/torque_guard.cpp
   src/torques.cpp

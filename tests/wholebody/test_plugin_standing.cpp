@@ -269,7 +269,8 @@ TEST(WholebodyStanding, EveryTypeIsDescribedWithUnitsAndDocs) {
     std::vector<std::string> load, live;  // parameters read at load time, parameters that change between cycles
   };
   const std::vector<Described> types = {
-      {"contact_wrenches", {"robot", "schedule"}, {"surfaces", "friction", "torsional", "effort_guard", "max_torque_rate"}},
+      {"contact_wrenches", {"robot", "schedule"}, {"surfaces", "friction", "torsional", "effort_guard", "max_torque_rate",
+                                              "missing_contact_speed", "missing_contact_cycles"}},
       {"fixed_support", {"robot"}, {"surfaces"}},
       {"newton_euler", {"contacts"}, {}},
       {"friction_cone", {"contacts"}, {}},
@@ -294,6 +295,8 @@ TEST(WholebodyStanding, EveryTypeIsDescribedWithUnitsAndDocs) {
       {"joint_acceleration_limits", "max_acceleration", "(>= 1e-09, inf allowed)"},
       {"joint_acceleration_limits", "velocity_horizon", "(>= 1e-09)"},
       {"contact_wrenches", "max_torque_rate", "(>= 1e-09, inf allowed)"},
+      {"contact_wrenches", "missing_contact_speed", "(>= 1e-09, inf allowed)"},
+      {"contact_wrenches", "missing_contact_cycles", "(>= 1)"},
       {"frame_position", "max_velocity", "(>= 1e-09, inf allowed)"},
       {"joint_pd", "kp", "(>= 0)"},
       {"newton_euler", "contacts", "(providing stride::wholebody::plugin::ContactWrenches)"},

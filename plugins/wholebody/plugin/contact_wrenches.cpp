@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "terms.hpp"
+#include "stride/wholebody/contact_check.hpp"
 #include "stride/wholebody/newton_euler.hpp"
 #include "stride/wholebody/torque_guard.hpp"
 #include "stride/wholebody/torques.hpp"
@@ -28,7 +29,11 @@ ContactWrenches::Parameters ContactWrenches::declare(ParameterSchema& s) {
           .effort_guard = s.boolean("effort_guard").value(true).live().doc(
               "clamp every |tau_j| of the output tau to the URDF's effort limit, counted in tau_effort_clamped"),
           .max_torque_rate = s.real("max_torque_rate").value(kInfinity).positive().infinite().unit("Nm/s").live().doc(
-              "r > 0: limit every change of tau_j to r dt per cycle, counted in tau_rate_limited (inf = none)")};
+              "r > 0: limit every change of tau_j to r dt per cycle, counted in tau_rate_limited (inf = none)"),
+          .missing_contact_speed = s.real("missing_contact_speed").value(0.2).positive().infinite().unit("m/s").live().doc(
+              "a support whose sole corner moves faster than this is not where the schedule assumes (inf = never)"),
+          .missing_contact_cycles = s.integer("missing_contact_cycles").value(2).min(1).live().doc(
+              "consecutive cycles above missing_contact_speed before <surface>_missing is set")};
 }
 
 ContactWrenches::ContactWrenches(SetupContext& ctx, const Parameters& p)
@@ -37,6 +42,8 @@ ContactWrenches::ContactWrenches(SetupContext& ctx, const Parameters& p)
       torsional_(ctx.get(p.torsional)),
       effort_guard_(ctx.get(p.effort_guard)),
       max_torque_rate_(ctx.get(p.max_torque_rate)),
+      missing_contact_speed_(ctx.get(p.missing_contact_speed)),
+      missing_contact_cycles_(ctx.get(p.missing_contact_cycles)),
       surfaces_param_(ctx.get(p.surfaces)) {
   schedule_ = ctx.get(p.schedule);
   if (schedule_ && !surfaces_param_->empty())
@@ -76,7 +83,10 @@ ContactWrenches::ContactWrenches(SetupContext& ctx, const Parameters& p)
   for (const auto& surface : surfaces_) {
     force_.push_back(ctx.declareSignal(surface.name + "_force", 3, "N"));
     cop_.push_back(ctx.declareSignal(surface.name + "_cop", 3, "m"));
+    sole_speed_.push_back(ctx.declareSignal(surface.name + "_sole_speed", 1, "m/s"));
+    missing_.push_back(ctx.declareSignal(surface.name + "_missing", 1, "flag"));
   }
+  moving_cycles_.assign(static_cast<std::size_t>(S), 0);
 }
 
 void ContactWrenches::onParameterChanged(std::string_view name) {
@@ -105,6 +115,27 @@ void ContactWrenches::update(const core::CycleInput&) {
     ++count_;
   }
   wrench_.resize(kWrenchVariables * count_);
+  checkContacts();
+}
+
+void ContactWrenches::checkContacts() {
+  const MissingContactParameters parameters{.speed = *missing_contact_speed_, .cycles = *missing_contact_cycles_};
+  const stride::Data& data = robot_.data();
+  const Eigen::VectorXd& v = robot_.state().v;
+  for (int i = 0; i < surfaceCount(); ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const bool in_support = current_support_[ui] >= 0;
+    double speed = 0.0;
+    if (in_support) {
+      const auto f = static_cast<std::size_t>(frames_[ui]);
+      Vector6 twist;
+      twist.noalias() = data.frame_jacobian[f] * v;
+      speed = soleCornerSpeed(twist, data.frame_rotation[f], contacts_[static_cast<std::size_t>(current_support_[ui])].parameters);
+    }
+    moving_cycles_[ui] = movingSupportCycles(moving_cycles_[ui], in_support, speed, parameters);
+    sole_speed_[ui].value()[0] = speed;
+    missing_[ui].value()[0] = contactMissing(moving_cycles_[ui], parameters) ? 1.0 : 0.0;
+  }
 }
 
 void ContactWrenches::staticShare(int support, Eigen::Ref<Eigen::VectorXd> w) const {

@@ -74,6 +74,11 @@ class FixedSupport final : public core::Component, public FixedSupportSet {
 /// is limited to it. The signals `tau_effort_clamped` and `tau_rate_limited` (1 each) count the joints the
 /// guard changed this cycle (a host logs them; the guard itself writes no log line, which would allocate in
 /// the cycle).
+/// Each cycle, before the solve, every surface in support is checked against the measured state
+/// (stride/wholebody/contact_check.hpp): the signal `<surface>_sole_speed` (m/s) is the largest speed of its
+/// sole's corners (J_f q̇ through the model), and `<surface>_missing` is 1 once that speed has stayed above
+/// `missing_contact_speed` for `missing_contact_cycles` consecutive cycles in support — the contact the
+/// schedule assumes is not there (a hole, a slipping or tipping foot) — and 0 otherwise.
 class ContactWrenches final : public core::Component {
  public:
   struct Parameters {
@@ -83,6 +88,8 @@ class ContactWrenches final : public core::Component {
     core::ParamKey<double> friction, torsional;
     core::ParamKey<bool> effort_guard;
     core::ParamKey<double> max_torque_rate;
+    core::ParamKey<double> missing_contact_speed;
+    core::ParamKey<int> missing_contact_cycles;
   };
   static Parameters declare(core::ParameterSchema& s);
   ContactWrenches(core::SetupContext& ctx, const Parameters& p);
@@ -118,6 +125,8 @@ class ContactWrenches final : public core::Component {
   void staticShare(int support, Eigen::Ref<Eigen::VectorXd> w) const;
   /// Guards tau_ against the effort and rate limits and publishes the counts.
   void guardTorqueOutput(const core::CycleInput& in);
+  /// Checks every surface's assumed contact against the measured sole velocity; publishes the signals.
+  void checkContacts();
 
   core::RobotModel& robot_;
   const stride::plugins::SupportState* schedule_ = nullptr;  // the schedule component, or &fixed_
@@ -125,6 +134,8 @@ class ContactWrenches final : public core::Component {
   core::Param<double> friction_, torsional_;
   core::Param<bool> effort_guard_;
   core::Param<double> max_torque_rate_;
+  core::Param<double> missing_contact_speed_;
+  core::Param<int> missing_contact_cycles_;
   core::Param<std::string> surfaces_param_;
   std::vector<stride::plugins::ContactSurface> surfaces_;
   std::vector<FrameIndex> frames_;           // per surface
@@ -140,6 +151,8 @@ class ContactWrenches final : public core::Component {
   Eigen::VectorXd previous_tau_;                     // the last guarded τ (nj)
   bool have_previous_tau_ = false;
   std::vector<core::SignalHandle> force_, cop_;
+  std::vector<core::SignalHandle> sole_speed_, missing_;  // per surface
+  std::vector<int> moving_cycles_;                         // per surface: consecutive cycles its sole moved in support
 };
 
 void registerComponents(core::PluginRegistry& registry);

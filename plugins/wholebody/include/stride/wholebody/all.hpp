@@ -5,6 +5,7 @@
 
 #include "stride/wholebody/com_coupling.hpp"
 #include "stride/wholebody/contact.hpp"
+#include "stride/wholebody/contact_check.hpp"
 #include "stride/wholebody/contact_maintenance.hpp"
 #include "stride/wholebody/frame_tasks.hpp"
 #include "stride/wholebody/joint_limits.hpp"
