@@ -25,5 +25,6 @@
   </pushes>
   <outputs hand="r_hand" target="hand.target" feet="r_sole l_sole" torso="torso" settle_time="2.0"
            planned_cop="preview.planned_cop" footsteps="preview.next_footstep"
-           footstep_plan="preview.planned_footsteps"/>
+           footstep_plan="preview.planned_footsteps"
+           missing_contacts="contacts.right_sole_missing contacts.left_sole_missing"/>
 </scenario>

@@ -9,5 +9,6 @@
   <pushes>
     <push time="2.0" body="torso" impulse="2 0 0" duration="0.1"/>
   </pushes>
-  <outputs hand="r_hand" feet="r_sole l_sole" torso="torso" settle_time="1.0"/>
+  <outputs hand="r_hand" feet="r_sole l_sole" torso="torso" settle_time="1.0"
+           missing_contacts="contacts.right_sole_missing contacts.left_sole_missing"/>
 </scenario>

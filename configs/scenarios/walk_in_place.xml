@@ -14,5 +14,6 @@
     <set time="0.0" object="anchor" parameter="active" value="true"/>
   </timeline>
   <outputs hand="r_hand" feet="r_sole l_sole" torso="torso" planned_cop="preview.planned_cop" footsteps="preview.next_footstep"
-           footstep_plan="preview.planned_footsteps"/>
+           footstep_plan="preview.planned_footsteps"
+           missing_contacts="contacts.right_sole_missing contacts.left_sole_missing"/>
 </scenario>
