@@ -29,6 +29,11 @@ foreach(lib stride_walking stride_wholebody)
   endif()
 endforeach()
 gtest_discover_tests(test_sim_scenario PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
+# The ground fault (--fault no_ground): its option, the ODE engine's hole, its errors; `ctest -R fault`.
+add_executable(test_sim_ground_fault test_ground_fault.cpp)
+target_link_libraries(test_sim_ground_fault PRIVATE stride_sim_host stride_model stride_compile_options GTest::gtest_main)
+target_compile_definitions(test_sim_ground_fault PRIVATE STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf")
+gtest_discover_tests(test_sim_ground_fault TEST_PREFIX "scenario_fault." PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 60)
 
 # stride_scenario_test(NAME <test> SCENARIO <file in configs/scenarios> [ENGINE ode|ideal] [DURATION s]
 #                      [PERIOD s] [HIERARCHY <file in configs>] [ARGS stride-sim options ...] [FULL]
@@ -266,6 +271,27 @@ stride_scenario_test(NAME scenario_fault_noisy_joint_ideal SCENARIO stand.xml EN
 stride_scenario_test(NAME scenario_fault_solver_cap_ideal SCENARIO stand.xml ENGINE ideal LOG_COMPLETE
   HIERARCHY ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/hrp2_stand_cap1.xml
   CHECKS ${fault_safe} "cycles==600" "solver_status.IterationLimit>0" "iterations.max<=1" "pushes.0.complete=true")
+# A contact the controller assumes but the engine does not have: a hole under the right sole on ODE
+# (--fault no_ground). contact_wrenches' check flags the right sole at 1.010 s (its corners move faster than
+# 0.2 m/s for 2 cycles); the host counts it (summary contact_mismatch). A 5 ms hole: the robot keeps
+# standing. A hole to the end: the shank touches the ground at ≈ 1.1 s, a fall, and the run stops there
+# (exit 0). Either way every command is finite and within the efforts, and the log is complete.
+set(no_ground_detected "contact_mismatch.first_contact=contacts.right_sole_missing"
+    "contact_mismatch.first_time_s>=1.005" "contact_mismatch.first_time_s<=1.02" "faults.0.kind=no_ground"
+    "faults.0.frame=r_sole")
+stride_scenario_test(NAME scenario_fault_no_ground_short_ode SCENARIO stand.xml ENGINE ode DURATION 1.5 LOG_COMPLETE
+  ARGS --fault no_ground@1+0.005,r_sole
+  CHECKS ${fault_safe} ${no_ground_detected} "cycles==300" "faults.0.duration_s==0.005")
+stride_scenario_test(NAME scenario_fault_no_ground_long_ode SCENARIO stand.xml ENGINE ode DURATION 2 LOG_COMPLETE
+  ARGS --fault no_ground@1,r_sole
+  CHECKS "fell=true" "fall_reason=non_foot_contact" "fall_time_s>1.01" "fall_time_s<1.2" "command.non_finite_cycles==0"
+         "command.max_torque_ratio<=1" ${no_ground_detected})
+# Walking in place: a 5 ms hole under the left sole in its single support (3.1 s): flagged at 3.110 s, the
+# robot walks on.
+stride_scenario_test(NAME scenario_fault_no_ground_walking_ode SCENARIO walk_in_place.xml ENGINE ode DURATION 4
+  LOG_COMPLETE ARGS --fault no_ground@3.1+0.005,l_sole
+  CHECKS ${fault_safe} "contact_mismatch.first_contact=contacts.left_sole_missing"
+         "contact_mismatch.first_time_s>=3.105" "contact_mismatch.first_time_s<=3.12" "cycles==800")
 # The fault terms (library stride_faults) on cycles 100-109 (0.5-0.545 s): Fallback on those cycles only,
 # Solved again after; an infinite bound is legitimate (Solved); a slow term is marked over the cycle budget.
 set(fault_hierarchy ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/hrp2_stand_faults.xml)
@@ -328,7 +354,7 @@ stride_scenario_test(NAME scenario_torque_rate_limit_ode SCENARIO stand.xml ENGI
   CHECKS ${fault_safe} "cycles==600" "status.solved==600" "pushes.0.complete=true"
          "command.max_torque_rate_Nm_s<=2000.000001")
 stride_scenario_test(NAME scenario_torque_rate_unlimited_ode SCENARIO stand.xml ENGINE ode DURATION 3
-  CHECKS "fell=false" "command.max_torque_rate_Nm_s>2000")
+  CHECKS "fell=false" "command.max_torque_rate_Nm_s>2000" "contact_mismatch.cycles==0")
 
 # Obstacles that start too close (docs/collision.md, "Starting too close"): a pole through the right shoulder
 # at the start (ideal engine; the ODE world would hold the pole inside the body), and a pole perceived

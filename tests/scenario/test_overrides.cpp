@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <variant>
 
 namespace {
 
@@ -140,14 +141,14 @@ TEST(Overrides, ThePerturbedRobotWeighsWithinTheMassBoundAndItsCentreMoves) {
 
 // stride-sim --fault KIND@T[+DURATION][,JOINT[,Q_STD[,V_STD]]] (docs/sim.md, "Faults").
 TEST(Overrides, FaultOptionParsesAndSaysWhatIsWrong) {
-  const SensingFault nan = parseFaultOption("state_nan@0.5+0.1");
+  const SensingFault nan = std::get<SensingFault>(parseFaultOption("state_nan@0.5+0.1"));
   EXPECT_EQ(nan.kind, SensingFault::Kind::StateNan);
   EXPECT_DOUBLE_EQ(nan.time, 0.5);
   EXPECT_DOUBLE_EQ(nan.duration, 0.1);
   EXPECT_TRUE(nan.joint.empty());
   EXPECT_TRUE(nan.on(0.55));
   EXPECT_FALSE(nan.on(0.6));
-  const SensingFault noisy = parseFaultOption("noisy@1,RLEG_JOINT3,0.01,0.2");
+  const SensingFault noisy = std::get<SensingFault>(parseFaultOption("noisy@1,RLEG_JOINT3,0.01,0.2"));
   EXPECT_EQ(noisy.kind, SensingFault::Kind::Noisy);
   EXPECT_EQ(noisy.joint, "RLEG_JOINT3");
   EXPECT_DOUBLE_EQ(noisy.q_std, 0.01);

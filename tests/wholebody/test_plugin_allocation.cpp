@@ -65,6 +65,18 @@ TEST(WholebodyPluginAllocation, NoHeapAllocationInUpdateAfterTheFirstCycle) {
       ASSERT_GT(c.signal("contacts.tau_rate_limited")[0], 0.0);
     }
   }
+  // A sole in support that moves (the whole robot sinking at 0.5 m/s): the contact check reports both
+  // soles missing from the second cycle on, without allocating either.
+  s.v.setZero();
+  s.v[2] = -0.5;
+  for (int k = 0; k < 3; ++k) {
+    t += 0.005;
+    stride::testing::AllocationCounter counter;
+    const auto& r = c.update(s, t);
+    allocations += counter.count();
+    ASSERT_NE(r.status, core::CycleStatus::Fallback) << r.message;
+  }
+  EXPECT_EQ(c.signal("contacts.right_sole_missing")[0], 1.0) << "the missing-contact path did not run";
   EXPECT_EQ(allocations, 0) << "heap allocations inside Controller::update";
 }
 
