@@ -18,6 +18,5 @@
     <set time="22.0" object="gaze" parameter="target" value="1.732 -1.0 1.3"/>  <!--  -30°: behind the left shoulder again (the robot faces about 190°) -->
   </timeline>
   <outputs hand="gaze" target="gaze.target" feet="r_sole l_sole" torso="torso" planned_cop="preview.planned_cop"
-           footsteps="preview.next_footstep" signals="gaze.angle_error"
-           missing_contacts="contacts.right_sole_missing contacts.left_sole_missing"/>
+           footsteps="preview.next_footstep" signals="gaze.angle_error"/>
 </scenario>

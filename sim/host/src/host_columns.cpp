@@ -124,18 +124,8 @@ void declareTimings(ColumnRegistry& log, const CycleValues& v, const core::Contr
 }
 
 void declareSignals(ColumnRegistry& log, const ColumnSources& s) {
-  for (const auto& name : s.sc.outputs.signals) {
-    try {
-      const core::NamedVector& signal = s.controller.namedVector(name);
-      // One column per element the signal can hold: a term's residual has no rows before the first cycle and
-      // as many as the term fills afterwards (the columns it does not fill this cycle read NaN).
-      core::addSignal(log, signal, ColumnRegistry::indexed(name, static_cast<int>(signal.data.size())));
-    } catch (const std::exception& e) {
-      throw ScenarioError(s.sc.file + ": <outputs signals>: '" + name + "': " + e.what());
-    }
-  }
   // The controller's missing-contact flags that exist (ContactMismatchTracker warns about the others),
-  // unless <outputs signals> logs them already.
+  // unless <outputs signals> logs them: before those, which stay the last columns.
   const auto& logged = s.sc.outputs.signals;
   for (const auto& name : s.sc.outputs.missing_contacts) {
     if (std::find(logged.begin(), logged.end(), name) != logged.end()) continue;
@@ -146,6 +136,16 @@ void declareSignals(ColumnRegistry& log, const ColumnSources& s) {
       continue;
     }
     core::addSignal(log, *signal, ColumnRegistry::indexed(name, static_cast<int>(signal->data.size())));
+  }
+  for (const auto& name : s.sc.outputs.signals) {
+    try {
+      const core::NamedVector& signal = s.controller.namedVector(name);
+      // One column per element the signal can hold: a term's residual has no rows before the first cycle and
+      // as many as the term fills afterwards (the columns it does not fill this cycle read NaN).
+      core::addSignal(log, signal, ColumnRegistry::indexed(name, static_cast<int>(signal.data.size())));
+    } catch (const std::exception& e) {
+      throw ScenarioError(s.sc.file + ": <outputs signals>: '" + name + "': " + e.what());
+    }
   }
 }
 
