@@ -124,6 +124,19 @@ void declareTimings(ColumnRegistry& log, const CycleValues& v, const core::Contr
 }
 
 void declareSignals(ColumnRegistry& log, const ColumnSources& s) {
+  // The controller's missing-contact flags that exist (ContactMismatchTracker warns about the others),
+  // unless <outputs signals> logs them: before those, which stay the last columns.
+  const auto& logged = s.sc.outputs.signals;
+  for (const auto& name : s.sc.outputs.missing_contacts) {
+    if (std::find(logged.begin(), logged.end(), name) != logged.end()) continue;
+    const core::NamedVector* signal = nullptr;
+    try {
+      signal = &s.controller.namedVector(name);
+    } catch (const std::exception&) {
+      continue;
+    }
+    core::addSignal(log, *signal, ColumnRegistry::indexed(name, static_cast<int>(signal->data.size())));
+  }
   for (const auto& name : s.sc.outputs.signals) {
     try {
       const core::NamedVector& signal = s.controller.namedVector(name);
