@@ -42,6 +42,17 @@ class Outputs(unittest.TestCase):
         t.run_sweep("tiny_bisect.xml", single, sim=FAKE_SIM)
         self.assertFalse(os.path.exists(os.path.join(single, "variants_ideal_torso.png")))  # one variant: no comparison
 
+    def test_a_subset_of_the_variants(self):
+        out = t.fresh_dir("outputs-subset")
+        t.run_sweep("tiny_variants.xml", out, "--variants", "wider", "--no-figures", sim=FAKE_SIM)
+        limits = {(a["variant"], a["direction_deg"]): a["limit_Ns"] for a in t.summary(out)["all_phase_limits"]}
+        self.assertEqual(limits, {("wider", 0.0): 35.0, ("wider", 90.0): 25.0})
+        self.assertEqual({r["variant"] for r in t.read_rows(out)}, {"wider"})
+        proc = t.run_sweep("tiny_variants.xml", t.fresh_dir("outputs-unknown"), "--variants", "wider,widest",
+                           sim=FAKE_SIM, check=False)
+        self.assertEqual(proc.returncode, 2)
+        self.assertIn("no variant 'widest' in the file; it has base, wider", proc.stderr)
+
     def test_jstar_ratio(self):
         out = t.fresh_dir("outputs-jstar")
         proc = t.run_sweep("tiny.xml", out, "--jstar", FAKE_JSTAR, sim=FAKE_SIM)

@@ -35,6 +35,8 @@ def _parser():
     p = argparse.ArgumentParser(prog="stride sweep", description=__doc__.split("\n")[0])
     p.add_argument("file", metavar="FILE", help="sweep file (configs/sweeps/*.xml)")
     p.add_argument("--engine", choices=ENGINES, help="run only this engine (replaces the file's <engines>)")
+    p.add_argument("--variants", metavar="NAME[,NAME...]",
+                   help="run only these variants of the file (its order kept; default: all)")
     p.add_argument("--out", metavar="DIR", help="output folder (default: out/sweeps/<name>[_<engine>])")
     p.add_argument("--jobs", type=int, metavar="N", help="local pool size (default: one per core the process may use)")
     p.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask distributed scheduler")
@@ -52,6 +54,8 @@ def _prepare(args):
     spec = load_sweep(args.file)
     if args.engine:
         spec = dataclasses.replace(spec, engines=(args.engine,))
+    if args.variants:
+        spec = dataclasses.replace(spec, variants=_selected_variants(spec.variants, args.variants))
     if args.jobs is not None and args.jobs < 1:
         raise SystemExit(_usage("--jobs must be at least 1"))
     if args.jobs is not None and args.scheduler:
@@ -62,6 +66,17 @@ def _prepare(args):
     out_dir = os.path.abspath(args.out or default_out)
     os.makedirs(os.path.join(out_dir, "runs"), exist_ok=True)
     return spec, out_dir
+
+
+def _selected_variants(variants, names):
+    """The variants named in `names` (comma-separated), in the file's order; an unknown name is a usage error."""
+    wanted = [n.strip() for n in names.split(",") if n.strip()]
+    known = [v.name for v in variants]
+    unknown = [n for n in wanted if n not in known]
+    if unknown or not wanted:
+        raise SystemExit(_usage(f"--variants {names!r}: no variant {', '.join(map(repr, unknown)) or 'named'} in "
+                                f"the file; it has {', '.join(known)}"))
+    return tuple(v for v in variants if v.name in wanted)
 
 
 def _usage(message):
