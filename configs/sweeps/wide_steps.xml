@@ -1,10 +1,10 @@
 <?xml version="1.0"?>
 <!-- Wider landing regions against the paper's footstep box (docs/balance.md, "Wider landing regions"): the
-     coarse map's axes (push_map_coarse.xml) walking in place with the paper's box (`base`), with the box
-     the legs reach (`wide`: hrp2_walking_wide_steps.xml) and with both extensions together
-     (`wide_adaptive`: wider box and step-timing adaptation), and the last two without eq. 9's joint
-     acceleration clip (`unclipped`, `wide_adaptive_unclipped`: max_acceleration inf, the term's own
-     default; the shipped hierarchy clips at 100 rad/s²). J* of each variant from its own model. -->
+     coarse map's axes (push_map_coarse.xml) walking in place with the paper's box (`base`), with step-timing
+     adaptation (`adaptive`), with the box the legs reach (`wide`: hrp2_walking_wide_steps.xml) and with
+     both (`wide_adaptive`); then eq. 9's joint acceleration clip, 100 rad/s² in the shipped hierarchy, at
+     200 rad/s² (`clip200`, `wide_adaptive_clip200`) and off (`wide_adaptive_unclipped`: inf, the term's
+     own default). J* of each variant from its own model. -->
 <sweep name="wide_steps" version="1">
   <scenario file="../scenarios/walk_in_place.xml"/>
   <engines names="ideal ode"/>
@@ -18,7 +18,10 @@
     <variant name="adaptive" hierarchy="../hrp2_walking_adaptive_timing.xml"/>
     <variant name="wide" hierarchy="../hrp2_walking_wide_steps.xml"/>
     <variant name="wide_adaptive" hierarchy="../hrp2_walking_wide_steps_adaptive.xml"/>
-    <variant name="unclipped"><set object="joint_limits" parameter="max_acceleration" value="inf"/></variant>
+    <variant name="clip200"><set object="joint_limits" parameter="max_acceleration" value="200"/></variant>
+    <variant name="wide_adaptive_clip200" hierarchy="../hrp2_walking_wide_steps_adaptive.xml">
+      <set object="joint_limits" parameter="max_acceleration" value="200"/>
+    </variant>
     <variant name="wide_adaptive_unclipped" hierarchy="../hrp2_walking_wide_steps_adaptive.xml">
       <set object="joint_limits" parameter="max_acceleration" value="inf"/>
     </variant>

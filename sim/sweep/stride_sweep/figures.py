@@ -85,7 +85,10 @@ def variants_figure(summary, engine, body, path):
                           variant, f"J* ({variant})", jstar_width=1)
         _polar_axes(ax)
         ax.set_title(f"pulse {pulse:g} s", fontsize=10)
-        ax.legend(loc="lower left", bbox_to_anchor=(-0.12, -0.16), fontsize=8)
+    # One legend for the panels, below them: with several variants a legend inside a panel hides its lines.
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.02), ncol=min(len(handles), 4),
+               fontsize=8)
     fig.suptitle(f"{summary['sweep']}: impulse survived at every phase [N·s], {engine}, push on {body}", fontsize=11)
     _save(fig, summary, path)
 
