@@ -150,6 +150,17 @@ stride_scenario_test(NAME scenario_stand_on_demand_push_ode SCENARIO walk_in_pla
   HIERARCHY hrp2_walking_on_demand.xml DURATION 10 ARGS --push 3.0,torso,16,0,0,0.001
   CHECKS "fell=false" "steps_taken>=2" "steps_taken<=5" "com_drift_m<0.05")
 
+# The push-recovery set-up (configs/hrp2_walking_push_recovery.xml: wider landing regions, adaptive timing,
+# joint accelerations clipped at 200 rad/s²; docs/balance.md) against the shipped hierarchy, on a cell of the
+# ideal coarse map between their limits: a 20 N s forward impulse on the torso 0.15 s into a swing. The shipped
+# hierarchy holds 17.5 there (the torso tilts past 30° 0.08 s after 20), the extended one 22.5.
+stride_scenario_test(NAME scenario_push_recovery_forward_ideal SCENARIO walk_in_place.xml ENGINE ideal
+  HIERARCHY hrp2_walking_push_recovery.xml DURATION 7 ARGS --push 2.35,torso,20,0,0,0.001
+  CHECKS "fell=false" "steps_taken>4" "cop_inside_support_ratio>=0.99")
+stride_scenario_test(NAME scenario_push_recovery_forward_shipped_ideal SCENARIO walk_in_place.xml ENGINE ideal
+  DURATION 7 ARGS --push 2.35,torso,20,0,0,0.001
+  CHECKS "fell=true" "fall_reason=torso_tilt" "fall_time_s<2.5")
+
 # The paper's own 3-level hierarchy (configs/hrp2_walking_3level.xml: the same terms on the paper's
 # levels, bounds as general rows among the dynamics) drives Test 2 and walking in place, whole runs, on both
 # engines (ODE: ~5 s of wall clock each). Its degenerate first level made the solver cycle (docs/hqp-solver.md,
