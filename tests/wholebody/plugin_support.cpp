@@ -17,6 +17,17 @@ std::string writeFile(const std::string& name, const std::string& content) {
   return p.string();
 }
 
+void expectLocatedLoadError(const std::string& name, const std::string& content, const std::string& parameter) {
+  try {
+    core::Controller c(writeFile(name, content));
+    ADD_FAILURE() << name << " loaded";
+  } catch (const core::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(name + ":"), std::string::npos) << what;  // file:line
+    EXPECT_NE(what.find(parameter), std::string::npos) << what;
+  }
+}
+
 std::string header(const std::string& components) {
   return std::string("<stride version=\"1\">\n") +
          "  <plugins path=\"" STRIDE_WHOLEBODY_PLUGIN_DIR ":" STRIDE_WHOLEBODY_FIXTURE_DIR "\">\n" +

@@ -20,6 +20,10 @@ namespace stride::wholebody::plugin_test {
 /// Writes `content` to a file of this test process's temporary directory and returns its path.
 std::string writeFile(const std::string& name, const std::string& content);
 
+/// Loads the hierarchy `content` written as `name` and expects a core::ConfigError that names the file (its
+/// `name:line`) and `parameter`; a file that loads is a test failure.
+void expectLocatedLoadError(const std::string& name, const std::string& content, const std::string& parameter);
+
 /// `<stride>` opening, the plugin libraries (stride_wholebody and the test fixtures), the HRP-2 robot at
 /// half-sitting and the given `<components>` body. Close with `</stride>` after the hierarchy.
 std::string header(const std::string& components);

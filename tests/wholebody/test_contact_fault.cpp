@@ -138,14 +138,7 @@ TEST(ContactCheck, BadMissingContactParametersAreLocated) {
            {"bad_speed_text.xml", "missing_contact_speed=\"fast\"", "missing_contact_speed"},
            {"bad_cycles.xml", "missing_contact_cycles=\"0\"", "missing_contact_cycles"},
            {"bad_cycles_real.xml", "missing_contact_cycles=\"1.5\"", "missing_contact_cycles"}}) {
-    try {
-      Controller c(writeFile(name, standing(attribute)));
-      ADD_FAILURE() << name << " loaded";
-    } catch (const core::ConfigError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find(name + ":"), std::string::npos) << what;  // file:line
-      EXPECT_NE(what.find(parameter), std::string::npos) << what;
-    }
+    expectLocatedLoadError(name, standing(attribute), parameter);
   }
 }
 

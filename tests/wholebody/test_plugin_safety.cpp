@@ -164,14 +164,7 @@ TEST(WholebodySafety, BadSafetyParametersAreLocated) {
                                                {"bad_guard.xml", "effort_guard=\"maybe\"", "", "effort_guard"},
                                                {"bad_h.xml", "", "velocity_horizon=\"-0.005\"", "velocity_horizon"},
                                                {"bad_switch.xml", "", "velocity_limits=\"on\"", "velocity_limits"}}) {
-    try {
-      Controller c(writeFile(name, standing(kHrp2, contacts, limits)));
-      ADD_FAILURE() << name << " loaded";
-    } catch (const core::ConfigError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find(name + ":"), std::string::npos) << what;  // file:line
-      EXPECT_NE(what.find(parameter), std::string::npos) << what;
-    }
+    expectLocatedLoadError(name, standing(kHrp2, contacts, limits), parameter);
   }
 }
 
