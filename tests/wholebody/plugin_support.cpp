@@ -28,6 +28,33 @@ void expectLocatedLoadError(const std::string& name, const std::string& content,
   }
 }
 
+/// Standing on both soles, no torque-limit rows: the solver ignores the efforts, only the guard sees them.
+std::string standingOnBothSoles(const std::string& description, const std::string& contacts_attributes,
+                                const std::string& limits_attributes) {
+  return std::string("<stride version=\"1\">\n") +
+         "  <plugins path=\"" STRIDE_WHOLEBODY_PLUGIN_DIR "\"><library name=\"stride_wholebody\"/></plugins>\n" +
+         "  <robot name=\"robot\" description=\"" + description + "\"/>\n" +
+         "  <components>\n    <component name=\"contacts\" type=\"contact_wrenches\" surfaces=\"both\" " +
+         contacts_attributes + "/>\n  </components>\n" +
+         "  <hierarchy>\n"
+         "    <level name=\"bounds\">\n"
+         "      <term type=\"friction_cone\"/>\n"
+         "      <term name=\"joint_limits\" type=\"joint_acceleration_limits\" max_acceleration=\"50\" " +
+         limits_attributes + "/>\n" +
+         "    </level>\n"
+         "    <level name=\"whole_body\">\n"
+         "      <term type=\"newton_euler\"/>\n"
+         "      <term type=\"contact_wrench_limits\"/>\n"
+         "      <term type=\"contact_maintenance\"/>\n"
+         "    </level>\n"
+         "    <level name=\"objectives\">\n"
+         "      <term name=\"posture\" type=\"joint_pd\"/>\n"
+         "      <term type=\"wrench_regularization\" weight=\"1e-3\"/>\n"
+         "    </level>\n"
+         "  </hierarchy>\n</stride>\n";
+}
+
+
 std::string header(const std::string& components) {
   return std::string("<stride version=\"1\">\n") +
          "  <plugins path=\"" STRIDE_WHOLEBODY_PLUGIN_DIR ":" STRIDE_WHOLEBODY_FIXTURE_DIR "\">\n" +

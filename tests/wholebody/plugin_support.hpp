@@ -24,6 +24,16 @@ std::string writeFile(const std::string& name, const std::string& content);
 /// `name:line`) and `parameter`; a file that loads is a test failure.
 void expectLocatedLoadError(const std::string& name, const std::string& content, const std::string& parameter);
 
+/// HRP-2 standing on both soles (robot `description`): contact_wrenches named "contacts" with
+/// `contacts_attributes`, friction cones, joint acceleration limits (a_max 50, `limits_attributes`), the
+/// Newton-Euler, wrench-limit and contact-maintenance rows, a posture and wrench regularization; no
+/// torque-limit rows, so the solver ignores the efforts and only the output guard sees them.
+std::string standingOnBothSoles(const std::string& description, const std::string& contacts_attributes,
+                                const std::string& limits_attributes = "");
+
+/// The HRP-2 robot description of the repository.
+inline const std::string kHrp2 = STRIDE_ROBOTS_DIR "/hrp2/hrp2.robot.xml";
+
 /// `<stride>` opening, the plugin libraries (stride_wholebody and the test fixtures), the HRP-2 robot at
 /// half-sitting and the given `<components>` body. Close with `</stride>` after the hierarchy.
 std::string header(const std::string& components);

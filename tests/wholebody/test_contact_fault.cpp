@@ -50,27 +50,6 @@ TEST(ContactCheck, AMissingContactNeedsItsCyclesOfMotionInSupport) {
   EXPECT_EQ(movingSupportCycles(0, true, 1e9, MissingContactParameters{}), 0);  // speed ∞: never
 }
 
-/// configs/hrp2_stand.xml with contact_wrenches' extra attributes.
-std::string standing(const std::string& contacts_attributes) {
-  return std::string("<stride version=\"1\">\n") +
-         "  <plugins path=\"" STRIDE_WHOLEBODY_PLUGIN_DIR "\"><library name=\"stride_wholebody\"/></plugins>\n" +
-         "  <robot name=\"robot\" description=\"" STRIDE_ROBOTS_DIR "/hrp2/hrp2.robot.xml\"/>\n" +
-         "  <components>\n    <component name=\"contacts\" type=\"contact_wrenches\" surfaces=\"both\" " +
-         contacts_attributes + "/>\n  </components>\n" +
-         "  <hierarchy>\n"
-         "    <level name=\"bounds\"><term type=\"friction_cone\"/></level>\n"
-         "    <level name=\"whole_body\">\n"
-         "      <term type=\"newton_euler\"/>\n"
-         "      <term type=\"contact_wrench_limits\"/>\n"
-         "      <term type=\"contact_maintenance\"/>\n"
-         "    </level>\n"
-         "    <level name=\"objectives\">\n"
-         "      <term name=\"posture\" type=\"joint_pd\"/>\n"
-         "      <term type=\"wrench_regularization\" weight=\"1e-3\"/>\n"
-         "    </level>\n"
-         "  </hierarchy>\n</stride>\n";
-}
-
 /// The largest corner speed of `sole` at state s, from the oracle model (J_f v).
 double cornerSpeed(const RobotState& s, const Contact& sole) {
   const Model& model = hrp2();
@@ -82,7 +61,8 @@ double cornerSpeed(const RobotState& s, const Contact& sole) {
 }
 
 TEST(ContactCheck, AStanceSoleThatMovesIsReportedMissingAndAStillOneNever) {
-  Controller c(writeFile("contact_check.xml", standing("missing_contact_speed=\"0.2\" missing_contact_cycles=\"2\"")));
+  Controller c(writeFile("contact_check.xml",
+                         standingOnBothSoles(kHrp2, "missing_contact_speed=\"0.2\" missing_contact_cycles=\"2\"")));
   const Model& model = hrp2();
   RobotState still = c.initialState();
   // The right knee bending at 1 rad/s: the right sole swings about it (≈ 0.3 m below), the left one stays.
@@ -138,7 +118,7 @@ TEST(ContactCheck, BadMissingContactParametersAreLocated) {
            {"bad_speed_text.xml", "missing_contact_speed=\"fast\"", "missing_contact_speed"},
            {"bad_cycles.xml", "missing_contact_cycles=\"0\"", "missing_contact_cycles"},
            {"bad_cycles_real.xml", "missing_contact_cycles=\"1.5\"", "missing_contact_cycles"}}) {
-    expectLocatedLoadError(name, standing(attribute), parameter);
+    expectLocatedLoadError(name, standingOnBothSoles(kHrp2, attribute), parameter);
   }
 }
 

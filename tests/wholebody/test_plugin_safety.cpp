@@ -40,41 +40,14 @@ std::string weakKneesRobot(double knee_effort) {
                                                       "<urdf file=\"hrp2.urdf\"/>", "<urdf file=\"" + urdf + "\"/>"));
 }
 
-/// Standing on both soles, no torque-limit rows: the solver ignores the efforts, only the guard sees them.
-std::string standing(const std::string& description, const std::string& contacts_attributes,
-                     const std::string& limits_attributes = "") {
-  return std::string("<stride version=\"1\">\n") +
-         "  <plugins path=\"" STRIDE_WHOLEBODY_PLUGIN_DIR "\"><library name=\"stride_wholebody\"/></plugins>\n" +
-         "  <robot name=\"robot\" description=\"" + description + "\"/>\n" +
-         "  <components>\n    <component name=\"contacts\" type=\"contact_wrenches\" surfaces=\"both\" " +
-         contacts_attributes + "/>\n  </components>\n" +
-         "  <hierarchy>\n"
-         "    <level name=\"bounds\">\n"
-         "      <term type=\"friction_cone\"/>\n"
-         "      <term name=\"joint_limits\" type=\"joint_acceleration_limits\" max_acceleration=\"50\" " +
-         limits_attributes + "/>\n" +
-         "    </level>\n"
-         "    <level name=\"whole_body\">\n"
-         "      <term type=\"newton_euler\"/>\n"
-         "      <term type=\"contact_wrench_limits\"/>\n"
-         "      <term type=\"contact_maintenance\"/>\n"
-         "    </level>\n"
-         "    <level name=\"objectives\">\n"
-         "      <term name=\"posture\" type=\"joint_pd\"/>\n"
-         "      <term type=\"wrench_regularization\" weight=\"1e-3\"/>\n"
-         "    </level>\n"
-         "  </hierarchy>\n</stride>\n";
-}
-
-const std::string kHrp2 = STRIDE_ROBOTS_DIR "/hrp2/hrp2.robot.xml";
 
 TEST(WholebodySafety, TorqueAboveTheEffortIsClampedAndReported) {
   // Standing in half-sitting needs ≈ 32 N·m per knee; these knees are rated 5 N·m (the fault: a URDF whose
   // efforts the solver is not told about, no joint_torque_limits rows).
   const double knee_effort = 5.0;
   const std::string robot = weakKneesRobot(knee_effort);
-  Controller guarded(writeFile("guarded.xml", standing(robot, "")));
-  Controller unguarded(writeFile("unguarded.xml", standing(robot, "effort_guard=\"false\"")));
+  Controller guarded(writeFile("guarded.xml", standingOnBothSoles(robot, "")));
+  Controller unguarded(writeFile("unguarded.xml", standingOnBothSoles(robot, "effort_guard=\"false\"")));
   const Model& model = hrp2();
   const JointIndex right_knee = model.jointIndex("RLEG_JOINT3"), left_knee = model.jointIndex("LLEG_JOINT3");
   const RobotState s = guarded.initialState();
@@ -104,8 +77,8 @@ TEST(WholebodySafety, TorqueChangesAreLimitedToTheRateInClosedForm) {
   // The same cycles on two controllers, one with the rate limit: the solutions are the same (the guard acts
   // after the solve), so the guarded τ follows g_k = clamp(τ_k, g_{k−1} − r Δt, g_{k−1} + r Δt), g_0 = τ_0.
   const double rate = 2000.0, period = 0.005;  // 10 N·m per cycle
-  Controller guarded(writeFile("rate.xml", standing(kHrp2, "max_torque_rate=\"2000\"")));
-  Controller unguarded(writeFile("no_rate.xml", standing(kHrp2, "")));
+  Controller guarded(writeFile("rate.xml", standingOnBothSoles(kHrp2, "max_torque_rate=\"2000\"")));
+  Controller unguarded(writeFile("no_rate.xml", standingOnBothSoles(kHrp2, "")));
   const Model& model = hrp2();
   RobotState s = guarded.initialState();
   Eigen::VectorXd expected;
@@ -141,8 +114,8 @@ TEST(WholebodySafety, TorqueChangesAreLimitedToTheRateInClosedForm) {
 TEST(WholebodySafety, VelocityLimitsBindOnAJointMovingTooFast) {
   // The right shoulder pitch (URDF velocity 3.8 rad/s) at 4.8 rad/s: with the limits its acceleration is
   // the strongest admissible return, −a_max (1 rad/s over needs 200 rad/s² in h = 5 ms); without, eq. 9's.
-  Controller limited(writeFile("velocity_on.xml", standing(kHrp2, "")));
-  Controller unlimited(writeFile("velocity_off.xml", standing(kHrp2, "", "velocity_limits=\"false\"")));
+  Controller limited(writeFile("velocity_on.xml", standingOnBothSoles(kHrp2, "")));
+  Controller unlimited(writeFile("velocity_off.xml", standingOnBothSoles(kHrp2, "", "velocity_limits=\"false\"")));
   const Model& model = hrp2();
   const JointIndex shoulder = model.jointIndex("RARM_JOINT0");
   const double v_max = model.joints[static_cast<std::size_t>(shoulder)].velocity_limit;
@@ -164,7 +137,7 @@ TEST(WholebodySafety, BadSafetyParametersAreLocated) {
                                                {"bad_guard.xml", "effort_guard=\"maybe\"", "", "effort_guard"},
                                                {"bad_h.xml", "", "velocity_horizon=\"-0.005\"", "velocity_horizon"},
                                                {"bad_switch.xml", "", "velocity_limits=\"on\"", "velocity_limits"}}) {
-    expectLocatedLoadError(name, standing(kHrp2, contacts, limits), parameter);
+    expectLocatedLoadError(name, standingOnBothSoles(kHrp2, contacts, limits), parameter);
   }
 }
 

@@ -38,6 +38,20 @@ class Reader {
     throw ScenarioError(s.str());
   }
 
+  /// The `object.signal` names listed in attribute `name` (separated by spaces; none when it is absent).
+  std::vector<std::string> signalNames(const XMLElement* e, const char* name) const {
+    std::vector<std::string> names;
+    const char* text = e->Attribute(name);
+    std::istringstream in(text ? text : "");
+    for (std::string w; in >> w;) {
+      if (w.find('.') == std::string::npos)
+        fail(e, std::string("attribute '") + name + "': expected object.signal names separated by spaces, got '" + w +
+                    "'");
+      names.push_back(w);
+    }
+    return names;
+  }
+
   /// Every attribute of `e` must be in `allowed`.
   void checkAttributes(const XMLElement* e, std::initializer_list<const char*> allowed) const {
     for (const auto* a = e->FirstAttribute(); a; a = a->Next()) {
@@ -273,22 +287,8 @@ Scenario loadScenario(const std::string& path) {
         if (!o.footstep_plan.empty() && std::find(o.feet.begin(), o.feet.end(), f) == o.feet.end())
           r.fail(e, "attribute 'plan_feet': frame '" + f + "' is not one of 'feet'");
       o.plots = r.boolean(e, "plots", o.plots);
-      if (const char* f = e->Attribute("signals")) {
-        std::istringstream in(f);
-        for (std::string w; in >> w;) {
-          if (w.find('.') == std::string::npos)
-            r.fail(e, "attribute 'signals': expected object.signal names separated by spaces, got '" + w + "'");
-          o.signals.push_back(w);
-        }
-      }
-      if (const char* f = e->Attribute("missing_contacts")) {
-        std::istringstream in(f);
-        for (std::string w; in >> w;) {
-          if (w.find('.') == std::string::npos)
-            r.fail(e, "attribute 'missing_contacts': expected object.signal names separated by spaces, got '" + w + "'");
-          o.missing_contacts.push_back(w);
-        }
-      }
+      for (auto& name : r.signalNames(e, "signals")) o.signals.push_back(std::move(name));
+      for (auto& name : r.signalNames(e, "missing_contacts")) o.missing_contacts.push_back(std::move(name));
     }
   }
   if (!have_controller) r.fail(root, "missing element <controller hierarchy=\"...\"/>");
