@@ -6,7 +6,8 @@ add_library(stride_walking_preview STATIC
   src/preview.cpp
   src/swing_foot.cpp
   src/step_heading.cpp
-  src/parameters.cpp)
+  src/parameters.cpp
+  src/external_force.cpp)
 add_library(stride::walking_preview ALIAS stride_walking_preview)
 set_target_properties(stride_walking_preview PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(stride_walking_preview PUBLIC

@@ -7,7 +7,8 @@ add_executable(test_walking
   test_swing_foot.cpp
   test_lexls_structure.cpp
   test_closed_loop.cpp
-  test_step_heading.cpp)
+  test_step_heading.cpp
+  test_external_force.cpp)
 target_link_libraries(test_walking PRIVATE stride_walking_balance stride_hqp GTest::gtest_main stride_compile_options)
 target_compile_definitions(test_walking PRIVATE
   STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

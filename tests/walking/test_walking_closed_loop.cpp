@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -43,7 +44,11 @@ struct LoopStats {
 struct Push {
   double time = -1.0;
   Eigen::Vector3d impulse = Eigen::Vector3d::Zero();  ///< N s, world, at the torso frame origin
+  double duration = 0.0;  ///< s; > 0: a force pulse, impulse · dt / duration each cycle of [time, time + duration)
 };
+
+/// Called every cycle after the push (if any) with the CoM velocity jump the push gave this cycle [m/s].
+using CycleObserver = std::function<void(double t, const Eigen::Vector2d& push_com_jump)>;
 
 void applyPush(const sc::Controller& c, const Push& push, sc::RobotState& s) {
   const auto& robot = c.component<sc::RobotModel>("robot");
@@ -67,7 +72,8 @@ void applyPush(const sc::Controller& c, const Push& push, sc::RobotState& s) {
   s.v = K.fullPivLu().solve(rhs).head(m.nv);
 }
 
-LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr, const Push& push = {}) {
+LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr, const Push& push = {},
+               const CycleObserver& observe = {}) {
   const auto& robot = c.component<sc::RobotModel>("robot");
   const auto& ss = c.component<stride::plugins::SupportState>("schedule");
   sc::RobotState s = c.initialState();
@@ -144,7 +150,11 @@ LoopStats walk(sc::Controller& c, double duration, const char* dump = nullptr, c
     }
     last_swing = swing;
     if (st.fall_time >= 0.0 && t > st.fall_time + 0.2) break;
-    if (push.time >= 0.0 && std::abs(t - push.time) < 0.5 * kDt) applyPush(c, push, s);
+    const Eigen::Vector2d com_velocity = (robot.data().com_jacobian * s.v).head<2>();
+    if (push.duration <= 0.0 && push.time >= 0.0 && std::abs(t - push.time) < 0.5 * kDt) applyPush(c, push, s);
+    if (push.duration > 0.0 && t > push.time - 0.5 * kDt && t < push.time + push.duration - 0.5 * kDt)
+      applyPush(c, Push{t, push.impulse * (kDt / push.duration)}, s);
+    if (observe) observe(t, (robot.data().com_jacobian * s.v).head<2>() - com_velocity);
     const Eigen::VectorXd qdd = c.value("qdd");
     stride::integrate(robot.model(), s.q, s.v + 0.5 * kDt * qdd, kDt, q_next);
     s.q = q_next;
@@ -250,6 +260,49 @@ TEST(WalkingClosedLoop, AnEarlierTouchdownCatchesAPushTheFixedTimingCannot) {
   std::printf("[ loop     ] touchdowns advanced by %.3f s in all\n", advanced);
   EXPECT_GT(advanced, 0.05);
   EXPECT_LE(advanced, 0.7 - 0.15 - 0.3 + 1e-9);  // at most what min_step_remaining leaves of this swing
+}
+
+TEST(WalkingClosedLoop, TheEstimatedForceIsTheCoMVelocityThePushAddedAndNothingElse) {
+  // configs/hrp2_walking_push_recovery_force.xml: a 0.3 s pulse of 20 N s along +y on the torso at 2.5 s
+  // (67 N). The observer must read, per unit mass, the CoM velocity the push added each cycle (the contacts
+  // absorb part of it: less than F/m), shrunk by its threshold, from 0.1 s into the pulse (the filter
+  // settled); and nothing while not pushed. Not exactly per cycle: q̈ is held over the period while J̇q̇
+  // changes, so the CoM's mean acceleration is not the c̈₀ of the period's start (measured: mean estimate
+  // 3.4 % below the push's, one cycle 21 % below, where the swing leg decelerates before touchdown).
+  sc::Controller c(std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking_push_recovery_force.xml");
+  c.setActive("hand", false);
+  const Push push{2.5, Eigen::Vector3d(0.0, 20.0, 0.0), 0.3};
+  const double threshold = 0.5, settle = 0.1;
+  double quiet = 0.0, worst = 0.0, pushed = 0.0;
+  Eigen::Vector2d jump = Eigen::Vector2d::Zero(), sum_estimate = Eigen::Vector2d::Zero(),
+                  sum_expected = Eigen::Vector2d::Zero();
+  int compared = 0;
+  const LoopStats s = walk(c, 4.5, nullptr, push, [&](double t, const Eigen::Vector2d& push_jump) {
+    const Eigen::Vector2d estimate = c.signal("preview.external_acceleration");  // this cycle's, from ċ(t)
+    if (t < push.time) quiet = std::max(quiet, estimate.norm());
+    if (t > push.time + settle && t < push.time + push.duration - 1e-9) {
+      const Eigen::Vector2d applied = jump / kDt;  // the previous cycle's push, read in ċ(t)
+      const Eigen::Vector2d expected = (1.0 - threshold / applied.norm()) * applied;
+      worst = std::max(worst, (estimate - expected).norm() / expected.norm());
+      pushed = std::max(pushed, applied.norm());
+      sum_estimate += estimate;
+      sum_expected += expected;
+      ++compared;
+    }
+    jump = push_jump;
+  });
+  print("push recovery with the estimated force, 0.3 s pulse of 20 N s along y at 2.5 s", s);
+  const double mean_error = (sum_estimate - sum_expected).norm() / sum_expected.norm();
+  std::printf("[ loop     ] estimate before the push at most %.3g m/s^2; during the pulse the push adds up to %.3f m/s^2; "
+              "over %d cycles the mean estimate is %.1f %% off the push's (shrunk), the worst cycle %.1f %%\n",
+              quiet, pushed, compared, 100.0 * mean_error, 100.0 * worst);
+  EXPECT_EQ(quiet, 0.0);
+  ASSERT_GT(compared, 30);
+  EXPECT_GT(pushed, 0.5);
+  EXPECT_LT(pushed, 20.0 / 0.3 / 50.0);  // below F/m: HRP-2 weighs more than 50 kg
+  EXPECT_LT(mean_error, 0.05);
+  EXPECT_LT(worst, 0.25);
+  EXPECT_LT(s.fall_time, 0.0);
 }
 
 TEST(WalkingClosedLoop, StepsOnDemandStandStillStepWhenPushedAndStandAgain) {

@@ -72,7 +72,18 @@ PreviewComponent::Parameters PreviewComponent::declare(ParameterSchema& s) {
                            .doc("steps on demand: the robot stands again only with its soles at most this far apart "
                                 "along x"),
       .max_step_turn = s.real("max_step_turn").value(0.3).min(0.0).unit("rad")
-                           .doc("extension: largest yaw change from one footstep to the next")};
+                           .doc("extension: largest yaw change from one footstep to the next"),
+      .external_force = s.choice("external_force", externalForceWords()).value("off")
+                            .doc("extension: off (the paper) or estimated — the force a push still exerts, seen in "
+                                 "the measured CoM velocity against the commanded c̈₀, fed to the preview"),
+      .external_force_filter = s.real("external_force_filter").value(0.01).positive().unit("s")
+                                   .doc("extension, estimated force: time constant of the estimate's filter"),
+      .external_force_threshold = s.real("external_force_threshold").value(0.5).min(0.0).unit("m/s^2")
+                                      .doc("extension, estimated force: estimates below this (per unit mass) count "
+                                           "as tracking error; larger ones are shrunk by it"),
+      .external_force_decay = s.real("external_force_decay").value(0.05).positive().unit("s")
+                                  .doc("extension, estimated force: the preview expects the force to decay as "
+                                       "e^(-t/decay); inf = held over the horizon")};
 }
 
 PreviewParameters PreviewComponent::previewParameters(SetupContext& ctx, const Parameters& p) {
@@ -114,6 +125,7 @@ PreviewComponent::PreviewComponent(SetupContext& ctx, const Parameters& p, const
   checkStanding(ctx, p);
   useHeadingFrame(ctx, p);
   makeRecovery(ctx, p, pp);
+  makeObserver(ctx, p);
   for (int i = 0; i < 2; ++i) sole_frame_[static_cast<std::size_t>(i)] = robot_.useFrame(schedule_.surface(i).frame);
   for (auto& h : horizon_) schedule_.schedule().reserve(h);
   schedule_.schedule().horizon(0.0, horizon_[0]);
@@ -156,6 +168,25 @@ void PreviewComponent::makeRecovery(SetupContext& ctx, const Parameters& p, cons
   m.touchdown_freeze = min_remaining_;
   m.adaptation = a;
   recovery_ = std::make_unique<RecoveryProblem>(m);
+}
+
+void PreviewComponent::makeObserver(SetupContext& ctx, const Parameters& p) {
+  if (!externalForceEstimatedNamed(*ctx.get(p.external_force))) return;
+  observer_ = std::make_unique<ExternalForceObserver>(
+      ExternalForceObserverParameters{*ctx.get(p.external_force_filter), *ctx.get(p.external_force_threshold)});
+  external_decay_ = *ctx.get(p.external_force_decay);
+  mass_ = totalMass(robot_.model());
+  // World xy, per unit mass: the estimate the preview was given this cycle.
+  external_signal_ = ctx.declareSignal("external_acceleration", 2, "m/s^2");
+}
+
+void PreviewComponent::observeExternalForce(const CycleInput& in) {
+  if (!observer_) return;
+  // last_solution_ holds the previous cycle's c̈₀ (zero before the first solve: the first update only records).
+  observer_->update(in.dt, com_velocity_.head<2>(), last_solution_.head<2>());
+  input_.external_acceleration = observer_->estimate();
+  input_.external_decay = external_decay_;
+  external_signal_.value() = observer_->estimate();
 }
 
 void PreviewComponent::declareBlocksAndSignals(SetupContext& ctx, const Parameters& p) {
@@ -225,7 +256,11 @@ void PreviewComponent::adaptTiming() {
   s.previous_support = input_.previous_support_position;
   s.yaw = support_yaw_;
   s.first_step_on_ground = input_.first_step_on_ground;
-  const Recovery r = recovery_->recover(s, Eigen::Vector2d::Zero(), 0.0, /*warm=*/true);
+  // An estimated force still acting is the model's pulse: its remaining impulse m a τ over τ.
+  const double pulse = observer_ ? std::min(external_decay_, 0.5) : 0.0;
+  const Eigen::Vector2d impulse = observer_ ? Eigen::Vector2d(mass_ * external_decay_ * input_.external_acceleration)
+                                            : Eigen::Vector2d::Zero();
+  const Recovery r = recovery_->recover(s, impulse, impulse.isZero() ? 0.0 : pulse, /*warm=*/true);
   if (r.advance <= 0.0) return;
   schedule_.advance(r.advance);
   horizon_[cur_] = schedule_.horizon();
@@ -268,6 +303,7 @@ void PreviewComponent::update(const CycleInput& in) {
     com_height_ = com_.z();
     if (recovery_) recovery_->setComHeight(com_height_);
   }
+  observeExternalForce(in);
   if (schedule_.onDemand()) changeGait(in.time);
   trackSupport(horizon_[cur_].now);
   if (recovery_) adaptTiming();  // keeps the support step: an advance never passes the touchdown

@@ -6,6 +6,7 @@
 
 #include <stride/core/plugin.hpp>
 #include <stride/core/robot_model.hpp>
+#include <stride/walking/external_force.hpp>
 #include <stride/walking/preview.hpp>
 #include <stride/walking/recoverable_impulse.hpp>
 #include <stride/walking/step_heading.hpp>
@@ -32,6 +33,10 @@ namespace stride::walking::plugin {
 /// point's side swings; walking, in the double support after any touchdown, the robot stands
 /// again when the feet are side by side (stagger ≤ stand_stagger) and the capture point is stand_margin
 /// inside that box.
+/// External force (external_force = estimated): each cycle the force per unit mass that the measured CoM
+/// velocity shows beyond the last commanded c̈₀ (ExternalForceObserver) is fed to the preview, decaying
+/// over the horizon with external_force_decay (PreviewInput::external_acceleration); signal
+/// `external_acceleration`.
 class PreviewComponent final : public core::Component {
  public:
   struct Parameters {
@@ -45,6 +50,8 @@ class PreviewComponent final : public core::Component {
     core::ParamKey<double> step_height, ground_height, touchdown_freeze;
     core::ParamKey<std::string> heading_frame, step_timing;
     core::ParamKey<double> min_step_remaining, timing_resolution, stand_margin, stand_stagger, max_step_turn;
+    core::ParamKey<std::string> external_force;
+    core::ParamKey<double> external_force_filter, external_force_threshold, external_force_decay;
   };
   static Parameters declare(core::ParameterSchema& s);
   PreviewComponent(core::SetupContext& ctx, const Parameters& p);
@@ -87,6 +94,8 @@ class PreviewComponent final : public core::Component {
   void trackSupport(const GaitState& g);
   void adaptTiming();
   void changeGait(double time);  // steps on demand: demand a step, or stand
+  void makeObserver(core::SetupContext& ctx, const Parameters& p);
+  void observeExternalForce(const core::CycleInput& in);
   double soleYaw(Foot f) const;
 
   core::RobotModel& robot_;
@@ -115,6 +124,10 @@ class PreviewComponent final : public core::Component {
   core::VariableHandle com_acc_, cop_, footsteps_;
   core::SignalHandle planned_cop_, next_footstep_, capture_point_, support_signal_;
   core::SignalHandle planned_footsteps_;
+  std::unique_ptr<ExternalForceObserver> observer_;  // external_force = estimated; null when off
+  double external_decay_ = 0.05;
+  double mass_ = 0.0;  // the robot's, for the estimated force's impulse
+  core::SignalHandle external_signal_;
   core::SignalHandle touchdown_advance_;  // (advance this cycle, sum of the advances) [s]  // (x, y, surface) of footsteps 1..K, world
   // Footstep tracking.
   int support_step_ = -1;

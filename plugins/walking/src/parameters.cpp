@@ -42,4 +42,12 @@ const std::vector<std::string>& stepTimingWords() {
 }
 bool adaptiveTimingNamed(std::string_view word) { return indexOf(stepTimingWords(), word, "step_timing") == 1; }
 
+const std::vector<std::string>& externalForceWords() {
+  static const std::vector<std::string> words{"off", "estimated"};
+  return words;
+}
+bool externalForceEstimatedNamed(std::string_view word) {
+  return indexOf(externalForceWords(), word, "external_force") == 1;
+}
+
 }  // namespace stride::walking

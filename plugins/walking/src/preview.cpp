@@ -28,6 +28,7 @@ PointMassPreview::PointMassPreview(int samples, PreviewParameters parameters)
                                 std::to_string(p_.max_steps));
   const int nmax = 2 + 2 * N_ + 2 * p_.max_steps;
   T_.setZero(N_);
+  external_shift_.setZero(N_, 2);
   S_.setZero(3 * N_, 3);
   U_.setZero(3 * N_, N_);
   step_A_.setZero(2 * (p_.max_steps + 1), nmax);
@@ -44,6 +45,15 @@ PointMassPreview::PointMassPreview(int samples, PreviewParameters parameters)
   lb_.setZero(nmax);
   ub_.setZero(nmax);
   phase_.assign(N_, Phase::Single);
+}
+
+void PointMassPreview::externalShift(const PreviewInput& in, double w2) {
+  double t = 0.0;
+  for (int k = 0; k < N_; ++k) {
+    t += T_(k);
+    const double decay = std::isinf(in.external_decay) ? 1.0 : std::exp(-t / in.external_decay);
+    external_shift_.row(k) = (decay / w2) * in.external_acceleration.transpose();
+  }
 }
 
 AffineRows PointMassPreview::footstepWorld(int j) const {
@@ -71,6 +81,9 @@ void PointMassPreview::update(const PreviewHorizon& h, const PreviewInput& in) {
     throw std::invalid_argument("PointMassPreview::update: input 'step_yaw' has " +
                                 std::to_string(in.step_yaw.size()) + " entries, expected K = " +
                                 std::to_string(h.steps) + " (or none)");
+  if (!in.external_acceleration.allFinite() || !(in.external_decay > 0.0))
+    throw std::invalid_argument("PointMassPreview::update: input 'external_acceleration' must be finite and "
+                                "'external_decay' > 0 (inf = held)");
   omega_ = pendulumFrequency(p_.gravity, in.com_height);
   K_ = h.steps;
   const int n = variables();
@@ -106,8 +119,9 @@ void PointMassPreview::update(const PreviewHorizon& h, const PreviewInput& in) {
     }
   }
 
-  // CoM states: per axis x_k = S_k (c₀, ċ₀, c̈₀) + Σ_i U_{k,i} z_i.
+  // CoM states: per axis x_k = S_k (c₀, ċ₀, c̈₀ + a₀) + Σ_i U_{k,i} (z_i − a_i/ω²).
   condensePreview(T_, omega_, S_, U_);
+  externalShift(in, w2);
   com_states_.rows = 6 * N_;
   com_states_.cols = n;
   using RowsOfAxis = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::Stride<Eigen::Dynamic, 2>>;
@@ -118,7 +132,9 @@ void PointMassPreview::update(const PreviewHorizon& h, const PreviewInput& in) {
     const VecOfAxis za(cop_world_.b.data() + a, N_);
     tmp_.leftCols(n).noalias() = U_.lazyProduct(Za);  // coefficient-wise: no GEMM blocking workspace
     tmp_b_.noalias() = U_ * za;
-    const Eigen::Vector3d x0(in.com_position(a), in.com_velocity(a), 0.0);
+    const double a0 = in.external_acceleration(a);
+    if (a0 != 0.0) tmp_b_.noalias() -= U_ * external_shift_.col(a);  // the model's CoP z − a/ω²
+    const Eigen::Vector3d x0(in.com_position(a), in.com_velocity(a), a0);
     for (int k = 0; k < N_; ++k) {
       auto rows = com_states_.A.block(6 * k + 3 * a, 0, 3, n);
       rows = tmp_.block(3 * k, 0, 3, n);

@@ -26,5 +26,8 @@ SamplingPolicy samplingPolicyNamed(std::string_view word);
 /// `step_timing`: fixed | adaptive; true for adaptive.
 const std::vector<std::string>& stepTimingWords();
 bool adaptiveTimingNamed(std::string_view word);
+/// `external_force`: off | estimated; true for estimated (external_force.hpp fed to the preview).
+const std::vector<std::string>& externalForceWords();
+bool externalForceEstimatedNamed(std::string_view word);
 
 }  // namespace stride::walking

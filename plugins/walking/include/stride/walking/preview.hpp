@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <vector>
 
 namespace stride::walking {
@@ -87,6 +88,12 @@ struct PreviewInput {
   /// Touchdown policy: when set, Δp̂₁ is fixed to `frozen_next_step` (lb = ub), see swing_foot.hpp.
   bool freeze_next_step = false;
   Eigen::Vector2d frozen_next_step = Eigen::Vector2d::Zero();
+  /// An external horizontal force on the CoM, per unit mass, a = f/m [m/s²] (world; e.g. a push still
+  /// acting, external_force.hpp), predicted over the horizon as a(t) = a₀ e^{−t/τ}, τ = external_decay [s]
+  /// (∞: held). The variable c̈₀ stays the acceleration the contacts give; the model moves with
+  /// c̈ = ω²(c − z) + a, i.e. as if its CoP were z − a/ω² (the CoP rows keep the real z). Zero: the paper.
+  Eigen::Vector2d external_acceleration = Eigen::Vector2d::Zero();
+  double external_decay = std::numeric_limits<double>::infinity();
 };
 
 /// The preview of one cycle: builds every map from (horizon, input). Storage is sized in the constructor;
@@ -119,7 +126,8 @@ class PointMassPreview {
   auto footstepMatrix(int j) const { return step_A_.block<2, Eigen::Dynamic>(2 * j, 0, 2, variables()); }
   /// b of footstepWorld(j) (2), no copy.
   auto footstepOffset(int j) const { return step_b_.segment<2>(2 * j); }
-  /// CoM state at samples 1..N (6N rows): row 6(k−1) + 3a + d, a ∈ {x, y}, d ∈ {c, ċ, c̈}.
+  /// CoM state at samples 1..N (6N rows): row 6(k−1) + 3a + d, a ∈ {x, y}, d ∈ {c, ċ, c̈}; c̈ includes the
+  /// external acceleration of the input.
   const AffineRows& comStates() const { return com_states_; }
   /// Terminal capturability (eq. 14), 2 rows: ċ_N + c̈_N/ω (= 0).
   const AffineRows& capturability() const { return capturability_; }
@@ -147,7 +155,10 @@ class PointMassPreview {
   int K_ = 0;
   PreviewParameters p_;
   double omega_ = 0.0;
+  void externalShift(const PreviewInput& in, double w2);  // external_shift_ from the input
+
   Eigen::VectorXd T_;
+  Eigen::MatrixXd external_shift_;  // N×2: a(t_k)/ω² per sample and axis, the model's CoP offset
   Eigen::MatrixXd S_, U_;          // 3N×3, 3N×N
   Eigen::MatrixXd step_A_;         // 2(Kmax+1) × nmax: footstep world positions
   Eigen::VectorXd step_b_;

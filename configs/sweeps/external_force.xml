@@ -1,0 +1,19 @@
+<?xml version="1.0"?>
+<!-- A push that lasts, estimated while it acts (docs/balance.md, "A push that lasts"): the coarse map's
+     moments and directions (push_map_coarse.xml) walking in place with the push-recovery hierarchy, with
+     and without the estimated external force fed to the preview, for impulses and pulses of 0.1 and
+     0.3 s. Magnitudes up to 80 N·s: a 0.3 s pulse is survived above 40 along ±x. -->
+<sweep name="external_force" version="1">
+  <scenario file="../scenarios/walk_in_place.xml"/>
+  <engines names="ideal ode"/>
+  <directions count="8"/>
+  <phases origin="2.15" cycle="1.6" count="8"/>
+  <pulses durations="0.001 0.1 0.3"/>
+  <magnitude low="0" high="80" resolution="2"/>
+  <contact bodies="torso"/>
+  <variants>
+    <variant name="push_recovery" hierarchy="../hrp2_walking_push_recovery.xml"/>
+    <variant name="force" hierarchy="../hrp2_walking_push_recovery_force.xml"/>
+  </variants>
+  <run after_push="4" settle_window="1.6"/>
+</sweep>
