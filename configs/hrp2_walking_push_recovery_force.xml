@@ -6,5 +6,5 @@
 <stride version="1">
   <include file="hrp2_walking_push_recovery.xml"/>
   <override name="preview" external_force="estimated" external_force_filter="0.01"
-            external_force_threshold="0.5" external_force_decay="0.1"/>
+            external_force_threshold="0.2" external_force_decay="0.1"/>
 </stride>

@@ -14,6 +14,12 @@
   <variants>
     <variant name="push_recovery" hierarchy="../hrp2_walking_push_recovery.xml"/>
     <variant name="force" hierarchy="../hrp2_walking_push_recovery_force.xml"/>
+    <variant name="force_decay005" hierarchy="../hrp2_walking_push_recovery_force.xml">
+      <set object="preview" parameter="external_force_decay" value="0.05"/>
+    </variant>
+    <variant name="force_decay002" hierarchy="../hrp2_walking_push_recovery_force.xml">
+      <set object="preview" parameter="external_force_decay" value="0.02"/>
+    </variant>
   </variants>
   <run after_push="4" settle_window="1.6"/>
 </sweep>

@@ -17,14 +17,10 @@ namespace {
 
 constexpr double kDt = 0.005;
 
-// Feeds velocities that grow by (commanded + external) · dt per cycle.
+// Feeds the reading a_raw of each period.
 struct Loop {
   sw::ExternalForceObserver observer;
-  Eigen::Vector2d velocity = Eigen::Vector2d(0.1, -0.2);
-  void step(const Eigen::Vector2d& commanded, const Eigen::Vector2d& external) {
-    velocity += (commanded + external) * kDt;
-    observer.update(kDt, velocity, commanded);
-  }
+  void step(const Eigen::Vector2d& external) { observer.update(kDt, external); }
 };
 
 }  // namespace
@@ -32,11 +28,10 @@ struct Loop {
 TEST(ExternalForceObserver, ConstantForceFollowsTheFilterClosedForm) {
   const sw::ExternalForceObserverParameters p{0.01, 0.5};
   Loop loop{sw::ExternalForceObserver(p)};
-  loop.observer.update(kDt, loop.velocity, Eigen::Vector2d::Zero());  // first call: records only
-  const Eigen::Vector2d a(1.5, -2.0), commanded(0.3, 0.7);
+  const Eigen::Vector2d a(1.5, -2.0);
   const double beta = p.filter / (p.filter + kDt);
   for (int k = 1; k <= 40; ++k) {
-    loop.step(commanded, a);
+    loop.step(a);
     // p_1 = 0 (no earlier reading), p_k = a from k = 2 on: â_k = a (1 − β^{k−1}).
     const Eigen::Vector2d expected = a * (1.0 - std::pow(beta, k - 1));
     EXPECT_LT((loop.observer.filtered() - expected).norm(), 1e-9) << "cycle " << k;
@@ -50,45 +45,47 @@ TEST(ExternalForceObserver, ConstantForceFollowsTheFilterClosedForm) {
 
 TEST(ExternalForceObserver, AnImpulseOrAnImpactIsNotAForce) {
   Loop loop;
-  loop.observer.update(kDt, loop.velocity, Eigen::Vector2d::Zero());
-  for (int k = 0; k < 10; ++k) loop.step(Eigen::Vector2d(0.2, 0.0), Eigen::Vector2d::Zero());
-  loop.velocity += Eigen::Vector2d(0.3, 0.2);  // a velocity jump within one period (20 m/s² read once)
+  for (int k = 0; k < 10; ++k) loop.step(Eigen::Vector2d::Zero());
+  loop.step(Eigen::Vector2d(60.0, 40.0));  // a velocity jump of (0.3, 0.2) m/s within one period
   for (int k = 0; k < 20; ++k) {
-    loop.step(Eigen::Vector2d(0.2, 0.0), Eigen::Vector2d::Zero());
-    EXPECT_LT(loop.observer.filtered().norm(), 1e-12) << "cycle " << k;  // roundoff of (ċ − ċ⁻)/Δt − c̈ᶜ
+    EXPECT_EQ(loop.observer.filtered(), Eigen::Vector2d::Zero()) << "cycle " << k;
+    loop.step(Eigen::Vector2d::Zero());
   }
   // A reading whose sign alternates (tracking chatter) is no force either.
   for (int k = 0; k < 20; ++k) {
-    loop.step(Eigen::Vector2d::Zero(), Eigen::Vector2d(k % 2 ? 3.0 : -3.0, 0.0));
+    loop.step(Eigen::Vector2d(k % 2 ? 3.0 : -3.0, 0.0));
     EXPECT_EQ(loop.observer.estimate(), Eigen::Vector2d::Zero()) << "cycle " << k;
   }
 }
 
 TEST(ExternalForceObserver, BelowTheThresholdNothingAndTheEstimateEndsWithTheForce) {
   Loop small{sw::ExternalForceObserver({0.01, 0.5})};
-  small.observer.update(kDt, small.velocity, Eigen::Vector2d::Zero());
-  for (int k = 0; k < 100; ++k) small.step(Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0.3));  // |a| 0.42
+  for (int k = 0; k < 100; ++k) small.step(Eigen::Vector2d(0.3, 0.3));  // |a| 0.42
   EXPECT_EQ(small.observer.estimate(), Eigen::Vector2d::Zero());
   EXPECT_NEAR(small.observer.filtered().norm(), std::sqrt(0.18), 1e-6);
-  Loop loop;
-  loop.observer.update(kDt, loop.velocity, Eigen::Vector2d::Zero());
-  for (int k = 0; k < 60; ++k) loop.step(Eigen::Vector2d::Zero(), Eigen::Vector2d(0.0, 4.0));
+  Loop loop{sw::ExternalForceObserver({0.01, 0.5})};
+  for (int k = 0; k < 60; ++k) loop.step(Eigen::Vector2d(0.0, 4.0));
   ASSERT_GT(loop.observer.estimate().y(), 3.4);
-  // The force stops: the persistent reading is 0 at once; â decays by β per cycle, below 0.5 after 6.
-  for (int k = 1; k <= 6; ++k) loop.step(Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
-  EXPECT_LT(loop.observer.filtered().y(), 4.0 * std::pow(2.0 / 3.0, 6) + 1e-3);
+  // The force stops: the persistent reading is 0 at once; â decays by β = 2/3 per cycle: 4 β⁵ > 0.5 > 4 β⁶.
+  for (int k = 1; k <= 5; ++k) loop.step(Eigen::Vector2d::Zero());
+  EXPECT_GT(loop.observer.estimate().y(), 0.0);
+  loop.step(Eigen::Vector2d::Zero());
+  EXPECT_NEAR(loop.observer.filtered().y(), 4.0 * std::pow(2.0 / 3.0, 6), 1e-3);
   EXPECT_EQ(loop.observer.estimate(), Eigen::Vector2d::Zero());
 }
 
 TEST(ExternalForceObserver, NonFiniteInputResetsAndBadParametersThrow) {
   Loop loop;
-  loop.observer.update(kDt, loop.velocity, Eigen::Vector2d::Zero());
-  for (int k = 0; k < 30; ++k) loop.step(Eigen::Vector2d::Zero(), Eigen::Vector2d(5.0, 0.0));
+  for (int k = 0; k < 30; ++k) loop.step(Eigen::Vector2d(5.0, 0.0));
   ASSERT_GT(loop.observer.estimate().x(), 4.0);
-  loop.observer.update(kDt, Eigen::Vector2d(std::nan(""), 0.0), Eigen::Vector2d::Zero());
+  loop.observer.update(kDt, Eigen::Vector2d(std::nan(""), 0.0));
   EXPECT_EQ(loop.observer.estimate(), Eigen::Vector2d::Zero());
   EXPECT_EQ(loop.observer.filtered(), Eigen::Vector2d::Zero());
-  loop.step(Eigen::Vector2d::Zero(), Eigen::Vector2d(5.0, 0.0));  // records again: no jump read from the NaN
+  loop.step(Eigen::Vector2d(5.0, 0.0));  // starts again: one reading is not yet a persistent one
+  EXPECT_EQ(loop.observer.filtered(), Eigen::Vector2d::Zero());
+  loop.step(Eigen::Vector2d(5.0, 0.0));
+  EXPECT_GT(loop.observer.filtered().x(), 1.0);
+  loop.observer.update(0.0, Eigen::Vector2d(5.0, 0.0));  // no period: reset
   EXPECT_EQ(loop.observer.filtered(), Eigen::Vector2d::Zero());
   EXPECT_THROW(sw::ExternalForceObserver({0.0, 0.5}), std::invalid_argument);
   EXPECT_THROW(sw::ExternalForceObserver({0.01, -1.0}), std::invalid_argument);

@@ -263,45 +263,45 @@ TEST(WalkingClosedLoop, AnEarlierTouchdownCatchesAPushTheFixedTimingCannot) {
 }
 
 TEST(WalkingClosedLoop, TheEstimatedForceIsTheCoMVelocityThePushAddedAndNothingElse) {
-  // configs/hrp2_walking_push_recovery_force.xml: a 0.3 s pulse of 20 N s along +y on the torso at 2.5 s
-  // (67 N). The observer must read, per unit mass, the CoM velocity the push added each cycle (the contacts
-  // absorb part of it: less than F/m), shrunk by its threshold, from 0.1 s into the pulse (the filter
-  // settled); and nothing while not pushed. Not exactly per cycle: q̈ is held over the period while J̇q̇
-  // changes, so the CoM's mean acceleration is not the c̈₀ of the period's start (measured: mean estimate
-  // 3.4 % below the push's, one cycle 21 % below, where the swing leg decelerates before touchdown).
+  // configs/hrp2_walking_push_recovery_force.xml with the observer's threshold at 0: a 0.3 s pulse of
+  // 20 N s along +y on the torso at 2.5 s (67 N). The observer must read, per unit mass, the CoM velocity
+  // the push added each cycle (the contacts absorb part of it: less than F/m), from 0.1 s into the pulse
+  // (the filter settled); and nothing else while the robot walks unpushed, however fast it moves.
   sc::Controller c(std::string(STRIDE_SOURCE_DIR) + "/configs/hrp2_walking_push_recovery_force.xml");
   c.setActive("hand", false);
+  c.setParameter("preview", "external_force_threshold", 0.0);
   const Push push{2.5, Eigen::Vector3d(0.0, 20.0, 0.0), 0.3};
-  const double threshold = 0.5, settle = 0.1;
+  const double settle = 0.1;
   double quiet = 0.0, worst = 0.0, pushed = 0.0;
   Eigen::Vector2d jump = Eigen::Vector2d::Zero(), sum_estimate = Eigen::Vector2d::Zero(),
-                  sum_expected = Eigen::Vector2d::Zero();
+                  sum_applied = Eigen::Vector2d::Zero();
   int compared = 0;
   const LoopStats s = walk(c, 4.5, nullptr, push, [&](double t, const Eigen::Vector2d& push_jump) {
-    const Eigen::Vector2d estimate = c.signal("preview.external_acceleration");  // this cycle's, from ċ(t)
+    const Eigen::Vector2d estimate = c.signal("preview.external_acceleration");  // this cycle's, from v(t)
     if (t < push.time) quiet = std::max(quiet, estimate.norm());
     if (t > push.time + settle && t < push.time + push.duration - 1e-9) {
-      const Eigen::Vector2d applied = jump / kDt;  // the previous cycle's push, read in ċ(t)
-      const Eigen::Vector2d expected = (1.0 - threshold / applied.norm()) * applied;
-      worst = std::max(worst, (estimate - expected).norm() / expected.norm());
+      const Eigen::Vector2d applied = jump / kDt;  // the previous cycle's push, read in v(t)
+      worst = std::max(worst, (estimate - applied).norm() / applied.norm());
       pushed = std::max(pushed, applied.norm());
       sum_estimate += estimate;
-      sum_expected += expected;
+      sum_applied += applied;
       ++compared;
     }
     jump = push_jump;
   });
   print("push recovery with the estimated force, 0.3 s pulse of 20 N s along y at 2.5 s", s);
-  const double mean_error = (sum_estimate - sum_expected).norm() / sum_expected.norm();
+  const double mean_error = (sum_estimate - sum_applied).norm() / sum_applied.norm();
   std::printf("[ loop     ] estimate before the push at most %.3g m/s^2; during the pulse the push adds up to %.3f m/s^2; "
-              "over %d cycles the mean estimate is %.1f %% off the push's (shrunk), the worst cycle %.1f %%\n",
+              "over %d cycles the mean estimate is %.2f %% off the push's, the worst cycle %.2f %%\n",
               quiet, pushed, compared, 100.0 * mean_error, 100.0 * worst);
-  EXPECT_EQ(quiet, 0.0);
+  // Measured: 1.3e-14 before the push (roundoff); 0.08 % on the mean, 1.25 % on the worst cycle (the push's
+  // jump is read through J_com at the end of the period, the harness's at its start, and filtered).
+  EXPECT_LT(quiet, 1e-9);
   ASSERT_GT(compared, 30);
   EXPECT_GT(pushed, 0.5);
   EXPECT_LT(pushed, 20.0 / 0.3 / 50.0);  // below F/m: HRP-2 weighs more than 50 kg
-  EXPECT_LT(mean_error, 0.05);
-  EXPECT_LT(worst, 0.25);
+  EXPECT_LT(mean_error, 0.01);
+  EXPECT_LT(worst, 0.03);
   EXPECT_LT(s.fall_time, 0.0);
 }
 

@@ -76,12 +76,12 @@ PreviewComponent::Parameters PreviewComponent::declare(ParameterSchema& s) {
       .external_force = s.choice("external_force", externalForceWords()).value("off")
                             .doc("extension: off (the paper) or estimated — the force a push still exerts, seen in "
                                  "the measured CoM velocity against the commanded c̈₀, fed to the preview"),
-      .external_force_filter = s.real("external_force_filter").value(0.01).positive().unit("s")
+      .external_force_filter = s.real("external_force_filter").value(0.01).positive().unit("s").live()
                                    .doc("extension, estimated force: time constant of the estimate's filter"),
-      .external_force_threshold = s.real("external_force_threshold").value(0.5).min(0.0).unit("m/s^2")
+      .external_force_threshold = s.real("external_force_threshold").value(0.2).min(0.0).unit("m/s^2").live()
                                       .doc("extension, estimated force: estimates below this (per unit mass) count "
                                            "as tracking error; larger ones are shrunk by it"),
-      .external_force_decay = s.real("external_force_decay").value(0.05).positive().unit("s")
+      .external_force_decay = s.real("external_force_decay").value(0.05).positive().unit("s").live()
                                   .doc("extension, estimated force: the preview expects the force to decay as "
                                        "e^(-t/decay); inf = held over the horizon")};
 }
@@ -172,20 +172,29 @@ void PreviewComponent::makeRecovery(SetupContext& ctx, const Parameters& p, cons
 
 void PreviewComponent::makeObserver(SetupContext& ctx, const Parameters& p) {
   if (!externalForceEstimatedNamed(*ctx.get(p.external_force))) return;
-  observer_ = std::make_unique<ExternalForceObserver>(
-      ExternalForceObserverParameters{*ctx.get(p.external_force_filter), *ctx.get(p.external_force_threshold)});
-  external_decay_ = *ctx.get(p.external_force_decay);
+  external_filter_ = ctx.get(p.external_force_filter);
+  external_threshold_ = ctx.get(p.external_force_threshold);
+  external_decay_ = ctx.get(p.external_force_decay);
+  observer_ = std::make_unique<ExternalForceObserver>(ExternalForceObserverParameters{*external_filter_, *external_threshold_});
   mass_ = totalMass(robot_.model());
   // World xy, per unit mass: the estimate the preview was given this cycle.
   external_signal_ = ctx.declareSignal("external_acceleration", 2, "m/s^2");
+  const int nv = robot_.model().nv;
+  last_v_.setZero(nv);
+  last_qdd_.setZero(nv);
+  unexplained_.setZero(nv);
 }
 
 void PreviewComponent::observeExternalForce(const CycleInput& in) {
   if (!observer_) return;
-  // last_solution_ holds the previous cycle's c̈₀ (zero before the first solve: the first update only records).
-  observer_->update(in.dt, com_velocity_.head<2>(), last_solution_.head<2>());
+  observer_->setParameters({*external_filter_, *external_threshold_});  // live
+  if (has_previous_) {  // the generalized acceleration the last command did not produce, at the CoM
+    const RobotState& s = robot_.state();
+    unexplained_ = (s.v - last_v_) / in.dt - last_qdd_;
+    observer_->update(in.dt, (robot_.data().com_jacobian.topRows<2>() * unexplained_));
+  }
   input_.external_acceleration = observer_->estimate();
-  input_.external_decay = external_decay_;
+  input_.external_decay = *external_decay_;
   external_signal_.value() = observer_->estimate();
 }
 
@@ -257,8 +266,8 @@ void PreviewComponent::adaptTiming() {
   s.yaw = support_yaw_;
   s.first_step_on_ground = input_.first_step_on_ground;
   // An estimated force still acting is the model's pulse: its remaining impulse m a τ over τ.
-  const double pulse = observer_ ? std::min(external_decay_, 0.5) : 0.0;
-  const Eigen::Vector2d impulse = observer_ ? Eigen::Vector2d(mass_ * external_decay_ * input_.external_acceleration)
+  const double pulse = observer_ ? std::min(*external_decay_, 0.5) : 0.0;
+  const Eigen::Vector2d impulse = observer_ ? Eigen::Vector2d(mass_ * pulse * input_.external_acceleration)
                                             : Eigen::Vector2d::Zero();
   const Recovery r = recovery_->recover(s, impulse, impulse.isZero() ? 0.0 : pulse, /*warm=*/true);
   if (r.advance <= 0.0) return;
@@ -373,6 +382,10 @@ void PreviewComponent::afterSolve(const CycleInput& in, const Solution& solution
   if (K > 0) last_solution_.segment(2 + 2 * N, 2 * K) = solution.value(footsteps_);
   last_time_ = in.time;
   has_previous_ = true;
+  if (observer_) {
+    last_v_ = robot_.state().v;
+    last_qdd_ = solution.value(robot_.qdd());
+  }
   if (K >= 1) last_next_step_ = last_solution_.segment<2>(p.stepColumn(1));
   const auto v = last_solution_.head(n);
   const AffineRows& z = p.copWorld();

@@ -33,10 +33,10 @@ namespace stride::walking::plugin {
 /// point's side swings; walking, in the double support after any touchdown, the robot stands
 /// again when the feet are side by side (stagger ≤ stand_stagger) and the capture point is stand_margin
 /// inside that box.
-/// External force (external_force = estimated): each cycle the force per unit mass that the measured CoM
-/// velocity shows beyond the last commanded c̈₀ (ExternalForceObserver) is fed to the preview, decaying
-/// over the horizon with external_force_decay (PreviewInput::external_acceleration); signal
-/// `external_acceleration`.
+/// External force (external_force = estimated): each cycle the generalized acceleration the last command
+/// did not produce, (v − v⁻)/Δt − q̈⁻, is read at the CoM (J_com^{xy}) and filtered (ExternalForceObserver);
+/// the estimate is fed to the preview, decaying over the horizon with external_force_decay
+/// (PreviewInput::external_acceleration), and to the step-timing test; signal `external_acceleration`.
 class PreviewComponent final : public core::Component {
  public:
   struct Parameters {
@@ -125,7 +125,8 @@ class PreviewComponent final : public core::Component {
   core::SignalHandle planned_cop_, next_footstep_, capture_point_, support_signal_;
   core::SignalHandle planned_footsteps_;
   std::unique_ptr<ExternalForceObserver> observer_;  // external_force = estimated; null when off
-  double external_decay_ = 0.05;
+  core::Param<double> external_filter_, external_threshold_, external_decay_;
+  Eigen::VectorXd last_v_, last_qdd_, unexplained_;  // nv: the state and q̈ of the last cycle, the difference
   double mass_ = 0.0;  // the robot's, for the estimated force's impulse
   core::SignalHandle external_signal_;
   core::SignalHandle touchdown_advance_;  // (advance this cycle, sum of the advances) [s]  // (x, y, surface) of footsteps 1..K, world
