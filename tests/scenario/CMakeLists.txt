@@ -161,6 +161,17 @@ stride_scenario_test(NAME scenario_push_recovery_forward_shipped_ideal SCENARIO 
   DURATION 7 ARGS --push 2.35,torso,20,0,0,0.001
   CHECKS "fell=true" "fall_reason=torso_tilt" "fall_time_s<2.5")
 
+# The estimated external force (configs/hrp2_walking_push_recovery_force.xml; docs/balance.md, "A push that
+# lasts") against the push-recovery set-up without it, on a cell of the ideal coarse map between their limits:
+# 30 N s along +y over 0.3 s on the torso 0.55 s into a left swing, where the limit is 23.75 N s without the
+# estimate and 43.75 with it.
+stride_scenario_test(NAME scenario_push_recovery_force_pulse_ideal SCENARIO walk_in_place.xml ENGINE ideal
+  HIERARCHY hrp2_walking_push_recovery_force.xml DURATION 8 ARGS --push 2.55,torso,0,30,0,0.3
+  CHECKS "fell=false" "steps_taken>4" "cop_inside_support_ratio>=0.99")
+stride_scenario_test(NAME scenario_push_recovery_force_pulse_unestimated_ideal SCENARIO walk_in_place.xml
+  ENGINE ideal HIERARCHY hrp2_walking_push_recovery.xml DURATION 8 ARGS --push 2.55,torso,0,30,0,0.3
+  CHECKS "fell=true" "fall_reason=torso_tilt")
+
 # The paper's own 3-level hierarchy (configs/hrp2_walking_3level.xml: the same terms on the paper's
 # levels, bounds as general rows among the dynamics) drives Test 2 and walking in place, whole runs, on both
 # engines (ODE: ~5 s of wall clock each). Its degenerate first level made the solver cycle (docs/hqp-solver.md,

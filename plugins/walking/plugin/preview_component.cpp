@@ -81,9 +81,12 @@ PreviewComponent::Parameters PreviewComponent::declare(ParameterSchema& s) {
       .external_force_threshold = s.real("external_force_threshold").value(0.2).min(0.0).unit("m/s^2").live()
                                       .doc("extension, estimated force: estimates below this (per unit mass) count "
                                            "as tracking error; larger ones are shrunk by it"),
-      .external_force_decay = s.real("external_force_decay").value(0.05).positive().unit("s").live()
+      .external_force_decay = s.real("external_force_decay").value(0.1).positive().unit("s").live()
                                   .doc("extension, estimated force: the preview expects the force to decay as "
-                                       "e^(-t/decay); inf = held over the horizon")};
+                                       "e^(-t/decay); inf = held over the horizon"),
+      .external_force_timing = s.boolean("external_force_timing").value(false).live()
+                                   .doc("extension, estimated force with adaptive timing: the step-timing test also "
+                                        "expects the force's remaining impulse (m a decay, over decay)")};
 }
 
 PreviewParameters PreviewComponent::previewParameters(SetupContext& ctx, const Parameters& p) {
@@ -175,6 +178,7 @@ void PreviewComponent::makeObserver(SetupContext& ctx, const Parameters& p) {
   external_filter_ = ctx.get(p.external_force_filter);
   external_threshold_ = ctx.get(p.external_force_threshold);
   external_decay_ = ctx.get(p.external_force_decay);
+  external_timing_ = ctx.get(p.external_force_timing);
   observer_ = std::make_unique<ExternalForceObserver>(ExternalForceObserverParameters{*external_filter_, *external_threshold_});
   mass_ = totalMass(robot_.model());
   // World xy, per unit mass: the estimate the preview was given this cycle.
@@ -265,10 +269,11 @@ void PreviewComponent::adaptTiming() {
   s.previous_support = input_.previous_support_position;
   s.yaw = support_yaw_;
   s.first_step_on_ground = input_.first_step_on_ground;
-  // An estimated force still acting is the model's pulse: its remaining impulse m a τ over τ.
-  const double pulse = observer_ ? std::min(*external_decay_, 0.5) : 0.0;
-  const Eigen::Vector2d impulse = observer_ ? Eigen::Vector2d(mass_ * pulse * input_.external_acceleration)
-                                            : Eigen::Vector2d::Zero();
+  // external_force_timing: an estimated force still acting is the model's pulse, its remaining impulse
+  // m a τ over τ.
+  const double pulse = observer_ && *external_timing_ ? std::min(*external_decay_, 0.5) : 0.0;
+  const Eigen::Vector2d impulse = pulse > 0.0 ? Eigen::Vector2d(mass_ * pulse * input_.external_acceleration)
+                                              : Eigen::Vector2d::Zero();
   const Recovery r = recovery_->recover(s, impulse, impulse.isZero() ? 0.0 : pulse, /*warm=*/true);
   if (r.advance <= 0.0) return;
   schedule_.advance(r.advance);

@@ -36,7 +36,8 @@ namespace stride::walking::plugin {
 /// External force (external_force = estimated): each cycle the generalized acceleration the last command
 /// did not produce, (v − v⁻)/Δt − q̈⁻, is read at the CoM (J_com^{xy}) and filtered (ExternalForceObserver);
 /// the estimate is fed to the preview, decaying over the horizon with external_force_decay
-/// (PreviewInput::external_acceleration), and to the step-timing test; signal `external_acceleration`.
+/// (PreviewInput::external_acceleration), and with external_force_timing to the step-timing test; signal
+/// `external_acceleration`.
 class PreviewComponent final : public core::Component {
  public:
   struct Parameters {
@@ -52,6 +53,7 @@ class PreviewComponent final : public core::Component {
     core::ParamKey<double> min_step_remaining, timing_resolution, stand_margin, stand_stagger, max_step_turn;
     core::ParamKey<std::string> external_force;
     core::ParamKey<double> external_force_filter, external_force_threshold, external_force_decay;
+    core::ParamKey<bool> external_force_timing;
   };
   static Parameters declare(core::ParameterSchema& s);
   PreviewComponent(core::SetupContext& ctx, const Parameters& p);
@@ -126,6 +128,7 @@ class PreviewComponent final : public core::Component {
   core::SignalHandle planned_footsteps_;
   std::unique_ptr<ExternalForceObserver> observer_;  // external_force = estimated; null when off
   core::Param<double> external_filter_, external_threshold_, external_decay_;
+  core::Param<bool> external_timing_;
   Eigen::VectorXd last_v_, last_qdd_, unexplained_;  // nv: the state and q̈ of the last cycle, the difference
   double mass_ = 0.0;  // the robot's, for the estimated force's impulse
   core::SignalHandle external_signal_;
