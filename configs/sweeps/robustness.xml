@@ -31,6 +31,12 @@
     <variant name="sensing_noise">
       <perturb key="q_noise" value="0.001"/><perturb key="v_noise" value="0.01"/><perturb key="seed" value="1"/>
     </variant>
+    <!-- The push-recovery set-up (wider landing regions, adaptive timing, the clip at 200 rad/s²) on the
+         same robot: alone, and with the mass error and the delay it is told of. -->
+    <variant name="push_recovery" hierarchy="../hrp2_walking_push_recovery.xml"/>
+    <variant name="push_recovery_mass10_latency1_compensated" hierarchy="hrp2_walking_push_recovery_latency1.xml">
+      <perturb key="mass" value="0.1"/><perturb key="latency" value="1"/><perturb key="seed" value="1"/>
+    </variant>
   </variants>
   <run after_push="4" settle_window="1.6"/>
 </sweep>

@@ -1,13 +1,15 @@
 // Fuzz target: the C++ side of a sweep file. Sweep files themselves are read by the Python runner
 // (sim/sweep/stride_sweep/spec.py, outside libFuzzer's reach); what it makes of a cell reaches stride-sim as
-// the options --push, --set and --perturb (stride/sim/overrides.hpp), read here. Each line of the input is
-// given to all three readers. Contract: a value that passed the documented checks, or std::invalid_argument
+// the options --push, --set and --perturb (stride/sim/overrides.hpp), read here with --fault, the other
+// option of a run. Each line of the input is given to all four readers. Contract: a value that passed the documented checks, or std::invalid_argument
 // naming the option.
 #include "fuzz_support.hpp"
 
 #include <stride/sim/overrides.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <variant>
 #include <sstream>
 
 namespace {
@@ -41,6 +43,19 @@ void readLine(const std::string& line, stride::sim::Scenario& scenario, stride::
     stride::sim::addOverride(scenario, set);
   }
   accepted("--perturb", line, [&] { stride::sim::parsePerturbOption(line, perturbation); });
+  stride::sim::FaultOption fault;
+  if (accepted("--fault", line, [&] { fault = stride::sim::parseFaultOption(line); })) {
+    if (const auto* g = std::get_if<stride::sim::GroundFault>(&fault)) {
+      require(g->time >= 0 && g->duration > 0 && !g->frame.empty(), "a ground fault out of range was accepted", line);
+    } else {
+      const auto& f = std::get<stride::sim::SensingFault>(fault);
+      const bool needs_joint = f.kind == stride::sim::SensingFault::Kind::Stuck ||
+                               f.kind == stride::sim::SensingFault::Kind::Noisy;
+      require(f.time >= 0 && f.duration > 0 && f.q_std >= 0 && f.v_std >= 0 && std::isfinite(f.q_std) &&
+                  std::isfinite(f.v_std) && (!needs_joint || !f.joint.empty()),
+              "a sensing fault out of range was accepted", line);
+    }
+  }
 }
 
 }  // namespace
