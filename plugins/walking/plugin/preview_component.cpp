@@ -74,8 +74,8 @@ PreviewComponent::Parameters PreviewComponent::declare(ParameterSchema& s) {
       .max_step_turn = s.real("max_step_turn").value(0.3).min(0.0).unit("rad")
                            .doc("extension: largest yaw change from one footstep to the next"),
       .external_force = s.choice("external_force", externalForceWords()).value("off")
-                            .doc("extension: off (the paper) or estimated — the force a push still exerts, seen in "
-                                 "the measured CoM velocity against the commanded c̈₀, fed to the preview"),
+                            .doc("extension: off (the paper) or estimated — the force a push still exerts, read "
+                                 "from the motion the last command did not produce, fed to the preview"),
       .external_force_filter = s.real("external_force_filter").value(0.01).positive().unit("s").live()
                                    .doc("extension, estimated force: time constant of the estimate's filter"),
       .external_force_threshold = s.real("external_force_threshold").value(0.2).min(0.0).unit("m/s^2").live()

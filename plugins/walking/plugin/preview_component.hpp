@@ -125,14 +125,14 @@ class PreviewComponent final : public core::Component {
   double max_step_turn_ = 0.3;  // rad per footstep
   core::VariableHandle com_acc_, cop_, footsteps_;
   core::SignalHandle planned_cop_, next_footstep_, capture_point_, support_signal_;
-  core::SignalHandle planned_footsteps_;
+  core::SignalHandle planned_footsteps_;  // (x, y, surface) of footsteps 1..K, world
   std::unique_ptr<ExternalForceObserver> observer_;  // external_force = estimated; null when off
   core::Param<double> external_filter_, external_threshold_, external_decay_;
   core::Param<bool> external_timing_;
   Eigen::VectorXd last_v_, last_qdd_, unexplained_;  // nv: the state and q̈ of the last cycle, the difference
   double mass_ = 0.0;  // the robot's, for the estimated force's impulse
   core::SignalHandle external_signal_;
-  core::SignalHandle touchdown_advance_;  // (advance this cycle, sum of the advances) [s]  // (x, y, surface) of footsteps 1..K, world
+  core::SignalHandle touchdown_advance_;  // (advance this cycle, sum of the advances) [s]
   // Footstep tracking.
   int support_step_ = -1;
   Eigen::Vector2d support_position_ = Eigen::Vector2d::Zero();

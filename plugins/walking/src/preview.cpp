@@ -121,7 +121,8 @@ void PointMassPreview::update(const PreviewHorizon& h, const PreviewInput& in) {
 
   // CoM states: per axis x_k = S_k (c₀, ċ₀, c̈₀ + a₀) + Σ_i U_{k,i} (z_i − a_i/ω²).
   condensePreview(T_, omega_, S_, U_);
-  externalShift(in, w2);
+  const bool pushed = !in.external_acceleration.isZero();
+  if (pushed) externalShift(in, w2);
   com_states_.rows = 6 * N_;
   com_states_.cols = n;
   using RowsOfAxis = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::Stride<Eigen::Dynamic, 2>>;
@@ -133,7 +134,7 @@ void PointMassPreview::update(const PreviewHorizon& h, const PreviewInput& in) {
     tmp_.leftCols(n).noalias() = U_.lazyProduct(Za);  // coefficient-wise: no GEMM blocking workspace
     tmp_b_.noalias() = U_ * za;
     const double a0 = in.external_acceleration(a);
-    if (a0 != 0.0) tmp_b_.noalias() -= U_ * external_shift_.col(a);  // the model's CoP z − a/ω²
+    if (pushed) tmp_b_.noalias() -= U_ * external_shift_.col(a);  // the model's CoP z − a/ω²
     const Eigen::Vector3d x0(in.com_position(a), in.com_velocity(a), a0);
     for (int k = 0; k < N_; ++k) {
       auto rows = com_states_.A.block(6 * k + 3 * a, 0, 3, n);

@@ -151,12 +151,12 @@ class PointMassPreview {
   Phase samplePhase(int k) const { return phase_[k - 1]; }
 
  private:
+  void externalShift(const PreviewInput& in, double w2);  // external_shift_ from a nonzero input force
+
   int N_;
   int K_ = 0;
   PreviewParameters p_;
   double omega_ = 0.0;
-  void externalShift(const PreviewInput& in, double w2);  // external_shift_ from the input
-
   Eigen::VectorXd T_;
   Eigen::MatrixXd external_shift_;  // N×2: a(t_k)/ω² per sample and axis, the model's CoP offset
   Eigen::MatrixXd S_, U_;          // 3N×3, 3N×N
