@@ -2,8 +2,8 @@
 <!--
   HRP-2 walking with a right-hand target: the thesis's 5-level hierarchy (A. Sherikov, PhD thesis, ch. 6;
   the LexLS snapshot test_01.dat). One problem per 5 ms cycle over q̈, the contact wrenches and the
-  point-mass preview (c̈₀, ẑ, Δp̂). See docs/walking-plugins.md. Level 2 (collision avoidance, self-collision
-  of the right arm and the scenario's obstacles; docs/collision.md) is an addition to the thesis's levels.
+  point-mass preview (c̈₀, ẑ, Δp̂). See docs/walking-plugins.md. Levels 2 (self-collision of the right arm)
+  and 5 (the scenario's obstacles; docs/collision.md) are additions to the thesis's levels.
 -->
 <stride version="1">
   <include file="hrp2_walking_components.xml"/>
@@ -34,16 +34,12 @@
       <term name="swing_foot" type="swing_foot_coupling"/>
     </level>
 
-    <!-- 2: collision avoidance (docs/collision.md, not in the thesis): velocity dampers on the distances
-         between the right arm and the trunk and right leg (always), and between the listed links and the
-         scenario's obstacles (switched on by scenarios that have obstacles). Below the whole body, so that
-         the dynamics and contacts hold when a damper cannot; above the walking objectives. -->
+    <!-- 2: self-collision (docs/collision.md, not in the thesis): velocity dampers on the distances between
+         the right arm and the trunk and right leg. Below the whole body, so that the dynamics and contacts
+         hold when a damper cannot; above the walking objectives. -->
     <level name="collision">
       <term name="self_collision" type="collision_avoidance" margin="0.01" influence="0.05" approach_speed="0.2"
             pairs="RARM_LINK2,RARM_LINK3,RARM_LINK4,RARM_LINK5,RARM_LINK6:CHEST_LINK1,BODY,RLEG_LINK2,RLEG_LINK3"/>
-      <term name="obstacle_avoidance" type="collision_avoidance" active="false" margin="0.03" influence="0.15"
-            approach_speed="0.3"
-            obstacle_links="RARM_LINK0,RARM_LINK2,RARM_LINK3,RARM_LINK4,RARM_LINK5,RARM_LINK6,CHEST_LINK1,BODY,RLEG_LINK2,RLEG_LINK3,LLEG_LINK2,LLEG_LINK3,RLEG_LINK5,LLEG_LINK5"/>
     </level>
 
     <!-- 3: terminal capturability of the preview (eq. 14); on its own level: when a push makes it
@@ -60,7 +56,18 @@
       <term name="swing_foot_orientation" type="swing_foot_orientation" kp="100" kd="20"/>
     </level>
 
-    <!-- 5: weighted objectives. A row of weight w contributes w² · violation². CoP centering must dominate
+    <!-- 5: the scenario's obstacles (docs/collision.md, "Which level"): the listed links against them,
+         switched on by scenarios that have obstacles. Below balance and posture: an obstacle the walk
+         cannot keep clear of (perceived inside the body, or where the chest must swing) is kept away as far
+         as they allow, instead of tilting the torso until the robot falls; above the hand and posture
+         objectives, which go around it. -->
+    <level name="obstacles">
+      <term name="obstacle_avoidance" type="collision_avoidance" active="false" margin="0.03" influence="0.15"
+            approach_speed="0.3"
+            obstacle_links="RARM_LINK0,RARM_LINK2,RARM_LINK3,RARM_LINK4,RARM_LINK5,RARM_LINK6,CHEST_LINK1,BODY,RLEG_LINK2,RLEG_LINK3,LLEG_LINK2,LLEG_LINK3,RLEG_LINK5,LLEG_LINK5"/>
+    </level>
+
+    <!-- 6: weighted objectives. A row of weight w contributes w² · violation². CoP centering must dominate
          this level (thesis ch. 6): otherwise the hand pulls the CoP to the front edges of the soles. -->
     <level name="objectives">
       <!-- eq. 17. Weight 1: the hand wins against posture, loses against CoP centering (√150 on 2N rows).

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace {
 
@@ -74,6 +76,45 @@ TEST(CollisionDamper, InsideTheMarginThePairStopsApproachingAtABoundedRate) {
     const double d1 = d + 0.5 * T * T * a, v1 = T * a;
     EXPECT_NEAR(v1, -std::max(c * (d - s.margin), -s.recovery_speed) - c * (d1 - d), 1e-12) << "d " << d;
   }
+}
+
+TEST(CollisionDamper, APairFoundInsideTheMarginIsHeldAboveTheDistanceItWasFoundAt) {
+  const DamperSettings s{0.03, 0.15, 0.3, 0.005};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(updateFloor(0.05, nan, s), s.margin);      // outside: the margin
+  EXPECT_EQ(updateFloor(-0.04, nan, s), -0.04);        // seen for the first time inside: found here
+  EXPECT_EQ(updateFloor(-0.04, s.margin, s), -0.04);   // entering from outside (an obstacle that moved in)
+  EXPECT_EQ(updateFloor(-0.01, -0.04, s), -0.04);      // shallower: the floor stays where it was found
+  EXPECT_EQ(updateFloor(-0.06, -0.04, s), -0.04);      // deeper (the obstacle moved in): it stays too
+  EXPECT_EQ(updateFloor(s.margin, -0.04, s), s.margin);  // out of the margin: the damper of the margin again
+}
+
+TEST(CollisionDamper, AFloorIsNoRatchet) {
+  // A point found at d0 inside the margin, driven away to d0 + 4 cm, then toward the wall at −20 m/s²
+  // (a = max(−20, bound), exact integration of each period): it comes back down to its floor d0, never
+  // below it. Held at the margin instead (v_r = 0: stop approaching), it stays at the shallowest depth.
+  const DamperSettings s{0.03, 0.15, 0.3, 0.005};
+  const double T = s.period, d0 = -0.05;
+  auto run = [&](bool floor_found) {
+    double d = d0, v = 0.0, floor = std::numeric_limits<double>::quiet_NaN(), lowest_late = 1.0;
+    for (int k = 0; k < 2000; ++k) {
+      floor = updateFloor(d, floor, s);
+      const double command = d < d0 + 0.04 && k < 400 ? 2.0 : -20.0;
+      const double a = std::max(command, damperAccelerationLowerBound(d, v, s, floor_found ? floor : s.margin));
+      double lowest = std::min(d, d + v * T + 0.5 * a * T * T);
+      if (a > 0 && v < 0 && -v / a < T) lowest = std::min(lowest, d - v * v / (2 * a));
+      EXPECT_GE(lowest, d0 - 1e-12) << "below the floor at period " << k;
+      if (k >= 400) lowest_late = std::min(lowest_late, lowest);
+      d += v * T + 0.5 * a * T * T;
+      v += a * T;
+    }
+    return std::pair{d, lowest_late};
+  };
+  const auto [end_found, lowest_found] = run(true);
+  EXPECT_NEAR(end_found, d0, 1e-6) << "back down to the floor it was found at";
+  const auto [end_margin, lowest_margin] = run(false);
+  EXPECT_GE(lowest_margin, d0 + 0.04 - 1e-9) << "held at the margin, the point never comes back deeper";
+  EXPECT_NEAR(end_margin, d0 + 0.04, 0.01);
 }
 
 TEST(CollisionDamper, TheBoundIsContinuousAtTheMarginAndTheCapSparesWhatTheDamperKeeps) {

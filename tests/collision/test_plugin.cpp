@@ -16,6 +16,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace {
 
@@ -128,6 +129,42 @@ TEST(CollisionPlugin, CommandRespectsTheDampersAndObstaclesChangeAtRunTime) {
   EXPECT_THROW(c.setParameterText("collision", "obstacles", "sphere 0 0 0 1; sphere 1 0 0 1; sphere 2 0 0 1"), sc::Error);
   (void)c.update(s, 0.01);
   EXPECT_NEAR(c.signal("avoid.distance")[0], d.distance, 1e-12);
+}
+
+TEST(CollisionPlugin, APairFoundInsideTheMarginMayComeBackToWhereItWasFound) {
+  // A pole 1 cm into the forearm at the start (margin 2 cm), then the arm held 0.03 rad further from it:
+  // the row lets it come back toward the depth it was found at (d̈ ≥ −c (d − d₀) / (T (1 + cT/2)) at rest);
+  // with inside_floor="margin" it may not come back at all (d̈ ≥ 0). At rest the row's bias is zero.
+  stride::Model model = stride::loadUrdf(std::string(STRIDE_ROBOTS_DIR) + "/hrp2/hrp2.urdf");
+  for (const std::string floor : {"found", "margin"}) {
+    const std::string file = writeConfig("found_" + floor + ".xml", kForearm,
+                                         "obstacle_links=\"RARM_LINK3\" margin=\"0.02\" influence=\"0.1\" "
+                                         "inside_floor=\"" + floor + "\"");
+    sc::Controller c(file);
+    sc::RobotState s = c.initialState();
+    const auto& robot = c.component<sc::RobotModel>("robot");
+    (void)c.update(s, 0.0);
+    const auto f = static_cast<std::size_t>(model.frameId("RARM_LINK3"));
+    const Eigen::Vector3d mid = robot.data().frame_translation[f] + robot.data().frame_rotation[f] * Eigen::Vector3d(0, 0, -0.125);
+    std::ostringstream pole;
+    pole << "capsule " << mid.x() << " " << mid.y() - (0.04 + 0.03 - 0.01) << " 0  " << mid.x() << " "
+         << mid.y() - (0.04 + 0.03 - 0.01) << " 1.5  0.03";
+    c.setParameterText("collision", "obstacles", pole.str());
+    s.v.setZero();
+    ASSERT_EQ(c.update(s, 0.005).status, sc::CycleStatus::Solved);
+    const double d0 = c.signal("avoid.distance")[0];
+    ASSERT_LT(d0, 0.0) << "found inside the margin";
+    ASSERT_GT(d0, -0.03);
+    s.q[7 + model.jointIndex("RARM_JOINT1")] += 0.03;  // shoulder roll: the forearm moves inward, away from the pole
+    ASSERT_EQ(c.update(s, 0.01).status, sc::CycleStatus::Solved);
+    const double d1 = c.signal("avoid.distance")[0];
+    ASSERT_GT(d1, d0 + 0.005);
+    ASSERT_LT(d1, 0.02);
+    const DamperSettings ds{0.02, 0.1, 0.2, 0.005};
+    const double c_gain = damperGain(ds), T = ds.period;
+    const double expected = floor == "found" ? -c_gain * (d1 - d0) / (T * (1.0 + 0.5 * c_gain * T)) : 0.0;
+    EXPECT_NEAR(c.hierarchy().levels[0].lb[0], expected, 1e-9) << floor;
+  }
 }
 
 TEST(CollisionPlugin, NoHeapAllocationInACycle) {

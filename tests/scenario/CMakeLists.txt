@@ -378,12 +378,13 @@ stride_scenario_test(NAME scenario_torque_rate_limit_ode SCENARIO stand.xml ENGI
 stride_scenario_test(NAME scenario_torque_rate_unlimited_ode SCENARIO stand.xml ENGINE ode DURATION 3
   CHECKS "fell=false" "command.max_torque_rate_Nm_s>2000" "contact_mismatch.cycles==0")
 
-# Obstacles that start too close (docs/collision.md, "Starting too close"): a pole through the right shoulder
-# at the start (ideal engine; the ODE world would hold the pole inside the body), and a pole perceived
-# through it mid-walk (controller only) on both engines. The robot keeps its feet; the `_unbounded` runs
-# give the collision rows the unbounded separation demand of the plain damper and show that it falls.
+# Obstacles that start too close (docs/collision.md, "Starting too close" and "Which level"): poles through
+# the right shoulder, the chest left of its middle and the left upper arm at the start (ideal engine; the ODE
+# world would hold the pole inside the body), and a pole perceived through the shoulder mid-walk (controller
+# only) on both engines. The robot keeps its feet; the `_unbounded` run gives the obstacle rows the unbounded
+# separation demand of the plain damper and shows that it falls.
 set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
-set(unbounded "--set;obstacle_avoidance.recovery_speed=1000;--set;obstacle_avoidance.recovery_acceleration=1e9")
+set(unbounded "--set;obstacle_avoidance.inside_floor=margin;--set;obstacle_avoidance.recovery_speed=1000;--set;obstacle_avoidance.recovery_acceleration=1e9")
 function(stride_obstacle_test name fixture engine duration checks extra)
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND}
@@ -392,13 +393,16 @@ function(stride_obstacle_test name fixture engine duration checks extra)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_scenario.cmake)
   set_tests_properties(${name} PROPERTIES LABELS scenario TIMEOUT 300)
 endfunction()
+set(pole_checks "fell=false;command.non_finite_cycles==0;command.max_torque_ratio<=1")
 stride_obstacle_test(scenario_pole_through_shoulder_ideal pole_through_shoulder.xml ideal 4
-  "fell=false;start_obstacle_distance_m<-0.04;start_obstacle_distance_link~ARM;command.non_finite_cycles==0" "")
-stride_obstacle_test(scenario_pole_through_shoulder_unbounded_ideal pole_through_shoulder.xml ideal 4
+  "${pole_checks};start_obstacle_distance_m<-0.04;start_obstacle_distance_link~RARM" "")
+stride_obstacle_test(scenario_pole_through_chest_left_ideal pole_through_chest_left.xml ideal 4
+  "${pole_checks};start_obstacle_distance_m<-0.12;start_obstacle_distance_link~CHEST" "")
+stride_obstacle_test(scenario_pole_through_left_arm_ideal pole_through_left_arm.xml ideal 4
+  "${pole_checks};start_obstacle_distance_m<-0.04;start_obstacle_distance_link~LARM" "")
+stride_obstacle_test(scenario_pole_through_left_arm_unbounded_ideal pole_through_left_arm.xml ideal 4
   "fell=true" "${unbounded}")
 foreach(engine ideal ode)
   stride_obstacle_test(scenario_obstacle_appears_mid_walk_${engine} walk_obstacle_appears.xml ${engine} 5
     "fell=false;steps_taken>=4;command.non_finite_cycles==0;command.max_torque_ratio<=1" "")
 endforeach()
-stride_obstacle_test(scenario_obstacle_appears_mid_walk_unbounded_ode walk_obstacle_appears.xml ode 5
-  "fell=true" "${unbounded}")

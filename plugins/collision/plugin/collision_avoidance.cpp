@@ -13,6 +13,7 @@ namespace stride::collision::plugin {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// One row: shape a (robot) against shape b (robot, or obstacle slot `obstacle` ≥ 0).
 struct Pair {
@@ -25,7 +26,7 @@ class CollisionAvoidance final : public core::Term {
  public:
   struct Parameters {
     core::ComponentKey<CollisionModel> collision;
-    core::ParamKey<std::string> pairs, obstacle_links;
+    core::ParamKey<std::string> pairs, obstacle_links, inside_floor;
     core::ParamKey<double> margin, influence, approach_speed, period, recovery_speed, recovery_acceleration;
   };
   static Parameters declare(core::ParameterSchema& s) {
@@ -37,6 +38,10 @@ class CollisionAvoidance final : public core::Term {
             "against every shape of the links after it"),
         .obstacle_links = s.string("obstacle_links").value("")
                               .doc("links whose shapes keep away from every obstacle (comma/space separated)"),
+        .inside_floor = s.choice("inside_floor", {"found", "margin"}).value("found").live().doc(
+            "what a pair found inside the margin is held above: 'found', the distance it was found at, until it "
+            "leaves the margin; 'margin', the margin itself (it only stops approaching, or is pushed out at "
+            "recovery_speed)"),
         .margin = s.real("margin").value(0.02).min(0.0).unit("m").live().doc("d_s, the smallest distance allowed"),
         .influence = s.real("influence").value(0.10).min(0.0).unit("m").live()
                          .doc("d_i, the distance below which the damper acts (> margin)"),
@@ -45,10 +50,10 @@ class CollisionAvoidance final : public core::Term {
         .period = s.real("period").value(0.005).positive().unit("s").live()
                       .doc("T, the control period over which the damper is discretised"),
         .recovery_speed = s.real("recovery_speed").value(0.0).min(0.0).unit("m/s").live()
-                              .doc("inside the margin, the separation speed demanded at most (0: the pair only stops "
-                                   "approaching; damper.hpp says why)"),
+                              .doc("below the distance a pair found inside the margin is held above, the separation speed "
+                                   "demanded at most (0: the pair only stops approaching; damper.hpp says why)"),
         .recovery_acceleration = s.real("recovery_acceleration").value(10.0).positive().unit("m/s^2").live()
-                                     .doc("inside the margin, the largest acceleration of the distance demanded")};
+                                     .doc("the largest acceleration of the distance any row demands")};
   }
 
   CollisionAvoidance(core::SetupContext& ctx, const Parameters& p)
@@ -58,7 +63,8 @@ class CollisionAvoidance final : public core::Term {
         approach_speed_(ctx.get(p.approach_speed)),
         period_(ctx.get(p.period)),
         recovery_speed_(ctx.get(p.recovery_speed)),
-        recovery_acceleration_(ctx.get(p.recovery_acceleration)) {
+        recovery_acceleration_(ctx.get(p.recovery_acceleration)),
+        inside_floor_(ctx.get(p.inside_floor)) {
     readSettings();
     auto shapesOf = [&](const std::string& link, const core::ParamKey<std::string>& param) {
       const std::vector<int> idx = model_.shapesOfLink(link);
@@ -88,6 +94,7 @@ class CollisionAvoidance final : public core::Term {
     if (pairs_.empty()) ctx.fail("no pair: set 'pairs' and/or 'obstacle_links' (and max_obstacles > 0 on the component)");
     const int nv = model_.robot().model().nv;
     row_.setZero(nv);
+    floor_.assign(pairs_.size(), kNaN);
     ctx.declareRows(static_cast<int>(pairs_.size()));
     distance_ = ctx.declareSignal("distance", static_cast<int>(pairs_.size()), "m");
   }
@@ -110,19 +117,24 @@ class CollisionAvoidance final : public core::Term {
       ub[r] = kInf;
       lb[r] = -kInf;
       dist[r] = kInf;
-      if (p.obstacle >= static_cast<int>(obstacles.size())) continue;  // empty obstacle slot
+      if (p.obstacle >= static_cast<int>(obstacles.size())) {  // empty obstacle slot
+        floor_[i] = kNaN;
+        continue;
+      }
       const geometry::Shape& sa = shapes[static_cast<std::size_t>(p.a)].world;
       const geometry::Shape& sb = p.obstacle >= 0 ? obstacles[static_cast<std::size_t>(p.obstacle)]
                                         : shapes[static_cast<std::size_t>(p.b)].world;
       const geometry::Distance d = geometry::distance(sa, sb);
       dist[r] = d.distance;
+      floor_[i] = updateFloor(d.distance, floor_[i], settings_);
       if (d.distance >= settings_.influence) continue;  // no constraint: the row stays, with infinite bounds
       const PointAttachment at_a = model_.attachment(p.a);
       const PointAttachment at_b = p.obstacle >= 0 ? PointAttachment{} : model_.attachment(p.b);
       const double bias = distanceRow(at_a, d.point_a, at_b, d.point_b, d.normal, v, row_);
       const double d_dot = row_.dot(v);
       A.row(r) = row_;
-      lb[r] = damperAccelerationLowerBound(d.distance, d_dot, settings_) - bias;
+      const double held_above = hold_at_margin_ ? settings_.margin : floor_[i];
+      lb[r] = damperAccelerationLowerBound(d.distance, d_dot, settings_, held_above) - bias;
     }
   }
 
@@ -131,13 +143,17 @@ class CollisionAvoidance final : public core::Term {
     DamperSettings s{*margin_, *influence_, *approach_speed_, *period_, *recovery_speed_, *recovery_acceleration_};
     validate(s);
     settings_ = s;
+    hold_at_margin_ = *inside_floor_ == "margin";
   }
 
   const CollisionModel& model_;
   core::Param<double> margin_, influence_, approach_speed_, period_, recovery_speed_, recovery_acceleration_;
+  core::Param<std::string> inside_floor_;
   DamperSettings settings_;
+  bool hold_at_margin_ = false;
   std::vector<Pair> pairs_;
   Eigen::RowVectorXd row_;
+  std::vector<double> floor_;  ///< per row, the distance it is held above (damper.hpp, updateFloor)
   core::SignalHandle distance_;
 };
 

@@ -29,11 +29,18 @@ void validate(const DamperSettings& s) {
 
 double damperGain(const DamperSettings& s) { return s.approach_speed / (s.influence - s.margin); }
 
-double damperAccelerationLowerBound(double d, double d_dot, const DamperSettings& s) {
+double updateFloor(double d, double previous, const DamperSettings& s) {
+  if (d >= s.margin) return s.margin;
+  // Entering the margin (the last cycle's floor was the margin, or there was none): found here.
+  if (!(previous < s.margin)) return d;
+  return previous;
+}
+
+double damperAccelerationLowerBound(double d, double d_dot, const DamperSettings& s, double floor) {
   if (d >= s.influence) return -std::numeric_limits<double>::infinity();
   const double c = damperGain(s), T = s.period;
-  // c (d − d_s) is minus the separation speed demanded at the end of the period: inside the margin at most v_r.
-  const double approach = std::max(c * (d - s.margin), -s.recovery_speed);
+  // c (d − d_f) is minus the separation speed demanded at the end of the period: below the floor at most v_r.
+  const double approach = std::max(c * (d - floor), -s.recovery_speed);
   const double bound = -(approach + (1.0 + c * T) * d_dot) / (T * (1.0 + 0.5 * c * T));
   return std::min(bound, s.recovery_acceleration);
 }

@@ -84,15 +84,15 @@ EXTRA_SHAPES = """
 WB_DYNAMICS = "whole_body:dynamics,torque_limits"
 WB_CONTACT = "whole_body:contact,wrench_limits"
 LEVEL_PLANS = {
-    2: [["bounds"], ["whole_body", "collision", "capturability", "orientations", "objectives"]],
-    3: [["bounds"], ["whole_body", "collision"], ["capturability", "orientations", "objectives"]],
-    4: [["bounds"], ["whole_body", "collision"], ["capturability", "orientations"], ["objectives"]],
-    5: [["bounds"], ["whole_body", "collision"], ["capturability"], ["orientations"], ["objectives"]],
-    6: [["bounds"], ["whole_body"], ["collision"], ["capturability"], ["orientations"], ["objectives"]],
-    7: [["bounds"], [WB_DYNAMICS, WB_CONTACT], ["whole_body"], ["collision"], ["capturability"], ["orientations"],
-        ["objectives"]],
+    2: [["bounds"], ["whole_body", "collision", "capturability", "orientations", "obstacles", "objectives"]],
+    3: [["bounds"], ["whole_body", "collision"], ["capturability", "orientations", "obstacles", "objectives"]],
+    4: [["bounds"], ["whole_body", "collision"], ["capturability", "orientations", "obstacles"], ["objectives"]],
+    5: [["bounds"], ["whole_body", "collision"], ["capturability"], ["orientations", "obstacles"], ["objectives"]],
+    6: [["bounds"], ["whole_body"], ["collision"], ["capturability"], ["orientations", "obstacles"], ["objectives"]],
+    7: [["bounds"], [WB_DYNAMICS, WB_CONTACT], ["whole_body"], ["collision"], ["capturability"],
+        ["orientations", "obstacles"], ["objectives"]],
     8: [["bounds"], [WB_DYNAMICS], [WB_CONTACT], ["whole_body"], ["collision"], ["capturability"],
-        ["orientations"], ["objectives"]],
+        ["orientations", "obstacles"], ["objectives"]],
 }
 
 PHASES = ["model", "assembly", "solve", "post", "total"]

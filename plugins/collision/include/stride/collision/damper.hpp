@@ -20,16 +20,21 @@
 /// Inside the margin (d < d_s: an obstacle perceived too close, a pole through the body at the start) the
 /// damper would demand the separation speed c (d_s − d) within one period — for d_s − d = 0.08 m and
 /// c = 2.5/s, 0.2 m/s in 5 ms, 40 m/s² — which the rest of the body pays for: HRP-2 with a pole through its
-/// right shoulder fell in 0.56 s. There the demand is bounded instead: the separation speed at the end of
-/// the period is at least min(c (d_s − d), v_r) (`recovery_speed`, default 0: stop approaching, no push
-/// out), and the bound on d̈ is at most a_r (`recovery_acceleration`) everywhere. The cap never binds on
-/// a state the damper keeps: there ḋ ≥ −c (d − d_s), so the bound is at most c² (d − d_s) / (1 + cT/2) ≤
-/// c ξ ≤ a_r (validate requires a_r ≥ c ξ); it binds only on states the damper did not make — inside the
-/// margin, or approaching faster than allowed, as when an obstacle appears — and the bound stays
-/// continuous in d and ḋ. The pair leaves the margin by what the other tasks do (or at v_r), and from d_s
-/// on the damper holds it as above. Why v_r = 0 by default: a separation demand is paid for by the whole
-/// body whenever the link cannot move away (a stance leg through a pole, measured: falls for most v_r > 0
-/// and a_r tried); stopping the approach is always possible.
+/// right shoulder fell in 0.56 s. A pair found inside the margin is held instead above the distance it was
+/// found at, d_f (the floor, `updateFloor`), until it leaves the margin: the damper law with d_f for d_s.
+/// It may come and go between d_f and d_s as the other tasks need — the walk swings the chest toward a
+/// pole through it and back every step — and is never deeper than it was found. Holding the pair at its
+/// current depth instead (stop approaching, every cycle) is a ratchet: each shallower cycle becomes the
+/// new limit, and the body stays pinned where it happened to be least deep (a pole through HRP-2's chest:
+/// the hand ended 0.33–0.45 m from a target it reaches within 2.5 cm with the floor). Below its floor (an
+/// obstacle that moved in) the separation speed at the end of the period is at least min(c (d_f − d), v_r)
+/// (`recovery_speed`, default 0: stop approaching, no push out), and the bound on d̈ is at most a_r
+/// (`recovery_acceleration`) everywhere. The cap never binds on a state the damper keeps: there ḋ ≥ −c (d − d_f), so the bound is
+/// at most c² (d − d_f) / (1 + cT/2) ≤ c ξ ≤ a_r (validate requires a_r ≥ c ξ); it binds only on states
+/// the damper did not make — approaching faster than allowed, as when an obstacle appears — and the bound
+/// stays continuous in d and ḋ. Why v_r = 0 by default: a separation demand is paid for by the whole body
+/// whenever the link cannot move away (a stance leg through a pole, measured: falls for most v_r > 0 and
+/// a_r tried); stopping the approach is always possible.
 
 #include <limits>
 
@@ -41,8 +46,8 @@ struct DamperSettings {
   double influence = 0.10;       ///< d_i, where the damper starts acting (m, > margin)
   double approach_speed = 0.2;   ///< ξ, the largest approach speed at d = d_i (m/s, > 0)
   double period = 0.005;         ///< T, the control period the command is held for (s, > 0, c T < 2)
-  double recovery_speed = 0.0;   ///< v_r, the separation speed demanded inside the margin at most (m/s, ≥ 0)
-  /// a_r, the largest d̈ demanded inside the margin (m/s², > 0): it stops a 1 m/s approach in 0.1 s.
+  double recovery_speed = 0.0;   ///< v_r, the separation speed demanded below the floor at most (m/s, ≥ 0)
+  /// a_r, the largest d̈ demanded (m/s², > 0): it stops a 1 m/s approach in 0.1 s.
   double recovery_acceleration = 10.0;
 };
 
@@ -52,8 +57,20 @@ void validate(const DamperSettings& s);
 /// The gain c = ξ / (d_i − d_s) [1/s].
 double damperGain(const DamperSettings& s);
 
-/// Lower bound on d̈ of the discretised damper for distance d and its rate ḋ (above); −∞ when d ≥ d_i,
-/// at most a_r.
-double damperAccelerationLowerBound(double d, double d_dot, const DamperSettings& s);
+/// The floor d_f a pair is held above this cycle, from its distance d and the floor of the last cycle
+/// (`previous`; NaN for a pair seen for the first time or whose obstacle slot was empty): d_s while the
+/// pair is outside the margin (d ≥ d_s); for a pair found inside it, the distance it was found at, kept
+/// until it leaves the margin — also when its obstacle moves (perception updates obstacles every cycle).
+/// Always ≤ d_s.
+double updateFloor(double d, double previous, const DamperSettings& s);
+
+/// Lower bound on d̈ of the discretised damper for distance d and its rate ḋ, held above `floor`
+/// (d_s, or a lower floor from updateFloor); −∞ when d ≥ d_i, at most a_r.
+double damperAccelerationLowerBound(double d, double d_dot, const DamperSettings& s, double floor);
+
+/// The same held above the margin d_s.
+inline double damperAccelerationLowerBound(double d, double d_dot, const DamperSettings& s) {
+  return damperAccelerationLowerBound(d, d_dot, s, s.margin);
+}
 
 }  // namespace stride::collision
