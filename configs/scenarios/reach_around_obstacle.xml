@@ -19,5 +19,8 @@
   <outputs hand="r_hand" target="hand.target" feet="r_sole l_sole" torso="torso" settle_time="2.0"
            planned_cop="preview.planned_cop" footsteps="preview.next_footstep"
            footstep_plan="preview.planned_footsteps"
-           missing_contacts="contacts.right_sole_missing contacts.left_sole_missing"/>
+           missing_contacts="contacts.right_sole_missing contacts.left_sole_missing"
+           signals="obstacle_avoidance.distance obstacle_avoidance.witness_a obstacle_avoidance.witness_b
+                    obstacle_avoidance.zone self_collision.distance self_collision.witness_a
+                    self_collision.witness_b self_collision.zone"/>
 </scenario>

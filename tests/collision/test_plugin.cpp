@@ -167,6 +167,51 @@ TEST(CollisionPlugin, APairFoundInsideTheMarginMayComeBackToWhereItWasFound) {
   }
 }
 
+TEST(CollisionPlugin, SignalsAreEachPairsDistanceAndClosestPointsNamedAfterThePair) {
+  const std::string chest = "CHEST_LINK1 box -0.03 0 0.13 0 0 0 0.3 0.35 0.26";
+  const std::string pole = "capsule 0.1 -0.37 0  0.1 -0.37 1.5  0.03";
+  const std::string file = writeConfig("signals.xml", std::string(kForearm) + "; " + chest,
+                                       "pairs=\"RARM_LINK3:CHEST_LINK1\" obstacle_links=\"RARM_LINK3\" margin=\"0.02\" "
+                                       "influence=\"0.1\"", pole);
+  sc::Controller c(file);
+  // Before the first cycle: no distance, no point.
+  EXPECT_TRUE((c.signal("avoid.distance").array() == std::numeric_limits<double>::infinity()).all());
+  EXPECT_TRUE(c.signal("avoid.witness_a").array().isNaN().all());
+  const std::vector<std::string> pairs{"RARM_LINK3-CHEST_LINK1", "RARM_LINK3-obstacle0", "RARM_LINK3-obstacle1"};
+  EXPECT_EQ(c.namedVector("avoid.distance").labels, pairs);
+  EXPECT_EQ(c.namedVector("avoid.witness_b").labels[4], "RARM_LINK3-obstacle0_y");
+  EXPECT_EQ(c.namedVector("avoid.zone").labels, (std::vector<std::string>{"margin", "influence"}));
+  sc::RobotState s = c.initialState();
+  (void)c.update(s, 0.0);
+  // The pairs recomputed from the library at the state of the cycle.
+  const auto& robot = c.component<sc::RobotModel>("robot");
+  const auto world = [&](const std::string& text) {
+    const NamedShape n = parseShapes(text, true)[0];
+    const auto f = static_cast<std::size_t>(robot.model().frameId(n.link));
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = robot.data().frame_rotation[f];
+    T.translation() = robot.data().frame_translation[f];
+    return transformed(n.shape, T);
+  };
+  const Distance expected[] = {distance(world(kForearm), world(chest)),
+                               distance(world(kForearm), parseShapes(pole, false)[0].shape)};
+  const Eigen::VectorXd d = c.signal("avoid.distance");
+  const Eigen::VectorXd a = c.signal("avoid.witness_a");
+  const Eigen::VectorXd b = c.signal("avoid.witness_b");
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(d[i], expected[i].distance) << pairs[static_cast<std::size_t>(i)];
+    EXPECT_EQ(Eigen::Vector3d(a.segment<3>(3 * i)), expected[i].point_a) << pairs[static_cast<std::size_t>(i)];
+    EXPECT_EQ(Eigen::Vector3d(b.segment<3>(3 * i)), expected[i].point_b) << pairs[static_cast<std::size_t>(i)];
+  }
+  EXPECT_LT(expected[1].distance, 0.1) << "the pole was meant to be inside the influence zone";
+  EXPECT_EQ(d[2], std::numeric_limits<double>::infinity());  // the empty obstacle slot
+  EXPECT_TRUE(a.segment<3>(6).array().isNaN().all() && b.segment<3>(6).array().isNaN().all());
+  EXPECT_EQ(c.signal("avoid.zone"), Eigen::Vector2d(0.02, 0.1));
+  c.setParameterText("avoid", "margin", "0.03");
+  (void)c.update(s, 0.005);
+  EXPECT_EQ(c.signal("avoid.zone")[0], 0.03);
+}
+
 TEST(CollisionPlugin, NoHeapAllocationInACycle) {
   // Pole close to the forearm (rows inside the influence zone) and an empty obstacle slot.
   const std::string file = writeConfig("alloc.xml", std::string(kForearm) + "; CHEST_LINK1 box -0.03 0 0.13 0 0 0 0.3 0.35 0.26",

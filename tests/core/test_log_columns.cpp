@@ -1,5 +1,6 @@
 // The column registry: header and rows written from the same entries, sizes, units, formats, a name
-// declared twice refused, signals registered like any quantity, no allocation per row.
+// declared twice refused, signals registered like any quantity (their columns named after their elements'
+// labels), no allocation per row.
 #include <stride/core/csv_logger.hpp>
 #include <stride/core/log_columns.hpp>
 #include <stride/testing/allocation_counter.hpp>
@@ -11,6 +12,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 using namespace stride::core;
 
@@ -111,6 +113,34 @@ TEST(ColumnRegistry, ASignalIsAnEntryWithNaNBeyondItsSize) {
   s.size = 1;
   log.writeRow(c.f);
   EXPECT_EQ(c.text(), "hand.error_0,hand.error_1,hand.error_2\n7,7,7\n7,nan,nan\n");
+}
+
+TEST(ColumnRegistry, ASignalThatNamesItsElementsNamesItsColumnsAfterThem) {
+  NamedVector s;
+  s.owner = "avoid";
+  s.name = "zone";
+  s.data = Eigen::VectorXd::Zero(2);
+  s.size = 2;
+  SignalHandle handle(&s);
+  EXPECT_THROW(handle.setLabels({"margin"}), std::invalid_argument);  // one label per element
+  EXPECT_EQ(elementNames(s), (std::vector<std::string>{"0", "1"}));
+  handle.setLabels({"margin", "influence"});
+  EXPECT_EQ(ColumnRegistry::suffixed("avoid.zone", elementNames(s)),
+            (std::vector<std::string>{"avoid.zone_margin", "avoid.zone_influence"}));
+  const std::string path = ::testing::TempDir() + "/stride_csv_logger_labels.csv";
+  {
+    CsvLogger log(path);
+    log.declare(0, s);
+    log.beginCycle(0.0);
+    log.record(0, Eigen::Vector2d(0.01, 0.05));
+    log.endCycle();
+  }
+  std::FILE* f = std::fopen(path.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  char line[256];
+  ASSERT_NE(std::fgets(line, sizeof line, f), nullptr);
+  EXPECT_STREQ(line, "time,avoid.zone[margin],avoid.zone[influence]\n");
+  std::fclose(f);
 }
 
 TEST(ColumnRegistry, WritingARowDoesNotAllocate) {

@@ -20,8 +20,8 @@ using stride::log::test::tempFile;
 /// The same declarations and cycles to any Logger: a 3-vector signal recorded whole, then short, then not
 /// at all; a scalar every cycle.
 void feed(stride::core::Logger& logger) {
-  stride::core::NamedVector error{"hand", "error", "m", false, Eigen::VectorXd::Zero(3), 3};
-  stride::core::NamedVector gain{"posture", "kp", "", false, Eigen::VectorXd::Zero(1), 1};
+  stride::core::NamedVector error{"hand", "error", "m", false, Eigen::VectorXd::Zero(3), 3, {}};
+  stride::core::NamedVector gain{"posture", "kp", "", false, Eigen::VectorXd::Zero(1), 1, {}};
   logger.declare(0, error);
   logger.declare(1, gain);
   for (int k = 0; k < 7; ++k) {
@@ -71,7 +71,7 @@ TEST(SignalLogger, WritesWhatTheCsvLoggerWritesValueForValue) {
 
 TEST(SignalLogger, AnUnwritablePathIsNamedAtTheFirstCycle) {
   stride::log::SignalLogger log(tempFile("no_such_folder") / "signals.stlog");
-  stride::core::NamedVector gain{"posture", "kp", "", false, Eigen::VectorXd::Zero(1), 1};
+  stride::core::NamedVector gain{"posture", "kp", "", false, Eigen::VectorXd::Zero(1), 1, {}};
   log.declare(0, gain);
   try {
     log.beginCycle(0.0);

@@ -15,7 +15,7 @@ void SignalColumns::declare(int id, const NamedVector& s) {
   if (n == 0) return;  // no column
   const std::string name = s.owner + "." + s.name;
   std::vector<std::string> cells;
-  for (int k = 0; k < n; ++k) cells.push_back(n > 1 ? name + "[" + std::to_string(k) + "]" : name);
+  for (const std::string& e : elementNames(s)) cells.push_back(n > 1 || !s.labels.empty() ? name + "[" + e + "]" : name);
   value_[i] = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
   columns_.add(ColumnSpec{name, s.unit, std::move(cells), ColumnFormat::Exact, false},
                [this, i](std::span<double> out) { std::copy(value_[i].begin(), value_[i].end(), out.begin()); });

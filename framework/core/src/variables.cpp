@@ -2,6 +2,8 @@
 #include <stride/core/variables.hpp>
 
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace stride::core {
 
@@ -58,6 +60,20 @@ void SignalHandle::resize(int n) {
     throw std::out_of_range("signal '" + v_->owner + "." + v_->name + "': size " + std::to_string(n) +
                             " outside [0, " + std::to_string(v_->data.size()) + "]");
   v_->size = n;
+}
+
+void SignalHandle::setLabels(std::vector<std::string> labels) {
+  if (static_cast<Eigen::Index>(labels.size()) != v_->data.size())
+    throw std::invalid_argument("signal '" + v_->owner + "." + v_->name + "': " + std::to_string(labels.size()) +
+                                " labels for " + std::to_string(v_->data.size()) + " elements");
+  v_->labels = std::move(labels);
+}
+
+std::vector<std::string> elementNames(const NamedVector& signal) {
+  if (!signal.labels.empty()) return signal.labels;
+  std::vector<std::string> names;
+  for (Eigen::Index i = 0; i < signal.data.size(); ++i) names.push_back(std::to_string(i));
+  return names;
 }
 
 }  // namespace stride::core

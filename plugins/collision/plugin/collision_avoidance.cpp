@@ -1,11 +1,12 @@
 // Term `collision_avoidance`: one velocity-damper inequality per listed pair of shapes (robot–robot and
-// robot–obstacle), every cycle; see docs/collision.md.
+// robot–obstacle), every cycle; its signals give each pair's distance and closest points (docs/collision.md).
 #include "collision_model.hpp"
 
 #include <stride/collision/damper.hpp>
 #include <stride/geometry/distance.hpp>
 #include <stride/geometry/shape_text.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -95,8 +96,9 @@ class CollisionAvoidance final : public core::Term {
     const int nv = model_.robot().model().nv;
     row_.setZero(nv);
     floor_.assign(pairs_.size(), kNaN);
-    ctx.declareRows(static_cast<int>(pairs_.size()));
-    distance_ = ctx.declareSignal("distance", static_cast<int>(pairs_.size()), "m");
+    const int n = static_cast<int>(pairs_.size());
+    ctx.declareRows(n);
+    declareSignals(ctx, n);
   }
 
   void onParameterChanged(std::string_view) override { readSettings(); }
@@ -111,12 +113,17 @@ class CollisionAvoidance final : public core::Term {
     auto lb = rows.lb();
     auto ub = rows.ub();
     auto dist = distance_.value();
+    auto witness_a = witness_a_.value();
+    auto witness_b = witness_b_.value();
+    zone_.value() << settings_.margin, settings_.influence;
     for (std::size_t i = 0; i < pairs_.size(); ++i) {
       const Pair& p = pairs_[i];
       const auto r = static_cast<Eigen::Index>(i);
       ub[r] = kInf;
       lb[r] = -kInf;
       dist[r] = kInf;
+      witness_a.segment<3>(3 * r).setConstant(kNaN);
+      witness_b.segment<3>(3 * r).setConstant(kNaN);
       if (p.obstacle >= static_cast<int>(obstacles.size())) {  // empty obstacle slot
         floor_[i] = kNaN;
         continue;
@@ -126,6 +133,8 @@ class CollisionAvoidance final : public core::Term {
                                         : shapes[static_cast<std::size_t>(p.b)].world;
       const geometry::Distance d = geometry::distance(sa, sb);
       dist[r] = d.distance;
+      witness_a.segment<3>(3 * r) = d.point_a;
+      witness_b.segment<3>(3 * r) = d.point_b;
       floor_[i] = updateFloor(d.distance, floor_[i], settings_);
       if (d.distance >= settings_.influence) continue;  // no constraint: the row stays, with infinite bounds
       const PointAttachment at_a = model_.attachment(p.a);
@@ -139,6 +148,41 @@ class CollisionAvoidance final : public core::Term {
   }
 
  private:
+  // Per pair its distance and closest points, named after the pair (pairLabel); the term's margin and
+  // influence distance. Before the first cycle (and while the term is inactive, as of its last cycle):
+  // +∞ and NaN points.
+  void declareSignals(core::SetupContext& ctx, int n) {
+    distance_ = ctx.declareSignal("distance", n, "m");
+    witness_a_ = ctx.declareSignal("witness_a", 3 * n, "m");
+    witness_b_ = ctx.declareSignal("witness_b", 3 * n, "m");
+    zone_ = ctx.declareSignal("zone", 2, "m");
+    std::vector<std::string> labels, points;
+    for (const Pair& p : pairs_) {
+      labels.push_back(pairLabel(p));
+      for (const char* axis : {"_x", "_y", "_z"}) points.push_back(labels.back() + axis);
+    }
+    distance_.setLabels(labels);
+    witness_a_.setLabels(points);
+    witness_b_.setLabels(points);
+    zone_.setLabels({"margin", "influence"});
+    distance_.value().setConstant(kInf);
+    witness_a_.value().setConstant(kNaN);
+    witness_b_.value().setConstant(kNaN);
+  }
+
+  // `<link>` of a link's only shape, `<link>.<k>` of its k-th shape when it has several.
+  std::string shapeLabel(int i) const {
+    const std::string& link = model_.robotShapes()[static_cast<std::size_t>(i)].link;
+    const std::vector<int> same = model_.shapesOfLink(link);
+    if (same.size() == 1) return link;
+    return link + "." + std::to_string(std::find(same.begin(), same.end(), i) - same.begin());
+  }
+
+  // `A-B` for two robot shapes, `A-obstacle<k>` for obstacle slot k.
+  std::string pairLabel(const Pair& p) const {
+    return shapeLabel(p.a) + "-" + (p.obstacle >= 0 ? "obstacle" + std::to_string(p.obstacle) : shapeLabel(p.b));
+  }
+
   void readSettings() {
     DamperSettings s{*margin_, *influence_, *approach_speed_, *period_, *recovery_speed_, *recovery_acceleration_};
     validate(s);
@@ -154,7 +198,7 @@ class CollisionAvoidance final : public core::Term {
   std::vector<Pair> pairs_;
   Eigen::RowVectorXd row_;
   std::vector<double> floor_;  ///< per row, the distance it is held above (damper.hpp, updateFloor)
-  core::SignalHandle distance_;
+  core::SignalHandle distance_, witness_a_, witness_b_, zone_;
 };
 
 }  // namespace

@@ -123,6 +123,11 @@ void declareTimings(ColumnRegistry& log, const CycleValues& v, const core::Contr
           });
 }
 
+// `<object.name>_<element>`, one column per element the signal can hold (its labels, or 0 … n−1).
+std::vector<std::string> signalColumns(const std::string& name, const core::NamedVector& signal) {
+  return ColumnRegistry::suffixed(name, core::elementNames(signal));
+}
+
 void declareSignals(ColumnRegistry& log, const ColumnSources& s) {
   // The controller's missing-contact flags that exist (ContactMismatchTracker warns about the others),
   // unless <outputs signals> logs them: before those, which stay the last columns.
@@ -135,14 +140,14 @@ void declareSignals(ColumnRegistry& log, const ColumnSources& s) {
     } catch (const std::exception&) {
       continue;
     }
-    core::addSignal(log, *signal, ColumnRegistry::indexed(name, static_cast<int>(signal->data.size())));
+    core::addSignal(log, *signal, signalColumns(name, *signal));
   }
   for (const auto& name : s.sc.outputs.signals) {
     try {
       const core::NamedVector& signal = s.controller.namedVector(name);
-      // One column per element the signal can hold: a term's residual has no rows before the first cycle and
-      // as many as the term fills afterwards (the columns it does not fill this cycle read NaN).
-      core::addSignal(log, signal, ColumnRegistry::indexed(name, static_cast<int>(signal.data.size())));
+      // A term's residual has no rows before the first cycle and as many as the term fills afterwards (the
+      // columns it does not fill this cycle read NaN).
+      core::addSignal(log, signal, signalColumns(name, signal));
     } catch (const std::exception& e) {
       throw ScenarioError(s.sc.file + ": <outputs signals>: '" + name + "': " + e.what());
     }

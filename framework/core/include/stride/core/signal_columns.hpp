@@ -1,6 +1,7 @@
 /// \file
 /// SignalColumns: what a Logger writes, as the entries of a ColumnRegistry — `time`, then one quantity per
-/// declared signal (`<owner>.<name>`, header cells `<owner>.<name>[i]`, or `<owner>.<name>` for a size of 1)
+/// declared signal (`<owner>.<name>`, header cells `<owner>.<name>[i]` or `[<label>]` when the signal names its
+/// elements, `<owner>.<name>` for a size of 1)
 /// holding this cycle's recorded values, NaN where a signal was not recorded. core::CsvLogger writes them
 /// as CSV, log::SignalLogger (stride/log/signal_logger.hpp) as a Stride log.
 #pragma once

@@ -19,7 +19,12 @@ struct NamedVector {
   bool output = false;  ///< true: part of the command (Controller::output), false: a log signal
   Eigen::VectorXd data;
   int size = 0;
+  std::vector<std::string> labels;  ///< a name per element (SignalHandle::setLabels); empty: numbered 0 … n−1
 };
+
+/// The names of the signal's elements, as logs name its columns: its labels, else "0" … "n−1" (n: the
+/// declared size).
+std::vector<std::string> elementNames(const NamedVector& signal);
 
 /// Handle a plugin writes a signal or output through (no allocation).
 class SignalHandle {
@@ -30,6 +35,9 @@ class SignalHandle {
   Eigen::VectorBlock<Eigen::VectorXd> value() { return v_->data.head(v_->size); }
   /// Changes the size for this cycle (≤ the declared size, else std::out_of_range).
   void resize(int n);
+  /// Names the elements, one label per element of the declared size (else std::invalid_argument), for the
+  /// logs' column names (`<object>.<signal>_<label>`). At setup only: it allocates.
+  void setLabels(std::vector<std::string> labels);
   int size() const { return v_->size; }
   bool valid() const { return v_ != nullptr; }
 
