@@ -66,6 +66,24 @@ def make_handler(run_dir, bundle, urdf):
     return Handler
 
 
+def check_inputs(run_dir, bundle, urdf):
+    """Exits with a message naming the file that is missing and what it was expected to be."""
+    log = os.path.join(run_dir, "log.stlog")
+    if not os.path.isfile(log):
+        sys.exit(f"stride view: {log}: no such file (expected a stride-sim run folder: log.stlog, summary.json)")
+    page = os.path.join(bundle, "index.html")
+    if not os.path.isfile(page):
+        sys.exit(f"stride view: {page}: no such file (expected the viewer built by the stride_viewer target)")
+    if not os.path.isfile(urdf):
+        sys.exit(f"stride view: {urdf}: no such file (expected the robot's URDF)")
+
+
+def make_server(run_dir, bundle, urdf, host="127.0.0.1", port=0):
+    """The page's HTTP server for a checked run folder (port 0: a free one); serve_forever() serves it."""
+    check_inputs(run_dir, bundle, urdf)
+    return http.server.ThreadingHTTPServer((host, port), make_handler(os.path.abspath(run_dir), bundle, urdf))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run_dir")
@@ -74,16 +92,7 @@ def main():
     parser.add_argument("--port", type=int, default=0, help="default: a free port")
     parser.add_argument("--host", default="127.0.0.1", help="default: 127.0.0.1 (this machine only)")
     args = parser.parse_args()
-    log = os.path.join(args.run_dir, "log.stlog")
-    if not os.path.isfile(log):
-        sys.exit(f"stride view: {log}: no such file (expected a stride-sim run folder: log.stlog, summary.json)")
-    page = os.path.join(args.bundle, "index.html")
-    if not os.path.isfile(page):
-        sys.exit(f"stride view: {page}: no such file (expected the viewer built by the stride_viewer target)")
-    if not os.path.isfile(args.urdf):
-        sys.exit(f"stride view: {args.urdf}: no such file (expected the robot's URDF)")
-    server = http.server.ThreadingHTTPServer((args.host, args.port),
-                                             make_handler(os.path.abspath(args.run_dir), args.bundle, args.urdf))
+    server = make_server(args.run_dir, args.bundle, args.urdf, args.host, args.port)
     print(f"Stride viewer of {args.run_dir}: http://{args.host}:{server.server_port}/  (Ctrl-C stops)", flush=True)
     try:
         server.serve_forever()

@@ -1,6 +1,6 @@
 # The replay viewer in headless Chromium (label viewer; tests/viewer/test_replay.py): a short stride-sim run
-# served by sim/viewer/serve.py, the robot's pixels, the joint angles at a scrubbed time and the plots'
-# values against stride-log csv.
+# served by sim/viewer/serve.py, the robot's pixels, the joint angles at a scrubbed time, the plots' values
+# and the collision pairs in danger against stride-log csv.
 find_program(STRIDE_CHROMIUM chromium)
 stride_python_lacks(viewer_python_lacks /usr/bin/python3 websocket)
 if(NOT TARGET stride_viewer OR NOT TARGET stride-sim OR NOT STRIDE_CHROMIUM OR viewer_python_lacks)
@@ -13,5 +13,23 @@ add_test(NAME viewer_replay
     --sim $<TARGET_FILE:stride-sim> --log-tool $<TARGET_FILE:stride-log>
     --serve ${PROJECT_SOURCE_DIR}/sim/viewer/serve.py --bundle ${PROJECT_BINARY_DIR}/viewer
     --urdf ${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf
-    --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/walk_in_place.xml --chromium ${STRIDE_CHROMIUM})
+    --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/reach_around_obstacle.xml --chromium ${STRIDE_CHROMIUM})
 set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 120)
+
+# The recorder (sim/viewer/record.py; tests/viewer/test_record.py): 1 s of a short run to an MP4 video,
+# checked with ffprobe and ffmpeg; its refusals and a SIGTERM mid-recording.
+find_program(STRIDE_FFMPEG ffmpeg)
+find_program(STRIDE_FFPROBE ffprobe)
+stride_python_lacks(record_python_lacks /usr/bin/python3 tqdm)
+if(NOT STRIDE_FFMPEG OR NOT STRIDE_FFPROBE OR record_python_lacks)
+  message(STATUS "Stride viewer recording test: not registered (it needs ffmpeg and python3-tqdm; ./stride build "
+                 "installs them)")
+  return()
+endif()
+add_test(NAME viewer_record
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_record.py
+    --sim $<TARGET_FILE:stride-sim> --recorder ${PROJECT_SOURCE_DIR}/sim/viewer/record.py
+    --bundle ${PROJECT_BINARY_DIR}/viewer --urdf ${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf
+    --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/walk_in_place.xml --chromium ${STRIDE_CHROMIUM}
+    --ffmpeg ${STRIDE_FFMPEG} --ffprobe ${STRIDE_FFPROBE})
+set_tests_properties(viewer_record PROPERTIES LABELS viewer TIMEOUT 120)

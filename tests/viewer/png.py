@@ -1,4 +1,5 @@
-"""Decoding of the 8-bit RGB and RGBA, non-interlaced PNG files a browser's screenshot is (stdlib only)."""
+"""Decoding of the 8-bit RGB and RGBA, non-interlaced PNG files a browser's screenshot is (stdlib only), and
+the robot's blue in them."""
 
 import struct
 import zlib
@@ -32,6 +33,11 @@ def decode_png(data):
         pixels.append([tuple(line[x * channels:x * channels + 3]) for x in range(width)])
         previous = line
     return width, height, pixels
+
+
+def robot_blue(rgb):
+    """Whether a pixel is of the robot's blue (its links are drawn #4059a6, shaded): blue well above red."""
+    return rgb[2] > rgb[0] + 40
 
 
 def unfilter(kind, line, previous, bpp):

@@ -9,7 +9,10 @@ opened in headless Chromium.
     - scrubbing (the timeline's slider, and seek(t)) sets the joint angles and the base pose logged at t,
       read back from the page's robot model, against `stride-log csv` of the same run;
     - the plots hold the logged values at the cursor, and a click on a plot moves the replay to the time
-      under the pointer.
+      under the pointer;
+    - the log's collision pairs hold each pair's closest points at the pair's distance, and the page draws
+      exactly the pairs closer than their term's influence distance, each as a segment between the logged
+      closest points, and lists them.
 
 Usage: test_replay.py --sim stride-sim --log-tool stride-log --serve serve.py --bundle DIR --urdf FILE
                       --scenario FILE [--chromium chromium]
@@ -19,13 +22,16 @@ import argparse
 import csv
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path[:0] = [HERE, os.path.join(HERE, "..", "..", "sim", "viewer")]
 from chromium import Chromium  # noqa: E402
-from png import decode_png  # noqa: E402
+from png import decode_png, robot_blue  # noqa: E402
+from runs import simulate  # noqa: E402
 
 DURATION_S = "1.5"
 TOLERANCE = 1e-8  # the CSV keeps 9 significant digits
@@ -34,10 +40,7 @@ WIDTH, HEIGHT = 1100, 700
 
 
 def record_run(args, folder):
-    run = os.path.join(folder, "run")
-    sim = subprocess.run([args.sim, args.scenario, "--engine", "ideal", "--duration", DURATION_S, "--no-plots",
-                          "--out", run], capture_output=True, text=True)
-    check(sim.returncode == 0, f"stride-sim exited with {sim.returncode}:\n{sim.stderr[-2000:]}")
+    run = simulate(args.sim, args.scenario, folder, DURATION_S)
     table = os.path.join(folder, "log.csv")
     subprocess.run([args.log_tool, "csv", os.path.join(run, "log.stlog"), "-o", table], check=True)
     with open(table, newline="") as f:
@@ -92,8 +95,8 @@ def check_decoded_rows(browser, rows):
             logged = rows[r][column]
             if isinstance(logged, str):
                 check(value == logged, f"row {r}: {column} = {value!r} in the page, {logged!r} logged")
-            elif value is None:  # NaN, which JSON cannot carry
-                check(math.isnan(logged), f"row {r}: {column} is NaN in the page, {logged} logged")
+            elif value is None:  # NaN or ±∞, which JSON cannot carry
+                check(not math.isfinite(logged), f"row {r}: {column} is not finite in the page, {logged} logged")
             else:
                 check(close(value, logged, column), f"row {r}: {column} = {value} in the page, {logged} logged")
     print(f"log read by the page: {len(rows[0])} columns equal to stride-log csv on 5 rows")
@@ -112,7 +115,7 @@ def check_robot_drawn(browser):
     ys = [y for _, y in changed]
     check(max(ys) - min(ys) > 0.25 * height,
           f"the robot spans {max(ys) - min(ys)} of {height} pixel rows (expected more than a quarter)")
-    blue = sum(1 for x, y in changed if with_robot[y][x][2] > with_robot[y][x][0] + 40)
+    blue = sum(1 for x, y in changed if robot_blue(with_robot[y][x]))
     check(blue > 0.05 * len(changed), f"{blue} of the robot's {len(changed)} pixels are its blue (expected > 5 %)")
     print(f"robot drawn: {len(changed)} pixels changed of {width * height}, rows {min(ys)}..{max(ys)}, {blue} blue")
 
@@ -146,6 +149,45 @@ def check_plots(browser, expected):
                 check(logged is not None and close(value, logged, column), f"plot '{title}': {column} = {value}, logged {logged}")
             compared += 1
     print(f"plots: {compared} series values equal to the log at t = {expected['time']}")
+
+
+def logged_pairs(row):
+    """(term, pair) -> (distance, point a, point b, influence) of every pair a collision term logged in a row."""
+    pairs = {}
+    for column, d in row.items():
+        found = re.fullmatch(r"(.+)\.distance_(.+)", column)
+        if not found or f"{found.group(1)}.zone_influence" not in row:
+            continue
+        term, pair = found.groups()
+        point = [[row[f"{term}.witness_{side}_{pair}_{k}"] for k in "xyz"] for side in "ab"]
+        pairs[(term, pair)] = (d, *point, row[f"{term}.zone_influence"])
+    return pairs
+
+
+def check_pairs(browser, rows, t):
+    """At t: the pairs the page draws and lists are the logged pairs in danger, their segments the logged points."""
+    browser.evaluate(f"strideViewer.seek({t})")
+    browser.next_frames()
+    logged = logged_pairs(row_at(rows, t))
+    check(logged, "the log has no collision pair (expected the signals distance, witness_a, witness_b and zone of "
+          "the scenario's collision terms)")
+    for (term, pair), (d, a, b, _) in logged.items():
+        if math.isfinite(d):  # the closest points are the distance apart
+            check(abs(math.dist(a, b) - abs(d)) < 1e-7, f"{term} {pair}: points {a}, {b} are {math.dist(a, b)} apart, d = {d}")
+    expected = {key for key, (d, _, _, influence) in logged.items() if d < influence}
+    drawn = {(p["term"], p["pair"]): p for p in browser.evaluate("strideViewer.pairsInDanger()")}
+    check(expected, f"no pair in danger at t = {t} s (the test needs one)")
+    check(drawn.keys() == expected, f"t = {t} s: the page draws {sorted(drawn)}, the log has {sorted(expected)} in danger")
+    for key, shown in drawn.items():
+        d, a, b, _ = logged[key]
+        check(close(shown["distance"], d), f"{key}: distance {shown['distance']} in the page, {d} logged")
+        for drawn_end, logged_end in ((shown["a"], a), (shown["b"], b)):  # the segment is float32
+            check(math.dist(drawn_end, logged_end) < 1e-6, f"{key}: the segment ends at {drawn_end}, logged {logged_end}")
+    listed = browser.evaluate("document.getElementById('pairs').textContent")
+    closest = min(drawn.values(), key=lambda p: p["distance"])
+    check(closest["pair"] in listed and closest["label"], f"the closest pair {closest['pair']} is not named: {listed!r}")
+    print(f"pairs at t = {t} s: {len(drawn)} in danger, segments at the logged points, closest {closest['pair']} "
+          f"({closest['distance'] * 100:.1f} cm)")
 
 
 def check_plot_click(browser, rows):
@@ -193,6 +235,8 @@ def main():
                     check_plots(browser, expected)
                 print("scrubbing: joint angles and base pose equal to the log at 0.777, 0.3 and 1.2 s")
                 check_plot_click(browser, rows)
+                for t in (0.5, 1.4):
+                    check_pairs(browser, rows, t)
                 check(not browser.exceptions, f"the page threw: {browser.exceptions}")
         finally:
             server.stop()

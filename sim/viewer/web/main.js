@@ -1,12 +1,14 @@
 // The replay page: loads the run folder's files and the robot, then draws the run at the timeline's row.
-// window.strideViewer is its read-only face for scripts and tests: ready, loadMs, state(), seek(t), plotValues(),
-// logRow(r).
+// window.strideViewer is its read-only face for scripts and tests: ready, loadMs, span, state(), seek(t),
+// frame(t), plotValues(), pairsInDanger(), logRow(r). `?record` is the recorder's page (record.py): no plots,
+// no timeline, and a frame drawn only when frame(t) asks for it.
 import 'uplot/dist/uPlot.min.css';
 import './viewer.css';
 import { readStlog } from './stlog.js';
 import { createScene } from './scene.js';
 import { loadRobot, robotPoser } from './robot.js';
 import { Overlays, LEGEND, parsePlan } from './overlays.js';
+import { PairLines } from './pairs.js';
 import { Plots } from './plots.js';
 import { Timeline } from './timeline.js';
 
@@ -34,15 +36,19 @@ function legend(root, overlays, robot) {
   return () => root.querySelector('[data-key=follow]').checked;
 }
 
-function describe(log, summary, row) {
+// The text over the 3D view; `compact` (a video): the run and the time only, not to hide the robot.
+function describe(log, summary, row, compact) {
+  const time = `t = ${log.column('time')[row].toFixed(3)} s`;
   const text = (name) => (log.has(name) ? log.text(name, row) : '');
   const number = (name, digits, unit) => {
     const x = log.has(name) ? log.column(name)[row] : NaN;
     return Number.isFinite(x) ? `${x.toFixed(digits)} ${unit}` : '—';
   };
+  const fell = summary?.fell ? ` · <span class="bad">fell at ${summary.fall_time_s} s</span>` : '';
+  if (compact) return `<b>${log.meta.scenario ?? 'run'}</b> · ${log.meta.engine ?? ''} · ${time}${fell}`;
   const lines = [
-    `<b>${log.meta.scenario ?? 'run'}</b> · ${log.meta.engine ?? ''} · T = ${(Number(log.meta.control_period_s) * 1000).toFixed(0)} ms${summary?.fell ? ` · <span class="bad">fell at ${summary.fall_time_s} s</span>` : ''}`,
-    `status ${text('status')} · solver ${text('solver_status')} · ${number('iterations', 0, 'iterations')}`,
+    `<b>${log.meta.scenario ?? 'run'}</b> · ${log.meta.engine ?? ''} · T = ${(Number(log.meta.control_period_s) * 1000).toFixed(0)} ms${fell}`,
+    `${time} · status ${text('status')} · solver ${text('solver_status')} · ${number('iterations', 0, 'iterations')}`,
     `hand error ${number('hand_error', 3, 'm')} · solve ${number('ms_solve', 3, 'ms')}`,
   ];
   if (log.has('obstacle_distance')) lines.push(`obstacle distance ${number('obstacle_distance', 3, 'm')}`);
@@ -51,6 +57,9 @@ function describe(log, summary, row) {
 
 async function main() {
   const started = performance.now();
+  const params = new URLSearchParams(window.location.search);
+  const recording = params.has('record');
+  document.body.classList.toggle('recording', recording);
   const config = await (await fetchOk('config.json', 'the viewer configuration')).json();
   // The log is read as soon as it has arrived, while the other files are still on their way.
   const [log, summary, planText, robot] = await Promise.all([
@@ -65,6 +74,7 @@ async function main() {
   view.scene.add(robot);
   const poser = robotPoser(robot, log);
   const overlays = new Overlays(view.scene, robot, log, summary, planText ? parsePlan(planText) : null);
+  const pairs = new PairLines(overlays.groups.pairs, log, document.getElementById('pairs'), recording ? 4 : 8);
   const following = legend(document.getElementById('legend'), overlays, robot);
   const hud = document.getElementById('hud');
   const baseX = log.column('q_base_x');
@@ -73,36 +83,45 @@ async function main() {
   const show = (row) => {
     poser.pose(row);
     overlays.update(row);
-    hud.innerHTML = describe(log, summary, row);
+    pairs.update(row);
+    hud.innerHTML = describe(log, summary, row, recording);
     if (following()) view.follow(baseX[row], baseY[row]);
     plots?.setTime(log.column('time')[row], row);
   };
   const timeline = new Timeline(document.getElementById('timeline'), log.column('time'), show);
-  plots = new Plots(document.getElementById('plots'), log, (t) => timeline.seek(t));
+  if (!recording) plots = new Plots(document.getElementById('plots'), log, (t) => timeline.seek(t));
   // ?t=SECONDS opens the run at that instant (a link to a moment of a run).
-  timeline.seek(Number(new URLSearchParams(window.location.search).get('t') ?? 0));
+  timeline.seek(Number(params.get('t') ?? 0));
 
+  const draw = () => {
+    view.render();
+    pairs.declutter();
+  };
   const frames = [];
   const animate = (now) => {
     frames.push(now);
     if (frames.length > 120) frames.shift();
     timeline.tick(now);
-    view.render();
+    draw();
     requestAnimationFrame(animate);
   };
-  requestAnimationFrame(animate);
+  // The recorder draws each frame itself (frame(t)): no render of its own in between to wait for.
+  if (!recording) requestAnimationFrame(animate);
 
   window.strideViewer = {
     ready: true,
     loadMs: performance.now() - started,
     rows: log.rows,
+    span: [log.column('time')[0], log.column('time')[log.rows - 1]],
     // Frames per second over the last 120 animation frames.
     fps: () => (frames.length < 2 ? 0 : (1000 * (frames.length - 1)) / (frames[frames.length - 1] - frames[0])),
     seek: (t) => timeline.seek(t),
+    frame: (t) => { timeline.seek(t); draw(); },
     play: (speed = 1) => { timeline.speed = speed; timeline.setPlaying(true); },
     setVisible: (key, visible) => (key === 'robot' ? (robot.visible = visible) : overlays.setVisible(key, visible)),
     state: () => ({ row: timeline.row, time: log.column('time')[timeline.row], ...poser.state() }),
     plotValues: () => plots.valuesAt(timeline.row),
+    pairsInDanger: () => pairs.drawn(),
     // Every column of row r as the page decoded it (text columns as their text).
     logRow: (r) => Object.fromEntries(log.columns.map((c) => [c.name, c.format === 'text' ? log.text(c.name, r) : log.column(c.name)[r]])),
   };

@@ -1,7 +1,8 @@
 // What the controller and the host logged, drawn around the robot: soles and planned footsteps, CoM and its
 // ground projection, measured and planned CoP, capture point, contact forces, hand and target, obstacles,
-// pushes and the gaze ray. Each group can be hidden from the legend.
+// pushes and the gaze ray (the collision pairs in danger: pairs.js). Each group can be hidden from the legend.
 import * as THREE from 'three';
+import { NEAR } from './pairs.js';
 
 const GRAVITY = 9.81;
 const GROUND = 0.002;  // markers on the ground sit just above the grid
@@ -26,8 +27,8 @@ export const LEGEND = [
   ['com', 'CoM and ground projection', COLOURS.com], ['cop', 'CoP measured', COLOURS.cop],
   ['planCop', 'CoP planned', COLOURS.planCop], ['capture', 'capture point', COLOURS.capture],
   ['forces', 'contact forces', COLOURS.force], ['hand', 'hand → target', COLOURS.target],
-  ['obstacles', 'obstacles (red: < 5 cm)', COLOURS.obstacle], ['pushes', 'pushes', COLOURS.push],
-  ['gaze', 'gaze ray', COLOURS.gaze],
+  ['obstacles', 'obstacles (red: < 5 cm)', COLOURS.obstacle], ['pairs', 'collision pairs in danger', NEAR],
+  ['pushes', 'pushes', COLOURS.push], ['gaze', 'gaze ray', COLOURS.gaze],
 ].map(([key, label, colour]) => ({ key, label, colour: css(colour) }));
 
 const basic = (colour, extra = {}) => new THREE.MeshBasicMaterial({ color: colour, ...extra });

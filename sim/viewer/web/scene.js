@@ -1,11 +1,16 @@
-// The 3D view: renderer, a z-up camera orbiting a target, lights and the ground grid.
+// The 3D view: renderer, a z-up camera orbiting a target, lights and the ground grid; text labels placed
+// in the scene (CSS2DObject) are drawn over it.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 
 export function createScene(container) {
   const renderer = new THREE.WebGLRenderer({ antialias: true });
   renderer.setPixelRatio(window.devicePixelRatio);
   container.appendChild(renderer.domElement);
+  const labels = new CSS2DRenderer();
+  labels.domElement.className = 'labels';
+  container.appendChild(labels.domElement);
 
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0xf3f5f8);
@@ -30,6 +35,7 @@ export function createScene(container) {
   const resize = () => {
     const { clientWidth: w, clientHeight: h } = container;
     renderer.setSize(w, h, false);
+    labels.setSize(w, h);
     camera.aspect = w / Math.max(h, 1);
     camera.updateProjectionMatrix();
   };
@@ -49,6 +55,7 @@ export function createScene(container) {
     render() {
       controls.update();
       renderer.render(scene, camera);
+      labels.render(scene, camera);
     },
   };
 }

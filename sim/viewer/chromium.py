@@ -1,4 +1,5 @@
 """Headless Chromium driven over the DevTools protocol: open a page, evaluate JavaScript, take screenshots.
+The viewer's recorder (record.py) and its browser tests (tests/viewer) drive the page through it.
 
     with Chromium(width=1200, height=760) as browser:
         browser.open("http://127.0.0.1:8000/")
@@ -44,10 +45,14 @@ class Chromium:
                 [self.executable, *FLAGS, f"--user-data-dir={self.folder.name}/profile",
                  f"--window-size={self.size[0]},{self.size[1]}", "about:blank"],
                 stdout=subprocess.DEVNULL, stderr=stderr, start_new_session=True)
-        port = self._devtools_port(stderr_path)
-        pages = json.load(urllib.request.urlopen(f"http://127.0.0.1:{port}/json/list", timeout=10))
-        page = next(p for p in pages if p["type"] == "page")
-        self.socket = websocket.create_connection(page["webSocketDebuggerUrl"], timeout=60, suppress_origin=True)
+        try:
+            port = self._devtools_port(stderr_path)
+            pages = json.load(urllib.request.urlopen(f"http://127.0.0.1:{port}/json/list", timeout=10))
+            page = next(p for p in pages if p["type"] == "page")
+            self.socket = websocket.create_connection(page["webSocketDebuggerUrl"], timeout=60, suppress_origin=True)
+        except BaseException:
+            self.__exit__()  # a browser that never answered is stopped all the same
+            raise
         return self
 
     def __exit__(self, *exc):
@@ -112,10 +117,15 @@ class Chromium:
         self.evaluate("new Promise((done) => { let n = %d; const f = () => (--n ? requestAnimationFrame(f) : done(true));"
                       " requestAnimationFrame(f); })" % count)
 
-    def screenshot(self, clip):
-        """PNG bytes of the page's rectangle clip = {x, y, width, height} (CSS pixels)."""
-        clip = {**clip, "scale": 1}
-        return base64.b64decode(self.call("Page.captureScreenshot", format="png", clip=clip)["data"])
+    def set_viewport(self, width, height):
+        """The page's viewport in CSS pixels, one device pixel each (a screenshot is then width × height)."""
+        self.call("Emulation.setDeviceMetricsOverride", width=width, height=height, deviceScaleFactor=1, mobile=False)
+
+    def screenshot(self, clip=None):
+        """PNG bytes of the page's rectangle clip = {x, y, width, height} (CSS pixels), or of the viewport."""
+        params = {"clip": {**clip, "scale": 1}} if clip else {}
+        # optimizeForSpeed: a larger PNG, encoded in about half the time (a recording's frames are many).
+        return base64.b64decode(self.call("Page.captureScreenshot", format="png", optimizeForSpeed=True, **params)["data"])
 
     def click(self, x, y):
         for kind in ("mousePressed", "mouseReleased"):
