@@ -52,7 +52,7 @@ def positive(text):
 
 
 def parse_args():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="stride view --record", description=__doc__.splitlines()[0])
     parser.add_argument("run_dir")
     parser.add_argument("--record", required=True, metavar="OUT.mp4", help="the video to write")
     parser.add_argument("--bundle", required=True, help="the built page (build/viewer)")
@@ -96,6 +96,17 @@ def frame_times(span, args):
     if count < 1:
         fail(f"--from {start:g} --to {stop:g} at --fps {args.fps:g} --speed {args.speed:g}: not one frame")
     return [start + k * args.speed / args.fps for k in range(count)]
+
+
+def temporary_beside(out):
+    """A new hidden file in OUT's folder (the rename to OUT stays on one file system), permissions as usual."""
+    handle, path = tempfile.mkstemp(prefix=f".{os.path.basename(out)}.", suffix=".part",
+                                    dir=os.path.dirname(os.path.abspath(out)))
+    os.close(handle)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(path, 0o666 & ~umask)  # not mkstemp's 0600
+    return path
 
 
 def encoder(ffmpeg, fps, path, log):
@@ -143,14 +154,10 @@ def main():
     # SIGTERM and SIGHUP end the program as Ctrl-C does: through the clean-up below.
     for number in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(number, lambda received, _: sys.exit(128 + received))
-    folder = os.path.dirname(os.path.abspath(args.record))
-    handle, partial = tempfile.mkstemp(prefix=f".{os.path.basename(args.record)}.", suffix=".part", dir=folder)
-    os.close(handle)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(partial, 0o666 & ~umask)  # the permissions of a file written as usual, not mkstemp's 0600
     started = time.monotonic()
+    partial = None
     try:
+        partial = temporary_beside(args.record)
         with Chromium(chromium, *args.size) as browser:
             times = frame_times(open_page(browser, f"http://127.0.0.1:{server.server_port}/", args.size), args)
             with tempfile.TemporaryFile() as log:
@@ -168,7 +175,7 @@ def main():
                     fail(f"ffmpeg exited with {process.returncode}: {log.read().decode(errors='replace')[-2000:]}")
         os.replace(partial, args.record)
     finally:
-        if os.path.exists(partial):
+        if partial and os.path.exists(partial):
             os.remove(partial)
         server.shutdown()
     elapsed = time.monotonic() - started
@@ -180,4 +187,5 @@ if __name__ == "__main__":
     try:
         main()
     except KeyboardInterrupt:
-        sys.exit("stride view --record: interrupted; no video written")
+        print("stride view --record: interrupted; no video written", file=sys.stderr)
+        sys.exit(130)  # 128 + SIGINT, as a shell reports Ctrl-C

@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -31,6 +33,12 @@ struct Capture {
     return s;
   }
 };
+
+/// The text of a file (empty when it cannot be read).
+std::string fileText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
 
 }  // namespace
 
@@ -132,15 +140,10 @@ TEST(ColumnRegistry, ASignalThatNamesItsElementsNamesItsColumnsAfterThem) {
     CsvLogger log(path);
     log.declare(0, s);
     log.beginCycle(0.0);
-    log.record(0, Eigen::Vector2d(0.01, 0.05));
+    log.record(0, Eigen::Vector2d(0.25, 0.5));
     log.endCycle();
   }
-  std::FILE* f = std::fopen(path.c_str(), "r");
-  ASSERT_NE(f, nullptr);
-  char line[256];
-  ASSERT_NE(std::fgets(line, sizeof line, f), nullptr);
-  EXPECT_STREQ(line, "time,avoid.zone[margin],avoid.zone[influence]\n");
-  std::fclose(f);
+  EXPECT_EQ(fileText(path), "time,avoid.zone[margin],avoid.zone[influence]\n0,0.25,0.5\n");
 }
 
 TEST(ColumnRegistry, WritingARowDoesNotAllocate) {
@@ -185,12 +188,5 @@ TEST(CsvLogger, WritesSignalsThroughTheRegistry) {
     log.record(1, Eigen::VectorXd::Constant(1, 2.0));
     log.endCycle();
   }
-  std::FILE* f = std::fopen(path.c_str(), "r");
-  ASSERT_NE(f, nullptr);
-  char line[256];
-  ASSERT_NE(std::fgets(line, sizeof line, f), nullptr);
-  EXPECT_STREQ(line, "time,t.residual[0],t.residual[1],t.scalar\n");
-  ASSERT_NE(std::fgets(line, sizeof line, f), nullptr);
-  EXPECT_STREQ(line, "0.125,0.5,,2\n");
-  std::fclose(f);
+  EXPECT_EQ(fileText(path), "time,t.residual[0],t.residual[1],t.scalar\n0.125,0.5,,2\n");
 }

@@ -21,15 +21,15 @@ set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 120)
 find_program(STRIDE_FFMPEG ffmpeg)
 find_program(STRIDE_FFPROBE ffprobe)
 stride_python_lacks(record_python_lacks /usr/bin/python3 tqdm)
-if(NOT STRIDE_FFMPEG OR NOT STRIDE_FFPROBE OR record_python_lacks)
+if(STRIDE_FFMPEG AND STRIDE_FFPROBE AND NOT record_python_lacks)
+  add_test(NAME viewer_record
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_record.py
+      --sim $<TARGET_FILE:stride-sim> --recorder ${PROJECT_SOURCE_DIR}/sim/viewer/record.py
+      --bundle ${PROJECT_BINARY_DIR}/viewer --urdf ${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf
+      --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/walk_in_place.xml --chromium ${STRIDE_CHROMIUM}
+      --ffmpeg ${STRIDE_FFMPEG} --ffprobe ${STRIDE_FFPROBE})
+  set_tests_properties(viewer_record PROPERTIES LABELS viewer TIMEOUT 120)
+else()
   message(STATUS "Stride viewer recording test: not registered (it needs ffmpeg and python3-tqdm; ./stride build "
                  "installs them)")
-  return()
 endif()
-add_test(NAME viewer_record
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_record.py
-    --sim $<TARGET_FILE:stride-sim> --recorder ${PROJECT_SOURCE_DIR}/sim/viewer/record.py
-    --bundle ${PROJECT_BINARY_DIR}/viewer --urdf ${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf
-    --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/walk_in_place.xml --chromium ${STRIDE_CHROMIUM}
-    --ffmpeg ${STRIDE_FFMPEG} --ffprobe ${STRIDE_FFPROBE})
-set_tests_properties(viewer_record PROPERTIES LABELS viewer TIMEOUT 120)
