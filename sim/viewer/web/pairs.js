@@ -3,7 +3,7 @@
 // `<term>.witness_b_<pair>_x/y/z`, and `<term>.zone_margin`, `<term>.zone_influence`. A pair closer than its
 // term's influence distance (where the term's damper brakes it) is drawn as the segment between its closest
 // points, red at the margin and inside it, amber at the influence distance, with a label naming it; a list
-// names them all, closest first.
+// names the closest ones, closest first.
 import * as THREE from 'three';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
