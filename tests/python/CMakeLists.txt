@@ -29,6 +29,7 @@ if(TARGET stride_python_sim)
   stride_python_test(log test_log.py)
   set_property(TEST python_log APPEND PROPERTY ENVIRONMENT "STRIDE_SIM=$<TARGET_FILE:stride-sim>")
   stride_python_test(guide test_guide.py)
+  stride_python_test(hand_accuracy test_hand_accuracy.py)
 endif()
 # The guide's example blocks are those files, verbatim (the same check as docs/authoring-plugins.md's).
 add_test(NAME python_guide_code_is_the_examples
