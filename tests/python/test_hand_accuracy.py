@@ -3,23 +3,19 @@ tool's numbers are those of the runs' own logs, and the cause found for the ship
 with the posture regularisation at weight 0.01 instead of 0.1, two targets the shipped hierarchy holds 4.5 cm
 off while stepping in place end within 1 cm on both engines."""
 import csv
-import importlib.util
 
 import numpy as np
 import pytest
 
 import stride.log
-from conftest import ROOT
+from conftest import load_tool
 
 TARGETS = [(0.9, -0.8, 0.9), (0.3, -0.8, 1.1)]
 
 
 @pytest.fixture(scope="module")
 def tool():
-    spec = importlib.util.spec_from_file_location("hand_accuracy", ROOT / "plugins/walking/tools/hand_accuracy.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_tool("plugins/walking/tools/hand_accuracy.py")
 
 
 @pytest.fixture(scope="module")

@@ -1,13 +1,12 @@
 """stride.kinematics against configurations whose placements are known (the model's own forward
 kinematics), a closed-form reach limit, and the landing box of the wide-steps hierarchy against the legs
 (plugins/walking/tools/landing_reach.py)."""
-import importlib.util
 
 import numpy as np
 import pytest
 
 import stride
-from conftest import CONFIGS, ROBOT, ROOT
+from conftest import CONFIGS, ROBOT, ROOT, load_tool
 from stride.kinematics import Placement, rotation_error, solve
 
 FLAT = np.eye(3)
@@ -20,10 +19,7 @@ def model():
 
 @pytest.fixture(scope="module")
 def reach():
-    spec = importlib.util.spec_from_file_location("landing_reach", ROOT / "plugins/walking/tools/landing_reach.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_tool("plugins/walking/tools/landing_reach.py")
 
 
 def targets_of(model, q):
