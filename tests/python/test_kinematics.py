@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import stride
-from conftest import CONFIGS, ROBOT, ROOT, load_tool
+from conftest import CONFIGS, ROBOT, load_tool
 from stride.kinematics import Placement, rotation_error, solve
 
 FLAT = np.eye(3)
