@@ -121,10 +121,10 @@ class CollisionAvoidance final : public core::Term {
       const auto r = static_cast<Eigen::Index>(i);
       ub[r] = kInf;
       lb[r] = -kInf;
-      dist[r] = kInf;
-      witness_a.segment<3>(3 * r).setConstant(kNaN);
-      witness_b.segment<3>(3 * r).setConstant(kNaN);
       if (p.obstacle >= static_cast<int>(obstacles.size())) {  // empty obstacle slot
+        dist[r] = kInf;
+        witness_a.segment<3>(3 * r).setConstant(kNaN);
+        witness_b.segment<3>(3 * r).setConstant(kNaN);
         floor_[i] = kNaN;
         continue;
       }
