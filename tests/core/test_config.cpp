@@ -68,6 +68,12 @@ TEST(ConfigErrors, BudgetClockIsWallOrThread) {
   EXPECT_TRUE(contains(e.what(), "budget_clock must be \"wall\" or \"thread\", got \"cpu\"")) << e.what();
 }
 
+TEST(ConfigErrors, WarmStartIsPathOrPlain) {
+  const auto e = configError("warm_start.xml", toyHeader() + "  <solver warm_start=\"hot\"/>\n</stride>\n",
+                             ConfigErrorKind::InvalidValue, 9);
+  EXPECT_TRUE(contains(e.what(), "warm_start must be \"path\" or \"plain\", got \"hot\"")) << e.what();
+}
+
 TEST(ConfigErrors, UnknownParameterListsTheDeclaredOnes) {
   const auto e = configError("unknown_param.xml",
                              oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\" tagret=\"1\"/>\n"),

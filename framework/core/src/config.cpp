@@ -220,7 +220,7 @@ class Parser {
       } else if (name == "hierarchy") {
         readHierarchy(f, e, path);
       } else if (name == "solver") {
-        checkAttributes(f, e, path, {"max_iterations", "time_budget", "budget_clock", "regularization"});
+        checkAttributes(f, e, path, {"max_iterations", "time_budget", "budget_clock", "warm_start", "regularization"});
         doc.solver.where = at(f, e, path);
         doc.solver.max_iterations = intAttr(f, e, path, "max_iterations", doc.solver.max_iterations);
         if (doc.solver.max_iterations < 1)
@@ -232,6 +232,12 @@ class Parser {
           if (doc.solver.budget_clock != "wall" && doc.solver.budget_clock != "thread")
             fail(ConfigErrorKind::InvalidValue, f, e, path,
                  "budget_clock must be \"wall\" or \"thread\", got \"" + doc.solver.budget_clock + "\"");
+        }
+        if (const char* c = e->Attribute("warm_start")) {
+          doc.solver.warm_start = c;
+          if (doc.solver.warm_start != "path" && doc.solver.warm_start != "plain")
+            fail(ConfigErrorKind::InvalidValue, f, e, path,
+                 "warm_start must be \"path\" or \"plain\", got \"" + doc.solver.warm_start + "\"");
         }
         if (const char* r = e->Attribute("regularization")) {
           doc.solver.regularization.clear();

@@ -524,6 +524,7 @@ void Controller::Impl::build() {
   settings.time_budget_s = doc.solver.time_budget;
   settings.budget_clock = doc.solver.budget_clock == "thread" ? hqp::SolverSettings::BudgetClock::ThreadCpu
                                                               : hqp::SolverSettings::BudgetClock::Wall;
+  settings.parametric_start = doc.solver.warm_start == "path";
   if (static_cast<int>(doc.solver.regularization.size()) > general)
     throw ConfigError(ConfigErrorKind::InvalidValue, doc.solver.where,
                       "regularization has " + std::to_string(doc.solver.regularization.size()) +

@@ -210,6 +210,9 @@ std::string fixedElements() {
   s += complexType("Solver", attribute("max_iterations", "xs:positiveInteger") + attribute("time_budget", "real") +
                                  "    <xs:attribute name=\"budget_clock\"><xs:simpleType>" +
                                  restriction("xs:token", "<xs:enumeration value=\"wall\"/><xs:enumeration value=\"thread\"/>") +
+                                 "</xs:simpleType></xs:attribute>\n" +
+                                 "    <xs:attribute name=\"warm_start\"><xs:simpleType>" +
+                                 restriction("xs:token", "<xs:enumeration value=\"path\"/><xs:enumeration value=\"plain\"/>") +
                                  "</xs:simpleType></xs:attribute>\n" + attribute("regularization", "real_list"));
   s += complexType("Failure", "    <xs:attribute name=\"policy\"><xs:simpleType>" +
                                   restriction("xs:token", "<xs:enumeration value=\"last\"/><xs:enumeration value=\"safe\"/>") +

@@ -156,6 +156,7 @@ void Solver::reserve(const Hierarchy& shape) {
   w.cur_eps.setZero(std::max(L, 1));
   w.level_satisfied.assign(std::max(L, 1), 0);
   w.mu_all.setZero(std::max(w.rows_cap, 1), std::max(L, 1));
+  detail::reservePath(w, shape);
   DescentWorkspace& c = w.descent;
   const int generators = 2 * (w.rows_cap + w.bounds_cap) + 1;
   detail::reserveNonNegativeLeastSquares(c, nv, generators);
@@ -234,6 +235,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   detail::clearCyclingMarks(w);
   w.have_best = false;
   for (auto& c : w.drops) std::fill(c.begin(), c.end(), 0);
+  if (!(warm && st.parametric_start && detail::startPath(w, h))) w.path.on = false;
 
   const int max_iter = st.max_iterations;
   // Adding every row that ties at the smallest step length (frequent at α = 0) was measured to cost more
@@ -283,7 +285,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       const GeneralLevel& lev = h.levels[k];
       const int m = lev.rows;
       if (m == 0) continue;
-      detail::rowProducts(w, h, k, w.dx, w.ds[k], true);  // active rows: ds unused, s refreshed below
+      detail::rowProducts(w, h, k, w.dx, w.ds[k], detail::Rows::Inactive);  // active rows: ds unused, s refreshed below
       for (int i = 0; i < m; ++i) {
         w.step[k][i] = kNone;
         if (isActive(lev.status[i])) continue;
@@ -301,13 +303,44 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       }
     }
 
+    if (w.path.on) {
+      // On the path from the previous solve's data: a row of the guess whose multiplier turns wrong before
+      // the step is blocked (or ends) leaves there.
+      const detail::Crossing cross = detail::findCrossing(w, h, st);
+      if (cross.level != -2 && cross.t < (blocked ? alpha : 1.0)) {
+        w.x.head(n) += cross.t * w.dx.head(n);
+        for (int k = 0; k < L; ++k) {
+          detail::rowProducts(w, h, k, w.x, w.s[k], detail::Rows::All);
+          w.vh[k].head(h.levels[k].rows) *= (1.0 - cross.t);
+        }
+        detail::advancePath(w, h, cross.t);
+        w.path.lam[cross.level].row(cross.row).setZero();
+        w.path.from_guess[cross.level][cross.row] = 0;
+        w.path.signs_ready = false;
+        detail::dropRow(w, h, cross.level - hb, cross.row);
+        s_current = false;
+        if (++info.iterations >= max_iter) {
+          info.status = SolveStatus::IterationLimit;
+          detail::describeCap(w, h, "iteration cap");
+          break;
+        }
+        continue;
+      }
+      if (blocked) {
+        detail::advancePath(w, h, alpha);
+        w.path.signs_ready = false;
+      } else {
+        w.path.on = false;  // the full step ends the path; its sign test is the one just made
+      }
+    }
+
     if (blocked) {
       // Blocked: move to the blocking point and add the first blocking row (up to max_batch tied rows).
       w.x.head(n) += alpha * w.dx.head(n);
       s_current = false;
       for (int k = 0; k < L; ++k) {
         const int m = h.levels[k].rows;
-        detail::rowProducts(w, h, k, w.x, w.s[k], true);  // the ratio test reads the inactive rows only
+        detail::rowProducts(w, h, k, w.x, w.s[k], detail::Rows::Inactive);  // the ratio test reads the inactive rows only
         w.vh[k].head(m) *= (1.0 - alpha);
       }
       const double tie = alpha + kTieTolerance;
@@ -345,15 +378,16 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     } else {
       // Full step: x = x*, every inactive row feasible; test the lexicographic multipliers.
       w.x.head(n) = w.xs.head(n);
+      const bool at_xs = w.path.signs_ready;  // the path's sign test left A xs and the level objectives
       for (int k = 0; k < L; ++k) {
         const int m = h.levels[k].rows;
-        detail::rowProducts(w, h, k, w.x, w.s[k], false);
+        if (!at_xs) detail::rowProducts(w, h, k, w.x, w.s[k], detail::Rows::All);
         w.vh[k].head(m).setZero();
       }
       s_current = true;
       // Anti-cycling (docs/hqp-solver.md): the drops since the best working-set optimum so far paid only
       // if this one is lexicographically better; otherwise the dropped rows that came back are held.
-      const detail::Progress progress = detail::compareWithBest(w, h);
+      const detail::Progress progress = detail::compareWithBest(w, h, /*objectives_ready=*/at_xs);
       const bool futile_descent = descended && progress != detail::Progress::Better;
       descended = false;
       if (futile_descent) {
@@ -366,7 +400,13 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
         if (progress == detail::Progress::Better) detail::clearCyclingMarks(w);
         else detail::holdReturnedRows(w, h);
         int drop_level = -2, drop_row = -1;
-        detail::findWrongSign(w, h, st, drop_level, drop_row);
+        if (w.path.signs_ready) {
+          drop_level = w.path.drop_level;
+          drop_row = w.path.drop_row;
+          w.path.signs_ready = false;
+        } else {
+          detail::findWrongSign(w, h, st, drop_level, drop_row);
+        }
         if (drop_level == -2) {
           // Rows held on a wrong sign: the sign test cannot tell this optimum from where the hold stopped
           // the descent. Each problem's first-order test on the cone of the levels above decides, and
@@ -398,12 +438,13 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
     }
   }
 
+  detail::rememberPathEnd(w, h, info.status == SolveStatus::Solved);
   x_io = w.x.head(n);
   info.held_wrong_sign = info.status == SolveStatus::Solved ? w.held_wrong_sign : 0;
   info.updates = w.updates;
   info.block_solves = w.block_solves;
   if (!s_current)
-    for (int k = 0; k < L; ++k) detail::rowProducts(w, h, k, w.x, w.s[k], false);
+    for (int k = 0; k < L; ++k) detail::rowProducts(w, h, k, w.x, w.s[k], detail::Rows::All);
   detail::computeOutputs(w, h);
   info.time_s = nowSeconds() - t0;
   return info;

@@ -54,7 +54,7 @@ void holdReturnedRows(SolverWorkspace& w, const Hierarchy& h) {
     for (int i = 0; i < h.levels[k].rows; ++i) hold(k + hb, i, h.levels[k].status[i]);
 }
 
-Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h) {
+void levelObjectives(SolverWorkspace& w, const Hierarchy& h) {
   const int L = static_cast<int>(h.levels.size());
   for (int k = 0; k < L; ++k) {
     const GeneralLevel& lev = h.levels[k];
@@ -79,6 +79,11 @@ Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h) {
     w.cur_eps[k] = std::max(e + kObjectiveRoundoff * f, zero);
     w.level_satisfied[k] = f <= zero ? 1 : 0;
   }
+}
+
+Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h, bool objectives_ready) {
+  const int L = static_cast<int>(h.levels.size());
+  if (!objectives_ready) levelObjectives(w, h);
   bool better = !w.have_best;
   for (int k = 0; k < L && !better; ++k) {
     const double tol = w.cur_eps[k] + kObjectiveRoundoff * w.best_f[k];

@@ -381,7 +381,7 @@ void workingSetAtPoint(SolverWorkspace& w, Hierarchy& h) {
   }
   for (int k = 0; k < static_cast<int>(h.levels.size()); ++k) {
     GeneralLevel& lev = h.levels[k];
-    rowProducts(w, h, k, w.x, w.s[k], false);
+    rowProducts(w, h, k, w.x, w.s[k], Rows::All);
     for (int i = 0; i < lev.rows; ++i) {
       const double s = w.s[k][i];
       lev.status[i] = sideOf(s, lev.lb[i], lev.ub[i], kAtBound * rowTerms(w, k, i, std::clamp(s, lev.lb[i], lev.ub[i])));

@@ -497,12 +497,12 @@ void factorLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
 }  // namespace
 
 void rowProducts(const SolverWorkspace& w, const Hierarchy& h, int k, const Eigen::VectorXd& y,
-                 Eigen::VectorXd& out, bool inactive_only) {
+                 Eigen::VectorXd& out, Rows which) {
   const GeneralLevel& lev = h.levels[k];
   const int base = w.row_base[k];
   const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
   for (int i = 0; i < lev.rows; ++i) {
-    if (inactive_only && isActive(lev.status[i])) continue;
+    if (which != Rows::All && isActive(lev.status[i]) == (which == Rows::Inactive)) continue;
     const std::size_t e0 = (base + i) * nv;
     const int cnt = w.nz_count[base + i];
     double sum = 0.0;
@@ -539,7 +539,7 @@ void startHomotopy(SolverWorkspace& w, const Hierarchy& h) {
   for (int k = 0; k < static_cast<int>(h.levels.size()); ++k) {
     const GeneralLevel& lev = h.levels[k];
     if (lev.rows == 0) continue;
-    rowProducts(w, h, k, w.x, w.s[k], true);
+    rowProducts(w, h, k, w.x, w.s[k], Rows::Inactive);
     for (int i = 0; i < lev.rows; ++i) {
       const double si = w.s[k][i];
       w.vh[k][i] = isActive(lev.status[i]) ? 0.0 : si - std::clamp(si, lev.lb[i], lev.ub[i]);

@@ -101,14 +101,17 @@ void refactorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSetti
 void backSubstitute(SolverWorkspace& w, const Hierarchy& h);
 
 /// Lexicographic multipliers level by level at x = w.x (fills w.lam_lex); returns the row to drop in
-/// drop_level (-1: simple bound, ≥ 0: general level, -2: none) and drop_row.
+/// drop_level (-1: simple bound, ≥ 0: general level, -2: none) and drop_row. every_problem: w.lam_lex
+/// holds every problem's multipliers also when a drop is found early.
 void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int& drop_level,
-                   int& drop_row);
+                   int& drop_row, bool every_problem = false);
 
-/// out = A_k y over the rows in use of general level k, from the row nonzero lists (inactive_only: only
-/// the inactive rows are computed, the others are left untouched).
+/// Which rows of a level rowProducts computes (the others are left untouched).
+enum class Rows { All, Inactive, Active };
+
+/// out = A_k y over the rows in use of general level k (those of `which`), from the row nonzero lists.
 void rowProducts(const SolverWorkspace& w, const Hierarchy& h, int k, const Eigen::VectorXd& y,
-                 Eigen::VectorXd& out, bool inactive_only);
+                 Eigen::VectorXd& out, Rows which);
 
 /// A x on the inactive rows (the active rows' values are first read after a full step, which recomputes
 /// them) and the homotopy violation of those x violates: the point is feasible for the relaxed rows
@@ -126,8 +129,13 @@ enum class Progress { Better, Same, Worse };
 
 /// At a full step (w.s = A x on every row): compares the working-set optimum with the best one so far, by
 /// more than the roundoff of the level objectives (Better: it becomes the best). Also marks the levels
-/// satisfied to roundoff (w.level_satisfied), whose problems the sign test skips.
-Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h);
+/// satisfied to roundoff (w.level_satisfied), whose problems the sign test skips (objectives_ready: they
+/// are already there, levelObjectives ran at this point).
+Progress compareWithBest(SolverWorkspace& w, const Hierarchy& h, bool objectives_ready = false);
+
+/// The level objectives at w.s (w.cur_f, w.cur_eps) and the levels satisfied to roundoff
+/// (w.level_satisfied), without comparing them with the best.
+void levelObjectives(SolverWorkspace& w, const Hierarchy& h);
 
 /// Drops row `row` of general level `level` (−1: simple bound `row`) from the working set, marks it dropped
 /// for the anti-cycling rule. A dropped row keeps its current violation as homotopy violation.
@@ -149,6 +157,33 @@ void reserveNonNegativeLeastSquares(DescentWorkspace& c, int nv, int generators)
 
 /// Back to x and the working set before the last descent.
 void undoDescent(SolverWorkspace& w, Hierarchy& h);
+
+/// Parametric warm start (solver_parametric.cpp, docs/hqp-solver.md "Parametric warm start").
+/// Sizes w.path for the reserved capacities (allocates).
+void reservePath(SolverWorkspace& w, const Hierarchy& shape);
+
+/// At a warm start: whether the previous solve left multipliers for this hierarchy's shape; if so the
+/// path starts at them for the rows whose status the guess keeps (0 for the others) and w.path.on is set.
+bool startPath(SolverWorkspace& w, const Hierarchy& h);
+
+/// A row of the guess whose multiplier turns to the wrong sign at step t of the current step.
+struct Crossing {
+  double t = 2.0;      ///< fraction of the step x → xs (≥ 1: none before the full step)
+  int level = -2;      ///< hierarchy level (0: the bounds when present), −2: none
+  int row = -1;
+};
+
+/// On the path, after the ratio test: the working set's multipliers at its optimum xs for this solve's
+/// data (w.lam_lex; w.s becomes A xs on every row), and the first row from the guess whose multiplier,
+/// moving linearly from the path's towards them, turns wrong along the step. Leaves findWrongSign's
+/// answer at xs in w.path for the full step.
+Crossing findCrossing(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings);
+
+/// Moves the path's multipliers the fraction t of the step towards the working set's at xs.
+void advancePath(SolverWorkspace& w, const Hierarchy& h, double t);
+
+/// At the end of a solve: keeps the final statuses and multipliers for the next warm start when solved.
+void rememberPathEnd(SolverWorkspace& w, const Hierarchy& h, bool solved);
 
 /// Formats why a solve stopped at `limit` ("iteration cap", "time budget") into w.message: the row
 /// dropped most often and the number of rows held.

@@ -170,16 +170,26 @@ void storeMultipliers(SolverWorkspace& w, const Hierarchy& h, int l) {
   lamb.head(h.bounds.count).setZero();
   const int n = h.n;
   if (w.nf == n) return;
-  // λ_f = −g_f, g_f = Σ_{j ≤ l} A_j(:, f)ᵀ (w_j ⊙ λ_j) on the fixed variables f: dense dot products over
-  // the contiguous columns of A (λ_j is zero on the inactive rows), no branch on the sparsity.
+  // λ_f = −g_f, g_f = Σ_{j ≤ l} A_j(:, f)ᵀ (w_j ⊙ λ_j) on the fixed variables f, from the nonzero lists of
+  // the active rows (λ_j is zero on the inactive ones): the objective level's rows have a few entries each,
+  // and dense dot products over every fixed column cost as much as a factorisation after a push.
   for (int p = w.nf; p < n; ++p) w.g[p] = 0.0;
+  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
   for (int j = 0; j <= l; ++j) {
     const GeneralLevel& lev = h.levels[j];
-    const int m = lev.rows;
-    if (w.lf[j].m == 0) continue;
-    auto wl = w.ytmp.head(m);
-    wl = lev.weight.head(m).cwiseProduct(w.lam_lex[j + hb].col(col).head(m));
-    for (int p = w.nf; p < n; ++p) w.g[p] += lev.A.col(w.perm[p]).head(m).dot(wl);
+    const LevelFactor& Fj = w.lf[j];
+    const auto lam = w.lam_lex[j + hb].col(col);
+    for (int q = Fj.row0; q < Fj.row0 + Fj.m; ++q) {
+      const int i = w.rowmap[q];
+      const double wl = lev.weight[i] * lam[i];
+      if (wl == 0.0) continue;
+      const int r = w.row_base[j] + i;
+      const std::size_t e0 = r * nv;
+      for (int e = 0; e < w.nz_count[r]; ++e) {
+        const int p = w.pos_of[w.nz_var[e0 + e]];
+        if (p >= w.nf) w.g[p] += wl * w.nz_val[e0 + e];
+      }
+    }
   }
   for (int p = w.nf; p < n; ++p) lamb[w.fixed_by[w.perm[p]]] = -w.g[p];
 }
@@ -209,7 +219,7 @@ void listSignCandidates(SolverWorkspace& w, const Hierarchy& h) {
 }  // namespace
 
 void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st, int& drop_level,
-                   int& drop_row) {
+                   int& drop_row, bool every_problem) {
   const int L = static_cast<int>(h.levels.size());
   const int hb = h.has_bounds ? 1 : 0;
   drop_level = -2;
@@ -277,7 +287,11 @@ void findWrongSign(SolverWorkspace& w, const Hierarchy& h, const SolverSettings&
         decided = kDecidedWeakly;
       }
     }
-    if (drop_level != -2) return;
+    if (drop_level != -2) {
+      if (every_problem)
+        for (int r = l + 1; r < L; ++r) storeMultipliers(w, h, r);
+      return;
+    }
   }
 }
 

@@ -59,6 +59,22 @@ struct DescentWorkspace {
   std::vector<std::vector<RowStatus>> saved_status;
 };
 
+/// Parametric warm start (solver_parametric.cpp): the multipliers along the path from the data of the
+/// previous solve, where its working set was optimal, to this solve's.
+struct PathWorkspace {
+  std::vector<Eigen::MatrixXd> lam;       // per hierarchy level (bounds first): multipliers at the path's point
+  std::vector<Eigen::MatrixXd> lam_prev;  // ... at the end of the previous solve
+  std::vector<std::vector<RowStatus>> status_prev;  // per hierarchy level: final statuses of the previous solve
+  std::vector<int> rows_prev;             // rows in use per hierarchy level at the previous solve
+  std::vector<std::vector<char>> from_guess;  // per hierarchy level: active in the guess, not dropped since
+  Eigen::VectorXd scale;                  // per problem: largest |λ| of the candidates at xs
+  int n_prev = -1;
+  bool have_prev = false;  // the previous solve ended Solved with multipliers to start from
+  bool on = false;         // this solve follows the path (until its first full step)
+  bool signs_ready = false;  // findWrongSign's answer at xs below is the full step's
+  int drop_level = -2, drop_row = -1;
+};
+
 struct SolverWorkspace {
   // capacity
   int nv_cap = 0;
@@ -181,6 +197,7 @@ struct SolverWorkspace {
   Eigen::MatrixXd lam_all, mu_all;
 
   DescentWorkspace descent;
+  PathWorkspace path;
 };
 
 }  // namespace stride::hqp

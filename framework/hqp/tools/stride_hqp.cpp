@@ -1,6 +1,7 @@
 // stride-hqp: solves the hierarchy of a LexLS text file and prints the outcome.
 //
-//   stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--rank-tolerance T] [--cycle K] [--save OUT.dat]
+//   stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--rank-tolerance T] [--cycle K] [--after J]
+//              [--plain-start] [--save OUT.dat]
 //
 // Warm start (default) uses the file's active-set guess (HierType 210) and #SolGuess when it has them;
 // --cold ignores both. Exit codes: 0 solved, 1 usage error, 2 unreadable or malformed file (or data the
@@ -8,6 +9,7 @@
 #include <stride/hqp/lexls_io.hpp>
 #include <stride/hqp/solver.hpp>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -28,13 +30,17 @@ constexpr int kExitNotConverged = 3;
 void usage(std::FILE* to) {
   std::fputs(
       "usage: stride-hqp FILE.dat [--cold] [--json] [--max-iterations N] [--rank-tolerance T] [--cycle K]\n"
-      "                  [--save OUT.dat]\n"
+      "                  [--after J] [--plain-start] [--save OUT.dat]\n"
       "  Solves the hierarchy stored in FILE.dat (LexLS text format) with the Stride active-set HQP solver.\n"
       "  --cold   ignore the file's active-set guess and #SolGuess (default: warm start from them if present)\n"
       "  --json   print one JSON object: status, iterations, factorizations, time_us, level_norms_sq, x\n"
       "  --max-iterations N   active-set changes allowed (default: the solver's, 200)\n"
       "  --rank-tolerance T   the solver's rank threshold on squared remaining column norms (default 1e-12)\n"
       "  --cycle K   read cycle K of a multi-cycle dump (lines '# stride cycle K ...' of Controller::setProblemDump)\n"
+      "  --after J   first solve cycle J of the dump (warm from its guesses) with the same solver, then start\n"
+      "              cycle K from J's final active set and x, as a control loop does (K's own guesses are\n"
+      "              ignored; J and K must have the same shape)\n"
+      "  --plain-start   no parametric warm start (SolverSettings::parametric_start = false)\n"
       "  --save OUT.dat   write the hierarchy with the final active set and x as its guesses (to restart from)\n"
       "exit codes: 0 solved, 1 usage error, 2 unreadable/malformed file or invalid data,\n"
       "            3 iteration or time limit reached (results are still printed)\n",
@@ -56,12 +62,30 @@ std::string jsonArray(const std::vector<double>& values) {
   return s + "]";
 }
 
+/// Whether b's rows continue a's: the same variables, levels, rows per level and bounded variables.
+bool sameShape(const stride::hqp::Hierarchy& a, const stride::hqp::Hierarchy& b) {
+  if (a.n != b.n || a.has_bounds != b.has_bounds || a.levels.size() != b.levels.size()) return false;
+  if (a.has_bounds && (a.bounds.count != b.bounds.count ||
+                       !std::equal(a.bounds.index.begin(), a.bounds.index.begin() + a.bounds.count, b.bounds.index.begin())))
+    return false;
+  for (std::size_t k = 0; k < a.levels.size(); ++k)
+    if (a.levels[k].rows != b.levels[k].rows) return false;
+  return true;
+}
+
+/// The final active set of `from` as the guess of `to` (same shape), as a control loop carries it.
+void continueFrom(const stride::hqp::Hierarchy& from, stride::hqp::Hierarchy& to) {
+  if (from.has_bounds) std::copy_n(from.bounds.status.begin(), from.bounds.count, to.bounds.status.begin());
+  for (std::size_t k = 0; k < from.levels.size(); ++k)
+    std::copy_n(from.levels[k].status.begin(), from.levels[k].rows, to.levels[k].status.begin());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string path, save;
   bool cold = false, json = false;
-  long cycle = -1;
+  long cycle = -1, after = -1;
   stride::hqp::SolverSettings settings;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
@@ -97,6 +121,18 @@ int main(int argc, char** argv) {
       }
       cycle = value;
       ++i;
+    } else if (arg == "--after") {
+      char* end = nullptr;
+      const long value = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : -1;
+      if (i + 1 >= argc || *end != '\0' || value < 0) {
+        std::fprintf(stderr, "stride-hqp: --after expects a cycle index >= 0, found '%s'\n", i + 1 < argc ? argv[i + 1] : "");
+        usage(stderr);
+        return kExitUsage;
+      }
+      after = value;
+      ++i;
+    } else if (arg == "--plain-start") {
+      settings.parametric_start = false;
     } else if (arg == "--save") {
       if (i + 1 >= argc) {
         std::fputs("stride-hqp: --save expects an output file\n", stderr);
@@ -129,9 +165,15 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
 
-  stride::hqp::LexlsExtras extras;
-  stride::hqp::Hierarchy h;
+  if (after >= 0 && cycle < 0) {
+    std::fputs("stride-hqp: --after J needs --cycle K\n", stderr);
+    usage(stderr);
+    return kExitUsage;
+  }
+  stride::hqp::LexlsExtras extras, before_extras;
+  stride::hqp::Hierarchy h, before;
   try {
+    if (after >= 0) before = stride::hqp::readLexlsCycle(path, after, &before_extras);
     if (cycle >= 0) {
       h = stride::hqp::readLexlsCycle(path, cycle, &extras);
     } else {
@@ -148,11 +190,27 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
-  const bool warm = !cold && (extras.has_active_set || extras.sol_guess.has_value());
+  const bool warm = after >= 0 || (!cold && (extras.has_active_set || extras.sol_guess.has_value()));
   Eigen::VectorXd x = warm && extras.sol_guess ? *extras.sol_guess : Eigen::VectorXd::Zero(h.n);
 
   stride::hqp::Solver solver(settings);
   solver.reserve(h);
+  if (after >= 0) {
+    if (!sameShape(before, h)) {
+      std::fprintf(stderr, "stride-hqp: %s: cycles %ld and %ld differ in shape (variables, levels, rows or bounds)\n",
+                   path.c_str(), after, cycle);
+      return kExitBadInput;
+    }
+    Eigen::VectorXd xb = before_extras.sol_guess ? *before_extras.sol_guess : Eigen::VectorXd::Zero(before.n);
+    const stride::hqp::SolveInfo first = solver.solve(before, xb, true);
+    if (first.status == stride::hqp::SolveStatus::InvalidInput) {
+      std::fprintf(stderr, "stride-hqp: %s, cycle %ld: the solver rejected the data: %s\n", path.c_str(), after,
+                   first.message.c_str());
+      return kExitBadInput;
+    }
+    continueFrom(before, h);
+    x = xb;
+  }
   const stride::hqp::SolveInfo info = solver.solve(h, x, warm);
   if (info.status == stride::hqp::SolveStatus::InvalidInput) {
     std::fprintf(stderr, "stride-hqp: %s: the solver rejected the data: %s\n", path.c_str(), info.message.c_str());

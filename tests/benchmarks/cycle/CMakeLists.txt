@@ -28,6 +28,18 @@ add_test(NAME bench_cycle_reads_a_whole_sim_log
                  ${CMAKE_CURRENT_SOURCE_DIR}/with_text_columns.csv --repeat 1)
 set_tests_properties(bench_cycle_reads_a_whole_sim_log PROPERTIES LABELS "bench;sim"
   PASS_REGULAR_EXPRESSION "with_text_columns.csv: 3 cycles of ")
+# The parametric warm start through the whole controller (docs/hqp-solver.md, "Parametric warm start"): the
+# recording's push cycle takes 23 active-set changes on the path (at most 30 here), 127 with the plain start
+# (at least 100), the same states replayed.
+add_test(NAME bench_cycle_push_on_the_path COMMAND stride-bench-cycle --repeat 1 --top 1)
+set_tests_properties(bench_cycle_push_on_the_path PROPERTIES LABELS "bench;sim"
+  PASS_REGULAR_EXPRESSION "changes +[0-9.]+ +[0-9]+ +[0-9]+ +([0-9]|[12][0-9]|30) +\\[active-set changes\\]")
+add_test(NAME bench_cycle_push_plain_start
+         COMMAND stride-bench-cycle ${PROJECT_SOURCE_DIR}/configs/scenarios/reach_push.xml
+                 ${CMAKE_CURRENT_SOURCE_DIR}/reach_push_ideal_2.8s.csv
+                 --hierarchy ${CMAKE_CURRENT_SOURCE_DIR}/hrp2_walking_plain_start.xml --repeat 1 --top 1)
+set_tests_properties(bench_cycle_push_plain_start PROPERTIES LABELS "bench;sim"
+  PASS_REGULAR_EXPRESSION "changes +[0-9.]+ +[0-9]+ +[0-9]+ +[1-9][0-9][0-9] +\\[active-set changes\\]")
 # The cost curves' script (docs/performance.md, "Cost curves") in its quick mode: two points per curve, one
 # replay each. Not a timing test: every variant hierarchy must load (stride-check) and replay, and the script
 # must write its CSVs and its figure.

@@ -89,6 +89,19 @@ def read(path):
 
 def write(path, h, sol_guess=None, solution=None, comment='written by the oracle driver'):
     """Writes hierarchy h (as returned by read); HierType 210 with h's statuses."""
+    with open(path, 'w') as f:
+        f.write(text(h, sol_guess, solution, comment))
+
+
+def write_cycles(path, hierarchies, comment='written by the oracle driver'):
+    """Writes a multi-cycle file (cycle k = hierarchies[k], as Controller::setProblemDump does), no guesses."""
+    with open(path, 'w') as f:
+        for k, h in enumerate(hierarchies):
+            f.write('# stride cycle %d t=%d\n' % (k, k) + text(h, comment=comment))
+
+
+def text(h, sol_guess=None, solution=None, comment='written by the oracle driver'):
+    """Hierarchy h in the LexLS text format (HierType 210 with h's statuses)."""
     n = h['n']
     out = ['# ' + comment, '', '#HierType', '210', '', '#nVar', str(n), '', '#nObj', str(len(h['levels'])), '',
            '#nCtr', ' '.join(str(len(l['lb'])) for l in h['levels']), '',
@@ -104,8 +117,7 @@ def write(path, h, sol_guess=None, solution=None, comment='written by the oracle
     for key, v in (('#SolGuess', sol_guess), ('#Solution', solution)):
         if v is not None:
             out += ['', key] + [repr(float(e)) for e in v]
-    with open(path, 'w') as f:
-        f.write('\n'.join(out) + '\n')
+    return '\n'.join(out) + '\n'
 
 
 def level_violations(h, x):

@@ -4,8 +4,10 @@
     run_oracle.py --tool stride-hqp --input-dir FILES --family NAME --workdir DIR
 
 For every generated file: the cascade (cascade.py) gives per-level ||v_k||^2; stride-hqp --json is run cold,
-warm when the file carries guesses, and (every --perturbed-every-th file) warm from a perturbed copy of the
-cascade's solution and active set. Each run must report status Solved, its reported level norms must match
+warm when the file carries guesses, (every --perturbed-every-th file) warm from a perturbed copy of the
+cascade's solution and active set, and (every --path-every-th file) as the second cycle of a sequence whose
+first cycle has the file's bounds moved (and, every other time, its matrices), started from the first
+cycle's optimum as a control loop does (stride-hqp --cycle 1 --after 0: the parametric warm start). Each run must report status Solved, its reported level norms must match
 those recomputed here from its x, and those must equal the cascade's lexicographically (first differing
 level decides) to --tol (relative to 1 + |value|); where the cascade could not KKT-certify the deciding
 level or one above it, stride-hqp's x must instead pass the first-order test on every level
@@ -38,8 +40,8 @@ FIRST_ORDER_ACCEPTED = []
 BETTER_ACCEPTED = []
 
 
-def run_tool(tool, path, cold):
-    cmd = shlex.split(tool) + [path, '--json'] + (['--cold'] if cold else [])
+def run_tool(tool, path, cold, extra=()):
+    cmd = shlex.split(tool) + [path, '--json'] + (['--cold'] if cold else []) + list(extra)
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=30)
     except subprocess.TimeoutExpired:
@@ -110,6 +112,28 @@ def perturbed_copy(h, oracle, rng, path):
     lexls_dat.write(path, g, sol_guess=guess, comment='warm-start variant: perturbed cascade solution and active set')
 
 
+def moved_sequence(h, rng, path, move_matrices):
+    """Writes a two-cycle file: cycle 0 is h with every finite bound moved (both sides of a row by the same
+    amount, so lb <= ub and equalities stay) and, if move_matrices, the nonzeros of its general rows moved by
+    1 %; cycle 1 is h. Neither carries guesses: stride-hqp --after 0 carries cycle 0's optimum into cycle 1."""
+    before = dict(h)
+    before['levels'] = []
+    for level in h['levels']:
+        lv = dict(level)
+        lb, ub = level['lb'], level['ub']
+        finite = lambda b: np.abs(b) < cascade.INFINITE_BOUND
+        scale = np.where(finite(lb), np.abs(lb), 0.0) + np.where(finite(ub), np.abs(ub), 0.0)
+        d = 0.3 * (1.0 + scale) * rng.standard_normal(len(lb))
+        lv['lb'] = np.where(finite(lb), lb + d, lb)
+        lv['ub'] = np.where(finite(ub), ub + d, ub)
+        lv['status'] = np.where(lb == ub, 3, 0)
+        if move_matrices and level['kind'] != 'bounds':
+            A = level['A']
+            lv['A'] = A + 0.01 * np.abs(A) * rng.standard_normal(A.shape)
+        before['levels'].append(lv)
+    lexls_dat.write_cycles(path, [before, h], comment='path variant: cycle 0 moved, cycle 1 the original')
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--tool', required=True)
@@ -122,6 +146,7 @@ def main():
     ap.add_argument('--tol', type=float, default=1e-8)
     ap.add_argument('--x-tol', type=float, default=1e-6)
     ap.add_argument('--perturbed-every', type=int, default=4)
+    ap.add_argument('--path-every', type=int, default=2)
     args = ap.parse_args()
 
     t0 = time.time()
@@ -141,7 +166,7 @@ def main():
     files = sorted(f for f in os.listdir(files_dir) if f.endswith('.dat'))
     rng = np.random.default_rng(args.seed)
     unique = args.family == 'unique'
-    runs = {'cold': 0, 'warm': 0, 'perturbed': 0}
+    runs = {'cold': 0, 'warm': 0, 'perturbed': 0, 'path': 0}
     failures = []
     oracle_errors = []
     uncertified = 0
@@ -161,8 +186,13 @@ def main():
             variant = path[:-4] + '_perturbed.dat'
             perturbed_copy(h, oracle, rng, variant)
             modes.append(('perturbed', variant, False))
+        if i % args.path_every == 0:
+            variant = path[:-4] + '_path.dat'
+            moved_sequence(h, rng, variant, move_matrices=(i // args.path_every) % 2 == 1)
+            modes.append(('path', variant, False))
         for mode, file, cold in modes:
-            result, error = run_tool(args.tool, file, cold)
+            extra = ['--cycle', '1', '--after', '0'] if mode == 'path' else []
+            result, error = run_tool(args.tool, file, cold, extra)
             reason = error if error else check(h, result, oracle, args.tol, args.x_tol,
                                                unique or name.startswith('unique_'))
             runs[mode] += 1
@@ -177,7 +207,8 @@ def main():
         with open(os.path.join(fail_dir, name[:-4] + '_%s.txt' % mode), 'w') as f:
             mine = None
             if result and result.get('x') is not None and None not in result['x']:
-                mine = lexls_dat.level_norms_sq(lexls_dat.read(os.path.join(files_dir, name)),
+                original = name.replace('_path.dat', '.dat') if mode == 'path' else name
+                mine = lexls_dat.level_norms_sq(lexls_dat.read(os.path.join(files_dir, original)),
                                                 np.array(result['x'], dtype=float))
             f.write('mode %s: %s\ncascade level norms: %r\nstride-hqp reported: %r\nstride-hqp from x: %r\n'
                     'stride-hqp result: %s\ncascade x: %r\n' % (
@@ -187,8 +218,8 @@ def main():
         shutil.copy(os.path.join(files_dir, name), os.path.join(fail_dir, name))
 
     total = sum(runs.values())
-    print('family %s: %d files, %d runs (cold %d, warm %d, perturbed warm %d) in %.1f s' % (
-        args.family, len(files), total, runs['cold'], runs['warm'], runs['perturbed'], time.time() - t0))
+    print('family %s: %d files, %d runs (cold %d, warm %d, perturbed warm %d, path %d) in %.1f s' % (
+        args.family, len(files), total, runs['cold'], runs['warm'], runs['perturbed'], runs['path'], time.time() - t0))
     print('agree: %d runs; disagree: %d runs (%d files); cascade failed: %d files; cascade KKT-certified on '
           'every level: %d of %d files; agreeing by the first-order test where the cascade is not certified: '
           '%d runs; lower than a certified cascade and first-order certified: %d runs' % (

@@ -9,7 +9,7 @@ endif()
 add_executable(test_hqp_solver
   test_closed_form.cpp test_kkt_random.cpp test_hot_start_limits.cpp test_invalid_input.cpp test_lexls_test01.cpp
   test_walking_regressions.cpp test_incremental_vs_fresh.cpp test_last_level_blocks.cpp test_degenerate.cpp
-  test_nnls.cpp)
+  test_nnls.cpp test_parametric_start.cpp)
 target_link_libraries(test_hqp_solver PRIVATE stride_hqp GTest::gtest GTest::gtest_main stride_compile_options)
 # The first-order test's non-negative least squares is the solver's own (framework/hqp/src), tested directly.
 target_include_directories(test_hqp_solver PRIVATE ${PROJECT_SOURCE_DIR}/framework/hqp/src)

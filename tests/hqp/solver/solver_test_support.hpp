@@ -113,8 +113,8 @@ inline void expectKkt(const Hierarchy& h, const Solver& s, const Eigen::VectorXd
   const int P = h.levelCount();
   const int hb = h.has_bounds ? 1 : 0;
   double scale = 1.0;
-  for (const GeneralLevel& lev : h.levels)
-    scale = std::max(scale, lev.A.topLeftCorner(lev.rows, h.n).cwiseAbs().maxCoeff());
+  for (const GeneralLevel& lev : h.levels)  // an empty level (the walking hierarchy has one) has no coefficient
+    if (lev.rows > 0) scale = std::max(scale, lev.A.topLeftCorner(lev.rows, h.n).cwiseAbs().maxCoeff());
   if (hb) {
     for (int i = 0; i < h.bounds.count; ++i) {
       const double xj = x[h.bounds.index[i]];

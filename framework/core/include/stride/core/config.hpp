@@ -47,6 +47,7 @@ struct SolverDecl {
   int max_iterations = 200;
   double time_budget = 0.0;        ///< s, 0 = none
   std::string budget_clock = "wall";  ///< "wall" or "thread" (the solving thread's CPU time)
+  std::string warm_start = "path";    ///< "path" (hqp::SolverSettings::parametric_start) or "plain"
   std::vector<double> regularization;  ///< per general level, empty = none
   Location where;
 };

@@ -119,6 +119,13 @@ struct SolverSettings {
   /// (and when the blocks do not save work) the dense pivoted Cholesky is used. Same solution; false
   /// forces the dense path.
   bool last_level_blocks = true;
+  /// Warm starts follow the path from the previous solve's data (docs/hqp-solver.md, "Parametric warm
+  /// start"): the multipliers of the previous solve's optimum move linearly along the first step, and a
+  /// row of the guess whose multiplier turns wrong leaves where it does, before the rows the step would
+  /// cross later block it. Applies when the previous solve() of this solver ended Solved on a hierarchy of
+  /// the same shape (variables, levels, rows per level), whose rows the guess continues. Same optimum;
+  /// false: the plain primal start.
+  bool parametric_start = true;
 };
 
 /// Report of one solve().

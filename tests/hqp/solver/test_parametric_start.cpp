@@ -1,0 +1,93 @@
+// The parametric warm start (SolverSettings::parametric_start, solver_parametric.cpp): on the walking
+// controller's first cycle after Test 2's first push it reaches the plain start's optimum in a fraction of
+// its active-set changes; it applies only when the previous solve continues into this one. Its optimum on
+// every family of random hierarchies is checked against the cascade of QPs by the oracle's path runs
+// (tests/hqp/oracle/run_oracle.py, --path-every).
+#include "solver_test_support.hpp"
+
+#include <stride/hqp/lexls_io.hpp>
+
+#include <algorithm>
+#include <string>
+
+namespace stride::hqp::test {
+namespace {
+
+/// Cycles 500 and 501 of reach_push.xml on the ideal engine (configs/hrp2_walking.xml, 5 ms): the push of
+/// 15 N·s lands between them.
+const std::string kPushCycles = std::string(STRIDE_HQP_TEST_DATA) + "/walking5_reach_push_cycles_500_501.lexls";
+
+/// The final active set of `from` as the guess of `to`, as the controller carries it.
+void carryStatuses(const Hierarchy& from, Hierarchy& to) {
+  std::copy_n(from.bounds.status.begin(), from.bounds.count, to.bounds.status.begin());
+  for (std::size_t k = 0; k < from.levels.size(); ++k)
+    std::copy_n(from.levels[k].status.begin(), from.levels[k].rows, to.levels[k].status.begin());
+}
+
+struct Sequence {
+  SolveInfo push;  // the solve of cycle 501
+  Hierarchy h;     // cycle 501 with its final active set
+  Eigen::VectorXd x;
+  std::vector<double> norms;
+};
+
+/// Solves cycle 500 from its dumped guesses, then cycle 501 from 500's end with the same solver.
+Sequence solvePushCycles(bool parametric) {
+  SolverSettings settings;
+  settings.parametric_start = parametric;
+  Solver s(settings);
+  LexlsExtras before_extras, extras;
+  Hierarchy before = readLexlsCycle(kPushCycles, 500, &before_extras);
+  Sequence r{{}, readLexlsCycle(kPushCycles, 501, &extras), {}, {}};
+  s.reserve(before);
+  Eigen::VectorXd x = *before_extras.sol_guess;
+  EXPECT_EQ(s.solve(before, x, true).status, SolveStatus::Solved);
+  carryStatuses(before, r.h);
+  r.push = s.solve(r.h, x, true);
+  r.x = x;
+  for (int q = 0; q < r.h.levelCount(); ++q) r.norms.push_back(s.violationNormSq(q));
+  expectKkt(r.h, s, x, 1e-7);
+  return r;
+}
+
+TEST(HqpSolverParametricStart, APushCycleReachesThePlainOptimumInAFifthOfTheChanges) {
+  const Sequence plain = solvePushCycles(false);
+  const Sequence path = solvePushCycles(true);
+  ASSERT_EQ(plain.push.status, SolveStatus::Solved);
+  ASSERT_EQ(path.push.status, SolveStatus::Solved);
+  // Measured: 127 changes plain (41 rows enter at step lengths of 1e-4 to 1e-2 and leave again), 23 on
+  // the path.
+  EXPECT_GE(plain.push.iterations, 100);
+  EXPECT_LE(path.push.iterations, plain.push.iterations / 4);
+  for (std::size_t q = 0; q < plain.norms.size(); ++q)
+    EXPECT_NEAR(path.norms[q], plain.norms[q], 1e-9 * (1.0 + plain.norms[q])) << "level " << q;
+}
+
+TEST(HqpSolverParametricStart, AnotherShapeStartsPlain) {
+  // The same cycle with one row fewer after a solve: the path has no multipliers for a hierarchy of another
+  // shape, and the solve takes exactly the plain start's changes.
+  LexlsExtras extras;
+  Hierarchy before = readLexlsCycle(kPushCycles, 500, &extras);
+  LexlsExtras push_extras;
+  Hierarchy other = readLexlsCycle(kPushCycles, 501, &push_extras);
+  carryStatuses(before, other);
+  other.levels.back().rows -= 1;
+  Hierarchy other_plain = other;
+  SolverSettings plain_settings;
+  plain_settings.parametric_start = false;
+  Solver with_path, plain(plain_settings);
+  with_path.reserve(before);
+  plain.reserve(before);
+  Eigen::VectorXd x = *extras.sol_guess;
+  ASSERT_EQ(with_path.solve(before, x, true).status, SolveStatus::Solved);
+  Eigen::VectorXd x2 = x;
+  const SolveInfo a = with_path.solve(other, x, true);
+  const SolveInfo b = plain.solve(other_plain, x2, true);
+  ASSERT_EQ(a.status, SolveStatus::Solved);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_GE(a.iterations, 50);  // the push cycle's plain start: not a cycle the guess already solves
+}
+
+}  // namespace
+}  // namespace stride::hqp::test
