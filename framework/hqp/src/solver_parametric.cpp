@@ -123,8 +123,14 @@ Crossing findCrossing(SolverWorkspace& w, const Hierarchy& h, const SolverSettin
       if (std::abs(at_xs) <= std::max(st.multiplier_tolerance, kSignificant * p.scale[l])) continue;
       if (at_xs < 0.0) {
         const double now = sign * p.lam[q](i, l + hb);
-        const double t = now <= 0.0 ? 0.0 : now / (now - at_xs);
-        if (t < first.t) first = Crossing{t, q, i};
+        // A multiplier the path holds at zero or on the wrong side says nothing about where it turns (a row
+        // weakly active at the last optimum, or one whose first significant problem changed on the way):
+        // the loop after the path judges it. Dropping those at once (t = 0) cost up to 3.5 times the plain
+        // start's changes on ODE cycles after a push (a touch-down: 161 against 45).
+        if (now > 0.0) {
+          const double t = now / (now - at_xs);
+          if (t < first.t) first = Crossing{t, q, i};
+        }
       }
       break;
     }

@@ -120,13 +120,27 @@ double percentile(std::vector<double> x, double p) {
   return x[std::min(x.size() - 1, static_cast<std::size_t>(p * static_cast<double>(x.size() - 1) + 0.5))];
 }
 
+/// One row per cycle: its recorded time, each phase's fastest replay, the active-set changes and the status.
+void writeCycles(const std::string& path, const Recording& rec, const std::vector<Cycle>& cycles) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error(path + ": cannot be written");
+  std::fprintf(f, "cycle,time,model_ms,assembly_ms,solve_ms,post_ms,total_ms,changes,status\n");
+  for (std::size_t k = 0; k < cycles.size(); ++k) {
+    const Cycle& c = cycles[k];
+    std::fprintf(f, "%zu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%s\n", k, rec.time[k], c.ms[0], c.ms[1], c.ms[2], c.ms[3],
+                 c.ms[4], c.iterations, c.status);
+  }
+  if (std::fclose(f) != 0) throw std::runtime_error(path + ": write failed");
+}
+
 int usage() {
   std::fprintf(stderr,
-               "usage: stride-bench-cycle [SCENARIO.xml LOG.csv] [--hierarchy FILE] [--repeat K] [--top N]\n"
+               "usage: stride-bench-cycle [SCENARIO.xml LOG.csv] [--hierarchy FILE] [--repeat K] [--top N] [--csv OUT.csv]\n"
                "  Replays the recorded states of LOG.csv (a stride-sim log) through the controller of SCENARIO.xml\n"
                "  K times (default 5) and prints the cycle per phase: median, p99, max of each cycle's fastest\n"
                "  replay, the active-set changes, and the N slowest cycles (default 5). Without files: the\n"
-               "  recording shipped with it. Exit status: 0, 1 error or the replays differ, 2 usage.\n");
+               "  recording shipped with it. --csv writes every cycle (time, phases in ms, changes, status).\n"
+               "  Exit status: 0, 1 error or the replays differ, 2 usage.\n");
   return 2;
 }
 
@@ -134,7 +148,7 @@ int usage() {
 
 int main(int argc, char** argv) {
   std::vector<std::string> files;
-  std::string hierarchy;
+  std::string hierarchy, csv;
   int repeat = 5, top = 5;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -146,6 +160,7 @@ int main(int argc, char** argv) {
       if (a == "--hierarchy") hierarchy = value();
       else if (a == "--repeat") repeat = std::stoi(value());
       else if (a == "--top") top = std::stoi(value());
+      else if (a == "--csv") csv = value();
       else if (a.rfind("--benchmark_", 0) == 0) continue;  // `./stride bench ARGS` hands every program the same
       else if (a == "-h" || a == "--help") return usage();
       else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
@@ -179,6 +194,7 @@ int main(int argc, char** argv) {
         for (int p = 0; p < 5; ++p) best[k].ms[p] = std::min(best[k].ms[p], run[k].ms[p]);
       }
     }
+    if (!csv.empty()) writeCycles(csv, rec, best);
     std::printf("%s: %zu cycles of %s, hierarchy %s, fastest of %d replays per cycle\n", files[1].c_str(), best.size(),
                 files[0].c_str(), hierarchy.c_str(), repeat);
     std::printf("%-9s %10s %10s %10s %10s   [ms]\n", "phase", "mean", "median", "p99", "max");
