@@ -103,8 +103,7 @@ void dropRow(SolverWorkspace& w, Hierarchy& h, int level, int row) {
   w.any_dropped = true;
   if (level == -1) {
     h.bounds.status[row] = RowStatus::Inactive;
-    setupVariables(w, h);
-    w.valid_levels = 0;
+    w.valid_levels = std::min(w.valid_levels, freeVariable(w, h, row));
     return;
   }
   const GeneralLevel& lev = h.levels[level];

@@ -696,6 +696,40 @@ int fixVariable(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st
   return keep;
 }
 
+int freeVariable(SolverWorkspace& w, const Hierarchy& h, int bound) {
+  const int L = static_cast<int>(h.levels.size());
+  const int j = h.bounds.index[bound];
+  // Levels whose active rows have no entry on x_j: their blocks, reduced by levels that have none either,
+  // are zero on its column, and so are their pivot equations and transformed right-hand sides' share.
+  int keep = std::min(w.valid_levels, L > 0 ? L - 1 : 0);
+  const std::size_t nv = static_cast<std::size_t>(w.nv_cap);
+  for (int k = 0; k < keep; ++k) {
+    const GeneralLevel& lev = h.levels[k];
+    const int base = w.row_base[k];
+    for (int i = 0; i < lev.rows && keep > k; ++i) {
+      if (!isActive(lev.status[i])) continue;
+      const std::size_t e0 = (base + i) * nv;
+      for (int e = 0; e < w.nz_count[base + i]; ++e)
+        if (w.nz_var[e0 + e] == j) {
+          keep = k;
+          break;
+        }
+    }
+  }
+  const int p = w.pos_of[j];
+  if (keep == 0 || p < w.nf) {
+    setupVariables(w, h);
+    return 0;
+  }
+  // x_j keeps its value (the bound it was fixed at) and takes the first fixed position, now free.
+  swapPositions(w, p, w.nf, w.lf[keep].row0);
+  setZero(&w.M(0, w.nf), w.lf[keep].row0);
+  w.fixed_by[j] = -1;
+  ++w.nf;
+  w.gram_valid = false;
+  return keep;
+}
+
 void refactorLastLevel(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& st) {
   choleskyLastLevel(w, st, static_cast<int>(h.levels.size()) - 1);
   w.gram_only = false;

@@ -39,6 +39,11 @@ void setupVariables(SolverWorkspace& w, const Hierarchy& h);
 /// those). Returns the first level to refactorise (the level count when none).
 int fixVariable(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int bound);
 
+/// Bound row `bound` was just dropped (x of its variable keeps its value): moves the variable into the free
+/// positions, keeping the factors of the levels above the first whose active rows involve it (their blocks
+/// are zero on its column). Returns the first level to refactorise.
+int freeVariable(SolverWorkspace& w, const Hierarchy& h, int bound);
+
 /// Factorises the working set from general level `from` (levels above are kept). Sets w.valid_levels.
 void factorize(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings, int from);
 
