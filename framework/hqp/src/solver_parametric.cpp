@@ -69,6 +69,12 @@ bool startPath(SolverWorkspace& w, const Hierarchy& h) {
   if (!p.have_prev || p.n_prev != h.n) return false;
   for (int q = 0; q < w.levels_out; ++q)
     if (rowsOf(h, q) != p.rows_prev[q]) return false;
+  // A change of the equality rows (a contact made or broken) moves the problem too far for the last
+  // optimum to start a path from: on ODE's touch-down after Test 2's second push the path cost 164 changes
+  // where the plain start takes 144.
+  for (int q = 0; q < w.levels_out; ++q)
+    for (int i = 0; i < rowsOf(h, q); ++i)
+      if ((statusOf(h, q, i) == RowStatus::Equality) != (p.status_prev[q][i] == RowStatus::Equality)) return false;
   for (int q = 0; q < w.levels_out; ++q) {
     const int m = rowsOf(h, q);
     p.lam[q].topRows(m).setZero();

@@ -89,5 +89,34 @@ TEST(HqpSolverParametricStart, AnotherShapeStartsPlain) {
   EXPECT_GE(a.iterations, 50);  // the push cycle's plain start: not a cycle the guess already solves
 }
 
+TEST(HqpSolverParametricStart, AChangeOfTheEqualityRowsStartsPlain) {
+  // An equality row of the whole-body level becomes an inequality (as when a contact is broken): the last
+  // optimum is no start for a path, and the push cycle takes exactly the plain start's changes.
+  LexlsExtras extras, push_extras;
+  Hierarchy before = readLexlsCycle(kPushCycles, 500, &extras);
+  Hierarchy push = readLexlsCycle(kPushCycles, 501, &push_extras);
+  carryStatuses(before, push);
+  GeneralLevel& whole_body = push.levels[0];
+  int row = -1;
+  for (int i = 0; i < whole_body.rows && row < 0; ++i)
+    if (whole_body.lb[i] == whole_body.ub[i]) row = i;
+  ASSERT_GE(row, 0);
+  whole_body.ub[row] += 1.0;
+  Hierarchy push_plain = push;
+  SolverSettings plain_settings;
+  plain_settings.parametric_start = false;
+  Solver with_path, plain(plain_settings);
+  with_path.reserve(before);
+  plain.reserve(before);
+  Eigen::VectorXd x = *extras.sol_guess;
+  ASSERT_EQ(with_path.solve(before, x, true).status, SolveStatus::Solved);
+  Eigen::VectorXd x2 = x;
+  const SolveInfo a = with_path.solve(push, x, true);
+  const SolveInfo b = plain.solve(push_plain, x2, true);
+  ASSERT_EQ(a.status, SolveStatus::Solved);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_GE(a.iterations, 50);
+}
+
 }  // namespace
 }  // namespace stride::hqp::test
