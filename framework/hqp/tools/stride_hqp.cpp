@@ -111,25 +111,15 @@ int main(int argc, char** argv) {
       }
       settings.rank_tolerance = value;
       ++i;
-    } else if (arg == "--cycle") {
+    } else if (arg == "--cycle" || arg == "--after") {
       char* end = nullptr;
       const long value = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : -1;
       if (i + 1 >= argc || *end != '\0' || value < 0) {
-        std::fprintf(stderr, "stride-hqp: --cycle expects a cycle index >= 0, found '%s'\n", i + 1 < argc ? argv[i + 1] : "");
+        std::fprintf(stderr, "stride-hqp: %s expects a cycle index >= 0, found '%s'\n", argv[i], i + 1 < argc ? argv[i + 1] : "");
         usage(stderr);
         return kExitUsage;
       }
-      cycle = value;
-      ++i;
-    } else if (arg == "--after") {
-      char* end = nullptr;
-      const long value = i + 1 < argc ? std::strtol(argv[i + 1], &end, 10) : -1;
-      if (i + 1 >= argc || *end != '\0' || value < 0) {
-        std::fprintf(stderr, "stride-hqp: --after expects a cycle index >= 0, found '%s'\n", i + 1 < argc ? argv[i + 1] : "");
-        usage(stderr);
-        return kExitUsage;
-      }
-      after = value;
+      (arg == "--cycle" ? cycle : after) = value;
       ++i;
     } else if (arg == "--plain-start") {
       settings.parametric_start = false;
@@ -240,7 +230,8 @@ int main(int argc, char** argv) {
   } else {
     std::printf("file            %s (HierType %d, %d variables, %d levels)\n", path.c_str(), extras.hier_type, h.n,
                 h.levelCount());
-    std::printf("start           %s\n", !warm ? "cold"
+    std::printf("start           %s\n", after >= 0 ? "warm (the earlier cycle's final active set and x)"
+                                       : !warm ? "cold"
                                        : extras.has_active_set && extras.sol_guess ? "warm (active-set and x guesses)"
                                        : extras.has_active_set                     ? "warm (active-set guess)"
                                                                                    : "warm (x guess)");

@@ -146,6 +146,31 @@ TEST(StrideHqpCli, MultiCycleDumpNeedsAndHonoursCycle) {
   }
 }
 
+TEST(StrideHqpCli, AfterSolvesTheEarlierCycleFirstAndCarriesItsEnd) {
+  std::string small9 = kSmall;
+  small9.replace(small9.find(" 1 0 3 3"), 8, " 1 0 0.5 0.5");
+  const std::string dump = std::string("# stride cycle 8 t=0.04 status=Solved\n") + kSmall + "\n" +
+                           "# stride cycle 9 t=0.045 status=Solved\n" + small9;
+  const std::string path = writeFile("after.dat", dump);
+  const ToolRun r = runTool("'" + path + "' --json --cycle 9 --after 8");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto x = jsonArray(r.out, "x");
+  ASSERT_EQ(x.size(), 2u) << r.out;
+  EXPECT_NEAR(x[0], 0.5, 1e-12);  // cycle 9's optimum, whatever cycle 8 ended at
+  EXPECT_EQ(runTool("'" + path + "' --json --cycle 9 --after 8 --plain-start").exit_code, 0);
+  const ToolRun alone = runTool("'" + path + "' --after 8");
+  EXPECT_EQ(alone.exit_code, 1);
+  EXPECT_NE(alone.err.find("--after J needs --cycle K"), std::string::npos) << alone.err;
+  // a cycle of another shape cannot continue cycle 8
+  std::string wider = std::string(kSmall) + " 1 1 0 0\n";
+  wider.replace(wider.find("#nCtr\n1 2"), 9, "#nCtr\n1 3");
+  const std::string shapes = writeFile("after_shapes.dat", std::string("# stride cycle 8 t=0\n") + kSmall + "\n" +
+                                                             "# stride cycle 9 t=0.005\n" + wider);
+  const ToolRun differ = runTool("'" + shapes + "' --cycle 9 --after 8");
+  EXPECT_EQ(differ.exit_code, 2) << differ.out << differ.err;
+  EXPECT_NE(differ.err.find("differ in shape"), std::string::npos) << differ.err;
+}
+
 TEST(StrideHqpCli, IterationLimitExitsWith3AndStillReports) {
   // cold start on the small problem needs at least one activation (the bound x1 ≤ 1)
   const std::string path = writeFile("small_limit.dat", kSmall);

@@ -63,59 +63,61 @@ TEST(HqpSolverParametricStart, APushCycleReachesThePlainOptimumInAFifthOfTheChan
     EXPECT_NEAR(path.norms[q], plain.norms[q], 1e-9 * (1.0 + plain.norms[q])) << "level " << q;
 }
 
-TEST(HqpSolverParametricStart, AnotherShapeStartsPlain) {
-  // The same cycle with one row fewer after a solve: the path has no multipliers for a hierarchy of another
-  // shape, and the solve takes exactly the plain start's changes.
-  LexlsExtras extras;
-  Hierarchy before = readLexlsCycle(kPushCycles, 500, &extras);
-  LexlsExtras push_extras;
-  Hierarchy other = readLexlsCycle(kPushCycles, 501, &push_extras);
-  carryStatuses(before, other);
-  other.levels.back().rows -= 1;
-  Hierarchy other_plain = other;
+/// Cycle 500, then `next` (cycle 501 changed by the caller, carrying 500's statuses) with the path on one
+/// solver and a plain solver started from the same point: a path that does not apply takes exactly the
+/// plain start's changes — the push cycle's, not a cycle the guess already solves.
+void expectThePlainStart(const Hierarchy& before, const LexlsExtras& extras, const Hierarchy& next) {
   SolverSettings plain_settings;
   plain_settings.parametric_start = false;
   Solver with_path, plain(plain_settings);
   with_path.reserve(before);
   plain.reserve(before);
+  Hierarchy first = before, a_next = next, b_next = next;
   Eigen::VectorXd x = *extras.sol_guess;
-  ASSERT_EQ(with_path.solve(before, x, true).status, SolveStatus::Solved);
+  ASSERT_EQ(with_path.solve(first, x, true).status, SolveStatus::Solved);
   Eigen::VectorXd x2 = x;
-  const SolveInfo a = with_path.solve(other, x, true);
-  const SolveInfo b = plain.solve(other_plain, x2, true);
+  const SolveInfo a = with_path.solve(a_next, x, true);
+  const SolveInfo b = plain.solve(b_next, x2, true);
   ASSERT_EQ(a.status, SolveStatus::Solved);
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_GE(a.iterations, 50);  // the push cycle's plain start: not a cycle the guess already solves
+  EXPECT_GE(a.iterations, 50);
+}
+
+/// Cycle 501 with cycle 500's final statuses as its guess (500 solved from its dumped guesses).
+Hierarchy pushAfter(Hierarchy before, const LexlsExtras& extras) {
+  Eigen::VectorXd x = *extras.sol_guess;
+  Solver s;
+  s.reserve(before);
+  s.solve(before, x, true);
+  LexlsExtras push_extras;
+  Hierarchy push = readLexlsCycle(kPushCycles, 501, &push_extras);
+  carryStatuses(before, push);
+  return push;
+}
+
+TEST(HqpSolverParametricStart, AnotherShapeStartsPlain) {
+  // The same cycle with one row fewer: the path has no multipliers for a hierarchy of another shape.
+  LexlsExtras extras;
+  const Hierarchy before = readLexlsCycle(kPushCycles, 500, &extras);
+  Hierarchy other = pushAfter(before, extras);
+  other.levels.back().rows -= 1;
+  expectThePlainStart(before, extras, other);
 }
 
 TEST(HqpSolverParametricStart, AChangeOfTheEqualityRowsStartsPlain) {
   // An equality row of the whole-body level becomes an inequality (as when a contact is broken): the last
-  // optimum is no start for a path, and the push cycle takes exactly the plain start's changes.
-  LexlsExtras extras, push_extras;
-  Hierarchy before = readLexlsCycle(kPushCycles, 500, &extras);
-  Hierarchy push = readLexlsCycle(kPushCycles, 501, &push_extras);
-  carryStatuses(before, push);
+  // optimum is no start for a path.
+  LexlsExtras extras;
+  const Hierarchy before = readLexlsCycle(kPushCycles, 500, &extras);
+  Hierarchy push = pushAfter(before, extras);
   GeneralLevel& whole_body = push.levels[0];
   int row = -1;
   for (int i = 0; i < whole_body.rows && row < 0; ++i)
     if (whole_body.lb[i] == whole_body.ub[i]) row = i;
   ASSERT_GE(row, 0);
   whole_body.ub[row] += 1.0;
-  Hierarchy push_plain = push;
-  SolverSettings plain_settings;
-  plain_settings.parametric_start = false;
-  Solver with_path, plain(plain_settings);
-  with_path.reserve(before);
-  plain.reserve(before);
-  Eigen::VectorXd x = *extras.sol_guess;
-  ASSERT_EQ(with_path.solve(before, x, true).status, SolveStatus::Solved);
-  Eigen::VectorXd x2 = x;
-  const SolveInfo a = with_path.solve(push, x, true);
-  const SolveInfo b = plain.solve(push_plain, x2, true);
-  ASSERT_EQ(a.status, SolveStatus::Solved);
-  EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_GE(a.iterations, 50);
+  expectThePlainStart(before, extras, push);
 }
 
 }  // namespace
