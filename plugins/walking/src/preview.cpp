@@ -18,6 +18,23 @@ Eigen::Matrix2d rotation(double yaw) {
   return R;
 }
 
+/// out.leftCols(n) = U Za for the condensed dynamics U (3N × N, block lower triangular: the CoM state of
+/// sample k depends on the CoP samples up to k) and one axis of the world CoP rows Za (N × n, mostly zero: a
+/// sample's row has its own CoP offset and the footsteps before it). A dense product costs 3N² n
+/// multiply-adds (30 000 at N = 16), this one 3N/2 per nonzero of Za on average.
+template <class Rows>
+void condensedTimesCopRows(const Eigen::MatrixXd& U, const Rows& Za, int n, Eigen::MatrixXd& out) {
+  const int N = static_cast<int>(U.cols());
+  out.leftCols(n).setZero();
+  for (int i = 0; i < N; ++i) {
+    const auto Ui = U.col(i).segment(3 * i, 3 * (N - i));
+    for (int c = 0; c < n; ++c) {
+      const double v = Za(i, c);
+      if (v != 0.0) out.col(c).segment(3 * i, 3 * (N - i)) += v * Ui;
+    }
+  }
+}
+
 }  // namespace
 
 PointMassPreview::PointMassPreview(int samples, PreviewParameters parameters)
@@ -131,7 +148,7 @@ void PointMassPreview::update(const PreviewHorizon& h, const PreviewInput& in) {
     const RowsOfAxis Za(cop_world_.A.data() + a, N_, n,
                         Eigen::Stride<Eigen::Dynamic, 2>(cop_world_.A.rows(), 2));
     const VecOfAxis za(cop_world_.b.data() + a, N_);
-    tmp_.leftCols(n).noalias() = U_.lazyProduct(Za);  // coefficient-wise: no GEMM blocking workspace
+    condensedTimesCopRows(U_, Za, n, tmp_);
     tmp_b_.noalias() = U_ * za;
     const double a0 = in.external_acceleration(a);
     if (pushed) tmp_b_.noalias() -= U_ * external_shift_.col(a);  // the model's CoP z − a/ω²
