@@ -70,6 +70,10 @@ add_library(stride_sim_host SHARED
   src/host.cpp
   src/session.cpp)
 add_library(stride::sim_host ALIAS stride_sim_host)
+# A live run's cycle boundary (RunOptions::live); the session's server is sim/live's (stride-sim --live).
+target_sources(stride_sim_host PRIVATE src/live_pacer.cpp src/live_apply.cpp src/live_record.cpp src/live_describe.cpp
+               src/live_control.cpp)
+target_link_libraries(stride_sim_host PRIVATE stride_sim_live_channel)
 target_include_directories(stride_sim_host PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -89,6 +93,11 @@ target_compile_definitions(stride_sim_host PRIVATE
 install(TARGETS stride_sim_host EXPORT strideTargets)
 install(DIRECTORY include/stride DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-add_executable(stride-sim tools/stride_sim.cpp)
+add_executable(stride-sim tools/stride_sim.cpp tools/live_session.cpp)
 target_link_libraries(stride-sim PRIVATE stride_sim_host stride_compile_options spdlog::spdlog)
+if(TARGET stride_sim_live)
+  target_link_libraries(stride-sim PRIVATE stride_sim_live)
+  # The live page's files: the viewer's bundle in this build (--viewer DIR for another).
+  target_compile_definitions(stride-sim PRIVATE STRIDE_SIM_LIVE=1 STRIDE_VIEWER_DIR="${PROJECT_BINARY_DIR}/viewer")
+endif()
 install(TARGETS stride-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -37,7 +37,8 @@ RULES = {
     "plugins/interfaces": (set(), set()),
     "plugins/*": (FRAMEWORK | {"plugins/interfaces"}, {"Eigen", "spdlog", "tinyxml2"}),
     "sim/ode": (set(), {"Eigen", "ODE", "urdfdom", "spdlog"}),
-    "sim/host": (FRAMEWORK | {"sim/ode"}, {"Eigen", "tinyxml2", "spdlog"}),
+    "sim/host": (FRAMEWORK | {"sim/ode", "sim/live"}, {"Eigen", "tinyxml2", "spdlog"}),
+    "sim/live": (set(), {"Boost", "nlohmann/json", "spdlog"}),
     "framework/python": ({"framework/model", "framework/hqp", "framework/core", "framework/log"}, {"Eigen", "pybind11"}),
     "sim/python": (FRAMEWORK | {"framework/python", "sim/ode", "sim/host"}, {"Eigen", "pybind11", "spdlog"}),
     "sim/viewer": (set(), set()),  # JavaScript and Python: no C++ include, no Stride target
@@ -53,6 +54,7 @@ LIBRARIES = {
     "ode": "ODE",
     "zstd.h": "zstd",
     "pybind11": "pybind11",
+    "boost": "Boost", "nlohmann": "nlohmann/json",
     "gtest": "GoogleTest", "gmock": "GoogleTest", "benchmark": "Google Benchmark", "mujoco": "MuJoCo",
 }
 # Angle includes of the C++ and C standard libraries and of the system: a bare name (<vector>, <unistd.h>,

@@ -7,6 +7,8 @@
 #include "host_columns.hpp"
 #include "host_setup.hpp"
 #include "host_trackers.hpp"
+#include "live_control.hpp"
+#include "live_describe.hpp"
 #include "perturbed_sensing.hpp"
 #include "run_log.hpp"
 #include "sensed_state.hpp"
@@ -22,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 namespace stride::sim {
 namespace {
@@ -106,6 +109,16 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   detail::declareHostColumns(columns, v, trackers.columnSources(sc, model, data, controller, *engine));
   detail::writeUnfinishedSummary(out / "summary.json", sc, engine_kind);
   detail::RunLog log(columns, out, sc, engine_kind, period, duration, opt);
+  std::optional<detail::LiveControl> live;
+  if (opt.live) {
+    live.emplace(*opt.live, columns, out);
+    opt.live->channel->setDescription(detail::describeSession(
+        {sc, engine_kind, period, *opt.live, columns, trackers.support, trackers.obstacles}, controller));
+    live->onSet([&](const std::string& object) {
+      if (object == trackers.target.object) trackers.hand.targetChanged(v.t);
+    });
+    if (opt.live->ready) opt.live->ready(model.source);
+  }
   detail::SensedState sensed(opt.perturbation, opt.faults, model, v.state);
   detail::GroundFaultLog ground_faults(opt.ground_faults);
   detail::CommandDelay delay(opt.perturbation.latency);
@@ -118,6 +131,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     v.k = k;
     v.t = static_cast<double>(k) * period;
     playTimeline(controller, sc, next_set, v.t, trackers);
+    if (live) live->boundary(controller, *engine, model, k, v.t, opt.cancel);
     ground_faults.cycle(v.t);
     engine->state(v.state.q, v.state.v);
     trackers.velocity.cycle(model, v.state.v, v.t);
@@ -131,6 +145,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     const bool diverged = !advance(*engine, v, period, finite, r, sum);
     trackers.violations.cycle(controller);
     log.writeRow();
+    if (live) live->publish(k, v.t, false);
     if (opt.cancel && opt.cancel->load(std::memory_order_relaxed)) sum.stop_reason = "interrupted";
     if (!sum.stop_reason.empty() || trackers.fell(v, diverged, *engine)) {
       ++k;
@@ -139,6 +154,11 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     progress.cycle(k, r, trackers.stats);
   }
   log.close();
+  if (live) {
+    live->publish(k - 1, static_cast<double>(k - 1) * period, true);
+    if (!opt.live->save_scenario.empty())
+      live->record().saveScenario(opt.live->save_scenario, sc, static_cast<double>(k) * period);
+  }
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
   sum.cycles = k;
   sum.simulated_time = static_cast<double>(k) * period;

@@ -10,12 +10,7 @@
 namespace stride::sim::detail {
 namespace {
 
-std::string json(double x) {
-  if (!std::isfinite(x)) return "null";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.9g", x);
-  return b;
-}
+std::string json(double x) { return jsonNumber(x); }
 std::string json(const Eigen::Vector3d& v) {
   std::string s("[");
   s.append(json(v.x())).append(", ").append(json(v.y())).append(", ").append(json(v.z())).append("]");
@@ -23,14 +18,6 @@ std::string json(const Eigen::Vector3d& v) {
 }
 std::string json(const Stats& s) {
   return "{\"mean\": " + json(s.mean) + ", \"p50\": " + json(s.p50) + ", \"p99\": " + json(s.p99) + ", \"max\": " + json(s.max) + "}";
-}
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
 }
 
 std::string cpuModel() {
@@ -158,12 +145,7 @@ void writeFeet(std::ostream& js, const RunSummary& sum, const SummaryInputs& in)
   for (std::size_t i = 0; i < footsteps.size(); ++i)
     js << (i ? ", " : "") << "{\"foot\": " << jsonString(feet[static_cast<std::size_t>(footsteps[i][3])])
        << ", \"x\": " << num(footsteps[i][0]) << ", \"y\": " << num(footsteps[i][1]) << ", \"yaw\": " << num(footsteps[i][2]) << "}";
-  js << "],\n  \"soles\": [";
-  const auto& soles = in.support.soles();
-  for (std::size_t i = 0; i < soles.size(); ++i)
-    js << (i ? ", " : "") << "{\"frame\": " << jsonString(soles[i].frame) << ", \"x_min\": " << num(soles[i].x_min)
-       << ", \"x_max\": " << num(soles[i].x_max) << ", \"y_min\": " << num(soles[i].y_min) << ", \"y_max\": " << num(soles[i].y_max) << "}";
-  js << "],\n  \"pushes\": [";
+  js << "],\n  \"soles\": " << solesJson(in.support) << ",\n  \"pushes\": [";
   const auto reports = in.engine.pushReports();
   const auto& landings = in.landings.landings();
   for (std::size_t i = 0; i < reports.size(); ++i) {
@@ -224,10 +206,7 @@ void writeObstacles(std::ostream& js, const RunSummary& sum, const SummaryInputs
   const auto touched = in.engine.obstacleContacts();
   for (std::size_t i = 0; i < touched.size(); ++i) js << (i ? ", " : "") << jsonString(touched[i]);
   js << "],\n  \"obstacle_contact_count\": " << touched.size() << ",\n";
-  js << "  \"obstacles\": [";
-  const auto& shapes = in.obstacles.shapes();
-  for (std::size_t i = 0; i < shapes.size(); ++i) js << (i ? ", " : "") << obstacleJson(shapes[i]);
-  js << "],\n";
+  js << "  \"obstacles\": " << obstaclesJson(in.obstacles) << ",\n";
 }
 
 void writeSummary(const std::filesystem::path& path, const RunSummary& sum, const SummaryInputs& in) {
@@ -255,6 +234,49 @@ void writeSummaryJson(const std::filesystem::path& path, const RunSummary& sum, 
   const std::filesystem::path temporary = path.string() + ".tmp";
   writeSummary(temporary, sum, in);
   std::filesystem::rename(temporary, path);
+}
+
+std::string jsonNumber(double x) {
+  if (!std::isfinite(x)) return "null";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.9g", x);
+  return b;
+}
+
+std::string jsonString(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (static_cast<unsigned char>(c) < 0x20) {  // a control character (a newline in a doc line)
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      o += b;
+      continue;
+    }
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o + "\"";
+}
+
+std::string solesJson(const SupportTracker& support) {
+  std::string js = "[";
+  const auto& soles = support.soles();
+  for (std::size_t i = 0; i < soles.size(); ++i) {
+    js += i ? ", " : "";
+    js += "{\"frame\": " + jsonString(soles[i].frame) + ", \"x_min\": " + json(soles[i].x_min) + ", \"x_max\": " +
+          json(soles[i].x_max) + ", \"y_min\": " + json(soles[i].y_min) + ", \"y_max\": " + json(soles[i].y_max) + "}";
+  }
+  return js + "]";
+}
+
+std::string obstaclesJson(const ObstacleTracker& obstacles) {
+  std::string js = "[";
+  const auto& shapes = obstacles.shapes();
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    js += i ? ", " : "";
+    js += obstacleJson(shapes[i]);
+  }
+  return js + "]";
 }
 
 void writeUnfinishedSummary(const std::filesystem::path& path, const Scenario& sc, EngineKind engine) {

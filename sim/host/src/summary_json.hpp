@@ -38,6 +38,13 @@ struct SummaryInputs {
 /// The `survived` rule and its text (ScenarioOutputs::recovery_window; docs/sim.md).
 constexpr double kSurvivalAfterPush = 4.0;  ///< s a run must last after the last pulse to count as survived
 
+/// A number as JSON (non-finite: null, else %.9g), a text as a JSON string.
+std::string jsonNumber(double x);
+std::string jsonString(const std::string& text);
+/// summary.json's "soles" (each sole rectangle in its frame) and "obstacles" arrays.
+std::string solesJson(const SupportTracker& support);
+std::string obstaclesJson(const ObstacleTracker& obstacles);
+
 /// Writes the summary of a run that has not finished to `path`: stop_reason "interrupted". The run writes
 /// it first, so that the folder of a killed run says so.
 void writeUnfinishedSummary(const std::filesystem::path& path, const Scenario& sc, EngineKind engine);

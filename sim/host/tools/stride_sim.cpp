@@ -1,10 +1,13 @@
 // stride-sim SCENARIO.xml [--engine ode|ideal] [--hierarchy FILE] [--out DIR] [--duration S] [--period S]
 //            [--push T,BODY,JX,JY,JZ,DURATION]... [--set OBJECT.PARAMETER=VALUE]... [--perturb KEY=VALUE]...
 //            [--fault KIND@T[+D][,JOINT[,Q_STD[,V_STD]]] | no_ground@T[+D],FRAME]... [--dump-problems] [--log-csv] [--plots|--no-plots]
-//            [--python EXE]
+//            [--python EXE] [--live [--speed X] [--port N] [--bind ADDRESS --token TOKEN] [--stream-hz N] [--ramp S]
+//            [--paused] [--save-scenario FILE] [--viewer DIR]]
 #include <stride/core/errors.hpp>
 #include <stride/sim/host.hpp>
 #include <stride/sim/overrides.hpp>
+
+#include "live_session.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -31,6 +34,8 @@ int usage(const char* message) {
                "                  [--period S] [--push T,BODY,JX,JY,JZ,DURATION]... [--set OBJECT.PARAMETER=VALUE]...\n"
                "                  [--perturb KEY=VALUE]... [--fault SPEC]... [--dump-problems] [--log-csv] [--log-bits N]\n"
                "                  [--plots | --no-plots] [--python EXE]\n"
+               "                  [--live [--speed X] [--port N] [--bind ADDRESS --token TOKEN] [--stream-hz N] [--ramp S]\n"
+               "                   [--paused] [--save-scenario FILE] [--viewer DIR]]\n"
                "Runs a scenario (configs/scenarios/*.xml) and writes DIR/log.stlog (one row per cycle; stride-log\n"
                "converts it), DIR/summary.json and figures (default DIR: out/<scenario name>). --log-csv also\n"
                "writes DIR/log.csv and DIR/log_columns.csv; --log-bits N keeps N significant bits of the general\n"
@@ -42,7 +47,8 @@ int usage(const char* message) {
                "controller reads: state_nan, state_inf, stuck, noisy; --fault no_ground@T[+DURATION],FRAME no ground\n"
                "under FRAME's foot (ode engine) (docs/sim.md, \"Faults\").\n"
                "Exit status: 0 ran (a fall is a result: see summary.json), 1 error, 2 usage, 3 stopped on a\n"
-               "non-finite command, 130 stopped by SIGINT or SIGTERM (summary.json stop_reason).\n");
+               "non-finite command, 130 stopped by SIGINT or SIGTERM (summary.json stop_reason).\n%s",
+               stride::sim::tool::liveUsage());
   return 2;
 }
 
@@ -64,7 +70,13 @@ int main(int argc, char** argv) {
   stride::sim::RunOptions opt;
   std::vector<stride::sim::Push> pushes;
   std::vector<stride::sim::TimelineEntry> overrides;
+  stride::sim::tool::LiveCommandLine live;
   for (int i = 1; i < argc; ++i) {
+    std::string live_error;
+    if (const int taken = stride::sim::tool::parseLiveOption(argc, argv, i, live, live_error); taken != 0) {
+      if (taken < 0) return usage(live_error.c_str());
+      continue;
+    }
     const std::string a = argv[i];
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
     if (a == "--engine") {
@@ -129,6 +141,7 @@ int main(int argc, char** argv) {
     }
   }
   if (file.empty()) return usage("no scenario file");
+  if (const std::string why = stride::sim::tool::checkLiveOptions(live); !why.empty()) return usage(why.c_str());
   try {
     stride::sim::Scenario scenario = stride::sim::loadScenario(file);
     if (!hierarchy.empty()) scenario.hierarchy = std::filesystem::absolute(hierarchy).string();
@@ -137,7 +150,8 @@ int main(int argc, char** argv) {
     opt.cancel = &interrupted;
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
-    const std::string stop = stride::sim::runScenario(scenario, opt).stop_reason;
+    const std::string stop = live.on ? stride::sim::tool::runLive(scenario, opt, live).stop_reason
+                                     : stride::sim::runScenario(scenario, opt).stop_reason;
     if (stop == "interrupted") return 130;
     if (!stop.empty()) return 3;
   } catch (const std::exception& e) {

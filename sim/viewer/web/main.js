@@ -7,7 +7,9 @@ import './viewer.css';
 import { readStlog } from './stlog.js';
 import { createScene } from './scene.js';
 import { loadRobot, robotPoser } from './robot.js';
-import { Overlays, LEGEND, parsePlan } from './overlays.js';
+import { Overlays, parsePlan } from './overlays.js';
+import { legend, describe } from './hud.js';
+import { liveMain } from './live.js';
 import { PairLines } from './pairs.js';
 import { Plots } from './plots.js';
 import { Timeline } from './timeline.js';
@@ -24,43 +26,13 @@ async function fetchOptional(url, read) {
   return response.ok ? read(response) : null;
 }
 
-function legend(root, overlays, robot) {
-  const rows = [{ key: 'robot', label: 'robot', colour: '#4059a6' }, ...LEGEND];
-  root.innerHTML = rows.map((r) => `<label><input type="checkbox" data-key="${r.key}" checked><i style="background:${r.colour}"></i>${r.label}</label>`).join('')
-    + '<label><input type="checkbox" data-key="follow" checked>camera follows the robot</label>';
-  root.onchange = (e) => {
-    const { key } = e.target.dataset;
-    if (key === 'robot') robot.visible = e.target.checked;
-    else if (key !== 'follow') overlays.setVisible(key, e.target.checked);
-  };
-  return () => root.querySelector('[data-key=follow]').checked;
-}
-
-// The text over the 3D view; `compact` (a video): the run and the time only, not to hide the robot.
-function describe(log, summary, row, compact) {
-  const time = `t = ${log.column('time')[row].toFixed(3)} s`;
-  const text = (name) => (log.has(name) ? log.text(name, row) : '');
-  const number = (name, digits, unit) => {
-    const x = log.has(name) ? log.column(name)[row] : NaN;
-    return Number.isFinite(x) ? `${x.toFixed(digits)} ${unit}` : '—';
-  };
-  const fell = summary?.fell ? ` · <span class="bad">fell at ${summary.fall_time_s} s</span>` : '';
-  if (compact) return `<b>${log.meta.scenario ?? 'run'}</b> · ${log.meta.engine ?? ''} · ${time}${fell}`;
-  const lines = [
-    `<b>${log.meta.scenario ?? 'run'}</b> · ${log.meta.engine ?? ''} · T = ${(Number(log.meta.control_period_s) * 1000).toFixed(0)} ms${fell}`,
-    `${time} · status ${text('status')} · solver ${text('solver_status')} · ${number('iterations', 0, 'iterations')}`,
-    `hand error ${number('hand_error', 3, 'm')} · solve ${number('ms_solve', 3, 'ms')}`,
-  ];
-  if (log.has('obstacle_distance')) lines.push(`obstacle distance ${number('obstacle_distance', 3, 'm')}`);
-  return lines.join('<br>');
-}
-
 async function main() {
   const started = performance.now();
   const params = new URLSearchParams(window.location.search);
   const recording = params.has('record');
   document.body.classList.toggle('recording', recording);
   const config = await (await fetchOk('config.json', 'the viewer configuration')).json();
+  if (config.live) return liveMain(config, params, started);
   // The log is read as soon as it has arrived, while the other files are still on their way.
   const [log, summary, planText, robot] = await Promise.all([
     fetchOk('run/log.stlog', 'the run\'s log.stlog').then((r) => r.arrayBuffer()).then((b) => readStlog(b, `${config.run}/log.stlog`)),

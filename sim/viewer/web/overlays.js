@@ -173,6 +173,13 @@ export class Overlays {
     this.groups.gaze.add(this.gaze);
   }
 
+  // A push given after the start (a live session's): drawn like the summary's.
+  addPush(push) {
+    const shown = arrow(COLOURS.push, 0.015);
+    this.groups.pushes.add(shown);
+    this.pushes.push({ push, arrow: shown });
+  }
+
   setVisible(key, visible) {
     this.groups[key].visible = visible;
   }

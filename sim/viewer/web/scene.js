@@ -51,6 +51,9 @@ export function createScene(container) {
 
   return {
     scene,
+    camera,
+    controls,
+    canvas: renderer.domElement,
     follow,
     render() {
       controls.update();

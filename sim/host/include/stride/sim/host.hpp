@@ -7,12 +7,32 @@
 #include <stride/sim/scenario.hpp>
 
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <limits>
 #include <string>
 #include <vector>
 
+namespace stride::live {
+class Channel;
+}
+
 namespace stride::sim {
+
+/// A live run (stride-sim --live; docs/viewer.md, "Live sessions"): paced to the wall clock, taking the
+/// page's commands at each cycle boundary and publishing every `stream_every`-th row to the channel.
+struct LiveOptions {
+  live::Channel* channel = nullptr;  ///< the server's side of the session (not owned)
+  double speed = 1.0;                ///< simulated seconds per wall-clock second
+  double stream_hz = 30;             ///< rows published per simulated second at speed 1 (at most one a cycle)
+  /// Length of the blend from the old hierarchy's command to the new one's after a reload [s] (0: switch at
+  /// once). Both controllers run during it.
+  double ramp = 0.2;
+  bool start_paused = false;         ///< wait for the page's resume or step before the first cycle
+  std::string save_scenario;         ///< "" or the scenario file that reruns the session, written at the end
+  /// Called once the hierarchy is loaded, before the first cycle, with the robot's URDF (the server starts).
+  std::function<void(const std::string& urdf)> ready;
+};
 
 /// Command-line overrides of a scenario.
 struct RunOptions {
@@ -33,6 +53,8 @@ struct RunOptions {
   /// When set and true, the run stops after the cycle's row: stop_reason "interrupted" (stride-sim: SIGINT,
   /// SIGTERM). Read once per cycle.
   const std::atomic<bool>* cancel = nullptr;
+  /// Set: a live run (the options above). Its commands go to <out>/live_commands.jsonl.
+  std::optional<LiveOptions> live;
 };
 
 /// Statistics of a per-cycle quantity.

@@ -1,0 +1,129 @@
+// The live session's record: the commands file and the rerunnable scenario.
+#include "live_record.hpp"
+
+#include "live_apply.hpp"
+#include "summary_json.hpp"
+
+#include <stride/core/parameters.hpp>
+
+#include <tinyxml2.h>
+
+#include <stdexcept>
+
+namespace stride::sim::detail {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string exact(double x) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
+/// The value as the XML writes it, every number to the last digit (a rerun sets the same double).
+std::string valueText(const live::Command& c) {
+  switch (c.value_kind) {
+    case live::ValueKind::Real: return exact(c.values[0]);
+    case live::ValueKind::Array: {
+      std::string s;
+      for (int i = 0; i < c.count; ++i) {
+        s += i ? " " : "";
+        s += exact(c.values[static_cast<std::size_t>(i)]);
+      }
+      return s;
+    }
+    default: return core::formatParamValue(commandValue(c));
+  }
+}
+
+std::string commandJson(const live::Command& c) {
+  std::string js = std::string("\"type\": \"") + live::toString(c.kind) + "\"";
+  switch (c.kind) {
+    case live::CommandKind::Set:
+      js += ", \"object\": " + jsonString(c.object.data()) + ", \"parameter\": " + jsonString(c.parameter.data()) +
+            ", \"value\": " + jsonString(valueText(c));
+      break;
+    case live::CommandKind::Active:
+      js += ", \"term\": " + jsonString(c.object.data()) + (c.flag ? ", \"on\": true" : ", \"on\": false");
+      break;
+    case live::CommandKind::Push:
+      js += ", \"body\": " + jsonString(c.text.data()) + ", \"impulse\": [" + jsonNumber(c.values[0]) + ", " +
+            jsonNumber(c.values[1]) + ", " + jsonNumber(c.values[2]) + "], \"duration\": " + jsonNumber(c.duration);
+      break;
+    case live::CommandKind::Step: js += ", \"cycles\": " + std::to_string(c.cycles); break;
+    case live::CommandKind::Reload: js += ", \"hierarchy\": " + jsonString(c.text.data()); break;
+    default: break;
+  }
+  return js;
+}
+
+tinyxml2::XMLElement* child(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* root, const char* name) {
+  tinyxml2::XMLElement* e = root->FirstChildElement(name);
+  if (!e) e = root->InsertEndChild(doc.NewElement(name))->ToElement();
+  return e;
+}
+
+}  // namespace
+
+LiveRecord::LiveRecord(const fs::path& out) {
+  const fs::path path = out / "live_commands.jsonl";
+  file_.reset(std::fopen(path.c_str(), "w"));
+  if (!file_) throw std::runtime_error("cannot write " + path.string());
+  taken_.reserve(1024);
+}
+
+void LiveRecord::add(const live::Command& c, long cycle, double t, bool ok, const std::string& message) {
+  const std::string line = "{\"cycle\": " + std::to_string(cycle) + ", \"time\": " + exact(t) + ", " + commandJson(c) +
+                           (ok ? ", \"ok\": true" : ", \"ok\": false") + ", \"message\": " + jsonString(message) + "}\n";
+  std::fputs(line.c_str(), file_.get());
+  std::fflush(file_.get());
+  const bool replayed = c.kind == live::CommandKind::Set || c.kind == live::CommandKind::Active || c.kind == live::CommandKind::Push;
+  if (ok && replayed) taken_.push_back({c, t, {}});
+}
+
+void LiveRecord::addReload(long cycle, double t, const std::string& file, const fs::path& copy) {
+  live::Command c;
+  c.kind = live::CommandKind::Reload;
+  live::copyText(c.text, file.data(), file.size());
+  add(c, cycle, t, true, "taken; copy " + copy.string());
+  taken_.push_back({c, t, copy.string()});
+}
+
+void LiveRecord::saveScenario(const std::string& path, const Scenario& sc, double duration) const {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(sc.file.c_str()) != tinyxml2::XML_SUCCESS)
+    throw ScenarioError(sc.file + ": cannot read it again to save the session: " + doc.ErrorStr());
+  tinyxml2::XMLElement* root = doc.RootElement();
+  child(doc, root, "controller")->SetAttribute("hierarchy", fs::absolute(sc.hierarchy).string().c_str());
+  child(doc, root, "simulation")->SetAttribute("duration", exact(duration).c_str());
+  tinyxml2::XMLElement* timeline = child(doc, root, "timeline");
+  tinyxml2::XMLElement* pushes = nullptr;
+  root->InsertEndChild(doc.NewComment(" the commands of a live session (stride-sim --live --save-scenario) "));
+  for (const Taken& e : taken_) {
+    const live::Command& c = e.command;
+    tinyxml2::XMLElement* x = nullptr;
+    if (c.kind == live::CommandKind::Push) {
+      if (!pushes) pushes = child(doc, root, "pushes");
+      x = pushes->InsertEndChild(doc.NewElement("push"))->ToElement();
+      x->SetAttribute("time", exact(e.time).c_str());
+      x->SetAttribute("body", c.text.data());
+      x->SetAttribute("impulse", (exact(c.values[0]) + " " + exact(c.values[1]) + " " + exact(c.values[2])).c_str());
+      x->SetAttribute("duration", exact(c.duration).c_str());
+      continue;
+    }
+    x = timeline->InsertEndChild(doc.NewElement(c.kind == live::CommandKind::Reload ? "reload" : "set"))->ToElement();
+    x->SetAttribute("time", exact(e.time).c_str());
+    if (c.kind == live::CommandKind::Reload) {
+      x->SetAttribute("hierarchy", e.reload_copy.c_str());
+      x->SetAttribute("as", fs::absolute(c.text.data()).string().c_str());
+      continue;
+    }
+    x->SetAttribute("object", c.object.data());
+    x->SetAttribute("parameter", c.kind == live::CommandKind::Active ? "active" : c.parameter.data());
+    x->SetAttribute("value", c.kind == live::CommandKind::Active ? (c.flag ? "true" : "false") : valueText(c).c_str());
+  }
+  if (doc.SaveFile(path.c_str()) != tinyxml2::XML_SUCCESS) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace stride::sim::detail

@@ -1,0 +1,39 @@
+#pragma once
+// What happened in a live session: every command with its cycle and time (and whether it was taken) in
+// <out>/live_commands.jsonl, and the scenario that reruns the session (stride-sim --save-scenario).
+#include <stride/live/command.hpp>
+#include <stride/sim/scenario.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace stride::sim::detail {
+
+class LiveRecord {
+ public:
+  /// Opens <out>/live_commands.jsonl (throws std::runtime_error naming it when it cannot).
+  explicit LiveRecord(const std::filesystem::path& out);
+  /// One command applied (or refused, with why) before cycle `cycle` at time `t`; one line, flushed.
+  void add(const live::Command& c, long cycle, double t, bool ok, const std::string& message);
+  /// A hierarchy taken before cycle `cycle`: its file and a copy of its text as it was read (kept for the
+  /// rerun: the file may change again).
+  void addReload(long cycle, double t, const std::string& file, const std::filesystem::path& copy);
+  /// Writes the scenario that reruns the session: `sc`'s file with its duration set to `duration`, its
+  /// hierarchy path made absolute, and the taken commands as <set>, <push> and <reload> entries at their
+  /// times. Throws ScenarioError or std::runtime_error naming the file.
+  void saveScenario(const std::string& path, const Scenario& sc, double duration) const;
+
+ private:
+  struct Taken {
+    live::Command command;
+    double time;
+    std::string reload_copy;  ///< a reload: the copy of the hierarchy taken
+  };
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_{nullptr, &std::fclose};
+  std::vector<Taken> taken_;
+};
+
+}  // namespace stride::sim::detail
