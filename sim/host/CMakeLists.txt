@@ -67,6 +67,10 @@ add_library(stride_sim_host SHARED
   src/contact_mismatch.cpp
   src/host_trackers.cpp
   src/summary_json.cpp
+  src/vector_mirrors.cpp
+  src/hierarchy_switch.cpp
+  src/live_reloader.cpp
+  src/run_reloads.cpp
   src/host.cpp
   src/session.cpp)
 add_library(stride::sim_host ALIAS stride_sim_host)

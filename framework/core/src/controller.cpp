@@ -60,6 +60,8 @@ Controller::Controller(ConfigDocument document, ControllerOptions options) : imp
 
 Controller::~Controller() = default;
 
+void Controller::swap(Controller& other) noexcept { impl_.swap(other.impl_); }
+
 // ---- cycle --------------------------------------------------------------------------------------------------
 
 bool Controller::Impl::updateComponents() {

@@ -4,10 +4,10 @@
 
 namespace stride::sim::detail {
 
-ContactMismatchTracker::ContactMismatchTracker(const Scenario& sc, const core::Controller& c) {
+ContactMismatchTracker::ContactMismatchTracker(const Scenario& sc, const core::Controller& c, VectorMirrors& mirrors) {
   for (const auto& name : sc.outputs.missing_contacts) {
     try {
-      signals_.push_back(&c.namedVector(name));
+      signals_.push_back(mirrors.mirror(&c.namedVector(name)));
       names_.push_back(name);
     } catch (const std::exception& e) {
       spdlog::warn("{}: <outputs missing_contacts>: '{}' is not a signal of the controller ({}); not checked", sc.file,

@@ -3,6 +3,8 @@
 // missing_contacts> names, each 1 while its contact is missing. Read generically (the host knows no plugin):
 // cycles flagged, episodes (a flag going from 0 to 1), the first one, with one warning per episode.
 #include <stride/core/controller.hpp>
+
+#include "vector_mirrors.hpp"
 #include <stride/sim/scenario.hpp>
 
 #include <string>
@@ -14,7 +16,7 @@ class ContactMismatchTracker {
  public:
   /// Resolves the signals of sc.outputs.missing_contacts; one the controller does not publish (another
   /// hierarchy, e.g. --hierarchy) is not checked, with a warning.
-  ContactMismatchTracker(const Scenario& sc, const core::Controller& c);
+  ContactMismatchTracker(const Scenario& sc, const core::Controller& c, VectorMirrors& mirrors);
   /// Whether any signal is checked (else summary "contact_mismatch" is null).
   bool checked() const { return !signals_.empty(); }
   /// After the controller's update at t [s]: reads the flags; warns once when a contact's episode starts.

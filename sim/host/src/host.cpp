@@ -9,6 +9,7 @@
 #include "host_trackers.hpp"
 #include "live_control.hpp"
 #include "live_describe.hpp"
+#include "run_reloads.hpp"
 #include "perturbed_sensing.hpp"
 #include "run_log.hpp"
 #include "sensed_state.hpp"
@@ -23,6 +24,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -97,28 +99,33 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
                toString(engine_kind), duration, period * 1e3);
   core::Controller controller(sc.hierarchy);
   const auto& robot = controller.component<core::RobotModel>(sc.robot);
-  const Model& model = robot.model();
+  const Model model = robot.model();  // the host's copy: a reloaded hierarchy brings its own (the same robot)
   Data data(model);
   const long cycles = std::lround(duration / period);
-  detail::HostTrackers trackers(sc, controller, robot, data, engine_kind, period, cycles, out);
+  detail::HostTrackers trackers(sc, controller, robot, model, data, engine_kind, period, cycles, out);
   detail::CycleValues v(model, detail::initialState(sc, controller, robot));
   std::unique_ptr<Engine> engine = detail::makeEngine(sc, opt, engine_kind, model, v.state);
-  const core::NamedVector* tau_output = detail::torqueOutput(sc, controller, engine_kind);
+  const core::NamedVector* tau_output = trackers.mirrors.mirror(detail::torqueOutput(sc, controller, engine_kind));
   ProblemDump dump(controller, opt.dump_problems, out);
   core::ColumnRegistry columns;
   detail::declareHostColumns(columns, v, trackers.columnSources(sc, model, data, controller, *engine));
   detail::writeUnfinishedSummary(out / "summary.json", sc, engine_kind);
   detail::RunLog log(columns, out, sc, engine_kind, period, duration, opt);
   std::optional<detail::LiveControl> live;
-  if (opt.live) {
-    live.emplace(*opt.live, columns, out);
+  auto describe = [&] {
     opt.live->channel->setDescription(detail::describeSession(
         {sc, engine_kind, period, *opt.live, columns, trackers.support, trackers.obstacles}, controller));
+  };
+  if (opt.live) {
+    live.emplace(*opt.live, columns, out);
+    describe();
     live->onSet([&](const std::string& object) {
       if (object == trackers.target.object) trackers.hand.targetChanged(v.t);
     });
     if (opt.live->ready) opt.live->ready(model.source);
   }
+  detail::RunReloads reloads(sc, model, engine_kind, period, trackers.mirrors, live ? &*live : nullptr, out,
+                             opt.live ? std::function<void()>(describe) : std::function<void()>());
   detail::SensedState sensed(opt.perturbation, opt.faults, model, v.state);
   detail::GroundFaultLog ground_faults(opt.ground_faults);
   detail::CommandDelay delay(opt.perturbation.latency);
@@ -132,13 +139,17 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
     v.t = static_cast<double>(k) * period;
     playTimeline(controller, sc, next_set, v.t, trackers);
     if (live) live->boundary(controller, *engine, model, k, v.t, opt.cancel);
+    reloads.boundary(controller, k, v.t);
     ground_faults.cycle(v.t);
     engine->state(v.state.q, v.state.v);
     trackers.velocity.cycle(model, v.state.v, v.t);
     trackers.obstacles.cycle(v.t, *engine);  // at the state this cycle's command is computed for
-    const core::CycleResult& r = controller.update(sensed.read(v.t, v.state), v.t);
+    const core::RobotState& seen = sensed.read(v.t, v.state);
+    const core::CycleResult& r = controller.update(seen, v.t);
+    trackers.mirrors.refresh();
     v.qdd = controller.value(sc.acceleration);
     if (tau_output) v.tau = tau_output->data.head(tau_output->size);
+    reloads.afterUpdate(seen, v.t, v.qdd, v.tau);  // while a reloaded hierarchy ramps in
     const bool finite = trackers.command.cycle(model, v.qdd, v.tau, v.t);
     trackers.cycle(v, r, *engine);
     delay.apply(v.qdd, v.tau);  // the command computed `latency` periods ago, when the run is so perturbed

@@ -140,14 +140,14 @@ void declareSignals(ColumnRegistry& log, const ColumnSources& s) {
     } catch (const std::exception&) {
       continue;
     }
-    core::addSignal(log, *signal, signalColumns(name, *signal));
+    core::addSignal(log, *s.mirrors.mirror(signal), signalColumns(name, *signal));
   }
   for (const auto& name : s.sc.outputs.signals) {
     try {
       const core::NamedVector& signal = s.controller.namedVector(name);
       // A term's residual has no rows before the first cycle and as many as the term fills afterwards (the
       // columns it does not fill this cycle read NaN).
-      core::addSignal(log, signal, signalColumns(name, signal));
+      core::addSignal(log, *s.mirrors.mirror(&signal), signalColumns(name, signal));
     } catch (const std::exception& e) {
       throw ScenarioError(s.sc.file + ": <outputs signals>: '" + name + "': " + e.what());
     }

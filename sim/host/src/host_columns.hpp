@@ -5,6 +5,7 @@
 #include "measure.hpp"
 #include "obstacle_tracker.hpp"
 #include "support_tracker.hpp"
+#include "vector_mirrors.hpp"
 
 #include <stride/core/log_columns.hpp>
 
@@ -35,6 +36,7 @@ struct ColumnSources {
   const ObstacleTracker& obstacles;
   const LevelViolations& violations;
   const std::vector<core::LevelSummary>& levels;
+  VectorMirrors& mirrors;  ///< the signals are logged from their copies
 };
 
 /// Declares the host's columns (time, state, command, CoM, CoP, feet, hand, statuses, violations, feet

@@ -5,15 +5,16 @@
 
 namespace stride::sim::detail {
 
-HostTrackers::HostTrackers(const Scenario& sc, const core::Controller& c, const core::RobotModel& robot, Data& data,
-                           EngineKind engine, double period, long cycles, const std::filesystem::path& out)
-    : controller(c), sc(sc), engine_kind(engine), period(period), frames(resolveFrames(sc, robot.model())),
+HostTrackers::HostTrackers(const Scenario& sc, const core::Controller& c, const core::RobotModel& robot, const Model& model,
+                           Data& data, EngineKind engine, double period, long cycles, const std::filesystem::path& out)
+    : controller(c), sc(sc), engine_kind(engine), period(period), frames(resolveFrames(sc, model)),
       target(resolveTarget(sc, c)), levels(c.levels()),
-      measurer(robot.model(), data, frames, target, optionalVector(c, sc.outputs.planned_cop), engine),
+      measurer(model, data, frames, target, mirrors.mirror(optionalVector(c, sc.outputs.planned_cop)), engine),
       support(soleRectangles(robot.description(), sc.outputs.feet), frames.feet, period),
-      plan(optionalVector(c, sc.outputs.footsteps), optionalVector(c, sc.outputs.footstep_plan), sc.outputs, out),
+      plan(mirrors.mirror(optionalVector(c, sc.outputs.footsteps)), mirrors.mirror(optionalVector(c, sc.outputs.footstep_plan)),
+           sc.outputs, out),
       landings(sc.pushes, period), recovery(sc), hand(sc.outputs.settle_time), command(period), stats(cycles),
-      violations(levels.size()), drift(cycles), obstacles(sc.obstacles), contact_mismatch(sc, c) {}
+      violations(levels.size()), drift(cycles), obstacles(sc.obstacles), contact_mismatch(sc, c, mirrors) {}
 
 void HostTrackers::cycle(CycleValues& v, const core::CycleResult& r, const Engine& engine) {
   stats.cycle(r, v.t);
@@ -62,8 +63,8 @@ void HostTrackers::summarize(RunSummary& sum) {
 }
 
 ColumnSources HostTrackers::columnSources(const Scenario& s, const Model& model, const Data& data, const core::Controller& c,
-                                          const Engine& engine) const {
-  return ColumnSources{s, model, data, frames, c, engine, support, obstacles, violations, levels};
+                                          const Engine& engine) {
+  return ColumnSources{s, model, data, frames, c, engine, support, obstacles, violations, levels, mirrors};
 }
 
 SummaryInputs HostTrackers::summaryInputs(const Scenario& s, const RunOptions& opt, const Engine& engine, double duration,

@@ -15,6 +15,7 @@
 #include "recovery_tracker.hpp"
 #include "summary_json.hpp"
 #include "support_tracker.hpp"
+#include "vector_mirrors.hpp"
 
 #include <filesystem>
 
@@ -22,9 +23,10 @@ namespace stride::sim::detail {
 
 struct HostTrackers {
   /// Resolves the frames and vectors `<outputs>` names (throws ScenarioError) and sizes every tracker for
-  /// `cycles` control periods of `period` [s]; footsteps_plan.csv goes to `out`.
-  HostTrackers(const Scenario& sc, const core::Controller& c, const core::RobotModel& robot, Data& data,
-               EngineKind engine, double period, long cycles, const std::filesystem::path& out);
+  /// `cycles` control periods of `period` [s]; footsteps_plan.csv goes to `out`. `model` is the host's copy
+  /// of the robot's (it outlives a reloaded hierarchy), `data` its data.
+  HostTrackers(const Scenario& sc, const core::Controller& c, const core::RobotModel& robot, const Model& model,
+               Data& data, EngineKind engine, double period, long cycles, const std::filesystem::path& out);
 
   /// After the controller's update at v.t and before the engine advances: measures v.measured, then feeds
   /// the trackers in their order (statistics, plan, landings, support, drift, recovery, hand, the
@@ -37,12 +39,15 @@ struct HostTrackers {
   void summarize(RunSummary& sum);
 
   ColumnSources columnSources(const Scenario& sc, const Model& model, const Data& data, const core::Controller& c,
-                              const Engine& engine) const;
+                              const Engine& engine);
   SummaryInputs summaryInputs(const Scenario& sc, const RunOptions& opt, const Engine& engine, double duration,
                               double wall_s) const;
 
   const core::Controller& controller;
   const Scenario& sc;
+  /// The controller vectors the trackers and the log read, at the host's addresses (refresh() after each
+  /// update).
+  VectorMirrors mirrors;
   EngineKind engine_kind;
   double period;
   HostFrames frames;

@@ -79,15 +79,25 @@ void LiveRecord::add(const live::Command& c, long cycle, double t, bool ok, cons
   std::fputs(line.c_str(), file_.get());
   std::fflush(file_.get());
   const bool replayed = c.kind == live::CommandKind::Set || c.kind == live::CommandKind::Active || c.kind == live::CommandKind::Push;
-  if (ok && replayed) taken_.push_back({c, t, {}});
+  if (ok && replayed) taken_.push_back({c, t, {}, 0});
 }
 
-void LiveRecord::addReload(long cycle, double t, const std::string& file, const fs::path& copy) {
+void LiveRecord::addReload(long cycle, double t, const std::string& file, const std::string& copy, double ramp) {
   live::Command c;
   c.kind = live::CommandKind::Reload;
   live::copyText(c.text, file.data(), file.size());
-  add(c, cycle, t, true, "taken; copy " + copy.string());
-  taken_.push_back({c, t, copy.string()});
+  add(c, cycle, t, true, "taken; its text as read: " + copy);
+  taken_.push_back({c, t, copy, ramp});
+}
+
+std::vector<TimelineEntry> LiveRecord::timeline() const {
+  std::vector<TimelineEntry> entries;
+  for (const Taken& e : taken_) {
+    const live::Command& c = e.command;
+    if (c.kind == live::CommandKind::Set) entries.push_back({e.time, c.object.data(), c.parameter.data(), valueText(c), 0});
+    if (c.kind == live::CommandKind::Active) entries.push_back({e.time, c.object.data(), "active", c.flag ? "true" : "false", 0});
+  }
+  return entries;
 }
 
 void LiveRecord::saveScenario(const std::string& path, const Scenario& sc, double duration) const {
@@ -117,6 +127,7 @@ void LiveRecord::saveScenario(const std::string& path, const Scenario& sc, doubl
     if (c.kind == live::CommandKind::Reload) {
       x->SetAttribute("hierarchy", e.reload_copy.c_str());
       x->SetAttribute("as", fs::absolute(c.text.data()).string().c_str());
+      x->SetAttribute("ramp", exact(e.ramp).c_str());
       continue;
     }
     x->SetAttribute("object", c.object.data());

@@ -18,9 +18,12 @@ class LiveRecord {
   explicit LiveRecord(const std::filesystem::path& out);
   /// One command applied (or refused, with why) before cycle `cycle` at time `t`; one line, flushed.
   void add(const live::Command& c, long cycle, double t, bool ok, const std::string& message);
-  /// A hierarchy taken before cycle `cycle`: its file and a copy of its text as it was read (kept for the
-  /// rerun: the file may change again).
-  void addReload(long cycle, double t, const std::string& file, const std::filesystem::path& copy);
+  /// A hierarchy taken before cycle `cycle`: its file, a copy of its text as it was read (kept for the
+  /// rerun: the file may change again) and its ramp [s].
+  void addReload(long cycle, double t, const std::string& file, const std::string& copy, double ramp);
+  /// The parameter changes and term switches taken so far, as timeline entries (a reloaded hierarchy gets
+  /// them again).
+  std::vector<TimelineEntry> timeline() const;
   /// Writes the scenario that reruns the session: `sc`'s file with its duration set to `duration`, its
   /// hierarchy path made absolute, and the taken commands as <set>, <push> and <reload> entries at their
   /// times. Throws ScenarioError or std::runtime_error naming the file.
@@ -31,6 +34,7 @@ class LiveRecord {
     live::Command command;
     double time;
     std::string reload_copy;  ///< a reload: the copy of the hierarchy taken
+    double ramp = 0;          ///< a reload: its ramp [s]
   };
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_{nullptr, &std::fclose};
   std::vector<Taken> taken_;

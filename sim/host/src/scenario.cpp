@@ -190,7 +190,19 @@ Scenario loadScenario(const std::string& path) {
     } else if (tag == "timeline") {
       r.checkAttributes(e, {});
       for (const XMLElement* s = e->FirstChildElement(); s; s = s->NextSiblingElement()) {
-        if (std::string(s->Name()) != "set") r.fail(s, "unknown element; expected <set>");
+        if (std::string(s->Name()) == "reload") {
+          r.checkAttributes(s, {"time", "hierarchy", "as", "ramp"});
+          ReloadEntry reload;
+          reload.time = r.nonNegative(s, "time", true, 0);
+          reload.hierarchy = r.path(s, "hierarchy", true);
+          reload.as = r.path(s, "as", false);
+          if (reload.as.empty()) reload.as = reload.hierarchy;
+          reload.ramp = r.nonNegative(s, "ramp", false, reload.ramp);
+          reload.line = s->GetLineNum();
+          sc.reloads.push_back(reload);
+          continue;
+        }
+        if (std::string(s->Name()) != "set") r.fail(s, "unknown element; expected <set> or <reload>");
         r.checkAttributes(s, {"time", "object", "parameter", "value"});
         TimelineEntry t;
         t.time = r.nonNegative(s, "time", true, 0);
@@ -296,6 +308,7 @@ Scenario loadScenario(const std::string& path) {
   auto byTime = [](const auto& a, const auto& b) { return a.time < b.time; };
   std::stable_sort(sc.timeline.begin(), sc.timeline.end(), byTime);
   std::stable_sort(sc.pushes.begin(), sc.pushes.end(), byTime);
+  std::stable_sort(sc.reloads.begin(), sc.reloads.end(), byTime);
   return sc;
 }
 

@@ -131,6 +131,12 @@ class Controller {
   Controller(const Controller&) = delete;
   Controller& operator=(const Controller&) = delete;
 
+  /// Exchanges the loaded hierarchies of two controllers (every component, term, parameter, signal and the
+  /// solver's state): a host that takes a reloaded hierarchy keeps its references to this object, and the
+  /// other one runs the previous hierarchy (e.g. while the host blends from one command to the other).
+  /// References to components, signals and outputs follow their hierarchy, not the Controller object.
+  void swap(Controller& other) noexcept;
+
   /// Runs one control cycle at `time` (s) with the measured `state` (q of size nq, v of size nv).
   /// Never throws: a non-finite state, a solver failure, a plugin hook that throws, a term that exceeds its
   /// declared rows or writes a non-finite row all end in the failure policy, with the reason in

@@ -38,6 +38,17 @@ struct TimelineEntry {
   int line = 0;  ///< line in the scenario file (for run-time error messages)
 };
 
+/// A hierarchy taken over at a given time (`<reload>` of the timeline; what a live session's reload leaves
+/// in its saved scenario): the file's text is loaded as if it were `as` (its includes and relative paths
+/// resolve from there), checked to fit the run, and blended in over `ramp` seconds (docs/viewer.md).
+struct ReloadEntry {
+  double time = 0.0;      ///< s, before the first cycle whose time is ≥ time (after that cycle's <set>s)
+  std::string hierarchy;  ///< the hierarchy file to load (absolute)
+  std::string as;         ///< the file it stands for (absolute; default: hierarchy)
+  double ramp = 0.2;      ///< s
+  int line = 0;
+};
+
 /// A push on a body frame, parallel to anything: an impulse r_d [N·s] (world frame) delivered at `time`.
 /// ODE: a force pulse r_d / duration at the frame origin for `duration`; ideal: a velocity jump (eq. 23-24).
 struct Push {
@@ -92,6 +103,7 @@ struct Scenario {
   double sim_step = 0.001;        ///< s (ODE step, ideal sub-step)
   std::string posture;            ///< initial posture name of the robot description ("" = its default)
   std::vector<TimelineEntry> timeline;  ///< sorted by time (stable)
+  std::vector<ReloadEntry> reloads;     ///< sorted by time (stable)
   std::vector<Push> pushes;             ///< sorted by time (stable)
   /// Static obstacles (<obstacles>): world-fixed spheres, capsules and boxes, created in the engine's world
   /// (ODE: static geometries the robot collides with) and measured against the robot every cycle. Their
