@@ -16,6 +16,15 @@ add_test(NAME viewer_replay
     --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/reach_around_obstacle.xml --chromium ${STRIDE_CHROMIUM})
 set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 120)
 
+# Live sessions (stride-sim --live; tests/viewer/test_live.py, test_live_reload.py): the page driven with the
+# mouse in headless Chromium, its commands in the run's log, bad messages, the token, the saved scenario's
+# rerun; a broken and a valid hierarchy saved while the robot walks.
+add_test(NAME viewer_live
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_live.py
+    --sim $<TARGET_FILE:stride-sim> --log-tool $<TARGET_FILE:stride-log> --root ${PROJECT_SOURCE_DIR}
+    --chromium ${STRIDE_CHROMIUM})
+set_tests_properties(viewer_live PROPERTIES LABELS viewer TIMEOUT 180)
+
 # The recorder (sim/viewer/record.py; tests/viewer/test_record.py): 1 s of a short run to an MP4 video,
 # checked with ffprobe and ffmpeg; its refusals and a SIGTERM mid-recording.
 find_program(STRIDE_FFMPEG ffmpeg)

@@ -168,7 +168,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   if (live) {
     live->publish(k - 1, static_cast<double>(k - 1) * period, true);
     if (!opt.live->save_scenario.empty())
-      live->record().saveScenario(opt.live->save_scenario, sc, static_cast<double>(k) * period);
+      live->record().saveScenario(opt.live->save_scenario, sc, static_cast<double>(k) * period, engine_kind, period, *opt.live);
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
   sum.cycles = k;

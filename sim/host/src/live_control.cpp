@@ -87,8 +87,8 @@ void LiveControl::boundary(core::Controller& controller, Engine& engine, const M
   bool published_pause = false;
   while (!pacer_.mayRun()) {
     if (cancel && cancel->load(std::memory_order_relaxed)) return;
-    if (!published_pause) {  // the page learns that the run is paused
-      channel_.publish(last_k_, last_t_, true, false, columns_.row(), texts_);
+    if (!published_pause && last_k_ >= 0) {  // the page learns that the run is paused (once it has a row)
+      send(last_k_, last_t_, false);
       published_pause = true;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -98,11 +98,15 @@ void LiveControl::boundary(core::Controller& controller, Engine& engine, const M
 }
 
 void LiveControl::publish(long k, double t, bool last) {
+  last_k_ = k;  // the last cycle run (a pause publishes its row)
+  last_t_ = t;
   const auto now = std::chrono::steady_clock::now();
   if (!last && !pacer_.paused() && now - last_publish_ < std::chrono::duration<double>(1.0 / options_.stream_hz)) return;
   last_publish_ = now;
-  last_k_ = k;
-  last_t_ = t;
+  send(k, t, last);
+}
+
+void LiveControl::send(long k, double t, bool last) {
   for (std::size_t i = 0; i < text_quantities_.size(); ++i) texts_[i] = columns_.text(text_quantities_[i]);
   channel_.publish(k, t, pacer_.paused(), last, columns_.row(), texts_);
 }

@@ -47,6 +47,8 @@ class LiveControl {
 
  private:
   void take(core::Controller& controller, Engine& engine, const Model& model, long k, double t);
+  /// The registry's last row (cycle k at t) to the channel.
+  void send(long k, double t, bool last);
 
   LiveOptions options_;
   live::Channel& channel_;

@@ -100,17 +100,40 @@ std::vector<TimelineEntry> LiveRecord::timeline() const {
   return entries;
 }
 
-void LiveRecord::saveScenario(const std::string& path, const Scenario& sc, double duration) const {
+void LiveRecord::saveScenario(const std::string& path, const Scenario& sc, double duration, EngineKind engine, double period,
+                              const LiveOptions& options) const {
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(sc.file.c_str()) != tinyxml2::XML_SUCCESS)
     throw ScenarioError(sc.file + ": cannot read it again to save the session: " + doc.ErrorStr());
   tinyxml2::XMLElement* root = doc.RootElement();
   child(doc, root, "controller")->SetAttribute("hierarchy", fs::absolute(sc.hierarchy).string().c_str());
-  child(doc, root, "simulation")->SetAttribute("duration", exact(duration).c_str());
+  tinyxml2::XMLElement* simulation = child(doc, root, "simulation");
+  simulation->SetAttribute("duration", exact(duration).c_str());
+  simulation->SetAttribute("engine", toString(engine));
+  simulation->SetAttribute("period", exact(period).c_str());
   tinyxml2::XMLElement* timeline = child(doc, root, "timeline");
   tinyxml2::XMLElement* pushes = nullptr;
-  root->InsertEndChild(doc.NewComment(" the commands of a live session (stride-sim --live --save-scenario) "));
-  for (const Taken& e : taken_) {
+  timeline->InsertEndChild(doc.NewComment(" the command line's --set, then the live session's commands (stride-sim --save-scenario) "));
+  std::vector<Taken> all;
+  for (const TimelineEntry& e : options.command_line_sets) {
+    live::Command c;
+    c.kind = live::CommandKind::Set;
+    live::copyText(c.object, e.object.data(), e.object.size());
+    live::copyText(c.parameter, e.parameter.data(), e.parameter.size());
+    c.value_kind = live::ValueKind::Text;
+    live::copyText(c.text, e.value.data(), e.value.size());
+    all.push_back({c, e.time, {}, 0});
+  }
+  for (const Push& p : options.command_line_pushes) {
+    live::Command c;
+    c.kind = live::CommandKind::Push;
+    live::copyText(c.text, p.body.data(), p.body.size());
+    c.values = {p.impulse.x(), p.impulse.y(), p.impulse.z()};
+    c.duration = p.duration;
+    all.push_back({c, p.time, {}, 0});
+  }
+  all.insert(all.end(), taken_.begin(), taken_.end());
+  for (const Taken& e : all) {
     const live::Command& c = e.command;
     tinyxml2::XMLElement* x = nullptr;
     if (c.kind == live::CommandKind::Push) {

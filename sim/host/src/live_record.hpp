@@ -2,6 +2,7 @@
 // What happened in a live session: every command with its cycle and time (and whether it was taken) in
 // <out>/live_commands.jsonl, and the scenario that reruns the session (stride-sim --save-scenario).
 #include <stride/live/command.hpp>
+#include <stride/sim/host.hpp>
 #include <stride/sim/scenario.hpp>
 
 #include <cstdio>
@@ -24,10 +25,12 @@ class LiveRecord {
   /// The parameter changes and term switches taken so far, as timeline entries (a reloaded hierarchy gets
   /// them again).
   std::vector<TimelineEntry> timeline() const;
-  /// Writes the scenario that reruns the session: `sc`'s file with its duration set to `duration`, its
-  /// hierarchy path made absolute, and the taken commands as <set>, <push> and <reload> entries at their
-  /// times. Throws ScenarioError or std::runtime_error naming the file.
-  void saveScenario(const std::string& path, const Scenario& sc, double duration) const;
+  /// Writes the scenario that reruns the session: `sc`'s file with the run's duration, engine and control
+  /// period, its hierarchy path made absolute, the command line's sets and pushes, and the taken commands as
+  /// <set>, <push> and <reload> entries at their times. Throws ScenarioError or std::runtime_error naming
+  /// the file.
+  void saveScenario(const std::string& path, const Scenario& sc, double duration, EngineKind engine, double period,
+                    const LiveOptions& options) const;
 
  private:
   struct Taken {

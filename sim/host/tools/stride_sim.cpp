@@ -142,6 +142,10 @@ int main(int argc, char** argv) {
   }
   if (file.empty()) return usage("no scenario file");
   if (const std::string why = stride::sim::tool::checkLiveOptions(live); !why.empty()) return usage(why.c_str());
+  if (!live.options.save_scenario.empty() && (!opt.faults.empty() || !opt.ground_faults.empty() || opt.perturbation.any()))
+    return usage("--save-scenario writes a scenario file, which holds no --perturb or --fault: drop them");
+  live.options.command_line_sets = overrides;
+  live.options.command_line_pushes = pushes;
   try {
     stride::sim::Scenario scenario = stride::sim::loadScenario(file);
     if (!hierarchy.empty()) scenario.hierarchy = std::filesystem::absolute(hierarchy).string();

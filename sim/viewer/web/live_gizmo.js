@@ -18,11 +18,15 @@ export class TargetGizmo {
     this.selected = null;  // {object, parameter}
     this.dragging = false;
     this.lastSent = 0;
+    this.holdUntil = 0;
     this.sent = 0;
     this.controls.addEventListener('dragging-changed', (e) => {
       view.controls.enabled = !e.value;
       this.dragging = e.value;
-      if (!e.value) this.sendNow();
+      if (!e.value) {
+        this.sendNow();
+        this.holdUntil = performance.now() + 600;  // the states on their way still hold the older target
+      }
     });
     this.controls.addEventListener('objectChange', () => {
       if (performance.now() - this.lastSent >= SEND_INTERVAL_MS) this.sendNow();
@@ -39,7 +43,7 @@ export class TargetGizmo {
 
   // The target's value as the session knows it (not while the user drags it).
   place(value) {
-    if (this.dragging || !value || !value.every(Number.isFinite)) return;
+    if (this.dragging || performance.now() < this.holdUntil || !value || !value.every(Number.isFinite)) return;
     this.proxy.position.set(value[0], value[1], value[2]);
   }
 

@@ -30,6 +30,9 @@ struct LiveOptions {
   double ramp = 0.2;
   bool start_paused = false;         ///< wait for the page's resume or step before the first cycle
   std::string save_scenario;         ///< "" or the scenario file that reruns the session, written at the end
+  /// The command line's --set and --push (written into the saved scenario: they are not in its file).
+  std::vector<TimelineEntry> command_line_sets;
+  std::vector<Push> command_line_pushes;
   /// Called once the hierarchy is loaded, before the first cycle, with the robot's URDF (the server starts).
   std::function<void(const std::string& urdf)> ready;
 };
