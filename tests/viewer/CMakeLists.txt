@@ -24,6 +24,10 @@ add_test(NAME viewer_live
     --sim $<TARGET_FILE:stride-sim> --log-tool $<TARGET_FILE:stride-log> --root ${PROJECT_SOURCE_DIR}
     --chromium ${STRIDE_CHROMIUM})
 set_tests_properties(viewer_live PROPERTIES LABELS viewer TIMEOUT 180)
+add_test(NAME viewer_live_reload
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_live_reload.py
+    --sim $<TARGET_FILE:stride-sim> --root ${PROJECT_SOURCE_DIR} --chromium ${STRIDE_CHROMIUM})
+set_tests_properties(viewer_live_reload PROPERTIES LABELS viewer TIMEOUT 180)
 
 # The recorder (sim/viewer/record.py; tests/viewer/test_record.py): 1 s of a short run to an MP4 video,
 # checked with ffprobe and ffmpeg; its refusals and a SIGTERM mid-recording.

@@ -171,11 +171,10 @@ def bad_messages(browser):
     for text, expected in BAD:
         count = len(replies(browser))
         browser.evaluate(f"window.strideViewer.sendRaw({json.dumps(text)})")
-        deadline = time.monotonic() + 10
-        while len(replies(browser)) == count and time.monotonic() < deadline:
-            time.sleep(0.05)
-        reply = replies(browser)[-1]
-        check(not reply["ok"] and expected in reply["message"], f"{text}: answered {reply} (expected an error with {expected!r})")
+        sent = json.loads(text) if text.startswith('{"') else {}
+        reply = wait_reply(browser, lambda r: r.get("id") == sent.get("id") and not r["ok"] and replies(browser).index(r) >= count,
+                           f"to {text}")
+        check(expected in reply["message"], f"{text}: answered {reply} (expected an error with {expected!r})")
     wait_state(browser, lambda s: s["cycle"] > before + 20, "went on after the bad messages")
 
 

@@ -99,7 +99,9 @@ void HierarchySwitch::blend(const core::RobotState& state, double t, Eigen::Vect
       report_.jump = gap_.cwiseAbs().maxCoeff();
     }
     report_.step = std::max(report_.step, maxAbsDiff(dev_, last_dev_));
+    if (first_) report_.first = report_.step;
     report_.bound = std::max(report_.bound, gap_.cwiseAbs().maxCoeff() / cycles_ + maxAbsDiff(gap_, last_gap_));
+    report_.at_once = std::max({report_.at_once, report_.jump, maxAbsDiff(gap_, last_gap_)});
     last_gap_ = gap_;
     last_dev_ = dev_;
     if (old_qdd.size() == qdd.size()) qdd = (1.0 - alpha) * old_qdd + alpha * qdd;

@@ -34,6 +34,9 @@ struct SwitchReport {
   int ramp_cycles = 0;    ///< 1: switched at once (the old hierarchy runs that cycle only, to be measured)
   double step = 0;        ///< largest |d_k − d_k−1| over the ramp: the step the switch added
   double jump = 0;        ///< |τ_new − τ_old| at the switch's first cycle: what a switch without ramp adds at once
+  /// What a switch without ramp would add over the same cycles (d_k = g_k): max(jump, max_k |g_k − g_k−1|).
+  double at_once = 0;
+  double first = 0;       ///< the step the switch added at its first cycle (jump / n)
   /// The ramp's bound on step: max_k |g_k| / n + |g_k − g_k−1| with g = τ_new − τ_old and n the ramp's cycles.
   double bound = 0;
   double run_step = 0;    ///< largest |τ_k − τ_k−1| over the ramp (the run's own steps included)

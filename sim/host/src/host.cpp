@@ -97,7 +97,12 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   fs::create_directories(out);
   spdlog::info("scenario {} ({}): hierarchy {}, engine {}, {} s, control period {} ms", sc.name, sc.file, sc.hierarchy,
                toString(engine_kind), duration, period * 1e3);
-  core::Controller controller(sc.hierarchy);
+  // A live run keeps the text it started from (its saved scenario reruns that, whatever the file becomes).
+  const bool from_text = opt.live || !sc.hierarchy_as.empty();
+  const std::string start_text = from_text ? detail::readHierarchyText(sc.hierarchy) : std::string();
+  core::Controller controller = from_text ? core::Controller(detail::hierarchyDocument(
+                                                start_text, sc.hierarchy_as.empty() ? sc.hierarchy : sc.hierarchy_as))
+                                          : core::Controller(sc.hierarchy);
   const auto& robot = controller.component<core::RobotModel>(sc.robot);
   const Model model = robot.model();  // the host's copy: a reloaded hierarchy brings its own (the same robot)
   Data data(model);
@@ -118,6 +123,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   };
   if (opt.live) {
     live.emplace(*opt.live, columns, out);
+    live->record().setStart(start_text, sc.hierarchy_as.empty() ? sc.hierarchy : sc.hierarchy_as);
     describe();
     live->onSet([&](const std::string& object) {
       if (object == trackers.target.object) trackers.hand.targetChanged(v.t);

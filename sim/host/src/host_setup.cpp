@@ -1,5 +1,10 @@
 #include "host_setup.hpp"
 
+#include <stride/core/config.hpp>
+
+#include <fstream>
+#include <sstream>
+
 #include <spdlog/spdlog.h>
 
 #include <cmath>
@@ -14,6 +19,18 @@
 #endif
 
 namespace stride::sim::detail {
+
+std::string readHierarchyText(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) throw std::runtime_error(file + ": cannot read the hierarchy file");
+  return text.str();
+}
+
+core::ConfigDocument hierarchyDocument(const std::string& text, const std::string& as) {
+  return core::parseConfigString(text, as);
+}
 
 double controlPeriod(const Scenario& sc, const RunOptions& opt) {
   const double period = opt.control_period.value_or(sc.control_period), h = sc.sim_step;

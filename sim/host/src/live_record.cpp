@@ -8,6 +8,7 @@
 
 #include <tinyxml2.h>
 
+#include <fstream>
 #include <stdexcept>
 
 namespace stride::sim::detail {
@@ -66,11 +67,19 @@ tinyxml2::XMLElement* child(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* ro
 
 }  // namespace
 
-LiveRecord::LiveRecord(const fs::path& out) {
+LiveRecord::LiveRecord(const fs::path& out) : out_(out) {
   const fs::path path = out / "live_commands.jsonl";
   file_.reset(std::fopen(path.c_str(), "w"));
   if (!file_) throw std::runtime_error("cannot write " + path.string());
   taken_.reserve(1024);
+}
+
+void LiveRecord::setStart(const std::string& text, const std::string& as) {
+  start_copy_ = (out_ / "hierarchy_0.xml").string();
+  start_as_ = as;
+  std::ofstream copy(start_copy_);
+  copy << text;
+  if (!copy) throw std::runtime_error("cannot write " + start_copy_);
 }
 
 void LiveRecord::add(const live::Command& c, long cycle, double t, bool ok, const std::string& message) {
@@ -106,7 +115,9 @@ void LiveRecord::saveScenario(const std::string& path, const Scenario& sc, doubl
   if (doc.LoadFile(sc.file.c_str()) != tinyxml2::XML_SUCCESS)
     throw ScenarioError(sc.file + ": cannot read it again to save the session: " + doc.ErrorStr());
   tinyxml2::XMLElement* root = doc.RootElement();
-  child(doc, root, "controller")->SetAttribute("hierarchy", fs::absolute(sc.hierarchy).string().c_str());
+  tinyxml2::XMLElement* controller = child(doc, root, "controller");
+  controller->SetAttribute("hierarchy", start_copy_.empty() ? fs::absolute(sc.hierarchy).string().c_str() : start_copy_.c_str());
+  if (!start_as_.empty()) controller->SetAttribute("as", start_as_.c_str());
   tinyxml2::XMLElement* simulation = child(doc, root, "simulation");
   simulation->SetAttribute("duration", exact(duration).c_str());
   simulation->SetAttribute("engine", toString(engine));

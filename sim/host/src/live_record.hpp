@@ -17,6 +17,9 @@ class LiveRecord {
  public:
   /// Opens <out>/live_commands.jsonl (throws std::runtime_error naming it when it cannot).
   explicit LiveRecord(const std::filesystem::path& out);
+  /// The hierarchy's text the run started from, for the file `as`: kept as <out>/hierarchy_0.xml, which the
+  /// saved scenario's <controller> loads. Throws std::runtime_error naming the copy it cannot write.
+  void setStart(const std::string& text, const std::string& as);
   /// One command applied (or refused, with why) before cycle `cycle` at time `t`; one line, flushed.
   void add(const live::Command& c, long cycle, double t, bool ok, const std::string& message);
   /// A hierarchy taken before cycle `cycle`: its file, a copy of its text as it was read (kept for the
@@ -41,6 +44,8 @@ class LiveRecord {
   };
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_{nullptr, &std::fclose};
   std::vector<Taken> taken_;
+  std::filesystem::path out_;
+  std::string start_copy_, start_as_;
 };
 
 }  // namespace stride::sim::detail

@@ -1,13 +1,12 @@
 // Loading a hierarchy for a live run off the control thread.
 #include "live_reloader.hpp"
 
-#include <stride/core/config.hpp>
+#include "host_setup.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <fstream>
-#include <sstream>
 
 namespace stride::sim::detail {
 
@@ -73,22 +72,16 @@ LiveReloader::Outcome LiveReloader::load(const fs::path& file, std::uint64_t cli
   o.file = file.string();
   o.client = client;
   o.id = id;
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) {
-    o.message = file.string() + ": cannot read it";
-    return o;
-  }
   try {
-    auto controller = std::make_unique<core::Controller>(core::parseConfigString(text.str(), file.string()));
+    const std::string text = readHierarchyText(file.string());
+    auto controller = std::make_unique<core::Controller>(hierarchyDocument(text, file.string()));
     o.message = check_(*controller);
     if (!o.message.empty()) {
       o.message = file.string() + ": does not fit the run: " + o.message;
       return o;
     }
     o.copy = (out_ / ("reload_" + std::to_string(++copies_) + ".xml")).string();
-    std::ofstream(o.copy) << text.str();
+    std::ofstream(o.copy) << text;
     o.controller = std::move(controller);
   } catch (const std::exception& e) {
     o.message = e.what();

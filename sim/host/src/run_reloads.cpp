@@ -1,36 +1,29 @@
 // The reloads of a run: the scenario's, and a live session's.
 #include "run_reloads.hpp"
 
-#include <stride/core/config.hpp>
+#include "host_setup.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 namespace stride::sim::detail {
 namespace {
 
 std::string number(double x) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.2f", x);
+  std::snprintf(b, sizeof b, "%.3f", x);
   return b;
 }
 
 /// The scenario's <reload>: the copy's text loaded as the file it stands for. Throws ScenarioError.
 std::unique_ptr<core::Controller> loadEntry(const Scenario& sc, const ReloadEntry& e) {
-  std::ifstream in(e.hierarchy);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string where = sc.file + ":" + std::to_string(e.line) + ": <reload hierarchy=\"" + e.hierarchy + "\">: ";
-  if (!in) throw ScenarioError(where + "cannot read it");
   try {
-    return std::make_unique<core::Controller>(core::parseConfigString(text.str(), e.as));
+    return std::make_unique<core::Controller>(hierarchyDocument(readHierarchyText(e.hierarchy), e.as));
   } catch (const std::exception& ex) {
-    throw ScenarioError(where + ex.what());
+    throw ScenarioError(sc.file + ":" + std::to_string(e.line) + ": <reload hierarchy=\"" + e.hierarchy + "\">: " + ex.what());
   }
 }
 
@@ -41,7 +34,7 @@ RunReloads::RunReloads(const Scenario& sc, const Model& model, EngineKind engine
     : sc_(sc), model_(model), engine_(engine), mirrors_(mirrors), live_(live), described_(std::move(described)),
       switch_(sc, period, model.nj) {
   if (!live_) return;
-  loader_ = std::make_unique<LiveReloader>(sc.hierarchy, out, [this](const core::Controller& c) {
+  loader_ = std::make_unique<LiveReloader>(sc.hierarchy_as.empty() ? sc.hierarchy : sc.hierarchy_as, out, [this](const core::Controller& c) {
     return reloadMismatch(c, sc_, model_, engine_, mirrors_);
   });
   live_->onReload([this](const live::Command& c) {
@@ -100,10 +93,12 @@ void RunReloads::afterUpdate(const core::RobotState& state, double t, Eigen::Vec
   if (!switch_.finished(r)) return;
   const std::string text = "the reload at " + number(r.time) + " s, ramped over " + std::to_string(r.ramp_cycles) +
                            " cycle(s), added a torque step of at most " + number(r.step) + " N·m (the ramp's bound " +
-                           number(r.bound) + "; at once it adds " + number(r.jump) + " N·m); the run's own steps: " +
-                           number(r.run_step) + " N·m during the ramp, " + number(r.before) + " N·m before";
+                           number(r.bound) + ", its first cycle " + number(r.first) + " N·m); switched at once: " +
+                           number(r.at_once) + " N·m over the same cycles, " + number(r.jump) +
+                           " N·m at the first; the run's own steps: " + number(r.run_step) + " N·m during the ramp, " +
+                           number(r.before) + " N·m before";
   spdlog::info("t = {:.3f} s: {}", t, text);
-  if (live_) live_->event(live::CommandKind::Reload, cycle_, t, true, text, r.step, r.jump);
+  if (live_) live_->event(live::CommandKind::Reload, cycle_, t, true, text, r.step, r.at_once);
 }
 
 }  // namespace stride::sim::detail

@@ -165,8 +165,9 @@ Scenario loadScenario(const std::string& path) {
     if (!seen.insert(tag).second) r.fail(e, "given twice");
     if (tag == "controller") {
       have_controller = true;
-      r.checkAttributes(e, {"hierarchy", "robot", "acceleration", "torque_output"});
+      r.checkAttributes(e, {"hierarchy", "as", "robot", "acceleration", "torque_output"});
       sc.hierarchy = r.path(e, "hierarchy", true);
+      sc.hierarchy_as = r.path(e, "as", false);
       sc.robot = r.text(e, "robot", false, sc.robot);
       sc.acceleration = r.text(e, "acceleration", false, sc.acceleration);
       sc.torque_output = r.text(e, "torque_output", false, sc.torque_output);

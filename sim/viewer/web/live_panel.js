@@ -107,7 +107,7 @@ export class LivePanel {
 
   // A reload taken or refused: the verdict stays at the top of the panel until the next one.
   reload(event) {
-    const step = Number.isFinite(event.torque_step) ? ` · largest torque step over the ramp ${event.torque_step.toFixed(2)} N·m (no ramp: ${event.torque_jump.toFixed(2)} N·m)` : '';
+    const step = Number.isFinite(event.torque_step) ? `<br><b>torque step the switch added: ${event.torque_step.toFixed(2)} N·m with the ramp, ${event.torque_jump.toFixed(2)} N·m switched at once</b>` : '';
     this.reloadClass = event.ok ? 'ok' : 'bad';
     this.reloadText = `${event.ok ? 'reload taken' : 'reload refused'} at ${Number(event.time).toFixed(3)} s: ${escape(event.message)}${step}`;
     const box = this.panel.querySelector('#reload');

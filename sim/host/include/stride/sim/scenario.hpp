@@ -94,6 +94,9 @@ struct Scenario {
   std::string file;          ///< the scenario file
   std::string name;          ///< scenario name (default: the file's stem)
   std::string hierarchy;     ///< the hierarchy XML (stride::core::Controller)
+  /// "" or the file the hierarchy's text stands for (`<controller as>`): its includes and relative paths
+  /// resolve from there. A saved live session's controller is a copy of the file as the session started.
+  std::string hierarchy_as;
   std::string robot = "robot";           ///< the robot component's name in the hierarchy
   std::string acceleration = "qdd";      ///< variable block holding q̈ (ideal engine)
   std::string torque_output = "dynamics.tau";  ///< output holding τ (nj, ODE engine)

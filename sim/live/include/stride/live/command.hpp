@@ -67,8 +67,8 @@ struct Reply {
   long cycle = 0;         ///< the cycle before which the command was applied
   double time = 0;        ///< its simulated time [s]
   std::array<char, kMessageCapacity + 1> message{};  ///< the error, or what was done (may be empty)
-  /// A reload's torque steps [N·m]: the largest step over the ramp, and the jump a switch without ramp
-  /// would have made (both NaN when not a reload).
+  /// A reload's torque steps [N·m]: the largest step the switch added over its ramp, and what a switch
+  /// without ramp would have added over the same cycles (NaN when the event reports no ramp).
   double torque_step = 0, torque_jump = 0;
 };
 
