@@ -100,10 +100,7 @@ void LiveControl::boundary(core::Controller& controller, Engine& engine, const M
 void LiveControl::publish(long k, double t, bool last) {
   last_k_ = k;  // the last cycle run (a pause publishes its row)
   last_t_ = t;
-  const auto now = std::chrono::steady_clock::now();
-  if (!last && !pacer_.paused() && now - last_publish_ < std::chrono::duration<double>(1.0 / options_.stream_hz)) return;
-  last_publish_ = now;
-  send(k, t, last);
+  send(k, t, last);  // every cycle: the server sends the latest at its stream's rate
 }
 
 void LiveControl::send(long k, double t, bool last) {

@@ -33,7 +33,8 @@ class LiveControl {
   /// keeps taking them until a step or a resume (or `cancel`); then waits for the cycle's wall-clock time.
   void boundary(core::Controller& controller, Engine& engine, const Model& model, long k, double t,
                 const std::atomic<bool>* cancel);
-  /// After cycle k's row: the row for the page, when the stream is due (or the run is paused or over).
+  /// After cycle k's row: the row for the page (the channel keeps the latest; the server sends it at its
+  /// stream's rate). No allocation.
   void publish(long k, double t, bool last);
   /// Answers a command (ok or with why not) and records it.
   void answer(const live::Command& c, long k, double t, bool ok, const std::string& message);
@@ -59,7 +60,6 @@ class LiveControl {
   Pacer pacer_;
   ReloadRequest reload_;
   std::function<void(const std::string&)> changed_;
-  std::chrono::steady_clock::time_point last_publish_{};
   long last_k_ = -1;
   double last_t_ = 0;
 };

@@ -14,6 +14,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <deque>
@@ -33,6 +34,7 @@ namespace {
 
 constexpr std::size_t kMaxMessageBytes = 64 * 1024;  // a command is a few hundred bytes
 constexpr std::size_t kMaxQueuedStates = 4;          // a page further behind misses states
+constexpr double kReplyTick = 0.004;                 // s between two looks at the control thread's replies
 
 /// Compares without stopping at the first difference (the time says nothing of the token).
 bool sameToken(const std::string& a, const std::string& b) {
@@ -69,6 +71,7 @@ struct Server::Impl {
   std::map<std::uint64_t, std::shared_ptr<WsSession>> pages;
   std::uint64_t next_client = 1;
   State state;
+  std::chrono::steady_clock::time_point last_state{};
   std::atomic<long> states_sent{0};
   unsigned short port = 0;
   bool stopping = false;
@@ -214,6 +217,8 @@ std::string Server::Impl::refusal(const detail::Request& req) const {
 void Server::Impl::accept() {
   acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
     if (ec) return;  // closed by stop()
+    beast::error_code ignored;
+    socket.set_option(tcp::no_delay(true), ignored);  // small messages go out at once (no 40 ms Nagle delay)
     std::make_shared<HttpSession>(std::move(socket), *this)->read();
     accept();
   });
@@ -224,7 +229,12 @@ void Server::Impl::broadcast(const std::string& message, bool is_state) {
 }
 
 void Server::Impl::flush() {
-  if (channel.takeState(state)) {
+  const auto now = std::chrono::steady_clock::now();
+  // Due one tick early: the ticks are kReplyTick apart, a state waits at most one of them.
+  const bool state_due =
+      stopping || now - last_state >= std::chrono::duration<double>(1.0 / options.stream_hz - 0.5 * kReplyTick);
+  if (state_due && channel.takeState(state)) {
+    last_state = now;
     const std::string message = detail::stateMessage(state);
     broadcast(message, true);
     states_sent += static_cast<long>(pages.size());
@@ -245,8 +255,9 @@ void Server::Impl::flush() {
 void Server::Impl::tick() {
   flush();
   if (stopping) return;
+  // Replies go out within a few milliseconds; states at the stream's rate.
   timer.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(1.0 / options.stream_hz)));
+      std::chrono::duration<double>(std::min(kReplyTick, 1.0 / options.stream_hz))));
   timer.async_wait([this](beast::error_code ec) {
     if (!ec) tick();
   });

@@ -20,11 +20,12 @@ class Channel;
 namespace stride::sim {
 
 /// A live run (stride-sim --live; docs/viewer.md, "Live sessions"): paced to the wall clock, taking the
-/// page's commands at each cycle boundary and publishing every `stream_every`-th row to the channel.
+/// page's commands at each cycle boundary and publishing every row to the channel (the server sends the
+/// latest `stream_hz` times a second).
 struct LiveOptions {
   live::Channel* channel = nullptr;  ///< the server's side of the session (not owned)
   double speed = 1.0;                ///< simulated seconds per wall-clock second
-  double stream_hz = 30;             ///< rows published per simulated second at speed 1 (at most one a cycle)
+  double stream_hz = 30;             ///< states sent to each page per wall-clock second (the server's)
   /// Length of the blend from the old hierarchy's command to the new one's after a reload [s] (0: switch at
   /// once). Both controllers run during it.
   double ramp = 0.2;
