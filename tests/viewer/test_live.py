@@ -13,7 +13,8 @@ Chromium driven over the DevTools protocol with the mouse as a user drives it.
       field, out-of-range parameter, unknown object, a reload outside the config directory) and the run
       goes on;
     - a session with --token refuses a WebSocket without the token or with a wrong one (HTTP 403) and its page
-      says so; --bind off 127.0.0.1 without --token is refused before anything runs;
+      says so, and one from a page of another origin even with the token; --bind off 127.0.0.1 without
+      --token is refused before anything runs;
     - the scenario --save-scenario wrote reruns the session: every logged value of every cycle but the
       wall-clock timings is the live run's.
 
@@ -191,6 +192,11 @@ def token_and_bind(args, folder, scenario):
                 raise AssertionError(f"a WebSocket with {query or 'no token'} was accepted")
             except websocket.WebSocketBadStatusException as e:
                 check(e.status_code == 403, f"{query or 'no token'}: status {e.status_code}")
+        try:  # the right token from a page of another site (the user's browser on it)
+            websocket.create_connection(base + "?token=s3cret-token-4711", timeout=5, origin="http://elsewhere.example").close()
+            raise AssertionError("a WebSocket from another origin was accepted")
+        except websocket.WebSocketBadStatusException as e:
+            check(e.status_code == 403, f"another origin: status {e.status_code}")
         websocket.create_connection(base + "?token=s3cret-token-4711", timeout=5).close()
         with Chromium(args.chromium) as browser:
             browser.open(sim.url.split("?")[0])

@@ -140,6 +140,8 @@ export async function liveMain(config, params, started) {
       return link ? screenOf(view, link.getWorldPosition(new THREE.Vector3())) : null;
     },
     selectedBody: () => panel.body,
+    // The pushes the page draws now (body, and whether its arrow is shown).
+    pushes: () => overlays.pushes.map(({ push, arrow }) => ({ body: push.body, time: push.time_s, shown: arrow.visible })),
     reloadText: () => document.getElementById('reload')?.textContent ?? '',
     setVisible: (key, visible) => (key === 'robot' ? (robot.visible = visible) : overlays.setVisible(key, visible)),
   };

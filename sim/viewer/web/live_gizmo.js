@@ -23,7 +23,12 @@ export class TargetGizmo {
     this.controls.addEventListener('dragging-changed', (e) => {
       view.controls.enabled = !e.value;
       this.dragging = e.value;
-      if (!e.value) {
+      if (e.value) {
+        this.pressedAt = this.proxy.position.clone();
+        return;
+      }
+      // A click on the gizmo that moved nothing sends nothing.
+      if (!this.proxy.position.equals(this.pressedAt)) {
         this.sendNow();
         this.holdUntil = performance.now() + 600;  // the states on their way still hold the older target
       }
