@@ -1,6 +1,7 @@
 """What the live session's browser tests share: a copy of the shipped configs to edit, a `stride-sim --live`
 process on 127.0.0.1 with its page's address, and the page opened in headless Chromium."""
 
+import argparse
 import glob
 import os
 import re
@@ -8,6 +9,22 @@ import shutil
 import signal
 import subprocess
 import time
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+
+
+def arguments(log_tool=False):
+    """--sim, --root, --chromium (and --log-tool): what the live tests are run with."""
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--sim", required=True)
+    if log_tool:
+        parser.add_argument("--log-tool", required=True)
+    parser.add_argument("--root", required=True)
+    parser.add_argument("--chromium", default="chromium")
+    return parser.parse_args()
 
 
 def copy_configs(root, folder):

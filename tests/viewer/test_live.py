@@ -21,7 +21,6 @@ Chromium driven over the DevTools protocol with the mouse as a user drives it.
 Usage: test_live.py --sim stride-sim --log-tool stride-log --root SOURCE_DIR [--chromium chromium]
 """
 
-import argparse
 import json
 import math
 import os
@@ -35,14 +34,9 @@ import websocket
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path[:0] = [HERE, os.path.join(HERE, "..", "..", "sim", "viewer")]
 from chromium import Chromium  # noqa: E402
-from live_session import LiveSim, copy_configs, drag, log_rows, open_page, write_scenario  # noqa: E402
+from live_session import arguments, check, LiveSim, copy_configs, drag, log_rows, open_page, write_scenario  # noqa: E402
 
 WALL_CLOCK = ("ms_",)
-
-
-def check(condition, message):
-    if not condition:
-        raise AssertionError(message)
 
 
 def element_centre(browser, selector):
@@ -221,12 +215,7 @@ def rerun_matches(args, folder, saved, live_run):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--sim", required=True)
-    parser.add_argument("--log-tool", required=True)
-    parser.add_argument("--root", required=True)
-    parser.add_argument("--chromium", default="chromium")
-    args = parser.parse_args()
+    args = arguments(log_tool=True)
     with tempfile.TemporaryDirectory(prefix="stride-live-") as folder:
         configs = copy_configs(args.root, folder)
         # reach without its later target moves: the page's target is the only one after t = 0

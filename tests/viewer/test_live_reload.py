@@ -15,7 +15,6 @@ hierarchy file (a copy) is saved twice.
 Usage: test_live_reload.py --sim stride-sim --root SOURCE_DIR [--chromium chromium]
 """
 
-import argparse
 import json
 import os
 import re
@@ -27,17 +26,12 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path[:0] = [HERE, os.path.join(HERE, "..", "..", "sim", "viewer")]
 from chromium import Chromium  # noqa: E402
-from live_session import LiveSim, copy_configs, write_scenario  # noqa: E402
+from live_session import arguments, check, LiveSim, copy_configs, write_scenario  # noqa: E402
 
 POSTURE = '<term name="posture" type="joint_pd" kp="10"'
 COP_VELOCITY = '<term name="cop_velocity" type="cop_velocity" weight="0.2236"/>'
 REPORT = re.compile(r"ramped over (\d+) cycle\(s\), added a torque step of at most ([\d.]+) N·m \(the ramp's bound ([\d.]+), "
                     r"its first cycle ([\d.]+) N·m\); switched at once: ([\d.]+) N·m over the same cycles, ([\d.]+) N·m at the first")
-
-
-def check(condition, message):
-    if not condition:
-        raise AssertionError(message)
 
 
 def walks(browser, seconds):
@@ -82,11 +76,7 @@ def rerun(sim, saved, folder, ramp):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--sim", required=True)
-    parser.add_argument("--root", required=True)
-    parser.add_argument("--chromium", default="chromium")
-    args = parser.parse_args()
+    args = arguments(log_tool=False)
     with tempfile.TemporaryDirectory(prefix="stride-reload-") as folder:
         configs = copy_configs(args.root, folder)
         scenario = write_scenario(configs, "live_walk", "walk_in_place")

@@ -258,25 +258,30 @@ std::string jsonString(const std::string& s) {
   return o + "\"";
 }
 
-std::string solesJson(const SupportTracker& support) {
+namespace {
+
+/// `[item, item, …]`, each item's JSON from `json`.
+template <class Items, class Json>
+std::string jsonArray(const Items& items, Json json) {
   std::string js = "[";
-  const auto& soles = support.soles();
-  for (std::size_t i = 0; i < soles.size(); ++i) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
     js += i ? ", " : "";
-    js += "{\"frame\": " + jsonString(soles[i].frame) + ", \"x_min\": " + json(soles[i].x_min) + ", \"x_max\": " +
-          json(soles[i].x_max) + ", \"y_min\": " + json(soles[i].y_min) + ", \"y_max\": " + json(soles[i].y_max) + "}";
+    js += json(items[i]);
   }
   return js + "]";
 }
 
+}  // namespace
+
+std::string solesJson(const SupportTracker& support) {
+  return jsonArray(support.soles(), [](const auto& sole) {
+    return "{\"frame\": " + jsonString(sole.frame) + ", \"x_min\": " + json(sole.x_min) + ", \"x_max\": " + json(sole.x_max) +
+           ", \"y_min\": " + json(sole.y_min) + ", \"y_max\": " + json(sole.y_max) + "}";
+  });
+}
+
 std::string obstaclesJson(const ObstacleTracker& obstacles) {
-  std::string js = "[";
-  const auto& shapes = obstacles.shapes();
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
-    js += i ? ", " : "";
-    js += obstacleJson(shapes[i]);
-  }
-  return js + "]";
+  return jsonArray(obstacles.shapes(), [](const auto& shape) { return obstacleJson(shape); });
 }
 
 void writeUnfinishedSummary(const std::filesystem::path& path, const Scenario& sc, EngineKind engine) {
