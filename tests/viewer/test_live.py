@@ -95,13 +95,18 @@ def drag_target(browser):
 
 
 def push_body(browser):
-    for name in ("BODY", "CHEST_LINK1", "torso"):
-        at = browser.evaluate(f"window.strideViewer.bodyScreen({json.dumps(name)})")
-        if not at:
+    """Clicks the robot until a body is chosen (the robot walks under the pointer), then pushes it."""
+    for _ in range(5):
+        for name in ("BODY", "CHEST_LINK1", "RLEG_LINK3"):
+            at = browser.evaluate(f"window.strideViewer.bodyScreen({json.dumps(name)})")
+            if at:
+                browser.click(at["x"], at["y"])
+                browser.next_frames(1)
+            if browser.evaluate("window.strideViewer.selectedBody()"):
+                break
+        else:
             continue
-        browser.click(at["x"], at["y"])
-        if browser.wait_for("window.strideViewer.selectedBody()", 3):
-            break
+        break
     body = browser.evaluate("window.strideViewer.selectedBody()")
     check(body, "a click on the robot chose no body to push")
     press(browser, "[data-act=push]")

@@ -93,6 +93,7 @@ void LiveControl::boundary(core::Controller& controller, Engine& engine, const M
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
     take(controller, engine, model, k, t);
+    if (idle_) idle_(controller, k, t);
   }
   pacer_.waitFor(t);
 }

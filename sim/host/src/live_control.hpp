@@ -26,6 +26,9 @@ class LiveControl {
   /// A reload request of the page (the file as given, "" for the running hierarchy): answered by the caller.
   using ReloadRequest = std::function<void(const live::Command&)>;
   void onReload(ReloadRequest request) { reload_ = std::move(request); }
+  /// Called while the run is paused, every few milliseconds (a reload loaded meanwhile is then taken).
+  using Idle = std::function<void(core::Controller& controller, long k, double t)>;
+  void onIdle(Idle idle) { idle_ = std::move(idle); }
   /// Told the object of every parameter set from the page (the host's hand tracker follows its target).
   void onSet(std::function<void(const std::string& object)> changed) { changed_ = std::move(changed); }
 
@@ -59,6 +62,7 @@ class LiveControl {
   LiveRecord record_;
   Pacer pacer_;
   ReloadRequest reload_;
+  Idle idle_;
   std::function<void(const std::string&)> changed_;
   long last_k_ = -1;
   double last_t_ = 0;

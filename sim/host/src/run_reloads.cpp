@@ -37,6 +37,7 @@ RunReloads::RunReloads(const Scenario& sc, const Model& model, EngineKind engine
   loader_ = std::make_unique<LiveReloader>(sc.hierarchy_as.empty() ? sc.hierarchy : sc.hierarchy_as, out, [this](const core::Controller& c) {
     return reloadMismatch(c, sc_, model_, engine_, mirrors_);
   });
+  live_->onIdle([this](core::Controller& controller, long k, double t) { boundary(controller, k, t); });
   live_->onReload([this](const live::Command& c) {
     const std::string why = loader_->request(c.text.data(), c.client, c.id);
     live_->answer(c, cycle_, time_, why.empty(), why.empty() ? "loading " + (c.text[0] ? std::string(c.text.data()) : sc_.hierarchy) : why);

@@ -38,8 +38,9 @@ int parseLiveOption(int argc, char** argv, int& i, LiveCommandLine& live, std::s
   const bool takes_value = a == "--speed" || a == "--port" || a == "--bind" || a == "--token" || a == "--stream-hz" ||
                            a == "--ramp" || a == "--save-scenario" || a == "--viewer";
   if (a == "--live") return live.on = true, 1;
+  if (a != "--paused" && !takes_value) return 0;
+  live.any_option = true;
   if (a == "--paused") return live.options.start_paused = true, 1;
-  if (!takes_value) return 0;
   if (i + 1 >= argc) return error = a + " needs a value", -1;
   const char* v = argv[++i];
   double x = 0;
@@ -68,9 +69,9 @@ int parseLiveOption(int argc, char** argv, int& i, LiveCommandLine& live, std::s
 }
 
 std::string checkLiveOptions(const LiveCommandLine& live) {
-  const bool any = live.port || live.bind != "127.0.0.1" || !live.token.empty() || !live.options.save_scenario.empty() ||
-                   live.options.start_paused || !live.viewer.empty();
-  if (!live.on) return any ? "--port, --bind, --token, --paused, --save-scenario and --viewer go with --live" : "";
+  if (!live.on)
+    return live.any_option ? "--speed, --port, --bind, --token, --stream-hz, --ramp, --paused, --save-scenario and --viewer go with --live"
+                           : "";
 #ifndef STRIDE_SIM_LIVE
   return "--live: this stride-sim was built without the live server (Boost and nlohmann-json3-dev are needed)";
 #else

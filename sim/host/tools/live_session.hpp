@@ -9,6 +9,7 @@ namespace stride::sim::tool {
 /// The command line of a live session (stride-sim --live …).
 struct LiveCommandLine {
   bool on = false;
+  bool any_option = false;  ///< an option of a live session was given (it needs --live)
   std::string bind = "127.0.0.1", token, viewer;
   int port = 0;
   LiveOptions options;

@@ -135,9 +135,13 @@ export async function liveMain(config, params, started) {
     targetScreen: () => screenOf(view, gizmo.proxy.position),
     targetPosition: () => gizmo.proxy.position.toArray(),
     gizmoSent: () => gizmo.sent,
+    // Where a click hits the link: the middle of its own shapes (not of the links it carries).
     bodyScreen: (name) => {
       const link = robot.links[name];
-      return link ? screenOf(view, link.getWorldPosition(new THREE.Vector3())) : null;
+      if (!link) return null;
+      const box = new THREE.Box3();
+      for (const child of link.children) if (child.isURDFVisual) box.expandByObject(child);
+      return screenOf(view, box.isEmpty() ? link.getWorldPosition(new THREE.Vector3()) : box.getCenter(new THREE.Vector3()));
     },
     selectedBody: () => panel.body,
     // The pushes the page draws now (body, and whether its arrow is shown).
