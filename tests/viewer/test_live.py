@@ -2,10 +2,12 @@
 """A live session in a real browser: stride-sim --live (ideal engine) on 127.0.0.1, its page in headless
 Chromium driven over the DevTools protocol with the mouse as a user drives it.
 
-    - the page connects, draws the streamed states, and the run is resumed from the page's button;
+    - the page connects, the run is resumed from the page's button, and the robot is drawn at the base pose
+      of the last streamed state;
     - the hand target's gizmo dragged with the mouse reaches the controller: acknowledged, written to
       live_commands.jsonl with its cycle, and from that cycle on the log's target columns hold it;
-    - a body clicked on the robot is pushed from the push form: acknowledged, in summary.json's pushes;
+    - a body clicked on the robot is pushed from the push form: acknowledged, in summary.json's pushes,
+      its 15 N·s delivered whole;
     - pause, three single steps (the state advances by exactly three cycles) and resume;
     - a parameter set from the form generated from its schema (hand.kp), and one out of its declared range
       refused with the range named beside the field; a term switched off and on from its box;
@@ -235,6 +237,10 @@ def main():
                 check(browser.wait_for("document.body && document.body.dataset.ready", 60) == "true", "the live page did not start")
                 press(browser, "footer [data-act=resume]")
                 wait_state(browser, lambda s: s["time"] > 0.3, "ran")
+                posed = browser.evaluate("[window.strideViewer.state(), window.strideViewer.logRow()]")
+                base = [posed[1][f"q_base_{c}"] for c in ("x", "y", "z", "qx", "qy", "qz", "qw")]
+                check(posed[0]["row"] == posed[0]["received"] - 1 and max(abs(a - b) for a, b in zip(posed[0]["base"], base)) < 1e-9,
+                      f"the robot is not drawn at the last state: {posed[0]['base']} against {base}")
                 target, ack = drag_target(browser)
                 body, push = push_body(browser)
                 pause_step_resume(browser)
@@ -253,8 +259,11 @@ def main():
             check(all(abs(x - y) < 1e-8 for x, y in zip(logged, target)), f"at {row['time']} s the log's target is {logged}, not {target}")
         with open(os.path.join(run, "summary.json")) as f:
             pushes = json.load(f)["pushes"]
-        check(any(p["body"] == body and abs(p["time_s"] - push["time"]) < 1e-9 for p in pushes),
-              f"summary.json's pushes {pushes} lack the page's push on {body} at {push['time']} s")
+        given = [p for p in pushes if p["body"] == body and abs(p["time_s"] - push["time"]) < 1e-9]
+        check(given, f"summary.json's pushes {pushes} lack the page's push on {body} at {push['time']} s")
+        check(given[0]["complete"] and math.dist(given[0]["delivered_Ns"], given[0]["impulse_Ns"]) < 1e-9
+              and abs(math.hypot(*given[0]["impulse_Ns"]) - 15) < 1e-9,
+              f"the page's 15 N·s push was not delivered whole: {given[0]}")
         cycles = rerun_matches(args, folder, saved, run)
         token_and_bind(args, folder, scenario)
     print(f"live session: target dragged to {[round(x, 3) for x in target]} at cycle {ack['cycle']}, push on {body}; "
