@@ -11,6 +11,8 @@ Chromium driven over the DevTools protocol with the mouse as a user drives it.
     - pause, three single steps (the state advances by exactly three cycles) and resume;
     - a parameter set from the form generated from its schema (hand.kp), and one out of its declared range
       refused with the range named beside the field; a term switched off and on from its box;
+    - the run bar's plots button shows the plots of the states received (their values at the last drawn
+      row), and brings the controls back;
     - bad messages each get an error reply that names what was wrong (not JSON, unknown command, missing
       field, out-of-range parameter, unknown object, a reload outside the config directory) and the run
       goes on;
@@ -168,6 +170,20 @@ BAD = [
 ]
 
 
+def live_plots(browser):
+    """The run bar's plots button shows the plots of the rows received, and its second press the controls."""
+    press(browser, "footer [data-act=plots]")
+    shown = browser.wait_for("window.strideViewer.plotValues()", 10)
+    time.sleep(0.6)
+    shown = browser.evaluate("window.strideViewer.plotValues()")
+    x = shown["values"].get("x [m]", {})
+    check(len(shown["values"]) >= 4 and all(v is not None for v in x.values()) and "hand_x" in x,
+          f"the live plots hold {shown}")
+    press(browser, "footer [data-act=plots]")
+    check(browser.evaluate("getComputedStyle(document.getElementById('control')).display") == "block",
+          "the controls are not back after the second press")
+
+
 def bad_messages(browser):
     before = browser.evaluate("window.strideViewer.state()")["cycle"]
     for text, expected in BAD:
@@ -245,6 +261,7 @@ def main():
                 body, push = push_body(browser)
                 pause_step_resume(browser)
                 parameter_form(browser)
+                live_plots(browser)
                 bad_messages(browser)
                 check(not browser.exceptions, f"the page threw: {browser.exceptions}")
             status = sim.stop()

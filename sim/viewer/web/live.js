@@ -8,6 +8,7 @@ import { loadRobot, robotPoser } from './robot.js';
 import { Overlays } from './overlays.js';
 import { PairLines } from './pairs.js';
 import { legend, describe } from './hud.js';
+import { Plots } from './plots.js';
 import { connect } from './live_connection.js';
 import { createLiveLog } from './live_log.js';
 import { TargetGizmo } from './live_gizmo.js';
@@ -67,6 +68,17 @@ export async function liveMain(config, params, started) {
   let state = null;
   let connected = true;
   let row = -1;
+  // The plots (the run bar's button) of the rows received, drawn again at most 4 times a second.
+  let plots = null;
+  let plotted = 0;
+  const plotNow = () => {
+    if (!document.body.classList.contains('live-plots') || log.rows < 2) return;
+    plots ??= new Plots(document.getElementById('plots'), log, () => {});
+    plots.refresh(log, log.rows);
+    plots.setTime(log.column('time')[row], row);
+    plotted = performance.now();
+  };
+  panel.onPlots = plotNow;
   connection.on('state', (s) => {
     state = s;
     row = log.append(s.row, s.text);
@@ -80,6 +92,7 @@ export async function liveMain(config, params, started) {
     if (t && `${t.object}.${t.parameter}` === hello.target && log.has('target_x'))
       gizmo.place(['x', 'y', 'z'].map((c) => log.column(`target_${c}`)[row]));
     panel.status(s, connected);
+    if (performance.now() - plotted > 250) plotNow();
   });
   connection.on('event', (e) => {
     events.push(e);
@@ -145,6 +158,8 @@ export async function liveMain(config, params, started) {
     },
     selectedBody: () => panel.body,
     // The pushes the page draws now (body, and whether its arrow is shown).
+    // Each plot's values at its last drawn row, with that row's time.
+    plotValues: () => plots && { time: log.column('time')[plots.rows - 1], values: plots.valuesAt(plots.rows - 1) },
     pushes: () => overlays.pushes.map(({ push, arrow }) => ({ body: push.body, time: push.time_s, shown: arrow.visible })),
     reloadText: () => document.getElementById('reload')?.textContent ?? '',
     setVisible: (key, visible) => (key === 'robot' ? (robot.visible = visible) : overlays.setVisible(key, visible)),

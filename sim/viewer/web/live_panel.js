@@ -27,11 +27,17 @@ export class LivePanel {
       <input data-field="cycles" type="number" min="1" max="10000" value="1" title="cycles a step runs">
       <button data-act="resume" title="run paced again">resume</button>
       <button data-act="reload" title="load the hierarchy file again">reload hierarchy</button>
+      <button data-act="plots" title="the plots of the last minute instead of the controls">plots</button>
       <span class="clock"></span><span class="connection"></span>`;
     bar.querySelector('[data-act=pause]').onclick = () => this.command({ type: 'pause' });
     bar.querySelector('[data-act=resume]').onclick = () => this.command({ type: 'resume' });
     bar.querySelector('[data-act=step]').onclick = () => this.command({ type: 'step', cycles: Number(bar.querySelector('[data-field=cycles]').value) });
     bar.querySelector('[data-act=reload]').onclick = () => this.command({ type: 'reload' });
+    bar.querySelector('[data-act=plots]').onclick = (e) => {
+      const plots = document.body.classList.toggle('live-plots');
+      e.target.textContent = plots ? 'controls' : 'plots';
+      this.onPlots?.(plots);
+    };
     this.clock = bar.querySelector('.clock');
     this.connection = bar.querySelector('.connection');
   }

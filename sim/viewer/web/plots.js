@@ -76,6 +76,7 @@ export class Plots {
       const data = [this.time, ...names.map((n) => seriesData(log, n, def.log10))];
       const u = new uPlot(opts, data, container);
       u.definition = def;
+      u.names = names;
       const cursorLine = document.createElement('div');
       cursorLine.className = 'time-cursor';
       u.over.appendChild(cursorLine);
@@ -103,6 +104,15 @@ export class Plots {
       line.style.display = x >= 0 && x <= u.over.clientWidth ? 'block' : 'none';
       line.style.transform = `translateX(${x}px)`;
     });
+  }
+
+  // Draws the first `rows` rows of the log again (a live session's log grows; its arrays are longer).
+  refresh(log, rows) {
+    const head = (a) => a.subarray(0, rows);
+    const part = { columns: log.columns, column: (name) => head(log.column(name)) };
+    this.time = head(log.column('time'));
+    this.rows = rows;
+    this.plots.forEach((u) => u.setData([this.time, ...u.names.map((n) => seriesData(part, n, u.definition.log10))]));
   }
 
   // What each plot draws at row r, by title and series label (read back by the tests).
