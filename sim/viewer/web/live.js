@@ -56,7 +56,7 @@ export async function liveMain(config, params, started) {
   const hud = document.getElementById('hud');
   const send = (message) => connection.send(message);
   const panel = new LivePanel(document.getElementById('timeline'), document.getElementById('control'), send);
-  const gizmo = new TargetGizmo(view, (m) => send(m).then((r) => panel.note(r)));
+  const gizmo = new TargetGizmo(view, (m) => send(m).then((r) => { panel.remember(m, r); panel.note(r); }));
   let targets = [];
   const describeSession = (h) => {
     targets = cartesianTargets(h);

@@ -96,8 +96,17 @@ export class LivePanel {
 
   async command(message) {
     const reply = await this.send(message);
+    this.remember(message, reply);
     this.note(reply);
     return reply;
+  }
+
+  // A value the controller took: the forms built later show it (the description holds the values it had).
+  remember(message, reply) {
+    if (message.type !== 'set' || !reply.ok) return;
+    const object = this.hello?.objects.find((o) => o.name === message.object);
+    const spec = object?.parameters.find((p) => p.name === message.parameter);
+    if (spec) spec.value = message.value;
   }
 
   note(reply) {
