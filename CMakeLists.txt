@@ -69,6 +69,7 @@ if(STRIDE_FUZZ)
   # target depends on it (no tools, plugins, engines or GoogleTest suites).
   add_subdirectory(framework EXCLUDE_FROM_ALL)
   add_subdirectory(sim/host EXCLUDE_FROM_ALL)
+  add_subdirectory(sim/live EXCLUDE_FROM_ALL)
   enable_testing()
   add_subdirectory(tests/fuzz)
   return()
