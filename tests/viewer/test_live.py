@@ -82,6 +82,9 @@ def wait_state(browser, predicate, what, timeout=20):
 
 def drag_target(browser):
     """Drags the hand target's gizmo; returns the target the controller took last and its acknowledgement."""
+    # The camera stays put while the pointer holds the gizmo (following the walking robot would move it away).
+    browser.evaluate("document.querySelector('[data-key=follow]').click()")
+    browser.next_frames(2)
     before = browser.evaluate("window.strideViewer.targetPosition()")
     start = browser.evaluate("window.strideViewer.targetScreen()")
     drag(browser, (start["x"], start["y"]), (start["x"] + 70, start["y"] - 25))
