@@ -38,6 +38,17 @@ struct TimelineEntry {
   int line = 0;  ///< line in the scenario file (for run-time error messages)
 };
 
+/// A hierarchy taken over at a given time (`<reload>` of the timeline; what a live session's reload leaves
+/// in its saved scenario): the file's text is loaded as if it were `as` (its includes and relative paths
+/// resolve from there), checked to fit the run, and blended in over `ramp` seconds (docs/viewer.md).
+struct ReloadEntry {
+  double time = 0.0;      ///< s, before the first cycle whose time is ≥ time (after that cycle's <set>s)
+  std::string hierarchy;  ///< the hierarchy file to load (absolute)
+  std::string as;         ///< the file it stands for (absolute; default: hierarchy)
+  double ramp = 0.2;      ///< s
+  int line = 0;
+};
+
 /// A push on a body frame, parallel to anything: an impulse r_d [N·s] (world frame) delivered at `time`.
 /// ODE: a force pulse r_d / duration at the frame origin for `duration`; ideal: a velocity jump (eq. 23-24).
 struct Push {
@@ -83,6 +94,9 @@ struct Scenario {
   std::string file;          ///< the scenario file
   std::string name;          ///< scenario name (default: the file's stem)
   std::string hierarchy;     ///< the hierarchy XML (stride::core::Controller)
+  /// "" or the file the hierarchy's text stands for (`<controller as>`): its includes and relative paths
+  /// resolve from there. A saved live session's controller is a copy of the file as the session started.
+  std::string hierarchy_as;
   std::string robot = "robot";           ///< the robot component's name in the hierarchy
   std::string acceleration = "qdd";      ///< variable block holding q̈ (ideal engine)
   std::string torque_output = "dynamics.tau";  ///< output holding τ (nj, ODE engine)
@@ -92,6 +106,7 @@ struct Scenario {
   double sim_step = 0.001;        ///< s (ODE step, ideal sub-step)
   std::string posture;            ///< initial posture name of the robot description ("" = its default)
   std::vector<TimelineEntry> timeline;  ///< sorted by time (stable)
+  std::vector<ReloadEntry> reloads;     ///< sorted by time (stable)
   std::vector<Push> pushes;             ///< sorted by time (stable)
   /// Static obstacles (<obstacles>): world-fixed spheres, capsules and boxes, created in the engine's world
   /// (ODE: static geometries the robot collides with) and measured against the robot every cycle. Their
