@@ -235,7 +235,7 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
   detail::clearCyclingMarks(w);
   w.have_best = false;
   for (auto& c : w.drops) std::fill(c.begin(), c.end(), 0);
-  if (!(warm && st.parametric_start && detail::startPath(w, h))) w.path.on = false;
+  w.path.on = warm && st.parametric_start && detail::startPath(w, h);
 
   const int max_iter = st.max_iterations;
   // Adding every row that ties at the smallest step length (frequent at α = 0) was measured to cost more
@@ -303,38 +303,33 @@ SolveInfo Solver::solve(Hierarchy& h, Eigen::Ref<Eigen::VectorXd> x_io, bool war
       }
     }
 
+    // On the path from the previous solve's data: a row of the guess whose multiplier turns wrong before
+    // the step is blocked (or ends) leaves there.
+    detail::Crossing cross;
     if (w.path.on) {
-      // On the path from the previous solve's data: a row of the guess whose multiplier turns wrong before
-      // the step is blocked (or ends) leaves there.
-      const detail::Crossing cross = detail::findCrossing(w, h, st);
-      if (cross.level != -2 && cross.t < (blocked ? alpha : 1.0)) {
-        w.x.head(n) += cross.t * w.dx.head(n);
-        for (int k = 0; k < L; ++k) {
-          detail::rowProducts(w, h, k, w.x, w.s[k], detail::Rows::All);
-          w.vh[k].head(h.levels[k].rows) *= (1.0 - cross.t);
+      cross = detail::findCrossing(w, h, st);
+      if (cross.level == -2 || cross.t >= (blocked ? alpha : 1.0)) {
+        cross.level = -2;
+        if (blocked) {
+          detail::advancePath(w, h, alpha);
+          w.path.signs_ready = false;
+        } else {
+          w.path.on = false;  // the full step ends the path; its sign test is the one just made
         }
-        detail::advancePath(w, h, cross.t);
-        w.path.lam[cross.level].row(cross.row).setZero();
-        w.path.from_guess[cross.level][cross.row] = 0;
-        w.path.signs_ready = false;
-        detail::dropRow(w, h, cross.level - hb, cross.row);
-        s_current = false;
-        if (++info.iterations >= max_iter) {
-          info.status = SolveStatus::IterationLimit;
-          detail::describeCap(w, h, "iteration cap");
-          break;
-        }
-        continue;
-      }
-      if (blocked) {
-        detail::advancePath(w, h, alpha);
-        w.path.signs_ready = false;
-      } else {
-        w.path.on = false;  // the full step ends the path; its sign test is the one just made
       }
     }
 
-    if (blocked) {
+    if (cross.level != -2) {
+      w.x.head(n) += cross.t * w.dx.head(n);
+      for (int k = 0; k < L; ++k) {
+        detail::rowProducts(w, h, k, w.x, w.s[k], detail::Rows::All);
+        w.vh[k].head(h.levels[k].rows) *= (1.0 - cross.t);
+      }
+      detail::leavePath(w, h, cross);
+      detail::dropRow(w, h, cross.level - hb, cross.row);
+      s_current = false;
+      ++info.iterations;
+    } else if (blocked) {
       // Blocked: move to the blocking point and add the first blocking row (up to max_batch tied rows).
       w.x.head(n) += alpha * w.dx.head(n);
       s_current = false;

@@ -167,8 +167,8 @@ void undoDescent(SolverWorkspace& w, Hierarchy& h);
 /// Sizes w.path for the reserved capacities (allocates).
 void reservePath(SolverWorkspace& w, const Hierarchy& shape);
 
-/// At a warm start: whether the previous solve left multipliers for this hierarchy's shape; if so the
-/// path starts at them for the rows whose status the guess keeps (0 for the others) and w.path.on is set.
+/// At a warm start: whether the previous solve left multipliers for this hierarchy's shape and equality
+/// rows; if so the path starts at them for the rows whose status the guess keeps (0 for the others).
 bool startPath(SolverWorkspace& w, const Hierarchy& h);
 
 /// A row of the guess whose multiplier turns to the wrong sign at step t of the current step.
@@ -183,6 +183,10 @@ struct Crossing {
 /// moving linearly from the path's towards them, turns wrong along the step. Leaves findWrongSign's
 /// answer at xs in w.path for the full step.
 Crossing findCrossing(SolverWorkspace& w, const Hierarchy& h, const SolverSettings& settings);
+
+/// The crossing row leaves at its step t: the path's multipliers move there, the row's is 0 and no longer
+/// the guess's, and the sign test at xs no longer holds for the full step.
+void leavePath(SolverWorkspace& w, const Hierarchy& h, const Crossing& cross);
 
 /// Moves the path's multipliers the fraction t of the step towards the working set's at xs.
 void advancePath(SolverWorkspace& w, const Hierarchy& h, double t);

@@ -64,7 +64,6 @@ void reservePath(SolverWorkspace& w, const Hierarchy& shape) {
 
 bool startPath(SolverWorkspace& w, const Hierarchy& h) {
   PathWorkspace& p = w.path;
-  p.on = false;
   p.signs_ready = false;
   if (!p.have_prev || p.n_prev != h.n) return false;
   for (int q = 0; q < w.levels_out; ++q)
@@ -79,14 +78,11 @@ bool startPath(SolverWorkspace& w, const Hierarchy& h) {
     const int m = rowsOf(h, q);
     p.lam[q].topRows(m).setZero();
     for (int i = 0; i < m; ++i) {
-      const RowStatus s = statusOf(h, q, i), prev = p.status_prev[q][i];
+      const RowStatus s = statusOf(h, q, i);
       p.from_guess[q][i] = isActive(s) ? 1 : 0;
-      // An equality row that became an inequality keeps its multiplier: its sign now says on which side
-      // it binds.
-      if (isActive(s) && (s == prev || prev == RowStatus::Equality)) p.lam[q].row(i) = p.lam_prev[q].row(i);
+      if (isActive(s) && s == p.status_prev[q][i]) p.lam[q].row(i) = p.lam_prev[q].row(i);
     }
   }
-  p.on = true;
   return true;
 }
 
@@ -150,6 +146,14 @@ void advancePath(SolverWorkspace& w, const Hierarchy& h, double t) {
     const int m = rowsOf(h, q);
     p.lam[q].topRows(m) += t * (w.lam_lex[q].topRows(m) - p.lam[q].topRows(m));
   }
+}
+
+void leavePath(SolverWorkspace& w, const Hierarchy& h, const Crossing& cross) {
+  PathWorkspace& p = w.path;
+  advancePath(w, h, cross.t);
+  p.lam[cross.level].row(cross.row).setZero();
+  p.from_guess[cross.level][cross.row] = 0;
+  p.signs_ready = false;
 }
 
 void rememberPathEnd(SolverWorkspace& w, const Hierarchy& h, bool solved) {
