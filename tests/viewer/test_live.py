@@ -7,7 +7,7 @@ Chromium driven over the DevTools protocol with the mouse as a user drives it.
     - the hand target's gizmo dragged with the mouse reaches the controller: acknowledged, written to
       live_commands.jsonl with its cycle, and from that cycle on the log's target columns hold it;
     - a body clicked on the robot is pushed from the push form: acknowledged, in summary.json's pushes,
-      its 15 N·s delivered whole;
+      its impulse (typed into the form) delivered whole;
     - pause, three single steps (the state advances by exactly three cycles) and resume;
     - a parameter set from the form generated from its schema (hand.kp), and one out of its declared range
       refused with the range named beside the field; a term switched off and on from its box;
@@ -41,6 +41,7 @@ from chromium import Chromium  # noqa: E402
 from live_session import arguments, check, LiveSim, copy_configs, drag, log_rows, open_page, write_scenario  # noqa: E402
 
 WALL_CLOCK = ("ms_",)
+PUSH_NS = 5
 
 
 def element_centre(browser, selector):
@@ -116,6 +117,9 @@ def push_body(browser):
         break
     body = browser.evaluate("window.strideViewer.selectedBody()")
     check(body, "a click on the robot chose no body to push")
+    # Typed as a user types it; below the all-phase lateral limit (docs/balance.md), so the session goes on
+    # whatever moment of the gait the push lands at (the form's default 15 N·s can topple it).
+    browser.evaluate(f"document.querySelector('[data-field=impulse]').value = '{PUSH_NS}'")
     press(browser, "[data-act=push]")
     reply = wait_reply(browser, lambda r: r.get("command") == "push", "to the push")
     check(reply["ok"], f"the push was refused: {reply}")
@@ -282,8 +286,8 @@ def main():
         given = [p for p in pushes if p["body"] == body and abs(p["time_s"] - push["time"]) < 1e-9]
         check(given, f"summary.json's pushes {pushes} lack the page's push on {body} at {push['time']} s")
         check(given[0]["complete"] and math.dist(given[0]["delivered_Ns"], given[0]["impulse_Ns"]) < 1e-9
-              and abs(math.hypot(*given[0]["impulse_Ns"]) - 15) < 1e-9,
-              f"the page's 15 N·s push was not delivered whole: {given[0]}")
+              and abs(math.hypot(*given[0]["impulse_Ns"]) - PUSH_NS) < 1e-9,
+              f"the page's {PUSH_NS} N·s push was not delivered whole: {given[0]}")
         cycles = rerun_matches(args, folder, saved, run)
         token_and_bind(args, folder, scenario)
     print(f"live session: target dragged to {[round(x, 3) for x in target]} at cycle {ack['cycle']}, push on {body}; "
