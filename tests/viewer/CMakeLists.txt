@@ -15,6 +15,14 @@ add_test(NAME viewer_replay
     --urdf ${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf
     --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/reach_around_obstacle.xml --chromium ${STRIDE_CHROMIUM})
 set_tests_properties(viewer_replay PROPERTIES LABELS viewer TIMEOUT 120)
+# The frame-rate probe (sim/viewer/frame_rate.py; tests/viewer/test_frame_rate.py): what it reports, and its
+# refusals.
+add_test(NAME viewer_frame_rate
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_frame_rate.py
+    --sim $<TARGET_FILE:stride-sim> --probe ${PROJECT_SOURCE_DIR}/sim/viewer/frame_rate.py
+    --bundle ${PROJECT_BINARY_DIR}/viewer --urdf ${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf
+    --scenario ${PROJECT_SOURCE_DIR}/configs/scenarios/walk_in_place.xml --chromium ${STRIDE_CHROMIUM})
+set_tests_properties(viewer_frame_rate PROPERTIES LABELS viewer TIMEOUT 120)
 
 # Live sessions (stride-sim --live; tests/viewer/test_live.py, test_live_reload.py): the page driven with the
 # mouse in headless Chromium, its commands in the run's log, bad messages, the token, the saved scenario's

@@ -117,8 +117,8 @@ def push_body(browser):
         break
     body = browser.evaluate("window.strideViewer.selectedBody()")
     check(body, "a click on the robot chose no body to push")
-    # Typed as a user types it; below the all-phase lateral limit (docs/balance.md), so the session goes on
-    # whatever moment of the gait the push lands at (the form's default 15 N·s can topple it).
+    # Typed as a user types it; half the lateral push survived at every moment of the gait (docs/balance.md),
+    # so the session goes on wherever in the step the push lands (the form's default 15 N·s can topple it).
     browser.evaluate(f"document.querySelector('[data-field=impulse]').value = '{PUSH_NS}'")
     press(browser, "[data-act=push]")
     reply = wait_reply(browser, lambda r: r.get("command") == "push", "to the push")

@@ -12,7 +12,10 @@ opened in headless Chromium.
       under the pointer;
     - the log's collision pairs hold each pair's closest points at the pair's distance, and the page draws
       exactly the pairs closer than their term's influence distance, each as a segment between the logged
-      closest points, and lists them.
+      closest points, and lists them;
+    - the drawing quality: on this machine's software renderer the page draws 'fast' (no multisampling,
+      coarser primitives: fewer than half the triangles of 'high'), ?quality=high draws the robot over the
+      same pixels, and ?quality= with another value fails naming the choices.
 
 Usage: test_replay.py --sim stride-sim --log-tool stride-log --serve serve.py --bundle DIR --urdf FILE
                       --scenario FILE [--chromium chromium]
@@ -103,21 +106,50 @@ def check_decoded_rows(browser, rows):
 
 
 def check_robot_drawn(browser):
-    browser.evaluate("strideViewer.seek(0.5)")
-    width, height, with_robot = view_pixels(browser)
-    browser.evaluate("strideViewer.setVisible('robot', false)")
-    _, _, without_robot = view_pixels(browser)
-    browser.evaluate("strideViewer.setVisible('robot', true)")
-    changed = [(x, y) for y in range(height) for x in range(width)
-               if sum(abs(a - b) for a, b in zip(with_robot[y][x], without_robot[y][x])) > 40]
+    drawn = robot_pixels(browser)
+    width, height, changed = drawn["width"], drawn["height"], drawn["changed"]
     check(len(changed) > 0.01 * width * height,
           f"the robot changes {len(changed)} of {width * height} pixels of the 3D view (expected more than 1 %)")
     ys = [y for _, y in changed]
     check(max(ys) - min(ys) > 0.25 * height,
           f"the robot spans {max(ys) - min(ys)} of {height} pixel rows (expected more than a quarter)")
-    blue = sum(1 for x, y in changed if robot_blue(with_robot[y][x]))
+    blue = sum(1 for x, y in changed if robot_blue(drawn["pixels"][y][x]))
     check(blue > 0.05 * len(changed), f"{blue} of the robot's {len(changed)} pixels are its blue (expected > 5 %)")
     print(f"robot drawn: {len(changed)} pixels changed of {width * height}, rows {min(ys)}..{max(ys)}, {blue} blue")
+
+
+def robot_pixels(browser):
+    """The 3D view at t = 0.5 s: its pixels, those the robot changes, and the triangles of that frame."""
+    browser.evaluate("strideViewer.seek(0.5)")
+    width, height, with_robot = view_pixels(browser)
+    drawn = browser.evaluate("strideViewer.drawn()")
+    browser.evaluate("strideViewer.setVisible('robot', false)")
+    _, _, without_robot = view_pixels(browser)
+    browser.evaluate("strideViewer.setVisible('robot', true)")
+    changed = {(x, y) for y in range(height) for x in range(width)
+               if sum(abs(a - b) for a, b in zip(with_robot[y][x], without_robot[y][x])) > 40}
+    return {"width": width, "height": height, "pixels": with_robot, "changed": changed, "triangles": drawn["triangles"]}
+
+
+def check_quality(browser, url):
+    face = browser.evaluate("({renderer: strideViewer.renderer, quality: strideViewer.quality})")
+    check("SwiftShader" in face["renderer"] and face["quality"] == "fast",
+          f"on the software renderer the page draws {face} (expected quality 'fast' on SwiftShader)")
+    fast = robot_pixels(browser)
+    browser.open(url + "?quality=high")
+    browser.wait_for("document.body && document.body.dataset.ready", timeout=40)
+    check(browser.evaluate("strideViewer.quality") == "high", "?quality=high did not draw 'high'")
+    high = robot_pixels(browser)
+    check(fast["triangles"] < 0.5 * high["triangles"],
+          f"'fast' drew {fast['triangles']} triangles, 'high' {high['triangles']} (expected fewer than half)")
+    shared = len(fast["changed"] & high["changed"]) / len(fast["changed"] | high["changed"])
+    check(shared > 0.9, f"'fast' and 'high' draw the robot over different pixels ({shared:.1%} shared)")
+    browser.open(url + "?quality=ultra")
+    browser.wait_for("document.body && document.body.dataset.ready", timeout=40)
+    text = browser.evaluate("document.getElementById('error').textContent")
+    check("?quality=ultra" in text and "high, fast" in text, f"?quality=ultra shows {text!r}")
+    print(f"quality: 'fast' on {face['renderer']!r}, {fast['triangles']} triangles against {high['triangles']} of 'high', "
+          f"{shared:.1%} of the robot's pixels shared")
 
 
 def check_pose(browser, rows, t, how):
@@ -238,6 +270,7 @@ def main():
                 for t in (0.5, 1.4):
                     check_pairs(browser, rows, t)
                 check(not browser.exceptions, f"the page threw: {browser.exceptions}")
+                check_quality(browser, server.url)
         finally:
             server.stop()
     print("viewer replay: all checks passed")

@@ -33,7 +33,7 @@ function screenOf(view, point) {
   return { x: rect.left + ((p.x + 1) / 2) * rect.width, y: rect.top + ((1 - p.y) / 2) * rect.height };
 }
 
-export async function liveMain(config, params, started) {
+export async function liveMain(config, params, started, { renderer, quality }) {
   document.body.classList.add('live');
   const connection = connect(params.get('token'));
   const replies = [];
@@ -43,11 +43,11 @@ export async function liveMain(config, params, started) {
     connection.on('hello', resolve);
     connection.on('closed', () => reject(new Error('the live session refused the connection or ended (a wrong or missing ?token=?)')));
   });
-  const [robot] = await Promise.all([loadRobot(config.urdf)]);
+  const robot = await loadRobot(config.urdf, quality);
   document.title = `${hello.scenario} (live) — Stride viewer`;
   const log = createLiveLog(hello);
   const summary = { soles: hello.soles, obstacles: hello.obstacles, pushes: [] };
-  const view = createScene(document.getElementById('view'));
+  const view = createScene(document.getElementById('view'), quality);
   view.scene.add(robot);
   const poser = robotPoser(robot, log);
   const overlays = new Overlays(view.scene, robot, log, summary, null);
@@ -137,6 +137,9 @@ export async function liveMain(config, params, started) {
     ready: true,
     live: true,
     loadMs: performance.now() - started,
+    renderer,
+    quality,
+    drawn: () => view.drawn(),
     hello,
     replies,
     events,

@@ -1,11 +1,12 @@
 // The replay page: loads the run folder's files and the robot, then draws the run at the timeline's row.
-// window.strideViewer is its read-only face for scripts and tests: ready, loadMs, span, state(), seek(t),
-// frame(t), plotValues(), pairsInDanger(), logRow(r). `?record` is the recorder's page (record.py): no plots,
-// no timeline, and a frame drawn only when frame(t) asks for it.
+// window.strideViewer is its read-only face for scripts and tests: ready, loadMs, renderer, quality
+// (quality.js), span, state(), seek(t), frame(t), plotValues(), pairsInDanger(), logRow(r). `?record` is
+// the recorder's page (record.py): no plots, no timeline, and a frame drawn only when frame(t) asks for it.
 import 'uplot/dist/uPlot.min.css';
 import './viewer.css';
 import { readStlog } from './stlog.js';
 import { createScene } from './scene.js';
+import { chooseQuality, rendererName } from './quality.js';
 import { loadRobot, robotPoser } from './robot.js';
 import { Overlays, parsePlan } from './overlays.js';
 import { legend, describe } from './hud.js';
@@ -31,18 +32,20 @@ async function main() {
   const params = new URLSearchParams(window.location.search);
   const recording = params.has('record');
   document.body.classList.toggle('recording', recording);
+  const renderer = rendererName();
+  const quality = chooseQuality(params, recording, renderer);
   const config = await (await fetchOk('config.json', 'the viewer configuration')).json();
-  if (config.live) return liveMain(config, params, started);
+  if (config.live) return liveMain(config, params, started, { renderer, quality });
   // The log is read as soon as it has arrived, while the other files are still on their way.
   const [log, summary, planText, robot] = await Promise.all([
     fetchOk('run/log.stlog', 'the run\'s log.stlog').then((r) => r.arrayBuffer()).then((b) => readStlog(b, `${config.run}/log.stlog`)),
     fetchOptional('run/summary.json', (r) => r.json()),
     fetchOptional('run/footsteps_plan.csv', (r) => r.text()),
-    loadRobot(config.urdf),
+    loadRobot(config.urdf, quality),
   ]);
   document.title = `${log.meta.scenario ?? config.run} — Stride viewer`;
 
-  const view = createScene(document.getElementById('view'));
+  const view = createScene(document.getElementById('view'), quality);
   view.scene.add(robot);
   const poser = robotPoser(robot, log);
   const overlays = new Overlays(view.scene, robot, log, summary, planText ? parsePlan(planText) : null);
@@ -83,6 +86,9 @@ async function main() {
   window.strideViewer = {
     ready: true,
     loadMs: performance.now() - started,
+    renderer,
+    quality,
+    drawn: () => view.drawn(),
     rows: log.rows,
     span: [log.column('time')[0], log.column('time')[log.rows - 1]],
     // Frames per second over the last 120 animation frames.

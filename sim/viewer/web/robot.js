@@ -1,11 +1,31 @@
 // The robot drawn from the simulation's URDF, posed from a log row: base pose and every joint's q_<name>.
+import * as THREE from 'three';
 import URDFLoader from 'urdf-loader';
+import { TESSELLATION } from './quality.js';
 
-export async function loadRobot(url) {
+export async function loadRobot(url, quality = 'high') {
   const response = await fetch(url);
   if (!response.ok) throw new Error(`${url}: ${response.status} ${response.statusText} (expected the robot's URDF)`);
   // Relative mesh paths of the URDF resolve against its folder (the HRP-2 model has primitives only).
-  return new URDFLoader().parse(await response.text(), url.slice(0, url.lastIndexOf('/') + 1));
+  const robot = new URDFLoader().parse(await response.text(), url.slice(0, url.lastIndexOf('/') + 1));
+  if (quality !== 'high') simplify(robot, TESSELLATION[quality]);
+  return robot;
+}
+
+// The loader's unit primitives (scaled per visual) divided into fewer segments, one geometry per kind, and
+// diffuse shading (Lambert) instead of the loader's specular one (Phong).
+function simplify(robot, { sphere, cylinder }) {
+  const coarse = { SphereGeometry: new THREE.SphereGeometry(1, ...sphere), CylinderGeometry: new THREE.CylinderGeometry(1, 1, 1, cylinder) };
+  robot.traverse((object) => {
+    if (!object.isMesh) return;
+    const { color } = object.material;
+    object.material.dispose();
+    object.material = new THREE.MeshLambertMaterial({ color });
+    const replacement = coarse[object.geometry.type];
+    if (!replacement) return;
+    object.geometry.dispose();
+    object.geometry = replacement;
+  });
 }
 
 /// Binds a loaded robot to the log's columns; `pose(row)` applies that row.

@@ -4,8 +4,9 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 
-export function createScene(container) {
-  const renderer = new THREE.WebGLRenderer({ antialias: true });
+/// quality: 'high' multisamples the edges, 'fast' does not (quality.js).
+export function createScene(container, quality = 'high') {
+  const renderer = new THREE.WebGLRenderer({ antialias: quality === 'high' });
   renderer.setPixelRatio(window.devicePixelRatio);
   container.appendChild(renderer.domElement);
   const labels = new CSS2DRenderer();
@@ -55,6 +56,8 @@ export function createScene(container) {
     controls,
     canvas: renderer.domElement,
     follow,
+    // What the last render drew: draw calls and triangles (three.js's own count).
+    drawn: () => ({ calls: renderer.info.render.calls, triangles: renderer.info.render.triangles }),
     render() {
       controls.update();
       renderer.render(scene, camera);
