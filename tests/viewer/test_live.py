@@ -14,8 +14,8 @@ Chromium driven over the DevTools protocol with the mouse as a user drives it.
     - the run bar's plots button shows the plots of the states received (their values at the last drawn
       row), and brings the controls back;
     - bad messages each get an error reply that names what was wrong (not JSON, unknown command, missing
-      field, out-of-range parameter, unknown object, a reload outside the config directory) and the run
-      goes on;
+      field, out-of-range parameter, unknown object, a reload outside the config directory, a message of
+      200 KB) and the run goes on;
     - a session with --token refuses a WebSocket without the token or with a wrong one (HTTP 403) and its page
       says so, and one from a page of another origin even with the token; --bind off 127.0.0.1 without
       --token is refused before anything runs;
@@ -174,6 +174,9 @@ BAD = [
     (json.dumps({"type": "set", "id": 904, "object": "hnad", "parameter": "kp", "value": 1}), "hnad"),
     (json.dumps({"type": "push", "id": 905, "body": "torso", "impulse": [0, 1e6, 0], "duration": 0.1}), "expected at most"),
     (json.dumps({"type": "reload", "id": 906, "hierarchy": "../../../../etc/passwd"}), "not under the config directory"),
+    # 200 KB: read and discarded in chunks, answered like any other bad message (its id is never read)
+    (" " + json.dumps({"type": "set", "id": 907, "object": "hand", "parameter": "doc", "value": "x" * 200_000}),
+     "bytes (expected at most 65536"),
 ]
 
 

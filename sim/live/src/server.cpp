@@ -21,6 +21,7 @@
 #include <map>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace stride::live {
 
@@ -33,6 +34,7 @@ using tcp = net::ip::tcp;
 namespace {
 
 constexpr std::size_t kMaxMessageBytes = 64 * 1024;  // a command is a few hundred bytes
+constexpr std::size_t kReadChunkBytes = 16 * 1024;   // what one read may add to the buffer
 constexpr std::size_t kMaxQueuedStates = 4;          // a page further behind misses states
 constexpr double kReplyTick = 0.004;                 // s between two looks at the control thread's replies
 
@@ -90,7 +92,9 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
 
   void accept(detail::Request req) {
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-    ws_.read_message_max(kMaxMessageBytes);
+    // No limit of the stream's own (it would close the connection): a message is read in chunks, and one
+    // longer than kMaxMessageBytes is discarded as it arrives and answered with an error (onChunk).
+    ws_.read_message_max(0);
     ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
       if (ec) return;
       self->server_.pages[self->id_] = self;
@@ -113,11 +117,24 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
 
  private:
   void read() {
-    ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    ws_.async_read_some(buffer_, kReadChunkBytes, [self = shared_from_this()](beast::error_code ec, std::size_t n) {
       if (ec) return self->drop(ec);
-      self->onMessage();
+      self->onChunk(n);
       self->read();
     });
+  }
+
+  /// Keeps at most kMaxMessageBytes of a message; at its end, the message or the error for its size.
+  void onChunk(std::size_t bytes) {
+    received_ += bytes;
+    if (received_ > kMaxMessageBytes) buffer_.consume(buffer_.size());
+    if (!ws_.is_message_done()) return;
+    const std::size_t size = std::exchange(received_, 0);
+    if (size <= kMaxMessageBytes) return onMessage();
+    spdlog::warn("live: page {}: refused a message of {} bytes", id_, size);
+    send(detail::errorMessage(-1, "message: " + std::to_string(size) + " bytes (expected at most " +
+                                      std::to_string(kMaxMessageBytes) + ": a command is a few hundred)"),
+         false);
   }
 
   void onMessage() {
@@ -149,6 +166,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
 
   websocket::stream<beast::tcp_stream> ws_;
   beast::flat_buffer buffer_;
+  std::size_t received_ = 0;  // bytes of the message being read
   std::deque<std::string> queue_;
   Server::Impl& server_;
   std::uint64_t id_;
