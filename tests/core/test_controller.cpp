@@ -173,6 +173,28 @@ TEST(Controller, DeactivatingATermChangesTheSolutionNotTheStructure) {
   EXPECT_LT((c.value("qdd") - Eigen::Vector3d(1, -0.5, 0.4)).norm(), 1e-9);
 }
 
+// An inactive term computes nothing: what it publishes reads NaN (a log or a viewer shows no stale value),
+// and again its own values once it is back. What a term writes after the solve stays its own.
+TEST(Controller, AnInactiveTermsSignalsReadNaNUntilItIsBack) {
+  Controller c(toyFile(), toyOptions());
+  const NamedVector& shift = c.namedVector("qdd_box.shift");  // written while the box is assembled
+  const NamedVector& error = c.namedVector("qdd_goal.error");  // written by afterSolve, active or not
+  c.update(c.initialState(), 0.0);
+  c.update(c.initialState(), 0.005);
+  ASSERT_TRUE(shift.data.head(shift.size).allFinite());
+  EXPECT_EQ(shift.data[1], 3.0);  // its rows this cycle
+  c.setActive("qdd_box", false);
+  c.setActive("qdd_goal", false);
+  c.update(c.initialState(), 0.01);
+  EXPECT_TRUE(shift.data.head(shift.size).array().isNaN().all()) << shift.data.transpose();
+  EXPECT_TRUE(error.data.head(error.size).allFinite()) << error.data.transpose();
+  c.setActive("qdd_box", true);
+  c.update(c.initialState(), 0.015);
+  EXPECT_TRUE(shift.data.head(shift.size).allFinite()) << shift.data.transpose();
+  EXPECT_EQ(shift.data[0], 0.0);  // no rows the cycle before
+  EXPECT_EQ(shift.data[1], 3.0);
+}
+
 TEST(Controller, TermWeightsTradeObjectivesOnALevel) {
   Controller c(toyFile(), toyOptions());
   c.setParameter("sum", "upper", 10.0);  // the sum row no longer binds

@@ -78,6 +78,14 @@ bool Controller::Impl::updateComponents() {
   return true;
 }
 
+// An inactive term computes nothing: its signals read NaN, not the values of its last active cycle.
+void Controller::Impl::markNotComputed(const Slot& t) {
+  for (int i : t.own_signals) {
+    NamedVector& v = signals[static_cast<std::size_t>(i)];
+    v.data.head(v.size).setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+}
+
 bool Controller::Impl::assembleRows() {
   const int n = h.n;
   h.bounds.count = 0;
@@ -89,7 +97,10 @@ bool Controller::Impl::assembleRows() {
       t->rows = 0;
       t->first_row = level.simple_bounds ? h.bounds.count : row;
       t->assembly_time = 0.0;
-      if (!t->active) continue;
+      if (!t->active) {
+        markNotComputed(*t);
+        continue;
+      }
       const Clock::time_point start = measure_terms ? Clock::now() : Clock::time_point{};
       int m = 0;
       try {

@@ -185,6 +185,7 @@ class SetupContextImpl final : public SetupContext {
     v.output = output;
     v.data.setZero(size);
     v.size = size;
+    if (!output) slot_.own_signals.push_back(static_cast<int>(impl_.signals.size()));
     impl_.signals.push_back(std::move(v));
     return SignalHandle(&impl_.signals.back());
   }

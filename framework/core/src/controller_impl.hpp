@@ -37,6 +37,7 @@ struct Slot {
   Eigen::VectorXd bound_lb, bound_ub;
   Eigen::VectorXd row_scale;           // weight applied to each row this cycle
   int residual_signal = -1;
+  std::vector<int> own_signals;  // the signals it publishes (not outputs): NaN while it is inactive
   double assembly_time = 0.0;  // s, last cycle (only while Impl::measure_terms)
 };
 
@@ -101,6 +102,7 @@ struct Controller::Impl {
   void describeInvalidRows(const char* solver_message);
   bool updateComponents();
   bool assembleRows();
+  void markNotComputed(const Slot& t);
   void buildGuess();
   void applyPolicy(const hqp::SolveInfo& info, bool assembled);
   void postSolve();

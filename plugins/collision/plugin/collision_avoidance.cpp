@@ -149,8 +149,8 @@ class CollisionAvoidance final : public core::Term {
 
  private:
   // Per pair its distance and closest points, named after the pair (pairLabel); the term's margin and
-  // influence distance. Before the first cycle (and while the term is inactive, as of its last cycle):
-  // +∞ and NaN points.
+  // influence distance. Before the first cycle: +∞ and NaN points; while the term is inactive, NaN (the
+  // core's rule for an inactive term's signals).
   void declareSignals(core::SetupContext& ctx, int n) {
     distance_ = ctx.declareSignal("distance", n, "m");
     witness_a_ = ctx.declareSignal("witness_a", 3 * n, "m");

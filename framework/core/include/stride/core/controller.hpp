@@ -185,6 +185,7 @@ class Controller {
   /// Throws ConfigError UnknownName like parameter().
   const std::string& typeName(std::string_view object) const;
   /// Activates or deactivates a term (an inactive term produces no rows; the hierarchy is not rebuilt).
+  /// While it is inactive its signals read NaN each cycle (what it writes in afterSolve() excepted).
   void setActive(std::string_view term, bool active);
   bool active(std::string_view term) const;
   /// Weight of a term's rows (> 0).
