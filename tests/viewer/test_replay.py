@@ -15,7 +15,8 @@ opened in headless Chromium.
       closest points, and lists them;
     - the drawing quality: on this machine's software renderer the page draws 'fast' (no multisampling,
       coarser primitives: fewer than half the triangles of 'high'), ?quality=high draws the robot over the
-      same pixels, and ?quality= with another value fails naming the choices.
+      same pixels, and ?quality= with another value fails naming the choices;
+    - the robot is posed with the logged angles where they pass the URDF's limits (every limit narrowed).
 
 Usage: test_replay.py --sim stride-sim --log-tool stride-log --serve serve.py --bundle DIR --urdf FILE
                       --scenario FILE [--chromium chromium]
@@ -53,9 +54,9 @@ def record_run(args, folder):
 
 
 class Server:
-    def __init__(self, args, run):
+    def __init__(self, args, run, urdf=None):
         self.process = subprocess.Popen([sys.executable, args.serve, run, "--bundle", args.bundle,
-                                         "--urdf", args.urdf], stdout=subprocess.PIPE, text=True)
+                                         "--urdf", urdf or args.urdf], stdout=subprocess.PIPE, text=True)
         line = self.process.stdout.readline()
         self.url = line[line.index("http://"):].split()[0] if "http://" in line else None
         if not self.url:
@@ -129,6 +130,27 @@ def robot_pixels(browser):
     changed = {(x, y) for y in range(height) for x in range(width)
                if sum(abs(a - b) for a, b in zip(with_robot[y][x], without_robot[y][x])) > 40}
     return {"width": width, "height": height, "pixels": with_robot, "changed": changed, "triangles": drawn["triangles"]}
+
+
+def check_angles_beyond_limits(args, run, rows, folder, browser):
+    """The page poses the robot with the logged angles even where they pass the URDF's limits (a simulated
+    joint may, a little; the URDF loader would clamp them): here every limit narrowed to ±1 mrad."""
+    with open(args.urdf) as f:
+        text = f.read()
+    narrow = re.sub(r'<limit lower="[^"]*" upper="[^"]*"', '<limit lower="-0.001" upper="0.001"', text)
+    check(narrow.count('lower="-0.001"') > 20, "the test could not narrow the URDF's joint limits")
+    urdf = os.path.join(folder, "narrow.urdf")
+    with open(urdf, "w") as f:
+        f.write(narrow)
+    server = Server(args, run, urdf)
+    try:
+        browser.open(server.url)
+        browser.wait_for("document.body && document.body.dataset.ready", timeout=40)
+        browser.evaluate("strideViewer.seek(1.2)")
+        check_pose(browser, rows, 1.2, "seek(1.2) with every URDF limit at ±1 mrad")
+    finally:
+        server.stop()
+    print("angles beyond the URDF's limits: drawn as logged")
 
 
 def check_quality(browser, url):
@@ -271,6 +293,7 @@ def main():
                     check_pairs(browser, rows, t)
                 check(not browser.exceptions, f"the page threw: {browser.exceptions}")
                 check_quality(browser, server.url)
+                check_angles_beyond_limits(args, run, rows, folder, browser)
         finally:
             server.stop()
     print("viewer replay: all checks passed")

@@ -34,6 +34,8 @@ export function robotPoser(robot, log) {
   const joints = Object.values(robot.joints)
     .filter((joint) => joint.jointType !== 'fixed' && log.has(`q_${joint.urdfName}`))
     .map((joint) => ({ joint, q: log.column(`q_${joint.urdfName}`) }));
+  // The logged angle as it is: a simulated joint can pass its URDF limit a little, the loader would clamp it.
+  for (const { joint } of joints) joint.ignoreLimits = true;
   return {
     pose(row) {
       robot.position.set(base[0][row], base[1][row], base[2][row]);
