@@ -244,6 +244,27 @@ TEST(ConfigInclude, ScenarioReusesAHierarchyAndChangesTwoValues) {
   EXPECT_EQ(levels[1].terms[0].weight, 0.5);
 }
 
+// The document keeps each included file's text as read; read again with those texts, it is the same
+// document whatever the file holds now (a recorded session rerun), and without them it reads the file.
+TEST(ConfigInclude, TheTextsReadAreKeptAndReadAgainInsteadOfTheFiles) {
+  const std::string base = writeFile("inc_texts/base.xml", baseHierarchy());
+  const std::string top = "<stride>\n  <include file=\"base.xml\"/>\n</stride>\n";
+  const std::string as = (std::filesystem::path(base).parent_path() / "top.xml").string();
+  const ConfigDocument first = parseConfigString(top, as);
+  ASSERT_EQ(first.included.size(), 1u);
+  EXPECT_EQ(first.included[0].path, std::filesystem::weakly_canonical(base).string());
+  EXPECT_EQ(first.included[0].text, baseHierarchy());
+  std::string changed = baseHierarchy();
+  const std::string target = "target=\"0.1 0.2 0.3\"";
+  changed.replace(changed.find(target), target.size(), "target=\"7 8 9\"");
+  writeFile("inc_texts/base.xml", changed);
+  EXPECT_EQ(std::get<Eigen::VectorXd>(Controller(parseConfigString(top, as)).parameter("hand", "target"))[0], 7.0);
+  const ConfigDocument again = parseConfigString(top, as, first.included);
+  EXPECT_EQ(std::get<Eigen::VectorXd>(Controller(ConfigDocument(again)).parameter("hand", "target"))[0], 0.1);
+  ASSERT_EQ(again.included.size(), 1u);
+  EXPECT_EQ(again.included[0].text, baseHierarchy());  // what it read: the given text
+}
+
 TEST(ConfigInclude, OverrideOfAnUnknownNameIsLocatedInTheScenario) {
   writeFile("inc2/base.xml", baseHierarchy());
   const auto e = configError("inc2/scenario.xml",

@@ -81,6 +81,35 @@ TEST(ScenarioParse, DefaultsAndRelativePaths) {
   EXPECT_TRUE(sc.pushes.empty());
 }
 
+// A saved live session reads its hierarchies' includes from copies: <include file copy> in <controller> and
+// <reload>, paths relative to the scenario; any other child, or a missing attribute, is located.
+TEST(ScenarioParse, IncludeCopiesOfTheControllerAndOfAReload) {
+  const std::string path = writeTemp("includes.xml", std::string(kHead) +
+                                     "  <controller hierarchy=\"h0.xml\" as=\"cfg/top.xml\">\n"
+                                     "    <include file=\"cfg/parts.xml\" copy=\"h0.include_1.xml\"/>\n"
+                                     "  </controller>\n"
+                                     "  <simulation duration=\"2\"/>\n"
+                                     "  <timeline><reload time=\"1\" hierarchy=\"r1.xml\" as=\"cfg/top.xml\">\n"
+                                     "    <include file=\"cfg/parts.xml\" copy=\"r1.include_1.xml\"/>\n"
+                                     "    <include file=\"cfg/more.xml\" copy=\"r1.include_2.xml\"/>\n"
+                                     "  </reload></timeline>\n</scenario>\n");
+  const auto sc = loadScenario(path);
+  const fs::path dir = fs::path(path).parent_path();
+  ASSERT_EQ(sc.hierarchy_includes.size(), 1u);
+  EXPECT_EQ(sc.hierarchy_includes[0].file, (dir / "cfg/parts.xml").string());
+  EXPECT_EQ(sc.hierarchy_includes[0].copy, (dir / "h0.include_1.xml").string());
+  ASSERT_EQ(sc.reloads.size(), 1u);
+  ASSERT_EQ(sc.reloads[0].includes.size(), 2u);
+  EXPECT_EQ(sc.reloads[0].includes[1].copy, (dir / "r1.include_2.xml").string());
+  auto m = errorOf("include_child.xml", std::string(kHead) + "  <controller hierarchy=\"h.xml\">\n    <inclde file=\"a\" copy=\"b\"/>\n"
+                                        "  </controller>\n  <simulation duration=\"1\"/>\n</scenario>\n");
+  EXPECT_NE(m.find("include_child.xml:4: <inclde>: unknown element; expected <include file=\"...\" copy=\"...\">"), std::string::npos) << m;
+  m = errorOf("include_attr.xml", std::string(kHead) + "  <controller hierarchy=\"h.xml\">\n    <include file=\"a\"/>\n"
+                                  "  </controller>\n  <simulation duration=\"1\"/>\n</scenario>\n");
+  EXPECT_NE(m.find("include_attr.xml:4: <include>"), std::string::npos) << m;
+  EXPECT_NE(m.find("copy"), std::string::npos) << m;
+}
+
 TEST(ScenarioParse, SyntaxErrorNamesTheLine) {
   const auto m = errorOf("syntax.xml", std::string(kHead) + "  <controller hierarchy=\"h.xml\">\n</scenario>\n");
   EXPECT_NE(m.find("syntax.xml:"), std::string::npos) << m;

@@ -10,7 +10,8 @@ hierarchy file (a copy) is saved twice.
       added over the ramp is within the ramp's bound and below the jump of a switch at once, and the robot
       walks on;
     - the session's record holds both verdicts, and its saved scenario reruns the reload: with the same
-      ramp the same torque steps, with the <reload>'s ramp set to 0 an added step equal to the jump.
+      ramp the same torque steps, with the <reload>'s ramp set to 0 an added step equal to the jump — both
+      with the file the hierarchy includes broken after the session (the scenario reads copies of it).
 
 Usage: test_live_reload.py --sim stride-sim --root SOURCE_DIR [--chromium chromium]
 """
@@ -129,6 +130,14 @@ def main():
             reloads = [json.loads(x) for x in f if '"reload"' in x]
         check([r["ok"] for r in reloads] == [False, True] and where in reloads[0]["message"],
               f"live_commands.jsonl's reloads: {reloads}")
+        # The saved scenario reads the included file as the session read it (a copy beside each hierarchy copy),
+        # not as it is now: broken after the session, the reruns below do not notice.
+        with open(saved) as f:
+            copies = re.findall(r'<include file="([^"]*hrp2_walking_components\.xml)" copy="([^"]*)"', f.read())
+        check(len(copies) == 2 and all(os.path.isfile(c) for _, c in copies),
+              f"the saved scenario lacks the copies of the included file for the start and the reload: {copies}")
+        with open(os.path.join(configs, "hrp2_walking_components.xml"), "w") as f:
+            f.write("<stride><robot broken")
         same = rerun(args.sim, saved, folder, 0.2)
         check(abs(same["step"] - step) < 1e-3 and abs(same["at_once"] - at_once) < 1e-3, f"the rerun's steps {same}, the live run's {step}, {at_once}")
         without = rerun(args.sim, saved, folder, 0)

@@ -160,18 +160,28 @@ class Parser {
     const std::string key = ec ? file : canon.string();
     if (std::find(stack_.begin(), stack_.end(), key) != stack_.end())
       throw ConfigError(ConfigErrorKind::Include, included_from, "'" + file + "' includes itself (include cycle)");
-    std::ifstream in(file);
-    if (!in) {
-      if (included_from.empty())
-        throw ConfigError(ConfigErrorKind::Include, Location{file, 0, ""}, "cannot read the file");
-      throw ConfigError(ConfigErrorKind::Include, included_from, "cannot read include file '" + file + "'");
+    std::string text;
+    if (const IncludedFile* given = givenText(key, included_from)) {
+      text = given->text;
+    } else {
+      std::ifstream in(file);
+      if (!in) {
+        if (included_from.empty())
+          throw ConfigError(ConfigErrorKind::Include, Location{file, 0, ""}, "cannot read the file");
+        throw ConfigError(ConfigErrorKind::Include, included_from, "cannot read include file '" + file + "'");
+      }
+      std::stringstream ss;
+      ss << in.rdbuf();
+      text = ss.str();
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
+    if (!included_from.empty()) doc.included.push_back({key, text});
     stack_.push_back(key);
-    parseText(ss.str(), file);
+    parseText(text, file);
     stack_.pop_back();
   }
+
+  /// Where includes are read from instead of their files (parseConfigString).
+  const std::vector<IncludedFile>* texts = nullptr;
 
   void parseText(const std::string& text, const std::string& file) {
     FileCtx f{file, fs::path(file).parent_path()};
@@ -290,6 +300,13 @@ class Parser {
 
  private:
   std::vector<std::string> stack_;
+
+  const IncludedFile* givenText(const std::string& key, const Location& included_from) const {
+    if (texts == nullptr || included_from.empty()) return nullptr;
+    for (const IncludedFile& f : *texts)
+      if (f.path == key) return &f;
+    return nullptr;
+  }
   bool has_hierarchy_ = false;
   Location hierarchy_where_;
 
@@ -509,8 +526,9 @@ ConfigDocument parseConfigFile(const std::string& path) {
   return std::move(p.doc);
 }
 
-ConfigDocument parseConfigString(const std::string& xml, const std::string& file) {
+ConfigDocument parseConfigString(const std::string& xml, const std::string& file, const std::vector<IncludedFile>& texts) {
   Parser p;
+  p.texts = &texts;
   p.doc.file = file;
   p.doc.base_dir = fs::path(file).parent_path().string();
   p.parseText(xml, file);

@@ -2,6 +2,7 @@
 
 #include <stride/core/config.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -28,8 +29,15 @@ std::string readHierarchyText(const std::string& file) {
   return text.str();
 }
 
-core::ConfigDocument hierarchyDocument(const std::string& text, const std::string& as) {
-  return core::parseConfigString(text, as);
+core::ConfigDocument hierarchyDocument(const std::string& text, const std::string& as,
+                                       const std::vector<IncludeCopy>& copies) {
+  std::vector<core::IncludedFile> texts;
+  for (const IncludeCopy& c : copies) {
+    std::error_code ec;
+    const std::filesystem::path where = std::filesystem::weakly_canonical(c.file, ec);  // as the parser names it
+    texts.push_back({ec ? c.file : where.string(), readHierarchyText(c.copy)});
+  }
+  return core::parseConfigString(text, as, texts);
 }
 
 double controlPeriod(const Scenario& sc, const RunOptions& opt) {

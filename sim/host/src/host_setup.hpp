@@ -17,9 +17,12 @@ namespace stride::sim::detail {
 
 /// The text of a hierarchy file; throws std::runtime_error naming it when it cannot be read.
 std::string readHierarchyText(const std::string& file);
-/// A hierarchy's text parsed as the file `as` (its includes and relative paths resolve from there).
-/// Throws what the controller throws for the file (stride::core::Error, located in `as`).
-core::ConfigDocument hierarchyDocument(const std::string& text, const std::string& as);
+/// A hierarchy's text parsed as the file `as` (its includes and relative paths resolve from there); the
+/// includes listed in `copies` are read from their copies (a saved session's), the others from their files.
+/// Throws what the controller throws for the file (stride::core::Error, located in `as`), std::runtime_error
+/// naming a copy it cannot read.
+core::ConfigDocument hierarchyDocument(const std::string& text, const std::string& as,
+                                       const std::vector<IncludeCopy>& copies = {});
 
 /// The control period (the scenario's or the option's), checked to be a whole multiple of the simulation
 /// step; throws std::invalid_argument.

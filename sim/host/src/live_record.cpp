@@ -65,6 +65,16 @@ tinyxml2::XMLElement* child(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* ro
   return e;
 }
 
+/// `e`'s children become one `<include file copy>` per copy (a saved scenario saved again loses the old ones).
+void setIncludes(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* e, const std::vector<IncludeCopy>& copies) {
+  e->DeleteChildren();
+  for (const IncludeCopy& c : copies) {
+    tinyxml2::XMLElement* x = e->InsertEndChild(doc.NewElement("include"))->ToElement();
+    x->SetAttribute("file", c.file.c_str());
+    x->SetAttribute("copy", c.copy.c_str());
+  }
+}
+
 }  // namespace
 
 LiveRecord::LiveRecord(const fs::path& out) : out_(out) {
@@ -74,12 +84,25 @@ LiveRecord::LiveRecord(const fs::path& out) : out_(out) {
   taken_.reserve(1024);
 }
 
-void LiveRecord::setStart(const std::string& text, const std::string& as) {
+std::vector<IncludeCopy> writeIncludeCopies(const fs::path& out, const std::string& stem,
+                                            const std::vector<core::IncludedFile>& included) {
+  std::vector<IncludeCopy> copies;
+  for (const core::IncludedFile& f : included) {
+    const std::string copy = (out / (stem + ".include_" + std::to_string(copies.size() + 1) + ".xml")).string();
+    std::ofstream(copy) << f.text;
+    if (!std::ifstream(copy)) throw std::runtime_error("cannot write " + copy);
+    copies.push_back({f.path, copy});
+  }
+  return copies;
+}
+
+void LiveRecord::setStart(const std::string& text, const std::string& as, const std::vector<core::IncludedFile>& included) {
   start_copy_ = (out_ / "hierarchy_0.xml").string();
   start_as_ = as;
   std::ofstream copy(start_copy_);
   copy << text;
   if (!copy) throw std::runtime_error("cannot write " + start_copy_);
+  start_includes_ = writeIncludeCopies(out_, "hierarchy_0", included);
 }
 
 void LiveRecord::add(const live::Command& c, long cycle, double t, bool ok, const std::string& message) {
@@ -88,15 +111,16 @@ void LiveRecord::add(const live::Command& c, long cycle, double t, bool ok, cons
   std::fputs(line.c_str(), file_.get());
   std::fflush(file_.get());
   const bool replayed = c.kind == live::CommandKind::Set || c.kind == live::CommandKind::Active || c.kind == live::CommandKind::Push;
-  if (ok && replayed) taken_.push_back({c, t, {}, 0});
+  if (ok && replayed) taken_.push_back({c, t, {}, 0, {}});
 }
 
-void LiveRecord::addReload(long cycle, double t, const std::string& file, const std::string& copy, double ramp) {
+void LiveRecord::addReload(long cycle, double t, const std::string& file, const std::string& copy,
+                           const std::vector<IncludeCopy>& includes, double ramp) {
   live::Command c;
   c.kind = live::CommandKind::Reload;
   live::copyText(c.text, file.data(), file.size());
   add(c, cycle, t, true, "taken; its text as read: " + copy);
-  taken_.push_back({c, t, copy, ramp});
+  taken_.push_back({c, t, copy, ramp, includes});
 }
 
 std::vector<TimelineEntry> LiveRecord::timeline() const {
@@ -118,6 +142,7 @@ void LiveRecord::saveScenario(const std::string& path, const Scenario& sc, doubl
   tinyxml2::XMLElement* controller = child(doc, root, "controller");
   controller->SetAttribute("hierarchy", start_copy_.empty() ? fs::absolute(sc.hierarchy).string().c_str() : start_copy_.c_str());
   if (!start_as_.empty()) controller->SetAttribute("as", start_as_.c_str());
+  setIncludes(doc, controller, start_includes_);
   tinyxml2::XMLElement* simulation = child(doc, root, "simulation");
   simulation->SetAttribute("duration", exact(duration).c_str());
   simulation->SetAttribute("engine", toString(engine));
@@ -133,7 +158,7 @@ void LiveRecord::saveScenario(const std::string& path, const Scenario& sc, doubl
     live::copyText(c.parameter, e.parameter.data(), e.parameter.size());
     c.value_kind = live::ValueKind::Text;
     live::copyText(c.text, e.value.data(), e.value.size());
-    all.push_back({c, e.time, {}, 0});
+    all.push_back({c, e.time, {}, 0, {}});
   }
   for (const Push& p : options.command_line_pushes) {
     live::Command c;
@@ -141,7 +166,7 @@ void LiveRecord::saveScenario(const std::string& path, const Scenario& sc, doubl
     live::copyText(c.text, p.body.data(), p.body.size());
     c.values = {p.impulse.x(), p.impulse.y(), p.impulse.z()};
     c.duration = p.duration;
-    all.push_back({c, p.time, {}, 0});
+    all.push_back({c, p.time, {}, 0, {}});
   }
   all.insert(all.end(), taken_.begin(), taken_.end());
   for (const Taken& e : all) {
@@ -162,6 +187,7 @@ void LiveRecord::saveScenario(const std::string& path, const Scenario& sc, doubl
       x->SetAttribute("hierarchy", e.reload_copy.c_str());
       x->SetAttribute("as", fs::absolute(c.text.data()).string().c_str());
       x->SetAttribute("ramp", exact(e.ramp).c_str());
+      setIncludes(doc, x, e.includes);
       continue;
     }
     x->SetAttribute("object", c.object.data());

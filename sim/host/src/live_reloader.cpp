@@ -2,6 +2,7 @@
 #include "live_reloader.hpp"
 
 #include "host_setup.hpp"
+#include "live_record.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -74,14 +75,18 @@ LiveReloader::Outcome LiveReloader::load(const fs::path& file, std::uint64_t cli
   o.id = id;
   try {
     const std::string text = readHierarchyText(file.string());
-    auto controller = std::make_unique<core::Controller>(hierarchyDocument(text, file.string()));
+    core::ConfigDocument doc = hierarchyDocument(text, file.string());
+    const std::vector<core::IncludedFile> included = doc.included;
+    auto controller = std::make_unique<core::Controller>(std::move(doc));
     o.message = check_(*controller);
     if (!o.message.empty()) {
       o.message = file.string() + ": does not fit the run: " + o.message;
       return o;
     }
-    o.copy = (out_ / ("reload_" + std::to_string(++copies_) + ".xml")).string();
+    const std::string stem = "reload_" + std::to_string(++copies_);
+    o.copy = (out_ / (stem + ".xml")).string();
     std::ofstream(o.copy) << text;
+    o.includes = writeIncludeCopies(out_, stem, included);
     o.controller = std::move(controller);
   } catch (const std::exception& e) {
     o.message = e.what();

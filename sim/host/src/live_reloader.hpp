@@ -5,6 +5,7 @@
 // Each load is checked as the controller checks a file (file:line messages) and then by `check` (that it fits
 // the run); a taken one's text is kept as <out>/reload_<n>.xml for the rerun.
 #include <stride/core/controller.hpp>
+#include <stride/sim/scenario.hpp>
 
 #include <condition_variable>
 #include <cstdint>
@@ -25,6 +26,7 @@ class LiveReloader {
     std::string file;     ///< the file loaded (absolute)
     std::string message;  ///< why it was refused (the controller's file:line message, or the check's)
     std::string copy;     ///< a taken one: the copy of its text
+    std::vector<IncludeCopy> includes;  ///< a taken one: the copies of the files it included
     std::uint64_t client = 0;  ///< the page that asked (0: a save of the file)
     std::int64_t id = -1;
   };

@@ -21,7 +21,7 @@ std::string number(double x) {
 /// The scenario's <reload>: the copy's text loaded as the file it stands for. Throws ScenarioError.
 std::unique_ptr<core::Controller> loadEntry(const Scenario& sc, const ReloadEntry& e) {
   try {
-    return std::make_unique<core::Controller>(hierarchyDocument(readHierarchyText(e.hierarchy), e.as));
+    return std::make_unique<core::Controller>(hierarchyDocument(readHierarchyText(e.hierarchy), e.as, e.includes));
   } catch (const std::exception& ex) {
     throw ScenarioError(sc.file + ":" + std::to_string(e.line) + ": <reload hierarchy=\"" + e.hierarchy + "\">: " + ex.what());
   }
@@ -45,7 +45,7 @@ RunReloads::RunReloads(const Scenario& sc, const Model& model, EngineKind engine
 }
 
 void RunReloads::take(core::Controller& controller, std::unique_ptr<core::Controller> fresh, double ramp, long k, double t,
-                      const std::string& file, const std::string& copy) {
+                      const std::string& file, const std::string& copy, const std::vector<IncludeCopy>& includes) {
   std::vector<TimelineEntry> timeline = sc_.timeline;
   if (live_) {
     const auto taken = live_->record().timeline();
@@ -55,7 +55,7 @@ void RunReloads::take(core::Controller& controller, std::unique_ptr<core::Contro
   const std::string note = switch_.begin(controller, std::move(fresh), ramp, timeline, mirrors_, t);
   spdlog::info("t = {:.3f} s: hierarchy {} taken (ramp {} s){}{}", t, file, ramp, note.empty() ? "" : "; ", note);
   if (!live_) return;
-  live_->record().addReload(k, t, file, copy, ramp);
+  live_->record().addReload(k, t, file, copy, includes, ramp);
   if (loader_) loader_->running(file);
   if (described_) described_();
   live_->event(live::CommandKind::Reload, k, t, true,
@@ -70,12 +70,12 @@ void RunReloads::boundary(core::Controller& controller, long k, double t) {
     auto fresh = loadEntry(sc_, e);
     if (const std::string why = reloadMismatch(*fresh, sc_, model_, engine_, mirrors_); !why.empty())
       throw ScenarioError(sc_.file + ":" + std::to_string(e.line) + ": <reload>: " + e.hierarchy + " does not fit the run: " + why);
-    take(controller, std::move(fresh), e.ramp, k, t, e.as, e.hierarchy);
+    take(controller, std::move(fresh), e.ramp, k, t, e.as, e.hierarchy, e.includes);
   }
   LiveReloader::Outcome o;
   if (!loader_ || !loader_->take(o)) return;
   if (o.controller) {
-    take(controller, std::move(o.controller), live_->options().ramp, k, t, o.file, o.copy);
+    take(controller, std::move(o.controller), live_->options().ramp, k, t, o.file, o.copy, o.includes);
     return;
   }
   spdlog::warn("t = {:.3f} s: reload refused, the running hierarchy stays: {}", t, o.message);

@@ -29,7 +29,7 @@ class RunReloads {
 
  private:
   void take(core::Controller& controller, std::unique_ptr<core::Controller> fresh, double ramp, long k, double t,
-            const std::string& file, const std::string& copy);
+            const std::string& file, const std::string& copy, const std::vector<IncludeCopy>& includes);
 
   const Scenario& sc_;
   const Model& model_;

@@ -135,6 +135,17 @@ class Reader {
   std::string file_;
 };
 
+/// The `<include file copy>` children of `e` (a `<controller>` or a `<reload>`); any other child is an error.
+std::vector<IncludeCopy> includeCopies(const Reader& r, const XMLElement* e) {
+  std::vector<IncludeCopy> out;
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (std::string(c->Name()) != "include") r.fail(c, "unknown element; expected <include file=\"...\" copy=\"...\">");
+    r.checkAttributes(c, {"file", "copy"});
+    out.push_back({r.path(c, "file", true), r.path(c, "copy", true)});
+  }
+  return out;
+}
+
 }  // namespace
 
 Scenario loadScenario(const std::string& path) {
@@ -168,6 +179,7 @@ Scenario loadScenario(const std::string& path) {
       r.checkAttributes(e, {"hierarchy", "as", "robot", "acceleration", "torque_output"});
       sc.hierarchy = r.path(e, "hierarchy", true);
       sc.hierarchy_as = r.path(e, "as", false);
+      sc.hierarchy_includes = includeCopies(r, e);
       sc.robot = r.text(e, "robot", false, sc.robot);
       sc.acceleration = r.text(e, "acceleration", false, sc.acceleration);
       sc.torque_output = r.text(e, "torque_output", false, sc.torque_output);
@@ -199,6 +211,7 @@ Scenario loadScenario(const std::string& path) {
           reload.as = r.path(s, "as", false);
           if (reload.as.empty()) reload.as = reload.hierarchy;
           reload.ramp = r.nonNegative(s, "ramp", false, reload.ramp);
+          reload.includes = includeCopies(r, s);
           reload.line = s->GetLineNum();
           sc.reloads.push_back(reload);
           continue;

@@ -69,6 +69,12 @@ struct FailureDecl {
   Location where;
 };
 
+/// A file an `<include>` read: where (absolute, symbolic links resolved) and its text as read.
+struct IncludedFile {
+  std::string path;
+  std::string text;
+};
+
 /// The whole configuration after includes and overrides.
 struct ConfigDocument {
   std::string file;                       ///< the top file
@@ -82,13 +88,17 @@ struct ConfigDocument {
   SolverDecl solver;
   FailureDecl failure;
   LatencyDecl latency;
+  std::vector<IncludedFile> included;     ///< every file an `<include>` read, in the order read
 };
 
 /// Reads a hierarchy file, its includes, and applies its overrides. Throws ConfigError with file:line and
 /// element path for every structural problem (syntax, unknown element or attribute, missing attribute,
 /// duplicate names, empty level, include errors, override of an unknown name).
 ConfigDocument parseConfigFile(const std::string& path);
-/// Same, from a string (`file` is used in messages and to resolve relative paths).
-ConfigDocument parseConfigString(const std::string& xml, const std::string& file);
+/// Same, from a string (`file` is used in messages and to resolve relative paths). An include whose path
+/// (IncludedFile::path) is in `texts` is read from there instead of from its file: a document read again
+/// as it was (a recorded session's hierarchy, ConfigDocument::included), whatever the files hold now.
+ConfigDocument parseConfigString(const std::string& xml, const std::string& file,
+                                 const std::vector<IncludedFile>& texts = {});
 
 }  // namespace stride::core

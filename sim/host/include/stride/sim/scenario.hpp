@@ -41,10 +41,18 @@ struct TimelineEntry {
 /// A hierarchy taken over at a given time (`<reload>` of the timeline; what a live session's reload leaves
 /// in its saved scenario): the file's text is loaded as if it were `as` (its includes and relative paths
 /// resolve from there), checked to fit the run, and blended in over `ramp` seconds (docs/viewer.md).
+/// `<include file="…" copy="…"/>` in `<controller>` or `<reload>`: the include `file` of the hierarchy is read
+/// from `copy` (a saved live session's copy of it as the session read it). Both absolute.
+struct IncludeCopy {
+  std::string file;
+  std::string copy;
+};
+
 struct ReloadEntry {
   double time = 0.0;      ///< s, before the first cycle whose time is ≥ time (after that cycle's <set>s)
   std::string hierarchy;  ///< the hierarchy file to load (absolute)
   std::string as;         ///< the file it stands for (absolute; default: hierarchy)
+  std::vector<IncludeCopy> includes;  ///< its includes read from copies
   double ramp = 0.2;      ///< s
   int line = 0;
 };
@@ -97,6 +105,7 @@ struct Scenario {
   /// "" or the file the hierarchy's text stands for (`<controller as>`): its includes and relative paths
   /// resolve from there. A saved live session's controller is a copy of the file as the session started.
   std::string hierarchy_as;
+  std::vector<IncludeCopy> hierarchy_includes;  ///< its includes read from copies (`<controller><include>`)
   std::string robot = "robot";           ///< the robot component's name in the hierarchy
   std::string acceleration = "qdd";      ///< variable block holding q̈ (ideal engine)
   std::string torque_output = "dynamics.tau";  ///< output holding τ (nj, ODE engine)
