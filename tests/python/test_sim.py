@@ -102,3 +102,24 @@ def test_two_stepped_simulations_in_threads_match_one_alone():
     for s in sims:
         assert s.cycles == 40
         np.testing.assert_array_equal(s.q, alone.q)
+
+
+def test_stepping_a_saved_session(tmp_path):
+    """A saved live session's scenario: its controller a copy read as the file it stands for (<controller as>,
+    here a copy whose relative robot path only resolves from the config folder); a <reload> is refused."""
+    copy = tmp_path / "hierarchy_0.xml"
+    copy.write_text((CONFIGS / "hrp2_stand.xml").read_text())
+    text = (CONFIGS / "scenarios" / "stand.xml").read_text().replace(
+        'hierarchy="../hrp2_stand.xml"', f'hierarchy="{copy}" as="{CONFIGS / "hrp2_stand.xml"}"')
+    saved = tmp_path / "saved.xml"
+    saved.write_text(text)
+    sim = stride.sim.Sim(saved, engine="ideal")
+    assert sim.step()["status"] == "Solved"
+    without_as = tmp_path / "without_as.xml"
+    without_as.write_text(text.replace(f' as="{CONFIGS / "hrp2_stand.xml"}"', ""))
+    with pytest.raises(stride.ConfigError, match="hrp2.robot.xml"):
+        stride.sim.Sim(without_as, engine="ideal")
+    reloading = tmp_path / "reloading.xml"
+    reloading.write_text(text.replace("<pushes>", f'<timeline><reload time="1" hierarchy="{copy}"/></timeline>\n  <pushes>'))
+    with pytest.raises(stride.sim.ScenarioError, match=r"reloading.xml:\d+: <reload>: a stepped session does not switch"):
+        stride.sim.Sim(reloading, engine="ideal")

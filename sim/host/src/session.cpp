@@ -15,6 +15,10 @@ Session::Session(Scenario scenario, std::optional<EngineKind> engine)
     : scenario_(std::move(scenario)),
       kind_(engine.value_or(scenario_.engine)),
       period_(detail::controlPeriod(scenario_, RunOptions{})) {
+  if (!scenario_.reloads.empty())
+    throw ScenarioError(scenario_.file + ":" + std::to_string(scenario_.reloads.front().line) +
+                        ": <reload>: a stepped session does not switch hierarchies (a whole run does: runScenario, "
+                        "stride.sim.run)");
   reset();
 }
 
@@ -22,7 +26,11 @@ Session::~Session() = default;
 
 void Session::reset() {
   engine_.reset();  // the engine holds the controller's model
-  controller_ = std::make_unique<core::Controller>(scenario_.hierarchy);
+  // A saved session's controller is a copy read as the file it stands for (and its includes from copies).
+  controller_ = scenario_.hierarchy_as.empty()
+                    ? std::make_unique<core::Controller>(scenario_.hierarchy)
+                    : std::make_unique<core::Controller>(detail::hierarchyDocument(
+                          detail::readHierarchyText(scenario_.hierarchy), scenario_.hierarchy_as, scenario_.hierarchy_includes));
   robot_ = &controller_->component<core::RobotModel>(scenario_.robot);
   (void)detail::resolveFrames(scenario_, robot_->model());
   tau_output_ = detail::torqueOutput(scenario_, *controller_, kind_);

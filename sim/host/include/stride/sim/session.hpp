@@ -23,8 +23,9 @@ namespace stride::sim {
 
 class Session {
  public:
-  /// Loads the scenario's hierarchy and builds the engine (`engine`, else the scenario's) at the scenario's
-  /// initial posture, with its pushes and obstacles. Throws what runScenario throws for the same scenario
+  /// Loads the scenario's hierarchy (as the file `<controller as>` names, with its includes' copies) and
+  /// builds the engine (`engine`, else the scenario's) at the scenario's initial posture, with its pushes
+  /// and obstacles. A scenario with `<reload>` entries is refused (ScenarioError at the entry). Throws what runScenario throws for the same scenario
   /// (stride::core::Error for the hierarchy, ScenarioError, std::runtime_error, std::invalid_argument).
   explicit Session(Scenario scenario, std::optional<EngineKind> engine = {});
   ~Session();
