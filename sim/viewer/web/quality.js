@@ -1,6 +1,6 @@
 // How finely the page draws. 'high': multisampled edges, finely divided spheres and cylinders and specular
 // shading, for a browser with a GPU, where they cost little. 'fast': none of them, for a software renderer
-// (SwiftShader, llvmpipe: a remote machine without a GPU), where 'high' needs three times the CPU of 'fast'
+// (SwiftShader, llvmpipe: a remote machine without a GPU), where 'high' needs 3.5 times the CPU of 'fast'
 // per frame (docs/viewer.md, "Measured"). The recorder draws 'high' (it waits for every frame).
 // ?quality=high|fast overrides the choice.
 
