@@ -9,7 +9,7 @@ opened in headless Chromium.
     - scrubbing (the timeline's slider, and seek(t)) sets the joint angles and the base pose logged at t,
       read back from the page's robot model, against `stride-log csv` of the same run;
     - the plots hold the logged values at the cursor, and a click on a plot moves the replay to the time
-      under the pointer;
+      under the pointer; opened at a time (?t=), every plot's legend and time line show it at once;
     - the log's collision pairs hold each pair's closest points at the pair's distance, and the page draws
       exactly the pairs closer than their term's influence distance, each as a segment between the logged
       closest points, and lists them;
@@ -153,6 +153,21 @@ def check_angles_beyond_limits(args, run, rows, folder, browser):
     print("angles beyond the URDF's limits: drawn as logged")
 
 
+def check_opened_at(browser, url, rows):
+    """Opened at ?t=0.777 and left alone, every plot shows that row: its time in the legend, and its time line
+    drawn (before any row change or pointer move; the legends were empty until one)."""
+    browser.open(url + "?t=0.777")
+    browser.wait_for("document.body && document.body.dataset.ready", timeout=40)
+    browser.next_frames(2)
+    shown = browser.evaluate("[...document.querySelectorAll('#plots .uplot')].map((p) => ["
+                             " p.querySelector('.u-legend .u-value').textContent,"
+                             " getComputedStyle(p.querySelector('.time-cursor')).display])")
+    expected = f"{row_at(rows, 0.777)['time']:.3f}"
+    check(len(shown) >= 4 and all(value == expected and line == "block" for value, line in shown),
+          f"opened at 0.777 s the plots show {shown} (expected the time {expected} and the time line in each)")
+    print(f"opened at 0.777 s: {len(shown)} plots show row {expected} s")
+
+
 def check_quality(browser, url):
     face = browser.evaluate("({renderer: strideViewer.renderer, quality: strideViewer.quality})")
     check("SwiftShader" in face["renderer"] and face["quality"] == "fast",
@@ -292,6 +307,7 @@ def main():
                 for t in (0.5, 1.4):
                     check_pairs(browser, rows, t)
                 check(not browser.exceptions, f"the page threw: {browser.exceptions}")
+                check_opened_at(browser, server.url, rows)
                 check_quality(browser, server.url)
                 check_angles_beyond_limits(args, run, rows, folder, browser)
         finally:

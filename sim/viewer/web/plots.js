@@ -36,7 +36,7 @@ export class Plots {
   constructor(container, log, onSeek) {
     this.time = log.column('time');
     this.plots = [];
-    this.cursorLines = [];
+    this.at = null;  // the replay's time and row (setTime)
     const width = () => container.clientWidth - 16;
     let syncing = false;
     const syncScales = (u) => {
@@ -71,7 +71,12 @@ export class Plots {
         scales: { x: { time: false }, y: {}, right: {} },
         cursor: { sync: { key: 'stride' }, drag: { x: true, y: false } },
         legend: { live: true },
-        hooks: { setScale: [(u, key) => key === 'x' && syncScales(u)] },
+        // The replay's time drawn again where the plot's x axis moved: drawn first, resized, zoomed.
+        hooks: {
+          setScale: [(u, key) => key === 'x' && syncScales(u), (u, key) => key === 'x' && this.showTime(u)],
+          ready: [(u) => this.showTime(u)],
+          setSize: [(u) => this.showTime(u)],
+        },
       };
       const data = [this.time, ...names.map((n) => seriesData(log, n, def.log10))];
       const u = new uPlot(opts, data, container);
@@ -80,6 +85,7 @@ export class Plots {
       const cursorLine = document.createElement('div');
       cursorLine.className = 'time-cursor';
       u.over.appendChild(cursorLine);
+      u.timeLine = cursorLine;
       // A click (not the end of a zoom drag) jumps the replay to the time under the pointer.
       let downX = null;
       u.over.addEventListener('mousedown', (e) => { downX = e.clientX; });
@@ -89,7 +95,7 @@ export class Plots {
       });
       u.over.addEventListener('dblclick', () => this.plots.forEach((o) => o.setScale('x', { min: this.time[0], max: this.time[this.time.length - 1] })));
       this.plots.push(u);
-      this.cursorLines.push(cursorLine);
+      this.showTime(u);
     });
     new ResizeObserver(() => this.plots.forEach((u) => u.setSize({ width: width(), height: 150 }))).observe(container);
   }
@@ -97,13 +103,16 @@ export class Plots {
   // Moves the time line of every plot (a CSS move: the plots are not redrawn) and shows the values at row r
   // in the legends.
   setTime(t, r) {
-    this.plots.forEach((u, i) => {
-      u.setLegend({ idx: r });
-      const x = u.valToPos(t, 'x');
-      const line = this.cursorLines[i];
-      line.style.display = x >= 0 && x <= u.over.clientWidth ? 'block' : 'none';
-      line.style.transform = `translateX(${x}px)`;
-    });
+    this.at = { t, r };
+    this.plots.forEach((u) => this.showTime(u));
+  }
+
+  showTime(u) {
+    if (!this.at || !u.timeLine) return;
+    u.setLegend({ idx: this.at.r });
+    const x = u.valToPos(this.at.t, 'x');
+    u.timeLine.style.display = x >= 0 && x <= u.over.clientWidth ? 'block' : 'none';
+    u.timeLine.style.transform = `translateX(${x}px)`;
   }
 
   // Draws the first `rows` rows of the log again (a live session's log grows; its arrays are longer).
