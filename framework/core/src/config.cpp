@@ -150,14 +150,19 @@ ObjectDecl readObject(const FileCtx& f, const XMLElement* e, const std::string& 
   return d;
 }
 
+/// How a file is named in the include stack and in ConfigDocument::included: absolute, links resolved.
+std::string fileKey(const std::string& file) {
+  std::error_code ec;
+  const fs::path canon = fs::weakly_canonical(fs::path(file), ec);
+  return ec ? file : canon.string();
+}
+
 class Parser {
  public:
   ConfigDocument doc;
 
   void parseFile(const std::string& file, const Location& included_from) {
-    std::error_code ec;
-    const fs::path canon = fs::weakly_canonical(fs::path(file), ec);
-    const std::string key = ec ? file : canon.string();
+    const std::string key = fileKey(file);
     if (std::find(stack_.begin(), stack_.end(), key) != stack_.end())
       throw ConfigError(ConfigErrorKind::Include, included_from, "'" + file + "' includes itself (include cycle)");
     std::string text;
@@ -180,8 +185,8 @@ class Parser {
     stack_.pop_back();
   }
 
-  /// Where includes are read from instead of their files (parseConfigString).
-  const std::vector<IncludedFile>* texts = nullptr;
+  /// Where includes are read from instead of their files (parseConfigString), named by fileKey.
+  std::vector<IncludedFile> texts;
 
   void parseText(const std::string& text, const std::string& file) {
     FileCtx f{file, fs::path(file).parent_path()};
@@ -302,8 +307,8 @@ class Parser {
   std::vector<std::string> stack_;
 
   const IncludedFile* givenText(const std::string& key, const Location& included_from) const {
-    if (texts == nullptr || included_from.empty()) return nullptr;
-    for (const IncludedFile& f : *texts)
+    if (included_from.empty()) return nullptr;
+    for (const IncludedFile& f : texts)
       if (f.path == key) return &f;
     return nullptr;
   }
@@ -528,7 +533,7 @@ ConfigDocument parseConfigFile(const std::string& path) {
 
 ConfigDocument parseConfigString(const std::string& xml, const std::string& file, const std::vector<IncludedFile>& texts) {
   Parser p;
-  p.texts = &texts;
+  for (const IncludedFile& t : texts) p.texts.push_back({fileKey(t.path), t.text});
   p.doc.file = file;
   p.doc.base_dir = fs::path(file).parent_path().string();
   p.parseText(xml, file);

@@ -100,9 +100,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   // A live run keeps the text it started from (its saved scenario reruns that, whatever the file becomes).
   const bool from_text = opt.live || !sc.hierarchy_as.empty();
   const std::string start_text = from_text ? detail::readHierarchyText(sc.hierarchy) : std::string();
-  const std::string start_as = sc.hierarchy_as.empty() ? sc.hierarchy : sc.hierarchy_as;
-  core::ConfigDocument start_doc = from_text ? detail::hierarchyDocument(start_text, start_as, sc.hierarchy_includes)
-                                             : core::ConfigDocument{};
+  core::ConfigDocument start_doc = from_text ? detail::scenarioDocument(sc, start_text) : core::ConfigDocument{};
   const std::vector<core::IncludedFile> start_included = start_doc.included;  // what the session's record copies
   core::Controller controller = from_text ? core::Controller(std::move(start_doc)) : core::Controller(sc.hierarchy);
   const auto& robot = controller.component<core::RobotModel>(sc.robot);
@@ -125,7 +123,7 @@ RunSummary runScenario(const Scenario& sc, const RunOptions& opt) {
   };
   if (opt.live) {
     live.emplace(*opt.live, columns, out);
-    live->record().setStart(start_text, start_as, start_included);
+    live->record().setStart(start_text, detail::hierarchyFile(sc), start_included);
     describe();
     live->onSet([&](const std::string& object) {
       if (object == trackers.target.object) trackers.hand.targetChanged(v.t);

@@ -2,7 +2,6 @@
 
 #include <stride/core/config.hpp>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -32,12 +31,14 @@ std::string readHierarchyText(const std::string& file) {
 core::ConfigDocument hierarchyDocument(const std::string& text, const std::string& as,
                                        const std::vector<IncludeCopy>& copies) {
   std::vector<core::IncludedFile> texts;
-  for (const IncludeCopy& c : copies) {
-    std::error_code ec;
-    const std::filesystem::path where = std::filesystem::weakly_canonical(c.file, ec);  // as the parser names it
-    texts.push_back({ec ? c.file : where.string(), readHierarchyText(c.copy)});
-  }
+  for (const IncludeCopy& c : copies) texts.push_back({c.file, readHierarchyText(c.copy)});
   return core::parseConfigString(text, as, texts);
+}
+
+const std::string& hierarchyFile(const Scenario& sc) { return sc.hierarchy_as.empty() ? sc.hierarchy : sc.hierarchy_as; }
+
+core::ConfigDocument scenarioDocument(const Scenario& sc, const std::string& text) {
+  return hierarchyDocument(text, hierarchyFile(sc), sc.hierarchy_includes);
 }
 
 double controlPeriod(const Scenario& sc, const RunOptions& opt) {

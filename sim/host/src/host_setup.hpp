@@ -24,6 +24,12 @@ std::string readHierarchyText(const std::string& file);
 core::ConfigDocument hierarchyDocument(const std::string& text, const std::string& as,
                                        const std::vector<IncludeCopy>& copies = {});
 
+/// The file the scenario's hierarchy stands for: `<controller as>`, else the hierarchy file itself.
+const std::string& hierarchyFile(const Scenario& sc);
+/// The scenario's hierarchy from `text` (its file's text), read as hierarchyFile(sc) with the includes'
+/// copies of `<controller><include>`. Throws as hierarchyDocument.
+core::ConfigDocument scenarioDocument(const Scenario& sc, const std::string& text);
+
 /// The control period (the scenario's or the option's), checked to be a whole multiple of the simulation
 /// step; throws std::invalid_argument.
 double controlPeriod(const Scenario& sc, const RunOptions& opt);

@@ -84,13 +84,18 @@ LiveRecord::LiveRecord(const fs::path& out) : out_(out) {
   taken_.reserve(1024);
 }
 
+void writeCopy(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
 std::vector<IncludeCopy> writeIncludeCopies(const fs::path& out, const std::string& stem,
                                             const std::vector<core::IncludedFile>& included) {
   std::vector<IncludeCopy> copies;
   for (const core::IncludedFile& f : included) {
     const std::string copy = (out / (stem + ".include_" + std::to_string(copies.size() + 1) + ".xml")).string();
-    std::ofstream(copy) << f.text;
-    if (!std::ifstream(copy)) throw std::runtime_error("cannot write " + copy);
+    writeCopy(copy, f.text);
     copies.push_back({f.path, copy});
   }
   return copies;
@@ -99,9 +104,7 @@ std::vector<IncludeCopy> writeIncludeCopies(const fs::path& out, const std::stri
 void LiveRecord::setStart(const std::string& text, const std::string& as, const std::vector<core::IncludedFile>& included) {
   start_copy_ = (out_ / "hierarchy_0.xml").string();
   start_as_ = as;
-  std::ofstream copy(start_copy_);
-  copy << text;
-  if (!copy) throw std::runtime_error("cannot write " + start_copy_);
+  writeCopy(start_copy_, text);
   start_includes_ = writeIncludeCopies(out_, "hierarchy_0", included);
 }
 

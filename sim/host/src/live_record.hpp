@@ -14,6 +14,9 @@
 
 namespace stride::sim::detail {
 
+/// Writes `text` to `path` (a copy the saved scenario reads). Throws std::runtime_error naming it when it cannot.
+void writeCopy(const std::string& path, const std::string& text);
+
 /// Writes each included file's text as read to `<out>/<stem>.include_<k>.xml` (k = 1, 2, …): what a saved
 /// scenario reads instead of the files, whatever they hold by then. Throws std::runtime_error naming a copy
 /// it cannot write.

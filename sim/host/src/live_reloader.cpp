@@ -7,7 +7,6 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <fstream>
 
 namespace stride::sim::detail {
 
@@ -85,7 +84,7 @@ LiveReloader::Outcome LiveReloader::load(const fs::path& file, std::uint64_t cli
     }
     const std::string stem = "reload_" + std::to_string(++copies_);
     o.copy = (out_ / (stem + ".xml")).string();
-    std::ofstream(o.copy) << text;
+    writeCopy(o.copy, text);
     o.includes = writeIncludeCopies(out_, stem, included);
     o.controller = std::move(controller);
   } catch (const std::exception& e) {

@@ -34,7 +34,7 @@ RunReloads::RunReloads(const Scenario& sc, const Model& model, EngineKind engine
     : sc_(sc), model_(model), engine_(engine), mirrors_(mirrors), live_(live), described_(std::move(described)),
       switch_(sc, period, model.nj) {
   if (!live_) return;
-  loader_ = std::make_unique<LiveReloader>(sc.hierarchy_as.empty() ? sc.hierarchy : sc.hierarchy_as, out, [this](const core::Controller& c) {
+  loader_ = std::make_unique<LiveReloader>(hierarchyFile(sc), out, [this](const core::Controller& c) {
     return reloadMismatch(c, sc_, model_, engine_, mirrors_);
   });
   live_->onIdle([this](core::Controller& controller, long k, double t) { boundary(controller, k, t); });

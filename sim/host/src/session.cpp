@@ -29,8 +29,8 @@ void Session::reset() {
   // A saved session's controller is a copy read as the file it stands for (and its includes from copies).
   controller_ = scenario_.hierarchy_as.empty()
                     ? std::make_unique<core::Controller>(scenario_.hierarchy)
-                    : std::make_unique<core::Controller>(detail::hierarchyDocument(
-                          detail::readHierarchyText(scenario_.hierarchy), scenario_.hierarchy_as, scenario_.hierarchy_includes));
+                    : std::make_unique<core::Controller>(
+                          detail::scenarioDocument(scenario_, detail::readHierarchyText(scenario_.hierarchy)));
   robot_ = &controller_->component<core::RobotModel>(scenario_.robot);
   (void)detail::resolveFrames(scenario_, robot_->model());
   tau_output_ = detail::torqueOutput(scenario_, *controller_, kind_);

@@ -16,7 +16,7 @@ export function rendererName() {
   return name;
 }
 
-export const isSoftwareRenderer = (name) => /swiftshader|llvmpipe|softpipe|software/i.test(name);
+const isSoftwareRenderer = (name) => /swiftshader|llvmpipe|softpipe|software/i.test(name);
 
 /// 'high' or 'fast' (see above); a ?quality= that is neither is an error naming both.
 export function chooseQuality(params, recording, renderer) {
@@ -28,8 +28,6 @@ export function chooseQuality(params, recording, renderer) {
   return recording || !isSoftwareRenderer(renderer) ? 'high' : 'fast';
 }
 
-/// Segments of the robot's primitives per quality (three.js's SphereGeometry / CylinderGeometry arguments).
-export const TESSELLATION = {
-  high: { sphere: [30, 30], cylinder: 30 },  // urdf-loader's own
-  fast: { sphere: [16, 12], cylinder: 20 },
-};
+/// Segments of the robot's spheres and cylinders at 'fast' (three.js's SphereGeometry / CylinderGeometry
+/// arguments; 'high' keeps urdf-loader's 30 × 30 and 30).
+export const FAST_TESSELLATION = { sphere: [16, 12], cylinder: 20 };

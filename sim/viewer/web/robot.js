@@ -1,14 +1,14 @@
 // The robot drawn from the simulation's URDF, posed from a log row: base pose and every joint's q_<name>.
 import * as THREE from 'three';
 import URDFLoader from 'urdf-loader';
-import { TESSELLATION } from './quality.js';
+import { FAST_TESSELLATION } from './quality.js';
 
 export async function loadRobot(url, quality = 'high') {
   const response = await fetch(url);
   if (!response.ok) throw new Error(`${url}: ${response.status} ${response.statusText} (expected the robot's URDF)`);
   // Relative mesh paths of the URDF resolve against its folder (the HRP-2 model has primitives only).
   const robot = new URDFLoader().parse(await response.text(), url.slice(0, url.lastIndexOf('/') + 1));
-  if (quality !== 'high') simplify(robot, TESSELLATION[quality]);
+  if (quality === 'fast') simplify(robot, FAST_TESSELLATION);
   return robot;
 }
 

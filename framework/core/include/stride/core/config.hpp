@@ -95,8 +95,8 @@ struct ConfigDocument {
 /// element path for every structural problem (syntax, unknown element or attribute, missing attribute,
 /// duplicate names, empty level, include errors, override of an unknown name).
 ConfigDocument parseConfigFile(const std::string& path);
-/// Same, from a string (`file` is used in messages and to resolve relative paths). An include whose path
-/// (IncludedFile::path) is in `texts` is read from there instead of from its file: a document read again
+/// Same, from a string (`file` is used in messages and to resolve relative paths). An include of a file
+/// in `texts` (IncludedFile::path, any spelling of it) is read from there instead: a document read again
 /// as it was (a recorded session's hierarchy, ConfigDocument::included), whatever the files hold now.
 ConfigDocument parseConfigString(const std::string& xml, const std::string& file,
                                  const std::vector<IncludedFile>& texts = {});

@@ -25,8 +25,9 @@ class Session {
  public:
   /// Loads the scenario's hierarchy (as the file `<controller as>` names, with its includes' copies) and
   /// builds the engine (`engine`, else the scenario's) at the scenario's initial posture, with its pushes
-  /// and obstacles. A scenario with `<reload>` entries is refused (ScenarioError at the entry). Throws what runScenario throws for the same scenario
-  /// (stride::core::Error for the hierarchy, ScenarioError, std::runtime_error, std::invalid_argument).
+  /// and obstacles. A scenario with `<reload>` entries is refused (ScenarioError at the entry). Throws what
+  /// runScenario throws for the same scenario (stride::core::Error for the hierarchy, ScenarioError,
+  /// std::runtime_error, std::invalid_argument).
   explicit Session(Scenario scenario, std::optional<EngineKind> engine = {});
   ~Session();
   Session(const Session&) = delete;
