@@ -74,6 +74,26 @@ TEST(ConfigErrors, WarmStartIsPathOrPlain) {
   EXPECT_TRUE(contains(e.what(), "warm_start must be \"path\" or \"plain\", got \"hot\"")) << e.what();
 }
 
+TEST(ConfigErrors, RankToleranceIsBetweenZeroAndOne) {
+  for (const char* bad : {"0", "1", "-1e-12", "2"}) {
+    const auto e = configError("rank_tolerance.xml", toyHeader() + "  <solver rank_tolerance=\"" + bad + "\"/>\n</stride>\n",
+                               ConfigErrorKind::InvalidValue, 9);
+    EXPECT_TRUE(contains(e.what(), "rank_tolerance must be in (0, 1)")) << e.what();
+  }
+  configError("rank_tolerance_text.xml", toyHeader() + "  <solver rank_tolerance=\"small\"/>\n</stride>\n",
+              ConfigErrorKind::WrongType, 9);
+}
+
+TEST(ConfigSolver, TheRankToleranceReachesTheSolver) {
+  const std::string level = "  <hierarchy>\n    <level name=\"goals\">\n"
+                            "      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\"/>\n"
+                            "    </level>\n  </hierarchy>\n</stride>\n";
+  const Controller with(writeFile("rank_set.xml", toyHeader() + "  <solver rank_tolerance=\"1e-10\"/>\n" + level));
+  EXPECT_EQ(with.solver().settings().rank_tolerance, 1e-10);
+  const Controller without(writeFile("rank_default.xml", toyHeader() + level));
+  EXPECT_EQ(without.solver().settings().rank_tolerance, stride::hqp::SolverSettings{}.rank_tolerance);
+}
+
 TEST(ConfigErrors, UnknownParameterListsTheDeclaredOnes) {
   const auto e = configError("unknown_param.xml",
                              oneLevel("      <term name=\"t\" type=\"toy_target\" variable=\"qdd\" target=\"1 2 3\" tagret=\"1\"/>\n"),

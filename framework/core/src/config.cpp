@@ -235,13 +235,19 @@ class Parser {
       } else if (name == "hierarchy") {
         readHierarchy(f, e, path);
       } else if (name == "solver") {
-        checkAttributes(f, e, path, {"max_iterations", "time_budget", "budget_clock", "warm_start", "regularization"});
+        checkAttributes(f, e, path, {"max_iterations", "time_budget", "budget_clock", "warm_start", "regularization",
+                                           "rank_tolerance"});
         doc.solver.where = at(f, e, path);
         doc.solver.max_iterations = intAttr(f, e, path, "max_iterations", doc.solver.max_iterations);
         if (doc.solver.max_iterations < 1)
           fail(ConfigErrorKind::InvalidValue, f, e, path, "max_iterations must be >= 1");
         doc.solver.time_budget = realAttr(f, e, path, "time_budget", doc.solver.time_budget);
         if (doc.solver.time_budget < 0) fail(ConfigErrorKind::InvalidValue, f, e, path, "time_budget must be >= 0 (s)");
+        if (e->Attribute("rank_tolerance")) {
+          doc.solver.rank_tolerance = realAttr(f, e, path, "rank_tolerance", 0.0);
+          if (!(doc.solver.rank_tolerance > 0.0 && doc.solver.rank_tolerance < 1.0))
+            fail(ConfigErrorKind::InvalidValue, f, e, path, "rank_tolerance must be in (0, 1)");
+        }
         if (const char* c = e->Attribute("budget_clock")) {
           doc.solver.budget_clock = c;
           if (doc.solver.budget_clock != "wall" && doc.solver.budget_clock != "thread")

@@ -213,7 +213,8 @@ std::string fixedElements() {
                                  "</xs:simpleType></xs:attribute>\n" +
                                  "    <xs:attribute name=\"warm_start\"><xs:simpleType>" +
                                  restriction("xs:token", "<xs:enumeration value=\"path\"/><xs:enumeration value=\"plain\"/>") +
-                                 "</xs:simpleType></xs:attribute>\n" + attribute("regularization", "real_list"));
+                                 "</xs:simpleType></xs:attribute>\n" + attribute("regularization", "real_list") +
+                                 attribute("rank_tolerance", "positive_real"));
   s += complexType("Failure", "    <xs:attribute name=\"policy\"><xs:simpleType>" +
                                   restriction("xs:token", "<xs:enumeration value=\"last\"/><xs:enumeration value=\"safe\"/>") +
                                   "</xs:simpleType></xs:attribute>\n" + attribute("critical_levels", "xs:nonNegativeInteger") +

@@ -363,7 +363,7 @@ double substitutedDiagonal(const SolverWorkspace& w, const LastLevel& L, int nh,
 
 /// Solves the last level from the blocks (see the file comment) into w.blk_x; false when a block of Ñ is
 /// not positive definite with a margin of 10⁴ over the rank threshold.
-/// A variable j of x_N whose diagonal entry of the substituted normal equations N_jj is ≤ rank_tolerance
+/// A variable j of x_N whose diagonal entry of the substituted normal equations N_jj is ≤ normal_equations_rank_tolerance
 /// (below any threshold of the dense path's pivoted Cholesky: never one of its pivots) is left
 /// undetermined as the dense path leaves it: it keeps its value x_j, Ñ's column j·x_j and the hubs'
 /// Ŝ_Hj·x_j go to the right-hand sides (these are roundoff-sized couplings: N_jj bounds them). Such
@@ -374,7 +374,7 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
   const int na = L.nr + nh;
   double maxd = 0.0;
   for (int a = 0; a < na; ++a) maxd = std::max(maxd, w.blkN(a, a));
-  const double floor = 1e4 * st.rank_tolerance * std::max(1.0, maxd);
+  const double floor = 1e4 * st.normal_equations_rank_tolerance * std::max(1.0, maxd);
   auto y = w.blk_z.head(na);
   y = w.blk_g.head(na);
   for (int a = 0; a < nh; ++a) w.blk_p[a] = w.sp[w.hubs[a]];
@@ -387,8 +387,8 @@ bool solveByBlocks(SolverWorkspace& w, const SolverSettings& st, const LastLevel
     B.triangularView<Eigen::Lower>() = w.blkN.block(o, o, s, s);
     for (int jb = 0; jb < s; ++jb) {
       const int j = w.var_at[o + jb];
-      if (j >= L.nr || !(B(jb, jb) <= st.rank_tolerance) ||
-          !(substitutedDiagonal(w, L, nh, j) <= st.rank_tolerance))
+      if (j >= L.nr || !(B(jb, jb) <= st.normal_equations_rank_tolerance) ||
+          !(substitutedDiagonal(w, L, nh, j) <= st.normal_equations_rank_tolerance))
         continue;
       const double xj = w.x[w.perm[L.c0 + j]];
       for (int i = 0; i < s; ++i)

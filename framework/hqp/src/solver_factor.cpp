@@ -150,7 +150,7 @@ void choleskyLastLevel(SolverWorkspace& w, const SolverSettings& st, int k) {
     w.nperm[i] = i;
     maxd = std::max(maxd, w.nd[i]);
   }
-  const double threshold = st.rank_tolerance * std::max(1.0, maxd);
+  const double threshold = st.normal_equations_rank_tolerance * std::max(1.0, maxd);
   w.chol_threshold = threshold;
   int j = 0;
   for (; j < nr; ++j) {
@@ -629,7 +629,7 @@ bool downdateLastLevel(SolverWorkspace& w, const SolverSettings& st, int k, int 
   // The rank threshold depends on the largest diagonal: if deleting the variable changes it, refactorise.
   double maxd = 0.0;
   for (int i = 0; i + 1 < n; ++i) maxd = std::max(maxd, w.gram(i, i));
-  if (st.rank_tolerance * std::max(1.0, maxd) != w.chol_threshold) return false;
+  if (st.normal_equations_rank_tolerance * std::max(1.0, maxd) != w.chol_threshold) return false;
   auto Lm = w.N.topLeftCorner(n, n);
   if (r < n && c < r) return deletePivotRankDeficient(w, F, n, pl, c);
   if (r < n) {

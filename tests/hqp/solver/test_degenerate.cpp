@@ -175,18 +175,31 @@ INSTANTIATE_TEST_SUITE_P(WalkingController, HqpSolverDegenerateDump,
 /// between the two. The first-order test of that level gives a residual of 8e-7 of its gradient at the
 /// default threshold's point (under its 1e-6 stationarity bound), 1e-12 at the other. The cascade oracle
 /// is not certified on this level (19817.987, between the two).
+/// A walking cycle of tests/hqp/solver/data solved with the given rank threshold, warm from the dump's
+/// guesses or cold.
+struct DumpSolve {
+  Hierarchy h;
+  Solver s;
+  Eigen::VectorXd x;
+  SolveInfo info;
+  DumpSolve(const std::string& file, double rank_tolerance, bool warm) {
+    LexlsExtras extras;
+    h = readLexls(std::string(STRIDE_HQP_TEST_DATA) + "/" + file, &extras);
+    SolverSettings st;
+    st.rank_tolerance = rank_tolerance;
+    s = Solver(st);
+    s.reserve(h);
+    x = warm ? *extras.sol_guess : Eigen::VectorXd::Zero(h.n);
+    info = s.solve(h, x, warm);
+  }
+};
+
 double lastButOneLevel(double rank_tolerance, bool warm, SolveInfo& info) {
-  LexlsExtras extras;
-  Hierarchy h = readLexls(std::string(STRIDE_HQP_TEST_DATA) + "/walking5_reach_around_obstacle_ode_t3.330.dat", &extras);
-  SolverSettings st;
-  st.rank_tolerance = rank_tolerance;
-  Solver s(st);
-  s.reserve(h);
-  Eigen::VectorXd x = warm ? *extras.sol_guess : Eigen::VectorXd::Zero(h.n);
-  info = s.solve(h, x, warm);
-  for (int q = 0; q < 4; ++q) EXPECT_LT(s.violationNormSq(q), 1e-20) << "level " << q;
-  expectKkt(h, s, x, 1e-7);
-  return s.violationNormSq(4);
+  DumpSolve d("walking5_reach_around_obstacle_ode_t3.330.dat", rank_tolerance, warm);
+  info = d.info;
+  for (int q = 0; q < 4; ++q) EXPECT_LT(d.s.violationNormSq(q), 1e-20) << "level " << q;
+  expectKkt(d.h, d.s, d.x, 1e-7);
+  return d.s.violationNormSq(4);
 }
 
 TEST(HqpSolverDegenerate, ARankDecisionWithinTheToleranceCostsLevel4ThreeMillionths) {
@@ -202,6 +215,39 @@ TEST(HqpSolverDegenerate, ARankDecisionWithinTheToleranceCostsLevel4ThreeMillion
   EXPECT_LT(fw16, fw);
   EXPECT_NEAR(fw16, fw, 5e-6 * fw);      // measured: 3.2e-6
   EXPECT_GT(fw - fw16, 1e-6 * fw);       // the gap this test documents (remove when it is gone)
+}
+
+/// Standing on demand, pushed 16 N·s forward (walk_in_place.xml, hrp2_walking_on_demand.xml, ideal engine):
+/// the first cycle after the push (601, t = 3.005 s), where the plan turns from standing to stepping. Its
+/// first level (whole body: rows of norm 7e2 beside rows of 6e-3) has directions whose remaining norm lies
+/// between 1e-7 and 1e-6: at rank_tolerance 1e-12 (a remaining norm of 1e-6) the QR declared them
+/// dependent and the solve ended 0.17 % above the level's optimum (cascade oracle, KKT-certified on this
+/// level: 0.003573887901180472), warm in 171 changes; at the default 1e-14 warm and cold agree with it
+/// (measured −1.5e-6 and +1.7e-5 of it: the level is this flat around its optimum; the first-order test
+/// of tests/hqp/oracle/first_order.py passes at both points and fails at the 1e-12 ones), warm in 121.
+double wholeBodyLevel(double rank_tolerance, bool warm, SolveInfo& info) {
+  DumpSolve d("walking_on_demand_push_t3.005.dat", rank_tolerance, warm);
+  info = d.info;
+  EXPECT_EQ(info.status, SolveStatus::Solved);
+  EXPECT_LT(d.s.violationNormSq(0), 1e-20);  // the simple bounds
+  return d.s.violationNormSq(1);
+}
+
+TEST(HqpSolverDegenerate, TheDefaultRankThresholdFindsTheWholeBodyOptimumAfterAPush) {
+  constexpr double kCascade = 0.003573887901180472;
+  SolveInfo cold, warm, cold12, warm12;
+  EXPECT_NEAR(wholeBodyLevel(SolverSettings{}.rank_tolerance, true, warm), kCascade, 3e-5 * kCascade);
+  EXPECT_NEAR(wholeBodyLevel(SolverSettings{}.rank_tolerance, false, cold), kCascade, 3e-5 * kCascade);
+  EXPECT_GT(wholeBodyLevel(1e-12, true, warm12), 1.0015 * kCascade);  // measured 1.0017
+  EXPECT_GT(wholeBodyLevel(1e-12, false, cold12), 1.0015 * kCascade);
+  EXPECT_LT(warm.iterations, warm12.iterations);  // measured 121 against 171
+  // Left: the warm solve ends with rows held on a wrong sign and level 4 at 7772.8 where cold reaches
+  // 7485.7 (cascade 7485.3, not certified there). Level 4's first-order test stops short: its NNLS has
+  // multipliers of 2.6e6 beside a residual of 5.6, whose roundoff crosses a passive generator. Formed from
+  // the NNLS's QR instead, the residual gives a descent, but the point it reaches has level 1 worse by 1e-5
+  // of it — within how flat that level is, beyond the progress test's roundoff — and is undone
+  // (docs/hqp-solver.md, "Rank decisions"). The gap this documents (remove when it is gone):
+  EXPECT_GT(warm.held_wrong_sign, 0);
 }
 
 /// ‖v_k‖² of every hierarchy level (bounds first) at x: Σ (w_i (a_i x − clamp(a_i x, lb_i, ub_i)))².

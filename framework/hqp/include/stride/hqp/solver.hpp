@@ -85,18 +85,22 @@ struct SolverSettings {
   /// the budget's effect on a machine that is not quiet). SolveInfo::time_s is wall-clock either way.
   enum class BudgetClock { Wall, ThreadCpu };
   BudgetClock budget_clock = BudgetClock::Wall;
-  /// Rank-revealing threshold (LexLS's tol_linear_dependence). Each level is factorised with column
-  /// pivoting on the variables still free after the higher levels; the pivot chosen next is the variable
-  /// with the largest squared remaining column norm (its column in this level's rows, projected off the
-  /// higher levels and off the pivots already chosen). Factorisation of the level stops (its rank is fixed)
-  /// when that largest squared norm is ≤ rank_tolerance, absolutely, as in LexLS: with the default 1e-12
-  /// a row whose remaining norm is below 1e-6 is linearly dependent on the rows above and is satisfied in
-  /// the least-squares sense only, whatever the scale of the other rows of its level (a threshold relative
-  /// to the level's largest column truncated the walking controller's first level and made the active
-  /// set cycle; docs/hqp-solver.md, "Degenerate problems"). The last level's pivoted Cholesky of its
-  /// normal equations stops when the largest Schur-complement diagonal (the same squared norm) is
-  /// ≤ rank_tolerance · max(1, its largest diagonal): its roundoff is relative to that diagonal.
-  double rank_tolerance = 1e-12;
+  /// Rank-revealing threshold of the levels' QR (LexLS's tol_linear_dependence). Each level is factorised
+  /// with column pivoting on the variables still free after the higher levels; the pivot chosen next is
+  /// the variable with the largest squared remaining column norm (its column in this level's rows,
+  /// projected off the higher levels and off the pivots already chosen). Factorisation of the level stops
+  /// (its rank is fixed) when that largest squared norm is ≤ rank_tolerance, absolutely, as in LexLS: with
+  /// the default 1e-14 a row whose remaining norm is below 1e-7 is linearly dependent on the rows above and
+  /// is satisfied in the least-squares sense only, whatever the scale of the other rows of its level (a
+  /// threshold relative to the level's largest column truncated the walking controller's first level and
+  /// made the active set cycle; at 1e-12, a remaining norm of 1e-6, it hid a descent of the same level
+  /// after a push: docs/hqp-solver.md, "Rank decisions"). The roundoff of a remaining squared norm is
+  /// ~(1e-16 ‖a_j‖)², far below it for any column of norm below 1e8.
+  double rank_tolerance = 1e-14;
+  /// Rank threshold of the last level's pivoted Cholesky of its normal equations, relative: it stops when
+  /// the largest Schur-complement diagonal (the same squared norm as above) is
+  /// ≤ normal_equations_rank_tolerance · max(1, the largest diagonal), whose roundoff is ~1e-16 of it.
+  double normal_equations_rank_tolerance = 1e-12;
   /// Feasibility tolerance of the ratio test: an inactive row is blocking when it would exceed one of its
   /// bounds by more than this (absolute, in units of the weighted row).
   double feasibility_tolerance = 1e-12;
