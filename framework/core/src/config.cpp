@@ -244,9 +244,9 @@ class Parser {
         doc.solver.time_budget = realAttr(f, e, path, "time_budget", doc.solver.time_budget);
         if (doc.solver.time_budget < 0) fail(ConfigErrorKind::InvalidValue, f, e, path, "time_budget must be >= 0 (s)");
         if (e->Attribute("rank_tolerance")) {
-          doc.solver.rank_tolerance = realAttr(f, e, path, "rank_tolerance", 0.0);
-          if (!(doc.solver.rank_tolerance > 0.0 && doc.solver.rank_tolerance < 1.0))
-            fail(ConfigErrorKind::InvalidValue, f, e, path, "rank_tolerance must be in (0, 1)");
+          const double t = realAttr(f, e, path, "rank_tolerance", 0.0);
+          if (!(t > 0.0 && t < 1.0)) fail(ConfigErrorKind::InvalidValue, f, e, path, "rank_tolerance must be in (0, 1)");
+          doc.solver.rank_tolerance = t;
         }
         if (const char* c = e->Attribute("budget_clock")) {
           doc.solver.budget_clock = c;

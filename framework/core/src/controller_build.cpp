@@ -526,7 +526,7 @@ void Controller::Impl::build() {
   settings.budget_clock = doc.solver.budget_clock == "thread" ? hqp::SolverSettings::BudgetClock::ThreadCpu
                                                               : hqp::SolverSettings::BudgetClock::Wall;
   settings.parametric_start = doc.solver.warm_start == "path";
-  if (doc.solver.rank_tolerance > 0.0) settings.rank_tolerance = doc.solver.rank_tolerance;
+  if (doc.solver.rank_tolerance) settings.rank_tolerance = *doc.solver.rank_tolerance;
   if (static_cast<int>(doc.solver.regularization.size()) > general)
     throw ConfigError(ConfigErrorKind::InvalidValue, doc.solver.where,
                       "regularization has " + std::to_string(doc.solver.regularization.size()) +

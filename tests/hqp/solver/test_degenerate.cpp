@@ -168,13 +168,6 @@ INSTANTIATE_TEST_SUITE_P(WalkingController, HqpSolverDegenerateDump,
                                            WalkingDump{"walking3_walk_in_place_ode_t0.035.dat", 2, 10, 10},
                                            WalkingDump{"walking5_walk_in_place_t0.035.dat", 5, 10, 10}));
 
-/// The one cycle of the shipped scenarios' dumps (reach_around_obstacle on ODE, 5-level file, cycle 666)
-/// that the default rank threshold does not settle: cold and warm end at the same point, but 3.2e-6 above
-/// level 4's optimum (of 6, bounds first), which the threshold at a remaining norm of 1e-8 (rank_tolerance
-/// 1e-16) instead of 1e-6 reaches from both starts — a rank decision on a column whose remaining norm lies
-/// between the two. The first-order test of that level gives a residual of 8e-7 of its gradient at the
-/// default threshold's point (under its 1e-6 stationarity bound), 1e-12 at the other. The cascade oracle
-/// is not certified on this level (19817.987, between the two).
 /// A walking cycle of tests/hqp/solver/data solved with the given rank threshold, warm from the dump's
 /// guesses or cold.
 struct DumpSolve {
@@ -194,6 +187,13 @@ struct DumpSolve {
   }
 };
 
+/// The one cycle of the shipped scenarios' dumps (reach_around_obstacle on ODE, 5-level file, cycle 666)
+/// that the rank threshold of 1e-12 (the default before 1e-14) does not settle: cold and warm end at the same point, but 3.2e-6 above
+/// level 4's optimum (of 6, bounds first), which the threshold at a remaining norm of 1e-8 (rank_tolerance
+/// 1e-16) instead of 1e-6 reaches from both starts — a rank decision on a column whose remaining norm lies
+/// between the two. The first-order test of that level gives a residual of 8e-7 of its gradient at the
+/// 1e-12 threshold's point (under its 1e-6 stationarity bound), 1e-12 at the other. The cascade oracle
+/// is not certified on this level (19817.987, between the two).
 double lastButOneLevel(double rank_tolerance, bool warm, SolveInfo& info) {
   DumpSolve d("walking5_reach_around_obstacle_ode_t3.330.dat", rank_tolerance, warm);
   info = d.info;

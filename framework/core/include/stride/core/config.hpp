@@ -5,6 +5,7 @@
 
 #include <stride/core/errors.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,7 @@ struct SolverDecl {
   std::string budget_clock = "wall";  ///< "wall" or "thread" (the solving thread's CPU time)
   std::string warm_start = "path";    ///< "path" (hqp::SolverSettings::parametric_start) or "plain"
   std::vector<double> regularization;  ///< per general level, empty = none
-  double rank_tolerance = 0.0;  ///< the levels' QR rank threshold (hqp::SolverSettings::rank_tolerance); 0 = its default
+  std::optional<double> rank_tolerance;  ///< the levels' QR rank threshold (hqp::SolverSettings::rank_tolerance); none: its default
   Location where;
 };
 
