@@ -13,7 +13,7 @@ gtest_discover_tests(test_collision_rows PROPERTIES LABELS controller DISCOVERY_
 
 if(TARGET stride_collision AND TARGET stride_core)
   add_executable(test_collision_plugin test_plugin.cpp)
-  target_link_libraries(test_collision_plugin PRIVATE stride_core stride_model stride_geometry stride_collision_rows
+  target_link_libraries(test_collision_plugin PRIVATE stride_test_scratch stride_core stride_model stride_geometry stride_collision_rows
     stride_testing GTest::gtest_main stride_compile_options)
   target_compile_definitions(test_collision_plugin PRIVATE
     STRIDE_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"

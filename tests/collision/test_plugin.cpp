@@ -11,6 +11,7 @@
 #include <stride/geometry/shape_text.hpp>
 #include <stride/model/all.hpp>
 #include <stride/testing/allocation_counter.hpp>
+#include <stride/testing/scratch_file.hpp>
 
 #include <gtest/gtest.h>
 
@@ -29,9 +30,7 @@ const char* kForearm = "RARM_LINK3 capsule 0 0 -0.04  0 0 -0.21  0.04";
 
 std::string writeConfig(const std::string& name, const std::string& shapes, const std::string& term_attributes,
                         const std::string& obstacles = "") {
-  const fs::path dir = fs::temp_directory_path() / "stride_collision_test";
-  fs::create_directories(dir);
-  const fs::path file = dir / name;
+  const fs::path file = stride::testing::scratchPath(name);
   std::ofstream o(file);
   o << "<?xml version=\"1.0\"?>\n<stride version=\"1\">\n"
     << "  <plugins path=\"" << STRIDE_COLLISION_PLUGIN_DIR << "\"><library name=\"stride_collision\"/></plugins>\n"

@@ -18,7 +18,7 @@ set(fixtures stride_toy stride_faults stride_broken_throws stride_broken_no_entr
 
 function(stride_core_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE stride_core GTest::gtest GTest::gtest_main stride_compile_options)
+  target_link_libraries(${name} PRIVATE stride_core stride_test_scratch GTest::gtest GTest::gtest_main stride_compile_options)
   target_compile_definitions(${name} PRIVATE
     STRIDE_TEST_PLUGIN_DIR="${fixture_dir}"
     STRIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -2,32 +2,21 @@
 #pragma once
 
 #include <stride/core/errors.hpp>
+#include <stride/testing/scratch_file.hpp>
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace stride::core::test {
 
-/// A fresh directory for this test process.
-inline std::filesystem::path tempDir() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("stride_core_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
+/// This test process's directory (stride/testing/scratch_file.hpp).
+inline const std::filesystem::path& tempDir() { return stride::testing::scratchDirectory(); }
 
 /// Writes `content` to `<tempDir>/<name>` and returns the path.
 inline std::string writeFile(const std::string& name, const std::string& content) {
-  const auto p = tempDir() / name;
-  std::filesystem::create_directories(p.parent_path());
-  std::ofstream(p) << content;
-  return p.string();
+  return stride::testing::writeScratchFile(name, content);
 }
 
 /// The usual header of a toy hierarchy file (plugins + robot + blocks component).

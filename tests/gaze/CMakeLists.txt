@@ -9,7 +9,7 @@ endif()
 
 if(TARGET stride_gaze AND TARGET stride_core)
   add_executable(test_gaze_plugin test_gaze_plugin.cpp)
-  target_link_libraries(test_gaze_plugin PRIVATE stride_gaze_rows stride_core GTest::gtest_main stride_compile_options)
+  target_link_libraries(test_gaze_plugin PRIVATE stride_gaze_rows stride_core stride_test_scratch GTest::gtest_main stride_compile_options)
   target_compile_definitions(test_gaze_plugin PRIVATE
     STRIDE_HRP2_URDF="${PROJECT_SOURCE_DIR}/robots/hrp2/hrp2.urdf"
     STRIDE_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots"
@@ -31,7 +31,7 @@ endif()
 # The host's <outputs signals> on gaze_follow (label scenario).
 if(TARGET stride_sim_host AND TARGET stride_gaze AND TARGET stride_walking AND TARGET stride_wholebody)
   add_executable(test_gaze_host test_gaze_host.cpp)
-  target_link_libraries(test_gaze_host PRIVATE stride_sim_host stride_model GTest::gtest_main stride_compile_options)
+  target_link_libraries(test_gaze_host PRIVATE stride_sim_host stride_model stride_test_scratch GTest::gtest_main stride_compile_options)
   target_compile_definitions(test_gaze_host PRIVATE
     STRIDE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/configs/scenarios"
     STRIDE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"

@@ -3,6 +3,7 @@
 // and the target, computed here from the model), a missing signal reported by name.
 #include <stride/sim/host.hpp>
 #include <stride/sim/scenario.hpp>
+#include <stride/testing/scratch_file.hpp>
 
 #include <gtest/gtest.h>
 
@@ -31,16 +32,14 @@ std::string withOutputs(const std::string& name, const std::string& signals) {
   text.replace(at, std::string("signals=\"gaze.angle_error\"").size(), "signals=\"" + signals + "\"");
   const std::string hierarchy = "hierarchy=\"../hrp2_gaze.xml\"";
   text.replace(text.find(hierarchy), hierarchy.size(), "hierarchy=\"" STRIDE_CONFIG_DIR "/hrp2_gaze.xml\"");
-  const fs::path p = fs::temp_directory_path() / ("stride_gaze_host_" + name + ".xml");
-  std::ofstream(p) << text;
-  return p.string();
+  return stride::testing::writeScratchFile(name + ".xml", text);
 }
 
 stride::sim::RunOptions options(const std::string& dir, double duration) {
   stride::sim::RunOptions o;
   o.engine = stride::sim::EngineKind::Ideal;
   o.duration = duration;
-  o.out_dir = (fs::temp_directory_path() / ("stride_gaze_host_" + dir)).string();
+  o.out_dir = stride::testing::scratchPath(dir).string();
   o.plots = false;
   o.csv_log = true;  // the tests read the CSV export
   return o;

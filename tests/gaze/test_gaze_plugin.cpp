@@ -8,11 +8,11 @@
 
 #include <stride/core/controller.hpp>
 #include <stride/core/errors.hpp>
+#include <stride/testing/scratch_file.hpp>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <unistd.h>
 
 #include "stride/model/configuration.hpp"
 #include "stride/model/cycle_terms.hpp"
@@ -21,13 +21,7 @@
 namespace stride::gaze {
 namespace {
 
-std::string writeFile(const std::string& name, const std::string& content) {
-  const auto dir = std::filesystem::temp_directory_path() / ("stride_gaze_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto p = dir / name;
-  std::ofstream(p) << content;
-  return p.string();
-}
+using stride::testing::writeScratchFile;
 
 std::string hierarchy(const std::string& gaze_attributes) {
   return std::string("<stride version=\"1\">\n  <plugins path=\"" STRIDE_GAZE_PLUGIN_DIR "\">\n") +
@@ -40,7 +34,7 @@ std::string hierarchy(const std::string& gaze_attributes) {
 }
 
 TEST(GazePlugin, RowsEqualTheRowFunctionsAndFollowTheTarget) {
-  core::Controller c(writeFile("gaze.xml", hierarchy("target=\"1.5 0.8 1.2\" kp=\"36\" kd=\"12\" max_velocity=\"2\"")));
+  core::Controller c(writeScratchFile("gaze.xml", hierarchy("target=\"1.5 0.8 1.2\" kp=\"36\" kd=\"12\" max_velocity=\"2\"")));
   const Model model = loadUrdf(STRIDE_HRP2_URDF);
   Data data(model);
   const FrameIndex camera = model.frameId("gaze"), torso = model.frameId("torso");
@@ -77,13 +71,13 @@ TEST(GazePlugin, RowsEqualTheRowFunctionsAndFollowTheTarget) {
 
 TEST(GazePlugin, BadValuesAreLocatedInTheFile) {
   try {
-    core::Controller c(writeFile("bad.xml", hierarchy("target=\"1 0 1\" axis=\"0 0 0\"")));
+    core::Controller c(writeScratchFile("bad.xml", hierarchy("target=\"1 0 1\" axis=\"0 0 0\"")));
     FAIL() << "a zero axis was accepted";
   } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("bad.xml:7"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("axis"), std::string::npos) << e.what();
   }
-  core::Controller c(writeFile("ok.xml", hierarchy("target=\"1 0 1\"")));
+  core::Controller c(writeScratchFile("ok.xml", hierarchy("target=\"1 0 1\"")));
   EXPECT_THROW(c.setParameterText("gaze", "kp", "-1"), core::Error);
   EXPECT_THROW(c.setParameterText("gaze", "target", "1 0"), core::Error);
 }

@@ -5,7 +5,7 @@ if(NOT TARGET stride_log)
 endif()
 add_executable(test_log test_log_file.cpp test_log_errors.cpp test_signal_logger.cpp)
 find_package(zstd REQUIRED CONFIG)  # the damaged-file tests make zstd frames of their own
-target_link_libraries(test_log PRIVATE stride_log stride_testing zstd::libzstd_shared stride_compile_options GTest::gtest_main)
+target_link_libraries(test_log PRIVATE stride_log stride_testing stride_test_scratch zstd::libzstd_shared stride_compile_options GTest::gtest_main)
 gtest_discover_tests(test_log TEST_PREFIX "log." PROPERTIES LABELS log)
 
 # stride-log on a stride-sim run: its CSV equals the run's own --log-csv byte for byte; columns, info, slice.

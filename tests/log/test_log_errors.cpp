@@ -5,7 +5,7 @@
 #include <stride/log/reader.hpp>
 #include <stride/log/writer.hpp>
 
-#include "temp_file.hpp"
+#include <stride/testing/scratch_file.hpp>
 
 #include <gtest/gtest.h>
 #include <zstd.h>
@@ -17,7 +17,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using stride::log::test::tempFile;
+using stride::testing::scratchPath;
 using stride::core::ColumnRegistry;
 using stride::log::LogError;
 
@@ -53,7 +53,7 @@ void expectLogError(const fs::path& path, std::initializer_list<const char*> par
 }
 
 fs::path smallLog(const std::string& name) {
-  const fs::path path = tempFile(name);
+  const fs::path path = scratchPath(name);
   double t = 0;
   ColumnRegistry reg;
   reg.add("time", "s", [&t] { return t; });
@@ -66,22 +66,22 @@ fs::path smallLog(const std::string& name) {
 }
 
 TEST(LogErrors, AFileThatIsNotALog) {
-  const fs::path p = tempFile("not_a_log.csv");
+  const fs::path p = scratchPath("not_a_log.csv");
   writeBytes(p, "time,q_0\n0,1\n");
   expectLogError(p, {"not a Stride log"});
   writeBytes(p, "");
   expectLogError(p, {"not a Stride log"});
-  EXPECT_THROW(stride::log::readLog(tempFile("missing.stlog")), LogError);
+  EXPECT_THROW(stride::log::readLog(scratchPath("missing.stlog")), LogError);
 }
 
 TEST(LogErrors, AVersionThisReaderDoesNotKnow) {
-  const fs::path p = tempFile("version.stlog");
+  const fs::path p = scratchPath("version.stlog");
   writeBytes(p, header(99, "column\ttime\ttime\ts\tfixed\t0\t53\n"));
   expectLogError(p, {"version 99", "knows version 1"});
 }
 
 TEST(LogErrors, AMalformedSchemaNamesItsLine) {
-  const fs::path p = tempFile("schema.stlog");
+  const fs::path p = scratchPath("schema.stlog");
   writeBytes(p, header(1, "meta\tscenario\tx\ncolumn\ttime\ttime\ts\tfixed\t0\t53\ncolumn\tq\tq\trad\tround\t0\t53\n"));
   expectLogError(p, {"schema line 3", "unknown format 'round'"});
   writeBytes(p, header(1, "column\ttime\ttime\ts\tfixed\t0\t53\ncolumn\ttime\ttime\ts\tfixed\t0\t53\n"));
@@ -131,7 +131,7 @@ TEST(LogErrors, AnImpossibleRecordLengthIsRefusedNotAllocated) {
 TEST(LogErrors, AChunkClaimingMoreTextThanAReaderTakesIsRefusedBeforeItIsAllocated) {
   // A header of one numeric column, then a chunk of 1 row whose zstd frame holds 17 MiB (zeros: tiny once
   // compressed): more than its row and the text values a chunk may hold.
-  const fs::path p = tempFile("claims.stlog");
+  const fs::path p = scratchPath("claims.stlog");
   std::string bytes = header(1, "column\tx\tx\t\tgeneral\t0\t53\n");
   const std::string raw(std::size_t{17} << 20, '\0');
   std::string frame(ZSTD_compressBound(raw.size()), '\0');
@@ -151,7 +151,7 @@ TEST(LogErrors, AWriterRefusesAChunkOfMoreTextThanAReaderTakes) {
   reg.addText("status", [&huge] { return huge.c_str(); });
   stride::log::LogWriterOptions o;
   o.chunk_rows = 1;
-  const fs::path p = tempFile("huge_text.stlog");
+  const fs::path p = scratchPath("huge_text.stlog");
   stride::log::LogWriter w(p, reg, o);
   w.writeRow();  // handed to the writer's thread, which refuses it
   try {
@@ -168,7 +168,7 @@ TEST(LogErrors, AnUnwritablePathIsNamed) {
   double t = 0;
   ColumnRegistry reg;
   reg.add("time", "s", [&t] { return t; });
-  const fs::path p = tempFile("no_such_folder") / "log.stlog";
+  const fs::path p = scratchPath("no_such_folder") / "log.stlog";
   try {
     stride::log::LogWriter w(p, reg);
     FAIL() << "wrote into a missing folder";
@@ -181,19 +181,19 @@ TEST(LogErrors, ANameWithATabWouldBreakTheSchemaAndIsRefused) {
   double t = 0;
   ColumnRegistry reg;
   reg.add("ti\tme", "s", [&t] { return t; });
-  EXPECT_THROW(stride::log::LogWriter(tempFile("tab.stlog"), reg), std::invalid_argument);
+  EXPECT_THROW(stride::log::LogWriter(scratchPath("tab.stlog"), reg), std::invalid_argument);
   ColumnRegistry ok;
   ok.add("time", "s", [&t] { return t; });
   stride::log::LogWriterOptions o;
   o.metadata = {{"scenario", "a\nb"}};
-  EXPECT_THROW(stride::log::LogWriter(tempFile("newline.stlog"), ok, o), std::invalid_argument);
+  EXPECT_THROW(stride::log::LogWriter(scratchPath("newline.stlog"), ok, o), std::invalid_argument);
   o.metadata.clear();
   o.chunk_rows = 0;
-  EXPECT_THROW(stride::log::LogWriter(tempFile("zero.stlog"), ok, o), std::invalid_argument);
+  EXPECT_THROW(stride::log::LogWriter(scratchPath("zero.stlog"), ok, o), std::invalid_argument);
   o.chunk_rows = 10;
   for (int bits : {0, 54}) {
     o.significant_bits = bits;
-    EXPECT_THROW(stride::log::LogWriter(tempFile("bits.stlog"), ok, o), std::invalid_argument) << bits;
+    EXPECT_THROW(stride::log::LogWriter(scratchPath("bits.stlog"), ok, o), std::invalid_argument) << bits;
   }
 }
 

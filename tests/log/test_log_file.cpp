@@ -5,8 +5,8 @@
 #include <stride/log/reader.hpp>
 #include <stride/log/writer.hpp>
 
-#include "temp_file.hpp"
 #include <stride/testing/allocation_counter.hpp>
+#include <stride/testing/scratch_file.hpp>
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using stride::log::test::tempFile;
+using stride::testing::scratchPath;
 using stride::core::ColumnFormat;
 using stride::core::ColumnRegistry;
 using stride::core::ColumnSpec;
@@ -60,7 +60,7 @@ void declare(ColumnRegistry& reg, const Source& s) {
 
 /// Writes `rows` rows with `chunk_rows` per chunk.
 fs::path writeLog(const std::string& name, long rows, int chunk_rows) {
-  const fs::path path = tempFile(name);
+  const fs::path path = scratchPath(name);
   Source s;
   ColumnRegistry reg;
   declare(reg, s);
@@ -130,7 +130,7 @@ TEST(LogFile, HeldAndSlowlyChangingSignalsCompress) {
   // What most columns of a run are: values held for many cycles (targets, flags, NaN columns of a term
   // without rows) and smooth ones. 1 000 rows × 20 columns are 160 000 bytes of doubles: the held ones fold
   // to almost nothing, the smooth ones keep their changing low bytes.
-  const fs::path path = tempFile("compress.stlog");
+  const fs::path path = scratchPath("compress.stlog");
   long k = 0;
   ColumnRegistry reg;
   reg.add(ColumnSpec{"held", "", ColumnRegistry::indexed("held", 10)}, [](std::span<double> out) {
@@ -161,7 +161,7 @@ double roundedTo(double x, int bits) {
 }
 
 TEST(LogFile, GeneralColumnsKeepTheSignificantBitsAskedForAndTheOthersEveryBit) {
-  const fs::path path = tempFile("bits.stlog");
+  const fs::path path = scratchPath("bits.stlog");
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
   std::uniform_int_distribution<int> exponent(-300, 300);
@@ -218,7 +218,7 @@ TEST(LogFile, AFileCutAnywhereReadsUpToItsLastCompleteChunk) {
   }
   ASSERT_EQ(ends.size(), 4u);
   ASSERT_EQ(ends.back(), bytes.size());
-  const fs::path cut = tempFile("cut.stlog");
+  const fs::path cut = scratchPath("cut.stlog");
   for (std::size_t size = ends[0]; size <= bytes.size(); ++size) {
     std::ofstream(cut, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(size));
     const stride::log::LogFile log = stride::log::readLog(cut);
@@ -232,7 +232,7 @@ TEST(LogFile, AFileCutAnywhereReadsUpToItsLastCompleteChunk) {
 }
 
 TEST(LogFile, AReaderFollowsAFileAsItIsWritten) {
-  const fs::path path = tempFile("growing.stlog");
+  const fs::path path = scratchPath("growing.stlog");
   Source s;
   ColumnRegistry reg;
   declare(reg, s);
@@ -260,7 +260,7 @@ TEST(LogFile, AReaderFollowsAFileAsItIsWritten) {
 }
 
 TEST(LogFile, ARowAllocatesNothingOnceTheTextValuesAreKnown) {
-  const fs::path path = tempFile("allocations.stlog");
+  const fs::path path = scratchPath("allocations.stlog");
   Source s;
   ColumnRegistry reg;
   declare(reg, s);

@@ -5,7 +5,7 @@
 #include <stride/log/reader.hpp>
 #include <stride/log/signal_logger.hpp>
 
-#include "temp_file.hpp"
+#include <stride/testing/scratch_file.hpp>
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@
 
 namespace {
 
-using stride::log::test::tempFile;
+using stride::testing::scratchPath;
 
 /// The same declarations and cycles to any Logger: a 3-vector signal recorded whole, then short, then not
 /// at all; a scalar every cycle.
@@ -35,7 +35,7 @@ void feed(stride::core::Logger& logger) {
 }
 
 TEST(SignalLogger, WritesWhatTheCsvLoggerWritesValueForValue) {
-  const auto csv_path = tempFile("signals.csv"), log_path = tempFile("signals.stlog");
+  const auto csv_path = scratchPath("signals.csv"), log_path = scratchPath("signals.stlog");
   {
     stride::core::CsvLogger csv(csv_path.string());
     feed(csv);
@@ -70,7 +70,7 @@ TEST(SignalLogger, WritesWhatTheCsvLoggerWritesValueForValue) {
 }
 
 TEST(SignalLogger, AnUnwritablePathIsNamedAtTheFirstCycle) {
-  stride::log::SignalLogger log(tempFile("no_such_folder") / "signals.stlog");
+  stride::log::SignalLogger log(scratchPath("no_such_folder") / "signals.stlog");
   stride::core::NamedVector gain{"posture", "kp", "", false, Eigen::VectorXd::Zero(1), 1, {}};
   log.declare(0, gain);
   try {

@@ -13,7 +13,7 @@ add_executable(test_sim_scenario test_scenario_parse.cpp test_scenario_obstacles
   test_overrides.cpp test_recovery.cpp test_perturbed_sensing.cpp test_trackers.cpp)
 # The recovery monitor, the trackers and the polygon helpers are the host's own (sim/host/src), tested directly.
 target_include_directories(test_sim_scenario PRIVATE ${PROJECT_SOURCE_DIR}/sim/host/src)
-target_link_libraries(test_sim_scenario PRIVATE stride_sim_host stride_log stride_model stride_compile_options GTest::gtest_main)
+target_link_libraries(test_sim_scenario PRIVATE stride_sim_host stride_log stride_model stride_test_scratch stride_compile_options GTest::gtest_main)
 target_compile_definitions(test_sim_scenario PRIVATE
   STRIDE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/configs/scenarios"
   STRIDE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs"

@@ -2,6 +2,7 @@
 // held over 5 ms does not fall, summary.json has its fields with sane values, and runs are deterministic.
 #include <stride/log/reader.hpp>
 #include <stride/sim/host.hpp>
+#include <stride/testing/scratch_file.hpp>
 
 #include <gtest/gtest.h>
 
@@ -47,7 +48,7 @@ RunOptions options(const std::string& dir, EngineKind engine, double duration) {
   RunOptions o;
   o.engine = engine;
   o.duration = duration;
-  o.out_dir = (fs::temp_directory_path() / "stride_scenario_host" / dir).string();
+  o.out_dir = stride::testing::scratchPath(dir).string();
   o.plots = false;
   return o;
 }
@@ -311,9 +312,7 @@ TEST(Host, DumpProblemsWritesEveryCycle) {
 
 /// A scenario on the toy standing hierarchy with `extra` elements, written to a temporary file.
 Scenario scenarioWith(const std::string& name, const std::string& controller_attrs, const std::string& extra) {
-  const fs::path dir = fs::temp_directory_path() / "stride_scenario_host";
-  fs::create_directories(dir);
-  const fs::path file = dir / (name + ".xml");
+  const fs::path file = stride::testing::scratchPath(name + ".xml");
   std::ofstream(file) << "<?xml version=\"1.0\"?>\n<scenario>\n  <controller hierarchy=\"" << STRIDE_FIXTURE_DIR
                       << "/hrp2_stand_pd.xml\" " << controller_attrs << "/>\n  <simulation duration=\"0.02\"/>\n"
                       << extra << "</scenario>\n";
@@ -368,9 +367,7 @@ TEST(Host, LogsControllerVectorsNamedInOutputs) {
 }
 
 TEST(Host, TimelineErrorsNameTheScenarioLine) {
-  const fs::path dir = fs::temp_directory_path() / "stride_scenario_host";
-  fs::create_directories(dir);
-  const fs::path file = dir / "bad_timeline.xml";
+  const fs::path file = stride::testing::scratchPath("bad_timeline.xml");
   std::ofstream(file) << "<?xml version=\"1.0\"?>\n<scenario>\n  <controller hierarchy=\"" << STRIDE_FIXTURE_DIR
                       << "/hrp2_stand_pd.xml\"/>\n  <simulation engine=\"ideal\" duration=\"0.1\"/>\n"
                       << "  <timeline>\n    <set time=\"0.05\" object=\"hand\" parameter=\"targt\" value=\"1 2 3\"/>\n"

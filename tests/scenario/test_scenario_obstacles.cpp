@@ -1,6 +1,7 @@
 // <obstacles> in scenario files: the shipped reach_around_obstacle.xml parses to its pole, the obstacles'
 // text reaches the controller through a t = 0 timeline entry, mistakes are located.
 #include <stride/sim/scenario.hpp>
+#include <stride/testing/scratch_file.hpp>
 
 #include <gtest/gtest.h>
 
@@ -15,12 +16,9 @@ using stride::sim::ScenarioError;
 using stride::sim::SimGeometry;
 
 std::string errorOf(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "stride_scenario_obstacles";
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p) << text;
+  const std::string p = stride::testing::writeScratchFile(name, text);
   try {
-    loadScenario(p.string());
+    loadScenario(p);
   } catch (const ScenarioError& e) {
     return e.what();
   }

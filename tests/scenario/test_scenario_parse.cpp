@@ -1,6 +1,7 @@
 // Scenario files: the shipped ones parse to what they say; every kind of mistake is reported with the
 // file, the line and what was expected.
 #include <stride/sim/scenario.hpp>
+#include <stride/testing/scratch_file.hpp>
 
 #include <gtest/gtest.h>
 
@@ -16,11 +17,7 @@ using stride::sim::loadScenario;
 using stride::sim::ScenarioError;
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "stride_scenario_parse";
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p) << text;
-  return p.string();
+  return stride::testing::writeScratchFile(name, text);
 }
 
 /// Loads `text` and returns the error message (fails the test if it loads).

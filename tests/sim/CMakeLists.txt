@@ -40,7 +40,7 @@ gtest_discover_tests(test_sim_ode_allocation PROPERTIES LABELS scenario)
 # The host's per-foot log columns on ODE (needs the host and the whole-body plugins of configs/hrp2_stand.xml).
 if(TARGET stride_sim_host AND TARGET stride_wholebody)
   add_executable(test_sim_host_foot_wrench test_host_foot_wrench.cpp)
-  target_link_libraries(test_sim_host_foot_wrench PRIVATE stride_sim_host stride_compile_options GTest::gtest_main)
+  target_link_libraries(test_sim_host_foot_wrench PRIVATE stride_sim_host stride_test_scratch stride_compile_options GTest::gtest_main)
   target_compile_definitions(test_sim_host_foot_wrench PRIVATE
     STRIDE_SIM_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
   add_dependencies(test_sim_host_foot_wrench stride_wholebody)

@@ -4,6 +4,7 @@
 // combine into the measured CoP of the whole robot that the next row reports (same ODE step). The ideal
 // engine measures nothing: NaN.
 #include <stride/sim/host.hpp>
+#include <stride/testing/scratch_file.hpp>
 
 #include <gtest/gtest.h>
 
@@ -47,7 +48,7 @@ fs::path run(EngineKind engine, const std::string& dir) {
   o.duration = 0.5;
   o.plots = false;
   o.csv_log = true;  // the CSV export's columns (log.stlog holds the same rows)
-  o.out_dir = (fs::temp_directory_path() / "stride_sim_host_foot_wrench" / dir).string();
+  o.out_dir = stride::testing::scratchPath(dir).string();
   const RunSummary s = runScenario(loadScenario(STRIDE_SIM_SCENARIOS "/stand_ode.xml"), o);
   EXPECT_FALSE(s.fell);
   return fs::path(o.out_dir) / "log.csv";

@@ -1,6 +1,11 @@
 # Test support (no tests of its own but the sanitizer canaries). The allocation counter is the SDK's
 # (framework/testing, stride::testing).
 
+# stride_test_scratch: the scratch files of a test process (stride/testing/scratch_file.hpp), one directory
+# per process so that tests run side by side never share a path.
+add_library(stride_test_scratch INTERFACE)
+target_include_directories(stride_test_scratch INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
 # stride_test_hrp2: the HRP-2 model loaded once by the test and uniform random vectors, for the term tests.
 add_library(stride_test_hrp2 STATIC hrp2.cpp)
 target_include_directories(stride_test_hrp2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -28,7 +28,7 @@ gtest_discover_tests(test_walking_allocation PROPERTIES LABELS controller)
 # The walking plugin (stride_walking) through the Controller: terms vs the library maps, components.
 if(TARGET stride_walking AND TARGET stride_core)
   add_executable(test_walking_plugin test_plugin_terms.cpp test_planned_footsteps.cpp test_anchor_term.cpp)
-  target_link_libraries(test_walking_plugin PRIVATE stride_core stride_walking_preview
+  target_link_libraries(test_walking_plugin PRIVATE stride_core stride_walking_preview stride_test_scratch
     stride::plugin_interfaces GTest::gtest_main stride_compile_options)
   target_compile_definitions(test_walking_plugin PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_walking_plugin stride_walking)

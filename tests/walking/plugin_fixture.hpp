@@ -6,6 +6,7 @@
 #include <stride/core/robot_model.hpp>
 #include <stride/walking/preview.hpp>
 #include <stride/walking/step_schedule.hpp>
+#include <stride/testing/scratch_file.hpp>
 
 #include <gtest/gtest.h>
 
@@ -19,13 +20,9 @@ namespace stride::walking::testing {
 
 inline std::string robotDescription() { return std::string(STRIDE_SOURCE_DIR) + "/robots/hrp2/hrp2.robot.xml"; }
 
-/// Writes `xml` to a file in the test's temporary directory and returns its path.
+/// Writes `xml` to a file in the test process's scratch directory and returns its path.
 inline std::string writeConfig(const std::string& name, const std::string& xml) {
-  const auto dir = std::filesystem::temp_directory_path() / "test_walking_plugin";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / name;
-  std::ofstream(path) << xml;
-  return path.string();
+  return stride::testing::writeScratchFile(name, xml);
 }
 
 /// The message of the error loading `xml` (written as `name`) raises; a test failure and "" when none.

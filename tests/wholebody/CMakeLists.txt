@@ -45,7 +45,7 @@ if(TARGET stride_wholebody AND TARGET stride_core)
     STRIDE_CHECK_EXE="$<TARGET_FILE:stride-check>")
   add_library(wholebody_plugin_test_support STATIC plugin_support.cpp)
   target_link_libraries(wholebody_plugin_test_support PUBLIC stride_core stride_wholebody_rows stride_test_hrp2
-    GTest::gtest PRIVATE stride_compile_options)
+    GTest::gtest PRIVATE stride_test_scratch stride_compile_options)
   target_compile_definitions(wholebody_plugin_test_support PUBLIC ${wholebody_plugin_definitions})
   foreach(t plugin_terms plugin_standing plugin_allocation plugin_safety contact_fault)
     add_executable(test_wholebody_${t} test_${t}.cpp)

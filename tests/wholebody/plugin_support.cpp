@@ -1,20 +1,11 @@
 #include "plugin_support.hpp"
 
-#include <filesystem>
-#include <fstream>
-#include <unistd.h>
+#include <stride/testing/scratch_file.hpp>
 
 namespace stride::wholebody::plugin_test {
 
 std::string writeFile(const std::string& name, const std::string& content) {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("stride_wholebody_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  const auto p = dir / name;
-  std::ofstream(p) << content;
-  return p.string();
+  return stride::testing::writeScratchFile(name, content);
 }
 
 void expectLocatedLoadError(const std::string& name, const std::string& content, const std::string& parameter) {
