@@ -171,6 +171,35 @@ TEST_F(KinematicRows, OrientationTaskProducesThePDAngularAcceleration) {
   }
 }
 
+TEST_F(KinematicRows, OrientationTaskSaturationScalesThePDDemandAlongItsAxis) {
+  const FrameIndex torso = model.frameId("torso");
+  const State s = cycle();
+  OrientationReference ref;
+  ref.rotation = expSO3(Vector3(0.3, -0.2, 0.5)) * data.frame_rotation[static_cast<std::size_t>(torso)];
+  ref.angular_velocity = Vector3(0.1, 0.2, -0.1);
+  ref.kp = 30.0;
+  ref.kd = 11.0;
+  Eigen::MatrixXd A(3, model.nv);
+  Eigen::VectorXd b_free(3), b(3);
+  frameOrientationTaskRows(model, data, torso, s.v, ref, A, b_free);
+  const Vector3 bias = data.frame_bias[static_cast<std::size_t>(torso)].tail<3>();
+  const Vector3 pi = b_free + bias;  // the unsaturated demand, checked against its closed form above
+  for (const double fraction : {0.25, 0.999}) {
+    ref.max_acceleration = fraction * pi.norm();
+    frameOrientationTaskRows(model, data, torso, s.v, ref, A, b);
+    const Vector3 commanded = b + bias;
+    EXPECT_NEAR(commanded.norm(), ref.max_acceleration, 1e-12 * pi.norm()) << fraction;
+    EXPECT_LT((commanded.normalized() - pi.normalized()).norm(), 1e-14) << fraction;
+  }
+  ref.max_acceleration = 1.001 * pi.norm();  // above the demand: eq. 18 unchanged
+  frameOrientationTaskRows(model, data, torso, s.v, ref, A, b);
+  EXPECT_EQ(b, b_free);
+  for (const double bad : {0.0, -1.0}) {
+    ref.max_acceleration = bad;
+    EXPECT_THROW(frameOrientationTaskRows(model, data, torso, s.v, ref, A, b), std::invalid_argument) << bad;
+  }
+}
+
 TEST_F(KinematicRows, SwingFootCouplingFollowsTheAffineAcceleration) {
   const FrameIndex foot = model.frameId("r_sole");
   for (int trial = 0; trial < 4; ++trial) {

@@ -454,6 +454,16 @@ TEST(WholebodyTermsRuntime, TargetsAndSupportsChangeBetweenCycles) {
     Eigen::VectorXd b(3);
     frameOrientationTaskRows(model, o.data, o.torso, s.v, ref, Aq, b);
     expectBounds(lowerOf(c, findTerm(c, "torso")), b, "frame_orientation after a new quaternion");
+    // A saturation below the PD's demand (9 · π/4 rad/s² at rest) reaches the rows.
+    c.setParameter("torso", "max_acceleration", 0.5);
+    c.assemble(s, 0.0);
+    ref.max_acceleration = 0.5;
+    Eigen::VectorXd saturated(3);
+    frameOrientationTaskRows(model, o.data, o.torso, s.v, ref, Aq, saturated);
+    ASSERT_GT((saturated - b).norm(), 1.0);
+    expectBounds(lowerOf(c, findTerm(c, "torso")), saturated, "frame_orientation with a saturation");
+    EXPECT_THROW(c.setParameter("torso", "max_acceleration", 0.0), core::ConfigError);
+    c.setParameterText("torso", "max_acceleration", "inf");
   }
   // Single support: one wrench, fewer rows; back to double support.
   c.setParameterText("schedule", "support", "left");

@@ -173,7 +173,7 @@ class FrameOrientation final : public core::RobotTerm {
     ComponentKey<RobotModel> robot;
     ParamKey<std::string> frame;
     ParamKey<Eigen::VectorXd> rpy, quaternion;
-    ParamKey<double> kp, kd;
+    ParamKey<double> kp, kd, max_acceleration;
   };
   static Parameters declare(ParameterSchema& s) {
     return {.robot = declareRobot(s),
@@ -183,7 +183,9 @@ class FrameOrientation final : public core::RobotTerm {
             .quaternion = s.vector("quaternion").value(Eigen::VectorXd()).live().doc(
                 "target orientation as a quaternion x y z w (empty with rpy empty: the frame's orientation at the first cycle)"),
             .kp = s.real("kp").value(25.0).min(0.0).unit("1/s^2").live().doc("stiffness of the orientation PD"),
-            .kd = s.real("kd").value(10.0).min(0.0).unit("1/s").live().doc("damping of the orientation PD (critical for kp = 25)")};
+            .kd = s.real("kd").value(10.0).min(0.0).unit("1/s").live().doc("damping of the orientation PD (critical for kp = 25)"),
+            .max_acceleration = s.real("max_acceleration").value(kInfinity).positive().infinite().unit("rad/s^2").live()
+                                    .doc("saturation of the commanded angular acceleration's norm, > 0 (inf = none)")};
   }
   FrameOrientation(SetupContext& ctx, const Parameters& p)
       : RobotTerm(ctx, p.robot),
@@ -191,6 +193,7 @@ class FrameOrientation final : public core::RobotTerm {
         quaternion_(ctx.get(p.quaternion)),
         kp_(ctx.get(p.kp)),
         kd_(ctx.get(p.kd)),
+        max_acceleration_(ctx.get(p.max_acceleration)),
         frame_(useFrame(ctx, p.frame)) {
     ctx.locatedAt(rpy_->size() != 0 ? p.rpy : p.quaternion, [&] { setTarget(); });
     error_ = ctx.declareSignal("error", 3, "rad");
@@ -208,6 +211,7 @@ class FrameOrientation final : public core::RobotTerm {
     }
     reference_.kp = *kp_;
     reference_.kd = *kd_;
+    reference_.max_acceleration = *max_acceleration_;
     auto A = rows.A(qdd());
     auto b = rows.lb();
     frameOrientationTaskRows(model(), data(), frame_, in.state->v, reference_, A, b);
@@ -234,7 +238,7 @@ class FrameOrientation final : public core::RobotTerm {
     }
   }
   core::Param<Eigen::VectorXd> rpy_, quaternion_;
-  core::Param<double> kp_, kd_;
+  core::Param<double> kp_, kd_, max_acceleration_;
   FrameIndex frame_ = 0;
   OrientationReference reference_;
   bool has_target_ = false;

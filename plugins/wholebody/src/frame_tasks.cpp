@@ -64,13 +64,16 @@ void frameOrientationTaskRows(const Model& model, const Data& data, FrameIndex f
   detail::requireVector(fn, "b", b, 3);
   detail::requireParameter(reference.kp >= 0.0, fn, "kp", reference.kp, "a value >= 0");
   detail::requireParameter(reference.kd >= 0.0, fn, "kd", reference.kd, "a value >= 0");
+  detail::requireParameter(reference.max_acceleration > 0.0, fn, "max_acceleration", reference.max_acceleration,
+                           "a value > 0 (kInfinity for none)");
   const auto f = static_cast<std::size_t>(frame);
   const auto J_ang = data.frame_jacobian[f].bottomRows<3>();
   const Vector3 omega = J_ang * v;
   const Vector3 error = logSO3(reference.rotation * data.frame_rotation[f].transpose());
+  const Vector3 pi =
+      reference.angular_acceleration + reference.kp * error + reference.kd * (reference.angular_velocity - omega);
   A_qdd = J_ang;
-  b = reference.angular_acceleration + reference.kp * error + reference.kd * (reference.angular_velocity - omega) -
-      data.frame_bias[f].tail<3>();
+  b = saturateNorm(pi, reference.max_acceleration) - data.frame_bias[f].tail<3>();
 }
 
 void swingFootCouplingRows(const Model& model, const Data& data, FrameIndex frame,

@@ -55,13 +55,18 @@ struct OrientationReference {
   Vector3 angular_acceleration = Vector3::Zero();  ///< ω̇* (world)
   double kp = 25.0;  ///< K_p (1/s²)
   double kd = 10.0;  ///< K_d (1/s)
+  /// α_max (rad/s²): bound on the norm of the commanded angular acceleration π_ω; kInfinity = none.
+  double max_acceleration = kInfinity;
 };
 
 /// Frame orientation task, eq. 18 (torso; swing foot, eq. 16's zero angular part with ω* = ω̇* = 0):
-///   J_ang q̈ + J̇_ang q̇ = ω̇* + K_p log(R* Rᵀ) + K_d (ω* − ω), 3 rows
-///   A_qdd q̈ = b,  A_qdd = J_f[3:6, :] (3×nv),  b = ω̇* + K_p log(R* Rᵀ) + K_d (ω* − J_ang v) − J̇_ang q̇ (3).
-/// log(R* Rᵀ) is the world rotation vector from the current to the desired orientation (logSO3).
-/// Needs data.frame_rotation/jacobian/bias[frame] (computeCycleTerms with `frame`). v: nv.
+///   J_ang q̈ + J̇_ang q̇ = π_ω,  π_ω = ω̇* + K_p log(R* Rᵀ) + K_d (ω* − ω),  π_ω ← π_ω · min(1, α_max / ‖π_ω‖),
+///   A_qdd q̈ = b,  A_qdd = J_f[3:6, :] (3×nv),  b = π_ω − J̇_ang q̇ (3),  ω = J_ang v.
+/// log(R* Rᵀ) is the world rotation vector from the current to the desired orientation (logSO3). The
+/// saturation keeps the axis of π_ω: a demand the body cannot deliver (a strict level that would otherwise
+/// swing between met and not met after a push) is scaled down to α_max; α_max = ∞ is eq. 18 exactly.
+/// Needs data.frame_rotation/jacobian/bias[frame] (computeCycleTerms with `frame`). v: nv. Throws
+/// std::invalid_argument for negative gains or α_max ≤ 0.
 void frameOrientationTaskRows(const Model& model, const Data& data, FrameIndex frame,
                               const Eigen::Ref<const Eigen::VectorXd>& v, const OrientationReference& reference,
                               Eigen::Ref<Eigen::MatrixXd> A_qdd, Eigen::Ref<Eigen::VectorXd> b);
