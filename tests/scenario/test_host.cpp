@@ -161,6 +161,17 @@ TEST(Host, WalkingRunTwiceGivesTheSameLog) {
   const auto b = runScenario(sc, options("walk_det_b", EngineKind::Ideal, 1.5));
   EXPECT_GE(a.steps_taken, 1);
   expectSameLog(fs::path(a.out_dir) / "log.stlog", fs::path(b.out_dir) / "log.stlog", 300, "walk_in_place");
+  // The cycle of the most active-set changes is the first logged row that reaches the column's maximum.
+  const stride::log::LogFile log = stride::log::readLog(fs::path(a.out_dir) / "log.stlog");
+  const std::vector<double> iterations = log.column("iterations");
+  const auto most = std::max_element(iterations.begin(), iterations.end());  // the first of the maxima
+  ASSERT_GT(*most, 1.0);  // the lift-off and the touch-down change the active set
+  const auto row = static_cast<long>(most - iterations.begin());
+  EXPECT_EQ(a.iterations_max, static_cast<int>(*most));
+  EXPECT_EQ(a.iterations_max_cycle, row);
+  EXPECT_EQ(a.iterations_max_time, log.column("time")[static_cast<std::size_t>(row)]);
+  const std::string js = readFile(fs::path(a.out_dir) / "summary.json");
+  EXPECT_NE(js.find("\"max_index\": " + std::to_string(row) + ", \"max_time_s\": "), std::string::npos) << js;
 }
 
 /// A table: column names and rows of numbers (non-numeric cells read as NaN).

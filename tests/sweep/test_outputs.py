@@ -1,9 +1,12 @@
 """runs.csv, summary.json and the figures, with a closed-form stand-in for stride-sim (fake_stride_sim.py:
 survived iff |J| <= 20 + 10 cos(direction)) and for stride-jstar (fake_stride_jstar.py)."""
+import math
 import os
 import unittest
 
+import fake_stride_sim
 import sweep_testing as t
+from stride_sweep import summary
 
 FAKE_SIM = os.path.join(t.HERE, "fake_stride_sim.py")
 FAKE_JSTAR = os.path.join(t.HERE, "fake_stride_jstar.py")
@@ -52,6 +55,29 @@ class Outputs(unittest.TestCase):
                            sim=FAKE_SIM, check=False)
         self.assertEqual(proc.returncode, 2)
         self.assertIn("no variant 'widest' in the file; it has base, wider", proc.stderr)
+
+    def test_the_runs_with_the_most_changes_are_listed(self):
+        out = t.fresh_dir("outputs-changes")
+        t.run_sweep("tiny_variants.xml", out, "--no-figures", sim=FAKE_SIM)
+        rows = t.read_rows(out)
+        for r in rows:  # every run's worst cycle and capped cycles, as the stand-in reported them
+            magnitude, direction = float(r["magnitude_Ns"]), math.radians(float(r["direction_deg"]))
+            self.assertEqual(int(r["changes_max"]), fake_stride_sim.changes(magnitude, direction), r)
+            self.assertAlmostEqual(float(r["changes_max_time_s"]), float(r["push_time_s"]) + 0.005, places=9)
+            self.assertEqual(r["unsolved_cycles"], "0" if r["survived"] == "true" else "2")
+        s = t.summary(out)
+        self.assertEqual([(g["variant"], g["engine"]) for g in s["most_changes"]], [("base", "ideal"), ("wider", "ideal")])
+        with open(os.path.join(out, "tables.md")) as f:
+            tables = f.read()
+        for g in s["most_changes"]:
+            mine = [r for r in rows if r["variant"] == g["variant"]]
+            expected = sorted((int(r["changes_max"]) for r in mine), reverse=True)[:summary.MOST_CHANGES_LISTED]
+            self.assertEqual([r["changes_max"] for r in g["runs"]], expected)
+            top = g["runs"][0]
+            self.assertIn(top["command"], {r["command"] for r in mine})
+            self.assertIn(f"## Most active-set changes in one cycle: {g['variant']}, ideal", tables)
+            self.assertIn(f"| {top['changes_max']} | {top['changes_max_time_s']:g} | {top['unsolved_cycles']} | torso | "
+                          f"{top['direction_deg']:g}° |", tables)
 
     def test_jstar_ratio(self):
         out = t.fresh_dir("outputs-jstar")

@@ -99,6 +99,11 @@ void CycleStats::cycle(const core::CycleResult& r, double t) {
     slowest_iterations_ = r.iterations;
     slowest_status_ = hqp::toString(r.solver_status);
   }
+  if (r.iterations > most_iterations_) {
+    most_iterations_ = r.iterations;
+    most_iterations_cycle_ = r.index;
+    most_iterations_time_ = r.time;
+  }
   cycle_ms_.push_back(r.timing.total * 1e3);
   solve_ms_.push_back(r.timing.solve * 1e3);
   model_ms_.push_back(r.timing.model * 1e3);
@@ -118,7 +123,9 @@ void CycleStats::summarize(RunSummary& sum) const {
   sum.model_ms = stats(model_ms_);
   sum.assembly_ms = stats(assembly_ms_);
   sum.post_ms = stats(post_ms_);
-  sum.iterations_max = iterations_.empty() ? 0 : *std::max_element(iterations_.begin(), iterations_.end());
+  sum.iterations_max = std::max(most_iterations_, 0);
+  sum.iterations_max_cycle = most_iterations_cycle_;
+  sum.iterations_max_time = most_iterations_time_;
   sum.iterations_mean = iterations_.empty() ? 0
                                             : std::accumulate(iterations_.begin(), iterations_.end(), 0.0) /
                                                   static_cast<double>(iterations_.size());

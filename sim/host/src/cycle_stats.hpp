@@ -111,6 +111,9 @@ class CycleStats {
   double slowest_time_ = -1;
   int slowest_iterations_ = 0;
   const char* slowest_status_ = "";
+  int most_iterations_ = -1;
+  long most_iterations_cycle_ = -1;
+  double most_iterations_time_ = -1;
   long status_[3] = {0, 0, 0}, solver_[4] = {0, 0, 0, 0}, held_ = 0, over_budget_ = 0;
   std::vector<Fallback> fallbacks_;
 };

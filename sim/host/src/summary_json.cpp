@@ -171,7 +171,9 @@ void writeSolver(std::ostream& js, const RunSummary& sum, const SummaryInputs& i
   js << "  \"slowest_cycle\": {\"index\": " << sum.slowest_cycle << ", \"time_s\": " << num(sum.slowest_cycle_time)
      << ", \"ms\": " << num(sum.cycle_ms.max) << ", \"iterations\": " << sum.slowest_cycle_iterations
      << ", \"solver_status\": " << jsonString(sum.slowest_cycle_solver_status) << "},\n";
-  js << "  \"iterations\": {\"mean\": " << num(sum.iterations_mean) << ", \"max\": " << sum.iterations_max << "},\n";
+  js << "  \"iterations\": {\"mean\": " << num(sum.iterations_mean) << ", \"max\": " << sum.iterations_max
+     << ", \"max_index\": " << sum.iterations_max_cycle << ", \"max_time_s\": " << num(sum.iterations_max_time)
+     << "},\n";
   js << "  \"violated_cycles\": {";
   for (std::size_t l = 0; l < in.levels.size(); ++l)
     js << (l ? ", " : "") << jsonString(in.levels[l].name) << ": " << in.violations.violated()[l];

@@ -8,7 +8,8 @@ AXIS_COLUMNS = ["variant", "engine", "body", "direction_deg", "pulse_s", "phase_
 COLUMNS = AXIS_COLUMNS + [
     "push_time_s", "impulse_x_Ns", "impulse_y_Ns", "delivered_Ns", "duration_s",
     "survived", "fell", "fall_reason", "fall_time_s", "settled", "settle_time_s", "steps_to_recover",
-    "max_capture_point_error_m", "peak_cycle_ms", "solve_ms_max", "wall_s", "run_dir", "command",
+    "max_capture_point_error_m", "peak_cycle_ms", "solve_ms_max", "changes_max", "changes_max_time_s",
+    "unsolved_cycles", "wall_s", "run_dir", "command",
 ]
 
 
@@ -33,6 +34,14 @@ def _norm(vector):
     return round(math.sqrt(sum(float(x) ** 2 for x in vector)), 9)
 
 
+def _unsolved(summary):
+    """Cycles the solver did not finish (its cap, its time budget, a bad problem)."""
+    counts = summary.get("solver_status")
+    if counts is None:
+        return None
+    return sum(n for status, n in counts.items() if status != "Solved")
+
+
 def row_key(row):
     return tuple(row[c] for c in AXIS_COLUMNS)
 
@@ -44,6 +53,7 @@ def make_row(run, summary, wall_s, run_dir, command):
     c = run.cell
     recovery = summary.get("recovery") or {}
     pushes = summary.get("pushes") or []
+    iterations = summary.get("iterations") or {}
     jx, jy, _ = c.impulse(run.magnitude_Ns)
     values = {
         "variant": c.variant, "engine": c.engine, "body": c.body,
@@ -59,6 +69,8 @@ def make_row(run, summary, wall_s, run_dir, command):
         "max_capture_point_error_m": recovery.get("max_capture_point_error_m"),
         "peak_cycle_ms": recovery.get("peak_cycle_ms"),
         "solve_ms_max": (summary.get("solve_ms") or {}).get("max"),
+        "changes_max": iterations.get("max"), "changes_max_time_s": iterations.get("max_time_s"),
+        "unsolved_cycles": _unsolved(summary),
         "wall_s": round(wall_s, 3), "run_dir": run_dir, "command": command,
     }
     return {k: _text(values[k]) for k in COLUMNS}

@@ -54,6 +54,31 @@ def all_phase_limits(cells):
     return out
 
 
+MOST_CHANGES_LISTED = 10
+
+
+def most_changes(rows):
+    """Per variant and engine, the MOST_CHANGES_LISTED runs whose worst cycle took the most active-set changes
+    (the work of the solver, which unlike the runs' wall-clock times does not depend on the machine's load),
+    most first; runs of a stride-sim that does not report them are left out."""
+    groups = defaultdict(list)
+    for r in rows:
+        if r.get("changes_max", "") != "":
+            groups[(r["variant"], r["engine"])].append(r)
+    out = []
+    for (variant, engine), runs in sorted(groups.items()):
+        runs.sort(key=lambda r: (-int(r["changes_max"]), r["body"], float(r["direction_deg"]), float(r["pulse_s"]),
+                                 int(r["phase_index"]), float(r["magnitude_Ns"])))
+        out.append({"variant": variant, "engine": engine, "runs": [{
+            "body": r["body"], "direction_deg": float(r["direction_deg"]), "pulse_s": float(r["pulse_s"]),
+            "push_time_s": float(r["push_time_s"]), "magnitude_Ns": float(r["magnitude_Ns"]),
+            "survived": r["survived"] == "true", "changes_max": int(r["changes_max"]),
+            "changes_max_time_s": _number(r["changes_max_time_s"]),
+            "unsolved_cycles": int(r["unsolved_cycles"]) if r["unsolved_cycles"] != "" else None,
+            "command": r["command"]} for r in runs[:MOST_CHANGES_LISTED]]})
+    return out
+
+
 def survival_definition(rows):
     """stride-sim's own definition, from the first run's summary.json (every run uses the same binary)."""
     for row in rows:
@@ -89,6 +114,7 @@ def write_summary(path, spec, searches, rows_by_cell, limits, counts, out_dir):
         "model_limit": {"available": limits.available, "reason": limits.reason, "tool": "stride-jstar",
                         "inputs": limits.inputs or None},
         "all_phase_limits": all_phase_limits(cells),
+        "most_changes": most_changes([r for rows in rows_by_cell.values() for r in rows]),
         "cells": cells,
     }
     tmp = path + ".tmp"

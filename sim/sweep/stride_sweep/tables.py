@@ -1,6 +1,6 @@
 """tables.md of a sweep: per variant, engine, body and pulse, a direction × phase table of the limit each
 cell survived, with J* and the ratio J / J* when the model limit is known — the form docs/balance.md
-quotes."""
+quotes; then per variant and engine the runs whose worst cycle took the most active-set changes."""
 from collections import defaultdict
 
 
@@ -39,7 +39,25 @@ def tables_markdown(summary):
             weakest = "<" if any(x is None for x in limits) else f"{min(limits):g}"
             lines.append(f"| {d:g}° | " + " | ".join(_cell_text(e) for e in row) + f" | {weakest} |")
         lines.append("")
+    lines += _most_changes_lines(summary.get("most_changes", []))
     return "\n".join(lines) + "\n"
+
+
+def _most_changes_lines(groups):
+    """The runs whose worst cycle took the most active-set changes, per variant and engine."""
+    lines = []
+    for g in groups:
+        lines += [f"## Most active-set changes in one cycle: {g['variant']}, {g['engine']}", "",
+                  "| changes | at [s] | unsolved cycles | body | dir | pulse [s] | push at [s] | J [N·s] | survived |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        for r in g["runs"]:
+            at = "" if r["changes_max_time_s"] is None else f"{r['changes_max_time_s']:g}"
+            unsolved = "" if r["unsolved_cycles"] is None else str(r["unsolved_cycles"])
+            lines.append(f"| {r['changes_max']} | {at} | {unsolved} | {r['body']} | {r['direction_deg']:g}° | "
+                         f"{r['pulse_s']:g} | {r['push_time_s']:g} | {r['magnitude_Ns']:g} | "
+                         f"{'yes' if r['survived'] else 'no'} |")
+        lines.append("")
+    return lines
 
 
 def write_tables(summary, path):

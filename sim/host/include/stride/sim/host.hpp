@@ -94,6 +94,10 @@ struct RunSummary {
   const char* slowest_cycle_solver_status = "";
   double iterations_mean = 0;
   int iterations_max = 0;
+  /// The first cycle with iterations_max active-set changes: its index and time [s] (−1 without cycles). The
+  /// timing-free mark of a run's worst cycle (the slowest cycle's wall time depends on the machine's load).
+  long iterations_max_cycle = -1;
+  double iterations_max_time = -1;
   long cycles = 0;
   /// "" or why the run was stopped: "non_finite_command" (stride-sim exits 3), "interrupted" (RunOptions::cancel;
   /// stride-sim exits 130). A killed run's summary.json says "interrupted" too (it is written first).
