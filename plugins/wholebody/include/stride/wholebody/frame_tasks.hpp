@@ -63,8 +63,9 @@ struct OrientationReference {
 ///   J_ang q̈ + J̇_ang q̇ = π_ω,  π_ω = ω̇* + K_p log(R* Rᵀ) + K_d (ω* − ω),  π_ω ← π_ω · min(1, α_max / ‖π_ω‖),
 ///   A_qdd q̈ = b,  A_qdd = J_f[3:6, :] (3×nv),  b = π_ω − J̇_ang q̇ (3),  ω = J_ang v.
 /// log(R* Rᵀ) is the world rotation vector from the current to the desired orientation (logSO3). The
-/// saturation keeps the axis of π_ω: a demand the body cannot deliver (a strict level that would otherwise
-/// swing between met and not met after a push) is scaled down to α_max; α_max = ∞ is eq. 18 exactly.
+/// saturation keeps the axis of π_ω (as saturatedPD's a_max does); α_max = ∞ is eq. 18 exactly. On the
+/// walking hierarchy's torso a finite α_max costs balance (docs/performance.md, "The rank threshold after a
+/// push").
 /// Needs data.frame_rotation/jacobian/bias[frame] (computeCycleTerms with `frame`). v: nv. Throws
 /// std::invalid_argument for negative gains or α_max ≤ 0.
 void frameOrientationTaskRows(const Model& model, const Data& data, FrameIndex frame,
