@@ -35,20 +35,22 @@ REPORT = re.compile(r"ramped over (\d+) cycle\(s\), added a torque step of at mo
                     r"its first cycle ([\d.]+) N·m\); switched at once: ([\d.]+) N·m over the same cycles, ([\d.]+) N·m at the first")
 
 
-def walks(browser, seconds):
-    """Polls the page's rows for `seconds`: whether each foot left the ground and the lowest CoM height."""
+def walks(browser, simulated, timeout=60):
+    """Polls the page's rows until the run has advanced `simulated` seconds (a stalled run fails after `timeout`
+    seconds of wall clock, whatever the machine's speed): whether each foot left the ground and the lowest CoM
+    height."""
     left = right = False
     lowest = float("inf")
-    start = browser.evaluate("window.strideViewer.state()")["time"]
-    deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline:
+    start = now = browser.evaluate("window.strideViewer.state()")["time"]
+    deadline = time.monotonic() + timeout
+    while now - start < simulated:
+        check(time.monotonic() < deadline, f"the run advanced {now - start:.2f} s of its {simulated} s in {timeout} s")
         row = browser.evaluate("window.strideViewer.logRow()")
         left |= row["l_sole_contact"] < 0.5
         right |= row["r_sole_contact"] < 0.5
         lowest = min(lowest, row["com_z"])
         time.sleep(0.03)
-    end = browser.evaluate("window.strideViewer.state()")["time"]
-    check(end - start > 0.6 * seconds, f"the run advanced {end - start:.2f} s in {seconds} s")
+        now = browser.evaluate("window.strideViewer.state()")["time"]
     check(left and right and lowest > 0.6, f"the robot did not walk on: left foot lifted {left}, right {right}, CoM down to {lowest:.3f} m")
 
 
