@@ -72,7 +72,6 @@ void LevelViolations::cycle(const core::Controller& c) {
 
 CycleStats::CycleStats(long cycles) {
   for (auto* v : {&cycle_ms_, &solve_ms_, &model_ms_, &assembly_ms_, &post_ms_}) v->reserve(static_cast<std::size_t>(cycles));
-  iterations_.reserve(static_cast<std::size_t>(cycles));
 }
 
 void CycleStats::cycle(const core::CycleResult& r, double t) {
@@ -109,7 +108,7 @@ void CycleStats::cycle(const core::CycleResult& r, double t) {
   model_ms_.push_back(r.timing.model * 1e3);
   assembly_ms_.push_back(r.timing.assembly * 1e3);
   post_ms_.push_back(r.timing.post * 1e3);
-  iterations_.push_back(r.iterations);
+  iterations_total_ += r.iterations;
 }
 
 void CycleStats::summarize(RunSummary& sum) const {
@@ -126,9 +125,8 @@ void CycleStats::summarize(RunSummary& sum) const {
   sum.iterations_max = std::max(most_iterations_, 0);
   sum.iterations_max_cycle = most_iterations_cycle_;
   sum.iterations_max_time = most_iterations_time_;
-  sum.iterations_mean = iterations_.empty() ? 0
-                                            : std::accumulate(iterations_.begin(), iterations_.end(), 0.0) /
-                                                  static_cast<double>(iterations_.size());
+  sum.iterations_mean =
+      cycle_ms_.empty() ? 0 : static_cast<double>(iterations_total_) / static_cast<double>(cycle_ms_.size());
 }
 
 void Progress::cycle(long k, const core::CycleResult& r, const CycleStats& stats) {

@@ -105,7 +105,7 @@ class CycleStats {
 
  private:
   std::vector<double> cycle_ms_, solve_ms_, model_ms_, assembly_ms_, post_ms_;
-  std::vector<int> iterations_;
+  long iterations_total_ = 0;  ///< active-set changes over every cycle (the mean's numerator)
   double slowest_ms_ = -1;
   long slowest_ = -1;
   double slowest_time_ = -1;
